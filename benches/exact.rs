@@ -1,0 +1,69 @@
+//! The cost of exact arithmetic: the whole of Situation A in each mode, the arithmetic on
+//! its quantities, and deep nested cases.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use raysteps::exact::Exact;
+use raysteps::problem::Problem;
+use raysteps::solve::solve;
+
+fn situation_a(c: &mut Criterion) {
+    let problem = Problem::situation_a();
+    let mut group = c.benchmark_group("situation_a");
+    group.bench_function("exact", |b| {
+        b.iter(|| solve::<Exact>(black_box(&problem)).unwrap())
+    });
+    group.bench_function("f64", |b| {
+        b.iter(|| solve::<f64>(black_box(&problem)).unwrap())
+    });
+    group.bench_function("f32", |b| {
+        b.iter(|| solve::<f32>(black_box(&problem)).unwrap())
+    });
+    group.finish();
+}
+
+fn arithmetic(c: &mut Criterion) {
+    let x = |t: &str| Exact::parse(t).unwrap();
+    let (t, r2, r5) = (x("3 - 2*sqrt(10)/5"), x("sqrt(2)/2"), x("2*sqrt(5)/5"));
+    let mut group = c.benchmark_group("arithmetic");
+    group.bench_function("add_same_field", |b| {
+        b.iter(|| black_box(&t) + black_box(&t))
+    });
+    group.bench_function("mul_merging_fields", |b| {
+        b.iter(|| black_box(&r2) * black_box(&r5))
+    });
+    group.bench_function("div", |b| b.iter(|| black_box(&t) / black_box(&r5)));
+    group.bench_function("sqrt_rational", |b| {
+        b.iter(|| black_box(&x("5/2")).sqrt().unwrap())
+    });
+    group.bench_function("to_decimal_10", |b| b.iter(|| black_box(&t).to_decimal(10)));
+    group.bench_function("to_latex", |b| b.iter(|| black_box(&t).to_latex()));
+    group.finish();
+}
+
+fn nested(c: &mut Criterion) {
+    let x = |t: &str| Exact::parse(t).unwrap();
+    let deep = x("sqrt(1 + sqrt(2 + sqrt(3 + sqrt(5))))");
+    let near = x("sqrt(2 + sqrt(2)) - sqrt(2 + sqrt(2) + 1e-30)");
+    let mut group = c.benchmark_group("nested");
+    group.bench_function("parse_depth_4", |b| {
+        b.iter(|| x(black_box("sqrt(1 + sqrt(2 + sqrt(3 + sqrt(5))))")))
+    });
+    group.bench_function("square_depth_4", |b| {
+        b.iter(|| black_box(&deep) * black_box(&deep))
+    });
+    group.bench_function("sign_near_cancellation", |b| {
+        b.iter(|| black_box(&near).sign())
+    });
+    group.bench_function("cos_sin_1.5deg", |b| {
+        b.iter(|| Exact::cos_sin_deg(black_box(&x("1.5"))).unwrap())
+    });
+    group.bench_function("cos_sin_22.5deg", |b| {
+        b.iter(|| Exact::cos_sin_deg(black_box(&x("22.5"))).unwrap())
+    });
+    group.finish();
+}
+
+criterion_group!(benches, situation_a, arithmetic, nested);
+criterion_main!(benches);

@@ -1,0 +1,436 @@
+//! The exact real number type: rationals and square roots, nested to any depth.
+//!
+//! An [`Exact`] is an element of a tower of quadratic fields
+//! Q ⊂ Q(g₁) ⊂ Q(g₁, g₂) ⊂ … ⊂ Q(g₁, …, gₙ), where each generator gᵢ is the positive
+//! square root of a radicand that lives in the field below it and is *not* a square there.
+//! Because every step of the tower has degree exactly two, the 2ⁿ products of distinct
+//! generators form a basis, and a number is stored as its 2ⁿ rational coordinates in that
+//! basis (index bit i set ⇔ the basis monomial contains gᵢ). A number has one
+//! representation in its tower: zero is all coordinates zero, equality is coordinate
+//! equality, and the sign follows from exact rational arithmetic (see `arith`).
+//!
+//! Generators are of two kinds, always in this order in a tower:
+//! - *flat*: √p for a prime p, sorted by p (the square roots of distinct primes are linearly
+//!   independent, so √6 is stored as √2·√3 and printed as √6);
+//! - *nested*: √r for r in the field below, sorted by nesting depth, then by value.
+//!
+//! This module owns the type, its public API and operator impls. It does not own the
+//! tower bookkeeping (`canonical`), the field arithmetic on coordinates (`arith`), text
+//! (`parse`, `print`) or angles (`trig`).
+
+mod arith;
+mod canonical;
+mod parse;
+mod print;
+mod trig;
+
+use std::cmp::Ordering;
+use std::fmt;
+use std::iter::{Product, Sum};
+use std::ops::{Add, Div, Mul, Neg, Sub};
+use std::sync::Arc;
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::{One, Zero};
+
+pub use parse::ParseError;
+pub use print::Decimal;
+pub use trig::NoExactForm;
+
+/// Arbitrary-size rational, the coordinates of every exact number.
+pub type Rational = BigRational;
+
+/// An exact real number: a rational, or a combination of (nested) square roots with rational
+/// coefficients. See the module documentation for the representation.
+#[derive(Clone)]
+pub struct Exact {
+    tower: Tower,
+    /// `1 << tower.len()` coordinates; index bit i set ⇔ the basis monomial contains gᵢ.
+    coeffs: Vec<Rational>,
+}
+
+/// Why an arithmetic operation could not produce a value (shared by every [`crate::Scalar`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ArithError {
+    /// √x was asked of a negative x.
+    NegativeSqrt,
+    /// x / 0.
+    DivisionByZero,
+    /// The value would exceed the documented size budget (see [`Exact::MAX_RADICAND_BITS`]).
+    TooLarge(&'static str),
+}
+
+impl fmt::Display for ArithError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ArithError::NegativeSqrt => f.write_str("square root of a negative number"),
+            ArithError::DivisionByZero => f.write_str("division by zero"),
+            ArithError::TooLarge(what) => write!(
+                f,
+                "{what} is too large for exact arithmetic; use --precision f64"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ArithError {}
+
+/// The generators of a tower, bottom first. `None` is the field Q itself.
+#[derive(Clone, Default)]
+pub(crate) struct Tower(Option<Arc<[Generator]>>);
+
+/// One step of a tower: g = √radicand, with radicand > 0 not a square in the field below.
+#[derive(Clone, Debug)]
+pub(crate) struct Generator {
+    kind: GenKind,
+    /// 1 for √p; 1 + the deepest generator its radicand uses, for a nested root.
+    depth: u32,
+    /// The generator's value, the sort key among nested generators of one depth.
+    approx: f64,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum GenKind {
+    /// √p, p prime.
+    Prime(BigInt),
+    /// √r, with r's coordinates in the tower below this generator (`1 << index` of them).
+    Nested(Vec<Rational>),
+}
+
+impl Generator {
+    fn same(&self, other: &Generator) -> bool {
+        self.kind == other.kind
+    }
+}
+
+impl Tower {
+    fn from_gens(gens: Vec<Generator>) -> Tower {
+        if gens.is_empty() {
+            Tower(None)
+        } else {
+            Tower(Some(gens.into()))
+        }
+    }
+
+    pub(crate) fn gens(&self) -> &[Generator] {
+        self.0.as_deref().unwrap_or(&[])
+    }
+
+    fn len(&self) -> usize {
+        self.gens().len()
+    }
+
+    /// Same generators, in the same order: then coordinates can be compared directly.
+    fn same(&self, other: &Tower) -> bool {
+        match (&self.0, &other.0) {
+            (None, None) => true,
+            (Some(a), Some(b)) => {
+                Arc::ptr_eq(a, b)
+                    || (a.len() == b.len() && a.iter().zip(b.iter()).all(|(x, y)| x.same(y)))
+            }
+            _ => false,
+        }
+    }
+}
+
+impl Exact {
+    /// The budget on the size of a radicand's integer part, in bits: past it, `sqrt`
+    /// answers [`ArithError::TooLarge`] instead of trying to factor it.
+    pub const MAX_RADICAND_BITS: u64 = 4096;
+
+    /// 0.
+    pub fn zero() -> Exact {
+        Exact::from(Rational::zero())
+    }
+
+    /// 1.
+    pub fn one() -> Exact {
+        Exact::from(Rational::one())
+    }
+
+    /// n / d. Panics if d is zero, like integer division.
+    pub fn ratio(n: i64, d: i64) -> Exact {
+        Exact::from(Rational::new(n.into(), d.into()))
+    }
+
+    fn from_parts(tower: Tower, coeffs: Vec<Rational>) -> Exact {
+        debug_assert_eq!(coeffs.len(), 1 << tower.len());
+        Exact { tower, coeffs }
+    }
+
+    /// Exactly zero.
+    pub fn is_zero(&self) -> bool {
+        self.coeffs.iter().all(Zero::is_zero)
+    }
+
+    /// The sign, decided exactly: `Less` for a negative number, `Equal` for zero.
+    pub fn sign(&self) -> Ordering {
+        arith::sign(self.tower.gens(), &self.coeffs)
+    }
+
+    /// Whether the number is rational (no square root left after simplification).
+    pub fn is_rational(&self) -> bool {
+        self.to_rational().is_some()
+    }
+
+    /// The number as a rational, if it is one.
+    pub fn to_rational(&self) -> Option<&Rational> {
+        (self.tower.len() == 0).then(|| &self.coeffs[0])
+    }
+
+    /// |x|.
+    pub fn abs(&self) -> Exact {
+        if self.sign() == Ordering::Less {
+            -self
+        } else {
+            self.clone()
+        }
+    }
+
+    /// 1 / x, or `DivisionByZero`.
+    pub fn recip(&self) -> Result<Exact, ArithError> {
+        if self.is_zero() {
+            return Err(ArithError::DivisionByZero);
+        }
+        Ok(Exact::from_parts(
+            self.tower.clone(),
+            arith::inv(self.tower.gens(), &self.coeffs),
+        ))
+    }
+
+    /// x / y, or `DivisionByZero`.
+    pub fn checked_div(&self, rhs: &Exact) -> Result<Exact, ArithError> {
+        Ok(self * &rhs.recip()?)
+    }
+
+    /// xⁿ for any integer n (x ≠ 0 when n < 0).
+    pub fn pow(&self, n: i32) -> Result<Exact, ArithError> {
+        let base = if n < 0 { self.recip()? } else { self.clone() };
+        let mut result = Exact::one();
+        let mut square = base;
+        let mut e = n.unsigned_abs();
+        while e > 0 {
+            if e & 1 == 1 {
+                result = &result * &square;
+            }
+            e >>= 1;
+            if e > 0 {
+                square = &square * &square;
+            }
+        }
+        Ok(result)
+    }
+
+    /// The non-negative square root, simplified: square factors leave the radical
+    /// (√8 = 2√2), a root that lies in the number's own field is found there
+    /// (√(3 + 2√2) = 1 + √2), and a root that denests into simpler radicals does
+    /// (√(2 + √3) = (√6 + √2)/2).
+    pub fn sqrt(&self) -> Result<Exact, ArithError> {
+        canonical::sqrt(self)
+    }
+
+    /// Exact three-way comparison.
+    pub fn cmp_exact(&self, other: &Exact) -> Ordering {
+        (self - other).sign()
+    }
+
+    /// The nearest f64 (correctly rounded for values in the normal range).
+    pub fn to_f64(&self) -> f64 {
+        print::to_f64(self)
+    }
+
+    /// The value correctly rounded to `digits` significant decimal digits (half away from
+    /// zero), for any magnitude, including those outside the f64 range.
+    pub fn to_decimal(&self, digits: usize) -> Decimal {
+        print::to_decimal(self, digits)
+    }
+
+    /// Plain text that SymPy (and [`Exact::parse`]) read back as the same value:
+    /// `3 - 2*sqrt(10)/5`, `sqrt(2 + sqrt(2))/2`.
+    pub fn to_plain(&self) -> String {
+        print::render(self, print::Style::Plain)
+    }
+
+    /// LaTeX math: `3 - \frac{2\sqrt{10}}{5}`.
+    pub fn to_latex(&self) -> String {
+        print::render(self, print::Style::Latex)
+    }
+
+    /// Text for a terminal: `3 − 2√10/5`, `√(2 + √2)/2`.
+    pub fn to_unicode(&self) -> String {
+        print::render(self, print::Style::Unicode)
+    }
+
+    /// Reads an integer, an exact decimal (`0.1`, `1e-7`), a fraction or a small
+    /// expression with `+ - * / ^`, parentheses and `sqrt(…)`.
+    pub fn parse(text: &str) -> Result<Exact, ParseError> {
+        parse::parse(text)
+    }
+
+    /// Exact cosine and sine of an angle in degrees, for every multiple of 1.5° (which
+    /// includes every multiple of 3°, 7.5°, 15°, 22.5°); other angles have no form in
+    /// square roots here and answer [`NoExactForm`].
+    pub fn cos_sin_deg(degrees: &Exact) -> Result<(Exact, Exact), NoExactForm> {
+        trig::cos_sin_deg(degrees)
+    }
+
+    /// The number of generators of the number's field: 0 for a rational.
+    pub fn field_degree_log2(&self) -> usize {
+        self.tower.len()
+    }
+}
+
+impl From<Rational> for Exact {
+    fn from(q: Rational) -> Exact {
+        Exact::from_parts(Tower::default(), vec![q])
+    }
+}
+
+impl From<BigInt> for Exact {
+    fn from(n: BigInt) -> Exact {
+        Exact::from(Rational::from_integer(n))
+    }
+}
+
+impl From<i64> for Exact {
+    fn from(n: i64) -> Exact {
+        Exact::from(BigInt::from(n))
+    }
+}
+
+impl From<i32> for Exact {
+    fn from(n: i32) -> Exact {
+        Exact::from(BigInt::from(n))
+    }
+}
+
+impl Default for Exact {
+    fn default() -> Exact {
+        Exact::zero()
+    }
+}
+
+impl PartialEq for Exact {
+    fn eq(&self, other: &Exact) -> bool {
+        let (_, a, b) = canonical::unify(self, other);
+        a == b
+    }
+}
+
+impl Eq for Exact {}
+
+impl PartialOrd for Exact {
+    fn partial_cmp(&self, other: &Exact) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Exact {
+    fn cmp(&self, other: &Exact) -> Ordering {
+        self.cmp_exact(other)
+    }
+}
+
+impl fmt::Display for Exact {
+    /// The plain form; `{:#}` gives the Unicode form.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if f.alternate() {
+            f.write_str(&self.to_unicode())
+        } else {
+            f.write_str(&self.to_plain())
+        }
+    }
+}
+
+impl fmt::Debug for Exact {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "Exact({})", self.to_plain())
+    }
+}
+
+impl Neg for &Exact {
+    type Output = Exact;
+    fn neg(self) -> Exact {
+        Exact::from_parts(self.tower.clone(), self.coeffs.iter().map(|c| -c).collect())
+    }
+}
+
+impl Neg for Exact {
+    type Output = Exact;
+    fn neg(mut self) -> Exact {
+        for c in &mut self.coeffs {
+            *c = -std::mem::take(c);
+        }
+        self
+    }
+}
+
+impl Add<&Exact> for &Exact {
+    type Output = Exact;
+    fn add(self, rhs: &Exact) -> Exact {
+        let (tower, a, b) = canonical::unify(self, rhs);
+        let sum = a.iter().zip(b.iter()).map(|(x, y)| x + y).collect();
+        canonical::shrink(Exact::from_parts(tower, sum))
+    }
+}
+
+impl Sub<&Exact> for &Exact {
+    type Output = Exact;
+    fn sub(self, rhs: &Exact) -> Exact {
+        let (tower, a, b) = canonical::unify(self, rhs);
+        let diff = a.iter().zip(b.iter()).map(|(x, y)| x - y).collect();
+        canonical::shrink(Exact::from_parts(tower, diff))
+    }
+}
+
+impl Mul<&Exact> for &Exact {
+    type Output = Exact;
+    fn mul(self, rhs: &Exact) -> Exact {
+        let (tower, a, b) = canonical::unify(self, rhs);
+        let product = arith::mul(tower.gens(), &a, &b);
+        canonical::shrink(Exact::from_parts(tower, product))
+    }
+}
+
+impl Div<&Exact> for &Exact {
+    type Output = Exact;
+    /// Panics on division by zero, as integer division does; see [`Exact::checked_div`].
+    fn div(self, rhs: &Exact) -> Exact {
+        match self.checked_div(rhs) {
+            Ok(q) => q,
+            Err(e) => panic!("{e}"),
+        }
+    }
+}
+
+/// The owned and mixed forms of each operator, all delegating to `&Exact op &Exact`.
+macro_rules! forward_binop {
+    ($($trait:ident $method:ident),*) => {$(
+        impl $trait<Exact> for Exact {
+            type Output = Exact;
+            fn $method(self, rhs: Exact) -> Exact { (&self).$method(&rhs) }
+        }
+        impl $trait<&Exact> for Exact {
+            type Output = Exact;
+            fn $method(self, rhs: &Exact) -> Exact { (&self).$method(rhs) }
+        }
+        impl $trait<Exact> for &Exact {
+            type Output = Exact;
+            fn $method(self, rhs: Exact) -> Exact { self.$method(&rhs) }
+        }
+    )*};
+}
+forward_binop!(Add add, Sub sub, Mul mul, Div div);
+
+impl Sum for Exact {
+    fn sum<I: Iterator<Item = Exact>>(iter: I) -> Exact {
+        iter.fold(Exact::zero(), |acc, x| acc + x)
+    }
+}
+
+impl Product for Exact {
+    fn product<I: Iterator<Item = Exact>>(iter: I) -> Exact {
+        iter.fold(Exact::one(), |acc, x| acc * x)
+    }
+}

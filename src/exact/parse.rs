@@ -1,0 +1,297 @@
+//! Reading exact numbers from text, as a problem file writes them.
+//!
+//! Grammar (whitespace allowed between tokens):
+//! ```text
+//! expr    := term (('+' | '-') term)*
+//! term    := unary (('*' | '/') unary)*
+//! unary   := ('+' | '-') unary | power
+//! power   := atom ('^' ['+' | '-'] integer)?
+//! atom    := number | 'sqrt' '(' expr ')' | '(' expr ')'
+//! number  := digits ['.' digits] [('e' | 'E') ['+' | '-'] digits]   (or '.' digits …)
+//! ```
+//! Decimals are taken exactly (0.1 is 1/10, 1e-7 is 1/10⁷). Errors carry the 1-based
+//! column of the offending character, so a problem file can point at it.
+
+use std::fmt;
+
+use num_bigint::BigInt;
+use num_traits::{One, Zero};
+
+use super::{ArithError, Exact, Rational};
+
+/// Why a text is not an exact number, and where (1-based column, in characters).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ParseError {
+    pub column: usize,
+    pub message: String,
+}
+
+impl fmt::Display for ParseError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "column {}: {}", self.column, self.message)
+    }
+}
+
+impl std::error::Error for ParseError {}
+
+/// Limits that keep a hostile expression from exhausting time or memory.
+const MAX_EXPONENT: u32 = 10_000;
+const MAX_DIGITS: usize = 10_000;
+const MAX_DEPTH: usize = 64;
+
+pub(super) fn parse(text: &str) -> Result<Exact, ParseError> {
+    let mut p = Parser {
+        chars: text.chars().collect(),
+        pos: 0,
+        depth: 0,
+    };
+    p.skip_space();
+    if p.at_end() {
+        return Err(p.error_here("expected a number, found nothing"));
+    }
+    let value = p.expr()?;
+    p.skip_space();
+    if !p.at_end() {
+        return Err(p.error_here(&format!("unexpected '{}'", p.chars[p.pos])));
+    }
+    Ok(value)
+}
+
+struct Parser {
+    chars: Vec<char>,
+    pos: usize,
+    depth: usize,
+}
+
+impl Parser {
+    fn at_end(&self) -> bool {
+        self.pos >= self.chars.len()
+    }
+
+    fn peek(&self) -> Option<char> {
+        self.chars.get(self.pos).copied()
+    }
+
+    fn skip_space(&mut self) {
+        while self.peek().is_some_and(char::is_whitespace) {
+            self.pos += 1;
+        }
+    }
+
+    fn error_at(&self, pos: usize, message: &str) -> ParseError {
+        ParseError {
+            column: pos + 1,
+            message: message.to_owned(),
+        }
+    }
+
+    fn error_here(&self, message: &str) -> ParseError {
+        self.error_at(self.pos, message)
+    }
+
+    fn arith_error(&self, pos: usize, e: ArithError) -> ParseError {
+        self.error_at(pos, &e.to_string())
+    }
+
+    /// Consumes `c` (after whitespace) if it is next.
+    fn eat(&mut self, c: char) -> bool {
+        self.skip_space();
+        if self.peek() == Some(c) {
+            self.pos += 1;
+            true
+        } else {
+            false
+        }
+    }
+
+    fn nested<T>(
+        &mut self,
+        f: impl FnOnce(&mut Parser) -> Result<T, ParseError>,
+    ) -> Result<T, ParseError> {
+        if self.depth >= MAX_DEPTH {
+            return Err(
+                self.error_here(&format!("expression nested deeper than {MAX_DEPTH} levels"))
+            );
+        }
+        self.depth += 1;
+        let result = f(self);
+        self.depth -= 1;
+        result
+    }
+
+    fn expr(&mut self) -> Result<Exact, ParseError> {
+        let mut value = self.term()?;
+        loop {
+            if self.eat('+') {
+                value = value + self.term()?;
+            } else if self.eat('-') {
+                value = value - self.term()?;
+            } else {
+                return Ok(value);
+            }
+        }
+    }
+
+    fn term(&mut self) -> Result<Exact, ParseError> {
+        let mut value = self.unary()?;
+        loop {
+            if self.eat('*') {
+                value = value * self.unary()?;
+            } else if self.eat('/') {
+                self.skip_space();
+                let at = self.pos;
+                let divisor = self.unary()?;
+                value = value
+                    .checked_div(&divisor)
+                    .map_err(|e| self.arith_error(at, e))?;
+            } else {
+                return Ok(value);
+            }
+        }
+    }
+
+    fn unary(&mut self) -> Result<Exact, ParseError> {
+        if self.eat('-') {
+            return self.nested(|p| p.unary()).map(|v| -v);
+        }
+        if self.eat('+') {
+            return self.nested(|p| p.unary());
+        }
+        self.power()
+    }
+
+    fn power(&mut self) -> Result<Exact, ParseError> {
+        self.skip_space();
+        let at = self.pos;
+        let base = self.atom()?;
+        if !self.eat('^') {
+            return Ok(base);
+        }
+        let negative = if self.eat('-') {
+            true
+        } else {
+            self.eat('+');
+            false
+        };
+        self.skip_space();
+        let start = self.pos;
+        while self.peek().is_some_and(|c| c.is_ascii_digit()) {
+            self.pos += 1;
+        }
+        let digits: String = self.chars[start..self.pos].iter().collect();
+        let n: u32 = digits
+            .parse()
+            .ok()
+            .filter(|&n| n <= MAX_EXPONENT)
+            .ok_or_else(|| {
+                self.error_at(
+                    start,
+                    &format!("expected an integer exponent up to {MAX_EXPONENT}"),
+                )
+            })?;
+        let n = if negative { -(n as i32) } else { n as i32 };
+        base.pow(n).map_err(|e| self.arith_error(at, e))
+    }
+
+    fn atom(&mut self) -> Result<Exact, ParseError> {
+        self.skip_space();
+        match self.peek() {
+            Some(c) if c.is_ascii_digit() || c == '.' => self.number(),
+            Some('(') => {
+                self.pos += 1;
+                let value = self.nested(|p| p.expr())?;
+                if !self.eat(')') {
+                    return Err(self.error_here("expected ')'"));
+                }
+                Ok(value)
+            }
+            Some(c) if c.is_alphabetic() => {
+                let start = self.pos;
+                while self.peek().is_some_and(|c| c.is_alphanumeric() || c == '_') {
+                    self.pos += 1;
+                }
+                let name: String = self.chars[start..self.pos].iter().collect();
+                if name != "sqrt" {
+                    return Err(self.error_at(
+                        start,
+                        &format!("unknown name '{name}' (only sqrt(…) is known)"),
+                    ));
+                }
+                if !self.eat('(') {
+                    return Err(self.error_here("expected '(' after sqrt"));
+                }
+                self.skip_space();
+                let inner_at = self.pos;
+                let inner = self.nested(|p| p.expr())?;
+                if !self.eat(')') {
+                    return Err(self.error_here("expected ')'"));
+                }
+                inner.sqrt().map_err(|e| self.arith_error(inner_at, e))
+            }
+            Some(c) => Err(self.error_here(&format!("expected a number, found '{c}'"))),
+            None => Err(self.error_here("expected a number, found the end")),
+        }
+    }
+
+    fn digits(&mut self) -> String {
+        let start = self.pos;
+        while self.peek().is_some_and(|c| c.is_ascii_digit()) {
+            self.pos += 1;
+        }
+        self.chars[start..self.pos].iter().collect()
+    }
+
+    fn number(&mut self) -> Result<Exact, ParseError> {
+        let start = self.pos;
+        let int = self.digits();
+        let frac = if self.peek() == Some('.') {
+            self.pos += 1;
+            self.digits()
+        } else {
+            String::new()
+        };
+        if int.is_empty() && frac.is_empty() {
+            return Err(self.error_at(start, "expected digits"));
+        }
+        if int.len() + frac.len() > MAX_DIGITS {
+            return Err(self.error_at(start, &format!("a number longer than {MAX_DIGITS} digits")));
+        }
+        let mut exponent: i64 = 0;
+        if matches!(self.peek(), Some('e' | 'E')) {
+            self.pos += 1;
+            let negative = match self.peek() {
+                Some('-') => {
+                    self.pos += 1;
+                    true
+                }
+                Some('+') => {
+                    self.pos += 1;
+                    false
+                }
+                _ => false,
+            };
+            let at = self.pos;
+            let e: i64 = self
+                .digits()
+                .parse()
+                .ok()
+                .filter(|&e| e <= i64::from(MAX_EXPONENT))
+                .ok_or_else(|| {
+                    self.error_at(at, &format!("expected an exponent up to {MAX_EXPONENT}"))
+                })?;
+            exponent = if negative { -e } else { e };
+        }
+        let mantissa: BigInt = format!("{int}{frac}")
+            .parse()
+            .unwrap_or_else(|_| BigInt::zero());
+        let exponent = exponent - frac.len() as i64;
+        let ten = BigInt::from(10);
+        let scale = num_traits::pow(ten, exponent.unsigned_abs() as usize);
+        let value = if exponent < 0 {
+            Rational::new(mantissa, scale)
+        } else {
+            Rational::new(mantissa * scale, BigInt::one())
+        };
+        Ok(Exact::from(value))
+    }
+}

@@ -1,0 +1,402 @@
+//! Exact numbers as text: plain (SymPy-readable), LaTeX and Unicode forms, and correctly
+//! rounded decimals and f64.
+//!
+//! The written form follows the coordinates: one term per basis monomial, flat roots
+//! merged into one radical (√2·√5 is written √10), terms that share nested roots grouped
+//! ((1 + √2)·√(2 + √2)), the rational term first, then terms by increasing radicand.
+//! Since a number has one set of coordinates in its canonical tower, equal numbers print
+//! the same.
+//!
+//! Decimals and f64 come from rigorous rational interval enclosures, refined until both
+//! ends round to the same result; a rational is rounded directly. So every digit printed
+//! is right, at any magnitude (1e-400 included), and ties round half away from zero.
+
+use std::collections::BTreeMap;
+use std::fmt;
+
+use num_bigint::BigInt;
+use num_traits::{One, Signed, ToPrimitive, Zero};
+
+use super::{Exact, GenKind, Generator, Rational};
+
+/// The three written forms.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(super) enum Style {
+    Plain,
+    Latex,
+    Unicode,
+}
+
+impl Style {
+    fn root(self, inner: &str, simple: bool) -> String {
+        match self {
+            Style::Plain => format!("sqrt({inner})"),
+            Style::Latex => format!("\\sqrt{{{inner}}}"),
+            Style::Unicode if simple => format!("√{inner}"),
+            Style::Unicode => format!("√({inner})"),
+        }
+    }
+
+    fn minus(self) -> &'static str {
+        match self {
+            Style::Unicode => "−",
+            _ => "-",
+        }
+    }
+}
+
+pub(super) fn render(x: &Exact, style: Style) -> String {
+    render_coords(x.tower.gens(), &x.coeffs, style)
+}
+
+/// One term's magnitude: |c|·√flat·(nested roots), the sign kept apart for joining.
+struct Piece {
+    negative: bool,
+    body: String,
+}
+
+fn render_coords(gens: &[Generator], coeffs: &[Rational], style: Style) -> String {
+    // Terms grouped by the nested generators they contain; within a group, by flat radicand.
+    let mut groups: BTreeMap<Vec<usize>, Vec<(BigInt, &Rational)>> = BTreeMap::new();
+    for (mask, c) in coeffs.iter().enumerate() {
+        if c.is_zero() {
+            continue;
+        }
+        let mut flat = BigInt::one();
+        let mut nested = Vec::new();
+        for (i, g) in gens.iter().enumerate() {
+            if mask & (1 << i) != 0 {
+                match &g.kind {
+                    GenKind::Prime(p) => flat *= p,
+                    GenKind::Nested(_) => nested.push(i),
+                }
+            }
+        }
+        groups.entry(nested).or_default().push((flat, c));
+    }
+    if groups.is_empty() {
+        return "0".to_owned();
+    }
+    let mut pieces = Vec::new();
+    for (nested, mut terms) in groups {
+        terms.sort_by(|a, b| a.0.cmp(&b.0));
+        let nested_root = |i: usize, factor: &BigInt| match &gens[i].kind {
+            GenKind::Nested(r) => {
+                let r = super::arith::scale(r, &Rational::from_integer(factor.clone()));
+                style.root(&render_coords(&gens[..i], &r, style), false)
+            }
+            GenKind::Prime(_) => unreachable!("grouped as nested"),
+        };
+        let roots: Vec<String> = nested
+            .iter()
+            .map(|&i| nested_root(i, &BigInt::one()))
+            .collect();
+        if let ([i], [(flat, c)]) = (nested.as_slice(), terms.as_slice()) {
+            // c·√f·√r is written c·√(f·r): √(10 + 2√5)/4 rather than √2·√(5 + √5)/4.
+            pieces.push(Piece {
+                negative: c.is_negative(),
+                body: term(&c.abs(), &BigInt::one(), &[nested_root(*i, flat)], style),
+            });
+        } else if roots.is_empty() || terms.len() == 1 {
+            for (flat, c) in terms {
+                pieces.push(Piece {
+                    negative: c.is_negative(),
+                    body: term(&c.abs(), &flat, &roots, style),
+                });
+            }
+        } else {
+            let negative = terms[0].1.is_negative();
+            let inner: Vec<Piece> = terms
+                .iter()
+                .map(|(flat, c)| Piece {
+                    negative: c.is_negative() != negative,
+                    body: term(&c.abs(), flat, &[], style),
+                })
+                .collect();
+            let inner = join(&inner, style);
+            let body = match style {
+                Style::Plain => format!("({inner})*{}", roots.join("*")),
+                Style::Latex => format!("\\left({inner}\\right){}", roots.join("")),
+                Style::Unicode => format!("({inner})·{}", roots.join("·")),
+            };
+            pieces.push(Piece { negative, body });
+        }
+    }
+    join(&pieces, style)
+}
+
+fn join(pieces: &[Piece], style: Style) -> String {
+    let mut out = String::new();
+    for (k, p) in pieces.iter().enumerate() {
+        match (k, p.negative) {
+            (0, false) => {}
+            (0, true) => out.push_str(style.minus()),
+            (_, false) => out.push_str(" + "),
+            (_, true) => {
+                out.push(' ');
+                out.push_str(style.minus());
+                out.push(' ');
+            }
+        }
+        out.push_str(&p.body);
+    }
+    out
+}
+
+/// c·√flat·roots for c > 0.
+fn term(c: &Rational, flat: &BigInt, roots: &[String], style: Style) -> String {
+    let (n, d) = (c.numer(), c.denom());
+    let mut radicals: Vec<String> = Vec::new();
+    if !flat.is_one() {
+        radicals.push(style.root(&flat.to_string(), true));
+    }
+    radicals.extend(roots.iter().cloned());
+    let show_n = !n.is_one() || radicals.is_empty();
+    match style {
+        Style::Plain => {
+            let mut factors = Vec::new();
+            if show_n {
+                factors.push(n.to_string());
+            }
+            factors.extend(radicals);
+            let num = factors.join("*");
+            if d.is_one() {
+                num
+            } else {
+                format!("{num}/{d}")
+            }
+        }
+        Style::Latex => {
+            let num = format!(
+                "{}{}",
+                if show_n { n.to_string() } else { String::new() },
+                radicals.concat()
+            );
+            if d.is_one() {
+                num
+            } else {
+                format!("\\frac{{{num}}}{{{d}}}")
+            }
+        }
+        Style::Unicode => {
+            let num = format!(
+                "{}{}",
+                if show_n { n.to_string() } else { String::new() },
+                radicals.join("·")
+            );
+            if d.is_one() {
+                num
+            } else {
+                format!("{num}/{d}")
+            }
+        }
+    }
+}
+
+/// A decimal rounded to a number of significant digits: ±d₁.d₂d₃… × 10^exponent.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Decimal {
+    pub negative: bool,
+    /// The significant digits, as many as asked (a zero value has one digit, "0").
+    pub digits: String,
+    pub exponent: i64,
+}
+
+impl Decimal {
+    /// Positional notation for exponents in −5..15, scientific beyond; trailing zeros
+    /// dropped unless `keep_zeros`; `separator` is the decimal mark ('.' or ',').
+    pub fn format(&self, keep_zeros: bool, separator: char) -> String {
+        let mut digits = self.digits.as_str();
+        if !keep_zeros {
+            digits = digits.trim_end_matches('0');
+            if digits.is_empty() {
+                digits = "0";
+            }
+        }
+        let sign = if self.negative { "-" } else { "" };
+        let (int, frac): (String, String) = if (-5..15).contains(&self.exponent) {
+            if self.exponent < 0 {
+                let zeros = "0".repeat((-self.exponent - 1) as usize);
+                ("0".to_owned(), format!("{zeros}{digits}"))
+            } else {
+                let e = self.exponent as usize;
+                if digits.len() > e + 1 {
+                    (digits[..=e].to_owned(), digits[e + 1..].to_owned())
+                } else {
+                    (
+                        format!("{digits}{}", "0".repeat(e + 1 - digits.len())),
+                        String::new(),
+                    )
+                }
+            }
+        } else {
+            let (first, rest) = digits.split_at(1);
+            let mantissa = if rest.is_empty() {
+                first.to_owned()
+            } else {
+                format!("{first}{separator}{rest}")
+            };
+            return format!("{sign}{mantissa}e{}", self.exponent);
+        };
+        if frac.is_empty() {
+            format!("{sign}{int}")
+        } else {
+            format!("{sign}{int}{separator}{frac}")
+        }
+    }
+}
+
+impl fmt::Display for Decimal {
+    /// `{}` drops trailing zeros; `{:#}` keeps every significant digit.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.format(f.alternate(), '.'))
+    }
+}
+
+/// The most bits an enclosure is refined to; far more than any problem needs.
+const MAX_BITS: u64 = 1 << 16;
+
+pub(super) fn to_f64(x: &Exact) -> f64 {
+    if let Some(q) = x.to_rational() {
+        return q.to_f64().unwrap_or(f64::NAN);
+    }
+    let mut bits = 64;
+    loop {
+        let (lo, hi) = enclosure(x, bits);
+        let (a, b) = (
+            lo.to_f64().unwrap_or(f64::NAN),
+            hi.to_f64().unwrap_or(f64::NAN),
+        );
+        if a == b || bits >= MAX_BITS {
+            return a;
+        }
+        bits *= 2;
+    }
+}
+
+pub(super) fn to_decimal(x: &Exact, digits: usize) -> Decimal {
+    let digits = digits.max(1);
+    if let Some(q) = x.to_rational() {
+        return round_rational(q, digits);
+    }
+    let mut bits = 64;
+    loop {
+        let (lo, hi) = enclosure(x, bits);
+        let (a, b) = (round_rational(&lo, digits), round_rational(&hi, digits));
+        if a == b || bits >= MAX_BITS {
+            return a;
+        }
+        bits *= 2;
+    }
+}
+
+/// q rounded to `digits` significant digits, half away from zero.
+fn round_rational(q: &Rational, digits: usize) -> Decimal {
+    if q.is_zero() {
+        return Decimal {
+            negative: false,
+            digits: "0".to_owned(),
+            exponent: 0,
+        };
+    }
+    let a = q.abs();
+    // 10^e ≤ a < 10^(e+1), starting from the estimate log10(a) ≈ (bits(n) − bits(d))·log10 2.
+    let estimate = (a.numer().bits() as f64 - a.denom().bits() as f64) * std::f64::consts::LOG10_2;
+    let mut e = estimate.floor() as i64;
+    while pow10(e) > a {
+        e -= 1;
+    }
+    while pow10(e + 1) <= a {
+        e += 1;
+    }
+    let scaled = &a * pow10(digits as i64 - 1 - e);
+    let mut k = scaled.floor();
+    if &scaled - &k >= Rational::new(1.into(), 2.into()) {
+        k += Rational::one();
+    }
+    let mut k = k.to_integer();
+    if k == num_traits::pow(BigInt::from(10), digits) {
+        k /= 10;
+        e += 1;
+    }
+    Decimal {
+        negative: q.is_negative(),
+        digits: k.to_string(),
+        exponent: e,
+    }
+}
+
+fn pow10(e: i64) -> Rational {
+    let p = Rational::from_integer(num_traits::pow(BigInt::from(10), e.unsigned_abs() as usize));
+    if e < 0 { p.recip() } else { p }
+}
+
+/// A rational interval [lo, hi] that contains x; generators are enclosed to `bits` bits.
+fn enclosure(x: &Exact, bits: u64) -> (Rational, Rational) {
+    let gens = x.tower.gens();
+    let mut gen_bounds: Vec<(Rational, Rational)> = Vec::with_capacity(gens.len());
+    for g in gens {
+        let (lo, hi) = match &g.kind {
+            GenKind::Prime(p) => {
+                let p = Rational::from_integer(p.clone());
+                (p.clone(), p)
+            }
+            GenKind::Nested(r) => eval_interval(&gen_bounds, r),
+        };
+        gen_bounds.push((sqrt_floor(&lo, bits), sqrt_ceil(&hi, bits)));
+    }
+    eval_interval(&gen_bounds, &x.coeffs)
+}
+
+/// Σ c_mask·∏ gᵢ over interval bounds of positive generators.
+fn eval_interval(gen_bounds: &[(Rational, Rational)], coeffs: &[Rational]) -> (Rational, Rational) {
+    let mut lo = Rational::zero();
+    let mut hi = Rational::zero();
+    for (mask, c) in coeffs.iter().enumerate() {
+        if c.is_zero() {
+            continue;
+        }
+        let mut m_lo = Rational::one();
+        let mut m_hi = Rational::one();
+        for (i, (g_lo, g_hi)) in gen_bounds.iter().enumerate() {
+            if mask & (1 << i) != 0 {
+                m_lo *= g_lo;
+                m_hi *= g_hi;
+            }
+        }
+        if c.is_negative() {
+            lo += c * m_hi;
+            hi += c * m_lo;
+        } else {
+            lo += c * m_lo;
+            hi += c * m_hi;
+        }
+    }
+    (lo, hi)
+}
+
+/// A lower bound of √q (0 for q ≤ 0), within 2^-bits.
+fn sqrt_floor(q: &Rational, bits: u64) -> Rational {
+    if !q.is_positive() {
+        return Rational::zero();
+    }
+    let scale = BigInt::one() << bits;
+    let n = (q * Rational::from_integer(&scale * &scale))
+        .floor()
+        .to_integer();
+    Rational::new(n.sqrt(), scale)
+}
+
+/// An upper bound of √q, within 2^-bits.
+fn sqrt_ceil(q: &Rational, bits: u64) -> Rational {
+    let scale = BigInt::one() << bits;
+    let n = (q * Rational::from_integer(&scale * &scale))
+        .ceil()
+        .to_integer();
+    let r = if n.is_positive() {
+        n.sqrt()
+    } else {
+        BigInt::zero()
+    };
+    Rational::new(r + 1, scale)
+}

@@ -1,0 +1,39 @@
+//! raysteps writes step-by-step worked solutions for ray-tracing exercises with 4×4
+//! transformation matrices, the way the course "Les calculs matriciels dans le ray
+//! tracing" sets them: a ray r(t) = r₀ + v·t meets a unit object moved into the world by
+//! M(object→world) = Tr·Rz·Ry·Rx·Sc.
+//!
+//! The pipeline, one module per arrow:
+//! problem file → typed problem → solution (every step, as data) → view → document,
+//! and beside it problem → scene → figure.
+//!
+//! This first layer is the arithmetic every step rests on:
+//! - [`exact`]: exact real numbers (rationals and nested square roots) with exact sign
+//!   decisions, canonical forms, parsing and printing;
+//! - [`scalar`]: the small trait the solver is generic over, for exact, f64 and f32.
+//!
+//! ```
+//! use raysteps::{Exact, problem::Problem, solve::solve};
+//!
+//! let solution = solve::<Exact>(&Problem::situation_a()).unwrap();
+//! let first = &solution.hits[solution.first_hit.unwrap()];
+//! assert_eq!(first.t.to_plain(), "3 - 2*sqrt(10)/5");
+//! assert_eq!(first.t.to_latex(), r"3 - \frac{2\sqrt{10}}{5}");
+//! assert_eq!(first.t.to_decimal(8).to_string(), "1.7350889");
+//! ```
+//!
+//! Conventions, stated once: column vectors (M·v), matrices displayed row by row,
+//! right-handed rotations, angles in degrees in problem files.
+
+pub mod cli;
+pub mod exact;
+pub mod linalg;
+pub mod problem;
+pub mod scalar;
+pub mod shape;
+pub mod solve;
+pub mod transform;
+pub mod view;
+
+pub use exact::{ArithError, Exact, Rational};
+pub use scalar::Scalar;

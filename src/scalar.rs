@@ -1,0 +1,170 @@
+//! The small trait the solver is generic over, with its three implementations: [`Exact`]
+//! (the default, every decision exact), `f64` and `f32` (a student's own ray tracer).
+//!
+//! Laws: for `Exact` the field laws hold exactly and `sign` is the true sign; for the
+//! floats every operation is the correctly rounded IEEE one and `sign` is the sign of the
+//! rounded value. Problem inputs are always exact ([`Scalar::from_exact`] rounds them once),
+//! so the three modes start from the same numbers.
+
+use std::cmp::Ordering;
+use std::fmt;
+use std::ops::{Add, Mul, Neg, Sub};
+
+use num_traits::ToPrimitive;
+
+use crate::exact::{ArithError, Exact, NoExactForm, Rational};
+
+/// A number the solver can compute with.
+pub trait Scalar:
+    Clone
+    + fmt::Debug
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Neg<Output = Self>
+    + for<'a> Add<&'a Self, Output = Self>
+    + for<'a> Sub<&'a Self, Output = Self>
+    + for<'a> Mul<&'a Self, Output = Self>
+{
+    /// The mode's name in output: `exact`, `f64`, `f32`.
+    const NAME: &'static str;
+
+    /// An exact input in this mode (rounded once for the floats).
+    fn from_exact(x: &Exact) -> Self;
+
+    /// A small integer.
+    fn from_i64(n: i64) -> Self;
+
+    /// The sign: exact for `Exact`, of the rounded value for the floats.
+    fn sign(&self) -> Ordering;
+
+    /// x = 0 (exactly, for `Exact`).
+    fn is_zero(&self) -> bool {
+        self.sign() == Ordering::Equal
+    }
+
+    /// √x, or an error for x < 0 (never a NaN).
+    fn sqrt(&self) -> Result<Self, ArithError>;
+
+    /// x / y, or an error for y = 0 (never an infinity).
+    fn checked_div(&self, rhs: &Self) -> Result<Self, ArithError>;
+
+    /// cos and sin of an angle in degrees; the floats are exact at multiples of 90°
+    /// (cos 90° is 0, not 6.1e-17), `Exact` at multiples of 1.5°.
+    fn cos_sin_deg(degrees: &Exact) -> Result<(Self, Self), NoExactForm>;
+
+    /// The value as the nearest f64.
+    fn to_f64(&self) -> f64;
+
+    /// The exact value, in exact mode.
+    fn as_exact(&self) -> Option<&Exact> {
+        None
+    }
+}
+
+impl Scalar for Exact {
+    const NAME: &'static str = "exact";
+
+    fn from_exact(x: &Exact) -> Exact {
+        x.clone()
+    }
+
+    fn from_i64(n: i64) -> Exact {
+        Exact::from(n)
+    }
+
+    fn sign(&self) -> Ordering {
+        Exact::sign(self)
+    }
+
+    fn sqrt(&self) -> Result<Exact, ArithError> {
+        Exact::sqrt(self)
+    }
+
+    fn checked_div(&self, rhs: &Exact) -> Result<Exact, ArithError> {
+        Exact::checked_div(self, rhs)
+    }
+
+    fn cos_sin_deg(degrees: &Exact) -> Result<(Exact, Exact), NoExactForm> {
+        Exact::cos_sin_deg(degrees)
+    }
+
+    fn to_f64(&self) -> f64 {
+        Exact::to_f64(self)
+    }
+
+    fn as_exact(&self) -> Option<&Exact> {
+        Some(self)
+    }
+}
+
+/// The angle reduced exactly to q·90° + r with r in [−45°, 45°], so that the floating
+/// sine and cosine are taken of a small angle and multiples of 90° come out exact.
+fn quarter_turns(degrees: &Exact) -> Result<(i64, Rational), NoExactForm> {
+    let q = degrees.to_rational().ok_or_else(|| NoExactForm {
+        degrees: degrees.to_unicode(),
+    })?;
+    let ninety = Rational::from_integer(90.into());
+    let turns = (q / &ninety).round();
+    let rest = q - &turns * &ninety;
+    let turns = (turns.to_integer() % 4i32)
+        .to_i64()
+        .unwrap_or(0)
+        .rem_euclid(4);
+    Ok((turns, rest))
+}
+
+macro_rules! float_scalar {
+    ($t:ty, $name:literal) => {
+        impl Scalar for $t {
+            const NAME: &'static str = $name;
+
+            fn from_exact(x: &Exact) -> $t {
+                x.to_f64() as $t
+            }
+
+            fn from_i64(n: i64) -> $t {
+                n as $t
+            }
+
+            fn sign(&self) -> Ordering {
+                self.partial_cmp(&0.0).unwrap_or(Ordering::Equal)
+            }
+
+            fn sqrt(&self) -> Result<$t, ArithError> {
+                if *self < 0.0 {
+                    Err(ArithError::NegativeSqrt)
+                } else {
+                    Ok(<$t>::sqrt(*self))
+                }
+            }
+
+            fn checked_div(&self, rhs: &$t) -> Result<$t, ArithError> {
+                if *rhs == 0.0 {
+                    Err(ArithError::DivisionByZero)
+                } else {
+                    Ok(self / rhs)
+                }
+            }
+
+            fn cos_sin_deg(degrees: &Exact) -> Result<($t, $t), NoExactForm> {
+                let (turns, rest) = quarter_turns(degrees)?;
+                let rest = rest.to_f64().unwrap_or(0.0) as $t;
+                let (s, c) = rest.to_radians().sin_cos();
+                Ok(match turns {
+                    0 => (c, s),
+                    1 => (-s, c),
+                    2 => (-c, -s),
+                    _ => (s, -c),
+                })
+            }
+
+            fn to_f64(&self) -> f64 {
+                f64::from(*self)
+            }
+        }
+    };
+}
+
+float_scalar!(f64, "f64");
+float_scalar!(f32, "f32");

@@ -1,0 +1,219 @@
+//! The worked solution: every quantity of the slides' algorithm, in order, as data.
+//!
+//! The structure follows the correction it produces (slides, section 5):
+//! (a) the elementary matrices, M(object→world) and M(world→object);
+//! step 1, the ray carried to object space — the origin as a point, the direction as the
+//! slides do it (M⁻¹·v − M⁻¹·o, not normalised, so t is the same in both spaces);
+//! step 2, the intersection in object space and its hit points;
+//! step 3, the normal carried to world space by the inverse transpose (beside the
+//! slides' M·n, which is only right for a uniform scale);
+//! (c) the verification that r₀ + v·t equals M(object→world)·p_object.
+//!
+//! The solver is generic over [`Scalar`]: one path for exact, f64 and f32.
+
+use std::fmt;
+
+use crate::exact::{ArithError, Exact, NoExactForm};
+use crate::linalg::{Mat4, Vec3};
+use crate::problem::{Problem, Shape};
+use crate::scalar::Scalar;
+use crate::shape::{Plane, PlaneIntersection, Quadratic, Sphere};
+use crate::transform::{self, Elementary, MatrixPair};
+
+/// Why a problem has no solution in a mode.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SolveError {
+    /// An angle without an exact cosine and sine (exact mode only).
+    NoExactForm(NoExactForm),
+    /// The transformation is singular (a zero scale, a degenerate shear).
+    Singular,
+    /// The ray's direction is zero.
+    ZeroDirection,
+    /// The plane's normal is zero.
+    ZeroNormal,
+    Arith(ArithError),
+}
+
+impl fmt::Display for SolveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SolveError::NoExactForm(e) => e.fmt(f),
+            SolveError::Singular => {
+                f.write_str("the transformation is singular (a zero scale or a degenerate shear)")
+            }
+            SolveError::ZeroDirection => f.write_str("the ray's direction is the zero vector"),
+            SolveError::ZeroNormal => f.write_str("the plane's normal is the zero vector"),
+            SolveError::Arith(e) => e.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for SolveError {}
+
+impl From<NoExactForm> for SolveError {
+    fn from(e: NoExactForm) -> SolveError {
+        SolveError::NoExactForm(e)
+    }
+}
+
+impl From<ArithError> for SolveError {
+    fn from(e: ArithError) -> SolveError {
+        SolveError::Arith(e)
+    }
+}
+
+/// Step 1: the ray in object space, with the slides' intermediate images.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RayObject<S> {
+    /// M(world→object)·r₀.
+    pub origin: Vec3<S>,
+    /// M(world→object)·o, the image of the world origin.
+    pub world_origin_image: Vec3<S>,
+    /// M(world→object)·v, the direction transformed as if it were a point.
+    pub direction_image: Vec3<S>,
+    /// The difference of the two images: the object-space direction, not normalised.
+    pub direction: Vec3<S>,
+}
+
+/// Step 2: what the object-space intersection test computed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Intersection<S> {
+    Sphere(Quadratic<S>),
+    Plane(PlaneIntersection<S>),
+}
+
+/// One intersection of the ray with the object, in both spaces.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Hit<S> {
+    pub t: S,
+    /// r₀(object) + v(object)·t.
+    pub point_object: Vec3<S>,
+    /// r₀ + v·t, in world space.
+    pub point_world: Vec3<S>,
+    /// M(object→world)·point_object, the verification of part (c).
+    pub point_world_from_object: Vec3<S>,
+    /// The shape's own unit normal (outward for the sphere).
+    pub normal_object: Vec3<S>,
+    /// (M(world→object))ᵀ·n, before normalisation.
+    pub normal_world_raw: Vec3<S>,
+    /// The world normal, normalised.
+    pub normal_world: Vec3<S>,
+    /// The slides' method, M(object→world)·n normalised: equal to `normal_world` only when
+    /// the transformation preserves angles.
+    pub normal_slides: Vec3<S>,
+}
+
+/// The whole worked solution in one precision mode.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Solution<S> {
+    /// Each elementary transformation with its matrix and closed-form inverse.
+    pub steps: Vec<(Elementary, MatrixPair<S>)>,
+    pub object_to_world: Mat4<S>,
+    pub world_to_object: Mat4<S>,
+    /// M(object→world)·M(world→object) is the identity.
+    pub inverse_checks: bool,
+    pub ray_origin: Vec3<S>,
+    pub ray_direction: Vec3<S>,
+    pub ray_object: RayObject<S>,
+    pub intersection: Intersection<S>,
+    /// Every intersection, by ascending t.
+    pub hits: Vec<Hit<S>>,
+    /// The index in `hits` of the smallest t > 0.
+    pub first_hit: Option<usize>,
+}
+
+fn vec3<S: Scalar>(v: &[Exact; 3]) -> Vec3<S> {
+    Vec3::new(
+        S::from_exact(&v[0]),
+        S::from_exact(&v[1]),
+        S::from_exact(&v[2]),
+    )
+}
+
+/// Solves the problem in the precision `S`.
+pub fn solve<S: Scalar>(problem: &Problem) -> Result<Solution<S>, SolveError> {
+    // (a) The matrices.
+    let mut steps = Vec::with_capacity(problem.transform.len());
+    for step in &problem.transform {
+        let pair = step.matrices::<S>()?.ok_or(SolveError::Singular)?;
+        steps.push((step.clone(), pair));
+    }
+    let total = transform::compose::<S>(&problem.transform)?.ok_or(SolveError::Singular)?;
+    let (object_to_world, world_to_object) = (total.forward, total.inverse);
+    let inverse_checks = object_to_world.mul(&world_to_object).is_identity();
+
+    // Step 1: the ray in object space.
+    let ray_origin: Vec3<S> = vec3(&problem.ray.origin);
+    let ray_direction: Vec3<S> = vec3(&problem.ray.direction);
+    if ray_direction.is_zero() {
+        return Err(SolveError::ZeroDirection);
+    }
+    let world_origin_image = world_to_object.transform_point(&Vec3::zero());
+    let direction_image = world_to_object.transform_point(&ray_direction);
+    let ray_object = RayObject {
+        origin: world_to_object.transform_point(&ray_origin),
+        direction: direction_image.sub(&world_origin_image),
+        world_origin_image,
+        direction_image,
+    };
+
+    // Step 2: the intersection in object space.
+    let (intersection, ts, plane_normal) = match &problem.shape {
+        Shape::Sphere => {
+            let q = Sphere.intersect(&ray_object.origin, &ray_object.direction)?;
+            let ts = q.roots.clone();
+            (Intersection::Sphere(q), ts, None)
+        }
+        Shape::Plane { point, normal } => {
+            let plane = Plane {
+                point: vec3::<S>(point),
+                normal: vec3::<S>(normal),
+            };
+            if plane.normal.is_zero() {
+                return Err(SolveError::ZeroNormal);
+            }
+            let p = plane.intersect(&ray_object.origin, &ray_object.direction)?;
+            let ts = p.t.iter().cloned().collect();
+            (Intersection::Plane(p), ts, Some(plane.unit_normal()?))
+        }
+    };
+
+    // Step 3 and (c), for each hit.
+    let mut hits = Vec::with_capacity(ts.len());
+    for t in ts {
+        let point_object = ray_object.origin.add(&ray_object.direction.scale(&t));
+        let normal_object = match &plane_normal {
+            Some(n) => n.clone(),
+            None => Sphere.normal_at(&point_object),
+        };
+        let normal_world_raw = transform::normal_to_world(&world_to_object, &normal_object);
+        hits.push(Hit {
+            point_world: ray_origin.add(&ray_direction.scale(&t)),
+            point_world_from_object: object_to_world.transform_point(&point_object),
+            normal_world: normal_world_raw.normalized()?,
+            normal_slides: object_to_world
+                .transform_vector(&normal_object)
+                .normalized()?,
+            normal_world_raw,
+            normal_object,
+            point_object,
+            t,
+        });
+    }
+    let first_hit = hits
+        .iter()
+        .position(|h| h.t.sign() == std::cmp::Ordering::Greater);
+
+    Ok(Solution {
+        steps,
+        object_to_world,
+        world_to_object,
+        inverse_checks,
+        ray_origin,
+        ray_direction,
+        ray_object,
+        intersection,
+        hits,
+        first_hit,
+    })
+}
