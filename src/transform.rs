@@ -134,6 +134,10 @@ pub fn compose<S: Scalar>(steps: &[Elementary]) -> Result<Option<MatrixPair<S>>,
         let Some(pair) = step.matrices::<S>()? else {
             return Ok(None);
         };
+        // An identity factor (θ = 0, a unit scale) is named in the correction, not multiplied.
+        if pair.forward.is_identity() {
+            continue;
+        }
         total = MatrixPair {
             forward: pair.forward.mul(&total.forward),
             inverse: total.inverse.mul(&pair.inverse),

@@ -35,7 +35,18 @@ pub(super) fn sub(x: &[Rational], y: &[Rational]) -> Vec<Rational> {
 }
 
 pub(super) fn scale(x: &[Rational], k: &Rational) -> Vec<Rational> {
-    x.iter().map(|a| a * k).collect()
+    x.iter().map(|a| rmul(a, k)).collect()
+}
+
+/// a·b, skipping the gcd work of num-rational where a factor is 0 or an integer.
+pub(super) fn rmul(a: &Rational, b: &Rational) -> Rational {
+    if a.is_zero() || b.is_zero() {
+        Rational::zero()
+    } else if a.is_integer() && b.is_integer() {
+        Rational::from_integer(a.numer() * b.numer())
+    } else {
+        a * b
+    }
 }
 
 fn concat(mut low: Vec<Rational>, high: Vec<Rational>) -> Vec<Rational> {
@@ -79,7 +90,7 @@ pub(super) fn norm(
 /// x·y.
 pub(super) fn mul(gens: &[Generator], x: &[Rational], y: &[Rational]) -> Vec<Rational> {
     let Some((top, below)) = gens.split_last() else {
-        return vec![&x[0] * &y[0]];
+        return vec![rmul(&x[0], &y[0])];
     };
     if is_zero(x) || is_zero(y) {
         return zeros(x.len());

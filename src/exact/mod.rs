@@ -369,6 +369,15 @@ impl Neg for Exact {
 impl Add<&Exact> for &Exact {
     type Output = Exact;
     fn add(self, rhs: &Exact) -> Exact {
+        if let (Some(p), Some(q)) = (self.to_rational(), rhs.to_rational()) {
+            return Exact::from(p + q);
+        }
+        if rhs.is_zero() {
+            return self.clone();
+        }
+        if self.is_zero() {
+            return rhs.clone();
+        }
         let (tower, a, b) = canonical::unify(self, rhs);
         let sum = a.iter().zip(b.iter()).map(|(x, y)| x + y).collect();
         canonical::shrink(Exact::from_parts(tower, sum))
@@ -378,6 +387,12 @@ impl Add<&Exact> for &Exact {
 impl Sub<&Exact> for &Exact {
     type Output = Exact;
     fn sub(self, rhs: &Exact) -> Exact {
+        if let (Some(p), Some(q)) = (self.to_rational(), rhs.to_rational()) {
+            return Exact::from(p - q);
+        }
+        if rhs.is_zero() {
+            return self.clone();
+        }
         let (tower, a, b) = canonical::unify(self, rhs);
         let diff = a.iter().zip(b.iter()).map(|(x, y)| x - y).collect();
         canonical::shrink(Exact::from_parts(tower, diff))
@@ -387,6 +402,22 @@ impl Sub<&Exact> for &Exact {
 impl Mul<&Exact> for &Exact {
     type Output = Exact;
     fn mul(self, rhs: &Exact) -> Exact {
+        // A rational factor scales the coordinates and keeps the tower: no merge needed.
+        match (self.to_rational(), rhs.to_rational()) {
+            (Some(p), Some(q)) => return Exact::from(p * q),
+            (Some(k), None) | (None, Some(k)) => {
+                if k.is_zero() {
+                    return Exact::zero();
+                }
+                let other = if self.to_rational().is_some() {
+                    rhs
+                } else {
+                    self
+                };
+                return Exact::from_parts(other.tower.clone(), arith::scale(&other.coeffs, k));
+            }
+            (None, None) => {}
+        }
         let (tower, a, b) = canonical::unify(self, rhs);
         let product = arith::mul(tower.gens(), &a, &b);
         canonical::shrink(Exact::from_parts(tower, product))
