@@ -1,5 +1,7 @@
 //! The command line: clap's derive, whose doc comments are the help text. No arithmetic
-//! here; each subcommand hands its arguments to the library.
+//! here; `main` hands each subcommand's arguments to the library.
+
+use std::path::PathBuf;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
@@ -13,16 +15,63 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Solve the slides' Situation A step by step.
+    /// Solve a problem step by step (the slides' Situation A when no FILE is given).
     Solve {
+        /// The problem file (TOML); `-` reads it from standard input.
+        file: Option<PathBuf>,
         /// Output format.
-        #[arg(long, value_enum, default_value_t = Format::Json)]
+        #[arg(long, value_enum, default_value_t = Format::Md)]
         format: Format,
+        /// Language of the correction (default: the file's `lang`, else French).
+        #[arg(long, value_enum)]
+        lang: Option<LangArg>,
+        /// Exact arithmetic, f64, or exact when every input has an exact form (else f64).
+        #[arg(long, value_enum, default_value_t = Precision::Auto)]
+        precision: Precision,
+        /// Write DIR/<name>.<ext> instead of standard output.
+        #[arg(short = 'o', long = "output", value_name = "DIR")]
+        output: Option<PathBuf>,
+    },
+    /// Print a built-in example problem file to start from.
+    Example {
+        /// The example's name; `raysteps example --list` lists them.
+        #[arg(default_value = "situation-a")]
+        name: String,
+        /// List the examples instead.
+        #[arg(long)]
+        list: bool,
     },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Format {
+    /// The correction in Markdown, math in $…$ and $$…$$.
+    Md,
     /// Every step as JSON: {value, exact, latex} for each number.
     Json,
+}
+
+impl Format {
+    pub fn extension(self) -> &'static str {
+        match self {
+            Format::Md => "md",
+            Format::Json => "json",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum LangArg {
+    Fr,
+    En,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Precision {
+    /// Exact when every input has an exact form, else f64 with a note.
+    Auto,
+    /// Exact arithmetic; an input without exact form is an error.
+    Exact,
+    /// IEEE double precision.
+    F64,
 }

@@ -29,6 +29,7 @@ pub mod cli;
 pub mod exact;
 pub mod linalg;
 pub mod problem;
+pub mod report;
 pub mod scalar;
 pub mod shape;
 pub mod solve;

@@ -1,35 +1,171 @@
 //! The `raysteps` binary: parse the command line, run the library, print errors once.
 //! Exit status: 0 on success, 2 for bad input or usage, 1 for anything else.
 
+use std::io::{Read, Write};
+use std::path::Path;
 use std::process::ExitCode;
 
 use clap::Parser;
-use raysteps::cli::{Cli, Command, Format};
-use raysteps::exact::Exact;
-use raysteps::problem::Problem;
-use raysteps::solve::solve;
-use raysteps::view::SolutionJson;
+use raysteps::cli::{self, Cli, Command};
+use raysteps::problem::{EXAMPLES, Lang, Problem, ProblemError};
+use raysteps::report::{self, Options, ReportError};
 
-fn run(cli: Cli) -> Result<(), String> {
+/// A failure and its exit status.
+struct Failure {
+    status: u8,
+    message: String,
+}
+
+impl From<ReportError> for Failure {
+    fn from(e: ReportError) -> Failure {
+        let status = if matches!(e, ReportError::Input(_)) {
+            2
+        } else {
+            1
+        };
+        Failure {
+            status,
+            message: e.to_string(),
+        }
+    }
+}
+
+fn input(message: String) -> Failure {
+    Failure { status: 2, message }
+}
+
+/// Reads the problem named on the command line: a file, `-` for standard input, or none
+/// for the built-in Situation A. Returns the problem and its name for output files.
+fn load(file: Option<&Path>) -> Result<(Problem, String, String), Failure> {
+    let Some(path) = file else {
+        return Ok((
+            Problem::situation_a(),
+            "situation-a".into(),
+            "situation-a.toml".into(),
+        ));
+    };
+    let (text, shown, stem) = if path == Path::new("-") {
+        let mut bytes = Vec::new();
+        std::io::stdin()
+            .read_to_end(&mut bytes)
+            .map_err(|e| input(format!("<stdin>: cannot read the problem: {e}")))?;
+        (bytes, "<stdin>".to_owned(), "problem".to_owned())
+    } else {
+        let shown = path.display().to_string();
+        let bytes = std::fs::read(path).map_err(|e| {
+            input(format!(
+                "{shown}: cannot read the problem file ({e}); check the path"
+            ))
+        })?;
+        let stem = path
+            .file_stem()
+            .map_or("problem".into(), |s| s.to_string_lossy().into_owned());
+        (bytes, shown, stem)
+    };
+    let text = String::from_utf8(text).map_err(|e| {
+        let place = ProblemError {
+            file: shown.clone(),
+            place: None,
+            message: String::new(),
+        };
+        input(format!(
+            "{}: byte {} is not UTF-8; save the file as UTF-8 text",
+            place.file,
+            e.utf8_error().valid_up_to()
+        ))
+    })?;
+    let problem = Problem::from_toml(&text, &shown).map_err(|e| input(e.to_string()))?;
+    Ok((problem, stem, shown))
+}
+
+/// Writes `text` to `dir/name` through a temporary file, so a failure leaves no partial file.
+fn write_output(dir: &Path, name: &str, text: &str) -> Result<(), Failure> {
+    let fail = |e: std::io::Error| Failure {
+        status: 1,
+        message: format!("{}: cannot write ({e})", dir.join(name).display()),
+    };
+    std::fs::create_dir_all(dir).map_err(fail)?;
+    let tmp = dir.join(format!(".{name}.tmp"));
+    let mut f = std::fs::File::create(&tmp).map_err(fail)?;
+    f.write_all(text.as_bytes())
+        .and_then(|()| f.sync_all())
+        .map_err(fail)?;
+    std::fs::rename(&tmp, dir.join(name)).map_err(fail)
+}
+
+fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
         Command::Solve {
-            format: Format::Json,
+            file,
+            format,
+            lang,
+            precision,
+            output,
         } => {
-            let solution = solve::<Exact>(&Problem::situation_a()).map_err(|e| e.to_string())?;
-            let json = serde_json::to_string_pretty(&SolutionJson::of(&solution))
-                .map_err(|e| e.to_string())?;
-            println!("{json}");
-            Ok(())
+            let (problem, stem, shown) = load(file.as_deref())?;
+            let options = Options {
+                format: match format {
+                    cli::Format::Md => report::Format::Markdown,
+                    cli::Format::Json => report::Format::Json,
+                },
+                lang: lang.map(|l| match l {
+                    cli::LangArg::Fr => Lang::Fr,
+                    cli::LangArg::En => Lang::En,
+                }),
+                precision: match precision {
+                    cli::Precision::Auto => report::Precision::Auto,
+                    cli::Precision::Exact => report::Precision::Exact,
+                    cli::Precision::F64 => report::Precision::F64,
+                },
+                file: shown,
+            };
+            let text = report::render(&problem, &options)?;
+            match output {
+                Some(dir) => write_output(&dir, &format!("{stem}.{}", format.extension()), &text),
+                None => {
+                    print!("{text}");
+                    Ok(())
+                }
+            }
+        }
+        Command::Example { name, list } => {
+            if list {
+                for (name, _) in EXAMPLES {
+                    println!("{name}");
+                }
+                return Ok(());
+            }
+            match EXAMPLES.iter().find(|(n, _)| *n == name) {
+                Some((_, text)) => {
+                    print!("{text}");
+                    Ok(())
+                }
+                None => {
+                    let names: Vec<&str> = EXAMPLES.iter().map(|(n, _)| *n).collect();
+                    Err(input(format!(
+                        "no example named \"{name}\"; the examples are {}",
+                        names.join(", ")
+                    )))
+                }
+            }
         }
     }
 }
 
 fn main() -> ExitCode {
-    match run(Cli::parse()) {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let status = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(status);
+        }
+    };
+    match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
-        Err(message) => {
-            eprintln!("raysteps: {message}");
-            ExitCode::from(1)
+        Err(f) => {
+            eprintln!("raysteps: {}", f.message);
+            ExitCode::from(f.status)
         }
     }
 }

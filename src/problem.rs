@@ -1,11 +1,91 @@
 //! The typed problem: one unit object moved into the world, and one ray. Every input is
 //! exact, as the teacher wrote it; each precision mode converts from here.
 //!
-//! This module owns the problem's meaning and the built-in Situation A of the slides.
-//! Reading problem files into it comes with the TOML format.
+//! This module owns the problem file format (TOML, read with serde), its validation into a
+//! typed [`Problem`], and the built-in Situation A. Every error names the file, the line
+//! and the column, and says what to do.
+//!
+//! ```toml
+//! title = "Situation A"          # optional
+//! statement = "..."              # optional Markdown
+//! lang = "fr"                    # optional: "fr" (default) or "en"
+//! [object]
+//! shape = "sphere"               # or "plane", with point = [..] and normal = [..]
+//! scale = [3, 2, 1]              # or one number; default [1, 1, 1]
+//! rotate = [0, 0, 45]            # degrees about x, y, z; default [0, 0, 0]
+//! translate = [-3, 1, 0]         # default [0, 0, 0]
+//! # or: transform = [{ scale = [2, 1, 1] }, { shear = [1, 0, 0, 0, 0, 0] }, { rotate_x = 90 }]
+//! [ray]
+//! origin = [3, 4, 0]
+//! direction = [-2, -1, 0]
+//! ```
+//! A number is an integer, a decimal (taken exactly, from its text), or a string holding an
+//! exact expression ("1/3", "sqrt(2)/2").
 
-use crate::exact::Exact;
+use std::fmt;
+use std::ops::Range;
+
+use serde::Deserialize;
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
+use toml::Spanned;
+
+use crate::exact::{Exact, NoExactForm};
 use crate::transform::{self, Elementary};
+
+/// A line and column (1-based, in characters) of a problem file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Place {
+    pub line: usize,
+    pub column: usize,
+}
+
+impl Place {
+    /// The place of a byte offset in `text`.
+    fn of(text: &str, offset: usize) -> Place {
+        let before = &text[..offset.min(text.len())];
+        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+        Place {
+            line: before.matches('\n').count() + 1,
+            column: before[line_start..].chars().count() + 1,
+        }
+    }
+}
+
+/// Why a problem file cannot be used: where, and what to do about it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ProblemError {
+    pub file: String,
+    pub place: Option<Place>,
+    pub message: String,
+}
+
+impl fmt::Display for ProblemError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.place {
+            Some(p) => write!(f, "{}:{}:{}: {}", self.file, p.line, p.column, self.message),
+            None => write!(f, "{}: {}", self.file, self.message),
+        }
+    }
+}
+
+impl std::error::Error for ProblemError {}
+
+/// The language of the correction.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Lang {
+    #[default]
+    Fr,
+    En,
+}
+
+impl Lang {
+    pub fn code(self) -> &'static str {
+        match self {
+            Lang::Fr => "fr",
+            Lang::En => "en",
+        }
+    }
+}
 
 /// A problem: the object, its placement, the ray.
 #[derive(Clone, Debug, PartialEq)]
@@ -13,10 +93,18 @@ pub struct Problem {
     pub title: Option<String>,
     /// Markdown text of the exercise.
     pub statement: Option<String>,
+    /// The language the file asks for, if it does.
+    pub lang: Option<Lang>,
     pub shape: Shape,
     /// Applied first to last: M(object→world) = Tₙ⋯T₁.
     pub transform: Vec<Elementary>,
+    /// Whether `transform` came from scale/rotate/translate (the slides' order).
+    pub slides_order: bool,
     pub ray: Ray,
+    /// Angles without an exact cosine and sine, with where the file gives them.
+    pub inexact_angles: Vec<(Option<Place>, NoExactForm)>,
+    /// Where the file gives the ray, for errors found while solving.
+    pub ray_place: Option<Place>,
 }
 
 /// The unit geometry in object space.
@@ -46,20 +134,448 @@ fn ints(v: [i64; 3]) -> [Exact; 3] {
     v.map(Exact::from)
 }
 
+/// The file of the built-in Situation A, also printed by `raysteps example`.
+pub const SITUATION_A_TOML: &str = include_str!("../examples/situation-a.toml");
+
+/// The built-in examples, by name: the files of `examples/`.
+pub const EXAMPLES: &[(&str, &str)] = &[
+    ("situation-a", SITUATION_A_TOML),
+    ("plane", include_str!("../examples/plane.toml")),
+    ("miss", include_str!("../examples/miss.toml")),
+    ("tangent", include_str!("../examples/tangent.toml")),
+    (
+        "two-rotations",
+        include_str!("../examples/two-rotations.toml"),
+    ),
+];
+
 impl Problem {
     /// The slides' worked example (section 6, "Un exemple"): a unit sphere scaled by
     /// (3, 2, 1), rotated 45° about z, translated by (−3, 1, 0); a ray from (3, 4, 0)
     /// with direction (−2, −1, 0).
     pub fn situation_a() -> Problem {
-        Problem {
-            title: Some("Situation A".to_owned()),
-            statement: None,
-            shape: Shape::Sphere,
-            transform: transform::slides_order(ints([3, 2, 1]), ints([0, 0, 45]), ints([-3, 1, 0])),
-            ray: Ray {
-                origin: ints([3, 4, 0]),
-                direction: ints([-2, -1, 0]),
-            },
+        Problem::from_toml(SITUATION_A_TOML, "situation-a.toml")
+            .expect("the built-in example is valid")
+    }
+
+    /// Reads a problem file; `file` names it in errors.
+    pub fn from_toml(text: &str, file: &str) -> Result<Problem, ProblemError> {
+        let reader = Reader { text, file };
+        let raw: RawProblem = toml::from_str(text).map_err(|e| {
+            let message = e.message().trim_end().trim_end_matches('.').to_owned();
+            reader.error(
+                e.span(),
+                &format!("{message}; see `raysteps example` for the format"),
+            )
+        })?;
+        reader.problem(raw)
+    }
+}
+
+// ------------------------------------------------------------------ the file, as written
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawProblem {
+    title: Option<String>,
+    statement: Option<String>,
+    lang: Option<Spanned<String>>,
+    object: Spanned<RawObject>,
+    ray: Spanned<RawRay>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawObject {
+    shape: Spanned<String>,
+    point: Option<Spanned<Vec<Spanned<Number>>>>,
+    normal: Option<Spanned<Vec<Spanned<Number>>>>,
+    scale: Option<Spanned<ScaleSpec>>,
+    rotate: Option<Spanned<Vec<Spanned<Number>>>>,
+    translate: Option<Spanned<Vec<Spanned<Number>>>>,
+    transform: Option<Spanned<Vec<Spanned<RawStep>>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRay {
+    origin: Spanned<Vec<Spanned<Number>>>,
+    direction: Spanned<Vec<Spanned<Number>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+enum RawStep {
+    Scale(ScaleSpec),
+    Translate(Vec<Spanned<Number>>),
+    RotateX(Spanned<Number>),
+    RotateY(Spanned<Number>),
+    RotateZ(Spanned<Number>),
+    Shear(Vec<Spanned<Number>>),
+}
+
+/// A number as TOML gives it; a float's exact value is read again from its text.
+#[derive(Clone)]
+enum Number {
+    Int(i64),
+    Float,
+    Text(String),
+}
+
+struct NumberVisitor;
+
+impl<'de> Visitor<'de> for NumberVisitor {
+    type Value = Number;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a number, or a string holding an exact expression such as \"sqrt(2)/2\"")
+    }
+
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Number, E> {
+        Ok(Number::Int(v))
+    }
+
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Number, E> {
+        i64::try_from(v)
+            .map(Number::Int)
+            .map_err(|_| E::custom("integer out of range"))
+    }
+
+    fn visit_f64<E: de::Error>(self, _: f64) -> Result<Number, E> {
+        Ok(Number::Float)
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<Number, E> {
+        Ok(Number::Text(v.to_owned()))
+    }
+}
+
+impl<'de> Deserialize<'de> for Number {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Number, D::Error> {
+        d.deserialize_any(NumberVisitor)
+    }
+}
+
+/// `scale = 2` or `scale = [3, 2, 1]`.
+enum ScaleSpec {
+    Uniform(Number),
+    Axes(Vec<Spanned<Number>>),
+}
+
+struct ScaleVisitor;
+
+impl<'de> Visitor<'de> for ScaleVisitor {
+    type Value = ScaleSpec;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("one number for a uniform scale, or three numbers [x, y, z]")
+    }
+
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<ScaleSpec, E> {
+        NumberVisitor.visit_i64(v).map(ScaleSpec::Uniform)
+    }
+
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<ScaleSpec, E> {
+        NumberVisitor.visit_u64(v).map(ScaleSpec::Uniform)
+    }
+
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<ScaleSpec, E> {
+        NumberVisitor.visit_f64(v).map(ScaleSpec::Uniform)
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<ScaleSpec, E> {
+        NumberVisitor.visit_str(v).map(ScaleSpec::Uniform)
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<ScaleSpec, A::Error> {
+        let mut items = Vec::new();
+        while let Some(item) = seq.next_element()? {
+            items.push(item);
         }
+        Ok(ScaleSpec::Axes(items))
+    }
+}
+
+impl<'de> Deserialize<'de> for ScaleSpec {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<ScaleSpec, D::Error> {
+        d.deserialize_any(ScaleVisitor)
+    }
+}
+
+// ------------------------------------------------------------------ validation
+
+struct Reader<'a> {
+    text: &'a str,
+    file: &'a str,
+}
+
+impl Reader<'_> {
+    fn place(&self, span: &Range<usize>) -> Place {
+        Place::of(self.text, span.start)
+    }
+
+    fn error(&self, span: Option<Range<usize>>, message: &str) -> ProblemError {
+        ProblemError {
+            file: self.file.to_owned(),
+            place: span.map(|s| self.place(&s)),
+            message: message.to_owned(),
+        }
+    }
+
+    fn at(&self, span: &Range<usize>, message: &str) -> ProblemError {
+        self.error(Some(span.clone()), message)
+    }
+
+    fn number(&self, n: &Spanned<Number>, what: &str) -> Result<Exact, ProblemError> {
+        self.number_at(n.get_ref(), &n.span(), what)
+    }
+
+    fn number_at(
+        &self,
+        n: &Number,
+        span: &Range<usize>,
+        what: &str,
+    ) -> Result<Exact, ProblemError> {
+        match n {
+            Number::Int(i) => Ok(Exact::from(*i)),
+            Number::Float => {
+                let literal: String = self.text[span.clone()].chars().filter(|&c| c != '_').collect();
+                if literal.contains("inf") || literal.contains("nan") {
+                    return Err(self.at(span, &format!("{what} must be a finite number, not {literal}")));
+                }
+                Exact::parse(&literal).map_err(|e| self.at(span, &format!("{what}: {}", e.message)))
+            }
+            Number::Text(t) => Exact::parse(t).map_err(|e| {
+                // The expression starts after the opening quote.
+                let start = span.start + 1 + t.char_indices().nth(e.column - 1).map_or(t.len(), |(i, _)| i);
+                self.at(
+                    &(start..start),
+                    &format!("{what}: {} in \"{t}\"; write a number or an expression such as \"sqrt(2)/2\"", e.message),
+                )
+            }),
+        }
+    }
+
+    fn vec3(
+        &self,
+        v: &Spanned<Vec<Spanned<Number>>>,
+        what: &str,
+    ) -> Result<[Exact; 3], ProblemError> {
+        self.vec3_at(v.get_ref(), &v.span(), what)
+    }
+
+    fn vec3_at(
+        &self,
+        items: &[Spanned<Number>],
+        span: &Range<usize>,
+        what: &str,
+    ) -> Result<[Exact; 3], ProblemError> {
+        if items.len() != 3 {
+            return Err(self.at(
+                span,
+                &format!("{what} needs 3 numbers [x, y, z], found {}", items.len()),
+            ));
+        }
+        Ok([
+            self.number(&items[0], what)?,
+            self.number(&items[1], what)?,
+            self.number(&items[2], what)?,
+        ])
+    }
+
+    fn scale(&self, spec: &ScaleSpec, span: &Range<usize>) -> Result<[Exact; 3], ProblemError> {
+        let factors = match spec {
+            ScaleSpec::Uniform(n) => {
+                let k = self.number_at(n, span, "scale")?;
+                [k.clone(), k.clone(), k]
+            }
+            ScaleSpec::Axes(items) => self.vec3_at(items, span, "scale")?,
+        };
+        if factors.iter().any(Exact::is_zero) {
+            return Err(self.at(span, "a zero scale flattens the object and makes the matrix singular; use non-zero factors"));
+        }
+        Ok(factors)
+    }
+
+    fn angle(
+        &self,
+        n: &Spanned<Number>,
+        what: &str,
+        inexact: &mut Vec<(Option<Place>, NoExactForm)>,
+    ) -> Result<Exact, ProblemError> {
+        let a = self.number(n, what)?;
+        if let Err(e) = Exact::cos_sin_deg(&a) {
+            inexact.push((Some(self.place(&n.span())), e));
+        }
+        Ok(a)
+    }
+
+    fn problem(&self, raw: RawProblem) -> Result<Problem, ProblemError> {
+        let lang = match &raw.lang {
+            None => None,
+            Some(l) => Some(match l.get_ref().as_str() {
+                "fr" => Lang::Fr,
+                "en" => Lang::En,
+                other => {
+                    return Err(self.at(
+                        &l.span(),
+                        &format!("unknown language \"{other}\"; use \"fr\" or \"en\""),
+                    ));
+                }
+            }),
+        };
+        let object = raw.object.get_ref();
+        let mut inexact = Vec::new();
+
+        let shape = match object.shape.get_ref().as_str() {
+            "sphere" => {
+                for (key, given) in [("point", &object.point), ("normal", &object.normal)] {
+                    if let Some(v) = given {
+                        return Err(self.at(
+                            &v.span(),
+                            &format!(
+                                "`{key}` belongs to a plane; remove it, or set shape = \"plane\""
+                            ),
+                        ));
+                    }
+                }
+                Shape::Sphere
+            }
+            "plane" => {
+                let point = match &object.point {
+                    Some(p) => self.vec3(p, "the plane's point")?,
+                    None => ints([0, 0, 0]),
+                };
+                let normal = match &object.normal {
+                    Some(n) => {
+                        let normal = self.vec3(n, "the plane's normal")?;
+                        if normal.iter().all(Exact::is_zero) {
+                            return Err(self.at(
+                                &n.span(),
+                                "the plane's normal is the zero vector; give a non-zero normal",
+                            ));
+                        }
+                        normal
+                    }
+                    None => ints([0, 1, 0]),
+                };
+                Shape::Plane { point, normal }
+            }
+            other => {
+                return Err(self.at(
+                    &object.shape.span(),
+                    &format!("unknown shape \"{other}\"; use \"sphere\" or \"plane\""),
+                ));
+            }
+        };
+
+        let (transform, slides_order) = if let Some(steps) = &object.transform {
+            if let Some(span) = [
+                object.scale.as_ref().map(|s| s.span()),
+                object.rotate.as_ref().map(|s| s.span()),
+                object.translate.as_ref().map(|s| s.span()),
+            ]
+            .into_iter()
+            .flatten()
+            .next()
+            {
+                return Err(self.at(
+                    &span,
+                    "give either `transform` or scale/rotate/translate, not both",
+                ));
+            }
+            let mut out = Vec::new();
+            for step in steps.get_ref() {
+                let span = step.span();
+                let elementary = match step.get_ref() {
+                    RawStep::Scale(s) => Elementary::Scale(self.scale(s, &span)?),
+                    RawStep::Translate(t) => {
+                        Elementary::Translate(self.vec3_at(t, &span, "translate")?)
+                    }
+                    RawStep::RotateX(a) => {
+                        Elementary::RotateX(self.angle(a, "rotate_x", &mut inexact)?)
+                    }
+                    RawStep::RotateY(a) => {
+                        Elementary::RotateY(self.angle(a, "rotate_y", &mut inexact)?)
+                    }
+                    RawStep::RotateZ(a) => {
+                        Elementary::RotateZ(self.angle(a, "rotate_z", &mut inexact)?)
+                    }
+                    RawStep::Shear(h) => {
+                        if h.len() != 6 {
+                            return Err(self.at(
+                                &span,
+                                &format!(
+                                    "shear needs 6 numbers [xy, xz, yx, yz, zx, zy], found {}",
+                                    h.len()
+                                ),
+                            ));
+                        }
+                        let mut v = Vec::with_capacity(6);
+                        for n in h {
+                            v.push(self.number(n, "shear")?);
+                        }
+                        let shear = Elementary::Shear(std::array::from_fn(|k| v[k].clone()));
+                        if matches!(shear.matrices::<Exact>(), Ok(None)) {
+                            return Err(self.at(&span, "this shear is singular (its matrix has no inverse); change its factors"));
+                        }
+                        shear
+                    }
+                };
+                out.push(elementary);
+            }
+            (out, false)
+        } else {
+            let scale = match &object.scale {
+                Some(s) => self.scale(s.get_ref(), &s.span())?,
+                None => ints([1, 1, 1]),
+            };
+            let rotate = match &object.rotate {
+                Some(r) => {
+                    let items = r.get_ref();
+                    if items.len() != 3 {
+                        return Err(self.at(
+                            &r.span(),
+                            &format!(
+                                "rotate needs 3 angles [x, y, z] in degrees, found {}",
+                                items.len()
+                            ),
+                        ));
+                    }
+                    [
+                        self.angle(&items[0], "rotate", &mut inexact)?,
+                        self.angle(&items[1], "rotate", &mut inexact)?,
+                        self.angle(&items[2], "rotate", &mut inexact)?,
+                    ]
+                }
+                None => ints([0, 0, 0]),
+            };
+            let translate = match &object.translate {
+                Some(t) => self.vec3(t, "translate")?,
+                None => ints([0, 0, 0]),
+            };
+            (transform::slides_order(scale, rotate, translate), true)
+        };
+
+        let ray = raw.ray.get_ref();
+        let origin = self.vec3(&ray.origin, "the ray's origin")?;
+        let direction = self.vec3(&ray.direction, "the ray's direction")?;
+        if direction.iter().all(Exact::is_zero) {
+            return Err(self.at(
+                &ray.direction.span(),
+                "the ray's direction is the zero vector; give a non-zero direction",
+            ));
+        }
+        Ok(Problem {
+            title: raw.title,
+            statement: raw.statement,
+            lang,
+            shape,
+            transform,
+            slides_order,
+            ray: Ray { origin, direction },
+            inexact_angles: inexact,
+            ray_place: Some(self.place(&raw.ray.span())),
+        })
     }
 }

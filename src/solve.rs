@@ -31,6 +31,8 @@ pub enum SolveError {
     ZeroDirection,
     /// The plane's normal is zero.
     ZeroNormal,
+    /// The ray lies in the plane: every t is an intersection.
+    RayInPlane,
     Arith(ArithError),
 }
 
@@ -43,6 +45,9 @@ impl fmt::Display for SolveError {
             }
             SolveError::ZeroDirection => f.write_str("the ray's direction is the zero vector"),
             SolveError::ZeroNormal => f.write_str("the plane's normal is the zero vector"),
+            SolveError::RayInPlane => {
+                f.write_str("the ray lies in the plane, so every t is an intersection")
+            }
             SolveError::Arith(e) => e.fmt(f),
         }
     }
@@ -173,6 +178,9 @@ pub fn solve<S: Scalar>(problem: &Problem) -> Result<Solution<S>, SolveError> {
                 return Err(SolveError::ZeroNormal);
             }
             let p = plane.intersect(&ray_object.origin, &ray_object.direction)?;
+            if p.denominator.is_zero() && p.numerator.is_zero() {
+                return Err(SolveError::RayInPlane);
+            }
             let ts = p.t.iter().cloned().collect();
             (Intersection::Plane(p), ts, Some(plane.unit_normal()?))
         }

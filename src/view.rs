@@ -6,11 +6,16 @@
 //! with test suites: `precision`, `object_to_world`, `world_to_object`, `ray_object`,
 //! `quadratic` (sphere only), `hits`, `first_hit`.
 
+use std::cmp::Ordering;
+
 use serde::Serialize;
 
+use crate::exact::{Decimal, Exact};
 use crate::linalg::{Mat4, Vec3};
+use crate::problem::{Lang, Problem, Shape};
 use crate::scalar::Scalar;
 use crate::solve::{Hit, Intersection, Solution};
+use crate::transform::Elementary;
 
 /// One number in every form a reader needs.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -138,6 +143,412 @@ impl SolutionJson {
             plane,
             hits: s.hits.iter().map(hit_view).collect(),
             first_hit: s.first_hit,
+        }
+    }
+}
+
+// ------------------------------------------------------------------ the document view
+
+/// How numbers are written in a document.
+#[derive(Clone, Copy, Debug)]
+pub struct DisplayPolicy {
+    /// Significant digits of decimals.
+    pub digits: usize,
+    /// An exact form longer than this (in plain-text characters) is shown as a decimal.
+    pub max_exact_len: usize,
+    /// The decimal mark: ',' in French, '.' in English.
+    pub decimal_comma: bool,
+}
+
+impl DisplayPolicy {
+    pub fn for_lang(lang: Lang) -> DisplayPolicy {
+        DisplayPolicy {
+            digits: 4,
+            max_exact_len: 48,
+            decimal_comma: lang == Lang::Fr,
+        }
+    }
+
+    /// Between the coordinates of a tuple: a semicolon where the decimal mark is a comma.
+    fn separator(&self) -> &'static str {
+        if self.decimal_comma { " ;\\ " } else { ",\\ " }
+    }
+
+    /// A decimal as LaTeX: `2{,}1213` in French, `1.5 \times 10^{-7}` when scientific.
+    fn decimal_tex(&self, d: &Decimal) -> String {
+        let text = d.format(false, '.');
+        let (mantissa, exponent) = match text.split_once('e') {
+            Some((m, e)) => (m.to_owned(), Some(e.to_owned())),
+            None => (text, None),
+        };
+        let mantissa = if self.decimal_comma {
+            mantissa.replace('.', "{,}")
+        } else {
+            mantissa
+        };
+        match exponent {
+            Some(e) => format!("{mantissa} \\times 10^{{{e}}}"),
+            None => mantissa,
+        }
+    }
+
+    /// One number for the text: exact when short enough, with its decimal beside it.
+    pub fn shown<S: Scalar>(&self, x: &S) -> Shown {
+        match x.as_exact() {
+            Some(e) => {
+                let decimal = e.to_decimal(self.digits);
+                let decimal_tex = self.decimal_tex(&decimal);
+                if e.to_plain().chars().count() > self.max_exact_len {
+                    return Shown::decimal(decimal_tex);
+                }
+                // A rational that the decimal writes exactly needs no "≈".
+                let decimal_is_exact = e.is_rational()
+                    && Exact::parse(&decimal.format(true, '.')).is_ok_and(|d| d == *e);
+                Shown::exact(e.to_latex(), decimal_tex, !decimal_is_exact)
+            }
+            None => {
+                let v = x.to_f64();
+                let tex = if v.is_finite() {
+                    let parsed = Exact::parse(&format!("{v:e}")).unwrap_or_default();
+                    self.decimal_tex(&parsed.to_decimal(self.digits))
+                } else {
+                    format!("{v}")
+                };
+                Shown::decimal(tex)
+            }
+        }
+    }
+
+    fn vector<S: Scalar>(&self, v: &Vec3<S>) -> VectorShown {
+        let parts: Vec<Shown> = v.to_array().iter().map(|c| self.shown(c)).collect();
+        let tuple = |items: Vec<&str>| format!("\\left({}\\right)", items.join(self.separator()));
+        let decimals = tuple(parts.iter().map(|p| p.decimal.as_str()).collect());
+        if parts.iter().all(|p| p.exact) {
+            let tex = tuple(parts.iter().map(|p| p.tex.as_str()).collect());
+            let approx = parts.iter().any(|p| p.approx.is_some()).then_some(decimals);
+            VectorShown {
+                eq: relation(&tex, true, approx.as_deref()),
+                tex,
+                approx,
+                exact: true,
+            }
+        } else {
+            VectorShown {
+                eq: relation(&decimals, false, None),
+                tex: decimals,
+                approx: None,
+                exact: false,
+            }
+        }
+    }
+
+    fn matrix<S: Scalar>(&self, m: &Mat4<S>) -> String {
+        let rows: Vec<String> = m
+            .rows
+            .iter()
+            .map(|r| {
+                r.iter()
+                    .map(|c| self.shown(c).tex)
+                    .collect::<Vec<_>>()
+                    .join(" & ")
+            })
+            .collect();
+        format!(
+            "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
+            rows.join(" \\\\ ")
+        )
+    }
+}
+
+/// A number ready for a template: `tex` is its LaTeX (the exact form when short enough,
+/// else the decimal), `decimal` its rounded decimal, `approx` the decimal when `tex` is an
+/// exact form the decimal does not write exactly; `eq` is what follows the name of the
+/// quantity: `= 3 - \frac{2\sqrt{10}}{5} \approx 1{,}735`, or `\approx 2{,}261`.
+#[derive(Clone, Debug, Serialize)]
+pub struct Shown {
+    pub tex: String,
+    pub decimal: String,
+    pub approx: Option<String>,
+    pub exact: bool,
+    pub eq: String,
+}
+
+/// "= exact ≈ decimal", "= exact" or "≈ decimal".
+fn relation(tex: &str, exact: bool, approx: Option<&str>) -> String {
+    match (exact, approx) {
+        (true, Some(a)) => format!("= {tex} \\approx {a}"),
+        (true, None) => format!("= {tex}"),
+        (false, _) => format!("\\approx {tex}"),
+    }
+}
+
+impl Shown {
+    fn exact(tex: String, decimal: String, approx: bool) -> Shown {
+        let approx = approx.then_some(decimal.clone());
+        Shown {
+            eq: relation(&tex, true, approx.as_deref()),
+            tex,
+            decimal,
+            approx,
+            exact: true,
+        }
+    }
+
+    fn decimal(decimal: String) -> Shown {
+        Shown {
+            eq: relation(&decimal, false, None),
+            tex: decimal.clone(),
+            decimal,
+            approx: None,
+            exact: false,
+        }
+    }
+}
+
+/// A vector as a LaTeX tuple: exact when every coordinate is, with its decimals; else the
+/// decimals alone. `eq` as for [`Shown`].
+#[derive(Clone, Debug, Serialize)]
+pub struct VectorShown {
+    pub tex: String,
+    pub approx: Option<String>,
+    pub exact: bool,
+    pub eq: String,
+}
+
+/// One elementary transformation as the correction shows it.
+#[derive(Clone, Debug, Serialize)]
+pub struct StepShown {
+    /// `translation`, `scale`, `rotation_x`, … (a key of the language catalogue).
+    pub kind: &'static str,
+    /// `Tr`, `Sc`, `R_x`, …
+    pub symbol: &'static str,
+    /// The parameters, `(3, 2, 1)` or `(45^\circ)`.
+    pub params: String,
+    pub identity: bool,
+    pub matrix: String,
+    pub inverse: String,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct HitShown {
+    pub t: Shown,
+    pub point_object: VectorShown,
+    pub point_world: VectorShown,
+    pub point_world_from_object: VectorShown,
+    pub normal_object: VectorShown,
+    pub normal_world_raw: VectorShown,
+    pub normal_world: VectorShown,
+    pub normal_slides: VectorShown,
+    /// The slides' normal is the right one here (an angle-preserving transformation).
+    pub slides_same: bool,
+    /// cos of the angle between the two normals, and the angle in degrees.
+    pub slides_cos: Shown,
+    pub slides_angle: String,
+    /// For a plane: the ray meets the side opposite the normal.
+    pub back_face: bool,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct SphereShown {
+    pub a: Shown,
+    pub b: Shown,
+    pub c: Shown,
+    pub discriminant: Shown,
+    /// `positive`, `zero` or `negative`.
+    pub discriminant_sign: &'static str,
+    pub roots: Vec<Shown>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct PlaneShown {
+    pub point: VectorShown,
+    pub normal: VectorShown,
+    pub numerator: Shown,
+    pub denominator: Shown,
+    pub parallel: bool,
+}
+
+/// Everything a document template receives (besides the language strings `t`).
+#[derive(Clone, Debug, Serialize)]
+pub struct DocumentView {
+    pub lang: &'static str,
+    /// The problem's title and statement, escaped for the output format.
+    pub title: Option<String>,
+    pub statement: Option<String>,
+    pub precision: &'static str,
+    /// Why the solution is not exact, when exact mode was not possible.
+    pub precision_note: Option<String>,
+    pub shape: &'static str,
+    pub ray_origin: VectorShown,
+    pub ray_direction: VectorShown,
+    pub steps: Vec<StepShown>,
+    /// M(object→world) as a product of symbols, `Tr \cdot R_z \cdot … \cdot Sc`.
+    pub product: String,
+    /// M(world→object) as a product of inverses.
+    pub inverse_product: String,
+    pub object_to_world: String,
+    pub world_to_object: String,
+    pub inverse_checks: bool,
+    pub ray_object_origin: VectorShown,
+    pub world_origin_image: VectorShown,
+    pub direction_image: VectorShown,
+    pub ray_object_direction: VectorShown,
+    pub sphere: Option<SphereShown>,
+    pub plane: Option<PlaneShown>,
+    pub hits: Vec<HitShown>,
+    pub first_hit: Option<HitShown>,
+}
+
+fn angle_tex(a: &Exact) -> String {
+    format!("{}^\\circ", a.to_latex())
+}
+
+fn triple_tex(v: &[Exact], policy: &DisplayPolicy) -> String {
+    let items: Vec<String> = v.iter().map(|x| policy.shown(x).tex).collect();
+    format!("\\left({}\\right)", items.join(policy.separator()))
+}
+
+impl DocumentView {
+    /// The view of a solution; `escape` makes the problem's own text safe for the format.
+    pub fn of<S: Scalar>(
+        problem: &Problem,
+        s: &Solution<S>,
+        lang: Lang,
+        policy: &DisplayPolicy,
+        precision_note: Option<String>,
+        escape: fn(&str) -> String,
+    ) -> DocumentView {
+        let steps: Vec<StepShown> = s
+            .steps
+            .iter()
+            .map(|(e, pair)| {
+                let (kind, symbol, params) = match e {
+                    Elementary::Translate(t) => ("translation", "Tr", triple_tex(t, policy)),
+                    Elementary::Scale(k) => ("scale", "Sc", triple_tex(k, policy)),
+                    Elementary::RotateX(a) => ("rotation_x", "R_x", format!("({})", angle_tex(a))),
+                    Elementary::RotateY(a) => ("rotation_y", "R_y", format!("({})", angle_tex(a))),
+                    Elementary::RotateZ(a) => ("rotation_z", "R_z", format!("({})", angle_tex(a))),
+                    Elementary::Shear(h) => ("shear", "Sh", triple_tex(h, policy)),
+                };
+                StepShown {
+                    kind,
+                    symbol,
+                    params,
+                    identity: pair.forward.is_identity(),
+                    matrix: policy.matrix(&pair.forward),
+                    inverse: policy.matrix(&pair.inverse),
+                }
+            })
+            .collect();
+        let product = steps
+            .iter()
+            .rev()
+            .map(|st| st.symbol)
+            .collect::<Vec<_>>()
+            .join(" \\cdot ");
+        let inverse_product = steps
+            .iter()
+            .map(|st| format!("{}^{{-1}}", st.symbol))
+            .collect::<Vec<_>>()
+            .join(" \\cdot ");
+
+        let (sphere, plane) = match &s.intersection {
+            Intersection::Sphere(q) => (
+                Some(SphereShown {
+                    a: policy.shown(&q.a),
+                    b: policy.shown(&q.b),
+                    c: policy.shown(&q.c),
+                    discriminant: policy.shown(&q.discriminant),
+                    discriminant_sign: match q.discriminant.sign() {
+                        Ordering::Greater => "positive",
+                        Ordering::Equal => "zero",
+                        Ordering::Less => "negative",
+                    },
+                    roots: q.roots.iter().map(|r| policy.shown(r)).collect(),
+                }),
+                None,
+            ),
+            Intersection::Plane(p) => {
+                let Shape::Plane { point, normal } = &problem.shape else {
+                    unreachable!("a plane intersection comes from a plane");
+                };
+                let exact_vec = |v: &[Exact; 3]| {
+                    Vec3::new(
+                        S::from_exact(&v[0]),
+                        S::from_exact(&v[1]),
+                        S::from_exact(&v[2]),
+                    )
+                };
+                (
+                    None,
+                    Some(PlaneShown {
+                        point: policy.vector(&exact_vec(point)),
+                        normal: policy.vector(&exact_vec(normal)),
+                        numerator: policy.shown(&p.numerator),
+                        denominator: policy.shown(&p.denominator),
+                        parallel: p.t.is_none(),
+                    }),
+                )
+            }
+        };
+        let back_face = match &s.intersection {
+            Intersection::Plane(p) => p.denominator.sign() == Ordering::Greater,
+            Intersection::Sphere(_) => false,
+        };
+        let hits: Vec<HitShown> = s
+            .hits
+            .iter()
+            .map(|h| {
+                let cos = h.normal_world.dot(&h.normal_slides);
+                let angle = cos.to_f64().clamp(-1.0, 1.0).acos().to_degrees();
+                let same = h.normal_world.sub(&h.normal_slides).is_zero() || angle < 1e-7;
+                let angle_text = format!("{angle:.2}");
+                HitShown {
+                    t: policy.shown(&h.t),
+                    point_object: policy.vector(&h.point_object),
+                    point_world: policy.vector(&h.point_world),
+                    point_world_from_object: policy.vector(&h.point_world_from_object),
+                    normal_object: policy.vector(&h.normal_object),
+                    normal_world_raw: policy.vector(&h.normal_world_raw),
+                    normal_world: policy.vector(&h.normal_world),
+                    normal_slides: policy.vector(&h.normal_slides),
+                    slides_same: same,
+                    slides_cos: policy.shown(&cos),
+                    slides_angle: if policy.decimal_comma {
+                        angle_text.replace('.', "{,}")
+                    } else {
+                        angle_text
+                    },
+                    back_face,
+                }
+            })
+            .collect();
+        DocumentView {
+            lang: lang.code(),
+            title: problem.title.as_deref().map(escape),
+            statement: problem.statement.as_deref().map(escape),
+            precision: S::NAME,
+            precision_note,
+            shape: match problem.shape {
+                Shape::Sphere => "sphere",
+                Shape::Plane { .. } => "plane",
+            },
+            ray_origin: policy.vector(&s.ray_origin),
+            ray_direction: policy.vector(&s.ray_direction),
+            steps,
+            product,
+            inverse_product,
+            object_to_world: policy.matrix(&s.object_to_world),
+            world_to_object: policy.matrix(&s.world_to_object),
+            inverse_checks: s.inverse_checks,
+            ray_object_origin: policy.vector(&s.ray_object.origin),
+            world_origin_image: policy.vector(&s.ray_object.world_origin_image),
+            direction_image: policy.vector(&s.ray_object.direction_image),
+            ray_object_direction: policy.vector(&s.ray_object.direction),
+            sphere,
+            plane,
+            first_hit: s.first_hit.map(|i| hits[i].clone()),
+            hits,
         }
     }
 }

@@ -1,0 +1,197 @@
+//! The command line as a user meets it: the built-in Situation A, problem files, standard
+//! input, output folders, exit statuses and error sentences.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn raysteps(args: &[&str], stdin: Option<&str>) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    if let Some(text) = stdin {
+        child
+            .stdin
+            .take()
+            .unwrap()
+            .write_all(text.as_bytes())
+            .unwrap();
+    }
+    drop(child.stdin.take());
+    child.wait_with_output().unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+
+fn fixture(name: &str) -> String {
+    format!("{}/tests/cli/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn solve_without_a_file_solves_situation_a_in_french() {
+    let o = raysteps(&["solve"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let md = stdout(&o);
+    assert!(md.starts_with("# Correction — Situation A"));
+    assert!(md.contains("t_{\\text{int}} = 3 - \\frac{2\\sqrt{10}}{5} \\approx 1{,}735"));
+    assert!(md.contains("espace objet"));
+}
+
+#[test]
+fn json_output_keeps_the_contract_keys() {
+    let o = raysteps(&["solve", "--format", "json"], None);
+    assert!(o.status.success());
+    let json: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    for key in [
+        "precision",
+        "object_to_world",
+        "world_to_object",
+        "ray_object",
+        "quadratic",
+        "hits",
+        "first_hit",
+    ] {
+        assert!(json.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(json["precision"], "exact");
+    assert_eq!(json["first_hit"], 0);
+    assert_eq!(json["quadratic"]["a"]["exact"], "5/8");
+    assert_eq!(json["hits"][0]["t"]["exact"], "3 - 2*sqrt(10)/5");
+    assert!((json["hits"][0]["t"]["value"].as_f64().unwrap() - 1.7350889359326482).abs() < 1e-15);
+}
+
+#[test]
+fn every_example_prints_and_solves() {
+    let list = stdout(&raysteps(&["example", "--list"], None));
+    let names: Vec<&str> = list.lines().collect();
+    assert!(names.len() >= 5, "{names:?}");
+    for name in names {
+        let text = stdout(&raysteps(&["example", name], None));
+        let o = raysteps(&["solve", "-", "--format", "json"], Some(&text));
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+    }
+}
+
+#[test]
+fn standard_input_and_language_override() {
+    let text = stdout(&raysteps(&["example", "plane"], None));
+    let o = raysteps(&["solve", "-", "--lang", "fr"], Some(&text));
+    assert!(o.status.success());
+    assert!(stdout(&o).contains("Étape 1"));
+}
+
+#[test]
+fn output_folder_receives_the_named_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("nested/out");
+    let o = raysteps(
+        &[
+            "solve",
+            &fixture("sphere.toml"),
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let written = std::fs::read_to_string(out.join("sphere.md")).unwrap();
+    assert!(written.contains("## (a)"));
+    let leftovers: Vec<_> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(leftovers.len(), 1, "{leftovers:?}");
+}
+
+#[test]
+fn an_angle_without_exact_form_falls_back_to_f64_with_a_note() {
+    let o = raysteps(
+        &["solve", &fixture("angle-37.toml"), "--format", "json"],
+        None,
+    );
+    assert!(o.status.success());
+    let json: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(json["precision"], "f64");
+    let md = stdout(&raysteps(
+        &["solve", &fixture("angle-37.toml"), "--lang", "en"],
+        None,
+    ));
+    assert!(md.contains("Computed in floating point (f64): 37° has no exact"));
+    let exact = raysteps(
+        &["solve", &fixture("angle-37.toml"), "--precision", "exact"],
+        None,
+    );
+    assert_eq!(exact.status.code(), Some(2));
+    assert!(
+        stderr(&exact).contains("angle-37.toml:4:14: 37° has no exact cosine"),
+        "{}",
+        stderr(&exact)
+    );
+}
+
+/// Each bad file: exit 2, one line on standard error naming the file, line and column.
+#[test]
+fn bad_problem_files_name_the_place() {
+    let cases = [
+        (
+            "unknown-key.toml",
+            "unknown-key.toml:4:1: unknown field `scal`",
+        ),
+        ("zero-scale.toml", "zero-scale.toml:3:9: a zero scale"),
+        (
+            "zero-direction.toml",
+            "zero-direction.toml:5:13: the ray's direction is the zero vector",
+        ),
+        ("bad-expression.toml", "bad-expression.toml:5:"),
+        (
+            "two-numbers.toml",
+            "two-numbers.toml:5:10: the ray's origin needs 3 numbers",
+        ),
+        (
+            "plane-zero-normal.toml",
+            "plane-zero-normal.toml:3:10: the plane's normal is the zero vector",
+        ),
+        ("ray-in-plane.toml", "the ray lies in the plane"),
+        (
+            "unknown-shape.toml",
+            "unknown-shape.toml:2:9: unknown shape \"cube\"",
+        ),
+        ("truncated.toml", "truncated.toml:4:"),
+        ("nan.toml", "must be a finite number"),
+        (
+            "singular-shear.toml",
+            "singular-shear.toml:3:14: this shear is singular",
+        ),
+    ];
+    for (file, expected) in cases {
+        let o = raysteps(&["solve", &fixture(file)], None);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{file}: {err}");
+        assert!(err.contains(expected), "{file}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{file}: {err}");
+        assert!(!err.contains("panicked"), "{file}: {err}");
+        assert!(stdout(&o).is_empty(), "{file}");
+    }
+}
+
+#[test]
+fn missing_files_and_usage_errors_exit_2() {
+    let o = raysteps(&["solve", "no/such/problem.toml"], None);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no/such/problem.toml: cannot read the problem file"));
+    assert_eq!(
+        raysteps(&["solve", "--format", "pdfx"], None).status.code(),
+        Some(2)
+    );
+    assert_eq!(raysteps(&["example", "nope"], None).status.code(), Some(2));
+    assert_eq!(raysteps(&["--help"], None).status.code(), Some(0));
+}

@@ -1,0 +1,130 @@
+//! The Markdown correction, read back with pulldown-cmark's math extension: every formula
+//! is found as math, every brace and \left … \right balanced, no stray dollar left in the
+//! text, in both languages, for every example.
+
+use pulldown_cmark::{Event, Options, Parser};
+use raysteps::problem::{EXAMPLES, Lang, Problem};
+use raysteps::report::{self, Format, Precision};
+
+fn markdown(problem: &Problem, lang: Lang) -> String {
+    let options = report::Options {
+        format: Format::Markdown,
+        lang: Some(lang),
+        precision: Precision::Auto,
+        file: "test".into(),
+    };
+    report::render(problem, &options).unwrap()
+}
+
+fn check_formula(tex: &str) {
+    let mut depth = 0i32;
+    for c in tex.chars() {
+        match c {
+            '{' => depth += 1,
+            '}' => depth -= 1,
+            _ => {}
+        }
+        assert!(depth >= 0, "unbalanced braces in {tex}");
+    }
+    assert_eq!(depth, 0, "unbalanced braces in {tex}");
+    assert_eq!(
+        tex.matches("\\left").count(),
+        tex.matches("\\right").count(),
+        "{tex}"
+    );
+    assert_eq!(
+        tex.matches("\\begin{pmatrix}").count(),
+        tex.matches("\\end{pmatrix}").count(),
+        "{tex}"
+    );
+}
+
+/// The formulas of a document, after checking that no dollar sign is left outside them.
+fn formulas(md: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for event in Parser::new_ext(md, Options::ENABLE_MATH) {
+        match event {
+            Event::InlineMath(t) | Event::DisplayMath(t) => {
+                check_formula(&t);
+                out.push(t.into_string());
+            }
+            Event::Text(t) => assert!(!t.contains('$'), "a stray $ in {t:?}"),
+            _ => {}
+        }
+    }
+    out
+}
+
+#[test]
+fn every_example_has_balanced_math_in_both_languages() {
+    for (name, text) in EXAMPLES {
+        let problem = Problem::from_toml(text, name).unwrap();
+        for lang in [Lang::Fr, Lang::En] {
+            let md = markdown(&problem, lang);
+            let found = formulas(&md);
+            assert!(
+                found.len() >= 10,
+                "{name} {lang:?}: {} formulas",
+                found.len()
+            );
+        }
+    }
+}
+
+#[test]
+fn situation_a_follows_the_slides_structure() {
+    let md = markdown(&Problem::situation_a(), Lang::Fr);
+    let headings: Vec<&str> = md.lines().filter(|l| l.starts_with('#')).collect();
+    assert_eq!(
+        headings,
+        [
+            "# Correction — Situation A",
+            "## Énoncé",
+            "## (a) Les matrices de transformation",
+            "## (b) Le temps d'intersection",
+            "### Étape 1 : le rayon dans l'espace objet",
+            "### Étape 2 : l'intersection dans l'espace objet",
+            "### Étape 3 : la normale dans l'espace monde",
+            "## (c) Vérification : $t$ est un invariant",
+            "## Réponse",
+        ]
+    );
+    // The identity factors are named, not multiplied.
+    assert!(md.contains("$R_x(0^\\circ)$ est la matrice identité"));
+    // The slides' normal and the angle between it and the right one (18.43°, worked by hand
+    // in tests/situation_a.rs).
+    assert!(md.contains("\\theta = 18{,}43^\\circ"));
+    assert!(md.contains("\\approx 1{,}735"));
+}
+
+#[test]
+fn english_uses_the_decimal_point_and_commas_between_coordinates() {
+    let md = markdown(&Problem::situation_a(), Lang::En);
+    assert!(md.contains("# Worked solution — Situation A"));
+    assert!(md.contains("\\approx 1.735"));
+    assert!(md.contains("\\left(0.9899,\\ 0.1414,\\ 0\\right)"));
+    assert!(!md.contains("{,}"));
+}
+
+#[test]
+fn a_miss_and_a_tangent_say_so() {
+    let text = |name: &str| EXAMPLES.iter().find(|(n, _)| *n == name).unwrap().1;
+    let miss = markdown(&Problem::from_toml(text("miss"), "miss").unwrap(), Lang::En);
+    assert!(miss.contains("The discriminant is negative"));
+    assert!(miss.contains("> The ray misses the object."));
+    let tangent = markdown(
+        &Problem::from_toml(text("tangent"), "tangent").unwrap(),
+        Lang::En,
+    );
+    assert!(tangent.contains("The discriminant is zero"));
+    assert!(tangent.contains("t_{\\text{int}} = 5$"));
+}
+
+#[test]
+fn the_title_cannot_inject_html() {
+    let mut problem = Problem::situation_a();
+    problem.title = Some("<script>alert(1)</script> & co".into());
+    let md = markdown(&problem, Lang::En);
+    assert!(md.contains("&lt;script&gt;alert(1)&lt;/script&gt; &amp; co"));
+    assert!(!md.contains("<script>"));
+}
