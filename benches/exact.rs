@@ -6,6 +6,7 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use raysteps::exact::Exact;
 use raysteps::problem::Problem;
+use raysteps::report;
 use raysteps::solve::solve;
 
 fn situation_a(c: &mut Criterion) {
@@ -19,6 +20,15 @@ fn situation_a(c: &mut Criterion) {
     });
     group.bench_function("f32", |b| {
         b.iter(|| solve::<f32>(black_box(&problem)).unwrap())
+    });
+    let options = report::Options {
+        format: report::Format::Markdown,
+        lang: None,
+        precision: report::Precision::Auto,
+        file: "situation-a.toml".into(),
+    };
+    group.bench_function("markdown_document", |b| {
+        b.iter(|| report::render(black_box(&problem), &options).unwrap())
     });
     group.finish();
 }

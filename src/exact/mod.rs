@@ -274,11 +274,6 @@ impl Exact {
     pub fn cos_sin_deg(degrees: &Exact) -> Result<(Exact, Exact), NoExactForm> {
         trig::cos_sin_deg(degrees)
     }
-
-    /// The number of generators of the number's field: 0 for a rational.
-    pub fn field_degree_log2(&self) -> usize {
-        self.tower.len()
-    }
 }
 
 impl From<Rational> for Exact {
