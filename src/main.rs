@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 use clap::Parser;
 use raysteps::cli::{self, Cli, Command};
-use raysteps::problem::{EXAMPLES, Lang, Problem, ProblemError};
+use raysteps::problem::{EXAMPLES, Lang, Problem};
 use raysteps::report::{self, Options, ReportError};
 
 /// A failure and its exit status.
@@ -63,15 +63,9 @@ fn load(file: Option<&Path>) -> Result<(Problem, String, String), Failure> {
         (bytes, shown, stem)
     };
     let text = String::from_utf8(text).map_err(|e| {
-        let place = ProblemError {
-            file: shown.clone(),
-            place: None,
-            message: String::new(),
-        };
+        let at = e.utf8_error().valid_up_to();
         input(format!(
-            "{}: byte {} is not UTF-8; save the file as UTF-8 text",
-            place.file,
-            e.utf8_error().valid_up_to()
+            "{shown}: byte {at} is not UTF-8; save the file as UTF-8 text"
         ))
     })?;
     let problem = Problem::from_toml(&text, &shown).map_err(|e| input(e.to_string()))?;
