@@ -15,6 +15,7 @@ use std::collections::BTreeMap;
 use std::fmt;
 
 use num_bigint::BigInt;
+use num_integer::Integer;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
 use super::{Exact, GenKind, Generator, Rational};
@@ -331,72 +332,71 @@ fn pow10(e: i64) -> Rational {
     if e < 0 { p.recip() } else { p }
 }
 
-/// A rational interval [lo, hi] that contains x; generators are enclosed to `bits` bits.
+/// A rational interval [lo, hi] that contains x, found in fixed point: every generator and
+/// every partial result is an integer multiple of 2^-bits, rounded outward.
 fn enclosure(x: &Exact, bits: u64) -> (Rational, Rational) {
     let gens = x.tower.gens();
-    let mut gen_bounds: Vec<(Rational, Rational)> = Vec::with_capacity(gens.len());
+    let mut gen_bounds: Vec<(BigInt, BigInt)> = Vec::with_capacity(gens.len());
     for g in gens {
         let (lo, hi) = match &g.kind {
-            GenKind::Prime(p) => {
-                let p = Rational::from_integer(p.clone());
-                (p.clone(), p)
-            }
-            GenKind::Nested(r) => eval_interval(&gen_bounds, r),
+            GenKind::Prime(p) => (p << bits, p << bits),
+            GenKind::Nested(r) => eval_fixed(&gen_bounds, r, bits),
         };
-        gen_bounds.push((sqrt_floor(&lo, bits), sqrt_ceil(&hi, bits)));
+        gen_bounds.push((sqrt_fixed_floor(&lo, bits), sqrt_fixed_ceil(&hi, bits)));
     }
-    eval_interval(&gen_bounds, &x.coeffs)
+    let (lo, hi) = eval_fixed(&gen_bounds, &x.coeffs, bits);
+    let scale = BigInt::one() << bits;
+    (Rational::new(lo, scale.clone()), Rational::new(hi, scale))
 }
 
-/// Σ c_mask·∏ gᵢ over interval bounds of positive generators.
-fn eval_interval(gen_bounds: &[(Rational, Rational)], coeffs: &[Rational]) -> (Rational, Rational) {
-    let mut lo = Rational::zero();
-    let mut hi = Rational::zero();
+/// Σ c_mask·∏ gᵢ, as fixed-point bounds (value·2^bits) from those of the generators (> 0).
+fn eval_fixed(gen_bounds: &[(BigInt, BigInt)], coeffs: &[Rational], bits: u64) -> (BigInt, BigInt) {
+    let mut lo = BigInt::zero();
+    let mut hi = BigInt::zero();
     for (mask, c) in coeffs.iter().enumerate() {
         if c.is_zero() {
             continue;
         }
-        let mut m_lo = Rational::one();
-        let mut m_hi = Rational::one();
+        let mut m_lo = BigInt::one() << bits;
+        let mut m_hi = m_lo.clone();
         for (i, (g_lo, g_hi)) in gen_bounds.iter().enumerate() {
             if mask & (1 << i) != 0 {
-                m_lo *= g_lo;
-                m_hi *= g_hi;
+                m_lo = (m_lo * g_lo) >> bits;
+                m_hi = ceil_shift(&(m_hi * g_hi), bits);
             }
         }
-        if c.is_negative() {
-            lo += c * m_hi;
-            hi += c * m_lo;
+        let (n, d) = (c.numer(), c.denom());
+        let (low_factor, high_factor) = if n.is_negative() {
+            (&m_hi, &m_lo)
         } else {
-            lo += c * m_lo;
-            hi += c * m_hi;
-        }
+            (&m_lo, &m_hi)
+        };
+        lo += (n * low_factor).div_floor(d);
+        hi += (n * high_factor).div_ceil(d);
     }
     (lo, hi)
 }
 
-/// A lower bound of √q (0 for q ≤ 0), within 2^-bits.
-fn sqrt_floor(q: &Rational, bits: u64) -> Rational {
-    if !q.is_positive() {
-        return Rational::zero();
-    }
-    let scale = BigInt::one() << bits;
-    let n = (q * Rational::from_integer(&scale * &scale))
-        .floor()
-        .to_integer();
-    Rational::new(n.sqrt(), scale)
+/// ⌈v / 2^bits⌉.
+fn ceil_shift(v: &BigInt, bits: u64) -> BigInt {
+    -((-v) >> bits)
 }
 
-/// An upper bound of √q, within 2^-bits.
-fn sqrt_ceil(q: &Rational, bits: u64) -> Rational {
-    let scale = BigInt::one() << bits;
-    let n = (q * Rational::from_integer(&scale * &scale))
-        .ceil()
-        .to_integer();
-    let r = if n.is_positive() {
-        n.sqrt()
+/// A lower bound of √(v·2^-bits)·2^bits (0 for v ≤ 0).
+fn sqrt_fixed_floor(v: &BigInt, bits: u64) -> BigInt {
+    if v.is_positive() {
+        (v << bits).sqrt()
     } else {
         BigInt::zero()
-    };
-    Rational::new(r + 1, scale)
+    }
+}
+
+/// An upper bound of √(v·2^-bits)·2^bits.
+fn sqrt_fixed_ceil(v: &BigInt, bits: u64) -> BigInt {
+    if !v.is_positive() {
+        return BigInt::zero();
+    }
+    let scaled = v << bits;
+    let r = scaled.sqrt();
+    if &r * &r == scaled { r } else { r + 1 }
 }
