@@ -21,14 +21,9 @@ fn situation_a(c: &mut Criterion) {
     group.bench_function("f32", |b| {
         b.iter(|| solve::<f32>(black_box(&problem)).unwrap())
     });
-    let options = report::Options {
-        format: report::Format::Markdown,
-        lang: None,
-        precision: report::Precision::Auto,
-        file: "situation-a.toml".into(),
-    };
+    let options = report::Options::new(report::Format::Markdown);
     group.bench_function("markdown_document", |b| {
-        b.iter(|| report::render(black_box(&problem), &options).unwrap())
+        b.iter(|| report::render_text(black_box(&problem), &options).unwrap())
     });
     group.finish();
 }

@@ -28,9 +28,27 @@ pub enum Command {
         /// Exact arithmetic, f64, or exact when every input has an exact form (else f64).
         #[arg(long, value_enum, default_value_t = Precision::Auto)]
         precision: Precision,
-        /// Write DIR/<name>.<ext> instead of standard output.
+        /// Write DIR/<name>.<ext> instead of standard output (a PDF goes to the current
+        /// folder when no DIR is given).
         #[arg(short = 'o', long = "output", value_name = "DIR")]
         output: Option<PathBuf>,
+        /// LaTeX: write the body only, to \input into your own document.
+        #[arg(long)]
+        fragment: bool,
+        /// Significant digits of the decimals in the text.
+        #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u8).range(1..=30))]
+        digits: u8,
+        /// Exact forms longer than this many characters are shown as decimals.
+        #[arg(long, default_value_t = 48, value_name = "CHARS")]
+        max_exact: usize,
+        /// Use the templates and catalogues of DIR where it has them (see `templates export`).
+        #[arg(long, value_name = "DIR")]
+        templates: Option<PathBuf>,
+    },
+    /// Work with the document templates.
+    Templates {
+        #[command(subcommand)]
+        action: TemplatesAction,
     },
     /// Print a built-in example problem file to start from.
     Example {
@@ -43,21 +61,27 @@ pub enum Command {
     },
 }
 
+#[derive(Debug, Subcommand)]
+pub enum TemplatesAction {
+    /// Write the built-in templates and language catalogues into DIR, to edit.
+    Export {
+        /// The folder to write into (created if needed).
+        dir: PathBuf,
+    },
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Format {
     /// The correction in Markdown, math in $…$ and $$…$$.
     Md,
+    /// A complete LaTeX document (article, amsmath, babel).
+    Tex,
+    /// One self-contained HTML page, formulas in MathML.
+    Html,
+    /// The LaTeX document run through pdflatex.
+    Pdf,
     /// Every step as JSON: {value, exact, latex} for each number.
     Json,
-}
-
-impl Format {
-    pub fn extension(self) -> &'static str {
-        match self {
-            Format::Md => "md",
-            Format::Json => "json",
-        }
-    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

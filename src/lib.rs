@@ -26,7 +26,9 @@
 //! right-handed rotations, angles in degrees in problem files.
 
 pub mod cli;
+pub mod escape;
 pub mod exact;
+pub mod html;
 pub mod linalg;
 pub mod problem;
 pub mod report;

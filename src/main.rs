@@ -2,13 +2,13 @@
 //! Exit status: 0 on success, 2 for bad input or usage, 1 for anything else.
 
 use std::io::{Read, Write};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::Parser;
-use raysteps::cli::{self, Cli, Command};
+use raysteps::cli::{self, Cli, Command, TemplatesAction};
 use raysteps::problem::{EXAMPLES, Lang, Problem};
-use raysteps::report::{self, Options, ReportError};
+use raysteps::report::{self, Document, Options, ReportError};
 
 /// A failure and its exit status.
 struct Failure {
@@ -73,7 +73,7 @@ fn load(file: Option<&Path>) -> Result<(Problem, String, String), Failure> {
 }
 
 /// Writes `text` to `dir/name` through a temporary file, so a failure leaves no partial file.
-fn write_output(dir: &Path, name: &str, text: &str) -> Result<(), Failure> {
+fn write_output(dir: &Path, name: &str, bytes: &[u8]) -> Result<(), Failure> {
     let fail = |e: std::io::Error| Failure {
         status: 1,
         message: format!("{}: cannot write ({e})", dir.join(name).display()),
@@ -81,7 +81,7 @@ fn write_output(dir: &Path, name: &str, text: &str) -> Result<(), Failure> {
     std::fs::create_dir_all(dir).map_err(fail)?;
     let tmp = dir.join(format!(".{name}.tmp"));
     let mut f = std::fs::File::create(&tmp).map_err(fail)?;
-    f.write_all(text.as_bytes())
+    f.write_all(bytes)
         .and_then(|()| f.sync_all())
         .map_err(fail)?;
     std::fs::rename(&tmp, dir.join(name)).map_err(fail)
@@ -95,13 +95,20 @@ fn run(cli: Cli) -> Result<(), Failure> {
             lang,
             precision,
             output,
+            fragment,
+            digits,
+            max_exact,
+            templates,
         } => {
             let (problem, stem, shown) = load(file.as_deref())?;
+            let format = match format {
+                cli::Format::Md => report::Format::Markdown,
+                cli::Format::Tex => report::Format::Latex,
+                cli::Format::Html => report::Format::Html,
+                cli::Format::Pdf => report::Format::Pdf,
+                cli::Format::Json => report::Format::Json,
+            };
             let options = Options {
-                format: match format {
-                    cli::Format::Md => report::Format::Markdown,
-                    cli::Format::Json => report::Format::Json,
-                },
                 lang: lang.map(|l| match l {
                     cli::LangArg::Fr => Lang::Fr,
                     cli::LangArg::En => Lang::En,
@@ -112,15 +119,38 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     cli::Precision::F64 => report::Precision::F64,
                 },
                 file: shown,
+                digits: usize::from(digits),
+                max_exact_len: max_exact,
+                fragment,
+                templates,
+                ..Options::new(format)
             };
-            let text = report::render(&problem, &options)?;
-            match output {
-                Some(dir) => write_output(&dir, &format!("{stem}.{}", format.extension()), &text),
-                None => {
+            let name = format!("{stem}.{}", format.extension());
+            match (report::render(&problem, &options)?, output) {
+                (Document::Text(text), Some(dir)) => write_output(&dir, &name, text.as_bytes()),
+                (Document::Text(text), None) => {
                     print!("{text}");
                     Ok(())
                 }
+                (Document::Binary(bytes), dir) => {
+                    let dir = dir.unwrap_or_else(|| PathBuf::from("."));
+                    write_output(&dir, &name, &bytes)?;
+                    eprintln!("raysteps: wrote {}", dir.join(&name).display());
+                    Ok(())
+                }
             }
+        }
+        Command::Templates {
+            action: TemplatesAction::Export { dir },
+        } => {
+            let written = report::export_templates(&dir).map_err(|e| Failure {
+                status: 1,
+                message: format!("{}: cannot write the templates ({e})", dir.display()),
+            })?;
+            for path in written {
+                println!("{}", path.display());
+            }
+            Ok(())
         }
         Command::Example { name, list } => {
             if list {

@@ -1,95 +1,24 @@
 //! From a problem to a finished document: the precision mode is chosen, the solver runs,
-//! the solution becomes a view, and the view is serialised (JSON) or rendered through the
-//! built-in tera templates (Markdown).
+//! the solution becomes a view, and the view is serialised (JSON) or rendered through a
+//! tera template (Markdown, LaTeX), HTML being the Markdown turned into a page with MathML,
+//! and PDF the LaTeX run through pdflatex.
 //!
-//! Templates are embedded with `include_str!`; the language strings come from one
-//! catalogue per language (`templates/strings/*.toml`), so each format has one template.
-
-use std::fmt;
+//! One template per format, embedded with `include_str!` and replaceable from a folder
+//! (`--templates DIR`); the sentences come from one catalogue per language
+//! (`templates/strings/*.toml`), which the same folder may also replace.
 
 use std::collections::BTreeMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
+use crate::escape;
 use crate::exact::Exact;
 use crate::problem::{Lang, Problem, ProblemError};
 use crate::scalar::Scalar;
 use crate::solve::{Solution, SolveError, solve};
 use crate::view::{DisplayPolicy, DocumentView, SolutionJson};
-
-/// The built-in templates, by name.
-const TEMPLATES: &[(&str, &str)] =
-    &[("solution.md", include_str!("../templates/solution.md.tera"))];
-
-/// The language catalogues.
-fn strings(lang: Lang) -> BTreeMap<String, String> {
-    let text = match lang {
-        Lang::Fr => include_str!("../templates/strings/fr.toml"),
-        Lang::En => include_str!("../templates/strings/en.toml"),
-    };
-    toml::from_str(text).expect("the built-in catalogues are valid TOML")
-}
-
-/// Problem text (title, statement) made inert in Markdown: raw HTML is shown, not run,
-/// and a title cannot open a new block.
-pub fn escape_markdown(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '&' => out.push_str("&amp;"),
-            _ => out.push(c),
-        }
-    }
-    out
-}
-
-fn render_markdown(view: &DocumentView, lang: Lang) -> Result<String, ReportError> {
-    #[derive(Serialize)]
-    struct Context<'a> {
-        #[serde(flatten)]
-        view: &'a DocumentView,
-        t: BTreeMap<String, String>,
-    }
-    let mut tera = tera::Tera::new();
-    for (name, text) in TEMPLATES {
-        tera.add_raw_template(name, text)
-            .map_err(|e| ReportError::Internal(format!("template {name}: {e}")))?;
-    }
-    let context = tera::Context::from_serialize(&Context {
-        view,
-        t: strings(lang),
-    })
-    .map_err(|e| ReportError::Internal(e.to_string()))?;
-    tera.render("solution.md", &context)
-        .map_err(|e| ReportError::Internal(format!("template solution.md: {e}")))
-}
-
-fn document<S: Scalar>(
-    problem: &Problem,
-    solution: &Solution<S>,
-    options: &Options,
-    note: Option<String>,
-) -> Result<String, ReportError> {
-    match options.format {
-        Format::Json => serde_json::to_string_pretty(&SolutionJson::of(solution))
-            .map(|s| s + "\n")
-            .map_err(|e| ReportError::Internal(e.to_string())),
-        Format::Markdown => {
-            let lang = options.lang.or(problem.lang).unwrap_or_default();
-            let view = DocumentView::of(
-                problem,
-                solution,
-                lang,
-                &DisplayPolicy::for_lang(lang),
-                note,
-                escape_markdown,
-            );
-            render_markdown(&view, lang)
-        }
-    }
-}
 
 /// The arithmetic a solution is computed in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -104,7 +33,23 @@ pub enum Precision {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
     Markdown,
+    Latex,
+    Html,
+    Pdf,
     Json,
+}
+
+impl Format {
+    /// The file extension of the format's output.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Format::Markdown => "md",
+            Format::Latex => "tex",
+            Format::Html => "html",
+            Format::Pdf => "pdf",
+            Format::Json => "json",
+        }
+    }
 }
 
 /// What the caller asks for.
@@ -116,62 +61,223 @@ pub struct Options {
     pub precision: Precision,
     /// The problem's name in errors (its file name).
     pub file: String,
+    /// Significant digits of the decimals in documents.
+    pub digits: usize,
+    /// Exact forms longer than this many characters are shown as decimals.
+    pub max_exact_len: usize,
+    /// LaTeX: the body only, to `\input` into another document.
+    pub fragment: bool,
+    /// A folder whose templates and catalogues replace the built-in ones.
+    pub templates: Option<PathBuf>,
+}
+
+impl Options {
+    /// The defaults of the command line for one format.
+    pub fn new(format: Format) -> Options {
+        Options {
+            format,
+            lang: None,
+            precision: Precision::Auto,
+            file: "problem".to_owned(),
+            digits: 4,
+            max_exact_len: 48,
+            fragment: false,
+            templates: None,
+        }
+    }
 }
 
 /// Why no document was produced.
 #[derive(Debug)]
 pub enum ReportError {
-    /// The problem itself is at fault: exit status 2.
-    Input(ProblemError),
-    /// Anything else: exit status 1.
+    /// The problem or the teacher's templates are at fault: exit status 2.
+    Input(String),
+    /// Anything else (a tool missing, a file not written): exit status 1.
     Internal(String),
 }
 
 impl fmt::Display for ReportError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ReportError::Input(e) => e.fmt(f),
-            ReportError::Internal(m) => f.write_str(m),
+            ReportError::Input(m) | ReportError::Internal(m) => f.write_str(m),
         }
     }
 }
 
 impl std::error::Error for ReportError {}
 
+impl From<ProblemError> for ReportError {
+    fn from(e: ProblemError) -> ReportError {
+        ReportError::Input(e.to_string())
+    }
+}
+
+/// A finished document: text, or the bytes of a PDF.
+pub enum Document {
+    Text(String),
+    Binary(Vec<u8>),
+}
+
+/// The built-in templates: (name, file in a templates folder, text).
+pub const TEMPLATES: &[(&str, &str, &str)] = &[
+    (
+        "solution.md",
+        "solution.md.tera",
+        include_str!("../templates/solution.md.tera"),
+    ),
+    (
+        "solution.tex",
+        "solution.tex.tera",
+        include_str!("../templates/solution.tex.tera"),
+    ),
+    (
+        "page.html",
+        "page.html.tera",
+        include_str!("../templates/page.html.tera"),
+    ),
+];
+
+/// The built-in catalogues: (language, file in a templates folder, text).
+pub const CATALOGUES: &[(Lang, &str, &str)] = &[
+    (
+        Lang::Fr,
+        "strings/fr.toml",
+        include_str!("../templates/strings/fr.toml"),
+    ),
+    (
+        Lang::En,
+        "strings/en.toml",
+        include_str!("../templates/strings/en.toml"),
+    ),
+];
+
+/// Writes the built-in templates and catalogues into `dir`, as a starting point.
+pub fn export_templates(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
+    let mut written = Vec::new();
+    let files = TEMPLATES
+        .iter()
+        .map(|(_, f, t)| (*f, *t))
+        .chain(CATALOGUES.iter().map(|(_, f, t)| (*f, *t)));
+    for (file, text) in files {
+        let path = dir.join(file);
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent)?;
+        }
+        std::fs::write(&path, text)?;
+        written.push(path);
+    }
+    Ok(written)
+}
+
+/// The text of a template or catalogue: the teacher's file when the folder has one.
+fn source(dir: Option<&Path>, file: &str, builtin: &str) -> Result<(String, String), ReportError> {
+    if let Some(dir) = dir {
+        let path = dir.join(file);
+        if path.exists() {
+            let text = std::fs::read_to_string(&path).map_err(|e| {
+                ReportError::Input(format!(
+                    "{}: cannot read the template ({e})",
+                    path.display()
+                ))
+            })?;
+            return Ok((path.display().to_string(), text));
+        }
+    }
+    Ok((format!("built-in {file}"), builtin.to_owned()))
+}
+
+fn strings(lang: Lang, dir: Option<&Path>) -> Result<BTreeMap<String, String>, ReportError> {
+    let (_, file, builtin) = CATALOGUES
+        .iter()
+        .find(|(l, _, _)| *l == lang)
+        .expect("a catalogue per language");
+    let (shown, text) = source(dir, file, builtin)?;
+    toml::from_str(&text).map_err(|e| {
+        let message = e.message().trim_end().to_owned();
+        ReportError::Input(format!(
+            "{shown}: {message}; a catalogue is `key = \"sentence\"` lines"
+        ))
+    })
+}
+
+fn tera(dir: Option<&Path>) -> Result<tera::Tera, ReportError> {
+    let mut tera = tera::Tera::new();
+    for (name, file, builtin) in TEMPLATES {
+        let (shown, text) = source(dir, file, builtin)?;
+        tera.add_raw_template(name, &text)
+            .map_err(|e| ReportError::Input(format!("{shown}: {}", error_chain(&e))))?;
+    }
+    Ok(tera)
+}
+
+fn error_chain(e: &dyn std::error::Error) -> String {
+    let mut text = e.to_string();
+    let mut source = e.source();
+    while let Some(s) = source {
+        text.push_str(": ");
+        text.push_str(&s.to_string());
+        source = s.source();
+    }
+    text
+}
+
+/// The context every document template receives: the view, the sentences `t`, and
+/// `fragment` (LaTeX body only).
+#[derive(Serialize)]
+struct Context<'a> {
+    #[serde(flatten)]
+    view: &'a DocumentView,
+    t: BTreeMap<String, String>,
+    fragment: bool,
+}
+
+fn render_template(
+    tera: &tera::Tera,
+    name: &str,
+    context: &Context,
+) -> Result<String, ReportError> {
+    let context = tera::Context::from_serialize(context)
+        .map_err(|e| ReportError::Internal(error_chain(&e)))?;
+    tera.render(name, &context)
+        .map_err(|e| ReportError::Input(format!("template {name}: {}", error_chain(&e))))
+}
+
 /// The mode a problem is solved in, and the note that explains a fallback.
 fn choose(
     problem: &Problem,
     options: &Options,
 ) -> Result<(Precision, Option<String>), ReportError> {
-    let inexact = problem.inexact_angles.first();
-    match (options.precision, inexact) {
+    match (options.precision, problem.inexact_angles.first()) {
         (Precision::F64, _) => Ok((Precision::F64, None)),
         (_, None) => Ok((Precision::Exact, None)),
-        (Precision::Exact, Some((place, e))) => Err(ReportError::Input(ProblemError {
+        (Precision::Exact, Some((place, e))) => Err(ProblemError {
             file: options.file.clone(),
             place: *place,
             message: format!(
                 "{e}; use --precision f64 or auto, or an angle that is a multiple of 1.5°"
             ),
-        })),
+        }
+        .into()),
         (Precision::Auto, Some((_, e))) => Ok((Precision::F64, Some(e.to_string()))),
     }
 }
 
 fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> ReportError {
-    ReportError::Input(ProblemError {
+    let message = match e {
+        SolveError::RayInPlane => format!("{e}; move the ray's origin off the plane"),
+        SolveError::Arith(_) => format!("{e}"),
+        _ => format!("{e}; check the object and the ray"),
+    };
+    ProblemError {
         file: options.file.clone(),
         place: problem.ray_place,
-        message: match e {
-            SolveError::RayInPlane => format!("{e}; move the ray's origin off the plane"),
-            SolveError::Arith(_) => format!("{e}"),
-            _ => format!("{e}; check the object and the ray"),
-        },
-    })
+        message,
+    }
+    .into()
 }
 
-/// The document for `problem`, as text.
-pub fn render(problem: &Problem, options: &Options) -> Result<String, ReportError> {
+/// The document for `problem`.
+pub fn render(problem: &Problem, options: &Options) -> Result<Document, ReportError> {
     let (precision, note) = choose(problem, options)?;
     match precision {
         Precision::F64 => {
@@ -183,4 +289,154 @@ pub fn render(problem: &Problem, options: &Options) -> Result<String, ReportErro
             document(problem, &s, options, note)
         }
     }
+}
+
+/// The document as text; an error for PDF.
+pub fn render_text(problem: &Problem, options: &Options) -> Result<String, ReportError> {
+    match render(problem, options)? {
+        Document::Text(t) => Ok(t),
+        Document::Binary(_) => Err(ReportError::Internal("a PDF is not text".into())),
+    }
+}
+
+fn document<S: Scalar>(
+    problem: &Problem,
+    solution: &Solution<S>,
+    options: &Options,
+    note: Option<String>,
+) -> Result<Document, ReportError> {
+    if options.format == Format::Json {
+        return serde_json::to_string_pretty(&SolutionJson::of(solution))
+            .map(|s| Document::Text(s + "\n"))
+            .map_err(|e| ReportError::Internal(e.to_string()));
+    }
+    let lang = options.lang.or(problem.lang).unwrap_or_default();
+    let mut policy = DisplayPolicy::for_lang(lang);
+    policy.digits = options.digits.max(1);
+    policy.max_exact_len = options.max_exact_len;
+    let dir = options.templates.as_deref();
+    let tera = tera(dir)?;
+    let t = strings(lang, dir)?;
+    let latex = matches!(options.format, Format::Latex | Format::Pdf);
+    let view = if latex {
+        DocumentView::of(
+            problem,
+            solution,
+            lang,
+            &policy,
+            note.map(|n| escape::latex_text(&n)),
+            &escape::LATEX,
+        )
+    } else {
+        DocumentView::of(
+            problem,
+            solution,
+            lang,
+            &policy,
+            note.map(|n| escape::markdown_title(&n)),
+            &escape::MARKDOWN,
+        )
+    };
+    let context = Context {
+        view: &view,
+        t,
+        fragment: options.fragment && options.format == Format::Latex,
+    };
+    match options.format {
+        Format::Markdown => render_template(&tera, "solution.md", &context).map(Document::Text),
+        Format::Latex => render_template(&tera, "solution.tex", &context).map(Document::Text),
+        Format::Pdf => {
+            pdf(&render_template(&tera, "solution.tex", &context)?).map(Document::Binary)
+        }
+        Format::Html => {
+            let markdown = render_template(&tera, "solution.md", &context)?;
+            let page = Page {
+                lang: lang.code(),
+                title: escape::html_text(&page_title(problem, &context.t)),
+                body: crate::html::from_markdown(&markdown),
+            };
+            let context = tera::Context::from_serialize(&page)
+                .map_err(|e| ReportError::Internal(error_chain(&e)))?;
+            tera.render("page.html", &context)
+                .map(Document::Text)
+                .map_err(|e| ReportError::Input(format!("template page.html: {}", error_chain(&e))))
+        }
+        Format::Json => unreachable!("handled above"),
+    }
+}
+
+fn page_title(problem: &Problem, t: &BTreeMap<String, String>) -> String {
+    let heading = t.get("correction").cloned().unwrap_or_default();
+    match &problem.title {
+        Some(title) => format!(
+            "{heading} — {}",
+            title.split_whitespace().collect::<Vec<_>>().join(" ")
+        ),
+        None => heading,
+    }
+}
+
+/// What the HTML page template receives: `body` is the correction as HTML with MathML.
+#[derive(Serialize)]
+struct Page {
+    lang: &'static str,
+    title: String,
+    body: String,
+}
+
+/// Runs pdflatex on the LaTeX document in a fresh folder, shell escape off.
+fn pdf(tex: &str) -> Result<Vec<u8>, ReportError> {
+    let dir = std::env::temp_dir().join(format!("raysteps-{}-{}", std::process::id(), unique()));
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| ReportError::Internal(format!("{}: {e}", dir.display())))?;
+    let result = run_pdflatex(&dir, tex);
+    let _ = std::fs::remove_dir_all(&dir);
+    result
+}
+
+fn unique() -> u128 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos())
+}
+
+fn run_pdflatex(dir: &Path, tex: &str) -> Result<Vec<u8>, ReportError> {
+    std::fs::write(dir.join("correction.tex"), tex)
+        .map_err(|e| ReportError::Internal(e.to_string()))?;
+    let output = std::process::Command::new("pdflatex")
+        .args([
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            "-no-shell-escape",
+            "correction.tex",
+        ])
+        .current_dir(dir)
+        .output();
+    let output = match output {
+        Ok(o) => o,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            return Err(ReportError::Internal(
+                "pdflatex is not installed; install TeX Live (Debian/Ubuntu: apt-get install texlive-latex-base \
+                 texlive-latex-recommended texlive-lang-french), or write LaTeX with --format tex"
+                    .into(),
+            ));
+        }
+        Err(e) => {
+            return Err(ReportError::Internal(format!(
+                "pdflatex could not run: {e}"
+            )));
+        }
+    };
+    if !output.status.success() {
+        let log = String::from_utf8_lossy(&output.stdout);
+        let first_error = log
+            .lines()
+            .find(|l| l.starts_with('!'))
+            .unwrap_or("see the LaTeX log");
+        return Err(ReportError::Internal(format!(
+            "pdflatex failed: {first_error}"
+        )));
+    }
+    std::fs::read(dir.join("correction.pdf"))
+        .map_err(|e| ReportError::Internal(format!("pdflatex wrote no PDF: {e}")))
 }

@@ -10,6 +10,7 @@ use std::cmp::Ordering;
 
 use serde::Serialize;
 
+use crate::escape::TextEscaper;
 use crate::exact::{Decimal, Exact};
 use crate::linalg::{Mat4, Vec3};
 use crate::problem::{Lang, Problem, Shape};
@@ -171,7 +172,11 @@ impl DisplayPolicy {
 
     /// Between the coordinates of a tuple: a semicolon where the decimal mark is a comma.
     fn separator(&self) -> &'static str {
-        if self.decimal_comma { " ;\\ " } else { ",\\ " }
+        if self.decimal_comma {
+            " ;\\; "
+        } else {
+            ",\\; "
+        }
     }
 
     /// A decimal as LaTeX: `2{,}1213` in French, `1.5 \times 10^{-7}` when scientific.
@@ -368,6 +373,13 @@ pub struct PlaneShown {
     pub parallel: bool,
 }
 
+/// The figure as documents embed it: a file beside the document, or a data URI.
+#[derive(Clone, Debug, Serialize)]
+pub struct FigureView {
+    pub file: String,
+    pub data_uri: Option<String>,
+}
+
 /// Everything a document template receives (besides the language strings `t`).
 #[derive(Clone, Debug, Serialize)]
 pub struct DocumentView {
@@ -375,6 +387,8 @@ pub struct DocumentView {
     /// The problem's title and statement, escaped for the output format.
     pub title: Option<String>,
     pub statement: Option<String>,
+    /// The figure beside the correction, when there is one.
+    pub figure: Option<FigureView>,
     pub precision: &'static str,
     /// Why the solution is not exact, when exact mode was not possible.
     pub precision_note: Option<String>,
@@ -416,19 +430,21 @@ impl DocumentView {
         lang: Lang,
         policy: &DisplayPolicy,
         precision_note: Option<String>,
-        escape: fn(&str) -> String,
+        escape: &TextEscaper,
     ) -> DocumentView {
         let steps: Vec<StepShown> = s
             .steps
             .iter()
             .map(|(e, pair)| {
                 let (kind, symbol, params) = match e {
-                    Elementary::Translate(t) => ("translation", "Tr", triple_tex(t, policy)),
-                    Elementary::Scale(k) => ("scale", "Sc", triple_tex(k, policy)),
+                    Elementary::Translate(t) => {
+                        ("translation", "\\mathrm{Tr}", triple_tex(t, policy))
+                    }
+                    Elementary::Scale(k) => ("scale", "\\mathrm{Sc}", triple_tex(k, policy)),
                     Elementary::RotateX(a) => ("rotation_x", "R_x", format!("({})", angle_tex(a))),
                     Elementary::RotateY(a) => ("rotation_y", "R_y", format!("({})", angle_tex(a))),
                     Elementary::RotateZ(a) => ("rotation_z", "R_z", format!("({})", angle_tex(a))),
-                    Elementary::Shear(h) => ("shear", "Sh", triple_tex(h, policy)),
+                    Elementary::Shear(h) => ("shear", "\\mathrm{Sh}", triple_tex(h, policy)),
                 };
                 StepShown {
                     kind,
@@ -525,8 +541,9 @@ impl DocumentView {
             .collect();
         DocumentView {
             lang: lang.code(),
-            title: problem.title.as_deref().map(escape),
-            statement: problem.statement.as_deref().map(escape),
+            title: problem.title.as_deref().map(escape.title),
+            statement: problem.statement.as_deref().map(escape.statement),
+            figure: None,
             precision: S::NAME,
             precision_note,
             shape: match problem.shape {

@@ -4,16 +4,14 @@
 
 use pulldown_cmark::{Event, Options, Parser};
 use raysteps::problem::{EXAMPLES, Lang, Problem};
-use raysteps::report::{self, Format, Precision};
+use raysteps::report::{self, Format};
 
 fn markdown(problem: &Problem, lang: Lang) -> String {
     let options = report::Options {
-        format: Format::Markdown,
         lang: Some(lang),
-        precision: Precision::Auto,
-        file: "test".into(),
+        ..report::Options::new(Format::Markdown)
     };
-    report::render(problem, &options).unwrap()
+    report::render_text(problem, &options).unwrap()
 }
 
 fn check_formula(tex: &str) {
@@ -102,7 +100,7 @@ fn english_uses_the_decimal_point_and_commas_between_coordinates() {
     let md = markdown(&Problem::situation_a(), Lang::En);
     assert!(md.contains("# Worked solution — Situation A"));
     assert!(md.contains("\\approx 1.735"));
-    assert!(md.contains("\\left(0.9899,\\ 0.1414,\\ 0\\right)"));
+    assert!(md.contains("\\left(0.9899,\\; 0.1414,\\; 0\\right)"));
     assert!(!md.contains("{,}"));
 }
 

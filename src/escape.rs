@@ -1,0 +1,448 @@
+//! Text from a problem file made safe for each output format: nothing a title or a
+//! statement says can run a LaTeX command, open an HTML element or break the document.
+//!
+//! Titles are plain text in every format. Statements are Markdown: kept as Markdown (raw
+//! HTML shown, not run), or translated to LaTeX (paragraphs, emphasis, code, lists); the
+//! math they contain is kept only when it uses a known set of math commands, and is
+//! otherwise shown as text.
+
+use pulldown_cmark::{Event, Options, Parser, Tag, TagEnd};
+
+/// How one output format writes a problem's title and statement.
+pub struct TextEscaper {
+    pub title: fn(&str) -> String,
+    pub statement: fn(&str) -> String,
+}
+
+/// Markdown (and so HTML, which is made from it).
+pub const MARKDOWN: TextEscaper = TextEscaper {
+    title: markdown_title,
+    statement: markdown_statement,
+};
+
+/// LaTeX.
+pub const LATEX: TextEscaper = TextEscaper {
+    title: latex_text,
+    statement: latex_statement,
+};
+
+/// A title for a Markdown heading: one line, Markdown punctuation and HTML made literal.
+pub fn markdown_title(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in one_line(text).chars() {
+        match c {
+            '\\' | '`' | '*' | '_' | '[' | ']' | '#' | '$' | '!' | '|' | '~' => {
+                out.push('\\');
+                out.push(c);
+            }
+            _ => push_html_char(&mut out, c),
+        }
+    }
+    out
+}
+
+/// A Markdown statement kept as Markdown, with its raw HTML made literal and its math kept
+/// only where it is safe.
+pub fn markdown_statement(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let chars: Vec<char> = text.chars().collect();
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        if c == '$' {
+            // A formula: from this dollar (or pair) to the matching one.
+            let display = chars.get(i + 1) == Some(&'$');
+            let open = if display { 2 } else { 1 };
+            let body_start = i + open;
+            let close = (body_start..chars.len())
+                .find(|&j| chars[j] == '$' && (!display || chars.get(j + 1) == Some(&'$')));
+            if let Some(end) = close {
+                let body: String = chars[body_start..end].iter().collect();
+                if math_is_safe(&body) {
+                    let fence = if display { "$$" } else { "$" };
+                    out.push_str(fence);
+                    out.push_str(&body);
+                    out.push_str(fence);
+                } else {
+                    out.push_str("\\$");
+                    for b in body.chars() {
+                        push_html_char(&mut out, b);
+                    }
+                    out.push_str("\\$");
+                }
+                i = end + open;
+                continue;
+            }
+            out.push_str("\\$");
+        } else {
+            push_html_char(&mut out, c);
+        }
+        i += 1;
+    }
+    out
+}
+
+fn push_html_char(out: &mut String, c: char) {
+    match c {
+        '<' => out.push_str("&lt;"),
+        '>' => out.push_str("&gt;"),
+        '&' => out.push_str("&amp;"),
+        _ => out.push(c),
+    }
+}
+
+fn one_line(text: &str) -> String {
+    text.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// Plain text for HTML content or attributes.
+pub fn html_text(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            _ => push_html_char(&mut out, c),
+        }
+    }
+    out
+}
+
+/// The math commands a statement may use: letters, operators and layout, none that reads
+/// files, defines macros or changes the document.
+const SAFE_MATH_COMMANDS: &[&str] = &[
+    "alpha",
+    "beta",
+    "gamma",
+    "delta",
+    "epsilon",
+    "varepsilon",
+    "zeta",
+    "eta",
+    "theta",
+    "vartheta",
+    "iota",
+    "kappa",
+    "lambda",
+    "mu",
+    "nu",
+    "xi",
+    "pi",
+    "rho",
+    "sigma",
+    "tau",
+    "upsilon",
+    "phi",
+    "varphi",
+    "chi",
+    "psi",
+    "omega",
+    "Gamma",
+    "Delta",
+    "Theta",
+    "Lambda",
+    "Xi",
+    "Pi",
+    "Sigma",
+    "Phi",
+    "Psi",
+    "Omega",
+    "vec",
+    "hat",
+    "bar",
+    "dot",
+    "frac",
+    "dfrac",
+    "tfrac",
+    "sqrt",
+    "cdot",
+    "times",
+    "pm",
+    "mp",
+    "le",
+    "ge",
+    "leq",
+    "geq",
+    "neq",
+    "approx",
+    "to",
+    "rightarrow",
+    "leftarrow",
+    "infty",
+    "circ",
+    "cos",
+    "sin",
+    "tan",
+    "left",
+    "right",
+    "lvert",
+    "rvert",
+    "lVert",
+    "rVert",
+    "langle",
+    "rangle",
+    "quad",
+    "qquad",
+    "text",
+    "mathrm",
+    "mathbf",
+    "mathit",
+    "ldots",
+    "cdots",
+    "in",
+    "perp",
+    "parallel",
+    "partial",
+    "nabla",
+    "sum",
+    "int",
+    "lim",
+    "min",
+    "max",
+    "exp",
+    "log",
+    "ln",
+    "degree",
+    "prime",
+    "vert",
+    "mid",
+    "cap",
+    "cup",
+    "subset",
+    "forall",
+    "exists",
+];
+
+/// Whether a formula from a problem file may be kept as math: every command is in the
+/// safe list, braces balance, and nothing outside math mode (`%`, `#`, `&`, `$`) appears.
+pub fn math_is_safe(tex: &str) -> bool {
+    let chars: Vec<char> = tex.chars().collect();
+    let mut depth = 0i32;
+    let mut i = 0;
+    while i < chars.len() {
+        match chars[i] {
+            '{' => depth += 1,
+            '}' => {
+                depth -= 1;
+                if depth < 0 {
+                    return false;
+                }
+            }
+            '%' | '#' | '&' | '$' | '\n' => return false,
+            '\\' => {
+                let start = i + 1;
+                let mut end = start;
+                while end < chars.len() && chars[end].is_ascii_alphabetic() {
+                    end += 1;
+                }
+                if end == start {
+                    // A control symbol: \, \; \! \{ \} \| are spacing and delimiters.
+                    if !matches!(
+                        chars.get(start),
+                        Some(',' | ';' | '!' | '{' | '}' | '|' | ' ')
+                    ) {
+                        return false;
+                    }
+                    i = start + 1;
+                    continue;
+                }
+                let name: String = chars[start..end].iter().collect();
+                if !SAFE_MATH_COMMANDS.contains(&name.as_str()) {
+                    return false;
+                }
+                i = end;
+                continue;
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    depth == 0
+}
+
+/// Plain text for LaTeX: every special character and every character outside the fonts'
+/// range written so that pdflatex prints it and runs nothing.
+pub fn latex_text(text: &str) -> String {
+    let mut out = String::with_capacity(text.len() + 16);
+    for c in text.chars() {
+        push_latex_char(&mut out, c);
+    }
+    out
+}
+
+fn push_latex_char(out: &mut String, c: char) {
+    let s: &str = match c {
+        '\\' => "\\textbackslash{}",
+        '{' => "\\{",
+        '}' => "\\}",
+        '$' => "\\$",
+        '&' => "\\&",
+        '#' => "\\#",
+        '%' => "\\%",
+        '_' => "\\_",
+        '^' => "\\textasciicircum{}",
+        '~' => "\\textasciitilde{}",
+        '<' => "\\textless{}",
+        '>' => "\\textgreater{}",
+        '|' => "\\textbar{}",
+        '"' => "\\textquotedbl{}",
+        '\n' | '\r' | '\t' => " ",
+        '°' => "\\textdegree{}",
+        '−' => "\\textminus{}",
+        '×' => "$\\times$",
+        '·' => "$\\cdot$",
+        '≈' => "$\\approx$",
+        '≤' => "$\\leq$",
+        '≥' => "$\\geq$",
+        '≠' => "$\\neq$",
+        '√' => "$\\surd$",
+        '∞' => "$\\infty$",
+        '→' => "$\\rightarrow$",
+        '±' => "$\\pm$",
+        '∓' => "$\\mp$",
+        '′' => "$'$",
+        _ => {
+            if let Some(greek) = greek_command(c) {
+                out.push_str("$\\");
+                out.push_str(greek);
+                out.push('$');
+            } else if let Some(d) = subscript_digit(c) {
+                out.push_str(&format!("$_{d}$"));
+            } else if let Some(d) = superscript_digit(c) {
+                out.push_str(&format!("$^{d}$"));
+            } else if c.is_control() {
+                out.push(' ');
+            } else if (c as u32) < 0x180
+                || matches!(c, '–' | '—' | '‘' | '’' | '“' | '”' | '…' | '«' | '»' | '€')
+            {
+                // Latin-1, Latin Extended-A and common punctuation are in T1 with utf8.
+                out.push(c);
+            } else {
+                // No glyph in the document's fonts: shown as its code point.
+                out.push_str(&format!("[U+{:04X}]", c as u32));
+            }
+            return;
+        }
+    };
+    out.push_str(s);
+}
+
+fn greek_command(c: char) -> Option<&'static str> {
+    const LOWER: &[&str] = &[
+        "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
+        "lambda", "mu", "nu", "xi", "o", "pi", "rho", "varsigma", "sigma", "tau", "upsilon", "phi",
+        "chi", "psi", "omega",
+    ];
+    let code = c as u32;
+    if (0x3B1..=0x3C9).contains(&code) {
+        let name = LOWER[(code - 0x3B1) as usize];
+        return (name != "o").then_some(name);
+    }
+    match c {
+        'Γ' => Some("Gamma"),
+        'Δ' => Some("Delta"),
+        'Θ' => Some("Theta"),
+        'Λ' => Some("Lambda"),
+        'Ξ' => Some("Xi"),
+        'Π' => Some("Pi"),
+        'Σ' => Some("Sigma"),
+        'Φ' => Some("Phi"),
+        'Ψ' => Some("Psi"),
+        'Ω' => Some("Omega"),
+        _ => None,
+    }
+}
+
+fn subscript_digit(c: char) -> Option<u32> {
+    let code = c as u32;
+    (0x2080..=0x2089).contains(&code).then(|| code - 0x2080)
+}
+
+fn superscript_digit(c: char) -> Option<u32> {
+    match c {
+        '¹' => Some(1),
+        '²' => Some(2),
+        '³' => Some(3),
+        _ => {
+            let code = c as u32;
+            (code == 0x2070 || (0x2074..=0x2079).contains(&code)).then(|| code - 0x2070)
+        }
+    }
+}
+
+/// A Markdown statement as LaTeX: paragraphs, emphasis, strong, code, lists and safe math
+/// are kept; everything else becomes literal text.
+pub fn latex_statement(markdown: &str) -> String {
+    let mut out = String::new();
+    for event in Parser::new_ext(markdown, Options::ENABLE_MATH) {
+        match event {
+            Event::Text(t) => out.push_str(&latex_text(&t)),
+            Event::Code(t) => {
+                out.push_str("\\texttt{");
+                out.push_str(&latex_text(&t));
+                out.push('}');
+            }
+            Event::InlineMath(m) | Event::DisplayMath(m) if math_is_safe(&m) => {
+                out.push('$');
+                out.push_str(&m);
+                out.push('$');
+            }
+            Event::InlineMath(m) | Event::DisplayMath(m) => {
+                out.push_str(&latex_text(&format!("${m}$")));
+            }
+            Event::Html(h) | Event::InlineHtml(h) => out.push_str(&latex_text(&h)),
+            Event::SoftBreak => out.push('\n'),
+            Event::HardBreak => out.push_str("\\\\\n"),
+            Event::Start(Tag::Emphasis) => out.push_str("\\emph{"),
+            Event::Start(Tag::Strong) => out.push_str("\\textbf{"),
+            Event::End(TagEnd::Emphasis | TagEnd::Strong) => out.push('}'),
+            Event::Start(Tag::List(Some(_))) => out.push_str("\\begin{enumerate}\n"),
+            Event::Start(Tag::List(None)) => out.push_str("\\begin{itemize}\n"),
+            Event::End(TagEnd::List(true)) => out.push_str("\\end{enumerate}\n"),
+            Event::End(TagEnd::List(false)) => out.push_str("\\end{itemize}\n"),
+            Event::Start(Tag::Item) => out.push_str("\\item "),
+            Event::End(TagEnd::Item) => out.push('\n'),
+            Event::End(
+                TagEnd::Paragraph | TagEnd::Heading(_) | TagEnd::CodeBlock | TagEnd::BlockQuote(_),
+            ) => out.push_str("\n\n"),
+            _ => {}
+        }
+    }
+    out.trim_end().to_owned()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn latex_specials_become_text() {
+        assert_eq!(
+            latex_text("50% & #1_x^2 {a} \\input"),
+            "50\\% \\& \\#1\\_x\\textasciicircum{}2 \\{a\\} \\textbackslash{}input"
+        );
+        assert_eq!(
+            latex_text("θz = 45°, r₀"),
+            "$\\theta$z = 45\\textdegree{}, r$_0$"
+        );
+    }
+
+    #[test]
+    fn only_known_math_is_kept() {
+        assert!(math_is_safe("\\theta_z = 45^\\circ"));
+        assert!(math_is_safe("\\vec v = -2\\vec i - \\vec j"));
+        assert!(!math_is_safe("\\input{/etc/passwd}"));
+        assert!(!math_is_safe("\\write18{rm -rf /}"));
+        assert!(!math_is_safe("x} \\end{document"));
+        assert!(!math_is_safe("a % comment"));
+        assert!(!math_is_safe("\\def\\x{1}"));
+    }
+
+    #[test]
+    fn markdown_title_is_one_literal_line() {
+        assert_eq!(
+            markdown_title("A *b*\n# c <i>"),
+            "A \\*b\\* \\# c &lt;i&gt;"
+        );
+    }
+}
