@@ -41,9 +41,21 @@ pub fn markdown_title(text: &str) -> String {
     out
 }
 
-/// A Markdown statement kept as Markdown, with its raw HTML made literal and its math kept
-/// only where it is safe.
+/// A Markdown statement kept as Markdown, with its raw HTML made literal, its math kept
+/// only where it is safe, and no heading of its own (it sits under the document's).
 pub fn markdown_statement(text: &str) -> String {
+    let text: String = text
+        .lines()
+        .map(|line| {
+            let body = line.trim_start();
+            if body.starts_with('#') {
+                format!("{}\\{body}", &line[..line.len() - body.len()])
+            } else {
+                line.to_owned()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
     let mut out = String::with_capacity(text.len());
     let chars: Vec<char> = text.chars().collect();
     let mut i = 0;

@@ -200,14 +200,36 @@ fn strings(lang: Lang, dir: Option<&Path>) -> Result<BTreeMap<String, String>, R
     })
 }
 
-fn tera(dir: Option<&Path>) -> Result<tera::Tera, ReportError> {
+/// The templates, and for each the name errors show (the teacher's file, or "built-in …").
+struct Templates {
+    tera: tera::Tera,
+    shown: BTreeMap<&'static str, String>,
+}
+
+fn templates(dir: Option<&Path>) -> Result<Templates, ReportError> {
     let mut tera = tera::Tera::new();
+    let mut shown_names = BTreeMap::new();
     for (name, file, builtin) in TEMPLATES {
         let (shown, text) = source(dir, file, builtin)?;
         tera.add_raw_template(name, &text)
             .map_err(|e| ReportError::Input(format!("{shown}: {}", error_chain(&e))))?;
+        shown_names.insert(*name, shown);
     }
-    Ok(tera)
+    Ok(Templates {
+        tera,
+        shown: shown_names,
+    })
+}
+
+impl Templates {
+    fn render(&self, name: &str, context: &impl Serialize) -> Result<String, ReportError> {
+        let context = tera::Context::from_serialize(context)
+            .map_err(|e| ReportError::Internal(error_chain(&e)))?;
+        self.tera.render(name, &context).map_err(|e| {
+            let shown = self.shown.get(name).map_or(name, String::as_str);
+            ReportError::Input(format!("{shown}: {}", error_chain(&e)))
+        })
+    }
 }
 
 fn error_chain(e: &dyn std::error::Error) -> String {
@@ -229,17 +251,6 @@ struct Context<'a> {
     view: &'a DocumentView,
     t: BTreeMap<String, String>,
     fragment: bool,
-}
-
-fn render_template(
-    tera: &tera::Tera,
-    name: &str,
-    context: &Context,
-) -> Result<String, ReportError> {
-    let context = tera::Context::from_serialize(context)
-        .map_err(|e| ReportError::Internal(error_chain(&e)))?;
-    tera.render(name, &context)
-        .map_err(|e| ReportError::Input(format!("template {name}: {}", error_chain(&e))))
 }
 
 /// The mode a problem is solved in, and the note that explains a fallback.
@@ -315,7 +326,7 @@ fn document<S: Scalar>(
     policy.digits = options.digits.max(1);
     policy.max_exact_len = options.max_exact_len;
     let dir = options.templates.as_deref();
-    let tera = tera(dir)?;
+    let templates = templates(dir)?;
     let t = strings(lang, dir)?;
     let latex = matches!(options.format, Format::Latex | Format::Pdf);
     let view = if latex {
@@ -343,23 +354,21 @@ fn document<S: Scalar>(
         fragment: options.fragment && options.format == Format::Latex,
     };
     match options.format {
-        Format::Markdown => render_template(&tera, "solution.md", &context).map(Document::Text),
-        Format::Latex => render_template(&tera, "solution.tex", &context).map(Document::Text),
-        Format::Pdf => {
-            pdf(&render_template(&tera, "solution.tex", &context)?).map(Document::Binary)
-        }
+        Format::Markdown => templates
+            .render("solution.md", &context)
+            .map(Document::Text),
+        Format::Latex => templates
+            .render("solution.tex", &context)
+            .map(Document::Text),
+        Format::Pdf => pdf(&templates.render("solution.tex", &context)?).map(Document::Binary),
         Format::Html => {
-            let markdown = render_template(&tera, "solution.md", &context)?;
+            let markdown = templates.render("solution.md", &context)?;
             let page = Page {
                 lang: lang.code(),
                 title: escape::html_text(&page_title(problem, &context.t)),
                 body: crate::html::from_markdown(&markdown),
             };
-            let context = tera::Context::from_serialize(&page)
-                .map_err(|e| ReportError::Internal(error_chain(&e)))?;
-            tera.render("page.html", &context)
-                .map(Document::Text)
-                .map_err(|e| ReportError::Input(format!("template page.html: {}", error_chain(&e))))
+            templates.render("page.html", &page).map(Document::Text)
         }
         Format::Json => unreachable!("handled above"),
     }

@@ -1,0 +1,298 @@
+//! Documents checked by the tools that render them: pdflatex compiles every LaTeX document,
+//! Chromium lays out every MathML formula of the HTML page, and hostile titles and
+//! statements come out as text in every format. pdflatex, pdftotext and Chromium are
+//! installed by `.ci/run`; where one is missing outside CI, its test says so and passes.
+
+use std::path::Path;
+use std::process::Command;
+
+use pulldown_cmark::{Event, Options, Parser};
+use raysteps::problem::{EXAMPLES, Lang, Problem};
+use raysteps::report::{self, Format};
+
+fn tool(name: &str) -> bool {
+    let found = Command::new(name).arg("--version").output().is_ok();
+    if !found {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "{name} is required in CI (.ci/run installs it)"
+        );
+        eprintln!("skipped: {name} is not installed");
+    }
+    found
+}
+
+fn render(problem: &Problem, format: Format, lang: Lang) -> String {
+    let options = report::Options {
+        lang: Some(lang),
+        ..report::Options::new(format)
+    };
+    report::render_text(problem, &options).unwrap()
+}
+
+fn examples() -> Vec<(&'static str, Problem)> {
+    EXAMPLES
+        .iter()
+        .map(|(n, t)| (*n, Problem::from_toml(t, n).unwrap()))
+        .collect()
+}
+
+/// Compiles a LaTeX file in `dir`, shell escape off; the log's first error on failure.
+fn pdflatex(dir: &Path, file: &str) -> Result<(), String> {
+    let out = Command::new("pdflatex")
+        .args([
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            "-no-shell-escape",
+            file,
+        ])
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    if out.status.success() {
+        Ok(())
+    } else {
+        let log = String::from_utf8_lossy(&out.stdout);
+        Err(log
+            .lines()
+            .skip_while(|l| !l.starts_with('!'))
+            .take(6)
+            .collect::<Vec<_>>()
+            .join("\n"))
+    }
+}
+
+/// A problem whose title and statement try every way into the document.
+fn hostile() -> Problem {
+    let mut p = Problem::situation_a();
+    p.title = Some(
+        r#"\input{/etc/passwd} \write18{touch pwned} 100% & #1 $x$ a_b c^d ~ {x} \ <script>alert("t")</script> 'q' θ₀ ≈ 😀"#
+            .to_owned(),
+    );
+    p.statement = Some(
+        "# Not a heading\n\nText with $\\input{/etc/hostname}$ and safe $\\theta_z = 45^\\circ$ math.\n\n\
+         <img src=x onerror=alert(1)> **bold** `code \\end{document}` [link](javascript:alert(1))\n\n\
+         - item & 50%\n- $$x}$$ \\begin{document}\n"
+            .to_owned(),
+    );
+    p
+}
+
+#[test]
+fn every_example_compiles_with_pdflatex_in_both_languages() {
+    if !tool("pdflatex") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    for (name, problem) in examples() {
+        for lang in [Lang::Fr, Lang::En] {
+            let file = format!("{name}-{}.tex", lang.code());
+            std::fs::write(
+                dir.path().join(&file),
+                render(&problem, Format::Latex, lang),
+            )
+            .unwrap();
+            if let Err(e) = pdflatex(dir.path(), &file) {
+                panic!("{file} does not compile:\n{e}");
+            }
+        }
+    }
+}
+
+#[test]
+fn french_latex_uses_the_decimal_comma_and_babel() {
+    let tex = render(&Problem::situation_a(), Format::Latex, Lang::Fr);
+    assert!(tex.contains("\\usepackage[french]{babel}"));
+    assert!(tex.contains("3 - \\frac{2\\sqrt{10}}{5} \\approx 1{,}735"));
+    let en = render(&Problem::situation_a(), Format::Latex, Lang::En);
+    assert!(en.contains("\\usepackage[english]{babel}") && en.contains("\\approx 1.735"));
+}
+
+#[test]
+fn a_fragment_inputs_into_the_teachers_document() {
+    let options = report::Options {
+        fragment: true,
+        ..report::Options::new(Format::Latex)
+    };
+    let body = report::render_text(&Problem::situation_a(), &options).unwrap();
+    assert!(!body.contains("\\documentclass") && !body.contains("\\begin{document}"));
+    if !tool("pdflatex") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("correction.tex"), body).unwrap();
+    let host = "\\documentclass{article}\n\\usepackage[T1]{fontenc}\n\\usepackage[french]{babel}\n\
+                \\usepackage{amsmath,amssymb,graphicx}\n\\begin{document}\nMy course.\n\\input{correction}\n\\end{document}\n";
+    std::fs::write(dir.path().join("course.tex"), host).unwrap();
+    pdflatex(dir.path(), "course.tex").unwrap();
+}
+
+#[test]
+fn hostile_text_compiles_as_text_in_latex() {
+    let tex = render(&hostile(), Format::Latex, Lang::En);
+    assert!(!tex.contains("\\input{/etc"), "an \\input survived");
+    assert!(!tex.contains("\\write18{"));
+    if !tool("pdflatex") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("hostile.tex"), &tex).unwrap();
+    pdflatex(dir.path(), "hostile.tex").unwrap();
+    assert!(!dir.path().join("pwned").exists());
+    if !tool("pdftotext") {
+        return;
+    }
+    let out = Command::new("pdftotext")
+        .args(["hostile.pdf", "-"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    // The title is printed, characters and all (pdftotext writes the dash ligature apart).
+    assert!(text.contains("\\input{/etc/passwd}"), "{text}");
+    assert!(text.contains("100% & #1 $x$ a_b"), "{text}");
+    assert!(text.contains("<script>"), "{text}");
+}
+
+/// The formulas of a Markdown document.
+fn formula_count(md: &str) -> usize {
+    Parser::new_ext(md, Options::ENABLE_MATH)
+        .filter(|e| matches!(e, Event::InlineMath(_) | Event::DisplayMath(_)))
+        .count()
+}
+
+/// Every element opened is closed in order (HTML void elements aside).
+fn assert_well_formed(html: &str) {
+    const VOID: &[&str] = &[
+        "meta",
+        "img",
+        "br",
+        "hr",
+        "link",
+        "input",
+        "col",
+        "mspace",
+        "none",
+        "mprescripts",
+    ];
+    let mut stack: Vec<String> = Vec::new();
+    let mut rest = html;
+    while let Some(start) = rest.find('<') {
+        rest = &rest[start + 1..];
+        let end = rest.find('>').expect("a tag closes");
+        let tag = &rest[..end];
+        rest = &rest[end + 1..];
+        if tag.starts_with('!') {
+            continue;
+        }
+        let self_closing = tag.ends_with('/');
+        let name: String = tag
+            .trim_start_matches('/')
+            .chars()
+            .take_while(|c| c.is_ascii_alphanumeric())
+            .collect();
+        if tag.starts_with('/') {
+            assert_eq!(
+                stack.pop().as_deref(),
+                Some(name.as_str()),
+                "unbalanced </{name}>"
+            );
+        } else if !self_closing && !VOID.contains(&name.as_str()) {
+            stack.push(name);
+        }
+    }
+    assert!(stack.is_empty(), "unclosed: {stack:?}");
+}
+
+#[test]
+fn html_is_well_formed_with_mathml_for_every_formula() {
+    for (name, problem) in examples() {
+        for lang in [Lang::Fr, Lang::En] {
+            let md = render(&problem, Format::Markdown, lang);
+            let html = render(&problem, Format::Html, lang);
+            assert_well_formed(&html);
+            assert_eq!(
+                html.matches("<math").count(),
+                formula_count(&md),
+                "{name} {lang:?}"
+            );
+            assert!(
+                !html.contains("<merror"),
+                "{name} {lang:?}: a formula MathML could not render"
+            );
+            assert!(
+                !html.contains("http://")
+                    && !html.contains("https://")
+                    && !html.contains("<script"),
+                "{name}: not self-contained"
+            );
+            assert!(html.contains(&format!("<html lang=\"{}\">", lang.code())));
+        }
+    }
+}
+
+#[test]
+fn hostile_text_is_shown_literally_in_html_and_markdown() {
+    let html = render(&hostile(), Format::Html, Lang::En);
+    assert_well_formed(&html);
+    assert!(
+        !html.contains("<script") && !html.contains("<img"),
+        "markup got through"
+    );
+    assert!(!html.contains("href=\"javascript"));
+    assert!(html.contains("&lt;script&gt;alert("));
+    assert!(html.contains("&lt;img src=x onerror=alert(1)&gt;"));
+    // Unsafe math is text; safe math is MathML.
+    assert!(html.contains("$\\input{/etc/hostname}$"));
+    assert!(html.contains("annotation encoding=\"application/x-tex\">\\theta_z = 45^\\circ"));
+    assert!(!html.contains("<h1>Not a heading"));
+    let md = render(&hostile(), Format::Markdown, Lang::En);
+    assert!(!md.contains("<script") && !md.contains("<img"));
+    assert_eq!(
+        md.lines().filter(|l| l.starts_with("# ")).count(),
+        1,
+        "a second title"
+    );
+}
+
+#[test]
+fn chromium_lays_out_every_formula() {
+    if !tool("chromium") {
+        return;
+    }
+    let html = render(&Problem::situation_a(), Format::Html, Lang::Fr);
+    let expected = html.matches("<math").count();
+    // The test's own script, added to a copy of the page, reports the boxes through the DOM.
+    let probe = "<script>const m=[...document.querySelectorAll('math')];\
+                 const z=m.filter(e=>{const r=e.getBoundingClientRect();return r.width<1||r.height<1;}).length;\
+                 document.body.setAttribute('data-math',m.length+':'+z);</script></body>";
+    let dir = tempfile::tempdir().unwrap();
+    let page = dir.path().join("page.html");
+    std::fs::write(&page, html.replace("</body>", probe)).unwrap();
+    let out = Command::new("chromium")
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--virtual-time-budget=3000",
+        ])
+        .arg(format!(
+            "--user-data-dir={}",
+            dir.path().join("profile").display()
+        ))
+        .arg("--dump-dom")
+        .arg(format!("file://{}", page.display()))
+        .output()
+        .unwrap();
+    let dom = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        dom.contains(&format!("data-math=\"{expected}:0\"")),
+        "expected {expected} laid-out formulas: {}",
+        &dom[..dom.len().min(400)]
+    );
+}
