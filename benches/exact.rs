@@ -64,6 +64,18 @@ fn nested(c: &mut Criterion) {
     group.bench_function("cos_sin_1.5deg", |b| {
         b.iter(|| Exact::cos_sin_deg(black_box(&x("1.5"))).unwrap())
     });
+    // A sequence with a shear and 22.5°: a four-level tower and 27-digit coefficients.
+    let heavy = Problem::from_toml(
+        "[object]\nshape = \"sphere\"\ntransform = [{ scale = [2, 1, 3] }, { shear = [1, 0, 0, 0.5, 0, 0] }, \
+         { rotate_x = 30 }, { rotate_y = 22.5 }, { translate = [0, 1, 0] }]\n\
+         [ray]\norigin = [5, 4, 3]\ndirection = [-1, \"-sqrt(2)/2\", \"-1/3\"]\n",
+        "heavy",
+    )
+    .unwrap();
+    group.sample_size(10);
+    group.bench_function("solve_shear_30_22.5deg", |b| {
+        b.iter(|| solve::<Exact>(black_box(&heavy)).unwrap())
+    });
     group.bench_function("cos_sin_22.5deg", |b| {
         b.iter(|| Exact::cos_sin_deg(black_box(&x("22.5"))).unwrap())
     });

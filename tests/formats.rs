@@ -296,3 +296,36 @@ fn chromium_lays_out_every_formula() {
         &dom[..dom.len().min(400)]
     );
 }
+
+#[test]
+fn unusual_problems_compile_too() {
+    if !tool("pdflatex") {
+        return;
+    }
+    let problems = [
+        // f64 fallback with its note, a plane, decimals in scientific notation.
+        "[object]\nshape = \"plane\"\nnormal = [1, 2, 3]\nrotate = [37, 0, 0]\ntranslate = [1e17, 0, 0]\n\
+         [ray]\norigin = [0.000001, 5, 2]\ndirection = [1, -2, -1]\n",
+        // A sequence with a shear, long exact forms shown as decimals.
+        "[object]\nshape = \"sphere\"\ntransform = [{ scale = [2, 1, 3] }, { shear = [1, 0, 0, 0.5, 0, 0] }, \
+         { rotate_x = 30 }, { rotate_y = 45 }, { translate = [0, 1, 0] }]\n\
+         [ray]\norigin = [5, 4, 3]\ndirection = [-1, \"-sqrt(2)/2\", \"-1/3\"]\n",
+        // A ray parallel to a plane, and a title full of specials.
+        "title = \"50% of {x} & $y$ \\\\ ~ #1\"\n[object]\nshape = \"plane\"\n[ray]\norigin = [0, 1, 0]\ndirection = [1, 0, 1]\n",
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    for (k, text) in problems.iter().enumerate() {
+        let problem = Problem::from_toml(text, "unusual").unwrap();
+        for lang in [Lang::Fr, Lang::En] {
+            let file = format!("unusual-{k}-{}.tex", lang.code());
+            std::fs::write(
+                dir.path().join(&file),
+                render(&problem, Format::Latex, lang),
+            )
+            .unwrap();
+            if let Err(e) = pdflatex(dir.path(), &file) {
+                panic!("{file} does not compile:\n{e}");
+            }
+        }
+    }
+}
