@@ -44,6 +44,29 @@ pub enum Command {
         /// Use the templates and catalogues of DIR where it has them (see `templates export`).
         #[arg(long, value_name = "DIR")]
         templates: Option<PathBuf>,
+        /// Leave the figure out (it is embedded in HTML and PDF, and written beside
+        /// Markdown and LaTeX with -o).
+        #[arg(long)]
+        no_figure: bool,
+    },
+    /// Draw the figure of a problem: world space beside object space, as a PNG.
+    Render {
+        /// The problem file (TOML); `-` reads it from standard input; none for Situation A.
+        file: Option<PathBuf>,
+        /// The PNG file to write.
+        #[arg(
+            short = 'o',
+            long = "output",
+            value_name = "FILE",
+            default_value = "figure.png"
+        )]
+        output: PathBuf,
+        /// The size of the whole figure, two panels side by side.
+        #[arg(long, default_value = "960x360", value_parser = parse_size)]
+        size: (u32, u32),
+        /// Language of the panel labels (default: the file's `lang`, else French).
+        #[arg(long, value_enum)]
+        lang: Option<LangArg>,
     },
     /// Work with the document templates.
     Templates {
@@ -98,4 +121,23 @@ pub enum Precision {
     Exact,
     /// IEEE double precision.
     F64,
+}
+
+/// `WxH`, each from 32 to 8192 pixels.
+fn parse_size(text: &str) -> Result<(u32, u32), String> {
+    let (w, h) = text
+        .split_once(['x', 'X'])
+        .ok_or("expected WIDTHxHEIGHT, such as 960x360")?;
+    let parse = |s: &str| -> Result<u32, String> {
+        let v: u32 = s
+            .trim()
+            .parse()
+            .map_err(|_| format!("\"{s}\" is not a whole number of pixels"))?;
+        if (32..=8192).contains(&v) {
+            Ok(v)
+        } else {
+            Err(format!("{v} pixels is outside 32..8192"))
+        }
+    };
+    Ok((parse(w)?, parse(h)?))
 }

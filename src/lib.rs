@@ -28,6 +28,7 @@
 pub mod cli;
 pub mod escape;
 pub mod exact;
+pub mod figure;
 pub mod html;
 pub mod linalg;
 pub mod problem;

@@ -99,6 +99,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             digits,
             max_exact,
             templates,
+            no_figure,
         } => {
             let (problem, stem, shown) = load(file.as_deref())?;
             let format = match format {
@@ -126,7 +127,18 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 ..Options::new(format)
             };
             let name = format!("{stem}.{}", format.extension());
-            match (report::render(&problem, &options)?, output) {
+            let options = Options {
+                figure: !no_figure,
+                figure_file: output.is_some().then(|| format!("{stem}.png")),
+                ..options
+            };
+            let rendered = report::render(&problem, &options)?;
+            if let Some(dir) = &output {
+                for (file, bytes) in &rendered.files {
+                    write_output(dir, file, bytes)?;
+                }
+            }
+            match (rendered.document, output) {
                 (Document::Text(text), Some(dir)) => write_output(&dir, &name, text.as_bytes()),
                 (Document::Text(text), None) => {
                     print!("{text}");
@@ -139,6 +151,33 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     Ok(())
                 }
             }
+        }
+        Command::Render {
+            file,
+            output,
+            size,
+            lang,
+        } => {
+            let (problem, _, shown) = load(file.as_deref())?;
+            let lang = lang.map(|l| match l {
+                cli::LangArg::Fr => Lang::Fr,
+                cli::LangArg::En => Lang::En,
+            });
+            let options = Options {
+                lang,
+                file: shown,
+                figure_size: size,
+                ..Options::new(report::Format::Json)
+            };
+            let png = report::figure_png(&problem, &options)?;
+            let dir = output
+                .parent()
+                .filter(|p| !p.as_os_str().is_empty())
+                .unwrap_or(Path::new("."));
+            let name = output
+                .file_name()
+                .map_or("figure.png".into(), |n| n.to_string_lossy().into_owned());
+            write_output(dir, &name, &png)
         }
         Command::Templates {
             action: TemplatesAction::Export { dir },

@@ -18,7 +18,7 @@ use crate::exact::Exact;
 use crate::problem::{Lang, Problem, ProblemError};
 use crate::scalar::Scalar;
 use crate::solve::{Solution, SolveError, solve};
-use crate::view::{DisplayPolicy, DocumentView, SolutionJson};
+use crate::view::{DisplayPolicy, DocumentView, FigureView, SolutionJson};
 
 /// The arithmetic a solution is computed in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -69,6 +69,12 @@ pub struct Options {
     pub fragment: bool,
     /// A folder whose templates and catalogues replace the built-in ones.
     pub templates: Option<PathBuf>,
+    /// Draw the figure: embedded in HTML and PDF, and in Markdown and LaTeX when
+    /// `figure_file` names the file written beside the document.
+    pub figure: bool,
+    pub figure_file: Option<String>,
+    /// The figure's size in pixels, both panels.
+    pub figure_size: (u32, u32),
 }
 
 impl Options {
@@ -83,6 +89,9 @@ impl Options {
             max_exact_len: 48,
             fragment: false,
             templates: None,
+            figure: true,
+            figure_file: None,
+            figure_size: (960, 360),
         }
     }
 }
@@ -116,6 +125,13 @@ impl From<ProblemError> for ReportError {
 pub enum Document {
     Text(String),
     Binary(Vec<u8>),
+}
+
+/// A document and the files it refers to, to be written beside it.
+pub struct Rendered {
+    pub document: Document,
+    /// (file name, bytes): the figure, when the document links to it.
+    pub files: Vec<(String, Vec<u8>)>,
 }
 
 /// The built-in templates: (name, file in a templates folder, text).
@@ -287,8 +303,8 @@ fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> ReportErr
     .into()
 }
 
-/// The document for `problem`.
-pub fn render(problem: &Problem, options: &Options) -> Result<Document, ReportError> {
+/// The document for `problem`, with the files it refers to.
+pub fn render(problem: &Problem, options: &Options) -> Result<Rendered, ReportError> {
     let (precision, note) = choose(problem, options)?;
     match precision {
         Precision::F64 => {
@@ -302,9 +318,34 @@ pub fn render(problem: &Problem, options: &Options) -> Result<Document, ReportEr
     }
 }
 
+/// The panel labels in the document's language.
+fn figure_labels(t: &BTreeMap<String, String>) -> [String; 2] {
+    ["world_space", "object_space"].map(|k| t.get(k).cloned().unwrap_or_default())
+}
+
+fn draw_figure<S: Scalar>(
+    problem: &Problem,
+    solution: &Solution<S>,
+    t: &BTreeMap<String, String>,
+    size: (u32, u32),
+) -> Vec<u8> {
+    let labels = figure_labels(t);
+    let scene = crate::figure::Scene::from_solution(problem, solution);
+    crate::figure::render(&scene, size.0, size.1, [&labels[0], &labels[1]]).png()
+}
+
+/// The figure of `problem` as a PNG, labelled in the options' language.
+pub fn figure_png(problem: &Problem, options: &Options) -> Result<Vec<u8>, ReportError> {
+    let lang = options.lang.or(problem.lang).unwrap_or_default();
+    let t = strings(lang, options.templates.as_deref())?;
+    // The figure is drawn in f32 whatever the document's precision; f64 solves it.
+    let s = solve::<f64>(problem).map_err(|e| solve_error(problem, options, e))?;
+    Ok(draw_figure(problem, &s, &t, options.figure_size))
+}
+
 /// The document as text; an error for PDF.
 pub fn render_text(problem: &Problem, options: &Options) -> Result<String, ReportError> {
-    match render(problem, options)? {
+    match render(problem, options)?.document {
         Document::Text(t) => Ok(t),
         Document::Binary(_) => Err(ReportError::Internal("a PDF is not text".into())),
     }
@@ -315,11 +356,17 @@ fn document<S: Scalar>(
     solution: &Solution<S>,
     options: &Options,
     note: Option<String>,
-) -> Result<Document, ReportError> {
+) -> Result<Rendered, ReportError> {
+    let text = |document| {
+        Ok(Rendered {
+            document,
+            files: Vec::new(),
+        })
+    };
     if options.format == Format::Json {
         return serde_json::to_string_pretty(&SolutionJson::of(solution))
-            .map(|s| Document::Text(s + "\n"))
-            .map_err(|e| ReportError::Internal(e.to_string()));
+            .map_err(|e| ReportError::Internal(e.to_string()))
+            .and_then(|s| text(Document::Text(s + "\n")));
     }
     let lang = options.lang.or(problem.lang).unwrap_or_default();
     let mut policy = DisplayPolicy::for_lang(lang);
@@ -329,7 +376,7 @@ fn document<S: Scalar>(
     let templates = templates(dir)?;
     let t = strings(lang, dir)?;
     let latex = matches!(options.format, Format::Latex | Format::Pdf);
-    let view = if latex {
+    let mut view = if latex {
         DocumentView::of(
             problem,
             solution,
@@ -348,19 +395,58 @@ fn document<S: Scalar>(
             &escape::MARKDOWN,
         )
     };
+    // The figure: a file beside Markdown and LaTeX, inside HTML and PDF.
+    let mut files = Vec::new();
+    if options.figure {
+        let name = match options.format {
+            Format::Html => None,
+            Format::Pdf => Some(PDF_FIGURE.to_owned()),
+            _ => options.figure_file.clone(),
+        };
+        if options.format == Format::Html || name.is_some() {
+            let png = draw_figure(problem, solution, &t, options.figure_size);
+            view.figure = Some(match name {
+                Some(file) => {
+                    files.push((file.clone(), png));
+                    FigureView {
+                        file,
+                        data_uri: None,
+                    }
+                }
+                None => {
+                    use base64::Engine as _;
+                    let uri = format!(
+                        "data:image/png;base64,{}",
+                        base64::engine::general_purpose::STANDARD.encode(&png)
+                    );
+                    FigureView {
+                        file: uri.clone(),
+                        data_uri: Some(uri),
+                    }
+                }
+            });
+        }
+    }
     let context = Context {
         view: &view,
         t,
         fragment: options.fragment && options.format == Format::Latex,
     };
     match options.format {
-        Format::Markdown => templates
-            .render("solution.md", &context)
-            .map(Document::Text),
+        Format::Markdown => templates.render("solution.md", &context).map(|d| Rendered {
+            document: Document::Text(d),
+            files,
+        }),
         Format::Latex => templates
             .render("solution.tex", &context)
-            .map(Document::Text),
-        Format::Pdf => pdf(&templates.render("solution.tex", &context)?).map(Document::Binary),
+            .map(|d| Rendered {
+                document: Document::Text(d),
+                files,
+            }),
+        Format::Pdf => {
+            let tex = templates.render("solution.tex", &context)?;
+            pdf(&tex, &files).and_then(|bytes| text(Document::Binary(bytes)))
+        }
         Format::Html => {
             let markdown = templates.render("solution.md", &context)?;
             let page = Page {
@@ -368,11 +454,16 @@ fn document<S: Scalar>(
                 title: escape::html_text(&page_title(problem, &context.t)),
                 body: crate::html::from_markdown(&markdown),
             };
-            templates.render("page.html", &page).map(Document::Text)
+            templates
+                .render("page.html", &page)
+                .and_then(|d| text(Document::Text(d)))
         }
         Format::Json => unreachable!("handled above"),
     }
 }
+
+/// The figure's name next to the LaTeX file that pdflatex compiles.
+const PDF_FIGURE: &str = "figure.png";
 
 fn page_title(problem: &Problem, t: &BTreeMap<String, String>) -> String {
     let heading = t.get("correction").cloned().unwrap_or_default();
@@ -393,11 +484,15 @@ struct Page {
     body: String,
 }
 
-/// Runs pdflatex on the LaTeX document in a fresh folder, shell escape off.
-fn pdf(tex: &str) -> Result<Vec<u8>, ReportError> {
+/// Runs pdflatex on the LaTeX document (and the files it includes) in a fresh folder,
+/// shell escape off.
+fn pdf(tex: &str, files: &[(String, Vec<u8>)]) -> Result<Vec<u8>, ReportError> {
     let dir = std::env::temp_dir().join(format!("raysteps-{}-{}", std::process::id(), unique()));
-    std::fs::create_dir_all(&dir)
-        .map_err(|e| ReportError::Internal(format!("{}: {e}", dir.display())))?;
+    let io = |e: std::io::Error| ReportError::Internal(format!("{}: {e}", dir.display()));
+    std::fs::create_dir_all(&dir).map_err(io)?;
+    for (name, bytes) in files {
+        std::fs::write(dir.join(name), bytes).map_err(io)?;
+    }
     let result = run_pdflatex(&dir, tex);
     let _ = std::fs::remove_dir_all(&dir);
     result

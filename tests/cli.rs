@@ -105,11 +105,35 @@ fn output_folder_receives_the_named_file() {
     assert!(o.status.success(), "{}", stderr(&o));
     let written = std::fs::read_to_string(out.join("sphere.md")).unwrap();
     assert!(written.contains("## (a)"));
-    let leftovers: Vec<_> = std::fs::read_dir(&out)
+    let mut files: Vec<String> = std::fs::read_dir(&out)
         .unwrap()
-        .map(|e| e.unwrap().file_name())
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
-    assert_eq!(leftovers.len(), 1, "{leftovers:?}");
+    files.sort();
+    assert_eq!(
+        files,
+        ["sphere.md", "sphere.png"],
+        "the document, its figure, and no temporary file"
+    );
+    assert!(written.contains("![") && written.contains("](sphere.png)"));
+    let bare = dir.path().join("bare");
+    let o = raysteps(
+        &[
+            "solve",
+            &fixture("sphere.toml"),
+            "--no-figure",
+            "-o",
+            bare.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert!(o.status.success());
+    assert!(!bare.join("sphere.png").exists());
+    assert!(
+        !std::fs::read_to_string(bare.join("sphere.md"))
+            .unwrap()
+            .contains("](")
+    );
 }
 
 #[test]

@@ -235,10 +235,10 @@ fn html_is_well_formed_with_mathml_for_every_formula() {
 fn hostile_text_is_shown_literally_in_html_and_markdown() {
     let html = render(&hostile(), Format::Html, Lang::En);
     assert_well_formed(&html);
-    assert!(
-        !html.contains("<script") && !html.contains("<img"),
-        "markup got through"
-    );
+    assert!(!html.contains("<script"), "markup got through");
+    // The only image is the figure, embedded.
+    assert_eq!(html.matches("<img").count(), html.matches("<img src=\"data:image/png;base64,").count());
+    assert_eq!(html.matches("<img").count(), 1);
     assert!(!html.contains("href=\"javascript"));
     assert!(html.contains("&lt;script&gt;alert("));
     assert!(html.contains("&lt;img src=x onerror=alert(1)&gt;"));

@@ -1,0 +1,26 @@
+//! The figure: the default two-panel Situation A picture (960×360, 2×2 samples per pixel,
+//! one thread), and the PNG encoding on its own.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use raysteps::figure::{self, Scene};
+use raysteps::problem::Problem;
+use raysteps::solve::solve;
+
+fn figure(c: &mut Criterion) {
+    let problem = Problem::situation_a();
+    let scene = Scene::from_solution(&problem, &solve::<f64>(&problem).unwrap());
+    let labels = ["Espace monde", "Espace objet"];
+    let mut group = c.benchmark_group("figure");
+    group.sample_size(20);
+    group.bench_function("render_960x360", |b| {
+        b.iter(|| figure::render(black_box(&scene), 960, 360, labels))
+    });
+    let rendered = figure::render(&scene, 960, 360, labels);
+    group.bench_function("png_960x360", |b| b.iter(|| black_box(&rendered).png()));
+    group.finish();
+}
+
+criterion_group!(benches, figure);
+criterion_main!(benches);

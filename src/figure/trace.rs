@@ -1,0 +1,167 @@
+//! Tracing one panel: the object (the unit sphere or a plane patch, moved by its matrix),
+//! a ground plane with a grid and the object's shadow, lit by one directional light.
+//!
+//! The object is intersected the way the course teaches: each camera ray is carried into
+//! object space by M(world→object), intersected with the unit shape there (t is the same
+//! in both spaces), and the normal is carried back by the inverse transpose.
+
+use glam::{Mat4, Vec3, Vec3A};
+
+use super::Rgb;
+
+/// The unit geometry of object space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Geometry {
+    Sphere,
+    /// A square patch of the plane through `center` with unit normal `normal`; half side
+    /// `half` along the tangents `u` and `v` (object space).
+    PlanePatch {
+        center: Vec3,
+        normal: Vec3,
+        u: Vec3,
+        v: Vec3,
+        half: f32,
+    },
+}
+
+/// What a panel traces.
+#[derive(Clone, Copy, Debug)]
+pub struct TracedScene {
+    pub geometry: Geometry,
+    pub world_to_object: Mat4,
+    /// (M(world→object))ᵀ, which carries normals to world space.
+    pub normal_to_world: Mat4,
+    pub ground_y: f32,
+    pub grid_step: f32,
+    /// Unit vector toward the light.
+    pub light: Vec3,
+    /// A world-space sphere (centre, radius²) around the object, when it is bounded: rays
+    /// that miss it skip the object test.
+    pub bound: Option<(Vec3, f32)>,
+}
+
+pub const BACKGROUND: Rgb = [0.97, 0.975, 0.98];
+pub const OBJECT: Rgb = [0.25, 0.48, 0.85];
+const GROUND: Rgb = [0.88, 0.87, 0.84];
+const GRID: Rgb = [0.74, 0.73, 0.70];
+const AMBIENT: f32 = 0.28;
+
+impl TracedScene {
+    /// Whether the ray (unit direction) can meet the object at t > 0.
+    fn may_hit(&self, origin: Vec3, direction: Vec3) -> bool {
+        self.bound.is_none_or(|(center, r2)| {
+            let oc = center - origin;
+            let along = oc.dot(direction);
+            let miss2 = oc.length_squared() - along * along;
+            miss2 <= r2 && (along > 0.0 || oc.length_squared() <= r2)
+        })
+    }
+
+    /// The nearest intersection of the ray with the object: t and the world normal.
+    pub fn hit_object(&self, origin: Vec3, direction: Vec3) -> Option<(f32, Vec3)> {
+        if !self.may_hit(origin, direction) {
+            return None;
+        }
+        self.hit_object_from(
+            Vec3A::from(self.world_to_object.transform_point3(origin)),
+            direction,
+        )
+    }
+
+    /// The same, with the ray's origin already in object space (the camera's eye, carried
+    /// once per panel rather than once per ray).
+    pub fn hit_object_from(&self, o: Vec3A, direction: Vec3) -> Option<(f32, Vec3)> {
+        let d = Vec3A::from(self.world_to_object.transform_vector3(direction));
+        let (t, normal_object) = match self.geometry {
+            Geometry::Sphere => {
+                let a = d.dot(d);
+                let b = 2.0 * o.dot(d);
+                let c = o.dot(o) - 1.0;
+                let disc = b * b - 4.0 * a * c;
+                if disc < 0.0 {
+                    return None;
+                }
+                let root = disc.sqrt();
+                let near = (-b - root) / (2.0 * a);
+                let t = if near > 1e-4 {
+                    near
+                } else {
+                    (-b + root) / (2.0 * a)
+                };
+                if t <= 1e-4 {
+                    return None;
+                }
+                (t, Vec3::from(o + d * t))
+            }
+            Geometry::PlanePatch {
+                center,
+                normal,
+                u,
+                v,
+                half,
+            } => {
+                let denom = Vec3A::from(normal).dot(d);
+                if denom.abs() < 1e-9 {
+                    return None;
+                }
+                let t = Vec3A::from(normal).dot(Vec3A::from(center) - o) / denom;
+                let p = Vec3::from(o + d * t) - center;
+                if t <= 1e-4 || p.dot(u).abs() > half || p.dot(v).abs() > half {
+                    return None;
+                }
+                (t, normal)
+            }
+        };
+        Some((
+            t,
+            self.normal_to_world
+                .transform_vector3(normal_object)
+                .normalize(),
+        ))
+    }
+
+    /// The colour seen along one camera ray from `origin` (`origin_object` in object space).
+    pub fn shade(&self, origin: Vec3, origin_object: Vec3A, direction: Vec3) -> Rgb {
+        let object = if self.may_hit(origin, direction) {
+            self.hit_object_from(origin_object, direction)
+        } else {
+            None
+        };
+        let ground_t = if direction.y < -1e-6 {
+            (self.ground_y - origin.y) / direction.y
+        } else {
+            f32::INFINITY
+        };
+        match object {
+            Some((t, mut normal)) if t < ground_t => {
+                if normal.dot(direction) > 0.0 {
+                    // The back of a plane patch is lit like its front.
+                    normal = -normal;
+                }
+                let diffuse = normal.dot(self.light).max(0.0);
+                let k = AMBIENT + (1.0 - AMBIENT) * diffuse;
+                OBJECT.map(|c| c * k)
+            }
+            _ if ground_t.is_finite() && ground_t > 0.0 => {
+                let p = origin + direction * ground_t;
+                let on_grid = |x: f32| {
+                    let q = x / self.grid_step;
+                    let f = q - q.floor();
+                    f.min(1.0 - f) < 0.02
+                };
+                let base = if on_grid(p.x) || on_grid(p.z) {
+                    GRID
+                } else {
+                    GROUND
+                };
+                let lift = p + Vec3::Y * 1e-3;
+                let shadowed = self.hit_object(lift, self.light).is_some();
+                let k = if shadowed { 0.62 } else { 1.0 };
+                // Fade the ground into the background far away.
+                let fade = (-(ground_t / (self.grid_step * 30.0))).exp();
+                std::array::from_fn(|i| base[i] * k * fade + BACKGROUND[i] * (1.0 - fade))
+            }
+            _ => BACKGROUND,
+        }
+    }
+}

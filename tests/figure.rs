@@ -1,0 +1,226 @@
+//! The figure's pixels against geometry computed here, independently of the renderer:
+//! points are projected with glam's own `look_at_rh` and `perspective_rh` from the camera
+//! each panel reports, the ellipsoid is tested as a quadric in f64 built from the slides'
+//! matrices, and the Situation A points are the values worked by hand in situation_a.rs.
+
+use glam::camera::rh;
+use glam::{DMat4, DVec3, Vec2, Vec3};
+use raysteps::figure::{self, BACKGROUND, Camera, Figure, HIT, Scene};
+use raysteps::problem::{EXAMPLES, Problem};
+use raysteps::solve::solve;
+
+const W: u32 = 960;
+const H: u32 = 360;
+
+fn figure_of(problem: &Problem) -> Figure {
+    let s = solve::<f64>(problem).unwrap();
+    figure::render(
+        &Scene::from_solution(problem, &s),
+        W,
+        H,
+        ["World space", "Object space"],
+    )
+}
+
+/// The pixel where a point appears, by glam's view and projection matrices.
+fn project(camera: &Camera, x0: u32, p: Vec3) -> Vec2 {
+    let view = rh::view::look_at_mat4(camera.eye, camera.eye + camera.forward, camera.up);
+    let fov = 2.0 * camera.tan_half_fov.atan();
+    let aspect = camera.width as f32 / camera.height as f32;
+    let ndc = rh::proj::opengl::perspective(fov, aspect, 0.01, 1000.0)
+        .project_point3(view.transform_point3(p));
+    Vec2::new(
+        (ndc.x + 1.0) * 0.5 * camera.width as f32 + x0 as f32,
+        (1.0 - ndc.y) * 0.5 * camera.height as f32,
+    )
+}
+
+fn pixel(f: &Figure, at: Vec2) -> [u8; 3] {
+    f.pixel(at.x as u32, at.y as u32)
+}
+
+fn to_u8(c: [f32; 3]) -> [u8; 3] {
+    c.map(|v| (v * 255.0 + 0.5) as u8)
+}
+
+fn is_ray(c: [u8; 3]) -> bool {
+    c[0] > 150 && c[1] < 90 && c[2] < 90
+}
+
+fn is_object(c: [u8; 3]) -> bool {
+    u16::from(c[2]) > u16::from(c[0]) + 40 && c[2] >= c[1]
+}
+
+/// Situation A's M(object→world) = Tr(−3, 1, 0)·Rz(45°)·Sc(3, 2, 1), in f64 with glam.
+fn situation_a_matrix() -> DMat4 {
+    DMat4::from_translation(DVec3::new(-3.0, 1.0, 0.0))
+        * DMat4::from_rotation_z(45f64.to_radians())
+        * DMat4::from_scale(DVec3::new(3.0, 2.0, 1.0))
+}
+
+/// Whether a camera ray through a pixel meets the ellipsoid M·(unit sphere).
+fn sees_ellipsoid(camera: &Camera, x0: u32, at: Vec2, m: DMat4) -> bool {
+    let (x, y) = (at.x as f64 - x0 as f64, at.y as f64);
+    let aspect = camera.width as f64 / camera.height as f64;
+    let t = camera.tan_half_fov as f64;
+    let sx = (2.0 * x / camera.width as f64 - 1.0) * t * aspect;
+    let sy = (1.0 - 2.0 * y / camera.height as f64) * t;
+    let d = camera.forward.as_dvec3() + camera.right.as_dvec3() * sx + camera.up.as_dvec3() * sy;
+    let inv = m.inverse();
+    let (o, d) = (
+        inv.transform_point3(camera.eye.as_dvec3()),
+        inv.transform_vector3(d),
+    );
+    let (a, b, c) = (d.dot(d), 2.0 * o.dot(d), o.dot(o) - 1.0);
+    b * b - 4.0 * a * c >= 0.0 && (-b + (b * b - 4.0 * a * c).sqrt()) > 0.0
+}
+
+#[test]
+fn the_first_hit_carries_the_hit_marker_in_both_panels() {
+    let f = figure_of(&Problem::situation_a());
+    let r10 = 10f32.sqrt();
+    // World: (3, 4, 0) + (3 − 2√10/5)(−2, −1, 0). Object: (2√5/5, −√5/5, 0).
+    let world_hit = Vec3::new(-3.0 + 4.0 * r10 / 5.0, 1.0 + 2.0 * r10 / 5.0, 0.0);
+    let r5 = 5f32.sqrt();
+    let object_hit = Vec3::new(2.0 * r5 / 5.0, -r5 / 5.0, 0.0);
+    for (panel, hit) in f.panels.iter().zip([world_hit, object_hit]) {
+        let at = project(&panel.camera, panel.x, hit);
+        assert_eq!(pixel(&f, at), to_u8(HIT), "at {at}");
+    }
+}
+
+#[test]
+fn the_ellipsoid_fills_its_silhouette_and_nothing_else() {
+    let f = figure_of(&Problem::situation_a());
+    let m = situation_a_matrix();
+    let panel = &f.panels[0];
+    // Inside: halfway up the ellipsoid's own y axis, away from the ray through its centre.
+    let inside = m.transform_point3(DVec3::new(0.2, 0.55, 0.0)).as_vec3();
+    let at = project(&panel.camera, panel.x, inside);
+    assert!(sees_ellipsoid(&panel.camera, panel.x, at, m));
+    assert!(is_object(pixel(&f, at)), "{:?} at {at}", pixel(&f, at));
+    // Outside: every pixel of a grid over the world panel whose camera ray misses the
+    // ellipsoid, away from the drawn ray and the label, shows the scene's background
+    // (sky or ground), never the object.
+    let ray_a = project(&panel.camera, panel.x, Vec3::new(3.0, 4.0, 0.0));
+    let ray_b = project(
+        &panel.camera,
+        panel.x,
+        Vec3::new(3.0, 4.0, 0.0) + Vec3::new(-2.0, -1.0, 0.0) * 5.1,
+    );
+    let mut checked = 0;
+    for gy in (40..H).step_by(7) {
+        for gx in (5..W / 2 - 5).step_by(11) {
+            let at = Vec2::new(gx as f32 + 0.5, gy as f32 + 0.5);
+            let far_from_ray = distance_to_segment(at, ray_a, ray_b) > 20.0;
+            if far_from_ray && !sees_ellipsoid(&panel.camera, panel.x, at, m) {
+                assert!(!is_object(pixel(&f, at)), "{:?} at {at}", pixel(&f, at));
+                checked += 1;
+            }
+        }
+    }
+    // Far away the ground fades into the background colour itself.
+    let top = pixel(&f, Vec2::new(W as f32 / 2.0 - 3.0, 2.0));
+    let bg = to_u8(BACKGROUND);
+    assert!(
+        (0..3).all(|i| top[i].abs_diff(bg[i]) <= 3),
+        "{top:?} vs {bg:?}"
+    );
+    assert!(checked > 50, "only {checked} background pixels checked");
+}
+
+fn distance_to_segment(p: Vec2, a: Vec2, b: Vec2) -> f32 {
+    let ab = b - a;
+    let t = ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
+    p.distance(a + ab * t)
+}
+
+/// Every ray-coloured pixel of a panel lies on the projected segment (within the line's
+/// half width and the arrow head's), and the segment's pixels away from the marks are
+/// ray-coloured.
+fn check_ray(f: &Figure, panel: usize, origin: Vec3, direction: Vec3, end: f32, samples: &[f32]) {
+    let p = &f.panels[panel];
+    let a = project(&p.camera, p.x, origin);
+    let b = project(&p.camera, p.x, origin + direction * end);
+    let mut red = 0;
+    for y in 0..H {
+        for x in p.x..p.x + p.camera.width {
+            if is_ray(f.pixel(x, y)) {
+                let at = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+                let allowed = if at.distance(b) < 14.0 { 9.0 } else { 3.0 };
+                assert!(
+                    distance_to_segment(at, a, b) <= allowed,
+                    "panel {panel}: a ray pixel at {at}, off the line"
+                );
+                red += 1;
+            }
+        }
+    }
+    // At least the visible third of the segment (inside the object it is drawn faint).
+    assert!(
+        red as f32 > a.distance(b) / 3.0,
+        "panel {panel}: only {red} ray pixels"
+    );
+    for t in samples {
+        let at = project(&p.camera, p.x, origin + direction * *t);
+        assert!(
+            is_ray(pixel(f, at)),
+            "panel {panel}, t = {t}: {:?} at {at}",
+            pixel(f, at)
+        );
+    }
+}
+
+#[test]
+fn the_ray_lies_on_its_projected_line() {
+    let problem = Problem::situation_a();
+    let f = figure_of(&problem);
+    let end = Scene::from_solution(&problem, &solve::<f64>(&problem).unwrap()).ray_end();
+    // Outside the ellipsoid: before t₁ ≈ 1.735 and after t₂ ≈ 4.265, away from the marks.
+    check_ray(
+        &f,
+        0,
+        Vec3::new(3.0, 4.0, 0.0),
+        Vec3::new(-2.0, -1.0, 0.0),
+        end,
+        &[0.45, 0.8, 1.1, 4.6],
+    );
+    // In object space, the same t on the transformed ray (3√2/2, −3√2/4) + t(−√2/2, √2/4).
+    let s = std::f32::consts::SQRT_2;
+    check_ray(
+        &f,
+        1,
+        Vec3::new(1.5 * s, -0.75 * s, 0.0),
+        Vec3::new(-0.5 * s, 0.25 * s, 0.0),
+        end,
+        &[0.3, 4.6],
+    );
+}
+
+#[test]
+fn a_miss_still_draws_the_ray() {
+    let text = EXAMPLES.iter().find(|(n, _)| *n == "miss").unwrap().1;
+    let problem = Problem::from_toml(text, "miss").unwrap();
+    let f = figure_of(&problem);
+    // From (3, 4, 0) along (−1, 1, 0), as far as the drawn segment goes.
+    let end = Scene::from_solution(&problem, &solve::<f64>(&problem).unwrap()).ray_end();
+    for k in 1..4 {
+        let t = end * k as f32 / 5.0;
+        let at = project(
+            &f.panels[0].camera,
+            f.panels[0].x,
+            Vec3::new(3.0 - t, 4.0 + t, 0.0),
+        );
+        assert!(is_ray(pixel(&f, at)), "t = {t}: {:?}", pixel(&f, at));
+    }
+}
+
+#[test]
+fn the_same_problem_gives_the_same_bytes() {
+    let a = figure_of(&Problem::situation_a()).png();
+    let b = figure_of(&Problem::situation_a()).png();
+    assert_eq!(a, b);
+    let decoder = png::Decoder::new(std::io::Cursor::new(a));
+    let reader = decoder.read_info().unwrap();
+    assert_eq!((reader.info().width, reader.info().height), (W, H));
+}
