@@ -30,6 +30,7 @@ pub mod escape;
 pub mod exact;
 pub mod figure;
 pub mod html;
+pub mod interval;
 pub mod linalg;
 pub mod problem;
 pub mod report;

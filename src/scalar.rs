@@ -29,6 +29,9 @@ pub trait Scalar:
     /// The mode's name in output: `exact`, `f64`, `f32`.
     const NAME: &'static str;
 
+    /// Whether arithmetic is exact (then the textbook formulas are already exact).
+    const EXACT: bool = false;
+
     /// An exact input in this mode (rounded once for the floats).
     fn from_exact(x: &Exact) -> Self;
 
@@ -60,10 +63,18 @@ pub trait Scalar:
     fn as_exact(&self) -> Option<&Exact> {
         None
     }
+
+    /// ⌊log₂|x|⌋ for a float (0 for zero), so that scaling by 2^-e brings x near 1;
+    /// 0 for `Exact`, which needs no scaling.
+    fn exponent2(&self) -> i32;
+
+    /// x·2^e, exact in every mode (away from a float's overflow and underflow).
+    fn mul_pow2(&self, e: i32) -> Self;
 }
 
 impl Scalar for Exact {
     const NAME: &'static str = "exact";
+    const EXACT: bool = true;
 
     fn from_exact(x: &Exact) -> Exact {
         x.clone()
@@ -95,6 +106,15 @@ impl Scalar for Exact {
 
     fn as_exact(&self) -> Option<&Exact> {
         Some(self)
+    }
+
+    fn exponent2(&self) -> i32 {
+        0
+    }
+
+    fn mul_pow2(&self, e: i32) -> Exact {
+        let two = Exact::from(2);
+        self * &two.pow(e).expect("2 is not zero")
     }
 }
 
@@ -161,6 +181,25 @@ macro_rules! float_scalar {
 
             fn to_f64(&self) -> f64 {
                 f64::from(*self)
+            }
+
+            fn exponent2(&self) -> i32 {
+                if *self == 0.0 || !self.is_finite() {
+                    0
+                } else {
+                    self.abs().log2().floor() as i32
+                }
+            }
+
+            fn mul_pow2(&self, e: i32) -> $t {
+                // In steps that cannot overflow the factor itself.
+                let (mut x, mut e) = (*self, e);
+                while e != 0 {
+                    let step = e.clamp(-100, 100);
+                    x *= (2.0 as $t).powi(step);
+                    e -= step;
+                }
+                x
             }
         }
     };

@@ -20,6 +20,32 @@ use crate::scalar::Scalar;
 use crate::shape::{Plane, PlaneIntersection, Quadratic, Sphere};
 use crate::transform::{self, Elementary, MatrixPair};
 
+/// Which formulas the solver uses: the textbook ones (the slides'; exact in exact
+/// arithmetic) or the numerically stable ones (the default for floats). See `shape::sphere`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Formulas {
+    Textbook,
+    Stable,
+}
+
+impl Formulas {
+    /// The default of a mode: textbook for exact, stable for floats.
+    pub fn default_for<S: Scalar>() -> Formulas {
+        if S::EXACT {
+            Formulas::Textbook
+        } else {
+            Formulas::Stable
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Formulas::Textbook => "textbook",
+            Formulas::Stable => "stable",
+        }
+    }
+}
+
 /// Why a problem has no solution in a mode.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SolveError {
@@ -125,6 +151,7 @@ pub struct Solution<S> {
     pub hits: Vec<Hit<S>>,
     /// The index in `hits` of the smallest t > 0.
     pub first_hit: Option<usize>,
+    pub formulas: Formulas,
 }
 
 fn vec3<S: Scalar>(v: &[Exact; 3]) -> Vec3<S> {
@@ -137,6 +164,14 @@ fn vec3<S: Scalar>(v: &[Exact; 3]) -> Vec3<S> {
 
 /// Solves the problem in the precision `S`.
 pub fn solve<S: Scalar>(problem: &Problem) -> Result<Solution<S>, SolveError> {
+    solve_with(problem, Formulas::default_for::<S>())
+}
+
+/// Solves the problem in the precision `S` with the given formulas.
+pub fn solve_with<S: Scalar>(
+    problem: &Problem,
+    formulas: Formulas,
+) -> Result<Solution<S>, SolveError> {
     // (a) The matrices.
     let mut steps = Vec::with_capacity(problem.transform.len());
     for step in &problem.transform {
@@ -165,7 +200,7 @@ pub fn solve<S: Scalar>(problem: &Problem) -> Result<Solution<S>, SolveError> {
     // Step 2: the intersection in object space.
     let (intersection, ts, plane_normal) = match &problem.shape {
         Shape::Sphere => {
-            let q = Sphere.intersect(&ray_object.origin, &ray_object.direction)?;
+            let q = Sphere.intersect(&ray_object.origin, &ray_object.direction, formulas)?;
             let ts = q.roots.clone();
             (Intersection::Sphere(q), ts, None)
         }
@@ -187,17 +222,30 @@ pub fn solve<S: Scalar>(problem: &Problem) -> Result<Solution<S>, SolveError> {
     };
 
     // Step 3 and (c), for each hit.
+    let stable_points = match &intersection {
+        Intersection::Sphere(q) => q.stable_points.clone(),
+        Intersection::Plane(_) => None,
+    };
     let mut hits = Vec::with_capacity(ts.len());
-    for t in ts {
-        let point_object = ray_object.origin.add(&ray_object.direction.scale(&t));
+    for (k, t) in ts.into_iter().enumerate() {
+        let point_object = match &stable_points {
+            Some(points) => points[k].clone(),
+            None => ray_object.origin.add(&ray_object.direction.scale(&t)),
+        };
         let normal_object = match &plane_normal {
             Some(n) => n.clone(),
-            None => Sphere.normal_at(&point_object),
+            None => Sphere.normal_at(&point_object, formulas)?,
         };
         let normal_world_raw = transform::normal_to_world(&world_to_object, &normal_object);
+        let point_world_from_object = object_to_world.transform_point(&point_object);
         hits.push(Hit {
-            point_world: ray_origin.add(&ray_direction.scale(&t)),
-            point_world_from_object: object_to_world.transform_point(&point_object),
+            // The stable formulas take the world point from the object point, never from a
+            // far origin plus a long t·v.
+            point_world: match formulas {
+                Formulas::Textbook => ray_origin.add(&ray_direction.scale(&t)),
+                Formulas::Stable => point_world_from_object.clone(),
+            },
+            point_world_from_object,
             normal_world: normal_world_raw.normalized()?,
             normal_slides: object_to_world
                 .transform_vector(&normal_object)
@@ -223,5 +271,6 @@ pub fn solve<S: Scalar>(problem: &Problem) -> Result<Solution<S>, SolveError> {
         intersection,
         hits,
         first_hit,
+        formulas,
     })
 }

@@ -237,7 +237,10 @@ fn hostile_text_is_shown_literally_in_html_and_markdown() {
     assert_well_formed(&html);
     assert!(!html.contains("<script"), "markup got through");
     // The only image is the figure, embedded.
-    assert_eq!(html.matches("<img").count(), html.matches("<img src=\"data:image/png;base64,").count());
+    assert_eq!(
+        html.matches("<img").count(),
+        html.matches("<img src=\"data:image/png;base64,").count()
+    );
     assert_eq!(html.matches("<img").count(), 1);
     assert!(!html.contains("href=\"javascript"));
     assert!(html.contains("&lt;script&gt;alert("));

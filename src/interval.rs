@@ -1,0 +1,250 @@
+//! Rigorous error bounds for the floating modes: an interval [lo, hi] of f64 or f32 whose
+//! every operation rounds outward, run through the same generic solver.
+//!
+//! Inputs are enclosed from their exact values; each + − × ÷ √ computes the float result of
+//! each end and widens it by one ulp each way, which contains the exact result since IEEE
+//! operations are correctly rounded. By induction the interval of every quantity contains
+//! both its true value and the value the plain float solver computes with the same
+//! formulas, so its width bounds that solver's error. Sine and cosine come from the
+//! platform's libm, whose error is below one ulp; their enclosure is widened by two.
+
+use std::cmp::Ordering;
+use std::fmt;
+use std::ops::{Add, Mul, Neg, Sub};
+
+use crate::exact::{ArithError, Exact, NoExactForm};
+use crate::scalar::Scalar;
+
+/// The float types an interval can be made of.
+pub trait Float: Scalar + Copy + PartialOrd + fmt::Debug {
+    fn down(self) -> Self;
+    fn up(self) -> Self;
+    fn min_of(self, o: Self) -> Self;
+    fn max_of(self, o: Self) -> Self;
+    fn zero() -> Self;
+    fn raw_sqrt(self) -> Self;
+    fn raw_div(self, o: Self) -> Self;
+    fn to_f64_value(self) -> f64;
+}
+
+macro_rules! float_impl {
+    ($t:ty) => {
+        impl Float for $t {
+            fn down(self) -> $t {
+                if self.is_finite() {
+                    self.next_down()
+                } else {
+                    self
+                }
+            }
+            fn up(self) -> $t {
+                if self.is_finite() {
+                    self.next_up()
+                } else {
+                    self
+                }
+            }
+            fn min_of(self, o: $t) -> $t {
+                self.min(o)
+            }
+            fn max_of(self, o: $t) -> $t {
+                self.max(o)
+            }
+            fn zero() -> $t {
+                0.0
+            }
+            fn raw_sqrt(self) -> $t {
+                self.sqrt()
+            }
+            fn raw_div(self, o: $t) -> $t {
+                self / o
+            }
+            fn to_f64_value(self) -> f64 {
+                f64::from(self)
+            }
+        }
+    };
+}
+
+float_impl!(f64);
+float_impl!(f32);
+
+/// A closed interval that contains the true value (and the plain float result).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interval<F> {
+    pub lo: F,
+    pub hi: F,
+}
+
+impl<F: Float> Interval<F> {
+    fn point(x: F) -> Interval<F> {
+        Interval { lo: x, hi: x }
+    }
+
+    fn widened(lo: F, hi: F) -> Interval<F> {
+        Interval {
+            lo: lo.down(),
+            hi: hi.up(),
+        }
+    }
+
+    /// The midpoint, as f64.
+    pub fn mid(&self) -> f64 {
+        (self.lo.to_f64_value() + self.hi.to_f64_value()) * 0.5
+    }
+
+    /// Whether the interval contains zero: then the sign is not decided in this precision.
+    pub fn contains_zero(&self) -> bool {
+        self.lo <= F::zero() && self.hi >= F::zero()
+    }
+
+    /// The largest distance from `x` to an end: a bound on |x − true value| when x is in
+    /// the interval.
+    pub fn bound_around(&self, x: f64) -> f64 {
+        (x - self.lo.to_f64_value())
+            .abs()
+            .max((self.hi.to_f64_value() - x).abs())
+    }
+}
+
+impl<F: Float> Add for Interval<F> {
+    type Output = Interval<F>;
+    fn add(self, o: Interval<F>) -> Interval<F> {
+        Interval::widened(self.lo + o.lo, self.hi + o.hi)
+    }
+}
+
+impl<F: Float> Sub for Interval<F> {
+    type Output = Interval<F>;
+    fn sub(self, o: Interval<F>) -> Interval<F> {
+        Interval::widened(self.lo - o.hi, self.hi - o.lo)
+    }
+}
+
+impl<F: Float> Mul for Interval<F> {
+    type Output = Interval<F>;
+    fn mul(self, o: Interval<F>) -> Interval<F> {
+        let p = [
+            self.lo * o.lo,
+            self.lo * o.hi,
+            self.hi * o.lo,
+            self.hi * o.hi,
+        ];
+        let lo = p.iter().copied().fold(p[0], F::min_of);
+        let hi = p.iter().copied().fold(p[0], F::max_of);
+        Interval::widened(lo, hi)
+    }
+}
+
+impl<F: Float> Neg for Interval<F> {
+    type Output = Interval<F>;
+    fn neg(self) -> Interval<F> {
+        Interval {
+            lo: -self.hi,
+            hi: -self.lo,
+        }
+    }
+}
+
+macro_rules! by_ref {
+    ($($trait:ident $method:ident),*) => {$(
+        impl<'a, F: Float> $trait<&'a Interval<F>> for Interval<F> {
+            type Output = Interval<F>;
+            fn $method(self, o: &'a Interval<F>) -> Interval<F> {
+                self.$method(*o)
+            }
+        }
+    )*};
+}
+by_ref!(Add add, Sub sub, Mul mul);
+
+impl<F: Float> Scalar for Interval<F> {
+    const NAME: &'static str = "interval";
+
+    fn from_exact(x: &Exact) -> Interval<F> {
+        let v = F::from_exact(x);
+        if x.is_rational()
+            && Exact::parse(&format!("{:e}", v.to_f64_value())).is_ok_and(|e| e == *x)
+        {
+            Interval::point(v)
+        } else {
+            Interval::widened(v, v)
+        }
+    }
+
+    fn from_i64(n: i64) -> Interval<F> {
+        Interval::point(F::from_i64(n))
+    }
+
+    /// The sign of the midpoint: the branch the plain float solver most likely takes. Where
+    /// the interval contains zero the decision is not certain; see [`Interval::contains_zero`].
+    fn sign(&self) -> Ordering {
+        if self.lo > F::zero() {
+            Ordering::Greater
+        } else if self.hi < F::zero() {
+            Ordering::Less
+        } else if self.lo == F::zero() && self.hi == F::zero() {
+            Ordering::Equal
+        } else {
+            self.mid().partial_cmp(&0.0).unwrap_or(Ordering::Equal)
+        }
+    }
+
+    fn sqrt(&self) -> Result<Interval<F>, ArithError> {
+        if self.hi < F::zero() {
+            return Err(ArithError::NegativeSqrt);
+        }
+        let lo = self.lo.max_of(F::zero());
+        Ok(Interval {
+            lo: lo.raw_sqrt().down().max_of(F::zero()),
+            hi: self.hi.raw_sqrt().up(),
+        })
+    }
+
+    fn checked_div(&self, o: &Interval<F>) -> Result<Interval<F>, ArithError> {
+        if o.contains_zero() {
+            return Err(ArithError::DivisionByZero);
+        }
+        let q = [
+            self.lo.raw_div(o.lo),
+            self.lo.raw_div(o.hi),
+            self.hi.raw_div(o.lo),
+            self.hi.raw_div(o.hi),
+        ];
+        let lo = q.iter().copied().fold(q[0], F::min_of);
+        let hi = q.iter().copied().fold(q[0], F::max_of);
+        Ok(Interval::widened(lo, hi))
+    }
+
+    fn cos_sin_deg(degrees: &Exact) -> Result<(Interval<F>, Interval<F>), NoExactForm> {
+        let (c, s) = F::cos_sin_deg(degrees)?;
+        let wide = |x: F| {
+            if x == F::zero() || x == F::from_i64(1) || x == F::from_i64(-1) {
+                // Multiples of 90° are reduced exactly before the float sine is taken.
+                Interval::point(x)
+            } else {
+                Interval {
+                    lo: x.down().down(),
+                    hi: x.up().up(),
+                }
+            }
+        };
+        Ok((wide(c), wide(s)))
+    }
+
+    fn to_f64(&self) -> f64 {
+        self.mid()
+    }
+
+    fn exponent2(&self) -> i32 {
+        F::exponent2(&self.hi.max_of(-self.lo))
+    }
+
+    fn mul_pow2(&self, e: i32) -> Interval<F> {
+        // Scaling by a power of two is exact (away from overflow and underflow).
+        Interval {
+            lo: self.lo.mul_pow2(e),
+            hi: self.hi.mul_pow2(e),
+        }
+    }
+}
