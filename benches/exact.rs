@@ -7,7 +7,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use raysteps::exact::Exact;
 use raysteps::problem::Problem;
 use raysteps::report;
-use raysteps::solve::solve;
+use raysteps::solve::{Formulas, solve, solve_with};
 
 fn situation_a(c: &mut Criterion) {
     let problem = Problem::situation_a();
@@ -20,6 +20,12 @@ fn situation_a(c: &mut Criterion) {
     });
     group.bench_function("f32", |b| {
         b.iter(|| solve::<f32>(black_box(&problem)).unwrap())
+    });
+    group.bench_function("f64_textbook", |b| {
+        b.iter(|| solve_with::<f64>(black_box(&problem), Formulas::Textbook).unwrap())
+    });
+    group.bench_function("f32_textbook", |b| {
+        b.iter(|| solve_with::<f32>(black_box(&problem), Formulas::Textbook).unwrap())
     });
     let options = report::Options::new(report::Format::Markdown);
     group.bench_function("markdown_document", |b| {

@@ -68,6 +68,21 @@ pub enum Command {
         #[arg(long, value_enum)]
         lang: Option<LangArg>,
     },
+    /// Compare f32, f64 (textbook and stable formulas) and exact on a problem: time,
+    /// errors against exact, hit/miss, and each float mode's rigorous bound.
+    Accuracy {
+        /// The problem file (TOML); `-` reads it from standard input; none for Situation A.
+        file: Option<PathBuf>,
+        /// Run a built-in suite instead: `stability`, the numerical extremes.
+        #[arg(long, value_name = "NAME", conflicts_with = "file")]
+        suite: Option<String>,
+        /// Output format: a Markdown table or JSON.
+        #[arg(long, value_enum, default_value_t = TableFormat::Md)]
+        format: TableFormat,
+        /// With --suite: also write the plot of error against the problem's scale (SVG).
+        #[arg(long, value_name = "FILE")]
+        plot: Option<PathBuf>,
+    },
     /// Work with the document templates.
     Templates {
         #[command(subcommand)]
@@ -108,6 +123,12 @@ pub enum Format {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TableFormat {
+    Md,
+    Json,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum LangArg {
     Fr,
     En,
@@ -119,8 +140,10 @@ pub enum Precision {
     Auto,
     /// Exact arithmetic; an input without exact form is an error.
     Exact,
-    /// IEEE double precision.
+    /// IEEE double precision, stable formulas.
     F64,
+    /// IEEE single precision, stable formulas.
+    F32,
 }
 
 /// `WxH`, each from 32 to 8192 pixels.

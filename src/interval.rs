@@ -240,6 +240,11 @@ impl<F: Float> Scalar for Interval<F> {
         F::exponent2(&self.hi.max_of(-self.lo))
     }
 
+    fn mul_add(&self, a: &Interval<F>, b: &Interval<F>) -> Interval<F> {
+        // Two rounded operations enclose the fused one.
+        *self * *a + *b
+    }
+
     fn mul_pow2(&self, e: i32) -> Interval<F> {
         // Scaling by a power of two is exact (away from overflow and underflow).
         Interval {

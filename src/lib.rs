@@ -25,6 +25,7 @@
 //! Conventions, stated once: column vectors (M·v), matrices displayed row by row,
 //! right-handed rotations, angles in degrees in problem files.
 
+pub mod accuracy;
 pub mod cli;
 pub mod escape;
 pub mod exact;

@@ -118,6 +118,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     cli::Precision::Auto => report::Precision::Auto,
                     cli::Precision::Exact => report::Precision::Exact,
                     cli::Precision::F64 => report::Precision::F64,
+                    cli::Precision::F32 => report::Precision::F32,
                 },
                 file: shown,
                 digits: usize::from(digits),
@@ -178,6 +179,80 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .file_name()
                 .map_or("figure.png".into(), |n| n.to_string_lossy().into_owned());
             write_output(dir, &name, &png)
+        }
+        Command::Accuracy {
+            file,
+            suite,
+            format,
+            plot,
+        } => {
+            let budget = std::time::Duration::from_millis(60);
+            let fail = |e: String| Failure {
+                status: 2,
+                message: e,
+            };
+            let tables = match suite.as_deref() {
+                None => {
+                    let (problem, stem, shown) = load(file.as_deref())?;
+                    let table = raysteps::accuracy::measure(&stem, &problem, budget)
+                        .map_err(|e| fail(format!("{shown}: {e}")))?;
+                    vec![table]
+                }
+                Some("stability") => {
+                    let mut tables = Vec::new();
+                    for (name, problem) in raysteps::accuracy::stability_suite() {
+                        tables.push(
+                            raysteps::accuracy::measure(name, &problem, budget)
+                                .map_err(|e| fail(format!("{name}: {e}")))?,
+                        );
+                    }
+                    tables.push(raysteps::accuracy::kahan_table(budget));
+                    if let Some(path) = &plot {
+                        let points: Vec<_> = raysteps::accuracy::distance_family()
+                            .into_iter()
+                            .map(|(d, p)| {
+                                raysteps::accuracy::measure(
+                                    &format!("d={d:e}"),
+                                    &p,
+                                    std::time::Duration::from_millis(5),
+                                )
+                                .map(|t| (d, t))
+                            })
+                            .collect::<Result<_, _>>()
+                            .map_err(|e| fail(e.to_string()))?;
+                        let svg = raysteps::accuracy::plot_svg(&points);
+                        let dir = path
+                            .parent()
+                            .filter(|p| !p.as_os_str().is_empty())
+                            .unwrap_or(Path::new("."));
+                        let name = path
+                            .file_name()
+                            .map_or("plot.svg".into(), |n| n.to_string_lossy().into_owned());
+                        write_output(dir, &name, svg.as_bytes())?;
+                    }
+                    tables
+                }
+                Some(other) => {
+                    return Err(input(format!(
+                        "no suite named \"{other}\"; the suite is \"stability\""
+                    )));
+                }
+            };
+            match format {
+                cli::TableFormat::Md => {
+                    for t in &tables {
+                        println!("{}", t.markdown());
+                    }
+                }
+                cli::TableFormat::Json => {
+                    let json = serde_json::to_string_pretty(&tables).map_err(|e| Failure {
+                        status: 1,
+                        message: e.to_string(),
+                    })?;
+                    println!("{json}");
+                }
+            }
+            Ok(())
         }
         Command::Templates {
             action: TemplatesAction::Export { dir },

@@ -15,6 +15,7 @@ use serde::Serialize;
 
 use crate::escape;
 use crate::exact::Exact;
+use crate::interval::Interval;
 use crate::problem::{Lang, Problem, ProblemError};
 use crate::scalar::Scalar;
 use crate::solve::{Solution, SolveError, solve};
@@ -27,6 +28,7 @@ pub enum Precision {
     Auto,
     Exact,
     F64,
+    F32,
 }
 
 /// The output formats.
@@ -276,6 +278,7 @@ fn choose(
 ) -> Result<(Precision, Option<String>), ReportError> {
     match (options.precision, problem.inexact_angles.first()) {
         (Precision::F64, _) => Ok((Precision::F64, None)),
+        (Precision::F32, _) => Ok((Precision::F32, None)),
         (_, None) => Ok((Precision::Exact, None)),
         (Precision::Exact, Some((place, e))) => Err(ProblemError {
             file: options.file.clone(),
@@ -309,11 +312,21 @@ pub fn render(problem: &Problem, options: &Options) -> Result<Rendered, ReportEr
     match precision {
         Precision::F64 => {
             let s = solve::<f64>(problem).map_err(|e| solve_error(problem, options, e))?;
-            document(problem, &s, options, note)
+            let uncertain = !solve::<Interval<f64>>(problem)
+                .as_ref()
+                .is_ok_and(crate::accuracy::decided);
+            document(problem, &s, options, note, uncertain)
+        }
+        Precision::F32 => {
+            let s = solve::<f32>(problem).map_err(|e| solve_error(problem, options, e))?;
+            let uncertain = !solve::<Interval<f32>>(problem)
+                .as_ref()
+                .is_ok_and(crate::accuracy::decided);
+            document(problem, &s, options, note, uncertain)
         }
         _ => {
             let s = solve::<Exact>(problem).map_err(|e| solve_error(problem, options, e))?;
-            document(problem, &s, options, note)
+            document(problem, &s, options, note, false)
         }
     }
 }
@@ -356,6 +369,7 @@ fn document<S: Scalar>(
     solution: &Solution<S>,
     options: &Options,
     note: Option<String>,
+    decision_uncertain: bool,
 ) -> Result<Rendered, ReportError> {
     let text = |document| {
         Ok(Rendered {
@@ -395,6 +409,7 @@ fn document<S: Scalar>(
             &escape::MARKDOWN,
         )
     };
+    view.decision_uncertain = decision_uncertain;
     // The figure: a file beside Markdown and LaTeX, inside HTML and PDF.
     let mut files = Vec::new();
     if options.figure {

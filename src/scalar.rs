@@ -70,6 +70,9 @@ pub trait Scalar:
 
     /// x·2^e, exact in every mode (away from a float's overflow and underflow).
     fn mul_pow2(&self, e: i32) -> Self;
+
+    /// x·a + b with one rounding (fused multiply-add); exact for `Exact`.
+    fn mul_add(&self, a: &Self, b: &Self) -> Self;
 }
 
 impl Scalar for Exact {
@@ -115,6 +118,10 @@ impl Scalar for Exact {
     fn mul_pow2(&self, e: i32) -> Exact {
         let two = Exact::from(2);
         self * &two.pow(e).expect("2 is not zero")
+    }
+
+    fn mul_add(&self, a: &Exact, b: &Exact) -> Exact {
+        self * a + b
     }
 }
 
@@ -189,6 +196,10 @@ macro_rules! float_scalar {
                 } else {
                     self.abs().log2().floor() as i32
                 }
+            }
+
+            fn mul_add(&self, a: &$t, b: &$t) -> $t {
+                <$t>::mul_add(*self, *a, *b)
             }
 
             fn mul_pow2(&self, e: i32) -> $t {

@@ -392,6 +392,9 @@ pub struct DocumentView {
     pub precision: &'static str,
     /// Why the solution is not exact, when exact mode was not possible.
     pub precision_note: Option<String>,
+    /// In a float mode: hit or miss (or tangency) lies within the computation's own
+    /// rounding error, so the answer may be wrong.
+    pub decision_uncertain: bool,
     pub shape: &'static str,
     pub ray_origin: VectorShown,
     pub ray_direction: VectorShown,
@@ -546,6 +549,7 @@ impl DocumentView {
             figure: None,
             precision: S::NAME,
             precision_note,
+            decision_uncertain: false,
             shape: match problem.shape {
                 Shape::Sphere => "sphere",
                 Shape::Plane { .. } => "plane",

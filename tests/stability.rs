@@ -1,0 +1,239 @@
+//! The numerical extremes: exact mode gives the exact answer (each worked by hand in object
+//! space, noted beside it), the stable float modes stay within their targets or flag the
+//! case as undecided, their rigorous bounds hold, and the textbook float modes fail the
+//! way the course warns they do.
+
+use std::time::Duration;
+
+use raysteps::accuracy::{self, ModeRow, Table};
+use raysteps::exact::Exact;
+use raysteps::problem::Problem;
+use raysteps::shape::sphere::quadratic_roots;
+use raysteps::solve::{Formulas, solve_with};
+
+fn suite_case(name: &str) -> Problem {
+    accuracy::stability_suite()
+        .into_iter()
+        .find(|(n, _)| *n == name)
+        .unwrap()
+        .1
+}
+
+fn table(name: &str) -> Table {
+    accuracy::measure(name, &suite_case(name), Duration::from_micros(200)).unwrap()
+}
+
+fn row<'a>(t: &'a Table, mode: &str) -> &'a ModeRow {
+    t.rows.iter().find(|r| r.mode == mode).unwrap()
+}
+
+fn exact_t(name: &str) -> Exact {
+    let s = solve_with::<Exact>(&suite_case(name), Formulas::Textbook).unwrap();
+    s.hits[s.first_hit.unwrap()].t.clone()
+}
+
+fn x(text: &str) -> Exact {
+    Exact::parse(text).unwrap()
+}
+
+/// A stable mode on a case it decides: every compared value within `tolerance`.
+fn assert_within(t: &Table, mode: &str, tolerance: f64) {
+    let r = row(t, mode);
+    assert!(r.decision_certain, "{}: {mode} should decide", t.name);
+    assert!(r.hit_right, "{}: {mode} hit/miss", t.name);
+    assert!(
+        r.t_within(tolerance),
+        "{}: {mode} t error {:?}",
+        t.name,
+        r.t_error
+    );
+    assert!(
+        r.point_error.unwrap() <= tolerance,
+        "{}: {mode} point error {:?}",
+        t.name,
+        r.point_error
+    );
+}
+
+#[test]
+fn a_far_origin_ray_is_hit_exactly_and_stably() {
+    // Object space: r = (−1e8, 0.95, 0), v = (10, 0, 0); A = 100, B = −2e9,
+    // C = 1e16 − 0.0975, Δ = 39, t = (2e9 − √39)/200.
+    assert_eq!(exact_t("far-origin-1e7"), x("10000000 - sqrt(39)/200"));
+    let t = table("far-origin-1e7");
+    assert_within(&t, "f64 stable", 1e-8);
+    // The textbook f64 loses the hit point to cancellation (r₀ + t·v with |r₀| = 1e7).
+    let naive = row(&t, "f64 textbook");
+    assert!(
+        naive.point_error.is_none_or(|e| e > 1e-3) || !naive.hit_right,
+        "{naive:?}"
+    );
+    // The same ray at 400 for f32.
+    assert_eq!(exact_t("far-origin-400"), x("400 - sqrt(39)/200"));
+    let t = table("far-origin-400");
+    assert_within(&t, "f32 stable", 1e-3);
+    let naive = row(&t, "f32 textbook");
+    assert!(
+        naive.point_error.is_none_or(|e| e > 1e-3) || !naive.hit_right,
+        "{naive:?}"
+    );
+}
+
+#[test]
+fn an_exact_tangent_is_one_root_and_undecidable_in_floats() {
+    let s = solve_with::<Exact>(&suite_case("tangent-ellipsoid"), Formulas::Textbook).unwrap();
+    let raysteps::solve::Intersection::Sphere(q) = &s.intersection else {
+        panic!()
+    };
+    assert!(q.discriminant.is_zero());
+    assert_eq!(q.roots, vec![Exact::from(5)]);
+    let t = table("tangent-ellipsoid");
+    for mode in ["f32 textbook", "f32 stable", "f64 textbook", "f64 stable"] {
+        assert!(
+            !row(&t, mode).decision_certain,
+            "{mode} claims to decide a tangent"
+        );
+    }
+}
+
+#[test]
+fn quarter_turns_are_exact_in_every_mode() {
+    // Object space (rotations 90°, 180°, 270° about z of Situation A's ellipsoid, ray aimed
+    // at its centre): r = (1, −3, 0)·s, v = −r/s, so t = 1 − 1/|r|: 1 − √10/10 and 3/5.
+    for (name, expected) in [
+        ("rotate-90", "1 - sqrt(10)/10"),
+        ("rotate-180", "3/5"),
+        ("rotate-270", "1 - sqrt(10)/10"),
+    ] {
+        assert_eq!(exact_t(name), x(expected), "{name}");
+        let exact = solve_with::<Exact>(&suite_case(name), Formulas::Textbook).unwrap();
+        let float = solve_with::<f64>(&suite_case(name), Formulas::Stable).unwrap();
+        // cos 90° is 0, not 6.1e-17: every entry of the f64 matrix is the exact one rounded.
+        for i in 0..4 {
+            for j in 0..4 {
+                assert_eq!(
+                    float.object_to_world.rows[i][j],
+                    exact.object_to_world.rows[i][j].to_f64(),
+                    "{name} [{i}][{j}]"
+                );
+            }
+        }
+        assert_within(&table(name), "f64 stable", 1e-8);
+        assert_within(&table(name), "f32 stable", 1e-3);
+    }
+}
+
+#[test]
+fn a_near_singular_scale() {
+    // Object space: r = (0.3, 0.2, 5e7), v = (0, 0, −1e7): z = √0.87, t = 5 − √0.87·1e-7.
+    assert_eq!(exact_t("near-singular-scale"), x("5 - sqrt(87)/100000000"));
+    let t = table("near-singular-scale");
+    assert_within(&t, "f64 stable", 1e-8);
+    assert!(
+        !row(&t, "f32 textbook").hit_right,
+        "the textbook f32 is expected to miss"
+    );
+}
+
+#[test]
+fn scales_whose_squares_leave_f32() {
+    // Object space: r = (0.5, 0.3, 5), v = (0, 0, ∓1e∓20): t = (5 − √0.66)·1e±20.
+    assert_eq!(
+        exact_t("scale-1e20"),
+        x("500000000000000000000 - 10000000000000000000*sqrt(66)")
+    );
+    assert_eq!(
+        exact_t("scale-1e-20"),
+        x("1/20000000000000000000 - sqrt(66)/1000000000000000000000")
+    );
+    for name in ["scale-1e20", "scale-1e-20"] {
+        let t = table(name);
+        assert_within(&t, "f64 stable", 1e-8);
+        assert_within(&t, "f32 stable", 1e-3);
+    }
+    assert!(
+        !row(&table("scale-1e-20"), "f32 textbook").hit_right,
+        "v·v underflows in f32"
+    );
+}
+
+#[test]
+fn a_tiny_sphere_far_from_the_origin() {
+    // Object space: r = (0.3, 0.2, 1000), v = (0, 0, −1000): t = 1 − √0.87/1000.
+    assert_eq!(exact_t("tiny-sphere-far"), x("1 - sqrt(87)/10000"));
+    let t = table("tiny-sphere-far");
+    assert_within(&t, "f64 stable", 1e-8);
+    // f32 cannot place a 1e-3 sphere at 1e6 (an ulp of 1e6 is 0.06): it says so.
+    assert!(!row(&t, "f32 stable").decision_certain);
+}
+
+#[test]
+fn an_origin_just_outside_the_sphere() {
+    assert_eq!(exact_t("origin-1e-6-outside"), x("1/1000000"));
+    let t = table("origin-1e-6-outside");
+    assert_within(&t, "f64 stable", 1e-8);
+    // 1.000001 rounds to 1.00000095 in f32: the f32 problem itself is 5% off, and the
+    // bound says so rather than hiding it.
+    let f32_row = row(&t, "f32 stable");
+    assert!(f32_row.t_error.unwrap() <= f32_row.t_bound.unwrap());
+    assert!(f32_row.t_bound.unwrap() > 1e-2);
+}
+
+#[test]
+fn a_direction_of_length_1e_25() {
+    // Object space: r = (0.3, 0.2, 5), v = (0, 0, −1e-25): t = (5 − √0.87)·1e25.
+    assert_eq!(
+        exact_t("direction-1e-25"),
+        x("50000000000000000000000000 - 1000000000000000000000000*sqrt(87)")
+    );
+    let t = table("direction-1e-25");
+    assert_within(&t, "f64 stable", 1e-8);
+    // v·v = 1e-50 underflows to 0 in f32: the textbook formula divides by zero; the stable
+    // one scales the direction by a power of two first.
+    assert!(row(&t, "f32 textbook").failure.is_some());
+    assert!(row(&t, "f32 stable").t_within(1e-3));
+}
+
+#[test]
+fn kahans_quadratic() {
+    let (a, b, c) = (94906265.625f64, -2.0 * 94906267.0, 94906268.375f64);
+    let (naive_disc, naive_roots) = quadratic_roots(&a, &b, &c, Formulas::Textbook).unwrap();
+    assert_eq!(
+        naive_disc, 0.0,
+        "the textbook f64 discriminant cancels to a false double root"
+    );
+    assert_eq!(naive_roots.len(), 1);
+    // b² − 4ac = 7.5625 exactly; the roots are 1 and 1.0000000289759583.
+    let (disc, roots) = quadratic_roots(&a, &b, &c, Formulas::Stable).unwrap();
+    assert_eq!(disc, 7.5625);
+    assert_eq!(roots.len(), 2);
+    assert!(
+        (roots[0] - 1.0).abs() < 1e-15 && (roots[1] - 1.0000000289759583).abs() < 1e-15,
+        "{roots:?}"
+    );
+    let (exact_disc, exact_roots) = quadratic_roots(
+        &x("94906265.625"),
+        &x("-189812534"),
+        &x("94906268.375"),
+        Formulas::Textbook,
+    )
+    .unwrap();
+    assert_eq!(exact_disc, x("121/16"));
+    assert_eq!(exact_roots, vec![Exact::one(), x("759250147/759250125")]);
+}
+
+#[test]
+fn every_decided_bound_holds() {
+    for (name, problem) in accuracy::stability_suite() {
+        let t = accuracy::measure(name, &problem, Duration::from_micros(100)).unwrap();
+        for r in &t.rows {
+            if let (Some(e), Some(b), true) = (r.t_error, r.t_bound, r.decision_certain) {
+                assert!(
+                    e <= b * 1.000001 + 1e-300,
+                    "{name} {}: error {e} above its bound {b}",
+                    r.mode
+                );
+            }
+        }
+    }
+}
