@@ -433,7 +433,7 @@ pub fn distance_family() -> Vec<(f64, Problem)> {
     (0..=9)
         .map(|k| {
             let text = format!(
-                "[object]\nshape = \"sphere\"\nscale = 0.1\n[ray]\norigin = [\"-10^{k}\", 0.095, 0]\ndirection = [1, 0, 0]\n"
+                "[object]\nshape = \"sphere\"\nscale = {FAMILY_RADIUS}\n[ray]\norigin = [\"-10^{k}\", 0.095, 0]\ndirection = [1, 0, 0]\n"
             );
             (10f64.powi(k), Problem::from_toml(&text, "family").expect("a valid family problem"))
         })
@@ -498,8 +498,14 @@ impl Table {
     }
 }
 
-/// The plot of the distance family: relative error of t against the distance of the ray's
-/// origin, log–log, one line per float mode; a wrong hit/miss is drawn as a cross at the top.
+/// The radius of the distance family's sphere.
+pub const FAMILY_RADIUS: f64 = 0.1;
+
+/// The plot of the distance family: how far along the ray each float mode puts the hit,
+/// in radii of the sphere (|t − t_exact|·|v| / R, with |v| = 1), against the distance of
+/// the ray's origin, log–log; a wrong hit/miss is drawn as a cross at the top. (The relative
+/// error of t alone hides the failure: at 1e9 a hit off by the whole sphere is still 3e-11
+/// of t.)
 pub fn plot_svg(points: &[(f64, Table)]) -> String {
     const W: f64 = 720.0;
     const H: f64 = 420.0;
@@ -535,7 +541,7 @@ pub fn plot_svg(points: &[(f64, Table)]) -> String {
     }
     svg.push_str(&format!(
         "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">distance of the ray's origin (sphere of radius 0.1)</text>\n\
-         <text x=\"16\" y=\"{:.1}\" transform=\"rotate(-90 16 {:.1})\" text-anchor=\"middle\">relative error of t</text>\n",
+         <text x=\"16\" y=\"{:.1}\" transform=\"rotate(-90 16 {:.1})\" text-anchor=\"middle\">error of the hit along the ray, in radii</text>\n",
         (left + W - right) / 2.0,
         H - 12.0,
         (top + H - bottom) / 2.0,
@@ -549,8 +555,13 @@ pub fn plot_svg(points: &[(f64, Table)]) -> String {
                 continue;
             };
             let px = x(*d);
+            let t_exact = table
+                .t_exact
+                .as_deref()
+                .and_then(|t| Exact::parse(t).ok())
+                .map_or(*d, |t| t.to_f64());
             if row.hit_right {
-                let py = y(row.t_error.unwrap_or(0.0));
+                let py = y(row.t_error.unwrap_or(0.0) * t_exact / FAMILY_RADIUS);
                 path.push_str(&format!(
                     "{}{px:.1},{py:.1} ",
                     if path.is_empty() { "M" } else { "L" }

@@ -228,22 +228,48 @@ fn f32_precision_and_the_accuracy_table() {
     assert_eq!(json["precision"], "f32");
     assert!((json["hits"][0]["t"]["value"].as_f64().unwrap() - 1.7350889359326482).abs() < 1e-6);
     let table = stdout(&raysteps(&["accuracy"], None));
-    for mode in ["f32 textbook", "f32 stable", "f64 textbook", "f64 stable", "exact"] {
+    for mode in [
+        "f32 textbook",
+        "f32 stable",
+        "f64 textbook",
+        "f64 stable",
+        "exact",
+    ] {
         assert!(table.contains(&format!("| {mode} |")), "{table}");
     }
-    let json: serde_json::Value = serde_json::from_str(&stdout(&raysteps(&["accuracy", "--format", "json"], None))).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&stdout(&raysteps(&["accuracy", "--format", "json"], None))).unwrap();
     assert_eq!(json[0]["rows"].as_array().unwrap().len(), 5);
-    assert_eq!(raysteps(&["accuracy", "--suite", "nope"], None).status.code(), Some(2));
+    assert_eq!(
+        raysteps(&["accuracy", "--suite", "nope"], None)
+            .status
+            .code(),
+        Some(2)
+    );
 }
 
 #[test]
 fn the_stability_suite_writes_its_plot() {
     let dir = tempfile::tempdir().unwrap();
     let plot = dir.path().join("plot.svg");
-    let o = raysteps(&["accuracy", "--suite", "stability", "--plot", plot.to_str().unwrap()], None);
+    let o = raysteps(
+        &[
+            "accuracy",
+            "--suite",
+            "stability",
+            "--plot",
+            plot.to_str().unwrap(),
+        ],
+        None,
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
-    for case in ["far-origin-1e7", "tangent-ellipsoid", "direction-1e-25", "kahan-quadratic"] {
+    for case in [
+        "far-origin-1e7",
+        "tangent-ellipsoid",
+        "direction-1e-25",
+        "kahan-quadratic",
+    ] {
         assert!(out.contains(&format!("### {case}")), "{case}");
     }
     let svg = std::fs::read_to_string(plot).unwrap();
