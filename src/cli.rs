@@ -48,6 +48,9 @@ pub enum Command {
         /// Markdown and LaTeX with -o).
         #[arg(long)]
         no_figure: bool,
+        /// Replace output files that already exist.
+        #[arg(long)]
+        force: bool,
     },
     /// Draw the figure of a problem: world space beside object space, as a PNG.
     Render {
@@ -67,6 +70,9 @@ pub enum Command {
         /// Language of the panel labels (default: the file's `lang`, else French).
         #[arg(long, value_enum)]
         lang: Option<LangArg>,
+        /// Replace the output file if it exists.
+        #[arg(long)]
+        force: bool,
     },
     /// Compare f32, f64 (textbook and stable formulas) and exact on a problem: time,
     /// errors against exact, hit/miss, and each float mode's rigorous bound.
@@ -82,6 +88,9 @@ pub enum Command {
         /// With --suite: also write the plot of error against the problem's scale (SVG).
         #[arg(long, value_name = "FILE")]
         plot: Option<PathBuf>,
+        /// Replace the plot file if it exists.
+        #[arg(long)]
+        force: bool,
     },
     /// Work with the document templates.
     Templates {
@@ -105,6 +114,9 @@ pub enum TemplatesAction {
     Export {
         /// The folder to write into (created if needed).
         dir: PathBuf,
+        /// Replace templates that already exist there.
+        #[arg(long)]
+        force: bool,
     },
 }
 

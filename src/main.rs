@@ -1,9 +1,16 @@
 //! The `raysteps` binary: parse the command line, run the library, print errors once.
 //! Exit status: 0 on success, 2 for bad input or usage, 1 for anything else.
+//!
+//! Limits, so that no input can exhaust the machine: a problem file is at most
+//! `MAX_PROBLEM_BYTES`; a command has `TIME_BUDGET` to finish, after which it stops with a
+//! message that suggests floating point; output files are written only when every one of
+//! them is ready, each through a temporary file, and never over an existing file without
+//! `--force`.
 
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::time::Duration;
 
 use clap::Parser;
 use raysteps::cli::{self, Cli, Command, TemplatesAction};
@@ -34,6 +41,19 @@ fn input(message: String) -> Failure {
     Failure { status: 2, message }
 }
 
+/// The largest problem file read: far more than any exercise needs.
+const MAX_PROBLEM_BYTES: u64 = 1 << 20;
+
+/// How long one command may run.
+const TIME_BUDGET: Duration = Duration::from_secs(10);
+
+fn too_big(shown: &str) -> Failure {
+    input(format!(
+        "{shown}: the problem is larger than {} KiB; a problem file holds one exercise",
+        MAX_PROBLEM_BYTES / 1024
+    ))
+}
+
 /// Reads the problem named on the command line: a file, `-` for standard input, or none
 /// for the built-in Situation A. Returns the problem and its name for output files.
 fn load(file: Option<&Path>) -> Result<(Problem, String, String), Failure> {
@@ -47,11 +67,18 @@ fn load(file: Option<&Path>) -> Result<(Problem, String, String), Failure> {
     let (text, shown, stem) = if path == Path::new("-") {
         let mut bytes = Vec::new();
         std::io::stdin()
+            .take(MAX_PROBLEM_BYTES + 1)
             .read_to_end(&mut bytes)
             .map_err(|e| input(format!("<stdin>: cannot read the problem: {e}")))?;
+        if bytes.len() as u64 > MAX_PROBLEM_BYTES {
+            return Err(too_big("<stdin>"));
+        }
         (bytes, "<stdin>".to_owned(), "problem".to_owned())
     } else {
         let shown = path.display().to_string();
+        if std::fs::metadata(path).is_ok_and(|m| m.len() > MAX_PROBLEM_BYTES) {
+            return Err(too_big(&shown));
+        }
         let bytes = std::fs::read(path).map_err(|e| {
             input(format!(
                 "{shown}: cannot read the problem file ({e}); check the path"
@@ -72,19 +99,45 @@ fn load(file: Option<&Path>) -> Result<(Problem, String, String), Failure> {
     Ok((problem, stem, shown))
 }
 
-/// Writes `text` to `dir/name` through a temporary file, so a failure leaves no partial file.
-fn write_output(dir: &Path, name: &str, bytes: &[u8]) -> Result<(), Failure> {
-    let fail = |e: std::io::Error| Failure {
-        status: 1,
-        message: format!("{}: cannot write ({e})", dir.join(name).display()),
-    };
-    std::fs::create_dir_all(dir).map_err(fail)?;
-    let tmp = dir.join(format!(".{name}.tmp"));
-    let mut f = std::fs::File::create(&tmp).map_err(fail)?;
-    f.write_all(bytes)
-        .and_then(|()| f.sync_all())
-        .map_err(fail)?;
-    std::fs::rename(&tmp, dir.join(name)).map_err(fail)
+/// Writes every file into `dir`, or none: existing files are refused without `force`
+/// before anything is written, and each file goes through a temporary file and a rename,
+/// so a failure leaves no partial file.
+fn write_all(dir: &Path, files: &[(String, &[u8])], force: bool) -> Result<(), Failure> {
+    if !force && let Some((name, _)) = files.iter().find(|(name, _)| dir.join(name).exists()) {
+        return Err(input(format!(
+            "{} already exists; use --force to replace it, or another -o",
+            dir.join(name).display()
+        )));
+    }
+    for (name, bytes) in files {
+        let fail = |e: std::io::Error| Failure {
+            status: 1,
+            message: format!("{}: cannot write ({e})", dir.join(name).display()),
+        };
+        std::fs::create_dir_all(dir).map_err(fail)?;
+        let tmp = dir.join(format!(".{name}.tmp"));
+        let written = std::fs::File::create(&tmp)
+            .and_then(|mut f| f.write_all(bytes).and_then(|()| f.sync_all()))
+            .and_then(|()| std::fs::rename(&tmp, dir.join(name)));
+        if let Err(e) = written {
+            let _ = std::fs::remove_file(&tmp);
+            return Err(fail(e));
+        }
+    }
+    Ok(())
+}
+
+/// The folder and file name of an output path.
+fn split_path(path: &Path, default: &str) -> (PathBuf, String) {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."))
+        .to_path_buf();
+    let name = path
+        .file_name()
+        .map_or(default.into(), |n| n.to_string_lossy().into_owned());
+    (dir, name)
 }
 
 fn run(cli: Cli) -> Result<(), Failure> {
@@ -100,6 +153,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             max_exact,
             templates,
             no_figure,
+            force,
         } => {
             let (problem, stem, shown) = load(file.as_deref())?;
             let format = match format {
@@ -134,30 +188,35 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 ..options
             };
             let rendered = report::render(&problem, &options)?;
-            if let Some(dir) = &output {
-                for (file, bytes) in &rendered.files {
-                    write_output(dir, file, bytes)?;
-                }
-            }
-            match (rendered.document, output) {
-                (Document::Text(text), Some(dir)) => write_output(&dir, &name, text.as_bytes()),
-                (Document::Text(text), None) => {
+            let document: &[u8] = match &rendered.document {
+                Document::Text(text) if output.is_none() => {
                     print!("{text}");
-                    Ok(())
+                    return Ok(());
                 }
-                (Document::Binary(bytes), dir) => {
-                    let dir = dir.unwrap_or_else(|| PathBuf::from("."));
-                    write_output(&dir, &name, &bytes)?;
-                    eprintln!("raysteps: wrote {}", dir.join(&name).display());
-                    Ok(())
-                }
+                Document::Text(text) => text.as_bytes(),
+                Document::Binary(bytes) => bytes,
+            };
+            // A PDF is never printed to the terminal: without -o it goes to this folder.
+            let dir = output.unwrap_or_else(|| PathBuf::from("."));
+            let mut files: Vec<(String, &[u8])> = vec![(name.clone(), document)];
+            files.extend(
+                rendered
+                    .files
+                    .iter()
+                    .map(|(n, b)| (n.clone(), b.as_slice())),
+            );
+            write_all(&dir, &files, force)?;
+            if matches!(rendered.document, Document::Binary(_)) {
+                eprintln!("raysteps: wrote {}", dir.join(&name).display());
             }
+            Ok(())
         }
         Command::Render {
             file,
             output,
             size,
             lang,
+            force,
         } => {
             let (problem, _, shown) = load(file.as_deref())?;
             let lang = lang.map(|l| match l {
@@ -171,20 +230,15 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 ..Options::new(report::Format::Json)
             };
             let png = report::figure_png(&problem, &options)?;
-            let dir = output
-                .parent()
-                .filter(|p| !p.as_os_str().is_empty())
-                .unwrap_or(Path::new("."));
-            let name = output
-                .file_name()
-                .map_or("figure.png".into(), |n| n.to_string_lossy().into_owned());
-            write_output(dir, &name, &png)
+            let (dir, name) = split_path(&output, "figure.png");
+            write_all(&dir, &[(name, &png)], force)
         }
         Command::Accuracy {
             file,
             suite,
             format,
             plot,
+            force,
         } => {
             let budget = std::time::Duration::from_millis(60);
             let fail = |e: String| Failure {
@@ -221,14 +275,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
                             .collect::<Result<_, _>>()
                             .map_err(|e| fail(e.to_string()))?;
                         let svg = raysteps::accuracy::plot_svg(&points);
-                        let dir = path
-                            .parent()
-                            .filter(|p| !p.as_os_str().is_empty())
-                            .unwrap_or(Path::new("."));
-                        let name = path
-                            .file_name()
-                            .map_or("plot.svg".into(), |n| n.to_string_lossy().into_owned());
-                        write_output(dir, &name, svg.as_bytes())?;
+                        let (dir, name) = split_path(path, "plot.svg");
+                        write_all(&dir, &[(name, svg.as_bytes())], force)?;
                     }
                     tables
                 }
@@ -255,14 +303,20 @@ fn run(cli: Cli) -> Result<(), Failure> {
             Ok(())
         }
         Command::Templates {
-            action: TemplatesAction::Export { dir },
+            action: TemplatesAction::Export { dir, force },
         } => {
-            let written = report::export_templates(&dir).map_err(|e| Failure {
-                status: 1,
-                message: format!("{}: cannot write the templates ({e})", dir.display()),
-            })?;
-            for path in written {
-                println!("{}", path.display());
+            // A teacher's edited templates are never replaced without --force.
+            let files = report::template_files();
+            if !force && let Some((file, _)) = files.iter().find(|(f, _)| dir.join(f).exists()) {
+                return Err(input(format!(
+                    "{} already exists; use --force to replace the templates, or another folder",
+                    dir.join(file).display()
+                )));
+            }
+            for (file, text) in files {
+                let (sub, name) = split_path(&dir.join(file), file);
+                write_all(&sub, &[(name, text.as_bytes())], true)?;
+                println!("{}", dir.join(file).display());
             }
             Ok(())
         }
@@ -299,7 +353,21 @@ fn main() -> ExitCode {
             return ExitCode::from(status);
         }
     };
-    match run(cli) {
+    // The work runs beside a clock: past the budget the process stops, before any file
+    // has been written (files are written last, all at once).
+    let (done, finished) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = done.send(run(cli));
+    });
+    let outcome = match finished.recv_timeout(TIME_BUDGET) {
+        Ok(outcome) => outcome,
+        Err(_) => Err(input(format!(
+            "the computation did not finish within {} s (exact arithmetic on these numbers grows too large); \
+             use --precision f64",
+            TIME_BUDGET.as_secs()
+        ))),
+    };
+    match outcome {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
             eprintln!("raysteps: {}", f.message);

@@ -169,22 +169,14 @@ pub const CATALOGUES: &[(Lang, &str, &str)] = &[
     ),
 ];
 
-/// Writes the built-in templates and catalogues into `dir`, as a starting point.
-pub fn export_templates(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
-    let mut written = Vec::new();
-    let files = TEMPLATES
+/// The built-in templates and catalogues as (path in a templates folder, text), to write
+/// into a folder as a starting point.
+pub fn template_files() -> Vec<(&'static str, &'static str)> {
+    TEMPLATES
         .iter()
         .map(|(_, f, t)| (*f, *t))
-        .chain(CATALOGUES.iter().map(|(_, f, t)| (*f, *t)));
-    for (file, text) in files {
-        let path = dir.join(file);
-        if let Some(parent) = path.parent() {
-            std::fs::create_dir_all(parent)?;
-        }
-        std::fs::write(&path, text)?;
-        written.push(path);
-    }
-    Ok(written)
+        .chain(CATALOGUES.iter().map(|(_, f, t)| (*f, *t)))
+        .collect()
 }
 
 /// The text of a template or catalogue: the teacher's file when the folder has one.

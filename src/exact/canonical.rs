@@ -304,6 +304,9 @@ pub(super) fn sqrt(x: &Exact) -> Result<Exact, ArithError> {
 /// y = x·L²/(k²f) is primitive.
 fn adjoin(x: &Exact) -> Result<Exact, ArithError> {
     let gens = x.tower.gens();
+    if gens.len() >= Exact::MAX_GENERATORS {
+        return Err(ArithError::TooLarge("a number with this many nested square roots"));
+    }
     let lcm = x.coeffs.iter().fold(BigInt::one(), |l, c| l.lcm(c.denom()));
     let l2 = Rational::from_integer(&lcm * &lcm);
     let content = x
@@ -338,6 +341,9 @@ fn adjoin(x: &Exact) -> Result<Exact, ArithError> {
 /// √q for a rational q > 0: √(n/d) = √(nd)/d = (s/d)·√p₁⋯√pₖ with nd = s²·p₁⋯pₖ.
 fn sqrt_rational(q: &Rational) -> Result<Exact, ArithError> {
     let (s, primes) = square_part(&(q.numer() * q.denom()))?;
+    if primes.len() > Exact::MAX_GENERATORS {
+        return Err(ArithError::TooLarge("a radicand with this many distinct prime factors"));
+    }
     let gens: Vec<Generator> = primes
         .into_iter()
         .map(|p| Generator {

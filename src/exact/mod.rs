@@ -139,6 +139,10 @@ impl Exact {
     /// answers [`ArithError::TooLarge`] instead of trying to factor it.
     pub const MAX_RADICAND_BITS: u64 = 4096;
 
+    /// The most square roots one number's field may hold (2^16 coordinates): past it,
+    /// `sqrt` answers [`ArithError::TooLarge`].
+    pub const MAX_GENERATORS: usize = 16;
+
     /// 0.
     pub fn zero() -> Exact {
         Exact::from(Rational::zero())
