@@ -163,8 +163,10 @@ impl<F: Float> Scalar for Interval<F> {
 
     fn from_exact(x: &Exact) -> Interval<F> {
         let v = F::from_exact(x);
-        if x.is_rational()
-            && Exact::parse(&format!("{:e}", v.to_f64_value())).is_ok_and(|e| e == *x)
+        // A point only when the float is exactly the value (not merely its shortest decimal).
+        let float_value = num_rational::BigRational::from_float(v.to_f64_value());
+        if x.to_rational()
+            .is_some_and(|q| float_value.is_some_and(|f| f == *q))
         {
             Interval::point(v)
         } else {

@@ -406,3 +406,20 @@ fn positional_and_scientific_notation() {
     assert_eq!(d("123456789012345678"), "1.235e17");
     assert_eq!(d("-sqrt(2)"), "-1.414");
 }
+
+#[test]
+fn factoring_is_bounded() {
+    // 2⁸⁹ − 1 and 2¹⁰⁷ − 1 are Mersenne primes: their product has no small factor and
+    // cannot be split in bounded time, so its root is refused (the fuzzers' timeout found
+    // the unbounded version).
+    let semiprime = "(2^89 - 1)*(2^107 - 1)";
+    let e = Exact::parse(&format!("sqrt({semiprime})")).unwrap_err();
+    assert!(e.message.contains("too large for exact arithmetic"), "{e}");
+    // Its square needs no splitting; a prime that large is recognised as one.
+    assert_eq!(x(&format!("sqrt(({semiprime})^2)")), x(semiprime));
+    assert_eq!(x("sqrt(2^89 - 1)^2"), x("2^89 - 1"));
+    assert_eq!(
+        x("sqrt(12*(2^107 - 1))").to_plain(),
+        x("2*sqrt(3*(2^107 - 1))").to_plain()
+    );
+}

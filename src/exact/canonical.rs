@@ -305,7 +305,9 @@ pub(super) fn sqrt(x: &Exact) -> Result<Exact, ArithError> {
 fn adjoin(x: &Exact) -> Result<Exact, ArithError> {
     let gens = x.tower.gens();
     if gens.len() >= Exact::MAX_GENERATORS {
-        return Err(ArithError::TooLarge("a number with this many nested square roots"));
+        return Err(ArithError::TooLarge(
+            "a number with this many nested square roots",
+        ));
     }
     let lcm = x.coeffs.iter().fold(BigInt::one(), |l, c| l.lcm(c.denom()));
     let l2 = Rational::from_integer(&lcm * &lcm);
@@ -342,7 +344,9 @@ fn adjoin(x: &Exact) -> Result<Exact, ArithError> {
 fn sqrt_rational(q: &Rational) -> Result<Exact, ArithError> {
     let (s, primes) = square_part(&(q.numer() * q.denom()))?;
     if primes.len() > Exact::MAX_GENERATORS {
-        return Err(ArithError::TooLarge("a radicand with this many distinct prime factors"));
+        return Err(ArithError::TooLarge(
+            "a radicand with this many distinct prime factors",
+        ));
     }
     let gens: Vec<Generator> = primes
         .into_iter()
@@ -358,6 +362,61 @@ fn sqrt_rational(q: &Rational) -> Result<Exact, ArithError> {
     Ok(Exact::from_parts(Tower::from_gens(gens), coeffs))
 }
 
+/// The prime factorisation of m, with bounded effort: complete up to 2⁶⁴ (num-prime);
+/// beyond, the primes below 2¹⁶ by trial division, then a cofactor that fits in 64 bits,
+/// is a prime, or is a square (kept whole as a "factor" of exponent 2, which is all the
+/// square-free part needs). Anything else (a product of two large primes) would cost
+/// hours to split and answers `TooLarge`.
+fn factor_bounded(m: &BigUint) -> Result<Vec<(BigUint, usize)>, ArithError> {
+    let small = |n: u64| -> Vec<(BigUint, usize)> {
+        num_prime::nt_funcs::factorize64(n)
+            .into_iter()
+            .map(|(p, e)| (BigUint::from(p), e))
+            .collect()
+    };
+    if let Some(n) = m.to_u64() {
+        return Ok(small(n));
+    }
+    let mut rest = m.clone();
+    let mut factors = Vec::new();
+    for p in num_prime::nt_funcs::primes(1 << 16) {
+        let p = BigUint::from(p);
+        let mut e = 0;
+        while (&rest % &p).is_zero() {
+            rest /= &p;
+            e += 1;
+        }
+        if e > 0 {
+            factors.push((p, e));
+        }
+        if rest.bits() <= 64 {
+            break;
+        }
+    }
+    if rest.is_one() {
+        return Ok(factors);
+    }
+    if let Some(n) = rest.to_u64() {
+        factors.extend(small(n));
+        factors.sort();
+        return Ok(factors);
+    }
+    let prime = |n: &BigUint| num_prime::nt_funcs::is_prime(n, None).probably();
+    if prime(&rest) {
+        factors.push((rest, 1));
+        return Ok(factors);
+    }
+    // A square needs no splitting: only the square-free part becomes a radical.
+    let root = rest.sqrt();
+    if &root * &root == rest {
+        factors.push((root, 2));
+        return Ok(factors);
+    }
+    Err(ArithError::TooLarge(
+        "a radicand with large composite factors",
+    ))
+}
+
 /// m = s²·p₁⋯pₖ with the pᵢ distinct primes in ascending order: (s, [p₁, …, pₖ]).
 fn square_part(m: &BigInt) -> Result<(BigInt, Vec<BigInt>), ArithError> {
     let m = m.magnitude();
@@ -367,19 +426,7 @@ fn square_part(m: &BigInt) -> Result<(BigInt, Vec<BigInt>), ArithError> {
     if m.bits() > Exact::MAX_RADICAND_BITS {
         return Err(ArithError::TooLarge("a radicand"));
     }
-    let factors: Vec<(BigUint, usize)> = match m.to_u64() {
-        Some(small) => num_prime::nt_funcs::factorize64(small)
-            .into_iter()
-            .map(|(p, e)| (BigUint::from(p), e))
-            .collect(),
-        None => {
-            let (found, rest) = num_prime::nt_funcs::factors(m.clone(), None);
-            if rest.is_some_and(|r| !r.is_empty()) {
-                return Err(ArithError::TooLarge("a radicand with large prime factors"));
-            }
-            found.into_iter().collect()
-        }
-    };
+    let factors = factor_bounded(m)?;
     let mut s = BigUint::one();
     let mut primes = Vec::new();
     for (p, e) in factors {

@@ -272,6 +272,22 @@ impl Exact {
         parse::parse(text)
     }
 
+    /// The largest bit length of the numerators and denominators of its coordinates: the
+    /// size of the number's text, roughly 0.3 digits per bit.
+    pub fn max_bits(&self) -> u64 {
+        self.coeffs
+            .iter()
+            .map(|c| c.numer().bits().max(c.denom().bits()))
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// How many square roots the number's field is built from (0 for a rational): its
+    /// cost, since a number has 2^n coordinates.
+    pub fn field_size(&self) -> usize {
+        self.tower.len()
+    }
+
     /// Exact cosine and sine of an angle in degrees, for every multiple of 1.5° (which
     /// includes every multiple of 3°, 7.5°, 15°, 22.5°); other angles have no form in
     /// square roots here and answer [`NoExactForm`].

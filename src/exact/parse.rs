@@ -38,6 +38,9 @@ impl std::error::Error for ParseError {}
 const MAX_EXPONENT: u32 = 10_000;
 const MAX_DIGITS: usize = 10_000;
 const MAX_DEPTH: usize = 64;
+/// The largest value an expression may build, in bits (about 10,000 digits): so that
+/// whatever is read can be printed and read again.
+const MAX_BITS: u64 = 33_220;
 
 pub(super) fn parse(text: &str) -> Result<Exact, ParseError> {
     let mut p = Parser {
@@ -119,13 +122,28 @@ impl Parser {
         result
     }
 
+    /// The value, unless it is larger than any input may be.
+    fn bounded(&self, at: usize, value: Exact) -> Result<Exact, ParseError> {
+        if value.max_bits() > MAX_BITS {
+            Err(self.error_at(
+                at,
+                &format!("this makes a number longer than {MAX_DIGITS} digits"),
+            ))
+        } else {
+            Ok(value)
+        }
+    }
+
     fn expr(&mut self) -> Result<Exact, ParseError> {
         let mut value = self.term()?;
         loop {
+            let at = self.pos;
             if self.eat('+') {
-                value = value + self.term()?;
+                let rhs = self.term()?;
+                value = self.bounded(at, value + rhs)?;
             } else if self.eat('-') {
-                value = value - self.term()?;
+                let rhs = self.term()?;
+                value = self.bounded(at, value - rhs)?;
             } else {
                 return Ok(value);
             }
@@ -135,15 +153,18 @@ impl Parser {
     fn term(&mut self) -> Result<Exact, ParseError> {
         let mut value = self.unary()?;
         loop {
+            let at = self.pos;
             if self.eat('*') {
-                value = value * self.unary()?;
+                let rhs = self.unary()?;
+                value = self.bounded(at, value * rhs)?;
             } else if self.eat('/') {
                 self.skip_space();
                 let at = self.pos;
                 let divisor = self.unary()?;
-                value = value
+                let quotient = value
                     .checked_div(&divisor)
                     .map_err(|e| self.arith_error(at, e))?;
+                value = self.bounded(at, quotient)?;
             } else {
                 return Ok(value);
             }
@@ -190,7 +211,15 @@ impl Parser {
                 )
             })?;
         let n = if negative { -(n as i32) } else { n as i32 };
-        base.pow(n).map_err(|e| self.arith_error(at, e))
+        // Refuse before computing what could not be kept anyway.
+        if base.max_bits().saturating_mul(u64::from(n.unsigned_abs())) > 2 * MAX_BITS {
+            return Err(self.error_at(
+                at,
+                &format!("this power makes a number longer than {MAX_DIGITS} digits"),
+            ));
+        }
+        let value = base.pow(n).map_err(|e| self.arith_error(at, e))?;
+        self.bounded(at, value)
     }
 
     fn atom(&mut self) -> Result<Exact, ParseError> {

@@ -1,0 +1,179 @@
+//! The properties the fuzz targets check, shared with `tests/fuzz_corpus.rs`, which replays
+//! the stored corpus through them on every `cargo test` (no nightly toolchain needed).
+//! Each check panics on a violation; returning normally means the input was handled.
+
+use raysteps::exact::Exact;
+use raysteps::interval::Interval;
+use raysteps::problem::Problem;
+use raysteps::scalar::Scalar;
+use raysteps::solve::{Formulas, solve, solve_with};
+
+/// Any text: the problem reader answers a problem or an error with a place, never panics.
+pub fn problem_parser(data: &[u8]) {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    if let Err(e) = Problem::from_toml(text, "fuzz.toml") {
+        assert!(!e.message.is_empty());
+        assert!(
+            !e.message.contains('\n') || e.message.lines().count() < 4,
+            "{e}"
+        );
+    }
+}
+
+/// Any text: the expression reader answers a value or an error with its column; a value's
+/// plain text reads back as the same value.
+pub fn expression_parser(data: &[u8]) {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    if text.len() > 200 {
+        return;
+    }
+    match Exact::parse(text) {
+        Ok(v) => {
+            if v.field_size() <= 4 {
+                let back = Exact::parse(&v.to_plain()).expect("printed text reads back");
+                assert_eq!(back, v, "{text} printed as {}", v.to_plain());
+            }
+        }
+        Err(e) => assert!(
+            e.column >= 1 && e.column <= text.chars().count() + 1,
+            "{text}: {e}"
+        ),
+    }
+}
+
+/// A small program of exact operations: its value lies in the interval that outward-rounded
+/// f64 computes for the same program, and its sign agrees wherever the interval excludes 0.
+pub fn exact_against_f64(data: &[u8]) {
+    let mut stack: Vec<(Exact, Interval<f64>)> = Vec::new();
+    for chunk in data.chunks(2).take(16) {
+        let (op, arg) = (chunk[0] % 6, i64::from(*chunk.get(1).unwrap_or(&1)) - 128);
+        match op {
+            0 | 1 => {
+                let d = (arg.rem_euclid(9)) + 1;
+                let q = Exact::ratio(arg, d);
+                let i = Interval::<f64>::from_exact(&q);
+                stack.push((q, i));
+            }
+            2..=4 if stack.len() >= 2 => {
+                let (b, ib) = stack.pop().unwrap();
+                let (a, ia) = stack.pop().unwrap();
+                stack.push(match op {
+                    2 => (&a + &b, ia + ib),
+                    3 => (&a - &b, ia - ib),
+                    _ => (&a * &b, ia * ib),
+                });
+            }
+            5 if !stack.is_empty() => {
+                let (a, ia) = stack.pop().unwrap();
+                let ia = if ia.lo >= 0.0 {
+                    ia
+                } else if ia.hi <= 0.0 {
+                    Interval {
+                        lo: -ia.hi,
+                        hi: -ia.lo,
+                    }
+                } else {
+                    Interval {
+                        lo: 0.0,
+                        hi: ia.hi.max(-ia.lo),
+                    }
+                };
+                let a = a.abs();
+                if a.field_size() >= 3 {
+                    stack.push((a, ia));
+                    continue;
+                }
+                let (Ok(r), Ok(ir)) = (a.sqrt(), ia.sqrt()) else {
+                    continue;
+                };
+                stack.push((r, ir));
+            }
+            _ => {}
+        }
+    }
+    for (x, i) in &stack {
+        let (Some(lo), Some(hi)) = (exact_f64(i.lo), exact_f64(i.hi)) else {
+            continue;
+        };
+        assert!(lo <= *x && *x <= hi, "{x} outside [{}, {}]", i.lo, i.hi);
+        if !i.contains_zero() {
+            assert_eq!(x.sign(), i.sign(), "{x}");
+        }
+    }
+}
+
+fn exact_f64(v: f64) -> Option<Exact> {
+    num_rational::BigRational::from_float(v).map(Exact::from)
+}
+
+/// A problem built from bytes: exact and f64 solve it, M·M⁻¹ = I exactly, the world hit is
+/// M times the object hit exactly, and where the interval twin decides, f64 agrees with
+/// exact on hit or miss and every exact t lies in its enclosure.
+pub fn whole_solve(data: &[u8]) {
+    if data.len() < 14 {
+        return;
+    }
+    let small = |b: u8| i64::from(b % 9) - 4;
+    let nonzero = |b: u8| i64::from(b % 4) + 1;
+    let text = format!(
+        "[object]\nshape = \"{}\"\nscale = [{}, {}, {}]\nrotate = [{}, {}, {}]\ntranslate = [{}, {}, {}]\n\
+         [ray]\norigin = [{}, {}, {}]\ndirection = [{}, {}, {}]\n",
+        if data[0].is_multiple_of(4) {
+            "plane"
+        } else {
+            "sphere"
+        },
+        nonzero(data[1]),
+        nonzero(data[2]),
+        nonzero(data[3]),
+        15 * small(data[4]),
+        15 * small(data[5]),
+        15 * small(data[6]),
+        small(data[7]),
+        small(data[8]),
+        small(data[9]),
+        small(data[10]) * 3,
+        small(data[11]) * 3,
+        small(data[12]) * 3,
+        small(data[13]),
+        small(*data.get(14).unwrap_or(&1)),
+        small(*data.get(15).unwrap_or(&2)),
+    );
+    let Ok(problem) = Problem::from_toml(&text, "fuzz.toml") else {
+        return;
+    };
+    // A refusal (a ray lying in its plane) is an answer; floats may round past it.
+    let Ok(exact) = solve_with::<Exact>(&problem, Formulas::Textbook) else {
+        return;
+    };
+    assert!(exact.inverse_checks, "{text}");
+    for h in &exact.hits {
+        assert_eq!(h.point_world, h.point_world_from_object, "{text}");
+    }
+    let twin = solve::<Interval<f64>>(&problem);
+    let float = solve::<f64>(&problem);
+    if let (Ok(twin), Ok(float)) = (twin, float)
+        && raysteps::accuracy::decided(&twin)
+        && twin.hits.len() == exact.hits.len()
+    {
+        assert_eq!(
+            float.first_hit.is_some(),
+            exact.first_hit.is_some(),
+            "{text}"
+        );
+        for (e, i) in exact.hits.iter().zip(&twin.hits) {
+            let (lo, hi) = (exact_f64(i.t.lo).unwrap(), exact_f64(i.t.hi).unwrap());
+            assert!(
+                lo <= e.t && e.t <= hi,
+                "{text}: t = {} outside [{}, {}]",
+                e.t,
+                i.t.lo,
+                i.t.hi
+            );
+        }
+    }
+}
