@@ -302,20 +302,8 @@ fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> ReportErr
 pub fn render(problem: &Problem, options: &Options) -> Result<Rendered, ReportError> {
     let (precision, note) = choose(problem, options)?;
     match precision {
-        Precision::F64 => {
-            let s = solve::<f64>(problem).map_err(|e| solve_error(problem, options, e))?;
-            let uncertain = !solve::<Interval<f64>>(problem)
-                .as_ref()
-                .is_ok_and(crate::accuracy::decided);
-            document(problem, &s, options, note, uncertain)
-        }
-        Precision::F32 => {
-            let s = solve::<f32>(problem).map_err(|e| solve_error(problem, options, e))?;
-            let uncertain = !solve::<Interval<f32>>(problem)
-                .as_ref()
-                .is_ok_and(crate::accuracy::decided);
-            document(problem, &s, options, note, uncertain)
-        }
+        Precision::F64 => float_document::<f64>(problem, options, note),
+        Precision::F32 => float_document::<f32>(problem, options, note),
         _ => {
             let s = solve::<Exact>(problem).map_err(|e| solve_error(problem, options, e))?;
             document(problem, &s, options, note, false)
@@ -346,6 +334,19 @@ pub fn figure_png(problem: &Problem, options: &Options) -> Result<Vec<u8>, Repor
     // The figure is drawn in f32 whatever the document's precision; f64 solves it.
     let s = solve::<f64>(problem).map_err(|e| solve_error(problem, options, e))?;
     Ok(draw_figure(problem, &s, &t, options.figure_size))
+}
+
+/// A float mode's document, warned when its interval twin cannot decide hit or miss.
+fn float_document<F: crate::interval::Float>(
+    problem: &Problem,
+    options: &Options,
+    note: Option<String>,
+) -> Result<Rendered, ReportError> {
+    let s = solve::<F>(problem).map_err(|e| solve_error(problem, options, e))?;
+    let uncertain = !solve::<Interval<F>>(problem)
+        .as_ref()
+        .is_ok_and(crate::accuracy::decided);
+    document(problem, &s, options, note, uncertain)
 }
 
 /// The document as text; an error for PDF.

@@ -62,6 +62,20 @@ fn pdflatex(dir: &Path, file: &str) -> Result<(), String> {
     }
 }
 
+/// Writes each problem's LaTeX in both languages and compiles it.
+fn compile_all(problems: &[(String, Problem)]) {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, problem) in problems {
+        for lang in [Lang::Fr, Lang::En] {
+            let file = format!("{name}-{}.tex", lang.code());
+            std::fs::write(dir.path().join(&file), render(problem, Format::Latex, lang)).unwrap();
+            if let Err(e) = pdflatex(dir.path(), &file) {
+                panic!("{file} does not compile:\n{e}");
+            }
+        }
+    }
+}
+
 /// A problem whose title and statement try every way into the document.
 fn hostile() -> Problem {
     let mut p = Problem::situation_a();
@@ -83,20 +97,11 @@ fn every_example_compiles_with_pdflatex_in_both_languages() {
     if !tool("pdflatex") {
         return;
     }
-    let dir = tempfile::tempdir().unwrap();
-    for (name, problem) in examples() {
-        for lang in [Lang::Fr, Lang::En] {
-            let file = format!("{name}-{}.tex", lang.code());
-            std::fs::write(
-                dir.path().join(&file),
-                render(&problem, Format::Latex, lang),
-            )
-            .unwrap();
-            if let Err(e) = pdflatex(dir.path(), &file) {
-                panic!("{file} does not compile:\n{e}");
-            }
-        }
-    }
+    let problems: Vec<(String, Problem)> = examples()
+        .into_iter()
+        .map(|(n, p)| (n.to_owned(), p))
+        .collect();
+    compile_all(&problems);
 }
 
 #[test]
@@ -316,19 +321,15 @@ fn unusual_problems_compile_too() {
         // A ray parallel to a plane, and a title full of specials.
         "title = \"50% of {x} & $y$ \\\\ ~ #1\"\n[object]\nshape = \"plane\"\n[ray]\norigin = [0, 1, 0]\ndirection = [1, 0, 1]\n",
     ];
-    let dir = tempfile::tempdir().unwrap();
-    for (k, text) in problems.iter().enumerate() {
-        let problem = Problem::from_toml(text, "unusual").unwrap();
-        for lang in [Lang::Fr, Lang::En] {
-            let file = format!("unusual-{k}-{}.tex", lang.code());
-            std::fs::write(
-                dir.path().join(&file),
-                render(&problem, Format::Latex, lang),
+    let problems: Vec<(String, Problem)> = problems
+        .iter()
+        .enumerate()
+        .map(|(k, text)| {
+            (
+                format!("unusual-{k}"),
+                Problem::from_toml(text, "unusual").unwrap(),
             )
-            .unwrap();
-            if let Err(e) = pdflatex(dir.path(), &file) {
-                panic!("{file} does not compile:\n{e}");
-            }
-        }
-    }
+        })
+        .collect();
+    compile_all(&problems);
 }
