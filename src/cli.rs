@@ -92,6 +92,23 @@ pub enum Command {
         #[arg(long)]
         force: bool,
     },
+    /// Check a student's answers step by step against the exact solution, and name the
+    /// classic mistake behind the first wrong step. Exit status 0 when every given step is
+    /// right, 1 otherwise.
+    Check {
+        /// The problem file (TOML).
+        problem: PathBuf,
+        /// The answers (TOML): any of object_to_world, world_to_object, ray_object, a, b, c,
+        /// discriminant, t, point_object, point_world, normal_object, normal_world.
+        answers: PathBuf,
+        /// Relative tolerance for answers given as decimals (exact expressions are compared
+        /// exactly).
+        #[arg(long, default_value_t = 1e-3)]
+        tolerance: f64,
+        /// Language of the messages (default: the problem's `lang`, else French).
+        #[arg(long, value_enum)]
+        lang: Option<LangArg>,
+    },
     /// Work with the document templates.
     Templates {
         #[command(subcommand)]

@@ -26,6 +26,7 @@
 //! right-handed rotations, angles in degrees in problem files.
 
 pub mod accuracy;
+pub mod check;
 pub mod cli;
 pub mod escape;
 pub mod exact;

@@ -302,6 +302,80 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             Ok(())
         }
+        Command::Check {
+            problem,
+            answers,
+            tolerance,
+            lang,
+        } => {
+            let (problem, _, _) = load(Some(&problem))?;
+            let shown = answers.display().to_string();
+            let text = std::fs::read_to_string(&answers).map_err(|e| {
+                input(format!(
+                    "{shown}: cannot read the answers ({e}); check the path"
+                ))
+            })?;
+            let report = raysteps::check::check(&problem, &text, &shown, tolerance)
+                .map_err(|e| input(e.to_string()))?;
+            let lang = lang
+                .map(|l| match l {
+                    cli::LangArg::Fr => Lang::Fr,
+                    cli::LangArg::En => Lang::En,
+                })
+                .or(problem.lang)
+                .unwrap_or_default();
+            let t = report::strings(lang, None)?;
+            let say = |k: &str| t.get(k).cloned().unwrap_or_else(|| k.to_owned());
+            println!("{} — {shown}", say("check_title"));
+            for step in &report.steps {
+                if step.correct {
+                    println!("  {}{} {}", step.step, say("colon"), say("check_correct"));
+                } else {
+                    let expected: Vec<String> = step
+                        .expected
+                        .iter()
+                        .map(|e| {
+                            let x = raysteps::exact::Exact::parse(e)
+                                .expect("printed exact text reads back");
+                            let mark = if lang == Lang::Fr { ',' } else { '.' };
+                            let decimal = x.to_decimal(6).format(false, mark);
+                            if x.is_rational() && x.to_unicode() == decimal {
+                                decimal
+                            } else {
+                                format!("{:#} ≈ {decimal}", x)
+                            }
+                        })
+                        .collect();
+                    println!(
+                        "  {}{} {} {}",
+                        step.step,
+                        say("colon"),
+                        say("check_wrong"),
+                        expected.join(" ; ")
+                    );
+                    if let Some(d) = &step.diagnosis {
+                        println!("    {}{} {}", say("check_likely"), say("colon"), say(d));
+                    }
+                }
+            }
+            let all = report.all_correct();
+            println!(
+                "{}",
+                say(if all {
+                    "check_all_correct"
+                } else {
+                    "check_some_wrong"
+                })
+            );
+            if all {
+                Ok(())
+            } else {
+                Err(Failure {
+                    status: 1,
+                    message: String::new(),
+                })
+            }
+        }
         Command::Templates {
             action: TemplatesAction::Export { dir, force },
         } => {
@@ -370,7 +444,9 @@ fn main() -> ExitCode {
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
-            eprintln!("raysteps: {}", f.message);
+            if !f.message.is_empty() {
+                eprintln!("raysteps: {}", f.message);
+            }
             ExitCode::from(f.status)
         }
     }

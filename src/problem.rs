@@ -41,7 +41,7 @@ pub struct Place {
 
 impl Place {
     /// The place of a byte offset in `text`.
-    fn of(text: &str, offset: usize) -> Place {
+    pub(crate) fn of(text: &str, offset: usize) -> Place {
         let before = &text[..offset.min(text.len())];
         let line_start = before.rfind('\n').map_or(0, |i| i + 1);
         Place {

@@ -196,7 +196,8 @@ fn source(dir: Option<&Path>, file: &str, builtin: &str) -> Result<(String, Stri
     Ok((format!("built-in {file}"), builtin.to_owned()))
 }
 
-fn strings(lang: Lang, dir: Option<&Path>) -> Result<BTreeMap<String, String>, ReportError> {
+/// The language catalogue: the teacher's file in `dir` when there is one.
+pub fn strings(lang: Lang, dir: Option<&Path>) -> Result<BTreeMap<String, String>, ReportError> {
     let (_, file, builtin) = CATALOGUES
         .iter()
         .find(|(l, _, _)| *l == lang)

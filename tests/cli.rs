@@ -275,3 +275,42 @@ fn the_stability_suite_writes_its_plot() {
     let svg = std::fs::read_to_string(plot).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("f64 stable"));
 }
+
+#[test]
+fn check_exits_0_when_right_and_1_when_wrong() {
+    let dir = tempfile::tempdir().unwrap();
+    let problem = fixture("../../examples/situation-a.toml");
+    let right = dir.path().join("right.toml");
+    std::fs::write(
+        &right,
+        "t = \"3 - 2*sqrt(10)/5\"\nnormal_world = [0.98995, 0.141421, 0]\n",
+    )
+    .unwrap();
+    let o = raysteps(
+        &["check", &problem, right.to_str().unwrap(), "--lang", "en"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    assert!(stdout(&o).contains("Every step given is right."));
+    let wrong = dir.path().join("wrong.toml");
+    // The slides' normal: M·n normalised, (2√5/5, √5/5, 0).
+    std::fs::write(&wrong, "normal_world = [0.894427, 0.447214, 0]\n").unwrap();
+    let o = raysteps(
+        &["check", &problem, wrong.to_str().unwrap(), "--lang", "en"],
+        None,
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(
+        stdout(&o).contains("Likely mistake: the normal was carried with M(object→world)"),
+        "{}",
+        stdout(&o)
+    );
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, "tee = 1\n").unwrap();
+    assert_eq!(
+        raysteps(&["check", &problem, bad.to_str().unwrap()], None)
+            .status
+            .code(),
+        Some(2)
+    );
+}
