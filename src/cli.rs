@@ -109,6 +109,34 @@ pub enum Command {
         #[arg(long, value_enum)]
         lang: Option<LangArg>,
     },
+    /// Draw seeded variants of a template problem (numbers given as { pick = [...] } or
+    /// { range = [lo, hi] }): one problem file each, an exercise sheet and an answer key,
+    /// or a Moodle quiz.
+    Variants {
+        /// The template problem file (TOML), with an optional [variants] table of constraints.
+        template: PathBuf,
+        /// How many variants.
+        #[arg(long, default_value_t = 30, value_parser = clap::value_parser!(u32).range(1..=500))]
+        count: u32,
+        /// The seed: the same seed gives the same variants.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// The folder to write into.
+        #[arg(short = 'o', long = "output", value_name = "DIR")]
+        output: PathBuf,
+        /// The sheet and key as Markdown, LaTeX or HTML, or a Moodle XML quiz.
+        #[arg(long, value_enum, default_value_t = VariantsFormat::Md)]
+        format: VariantsFormat,
+        /// Language of the sheet and key (default: French).
+        #[arg(long, value_enum)]
+        lang: Option<LangArg>,
+        /// Relative tolerance of the quiz's numerical answers.
+        #[arg(long, default_value_t = 1e-3)]
+        tolerance: f64,
+        /// Replace files that already exist.
+        #[arg(long)]
+        force: bool,
+    },
     /// Work with the document templates.
     Templates {
         #[command(subcommand)]
@@ -149,6 +177,14 @@ pub enum Format {
     Pdf,
     /// Every step as JSON: {value, exact, latex} for each number.
     Json,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum VariantsFormat {
+    Md,
+    Tex,
+    Html,
+    Moodle,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -40,6 +40,7 @@ pub mod scalar;
 pub mod shape;
 pub mod solve;
 pub mod transform;
+pub mod variants;
 pub mod view;
 
 pub use exact::{ArithError, Exact, Rational};

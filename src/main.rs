@@ -376,6 +376,77 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 })
             }
         }
+        Command::Variants {
+            template,
+            count,
+            seed,
+            output,
+            format,
+            lang,
+            tolerance,
+            force,
+        } => {
+            let shown = template.display().to_string();
+            if std::fs::metadata(&template).is_ok_and(|m| m.len() > MAX_PROBLEM_BYTES) {
+                return Err(too_big(&shown));
+            }
+            let text = std::fs::read_to_string(&template).map_err(|e| {
+                input(format!(
+                    "{shown}: cannot read the template ({e}); check the path"
+                ))
+            })?;
+            let variants = raysteps::variants::generate(&text, &shown, count as usize, seed)
+                .map_err(|e| input(e.to_string()))?;
+            let title = variants.first().and_then(|v| v.problem.title.clone());
+            let mut files: Vec<(String, Vec<u8>)> = variants
+                .iter()
+                .map(|v| {
+                    (
+                        format!("variant-{:02}.toml", v.number),
+                        v.toml.clone().into_bytes(),
+                    )
+                })
+                .collect();
+            let lang = lang.map(|l| match l {
+                cli::LangArg::Fr => Lang::Fr,
+                cli::LangArg::En => Lang::En,
+            });
+            match format {
+                cli::VariantsFormat::Moodle => {
+                    let quiz = raysteps::variants::moodle_xml(
+                        &variants,
+                        title.as_deref().unwrap_or("raysteps"),
+                        tolerance,
+                    );
+                    files.push(("quiz.xml".into(), quiz.into_bytes()));
+                }
+                cli::VariantsFormat::Md | cli::VariantsFormat::Tex | cli::VariantsFormat::Html => {
+                    let (report_format, ext) = match format {
+                        cli::VariantsFormat::Html => (report::Format::Html, "html"),
+                        cli::VariantsFormat::Tex => (report::Format::Latex, "tex"),
+                        _ => (report::Format::Markdown, "md"),
+                    };
+                    let options = Options {
+                        lang,
+                        file: shown.clone(),
+                        ..Options::new(report_format)
+                    };
+                    let (sheet, key) =
+                        report::sheet_and_key(&variants, title.as_deref(), &options)?;
+                    files.push((format!("sheet.{ext}"), sheet.into_bytes()));
+                    files.push((format!("key.{ext}"), key.into_bytes()));
+                }
+            }
+            let refs: Vec<(String, &[u8])> = files
+                .iter()
+                .map(|(n, b)| (n.clone(), b.as_slice()))
+                .collect();
+            write_all(&output, &refs, force)?;
+            for (name, _) in &files {
+                println!("{}", output.join(name).display());
+            }
+            Ok(())
+        }
         Command::Templates {
             action: TemplatesAction::Export { dir, force },
         } => {

@@ -153,6 +153,26 @@ pub const TEMPLATES: &[(&str, &str, &str)] = &[
         "page.html.tera",
         include_str!("../templates/page.html.tera"),
     ),
+    (
+        "sheet.md",
+        "sheet.md.tera",
+        include_str!("../templates/sheet.md.tera"),
+    ),
+    (
+        "key.md",
+        "key.md.tera",
+        include_str!("../templates/key.md.tera"),
+    ),
+    (
+        "sheet.tex",
+        "sheet.tex.tera",
+        include_str!("../templates/sheet.tex.tera"),
+    ),
+    (
+        "key.tex",
+        "key.tex.tera",
+        include_str!("../templates/key.tex.tera"),
+    ),
 ];
 
 /// The built-in catalogues: (language, file in a templates folder, text).
@@ -348,6 +368,126 @@ fn float_document<F: crate::interval::Float>(
         .as_ref()
         .is_ok_and(crate::accuracy::decided);
     document(problem, &s, options, note, uncertain)
+}
+
+/// One variant in the answer key: its view, and its full correction with headings one
+/// level down.
+#[derive(Serialize)]
+struct KeyEntry {
+    view: DocumentView,
+    correction: String,
+}
+
+/// The exercise sheet and the answer key of a set of variants, in Markdown or HTML.
+pub fn sheet_and_key(
+    variants: &[crate::variants::Variant],
+    title: Option<&str>,
+    options: &Options,
+) -> Result<(String, String), ReportError> {
+    let lang = options.lang.unwrap_or_default();
+    let dir = options.templates.as_deref();
+    let templates = templates(dir)?;
+    let t = strings(lang, dir)?;
+    let policy = DisplayPolicy {
+        digits: options.digits.max(1),
+        max_exact_len: options.max_exact_len,
+        ..DisplayPolicy::for_lang(lang)
+    };
+    let mut views = Vec::new();
+    let mut entries = Vec::new();
+    for v in variants {
+        let solution =
+            solve::<Exact>(&v.problem).map_err(|e| solve_error(&v.problem, options, e))?;
+        let mut problem = v.problem.clone();
+        problem.title = Some(format!(
+            "{} {}",
+            t.get("exercise").cloned().unwrap_or_default(),
+            v.number
+        ));
+        let latex = options.format == Format::Latex;
+        let escaper = if latex {
+            &escape::LATEX
+        } else {
+            &escape::MARKDOWN
+        };
+        let view = DocumentView::of(&problem, &solution, lang, &policy, None, escaper);
+        let context = Context {
+            view: &view,
+            t: t.clone(),
+            fragment: true,
+        };
+        // Each correction one heading level down, under its exercise.
+        let correction = if latex {
+            templates
+                .render("solution.tex", &context)?
+                .replace("\\subsection*", "\\subsubsection*")
+                .replace("\\section*", "\\subsection*")
+        } else {
+            let md = templates.render("solution.md", &context)?;
+            md.lines()
+                .map(|l| {
+                    if l.starts_with('#') {
+                        format!("#{l}")
+                    } else {
+                        l.to_owned()
+                    }
+                })
+                .collect::<Vec<_>>()
+                .join("\n")
+        };
+        views.push(view.clone());
+        entries.push(KeyEntry { view, correction });
+    }
+    #[derive(Serialize)]
+    struct Set<'a, T: Serialize> {
+        title: Option<String>,
+        variants: &'a [T],
+        t: &'a BTreeMap<String, String>,
+        lang: &'static str,
+    }
+    let latex = options.format == Format::Latex;
+    let title = title.map(if latex {
+        escape::latex_text
+    } else {
+        escape::markdown_title
+    });
+    let ext = if latex { "tex" } else { "md" };
+    let lang_code = lang.code();
+    let sheet = templates.render(
+        &format!("sheet.{ext}"),
+        &Set {
+            title: title.clone(),
+            variants: &views,
+            t: &t,
+            lang: lang_code,
+        },
+    )?;
+    let key = templates.render(
+        &format!("key.{ext}"),
+        &Set {
+            title,
+            variants: &entries,
+            t: &t,
+            lang: lang_code,
+        },
+    )?;
+    if options.format != Format::Html {
+        return Ok((sheet, key));
+    }
+    let page = |markdown: &str, heading: &str| {
+        templates.render(
+            "page.html",
+            &Page {
+                lang: lang.code(),
+                title: escape::html_text(heading),
+                body: crate::html::from_markdown(markdown),
+            },
+        )
+    };
+    Ok((
+        page(&sheet, t.get("sheet_title").map_or("", String::as_str))?,
+        page(&key, t.get("key_title").map_or("", String::as_str))?,
+    ))
 }
 
 /// The document as text; an error for PDF.

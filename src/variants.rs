@@ -1,0 +1,342 @@
+//! A class's worth of exercises: seeded variants of a template problem, each solved, kept
+//! only when it meets the teacher's constraints, and written as problem files, an exercise
+//! sheet, an answer key and a Moodle quiz.
+//!
+//! A template is a problem file in which any number may be `{ pick = [1, 2, "sqrt(2)"] }`
+//! (one of the values) or `{ range = [lo, hi] }` with an optional `step` (an integer from
+//! lo to hi). An optional `[variants]` table sets the constraints: `hit = true` (the ray
+//! must hit), `t = "rational"` or `"short"` (the first t rational, or at most 24
+//! characters exact), and variants are always distinct. The generator is SplitMix64
+//! seeded with `--seed`, placeholders are drawn in the file's key order, so one seed gives
+//! the same variants on every machine.
+
+use std::fmt::Write as _;
+
+use serde::Serialize;
+
+use crate::exact::Exact;
+use crate::problem::{Problem, ProblemError};
+use crate::solve::{Formulas, solve_with};
+
+/// SplitMix64 (Steele, Lea and Flood, 2014): tiny, fast, and the same on every platform.
+pub struct SplitMix64(u64);
+
+impl SplitMix64 {
+    pub fn new(seed: u64) -> SplitMix64 {
+        SplitMix64(seed)
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// A uniform integer in 0..n (n > 0), without modulo bias.
+    pub fn below(&mut self, n: u64) -> u64 {
+        let limit = u64::MAX - u64::MAX % n;
+        loop {
+            let x = self.next_u64();
+            if x < limit {
+                return x % n;
+            }
+        }
+    }
+}
+
+/// What a variant's first t must look like.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TForm {
+    Any,
+    Rational,
+    Short,
+}
+
+/// The teacher's constraints.
+#[derive(Clone, Copy, Debug)]
+pub struct Constraints {
+    pub hit: bool,
+    pub t: TForm,
+}
+
+/// One variant: its problem file, the problem, and its answers.
+#[derive(Clone, Debug, Serialize)]
+pub struct Variant {
+    pub number: usize,
+    pub toml: String,
+    #[serde(skip)]
+    pub problem: Problem,
+    /// The first t, the world hit point and the world normal (exact plain text and value).
+    pub answers: Option<Answers>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Answers {
+    pub t: (String, f64),
+    pub point_world: [(String, f64); 3],
+    pub normal_world: [(String, f64); 3],
+}
+
+fn error(file: &str, message: String) -> ProblemError {
+    ProblemError {
+        file: file.to_owned(),
+        place: None,
+        message,
+    }
+}
+
+/// Replaces every placeholder below `value` by a drawn value.
+fn instantiate(
+    value: &toml::Value,
+    rng: &mut SplitMix64,
+    file: &str,
+) -> Result<toml::Value, ProblemError> {
+    match value {
+        toml::Value::Table(t) if t.contains_key("pick") => {
+            let Some(toml::Value::Array(choices)) = t.get("pick") else {
+                return Err(error(
+                    file,
+                    "`pick` needs a list of values, such as { pick = [1, 2, 3] }".into(),
+                ));
+            };
+            if choices.is_empty() || t.len() != 1 {
+                return Err(error(
+                    file,
+                    "`pick` needs a non-empty list and nothing beside it".into(),
+                ));
+            }
+            Ok(choices[rng.below(choices.len() as u64) as usize].clone())
+        }
+        toml::Value::Table(t) if t.contains_key("range") => {
+            let bounds = match t.get("range") {
+                Some(toml::Value::Array(b)) if b.len() == 2 => {
+                    (b[0].as_integer(), b[1].as_integer())
+                }
+                _ => (None, None),
+            };
+            let step = match t.get("step") {
+                None => Some(1),
+                Some(s) => s.as_integer().filter(|s| *s > 0),
+            };
+            let (Some(lo), Some(hi), Some(step)) = (bounds.0, bounds.1, step) else {
+                return Err(error(
+                    file,
+                    "`range` needs two integers [lo, hi] and an optional positive integer `step`"
+                        .into(),
+                ));
+            };
+            if hi < lo || t.keys().any(|k| k != "range" && k != "step") {
+                return Err(error(
+                    file,
+                    format!("`range = [{lo}, {hi}]` is empty or has unknown keys beside it"),
+                ));
+            }
+            let count = (hi - lo) / step + 1;
+            Ok(toml::Value::Integer(
+                lo + step * rng.below(count as u64) as i64,
+            ))
+        }
+        toml::Value::Table(t) => {
+            let mut out = toml::Table::new();
+            for (k, v) in t {
+                out.insert(k.clone(), instantiate(v, rng, file)?);
+            }
+            Ok(toml::Value::Table(out))
+        }
+        toml::Value::Array(a) => Ok(toml::Value::Array(
+            a.iter()
+                .map(|v| instantiate(v, rng, file))
+                .collect::<Result<_, _>>()?,
+        )),
+        other => Ok(other.clone()),
+    }
+}
+
+fn answers(problem: &Problem) -> Option<Answers> {
+    let s = solve_with::<Exact>(problem, Formulas::Textbook).ok()?;
+    let h = &s.hits[s.first_hit?];
+    let pair = |x: &Exact| (x.to_plain(), x.to_f64());
+    Some(Answers {
+        t: pair(&h.t),
+        point_world: h.point_world.to_array().each_ref().map(pair),
+        normal_world: h.normal_world.to_array().each_ref().map(pair),
+    })
+}
+
+/// Draws `count` distinct variants of the template that meet its constraints.
+pub fn generate(
+    template: &str,
+    file: &str,
+    count: usize,
+    seed: u64,
+) -> Result<Vec<Variant>, ProblemError> {
+    let mut table: toml::Table = toml::from_str(template).map_err(|e| {
+        let place = e
+            .span()
+            .map(|s| crate::problem::Place::of(template, s.start));
+        ProblemError {
+            file: file.to_owned(),
+            place,
+            message: format!("{}; see `raysteps example`", e.message().trim_end()),
+        }
+    })?;
+    let constraints = match table.remove("variants") {
+        None => Constraints {
+            hit: false,
+            t: TForm::Any,
+        },
+        Some(toml::Value::Table(c)) => {
+            let hit = c.get("hit").and_then(toml::Value::as_bool).unwrap_or(false);
+            let t = match c.get("t").and_then(toml::Value::as_str) {
+                None | Some("any") => TForm::Any,
+                Some("rational") => TForm::Rational,
+                Some("short") => TForm::Short,
+                Some(other) => {
+                    return Err(error(
+                        file,
+                        format!(
+                            "[variants] t = \"{other}\": use \"any\", \"rational\" or \"short\""
+                        ),
+                    ));
+                }
+            };
+            if let Some(k) = c.keys().find(|k| *k != "hit" && *k != "t") {
+                return Err(error(
+                    file,
+                    format!("[variants] has an unknown key `{k}`; it takes hit and t"),
+                ));
+            }
+            Constraints { hit, t }
+        }
+        Some(_) => {
+            return Err(error(
+                file,
+                "[variants] must be a table: hit = true, t = \"rational\"".into(),
+            ));
+        }
+    };
+    let mut rng = SplitMix64::new(seed);
+    let mut variants: Vec<Variant> = Vec::new();
+    let tries = count.saturating_mul(200).max(1000);
+    for _ in 0..tries {
+        if variants.len() == count {
+            break;
+        }
+        let toml::Value::Table(drawn) =
+            instantiate(&toml::Value::Table(table.clone()), &mut rng, file)?
+        else {
+            unreachable!("a table stays a table")
+        };
+        let text = toml::to_string(&drawn).map_err(|e| error(file, e.to_string()))?;
+        if variants.iter().any(|v| v.toml == text) {
+            continue;
+        }
+        let problem = Problem::from_toml(&text, file)?;
+        let answers = answers(&problem);
+        let meets = match &answers {
+            None => !constraints.hit && constraints.t == TForm::Any,
+            Some(a) => match constraints.t {
+                TForm::Any => true,
+                TForm::Rational => Exact::parse(&a.t.0).is_ok_and(|t| t.is_rational()),
+                TForm::Short => a.t.0.chars().count() <= 24,
+            },
+        };
+        if meets {
+            variants.push(Variant {
+                number: variants.len() + 1,
+                toml: text,
+                problem,
+                answers,
+            });
+        }
+    }
+    if variants.len() < count {
+        return Err(error(
+            file,
+            format!(
+                "only {} distinct variants meet the constraints; widen the picks and ranges or ask for fewer",
+                variants.len()
+            ),
+        ));
+    }
+    Ok(variants)
+}
+
+fn xml(text: &str) -> String {
+    crate::escape::html_text(text)
+}
+
+/// A Moodle XML quiz: one cloze question per variant, with numerical answers for t, the
+/// hit point and the normal, each within `tolerance` relative.
+pub fn moodle_xml(variants: &[Variant], title: &str, tolerance: f64) -> String {
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<quiz>\n");
+    let _ = writeln!(
+        out,
+        "  <question type=\"category\"><category><text>$course$/{}</text></category></question>",
+        xml(title)
+    );
+    for v in variants {
+        let Some(a) = &v.answers else { continue };
+        let field = |(_, value): &(String, f64)| {
+            let tol = (value.abs() * tolerance).max(tolerance * 1e-3);
+            format!("{{1:NUMERICAL:={value}:{tol}}}")
+        };
+        let vector = |xs: &[(String, f64); 3]| xs.iter().map(field).collect::<Vec<_>>().join(" ; ");
+        let statement = statement_text(&v.problem);
+        let body = format!(
+            "<p>{}</p><p>t = {}</p><p>Point (world): ( {} )</p><p>Normal (world): ( {} )</p>",
+            xml(&statement),
+            field(&a.t),
+            vector(&a.point_world),
+            vector(&a.normal_world)
+        );
+        let _ = writeln!(
+            out,
+            "  <question type=\"cloze\">\n    <name><text>{} {}</text></name>\n    <questiontext format=\"html\"><text><![CDATA[{}]]></text></questiontext>\n    <generalfeedback format=\"html\"><text><![CDATA[<p>t = {}</p>]]></text></generalfeedback>\n  </question>",
+            xml(title),
+            v.number,
+            body.replace("]]>", "]]&gt;"),
+            xml(&a.t.0)
+        );
+    }
+    out.push_str("</quiz>\n");
+    out
+}
+
+/// The exercise of a variant in one sentence, from its inputs.
+pub fn statement_text(p: &Problem) -> String {
+    let v = |x: &[Exact; 3]| {
+        format!(
+            "({}, {}, {})",
+            x[0].to_unicode(),
+            x[1].to_unicode(),
+            x[2].to_unicode()
+        )
+    };
+    let steps: Vec<String> = p
+        .transform
+        .iter()
+        .map(|e| match e {
+            crate::transform::Elementary::Scale(s) => format!("Sc{}", v(s)),
+            crate::transform::Elementary::Translate(t) => format!("Tr{}", v(t)),
+            crate::transform::Elementary::RotateX(a) => format!("Rx({}°)", a.to_unicode()),
+            crate::transform::Elementary::RotateY(a) => format!("Ry({}°)", a.to_unicode()),
+            crate::transform::Elementary::RotateZ(a) => format!("Rz({}°)", a.to_unicode()),
+            crate::transform::Elementary::Shear(_) => "Sh".to_owned(),
+        })
+        .collect();
+    let shape = match &p.shape {
+        crate::problem::Shape::Sphere => "unit sphere".to_owned(),
+        crate::problem::Shape::Plane { point, normal } => {
+            format!("plane through {} with normal {}", v(point), v(normal))
+        }
+    };
+    format!(
+        "A {shape}, transformed by {} (applied first to last); a ray from {} with direction {}.",
+        steps.join(", "),
+        v(&p.ray.origin),
+        v(&p.ray.direction)
+    )
+}

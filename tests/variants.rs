@@ -1,0 +1,211 @@
+//! Seeded variants: the generator is SplitMix64 (checked against its published first
+//! output and an independent Python implementation), one seed gives one set, every variant
+//! meets the template's constraints when solved again, and the Moodle quiz carries each
+//! variant's exact answers.
+
+use std::process::Command;
+
+use raysteps::exact::Exact;
+use raysteps::solve::solve;
+use raysteps::variants::{SplitMix64, generate, moodle_xml};
+
+const TEMPLATE: &str = include_str!("../examples/variants-template.toml");
+
+#[test]
+fn splitmix64_matches_its_reference() {
+    // 0xE220A8397B1DCDAF is SplitMix64's first output from seed 0 in Vigna's reference code.
+    let mut rng = SplitMix64::new(0);
+    assert_eq!(rng.next_u64(), 0xE220_A839_7B1D_CDAF);
+    assert_eq!(rng.next_u64(), 7960286522194355700);
+    // Seed 2026, by an independent Python implementation during development.
+    let mut rng = SplitMix64::new(2026);
+    assert_eq!(
+        [rng.next_u64(), rng.next_u64(), rng.next_u64()],
+        [
+            15824617304438902051,
+            8699989649721214301,
+            12310341597754734734
+        ]
+    );
+}
+
+#[test]
+fn one_seed_one_set() {
+    let a = generate(TEMPLATE, "t.toml", 12, 2026).unwrap();
+    let b = generate(TEMPLATE, "t.toml", 12, 2026).unwrap();
+    let c = generate(TEMPLATE, "t.toml", 12, 2027).unwrap();
+    let texts =
+        |v: &[raysteps::variants::Variant]| v.iter().map(|x| x.toml.clone()).collect::<Vec<_>>();
+    assert_eq!(texts(&a), texts(&b));
+    assert_ne!(texts(&a), texts(&c));
+}
+
+#[test]
+fn every_variant_meets_the_constraints() {
+    let variants = generate(TEMPLATE, "t.toml", 20, 7).unwrap();
+    let mut seen = std::collections::BTreeSet::new();
+    for v in &variants {
+        assert!(seen.insert(v.toml.clone()), "two variants alike");
+        // The template asks for a hit with a t short to write exactly.
+        let s = solve::<Exact>(&v.problem).unwrap();
+        let first = &s.hits[s.first_hit.expect("a hit")];
+        assert!(first.t.to_plain().chars().count() <= 24, "{}", first.t);
+        // Every drawn number is one the template allows.
+        let scale_x = v.toml.lines().find(|l| l.starts_with("scale")).unwrap();
+        assert!(
+            ["scale = [1,", "scale = [2,", "scale = [3,"]
+                .iter()
+                .any(|p| scale_x.starts_with(p)),
+            "{scale_x}"
+        );
+    }
+    let rational = "[variants]\nhit = true\nt = \"rational\"\n[object]\nshape = \"sphere\"\nscale = { pick = [1, 2] }\n\
+                    [ray]\norigin = [{ range = [-4, 4] }, { range = [-4, 4] }, 5]\ndirection = [0, 0, -1]\n";
+    for v in generate(rational, "r.toml", 5, 3).unwrap() {
+        let s = solve::<Exact>(&v.problem).unwrap();
+        assert!(s.hits[s.first_hit.unwrap()].t.is_rational());
+    }
+}
+
+#[test]
+fn impossible_constraints_and_bad_placeholders_are_refused() {
+    let few = "[object]\nshape = \"sphere\"\nscale = { pick = [1, 2] }\n[ray]\norigin = [0, 0, 5]\ndirection = [0, 0, -1]\n";
+    assert!(
+        generate(few, "f.toml", 3, 1)
+            .unwrap_err()
+            .to_string()
+            .contains("only 2 distinct variants")
+    );
+    let bad = "[object]\nshape = \"sphere\"\nscale = { range = [3, 1] }\n[ray]\norigin = [0, 0, 5]\ndirection = [0, 0, -1]\n";
+    assert!(
+        generate(bad, "b.toml", 1, 1)
+            .unwrap_err()
+            .to_string()
+            .contains("empty")
+    );
+}
+
+#[test]
+fn the_moodle_quiz_holds_each_answer() {
+    let variants = generate(TEMPLATE, "t.toml", 4, 2026).unwrap();
+    let xml = moodle_xml(&variants, "Sphère <transformée>", 1e-3);
+    assert!(xml.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<quiz>"));
+    assert_eq!(xml.matches("<question type=\"cloze\">").count(), 4);
+    assert!(xml.contains("Sphère &lt;transformée&gt;"));
+    for v in &variants {
+        let a = v.answers.as_ref().unwrap();
+        assert!(
+            xml.contains(&format!("{{1:NUMERICAL:={}:", a.t.1)),
+            "t of variant {}",
+            v.number
+        );
+    }
+}
+
+#[test]
+fn the_command_writes_files_sheet_and_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let template = format!(
+        "{}/examples/variants-template.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let run = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_raysteps"))
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let d = dir.path().to_str().unwrap();
+    let o = run(&[
+        "variants", &template, "--count", "5", "--seed", "2026", "-o", d, "--lang", "en",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in ["variant-01.toml", "variant-05.toml", "sheet.md", "key.md"] {
+        assert!(dir.path().join(f).is_file(), "{f}");
+    }
+    let key = std::fs::read_to_string(dir.path().join("key.md")).unwrap();
+    assert!(
+        key.starts_with("# Answer key")
+            && key.matches("## Worked solution — Exercise").count() == 5,
+        "{key}"
+    );
+    // A variant's file is a problem raysteps solves.
+    let v1 = dir.path().join("variant-01.toml");
+    assert!(
+        run(&["solve", v1.to_str().unwrap(), "--format", "json"])
+            .status
+            .success()
+    );
+    let o = run(&[
+        "variants", &template, "--count", "5", "--seed", "2026", "-o", d, "--format", "moodle",
+        "--force",
+    ]);
+    assert!(o.status.success());
+    assert!(
+        std::fs::read_to_string(dir.path().join("quiz.xml"))
+            .unwrap()
+            .contains("NUMERICAL")
+    );
+}
+
+#[test]
+fn a_fixed_seed_gives_the_stored_set() {
+    // Without constraints the first variant is the first draw. Placeholders are drawn in
+    // key order (object.scale, then ray.origin's x and y), each from one SplitMix64 output
+    // of seed 2026 (listed above): 15824617304438902051 mod 3 = 1 → scale 2;
+    // 8699989649721214301 mod 9 = 8 → x = 4; 12310341597754734734 mod 9 = 8 → y = 4.
+    let template = "[object]\nshape = \"sphere\"\nscale = { pick = [1, 2, 3] }\n\
+                    [ray]\norigin = [{ range = [-4, 4] }, { range = [-4, 4] }, 5]\ndirection = [0, 0, -1]\n";
+    let first = &generate(template, "s.toml", 1, 2026).unwrap()[0];
+    let p = &first.problem;
+    assert_eq!(
+        p.ray.origin,
+        [Exact::from(4), Exact::from(4), Exact::from(5)]
+    );
+    assert!(first.toml.contains("scale = 2"), "{}", first.toml);
+}
+
+#[test]
+fn the_latex_sheet_and_key_compile() {
+    if Command::new("pdflatex").arg("--version").output().is_err() {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "pdflatex is required in CI"
+        );
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let template = format!(
+        "{}/examples/variants-template.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let d = dir.path().to_str().unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+        .args([
+            "variants", &template, "--count", "3", "--seed", "5", "-o", d, "--format", "tex",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in ["sheet.tex", "key.tex"] {
+        let out = Command::new("pdflatex")
+            .args([
+                "-interaction=nonstopmode",
+                "-halt-on-error",
+                "-no-shell-escape",
+                f,
+            ])
+            .current_dir(dir.path())
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{f}: {}",
+            String::from_utf8_lossy(&out.stdout)
+                .lines()
+                .filter(|l| l.starts_with('!'))
+                .collect::<Vec<_>>()
+                .join("\n")
+        );
+    }
+}
