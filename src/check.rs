@@ -86,51 +86,15 @@ fn flat_vec<S: Scalar>(v: &Vec3<S>) -> Vec<f64> {
     v.to_array().iter().map(Scalar::to_f64).collect()
 }
 
-fn flat_mat<S: Scalar>(m: &Mat4<S>) -> Vec<f64> {
-    m.rows
-        .iter()
-        .flat_map(|r| r.iter().map(Scalar::to_f64))
-        .collect()
-}
-
-/// Each step's values, flattened, as f64 (for the mistakes) — `None` where the solution
-/// has no such step (a miss has no t).
-fn steps_f64<S: Scalar>(s: &Solution<S>) -> BTreeMap<&'static str, Vec<f64>> {
-    let mut out = BTreeMap::new();
-    out.insert("object_to_world", flat_mat(&s.object_to_world));
-    out.insert("world_to_object", flat_mat(&s.world_to_object));
-    let mut ray = flat_vec(&s.ray_object.origin);
-    ray.extend(flat_vec(&s.ray_object.direction));
-    out.insert("ray_object", ray);
-    if let Intersection::Sphere(q) = &s.intersection {
-        for (k, v) in [
-            ("a", &q.a),
-            ("b", &q.b),
-            ("c", &q.c),
-            ("discriminant", &q.discriminant),
-        ] {
-            out.insert(k, vec![v.to_f64()]);
-        }
-    }
-    if let Some(i) = s.first_hit {
-        let h = &s.hits[i];
-        out.insert("t", vec![h.t.to_f64()]);
-        out.insert("point_object", flat_vec(&h.point_object));
-        out.insert("point_world", flat_vec(&h.point_world));
-        out.insert("normal_object", flat_vec(&h.normal_object));
-        out.insert("normal_world", flat_vec(&h.normal_world));
-    }
-    out
-}
-
-/// The exact values of each step, flattened.
-fn steps_exact(s: &Solution<Exact>) -> BTreeMap<&'static str, Vec<Exact>> {
-    let v = |x: &Vec3<Exact>| x.to_array().to_vec();
-    let m = |x: &Mat4<Exact>| {
+/// Each step's values, flattened and converted by `f` — absent where the solution has no
+/// such step (a plane has no quadratic, a miss no t).
+fn steps_of<S: Scalar, T>(s: &Solution<S>, f: impl Fn(&S) -> T) -> BTreeMap<&'static str, Vec<T>> {
+    let v = |x: &Vec3<S>| x.to_array().iter().map(&f).collect::<Vec<T>>();
+    let m = |x: &Mat4<S>| {
         x.rows
             .iter()
-            .flat_map(|r| r.iter().cloned())
-            .collect::<Vec<_>>()
+            .flat_map(|r| r.iter().map(&f))
+            .collect::<Vec<T>>()
     };
     let mut out = BTreeMap::new();
     out.insert("object_to_world", m(&s.object_to_world));
@@ -145,18 +109,22 @@ fn steps_exact(s: &Solution<Exact>) -> BTreeMap<&'static str, Vec<Exact>> {
             ("c", &q.c),
             ("discriminant", &q.discriminant),
         ] {
-            out.insert(k, vec![x.clone()]);
+            out.insert(k, vec![f(x)]);
         }
     }
     if let Some(i) = s.first_hit {
         let h = &s.hits[i];
-        out.insert("t", vec![h.t.clone()]);
+        out.insert("t", vec![f(&h.t)]);
         out.insert("point_object", v(&h.point_object));
         out.insert("point_world", v(&h.point_world));
         out.insert("normal_object", v(&h.normal_object));
         out.insert("normal_world", v(&h.normal_world));
     }
     out
+}
+
+fn steps_f64<S: Scalar>(s: &Solution<S>) -> BTreeMap<&'static str, Vec<f64>> {
+    steps_of(s, Scalar::to_f64)
 }
 
 /// The problem with one mistake made on purpose, solved (in f64 where the mistake leaves
@@ -396,7 +364,7 @@ pub fn check(
         place: None,
         message: format!("the problem has no exact solution to check against ({e})"),
     })?;
-    let expected = steps_exact(&exact);
+    let expected = steps_of(&exact, Exact::clone);
     let mut steps = Vec::new();
     let mut diagnosed = false;
     for (step, given) in answers {
