@@ -107,7 +107,7 @@ pub fn exact_against_f64(data: &[u8]) {
 }
 
 fn exact_f64(v: f64) -> Option<Exact> {
-    num_rational::BigRational::from_float(v).map(Exact::from)
+    Exact::from_f64(v)
 }
 
 /// A problem built from bytes: exact and f64 solve it, M·M⁻¹ = I exactly, the world hit is

@@ -7,7 +7,6 @@
 use std::cmp::Ordering;
 use std::time::{Duration, Instant};
 
-use num_rational::BigRational;
 use serde::Serialize;
 
 use crate::exact::Exact;
@@ -73,13 +72,9 @@ fn time<T>(budget: Duration, mut f: impl FnMut() -> T) -> f64 {
     samples[4]
 }
 
-fn exact_of(x: f64) -> Option<Exact> {
-    BigRational::from_float(x).map(Exact::from)
-}
-
 /// |a − b|/|b|, exactly, as f64 (b ≠ 0; |a − b| when b = 0).
 fn relative(a: f64, b: &Exact) -> Option<f64> {
-    let diff = (&exact_of(a)? - b).abs();
+    let diff = (&Exact::from_f64(a)? - b).abs();
     Some(if b.is_zero() {
         diff.to_f64()
     } else {
@@ -91,7 +86,7 @@ fn point_error<S: Scalar>(p: &Vec3<S>, e: &Vec3<Exact>) -> Option<f64> {
     let mut d2 = Exact::zero();
     let mut n2 = Exact::zero();
     for (x, y) in p.to_array().iter().zip(e.to_array().iter()) {
-        let d = &exact_of(x.to_f64())? - y;
+        let d = &Exact::from_f64(x.to_f64())? - y;
         d2 = d2 + &d * &d;
         n2 = n2 + y * y;
     }

@@ -190,7 +190,7 @@ fn mistaken(
         "mistake_degrees_as_radians" => {
             let as_radians = |a: &Exact| {
                 let degrees = a.to_f64().to_degrees();
-                Exact::from(num_rational::BigRational::from_float(degrees).unwrap_or_default())
+                Exact::from_f64(degrees).unwrap_or_default()
             };
             resolve(&with_transform(
                 &|e| match e {

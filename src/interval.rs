@@ -164,10 +164,7 @@ impl<F: Float> Scalar for Interval<F> {
     fn from_exact(x: &Exact) -> Interval<F> {
         let v = F::from_exact(x);
         // A point only when the float is exactly the value (not merely its shortest decimal).
-        let float_value = num_rational::BigRational::from_float(v.to_f64_value());
-        if x.to_rational()
-            .is_some_and(|q| float_value.is_some_and(|f| f == *q))
-        {
+        if x.is_rational() && Exact::from_f64(v.to_f64_value()).is_some_and(|f| f == *x) {
             Interval::point(v)
         } else {
             Interval::widened(v, v)

@@ -3,24 +3,14 @@
 //! statements come out as text in every format. pdflatex, pdftotext and Chromium are
 //! installed by `.ci/run`; where one is missing outside CI, its test says so and passes.
 
+mod common;
+
 use std::path::Path;
 use std::process::Command;
 
 use pulldown_cmark::{Event, Options, Parser};
 use raysteps::problem::{EXAMPLES, Lang, Problem};
 use raysteps::report::{self, Format};
-
-fn tool(name: &str) -> bool {
-    let found = Command::new(name).arg("--version").output().is_ok();
-    if !found {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "{name} is required in CI (.ci/run installs it)"
-        );
-        eprintln!("skipped: {name} is not installed");
-    }
-    found
-}
 
 fn render(problem: &Problem, format: Format, lang: Lang) -> String {
     let options = report::Options {
@@ -94,7 +84,7 @@ fn hostile() -> Problem {
 
 #[test]
 fn every_example_compiles_with_pdflatex_in_both_languages() {
-    if !tool("pdflatex") {
+    if !common::tool("pdflatex") {
         return;
     }
     let problems: Vec<(String, Problem)> = examples()
@@ -121,7 +111,7 @@ fn a_fragment_inputs_into_the_teachers_document() {
     };
     let body = report::render_text(&Problem::situation_a(), &options).unwrap();
     assert!(!body.contains("\\documentclass") && !body.contains("\\begin{document}"));
-    if !tool("pdflatex") {
+    if !common::tool("pdflatex") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
@@ -137,14 +127,14 @@ fn hostile_text_compiles_as_text_in_latex() {
     let tex = render(&hostile(), Format::Latex, Lang::En);
     assert!(!tex.contains("\\input{/etc"), "an \\input survived");
     assert!(!tex.contains("\\write18{"));
-    if !tool("pdflatex") {
+    if !common::tool("pdflatex") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("hostile.tex"), &tex).unwrap();
     pdflatex(dir.path(), "hostile.tex").unwrap();
     assert!(!dir.path().join("pwned").exists());
-    if !tool("pdftotext") {
+    if !common::tool("pdftotext") {
         return;
     }
     let out = Command::new("pdftotext")
@@ -265,7 +255,7 @@ fn hostile_text_is_shown_literally_in_html_and_markdown() {
 
 #[test]
 fn chromium_lays_out_every_formula() {
-    if !tool("chromium") {
+    if !common::tool("chromium") {
         return;
     }
     let html = render(&Problem::situation_a(), Format::Html, Lang::Fr);
@@ -307,7 +297,7 @@ fn chromium_lays_out_every_formula() {
 
 #[test]
 fn unusual_problems_compile_too() {
-    if !tool("pdflatex") {
+    if !common::tool("pdflatex") {
         return;
     }
     let problems = [

@@ -63,7 +63,7 @@ fn cross(a: &Vec3<Exact>, b: &Vec3<Exact>) -> Vec3<Exact> {
 }
 
 fn exact_of(v: f64) -> Exact {
-    Exact::from(num_rational::BigRational::from_float(v).unwrap())
+    Exact::from_f64(v).unwrap()
 }
 
 proptest! {

@@ -1,6 +1,8 @@
 //! A teacher's own templates and catalogues, the display options, and the PDF output,
 //! through the command line.
 
+mod common;
+
 use std::process::{Command, Output};
 
 fn raysteps(args: &[&str]) -> Output {
@@ -104,11 +106,7 @@ fn digits_and_the_exact_length_threshold() {
 
 #[test]
 fn pdf_output_is_a_pdf() {
-    if Command::new("pdflatex").arg("--version").output().is_err() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "pdflatex is required in CI"
-        );
+    if !common::tool("pdflatex") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();

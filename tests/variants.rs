@@ -3,6 +3,8 @@
 //! meets the template's constraints when solved again, and the Moodle quiz carries each
 //! variant's exact answers.
 
+mod common;
+
 use std::process::Command;
 
 use raysteps::exact::Exact;
@@ -167,11 +169,7 @@ fn a_fixed_seed_gives_the_stored_set() {
 
 #[test]
 fn the_latex_sheet_and_key_compile() {
-    if Command::new("pdflatex").arg("--version").output().is_err() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "pdflatex is required in CI"
-        );
+    if !common::tool("pdflatex") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();

@@ -143,6 +143,12 @@ impl Exact {
     /// `sqrt` answers [`ArithError::TooLarge`].
     pub const MAX_GENERATORS: usize = 16;
 
+    /// The exact value of a finite float (every f64 is a dyadic rational); `None` for
+    /// infinities and NaN.
+    pub fn from_f64(x: f64) -> Option<Exact> {
+        BigRational::from_float(x).map(Exact::from)
+    }
+
     /// 0.
     pub fn zero() -> Exact {
         Exact::from(Rational::zero())
