@@ -358,6 +358,24 @@ pub fn check(
     answers_file: &str,
     tolerance: f64,
 ) -> Result<Report, ProblemError> {
+    crate::exact::within_limits(|| {
+        check_within_limits(problem, answers_text, answers_file, tolerance)
+    })
+    .unwrap_or_else(|e| {
+        Err(ProblemError {
+            file: answers_file.to_owned(),
+            place: None,
+            message: format!("{e}; write the answers with fewer square roots, or as decimals"),
+        })
+    })
+}
+
+fn check_within_limits(
+    problem: &Problem,
+    answers_text: &str,
+    answers_file: &str,
+    tolerance: f64,
+) -> Result<Report, ProblemError> {
     let answers = read_answers(answers_text, answers_file)?;
     let exact = solve_with::<Exact>(problem, Formulas::Textbook).map_err(|e| ProblemError {
         file: answers_file.to_owned(),

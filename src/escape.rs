@@ -225,22 +225,42 @@ const SAFE_MATH_COMMANDS: &[&str] = &[
     "exists",
 ];
 
-/// Whether a formula from a problem file may be kept as math: every command is in the
-/// safe list, braces balance, and nothing outside math mode (`%`, `#`, `&`, `$`) appears.
-pub fn math_is_safe(tex: &str) -> bool {
+/// One token of a formula as TeX reads it with the document's category codes (plain
+/// LaTeX, `inputenc` utf8 making every byte past ASCII active): a control sequence, or a
+/// character with its category.
+#[derive(Clone, Debug, PartialEq, Eq)]
+enum TexToken {
+    /// `\name` (letters) or `\c` (one other character).
+    Command(String),
+    /// A character of category 1 (`{`), 2 (`}`), 7 (`^`), 8 (`_`), 10 (space), 11
+    /// (letter) or 12 (other).
+    Char(char),
+}
+
+/// Why TeX would read a formula as something other than math.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum NotMath {
+    /// `^^` followed by anything: TeX's notation for an arbitrary character (`^^5c` is a
+    /// backslash), the way around every other check.
+    CaretNotation,
+    /// A character whose category makes TeX do something other than typeset it: `$`
+    /// (3), `&` (4), end of line (5), `#` (6), NUL (9), `%` (14), DEL (15), and the active
+    /// characters (13): `~` and every non-ASCII character under `inputenc`.
+    Category,
+}
+
+/// Reads `tex` the way TeX's eyes and mouth do (The TeXbook, chapters 7 and 8), refusing
+/// every input that could change what is read next.
+fn tex_tokens(tex: &str) -> Result<Vec<TexToken>, NotMath> {
+    if tex.contains("^^") {
+        return Err(NotMath::CaretNotation);
+    }
     let chars: Vec<char> = tex.chars().collect();
-    let mut depth = 0i32;
+    let mut tokens = Vec::new();
     let mut i = 0;
     while i < chars.len() {
-        match chars[i] {
-            '{' => depth += 1,
-            '}' => {
-                depth -= 1;
-                if depth < 0 {
-                    return false;
-                }
-            }
-            '%' | '#' | '&' | '$' | '\n' => return false,
+        let c = chars[i];
+        match c {
             '\\' => {
                 let start = i + 1;
                 let mut end = start;
@@ -248,26 +268,61 @@ pub fn math_is_safe(tex: &str) -> bool {
                     end += 1;
                 }
                 if end == start {
-                    // A control symbol: \, \; \! \{ \} \| are spacing and delimiters.
-                    if !matches!(
-                        chars.get(start),
-                        Some(',' | ';' | '!' | '{' | '}' | '|' | ' ')
-                    ) {
-                        return false;
+                    // A control symbol: one character, which must itself be harmless.
+                    match chars.get(start) {
+                        Some(&s) if s.is_ascii_graphic() || s == ' ' => {
+                            tokens.push(TexToken::Command(s.to_string()));
+                            i = start + 1;
+                        }
+                        _ => return Err(NotMath::Category),
                     }
-                    i = start + 1;
-                    continue;
+                } else {
+                    tokens.push(TexToken::Command(chars[start..end].iter().collect()));
+                    i = end;
                 }
-                let name: String = chars[start..end].iter().collect();
-                if !SAFE_MATH_COMMANDS.contains(&name.as_str()) {
-                    return false;
-                }
-                i = end;
                 continue;
             }
-            _ => {}
+            '$' | '&' | '#' | '%' | '~' | '\u{7f}' => return Err(NotMath::Category),
+            ' ' | '\t' => tokens.push(TexToken::Char(' ')),
+            c if c.is_ascii_graphic() => tokens.push(TexToken::Char(c)),
+            // End of line, NUL and the other control characters, and every active byte.
+            _ => return Err(NotMath::Category),
         }
         i += 1;
+    }
+    Ok(tokens)
+}
+
+/// The control symbols a statement may use: thin, medium and negative spaces, and the
+/// escaped braces and bar.
+const SAFE_CONTROL_SYMBOLS: &[&str] = &[",", ";", "!", "{", "}", "|", " "];
+
+/// Whether a formula from a problem file may be kept as math: TeX reads it as tokens of
+/// harmless categories only (no `^^` notation, no active character, nothing that leaves
+/// math mode), every control sequence is a known math command, and braces balance.
+pub fn math_is_safe(tex: &str) -> bool {
+    let Ok(tokens) = tex_tokens(tex) else {
+        return false;
+    };
+    let mut depth = 0i32;
+    for token in &tokens {
+        match token {
+            TexToken::Char('{') => depth += 1,
+            TexToken::Char('}') => {
+                depth -= 1;
+                if depth < 0 {
+                    return false;
+                }
+            }
+            TexToken::Command(name) => {
+                if !SAFE_MATH_COMMANDS.contains(&name.as_str())
+                    && !SAFE_CONTROL_SYMBOLS.contains(&name.as_str())
+                {
+                    return false;
+                }
+            }
+            TexToken::Char(_) => {}
+        }
     }
     depth == 0
 }

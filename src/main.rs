@@ -1,19 +1,20 @@
 //! The `raysteps` binary: parse the command line, run the library, print errors once.
 //! Exit status: 0 on success, 2 for bad input or usage, 1 for anything else.
 //!
-//! Limits, so that no input can exhaust the machine: a problem file is at most
-//! `MAX_PROBLEM_BYTES`; a command has `TIME_BUDGET` to finish, after which it stops with a
-//! message that suggests floating point; output files are written only when every one of
-//! them is ready, each through a temporary file, and never over an existing file without
-//! `--force`.
+//! Limits, so that no input can exhaust the machine: every input is read through
+//! `raysteps::input` (at most 1 MiB, a device or FIFO at most 3 s); a command has
+//! `TIME_BUDGET` to finish and `MEMORY_CEILING` bytes of memory, past which it stops with
+//! a message; output files are written through `raysteps::output`, all or none, and never
+//! over an existing file without `--force`.
 
-use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Duration;
 
 use clap::Parser;
 use raysteps::cli::{self, Cli, Command, TemplatesAction};
+use raysteps::input;
+use raysteps::output::{self, OutputFile, Publish};
 use raysteps::problem::{EXAMPLES, Lang, Problem};
 use raysteps::report::{self, Document, Options, ReportError};
 
@@ -37,25 +38,37 @@ impl From<ReportError> for Failure {
     }
 }
 
-fn input(message: String) -> Failure {
+fn bad_input(message: String) -> Failure {
     Failure { status: 2, message }
 }
-
-/// The largest problem file read: far more than any exercise needs.
-const MAX_PROBLEM_BYTES: u64 = 1 << 20;
 
 /// How long one command may run.
 const TIME_BUDGET: Duration = Duration::from_secs(10);
 
-fn too_big(shown: &str) -> Failure {
-    input(format!(
-        "{shown}: the problem is larger than {} KiB; a problem file holds one exercise",
-        MAX_PROBLEM_BYTES / 1024
-    ))
+/// The most memory one command may use.
+const MEMORY_CEILING: usize = 1 << 30;
+
+#[global_allocator]
+static ALLOCATOR: raysteps::limits::Ceiling = raysteps::limits::Ceiling::new(
+    MEMORY_CEILING,
+    "raysteps: the computation needs more than 1 GiB of memory and was stopped (exact \
+     arithmetic on these numbers grows too large); use smaller numbers, or --precision f64\n",
+);
+
+/// The text of an input file (`-` for standard input), bounded in size and time.
+fn read_input(path: &Path, what: &str) -> Result<(String, String), Failure> {
+    let (text, shown) = if path == Path::new("-") {
+        (input::read_stdin(), "<stdin>".to_owned())
+    } else {
+        (input::read_text(path), path.display().to_string())
+    };
+    let text = text.map_err(|e| bad_input(e.message(&shown, what)))?;
+    Ok((text, shown))
 }
 
 /// Reads the problem named on the command line: a file, `-` for standard input, or none
-/// for the built-in Situation A. Returns the problem and its name for output files.
+/// for the built-in Situation A. Returns the problem, its name for output files and its
+/// name in messages.
 fn load(file: Option<&Path>) -> Result<(Problem, String, String), Failure> {
     let Some(path) = file else {
         return Ok((
@@ -64,67 +77,39 @@ fn load(file: Option<&Path>) -> Result<(Problem, String, String), Failure> {
             "situation-a.toml".into(),
         ));
     };
-    let (text, shown, stem) = if path == Path::new("-") {
-        let mut bytes = Vec::new();
-        std::io::stdin()
-            .take(MAX_PROBLEM_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(|e| input(format!("<stdin>: cannot read the problem: {e}")))?;
-        if bytes.len() as u64 > MAX_PROBLEM_BYTES {
-            return Err(too_big("<stdin>"));
-        }
-        (bytes, "<stdin>".to_owned(), "problem".to_owned())
-    } else {
-        let shown = path.display().to_string();
-        if std::fs::metadata(path).is_ok_and(|m| m.len() > MAX_PROBLEM_BYTES) {
-            return Err(too_big(&shown));
-        }
-        let bytes = std::fs::read(path).map_err(|e| {
-            input(format!(
-                "{shown}: cannot read the problem file ({e}); check the path"
-            ))
-        })?;
-        let stem = path
-            .file_stem()
-            .map_or("problem".into(), |s| s.to_string_lossy().into_owned());
-        (bytes, shown, stem)
+    let (text, shown) = read_input(path, "problem file")?;
+    let stem = match path.file_stem() {
+        Some(s) if path != Path::new("-") => output::portable_stem(&s.to_string_lossy(), false),
+        _ => "problem".to_owned(),
     };
-    let text = String::from_utf8(text).map_err(|e| {
-        let at = e.utf8_error().valid_up_to();
-        input(format!(
-            "{shown}: byte {at} is not UTF-8; save the file as UTF-8 text"
-        ))
-    })?;
-    let problem = Problem::from_toml(&text, &shown).map_err(|e| input(e.to_string()))?;
+    let problem = Problem::from_toml(&text, &shown).map_err(|e| bad_input(e.to_string()))?;
     Ok((problem, stem, shown))
 }
 
-/// Writes every file into `dir`, or none: existing files are refused without `force`
-/// before anything is written, and each file goes through a temporary file and a rename,
-/// so a failure leaves no partial file.
-fn write_all(dir: &Path, files: &[(String, &[u8])], force: bool) -> Result<(), Failure> {
-    if !force && let Some((name, _)) = files.iter().find(|(name, _)| dir.join(name).exists()) {
-        return Err(input(format!(
-            "{} already exists; use --force to replace it, or another -o",
-            dir.join(name).display()
-        )));
-    }
-    for (name, bytes) in files {
-        let fail = |e: std::io::Error| Failure {
-            status: 1,
-            message: format!("{}: cannot write ({e})", dir.join(name).display()),
-        };
-        std::fs::create_dir_all(dir).map_err(fail)?;
-        let tmp = dir.join(format!(".{name}.tmp"));
-        let written = std::fs::File::create(&tmp)
-            .and_then(|mut f| f.write_all(bytes).and_then(|()| f.sync_all()))
-            .and_then(|()| std::fs::rename(&tmp, dir.join(name)));
-        if let Err(e) = written {
-            let _ = std::fs::remove_file(&tmp);
-            return Err(fail(e));
-        }
-    }
-    Ok(())
+/// Writes every file into `dir`, or none (see `raysteps::output`); `inputs` are never
+/// replaced.
+fn write_all(
+    dir: &Path,
+    files: &[(String, &[u8])],
+    force: bool,
+    inputs: &[&Path],
+) -> Result<(), Failure> {
+    let files: Vec<OutputFile> = files
+        .iter()
+        .map(|(name, bytes)| OutputFile {
+            name: name.clone(),
+            bytes,
+        })
+        .collect();
+    output::publish(&Publish { dir, force, inputs }, &files).map_err(|e| Failure {
+        status: e.exit_code(),
+        message: e.to_string(),
+    })
+}
+
+/// The problem file named on the command line, as the inputs a command must not overwrite.
+fn inputs(file: Option<&Path>) -> Vec<&Path> {
+    file.filter(|p| *p != Path::new("-")).into_iter().collect()
 }
 
 /// The folder and file name of an output path.
@@ -184,7 +169,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let name = format!("{stem}.{}", format.extension());
             let options = Options {
                 figure: !no_figure,
-                figure_file: output.is_some().then(|| format!("{stem}.png")),
+                figure_file: output
+                    .is_some()
+                    .then(|| format!("{}.png", output::portable_stem(&stem, true))),
                 ..options
             };
             let rendered = report::render(&problem, &options)?;
@@ -205,7 +192,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     .iter()
                     .map(|(n, b)| (n.clone(), b.as_slice())),
             );
-            write_all(&dir, &files, force)?;
+            write_all(&dir, &files, force, &inputs(file.as_deref()))?;
             if matches!(rendered.document, Document::Binary(_)) {
                 eprintln!("raysteps: wrote {}", dir.join(&name).display());
             }
@@ -231,7 +218,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             };
             let png = report::figure_png(&problem, &options)?;
             let (dir, name) = split_path(&output, "figure.png");
-            write_all(&dir, &[(name, &png)], force)
+            write_all(&dir, &[(name, &png)], force, &inputs(file.as_deref()))
         }
         Command::Accuracy {
             file,
@@ -276,12 +263,17 @@ fn run(cli: Cli) -> Result<(), Failure> {
                             .map_err(|e| fail(e.to_string()))?;
                         let svg = raysteps::accuracy::plot_svg(&points);
                         let (dir, name) = split_path(path, "plot.svg");
-                        write_all(&dir, &[(name, svg.as_bytes())], force)?;
+                        write_all(
+                            &dir,
+                            &[(name, svg.as_bytes())],
+                            force,
+                            &inputs(file.as_deref()),
+                        )?;
                     }
                     tables
                 }
                 Some(other) => {
-                    return Err(input(format!(
+                    return Err(bad_input(format!(
                         "no suite named \"{other}\"; the suite is \"stability\""
                     )));
                 }
@@ -309,14 +301,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
             lang,
         } => {
             let (problem, _, _) = load(Some(&problem))?;
-            let shown = answers.display().to_string();
-            let text = std::fs::read_to_string(&answers).map_err(|e| {
-                input(format!(
-                    "{shown}: cannot read the answers ({e}); check the path"
-                ))
-            })?;
+            let (text, shown) = read_input(&answers, "answers file")?;
             let report = raysteps::check::check(&problem, &text, &shown, tolerance)
-                .map_err(|e| input(e.to_string()))?;
+                .map_err(|e| bad_input(e.to_string()))?;
             let lang = lang
                 .map(|l| match l {
                     cli::LangArg::Fr => Lang::Fr,
@@ -386,17 +373,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
             tolerance,
             force,
         } => {
-            let shown = template.display().to_string();
-            if std::fs::metadata(&template).is_ok_and(|m| m.len() > MAX_PROBLEM_BYTES) {
-                return Err(too_big(&shown));
-            }
-            let text = std::fs::read_to_string(&template).map_err(|e| {
-                input(format!(
-                    "{shown}: cannot read the template ({e}); check the path"
-                ))
-            })?;
+            let (text, shown) = read_input(&template, "template")?;
             let variants = raysteps::variants::generate(&text, &shown, count as usize, seed)
-                .map_err(|e| input(e.to_string()))?;
+                .map_err(|e| bad_input(e.to_string()))?;
             let title = variants.first().and_then(|v| v.problem.title.clone());
             let mut files: Vec<(String, Vec<u8>)> = variants
                 .iter()
@@ -441,7 +420,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .iter()
                 .map(|(n, b)| (n.clone(), b.as_slice()))
                 .collect();
-            write_all(&output, &refs, force)?;
+            write_all(&output, &refs, force, &[&template])?;
             for (name, _) in &files {
                 println!("{}", output.join(name).display());
             }
@@ -451,16 +430,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
             action: TemplatesAction::Export { dir, force },
         } => {
             // A teacher's edited templates are never replaced without --force.
-            let files = report::template_files();
-            if !force && let Some((file, _)) = files.iter().find(|(f, _)| dir.join(f).exists()) {
-                return Err(input(format!(
-                    "{} already exists; use --force to replace the templates, or another folder",
-                    dir.join(file).display()
-                )));
-            }
-            for (file, text) in files {
-                let (sub, name) = split_path(&dir.join(file), file);
-                write_all(&sub, &[(name, text.as_bytes())], true)?;
+            let files: Vec<(String, &[u8])> = report::template_files()
+                .into_iter()
+                .map(|(file, text)| (file.to_owned(), text.as_bytes()))
+                .collect();
+            write_all(&dir, &files, force, &[])?;
+            for (file, _) in &files {
                 println!("{}", dir.join(file).display());
             }
             Ok(())
@@ -479,7 +454,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 }
                 None => {
                     let names: Vec<&str> = EXAMPLES.iter().map(|(n, _)| *n).collect();
-                    Err(input(format!(
+                    Err(bad_input(format!(
                         "no example named \"{name}\"; the examples are {}",
                         names.join(", ")
                     )))
@@ -502,11 +477,17 @@ fn main() -> ExitCode {
     // has been written (files are written last, all at once).
     let (done, finished) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
-        let _ = done.send(run(cli));
+        // A field grown past the limit where no entry point caught it still ends cleanly.
+        let outcome = raysteps::exact::within_limits(|| run(cli)).unwrap_or_else(|e| {
+            Err(bad_input(format!(
+                "{e}; use smaller numbers, or --precision f64"
+            )))
+        });
+        let _ = done.send(outcome);
     });
     let outcome = match finished.recv_timeout(TIME_BUDGET) {
         Ok(outcome) => outcome,
-        Err(_) => Err(input(format!(
+        Err(_) => Err(bad_input(format!(
             "the computation did not finish within {} s (exact arithmetic on these numbers grows too large); \
              use --precision f64",
             TIME_BUDGET.as_secs()

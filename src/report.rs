@@ -204,11 +204,8 @@ fn source(dir: Option<&Path>, file: &str, builtin: &str) -> Result<(String, Stri
     if let Some(dir) = dir {
         let path = dir.join(file);
         if path.exists() {
-            let text = std::fs::read_to_string(&path).map_err(|e| {
-                ReportError::Input(format!(
-                    "{}: cannot read the template ({e})",
-                    path.display()
-                ))
+            let text = crate::input::read_text(&path).map_err(|e| {
+                ReportError::Input(e.message(&path.display().to_string(), "template"))
             })?;
             return Ok((path.display().to_string(), text));
         }
@@ -308,6 +305,9 @@ fn choose(
 fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> ReportError {
     let message = match e {
         SolveError::RayInPlane => format!("{e}; move the ray's origin off the plane"),
+        SolveError::Arith(crate::exact::ArithError::TooLarge(_)) => {
+            format!("{e}; use --precision f64, which computes in floating point")
+        }
         SolveError::Arith(_) => format!("{e}"),
         _ => format!("{e}; check the object and the ray"),
     };

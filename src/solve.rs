@@ -172,6 +172,13 @@ pub fn solve_with<S: Scalar>(
     problem: &Problem,
     formulas: Formulas,
 ) -> Result<Solution<S>, SolveError> {
+    crate::exact::within_limits(|| solve_within_limits(problem, formulas))?
+}
+
+fn solve_within_limits<S: Scalar>(
+    problem: &Problem,
+    formulas: Formulas,
+) -> Result<Solution<S>, SolveError> {
     // (a) The matrices.
     let mut steps = Vec::with_capacity(problem.transform.len());
     for step in &problem.transform {

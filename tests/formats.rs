@@ -266,28 +266,14 @@ fn chromium_lays_out_every_formula() {
                  document.body.setAttribute('data-math',m.length+':'+z);</script></body>";
     let dir = tempfile::tempdir().unwrap();
     let page = dir.path().join("page.html");
+    // The page forbids every script (its Content-Security-Policy); the copy drops that line.
+    let html = html
+        .lines()
+        .filter(|l| !l.contains("Content-Security-Policy"))
+        .collect::<Vec<_>>()
+        .join("\n");
     std::fs::write(&page, html.replace("</body>", probe)).unwrap();
-    let out = Command::new("chromium")
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--virtual-time-budget=3000",
-        ])
-        .arg(format!(
-            "--user-data-dir={}",
-            dir.path().join("profile").display()
-        ))
-        .arg("--dump-dom")
-        .arg(format!("file://{}", page.display()))
-        .output()
-        .unwrap();
-    let dom = String::from_utf8_lossy(&out.stdout);
+    let dom = common::chromium_dom(&page, &dir.path().join("profile"));
     assert!(
         dom.contains(&format!("data-math=\"{expected}:0\"")),
         "expected {expected} laid-out formulas: {}",

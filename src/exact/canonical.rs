@@ -109,6 +109,7 @@ impl Merge {
                         .iter()
                         .position(|g| matches!(&g.kind, GenKind::Prime(q) if q == p));
                     Image::Gen(existing.unwrap_or_else(|| {
+                        merge.check_room();
                         merge.gens.push(sides[s][i].clone());
                         merge.gens.len() - 1
                     }))
@@ -118,6 +119,7 @@ impl Merge {
                     match arith::sqrt_in_field(&merge.gens, &here) {
                         Some(root) => Image::Value(root),
                         None => {
+                            merge.check_room();
                             let depth = 1 + depth_of(&merge.gens, &here);
                             merge.gens.push(Generator {
                                 kind: GenKind::Nested(here),
@@ -132,6 +134,14 @@ impl Merge {
             merge.images[s][i] = Some(image);
         }
         merge
+    }
+
+    /// One more generator would pass [`Exact::MAX_GENERATORS`]: unwind before the
+    /// merged field's coordinates are allocated.
+    fn check_room(&self) {
+        if self.gens.len() >= Exact::MAX_GENERATORS {
+            super::field_too_large();
+        }
     }
 
     fn embed(&self, side: usize, coeffs: &[Rational]) -> Vec<Rational> {

@@ -66,15 +66,36 @@ impl fmt::Display for ArithError {
         match self {
             ArithError::NegativeSqrt => f.write_str("square root of a negative number"),
             ArithError::DivisionByZero => f.write_str("division by zero"),
-            ArithError::TooLarge(what) => write!(
-                f,
-                "{what} is too large for exact arithmetic; use --precision f64"
-            ),
+            ArithError::TooLarge(what) => write!(f, "{what} is too large for exact arithmetic"),
         }
     }
 }
 
 impl std::error::Error for ArithError {}
+
+/// What exact arithmetic unwinds with when two numbers would meet in a field of more than
+/// [`Exact::MAX_GENERATORS`] square roots. The operators (`+`, `−`, `×`) cannot return an
+/// error by the [`crate::Scalar`] contract, so the limit is raised where the field is
+/// merged, before its 2^n coordinates are allocated, and caught by [`within_limits`]
+/// at every entry point of the library that computes on a problem's numbers.
+struct FieldTooLarge;
+
+/// Unwinds with [`FieldTooLarge`], without the panic hook's message.
+pub(crate) fn field_too_large() -> ! {
+    std::panic::resume_unwind(Box::new(FieldTooLarge))
+}
+
+/// Runs `f`, turning a field grown past [`Exact::MAX_GENERATORS`] into
+/// [`ArithError::TooLarge`]; any other panic goes on unwinding.
+pub fn within_limits<T>(f: impl FnOnce() -> T) -> Result<T, ArithError> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).map_err(|payload| {
+        if payload.is::<FieldTooLarge>() {
+            ArithError::TooLarge("a field of more than 16 square roots")
+        } else {
+            std::panic::resume_unwind(payload)
+        }
+    })
+}
 
 /// The generators of a tower, bottom first. `None` is the field Q itself.
 #[derive(Clone, Default)]
@@ -140,7 +161,8 @@ impl Exact {
     pub const MAX_RADICAND_BITS: u64 = 4096;
 
     /// The most square roots one number's field may hold (2^16 coordinates): past it,
-    /// `sqrt` answers [`ArithError::TooLarge`].
+    /// `sqrt` answers [`ArithError::TooLarge`], and an operation whose operands' fields
+    /// would merge past it unwinds to the nearest [`within_limits`].
     pub const MAX_GENERATORS: usize = 16;
 
     /// The exact value of a finite float (every f64 is a dyadic rational); `None` for
@@ -275,7 +297,12 @@ impl Exact {
     /// Reads an integer, an exact decimal (`0.1`, `1e-7`), a fraction or a small
     /// expression with `+ - * / ^`, parentheses and `sqrt(…)`.
     pub fn parse(text: &str) -> Result<Exact, ParseError> {
-        parse::parse(text)
+        within_limits(|| parse::parse(text)).unwrap_or_else(|e| {
+            Err(ParseError {
+                column: 1,
+                message: e.to_string(),
+            })
+        })
     }
 
     /// The largest bit length of the numerators and denominators of its coordinates: the

@@ -20,3 +20,27 @@ pub fn tool(name: &str) -> bool {
     }
     found
 }
+
+/// The page at `page` as headless Chromium leaves it after loading it and running its
+/// scripts for up to 3 s of virtual time (`--dump-dom`), with a profile in `profile`.
+#[allow(dead_code)]
+pub fn chromium_dom(page: &std::path::Path, profile: &std::path::Path) -> String {
+    let out = std::process::Command::new("chromium")
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--virtual-time-budget=3000",
+        ])
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .arg("--dump-dom")
+        .arg(format!("file://{}", page.display()))
+        .output()
+        .unwrap();
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}

@@ -1,0 +1,136 @@
+//! Reading a command's input files with a bound on size and time, whatever they are.
+//!
+//! A problem file, a variants template, an answers file or a teacher's template is at
+//! most [`MAX_INPUT_BYTES`]. A regular file is checked by its size before it is read; a
+//! device, a FIFO or standard input (`/dev/zero`, `<(…)`, a pipe) is read with the same
+//! cap, and a device or FIFO that gives no end within [`NON_REGULAR_WAIT`] is refused, so no
+//! input can fill the memory or hold a command until its time budget runs out.
+
+use std::fmt;
+use std::io::{self, Read};
+use std::path::Path;
+use std::time::Duration;
+
+/// The largest input read: far more than any exercise needs.
+pub const MAX_INPUT_BYTES: u64 = 1 << 20;
+
+/// How long a device, FIFO or pipe may take to give its whole content.
+pub const NON_REGULAR_WAIT: Duration = Duration::from_secs(3);
+
+/// Why an input was not read.
+#[derive(Debug)]
+pub enum InputError {
+    /// More than [`MAX_INPUT_BYTES`].
+    TooLarge,
+    /// A device, FIFO or pipe that did not end in time.
+    NoEnd,
+    /// Not text in UTF-8: the offset of the first bad byte.
+    NotUtf8(usize),
+    /// The system refused (no such file, permissions).
+    Io(io::Error),
+}
+
+impl InputError {
+    /// The sentence for a user: `shown` names the file, `what` says what it is ("problem
+    /// file", "template").
+    pub fn message(&self, shown: &str, what: &str) -> String {
+        match self {
+            InputError::TooLarge => format!(
+                "{shown}: the {what} is larger than {} KiB; a problem file holds one exercise",
+                MAX_INPUT_BYTES / 1024
+            ),
+            InputError::NoEnd => format!(
+                "{shown}: the {what} gave no end of file within {} s; give a regular file",
+                NON_REGULAR_WAIT.as_secs()
+            ),
+            InputError::NotUtf8(at) => {
+                format!("{shown}: byte {at} is not UTF-8; save the file as UTF-8 text")
+            }
+            InputError::Io(e) => format!(
+                "{shown}: cannot read the {what} ({}); check the path",
+                io_reason(e)
+            ),
+        }
+    }
+}
+
+impl fmt::Display for InputError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message("the input", "file"))
+    }
+}
+
+impl std::error::Error for InputError {}
+
+/// An I/O error's reason without its "(os error N)" suffix.
+fn io_reason(e: &io::Error) -> String {
+    let text = e.to_string();
+    match text.find(" (os error") {
+        Some(at) => text[..at].to_owned(),
+        None => text,
+    }
+}
+
+/// At most `MAX_INPUT_BYTES + 1` bytes of `reader`, so that "too large" can be told.
+fn read_capped(reader: impl Read) -> io::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    reader.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes)?;
+    Ok(bytes)
+}
+
+/// Reads `reader` on its own thread, waiting at most [`NON_REGULAR_WAIT`] for its end.
+fn read_with_deadline<R: Read + Send + 'static>(reader: R) -> Result<Vec<u8>, InputError> {
+    let (send, receive) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = send.send(read_capped(reader));
+    });
+    match receive.recv_timeout(NON_REGULAR_WAIT) {
+        Ok(read) => read.map_err(InputError::Io),
+        Err(_) => Err(InputError::NoEnd),
+    }
+}
+
+fn checked(bytes: Vec<u8>) -> Result<String, InputError> {
+    if bytes.len() as u64 > MAX_INPUT_BYTES {
+        return Err(InputError::TooLarge);
+    }
+    String::from_utf8(bytes).map_err(|e| InputError::NotUtf8(e.utf8_error().valid_up_to()))
+}
+
+/// The text of the file at `path`, bounded in size and time.
+pub fn read_text(path: &Path) -> Result<String, InputError> {
+    let meta = std::fs::metadata(path).map_err(InputError::Io)?;
+    if meta.is_dir() {
+        return Err(InputError::Io(io::Error::new(
+            io::ErrorKind::IsADirectory,
+            "it is a folder",
+        )));
+    }
+    if meta.is_file() {
+        if meta.len() > MAX_INPUT_BYTES {
+            return Err(InputError::TooLarge);
+        }
+        let file = std::fs::File::open(path).map_err(InputError::Io)?;
+        return checked(read_capped(file).map_err(InputError::Io)?);
+    }
+    // Opening a FIFO waits for a writer: the open is on the reading thread too.
+    let path = path.to_path_buf();
+    checked(read_with_deadline(OpenLater(path, None))?)
+}
+
+/// Standard input, bounded in size (in time by the command's budget: a pipe may be slow).
+pub fn read_stdin() -> Result<String, InputError> {
+    checked(read_capped(io::stdin().lock()).map_err(InputError::Io)?)
+}
+
+/// A file opened at its first read, on the thread that reads it.
+struct OpenLater(std::path::PathBuf, Option<std::fs::File>);
+
+impl Read for OpenLater {
+    fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+        if self.1.is_none() {
+            self.1 = Some(std::fs::File::open(&self.0)?);
+        }
+        self.1.as_mut().expect("opened above").read(buf)
+    }
+}
