@@ -25,6 +25,12 @@ pub trait Float: Scalar + Copy + PartialOrd + fmt::Debug {
     fn raw_sqrt(self) -> Self;
     fn raw_div(self, o: Self) -> Self;
     fn to_f64_value(self) -> f64;
+    /// The largest finite value.
+    fn max_finite() -> Self;
+    fn is_nan_value(self) -> bool;
+    /// Neither zero, subnormal, infinite nor NaN: a product by a power of two landing
+    /// here was exact.
+    fn is_normal_value(self) -> bool;
 }
 
 macro_rules! float_impl {
@@ -62,6 +68,15 @@ macro_rules! float_impl {
             fn to_f64_value(self) -> f64 {
                 f64::from(self)
             }
+            fn max_finite() -> $t {
+                <$t>::MAX
+            }
+            fn is_nan_value(self) -> bool {
+                self.is_nan()
+            }
+            fn is_normal_value(self) -> bool {
+                self.is_normal()
+            }
         }
     };
 }
@@ -81,11 +96,38 @@ impl<F: Float> Interval<F> {
         Interval { lo: x, hi: x }
     }
 
-    fn widened(lo: F, hi: F) -> Interval<F> {
+    /// Every number: what an operation gives when an end is NaN (∞ − ∞, 0·∞).
+    fn whole() -> Interval<F> {
+        let max = F::max_finite();
         Interval {
-            lo: lo.down(),
-            hi: hi.up(),
+            lo: -max.up(),
+            hi: max.up(),
         }
+    }
+
+    /// [lo, hi] widened by one ulp each way. An end that overflowed keeps the enclosure
+    /// honest: a lower end of +∞ becomes the largest float (the true value is finite), an
+    /// upper end of −∞ its negative; a NaN end makes the interval every number. Underflow
+    /// needs nothing more: one ulp down from 0 is below the smallest subnormal's true value.
+    fn widened(lo: F, hi: F) -> Interval<F> {
+        if lo.is_nan_value() || hi.is_nan_value() {
+            return Interval::whole();
+        }
+        let max = F::max_finite();
+        Interval {
+            lo: if lo > max { max } else { lo.down() },
+            hi: if hi < -max { -max } else { hi.up() },
+        }
+    }
+
+    /// The enclosure of four candidate ends (of a product or a quotient).
+    fn hull(ends: [F; 4]) -> Interval<F> {
+        if ends.iter().any(|e| e.is_nan_value()) {
+            return Interval::whole();
+        }
+        let lo = ends.iter().copied().fold(ends[0], F::min_of);
+        let hi = ends.iter().copied().fold(ends[0], F::max_of);
+        Interval::widened(lo, hi)
     }
 
     /// The midpoint, as f64.
@@ -124,15 +166,12 @@ impl<F: Float> Sub for Interval<F> {
 impl<F: Float> Mul for Interval<F> {
     type Output = Interval<F>;
     fn mul(self, o: Interval<F>) -> Interval<F> {
-        let p = [
+        Interval::hull([
             self.lo * o.lo,
             self.lo * o.hi,
             self.hi * o.lo,
             self.hi * o.hi,
-        ];
-        let lo = p.iter().copied().fold(p[0], F::min_of);
-        let hi = p.iter().copied().fold(p[0], F::max_of);
-        Interval::widened(lo, hi)
+        ])
     }
 }
 
@@ -204,15 +243,12 @@ impl<F: Float> Scalar for Interval<F> {
         if o.contains_zero() {
             return Err(ArithError::DivisionByZero);
         }
-        let q = [
+        Ok(Interval::hull([
             self.lo.raw_div(o.lo),
             self.lo.raw_div(o.hi),
             self.hi.raw_div(o.lo),
             self.hi.raw_div(o.hi),
-        ];
-        let lo = q.iter().copied().fold(q[0], F::min_of);
-        let hi = q.iter().copied().fold(q[0], F::max_of);
-        Ok(Interval::widened(lo, hi))
+        ]))
     }
 
     fn cos_sin_deg(degrees: &Exact) -> Result<(Interval<F>, Interval<F>), NoExactForm> {
@@ -245,10 +281,18 @@ impl<F: Float> Scalar for Interval<F> {
     }
 
     fn mul_pow2(&self, e: i32) -> Interval<F> {
-        // Scaling by a power of two is exact (away from overflow and underflow).
-        Interval {
-            lo: self.lo.mul_pow2(e),
-            hi: self.hi.mul_pow2(e),
+        let (lo, hi) = (self.lo.mul_pow2(e), self.hi.mul_pow2(e));
+        // Scaling by a power of two is exact where the result is a normal float (or the
+        // end was zero); a subnormal, zero or infinite result was rounded, and is widened.
+        let exact = |from: F, to: F| to.is_normal_value() || from == F::zero();
+        if exact(self.lo, lo) && exact(self.hi, hi) {
+            Interval { lo, hi }
+        } else {
+            Interval::widened(lo, hi)
         }
+    }
+
+    fn is_finite(&self) -> bool {
+        self.lo.is_finite() && self.hi.is_finite()
     }
 }

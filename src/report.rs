@@ -305,6 +305,7 @@ fn choose(
 fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> ReportError {
     let message = match e {
         SolveError::RayInPlane => format!("{e}; move the ray's origin off the plane"),
+        SolveError::OutOfRange(_) => format!("{e}; use --precision exact"),
         SolveError::Arith(crate::exact::ArithError::TooLarge(_)) => {
             format!("{e}; use --precision f64, which computes in floating point")
         }

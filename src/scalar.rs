@@ -73,6 +73,11 @@ pub trait Scalar:
 
     /// x·a + b with one rounding (fused multiply-add); exact for `Exact`.
     fn mul_add(&self, a: &Self, b: &Self) -> Self;
+
+    /// Neither infinite nor NaN (always, for `Exact`).
+    fn is_finite(&self) -> bool {
+        true
+    }
 }
 
 impl Scalar for Exact {
@@ -200,6 +205,10 @@ macro_rules! float_scalar {
 
             fn mul_add(&self, a: &$t, b: &$t) -> $t {
                 <$t>::mul_add(*self, *a, *b)
+            }
+
+            fn is_finite(&self) -> bool {
+                <$t>::is_finite(*self)
             }
 
             fn mul_pow2(&self, e: i32) -> $t {

@@ -59,6 +59,9 @@ pub enum SolveError {
     ZeroNormal,
     /// The ray lies in the plane: every t is an intersection.
     RayInPlane,
+    /// A floating mode left its range: a value under- or overflowed on the way (the mode's
+    /// name). Exact mode never does.
+    OutOfRange(&'static str),
     Arith(ArithError),
 }
 
@@ -74,6 +77,10 @@ impl fmt::Display for SolveError {
             SolveError::RayInPlane => {
                 f.write_str("the ray lies in the plane, so every t is an intersection")
             }
+            SolveError::OutOfRange(mode) => write!(
+                f,
+                "this problem is outside the range of {mode}: a value under- or overflows on the way"
+            ),
             SolveError::Arith(e) => e.fmt(f),
         }
     }
@@ -162,6 +169,36 @@ fn vec3<S: Scalar>(v: &[Exact; 3]) -> Vec3<S> {
     )
 }
 
+impl<S: Scalar> Solution<S> {
+    /// Whether every matrix entry, ray, intersection and hit quantity is a finite number.
+    pub fn is_finite(&self) -> bool {
+        let vec = |v: &Vec3<S>| v.to_array().iter().all(Scalar::is_finite);
+        let mat = |m: &Mat4<S>| m.rows.iter().flatten().all(Scalar::is_finite);
+        // The textbook decision is taken on Δ itself; the stable one on the scaled Δ_u,
+        // and its A, B, C and Δ are shown for the correction only.
+        let work = match &self.intersection {
+            Intersection::Sphere(q) => {
+                self.formulas == Formulas::Stable
+                    || [&q.a, &q.b, &q.c, &q.discriminant]
+                        .into_iter()
+                        .all(Scalar::is_finite)
+            }
+            Intersection::Plane(p) => p.numerator.is_finite() && p.denominator.is_finite(),
+        };
+        work && mat(&self.object_to_world)
+            && mat(&self.world_to_object)
+            && vec(&self.ray_object.origin)
+            && vec(&self.ray_object.direction)
+            && self.hits.iter().all(|h| {
+                h.t.is_finite()
+                    && vec(&h.point_object)
+                    && vec(&h.point_world)
+                    && vec(&h.normal_world)
+                    && vec(&h.normal_slides)
+            })
+    }
+}
+
 /// Solves the problem in the precision `S`.
 pub fn solve<S: Scalar>(problem: &Problem) -> Result<Solution<S>, SolveError> {
     solve_with(problem, Formulas::default_for::<S>())
@@ -172,7 +209,23 @@ pub fn solve_with<S: Scalar>(
     problem: &Problem,
     formulas: Formulas,
 ) -> Result<Solution<S>, SolveError> {
-    crate::exact::within_limits(|| solve_within_limits(problem, formulas))?
+    let solution = crate::exact::within_limits(|| solve_within_limits(problem, formulas))?;
+    if S::EXACT {
+        return solution;
+    }
+    // In floating point the degenerate cases were refused with the problem (a zero scale
+    // or direction, a singular shear), so a singular matrix, a zero direction, a division
+    // by zero or a negative square root comes from a value that under- or overflowed; and
+    // a result that is not finite is never handed on.
+    match solution {
+        Err(
+            SolveError::Arith(ArithError::DivisionByZero | ArithError::NegativeSqrt)
+            | SolveError::Singular
+            | SolveError::ZeroDirection,
+        ) => Err(SolveError::OutOfRange(S::NAME)),
+        Ok(s) if !s.is_finite() => Err(SolveError::OutOfRange(S::NAME)),
+        other => other,
+    }
 }
 
 fn solve_within_limits<S: Scalar>(

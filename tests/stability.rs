@@ -237,3 +237,71 @@ fn every_decided_bound_holds() {
         }
     }
 }
+
+/// The Situation A shape at 10^k, for k across the whole range of f64 and past it: a hit
+/// at t = 3 − √0.75 − … in object space whatever k (origin (3, 0.5, 0)·10^k, direction −x).
+fn scaled(k: i32) -> Problem {
+    let text = format!(
+        "[object]\nshape = \"sphere\"\nscale = \"10^{k}\"\n[ray]\norigin = [\"3*10^{k}\", \"10^{k}/2\", 0]\ndirection = [-1, 0, 0]\n"
+    );
+    Problem::from_toml(&text, "scaled").unwrap()
+}
+
+/// Situation A with its object (scale, translation) at 10^k, and the ray at 10^k too, at
+/// unit size, or from Situation A's own origin: the squares of object-space values leave
+/// the range of f64 around k = ±150 and of f32 around k = ±19.
+fn situation_a_at(k: i32, ray: usize) -> Problem {
+    let (origin, direction) = [
+        (
+            format!("[\"3*10^{k}\", \"4*10^{k}\", 0]"),
+            format!("[\"-2*10^{k}\", \"-10^{k}\", 0]"),
+        ),
+        ("[3, 4, 0]".to_owned(), "[-2, -1, 0]".to_owned()),
+        (
+            format!("[\"3*10^{k}\", \"4*10^{k}\", 0]"),
+            "[-2, -1, 0]".to_owned(),
+        ),
+    ][ray]
+        .clone();
+    let text = format!(
+        "[object]\nshape = \"sphere\"\nscale = [\"3*10^{k}\", \"2*10^{k}\", \"10^{k}\"]\nrotate = [0, 0, 45]\n\
+         translate = [\"-3*10^{k}\", \"10^{k}\", 0]\n[ray]\norigin = {origin}\ndirection = {direction}\n"
+    );
+    Problem::from_toml(&text, "scaled").unwrap()
+}
+
+#[test]
+fn a_certain_decision_is_right_at_every_scale() {
+    let problems = (-320..=320).step_by(10).map(|k| (k, scaled(k))).chain(
+        (-320..=320)
+            .step_by(10)
+            .flat_map(|k| (0..3).map(move |r| (k, situation_a_at(k, r)))),
+    );
+    for (k, problem) in problems {
+        let table = accuracy::measure("scaled", &problem, Duration::from_micros(20)).unwrap();
+        for r in &table.rows {
+            if r.decision_certain {
+                assert!(r.hit_right, "10^{k}, {}: certain and wrong", r.mode);
+            }
+        }
+        // Exact mode is right at every scale.
+        assert!(row(&table, "exact").hit_right, "10^{k}");
+    }
+}
+
+#[test]
+fn f64_past_its_range_says_so() {
+    for k in [-300, -200, 200, 300] {
+        match solve_with::<f64>(&scaled(k), Formulas::Stable) {
+            Ok(s) => {
+                assert!(s.is_finite());
+                let t = s.hits[s.first_hit.unwrap()].t;
+                assert!(
+                    (t - (3.0 - 0.75f64.sqrt())).abs() < 1e-12,
+                    "10^{k}: t = {t}"
+                );
+            }
+            Err(e) => assert_eq!(e, raysteps::solve::SolveError::OutOfRange("f64"), "10^{k}"),
+        }
+    }
+}
