@@ -273,6 +273,12 @@ fn read_answers(text: &str, file: &str) -> Result<Vec<(&'static str, Vec<Given>)
             ),
         )
     })?;
+    if table.is_empty() {
+        return Err(error(
+            None,
+            "the answers file gives no step; write lines such as `t = 1.735` or `normal_world = [0.99, 0.14, 0]`".into(),
+        ));
+    }
     let number = |v: &toml::Value, span: &Range<usize>| -> Result<Given, ProblemError> {
         match v {
             toml::Value::Integer(i) => Ok(Given::Exact(Exact::from(*i))),

@@ -86,7 +86,7 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = TableFormat::Md)]
         format: TableFormat,
         /// With --suite: also write the plot of error against the problem's scale (SVG).
-        #[arg(long, value_name = "FILE")]
+        #[arg(long, value_name = "FILE", requires = "suite")]
         plot: Option<PathBuf>,
         /// Replace the plot file if it exists.
         #[arg(long)]
@@ -103,7 +103,7 @@ pub enum Command {
         answers: PathBuf,
         /// Relative tolerance for answers given as decimals (exact expressions are compared
         /// exactly).
-        #[arg(long, default_value_t = 1e-3)]
+        #[arg(long, default_value_t = 1e-3, value_parser = tolerance)]
         tolerance: f64,
         /// Language of the messages (default: the problem's `lang`, else French).
         #[arg(long, value_enum)]
@@ -131,7 +131,7 @@ pub enum Command {
         #[arg(long, value_enum)]
         lang: Option<LangArg>,
         /// Relative tolerance of the quiz's numerical answers.
-        #[arg(long, default_value_t = 1e-3)]
+        #[arg(long, default_value_t = 1e-3, value_parser = tolerance)]
         tolerance: f64,
         /// Replace files that already exist.
         #[arg(long)]
@@ -228,4 +228,14 @@ fn parse_size(text: &str) -> Result<(u32, u32), String> {
         }
     };
     Ok((parse(w)?, parse(h)?))
+}
+
+/// A relative tolerance: a finite number in (0, 1).
+fn tolerance(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(t) if t.is_finite() && t > 0.0 && t < 1.0 => Ok(t),
+        _ => Err(format!(
+            "\"{text}\" is not a relative tolerance; give a number between 0 and 1, such as 1e-3"
+        )),
+    }
 }

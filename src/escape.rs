@@ -94,11 +94,16 @@ pub fn markdown_statement(text: &str) -> String {
     out
 }
 
+/// One character of text for Markdown or HTML: `<`, `>`, `&` as entities, and a control
+/// character (ESC, BEL, NUL…, but not a line break or a tab) shown as `\u{1b}`, which
+/// neither a terminal nor a browser acts on.
 fn push_html_char(out: &mut String, c: char) {
     match c {
         '<' => out.push_str("&lt;"),
         '>' => out.push_str("&gt;"),
         '&' => out.push_str("&amp;"),
+        '\n' | '\t' => out.push(c),
+        c if c.is_control() => out.push_str(&c.escape_unicode().to_string()),
         _ => out.push(c),
     }
 }

@@ -42,6 +42,43 @@ fn bad_input(message: String) -> Failure {
     Failure { status: 2, message }
 }
 
+/// Writes to standard output; a reader that went away (`| head`) ends the command
+/// quietly, with status 0, instead of a panic.
+fn emit(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if out
+        .write_all(text.as_bytes())
+        .and_then(|()| out.flush())
+        .is_err()
+    {
+        std::process::exit(0);
+    }
+}
+
+macro_rules! say {
+    ($($arg:tt)*) => { emit(&format!("{}\n", format_args!($($arg)*))) };
+}
+
+macro_rules! say_raw {
+    ($($arg:tt)*) => { emit(&format!($($arg)*)) };
+}
+
+/// A message for the terminal: control characters from a file (ESC, BEL, NUL…) shown as
+/// `\u{1b}`, never sent raw.
+fn terminal_safe(message: &str) -> String {
+    message
+        .chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_unicode().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
 /// How long one command may run.
 const TIME_BUDGET: Duration = Duration::from_secs(10);
 
@@ -177,7 +214,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let rendered = report::render(&problem, &options)?;
             let document: &[u8] = match &rendered.document {
                 Document::Text(text) if output.is_none() => {
-                    print!("{text}");
+                    say_raw!("{text}");
                     return Ok(());
                 }
                 Document::Text(text) => text.as_bytes(),
@@ -281,7 +318,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             match format {
                 cli::TableFormat::Md => {
                     for t in &tables {
-                        println!("{}", t.markdown());
+                        say!("{}", t.markdown());
                     }
                 }
                 cli::TableFormat::Json => {
@@ -289,7 +326,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                         status: 1,
                         message: e.to_string(),
                     })?;
-                    println!("{json}");
+                    say!("{json}");
                 }
             }
             Ok(())
@@ -313,10 +350,10 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .unwrap_or_default();
             let t = report::strings(lang, None)?;
             let say = |k: &str| t.get(k).cloned().unwrap_or_else(|| k.to_owned());
-            println!("{} — {shown}", say("check_title"));
+            say!("{} — {shown}", say("check_title"));
             for step in &report.steps {
                 if step.correct {
-                    println!("  {}{} {}", step.step, say("colon"), say("check_correct"));
+                    say!("  {}{} {}", step.step, say("colon"), say("check_correct"));
                 } else {
                     let expected: Vec<String> = step
                         .expected
@@ -333,7 +370,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                             }
                         })
                         .collect();
-                    println!(
+                    say!(
                         "  {}{} {} {}",
                         step.step,
                         say("colon"),
@@ -341,12 +378,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
                         expected.join(" ; ")
                     );
                     if let Some(d) = &step.diagnosis {
-                        println!("    {}{} {}", say("check_likely"), say("colon"), say(d));
+                        say!("    {}{} {}", say("check_likely"), say("colon"), say(d));
                     }
                 }
             }
             let all = report.all_correct();
-            println!(
+            say!(
                 "{}",
                 say(if all {
                     "check_all_correct"
@@ -422,7 +459,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .collect();
             write_all(&output, &refs, force, &[&template])?;
             for (name, _) in &files {
-                println!("{}", output.join(name).display());
+                say!("{}", output.join(name).display());
             }
             Ok(())
         }
@@ -436,20 +473,20 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .collect();
             write_all(&dir, &files, force, &[])?;
             for (file, _) in &files {
-                println!("{}", dir.join(file).display());
+                say!("{}", dir.join(file).display());
             }
             Ok(())
         }
         Command::Example { name, list } => {
             if list {
                 for (name, _) in EXAMPLES {
-                    println!("{name}");
+                    say!("{name}");
                 }
                 return Ok(());
             }
             match EXAMPLES.iter().find(|(n, _)| *n == name) {
                 Some((_, text)) => {
-                    print!("{text}");
+                    say_raw!("{text}");
                     Ok(())
                 }
                 None => {
@@ -497,7 +534,7 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
             if !f.message.is_empty() {
-                eprintln!("raysteps: {}", f.message);
+                eprintln!("raysteps: {}", terminal_safe(&f.message));
             }
             ExitCode::from(f.status)
         }

@@ -236,9 +236,16 @@ impl<'de> Visitor<'de> for NumberVisitor {
     }
 
     fn visit_u64<E: de::Error>(self, v: u64) -> Result<Number, E> {
-        i64::try_from(v)
-            .map(Number::Int)
-            .map_err(|_| E::custom("integer out of range"))
+        Ok(i64::try_from(v).map_or_else(|_| Number::Text(v.to_string()), Number::Int))
+    }
+
+    fn visit_i128<E: de::Error>(self, v: i128) -> Result<Number, E> {
+        // Past i64: read exactly, as the expression of its digits.
+        Ok(Number::Text(v.to_string()))
+    }
+
+    fn visit_u128<E: de::Error>(self, v: u128) -> Result<Number, E> {
+        Ok(Number::Text(v.to_string()))
     }
 
     fn visit_f64<E: de::Error>(self, _: f64) -> Result<Number, E> {
@@ -277,6 +284,14 @@ impl<'de> Visitor<'de> for ScaleVisitor {
 
     fn visit_u64<E: de::Error>(self, v: u64) -> Result<ScaleSpec, E> {
         NumberVisitor.visit_u64(v).map(ScaleSpec::Uniform)
+    }
+
+    fn visit_i128<E: de::Error>(self, v: i128) -> Result<ScaleSpec, E> {
+        NumberVisitor.visit_i128(v).map(ScaleSpec::Uniform)
+    }
+
+    fn visit_u128<E: de::Error>(self, v: u128) -> Result<ScaleSpec, E> {
+        NumberVisitor.visit_u128(v).map(ScaleSpec::Uniform)
     }
 
     fn visit_f64<E: de::Error>(self, v: f64) -> Result<ScaleSpec, E> {

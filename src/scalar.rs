@@ -130,12 +130,15 @@ impl Scalar for Exact {
     }
 }
 
-/// The angle reduced exactly to q·90° + r with r in [−45°, 45°], so that the floating
-/// sine and cosine are taken of a small angle and multiples of 90° come out exact.
-fn quarter_turns(degrees: &Exact) -> Result<(i64, Rational), NoExactForm> {
-    let q = degrees.to_rational().ok_or_else(|| NoExactForm {
-        degrees: degrees.to_unicode(),
-    })?;
+/// The angle reduced to q·90° + r with r in [−45°, 45°], so that the floating sine and
+/// cosine are taken of a small angle and multiples of 90° come out exact: exactly for a
+/// rational angle, in f64 for an irrational one (`"sqrt(2)"` degrees).
+fn quarter_turns(degrees: &Exact) -> (i64, f64) {
+    let Some(q) = degrees.to_rational() else {
+        let d = degrees.to_f64();
+        let turns = (d / 90.0).round();
+        return ((turns.rem_euclid(4.0)) as i64, d - turns * 90.0);
+    };
     let ninety = Rational::from_integer(90.into());
     let turns = (q / &ninety).round();
     let rest = q - &turns * &ninety;
@@ -143,7 +146,7 @@ fn quarter_turns(degrees: &Exact) -> Result<(i64, Rational), NoExactForm> {
         .to_i64()
         .unwrap_or(0)
         .rem_euclid(4);
-    Ok((turns, rest))
+    (turns, rest.to_f64().unwrap_or(0.0))
 }
 
 macro_rules! float_scalar {
@@ -180,8 +183,8 @@ macro_rules! float_scalar {
             }
 
             fn cos_sin_deg(degrees: &Exact) -> Result<($t, $t), NoExactForm> {
-                let (turns, rest) = quarter_turns(degrees)?;
-                let rest = rest.to_f64().unwrap_or(0.0) as $t;
+                let (turns, rest) = quarter_turns(degrees);
+                let rest = rest as $t;
                 let (s, c) = rest.to_radians().sin_cos();
                 Ok(match turns {
                     0 => (c, s),

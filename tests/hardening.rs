@@ -176,3 +176,186 @@ fn existing_files_are_kept_without_force() {
     assert!(raysteps(&["templates", "export", d]).status.success());
     assert_eq!(raysteps(&["templates", "export", d]).status.code(), Some(2));
 }
+
+/// Runs raysteps with `stdin` and returns its output and how long it took.
+fn timed(args: &[&str]) -> (Output, std::time::Duration) {
+    let start = std::time::Instant::now();
+    let o = raysteps(args);
+    (o, start.elapsed())
+}
+
+fn one_line_error(o: &Output, expected: &str) {
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains(expected), "expected {expected:?} in {err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn devices_and_fifos_are_read_with_the_same_cap_and_a_deadline() {
+    let (o, took) = timed(&["solve", "/dev/zero"]);
+    one_line_error(&o, "/dev/zero: the problem file is larger than 1024 KiB");
+    assert!(took.as_secs() < 5, "{took:?}");
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("fifo");
+    let made = Command::new("mkfifo").arg(&fifo).status().unwrap();
+    assert!(made.success());
+    let (o, took) = timed(&["solve", fifo.to_str().unwrap()]);
+    one_line_error(&o, "gave no end of file within 3 s; give a regular file");
+    assert!(took.as_secs() < 8, "{took:?}");
+}
+
+/// A problem whose ray origin holds `n` square roots of primes, split over two coordinates.
+fn many_roots(n: usize) -> String {
+    let primes: Vec<u64> = (2u64..)
+        .filter(|k| (2..*k).take_while(|d| d * d <= *k).all(|d| k % d != 0))
+        .take(n)
+        .collect();
+    let sum = |ps: &[u64]| {
+        ps.iter()
+            .map(|p| format!("sqrt({p})"))
+            .collect::<Vec<_>>()
+            .join("+")
+    };
+    format!(
+        "[object]\nshape = \"sphere\"\n[ray]\norigin = [\"{}\", \"{}\", 0]\ndirection = [-1, -1, 0]\n",
+        sum(&primes[..n / 2]),
+        sum(&primes[n / 2..])
+    )
+}
+
+#[test]
+fn a_field_past_sixteen_roots_is_refused_at_once() {
+    let dir = tempfile::tempdir().unwrap();
+    for n in [20, 30] {
+        let file = dir.path().join(format!("roots-{n}.toml"));
+        std::fs::write(&file, many_roots(n)).unwrap();
+        let (o, took) = timed(&["solve", file.to_str().unwrap()]);
+        one_line_error(
+            &o,
+            "more than 16 square roots is too large for exact arithmetic; use --precision f64",
+        );
+        assert!(took.as_secs() < 3, "{n} roots took {took:?}");
+        // The advice holds: in f64 the same file is solved.
+        let o = raysteps(&["solve", file.to_str().unwrap(), "--precision", "f64"]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    // One number with 20 roots cannot be read exactly at all: said where it is.
+    let sum: Vec<String> = [
+        2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
+    ]
+    .iter()
+    .map(|p| format!("sqrt({p})"))
+    .collect();
+    let file = dir.path().join("one.toml");
+    std::fs::write(
+        &file,
+        format!("[object]\nshape = \"sphere\"\n[ray]\norigin = [\"{}\", 0, 0]\ndirection = [-1, 0, 0]\n", sum.join("+")),
+    )
+    .unwrap();
+    let (o, took) = timed(&["solve", file.to_str().unwrap()]);
+    one_line_error(
+        &o,
+        "one.toml:4:12: the ray's origin: a field of more than 16 square roots",
+    );
+    assert!(took.as_secs() < 3, "{took:?}");
+}
+
+#[test]
+fn control_characters_are_shown_escaped_never_sent() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("ctl.toml");
+    std::fs::write(
+        &file,
+        "title = \"T\\u001b]0;pwned\\u0007 \\u0000x\"\nstatement = \"a\\u001b[31mb\"\n[object]\nshape = \"sph\\u001b[2Jere\"\n\
+         [ray]\norigin = [3, 4, 0]\ndirection = [-2, -1, 0]\n",
+    )
+    .unwrap();
+    let o = raysteps(&["solve", file.to_str().unwrap()]);
+    one_line_error(&o, "unknown shape \"sph\\u{1b}[2Jere\"");
+    let text = std::fs::read_to_string(&file)
+        .unwrap()
+        .replace("sph\\u001b[2Jere", "sphere");
+    std::fs::write(&file, text).unwrap();
+    for format in ["md", "html", "tex", "json"] {
+        let o = raysteps(&["solve", file.to_str().unwrap(), "--format", format]);
+        assert!(o.status.success(), "{format}");
+        let out = &o.stdout;
+        for byte in [0x1bu8, 0x07, 0x00] {
+            assert!(!out.contains(&byte), "{format}: raw control byte {byte:#x}");
+        }
+    }
+}
+
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    let script = format!(
+        "{} accuracy --format json | head -c 10",
+        env!("CARGO_BIN_EXE_raysteps")
+    );
+    let o = Command::new("bash")
+        .args([
+            "-c",
+            &format!("{script}; echo \"status=${{PIPESTATUS[0]}}\""),
+        ])
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.contains("status=0") || out.contains("status=141"),
+        "{out}"
+    );
+    assert!(!String::from_utf8_lossy(&o.stderr).contains("panicked"));
+}
+
+#[test]
+fn bad_option_values_and_empty_answers_are_refused() {
+    for value in ["nan", "inf", "0", "-1e-3", "2"] {
+        let o = raysteps(&[
+            "variants",
+            "x.toml",
+            "-o",
+            "q",
+            &format!("--tolerance={value}"),
+        ]);
+        assert_eq!(o.status.code(), Some(2), "--tolerance {value}");
+        assert!(String::from_utf8_lossy(&o.stderr).contains("is not a relative tolerance"));
+    }
+    let o = raysteps(&["accuracy", "--plot", "p.svg"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--suite"));
+    let dir = tempfile::tempdir().unwrap();
+    let answers = dir.path().join("answers.toml");
+    std::fs::write(&answers, "# nothing yet\n").unwrap();
+    let problem = fixture("cli", "sphere.toml");
+    let o = raysteps(&[
+        "check",
+        problem.to_str().unwrap(),
+        answers.to_str().unwrap(),
+    ]);
+    one_line_error(&o, "the answers file gives no step");
+}
+
+#[test]
+fn an_integer_past_i64_and_an_irrational_angle_are_numbers_like_any() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("big.toml");
+    std::fs::write(
+        &file,
+        "[object]\nshape = \"sphere\"\nscale = 100000000000000000000\n[ray]\norigin = [300000000000000000000, 1, 0]\ndirection = [-1, 0, 0]\n",
+    )
+    .unwrap();
+    let o = raysteps(&["solve", file.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // An angle of √2 degrees has no exact cosine: auto mode works in f64 and says so.
+    let file = dir.path().join("angle.toml");
+    std::fs::write(
+        &file,
+        "[object]\nshape = \"sphere\"\nrotate = [0, 0, \"sqrt(2)\"]\n[ray]\norigin = [3, 4, 0]\ndirection = [-2, -1, 0]\n",
+    )
+    .unwrap();
+    let o = raysteps(&["solve", file.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("\"precision\": \"f64\""));
+}
