@@ -177,3 +177,144 @@ pub fn whole_solve(data: &[u8]) {
         }
     }
 }
+
+/// The control sequences the LaTeX escapers write themselves; any other in their output
+/// came from the input.
+const ESCAPER_COMMANDS: &[&str] = &[
+    "textbackslash",
+    "textasciicircum",
+    "textasciitilde",
+    "textless",
+    "textgreater",
+    "textbar",
+    "textquotedbl",
+    "textdegree",
+    "textminus",
+    "times",
+    "cdot",
+    "approx",
+    "leq",
+    "geq",
+    "neq",
+    "surd",
+    "infty",
+    "rightarrow",
+    "pm",
+    "mp",
+    "emph",
+    "textbf",
+    "texttt",
+    "begin",
+    "end",
+    "item",
+    "{",
+    "}",
+    "$",
+    "&",
+    "#",
+    "%",
+    "_",
+    "\\",
+];
+
+/// Any text: the LaTeX title escaper and the statement translator write no `^^`, no
+/// active `~`, no comment or parameter character, and no control sequence but their own,
+/// outside the math they kept, which the math filter accepts.
+pub fn tex_escaper(data: &[u8]) {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    for (out, statement) in [
+        (raysteps::escape::latex_text(text), false),
+        (raysteps::escape::latex_statement(text), true),
+    ] {
+        // The escapers' own math: one symbol between dollars ($\theta$, $_0$).
+        let mut prose = String::new();
+        let mut math = String::new();
+        let mut in_math = false;
+        let chars: Vec<char> = out.chars().collect();
+        let mut i = 0;
+        while i < chars.len() {
+            let c = chars[i];
+            if c == '\\' && i + 1 < chars.len() {
+                let target = if in_math { &mut math } else { &mut prose };
+                target.push(c);
+                target.push(chars[i + 1]);
+                i += 2;
+                continue;
+            }
+            if c == '$' {
+                if in_math {
+                    assert!(
+                        raysteps::escape::math_is_safe(&math)
+                            || (!statement && math.chars().count() < 12),
+                        "unsafe math ${math}$ from {text:?}"
+                    );
+                    math.clear();
+                }
+                in_math = !in_math;
+            } else if in_math {
+                math.push(c);
+            } else {
+                prose.push(c);
+            }
+            i += 1;
+        }
+        assert!(!in_math, "an unclosed formula from {text:?}: {out}");
+        assert!(!prose.contains("^^"), "^^ from {text:?}: {out}");
+        let chars: Vec<char> = prose.chars().collect();
+        for (k, &c) in chars.iter().enumerate() {
+            let escaped = k > 0 && chars[k - 1] == '\\';
+            if matches!(c, '~' | '%' | '#' | '&' | '^') {
+                assert!(escaped, "a raw {c:?} from {text:?}: {out}");
+            }
+            if c == '\\' && !escaped {
+                let name: String = chars[k + 1..]
+                    .iter()
+                    .take_while(|c| c.is_ascii_alphabetic())
+                    .collect();
+                let name = if name.is_empty() {
+                    chars.get(k + 1).map(|c| c.to_string()).unwrap_or_default()
+                } else {
+                    name
+                };
+                assert!(
+                    ESCAPER_COMMANDS.contains(&name.as_str()),
+                    "\\{name} from {text:?}: {out}"
+                );
+            }
+        }
+    }
+}
+
+/// Any text, as a statement's Markdown and as a formula: the page's HTML holds no element
+/// or attribute that runs or loads anything.
+pub fn html_escaper(data: &[u8]) {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    let markdown = raysteps::escape::markdown_statement(text);
+    for html in [
+        raysteps::html::from_markdown(&markdown),
+        raysteps::html::mathml(text, false),
+        raysteps::html::clean_mathml(text),
+    ] {
+        let lower = html.to_ascii_lowercase();
+        for bad in [
+            "<script", "<img", "<iframe", "<object", "<embed", "<svg", "<style", "<link", "<meta",
+            "<base",
+        ] {
+            assert!(!lower.contains(bad), "{bad} from {text:?}: {html}");
+        }
+        // Inside every tag: no event handler, no source to load.
+        let mut rest = lower.as_str();
+        while let Some(at) = rest.find('<') {
+            let tag = &rest[at..rest[at..].find('>').map_or(rest.len(), |e| at + e)];
+            assert!(
+                !tag.contains(" on") && !tag.contains(" src="),
+                "{tag} from {text:?}"
+            );
+            rest = &rest[at + 1..];
+        }
+    }
+}

@@ -22,6 +22,11 @@
 //! assert_eq!(first.t.to_decimal(8).to_string(), "1.7350889");
 //! ```
 //!
+//! Around the pipeline, the edges a hostile or unlucky input meets: [`input`] reads every
+//! file with a size and time bound, [`output`] writes a command's files all or none and
+//! never through a planted link, [`limits`] is the memory ceiling the binary installs, and
+//! [`escape`] and [`html`] make a problem's text inert in every format.
+//!
 //! Conventions, stated once: column vectors (M·v), matrices displayed row by row,
 //! right-handed rotations, angles in degrees in problem files.
 

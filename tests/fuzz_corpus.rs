@@ -40,3 +40,13 @@ fn exact_against_f64_corpus() {
 fn whole_solve_corpus() {
     replay("whole_solve", checks::whole_solve);
 }
+
+#[test]
+fn tex_escaper_corpus() {
+    replay("tex_escaper", checks::tex_escaper);
+}
+
+#[test]
+fn html_escaper_corpus() {
+    replay("html_escaper", checks::html_escaper);
+}
