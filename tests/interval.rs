@@ -44,12 +44,10 @@ fn infinity_minus_infinity_is_every_number() {
 
 #[test]
 fn scaling_into_the_subnormals_is_widened() {
-    // 3·2^-1074 halved is 1.5·2^-1074: not a float, so the result must straddle it.
+    // 3·2^-1074 (the subnormal with bits 3) halved is 1.5·2^-1074: not a float, so the
+    // result must straddle it.
     let x = Interval::<f64>::from_exact(&Exact::parse("3*2^-1074").unwrap());
-    assert_eq!(
-        (x.lo, x.hi),
-        (3.0 * 2f64.powi(-1074), 3.0 * 2f64.powi(-1074))
-    );
+    assert_eq!((x.lo, x.hi), (f64::from_bits(3), f64::from_bits(3)));
     let half = x.mul_pow2(-1);
     assert!(
         contains(&half, &Exact::parse("3*2^-1075").unwrap()),
