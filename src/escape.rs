@@ -103,9 +103,27 @@ fn push_html_char(out: &mut String, c: char) {
         '>' => out.push_str("&gt;"),
         '&' => out.push_str("&amp;"),
         '\n' | '\t' => out.push(c),
-        c if c.is_control() => out.push_str(&c.escape_unicode().to_string()),
-        _ => out.push(c),
+        _ => push_visible(out, c),
     }
+}
+
+/// A character, or a control character (ESC, BEL, NUL…) as the text `\u{1b}`.
+fn push_visible(out: &mut String, c: char) {
+    if c.is_control() {
+        out.extend(c.escape_unicode());
+    } else {
+        out.push(c);
+    }
+}
+
+/// A message for a terminal: every control character from a file shown as `\u{1b}`,
+/// never sent raw (no escape sequence, bell or title change reaches the terminal).
+pub fn terminal_text(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        push_visible(&mut out, c);
+    }
+    out
 }
 
 fn one_line(text: &str) -> String {

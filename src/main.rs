@@ -64,21 +64,6 @@ macro_rules! say_raw {
     ($($arg:tt)*) => { emit(&format!($($arg)*)) };
 }
 
-/// A message for the terminal: control characters from a file (ESC, BEL, NUL…) shown as
-/// `\u{1b}`, never sent raw.
-fn terminal_safe(message: &str) -> String {
-    message
-        .chars()
-        .map(|c| {
-            if c.is_control() {
-                c.escape_unicode().to_string()
-            } else {
-                c.to_string()
-            }
-        })
-        .collect()
-}
-
 /// How long one command may run.
 const TIME_BUDGET: Duration = Duration::from_secs(10);
 
@@ -534,7 +519,7 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
             if !f.message.is_empty() {
-                eprintln!("raysteps: {}", terminal_safe(&f.message));
+                eprintln!("raysteps: {}", raysteps::escape::terminal_text(&f.message));
             }
             ExitCode::from(f.status)
         }

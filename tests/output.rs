@@ -256,8 +256,8 @@ fn a_killed_run_leaves_the_old_set_or_the_new_one() {
             })
             .collect();
         assert!(
-            strays.is_empty() || !none,
-            "stray staging folders beside the class"
+            strays.is_empty(),
+            "killed after {wait_ms} ms: stray staging folders beside the class"
         );
     }
 }
