@@ -4,9 +4,9 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use raysteps::document;
 use raysteps::exact::Exact;
 use raysteps::problem::Problem;
-use raysteps::report;
 use raysteps::solve::{Formulas, solve, solve_with};
 
 fn situation_a(c: &mut Criterion) {
@@ -27,9 +27,9 @@ fn situation_a(c: &mut Criterion) {
     group.bench_function("f32_textbook", |b| {
         b.iter(|| solve_with::<f32>(black_box(&problem), Formulas::Textbook).unwrap())
     });
-    let options = report::Options::new(report::Format::Markdown);
+    let options = document::Options::new(document::Format::Markdown);
     group.bench_function("markdown_document", |b| {
-        b.iter(|| report::render_text(black_box(&problem), &options).unwrap())
+        b.iter(|| document::render_text(black_box(&problem), &options).unwrap())
     });
     group.finish();
 }

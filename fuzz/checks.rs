@@ -3,9 +3,9 @@
 //! Each check panics on a violation; returning normally means the input was handled.
 
 use raysteps::exact::Exact;
+use raysteps::geometry::scalar::Scalar;
 use raysteps::interval::Interval;
 use raysteps::problem::Problem;
-use raysteps::scalar::Scalar;
 use raysteps::solve::{Formulas, solve, solve_with};
 
 /// Any text: the problem reader answers a problem or an error with a place, never panics.
@@ -225,8 +225,8 @@ pub fn tex_escaper(data: &[u8]) {
         return;
     };
     for (out, statement) in [
-        (raysteps::escape::latex_text(text), false),
-        (raysteps::escape::latex_statement(text), true),
+        (raysteps::document::escape::latex_text(text), false),
+        (raysteps::document::escape::latex_statement(text), true),
     ] {
         // The escapers' own math: one symbol between dollars ($\theta$, $_0$).
         let mut prose = String::new();
@@ -246,7 +246,7 @@ pub fn tex_escaper(data: &[u8]) {
             if c == '$' {
                 if in_math {
                     assert!(
-                        raysteps::escape::math_is_safe(&math)
+                        raysteps::document::escape::math_is_safe(&math)
                             || (!statement && math.chars().count() < 12),
                         "unsafe math ${math}$ from {text:?}"
                     );
@@ -293,11 +293,11 @@ pub fn html_escaper(data: &[u8]) {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    let markdown = raysteps::escape::markdown_statement(text);
+    let markdown = raysteps::document::escape::markdown_statement(text);
     for html in [
-        raysteps::html::from_markdown(&markdown),
-        raysteps::html::mathml(text, false),
-        raysteps::html::clean_mathml(text),
+        raysteps::document::html::from_markdown(&markdown),
+        raysteps::document::html::mathml(text, false),
+        raysteps::document::html::clean_mathml(text),
     ] {
         let lower = html.to_ascii_lowercase();
         for bad in [

@@ -13,7 +13,7 @@ use std::fmt;
 use std::ops::{Add, Mul, Neg, Sub};
 
 use crate::exact::{ArithError, Exact, NoExactForm};
-use crate::scalar::Scalar;
+use crate::geometry::scalar::Scalar;
 
 /// The float types an interval can be made of.
 pub trait Float: Scalar + Copy + PartialOrd + fmt::Debug {

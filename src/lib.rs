@@ -31,25 +31,18 @@
 //! right-handed rotations, angles in degrees in problem files.
 
 pub mod accuracy;
-pub mod check;
+pub mod class;
 pub mod cli;
-pub mod escape;
+pub mod document;
 pub mod exact;
 pub mod figure;
-pub mod html;
+pub mod geometry;
 pub mod input;
 pub mod interval;
 pub mod limits;
-pub mod linalg;
 pub mod output;
 pub mod problem;
-pub mod report;
-pub mod scalar;
-pub mod shape;
 pub mod solve;
-pub mod transform;
-pub mod variants;
-pub mod view;
 
 pub use exact::{ArithError, Exact, Rational};
-pub use scalar::Scalar;
+pub use geometry::scalar::Scalar;

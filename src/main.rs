@@ -13,10 +13,10 @@ use std::time::Duration;
 
 use clap::Parser;
 use raysteps::cli::{self, Cli, Command, TemplatesAction};
+use raysteps::document::{self as report, Document, Options, ReportError};
 use raysteps::input;
 use raysteps::output::{self, OutputFile, Publish};
 use raysteps::problem::{EXAMPLES, Lang, Problem};
-use raysteps::report::{self, Document, Options, ReportError};
 
 /// A failure and its exit status.
 struct Failure {
@@ -324,7 +324,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         } => {
             let (problem, _, _) = load(Some(&problem))?;
             let (text, shown) = read_input(&answers, "answers file")?;
-            let report = raysteps::check::check(&problem, &text, &shown, tolerance)
+            let report = raysteps::class::check::check(&problem, &text, &shown, tolerance)
                 .map_err(|e| bad_input(e.to_string()))?;
             let lang = lang
                 .map(|l| match l {
@@ -396,7 +396,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             force,
         } => {
             let (text, shown) = read_input(&template, "template")?;
-            let variants = raysteps::variants::generate(&text, &shown, count as usize, seed)
+            let variants = raysteps::class::variants::generate(&text, &shown, count as usize, seed)
                 .map_err(|e| bad_input(e.to_string()))?;
             let title = variants.first().and_then(|v| v.problem.title.clone());
             let mut files: Vec<(String, Vec<u8>)> = variants
@@ -414,7 +414,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             });
             match format {
                 cli::VariantsFormat::Moodle => {
-                    let quiz = raysteps::variants::moodle_xml(
+                    let quiz = raysteps::class::variants::moodle_xml(
                         &variants,
                         title.as_deref().unwrap_or("raysteps"),
                         tolerance,
@@ -519,7 +519,10 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
             if !f.message.is_empty() {
-                eprintln!("raysteps: {}", raysteps::escape::terminal_text(&f.message));
+                eprintln!(
+                    "raysteps: {}",
+                    raysteps::document::escape::terminal_text(&f.message)
+                );
             }
             ExitCode::from(f.status)
         }

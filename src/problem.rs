@@ -30,7 +30,7 @@ use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use toml::Spanned;
 
 use crate::exact::{Exact, NoExactForm};
-use crate::transform::{self, Elementary};
+use crate::geometry::transform::{self, Elementary};
 
 /// A line and column (1-based, in characters) of a problem file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

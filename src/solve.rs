@@ -14,11 +14,11 @@
 use std::fmt;
 
 use crate::exact::{ArithError, Exact, NoExactForm};
-use crate::linalg::{Mat4, Vec3};
+use crate::geometry::linalg::{Mat4, Vec3};
+use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::{Plane, PlaneIntersection, Quadratic, Sphere};
+use crate::geometry::transform::{self, Elementary, MatrixPair};
 use crate::problem::{Problem, Shape};
-use crate::scalar::Scalar;
-use crate::shape::{Plane, PlaneIntersection, Quadratic, Sphere};
-use crate::transform::{self, Elementary, MatrixPair};
 
 /// Which formulas the solver uses: the textbook ones (the slides'; exact in exact
 /// arithmetic) or the numerically stable ones (the default for floats). See `shape::sphere`.

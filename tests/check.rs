@@ -3,7 +3,7 @@
 //! slides' Situation A — gets its diagnosis.
 
 use glam::{DMat4, DVec3};
-use raysteps::check::check;
+use raysteps::class::check::check;
 use raysteps::problem::Problem;
 
 const SQRT10: f64 = 3.1622776601683795;
@@ -159,7 +159,7 @@ fn bad_answers_files_name_the_place() {
         e.to_string(),
         format!(
             "ans.toml:2:10: unknown step `normal`; the steps are {}",
-            raysteps::check::STEPS.join(", ")
+            raysteps::class::check::STEPS.join(", ")
         )
     );
     let e = check(

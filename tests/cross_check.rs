@@ -6,9 +6,9 @@
 use glam::{DMat4, DVec3};
 use proptest::prelude::*;
 use raysteps::exact::Exact;
+use raysteps::geometry::transform;
 use raysteps::problem::{Problem, Ray, Shape};
 use raysteps::solve::{Intersection, solve};
-use raysteps::transform;
 
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
@@ -88,7 +88,7 @@ proptest! {
             prop_assert!(close(t1, hit.t.to_f64()));
             let p_world = r0 + v * t1;
             let n_world = (inv.transpose().transform_vector3(ro + vo * t1)).normalize();
-            let to = |v: &raysteps::linalg::Vec3<Exact>| v.to_array().map(|c| c.to_f64());
+            let to = |v: &raysteps::geometry::linalg::Vec3<Exact>| v.to_array().map(|c| c.to_f64());
             prop_assert!(close3(p_world, to(&hit.point_world)));
             prop_assert!(close3(n_world, to(&hit.normal_world)));
         }

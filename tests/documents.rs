@@ -3,15 +3,15 @@
 //! text, in both languages, for every example.
 
 use pulldown_cmark::{Event, Options, Parser};
+use raysteps::document::{self, Format};
 use raysteps::problem::{EXAMPLES, Lang, Problem};
-use raysteps::report::{self, Format};
 
 fn markdown(problem: &Problem, lang: Lang) -> String {
-    let options = report::Options {
+    let options = document::Options {
         lang: Some(lang),
-        ..report::Options::new(Format::Markdown)
+        ..document::Options::new(Format::Markdown)
     };
-    report::render_text(problem, &options).unwrap()
+    document::render_text(problem, &options).unwrap()
 }
 
 fn check_formula(tex: &str) {

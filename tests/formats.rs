@@ -9,15 +9,15 @@ use std::path::Path;
 use std::process::Command;
 
 use pulldown_cmark::{Event, Options, Parser};
+use raysteps::document::{self, Format};
 use raysteps::problem::{EXAMPLES, Lang, Problem};
-use raysteps::report::{self, Format};
 
 fn render(problem: &Problem, format: Format, lang: Lang) -> String {
-    let options = report::Options {
+    let options = document::Options {
         lang: Some(lang),
-        ..report::Options::new(format)
+        ..document::Options::new(format)
     };
-    report::render_text(problem, &options).unwrap()
+    document::render_text(problem, &options).unwrap()
 }
 
 fn examples() -> Vec<(&'static str, Problem)> {
@@ -105,11 +105,11 @@ fn french_latex_uses_the_decimal_comma_and_babel() {
 
 #[test]
 fn a_fragment_inputs_into_the_teachers_document() {
-    let options = report::Options {
+    let options = document::Options {
         fragment: true,
-        ..report::Options::new(Format::Latex)
+        ..document::Options::new(Format::Latex)
     };
-    let body = report::render_text(&Problem::situation_a(), &options).unwrap();
+    let body = document::render_text(&Problem::situation_a(), &options).unwrap();
     assert!(!body.contains("\\documentclass") && !body.contains("\\begin{document}"));
     if !common::tool("pdflatex") {
         return;

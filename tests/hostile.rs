@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::{Arc, Mutex};
 
-use raysteps::escape::math_is_safe;
+use raysteps::document::escape::math_is_safe;
 
 fn raysteps(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_raysteps"))

@@ -2,8 +2,8 @@
 //! NaN widen the interval instead of giving a false certainty.
 
 use raysteps::exact::Exact;
+use raysteps::geometry::scalar::Scalar;
 use raysteps::interval::Interval;
-use raysteps::scalar::Scalar;
 
 fn contains(i: &Interval<f64>, x: &Exact) -> bool {
     // Compared exactly: an end that is infinite is beyond every exact number.

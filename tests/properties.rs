@@ -5,8 +5,8 @@
 
 use proptest::prelude::*;
 use raysteps::exact::Exact;
+use raysteps::geometry::linalg::Vec3;
 use raysteps::interval::Interval;
-use raysteps::linalg::Vec3;
 use raysteps::problem::{Problem, Shape};
 use raysteps::solve::{Formulas, solve, solve_with};
 

@@ -4,7 +4,7 @@
 //! C = 37/8, Δ = 5/2, t = (15/4 ∓ √(5/2))/(5/4) = 3 ∓ 2√10/5.
 
 use raysteps::exact::Exact;
-use raysteps::linalg::{Mat4, Vec3};
+use raysteps::geometry::linalg::{Mat4, Vec3};
 use raysteps::problem::Problem;
 use raysteps::solve::{Intersection, Solution, solve};
 

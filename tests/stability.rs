@@ -7,8 +7,8 @@ use std::time::Duration;
 
 use raysteps::accuracy::{self, ModeRow, Table};
 use raysteps::exact::Exact;
+use raysteps::geometry::shape::sphere::quadratic_roots;
 use raysteps::problem::Problem;
-use raysteps::shape::sphere::quadratic_roots;
 use raysteps::solve::{Formulas, solve_with};
 
 fn suite_case(name: &str) -> Problem {

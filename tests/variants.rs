@@ -7,9 +7,9 @@ mod common;
 
 use std::process::Command;
 
+use raysteps::class::variants::{SplitMix64, generate, moodle_xml};
 use raysteps::exact::Exact;
 use raysteps::solve::solve;
-use raysteps::variants::{SplitMix64, generate, moodle_xml};
 
 const TEMPLATE: &str = include_str!("../examples/variants-template.toml");
 
@@ -36,8 +36,9 @@ fn one_seed_one_set() {
     let a = generate(TEMPLATE, "t.toml", 12, 2026).unwrap();
     let b = generate(TEMPLATE, "t.toml", 12, 2026).unwrap();
     let c = generate(TEMPLATE, "t.toml", 12, 2027).unwrap();
-    let texts =
-        |v: &[raysteps::variants::Variant]| v.iter().map(|x| x.toml.clone()).collect::<Vec<_>>();
+    let texts = |v: &[raysteps::class::variants::Variant]| {
+        v.iter().map(|x| x.toml.clone()).collect::<Vec<_>>()
+    };
     assert_eq!(texts(&a), texts(&b));
     assert_ne!(texts(&a), texts(&c));
 }

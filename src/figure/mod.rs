@@ -13,8 +13,8 @@ mod trace;
 
 use glam::{Mat4, Vec2, Vec3};
 
+use crate::geometry::scalar::Scalar;
 use crate::problem::{Problem, Shape};
-use crate::scalar::Scalar;
 use crate::solve::Solution;
 
 pub use camera::Camera;
@@ -53,7 +53,7 @@ pub struct Scene {
     pub normal_object: Option<Vec3>,
 }
 
-fn v3<S: Scalar>(v: &crate::linalg::Vec3<S>) -> Vec3 {
+fn v3<S: Scalar>(v: &crate::geometry::linalg::Vec3<S>) -> Vec3 {
     Vec3::new(
         v.x.to_f64() as f32,
         v.y.to_f64() as f32,

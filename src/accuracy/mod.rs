@@ -10,11 +10,11 @@ use std::time::{Duration, Instant};
 use serde::Serialize;
 
 use crate::exact::Exact;
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::sphere::quadratic_roots;
 use crate::interval::{Float, Interval};
-use crate::linalg::Vec3;
 use crate::problem::Problem;
-use crate::scalar::Scalar;
-use crate::shape::sphere::quadratic_roots;
 use crate::solve::{Formulas, Intersection, Solution, SolveError, solve_with};
 
 /// One mode's line of the table.

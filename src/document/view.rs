@@ -10,13 +10,13 @@ use std::cmp::Ordering;
 
 use serde::Serialize;
 
-use crate::escape::TextEscaper;
+use crate::document::escape::TextEscaper;
 use crate::exact::{Decimal, Exact};
-use crate::linalg::{Mat4, Vec3};
+use crate::geometry::linalg::{Mat4, Vec3};
+use crate::geometry::scalar::Scalar;
+use crate::geometry::transform::Elementary;
 use crate::problem::{Lang, Problem, Shape};
-use crate::scalar::Scalar;
 use crate::solve::{Hit, Intersection, Solution};
-use crate::transform::Elementary;
 
 /// One number in every form a reader needs.
 #[derive(Clone, Debug, PartialEq, Serialize)]

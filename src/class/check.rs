@@ -19,12 +19,12 @@ use serde::Serialize;
 use toml::Spanned;
 
 use crate::exact::Exact;
-use crate::linalg::{Mat4, Vec3};
+use crate::geometry::linalg::{Mat4, Vec3};
+use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::{Quadratic, Sphere};
+use crate::geometry::transform::Elementary;
 use crate::problem::{Place, Problem, ProblemError, Shape};
-use crate::scalar::Scalar;
-use crate::shape::{Quadratic, Sphere};
 use crate::solve::{Formulas, Intersection, Solution, solve_with};
-use crate::transform::Elementary;
 
 /// The steps, in the order of the correction.
 pub const STEPS: &[&str] = &[

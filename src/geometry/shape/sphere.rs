@@ -13,8 +13,8 @@
 use std::cmp::Ordering;
 
 use crate::exact::ArithError;
-use crate::linalg::Vec3;
-use crate::scalar::Scalar;
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
 use crate::solve::Formulas;
 
 /// The unit sphere (R = 1, centre r_S = 0).

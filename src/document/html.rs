@@ -35,7 +35,7 @@ pub fn mathml(tex: &str, display: bool) -> String {
         Some(at) => format!(
             "{}{ANNOTATION_OPEN}{}</annotation>{}",
             &clean[..at],
-            crate::escape::html_text(tex),
+            crate::document::escape::html_text(tex),
             &clean[at + empty.len()..]
         ),
         None => clean,

@@ -2,8 +2,8 @@
 //! slides' t = n·(r_P − r₀)/(n·v).
 
 use crate::exact::ArithError;
-use crate::linalg::Vec3;
-use crate::scalar::Scalar;
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
 
 /// The plane through `point` with normal `normal` (non-zero).
 #[derive(Clone, Debug, PartialEq)]

@@ -7,19 +7,22 @@
 //! (`--templates DIR`); the sentences come from one catalogue per language
 //! (`templates/strings/*.toml`), which the same folder may also replace.
 
+pub mod escape;
+pub mod html;
+pub mod view;
+
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 
-use crate::escape;
+use crate::document::view::{DisplayPolicy, DocumentView, FigureView, SolutionJson};
 use crate::exact::Exact;
+use crate::geometry::scalar::Scalar;
 use crate::interval::Interval;
 use crate::problem::{Lang, Problem, ProblemError};
-use crate::scalar::Scalar;
 use crate::solve::{Solution, SolveError, solve};
-use crate::view::{DisplayPolicy, DocumentView, FigureView, SolutionJson};
 
 /// The arithmetic a solution is computed in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -141,37 +144,37 @@ pub const TEMPLATES: &[(&str, &str, &str)] = &[
     (
         "solution.md",
         "solution.md.tera",
-        include_str!("../templates/solution.md.tera"),
+        include_str!("../../templates/solution.md.tera"),
     ),
     (
         "solution.tex",
         "solution.tex.tera",
-        include_str!("../templates/solution.tex.tera"),
+        include_str!("../../templates/solution.tex.tera"),
     ),
     (
         "page.html",
         "page.html.tera",
-        include_str!("../templates/page.html.tera"),
+        include_str!("../../templates/page.html.tera"),
     ),
     (
         "sheet.md",
         "sheet.md.tera",
-        include_str!("../templates/sheet.md.tera"),
+        include_str!("../../templates/sheet.md.tera"),
     ),
     (
         "key.md",
         "key.md.tera",
-        include_str!("../templates/key.md.tera"),
+        include_str!("../../templates/key.md.tera"),
     ),
     (
         "sheet.tex",
         "sheet.tex.tera",
-        include_str!("../templates/sheet.tex.tera"),
+        include_str!("../../templates/sheet.tex.tera"),
     ),
     (
         "key.tex",
         "key.tex.tera",
-        include_str!("../templates/key.tex.tera"),
+        include_str!("../../templates/key.tex.tera"),
     ),
 ];
 
@@ -180,12 +183,12 @@ pub const CATALOGUES: &[(Lang, &str, &str)] = &[
     (
         Lang::Fr,
         "strings/fr.toml",
-        include_str!("../templates/strings/fr.toml"),
+        include_str!("../../templates/strings/fr.toml"),
     ),
     (
         Lang::En,
         "strings/en.toml",
-        include_str!("../templates/strings/en.toml"),
+        include_str!("../../templates/strings/en.toml"),
     ),
 ];
 
@@ -381,7 +384,7 @@ struct KeyEntry {
 
 /// The exercise sheet and the answer key of a set of variants, in Markdown or HTML.
 pub fn sheet_and_key(
-    variants: &[crate::variants::Variant],
+    variants: &[crate::class::variants::Variant],
     title: Option<&str>,
     options: &Options,
 ) -> Result<(String, String), ReportError> {
@@ -481,7 +484,7 @@ pub fn sheet_and_key(
             &Page {
                 lang: lang.code(),
                 title: escape::html_text(heading),
-                body: crate::html::from_markdown(markdown),
+                body: crate::document::html::from_markdown(markdown),
             },
         )
     };
@@ -602,7 +605,7 @@ fn document<S: Scalar>(
             let page = Page {
                 lang: lang.code(),
                 title: escape::html_text(&page_title(problem, &context.t)),
-                body: crate::html::from_markdown(&markdown),
+                body: crate::document::html::from_markdown(&markdown),
             };
             templates
                 .render("page.html", &page)

@@ -265,7 +265,7 @@ pub fn generate(
 }
 
 fn xml(text: &str) -> String {
-    crate::escape::html_text(text)
+    crate::document::escape::html_text(text)
 }
 
 /// A Moodle XML quiz: one cloze question per variant, with numerical answers for t, the
@@ -319,12 +319,18 @@ pub fn statement_text(p: &Problem) -> String {
         .transform
         .iter()
         .map(|e| match e {
-            crate::transform::Elementary::Scale(s) => format!("Sc{}", v(s)),
-            crate::transform::Elementary::Translate(t) => format!("Tr{}", v(t)),
-            crate::transform::Elementary::RotateX(a) => format!("Rx({}°)", a.to_unicode()),
-            crate::transform::Elementary::RotateY(a) => format!("Ry({}°)", a.to_unicode()),
-            crate::transform::Elementary::RotateZ(a) => format!("Rz({}°)", a.to_unicode()),
-            crate::transform::Elementary::Shear(_) => "Sh".to_owned(),
+            crate::geometry::transform::Elementary::Scale(s) => format!("Sc{}", v(s)),
+            crate::geometry::transform::Elementary::Translate(t) => format!("Tr{}", v(t)),
+            crate::geometry::transform::Elementary::RotateX(a) => {
+                format!("Rx({}°)", a.to_unicode())
+            }
+            crate::geometry::transform::Elementary::RotateY(a) => {
+                format!("Ry({}°)", a.to_unicode())
+            }
+            crate::geometry::transform::Elementary::RotateZ(a) => {
+                format!("Rz({}°)", a.to_unicode())
+            }
+            crate::geometry::transform::Elementary::Shear(_) => "Sh".to_owned(),
         })
         .collect();
     let shape = match &p.shape {

@@ -7,7 +7,7 @@
 //! inverse transpose (see `transform`). This module knows nothing of rays or shapes.
 
 use crate::exact::ArithError;
-use crate::scalar::Scalar;
+use crate::geometry::scalar::Scalar;
 
 /// A point, a direction or a normal in 3D; the operation applied says which.
 #[derive(Clone, Debug, PartialEq)]

@@ -8,8 +8,8 @@
 //! [[1, xy, xz, 0], [yx, 1, yz, 0], [zx, zy, 1, 0], [0, 0, 0, 1]].
 
 use crate::exact::{Exact, NoExactForm};
-use crate::linalg::{Mat4, Vec3};
-use crate::scalar::Scalar;
+use crate::geometry::linalg::{Mat4, Vec3};
+use crate::geometry::scalar::Scalar;
 
 /// One elementary transformation, with exact parameters as the problem gives them.
 #[derive(Clone, Debug, PartialEq)]
