@@ -10,7 +10,7 @@ use raysteps::solve::solve;
 
 fn figure(c: &mut Criterion) {
     let problem = Problem::situation_a();
-    let scene = Scene::from_solution(&problem, &solve::<f64>(&problem).unwrap());
+    let scene = Scene::from_solution(&solve::<f64>(&problem).unwrap());
     let labels = ["Espace monde", "Espace objet"];
     let mut group = c.benchmark_group("figure");
     group.sample_size(20);

@@ -1,9 +1,14 @@
-//! The command line: clap's derive, whose doc comments are the help text. No arithmetic
-//! here; `main` hands each subcommand's arguments to the library.
+//! The command line: clap's derive, whose doc comments are the help text. The domain's
+//! enums (format, precision, language) are clap's `ValueEnum`s themselves, so each is
+//! mapped once. No arithmetic here; `main` hands each subcommand's arguments to the
+//! library.
 
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand, ValueEnum};
+
+pub use crate::document::{Format, Precision};
+pub use crate::problem::Lang;
 
 /// Step-by-step worked solutions for ray-tracing exercises with 4×4 matrices.
 #[derive(Debug, Parser)]
@@ -20,11 +25,11 @@ pub enum Command {
         /// The problem file (TOML); `-` reads it from standard input.
         file: Option<PathBuf>,
         /// Output format.
-        #[arg(long, value_enum, default_value_t = Format::Md)]
+        #[arg(long, value_enum, default_value_t = Format::Markdown)]
         format: Format,
         /// Language of the correction (default: the file's `lang`, else French).
         #[arg(long, value_enum)]
-        lang: Option<LangArg>,
+        lang: Option<Lang>,
         /// Exact arithmetic, f64, or exact when every input has an exact form (else f64).
         #[arg(long, value_enum, default_value_t = Precision::Auto)]
         precision: Precision,
@@ -69,7 +74,7 @@ pub enum Command {
         size: (u32, u32),
         /// Language of the panel labels (default: the file's `lang`, else French).
         #[arg(long, value_enum)]
-        lang: Option<LangArg>,
+        lang: Option<Lang>,
         /// Replace the output file if it exists.
         #[arg(long)]
         force: bool,
@@ -107,7 +112,7 @@ pub enum Command {
         tolerance: f64,
         /// Language of the messages (default: the problem's `lang`, else French).
         #[arg(long, value_enum)]
-        lang: Option<LangArg>,
+        lang: Option<Lang>,
     },
     /// Draw seeded variants of a template problem (numbers given as { pick = [...] } or
     /// { range = [lo, hi] }): one problem file each, an exercise sheet and an answer key,
@@ -129,7 +134,7 @@ pub enum Command {
         format: VariantsFormat,
         /// Language of the sheet and key (default: French).
         #[arg(long, value_enum)]
-        lang: Option<LangArg>,
+        lang: Option<Lang>,
         /// Relative tolerance of the quiz's numerical answers.
         #[arg(long, default_value_t = 1e-3, value_parser = tolerance)]
         tolerance: f64,
@@ -166,20 +171,6 @@ pub enum TemplatesAction {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Format {
-    /// The correction in Markdown, math in $…$ and $$…$$.
-    Md,
-    /// A complete LaTeX document (article, amsmath, babel).
-    Tex,
-    /// One self-contained HTML page, formulas in MathML.
-    Html,
-    /// The LaTeX document run through pdflatex.
-    Pdf,
-    /// Every step as JSON: {value, exact, latex} for each number.
-    Json,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum VariantsFormat {
     Md,
     Tex,
@@ -191,24 +182,6 @@ pub enum VariantsFormat {
 pub enum TableFormat {
     Md,
     Json,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum LangArg {
-    Fr,
-    En,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Precision {
-    /// Exact when every input has an exact form, else f64 with a note.
-    Auto,
-    /// Exact arithmetic; an input without exact form is an error.
-    Exact,
-    /// IEEE double precision, stable formulas.
-    F64,
-    /// IEEE single precision, stable formulas.
-    F32,
 }
 
 /// `WxH`, each from 32 to 8192 pixels.

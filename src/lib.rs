@@ -4,13 +4,19 @@
 //! M(object→world) = Tr·Rz·Ry·Rx·Sc.
 //!
 //! The pipeline, one module per arrow:
-//! problem file → typed problem → solution (every step, as data) → view → document,
-//! and beside it problem → scene → figure.
+//! problem file → [`problem`] (typed, exact) → [`solve`] (every step, as data) →
+//! [`document::view`] → a [`document::backend`] and its template → document, and beside
+//! it solution → [`figure`].
 //!
-//! This first layer is the arithmetic every step rests on:
 //! - [`exact`]: exact real numbers (rationals and nested square roots) with exact sign
-//!   decisions, canonical forms, parsing and printing;
-//! - [`scalar`]: the small trait the solver is generic over, for exact, f64 and f32.
+//!   decisions, canonical forms, parsing and printing; [`interval`]: the rigorous bounds
+//!   of the float modes;
+//! - [`geometry`]: the [`Scalar`] trait the solver is generic over (exact, f64, f32 and
+//!   intervals), vectors and matrices, the slides' transformations, and the shapes, one
+//!   file each behind one abstraction ([`geometry::shape`]);
+//! - [`document`]: precision choice, templates and catalogues, one backend per format;
+//! - [`class`]: variants, the sheet and key, the Moodle quiz, the checker;
+//! - [`accuracy`]: what each float mode costs and loses, against exact.
 //!
 //! ```
 //! use raysteps::{Exact, problem::Problem, solve::solve};
@@ -25,7 +31,8 @@
 //! Around the pipeline, the edges a hostile or unlucky input meets: [`input`] reads every
 //! file with a size and time bound, [`output`] writes a command's files all or none and
 //! never through a planted link, [`limits`] is the memory ceiling the binary installs, and
-//! [`escape`] and [`html`] make a problem's text inert in every format.
+//! [`document::escape`] and [`document::html`] make a problem's text inert in every format.
+//! [`cli`] is the command line's definition, for the thin binary.
 //!
 //! Conventions, stated once: column vectors (M·v), matrices displayed row by row,
 //! right-handed rotations, angles in degrees in problem files.

@@ -12,11 +12,13 @@ use std::process::ExitCode;
 use std::time::Duration;
 
 use clap::Parser;
+use raysteps::accuracy;
+use raysteps::class::{check, sheet, variants};
 use raysteps::cli::{self, Cli, Command, TemplatesAction};
-use raysteps::document::{self as report, Document, Options, ReportError};
+use raysteps::document::{self, Options, ReportError};
 use raysteps::input;
 use raysteps::output::{self, OutputFile, Publish};
-use raysteps::problem::{EXAMPLES, Lang, Problem};
+use raysteps::problem::{EXAMPLES, Problem};
 
 /// A failure and its exit status.
 struct Failure {
@@ -26,13 +28,8 @@ struct Failure {
 
 impl From<ReportError> for Failure {
     fn from(e: ReportError) -> Failure {
-        let status = if matches!(e, ReportError::Input(_)) {
-            2
-        } else {
-            1
-        };
         Failure {
-            status,
+            status: e.exit_code(),
             message: e.to_string(),
         }
     }
@@ -40,6 +37,10 @@ impl From<ReportError> for Failure {
 
 fn bad_input(message: String) -> Failure {
     Failure { status: 2, message }
+}
+
+fn internal(message: String) -> Failure {
+    Failure { status: 1, message }
 }
 
 /// Writes to standard output; a reader that went away (`| head`) ends the command
@@ -163,59 +164,37 @@ fn run(cli: Cli) -> Result<(), Failure> {
             force,
         } => {
             let (problem, stem, shown) = load(file.as_deref())?;
-            let format = match format {
-                cli::Format::Md => report::Format::Markdown,
-                cli::Format::Tex => report::Format::Latex,
-                cli::Format::Html => report::Format::Html,
-                cli::Format::Pdf => report::Format::Pdf,
-                cli::Format::Json => report::Format::Json,
-            };
             let options = Options {
-                lang: lang.map(|l| match l {
-                    cli::LangArg::Fr => Lang::Fr,
-                    cli::LangArg::En => Lang::En,
-                }),
-                precision: match precision {
-                    cli::Precision::Auto => report::Precision::Auto,
-                    cli::Precision::Exact => report::Precision::Exact,
-                    cli::Precision::F64 => report::Precision::F64,
-                    cli::Precision::F32 => report::Precision::F32,
-                },
+                lang,
+                precision,
                 file: shown,
                 digits: usize::from(digits),
                 max_exact_len: max_exact,
                 fragment,
                 templates,
-                ..Options::new(format)
-            };
-            let name = format!("{stem}.{}", format.extension());
-            let options = Options {
                 figure: !no_figure,
                 figure_file: output
                     .is_some()
                     .then(|| format!("{}.png", output::portable_stem(&stem, true))),
-                ..options
+                ..Options::new(format)
             };
-            let rendered = report::render(&problem, &options)?;
-            let document: &[u8] = match &rendered.document {
-                Document::Text(text) if output.is_none() => {
-                    say_raw!("{text}");
-                    return Ok(());
-                }
-                Document::Text(text) => text.as_bytes(),
-                Document::Binary(bytes) => bytes,
-            };
+            let document = document::render(&problem, &options)?;
+            if document.text && output.is_none() {
+                say_raw!("{}", String::from_utf8_lossy(&document.body));
+                return Ok(());
+            }
             // A PDF is never printed to the terminal: without -o it goes to this folder.
             let dir = output.unwrap_or_else(|| PathBuf::from("."));
-            let mut files: Vec<(String, &[u8])> = vec![(name.clone(), document)];
+            let name = format!("{stem}.{}", format.extension());
+            let mut files: Vec<(String, &[u8])> = vec![(name.clone(), &document.body)];
             files.extend(
-                rendered
+                document
                     .files
                     .iter()
                     .map(|(n, b)| (n.clone(), b.as_slice())),
             );
             write_all(&dir, &files, force, &inputs(file.as_deref()))?;
-            if matches!(rendered.document, Document::Binary(_)) {
+            if !document.text {
                 eprintln!("raysteps: wrote {}", dir.join(&name).display());
             }
             Ok(())
@@ -228,17 +207,13 @@ fn run(cli: Cli) -> Result<(), Failure> {
             force,
         } => {
             let (problem, _, shown) = load(file.as_deref())?;
-            let lang = lang.map(|l| match l {
-                cli::LangArg::Fr => Lang::Fr,
-                cli::LangArg::En => Lang::En,
-            });
             let options = Options {
                 lang,
                 file: shown,
                 figure_size: size,
-                ..Options::new(report::Format::Json)
+                ..Options::new(document::Format::Json)
             };
-            let png = report::figure_png(&problem, &options)?;
+            let png = document::figure_png(&problem, &options)?;
             let (dir, name) = split_path(&output, "figure.png");
             write_all(&dir, &[(name, &png)], force, &inputs(file.as_deref()))
         }
@@ -249,57 +224,21 @@ fn run(cli: Cli) -> Result<(), Failure> {
             plot,
             force,
         } => {
-            let budget = std::time::Duration::from_millis(60);
-            let fail = |e: String| Failure {
-                status: 2,
-                message: e,
-            };
+            let budget = Duration::from_millis(60);
             let tables = match suite.as_deref() {
                 None => {
                     let (problem, stem, shown) = load(file.as_deref())?;
-                    let table = raysteps::accuracy::measure(&stem, &problem, budget)
-                        .map_err(|e| fail(format!("{shown}: {e}")))?;
+                    let table = accuracy::measure(&stem, &problem, budget)
+                        .map_err(|e| bad_input(format!("{shown}: {e}")))?;
                     vec![table]
                 }
-                Some("stability") => {
-                    let mut tables = Vec::new();
-                    for (name, problem) in raysteps::accuracy::stability_suite() {
-                        tables.push(
-                            raysteps::accuracy::measure(name, &problem, budget)
-                                .map_err(|e| fail(format!("{name}: {e}")))?,
-                        );
-                    }
-                    tables.push(raysteps::accuracy::kahan_table(budget));
-                    if let Some(path) = &plot {
-                        let points: Vec<_> = raysteps::accuracy::distance_family()
-                            .into_iter()
-                            .map(|(d, p)| {
-                                raysteps::accuracy::measure(
-                                    &format!("d={d:e}"),
-                                    &p,
-                                    std::time::Duration::from_millis(5),
-                                )
-                                .map(|t| (d, t))
-                            })
-                            .collect::<Result<_, _>>()
-                            .map_err(|e| fail(e.to_string()))?;
-                        let svg = raysteps::accuracy::plot_svg(&points);
-                        let (dir, name) = split_path(path, "plot.svg");
-                        write_all(
-                            &dir,
-                            &[(name, svg.as_bytes())],
-                            force,
-                            &inputs(file.as_deref()),
-                        )?;
-                    }
-                    tables
-                }
-                Some(other) => {
-                    return Err(bad_input(format!(
-                        "no suite named \"{other}\"; the suite is \"stability\""
-                    )));
-                }
+                Some(name) => accuracy::run_suite(name, budget).map_err(bad_input)?,
             };
+            if let Some(path) = &plot {
+                let svg = accuracy::distance_plot().map_err(bad_input)?;
+                let (dir, name) = split_path(path, "plot.svg");
+                write_all(&dir, &[(name, svg.as_bytes())], force, &[])?;
+            }
             match format {
                 cli::TableFormat::Md => {
                     for t in &tables {
@@ -307,10 +246,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     }
                 }
                 cli::TableFormat::Json => {
-                    let json = serde_json::to_string_pretty(&tables).map_err(|e| Failure {
-                        status: 1,
-                        message: e.to_string(),
-                    })?;
+                    let json = serde_json::to_string_pretty(&tables)
+                        .map_err(|e| internal(e.to_string()))?;
                     say!("{json}");
                 }
             }
@@ -324,59 +261,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
         } => {
             let (problem, _, _) = load(Some(&problem))?;
             let (text, shown) = read_input(&answers, "answers file")?;
-            let report = raysteps::class::check::check(&problem, &text, &shown, tolerance)
+            let report = check::check(&problem, &text, &shown, tolerance)
                 .map_err(|e| bad_input(e.to_string()))?;
-            let lang = lang
-                .map(|l| match l {
-                    cli::LangArg::Fr => Lang::Fr,
-                    cli::LangArg::En => Lang::En,
-                })
-                .or(problem.lang)
-                .unwrap_or_default();
-            let t = report::strings(lang, None)?;
-            let say = |k: &str| t.get(k).cloned().unwrap_or_else(|| k.to_owned());
-            say!("{} — {shown}", say("check_title"));
-            for step in &report.steps {
-                if step.correct {
-                    say!("  {}{} {}", step.step, say("colon"), say("check_correct"));
-                } else {
-                    let expected: Vec<String> = step
-                        .expected
-                        .iter()
-                        .map(|e| {
-                            let x = raysteps::exact::Exact::parse(e)
-                                .expect("printed exact text reads back");
-                            let mark = if lang == Lang::Fr { ',' } else { '.' };
-                            let decimal = x.to_decimal(6).format(false, mark);
-                            if x.is_rational() && x.to_unicode() == decimal {
-                                decimal
-                            } else {
-                                format!("{:#} ≈ {decimal}", x)
-                            }
-                        })
-                        .collect();
-                    say!(
-                        "  {}{} {} {}",
-                        step.step,
-                        say("colon"),
-                        say("check_wrong"),
-                        expected.join(" ; ")
-                    );
-                    if let Some(d) = &step.diagnosis {
-                        say!("    {}{} {}", say("check_likely"), say("colon"), say(d));
-                    }
-                }
-            }
-            let all = report.all_correct();
-            say!(
-                "{}",
-                say(if all {
-                    "check_all_correct"
-                } else {
-                    "check_some_wrong"
-                })
-            );
-            if all {
+            let lang = lang.or(problem.lang).unwrap_or_default();
+            let t = document::strings(lang, None)?;
+            say_raw!("{}", report.to_text(&t, lang, &shown));
+            if report.all_correct() {
                 Ok(())
             } else {
                 Err(Failure {
@@ -396,7 +286,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             force,
         } => {
             let (text, shown) = read_input(&template, "template")?;
-            let variants = raysteps::class::variants::generate(&text, &shown, count as usize, seed)
+            let variants = variants::generate(&text, &shown, count as usize, seed)
                 .map_err(|e| bad_input(e.to_string()))?;
             let title = variants.first().and_then(|v| v.problem.title.clone());
             let mut files: Vec<(String, Vec<u8>)> = variants
@@ -408,32 +298,29 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     )
                 })
                 .collect();
-            let lang = lang.map(|l| match l {
-                cli::LangArg::Fr => Lang::Fr,
-                cli::LangArg::En => Lang::En,
-            });
-            match format {
-                cli::VariantsFormat::Moodle => {
-                    let quiz = raysteps::class::variants::moodle_xml(
+            let class_format = match format {
+                cli::VariantsFormat::Moodle => None,
+                cli::VariantsFormat::Md => Some(document::Format::Markdown),
+                cli::VariantsFormat::Tex => Some(document::Format::Latex),
+                cli::VariantsFormat::Html => Some(document::Format::Html),
+            };
+            match class_format {
+                None => {
+                    let quiz = variants::moodle_xml(
                         &variants,
                         title.as_deref().unwrap_or("raysteps"),
                         tolerance,
                     );
                     files.push(("quiz.xml".into(), quiz.into_bytes()));
                 }
-                cli::VariantsFormat::Md | cli::VariantsFormat::Tex | cli::VariantsFormat::Html => {
-                    let (report_format, ext) = match format {
-                        cli::VariantsFormat::Html => (report::Format::Html, "html"),
-                        cli::VariantsFormat::Tex => (report::Format::Latex, "tex"),
-                        _ => (report::Format::Markdown, "md"),
-                    };
+                Some(format) => {
                     let options = Options {
                         lang,
                         file: shown.clone(),
-                        ..Options::new(report_format)
+                        ..Options::new(format)
                     };
-                    let (sheet, key) =
-                        report::sheet_and_key(&variants, title.as_deref(), &options)?;
+                    let (sheet, key) = sheet::sheet_and_key(&variants, title.as_deref(), &options)?;
+                    let ext = format.extension();
                     files.push((format!("sheet.{ext}"), sheet.into_bytes()));
                     files.push((format!("key.{ext}"), key.into_bytes()));
                 }
@@ -452,9 +339,10 @@ fn run(cli: Cli) -> Result<(), Failure> {
             action: TemplatesAction::Export { dir, force },
         } => {
             // A teacher's edited templates are never replaced without --force.
-            let files: Vec<(String, &[u8])> = report::template_files()
-                .into_iter()
-                .map(|(file, text)| (file.to_owned(), text.as_bytes()))
+            let exported = document::template_files();
+            let files: Vec<(String, &[u8])> = exported
+                .iter()
+                .map(|(file, text)| (file.clone(), text.as_bytes()))
                 .collect();
             write_all(&dir, &files, force, &[])?;
             for (file, _) in &files {

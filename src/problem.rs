@@ -30,6 +30,8 @@ use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use toml::Spanned;
 
 use crate::exact::{Exact, NoExactForm};
+use crate::geometry::linalg::Vec3;
+use crate::geometry::shape::{AnyShape, SHAPES};
 use crate::geometry::transform::{self, Elementary};
 
 /// A line and column (1-based, in characters) of a problem file.
@@ -71,7 +73,7 @@ impl fmt::Display for ProblemError {
 impl std::error::Error for ProblemError {}
 
 /// The language of the correction.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
 pub enum Lang {
     #[default]
     Fr,
@@ -95,7 +97,8 @@ pub struct Problem {
     pub statement: Option<String>,
     /// The language the file asks for, if it does.
     pub lang: Option<Lang>,
-    pub shape: Shape,
+    /// The unit geometry in object space, exact.
+    pub shape: AnyShape,
     /// Applied first to last: M(object→world) = Tₙ⋯T₁.
     pub transform: Vec<Elementary>,
     /// Whether `transform` came from scale/rotate/translate (the slides' order).
@@ -105,22 +108,8 @@ pub struct Problem {
     pub inexact_angles: Vec<(Option<Place>, NoExactForm)>,
     /// Where the file gives the ray, for errors found while solving.
     pub ray_place: Option<Place>,
-}
-
-/// The unit geometry in object space.
-#[derive(Clone, Debug, PartialEq)]
-#[expect(
-    clippy::large_enum_variant,
-    reason = "one per problem; boxing buys nothing"
-)]
-pub enum Shape {
-    /// The unit sphere centred at the origin.
-    Sphere,
-    /// The plane through `point` with normal `normal`.
-    Plane {
-        point: [Exact; 3],
-        normal: [Exact; 3],
-    },
+    /// Where the file gives the object.
+    pub object_place: Option<Place>,
 }
 
 /// The world-space ray r(t) = origin + direction·t.
@@ -184,16 +173,182 @@ struct RawProblem {
     ray: Spanned<RawRay>,
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The `[object]` table: the shape's name, its placement, and the keys the shape reads.
 struct RawObject {
-    shape: Spanned<String>,
-    point: Option<Spanned<Vec<Spanned<Number>>>>,
-    normal: Option<Spanned<Vec<Spanned<Number>>>>,
+    shape: Option<Spanned<String>>,
     scale: Option<Spanned<ScaleSpec>>,
     rotate: Option<Spanned<Vec<Spanned<Number>>>>,
     translate: Option<Spanned<Vec<Spanned<Number>>>>,
     transform: Option<Spanned<Vec<Spanned<RawStep>>>>,
+    /// Every other key, with the place of its name, for the shape to read.
+    params: Vec<(Spanned<String>, Spanned<Value>)>,
+}
+
+struct RawObjectVisitor;
+
+impl<'de> Visitor<'de> for RawObjectVisitor {
+    type Value = RawObject;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a table with `shape` and the object's placement")
+    }
+
+    fn visit_map<A: de::MapAccess<'de>>(self, mut map: A) -> Result<RawObject, A::Error> {
+        fn once<T, E: de::Error>(slot: &mut Option<T>, key: &str, value: T) -> Result<(), E> {
+            if slot.replace(value).is_some() {
+                return Err(E::custom(format!("duplicate key `{key}`")));
+            }
+            Ok(())
+        }
+        let mut object = RawObject {
+            shape: None,
+            scale: None,
+            rotate: None,
+            translate: None,
+            transform: None,
+            params: Vec::new(),
+        };
+        while let Some(key) = map.next_key::<Spanned<String>>()? {
+            match key.get_ref().as_str() {
+                "shape" => once(&mut object.shape, "shape", map.next_value()?)?,
+                "scale" => once(&mut object.scale, "scale", map.next_value()?)?,
+                "rotate" => once(&mut object.rotate, "rotate", map.next_value()?)?,
+                "translate" => once(&mut object.translate, "translate", map.next_value()?)?,
+                "transform" => once(&mut object.transform, "transform", map.next_value()?)?,
+                _ => {
+                    let value = map.next_value()?;
+                    object.params.push((key, value));
+                }
+            }
+        }
+        Ok(object)
+    }
+}
+
+impl<'de> Deserialize<'de> for RawObject {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<RawObject, D::Error> {
+        d.deserialize_map(RawObjectVisitor)
+    }
+}
+
+/// A shape's parameter as the file gives it: a number, a list, or something else (named
+/// for the error).
+enum Value {
+    Number(Number),
+    List(Vec<Spanned<Value>>),
+    Other(&'static str),
+}
+
+struct ValueVisitor;
+
+impl<'de> Visitor<'de> for ValueVisitor {
+    type Value = Value;
+
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a number or a list of numbers")
+    }
+
+    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Value, E> {
+        NumberVisitor.visit_i64(v).map(Value::Number)
+    }
+
+    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Value, E> {
+        NumberVisitor.visit_u64(v).map(Value::Number)
+    }
+
+    fn visit_i128<E: de::Error>(self, v: i128) -> Result<Value, E> {
+        NumberVisitor.visit_i128(v).map(Value::Number)
+    }
+
+    fn visit_u128<E: de::Error>(self, v: u128) -> Result<Value, E> {
+        NumberVisitor.visit_u128(v).map(Value::Number)
+    }
+
+    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Value, E> {
+        NumberVisitor.visit_f64(v).map(Value::Number)
+    }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<Value, E> {
+        NumberVisitor.visit_str(v).map(Value::Number)
+    }
+
+    fn visit_bool<E: de::Error>(self, _: bool) -> Result<Value, E> {
+        Ok(Value::Other("a boolean"))
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
+        let mut items = Vec::new();
+        while let Some(item) = seq.next_element()? {
+            items.push(item);
+        }
+        Ok(Value::List(items))
+    }
+
+    fn visit_map<A: de::MapAccess<'de>>(self, mut map: A) -> Result<Value, A::Error> {
+        while map
+            .next_entry::<de::IgnoredAny, de::IgnoredAny>()?
+            .is_some()
+        {}
+        Ok(Value::Other("a table"))
+    }
+}
+
+impl<'de> Deserialize<'de> for Value {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Value, D::Error> {
+        d.deserialize_any(ValueVisitor)
+    }
+}
+
+/// The keys of the `[object]` table left for the shape, which takes those it reads.
+pub struct Params<'a> {
+    reader: &'a Reader<'a>,
+    keys: Vec<(Spanned<String>, Spanned<Value>)>,
+}
+
+impl Params<'_> {
+    /// The vector under `key`, with its span, when the file gives one; `what` names it in
+    /// errors ("the plane's normal").
+    pub fn vector(
+        &mut self,
+        key: &str,
+        what: &str,
+    ) -> Result<Option<Spanned<Vec3<Exact>>>, ProblemError> {
+        let Some(i) = self.keys.iter().position(|(k, _)| k.get_ref() == key) else {
+            return Ok(None);
+        };
+        let (_, value) = self.keys.remove(i);
+        let span = value.span();
+        let items = match value.into_inner() {
+            Value::List(items) => items
+                .into_iter()
+                .map(|item| {
+                    let span = item.span();
+                    match item.into_inner() {
+                        Value::Number(n) => Ok(Spanned::new(span, n)),
+                        _ => Err(self.reader.at(&span, &format!("{what} needs numbers"))),
+                    }
+                })
+                .collect::<Result<Vec<_>, _>>()?,
+            Value::Number(_) => {
+                return Err(self
+                    .reader
+                    .at(&span, &format!("{what} needs 3 numbers [x, y, z], not one")));
+            }
+            Value::Other(kind) => {
+                return Err(self.reader.at(
+                    &span,
+                    &format!("{what} needs 3 numbers [x, y, z], not {kind}"),
+                ));
+            }
+        };
+        let [x, y, z] = self.reader.vec3_at(&items, &span, what)?;
+        Ok(Some(Spanned::new(span, Vec3::new(x, y, z))))
+    }
+
+    /// An error at `span` of the problem file.
+    pub fn error_at(&self, span: &Range<usize>, message: &str) -> ProblemError {
+        self.reader.at(span, message)
+    }
 }
 
 #[derive(Deserialize)]
@@ -425,6 +580,55 @@ impl Reader<'_> {
         Ok(a)
     }
 
+    /// The shape named by `shape = "…"`, reading its own keys; any key left is refused.
+    fn shape(
+        &self,
+        object: &mut RawObject,
+        table: &Range<usize>,
+    ) -> Result<AnyShape, ProblemError> {
+        let names = || {
+            let names: Vec<String> = SHAPES.iter().map(|e| format!("\"{}\"", e.name)).collect();
+            names.join(" or ")
+        };
+        let Some(name) = &object.shape else {
+            return Err(self.at(
+                table,
+                &format!("missing field `shape`; give shape = {}", names()),
+            ));
+        };
+        let Some(entry) = SHAPES.iter().find(|e| e.name == name.get_ref()) else {
+            return Err(self.at(
+                &name.span(),
+                &format!("unknown shape \"{}\"; use {}", name.get_ref(), names()),
+            ));
+        };
+        let mut params = Params {
+            reader: self,
+            keys: std::mem::take(&mut object.params),
+        };
+        let shape = entry.read(&mut params)?;
+        if let Some((key, _)) = params.keys.first() {
+            let key_name = key.get_ref();
+            let message = match SHAPES.iter().find(|e| e.keys.contains(&key_name.as_str())) {
+                Some(owner) => format!(
+                    "`{key_name}` is a key of the {}, not of the {}; remove it, or set shape = \"{}\"",
+                    owner.name, entry.name, owner.name
+                ),
+                None => {
+                    let mut keys = vec!["shape", "scale", "rotate", "translate", "transform"];
+                    keys.extend(entry.keys);
+                    format!(
+                        "unknown field `{key_name}`; the keys of the {} are {}",
+                        entry.name,
+                        keys.join(", ")
+                    )
+                }
+            };
+            return Err(self.at(&key.span(), &message));
+        }
+        Ok(shape)
+    }
+
     fn problem(&self, raw: RawProblem) -> Result<Problem, ProblemError> {
         let lang = match &raw.lang {
             None => None,
@@ -439,50 +643,11 @@ impl Reader<'_> {
                 }
             }),
         };
-        let object = raw.object.get_ref();
+        let object_span = raw.object.span();
+        let mut object = raw.object.into_inner();
         let mut inexact = Vec::new();
 
-        let shape = match object.shape.get_ref().as_str() {
-            "sphere" => {
-                for (key, given) in [("point", &object.point), ("normal", &object.normal)] {
-                    if let Some(v) = given {
-                        return Err(self.at(
-                            &v.span(),
-                            &format!(
-                                "`{key}` belongs to a plane; remove it, or set shape = \"plane\""
-                            ),
-                        ));
-                    }
-                }
-                Shape::Sphere
-            }
-            "plane" => {
-                let point = match &object.point {
-                    Some(p) => self.vec3(p, "the plane's point")?,
-                    None => ints([0, 0, 0]),
-                };
-                let normal = match &object.normal {
-                    Some(n) => {
-                        let normal = self.vec3(n, "the plane's normal")?;
-                        if normal.iter().all(Exact::is_zero) {
-                            return Err(self.at(
-                                &n.span(),
-                                "the plane's normal is the zero vector; give a non-zero normal",
-                            ));
-                        }
-                        normal
-                    }
-                    None => ints([0, 1, 0]),
-                };
-                Shape::Plane { point, normal }
-            }
-            other => {
-                return Err(self.at(
-                    &object.shape.span(),
-                    &format!("unknown shape \"{other}\"; use \"sphere\" or \"plane\""),
-                ));
-            }
-        };
+        let shape = self.shape(&mut object, &object_span)?;
 
         let (transform, slides_order) = if let Some(steps) = &object.transform {
             if let Some(span) = [
@@ -591,6 +756,7 @@ impl Reader<'_> {
             ray: Ray { origin, direction },
             inexact_angles: inexact,
             ray_place: Some(self.place(&raw.ray.span())),
+            object_place: Some(self.place(&object_span)),
         })
     }
 }

@@ -9,42 +9,18 @@
 //! slides' M·n, which is only right for a uniform scale);
 //! (c) the verification that r₀ + v·t equals M(object→world)·p_object.
 //!
-//! The solver is generic over [`Scalar`]: one path for exact, f64 and f32.
+//! The solver is generic over [`Scalar`]: one path for exact, f64, f32 and intervals. It
+//! names no shape: step 2 goes through [`AnyShape`].
 
 use std::fmt;
 
 use crate::exact::{ArithError, Exact, NoExactForm};
 use crate::geometry::linalg::{Mat4, Vec3};
 use crate::geometry::scalar::Scalar;
-use crate::geometry::shape::{Plane, PlaneIntersection, Quadratic, Sphere};
+pub use crate::geometry::shape::Formulas;
+use crate::geometry::shape::{AnyShape, AnyWork, Ray, ShapeError, Work};
 use crate::geometry::transform::{self, Elementary, MatrixPair};
-use crate::problem::{Problem, Shape};
-
-/// Which formulas the solver uses: the textbook ones (the slides'; exact in exact
-/// arithmetic) or the numerically stable ones (the default for floats). See `shape::sphere`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Formulas {
-    Textbook,
-    Stable,
-}
-
-impl Formulas {
-    /// The default of a mode: textbook for exact, stable for floats.
-    pub fn default_for<S: Scalar>() -> Formulas {
-        if S::EXACT {
-            Formulas::Textbook
-        } else {
-            Formulas::Stable
-        }
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Formulas::Textbook => "textbook",
-            Formulas::Stable => "stable",
-        }
-    }
-}
+use crate::problem::Problem;
 
 /// Why a problem has no solution in a mode.
 #[derive(Debug, Clone, PartialEq)]
@@ -55,10 +31,10 @@ pub enum SolveError {
     Singular,
     /// The ray's direction is zero.
     ZeroDirection,
-    /// The plane's normal is zero.
-    ZeroNormal,
-    /// The ray lies in the plane: every t is an intersection.
-    RayInPlane,
+    /// A parameter of the object is degenerate (what is wrong with it).
+    Degenerate(&'static str),
+    /// The ray lies in the surface of the shape (its name): every t is an intersection.
+    RayInSurface(&'static str),
     /// A floating mode left its range: a value under- or overflowed on the way (the mode's
     /// name). Exact mode never does.
     OutOfRange(&'static str),
@@ -73,9 +49,12 @@ impl fmt::Display for SolveError {
                 f.write_str("the transformation is singular (a zero scale or a degenerate shear)")
             }
             SolveError::ZeroDirection => f.write_str("the ray's direction is the zero vector"),
-            SolveError::ZeroNormal => f.write_str("the plane's normal is the zero vector"),
-            SolveError::RayInPlane => {
-                f.write_str("the ray lies in the plane, so every t is an intersection")
+            SolveError::Degenerate(what) => f.write_str(what),
+            SolveError::RayInSurface(shape) => {
+                write!(
+                    f,
+                    "the ray lies in the {shape}, so every t is an intersection"
+                )
             }
             SolveError::OutOfRange(mode) => write!(
                 f,
@@ -113,11 +92,33 @@ pub struct RayObject<S> {
     pub direction: Vec3<S>,
 }
 
-/// Step 2: what the object-space intersection test computed.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Intersection<S> {
-    Sphere(Quadratic<S>),
-    Plane(PlaneIntersection<S>),
+impl SolveError {
+    /// What the error is about, for the place an error message names.
+    pub fn subject(&self) -> Subject {
+        match self {
+            SolveError::Degenerate(_) | SolveError::Singular | SolveError::NoExactForm(_) => {
+                Subject::Object
+            }
+            SolveError::ZeroDirection | SolveError::RayInSurface(_) => Subject::Ray,
+            SolveError::OutOfRange(_) | SolveError::Arith(_) => Subject::Problem,
+        }
+    }
+
+    fn from_shape(e: ShapeError, shape: &'static str) -> SolveError {
+        match e {
+            ShapeError::RayInSurface => SolveError::RayInSurface(shape),
+            ShapeError::Degenerate(what) => SolveError::Degenerate(what),
+            ShapeError::Arith(e) => SolveError::Arith(e),
+        }
+    }
+}
+
+/// The part of a problem an error is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Subject {
+    Object,
+    Ray,
+    Problem,
 }
 
 /// One intersection of the ray with the object, in both spaces.
@@ -153,7 +154,10 @@ pub struct Solution<S> {
     pub ray_origin: Vec3<S>,
     pub ray_direction: Vec3<S>,
     pub ray_object: RayObject<S>,
-    pub intersection: Intersection<S>,
+    /// The object, in this precision.
+    pub shape: AnyShape<S>,
+    /// Step 2: what the object-space intersection test computed.
+    pub work: AnyWork<S>,
     /// Every intersection, by ascending t.
     pub hits: Vec<Hit<S>>,
     /// The index in `hits` of the smallest t > 0.
@@ -174,18 +178,8 @@ impl<S: Scalar> Solution<S> {
     pub fn is_finite(&self) -> bool {
         let vec = |v: &Vec3<S>| v.to_array().iter().all(Scalar::is_finite);
         let mat = |m: &Mat4<S>| m.rows.iter().flatten().all(Scalar::is_finite);
-        // The textbook decision is taken on Δ itself; the stable one on the scaled Δ_u,
-        // and its A, B, C and Δ are shown for the correction only.
-        let work = match &self.intersection {
-            Intersection::Sphere(q) => {
-                self.formulas == Formulas::Stable
-                    || [&q.a, &q.b, &q.c, &q.discriminant]
-                        .into_iter()
-                        .all(Scalar::is_finite)
-            }
-            Intersection::Plane(p) => p.numerator.is_finite() && p.denominator.is_finite(),
-        };
-        work && mat(&self.object_to_world)
+        self.work.is_finite(self.formulas)
+            && mat(&self.object_to_world)
             && mat(&self.world_to_object)
             && vec(&self.ray_object.origin)
             && vec(&self.ray_object.direction)
@@ -221,6 +215,7 @@ pub fn solve_with<S: Scalar>(
         Err(
             SolveError::Arith(ArithError::DivisionByZero | ArithError::NegativeSqrt)
             | SolveError::Singular
+            | SolveError::Degenerate(_)
             | SolveError::ZeroDirection,
         ) => Err(SolveError::OutOfRange(S::NAME)),
         Ok(s) if !s.is_finite() => Err(SolveError::OutOfRange(S::NAME)),
@@ -258,44 +253,21 @@ fn solve_within_limits<S: Scalar>(
     };
 
     // Step 2: the intersection in object space.
-    let (intersection, ts, plane_normal) = match &problem.shape {
-        Shape::Sphere => {
-            let q = Sphere.intersect(&ray_object.origin, &ray_object.direction, formulas)?;
-            let ts = q.roots.clone();
-            (Intersection::Sphere(q), ts, None)
-        }
-        Shape::Plane { point, normal } => {
-            let plane = Plane {
-                point: vec3::<S>(point),
-                normal: vec3::<S>(normal),
-            };
-            if plane.normal.is_zero() {
-                return Err(SolveError::ZeroNormal);
-            }
-            let p = plane.intersect(&ray_object.origin, &ray_object.direction)?;
-            if p.denominator.is_zero() && p.numerator.is_zero() {
-                return Err(SolveError::RayInPlane);
-            }
-            let ts = p.t.iter().cloned().collect();
-            (Intersection::Plane(p), ts, Some(plane.unit_normal()?))
-        }
+    let shape = problem.shape.in_precision::<S>();
+    let ray = Ray {
+        origin: ray_object.origin.clone(),
+        direction: ray_object.direction.clone(),
     };
+    let intersection = shape
+        .intersect(&ray, formulas)
+        .map_err(|e| SolveError::from_shape(e, shape.name()))?;
 
     // Step 3 and (c), for each hit.
-    let stable_points = match &intersection {
-        Intersection::Sphere(q) => q.stable_points.clone(),
-        Intersection::Plane(_) => None,
-    };
-    let mut hits = Vec::with_capacity(ts.len());
-    for (k, t) in ts.into_iter().enumerate() {
-        let point_object = match &stable_points {
-            Some(points) => points[k].clone(),
-            None => ray_object.origin.add(&ray_object.direction.scale(&t)),
-        };
-        let normal_object = match &plane_normal {
-            Some(n) => n.clone(),
-            None => Sphere.normal_at(&point_object, formulas)?,
-        };
+    let mut hits = Vec::with_capacity(intersection.hits.len());
+    for found in intersection.hits {
+        let t = found.t;
+        let point_object = found.point.unwrap_or_else(|| ray.at(&t));
+        let normal_object = shape.normal_at(&point_object, formulas)?;
         let normal_world_raw = transform::normal_to_world(&world_to_object, &normal_object);
         let point_world_from_object = object_to_world.transform_point(&point_object);
         hits.push(Hit {
@@ -328,7 +300,8 @@ fn solve_within_limits<S: Scalar>(
         ray_origin,
         ray_direction,
         ray_object,
-        intersection,
+        shape,
+        work: intersection.work,
         hits,
         first_hit,
         formulas,

@@ -47,7 +47,8 @@ fn diagnosis(answers: &str) -> Option<String> {
         .steps
         .iter()
         .find(|s| !s.correct)
-        .and_then(|s| s.diagnosis.clone())
+        .and_then(|s| s.diagnosis)
+        .map(|m| m.key().to_owned())
 }
 
 #[test]
@@ -159,7 +160,11 @@ fn bad_answers_files_name_the_place() {
         e.to_string(),
         format!(
             "ans.toml:2:10: unknown step `normal`; the steps are {}",
-            raysteps::class::check::STEPS.join(", ")
+            raysteps::class::check::steps(&Problem::situation_a().shape)
+                .iter()
+                .map(|s| s.name())
+                .collect::<Vec<_>>()
+                .join(", ")
         )
     );
     let e = check(

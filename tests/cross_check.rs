@@ -6,9 +6,11 @@
 use glam::{DMat4, DVec3};
 use proptest::prelude::*;
 use raysteps::exact::Exact;
+use raysteps::geometry::shape::AnyWork;
+use raysteps::geometry::shape::{AnyShape, Sphere};
 use raysteps::geometry::transform;
-use raysteps::problem::{Problem, Ray, Shape};
-use raysteps::solve::{Intersection, solve};
+use raysteps::problem::{Problem, Ray};
+use raysteps::solve::solve;
 
 fn close(a: f64, b: f64) -> bool {
     (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
@@ -30,7 +32,7 @@ prop_compose! {
             title: None,
             statement: None,
             lang: None,
-            shape: Shape::Sphere,
+            shape: AnyShape::Sphere(Sphere),
             transform: transform::slides_order(
                 scale.map(Exact::from),
                 turns.map(|k| Exact::from(15 * k)),
@@ -40,6 +42,7 @@ prop_compose! {
             ray: Ray { origin: origin.map(Exact::from), direction: direction.map(Exact::from) },
             inexact_angles: Vec::new(),
             ray_place: None,
+            object_place: None,
         };
         let mut raw = [0.0; 12];
         for (k, v) in scale.iter().chain(&turns).chain(&translate).chain(&direction).enumerate() {
@@ -70,7 +73,7 @@ proptest! {
         let disc = b * b - 4.0 * a * c;
 
         let exact = solve::<Exact>(&problem).unwrap();
-        let Intersection::Sphere(q) = &exact.intersection else { unreachable!() };
+        let AnyWork::Sphere(q) = &exact.work else { unreachable!() };
         prop_assert!(close(a, q.a.to_f64()) && close(b, q.b.to_f64()) && close(c, q.c.to_f64()));
         prop_assert!(close(disc, q.discriminant.to_f64()));
         for i in 0..4 {

@@ -15,7 +15,7 @@ const H: u32 = 360;
 fn figure_of(problem: &Problem) -> Figure {
     let s = solve::<f64>(problem).unwrap();
     figure::render(
-        &Scene::from_solution(problem, &s),
+        &Scene::from_solution(&s),
         W,
         H,
         ["World space", "Object space"],
@@ -175,7 +175,7 @@ fn check_ray(f: &Figure, panel: usize, origin: Vec3, direction: Vec3, end: f32, 
 fn the_ray_lies_on_its_projected_line() {
     let problem = Problem::situation_a();
     let f = figure_of(&problem);
-    let end = Scene::from_solution(&problem, &solve::<f64>(&problem).unwrap()).ray_end();
+    let end = Scene::from_solution(&solve::<f64>(&problem).unwrap()).ray_end();
     // Outside the ellipsoid: before t₁ ≈ 1.735 and after t₂ ≈ 4.265, away from the marks.
     check_ray(
         &f,
@@ -203,7 +203,7 @@ fn a_miss_still_draws_the_ray() {
     let problem = Problem::from_toml(text, "miss").unwrap();
     let f = figure_of(&problem);
     // From (3, 4, 0) along (−1, 1, 0), as far as the drawn segment goes.
-    let end = Scene::from_solution(&problem, &solve::<f64>(&problem).unwrap()).ray_end();
+    let end = Scene::from_solution(&solve::<f64>(&problem).unwrap()).ray_end();
     for k in 1..4 {
         let t = end * k as f32 / 5.0;
         let at = project(

@@ -6,8 +6,9 @@
 use proptest::prelude::*;
 use raysteps::exact::Exact;
 use raysteps::geometry::linalg::Vec3;
+use raysteps::geometry::shape::AnyShape;
 use raysteps::interval::Interval;
-use raysteps::problem::{Problem, Shape};
+use raysteps::problem::Problem;
 use raysteps::solve::{Formulas, solve, solve_with};
 
 prop_compose! {
@@ -73,7 +74,7 @@ proptest! {
     fn the_pipeline_holds_exactly(problem in problems()) {
         let Ok(s) = solve_with::<Exact>(&problem, Formulas::Textbook) else {
             // Only a ray lying in its plane is refused.
-            let is_plane = matches!(problem.shape, Shape::Plane { .. });
+            let is_plane = matches!(problem.shape, AnyShape::Plane(_));
             prop_assert!(is_plane);
             return Ok(());
         };

@@ -5,8 +5,9 @@
 
 use raysteps::exact::Exact;
 use raysteps::geometry::linalg::{Mat4, Vec3};
+use raysteps::geometry::shape::AnyWork;
 use raysteps::problem::Problem;
-use raysteps::solve::{Intersection, Solution, solve};
+use raysteps::solve::{Solution, solve};
 
 fn x(text: &str) -> Exact {
     Exact::parse(text).unwrap()
@@ -73,7 +74,7 @@ fn step_1_the_ray_in_object_space() {
 #[test]
 fn step_2_the_quadratic_and_its_roots() {
     let s = solution();
-    let Intersection::Sphere(q) = &s.intersection else {
+    let AnyWork::Sphere(q) = &s.work else {
         panic!("a sphere")
     };
     assert_eq!(

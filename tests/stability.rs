@@ -7,7 +7,7 @@ use std::time::Duration;
 
 use raysteps::accuracy::{self, ModeRow, Table};
 use raysteps::exact::Exact;
-use raysteps::geometry::shape::sphere::quadratic_roots;
+use raysteps::geometry::shape::quadratic_roots;
 use raysteps::problem::Problem;
 use raysteps::solve::{Formulas, solve_with};
 
@@ -82,7 +82,7 @@ fn a_far_origin_ray_is_hit_exactly_and_stably() {
 #[test]
 fn an_exact_tangent_is_one_root_and_undecidable_in_floats() {
     let s = solve_with::<Exact>(&suite_case("tangent-ellipsoid"), Formulas::Textbook).unwrap();
-    let raysteps::solve::Intersection::Sphere(q) = &s.intersection else {
+    let raysteps::geometry::shape::AnyWork::Sphere(q) = &s.work else {
         panic!()
     };
     assert!(q.discriminant.is_zero());

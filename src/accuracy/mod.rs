@@ -2,7 +2,7 @@
 //! and the stable formulas, against the exact solution — time per solve, relative error of
 //! t, distance of the hit point, angle of the normal, and whether hit or miss is right —
 //! with each float mode's rigorous bound (its interval twin through the same solver), and
-//! the built-in suite of numerical extremes.
+//! the built-in suite of numerical extremes ([`suite`]) and its plot ([`plot`]).
 
 use std::cmp::Ordering;
 use std::time::{Duration, Instant};
@@ -12,11 +12,16 @@ use serde::Serialize;
 use crate::exact::Exact;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
-use crate::geometry::shape::sphere::quadratic_roots;
+use crate::geometry::shape::{Work, quadratic_roots};
 use crate::interval::{Float, Interval};
 use crate::problem::Problem;
-use crate::solve::{Formulas, Intersection, Solution, SolveError, solve_with};
+use crate::solve::{Formulas, Solution, SolveError, solve_with};
 
+pub mod plot;
+pub mod suite;
+
+pub use plot::{FAMILY_RADIUS, plot_svg};
+pub use suite::{distance_family, stability_suite};
 /// One mode's line of the table.
 #[derive(Clone, Debug, Serialize)]
 pub struct ModeRow {
@@ -110,14 +115,12 @@ fn angle_deg<S: Scalar>(n: &Vec3<S>, e: &Vec3<Exact>) -> f64 {
     sin.atan2(cos).to_degrees()
 }
 
-/// Whether the interval twin decides hit or miss: the discriminant's sign (sphere), the
-/// denominator's (plane) and the first t's sign lie outside their enclosures' zero.
+/// Whether the interval twin decides hit or miss: the signs the shape decides on (the
+/// sphere's discriminant, the plane's n·v) and every t's sign lie outside their
+/// enclosures' zero.
 pub fn decided<F: Float>(s: &Solution<Interval<F>>) -> bool {
-    let sign_clear = match &s.intersection {
-        Intersection::Sphere(q) => !q.discriminant.contains_zero(),
-        Intersection::Plane(p) => !p.denominator.contains_zero(),
-    };
-    sign_clear && s.hits.iter().all(|h| !h.t.contains_zero())
+    s.work.deciding().into_iter().all(|x| !x.contains_zero())
+        && s.hits.iter().all(|h| !h.t.contains_zero())
 }
 
 fn float_row<F: Float>(
@@ -291,150 +294,6 @@ pub fn kahan_table(budget: Duration) -> Table {
     }
 }
 
-/// The built-in problems at the numerical extremes, by name.
-pub fn stability_suite() -> Vec<(&'static str, Problem)> {
-    let sphere = |scale: &str, rotate: &str, translate: &str, origin: &str, direction: &str| {
-        let text = format!(
-            "[object]\nshape = \"sphere\"\nscale = {scale}\nrotate = {rotate}\ntranslate = {translate}\n\
-             [ray]\norigin = {origin}\ndirection = {direction}\n"
-        );
-        Problem::from_toml(&text, "suite").expect("a valid built-in problem")
-    };
-    let tangent = crate::problem::EXAMPLES
-        .iter()
-        .find(|(n, _)| *n == "tangent")
-        .expect("the tangent example")
-        .1;
-    vec![
-        (
-            "far-origin-1e7",
-            sphere(
-                "0.1",
-                "[0, 0, 0]",
-                "[0, 0, 0]",
-                "[-1e7, 0.095, 0]",
-                "[1, 0, 0]",
-            ),
-        ),
-        (
-            "far-origin-400",
-            sphere(
-                "0.1",
-                "[0, 0, 0]",
-                "[0, 0, 0]",
-                "[-400, 0.095, 0]",
-                "[1, 0, 0]",
-            ),
-        ),
-        (
-            "tangent-ellipsoid",
-            Problem::from_toml(tangent, "tangent").expect("the tangent example"),
-        ),
-        (
-            "rotate-90",
-            sphere(
-                "[3, 2, 1]",
-                "[0, 0, 90]",
-                "[-3, 1, 0]",
-                "[3, 4, 0]",
-                "[-6, -3, 0]",
-            ),
-        ),
-        (
-            "rotate-180",
-            sphere(
-                "[3, 2, 1]",
-                "[0, 0, 180]",
-                "[-3, 1, 0]",
-                "[3, 4, 0]",
-                "[-6, -3, 0]",
-            ),
-        ),
-        (
-            "rotate-270",
-            sphere(
-                "[3, 2, 1]",
-                "[0, 0, 270]",
-                "[-3, 1, 0]",
-                "[3, 4, 0]",
-                "[-6, -3, 0]",
-            ),
-        ),
-        (
-            "near-singular-scale",
-            sphere(
-                "[1, 1, 1e-7]",
-                "[0, 0, 0]",
-                "[0, 0, 0]",
-                "[0.3, 0.2, 5]",
-                "[0, 0, -1]",
-            ),
-        ),
-        (
-            "scale-1e20",
-            sphere(
-                "1e20",
-                "[0, 0, 0]",
-                "[0, 0, 0]",
-                "[0.5e20, 0.3e20, 5e20]",
-                "[0, 0, -1]",
-            ),
-        ),
-        (
-            "scale-1e-20",
-            sphere(
-                "1e-20",
-                "[0, 0, 0]",
-                "[0, 0, 0]",
-                "[0.5e-20, 0.3e-20, 5e-20]",
-                "[0, 0, -1]",
-            ),
-        ),
-        (
-            "tiny-sphere-far",
-            sphere(
-                "1e-3",
-                "[0, 0, 0]",
-                "[1e6, 0, 0]",
-                "[1000000.0003, 0.0002, 1]",
-                "[0, 0, -1]",
-            ),
-        ),
-        (
-            "origin-1e-6-outside",
-            sphere(
-                "1",
-                "[0, 0, 0]",
-                "[0, 0, 0]",
-                "[1.000001, 0, 0]",
-                "[-1, 0, 0]",
-            ),
-        ),
-        (
-            "direction-1e-25",
-            sphere(
-                "1",
-                "[0, 0, 0]",
-                "[0, 0, 0]",
-                "[0.3, 0.2, 5]",
-                "[0, 0, -1e-25]",
-            ),
-        ),
-    ]
-}
-
-/// The family of the plot: a sphere of radius 0.1 seen from 10^k along x, k = 0..=9.
-pub fn distance_family() -> Vec<(f64, Problem)> {
-    (0..=9)
-        .map(|k| {
-            let text = format!(
-                "[object]\nshape = \"sphere\"\nscale = {FAMILY_RADIUS}\n[ray]\norigin = [\"-10^{k}\", 0.095, 0]\ndirection = [1, 0, 0]\n"
-            );
-            (10f64.powi(k), Problem::from_toml(&text, "family").expect("a valid family problem"))
-        })
-        .collect()
-}
-
 fn sci(x: Option<f64>) -> String {
     match x {
         None => "—".into(),
@@ -493,116 +352,36 @@ impl Table {
     }
 }
 
-/// The radius of the distance family's sphere.
-pub const FAMILY_RADIUS: f64 = 0.1;
-
-/// The plot of the distance family: how far along the ray each float mode puts the hit,
-/// in radii of the sphere (|t − t_exact|·|v| / R, with |v| = 1), against the distance of
-/// the ray's origin, log–log; a wrong hit/miss is drawn as a cross at the top. (The relative
-/// error of t alone hides the failure: at 1e9 a hit off by the whole sphere is still 3e-11
-/// of t.)
-pub fn plot_svg(points: &[(f64, Table)]) -> String {
-    const W: f64 = 720.0;
-    const H: f64 = 420.0;
-    let (left, right, top, bottom) = (70.0, 160.0, 30.0, 50.0);
-    let (x_min, x_max) = (0.0, 9.0);
-    let (y_min, y_max) = (-18.0, 1.0);
-    let x = |d: f64| left + (d.log10() - x_min) / (x_max - x_min) * (W - left - right);
-    let y = |e: f64| {
-        top + (y_max - e.max(1e-18).log10().clamp(y_min, y_max)) / (y_max - y_min)
-            * (H - top - bottom)
-    };
-    let colors = ["#d62728", "#ff7f0e", "#1f77b4", "#2ca02c"];
-    let mut svg = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\" font-family=\"sans-serif\" font-size=\"12\">\n\
-         <rect width=\"{W}\" height=\"{H}\" fill=\"white\"/>\n"
-    );
-    for k in (y_min as i32..=y_max as i32).step_by(3) {
-        let py = y(10f64.powi(k));
-        svg.push_str(&format!(
-            "<line x1=\"{left}\" y1=\"{py:.1}\" x2=\"{:.1}\" y2=\"{py:.1}\" stroke=\"#e4e4e4\"/><text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\">1e{k}</text>\n",
-            W - right,
-            left - 6.0,
-            py + 4.0
-        ));
-    }
-    for k in 0..=9 {
-        let px = x(10f64.powi(k));
-        svg.push_str(&format!(
-            "<line x1=\"{px:.1}\" y1=\"{top}\" x2=\"{px:.1}\" y2=\"{:.1}\" stroke=\"#e4e4e4\"/><text x=\"{px:.1}\" y=\"{:.1}\" text-anchor=\"middle\">1e{k}</text>\n",
-            H - bottom,
-            H - bottom + 16.0
-        ));
-    }
-    svg.push_str(&format!(
-        "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">distance of the ray's origin (sphere of radius 0.1)</text>\n\
-         <text x=\"16\" y=\"{:.1}\" transform=\"rotate(-90 16 {:.1})\" text-anchor=\"middle\">error of the hit along the ray, in radii</text>\n",
-        (left + W - right) / 2.0,
-        H - 12.0,
-        (top + H - bottom) / 2.0,
-        (top + H - bottom) / 2.0
-    ));
-    let modes = ["f32 textbook", "f32 stable", "f64 textbook", "f64 stable"];
-    for (m, mode) in modes.iter().enumerate() {
-        let mut path = String::new();
-        for (d, table) in points {
-            let Some(row) = table.rows.iter().find(|r| r.mode == *mode) else {
-                continue;
-            };
-            let px = x(*d);
-            let t_exact = table
-                .t_exact
-                .as_deref()
-                .and_then(|t| Exact::parse(t).ok())
-                .map_or(*d, |t| t.to_f64());
-            if row.hit_right {
-                let py = y(row.t_error.unwrap_or(0.0) * t_exact / FAMILY_RADIUS);
-                path.push_str(&format!(
-                    "{}{px:.1},{py:.1} ",
-                    if path.is_empty() { "M" } else { "L" }
-                ));
-                svg.push_str(&format!(
-                    "<circle cx=\"{px:.1}\" cy=\"{py:.1}\" r=\"3\" fill=\"{}\"/>\n",
-                    colors[m]
-                ));
-            } else {
-                let py = top + 6.0 + m as f64 * 7.0;
-                svg.push_str(&format!(
-                    "<path d=\"M{:.1},{:.1}l8,8m0,-8l-8,8\" stroke=\"{}\" stroke-width=\"2\"/>\n",
-                    px - 4.0,
-                    py - 4.0,
-                    colors[m]
-                ));
-            }
-        }
-        if !path.is_empty() {
-            svg.push_str(&format!(
-                "<path d=\"{path}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>\n",
-                colors[m]
-            ));
-        }
-        let ly = top + 20.0 + m as f64 * 20.0;
-        svg.push_str(&format!(
-            "<line x1=\"{:.1}\" y1=\"{ly:.1}\" x2=\"{:.1}\" y2=\"{ly:.1}\" stroke=\"{}\" stroke-width=\"2\"/><text x=\"{:.1}\" y=\"{:.1}\">{mode}</text>\n",
-            W - right + 12.0,
-            W - right + 32.0,
-            colors[m],
-            W - right + 38.0,
-            ly + 4.0
-        ));
-    }
-    svg.push_str(&format!(
-        "<text x=\"{:.1}\" y=\"{:.1}\">× wrong hit/miss</text>\n</svg>\n",
-        W - right + 12.0,
-        top + 110.0
-    ));
-    svg
-}
-
 impl ModeRow {
     /// Whether this row's t is within `tolerance` relative of the exact t.
     pub fn t_within(&self, tolerance: f64) -> bool {
         self.t_error
             .is_some_and(|e| e.partial_cmp(&tolerance) != Some(Ordering::Greater))
     }
+}
+
+/// The tables of a built-in suite (`stability`: the numerical extremes, then Kahan's
+/// quadratic), each mode timed for about `budget`.
+pub fn run_suite(name: &str, budget: Duration) -> Result<Vec<Table>, String> {
+    if name != "stability" {
+        return Err(format!(
+            "no suite named \"{name}\"; the suite is \"stability\""
+        ));
+    }
+    let mut tables = Vec::new();
+    for (name, problem) in stability_suite() {
+        tables.push(measure(name, &problem, budget).map_err(|e| format!("{name}: {e}"))?);
+    }
+    tables.push(kahan_table(budget));
+    Ok(tables)
+}
+
+/// The SVG plot of the distance family (see [`plot_svg`]).
+pub fn distance_plot() -> Result<String, String> {
+    let points: Vec<_> = distance_family()
+        .into_iter()
+        .map(|(d, p)| measure(&format!("d={d:e}"), &p, Duration::from_millis(5)).map(|t| (d, t)))
+        .collect::<Result<_, _>>()
+        .map_err(|e| e.to_string())?;
+    Ok(plot_svg(&points))
 }

@@ -3,4 +3,5 @@
 //! answers ([`check`]).
 
 pub mod check;
+pub mod sheet;
 pub mod variants;

@@ -333,12 +333,7 @@ pub fn statement_text(p: &Problem) -> String {
             crate::geometry::transform::Elementary::Shear(_) => "Sh".to_owned(),
         })
         .collect();
-    let shape = match &p.shape {
-        crate::problem::Shape::Sphere => "unit sphere".to_owned(),
-        crate::problem::Shape::Plane { point, normal } => {
-            format!("plane through {} with normal {}", v(point), v(normal))
-        }
-    };
+    let shape = p.shape.describe();
     format!(
         "A {shape}, transformed by {} (applied first to last); a ray from {} with direction {}.",
         steps.join(", "),

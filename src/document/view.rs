@@ -4,9 +4,8 @@
 //! A number is shown as {value, exact, latex}: its nearest f64, its exact plain text
 //! (SymPy-readable; null outside exact mode) and its LaTeX. The JSON keys are a contract
 //! with test suites: `precision`, `object_to_world`, `world_to_object`, `ray_object`,
-//! `quadratic` (sphere only), `hits`, `first_hit`.
-
-use std::cmp::Ordering;
+//! the shape's work under its key (`quadratic` for the sphere, `plane` for the plane),
+//! `hits`, `first_hit`.
 
 use serde::Serialize;
 
@@ -14,9 +13,10 @@ use crate::document::escape::TextEscaper;
 use crate::exact::{Decimal, Exact};
 use crate::geometry::linalg::{Mat4, Vec3};
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::{Named, Work};
 use crate::geometry::transform::Elementary;
-use crate::problem::{Lang, Problem, Shape};
-use crate::solve::{Hit, Intersection, Solution};
+use crate::problem::{Lang, Problem};
+use crate::solve::{Hit, Solution};
 
 /// One number in every form a reader needs.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -60,22 +60,6 @@ pub struct RayView {
 }
 
 #[derive(Clone, Debug, Serialize)]
-pub struct QuadraticView {
-    pub a: NumberView,
-    pub b: NumberView,
-    pub c: NumberView,
-    pub discriminant: NumberView,
-}
-
-#[derive(Clone, Debug, Serialize)]
-pub struct PlaneView {
-    /// n·(r_P − r₀).
-    pub numerator: NumberView,
-    /// n·v.
-    pub denominator: NumberView,
-}
-
-#[derive(Clone, Debug, Serialize)]
 pub struct HitView {
     pub t: NumberView,
     pub point_object: [NumberView; 3],
@@ -93,10 +77,10 @@ pub struct SolutionJson {
     pub object_to_world: [[NumberView; 4]; 4],
     pub world_to_object: [[NumberView; 4]; 4],
     pub ray_object: RayView,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub quadratic: Option<QuadraticView>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub plane: Option<PlaneView>,
+    /// The shape's work under its key: `"quadratic": {"a": …, "b": …, "c": …,
+    /// "discriminant": …}` for the sphere.
+    #[serde(flatten)]
+    pub work: Named<Named<NumberView>>,
     pub hits: Vec<HitView>,
     pub first_hit: Option<usize>,
 }
@@ -114,24 +98,13 @@ fn hit_view<S: Scalar>(h: &Hit<S>) -> HitView {
 
 impl SolutionJson {
     pub fn of<S: Scalar>(s: &Solution<S>) -> SolutionJson {
-        let (quadratic, plane) = match &s.intersection {
-            Intersection::Sphere(q) => (
-                Some(QuadraticView {
-                    a: NumberView::of(&q.a),
-                    b: NumberView::of(&q.b),
-                    c: NumberView::of(&q.c),
-                    discriminant: NumberView::of(&q.discriminant),
-                }),
-                None,
-            ),
-            Intersection::Plane(p) => (
-                None,
-                Some(PlaneView {
-                    numerator: NumberView::of(&p.numerator),
-                    denominator: NumberView::of(&p.denominator),
-                }),
-            ),
-        };
+        let work = Named(
+            s.work
+                .quantities()
+                .into_iter()
+                .map(|(k, x)| (k, NumberView::of(x)))
+                .collect(),
+        );
         SolutionJson {
             precision: S::NAME,
             object_to_world: mat_view(&s.object_to_world),
@@ -140,8 +113,7 @@ impl SolutionJson {
                 origin: vec_view(&s.ray_object.origin),
                 direction: vec_view(&s.ray_object.direction),
             },
-            quadratic,
-            plane,
+            work: Named(vec![(s.shape.work_key(), work)]),
             hits: s.hits.iter().map(hit_view).collect(),
             first_hit: s.first_hit,
         }
@@ -224,7 +196,8 @@ impl DisplayPolicy {
         }
     }
 
-    fn vector<S: Scalar>(&self, v: &Vec3<S>) -> VectorShown {
+    /// A vector for the text, as [`DisplayPolicy::shown`] does a number.
+    pub fn vector<S: Scalar>(&self, v: &Vec3<S>) -> VectorShown {
         let parts: Vec<Shown> = v.to_array().iter().map(|c| self.shown(c)).collect();
         let tuple = |items: Vec<&str>| format!("\\left({}\\right)", items.join(self.separator()));
         let decimals = tuple(parts.iter().map(|p| p.decimal.as_str()).collect());
@@ -349,28 +322,18 @@ pub struct HitShown {
     /// cos of the angle between the two normals, and the angle in degrees.
     pub slides_cos: Shown,
     pub slides_angle: String,
-    /// For a plane: the ray meets the side opposite the normal.
+    /// The ray meets the surface from the side opposite the shape's normal:
+    /// n_o · v_o > 0 (the back of a plane, a sphere from the inside).
     pub back_face: bool,
 }
 
-#[derive(Clone, Debug, Serialize)]
-pub struct SphereShown {
-    pub a: Shown,
-    pub b: Shown,
-    pub c: Shown,
-    pub discriminant: Shown,
-    /// `positive`, `zero` or `negative`.
-    pub discriminant_sign: &'static str,
-    pub roots: Vec<Shown>,
-}
-
-#[derive(Clone, Debug, Serialize)]
-pub struct PlaneShown {
-    pub point: VectorShown,
-    pub normal: VectorShown,
-    pub numerator: Shown,
-    pub denominator: Shown,
-    pub parallel: bool,
+/// The shape's part of the text, rendered from its partial `shape/<name>.<fmt>`.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct ShapeText {
+    /// The exercise's generated statement: the shape and its parameters.
+    pub statement: String,
+    /// Step 2: the intersection test.
+    pub intersection: String,
 }
 
 /// The figure as documents embed it: a file beside the document, or a data URI.
@@ -386,6 +349,9 @@ pub struct DocumentView {
     pub lang: &'static str,
     /// The problem's title and statement, escaped for the output format.
     pub title: Option<String>,
+    /// The title as the file gives it, for a page's `<title>` (never shown to a template).
+    #[serde(skip)]
+    pub plain_title: Option<String>,
     pub statement: Option<String>,
     /// The figure beside the correction, when there is one.
     pub figure: Option<FigureView>,
@@ -395,6 +361,7 @@ pub struct DocumentView {
     /// In a float mode: hit or miss (or tangency) lies within the computation's own
     /// rounding error, so the answer may be wrong.
     pub decision_uncertain: bool,
+    /// The shape's name: its template partial is `shape/<name>.<fmt>`.
     pub shape: &'static str,
     pub ray_origin: VectorShown,
     pub ray_direction: VectorShown,
@@ -410,8 +377,10 @@ pub struct DocumentView {
     pub world_origin_image: VectorShown,
     pub direction_image: VectorShown,
     pub ray_object_direction: VectorShown,
-    pub sphere: Option<SphereShown>,
-    pub plane: Option<PlaneShown>,
+    /// The shape's parameters and work, as its partial shows them.
+    pub work: serde_json::Value,
+    /// The shape's partial, rendered (filled in by the backend).
+    pub shape_text: ShapeText,
     pub hits: Vec<HitShown>,
     pub first_hit: Option<HitShown>,
 }
@@ -471,49 +440,6 @@ impl DocumentView {
             .collect::<Vec<_>>()
             .join(" \\cdot ");
 
-        let (sphere, plane) = match &s.intersection {
-            Intersection::Sphere(q) => (
-                Some(SphereShown {
-                    a: policy.shown(&q.a),
-                    b: policy.shown(&q.b),
-                    c: policy.shown(&q.c),
-                    discriminant: policy.shown(&q.discriminant),
-                    discriminant_sign: match q.discriminant.sign() {
-                        Ordering::Greater => "positive",
-                        Ordering::Equal => "zero",
-                        Ordering::Less => "negative",
-                    },
-                    roots: q.roots.iter().map(|r| policy.shown(r)).collect(),
-                }),
-                None,
-            ),
-            Intersection::Plane(p) => {
-                let Shape::Plane { point, normal } = &problem.shape else {
-                    unreachable!("a plane intersection comes from a plane");
-                };
-                let exact_vec = |v: &[Exact; 3]| {
-                    Vec3::new(
-                        S::from_exact(&v[0]),
-                        S::from_exact(&v[1]),
-                        S::from_exact(&v[2]),
-                    )
-                };
-                (
-                    None,
-                    Some(PlaneShown {
-                        point: policy.vector(&exact_vec(point)),
-                        normal: policy.vector(&exact_vec(normal)),
-                        numerator: policy.shown(&p.numerator),
-                        denominator: policy.shown(&p.denominator),
-                        parallel: p.t.is_none(),
-                    }),
-                )
-            }
-        };
-        let back_face = match &s.intersection {
-            Intersection::Plane(p) => p.denominator.sign() == Ordering::Greater,
-            Intersection::Sphere(_) => false,
-        };
         let hits: Vec<HitShown> = s
             .hits
             .iter()
@@ -532,28 +458,27 @@ impl DocumentView {
                     normal_world: policy.vector(&h.normal_world),
                     normal_slides: policy.vector(&h.normal_slides),
                     slides_same: same,
+                    back_face: h.normal_object.dot(&s.ray_object.direction).sign()
+                        == std::cmp::Ordering::Greater,
                     slides_cos: policy.shown(&cos),
                     slides_angle: if policy.decimal_comma {
                         angle_text.replace('.', "{,}")
                     } else {
                         angle_text
                     },
-                    back_face,
                 }
             })
             .collect();
         DocumentView {
             lang: lang.code(),
             title: problem.title.as_deref().map(escape.title),
+            plain_title: problem.title.clone(),
             statement: problem.statement.as_deref().map(escape.statement),
             figure: None,
             precision: S::NAME,
             precision_note,
             decision_uncertain: false,
-            shape: match problem.shape {
-                Shape::Sphere => "sphere",
-                Shape::Plane { .. } => "plane",
-            },
+            shape: s.shape.name(),
             ray_origin: policy.vector(&s.ray_origin),
             ray_direction: policy.vector(&s.ray_direction),
             steps,
@@ -566,8 +491,11 @@ impl DocumentView {
             world_origin_image: policy.vector(&s.ray_object.world_origin_image),
             direction_image: policy.vector(&s.ray_object.direction_image),
             ray_object_direction: policy.vector(&s.ray_object.direction),
-            sphere,
-            plane,
+            work: s
+                .shape
+                .view(&s.work, policy)
+                .expect("a solution's work comes from its shape"),
+            shape_text: ShapeText::default(),
             first_hit: s.first_hit.map(|i| hits[i].clone()),
             hits,
         }

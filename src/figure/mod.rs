@@ -14,13 +14,13 @@ mod trace;
 use glam::{Mat4, Vec2, Vec3};
 
 use crate::geometry::scalar::Scalar;
-use crate::problem::{Problem, Shape};
+use crate::geometry::shape::{AnyShape, Bounds};
 use crate::solve::Solution;
 
 pub use camera::Camera;
 use draw::Canvas;
 pub use trace::{BACKGROUND, OBJECT};
-use trace::{Geometry, TracedScene};
+use trace::{Patch, TracedScene};
 
 /// A colour, RGB in 0..1.
 pub type Rgb = [f32; 3];
@@ -39,7 +39,8 @@ const LABEL: Rgb = [0.1, 0.1, 0.12];
 /// What the figure shows, in f32: the object, the ray in both spaces, the hits.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
-    pub plane: Option<(Vec3, Vec3)>,
+    /// The object, in f32 for the tracer.
+    pub shape: AnyShape<f32>,
     pub object_to_world: Mat4,
     pub ray_origin: Vec3,
     pub ray_direction: Vec3,
@@ -62,27 +63,14 @@ fn v3<S: Scalar>(v: &crate::geometry::linalg::Vec3<S>) -> Vec3 {
 }
 
 impl Scene {
-    pub fn from_solution<S: Scalar>(problem: &Problem, s: &Solution<S>) -> Scene {
+    pub fn from_solution<S: Scalar>(s: &Solution<S>) -> Scene {
         let m = &s.object_to_world.rows;
         let object_to_world = Mat4::from_cols_array_2d(&std::array::from_fn(|col| {
             std::array::from_fn(|row| m[row][col].to_f64() as f32)
         }));
-        let plane = match &problem.shape {
-            Shape::Sphere => None,
-            Shape::Plane { point, normal } => {
-                let f = |v: &[crate::exact::Exact; 3]| {
-                    Vec3::new(
-                        v[0].to_f64() as f32,
-                        v[1].to_f64() as f32,
-                        v[2].to_f64() as f32,
-                    )
-                };
-                Some((f(point), f(normal).normalize()))
-            }
-        };
         let first = s.first_hit.map(|i| &s.hits[i]);
         Scene {
-            plane,
+            shape: s.shape.map_scalars(&|x: &S| x.to_f64() as f32),
             object_to_world,
             ray_origin: v3(&s.ray_origin),
             ray_direction: v3(&s.ray_direction),
@@ -165,27 +153,25 @@ struct PanelScene {
     label: String,
 }
 
-fn geometry(scene: &Scene, extent: f32) -> Geometry {
-    match scene.plane {
-        None => Geometry::Sphere,
-        Some((point, normal)) => {
-            // Centred where the ray meets the plane (or the foot of its origin), wide
-            // enough to read as a plane.
-            let o = scene.ray_origin_object;
-            let center = match scene.first_hit.or((!scene.hits.is_empty()).then_some(0)) {
-                Some(i) => o + scene.ray_direction_object * scene.hits[i],
-                None => o - normal * (o - point).dot(normal),
-            };
-            let u = normal.any_orthonormal_vector();
-            Geometry::PlanePatch {
-                center,
-                normal,
-                u,
-                v: normal.cross(u),
-                half: extent,
-            }
-        }
-    }
+/// The patch of an unbounded shape the figure shows: centred where the ray meets it (or
+/// the foot of the ray's origin), wide enough to read as a plane.
+fn patch(scene: &Scene, extent: f32) -> Option<Patch> {
+    let Bounds::Planar { point, normal } = scene.shape.bounds() else {
+        return None;
+    };
+    let (point, normal) = (Vec3::from(point), Vec3::from(normal));
+    let o = scene.ray_origin_object;
+    let center = match scene.first_hit.or((!scene.hits.is_empty()).then_some(0)) {
+        Some(i) => o + scene.ray_direction_object * scene.hits[i],
+        None => o - normal * (o - point).dot(normal),
+    };
+    let u = normal.any_orthonormal_vector();
+    Some(Patch {
+        center,
+        u,
+        v: normal.cross(u),
+        half: extent,
+    })
 }
 
 fn panel_scene(scene: &Scene, world: bool, label: &str) -> PanelScene {
@@ -209,26 +195,26 @@ fn panel_scene(scene: &Scene, world: bool, label: &str) -> PanelScene {
     let span = (scene.ray_origin_object
         - (scene.ray_origin_object + scene.ray_direction_object * scene.ray_end()))
     .length();
-    let geometry = geometry(scene, (0.6 * span).max(1.5));
+    let patch = patch(scene, (0.6 * span).max(1.5));
     let mut frame = vec![origin, end];
-    match geometry {
-        Geometry::Sphere => {
+    let bounds = scene.shape.bounds();
+    match (bounds, patch) {
+        (Bounds::Bounded { min, max, .. }, _) => {
             for k in 0..8 {
                 let corner = Vec3::new(
-                    if k & 1 == 0 { -1.0 } else { 1.0 },
-                    if k & 2 == 0 { -1.0 } else { 1.0 },
-                    if k & 4 == 0 { -1.0 } else { 1.0 },
+                    if k & 1 == 0 { min[0] } else { max[0] },
+                    if k & 2 == 0 { min[1] } else { max[1] },
+                    if k & 4 == 0 { min[2] } else { max[2] },
                 );
                 frame.push(to_world.transform_point3(corner));
             }
         }
-        Geometry::PlanePatch {
-            center, u, v, half, ..
-        } => {
+        (Bounds::Planar { .. }, Some(p)) => {
             for (a, b) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
-                frame.push(to_world.transform_point3(center + (u * a + v * b) * half));
+                frame.push(to_world.transform_point3(p.center + (p.u * a + p.v * b) * p.half));
             }
         }
+        (Bounds::Planar { .. }, None) => unreachable!("a planar shape has a patch"),
     }
     let (lo, hi) = frame.iter().fold(
         (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
@@ -238,22 +224,27 @@ fn panel_scene(scene: &Scene, world: bool, label: &str) -> PanelScene {
     let world_to_object = to_world.inverse();
     PanelScene {
         traced: TracedScene {
-            geometry,
+            shape: scene.shape.clone(),
+            patch,
             world_to_object,
             normal_to_world: world_to_object.transpose(),
             ground_y: lo.y - 0.12 * radius,
             grid_step: nice_step(radius / 3.0),
             light: Vec3::new(-0.45, 1.0, 0.6).normalize(),
-            bound: match geometry {
+            bound: match bounds {
                 // |M·x| ≤ ‖M‖_F·|x|: the Frobenius norm of the linear part bounds the radius.
-                Geometry::Sphere => {
+                Bounds::Bounded { min, max, radius } => {
                     let linear = glam::Mat3::from_mat4(to_world);
                     let frobenius2 = linear.x_axis.length_squared()
                         + linear.y_axis.length_squared()
                         + linear.z_axis.length_squared();
-                    Some((to_world.transform_point3(Vec3::ZERO), frobenius2 * 1.0001))
+                    let center = (Vec3::from(min) + Vec3::from(max)) * 0.5;
+                    Some((
+                        to_world.transform_point3(center),
+                        frobenius2 * radius * radius * 1.0001,
+                    ))
                 }
-                Geometry::PlanePatch { .. } => None,
+                Bounds::Planar { .. } => None,
             },
         },
         ray_origin: origin,
@@ -301,7 +292,7 @@ pub fn render(scene: &Scene, width: u32, height: u32, labels: [&str; 2]) -> Figu
 const SAMPLES: [(f32, f32); 4] = [(0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.75, 0.75)];
 
 fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, scene: &Scene, x0: u32) {
-    let eye_object = glam::Vec3A::from(p.traced.world_to_object.transform_point3(camera.eye));
+    let eye_object = p.traced.world_to_object.transform_point3(camera.eye);
     for y in 0..camera.height {
         for x in 0..camera.width {
             let mut sum = [0.0f32; 3];

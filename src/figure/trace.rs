@@ -1,33 +1,44 @@
 //! Tracing one panel: the object (the unit sphere or a plane patch, moved by its matrix),
 //! a ground plane with a grid and the object's shadow, lit by one directional light.
 //!
-//! The object is intersected the way the course teaches: each camera ray is carried into
-//! object space by M(world→object), intersected with the unit shape there (t is the same
-//! in both spaces), and the normal is carried back by the inverse transpose.
+//! The object is intersected the way the course teaches, by the shape's own code (the
+//! solver's, at f32): each camera ray is carried into object space by M(world→object),
+//! intersected with the unit shape there (t is the same in both spaces), and the normal is
+//! carried back by the inverse transpose.
 
-use glam::{Mat4, Vec3, Vec3A};
+use glam::{Mat4, Vec3};
 
 use super::Rgb;
+use crate::geometry::linalg;
+use crate::geometry::shape::{AnyShape, Formulas, Ray};
 
-/// The unit geometry of object space.
+/// The part of an unbounded shape a panel shows: a square through `center`, half side
+/// `half` along the tangents `u` and `v` (object space).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Geometry {
-    Sphere,
-    /// A square patch of the plane through `center` with unit normal `normal`; half side
-    /// `half` along the tangents `u` and `v` (object space).
-    PlanePatch {
-        center: Vec3,
-        normal: Vec3,
-        u: Vec3,
-        v: Vec3,
-        half: f32,
-    },
+pub struct Patch {
+    pub center: Vec3,
+    pub u: Vec3,
+    pub v: Vec3,
+    pub half: f32,
+}
+
+/// The nearest t the tracer accepts, so that a ray leaving a surface does not meet it again.
+const T_MIN: f32 = 1e-4;
+
+fn ours(v: Vec3) -> linalg::Vec3<f32> {
+    linalg::Vec3::new(v.x, v.y, v.z)
+}
+
+fn glam_vec(v: &linalg::Vec3<f32>) -> Vec3 {
+    Vec3::new(v.x, v.y, v.z)
 }
 
 /// What a panel traces.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct TracedScene {
-    pub geometry: Geometry,
+    pub shape: AnyShape<f32>,
+    /// For an unbounded shape, the patch shown.
+    pub patch: Option<Patch>,
     pub world_to_object: Mat4,
     /// (M(world→object))ᵀ, which carries normals to world space.
     pub normal_to_world: Mat4,
@@ -62,66 +73,36 @@ impl TracedScene {
         if !self.may_hit(origin, direction) {
             return None;
         }
-        self.hit_object_from(
-            Vec3A::from(self.world_to_object.transform_point3(origin)),
-            direction,
-        )
+        self.hit_object_from(self.world_to_object.transform_point3(origin), direction)
     }
 
     /// The same, with the ray's origin already in object space (the camera's eye, carried
     /// once per panel rather than once per ray).
-    pub fn hit_object_from(&self, o: Vec3A, direction: Vec3) -> Option<(f32, Vec3)> {
-        let d = Vec3A::from(self.world_to_object.transform_vector3(direction));
-        let (t, normal_object) = match self.geometry {
-            Geometry::Sphere => {
-                let a = d.dot(d);
-                let b = 2.0 * o.dot(d);
-                let c = o.dot(o) - 1.0;
-                let disc = b * b - 4.0 * a * c;
-                if disc < 0.0 {
-                    return None;
-                }
-                let root = disc.sqrt();
-                let near = (-b - root) / (2.0 * a);
-                let t = if near > 1e-4 {
-                    near
-                } else {
-                    (-b + root) / (2.0 * a)
-                };
-                if t <= 1e-4 {
-                    return None;
-                }
-                (t, Vec3::from(o + d * t))
-            }
-            Geometry::PlanePatch {
-                center,
-                normal,
-                u,
-                v,
-                half,
-            } => {
-                let denom = Vec3A::from(normal).dot(d);
-                if denom.abs() < 1e-9 {
-                    return None;
-                }
-                let t = Vec3A::from(normal).dot(Vec3A::from(center) - o) / denom;
-                let p = Vec3::from(o + d * t) - center;
-                if t <= 1e-4 || p.dot(u).abs() > half || p.dot(v).abs() > half {
-                    return None;
-                }
-                (t, normal)
-            }
+    pub fn hit_object_from(&self, origin_object: Vec3, direction: Vec3) -> Option<(f32, Vec3)> {
+        let ray = Ray {
+            origin: ours(origin_object),
+            direction: ours(self.world_to_object.transform_vector3(direction)),
         };
+        let found = self.shape.intersect(&ray, Formulas::Textbook).ok()?;
+        let (t, point) = found.hits.iter().find_map(|h| {
+            let point = h.point.clone().unwrap_or_else(|| ray.at(&h.t));
+            let inside = self.patch.is_none_or(|p| {
+                let d = glam_vec(&point) - p.center;
+                d.dot(p.u).abs() <= p.half && d.dot(p.v).abs() <= p.half
+            });
+            (h.t > T_MIN && inside).then_some((h.t, point))
+        })?;
+        let normal_object = self.shape.normal_at(&point, Formulas::Textbook).ok()?;
         Some((
             t,
             self.normal_to_world
-                .transform_vector3(normal_object)
+                .transform_vector3(glam_vec(&normal_object))
                 .normalize(),
         ))
     }
 
     /// The colour seen along one camera ray from `origin` (`origin_object` in object space).
-    pub fn shade(&self, origin: Vec3, origin_object: Vec3A, direction: Vec3) -> Rgb {
+    pub fn shade(&self, origin: Vec3, origin_object: Vec3, direction: Vec3) -> Rgb {
         let object = if self.may_hit(origin, direction) {
             self.hit_object_from(origin_object, direction)
         } else {

@@ -1,11 +1,226 @@
-//! The unit geometries of object space and their ray intersections, found in object space
-//! where they are simple (the slides' "calcul de l'intersection : implémenté").
+//! The unit geometries of object space, one file per shape behind one abstraction, in the
+//! manner of pbrt-v4: what the intersection test finds (`intersect`, pbrt's
+//! `BasicIntersect`: the work it did and the hits' t) is kept apart from what is built on a
+//! hit (`normal_at`, pbrt's `InteractionFromIntersection`).
 //!
-//! This module finds where a ray meets a shape and the shape's own normal there; carrying
-//! rays and normals between spaces belongs to `solve`.
+//! A shape owns its parameters (read from its problem table by [`ShapeSpec::read`]), its
+//! object-space intersection generic over the scalar, its normal, its bounds (for the
+//! figure's framing), the view of its steps and its template partial
+//! `templates/shape/<name>.<fmt>.tera`. The solver, the documents, the checker, the
+//! accuracy tables and the figure's tracer go through [`AnyShape`], the one place that
+//! lists the shapes; none of them names a concrete one. Carrying rays and normals between
+//! spaces belongs to `solve`.
 
 pub mod plane;
+pub mod quadratic;
+mod registry;
 pub mod sphere;
 
+use std::fmt;
+
+use serde::Serialize;
+
+use crate::document::view::DisplayPolicy;
+use crate::exact::ArithError;
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
+use crate::problem::{Params, ProblemError};
+
 pub use plane::{Plane, PlaneIntersection};
+pub use quadratic::quadratic_roots;
+pub use registry::{AnyShape, AnyWork, SHAPES};
 pub use sphere::{Quadratic, Sphere};
+
+/// Which formulas a shape uses: the textbook ones (the slides'; exact in exact arithmetic)
+/// or the numerically stable ones (the default for floats). See `shape::sphere`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Formulas {
+    Textbook,
+    Stable,
+}
+
+impl Formulas {
+    /// The default of a mode: textbook for exact, stable for floats.
+    pub fn default_for<S: Scalar>() -> Formulas {
+        if S::EXACT {
+            Formulas::Textbook
+        } else {
+            Formulas::Stable
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Formulas::Textbook => "textbook",
+            Formulas::Stable => "stable",
+        }
+    }
+}
+
+/// A ray of object space, r(t) = origin + direction·t; the direction is not normalised, so
+/// t is the world ray's t.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ray<S> {
+    pub origin: Vec3<S>,
+    pub direction: Vec3<S>,
+}
+
+impl<S: Scalar> Ray<S> {
+    /// r(t).
+    pub fn at(&self, t: &S) -> Vec3<S> {
+        self.origin.add(&self.direction.scale(t))
+    }
+}
+
+/// One intersection as the test finds it: t, and the object-space point when the shape
+/// computes it more accurately than r₀ + v·t (the sphere's stable formulas do).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShapeHit<S> {
+    pub t: S,
+    pub point: Option<Vec3<S>>,
+}
+
+/// What an intersection test computed (`work`, the steps the correction shows) and its
+/// hits, by ascending t.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Intersection<S, W> {
+    pub work: W,
+    pub hits: Vec<ShapeHit<S>>,
+}
+
+impl<S, W> Intersection<S, W> {
+    pub fn map_work<V>(self, f: impl FnOnce(W) -> V) -> Intersection<S, V> {
+        Intersection {
+            work: f(self.work),
+            hits: self.hits,
+        }
+    }
+}
+
+/// Why an intersection test has no finite answer.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ShapeError {
+    /// The ray lies in the surface: every t is an intersection.
+    RayInSurface,
+    /// A parameter is degenerate in this precision (a normal that is zero once rounded).
+    Degenerate(&'static str),
+    Arith(ArithError),
+}
+
+impl From<ArithError> for ShapeError {
+    fn from(e: ArithError) -> ShapeError {
+        ShapeError::Arith(e)
+    }
+}
+
+/// Where a shape lies in object space, for the figure's framing and culling.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Bounds {
+    /// Inside the box `min`..`max`, and inside the ball of `radius` about the box's centre.
+    Bounded {
+        min: [f32; 3],
+        max: [f32; 3],
+        radius: f32,
+    },
+    /// Unbounded, lying in the plane through `point` with unit normal `normal`: the figure
+    /// shows a patch of it around the hit.
+    Planar { point: [f32; 3], normal: [f32; 3] },
+}
+
+/// What the intersection test computed, as the shape's steps.
+pub trait Work<S: Scalar>: Clone + fmt::Debug {
+    /// The names of the test's quantities, in the correction's order: the checker's steps
+    /// and the keys of the JSON output (`a`, `b`, `c`, `discriminant` for the sphere).
+    const NAMES: &'static [&'static str];
+
+    /// Each quantity with its name, in the order of [`Work::NAMES`].
+    fn quantities(&self) -> Vec<(&'static str, &S)>;
+
+    /// The quantities whose sign decides whether the ray meets the shape (Δ; n·v). An
+    /// interval twin decides hit or miss when none of them contains zero.
+    fn deciding(&self) -> Vec<&S>;
+
+    /// Whether the quantities the decision rests on are finite numbers. With the stable
+    /// formulas some quantities are shown for the correction only and may overflow alone.
+    fn is_finite(&self, formulas: Formulas) -> bool;
+}
+
+/// A unit geometry of object space in the precision `S`.
+///
+/// Laws: `intersect` returns its hits by ascending t, each on the surface up to the
+/// precision's rounding; `normal_at` of a hit is a unit vector perpendicular to the surface
+/// (outward for a closed shape, the shape's own normal for a plane), never flipped toward
+/// the ray.
+pub trait Shape<S: Scalar>: Clone + fmt::Debug {
+    /// What the test computed.
+    type Work: Work<S>;
+
+    /// The shape's name: `shape = "<name>"` in problem files, `templates/shape/<name>.*`,
+    /// the catalogues' `*_<name>` keys.
+    const NAME: &'static str;
+
+    /// The key of the work in the JSON output (`quadratic` for the sphere).
+    const WORK_KEY: &'static str;
+
+    /// The intersections of the ray with the shape (pbrt's `BasicIntersect`).
+    fn intersect(
+        &self,
+        ray: &Ray<S>,
+        formulas: Formulas,
+    ) -> Result<Intersection<S, Self::Work>, ShapeError>;
+
+    /// The unit normal at a hit's object-space point (pbrt's `InteractionFromIntersection`).
+    fn normal_at(&self, point: &Vec3<S>, formulas: Formulas) -> Result<Vec3<S>, ArithError>;
+
+    /// Where the shape lies in object space.
+    fn bounds(&self) -> Bounds;
+
+    /// The shape with every parameter converted by `f` (exact to a float mode, or a float
+    /// mode to the figure's f32).
+    fn map_scalars<T: Scalar>(&self, f: &dyn Fn(&S) -> T) -> Self::In<T>;
+
+    /// The same shape in another precision.
+    type In<T: Scalar>: Shape<T>;
+
+    /// What the shape's template partial receives: its parameters and its work, each
+    /// number shown by `policy`.
+    fn view(&self, work: &Self::Work, policy: &DisplayPolicy) -> serde_json::Value;
+}
+
+/// A shape as a problem file gives it: its keys in the `[object]` table.
+pub trait ShapeSpec: Shape<crate::exact::Exact> + Sized {
+    /// The keys of the `[object]` table the shape reads, beside `shape` and the placement.
+    const KEYS: &'static [&'static str];
+
+    /// The shape's template partials: (format, built-in text of
+    /// `templates/shape/<name>.<format>.tera`), for `md` and `tex`.
+    const TEMPLATES: &'static [(&'static str, &'static str)];
+
+    /// Reads the shape's parameters, refusing a degenerate one at its place.
+    fn read(params: &mut Params<'_>) -> Result<Self, ProblemError>;
+
+    /// The shape and its parameters in a few plain words, for a one-line statement
+    /// ("unit sphere", "plane through (0, 0, 0) with normal (0, 1, 0)").
+    fn describe(&self) -> String;
+}
+
+/// A vector as plain text with Unicode symbols: `(3, −√2/2, 0)`.
+pub fn plain_vector(v: &Vec3<crate::exact::Exact>) -> String {
+    let [x, y, z] = v.to_array().map(|c| c.to_unicode());
+    format!("({x}, {y}, {z})")
+}
+
+/// Values by name, serialised as a map in the given order.
+#[derive(Clone, Debug)]
+pub struct Named<T>(pub Vec<(&'static str, T)>);
+
+impl<T: Serialize> Serialize for Named<T> {
+    fn serialize<Z: serde::Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            map.serialize_entry(k, v)?;
+        }
+        map.end()
+    }
+}

@@ -1,13 +1,24 @@
 //! A plane of object space through `point` with normal `normal`, intersected by the
 //! slides' t = n·(r_P − r₀)/(n·v).
+//!
+//! Problem file: `point = [x, y, z]` (default the origin) and `normal = [x, y, z]`
+//! (default (0, 1, 0), never zero).
 
-use crate::exact::ArithError;
+use serde_json::json;
+
+use crate::document::view::DisplayPolicy;
+use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::{
+    Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work, plain_vector,
+};
+use crate::problem::{Params, ProblemError};
+use toml::Spanned;
 
 /// The plane through `point` with normal `normal` (non-zero).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Plane<S> {
+pub struct Plane<S = Exact> {
     pub point: Vec3<S>,
     pub normal: Vec3<S>,
 }
@@ -23,28 +34,136 @@ pub struct PlaneIntersection<S> {
     pub t: Option<S>,
 }
 
-impl<S: Scalar> Plane<S> {
-    pub fn intersect(
+impl<S: Scalar> Work<S> for PlaneIntersection<S> {
+    const NAMES: &'static [&'static str] = &["numerator", "denominator"];
+
+    fn quantities(&self) -> Vec<(&'static str, &S)> {
+        vec![
+            ("numerator", &self.numerator),
+            ("denominator", &self.denominator),
+        ]
+    }
+
+    fn deciding(&self) -> Vec<&S> {
+        vec![&self.denominator]
+    }
+
+    fn is_finite(&self, _: Formulas) -> bool {
+        self.numerator.is_finite() && self.denominator.is_finite()
+    }
+}
+
+fn to_f32<S: Scalar>(v: &Vec3<S>) -> [f32; 3] {
+    v.to_array().map(|c| c.to_f64() as f32)
+}
+
+impl<S: Scalar> Shape<S> for Plane<S> {
+    type Work = PlaneIntersection<S>;
+    type In<T: Scalar> = Plane<T>;
+    const NAME: &'static str = "plane";
+    const WORK_KEY: &'static str = "plane";
+
+    fn intersect(
         &self,
-        origin: &Vec3<S>,
-        direction: &Vec3<S>,
-    ) -> Result<PlaneIntersection<S>, ArithError> {
-        let numerator = self.normal.dot(&self.point.sub(origin));
-        let denominator = self.normal.dot(direction);
+        ray: &Ray<S>,
+        _: Formulas,
+    ) -> Result<Intersection<S, PlaneIntersection<S>>, ShapeError> {
+        if self.normal.is_zero() {
+            return Err(ShapeError::Degenerate(
+                "the plane's normal is the zero vector",
+            ));
+        }
+        let numerator = self.normal.dot(&self.point.sub(&ray.origin));
+        let denominator = self.normal.dot(&ray.direction);
         let t = if denominator.is_zero() {
+            if numerator.is_zero() {
+                return Err(ShapeError::RayInSurface);
+            }
             None
         } else {
             Some(numerator.checked_div(&denominator)?)
         };
-        Ok(PlaneIntersection {
-            numerator,
-            denominator,
-            t,
+        Ok(Intersection {
+            hits: t
+                .iter()
+                .map(|t| ShapeHit {
+                    t: t.clone(),
+                    point: None,
+                })
+                .collect(),
+            work: PlaneIntersection {
+                numerator,
+                denominator,
+                t,
+            },
         })
     }
 
     /// The plane's own unit normal (the same everywhere; never flipped toward the ray).
-    pub fn unit_normal(&self) -> Result<Vec3<S>, ArithError> {
+    fn normal_at(&self, _: &Vec3<S>, _: Formulas) -> Result<Vec3<S>, ArithError> {
         self.normal.normalized()
+    }
+
+    fn bounds(&self) -> Bounds {
+        let n = to_f32(&self.normal);
+        let len = n.iter().map(|c| c * c).sum::<f32>().sqrt();
+        Bounds::Planar {
+            point: to_f32(&self.point),
+            normal: n.map(|c| c / len),
+        }
+    }
+
+    fn map_scalars<T: Scalar>(&self, f: &dyn Fn(&S) -> T) -> Plane<T> {
+        let map = |v: &Vec3<S>| Vec3::new(f(&v.x), f(&v.y), f(&v.z));
+        Plane {
+            point: map(&self.point),
+            normal: map(&self.normal),
+        }
+    }
+
+    fn view(&self, work: &PlaneIntersection<S>, policy: &DisplayPolicy) -> serde_json::Value {
+        json!({
+            "point": policy.vector(&self.point),
+            "normal": policy.vector(&self.normal),
+            "numerator": policy.shown(&work.numerator),
+            "denominator": policy.shown(&work.denominator),
+            "parallel": work.t.is_none(),
+        })
+    }
+}
+
+impl ShapeSpec for Plane {
+    const KEYS: &'static [&'static str] = &["point", "normal"];
+    const TEMPLATES: &'static [(&'static str, &'static str)] = &[
+        ("md", include_str!("../../../templates/shape/plane.md.tera")),
+        (
+            "tex",
+            include_str!("../../../templates/shape/plane.tex.tera"),
+        ),
+    ];
+
+    fn read(params: &mut Params<'_>) -> Result<Plane, ProblemError> {
+        let point = params
+            .vector("point", "the plane's point")?
+            .map_or_else(Vec3::zero, Spanned::into_inner);
+        let normal = match params.vector("normal", "the plane's normal")? {
+            Some(n) if n.get_ref().is_zero() => {
+                return Err(params.error_at(
+                    &n.span(),
+                    "the plane's normal is the zero vector; give a non-zero normal",
+                ));
+            }
+            Some(n) => n.into_inner(),
+            None => Vec3::new(Exact::from(0), Exact::from(1), Exact::from(0)),
+        };
+        Ok(Plane { point, normal })
+    }
+
+    fn describe(&self) -> String {
+        format!(
+            "plane through {} with normal {}",
+            plain_vector(&self.point),
+            plain_vector(&self.normal)
+        )
     }
 }

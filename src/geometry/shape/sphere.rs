@@ -12,10 +12,17 @@
 
 use std::cmp::Ordering;
 
+use serde_json::json;
+
+use crate::document::view::DisplayPolicy;
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
-use crate::solve::Formulas;
+use crate::geometry::shape::{
+    Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work,
+    quadratic_roots,
+};
+use crate::problem::{Params, ProblemError};
 
 /// The unit sphere (R = 1, centre r_S = 0).
 #[derive(Clone, Debug, PartialEq)]
@@ -31,8 +38,6 @@ pub struct Quadratic<S> {
     pub discriminant: S,
     /// Two roots when Δ > 0, one (the tangent) when Δ = 0, none when Δ < 0.
     pub roots: Vec<S>,
-    /// With the stable formulas, the hit points built from the closest approach.
-    pub stable_points: Option<Vec<Vec3<S>>>,
 }
 
 fn largest_exponent<S: Scalar>(v: &Vec3<S>) -> i32 {
@@ -44,68 +49,45 @@ fn largest_exponent<S: Scalar>(v: &Vec3<S>) -> i32 {
         .unwrap_or(0)
 }
 
-/// The discriminant and the real roots, ascending, of a·t² + b·t + c = 0 (a ≠ 0).
-///
-/// Textbook: Δ = b² − 4ac and t = (−b ∓ √Δ)/(2a). Stable: Δ by Kahan's compensated form,
-/// each product's rounding error recovered exactly with a fused multiply-add, so that
-/// nearly equal b² and 4ac do not cancel; the roots as q/a and c/q with
-/// q = −(b + sign(b)√Δ)/2, so that −b ± √Δ does not cancel either.
-pub fn quadratic_roots<S: Scalar>(
-    a: &S,
-    b: &S,
-    c: &S,
-    formulas: Formulas,
-) -> Result<(S, Vec<S>), ArithError> {
-    let four_a = S::from_i64(4) * a;
-    let discriminant = match formulas {
-        Formulas::Textbook => b.clone() * b - &(four_a.clone() * c),
-        Formulas::Stable => {
-            let p = b.clone() * b;
-            let dp = b.mul_add(b, &-p.clone());
-            let q = four_a.clone() * c;
-            let dq = four_a.mul_add(c, &-q.clone());
-            (p - &q) + &(dp - &dq)
-        }
-    };
-    let two_a = S::from_i64(2) * a;
-    let roots = match discriminant.sign() {
-        Ordering::Less => Vec::new(),
-        Ordering::Equal => vec![(-b.clone()).checked_div(&two_a)?],
-        Ordering::Greater => {
-            let root = discriminant.sqrt()?;
-            match formulas {
-                Formulas::Textbook => vec![
-                    (-b.clone() - &root).checked_div(&two_a)?,
-                    (-b.clone() + &root).checked_div(&two_a)?,
-                ],
-                Formulas::Stable => {
-                    let signed = if b.sign() == Ordering::Less {
-                        -root
-                    } else {
-                        root
-                    };
-                    let q = -(b.clone() + &signed).mul_pow2(-1);
-                    let (t0, t1) = (q.checked_div(a)?, c.checked_div(&q)?);
-                    if (t0.clone() - &t1).sign() == Ordering::Greater {
-                        vec![t1, t0]
-                    } else {
-                        vec![t0, t1]
-                    }
-                }
-            }
-        }
-    };
-    Ok((discriminant, roots))
+impl<S: Scalar> Work<S> for Quadratic<S> {
+    const NAMES: &'static [&'static str] = &["a", "b", "c", "discriminant"];
+
+    fn quantities(&self) -> Vec<(&'static str, &S)> {
+        vec![
+            ("a", &self.a),
+            ("b", &self.b),
+            ("c", &self.c),
+            ("discriminant", &self.discriminant),
+        ]
+    }
+
+    fn deciding(&self) -> Vec<&S> {
+        vec![&self.discriminant]
+    }
+
+    fn is_finite(&self, formulas: Formulas) -> bool {
+        // The textbook decision is taken on Δ itself; the stable one on the scaled Δ_u,
+        // and its A, B, C and Δ are shown for the correction only.
+        formulas == Formulas::Stable
+            || [&self.a, &self.b, &self.c, &self.discriminant]
+                .into_iter()
+                .all(Scalar::is_finite)
+    }
 }
 
-impl Sphere {
+impl<S: Scalar> Shape<S> for Sphere {
+    type Work = Quadratic<S>;
+    type In<T: Scalar> = Sphere;
+    const NAME: &'static str = "sphere";
+    const WORK_KEY: &'static str = "quadratic";
+
     /// The quadratic of the ray r₀ + v·t (v ≠ 0) and its roots.
-    pub fn intersect<S: Scalar>(
+    fn intersect(
         &self,
-        origin: &Vec3<S>,
-        direction: &Vec3<S>,
+        ray: &Ray<S>,
         formulas: Formulas,
-    ) -> Result<Quadratic<S>, ArithError> {
+    ) -> Result<Intersection<S, Quadratic<S>>, ShapeError> {
+        let (origin, direction) = (&ray.origin, &ray.direction);
         let a = direction.dot(direction);
         let b = S::from_i64(2) * &origin.dot(direction);
         let c = origin.dot(origin) - S::from_i64(1);
@@ -113,13 +95,22 @@ impl Sphere {
         match formulas {
             Formulas::Textbook => {
                 let (_, roots) = quadratic_roots(&a, &b, &c, Formulas::Textbook)?;
-                Ok(Quadratic {
-                    a,
-                    b,
-                    c,
-                    discriminant,
-                    roots,
-                    stable_points: None,
+                let hits = roots
+                    .iter()
+                    .map(|t| ShapeHit {
+                        t: t.clone(),
+                        point: None,
+                    })
+                    .collect();
+                Ok(Intersection {
+                    work: Quadratic {
+                        a,
+                        b,
+                        c,
+                        discriminant,
+                        roots,
+                    },
+                    hits,
                 })
             }
             Formulas::Stable => {
@@ -158,15 +149,25 @@ impl Sphere {
                         (vec![lo, hi], vec![-half_chord.clone(), half_chord])
                     }
                 };
-                let stable_points = offsets.iter().map(|s| f.add(&u.scale(s))).collect();
-                Ok(Quadratic {
-                    // Δ scales as |v|²: B² − 4AC = Δ_u·4^e.
-                    discriminant: disc_u.mul_pow2(2 * e),
-                    roots: roots_u.iter().map(|t| t.mul_pow2(-e)).collect(),
-                    stable_points: Some(stable_points),
-                    a,
-                    b,
-                    c,
+                let roots: Vec<S> = roots_u.iter().map(|t| t.mul_pow2(-e)).collect();
+                let hits = roots
+                    .iter()
+                    .zip(&offsets)
+                    .map(|(t, s)| ShapeHit {
+                        t: t.clone(),
+                        point: Some(f.add(&u.scale(s))),
+                    })
+                    .collect();
+                Ok(Intersection {
+                    work: Quadratic {
+                        // Δ scales as |v|²: B² − 4AC = Δ_u·4^e.
+                        discriminant: disc_u.mul_pow2(2 * e),
+                        roots,
+                        a,
+                        b,
+                        c,
+                    },
+                    hits,
                 })
             }
         }
@@ -174,14 +175,59 @@ impl Sphere {
 
     /// The outward unit normal at a point of the unit sphere: the point itself (normalised
     /// again with the stable formulas, where rounding moves it off the sphere).
-    pub fn normal_at<S: Scalar>(
-        &self,
-        point: &Vec3<S>,
-        formulas: Formulas,
-    ) -> Result<Vec3<S>, ArithError> {
+    fn normal_at(&self, point: &Vec3<S>, formulas: Formulas) -> Result<Vec3<S>, ArithError> {
         match formulas {
             Formulas::Textbook => Ok(point.clone()),
             Formulas::Stable => point.normalized(),
         }
+    }
+
+    fn bounds(&self) -> Bounds {
+        Bounds::Bounded {
+            min: [-1.0; 3],
+            max: [1.0; 3],
+            radius: 1.0,
+        }
+    }
+
+    fn map_scalars<T: Scalar>(&self, _: &dyn Fn(&S) -> T) -> Sphere {
+        Sphere
+    }
+
+    fn view(&self, work: &Quadratic<S>, policy: &DisplayPolicy) -> serde_json::Value {
+        json!({
+            "a": policy.shown(&work.a),
+            "b": policy.shown(&work.b),
+            "c": policy.shown(&work.c),
+            "discriminant": policy.shown(&work.discriminant),
+            "discriminant_sign": match work.discriminant.sign() {
+                Ordering::Greater => "positive",
+                Ordering::Equal => "zero",
+                Ordering::Less => "negative",
+            },
+            "roots": work.roots.iter().map(|r| policy.shown(r)).collect::<Vec<_>>(),
+        })
+    }
+}
+
+impl ShapeSpec for Sphere {
+    const KEYS: &'static [&'static str] = &[];
+    const TEMPLATES: &'static [(&'static str, &'static str)] = &[
+        (
+            "md",
+            include_str!("../../../templates/shape/sphere.md.tera"),
+        ),
+        (
+            "tex",
+            include_str!("../../../templates/shape/sphere.tex.tera"),
+        ),
+    ];
+
+    fn read(_: &mut Params<'_>) -> Result<Sphere, ProblemError> {
+        Ok(Sphere)
+    }
+
+    fn describe(&self) -> String {
+        "unit sphere".to_owned()
     }
 }

@@ -1,0 +1,33 @@
+//! JSON: the solution's numbers (see `view::SolutionJson`, a contract with test suites),
+//! no template, no figure.
+
+use crate::document::backend::{Backend, FigurePlace, Job};
+use crate::document::escape::{MARKDOWN, TextEscaper};
+use crate::document::{Document, ReportError};
+
+pub struct Json;
+
+impl Backend for Json {
+    fn escaper(&self) -> &'static TextEscaper {
+        // Nothing of the problem's text is written; serde_json escapes what would be.
+        &MARKDOWN
+    }
+
+    fn figure_place(&self) -> FigurePlace {
+        FigurePlace::None
+    }
+
+    fn partials(&self) -> Option<&'static str> {
+        None
+    }
+
+    fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
+        let text = serde_json::to_string_pretty(&job.json)
+            .map_err(|e| ReportError::Internal(e.to_string()))?;
+        Ok(Document {
+            body: (text + "\n").into_bytes(),
+            text: true,
+            files: Vec::new(),
+        })
+    }
+}

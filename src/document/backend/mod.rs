@@ -1,0 +1,102 @@
+//! One backend per output format, behind one trait (mdBook's `Renderer` is the model):
+//! each knows how the problem's own text is escaped in its format, where the figure goes,
+//! and how the view becomes the finished document.
+
+mod html;
+mod json;
+mod latex;
+mod markdown;
+mod pdf;
+
+use serde::Serialize;
+
+pub use html::page as html_page;
+
+use crate::document::escape::TextEscaper;
+use crate::document::templates::{Strings, Templates};
+use crate::document::view::{DocumentView, SolutionJson};
+use crate::document::{Document, Format, ReportError};
+
+/// Where a format puts the figure.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FigurePlace {
+    /// No figure (JSON).
+    None,
+    /// In a file beside the document, when the caller names one (Markdown, LaTeX).
+    Beside,
+    /// In a file the format's own tool reads (PDF: pdflatex's folder).
+    Tool(&'static str),
+    /// Inside the document, as a data URI (HTML).
+    Inline,
+}
+
+/// What a backend renders: the view with its figure placed, the solution's JSON, the
+/// sentences and the templates, and the files the document refers to.
+pub struct Job<'a> {
+    pub view: DocumentView,
+    pub json: SolutionJson,
+    pub t: Strings,
+    pub templates: &'a Templates,
+    /// LaTeX: the body only, to `\input` into another document.
+    pub fragment: bool,
+    /// (file name, bytes) written beside the document.
+    pub files: Vec<(String, Vec<u8>)>,
+}
+
+/// The context every document template receives: the view, the sentences `t`, `fragment`
+/// (LaTeX body only) and `headings`, the heading commands from the top level down (one
+/// level lower when a correction sits inside an answer key).
+#[derive(Serialize)]
+pub struct Context<'a> {
+    #[serde(flatten)]
+    pub view: &'a DocumentView,
+    pub t: &'a Strings,
+    pub fragment: bool,
+    pub headings: &'static [&'static str],
+}
+
+/// One output format.
+pub trait Backend {
+    /// The escaper of the problem's own text (title, statement, notes) in this format.
+    fn escaper(&self) -> &'static TextEscaper;
+
+    /// Where the figure goes.
+    fn figure_place(&self) -> FigurePlace;
+
+    /// The extension of the templates this format renders its shape partials from, if any.
+    fn partials(&self) -> Option<&'static str>;
+
+    /// The finished document.
+    fn render(&self, job: Job<'_>) -> Result<Document, ReportError>;
+}
+
+/// The backend of a format.
+pub fn backend(format: Format) -> &'static dyn Backend {
+    match format {
+        Format::Markdown => &markdown::Markdown,
+        Format::Latex => &latex::Latex,
+        Format::Html => &html::Html,
+        Format::Pdf => &pdf::Pdf,
+        Format::Json => &json::Json,
+    }
+}
+
+/// The headings of a standalone correction, in Markdown and in LaTeX.
+pub const MARKDOWN_HEADINGS: &[&str] = &["#", "##", "###"];
+pub const LATEX_HEADINGS: &[&str] = &["section*", "subsection*", "subsubsection*"];
+
+/// The headings one level down, for a correction inside an answer key.
+pub const MARKDOWN_HEADINGS_NESTED: &[&str] = &["##", "###", "####"];
+pub const LATEX_HEADINGS_NESTED: &[&str] = &["subsection*", "subsubsection*", "paragraph*"];
+
+impl Job<'_> {
+    /// The context of the document template, with standalone `headings`.
+    pub fn context(&self, headings: &'static [&'static str]) -> Context<'_> {
+        Context {
+            view: &self.view,
+            t: &self.t,
+            fragment: self.fragment,
+            headings,
+        }
+    }
+}

@@ -1,0 +1,69 @@
+//! Which arithmetic a document is computed in, and what an error found while solving says
+//! and where it points.
+
+use crate::document::{Options, ReportError};
+use crate::problem::{Problem, ProblemError};
+use crate::solve::{SolveError, Subject};
+
+/// The arithmetic a solution is computed in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Precision {
+    /// Exact when every input has an exact form, else f64 with a note.
+    Auto,
+    /// Exact arithmetic; an input without exact form is an error.
+    Exact,
+    /// IEEE double precision, stable formulas.
+    F64,
+    /// IEEE single precision, stable formulas.
+    F32,
+}
+
+/// The mode a problem is solved in, and the note that explains a fallback.
+pub fn choose(
+    problem: &Problem,
+    options: &Options,
+) -> Result<(Precision, Option<String>), ReportError> {
+    match (options.precision, problem.inexact_angles.first()) {
+        (Precision::F64, _) => Ok((Precision::F64, None)),
+        (Precision::F32, _) => Ok((Precision::F32, None)),
+        (_, None) => Ok((Precision::Exact, None)),
+        (Precision::Exact, Some((place, e))) => Err(ProblemError {
+            file: options.file.clone(),
+            place: *place,
+            message: format!(
+                "{e}; use --precision f64 or auto, or an angle that is a multiple of 1.5°"
+            ),
+        }
+        .into()),
+        (Precision::Auto, Some((_, e))) => Ok((Precision::F64, Some(e.to_string()))),
+    }
+}
+
+/// The error of a problem the solver refused: what went wrong, what to do, and the place
+/// of the part at fault (the object, or the ray).
+pub fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> ReportError {
+    let message = match &e {
+        SolveError::RayInSurface(shape) => format!("{e}; move the ray's origin off the {shape}"),
+        SolveError::OutOfRange(_) => format!("{e}; use --precision exact"),
+        SolveError::Arith(crate::exact::ArithError::TooLarge(_)) => {
+            format!("{e}; use --precision f64, which computes in floating point")
+        }
+        SolveError::Arith(_) => format!("{e}"),
+        SolveError::Degenerate(_) | SolveError::Singular | SolveError::NoExactForm(_) => {
+            format!("{e}; check the object")
+        }
+        SolveError::ZeroDirection => format!("{e}; check the ray"),
+    };
+    let place = match e.subject() {
+        Subject::Object => problem.object_place,
+        Subject::Ray => problem.ray_place,
+        // A value out of range anywhere: the ray, where the computation starts.
+        Subject::Problem => problem.ray_place,
+    };
+    ProblemError {
+        file: options.file.clone(),
+        place,
+        message,
+    }
+    .into()
+}

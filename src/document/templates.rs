@@ -1,0 +1,200 @@
+//! The templates and catalogues documents are rendered from: the built-in ones, embedded
+//! with `include_str!`, each replaceable by the file of the same path in a teacher's folder
+//! (`--templates DIR`), as zola's templates are.
+//!
+//! One template per document and format (`solution.md`, `solution.tex`, `page.html`,
+//! `sheet.*`, `key.*`), one partial per shape and format (`shape/<name>.<fmt>`, owned by
+//! the shape), one catalogue of sentences per language (`strings/<lang>.toml`). A
+//! template only ever receives a serialisable view.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use serde::Serialize;
+
+use crate::document::ReportError;
+use crate::document::view::{DocumentView, ShapeText};
+use crate::geometry::shape::SHAPES;
+use crate::problem::Lang;
+
+/// The built-in templates: (name, file in a templates folder, text).
+pub const TEMPLATES: &[(&str, &str, &str)] = &[
+    (
+        "solution.md",
+        "solution.md.tera",
+        include_str!("../../templates/solution.md.tera"),
+    ),
+    (
+        "solution.tex",
+        "solution.tex.tera",
+        include_str!("../../templates/solution.tex.tera"),
+    ),
+    (
+        "page.html",
+        "page.html.tera",
+        include_str!("../../templates/page.html.tera"),
+    ),
+    (
+        "sheet.md",
+        "sheet.md.tera",
+        include_str!("../../templates/sheet.md.tera"),
+    ),
+    (
+        "key.md",
+        "key.md.tera",
+        include_str!("../../templates/key.md.tera"),
+    ),
+    (
+        "sheet.tex",
+        "sheet.tex.tera",
+        include_str!("../../templates/sheet.tex.tera"),
+    ),
+    (
+        "key.tex",
+        "key.tex.tera",
+        include_str!("../../templates/key.tex.tera"),
+    ),
+];
+
+/// The built-in catalogues: (language, file in a templates folder, text).
+pub const CATALOGUES: &[(Lang, &str, &str)] = &[
+    (
+        Lang::Fr,
+        "strings/fr.toml",
+        include_str!("../../templates/strings/fr.toml"),
+    ),
+    (
+        Lang::En,
+        "strings/en.toml",
+        include_str!("../../templates/strings/en.toml"),
+    ),
+];
+
+/// Every built-in template (documents, then shape partials): (name, file, text).
+fn all_templates() -> Vec<(String, String, &'static str)> {
+    let documents = TEMPLATES
+        .iter()
+        .map(|(name, file, text)| ((*name).to_owned(), (*file).to_owned(), *text));
+    let partials = SHAPES.iter().flat_map(|shape| {
+        shape.templates.iter().map(|(fmt, text)| {
+            let name = format!("shape/{}.{fmt}", shape.name);
+            (name.clone(), format!("{name}.tera"), *text)
+        })
+    });
+    documents.chain(partials).collect()
+}
+
+/// The built-in templates and catalogues as (path in a templates folder, text), to write
+/// into a folder as a starting point.
+pub fn template_files() -> Vec<(String, &'static str)> {
+    all_templates()
+        .into_iter()
+        .map(|(_, file, text)| (file, text))
+        .chain(CATALOGUES.iter().map(|(_, f, t)| ((*f).to_owned(), *t)))
+        .collect()
+}
+
+/// The text of a template or catalogue: the teacher's file when the folder has one.
+fn source(dir: Option<&Path>, file: &str, builtin: &str) -> Result<(String, String), ReportError> {
+    if let Some(dir) = dir {
+        let path = dir.join(file);
+        if path.exists() {
+            let shown = path.display().to_string();
+            let text = crate::input::read_text(&path)
+                .map_err(|e| ReportError::Template(e.message(&shown, "template")))?;
+            return Ok((shown, text));
+        }
+    }
+    Ok((format!("built-in {file}"), builtin.to_owned()))
+}
+
+/// The sentences of one language, by key.
+pub type Strings = BTreeMap<String, String>;
+
+/// The language catalogue: the teacher's file in `dir` when there is one.
+pub fn strings(lang: Lang, dir: Option<&Path>) -> Result<Strings, ReportError> {
+    let (_, file, builtin) = CATALOGUES
+        .iter()
+        .find(|(l, _, _)| *l == lang)
+        .expect("a catalogue per language");
+    let (shown, text) = source(dir, file, builtin)?;
+    toml::from_str(&text).map_err(|e| {
+        let message = e.message().trim_end().to_owned();
+        ReportError::Template(format!(
+            "{shown}: {message}; a catalogue is `key = \"sentence\"` lines"
+        ))
+    })
+}
+
+/// The templates, and for each the name errors show (the teacher's file, or "built-in …").
+pub struct Templates {
+    tera: tera::Tera,
+    shown: BTreeMap<String, String>,
+}
+
+impl Templates {
+    /// The built-in templates, each replaced by the file in `dir` that has its path.
+    pub fn load(dir: Option<&Path>) -> Result<Templates, ReportError> {
+        let mut tera = tera::Tera::new();
+        let mut shown_names = BTreeMap::new();
+        for (name, file, builtin) in all_templates() {
+            let (shown, text) = source(dir, &file, builtin)?;
+            tera.add_raw_template(&name, &text)
+                .map_err(|e| ReportError::Template(format!("{shown}: {}", error_chain(&e))))?;
+            shown_names.insert(name, shown);
+        }
+        Ok(Templates {
+            tera,
+            shown: shown_names,
+        })
+    }
+
+    /// Renders the template `name` with `context`.
+    pub fn render(&self, name: &str, context: &impl Serialize) -> Result<String, ReportError> {
+        let context = tera::Context::from_serialize(context)
+            .map_err(|e| ReportError::Internal(error_chain(&e)))?;
+        self.render_context(name, &context)
+    }
+
+    fn render_context(&self, name: &str, context: &tera::Context) -> Result<String, ReportError> {
+        self.tera.render(name, context).map_err(|e| {
+            let shown = self.shown.get(name).map_or(name, String::as_str);
+            ReportError::Template(format!("{shown}: {}", error_chain(&e)))
+        })
+    }
+
+    /// The shape's partial `shape/<name>.<ext>`, rendered for each of its parts.
+    pub fn shape_text(
+        &self,
+        view: &DocumentView,
+        t: &Strings,
+        ext: &str,
+    ) -> Result<ShapeText, ReportError> {
+        let name = format!("shape/{}.{ext}", view.shape);
+        let mut context = tera::Context::from_serialize(view)
+            .map_err(|e| ReportError::Internal(error_chain(&e)))?;
+        context.insert("t", t);
+        // Each part ends where its text ends; the document template lays out what follows.
+        let mut part = |which: &str| {
+            context.insert("part", which);
+            let text = self.render_context(&name, &context)?;
+            Ok::<_, ReportError>(text.trim_end().to_owned())
+        };
+        Ok(ShapeText {
+            statement: part("statement")?,
+            intersection: part("intersection")?,
+        })
+    }
+}
+
+/// An error and its sources, on one line.
+pub fn error_chain(e: &dyn std::error::Error) -> String {
+    let mut text = e.to_string();
+    let mut source = e.source();
+    while let Some(s) = source {
+        text.push_str(": ");
+        text.push_str(&s.to_string());
+        source = s.source();
+    }
+    text
+}

@@ -1,0 +1,176 @@
+//! The list of shapes: the one place outside each shape's own file that names them.
+//!
+//! [`AnyShape`] is a closed set dispatched by `match`, as pbrt-v4's `Shape` is a tagged
+//! pointer dispatched to each shape's methods: the shapes stay generic over the scalar
+//! (no trait object can be), and each call goes straight to the shape's own code. Adding a
+//! shape is a variant in [`AnyShape`] and [`AnyWork`], a line in `dispatch!` and one in
+//! [`SHAPES`]; see `docs/adding-a-shape.md`.
+
+use crate::document::view::DisplayPolicy;
+use crate::exact::{ArithError, Exact};
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::{
+    Bounds, Formulas, Intersection, Plane, PlaneIntersection, Quadratic, Ray, Shape, ShapeError,
+    ShapeSpec, Sphere, Work,
+};
+use crate::problem::{Params, ProblemError};
+
+/// One of the shapes, in the precision `S` (exact as the problem gives it).
+#[derive(Clone, Debug, PartialEq)]
+pub enum AnyShape<S = Exact> {
+    Sphere(Sphere),
+    Plane(Plane<S>),
+}
+
+/// What one of the shapes' intersection tests computed.
+#[derive(Clone, Debug, PartialEq)]
+pub enum AnyWork<S> {
+    Sphere(Quadratic<S>),
+    Plane(PlaneIntersection<S>),
+}
+
+/// Each shape's name in problem files, its keys, and how to read it.
+pub struct ShapeEntry {
+    pub name: &'static str,
+    pub keys: &'static [&'static str],
+    /// (format, built-in partial text).
+    pub templates: &'static [(&'static str, &'static str)],
+    read: fn(&mut Params<'_>) -> Result<AnyShape, ProblemError>,
+}
+
+impl ShapeEntry {
+    pub fn read(&self, params: &mut Params<'_>) -> Result<AnyShape, ProblemError> {
+        (self.read)(params)
+    }
+}
+
+/// The shapes a problem file may name, in the order messages list them.
+pub const SHAPES: &[ShapeEntry] = &[
+    ShapeEntry {
+        name: <Sphere as Shape<Exact>>::NAME,
+        keys: Sphere::KEYS,
+        templates: Sphere::TEMPLATES,
+        read: |p| Sphere::read(p).map(AnyShape::Sphere),
+    },
+    ShapeEntry {
+        name: <Plane as Shape<Exact>>::NAME,
+        keys: Plane::KEYS,
+        templates: Plane::TEMPLATES,
+        read: |p| Plane::read(p).map(AnyShape::Plane),
+    },
+];
+
+/// `$body` with `$s` bound to the concrete shape of `$shape`, whichever it is.
+macro_rules! dispatch {
+    ($shape:expr, $s:ident => $body:expr) => {
+        match $shape {
+            AnyShape::Sphere($s) => $body,
+            AnyShape::Plane($s) => $body,
+        }
+    };
+}
+
+/// `$body` with `$w` bound to the concrete work of `$work`.
+macro_rules! dispatch_work {
+    ($work:expr, $w:ident => $body:expr) => {
+        match $work {
+            AnyWork::Sphere($w) => $body,
+            AnyWork::Plane($w) => $body,
+        }
+    };
+}
+
+impl<S: Scalar> AnyShape<S> {
+    /// The shape's name (`sphere`, `plane`).
+    pub fn name(&self) -> &'static str {
+        dispatch!(self, s => shape_name::<S, _>(s))
+    }
+
+    /// The key of the work in the JSON output.
+    pub fn work_key(&self) -> &'static str {
+        dispatch!(self, s => work_key::<S, _>(s))
+    }
+
+    /// The keys of the shape's work that the checker accepts, in order.
+    pub fn quantity_names(&self) -> &'static [&'static str] {
+        dispatch!(self, s => quantity_names::<S, _>(s))
+    }
+
+    pub fn intersect(
+        &self,
+        ray: &Ray<S>,
+        formulas: Formulas,
+    ) -> Result<Intersection<S, AnyWork<S>>, ShapeError> {
+        match self {
+            AnyShape::Sphere(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Sphere)),
+            AnyShape::Plane(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Plane)),
+        }
+    }
+
+    pub fn normal_at(&self, point: &Vec3<S>, formulas: Formulas) -> Result<Vec3<S>, ArithError> {
+        dispatch!(self, s => s.normal_at(point, formulas))
+    }
+
+    pub fn bounds(&self) -> Bounds {
+        dispatch!(self, s => Shape::<S>::bounds(s))
+    }
+
+    pub fn map_scalars<T: Scalar>(&self, f: &dyn Fn(&S) -> T) -> AnyShape<T> {
+        match self {
+            AnyShape::Sphere(s) => AnyShape::Sphere(Shape::<S>::map_scalars(s, f)),
+            AnyShape::Plane(s) => AnyShape::Plane(s.map_scalars(f)),
+        }
+    }
+
+    /// The view of the shape's work for its template partial; `None` when the work is not
+    /// this shape's.
+    pub fn view(&self, work: &AnyWork<S>, policy: &DisplayPolicy) -> Option<serde_json::Value> {
+        match (self, work) {
+            (AnyShape::Sphere(s), AnyWork::Sphere(w)) => Some(s.view(w, policy)),
+            (AnyShape::Plane(s), AnyWork::Plane(w)) => Some(s.view(w, policy)),
+            _ => None,
+        }
+    }
+}
+
+impl AnyShape {
+    /// The shape in a few plain words (see [`ShapeSpec::describe`]).
+    pub fn describe(&self) -> String {
+        dispatch!(self, s => s.describe())
+    }
+
+    /// The shape in the precision `S`.
+    pub fn in_precision<S: Scalar>(&self) -> AnyShape<S> {
+        self.map_scalars(&S::from_exact)
+    }
+}
+
+fn shape_name<S: Scalar, T: Shape<S>>(_: &T) -> &'static str {
+    T::NAME
+}
+
+fn work_key<S: Scalar, T: Shape<S>>(_: &T) -> &'static str {
+    T::WORK_KEY
+}
+
+fn quantity_names<S: Scalar, T: Shape<S>>(_: &T) -> &'static [&'static str] {
+    <T::Work as Work<S>>::NAMES
+}
+
+impl<S: Scalar> Work<S> for AnyWork<S> {
+    /// Each shape's work has its own names: ask [`AnyShape::quantity_names`].
+    const NAMES: &'static [&'static str] = &[];
+
+    fn quantities(&self) -> Vec<(&'static str, &S)> {
+        dispatch_work!(self, w => w.quantities())
+    }
+
+    fn deciding(&self) -> Vec<&S> {
+        dispatch_work!(self, w => w.deciding())
+    }
+
+    fn is_finite(&self, formulas: Formulas) -> bool {
+        dispatch_work!(self, w => w.is_finite(formulas))
+    }
+}
