@@ -173,6 +173,36 @@ struct RawProblem {
     ray: Spanned<RawRay>,
 }
 
+/// The visits of a number (integer, float, string), each read by [`NumberVisitor`] and
+/// wrapped by `$wrap`, for a visitor that also takes other kinds of value.
+macro_rules! visit_numbers {
+    ($wrap:path) => {
+        fn visit_i64<E: de::Error>(self, v: i64) -> Result<Self::Value, E> {
+            NumberVisitor.visit_i64(v).map($wrap)
+        }
+
+        fn visit_u64<E: de::Error>(self, v: u64) -> Result<Self::Value, E> {
+            NumberVisitor.visit_u64(v).map($wrap)
+        }
+
+        fn visit_i128<E: de::Error>(self, v: i128) -> Result<Self::Value, E> {
+            NumberVisitor.visit_i128(v).map($wrap)
+        }
+
+        fn visit_u128<E: de::Error>(self, v: u128) -> Result<Self::Value, E> {
+            NumberVisitor.visit_u128(v).map($wrap)
+        }
+
+        fn visit_f64<E: de::Error>(self, v: f64) -> Result<Self::Value, E> {
+            NumberVisitor.visit_f64(v).map($wrap)
+        }
+
+        fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
+            NumberVisitor.visit_str(v).map($wrap)
+        }
+    };
+}
+
 /// The `[object]` table: the shape's name, its placement, and the keys the shape reads.
 struct RawObject {
     shape: Option<Spanned<String>>,
@@ -248,29 +278,7 @@ impl<'de> Visitor<'de> for ValueVisitor {
         f.write_str("a number or a list of numbers")
     }
 
-    fn visit_i64<E: de::Error>(self, v: i64) -> Result<Value, E> {
-        NumberVisitor.visit_i64(v).map(Value::Number)
-    }
-
-    fn visit_u64<E: de::Error>(self, v: u64) -> Result<Value, E> {
-        NumberVisitor.visit_u64(v).map(Value::Number)
-    }
-
-    fn visit_i128<E: de::Error>(self, v: i128) -> Result<Value, E> {
-        NumberVisitor.visit_i128(v).map(Value::Number)
-    }
-
-    fn visit_u128<E: de::Error>(self, v: u128) -> Result<Value, E> {
-        NumberVisitor.visit_u128(v).map(Value::Number)
-    }
-
-    fn visit_f64<E: de::Error>(self, v: f64) -> Result<Value, E> {
-        NumberVisitor.visit_f64(v).map(Value::Number)
-    }
-
-    fn visit_str<E: de::Error>(self, v: &str) -> Result<Value, E> {
-        NumberVisitor.visit_str(v).map(Value::Number)
-    }
+    visit_numbers!(Value::Number);
 
     fn visit_bool<E: de::Error>(self, _: bool) -> Result<Value, E> {
         Ok(Value::Other("a boolean"))
@@ -433,29 +441,7 @@ impl<'de> Visitor<'de> for ScaleVisitor {
         f.write_str("one number for a uniform scale, or three numbers [x, y, z]")
     }
 
-    fn visit_i64<E: de::Error>(self, v: i64) -> Result<ScaleSpec, E> {
-        NumberVisitor.visit_i64(v).map(ScaleSpec::Uniform)
-    }
-
-    fn visit_u64<E: de::Error>(self, v: u64) -> Result<ScaleSpec, E> {
-        NumberVisitor.visit_u64(v).map(ScaleSpec::Uniform)
-    }
-
-    fn visit_i128<E: de::Error>(self, v: i128) -> Result<ScaleSpec, E> {
-        NumberVisitor.visit_i128(v).map(ScaleSpec::Uniform)
-    }
-
-    fn visit_u128<E: de::Error>(self, v: u128) -> Result<ScaleSpec, E> {
-        NumberVisitor.visit_u128(v).map(ScaleSpec::Uniform)
-    }
-
-    fn visit_f64<E: de::Error>(self, v: f64) -> Result<ScaleSpec, E> {
-        NumberVisitor.visit_f64(v).map(ScaleSpec::Uniform)
-    }
-
-    fn visit_str<E: de::Error>(self, v: &str) -> Result<ScaleSpec, E> {
-        NumberVisitor.visit_str(v).map(ScaleSpec::Uniform)
-    }
+    visit_numbers!(ScaleSpec::Uniform);
 
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<ScaleSpec, A::Error> {
         let mut items = Vec::new();

@@ -68,7 +68,7 @@ pub fn sheet_and_key(
             v.number
         ));
         let mut view = DocumentView::of(&problem, &solution, lang, &policy, None, escaper);
-        view.shape_text = templates.shape_text(&view, &t, ext)?;
+        view.shape_text = templates.shape_text(&view, &t, ext, true)?;
         let correction = templates.render(
             &format!("solution.{ext}"),
             &crate::document::backend::Context {

@@ -241,7 +241,7 @@ fn document<S: Scalar>(
     );
     view.decision_uncertain = decision_uncertain;
     if let Some(ext) = backend.partials() {
-        view.shape_text = templates.shape_text(&view, &t, ext)?;
+        view.shape_text = templates.shape_text(&view, &t, ext, view.statement.is_none())?;
     }
     // The figure: a file beside Markdown and LaTeX, inside HTML and PDF.
     let mut files = Vec::new();

@@ -9,6 +9,7 @@
 
 use std::collections::BTreeMap;
 use std::path::Path;
+use std::sync::{Arc, OnceLock};
 
 use serde::Serialize;
 
@@ -133,8 +134,21 @@ pub struct Templates {
 }
 
 impl Templates {
-    /// The built-in templates, each replaced by the file in `dir` that has its path.
-    pub fn load(dir: Option<&Path>) -> Result<Templates, ReportError> {
+    /// The built-in templates, each replaced by the file in `dir` that has its path. The
+    /// built-ins alone are parsed once per process.
+    pub fn load(dir: Option<&Path>) -> Result<Arc<Templates>, ReportError> {
+        static BUILT_IN: OnceLock<Arc<Templates>> = OnceLock::new();
+        if dir.is_none() {
+            if let Some(t) = BUILT_IN.get() {
+                return Ok(Arc::clone(t));
+            }
+            let t = Arc::new(Templates::parse(None)?);
+            return Ok(Arc::clone(BUILT_IN.get_or_init(|| t)));
+        }
+        Templates::parse(dir).map(Arc::new)
+    }
+
+    fn parse(dir: Option<&Path>) -> Result<Templates, ReportError> {
         let mut tera = tera::Tera::new();
         let mut shown_names = BTreeMap::new();
         for (name, file, builtin) in all_templates() {
@@ -163,25 +177,41 @@ impl Templates {
         })
     }
 
-    /// The shape's partial `shape/<name>.<ext>`, rendered for each of its parts.
+    /// The shape's partial `shape/<name>.<ext>`, rendered for each of its parts (the
+    /// statement only when `statement` asks for it: a correction whose problem has a
+    /// statement of its own does not show the generated one). The partial receives the
+    /// shape's `work`, the `hits`, the sentences `t` and `part`.
     pub fn shape_text(
         &self,
         view: &DocumentView,
         t: &Strings,
         ext: &str,
+        statement: bool,
     ) -> Result<ShapeText, ReportError> {
+        #[derive(Serialize)]
+        struct Partial<'a> {
+            work: &'a serde_json::Value,
+            hits: &'a [crate::document::view::HitShown],
+            t: &'a Strings,
+            part: &'static str,
+        }
         let name = format!("shape/{}.{ext}", view.shape);
-        let mut context = tera::Context::from_serialize(view)
-            .map_err(|e| ReportError::Internal(error_chain(&e)))?;
-        context.insert("t", t);
         // Each part ends where its text ends; the document template lays out what follows.
-        let mut part = |which: &str| {
-            context.insert("part", which);
-            let text = self.render_context(&name, &context)?;
-            Ok::<_, ReportError>(text.trim_end().to_owned())
+        let part = |part: &'static str| {
+            let context = Partial {
+                work: &view.work,
+                hits: &view.hits,
+                t,
+                part,
+            };
+            Ok::<_, ReportError>(self.render(&name, &context)?.trim_end().to_owned())
         };
         Ok(ShapeText {
-            statement: part("statement")?,
+            statement: if statement {
+                part("statement")?
+            } else {
+                String::new()
+            },
             intersection: part("intersection")?,
         })
     }

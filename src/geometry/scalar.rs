@@ -1,5 +1,6 @@
-//! The small trait the solver is generic over, with its three implementations: [`Exact`]
-//! (the default, every decision exact), `f64` and `f32` (a student's own ray tracer).
+//! The small trait the solver is generic over, with its four implementations: [`Exact`]
+//! (the default, every decision exact), `f64` and `f32` (a student's own ray tracer), and
+//! `crate::interval::Interval` (a float mode's rigorous enclosure, implemented there).
 //!
 //! Laws: for `Exact` the field laws hold exactly and `sign` is the true sign; for the
 //! floats every operation is the correctly rounded IEEE one and `sign` is the sign of the
