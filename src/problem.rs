@@ -10,7 +10,8 @@
 //! statement = "..."              # optional Markdown
 //! lang = "fr"                    # optional: "fr" (default) or "en"
 //! [object]
-//! shape = "sphere"               # or "plane", with point = [..] and normal = [..]
+//! shape = "sphere"               # or "plane": point = [..] and normal = [..], both or
+//!                                # neither (the plane y = 0)
 //! scale = [3, 2, 1]              # or one number; default [1, 1, 1]
 //! rotate = [0, 0, 45]            # degrees about x, y, z; default [0, 0, 0]
 //! translate = [-3, 1, 0]         # default [0, 0, 0]

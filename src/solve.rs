@@ -151,6 +151,10 @@ pub struct Solution<S> {
     pub world_to_object: Mat4<S>,
     /// M(object→world)·M(world→object) is the identity.
     pub inverse_checks: bool,
+    /// The linear part L of M(object→world) preserves angles: LᵀL = k·I (a rotation times
+    /// a uniform scale). Then the slides' M·n is the right normal; otherwise only the
+    /// inverse transpose is. Exact in exact mode; to 1e-9 relative in float modes.
+    pub preserves_angles: bool,
     pub ray_origin: Vec3<S>,
     pub ray_direction: Vec3<S>,
     pub ray_object: RayObject<S>,
@@ -236,6 +240,7 @@ fn solve_within_limits<S: Scalar>(
     let total = transform::compose::<S>(&problem.transform)?.ok_or(SolveError::Singular)?;
     let (object_to_world, world_to_object) = (total.forward, total.inverse);
     let inverse_checks = object_to_world.mul(&world_to_object).is_identity();
+    let preserves_angles = preserves_angles(&object_to_world);
 
     // Step 1: the ray in object space.
     let ray_origin: Vec3<S> = vec3(&problem.ray.origin);
@@ -297,6 +302,7 @@ fn solve_within_limits<S: Scalar>(
         object_to_world,
         world_to_object,
         inverse_checks,
+        preserves_angles,
         ray_origin,
         ray_direction,
         ray_object,
@@ -306,4 +312,33 @@ fn solve_within_limits<S: Scalar>(
         first_hit,
         formulas,
     })
+}
+
+/// Whether the linear part L of `m` is a similarity: LᵀL = k·I with k > 0, i.e. the
+/// columns of L are orthogonal and of one length.
+fn preserves_angles<S: Scalar>(m: &Mat4<S>) -> bool {
+    let column = |j: usize| {
+        Vec3::new(
+            m.rows[0][j].clone(),
+            m.rows[1][j].clone(),
+            m.rows[2][j].clone(),
+        )
+    };
+    let c = [column(0), column(1), column(2)];
+    let gram = |i: usize, j: usize| c[i].dot(&c[j]);
+    let k = gram(0, 0);
+    // In floating point "zero" is "zero to 1e-9 of k": the Gram matrix of a rotated
+    // uniform scale is k·I up to rounding.
+    let negligible = |x: &S| {
+        if S::EXACT {
+            x.is_zero()
+        } else {
+            x.to_f64().abs() <= 1e-9 * k.to_f64().abs()
+        }
+    };
+    [(0, 1), (0, 2), (1, 2)]
+        .iter()
+        .all(|&(i, j)| negligible(&gram(i, j)))
+        && negligible(&(gram(1, 1) - &k))
+        && negligible(&(gram(2, 2) - &k))
 }

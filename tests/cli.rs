@@ -186,6 +186,14 @@ fn bad_problem_files_name_the_place() {
         ),
         ("ray-in-plane.toml", "the ray lies in the plane"),
         (
+            "plane-point-only.toml",
+            "plane-point-only.toml:3:9: a plane with a `point` needs its `normal` too",
+        ),
+        (
+            "plane-normal-only.toml",
+            "plane-normal-only.toml:3:10: a plane with a `normal` needs its `point` too",
+        ),
+        (
             "unknown-shape.toml",
             "unknown-shape.toml:2:9: unknown shape \"cube\"",
         ),

@@ -288,7 +288,7 @@ fn unusual_problems_compile_too() {
     }
     let problems = [
         // f64 fallback with its note, a plane, decimals in scientific notation.
-        "[object]\nshape = \"plane\"\nnormal = [1, 2, 3]\nrotate = [37, 0, 0]\ntranslate = [1e17, 0, 0]\n\
+        "[object]\nshape = \"plane\"\npoint = [0, 0, 0]\nnormal = [1, 2, 3]\nrotate = [37, 0, 0]\ntranslate = [1e17, 0, 0]\n\
          [ray]\norigin = [0.000001, 5, 2]\ndirection = [1, -2, -1]\n",
         // A sequence with a shear, long exact forms shown as decimals.
         "[object]\nshape = \"sphere\"\ntransform = [{ scale = [2, 1, 3] }, { shear = [1, 0, 0, 0.5, 0, 0] }, \

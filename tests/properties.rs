@@ -23,7 +23,7 @@ prop_compose! {
     ) -> Problem {
         let v = |a: [i64; 3]| format!("[{}, {}, {}]", a[0], a[1], a[2]);
         let shape = if plane {
-            format!("shape = \"plane\"\nnormal = {}\n", v(if normal == [0, 0, 0] { [0, 1, 0] } else { normal }))
+            format!("shape = \"plane\"\npoint = [0, 0, 0]\nnormal = {}\n", v(if normal == [0, 0, 0] { [0, 1, 0] } else { normal }))
         } else {
             "shape = \"sphere\"\n".to_owned()
         };

@@ -317,8 +317,11 @@ pub struct HitShown {
     pub normal_world_raw: VectorShown,
     pub normal_world: VectorShown,
     pub normal_slides: VectorShown,
-    /// The slides' normal is the right one here (an angle-preserving transformation).
-    pub slides_same: bool,
+    /// How the slides' M(object→world)·n compares with the inverse transpose's normal:
+    /// `preserved` (the transformation preserves angles, so they always agree), `agree`
+    /// (it does not, but they agree at this point: n_o is an eigenvector of LᵀL, a scale
+    /// axis), `differ`.
+    pub slides: &'static str,
     /// cos of the angle between the two normals, and the angle in degrees.
     pub slides_cos: Shown,
     pub slides_angle: String,
@@ -457,7 +460,11 @@ impl DocumentView {
                     normal_world_raw: policy.vector(&h.normal_world_raw),
                     normal_world: policy.vector(&h.normal_world),
                     normal_slides: policy.vector(&h.normal_slides),
-                    slides_same: same,
+                    slides: match (s.preserves_angles, same) {
+                        (true, _) => "preserved",
+                        (false, true) => "agree",
+                        (false, false) => "differ",
+                    },
                     back_face: h.normal_object.dot(&s.ray_object.direction).sign()
                         == std::cmp::Ordering::Greater,
                     slides_cos: policy.shown(&cos),

@@ -1,8 +1,8 @@
 //! A plane of object space through `point` with normal `normal`, intersected by the
 //! slides' t = n·(r_P − r₀)/(n·v).
 //!
-//! Problem file: `point = [x, y, z]` (default the origin) and `normal = [x, y, z]`
-//! (default (0, 1, 0), never zero).
+//! Problem file: `point = [x, y, z]` and `normal = [x, y, z]` (never zero), both or
+//! neither; neither is the unit plane y = 0 of object space.
 
 use serde_json::json;
 
@@ -14,7 +14,6 @@ use crate::geometry::shape::{
     Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work, plain_vector,
 };
 use crate::problem::{Params, ProblemError};
-use toml::Spanned;
 
 /// The plane through `point` with normal `normal` (non-zero).
 #[derive(Clone, Debug, PartialEq)]
@@ -32,6 +31,26 @@ pub struct PlaneIntersection<S> {
     pub denominator: S,
     /// `None` when parallel (then the ray lies in the plane iff the numerator is zero too).
     pub t: Option<S>,
+}
+
+impl<S: Scalar> Plane<S> {
+    /// The unit plane of object space: y = 0, through the origin, normal (0, 1, 0).
+    pub fn unit() -> Plane<S> {
+        let (zero, one) = (S::from_i64(0), S::from_i64(1));
+        Plane {
+            point: Vec3::zero(),
+            normal: Vec3::new(zero.clone(), one, zero),
+        }
+    }
+
+    /// Whether this is the unit plane y = 0 (any point with y = 0, normal (0, 1, 0)).
+    pub fn is_unit(&self) -> bool {
+        let n = &self.normal;
+        self.point.y.is_zero()
+            && n.x.is_zero()
+            && n.z.is_zero()
+            && (n.y.clone() - S::from_i64(1)).is_zero()
+    }
 }
 
 impl<S: Scalar> Work<S> for PlaneIntersection<S> {
@@ -128,6 +147,7 @@ impl<S: Scalar> Shape<S> for Plane<S> {
             "numerator": policy.shown(&work.numerator),
             "denominator": policy.shown(&work.denominator),
             "parallel": work.t.is_none(),
+            "unit": self.is_unit(),
         })
     }
 }
@@ -142,21 +162,31 @@ impl ShapeSpec for Plane {
         ),
     ];
 
+    /// Both `point` and `normal`, or neither: the unit plane y = 0 of object space, as the
+    /// sphere is the unit sphere. One without the other is refused, never completed by a
+    /// silent default.
     fn read(params: &mut Params<'_>) -> Result<Plane, ProblemError> {
-        let point = params
-            .vector("point", "the plane's point")?
-            .map_or_else(Vec3::zero, Spanned::into_inner);
-        let normal = match params.vector("normal", "the plane's normal")? {
-            Some(n) if n.get_ref().is_zero() => {
-                return Err(params.error_at(
-                    &n.span(),
-                    "the plane's normal is the zero vector; give a non-zero normal",
-                ));
-            }
-            Some(n) => n.into_inner(),
-            None => Vec3::new(Exact::from(0), Exact::from(1), Exact::from(0)),
-        };
-        Ok(Plane { point, normal })
+        let point = params.vector("point", "the plane's point")?;
+        let normal = params.vector("normal", "the plane's normal")?;
+        match (point, normal) {
+            (None, None) => Ok(Plane::unit()),
+            (Some(p), None) => Err(params.error_at(
+                &p.span(),
+                "a plane with a `point` needs its `normal` too; give both, or neither for the plane y = 0",
+            )),
+            (None, Some(n)) => Err(params.error_at(
+                &n.span(),
+                "a plane with a `normal` needs its `point` too (point = [0, 0, 0] for a plane through the origin); give both, or neither for the plane y = 0",
+            )),
+            (Some(_), Some(n)) if n.get_ref().is_zero() => Err(params.error_at(
+                &n.span(),
+                "the plane's normal is the zero vector; give a non-zero normal",
+            )),
+            (Some(p), Some(n)) => Ok(Plane {
+                point: p.into_inner(),
+                normal: n.into_inner(),
+            }),
+        }
     }
 
     fn describe(&self) -> String {

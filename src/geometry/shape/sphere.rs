@@ -205,8 +205,29 @@ impl<S: Scalar> Shape<S> for Sphere {
                 Ordering::Equal => "zero",
                 Ordering::Less => "negative",
             },
+            "case": case(work),
             "roots": work.roots.iter().map(|r| policy.shown(r)).collect::<Vec<_>>(),
         })
+    }
+}
+
+/// What the roots say, from the signs of Δ, C and the roots (C = |r₀|² − 1 < 0 puts the
+/// origin inside): `miss` (Δ < 0), `tangent` (Δ = 0, a double root), `inside`
+/// (t₁ < 0 < t₂), `on_surface` (C = 0: a root is t = 0), `ahead` (both roots > 0),
+/// `behind` (both < 0). The sentence of each is the catalogue's `roots_<case>`.
+fn case<S: Scalar>(work: &Quadratic<S>) -> &'static str {
+    match (work.discriminant.sign(), work.c.sign(), work.roots.first()) {
+        (Ordering::Less, ..) | (_, _, None) => "miss",
+        (Ordering::Equal, ..) => "tangent",
+        (Ordering::Greater, Ordering::Less, _) => "inside",
+        (Ordering::Greater, Ordering::Equal, _) => "on_surface",
+        (Ordering::Greater, Ordering::Greater, Some(t1)) => {
+            if t1.sign() == Ordering::Greater {
+                "ahead"
+            } else {
+                "behind"
+            }
+        }
     }
 }
 
