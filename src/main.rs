@@ -288,7 +288,13 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let (text, shown) = read_input(&template, "template")?;
             let variants = variants::generate(&text, &shown, count as usize, seed)
                 .map_err(|e| bad_input(e.to_string()))?;
-            let title = variants.first().and_then(|v| v.problem.title.clone());
+            let title = variants.first().and_then(|v| {
+                let lang = lang.unwrap_or_default();
+                v.problem
+                    .title
+                    .as_ref()
+                    .map(|t| t.in_lang_or_any(lang).to_owned())
+            });
             let mut files: Vec<(String, Vec<u8>)> = variants
                 .iter()
                 .map(|v| {
@@ -397,7 +403,12 @@ fn main() -> ExitCode {
     });
     let outcome = match finished.recv_timeout(TIME_BUDGET) {
         Ok(outcome) => outcome,
-        Err(_) => Err(bad_input(format!(
+        // The worker ended without an answer: it panicked, and its message is printed.
+        Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => Err(internal(
+            "an internal error stopped the computation; please report it with the problem file"
+                .into(),
+        )),
+        Err(std::sync::mpsc::RecvTimeoutError::Timeout) => Err(bad_input(format!(
             "the computation did not finish within {} s (exact arithmetic on these numbers grows too large); \
              use --precision f64",
             TIME_BUDGET.as_secs()

@@ -90,12 +90,55 @@ impl Lang {
     }
 }
 
+/// A text of the problem file: one string, as written, or one per language
+/// (`statement = { fr = "…", en = "…" }`), so that a document is in one language.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Text {
+    Plain(String),
+    Languages(Vec<(Lang, String)>),
+}
+
+impl From<&str> for Text {
+    fn from(text: &str) -> Text {
+        Text::Plain(text.to_owned())
+    }
+}
+
+impl From<String> for Text {
+    fn from(text: String) -> Text {
+        Text::Plain(text)
+    }
+}
+
+impl Text {
+    /// The text for a document in `lang`: the plain text, or that language's; `None` when
+    /// the file gives other languages only.
+    pub fn in_lang(&self, lang: Lang) -> Option<&str> {
+        match self {
+            Text::Plain(text) => Some(text),
+            Text::Languages(texts) => texts
+                .iter()
+                .find(|(l, _)| *l == lang)
+                .map(|(_, t)| t.as_str()),
+        }
+    }
+
+    /// The text in `lang`, else in any language the file gives (a title is a name).
+    pub fn in_lang_or_any(&self, lang: Lang) -> &str {
+        match (self.in_lang(lang), self) {
+            (Some(text), _) => text,
+            (None, Text::Languages(texts)) => texts.first().map_or("", |(_, t)| t.as_str()),
+            (None, Text::Plain(text)) => text,
+        }
+    }
+}
+
 /// A problem: the object, its placement, the ray.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Problem {
-    pub title: Option<String>,
+    pub title: Option<Text>,
     /// Markdown text of the exercise.
-    pub statement: Option<String>,
+    pub statement: Option<Text>,
     /// The language the file asks for, if it does.
     pub lang: Option<Lang>,
     /// The unit geometry in object space, exact.
@@ -167,8 +210,8 @@ impl Problem {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawProblem {
-    title: Option<String>,
-    statement: Option<String>,
+    title: Option<Spanned<RawText>>,
+    statement: Option<Spanned<RawText>>,
     lang: Option<Spanned<String>>,
     object: Spanned<RawObject>,
     ray: Spanned<RawRay>,
@@ -378,6 +421,14 @@ enum RawStep {
     Shear(Vec<Spanned<Number>>),
 }
 
+/// A text as the file gives it: a string, or a table of languages.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawText {
+    Plain(String),
+    Languages(std::collections::BTreeMap<String, String>),
+}
+
 /// A number as TOML gives it; a float's exact value is read again from its text.
 #[derive(Clone)]
 enum Number {
@@ -567,6 +618,37 @@ impl Reader<'_> {
         Ok(a)
     }
 
+    /// A title or statement: a string, or one per language (`fr`, `en`).
+    fn text(&self, raw: Spanned<RawText>) -> Result<Text, ProblemError> {
+        let span = raw.span();
+        match raw.into_inner() {
+            RawText::Plain(text) => Ok(Text::Plain(text)),
+            RawText::Languages(texts) => {
+                let mut out = Vec::new();
+                for (code, text) in texts {
+                    let lang = match code.as_str() {
+                        "fr" => Lang::Fr,
+                        "en" => Lang::En,
+                        _ => {
+                            return Err(self.at(
+                                &span,
+                                &format!("unknown language \"{code}\" in this text; use fr = \"…\" and en = \"…\""),
+                            ));
+                        }
+                    };
+                    out.push((lang, text));
+                }
+                if out.is_empty() {
+                    return Err(self.at(
+                        &span,
+                        "this text is empty; give fr = \"…\" and/or en = \"…\", or a string",
+                    ));
+                }
+                Ok(Text::Languages(out))
+            }
+        }
+    }
+
     /// The shape named by `shape = "…"`, reading its own keys; any key left is refused.
     fn shape(
         &self,
@@ -734,8 +816,8 @@ impl Reader<'_> {
             ));
         }
         Ok(Problem {
-            title: raw.title,
-            statement: raw.statement,
+            title: raw.title.map(|t| self.text(t)).transpose()?,
+            statement: raw.statement.map(|t| self.text(t)).transpose()?,
             lang,
             shape,
             transform,

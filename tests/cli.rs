@@ -149,7 +149,14 @@ fn an_angle_without_exact_form_falls_back_to_f64_with_a_note() {
         &["solve", &fixture("angle-37.toml"), "--lang", "en"],
         None,
     ));
-    assert!(md.contains("Computed in floating point (f64): 37° has no exact"));
+    assert!(md.contains("Computed in floating point (f64): the angle $37^\\circ$ has no exact"));
+    // In French, the note is French too.
+    let md = stdout(&raysteps(&["solve", &fixture("angle-37.toml")], None));
+    assert!(
+        md.contains("l'angle $37^\\circ$ n'a pas de cosinus ni de sinus exacts"),
+        "{md}"
+    );
+    assert!(!md.contains("has no exact"), "{md}");
     let exact = raysteps(
         &["solve", &fixture("angle-37.toml"), "--precision", "exact"],
         None,

@@ -71,13 +71,13 @@ fn hostile() -> Problem {
     let mut p = Problem::situation_a();
     p.title = Some(
         r#"\input{/etc/passwd} \write18{touch pwned} 100% & #1 $x$ a_b c^d ~ {x} \ <script>alert("t")</script> 'q' θ₀ ≈ 😀"#
-            .to_owned(),
+            .into(),
     );
     p.statement = Some(
         "# Not a heading\n\nText with $\\input{/etc/hostname}$ and safe $\\theta_z = 45^\\circ$ math.\n\n\
          <img src=x onerror=alert(1)> **bold** `code \\end{document}` [link](javascript:alert(1))\n\n\
          - item & 50%\n- $$x}$$ \\begin{document}\n"
-            .to_owned(),
+            .into(),
     );
     p
 }

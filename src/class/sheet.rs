@@ -62,11 +62,11 @@ pub fn sheet_and_key(
         let solution = solve::<Exact>(&v.problem)
             .map_err(|e| precision::solve_error(&v.problem, options, e))?;
         let mut problem = v.problem.clone();
-        problem.title = Some(format!(
+        problem.title = Some(crate::problem::Text::Plain(format!(
             "{} {}",
             t.get("exercise").cloned().unwrap_or_default(),
             v.number
-        ));
+        )));
         let mut view = DocumentView::of(&problem, &solution, lang, &policy, None, escaper);
         view.shape_text = templates.shape_text(&view, &t, ext, true)?;
         let correction = templates.render(

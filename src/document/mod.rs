@@ -236,7 +236,10 @@ fn document<S: Scalar>(
         solution,
         lang,
         &policy(lang, options),
-        note.map(|n| (escaper.title)(&n)),
+        note.map(|degrees| match Exact::parse(&degrees) {
+            Ok(angle) => format!("${}^\\circ$", angle.to_latex()),
+            Err(_) => format!("{}°", (escaper.title)(&degrees)),
+        }),
         escaper,
     );
     view.decision_uncertain = decision_uncertain;

@@ -18,7 +18,8 @@ pub enum Precision {
     F32,
 }
 
-/// The mode a problem is solved in, and the note that explains a fallback.
+/// The mode a problem is solved in, and for a fallback to f64 the angle that caused it
+/// (in degrees, as written).
 pub fn choose(
     problem: &Problem,
     options: &Options,
@@ -35,7 +36,7 @@ pub fn choose(
             ),
         }
         .into()),
-        (Precision::Auto, Some((_, e))) => Ok((Precision::F64, Some(e.to_string()))),
+        (Precision::Auto, Some((_, e))) => Ok((Precision::F64, Some(e.degrees.clone()))),
     }
 }
 

@@ -196,6 +196,40 @@ impl DisplayPolicy {
         }
     }
 
+    /// A vector in the slides' notation, `3\\vec i + 4\\vec j` (zero components left
+    /// out, a coefficient ±1 written as a sign, a sum in parentheses), `\\vec 0` for zero.
+    pub fn ijk<S: Scalar>(&self, v: &Vec3<S>) -> String {
+        let mut out = String::new();
+        for (c, unit) in v.to_array().iter().zip(["\\vec i", "\\vec j", "\\vec k"]) {
+            if c.is_zero() {
+                continue;
+            }
+            let tex = self.shown(c).tex;
+            let (negative, magnitude) = match tex.strip_prefix('-') {
+                Some(rest) if !rest.contains(['+', '-']) => (true, rest.trim().to_owned()),
+                _ => (false, tex.clone()),
+            };
+            let compound = magnitude.contains(['+', '-']) && !magnitude.starts_with("\\left(");
+            let coefficient = match magnitude.as_str() {
+                "1" => String::new(),
+                _ if compound => format!("\\left({magnitude}\\right)"),
+                _ => magnitude,
+            };
+            let sign = match (negative, out.is_empty()) {
+                (true, true) => "-",
+                (true, false) => " - ",
+                (false, true) => "",
+                (false, false) => " + ",
+            };
+            out.push_str(&format!("{sign}{coefficient}{unit}"));
+        }
+        if out.is_empty() {
+            "\\vec 0".to_owned()
+        } else {
+            out
+        }
+    }
+
     /// A vector for the text, as [`DisplayPolicy::shown`] does a number.
     pub fn vector<S: Scalar>(&self, v: &Vec3<S>) -> VectorShown {
         let parts: Vec<Shown> = v.to_array().iter().map(|c| self.shown(c)).collect();
@@ -302,6 +336,9 @@ pub struct StepShown {
     pub symbol: &'static str,
     /// The parameters, `(3, 2, 1)` or `(45^\circ)`.
     pub params: String,
+    /// The factor as the slides state it: `\mathrm{Sc} = (3 ;\; 2 ;\; 1)`,
+    /// `\theta_z = 45^\circ`.
+    pub given: String,
     pub identity: bool,
     pub matrix: String,
     pub inverse: String,
@@ -359,7 +396,8 @@ pub struct DocumentView {
     /// The figure beside the correction, when there is one.
     pub figure: Option<FigureView>,
     pub precision: &'static str,
-    /// Why the solution is not exact, when exact mode was not possible.
+    /// When exact mode was not possible: the angle (in degrees, escaped for the format)
+    /// that has no exact cosine and sine; the catalogue's `precision_note` says why.
     pub precision_note: Option<String>,
     /// In a float mode: hit or miss (or tangency) lies within the computation's own
     /// rounding error, so the answer may be wrong.
@@ -368,7 +406,13 @@ pub struct DocumentView {
     pub shape: &'static str,
     pub ray_origin: VectorShown,
     pub ray_direction: VectorShown,
+    /// The ray in the slides' notation: `3\\vec i + 4\\vec j`, `-2\\vec i - \\vec j`.
+    pub ray_origin_ijk: String,
+    pub ray_direction_ijk: String,
     pub steps: Vec<StepShown>,
+    /// The factors that move the object, as the slides state them, in the order applied
+    /// (identity factors left out).
+    pub placement: Vec<String>,
     /// M(object→world) as a product of symbols, `Tr \cdot R_z \cdot … \cdot Sc`.
     pub product: String,
     /// M(world→object) as a product of inverses.
@@ -411,20 +455,58 @@ impl DocumentView {
             .steps
             .iter()
             .map(|(e, pair)| {
-                let (kind, symbol, params) = match e {
+                let (kind, symbol, params, given) = match e {
                     Elementary::Translate(t) => {
-                        ("translation", "\\mathrm{Tr}", triple_tex(t, policy))
+                        let p = triple_tex(t, policy);
+                        (
+                            "translation",
+                            "\\mathrm{Tr}",
+                            p.clone(),
+                            format!("\\mathrm{{Tr}} = {p}"),
+                        )
                     }
-                    Elementary::Scale(k) => ("scale", "\\mathrm{Sc}", triple_tex(k, policy)),
-                    Elementary::RotateX(a) => ("rotation_x", "R_x", format!("({})", angle_tex(a))),
-                    Elementary::RotateY(a) => ("rotation_y", "R_y", format!("({})", angle_tex(a))),
-                    Elementary::RotateZ(a) => ("rotation_z", "R_z", format!("({})", angle_tex(a))),
-                    Elementary::Shear(h) => ("shear", "\\mathrm{Sh}", triple_tex(h, policy)),
+                    Elementary::Scale(k) => {
+                        let p = triple_tex(k, policy);
+                        (
+                            "scale",
+                            "\\mathrm{Sc}",
+                            p.clone(),
+                            format!("\\mathrm{{Sc}} = {p}"),
+                        )
+                    }
+                    Elementary::RotateX(a) => (
+                        "rotation_x",
+                        "R_x",
+                        format!("({})", angle_tex(a)),
+                        format!("\\theta_x = {}", angle_tex(a)),
+                    ),
+                    Elementary::RotateY(a) => (
+                        "rotation_y",
+                        "R_y",
+                        format!("({})", angle_tex(a)),
+                        format!("\\theta_y = {}", angle_tex(a)),
+                    ),
+                    Elementary::RotateZ(a) => (
+                        "rotation_z",
+                        "R_z",
+                        format!("({})", angle_tex(a)),
+                        format!("\\theta_z = {}", angle_tex(a)),
+                    ),
+                    Elementary::Shear(h) => {
+                        let p = triple_tex(h, policy);
+                        (
+                            "shear",
+                            "\\mathrm{Sh}",
+                            p.clone(),
+                            format!("\\mathrm{{Sh}} = {p}"),
+                        )
+                    }
                 };
                 StepShown {
                     kind,
                     symbol,
                     params,
+                    given,
                     identity: pair.forward.is_identity(),
                     matrix: policy.matrix(&pair.forward),
                     inverse: policy.matrix(&pair.inverse),
@@ -478,16 +560,33 @@ impl DocumentView {
             .collect();
         DocumentView {
             lang: lang.code(),
-            title: problem.title.as_deref().map(escape.title),
-            plain_title: problem.title.clone(),
-            statement: problem.statement.as_deref().map(escape.statement),
+            title: problem
+                .title
+                .as_ref()
+                .map(|t| (escape.title)(t.in_lang_or_any(lang))),
+            plain_title: problem
+                .title
+                .as_ref()
+                .map(|t| t.in_lang_or_any(lang).to_owned()),
+            statement: problem
+                .statement
+                .as_ref()
+                .and_then(|t| t.in_lang(lang))
+                .map(escape.statement),
             figure: None,
             precision: S::NAME,
             precision_note,
             decision_uncertain: false,
             shape: s.shape.name(),
+            ray_origin_ijk: policy.ijk(&s.ray_origin),
+            ray_direction_ijk: policy.ijk(&s.ray_direction),
             ray_origin: policy.vector(&s.ray_origin),
             ray_direction: policy.vector(&s.ray_direction),
+            placement: steps
+                .iter()
+                .filter(|st| !st.identity)
+                .map(|st| st.given.clone())
+                .collect(),
             steps,
             product,
             inverse_product,
