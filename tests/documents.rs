@@ -126,3 +126,36 @@ fn the_title_cannot_inject_html() {
     assert!(md.contains("&lt;script&gt;alert(1)&lt;/script&gt; &amp; co"));
     assert!(!md.contains("<script>"));
 }
+
+/// Significant figures: `digits` of them, trailing zeros kept when the value is rounded;
+/// "=" and no padding when the decimal is the value; scientific notation beyond 10⁻⁴..10⁶,
+/// exact forms included. Expected strings written by hand.
+#[test]
+fn numbers_keep_their_significant_figures() {
+    use raysteps::document::view::DisplayPolicy;
+    use raysteps::exact::Exact;
+    let fr = DisplayPolicy::for_lang(Lang::Fr);
+    let en = DisplayPolicy::for_lang(Lang::En);
+    let x = |s: &str| Exact::parse(s).unwrap();
+    // √10/60 = 0.052704627…
+    assert_eq!(fr.shown(&x("sqrt(10)/60")).decimal, "0{,}05270");
+    // 1.10999 rounds to 1.110: the zero is significant.
+    assert_eq!(en.shown(&x("1.10999")).decimal, "1.110");
+    // 5/4 is 1.25 exactly.
+    assert_eq!(fr.shown(&x("5/4")).eq, "= \\frac{5}{4} = 1{,}25");
+    assert_eq!(en.shown(&x("1/3")).eq, "= \\frac{1}{3} \\approx 0.3333");
+    assert_eq!(en.shown(&x("3")).eq, "= 3");
+    // Beyond 10⁶ and below 10⁻⁴: powers of ten, exact or rounded.
+    assert_eq!(en.shown(&x("10^20")).eq, "= 10^{20}");
+    assert_eq!(en.shown(&x("3/10^8")).eq, "= 3 \\cdot 10^{-8}");
+    assert_eq!(
+        fr.shown(&x("sqrt(10)/10^8")).decimal,
+        "3{,}162 \\cdot 10^{-8}"
+    );
+    assert_eq!(en.shown(&x("123456789")).decimal, "1.235 \\cdot 10^{8}");
+    assert_eq!(en.shown(&x("0.0001")).eq, "= \\frac{1}{10000} = 0.0001");
+    // Floats: the same figures, always "≈".
+    assert_eq!(en.shown(&0.052704627_f64).eq, "\\approx 0.05270");
+    assert_eq!(en.shown(&1.25_f64).eq, "\\approx 1.25");
+    assert_eq!(en.shown(&2.5e-9_f64).eq, "\\approx 2.5 \\cdot 10^{-9}");
+}

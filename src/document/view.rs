@@ -151,21 +151,51 @@ impl DisplayPolicy {
         }
     }
 
-    /// A decimal as LaTeX: `2{,}1213` in French, `1.5 \times 10^{-7}` when scientific.
-    fn decimal_tex(&self, d: &Decimal) -> String {
-        let text = d.format(false, '.');
-        let (mantissa, exponent) = match text.split_once('e') {
-            Some((m, e)) => (m.to_owned(), Some(e.to_owned())),
-            None => (text, None),
-        };
-        let mantissa = if self.decimal_comma {
-            mantissa.replace('.', "{,}")
+    /// A decimal as LaTeX, to `digits` significant figures: `0{,}05270` in French (the
+    /// trailing zeros kept, they are significant), `1{,}25` when the decimal is the value
+    /// itself (`exact`: no zeros to pad), positional from 10⁻⁴ to 10⁶ and
+    /// `3{,}162 \cdot 10^{-8}` beyond, `10^{20}` for an exact power of ten.
+    fn decimal_tex(&self, d: &Decimal, exact: bool) -> String {
+        let digits = if exact {
+            let trimmed = d.digits.trim_end_matches('0');
+            if trimmed.is_empty() { "0" } else { trimmed }
         } else {
-            mantissa
+            d.digits.as_str()
         };
-        match exponent {
-            Some(e) => format!("{mantissa} \\times 10^{{{e}}}"),
-            None => mantissa,
+        let sign = if d.negative { "-" } else { "" };
+        let mark = if self.decimal_comma { "{,}" } else { "." };
+        if digits == "0" {
+            return "0".to_owned();
+        }
+        let e = d.exponent;
+        if (-4..6).contains(&e) {
+            let (int, frac) = if e < 0 {
+                (
+                    "0".to_owned(),
+                    format!("{}{digits}", "0".repeat((-e - 1) as usize)),
+                )
+            } else {
+                let e = e as usize;
+                if digits.len() > e + 1 {
+                    (digits[..=e].to_owned(), digits[e + 1..].to_owned())
+                } else {
+                    (
+                        format!("{digits}{}", "0".repeat(e + 1 - digits.len())),
+                        String::new(),
+                    )
+                }
+            };
+            return if frac.is_empty() {
+                format!("{sign}{int}")
+            } else {
+                format!("{sign}{int}{mark}{frac}")
+            };
+        }
+        let (first, rest) = digits.split_at(1);
+        match (exact, rest.is_empty(), first) {
+            (true, true, "1") => format!("{sign}10^{{{e}}}"),
+            (_, true, _) => format!("{sign}{first} \\cdot 10^{{{e}}}"),
+            _ => format!("{sign}{first}{mark}{rest} \\cdot 10^{{{e}}}"),
         }
     }
 
@@ -174,20 +204,28 @@ impl DisplayPolicy {
         match x.as_exact() {
             Some(e) => {
                 let decimal = e.to_decimal(self.digits);
-                let decimal_tex = self.decimal_tex(&decimal);
+                // A rational that the decimal writes exactly: "=", and no zeros padded.
+                let decimal_is_exact = e.is_rational()
+                    && Exact::parse(&decimal.format(true, '.')).is_ok_and(|d| d == *e);
+                let decimal_tex = self.decimal_tex(&decimal, decimal_is_exact);
+                let magnitude = e.to_f64().abs();
+                let scientific = magnitude != 0.0 && !(1e-4..1e6).contains(&magnitude);
+                if decimal_is_exact && scientific {
+                    // 10^{20}, not 100000000000000000000: the decimal is the exact form.
+                    return Shown::exact(decimal_tex.clone(), decimal_tex, false);
+                }
                 if e.to_plain().chars().count() > self.max_exact_len {
                     return Shown::decimal(decimal_tex);
                 }
-                // A rational that the decimal writes exactly needs no "≈".
-                let decimal_is_exact = e.is_rational()
-                    && Exact::parse(&decimal.format(true, '.')).is_ok_and(|d| d == *e);
                 Shown::exact(e.to_latex(), decimal_tex, !decimal_is_exact)
             }
             None => {
                 let v = x.to_f64();
                 let tex = if v.is_finite() {
                     let parsed = Exact::parse(&format!("{v:e}")).unwrap_or_default();
-                    self.decimal_tex(&parsed.to_decimal(self.digits))
+                    let decimal = parsed.to_decimal(self.digits);
+                    let exact = Exact::parse(&decimal.format(true, '.')).is_ok_and(|d| d == parsed);
+                    self.decimal_tex(&decimal, exact)
                 } else {
                     format!("{v}")
                 };
@@ -295,10 +333,17 @@ fn relation(tex: &str, exact: bool, approx: Option<&str>) -> String {
 }
 
 impl Shown {
+    /// An exact form; `approx` when its decimal is rounded. A decimal that is the value
+    /// itself and reads differently (5/4 and 1,25) follows with "=".
     fn exact(tex: String, decimal: String, approx: bool) -> Shown {
+        let eq = match (approx, tex == decimal) {
+            (false, false) => format!("= {tex} = {decimal}"),
+            (false, true) => relation(&tex, true, None),
+            (true, _) => relation(&tex, true, Some(&decimal)),
+        };
         let approx = approx.then_some(decimal.clone());
         Shown {
-            eq: relation(&tex, true, approx.as_deref()),
+            eq,
             tex,
             decimal,
             approx,
