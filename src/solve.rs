@@ -140,6 +140,11 @@ pub struct Hit<S> {
     /// The slides' method, M(object→world)·n normalised: equal to `normal_world` only when
     /// the transformation preserves angles.
     pub normal_slides: Vec3<S>,
+    /// The slides' step 3a: M(object→world)·n with n taken as a point, before the image
+    /// of the object origin is subtracted.
+    pub normal_slides_image: Vec3<S>,
+    /// Their difference, M(object→world)·n as a vector, before normalisation.
+    pub normal_slides_raw: Vec3<S>,
 }
 
 /// The whole worked solution in one precision mode.
@@ -151,6 +156,12 @@ pub struct Solution<S> {
     pub world_to_object: Mat4<S>,
     /// M(object→world)·M(world→object) is the identity.
     pub inverse_checks: bool,
+    /// The partial products of M(object→world) over its factors that are not the
+    /// identity, Tₖ⋯T₁ for k = 2 … n − 1 (the last one is M itself), and of
+    /// M(world→object), T₁⁻¹⋯Tₖ⁻¹: (the factors' indices in `steps`, the product).
+    pub partial_products: Vec<(Vec<usize>, Mat4<S>, Mat4<S>)>,
+    /// M(object→world)·o, the image of the object origin (the slides' step 3a).
+    pub object_origin_image: Vec3<S>,
     /// The linear part L of M(object→world) preserves angles: LᵀL = k·I (a rotation times
     /// a uniform scale). Then the slides' M·n is the right normal; otherwise only the
     /// inverse transpose is. Exact in exact mode; to 1e-9 relative in float modes.
@@ -241,6 +252,24 @@ fn solve_within_limits<S: Scalar>(
     let (object_to_world, world_to_object) = (total.forward, total.inverse);
     let inverse_checks = object_to_world.mul(&world_to_object).is_identity();
     let preserves_angles = preserves_angles(&object_to_world);
+    let moving: Vec<usize> = (0..steps.len())
+        .filter(|&k| !steps[k].1.forward.is_identity())
+        .collect();
+    let mut partial_products = Vec::new();
+    if let Some((&first, rest)) = moving.split_first() {
+        let (mut forward, mut inverse) = (
+            steps[first].1.forward.clone(),
+            steps[first].1.inverse.clone(),
+        );
+        for (n, &k) in rest.iter().enumerate() {
+            forward = steps[k].1.forward.mul(&forward);
+            inverse = inverse.mul(&steps[k].1.inverse);
+            if n + 2 < moving.len() {
+                partial_products.push((moving[..n + 2].to_vec(), forward.clone(), inverse.clone()));
+            }
+        }
+    }
+    let object_origin_image = object_to_world.transform_point(&Vec3::zero());
 
     // Step 1: the ray in object space.
     let ray_origin: Vec3<S> = vec3(&problem.ray.origin);
@@ -287,6 +316,10 @@ fn solve_within_limits<S: Scalar>(
             normal_slides: object_to_world
                 .transform_vector(&normal_object)
                 .normalized()?,
+            normal_slides_image: object_to_world.transform_point(&normal_object),
+            normal_slides_raw: object_to_world
+                .transform_point(&normal_object)
+                .sub(&object_origin_image),
             normal_world_raw,
             normal_object,
             point_object,
@@ -302,6 +335,8 @@ fn solve_within_limits<S: Scalar>(
         object_to_world,
         world_to_object,
         inverse_checks,
+        partial_products,
+        object_origin_image,
         preserves_angles,
         ray_origin,
         ray_direction,

@@ -80,13 +80,52 @@ fn situation_a_follows_the_slides_structure() {
             "## Énoncé",
             "## (a) Les matrices de transformation",
             "## (b) Le temps d'intersection",
-            "### Étape 1 : le rayon dans l'espace objet",
-            "### Étape 2 : l'intersection dans l'espace objet",
-            "### Étape 3 : la normale dans l'espace monde",
+            "### Étape 1 : transformation du rayon de l'espace monde vers l'espace objet",
+            "### Étape 2 : réalisation du test de l'intersection",
+            "### Étape 3 : transformation de la normale à la surface",
             "## (c) Vérification : $t$ est un invariant",
             "## Réponse",
         ]
     );
+    // The slides' sub-steps, labelled as slides section 5 labels them: 1 a) b), 2 a) b) c) d),
+    // 3 a) b).
+    let labels: Vec<String> = md
+        .lines()
+        .filter_map(|l| {
+            if l.starts_with("### ") {
+                Some(l[4..13].to_owned())
+            } else {
+                l.strip_prefix("**")
+                    .and_then(|r| r.split_once(")**"))
+                    .map(|(x, _)| x.to_owned())
+            }
+        })
+        .collect();
+    assert_eq!(
+        labels,
+        [
+            "Étape 1 ",
+            "a",
+            "b",
+            "Étape 2 ",
+            "a",
+            "b",
+            "c",
+            "d",
+            "Étape 3 ",
+            "a",
+            "b"
+        ]
+    );
+    // The working students lose: 4D vectors, the partial product Rz·Sc, the slides' 3a.
+    assert!(md.contains(r"\vec r_0 = \left(3 ;\; 4 ;\; 0 ;\; 1\right)"));
+    assert!(md.contains(r"\vec v = \left(-2 ;\; -1 ;\; 0 ;\; 0\right)"));
+    assert!(md.contains(
+        r"$$R_z \cdot \mathrm{Sc} = \begin{pmatrix} \frac{3\sqrt{2}}{2} & -\sqrt{2} & 0 & 0"
+    ));
+    assert!(md.contains(
+        r"\vec n_{o \to m} - \vec o_{o \to m} = \left(\frac{4\sqrt{10}}{5} ;\; \frac{2\sqrt{10}}{5} ;\; 0\right)"
+    ));
     // The identity factors are named, not multiplied.
     assert!(md.contains("$R_x(0^\\circ)$ est la matrice identité"));
     // The slides' normal and the angle between it and the right one (18.43°, worked by hand

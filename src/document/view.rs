@@ -268,6 +268,14 @@ impl DisplayPolicy {
         }
     }
 
+    /// A point (w = 1) or a vector (w = 0) as a 4D homogeneous column, written as a row:
+    /// `\\left(3 ;\\; 4 ;\\; 0 ;\\; 1\\right)`.
+    pub fn homogeneous<S: Scalar>(&self, v: &Vec3<S>, w: i64) -> String {
+        let mut items: Vec<String> = v.to_array().iter().map(|c| self.shown(c).tex).collect();
+        items.push(w.to_string());
+        format!("\\left({}\\right)", items.join(self.separator()))
+    }
+
     /// A vector for the text, as [`DisplayPolicy::shown`] does a number.
     pub fn vector<S: Scalar>(&self, v: &Vec3<S>) -> VectorShown {
         let parts: Vec<Shown> = v.to_array().iter().map(|c| self.shown(c)).collect();
@@ -399,6 +407,10 @@ pub struct HitShown {
     pub normal_world_raw: VectorShown,
     pub normal_world: VectorShown,
     pub normal_slides: VectorShown,
+    /// The slides' step 3a: M(object→world)·n with n as a point, and minus the image of
+    /// the object origin.
+    pub normal_slides_image: VectorShown,
+    pub normal_slides_raw: VectorShown,
     /// How the slides' M(object→world)·n compares with the inverse transpose's normal:
     /// `preserved` (the transformation preserves angles, so they always agree), `agree`
     /// (it does not, but they agree at this point: n_o is an eigenvector of LᵀL, a scale
@@ -419,6 +431,16 @@ pub struct ShapeText {
     pub statement: String,
     /// Step 2: the intersection test.
     pub intersection: String,
+}
+
+/// A partial product of M(object→world), and the matching one of M(world→object).
+#[derive(Clone, Debug, Serialize)]
+pub struct PartialShown {
+    /// `R_z \cdot \mathrm{Sc}`, and `\mathrm{Sc}^{-1} \cdot R_z^{-1}`.
+    pub forward_symbols: String,
+    pub inverse_symbols: String,
+    pub forward: String,
+    pub inverse: String,
 }
 
 /// The figure as documents embed it: a file beside the document, or a data URI.
@@ -451,6 +473,17 @@ pub struct DocumentView {
     pub shape: &'static str,
     pub ray_origin: VectorShown,
     pub ray_direction: VectorShown,
+    /// The ray as 4D homogeneous vectors: the origin a point (w = 1), the direction a
+    /// vector (w = 0), and the direction as the slides carry it, as a point (w = 1).
+    pub ray_origin_4d: String,
+    pub ray_direction_4d: String,
+    pub ray_direction_point_4d: String,
+    /// The origin o as a point, (0; 0; 0; 1).
+    pub origin_4d: String,
+    /// M(object→world)·o (the slides' step 3a).
+    pub object_origin_image: VectorShown,
+    /// The partial products of the two matrices, when there are more than two factors.
+    pub partial_products: Vec<PartialShown>,
     /// The ray in the slides' notation: `3\\vec i + 4\\vec j`, `-2\\vec i - \\vec j`.
     pub ray_origin_ijk: String,
     pub ray_direction_ijk: String,
@@ -587,6 +620,8 @@ impl DocumentView {
                     normal_world_raw: policy.vector(&h.normal_world_raw),
                     normal_world: policy.vector(&h.normal_world),
                     normal_slides: policy.vector(&h.normal_slides),
+                    normal_slides_image: policy.vector(&h.normal_slides_image),
+                    normal_slides_raw: policy.vector(&h.normal_slides_raw),
                     slides: match (s.preserves_angles, same) {
                         (true, _) => "preserved",
                         (false, true) => "agree",
@@ -623,6 +658,30 @@ impl DocumentView {
             precision_note,
             decision_uncertain: false,
             shape: s.shape.name(),
+            ray_origin_4d: policy.homogeneous(&s.ray_origin, 1),
+            ray_direction_4d: policy.homogeneous(&s.ray_direction, 0),
+            ray_direction_point_4d: policy.homogeneous(&s.ray_direction, 1),
+            origin_4d: policy.homogeneous(&Vec3::<S>::zero(), 1),
+            object_origin_image: policy.vector(&s.object_origin_image),
+            partial_products: s
+                .partial_products
+                .iter()
+                .map(|(factors, forward, inverse)| PartialShown {
+                    forward_symbols: factors
+                        .iter()
+                        .rev()
+                        .map(|&k| steps[k].symbol)
+                        .collect::<Vec<_>>()
+                        .join(" \\cdot "),
+                    inverse_symbols: factors
+                        .iter()
+                        .map(|&k| format!("{}^{{-1}}", steps[k].symbol))
+                        .collect::<Vec<_>>()
+                        .join(" \\cdot "),
+                    forward: policy.matrix(forward),
+                    inverse: policy.matrix(inverse),
+                })
+                .collect(),
             ray_origin_ijk: policy.ijk(&s.ray_origin),
             ray_direction_ijk: policy.ijk(&s.ray_direction),
             ray_origin: policy.vector(&s.ray_origin),
