@@ -217,7 +217,11 @@ impl DisplayPolicy {
                 if e.to_plain().chars().count() > self.max_exact_len {
                     return Shown::decimal(decimal_tex);
                 }
-                Shown::exact(e.to_latex(), decimal_tex, !decimal_is_exact)
+                Shown::exact(
+                    compress_powers_of_ten(&e.to_latex()),
+                    decimal_tex,
+                    !decimal_is_exact,
+                )
             }
             None => {
                 let v = x.to_f64();
@@ -282,7 +286,17 @@ impl DisplayPolicy {
         let tuple = |items: Vec<&str>| format!("\\left({}\\right)", items.join(self.separator()));
         let decimals = tuple(parts.iter().map(|p| p.decimal.as_str()).collect());
         if parts.iter().all(|p| p.exact) {
-            let tex = tuple(parts.iter().map(|p| p.tex.as_str()).collect());
+            let items: Vec<&str> = parts.iter().map(|p| p.tex.as_str()).collect();
+            // A tuple too wide for a line with its decimals is written as a column.
+            let width: usize = items.iter().map(|t| tex_width(t)).sum();
+            let tex = if width > WIDE_TUPLE {
+                format!(
+                    "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
+                    items.join(" \\\\ ")
+                )
+            } else {
+                tuple(items)
+            };
             let approx = parts.iter().any(|p| p.approx.is_some()).then_some(decimals);
             VectorShown {
                 eq: relation(&tex, true, approx.as_deref()),
@@ -316,6 +330,87 @@ impl DisplayPolicy {
             rows.join(" \\\\ ")
         )
     }
+}
+
+/// The printed width, in characters, past which an exact tuple is written as a column.
+const WIDE_TUPLE: usize = 36;
+
+/// About how many characters wide a LaTeX formula prints: a fraction as wide as its
+/// wider part, commands and braces not counted.
+fn tex_width(tex: &str) -> usize {
+    fn group(s: &str) -> (&str, &str) {
+        // `{…}rest` → (inside, rest), braces balanced.
+        let mut depth = 0;
+        for (i, c) in s.char_indices() {
+            match c {
+                '{' => depth += 1,
+                '}' => {
+                    depth -= 1;
+                    if depth == 0 {
+                        return (&s[1..i], &s[i + 1..]);
+                    }
+                }
+                _ => {}
+            }
+        }
+        (s, "")
+    }
+    let mut width = 0;
+    let mut rest = tex;
+    while let Some(c) = rest.chars().next() {
+        if let Some(after) = rest.strip_prefix("\\frac") {
+            let (num, after) = group(after);
+            let (den, after) = group(after);
+            width += tex_width(num).max(tex_width(den));
+            rest = after;
+        } else if c == '\\' {
+            let name_len = rest[1..]
+                .find(|ch: char| !ch.is_ascii_alphabetic())
+                .map_or(rest.len() - 1, |n| n.max(1));
+            let name = &rest[1..1 + name_len];
+            width += usize::from(matches!(name, "cdot" | "sqrt" | "pi" | "theta" | "," | ";"));
+            rest = &rest[1 + name_len..];
+        } else {
+            width += usize::from(!matches!(c, '{' | '}' | ' ' | '^' | '_'));
+            rest = &rest[c.len_utf8()..];
+        }
+    }
+    width
+}
+
+/// Long runs of digits that are a few digits times a power of ten, written as such:
+/// `1000000000000000000000` → `10^{21}`, `30000000` → `3 \cdot 10^{7}`.
+fn compress_powers_of_ten(tex: &str) -> String {
+    let mut out = String::with_capacity(tex.len());
+    let bytes = tex.as_bytes();
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i].is_ascii_digit() && (i == 0 || !bytes[i - 1].is_ascii_digit()) {
+            let end = (i..bytes.len())
+                .find(|&j| !bytes[j].is_ascii_digit())
+                .unwrap_or(bytes.len());
+            let run = &tex[i..end];
+            let significant = run.trim_end_matches('0');
+            let zeros = run.len() - significant.len();
+            let exponent_follows = tex[end..].starts_with('^');
+            if zeros >= 6 && significant.len() <= 3 && !significant.is_empty() && !exponent_follows
+            {
+                if significant == "1" {
+                    out.push_str(&format!("10^{{{zeros}}}"));
+                } else {
+                    out.push_str(&format!("{significant} \\cdot 10^{{{zeros}}}"));
+                }
+            } else {
+                out.push_str(run);
+            }
+            i = end;
+        } else {
+            let c = tex[i..].chars().next().unwrap_or(' ');
+            out.push(c);
+            i += c.len_utf8();
+        }
+    }
+    out
 }
 
 /// A number ready for a template: `tex` is its LaTeX (the exact form when short enough,

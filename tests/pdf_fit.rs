@@ -1,0 +1,89 @@
+//! Corrections fit the page: every example, every test problem and every problem of the
+//! stability suite, in both languages, compiled by pdflatex without an overfull line wider
+//! than 1 pt (read from the .log, as a teacher's TeX would report it).
+
+mod common;
+
+use std::path::Path;
+
+use raysteps::document::{self, Format};
+use raysteps::problem::{EXAMPLES, Lang, Problem};
+
+fn problems() -> Vec<(String, Problem)> {
+    let mut out: Vec<(String, Problem)> = EXAMPLES
+        .iter()
+        .map(|(name, text)| ((*name).to_owned(), Problem::from_toml(text, name).unwrap()))
+        .collect();
+    for dir in ["tests/cli", "tests/hardening"] {
+        let mut files: Vec<_> = std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join(dir))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        files.sort();
+        for path in files {
+            let text = std::fs::read_to_string(&path).unwrap();
+            if let Ok(p) = Problem::from_toml(&text, "test.toml") {
+                out.push((path.display().to_string(), p));
+            }
+        }
+    }
+    out.extend(
+        raysteps::accuracy::stability_suite()
+            .into_iter()
+            .map(|(name, p)| (name.to_owned(), p)),
+    );
+    out
+}
+
+/// The widths, in pt, of the overfull lines pdflatex reports in `log`.
+fn overfull(log: &str) -> Vec<f64> {
+    log.lines()
+        .filter_map(|l| l.strip_prefix("Overfull \\hbox ("))
+        .filter_map(|rest| rest.split_once("pt too wide"))
+        .filter_map(|(width, _)| width.parse().ok())
+        .collect()
+}
+
+#[test]
+fn every_correction_fits_its_page() {
+    if !common::tool("pdflatex") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let mut compiled = 0;
+    let mut wide = Vec::new();
+    for (k, (name, problem)) in problems().into_iter().enumerate() {
+        for lang in [Lang::Fr, Lang::En] {
+            let options = document::Options {
+                lang: Some(lang),
+                figure: false,
+                ..document::Options::new(Format::Latex)
+            };
+            let Ok(tex) = document::render_text(&problem, &options) else {
+                continue;
+            };
+            let stem = format!("p{k}-{}", lang.code());
+            std::fs::write(dir.path().join(format!("{stem}.tex")), tex).unwrap();
+            let status = std::process::Command::new("pdflatex")
+                .args([
+                    "-interaction=nonstopmode",
+                    "-halt-on-error",
+                    "-no-shell-escape",
+                ])
+                .arg(format!("{stem}.tex"))
+                .current_dir(dir.path())
+                .output()
+                .unwrap();
+            let log = std::fs::read_to_string(dir.path().join(format!("{stem}.log"))).unwrap();
+            assert!(status.status.success(), "{name} {lang:?} does not compile");
+            compiled += 1;
+            for width in overfull(&log) {
+                if width > 1.0 {
+                    wide.push(format!("{name} {lang:?}: {width} pt"));
+                }
+            }
+        }
+    }
+    assert!(compiled >= 30, "{compiled} documents");
+    assert!(wide.is_empty(), "overfull lines:\n{}", wide.join("\n"));
+}
