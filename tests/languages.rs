@@ -2,31 +2,13 @@
 //! catalogue and no common English word outside its formulas, and the other way round,
 //! for every example and every test problem, in Markdown and LaTeX.
 
-use std::path::Path;
+mod common;
 
 use raysteps::document::{self, Format, strings};
-use raysteps::problem::{EXAMPLES, Lang, Problem};
+use raysteps::problem::{Lang, Problem};
 
-/// The problems: the built-in examples and every test problem that solves.
 fn problems() -> Vec<(String, Problem)> {
-    let mut out: Vec<(String, Problem)> = EXAMPLES
-        .iter()
-        .map(|(name, text)| ((*name).to_owned(), Problem::from_toml(text, name).unwrap()))
-        .collect();
-    for dir in ["tests/cli", "tests/hardening"] {
-        let mut files: Vec<_> = std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join(dir))
-            .unwrap()
-            .map(|e| e.unwrap().path())
-            .collect();
-        files.sort();
-        for path in files {
-            let text = std::fs::read_to_string(&path).unwrap();
-            if let Ok(p) = Problem::from_toml(&text, "test.toml") {
-                out.push((path.display().to_string(), p));
-            }
-        }
-    }
-    out
+    common::test_problems()
 }
 
 /// The text outside `$…$` formulas.

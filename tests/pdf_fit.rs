@@ -4,29 +4,11 @@
 
 mod common;
 
-use std::path::Path;
-
 use raysteps::document::{self, Format};
-use raysteps::problem::{EXAMPLES, Lang, Problem};
+use raysteps::problem::{Lang, Problem};
 
 fn problems() -> Vec<(String, Problem)> {
-    let mut out: Vec<(String, Problem)> = EXAMPLES
-        .iter()
-        .map(|(name, text)| ((*name).to_owned(), Problem::from_toml(text, name).unwrap()))
-        .collect();
-    for dir in ["tests/cli", "tests/hardening"] {
-        let mut files: Vec<_> = std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join(dir))
-            .unwrap()
-            .map(|e| e.unwrap().path())
-            .collect();
-        files.sort();
-        for path in files {
-            let text = std::fs::read_to_string(&path).unwrap();
-            if let Ok(p) = Problem::from_toml(&text, "test.toml") {
-                out.push((path.display().to_string(), p));
-            }
-        }
-    }
+    let mut out = common::test_problems();
     out.extend(
         raysteps::accuracy::stability_suite()
             .into_iter()

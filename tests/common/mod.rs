@@ -44,3 +44,29 @@ pub fn chromium_dom(page: &std::path::Path, profile: &std::path::Path) -> String
         .unwrap();
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
+
+/// The built-in examples and every test problem (tests/cli, tests/hardening) that reads
+/// as a problem, by name.
+#[allow(dead_code, reason = "each test binary uses its own part of common")]
+pub fn test_problems() -> Vec<(String, raysteps::problem::Problem)> {
+    use raysteps::problem::{EXAMPLES, Problem};
+    let mut out: Vec<(String, Problem)> = EXAMPLES
+        .iter()
+        .map(|(name, text)| ((*name).to_owned(), Problem::from_toml(text, name).unwrap()))
+        .collect();
+    for dir in ["tests/cli", "tests/hardening"] {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
+        let mut files: Vec<_> = std::fs::read_dir(root)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        files.sort();
+        for path in files {
+            let text = std::fs::read_to_string(&path).unwrap();
+            if let Ok(p) = Problem::from_toml(&text, "test.toml") {
+                out.push((path.display().to_string(), p));
+            }
+        }
+    }
+    out
+}
