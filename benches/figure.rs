@@ -11,13 +11,13 @@ use raysteps::solve::solve;
 fn figure(c: &mut Criterion) {
     let problem = Problem::situation_a();
     let scene = Scene::from_solution(&solve::<f64>(&problem).unwrap());
-    let labels = ["Espace monde", "Espace objet"];
+    let labels = figure::Labels::default();
     let mut group = c.benchmark_group("figure");
     group.sample_size(20);
     group.bench_function("render_960x360", |b| {
-        b.iter(|| figure::render(black_box(&scene), 960, 360, labels))
+        b.iter(|| figure::render(black_box(&scene), 960, 360, &labels))
     });
-    let rendered = figure::render(&scene, 960, 360, labels);
+    let rendered = figure::render(&scene, 960, 360, &labels);
     group.bench_function("png_960x360", |b| b.iter(|| black_box(&rendered).png()));
     group.finish();
 }

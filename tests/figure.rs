@@ -14,12 +14,7 @@ const H: u32 = 360;
 
 fn figure_of(problem: &Problem) -> Figure {
     let s = solve::<f64>(problem).unwrap();
-    figure::render(
-        &Scene::from_solution(&s),
-        W,
-        H,
-        ["World space", "Object space"],
-    )
+    figure::render(&Scene::from_solution(&s), W, H, &figure::Labels::default())
 }
 
 /// The pixel where a point appears, by glam's view and projection matrices.
@@ -143,7 +138,8 @@ fn check_ray(f: &Figure, panel: usize, origin: Vec3, direction: Vec3, end: f32, 
     let a = project(&p.camera, p.x, origin);
     let b = project(&p.camera, p.x, origin + direction * end);
     let mut red = 0;
-    for y in 0..H {
+    // The panel is the camera's picture; the legend band under it has its own ray sample.
+    for y in 0..p.camera.height {
         for x in p.x..p.x + p.camera.width {
             if is_ray(f.pixel(x, y)) {
                 let at = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
@@ -223,4 +219,42 @@ fn the_same_problem_gives_the_same_bytes() {
     let decoder = png::Decoder::new(std::io::Cursor::new(a));
     let reader = decoder.read_info().unwrap();
     assert_eq!((reader.info().width, reader.info().height), (W, H));
+}
+
+/// The legend under the panels shows every mark and the hits' t in the document's words:
+/// Situation A's t₁ ≈ 1.735 and t₂ ≈ 4.265 (tests/situation_a.rs), the first one kept.
+#[test]
+fn the_legend_names_the_marks_and_the_hits() {
+    let problem = Problem::situation_a();
+    let f = figure_of(&problem);
+    let band_top = f.panels[0].camera.height;
+    assert!(band_top + 40 <= H, "a legend band of {} px", H - band_top);
+    // The legend's text is dark on the background; count its dark pixels per row band.
+    let dark = |y0: u32, y1: u32| {
+        (y0..y1)
+            .flat_map(|y| (0..W).map(move |x| (x, y)))
+            .filter(|&(x, y)| f.pixel(x, y).iter().all(|c| *c < 60))
+            .count()
+    };
+    assert!(dark(band_top, band_top + 24) > 500, "no first legend row");
+    assert!(dark(band_top + 24, H) > 300, "no second legend row");
+    let scene = Scene::from_solution(&solve::<f64>(&problem).unwrap());
+    let texts: Vec<String> = figure::hit_legend(&scene, &figure::Labels::default())
+        .into_iter()
+        .map(|h| h.text)
+        .collect();
+    assert_eq!(texts, ["t1 = 1.735 (kept)", "t2 = 4.265"]);
+    // From the centre of the unit sphere along x: t = -1 is a root behind the origin,
+    // drawn hollow and named rejected; t = 1 is kept.
+    let inside = Problem::from_toml(
+        "[object]\nshape = \"sphere\"\n[ray]\norigin = [0, 0, 0]\ndirection = [1, 0, 0]\n",
+        "inside",
+    )
+    .unwrap();
+    let scene = Scene::from_solution(&solve::<f64>(&inside).unwrap());
+    let legend = figure::hit_legend(&scene, &figure::Labels::default());
+    assert_eq!(legend[0].text, "t1 = -1.000 (rejected)");
+    assert!(legend[0].hollow && !legend[0].kept);
+    assert_eq!(legend[1].text, "t2 = 1.000 (kept)");
+    assert!(legend[1].kept && !legend[1].hollow);
 }

@@ -15,6 +15,9 @@ use raysteps::problem::{EXAMPLES, Lang, Problem};
 fn render(problem: &Problem, format: Format, lang: Lang) -> String {
     let options = document::Options {
         lang: Some(lang),
+        // Markdown links the figure (and its caption) as HTML embeds it; the LaTeX tests
+        // compile without the file.
+        figure_file: (format == Format::Markdown).then(|| "figure.png".into()),
         ..document::Options::new(format)
     };
     document::render_text(problem, &options).unwrap()

@@ -181,10 +181,26 @@ pub fn render_text(problem: &Problem, options: &Options) -> Result<String, Repor
 }
 
 /// The figure of a solution as a PNG, its panels labelled from the catalogue.
-pub fn draw_figure<S: Scalar>(solution: &Solution<S>, t: &Strings, size: (u32, u32)) -> Vec<u8> {
-    let labels = ["world_space", "object_space"].map(|k| t.get(k).cloned().unwrap_or_default());
+pub fn draw_figure<S: Scalar>(
+    solution: &Solution<S>,
+    t: &Strings,
+    lang: Lang,
+    size: (u32, u32),
+) -> Vec<u8> {
+    let say = |k: &str| t.get(k).cloned().unwrap_or_default();
+    let labels = crate::figure::Labels {
+        world: say("world_space"),
+        object: say("object_space"),
+        origin: say("figure_origin"),
+        ray: say("figure_ray"),
+        inside: say("figure_inside"),
+        normal: say("figure_normal"),
+        kept: say("figure_kept"),
+        rejected: say("figure_rejected"),
+        decimal_comma: DisplayPolicy::for_lang(lang).decimal_comma,
+    };
     let scene = crate::figure::Scene::from_solution(solution);
-    crate::figure::render(&scene, size.0, size.1, [&labels[0], &labels[1]]).png()
+    crate::figure::render(&scene, size.0, size.1, &labels).png()
 }
 
 /// The figure of `problem` as a PNG, labelled in the options' language.
@@ -193,7 +209,7 @@ pub fn figure_png(problem: &Problem, options: &Options) -> Result<Vec<u8>, Repor
     let t = strings(lang, options.templates.as_deref())?;
     // The figure is drawn in f32 whatever the document's precision; f64 solves it.
     let s = solve::<f64>(problem).map_err(|e| precision::solve_error(problem, options, e))?;
-    Ok(draw_figure(&s, &t, options.figure_size))
+    Ok(draw_figure(&s, &t, lang, options.figure_size))
 }
 
 /// A float mode's document, warned when its interval twin cannot decide hit or miss.
@@ -255,7 +271,7 @@ fn document<S: Scalar>(
         FigurePlace::Inline => Some(None),
     };
     if let (true, Some(file)) = (options.figure, figure_file) {
-        let png = draw_figure(solution, &t, options.figure_size);
+        let png = draw_figure(solution, &t, lang, options.figure_size);
         view.figure = Some(match file {
             Some(file) => {
                 files.push((file.clone(), png));

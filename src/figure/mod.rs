@@ -94,6 +94,59 @@ impl Scene {
     }
 }
 
+/// The words of a figure, in the document's language: the panels' names and the legend.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Labels {
+    pub world: String,
+    pub object: String,
+    pub origin: String,
+    pub ray: String,
+    pub inside: String,
+    pub normal: String,
+    /// After the kept hit's t, and after a root that is not a hit (t ≤ 0).
+    pub kept: String,
+    pub rejected: String,
+    /// The decimal mark of the values: ',' in French.
+    pub decimal_comma: bool,
+}
+
+impl Default for Labels {
+    /// The English labels.
+    fn default() -> Labels {
+        Labels {
+            world: "World space".into(),
+            object: "Object space".into(),
+            origin: "ray origin".into(),
+            ray: "ray".into(),
+            inside: "inside the object".into(),
+            normal: "normal (world)".into(),
+            kept: "(kept)".into(),
+            rejected: "(rejected)".into(),
+            decimal_comma: false,
+        }
+    }
+}
+
+/// A value for the legend: 4 significant figures, positional from 10⁻³ to 10⁵.
+fn legend_value(t: f32, decimal_comma: bool) -> String {
+    let a = t.abs();
+    let text = if a == 0.0 || (1e-3..1e5).contains(&a) {
+        let decimals = if a == 0.0 {
+            0
+        } else {
+            (3 - a.log10().floor() as i32).max(0) as usize
+        };
+        format!("{t:.decimals$}")
+    } else {
+        format!("{t:.3e}")
+    };
+    if decimal_comma {
+        text.replace('.', ",")
+    } else {
+        text
+    }
+}
+
 /// One panel of a figure: where it sits and the camera that made it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Panel {
@@ -255,26 +308,39 @@ fn panel_scene(scene: &Scene, world: bool, label: &str) -> PanelScene {
     }
 }
 
-/// Renders the two panels side by side, `width`×`height` pixels in all.
-pub fn render(scene: &Scene, width: u32, height: u32, labels: [&str; 2]) -> Figure {
+/// The height of the legend band under the panels (two rows of 16-pixel text), for a
+/// figure `height` pixels high; none under 200 pixels, where it would crowd the panels.
+fn legend_height(height: u32) -> u32 {
+    if height >= 200 { 48 } else { 0 }
+}
+
+/// Renders the two panels side by side, `width`×`height` pixels in all, the legend in a
+/// band under them.
+pub fn render(scene: &Scene, width: u32, height: u32, labels: &Labels) -> Figure {
     let panel_width = (width / 2).max(16);
     let height = height.max(16);
     let width = panel_width * 2;
+    let band = legend_height(height);
+    let panel_height = height - band;
     let mut canvas = Canvas::new(width, height, BACKGROUND);
     let panels = [true, false].map(|world| {
-        let p = panel_scene(scene, world, labels[usize::from(!world)]);
-        let camera = Camera::framing(&p.frame, panel_width, height);
+        let name = if world { &labels.world } else { &labels.object };
+        let p = panel_scene(scene, world, name);
+        let camera = Camera::framing(&p.frame, panel_width, panel_height);
         let x = if world { 0 } else { panel_width };
         draw_panel(&mut canvas, &p, &camera, scene, x);
         Panel { x, camera }
     });
     canvas.segment(
         Vec2::new(panel_width as f32, 0.0),
-        Vec2::new(panel_width as f32, height as f32),
+        Vec2::new(panel_width as f32, panel_height as f32),
         1.0,
         AXES,
         0.6,
     );
+    if band > 0 {
+        draw_legend(&mut canvas, scene, labels, panel_height, band);
+    }
     let rgb = canvas
         .pixels
         .iter()
@@ -285,6 +351,95 @@ pub fn render(scene: &Scene, width: u32, height: u32, labels: [&str; 2]) -> Figu
         height,
         rgb,
         panels,
+    }
+}
+
+/// The legend band: what each mark is, and the hits with their t, in two rows.
+fn draw_legend(canvas: &mut Canvas, scene: &Scene, labels: &Labels, top: u32, band: u32) {
+    let width = canvas.width as f32;
+    canvas.segment(
+        Vec2::new(0.0, top as f32),
+        Vec2::new(width, top as f32),
+        1.0,
+        AXES,
+        0.6,
+    );
+    let scale = 2;
+    let row = |k: u32| top as f32 + 6.0 + k as f32 * (band as f32 - 8.0) / 2.0;
+    let glyph = 8.0 * scale as f32;
+    // Row 1: the marks.
+    let mut x = 10.0;
+    let entry =
+        |canvas: &mut Canvas, x: &mut f32, y: f32, text: &str, mark: &dyn Fn(&mut Canvas, Vec2)| {
+            mark(canvas, Vec2::new(*x + 10.0, y + glyph * 0.5));
+            canvas.text((*x + 26.0) as i64, y as i64, text, scale, LABEL);
+            *x += 26.0 + glyph * text.chars().count() as f32 + 22.0;
+        };
+    let y = row(0);
+    entry(canvas, &mut x, y, &labels.origin, &|c, at| {
+        c.disc(at, 4.5, ORIGIN)
+    });
+    entry(canvas, &mut x, y, &labels.ray, &|c, at| {
+        c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, RAY, 1.0)
+    });
+    entry(canvas, &mut x, y, &labels.inside, &|c, at| {
+        c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, RAY, 0.3)
+    });
+    entry(canvas, &mut x, y, &labels.normal, &|c, at| {
+        c.arrow(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, 8.0, NORMAL)
+    });
+    // Row 2: the hits, t₁ and t₂ (or t), the kept one large, a root t ≤ 0 hollow.
+    let mut x = 10.0;
+    let y = row(1);
+    for entry_text in hit_legend(scene, labels) {
+        let (kept, hollow) = (entry_text.kept, entry_text.hollow);
+        entry(canvas, &mut x, y, &entry_text.text, &|c, at| {
+            hit_mark(c, at, if kept { 6.0 } else { 4.5 }, hollow)
+        });
+    }
+}
+
+/// One hit in the legend: its text, whether it is the kept one, whether it is a root
+/// that is not a hit (t ≤ 0, drawn hollow).
+#[derive(Clone, Debug, PartialEq)]
+pub struct HitLegend {
+    pub text: String,
+    pub kept: bool,
+    pub hollow: bool,
+}
+
+/// The legend's hits: `t1 = 1,735 (retenu)`, `t2 = 4,265` (or `t = …` for one).
+pub fn hit_legend(scene: &Scene, labels: &Labels) -> Vec<HitLegend> {
+    let named = scene.hits.len() > 1;
+    scene
+        .hits
+        .iter()
+        .enumerate()
+        .map(|(k, t)| {
+            let kept = Some(k) == scene.first_hit;
+            let hollow = *t <= 0.0;
+            let name = if named {
+                format!("t{}", k + 1)
+            } else {
+                "t".to_owned()
+            };
+            let mut text = format!("{name} = {}", legend_value(*t, labels.decimal_comma));
+            if kept {
+                text = format!("{text} {}", labels.kept);
+            } else if hollow {
+                text = format!("{text} {}", labels.rejected);
+            }
+            HitLegend { text, kept, hollow }
+        })
+        .collect()
+}
+
+/// A hit's mark: a filled disc, or a ring for a root that is not a hit (t ≤ 0).
+fn hit_mark(canvas: &mut Canvas, at: Vec2, radius: f32, hollow: bool) {
+    canvas.disc(at, radius + 1.5, ORIGIN);
+    canvas.disc(at, radius, HIT);
+    if hollow {
+        canvas.disc(at, radius - 2.0, BACKGROUND);
     }
 }
 
@@ -342,7 +497,7 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, scene: &Scen
         segment3(canvas, Vec3::ZERO, tip * 0.9, 1.5 * size, AXES);
         if let (Some(a), Some(b)) = (at(tip * 0.85), at(tip)) {
             canvas.arrow(a, b, 1.5 * size, 6.0 * size, AXES);
-            canvas.text((b.x + 3.0) as i64, (b.y - 4.0) as i64, name, 1, AXES);
+            canvas.text((b.x + 3.0) as i64, (b.y - 8.0) as i64, name, 2, AXES);
         }
     }
 
@@ -355,11 +510,24 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, scene: &Scen
         canvas.arrow(a, tip, 2.5 * size, 9.0 * size, RAY);
     }
 
-    // The normal at the first hit, then the points on top.
+    // The normal at the first hit, then the points on top. A normal along the ray on the
+    // screen is drawn beside it, so that it does not hide the ray.
     if let (Some(i), Some(n)) = (scene.first_hit, p.normal) {
         let q = point(scene.hits[i]);
-        if let (Some(a), Some(b)) = (at(q), at(q + n * radius * 0.25)) {
-            canvas.arrow(a, b, 2.5 * size, 9.0 * size, NORMAL);
+        if let (Some(a), Some(b), Some(r0), Some(r1)) = (
+            at(q),
+            at(q + n * radius * 0.25),
+            at(point(0.0)),
+            at(point(end)),
+        ) {
+            let along = (b - a).normalize_or_zero();
+            let ray = (r1 - r0).normalize_or_zero();
+            let offset = if along.perp_dot(ray).abs() < 0.25 {
+                ray.perp() * 7.0 * size
+            } else {
+                Vec2::ZERO
+            };
+            canvas.arrow(a + offset, b + offset, 2.5 * size, 9.0 * size, NORMAL);
         }
     }
     if let Some(o) = at(p.ray_origin) {
@@ -368,8 +536,7 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, scene: &Scen
     for (k, t) in scene.hits.iter().enumerate() {
         if let Some(h) = at(point(*t)) {
             let r = if Some(k) == scene.first_hit { 6.0 } else { 4.5 } * size;
-            canvas.disc(h, r + 1.5, ORIGIN);
-            canvas.disc(h, r, HIT);
+            hit_mark(canvas, h, r, *t <= 0.0);
         }
     }
     canvas.text(i64::from(x0) + 10, 10, &p.label, 2, LABEL);
