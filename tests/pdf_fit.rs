@@ -9,6 +9,14 @@ use raysteps::problem::{Lang, Problem};
 
 fn problems() -> Vec<(String, Problem)> {
     let mut out = common::test_problems();
+    // Long exact forms everywhere: a shear and three rotations.
+    let unusual = "[object]\nshape = \"sphere\"\ntransform = [{ scale = [2, 1, 3] }, \
+        { shear = [1, 0, 0, 0.5, 0, 0] }, { rotate_x = 30 }, { rotate_y = 45 }, { rotate_z = 15 }, \
+        { translate = [0, 1, 0] }]\n[ray]\norigin = [5, 4, 3]\ndirection = [-1, \"-sqrt(2)/2\", \"-1/3\"]\n";
+    out.push((
+        "shear-and-three-rotations".into(),
+        Problem::from_toml(unusual, "unusual").unwrap(),
+    ));
     out.extend(
         raysteps::accuracy::stability_suite()
             .into_iter()

@@ -287,9 +287,13 @@ impl DisplayPolicy {
         let decimals = tuple(parts.iter().map(|p| p.decimal.as_str()).collect());
         if parts.iter().all(|p| p.exact) {
             let items: Vec<&str> = parts.iter().map(|p| p.tex.as_str()).collect();
-            // A tuple too wide for a line with its decimals is written as a column.
-            let width: usize = items.iter().map(|t| tex_width(t)).sum();
-            let tex = if width > WIDE_TUPLE {
+            // A tuple too long for a line with its decimals is written as a column.
+            let length: usize = v
+                .to_array()
+                .iter()
+                .filter_map(|c| c.as_exact().map(|e| e.to_plain().chars().count()))
+                .sum();
+            let tex = if length > LONG_TUPLE {
                 format!(
                     "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
                     items.join(" \\\\ ")
@@ -314,6 +318,53 @@ impl DisplayPolicy {
         }
     }
 
+    /// A matrix after its name: `= (exact entries)`, or `\\approx (decimals)` when the
+    /// exact entries are too wide for a line.
+    fn matrix_eq<S: Scalar>(&self, m: &Mat4<S>) -> String {
+        let shown: Vec<Vec<Shown>> = m
+            .rows
+            .iter()
+            .map(|r| r.iter().map(|c| self.shown(c)).collect())
+            .collect();
+        let width: usize = (0..4)
+            .map(|j| {
+                shown
+                    .iter()
+                    .map(|r| tex_width(&r[j].tex))
+                    .max()
+                    .unwrap_or(0)
+                    + 2
+            })
+            .sum();
+        let exact = shown.iter().flatten().all(|c| c.exact);
+        let pick = |decimals: bool| {
+            let rows: Vec<String> = shown
+                .iter()
+                .map(|r| {
+                    r.iter()
+                        .map(|c| {
+                            if decimals {
+                                c.decimal.as_str()
+                            } else {
+                                c.tex.as_str()
+                            }
+                        })
+                        .collect::<Vec<_>>()
+                        .join(" & ")
+                })
+                .collect();
+            format!(
+                "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
+                rows.join(" \\\\ ")
+            )
+        };
+        match (exact, width <= WIDE_MATRIX) {
+            (true, true) => format!("= {}", pick(false)),
+            (false, true) => format!("\\approx {}", pick(false)),
+            (_, false) => format!("\\approx {}", pick(true)),
+        }
+    }
+
     fn matrix<S: Scalar>(&self, m: &Mat4<S>) -> String {
         let rows: Vec<String> = m
             .rows
@@ -332,8 +383,12 @@ impl DisplayPolicy {
     }
 }
 
-/// The printed width, in characters, past which an exact tuple is written as a column.
-const WIDE_TUPLE: usize = 36;
+/// The printed width, in characters, past which a matrix is shown by its decimals.
+const WIDE_MATRIX: usize = 44;
+
+/// The length of an exact tuple's coordinates, in plain-text characters, past which it is
+/// written as a column: about what a line holds beside its name and its decimals.
+const LONG_TUPLE: usize = 44;
 
 /// About how many characters wide a LaTeX formula prints: a fraction as wide as its
 /// wider part, commands and braces not counted.
@@ -536,6 +591,9 @@ pub struct PartialShown {
     pub inverse_symbols: String,
     pub forward: String,
     pub inverse: String,
+    /// The matrices after their names, `= …` or `\approx …` (see `object_to_world_eq`).
+    pub forward_eq: String,
+    pub inverse_eq: String,
 }
 
 /// The figure as documents embed it: a file beside the document, or a data URI.
@@ -592,6 +650,10 @@ pub struct DocumentView {
     pub inverse_product: String,
     pub object_to_world: String,
     pub world_to_object: String,
+    /// The two matrices after their names: `= (exact)`, or `\\approx (decimals)` when the
+    /// exact entries are too wide for the page.
+    pub object_to_world_eq: String,
+    pub world_to_object_eq: String,
     pub inverse_checks: bool,
     pub ray_object_origin: VectorShown,
     pub world_origin_image: VectorShown,
@@ -775,6 +837,8 @@ impl DocumentView {
                         .join(" \\cdot "),
                     forward: policy.matrix(forward),
                     inverse: policy.matrix(inverse),
+                    forward_eq: policy.matrix_eq(forward),
+                    inverse_eq: policy.matrix_eq(inverse),
                 })
                 .collect(),
             ray_origin_ijk: policy.ijk(&s.ray_origin),
@@ -791,6 +855,8 @@ impl DocumentView {
             inverse_product,
             object_to_world: policy.matrix(&s.object_to_world),
             world_to_object: policy.matrix(&s.world_to_object),
+            object_to_world_eq: policy.matrix_eq(&s.object_to_world),
+            world_to_object_eq: policy.matrix_eq(&s.world_to_object),
             inverse_checks: s.inverse_checks,
             ray_object_origin: policy.vector(&s.ray_object.origin),
             world_origin_image: policy.vector(&s.ray_object.world_origin_image),
