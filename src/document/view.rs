@@ -338,25 +338,17 @@ impl DisplayPolicy {
             .sum();
         let exact = shown.iter().flatten().all(|c| c.exact);
         let pick = |decimals: bool| {
-            let rows: Vec<String> = shown
-                .iter()
-                .map(|r| {
-                    r.iter()
-                        .map(|c| {
-                            if decimals {
-                                c.decimal.as_str()
-                            } else {
-                                c.tex.as_str()
-                            }
-                        })
-                        .collect::<Vec<_>>()
-                        .join(" & ")
-                })
-                .collect();
-            format!(
-                "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
-                rows.join(" \\\\ ")
-            )
+            pmatrix(shown.iter().map(|r| {
+                r.iter()
+                    .map(|c| {
+                        if decimals {
+                            c.decimal.clone()
+                        } else {
+                            c.tex.clone()
+                        }
+                    })
+                    .collect()
+            }))
         };
         match (exact, width <= WIDE_MATRIX) {
             (true, true) => format!("= {}", pick(false)),
@@ -366,21 +358,21 @@ impl DisplayPolicy {
     }
 
     fn matrix<S: Scalar>(&self, m: &Mat4<S>) -> String {
-        let rows: Vec<String> = m
-            .rows
-            .iter()
-            .map(|r| {
-                r.iter()
-                    .map(|c| self.shown(c).tex)
-                    .collect::<Vec<_>>()
-                    .join(" & ")
-            })
-            .collect();
-        format!(
-            "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
-            rows.join(" \\\\ ")
+        pmatrix(
+            m.rows
+                .iter()
+                .map(|r| r.iter().map(|c| self.shown(c).tex).collect()),
         )
     }
+}
+
+/// A LaTeX `pmatrix` of rows of entries.
+fn pmatrix(rows: impl Iterator<Item = Vec<String>>) -> String {
+    let rows: Vec<String> = rows.map(|r| r.join(" & ")).collect();
+    format!(
+        "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
+        rows.join(" \\\\ ")
+    )
 }
 
 /// The printed width, in characters, past which a matrix is shown by its decimals.
