@@ -3,6 +3,14 @@
 //! mapped once. No arithmetic here; `main` hands each subcommand's arguments to the
 //! library.
 
+// The doc comments below are the terminal's help text, written for a terminal: `<name>`
+// and `[variants]` there are words, not HTML or links.
+#![allow(
+    rustdoc::invalid_html_tags,
+    rustdoc::broken_intra_doc_links,
+    reason = "doc comments here are clap's help text"
+)]
+
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand, ValueEnum};

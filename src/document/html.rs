@@ -201,7 +201,7 @@ fn read_tag(s: &str) -> Option<RawTag<'_>> {
     }
 }
 
-/// MathML as it may appear in a page: well-nested elements of [`MATHML_ELEMENTS`] with
+/// MathML as it may appear in a page: well-nested elements of `MATHML_ELEMENTS` with
 /// safe attributes, and text in which every `<`, `>` and stray `&` is escaped. Whatever
 /// the input, the output opens no other element and closes every element it opens.
 pub fn clean_mathml(raw: &str) -> String {
