@@ -112,7 +112,8 @@ pub enum Command {
         /// The problem file (TOML).
         problem: PathBuf,
         /// The answers (TOML): any of object_to_world, world_to_object, ray_object, a, b, c,
-        /// discriminant, t, point_object, point_world, normal_object, normal_world.
+        /// discriminant, t, point_object, point_world, normal_object, normal_world; decimals
+        /// with "." or ",", expressions with √ and −, t = "none" for a miss.
         answers: PathBuf,
         /// Relative tolerance for answers given as decimals (exact expressions are compared
         /// exactly).

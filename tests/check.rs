@@ -74,10 +74,35 @@ fn a_wrong_value_fails_with_the_expected_one() {
     .unwrap();
     assert!(!report.steps[0].correct);
     assert_eq!(report.steps[0].expected, ["3 - 2*sqrt(10)/5"]);
-    let report = check(&Problem::situation_a(), "t = 1.74\n", "a.toml", 1e-3).unwrap();
+    // t = 3 − 2√10/5 = 1.7350889…: 1.73 is 0.29 % off, wrong at 1e-3, right at 1e-2.
+    let report = check(&Problem::situation_a(), "t = 1.73\n", "a.toml", 1e-3).unwrap();
     assert!(!report.steps[0].correct);
-    let report = check(&Problem::situation_a(), "t = 1.74\n", "a.toml", 1e-2).unwrap();
+    let report = check(&Problem::situation_a(), "t = 1.73\n", "a.toml", 1e-2).unwrap();
     assert!(report.steps[0].correct);
+    // 1.74 is the value correctly rounded to 3 significant figures: right; 1.7, rounded
+    // correctly to 2, is "rounded too far"; "1,735" with a decimal comma is right.
+    use raysteps::class::check::Verdict;
+    let verdict = |answers: &str| {
+        check(&Problem::situation_a(), answers, "a.toml", 1e-3)
+            .unwrap()
+            .steps[0]
+            .verdict
+    };
+    assert_eq!(verdict("t = 1.74\n"), Verdict::Right);
+    assert_eq!(verdict("t = 1.7\n"), Verdict::Rounded);
+    assert_eq!(verdict("t = \"1,735\"\n"), Verdict::Right);
+    assert_eq!(verdict("t = \"1.735\"\n"), Verdict::Right);
+    assert_eq!(verdict("t = \"3 − 2√10/5\"\n"), Verdict::Right);
+    assert_eq!(verdict("t = 1.75\n"), Verdict::Wrong);
+    // Three figures written with a trailing zero: 0.990 is √2·7/10 = 0.98995 rounded.
+    let report = check(
+        &Problem::situation_a(),
+        "normal_world = [0.990, 0.141, 0]\n",
+        "a.toml",
+        1e-3,
+    )
+    .unwrap();
+    assert_eq!(report.steps[0].verdict, Verdict::Right);
 }
 
 #[test]
@@ -179,6 +204,46 @@ fn bad_answers_files_name_the_place() {
             .starts_with("ans.toml:1:15: point_world needs 3 numbers, found 2"),
         "{e}"
     );
-    let e = check(&Problem::situation_a(), "t = \"3 -\"\n", "ans.toml", 1e-3).unwrap_err();
-    assert!(e.to_string().starts_with("ans.toml:1:5:"), "{e}");
+    // An unreadable value is judged unreadable; the other steps are still judged.
+    let report = check(
+        &Problem::situation_a(),
+        "t = \"3 -\"\na = \"5/8\"\n",
+        "ans.toml",
+        1e-3,
+    )
+    .unwrap();
+    let verdicts: Vec<_> = report
+        .steps
+        .iter()
+        .map(|s| (s.step.name(), s.verdict))
+        .collect();
+    use raysteps::class::check::Verdict;
+    assert_eq!(
+        verdicts,
+        [("a", Verdict::Right), ("t", Verdict::Unreadable)]
+    );
+    assert_eq!(report.steps[1].unreadable, ["3 -"]);
+}
+
+/// A ray that misses: "aucune" / "none" is the right answer for t, a number is wrong and
+/// the report says the ray misses, in the problem's language.
+#[test]
+fn no_intersection_is_an_answer() {
+    use raysteps::class::check::Verdict;
+    use raysteps::problem::{EXAMPLES, Lang};
+    let text = EXAMPLES.iter().find(|(n, _)| *n == "miss").unwrap().1;
+    let problem = Problem::from_toml(text, "miss").unwrap();
+    for none in ["aucune", "none", "Aucun"] {
+        let report = check(&problem, &format!("t = \"{none}\"\n"), "a.toml", 1e-3).unwrap();
+        assert_eq!(report.steps[0].verdict, Verdict::Right, "{none}");
+    }
+    let report = check(&problem, "t = 1.5\n", "a.toml", 1e-3).unwrap();
+    assert_eq!(report.steps[0].verdict, Verdict::Wrong);
+    assert!(report.steps[0].expected.is_empty());
+    let t = raysteps::document::strings(Lang::Fr, None).unwrap();
+    let text = report.to_text(&t, Lang::Fr, "a.toml");
+    assert!(text.contains("le rayon ne touche pas l'objet"), "{text}");
+    // And on a problem with a hit, "none" is wrong.
+    let report = check(&Problem::situation_a(), "t = \"none\"\n", "a.toml", 1e-3).unwrap();
+    assert_eq!(report.steps[0].verdict, Verdict::Wrong);
 }

@@ -5,8 +5,11 @@
 //! `object_to_world`, `world_to_object` (rows), `ray_object = { origin, direction }`, `a`,
 //! `b`, `c`, `discriminant` (the sphere's quadratic; each shape names its own quantities),
 //! `t` (the first hit), `point_object`, `point_world`, `normal_object`, `normal_world` (of
-//! the first hit). A decimal is compared within a
-//! relative tolerance; an integer or a string expression ("3 - 2*sqrt(10)/5") exactly.
+//! the first hit). A decimal (with "." or ",", quoted or not) is right within a relative
+//! tolerance or when it is the exact value correctly rounded to the figures written (at
+//! least [`SIG_FIGS`]; fewer is "rounded too far"); an integer or an expression
+//! ("3 − 2√10/5") is compared exactly; "none" answers a miss. Each value gets its
+//! [`Verdict`]; an unreadable value does not stop the others being judged.
 //!
 //! The mistakes are recognised by solving the problem again with each one made on purpose:
 //! the normal carried by M(object→world), the direction normalised in object space, the
@@ -144,8 +147,198 @@ impl Serialize for Mistake {
 /// One number as the student gave it.
 #[derive(Clone, Debug)]
 enum Given {
+    /// An integer or an exact expression ("3 - 2√10/5").
     Exact(Exact),
-    Decimal(f64),
+    /// A decimal, its exact value and how many significant figures it was written with.
+    Decimal { value: Exact, figures: usize },
+    /// "none", "aucune": no intersection.
+    NoHit,
+    /// Something that reads as no number; the text as written.
+    Unreadable(String),
+}
+
+impl Given {
+    fn to_f64(&self) -> Option<f64> {
+        match self {
+            Given::Exact(x) | Given::Decimal { value: x, .. } => Some(x.to_f64()),
+            Given::NoHit | Given::Unreadable(_) => None,
+        }
+    }
+}
+
+/// The judgement of one value, from best to worst.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Verdict {
+    /// Exactly right, within the tolerance, or correctly rounded to enough figures.
+    Right,
+    /// Correctly rounded, but to fewer significant figures than asked.
+    Rounded,
+    Wrong,
+    /// Not a number raysteps can read.
+    Unreadable,
+}
+
+/// How many significant figures a decimal literal is written with (`0.990` has 3).
+fn figures(literal: &str) -> usize {
+    let mantissa = literal
+        .trim_start_matches(['+', '-'])
+        .split(['e', 'E'])
+        .next()
+        .unwrap_or("");
+    let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+    let significant = digits.trim_start_matches('0');
+    significant.len().max(1)
+}
+
+/// A decimal as students write it: `1.735`, `1,735`, `-2.5e-3`; its text with a point.
+fn as_decimal(text: &str) -> Option<String> {
+    let text = text.trim().replace('−', "-").replace(',', ".");
+    let (mantissa, exponent) = match text.split_once(['e', 'E']) {
+        Some((m, e)) => (m, Some(e)),
+        None => (text.as_str(), None),
+    };
+    let body = mantissa.strip_prefix(['+', '-']).unwrap_or(mantissa);
+    let (int, frac) = body.split_once('.').unwrap_or((body, ""));
+    let digits_ok = |s: &str| s.chars().all(|c| c.is_ascii_digit());
+    let exponent_ok = exponent.is_none_or(|e| {
+        let e = e.strip_prefix(['+', '-']).unwrap_or(e);
+        !e.is_empty() && digits_ok(e)
+    });
+    (!(int.is_empty() && frac.is_empty()) && digits_ok(int) && digits_ok(frac) && exponent_ok)
+        .then_some(text)
+}
+
+/// An expression as students type it, in raysteps' syntax: `√10` → `sqrt(10)`, `−` → `-`,
+/// `×` and `·` → `*`.
+fn as_expression(text: &str) -> String {
+    let mut out = String::new();
+    let mut chars = text.trim().chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '−' => out.push('-'),
+            '×' | '·' => out.push('*'),
+            '√' => {
+                // 7√2 is 7·√2.
+                if out.ends_with(|p: char| p.is_ascii_digit() || p == ')') {
+                    out.push('*');
+                }
+                out.push_str("sqrt");
+                if chars.peek() != Some(&'(') {
+                    out.push('(');
+                    while let Some(d) = chars
+                        .peek()
+                        .copied()
+                        .filter(|d| d.is_ascii_alphanumeric() || *d == '.')
+                    {
+                        out.push(d);
+                        chars.next();
+                    }
+                    out.push(')');
+                }
+            }
+            other => out.push(other),
+        }
+    }
+    out
+}
+
+/// A given value from its TOML value and, for a float, the literal as written.
+fn given_of(value: &toml::Value, literal: Option<&str>) -> Given {
+    match value {
+        toml::Value::Integer(i) => Given::Exact(Exact::from(*i)),
+        toml::Value::Float(f) if f.is_finite() => {
+            let text = literal.map_or_else(|| f.to_string(), |l| l.replace('_', ""));
+            match Exact::parse(&text) {
+                Ok(value) => Given::Decimal {
+                    figures: figures(&text),
+                    value,
+                },
+                Err(_) => Given::Unreadable(text),
+            }
+        }
+        toml::Value::String(s) => {
+            let lower = s.trim().to_lowercase();
+            if ["none", "aucune", "aucun", "no", "non"].contains(&lower.as_str()) {
+                return Given::NoHit;
+            }
+            if let Some((decimal, value)) =
+                as_decimal(s).and_then(|d| Exact::parse(&d).ok().map(|v| (d, v)))
+            {
+                return Given::Decimal {
+                    figures: figures(&decimal),
+                    value,
+                };
+            }
+            match Exact::parse(&as_expression(s)) {
+                Ok(x) => Given::Exact(x),
+                Err(_) => Given::Unreadable(s.clone()),
+            }
+        }
+        other => Given::Unreadable(other.to_string()),
+    }
+}
+
+/// The literals of a TOML array or value, in order: numbers and strings, not the
+/// brackets, commas and spaces around them.
+fn literals(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut chars = text.char_indices().peekable();
+    while let Some((i, c)) = chars.next() {
+        match c {
+            '[' | ']' | ',' | ' ' | '\t' | '\n' | '\r' => {}
+            '"' | '\'' => {
+                let mut end = i + 1;
+                while let Some((j, d)) = chars.next() {
+                    end = j;
+                    if d == '\\' {
+                        chars.next();
+                    } else if d == c {
+                        break;
+                    }
+                }
+                out.push(text[i..=end.min(text.len() - 1)].to_owned());
+            }
+            _ => {
+                let mut end = i + c.len_utf8();
+                while let Some(&(j, d)) = chars.peek() {
+                    if matches!(d, '[' | ']' | ',' | ' ' | '\t' | '\n' | '\r') {
+                        break;
+                    }
+                    end = j + d.len_utf8();
+                    chars.next();
+                }
+                out.push(text[i..end].to_owned());
+            }
+        }
+    }
+    out
+}
+
+/// A correct rounding is right from this many significant figures; with fewer it is
+/// "rounded too far".
+pub const SIG_FIGS: usize = 3;
+
+/// The verdict on one value against the exact one.
+fn judge(given: &Given, expected: &Exact, tolerance: f64, sig_figs: usize) -> Verdict {
+    match given {
+        Given::Exact(x) if x == expected => Verdict::Right,
+        Given::Exact(_) | Given::NoHit => Verdict::Wrong,
+        Given::Unreadable(_) => Verdict::Unreadable,
+        Given::Decimal { value, figures } => {
+            let (d, e) = (value.to_f64(), expected.to_f64());
+            if (d - e).abs() <= tolerance * e.abs() || (d == 0.0 && e == 0.0) {
+                return Verdict::Right;
+            }
+            // The exact value correctly rounded to the figures written.
+            let rounded = Exact::parse(&expected.to_decimal(*figures).format(true, '.'));
+            match rounded {
+                Ok(r) if r == *value && *figures >= sig_figs => Verdict::Right,
+                Ok(r) if r == *value => Verdict::Rounded,
+                _ => Verdict::Wrong,
+            }
+        }
+    }
 }
 
 /// The verdict on one step.
@@ -153,6 +346,12 @@ enum Given {
 pub struct StepResult {
     pub step: Step,
     pub correct: bool,
+    /// The step's verdict: its worst value's.
+    pub verdict: Verdict,
+    /// Each value's verdict (x, y, z; a matrix row by row).
+    pub values: Vec<Verdict>,
+    /// The values that could not be read, as written.
+    pub unreadable: Vec<String>,
     /// The expected value, as plain exact text per component.
     pub expected: Vec<String>,
     /// The mistake the first wrong step matches, if any.
@@ -339,22 +538,9 @@ fn mistaken(
 fn matches_given(given: &[Given], expected: &[f64], tolerance: f64) -> bool {
     given.len() == expected.len()
         && given.iter().zip(expected).all(|(g, e)| {
-            let g = match g {
-                Given::Exact(x) => x.to_f64(),
-                Given::Decimal(d) => *d,
-            };
-            (g - e).abs() <= tolerance * e.abs().max(1e-12) || (g - e).abs() <= 1e-12
-        })
-}
-
-fn correct(given: &[Given], expected: &[Exact], tolerance: f64) -> bool {
-    given.len() == expected.len()
-        && given.iter().zip(expected).all(|(g, e)| match g {
-            Given::Exact(x) => x == e,
-            Given::Decimal(d) => {
-                let e = e.to_f64();
-                (d - e).abs() <= tolerance * e.abs() || (*d == 0.0 && e == 0.0)
-            }
+            g.to_f64().is_some_and(|g| {
+                (g - e).abs() <= tolerance * e.abs().max(1e-12) || (g - e).abs() <= 1e-12
+            })
         })
 }
 
@@ -384,22 +570,6 @@ fn read_answers(
             "the answers file gives no step; write lines such as `t = 1.735` or `normal_world = [0.99, 0.14, 0]`".into(),
         ));
     }
-    let number = |v: &toml::Value, span: &Range<usize>| -> Result<Given, ProblemError> {
-        match v {
-            toml::Value::Integer(i) => Ok(Given::Exact(Exact::from(*i))),
-            toml::Value::Float(f) if f.is_finite() => Ok(Given::Decimal(*f)),
-            toml::Value::String(s) => Exact::parse(s).map(Given::Exact).map_err(|e| {
-                error(
-                    Some(span.clone()),
-                    format!("\"{s}\": {e}; write a number or an expression such as \"sqrt(2)/2\""),
-                )
-            }),
-            _ => Err(error(
-                Some(span.clone()),
-                "expected a number, or a string holding an exact expression".into(),
-            )),
-        }
-    };
     let list = |v: &toml::Value,
                 span: &Range<usize>,
                 n: usize,
@@ -421,7 +591,13 @@ fn read_answers(
                 format!("{what} needs {n} numbers, found {}", items.len()),
             ));
         }
-        items.into_iter().map(|x| number(x, span)).collect()
+        let written = literals(&text[span.clone()]);
+        let written = (written.len() == n).then_some(written);
+        Ok(items
+            .into_iter()
+            .enumerate()
+            .map(|(k, x)| given_of(x, written.as_ref().map(|w| w[k].as_str())))
+            .collect())
     };
     let mut out = Vec::new();
     for (key, value) in &table {
@@ -450,11 +626,20 @@ fn read_answers(
                     let p = t.get(part).ok_or_else(|| {
                         error(Some(span.clone()), format!("ray_object needs `{part}`"))
                     })?;
-                    g.extend(list(p, &span, 3, part)?);
+                    let items = match p {
+                        toml::Value::Array(a) if a.len() == 3 => a.clone(),
+                        _ => {
+                            return Err(error(
+                                Some(span.clone()),
+                                format!("{part} needs 3 numbers"),
+                            ));
+                        }
+                    };
+                    g.extend(items.iter().map(|x| given_of(x, None)));
                 }
                 g
             }
-            Step::Work(..) | Step::T => vec![number(v, &span)?],
+            Step::Work(..) | Step::T => vec![given_of(v, Some(&text[span.clone()]))],
             _ => list(v, &span, step.size(), key)?,
         };
         out.push((step, given));
@@ -499,8 +684,29 @@ fn check_within_limits(
     let mut diagnosed = false;
     for (step, given) in answers {
         let want = expected.get(&step).cloned().unwrap_or_default();
-        let ok = !want.is_empty() && correct(&given, &want, tolerance);
-        let diagnosis = if ok || diagnosed {
+        let values: Vec<Verdict> = if want.is_empty() {
+            // No such value (a miss has no t): "none" is the right answer.
+            given
+                .iter()
+                .map(|g| match g {
+                    Given::NoHit => Verdict::Right,
+                    Given::Unreadable(_) => Verdict::Unreadable,
+                    _ => Verdict::Wrong,
+                })
+                .collect()
+        } else if given.len() == want.len() {
+            given
+                .iter()
+                .zip(&want)
+                .map(|(g, e)| judge(g, e, tolerance, SIG_FIGS))
+                .collect()
+        } else {
+            // "none" for a step that has a value.
+            vec![Verdict::Wrong; want.len()]
+        };
+        let verdict = values.iter().copied().max().unwrap_or(Verdict::Wrong);
+        let ok = verdict == Verdict::Right;
+        let diagnosis = if verdict != Verdict::Wrong || diagnosed {
             None
         } else {
             diagnosed = true;
@@ -514,11 +720,32 @@ fn check_within_limits(
         steps.push(StepResult {
             step,
             correct: ok,
+            verdict,
+            unreadable: given
+                .iter()
+                .filter_map(|g| match g {
+                    Given::Unreadable(text) => Some(text.clone()),
+                    _ => None,
+                })
+                .collect(),
+            values,
             expected: want.iter().map(Exact::to_plain).collect(),
             diagnosis,
         });
     }
     Ok(Report { steps })
+}
+
+/// The name of a step's k-th value: x, y, z for a vector; origin x … direction z for the
+/// object-space ray; (row, column) for a matrix, from 1.
+fn component_name(step: Step, k: usize) -> String {
+    const XYZ: [&str; 3] = ["x", "y", "z"];
+    match step.size() {
+        16 => format!("({}, {})", k / 4 + 1, k % 4 + 1),
+        6 => format!("{} {}", if k < 3 { "r0o" } else { "vo" }, XYZ[k % 3]),
+        3 => XYZ[k].to_owned(),
+        _ => String::new(),
+    }
 }
 
 impl Report {
@@ -546,7 +773,7 @@ impl Report {
                 .iter()
                 .map(|e| {
                     let x = Exact::parse(e).expect("printed exact text reads back");
-                    let decimal = x.to_decimal(6).format(false, mark);
+                    let decimal = x.to_decimal(6).format(false, mark).replace('-', "−");
                     if x.is_rational() && x.to_unicode() == decimal {
                         decimal
                     } else {
@@ -554,14 +781,40 @@ impl Report {
                     }
                 })
                 .collect();
-            let _ = writeln!(
-                out,
-                "  {}{} {} {}",
-                step.step,
-                say("colon"),
-                say("check_wrong"),
-                expected.join(" ; ")
-            );
+            let (name, colon) = (step.step, say("colon"));
+            let line = match step.verdict {
+                Verdict::Unreadable => format!(
+                    "{} « {} »{colon} {}",
+                    say("check_unreadable"),
+                    step.unreadable.join(" », « "),
+                    say("check_unreadable_help")
+                ),
+                Verdict::Rounded => format!(
+                    "{} {}",
+                    say("check_rounded").replace("N", &SIG_FIGS.to_string()),
+                    expected.join(" ; ")
+                ),
+                _ if expected.is_empty() => say("check_no_hit_expected"),
+                _ => {
+                    let mut text = format!("{} {}", say("check_wrong"), expected.join(" ; "));
+                    let wrong: Vec<String> = step
+                        .values
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, v)| **v != Verdict::Right)
+                        .map(|(k, _)| component_name(step.step, k))
+                        .collect();
+                    if step.values.len() > 1 && wrong.len() < step.values.len() {
+                        text = format!(
+                            "{text} ({}{colon} {})",
+                            say("check_wrong_components"),
+                            wrong.join(", ")
+                        );
+                    }
+                    text
+                }
+            };
+            let _ = writeln!(out, "  {name}{colon} {line}");
             if let Some(d) = step.diagnosis {
                 let _ = writeln!(
                     out,
