@@ -261,9 +261,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
         } => {
             let (problem, _, _) = load(Some(&problem))?;
             let (text, shown) = read_input(&answers, "answers file")?;
-            let report = check::check(&problem, &text, &shown, tolerance)
-                .map_err(|e| bad_input(e.to_string()))?;
             let lang = lang.or(problem.lang).unwrap_or_default();
+            let report = check::check_in(&problem, &text, &shown, tolerance, lang)
+                .map_err(|e| bad_input(e.to_string()))?;
             let t = document::strings(lang, None)?;
             say_raw!("{}", report.to_text(&t, lang, &shown));
             if report.all_correct() {

@@ -333,8 +333,17 @@ fn bad_option_values_and_empty_answers_are_refused() {
         "check",
         problem.to_str().unwrap(),
         answers.to_str().unwrap(),
+        "--lang",
+        "en",
     ]);
     one_line_error(&o, "the answers file gives no step");
+    // In the problem's language (French by default), the same sentence in French.
+    let o = raysteps(&[
+        "check",
+        problem.to_str().unwrap(),
+        answers.to_str().unwrap(),
+    ]);
+    one_line_error(&o, "le fichier de réponses ne donne aucune étape");
 }
 
 #[test]

@@ -22,6 +22,7 @@ use std::ops::Range;
 use serde::Serialize;
 use toml::Spanned;
 
+use crate::document::Strings;
 use crate::exact::Exact;
 use crate::geometry::linalg::{Mat4, Vec3};
 use crate::geometry::scalar::Scalar;
@@ -544,31 +545,31 @@ fn matches_given(given: &[Given], expected: &[f64], tolerance: f64) -> bool {
         })
 }
 
-/// Reads an answers file for a problem with these steps; `file` names it in errors.
+/// Reads an answers file for a problem with these steps; `file` names it in errors,
+/// written in the language of `t` (a catalogue's `check_error_*` sentences, whose capital
+/// words are replaced).
 fn read_answers(
     text: &str,
     file: &str,
     known: &[Step],
+    t: &Strings,
 ) -> Result<Vec<(Step, Vec<Given>)>, ProblemError> {
     let error = |span: Option<Range<usize>>, message: String| ProblemError {
         file: file.to_owned(),
         place: span.map(|s| Place::of(text, s.start)),
         message,
     };
-    let table: BTreeMap<String, Spanned<toml::Value>> = toml::from_str(text).map_err(|e| {
-        error(
-            e.span(),
-            format!(
-                "{}; an answers file is `step = value` lines",
-                e.message().trim_end()
-            ),
-        )
-    })?;
+    let say = |key: &str, fill: &[(&str, &str)]| {
+        let mut sentence = t.get(key).cloned().unwrap_or_else(|| key.to_owned());
+        for (name, value) in fill {
+            sentence = sentence.replace(name, value);
+        }
+        sentence
+    };
+    let table: BTreeMap<String, Spanned<toml::Value>> =
+        toml::from_str(text).map_err(|e| error(e.span(), say("check_error_syntax", &[])))?;
     if table.is_empty() {
-        return Err(error(
-            None,
-            "the answers file gives no step; write lines such as `t = 1.735` or `normal_world = [0.99, 0.14, 0]`".into(),
-        ));
+        return Err(error(None, say("check_error_empty", &[])));
     }
     let list = |v: &toml::Value,
                 span: &Range<usize>,
@@ -586,9 +587,13 @@ fn read_answers(
             _ => Vec::new(),
         };
         if items.len() != n {
+            let (n, found) = (n.to_string(), items.len().to_string());
             return Err(error(
                 Some(span.clone()),
-                format!("{what} needs {n} numbers, found {}", items.len()),
+                say(
+                    "check_error_count",
+                    &[("WHAT", what), ("COUNT", &n), ("FOUND", &found)],
+                ),
             ));
         }
         let written = literals(&text[span.clone()]);
@@ -606,34 +611,25 @@ fn read_answers(
             let names: Vec<&str> = known.iter().map(|s| s.name()).collect();
             return Err(error(
                 Some(span),
-                format!("unknown step `{key}`; the steps are {}", names.join(", ")),
+                say(
+                    "check_error_step",
+                    &[("KEY", key), ("STEPS", &names.join(", "))],
+                ),
             ));
         };
         let v = value.get_ref();
         let given = match step {
-            Step::ObjectToWorld | Step::WorldToObject => {
-                list(v, &span, step.size(), "a 4×4 matrix (4 rows of 4)")?
-            }
+            Step::ObjectToWorld | Step::WorldToObject => list(v, &span, step.size(), key)?,
             Step::RayObject => {
-                let toml::Value::Table(t) = v else {
-                    return Err(error(
-                        Some(span),
-                        "ray_object is { origin = [x, y, z], direction = [x, y, z] }".into(),
-                    ));
+                let ray_error = || error(Some(span.clone()), say("check_error_ray_object", &[]));
+                let toml::Value::Table(table) = v else {
+                    return Err(ray_error());
                 };
                 let mut g = Vec::new();
                 for part in ["origin", "direction"] {
-                    let p = t.get(part).ok_or_else(|| {
-                        error(Some(span.clone()), format!("ray_object needs `{part}`"))
-                    })?;
-                    let items = match p {
-                        toml::Value::Array(a) if a.len() == 3 => a.clone(),
-                        _ => {
-                            return Err(error(
-                                Some(span.clone()),
-                                format!("{part} needs 3 numbers"),
-                            ));
-                        }
+                    let items = match table.get(part) {
+                        Some(toml::Value::Array(a)) if a.len() == 3 => a.clone(),
+                        _ => return Err(ray_error()),
                     };
                     g.extend(items.iter().map(|x| given_of(x, None)));
                 }
@@ -648,15 +644,31 @@ fn read_answers(
     Ok(out)
 }
 
-/// Checks the answers against the problem's exact solution.
+/// Checks the answers against the problem's exact solution; errors in English.
 pub fn check(
     problem: &Problem,
     answers_text: &str,
     answers_file: &str,
     tolerance: f64,
 ) -> Result<Report, ProblemError> {
+    check_in(problem, answers_text, answers_file, tolerance, Lang::En)
+}
+
+/// Checks the answers, the errors in an answers file written in `lang`.
+pub fn check_in(
+    problem: &Problem,
+    answers_text: &str,
+    answers_file: &str,
+    tolerance: f64,
+    lang: Lang,
+) -> Result<Report, ProblemError> {
+    let t = crate::document::strings(lang, None).map_err(|e| ProblemError {
+        file: answers_file.to_owned(),
+        place: None,
+        message: e.to_string(),
+    })?;
     crate::exact::within_limits(|| {
-        check_within_limits(problem, answers_text, answers_file, tolerance)
+        check_within_limits(problem, answers_text, answers_file, tolerance, &t)
     })
     .unwrap_or_else(|e| {
         Err(ProblemError {
@@ -672,8 +684,9 @@ fn check_within_limits(
     answers_text: &str,
     answers_file: &str,
     tolerance: f64,
+    t: &Strings,
 ) -> Result<Report, ProblemError> {
-    let answers = read_answers(answers_text, answers_file, &steps(&problem.shape))?;
+    let answers = read_answers(answers_text, answers_file, &steps(&problem.shape), t)?;
     let exact = solve_with::<Exact>(problem, Formulas::Textbook).map_err(|e| ProblemError {
         file: answers_file.to_owned(),
         place: None,
@@ -751,7 +764,7 @@ fn component_name(step: Step, k: usize) -> String {
 impl Report {
     /// The report as the terminal shows it, in the language of `t` (`lang` sets the
     /// decimal mark); `answers_file` names the answers.
-    pub fn to_text(&self, t: &crate::document::Strings, lang: Lang, answers_file: &str) -> String {
+    pub fn to_text(&self, t: &Strings, lang: Lang, answers_file: &str) -> String {
         use std::fmt::Write as _;
         let say = |k: &str| t.get(k).cloned().unwrap_or_else(|| k.to_owned());
         let mark = if lang == Lang::Fr { ',' } else { '.' };
