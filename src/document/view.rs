@@ -682,52 +682,27 @@ impl DocumentView {
             .steps
             .iter()
             .map(|(e, pair)| {
+                // A factor with a tuple (Sc = (3 ; 2 ; 1)) or an angle (θz = 45°).
+                let triple = |kind, symbol, v: &[Exact]| {
+                    let p = triple_tex(v, policy);
+                    (kind, symbol, p.clone(), format!("{symbol} = {p}"))
+                };
+                let rotation = |kind, symbol, angle_name: &str, a: &Exact| {
+                    let a = angle_tex(a);
+                    (
+                        kind,
+                        symbol,
+                        format!("({a})"),
+                        format!("{angle_name} = {a}"),
+                    )
+                };
                 let (kind, symbol, params, given) = match e {
-                    Elementary::Translate(t) => {
-                        let p = triple_tex(t, policy);
-                        (
-                            "translation",
-                            "\\mathrm{Tr}",
-                            p.clone(),
-                            format!("\\mathrm{{Tr}} = {p}"),
-                        )
-                    }
-                    Elementary::Scale(k) => {
-                        let p = triple_tex(k, policy);
-                        (
-                            "scale",
-                            "\\mathrm{Sc}",
-                            p.clone(),
-                            format!("\\mathrm{{Sc}} = {p}"),
-                        )
-                    }
-                    Elementary::RotateX(a) => (
-                        "rotation_x",
-                        "R_x",
-                        format!("({})", angle_tex(a)),
-                        format!("\\theta_x = {}", angle_tex(a)),
-                    ),
-                    Elementary::RotateY(a) => (
-                        "rotation_y",
-                        "R_y",
-                        format!("({})", angle_tex(a)),
-                        format!("\\theta_y = {}", angle_tex(a)),
-                    ),
-                    Elementary::RotateZ(a) => (
-                        "rotation_z",
-                        "R_z",
-                        format!("({})", angle_tex(a)),
-                        format!("\\theta_z = {}", angle_tex(a)),
-                    ),
-                    Elementary::Shear(h) => {
-                        let p = triple_tex(h, policy);
-                        (
-                            "shear",
-                            "\\mathrm{Sh}",
-                            p.clone(),
-                            format!("\\mathrm{{Sh}} = {p}"),
-                        )
-                    }
+                    Elementary::Translate(t) => triple("translation", "\\mathrm{Tr}", t),
+                    Elementary::Scale(k) => triple("scale", "\\mathrm{Sc}", k),
+                    Elementary::RotateX(a) => rotation("rotation_x", "R_x", "\\theta_x", a),
+                    Elementary::RotateY(a) => rotation("rotation_y", "R_y", "\\theta_y", a),
+                    Elementary::RotateZ(a) => rotation("rotation_z", "R_z", "\\theta_z", a),
+                    Elementary::Shear(h) => triple("shear", "\\mathrm{Sh}", h),
                 };
                 StepShown {
                     kind,

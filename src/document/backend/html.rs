@@ -3,8 +3,9 @@
 
 use serde::Serialize;
 
-use crate::document::backend::{Backend, FigurePlace, Job, MARKDOWN_HEADINGS};
-use crate::document::escape::{self, MARKDOWN, TextEscaper};
+use crate::document::backend::templated::MARKDOWN;
+use crate::document::backend::{Backend, FigurePlace, Job};
+use crate::document::escape::{self, TextEscaper};
 use crate::document::templates::{Strings, Templates};
 use crate::document::{Document, ReportError};
 
@@ -49,7 +50,7 @@ fn page_title(title: Option<&str>, t: &Strings) -> String {
 
 impl Backend for Html {
     fn escaper(&self) -> &'static TextEscaper {
-        &MARKDOWN
+        &escape::MARKDOWN
     }
 
     fn figure_place(&self) -> FigurePlace {
@@ -61,9 +62,7 @@ impl Backend for Html {
     }
 
     fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
-        let markdown = job
-            .templates
-            .render("solution.md", &job.context(MARKDOWN_HEADINGS))?;
+        let markdown = MARKDOWN.text(&job, false)?;
         let title = page_title(job.view.plain_title.as_deref(), &job.t);
         let text = page(job.templates, job.view.lang, &title, &markdown)?;
         Ok(Document {

@@ -4,9 +4,8 @@
 
 mod html;
 mod json;
-mod latex;
-mod markdown;
 mod pdf;
+mod templated;
 
 use serde::Serialize;
 
@@ -73,8 +72,8 @@ pub trait Backend {
 /// The backend of a format.
 pub fn backend(format: Format) -> &'static dyn Backend {
     match format {
-        Format::Markdown => &markdown::Markdown,
-        Format::Latex => &latex::Latex,
+        Format::Markdown => &templated::MARKDOWN,
+        Format::Latex => &templated::LATEX,
         Format::Html => &html::Html,
         Format::Pdf => &pdf::Pdf,
         Format::Json => &json::Json,

@@ -133,8 +133,13 @@ pub trait Work<S: Scalar>: Clone + fmt::Debug {
     /// and the keys of the JSON output (`a`, `b`, `c`, `discriminant` for the sphere).
     const NAMES: &'static [&'static str];
 
-    /// Each quantity with its name, in the order of [`Work::NAMES`].
-    fn quantities(&self) -> Vec<(&'static str, &S)>;
+    /// The quantities, in the order of [`Work::NAMES`].
+    fn values(&self) -> Vec<&S>;
+
+    /// Each quantity with its name.
+    fn quantities(&self) -> Vec<(&'static str, &S)> {
+        Self::NAMES.iter().copied().zip(self.values()).collect()
+    }
 
     /// The quantities whose sign decides whether the ray meets the shape (Δ; n·v). An
     /// interval twin decides hit or miss when none of them contains zero.

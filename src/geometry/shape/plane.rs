@@ -56,11 +56,8 @@ impl<S: Scalar> Plane<S> {
 impl<S: Scalar> Work<S> for PlaneIntersection<S> {
     const NAMES: &'static [&'static str] = &["numerator", "denominator"];
 
-    fn quantities(&self) -> Vec<(&'static str, &S)> {
-        vec![
-            ("numerator", &self.numerator),
-            ("denominator", &self.denominator),
-        ]
+    fn values(&self) -> Vec<&S> {
+        vec![&self.numerator, &self.denominator]
     }
 
     fn deciding(&self) -> Vec<&S> {

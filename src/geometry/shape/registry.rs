@@ -162,6 +162,10 @@ impl<S: Scalar> Work<S> for AnyWork<S> {
     /// Each shape's work has its own names: ask [`AnyShape::quantity_names`].
     const NAMES: &'static [&'static str] = &[];
 
+    fn values(&self) -> Vec<&S> {
+        dispatch_work!(self, w => w.values())
+    }
+
     fn quantities(&self) -> Vec<(&'static str, &S)> {
         dispatch_work!(self, w => w.quantities())
     }

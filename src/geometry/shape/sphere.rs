@@ -52,13 +52,8 @@ fn largest_exponent<S: Scalar>(v: &Vec3<S>) -> i32 {
 impl<S: Scalar> Work<S> for Quadratic<S> {
     const NAMES: &'static [&'static str] = &["a", "b", "c", "discriminant"];
 
-    fn quantities(&self) -> Vec<(&'static str, &S)> {
-        vec![
-            ("a", &self.a),
-            ("b", &self.b),
-            ("c", &self.c),
-            ("discriminant", &self.discriminant),
-        ]
+    fn values(&self) -> Vec<&S> {
+        vec![&self.a, &self.b, &self.c, &self.discriminant]
     }
 
     fn deciding(&self) -> Vec<&S> {
@@ -91,10 +86,9 @@ impl<S: Scalar> Shape<S> for Sphere {
         let a = direction.dot(direction);
         let b = S::from_i64(2) * &origin.dot(direction);
         let c = origin.dot(origin) - S::from_i64(1);
-        let discriminant = b.clone() * &b - &(S::from_i64(4) * &a * &c);
         match formulas {
             Formulas::Textbook => {
-                let (_, roots) = quadratic_roots(&a, &b, &c, Formulas::Textbook)?;
+                let (discriminant, roots) = quadratic_roots(&a, &b, &c, Formulas::Textbook)?;
                 let hits = roots
                     .iter()
                     .map(|t| ShapeHit {

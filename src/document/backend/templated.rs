@@ -1,0 +1,64 @@
+//! Markdown and LaTeX: each one template of the view (`solution.md`, `solution.tex`), the
+//! figure in a file beside the document. HTML and PDF are built on their text.
+
+use crate::document::backend::{Backend, FigurePlace, Job, LATEX_HEADINGS, MARKDOWN_HEADINGS};
+use crate::document::escape::{self, TextEscaper};
+use crate::document::{Document, ReportError};
+
+/// A format that is one template's text.
+pub struct Templated {
+    /// The document template, `solution.<ext>`.
+    template: &'static str,
+    /// The extension of the shape partials it renders.
+    ext: &'static str,
+    escaper: &'static TextEscaper,
+    headings: &'static [&'static str],
+}
+
+/// Markdown, math in `$…$` and `$$…$$`.
+pub const MARKDOWN: Templated = Templated {
+    template: "solution.md",
+    ext: "md",
+    escaper: &escape::MARKDOWN,
+    headings: MARKDOWN_HEADINGS,
+};
+
+/// LaTeX: a whole document, or with `--fragment` its body to `\input`.
+pub const LATEX: Templated = Templated {
+    template: "solution.tex",
+    ext: "tex",
+    escaper: &escape::LATEX,
+    headings: LATEX_HEADINGS,
+};
+
+impl Templated {
+    /// The template's text for the job; `fragment` is LaTeX's body-only switch.
+    pub fn text(&self, job: &Job<'_>, fragment: bool) -> Result<String, ReportError> {
+        let mut context = job.context(self.headings);
+        context.fragment = fragment;
+        job.templates.render(self.template, &context)
+    }
+}
+
+impl Backend for Templated {
+    fn escaper(&self) -> &'static TextEscaper {
+        self.escaper
+    }
+
+    fn figure_place(&self) -> FigurePlace {
+        FigurePlace::Beside
+    }
+
+    fn partials(&self) -> Option<&'static str> {
+        Some(self.ext)
+    }
+
+    fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
+        let text = self.text(&job, job.fragment)?;
+        Ok(Document {
+            body: text.into_bytes(),
+            text: true,
+            files: job.files,
+        })
+    }
+}
