@@ -119,9 +119,17 @@ pub enum Command {
         /// exactly).
         #[arg(long, default_value_t = 1e-3, value_parser = tolerance)]
         tolerance: f64,
+        /// A decimal that is the value correctly rounded is right from this many
+        /// significant figures; with fewer it is "rounded too far".
+        #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u8).range(1..=15))]
+        sig_figs: u8,
         /// Language of the messages (default: the problem's `lang`, else French).
         #[arg(long, value_enum)]
         lang: Option<Lang>,
+        /// The report as text, or as JSON (each step's verdicts, expected values and
+        /// diagnosis).
+        #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
+        format: ReportFormat,
     },
     /// Draw seeded variants of a template problem (numbers given as { pick = [...] } or
     /// { range = [lo, hi] }): one problem file each, an exercise sheet and an answer key,
@@ -185,6 +193,12 @@ pub enum VariantsFormat {
     Tex,
     Html,
     Moodle,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ReportFormat {
+    Text,
+    Json,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -14,7 +14,7 @@ use std::time::Duration;
 use clap::Parser;
 use raysteps::accuracy;
 use raysteps::class::{check, sheet, variants};
-use raysteps::cli::{self, Cli, Command, TemplatesAction};
+use raysteps::cli::{self, Cli, Command, ReportFormat, TemplatesAction};
 use raysteps::document::{self, Options, ReportError};
 use raysteps::input;
 use raysteps::output::{self, OutputFile, Publish};
@@ -257,15 +257,30 @@ fn run(cli: Cli) -> Result<(), Failure> {
             problem,
             answers,
             tolerance,
+            sig_figs,
             lang,
+            format,
         } => {
             let (problem, _, _) = load(Some(&problem))?;
             let (text, shown) = read_input(&answers, "answers file")?;
             let lang = lang.or(problem.lang).unwrap_or_default();
-            let report = check::check_in(&problem, &text, &shown, tolerance, lang)
+            let judging = check::Judging {
+                tolerance,
+                sig_figs: usize::from(sig_figs),
+            };
+            let report = check::check_in(&problem, &text, &shown, judging, lang)
                 .map_err(|e| bad_input(e.to_string()))?;
-            let t = document::strings(lang, None)?;
-            say_raw!("{}", report.to_text(&t, lang, &shown));
+            match format {
+                ReportFormat::Text => {
+                    let t = document::strings(lang, None)?;
+                    say_raw!("{}", report.to_text(&t, &shown));
+                }
+                ReportFormat::Json => {
+                    let json = serde_json::to_string_pretty(&report)
+                        .map_err(|e| bad_input(e.to_string()))?;
+                    say_raw!("{json}\n");
+                }
+            }
             if report.all_correct() {
                 Ok(())
             } else {

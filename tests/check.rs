@@ -47,7 +47,7 @@ fn diagnosis(answers: &str) -> Option<String> {
         .steps
         .iter()
         .find(|s| !s.correct)
-        .and_then(|s| s.diagnosis)
+        .and_then(|s| s.diagnosis.first())
         .map(|m| m.key().to_owned())
 }
 
@@ -241,9 +241,129 @@ fn no_intersection_is_an_answer() {
     assert_eq!(report.steps[0].verdict, Verdict::Wrong);
     assert!(report.steps[0].expected.is_empty());
     let t = raysteps::document::strings(Lang::Fr, None).unwrap();
-    let text = report.to_text(&t, Lang::Fr, "a.toml");
+    let text = report.to_text(&t, "a.toml");
     assert!(text.contains("le rayon ne touche pas l'objet"), "{text}");
     // And on a problem with a hit, "none" is wrong.
     let report = check(&Problem::situation_a(), "t = \"none\"\n", "a.toml", 1e-3).unwrap();
     assert_eq!(report.steps[0].verdict, Verdict::Wrong);
+}
+
+/// Situation A in object space, by glam: the ray (o, d) and the quadratic's A, B, C.
+fn situation_a_object(origin: DVec3) -> (DMat4, DVec3, DVec3, f64, f64, f64) {
+    let m = tr() * rz(45.0) * sc();
+    let (o, d) = (
+        m.inverse().transform_point3(origin),
+        m.inverse().transform_vector3(V),
+    );
+    (m, o, d, d.dot(d), 2.0 * o.dot(d), o.dot(o) - 1.0)
+}
+
+fn diagnosis_on(problem: &Problem, answers: &str) -> Option<String> {
+    let report = check(problem, answers, "answers.toml", 1e-3).unwrap();
+    assert!(!report.all_correct(), "{answers}");
+    let wrong: Vec<_> = report.steps.iter().filter(|s| !s.correct).collect();
+    assert_eq!(wrong.len(), 1, "{report:?}");
+    wrong[0].diagnosis.first().map(|m| m.key().to_owned())
+}
+
+/// The slides' Situation A with the ray starting at (−2, 1, 0), inside the ellipsoid but
+/// off its centre (at the centre B = 0 and its sign would not show): one root behind.
+fn from_inside() -> Problem {
+    let mut text = raysteps::problem::EXAMPLES
+        .iter()
+        .find(|(n, _)| *n == "situation-a")
+        .unwrap()
+        .1
+        .to_owned();
+    text = text.replace("origin = [3, 4, 0]", "origin = [-2, 1, 0]");
+    assert!(text.contains("origin = [-2, 1, 0]"));
+    Problem::from_toml(&text, "inside.toml").unwrap()
+}
+
+#[test]
+fn the_sign_of_b() {
+    let (_, _, _, _, b, _) = situation_a_object(R0);
+    let d = diagnosis(&format!("b = {}\n", -b));
+    assert_eq!(d.as_deref(), Some("mistake_sign_of_b"));
+    // From inside: roots t₁ < 0 < t₂; with −B they are −t₂ < 0 < −t₁, and the
+    // student takes −t₁.
+    let (_, _, _, a, b, c) = situation_a_object(DVec3::new(-2.0, 1.0, 0.0));
+    let t1 = (-b - (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
+    assert!(t1 < 0.0);
+    let d = diagnosis_on(&from_inside(), &format!("t = {}\n", -t1));
+    assert_eq!(d.as_deref(), Some("mistake_sign_of_b"));
+}
+
+#[test]
+fn the_second_root_and_a_negative_root() {
+    let (m, o, dir, a, b, c) = situation_a_object(R0);
+    let t2 = (-b + (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
+    assert_eq!(
+        diagnosis(&format!("t = {t2}\n")).as_deref(),
+        Some("mistake_second_root")
+    );
+    // The point and normal of the second root are that mistake too.
+    let p = o + dir * t2;
+    let n = m.inverse().transpose().transform_vector3(p).normalize();
+    assert_eq!(
+        diagnosis(&format!("point_world = {}\n", v3(R0 + V * t2))).as_deref(),
+        Some("mistake_second_root")
+    );
+    // Situation A's ray passes through the centre (−3, 1, 0) at t = 3: the two normals are
+    // opposite, and the second root's normal is also the first one flipped. Both are named.
+    let report = check(
+        &Problem::situation_a(),
+        &format!("normal_world = {}\n", v3(n)),
+        "a.toml",
+        1e-3,
+    )
+    .unwrap();
+    let named: Vec<&str> = report.steps[0].diagnosis.iter().map(|m| m.key()).collect();
+    assert_eq!(named, ["mistake_normal_flipped", "mistake_second_root"]);
+    let (_, _, _, a, b, c) = situation_a_object(DVec3::new(-2.0, 1.0, 0.0));
+    let t1 = (-b - (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
+    let d = diagnosis_on(&from_inside(), &format!("t = {t1}\n"));
+    assert_eq!(d.as_deref(), Some("mistake_negative_root"));
+}
+
+#[test]
+fn the_world_normal_unnormalised_flipped_or_left_in_object_space() {
+    let (m, o, dir, a, b, c) = situation_a_object(R0);
+    let t = (-b - (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
+    let n_object = o + dir * t;
+    let raw = m.inverse().transpose().transform_vector3(n_object);
+    let cases = [
+        (raw, "mistake_normal_not_normalised"),
+        (-raw.normalize(), "mistake_normal_flipped"),
+        (n_object, "mistake_object_normal_as_world"),
+    ];
+    for (given, key) in cases {
+        let d = diagnosis(&format!("normal_world = {}\n", v3(given)));
+        assert_eq!(d.as_deref(), Some(key), "{given}");
+    }
+    let d = diagnosis(&format!("normal_object = {}\n", v3(-n_object)));
+    assert_eq!(d.as_deref(), Some("mistake_normal_flipped"));
+}
+
+#[test]
+fn the_direction_normalised_in_world_space() {
+    // With u = v/|v| = v/√5 the same point is reached at t·√5.
+    let (_, _, _, a, b, c) = situation_a_object(R0);
+    let t = (-b - (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
+    let d = diagnosis(&format!("t = {}\n", t * 5f64.sqrt()));
+    assert_eq!(d.as_deref(), Some("mistake_world_direction_normalised"));
+    // Its quadratic: A = |M⁻¹u|² = A/5.
+    let d = diagnosis(&format!("a = {}\n", a / 5.0));
+    assert_eq!(d.as_deref(), Some("mistake_world_direction_normalised"));
+}
+
+/// A diagnosis is named only for the step whose value the mistake reproduces: the slides'
+/// M·n normal given as t is wrong, with no diagnosis.
+#[test]
+fn no_diagnosis_for_another_step() {
+    let (m, o, dir, a, b, c) = situation_a_object(R0);
+    let t = (-b - (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
+    let slides = m.transform_vector3(o + dir * t).normalize();
+    assert_eq!(diagnosis(&format!("t = {}\n", slides.x)), None);
+    assert_eq!(diagnosis("t = 2.5\n"), None);
 }

@@ -148,6 +148,21 @@ pub trait Work<S: Scalar>: Clone + fmt::Debug {
     /// Whether the quantities the decision rests on are finite numbers. With the stable
     /// formulas some quantities are shown for the correction only and may overflow alone.
     fn is_finite(&self, formulas: Formulas) -> bool;
+
+    /// The test redone with the sign of B wrong, where the test is a quadratic
+    /// At² + Bt + C = 0: the quantities that change and the roots it then gives. The
+    /// checker names the slip when a student's value is one of these.
+    fn wrong_sign_of_b(&self) -> Option<Slipped<S>> {
+        None
+    }
+}
+
+/// A shape's test redone with a slip: the quantities that change, by name, and the roots.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Slipped<S> {
+    pub quantities: Vec<(&'static str, S)>,
+    /// Ascending.
+    pub roots: Vec<S>,
 }
 
 /// A unit geometry of object space in the precision `S`.

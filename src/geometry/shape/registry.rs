@@ -12,7 +12,7 @@ use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
     Bounds, Formulas, Intersection, Plane, PlaneIntersection, Quadratic, Ray, Shape, ShapeError,
-    ShapeSpec, Sphere, Work,
+    ShapeSpec, Slipped, Sphere, Work,
 };
 use crate::problem::{Params, ProblemError};
 
@@ -176,5 +176,9 @@ impl<S: Scalar> Work<S> for AnyWork<S> {
 
     fn is_finite(&self, formulas: Formulas) -> bool {
         dispatch_work!(self, w => w.is_finite(formulas))
+    }
+
+    fn wrong_sign_of_b(&self) -> Option<Slipped<S>> {
+        dispatch_work!(self, w => w.wrong_sign_of_b())
     }
 }

@@ -19,7 +19,7 @@ use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
-    Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work,
+    Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Slipped, Work,
     quadratic_roots,
 };
 use crate::problem::{Params, ProblemError};
@@ -67,6 +67,15 @@ impl<S: Scalar> Work<S> for Quadratic<S> {
             || [&self.a, &self.b, &self.c, &self.discriminant]
                 .into_iter()
                 .all(Scalar::is_finite)
+    }
+
+    /// −B for B: At² − Bt + C = 0 has the true roots negated, in reverse order; Δ is
+    /// unchanged.
+    fn wrong_sign_of_b(&self) -> Option<Slipped<S>> {
+        Some(Slipped {
+            quantities: vec![("b", -self.b.clone())],
+            roots: self.roots.iter().rev().map(|t| -t.clone()).collect(),
+        })
     }
 }
 

@@ -1,0 +1,345 @@
+//! What a student wrote, read as they write it: integers and exact expressions ("3 − 2√10/5",
+//! "7√2/10", "sqrt(2)/2"), decimals with a point or a comma, quoted or not ("1,735"),
+//! "none" / "aucune" for no intersection, and `hit = false`. A value that reads as no
+//! number is kept as written, to be reported unreadable while the others are judged.
+//!
+//! The exercise page reads its fields with the same rules (`exercise.js` mirrors
+//! [`read_value`]); the corpus test runs the same answers through both.
+
+use std::collections::BTreeMap;
+use std::ops::Range;
+
+use toml::Spanned;
+
+use crate::document::Strings;
+use crate::exact::Exact;
+use crate::problem::{Place, ProblemError};
+
+use super::Step;
+
+/// One number as the student gave it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Given {
+    /// An integer or an exact expression ("3 - 2√10/5").
+    Exact(Exact),
+    /// A decimal, its exact value and how many significant figures it was written with.
+    Decimal { value: Exact, figures: usize },
+    /// "none", "aucune", `hit = false`: no intersection.
+    NoHit,
+    /// `hit = true`.
+    Hit,
+    /// Something that reads as no number; the text as written.
+    Unreadable(String),
+}
+
+impl Given {
+    pub fn to_f64(&self) -> Option<f64> {
+        match self {
+            Given::Exact(x) | Given::Decimal { value: x, .. } => Some(x.to_f64()),
+            Given::NoHit | Given::Hit | Given::Unreadable(_) => None,
+        }
+    }
+}
+
+/// The words that answer "no intersection", lower case.
+pub const NO_HIT_WORDS: [&str; 5] = ["none", "aucune", "aucun", "no", "non"];
+
+/// How many significant figures a decimal literal is written with (`0.990` has 3).
+pub fn figures(literal: &str) -> usize {
+    let mantissa = literal
+        .trim_start_matches(['+', '-'])
+        .split(['e', 'E'])
+        .next()
+        .unwrap_or("");
+    let digits: String = mantissa.chars().filter(char::is_ascii_digit).collect();
+    let significant = digits.trim_start_matches('0');
+    significant.len().max(1)
+}
+
+/// A decimal as students write it — `1.735`, `1,735`, `-2.5e-3`, `−0,5` — as text with a
+/// point; `None` for an integer (an exact value) or anything else.
+pub fn as_decimal(text: &str) -> Option<String> {
+    let text = text.trim().replace('−', "-").replace(',', ".");
+    let (mantissa, exponent) = match text.split_once(['e', 'E']) {
+        Some((m, e)) => (m, Some(e)),
+        None => (text.as_str(), None),
+    };
+    let body = mantissa.strip_prefix(['+', '-']).unwrap_or(mantissa);
+    let (int, frac) = match body.split_once('.') {
+        Some((int, frac)) => (int, Some(frac)),
+        None => (body, None),
+    };
+    if frac.is_none() && exponent.is_none() {
+        return None;
+    }
+    let frac = frac.unwrap_or("");
+    let digits_ok = |s: &str| s.chars().all(|c| c.is_ascii_digit());
+    let exponent_ok = exponent.is_none_or(|e| {
+        let e = e.strip_prefix(['+', '-']).unwrap_or(e);
+        !e.is_empty() && digits_ok(e)
+    });
+    (!(int.is_empty() && frac.is_empty()) && digits_ok(int) && digits_ok(frac) && exponent_ok)
+        .then_some(text)
+}
+
+/// An expression as students type it, in raysteps' syntax: `√10` → `sqrt(10)`, `−` → `-`,
+/// `×` and `·` → `*`; `7√2` is 7·√2.
+pub fn as_expression(text: &str) -> String {
+    let mut out = String::new();
+    let mut chars = text.trim().chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '−' => out.push('-'),
+            '×' | '·' => out.push('*'),
+            '√' => {
+                if out.ends_with(|p: char| p.is_ascii_digit() || p == ')') {
+                    out.push('*');
+                }
+                out.push_str("sqrt");
+                if chars.peek() != Some(&'(') {
+                    out.push('(');
+                    while let Some(d) = chars
+                        .peek()
+                        .copied()
+                        .filter(|d| d.is_ascii_alphanumeric() || *d == '.')
+                    {
+                        out.push(d);
+                        chars.next();
+                    }
+                    out.push(')');
+                }
+            }
+            other => out.push(other),
+        }
+    }
+    out
+}
+
+/// A value typed as text: a field of the exercise page, or a quoted TOML string.
+pub fn read_value(text: &str) -> Given {
+    let lower = text.trim().to_lowercase();
+    if NO_HIT_WORDS.contains(&lower.as_str()) {
+        return Given::NoHit;
+    }
+    if let Some(decimal) = as_decimal(text)
+        && let Ok(value) = Exact::parse(&decimal)
+    {
+        return Given::Decimal {
+            figures: figures(&decimal),
+            value,
+        };
+    }
+    match Exact::parse(&as_expression(text)) {
+        Ok(x) => Given::Exact(x),
+        Err(_) => Given::Unreadable(text.to_owned()),
+    }
+}
+
+/// A given value from its TOML value and, for a float, the literal as written.
+fn given_of(value: &toml::Value, literal: Option<&str>) -> Given {
+    match value {
+        toml::Value::Integer(i) => Given::Exact(Exact::from(*i)),
+        toml::Value::Float(f) if f.is_finite() => {
+            let text = literal.map_or_else(|| f.to_string(), |l| l.replace('_', ""));
+            match Exact::parse(&text) {
+                Ok(value) => Given::Decimal {
+                    figures: figures(&text),
+                    value,
+                },
+                Err(_) => Given::Unreadable(text),
+            }
+        }
+        toml::Value::String(s) => read_value(s),
+        toml::Value::Boolean(true) => Given::Hit,
+        toml::Value::Boolean(false) => Given::NoHit,
+        other => Given::Unreadable(other.to_string()),
+    }
+}
+
+/// The literals of a TOML array or value, in order: numbers and strings, not the
+/// brackets, commas and spaces around them.
+fn literals(text: &str) -> Vec<String> {
+    let separator = |c: char| matches!(c, '[' | ']' | ',' | ' ' | '\t' | '\n' | '\r');
+    let mut out = Vec::new();
+    let mut chars = text.char_indices().peekable();
+    while let Some((i, c)) = chars.next() {
+        match c {
+            c if separator(c) => {}
+            '"' | '\'' => {
+                let mut end = i + 1;
+                while let Some((j, d)) = chars.next() {
+                    end = j;
+                    if d == '\\' {
+                        chars.next();
+                    } else if d == c {
+                        break;
+                    }
+                }
+                out.push(text[i..=end.min(text.len() - 1)].to_owned());
+            }
+            _ => {
+                let mut end = i + c.len_utf8();
+                while let Some(&(j, d)) = chars.peek() {
+                    if separator(d) {
+                        break;
+                    }
+                    end = j + d.len_utf8();
+                    chars.next();
+                }
+                out.push(text[i..end].to_owned());
+            }
+        }
+    }
+    out
+}
+
+/// A catalogue sentence with its capital-letter placeholders filled.
+pub fn say(t: &Strings, key: &str, fill: &[(&str, &str)]) -> String {
+    let mut sentence = t.get(key).cloned().unwrap_or_else(|| key.to_owned());
+    for (name, value) in fill {
+        sentence = sentence.replace(name, value);
+    }
+    sentence
+}
+
+/// Reads an answers file for a problem with these steps; `file` names it in errors,
+/// written in the language of `t` (the catalogue's `check_error_*` sentences).
+pub fn read_answers(
+    text: &str,
+    file: &str,
+    known: &[Step],
+    t: &Strings,
+) -> Result<Vec<(Step, Vec<Given>)>, ProblemError> {
+    let error = |span: Option<Range<usize>>, message: String| ProblemError {
+        file: file.to_owned(),
+        place: span.map(|s| Place::of(text, s.start)),
+        message,
+    };
+    let table: BTreeMap<String, Spanned<toml::Value>> =
+        toml::from_str(text).map_err(|e| error(e.span(), say(t, "check_error_syntax", &[])))?;
+    if table.is_empty() {
+        return Err(error(None, say(t, "check_error_empty", &[])));
+    }
+    // The numbers of an array (a matrix's rows one after the other), each with its literal.
+    let list = |v: &toml::Value, span: &Range<usize>, n: usize, what: &str| {
+        let items: Vec<&toml::Value> = match v {
+            toml::Value::Array(a) => a
+                .iter()
+                .flat_map(|x| match x {
+                    toml::Value::Array(row) => row.iter().collect::<Vec<_>>(),
+                    other => vec![other],
+                })
+                .collect(),
+            _ => Vec::new(),
+        };
+        if items.len() != n {
+            let (n, found) = (n.to_string(), items.len().to_string());
+            return Err(error(
+                Some(span.clone()),
+                say(
+                    t,
+                    "check_error_count",
+                    &[("WHAT", what), ("COUNT", &n), ("FOUND", &found)],
+                ),
+            ));
+        }
+        let written = literals(&text[span.clone()]);
+        let written = (written.len() == n).then_some(written);
+        Ok(items
+            .into_iter()
+            .enumerate()
+            .map(|(k, x)| given_of(x, written.as_ref().map(|w| w[k].as_str())))
+            .collect::<Vec<Given>>())
+    };
+    let mut out = Vec::new();
+    for (key, value) in &table {
+        let span = value.span();
+        let Some(step) = known.iter().copied().find(|s| s.name() == key) else {
+            let names: Vec<&str> = known.iter().map(|s| s.name()).collect();
+            return Err(error(
+                Some(span),
+                say(
+                    t,
+                    "check_error_step",
+                    &[("KEY", key), ("STEPS", &names.join(", "))],
+                ),
+            ));
+        };
+        let v = value.get_ref();
+        let given = match step {
+            Step::RayObject => {
+                let ray_error = || error(Some(span.clone()), say(t, "check_error_ray_object", &[]));
+                let toml::Value::Table(table) = v else {
+                    return Err(ray_error());
+                };
+                if table.len() != 2 {
+                    return Err(ray_error());
+                }
+                // The inline table again, with the spans of its two arrays.
+                let spans: Option<BTreeMap<String, BTreeMap<String, Spanned<toml::Value>>>> =
+                    toml::from_str(&format!("v = {}", &text[span.clone()])).ok();
+                let mut g = Vec::new();
+                for part in ["origin", "direction"] {
+                    let Some(toml::Value::Array(items)) = table.get(part) else {
+                        return Err(ray_error());
+                    };
+                    if items.len() != 3 {
+                        return Err(ray_error());
+                    }
+                    let written = spans
+                        .as_ref()
+                        .and_then(|s| s.get("v")?.get(part).map(Spanned::span))
+                        .map(|s| literals(&text[span.start + s.start - 4..span.start + s.end - 4]))
+                        .filter(|w| w.len() == 3);
+                    g.extend(
+                        items
+                            .iter()
+                            .enumerate()
+                            .map(|(k, x)| given_of(x, written.as_ref().map(|w| w[k].as_str()))),
+                    );
+                }
+                g
+            }
+            Step::Hit | Step::Work(..) | Step::T => {
+                vec![given_of(v, Some(&text[span.clone()]))]
+            }
+            _ => list(v, &span, step.size(), key)?,
+        };
+        out.push((step, given));
+    }
+    out.sort_by_key(|(s, _)| *s);
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_forms_students_type() {
+        let exact = |s: &str| Given::Exact(Exact::parse(s).unwrap());
+        assert_eq!(read_value("3 − 2√10/5"), exact("3 - 2*sqrt(10)/5"));
+        assert_eq!(read_value("7√2/10"), exact("7*sqrt(2)/10"));
+        assert_eq!(read_value("2"), exact("2"));
+        assert_eq!(read_value(" Aucune "), Given::NoHit);
+        assert_eq!(
+            read_value("1,735"),
+            Given::Decimal {
+                value: Exact::parse("1.735").unwrap(),
+                figures: 4
+            }
+        );
+        assert_eq!(
+            read_value("−0,0140"),
+            Given::Decimal {
+                value: Exact::parse("-0.014").unwrap(),
+                figures: 3
+            }
+        );
+        assert!(matches!(read_value("3 -"), Given::Unreadable(_)));
+        assert_eq!(as_decimal("12"), None);
+        assert_eq!(as_decimal("1e-3").as_deref(), Some("1e-3"));
+        assert_eq!(figures("0.990"), 3);
+        assert_eq!(figures("1.20e5"), 3);
+    }
+}

@@ -1,0 +1,314 @@
+//! The answer key of one problem as data, and the judgement of a given value against it:
+//! every step's expected values (exact, in f64, shown in the document's language, and
+//! correctly rounded to 1 … [`ROUNDED_FIGURES`] significant figures) with each value's
+//! margin, and for every classic mistake that changes a step, the values it gives there.
+//!
+//! One judgement for every channel: `raysteps check` judges from this key, the exercise
+//! page carries it as JSON and judges with the same rules (`exercise.js`), and the Moodle
+//! quiz turns its values, margins and mistakes into answers and feedback.
+
+use serde::Serialize;
+
+use crate::exact::Exact;
+use crate::problem::{Lang, Problem};
+use crate::solve::{Formulas, Solution, SolveError, solve_with};
+
+use super::answer::Given;
+use super::mistake::{Mistake, Values, all_values, mistaken};
+use super::{Step, Verdict, steps};
+
+/// The roundings the key carries: a decimal written with more figures is judged by the
+/// tolerance alone (it is then within 10⁻¹⁵ of the value when it is a correct rounding).
+pub const ROUNDED_FIGURES: usize = 15;
+
+/// How given decimals are judged.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Judging {
+    /// A decimal within this relative tolerance is right.
+    pub tolerance: f64,
+    /// A correct rounding is right from this many significant figures; with fewer it is
+    /// "rounded too far".
+    pub sig_figs: usize,
+}
+
+impl Default for Judging {
+    fn default() -> Judging {
+        Judging {
+            tolerance: 1e-3,
+            sig_figs: 3,
+        }
+    }
+}
+
+/// One expected number.
+#[derive(Clone, Debug, Serialize)]
+pub struct KeyValue {
+    #[serde(skip)]
+    pub exact: Exact,
+    /// Plain exact text, as [`Exact::parse`] and SymPy read it: `3 - 2*sqrt(10)/5`.
+    pub exact_text: String,
+    /// The value in f64.
+    pub value: f64,
+    /// How far a decimal may be from the value: the tolerance times |value|, or times the
+    /// step's scale (its largest |value|, else 1) for a zero value.
+    pub margin: f64,
+    /// As the report shows it: `3 − 2√10/5 ≈ 1,73509`.
+    pub shown: String,
+    /// `rounded[k]`: the value correctly rounded (half away from zero) to k + 1
+    /// significant figures, with a point.
+    pub rounded: Vec<String>,
+}
+
+/// The values a mistake gives a step where they differ from the expected ones, with every
+/// mistake that gives the same values (a ray through the centre has opposite normals at
+/// its two hits: the second root and the flipped normal are then one answer).
+#[derive(Clone, Debug, Serialize)]
+pub struct KeyMistake {
+    pub mistakes: Vec<Mistake>,
+    pub values: Vec<f64>,
+    /// Each value's margin, as [`KeyValue::margin`].
+    pub margins: Vec<f64>,
+}
+
+/// One step of the key.
+#[derive(Clone, Debug, Serialize)]
+pub struct KeyStep {
+    pub step: Step,
+    /// The expected numbers; none where the solution has no such value (a miss has no t).
+    pub values: Vec<KeyValue>,
+    /// The mistakes whose values differ from the expected ones by more than a margin,
+    /// in the order they are tried; mistakes giving the same values share one entry.
+    pub mistakes: Vec<KeyMistake>,
+}
+
+/// The whole key.
+#[derive(Clone, Debug, Serialize)]
+pub struct AnswerKey {
+    pub judging: Judging,
+    pub steps: Vec<KeyStep>,
+}
+
+fn margins(values: &[f64], tolerance: f64) -> Vec<f64> {
+    let scale = values.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let scale = if scale > 0.0 { scale } else { 1.0 };
+    values
+        .iter()
+        .map(|v| tolerance * if *v != 0.0 { v.abs() } else { scale })
+        .collect()
+}
+
+/// Whether every number is within its margin of the value.
+fn within(numbers: &[f64], values: &[f64], margins: &[f64]) -> bool {
+    numbers.len() == values.len()
+        && numbers
+            .iter()
+            .zip(values.iter().zip(margins))
+            .all(|(x, (v, m))| (x - v).abs() <= *m)
+}
+
+/// Whether every given number is within its margin of the value.
+fn reproduces(given: &[Given], values: &[f64], margins: &[f64]) -> bool {
+    given
+        .iter()
+        .map(Given::to_f64)
+        .collect::<Option<Vec<f64>>>()
+        .is_some_and(|numbers| within(&numbers, values, margins))
+}
+
+impl KeyValue {
+    fn new(exact: Exact, margin: f64, lang: Lang) -> KeyValue {
+        let mark = if lang == Lang::Fr { ',' } else { '.' };
+        let decimal = exact.to_decimal(6).format(false, mark).replace('-', "−");
+        let shown = if exact.is_rational() && exact.to_unicode() == decimal {
+            decimal
+        } else {
+            format!("{exact:#} ≈ {decimal}")
+        };
+        KeyValue {
+            exact_text: exact.to_plain(),
+            value: exact.to_f64(),
+            margin,
+            shown,
+            rounded: (1..=ROUNDED_FIGURES)
+                .map(|k| exact.to_decimal(k).format(true, '.'))
+                .collect(),
+            exact,
+        }
+    }
+
+    /// The verdict on one given number.
+    pub fn judge(&self, given: &Given, judging: &Judging) -> Verdict {
+        match given {
+            Given::Exact(x) if *x == self.exact => Verdict::Right,
+            Given::Exact(_) | Given::NoHit | Given::Hit => Verdict::Wrong,
+            Given::Unreadable(_) => Verdict::Unreadable,
+            Given::Decimal { value, figures } => {
+                if (value.to_f64() - self.value).abs() <= self.margin {
+                    return Verdict::Right;
+                }
+                let rounded = self
+                    .rounded
+                    .get(figures - 1)
+                    .and_then(|r| Exact::parse(r).ok());
+                match rounded {
+                    Some(r) if r == *value && *figures >= judging.sig_figs => Verdict::Right,
+                    Some(r) if r == *value => Verdict::Rounded,
+                    _ => Verdict::Wrong,
+                }
+            }
+        }
+    }
+}
+
+impl KeyStep {
+    /// Each given number's verdict, and the mistakes that reproduce them when the step is
+    /// wrong.
+    pub fn judge(&self, given: &[Given], judging: &Judging) -> (Vec<Verdict>, Vec<Mistake>) {
+        let verdicts: Vec<Verdict> = if self.step == Step::Hit {
+            let hit = self.values.first().is_some_and(|v| v.value == 1.0);
+            given
+                .iter()
+                .map(|g| match g {
+                    Given::Hit if hit => Verdict::Right,
+                    Given::NoHit if !hit => Verdict::Right,
+                    Given::Unreadable(_) => Verdict::Unreadable,
+                    _ => Verdict::Wrong,
+                })
+                .collect()
+        } else if self.values.is_empty() {
+            // No such value (a miss has no t): "none" is the right answer.
+            given
+                .iter()
+                .map(|g| match g {
+                    Given::NoHit => Verdict::Right,
+                    Given::Unreadable(_) => Verdict::Unreadable,
+                    _ => Verdict::Wrong,
+                })
+                .collect()
+        } else if given.len() == self.values.len() {
+            given
+                .iter()
+                .zip(&self.values)
+                .map(|(g, v)| v.judge(g, judging))
+                .collect()
+        } else {
+            // "none" for a step that has a value.
+            vec![Verdict::Wrong; self.values.len()]
+        };
+        let wrong = verdicts.contains(&Verdict::Wrong) && !verdicts.contains(&Verdict::Unreadable);
+        let mistakes = self
+            .mistakes
+            .iter()
+            .find(|m| wrong && reproduces(given, &m.values, &m.margins))
+            .map(|m| m.mistakes.clone())
+            .unwrap_or_default();
+        (verdicts, mistakes)
+    }
+}
+
+impl AnswerKey {
+    /// The key of a problem: its exact solution, and each mistake made on purpose.
+    pub fn new(problem: &Problem, judging: Judging, lang: Lang) -> Result<AnswerKey, SolveError> {
+        let exact = solve_with::<Exact>(problem, Formulas::Textbook)?;
+        Ok(AnswerKey::of_solution(problem, &exact, judging, lang))
+    }
+
+    /// The key from a problem's exact solution.
+    pub fn of_solution(
+        problem: &Problem,
+        exact: &Solution<Exact>,
+        judging: Judging,
+        lang: Lang,
+    ) -> AnswerKey {
+        let expected = exact_values(exact);
+        let right = all_values(exact);
+        let wrongs: Vec<(Mistake, Values)> = Mistake::ALL
+            .into_iter()
+            .filter_map(|m| mistaken(problem, exact, m).map(|v| (m, v)))
+            .collect();
+        let steps = steps(&problem.shape)
+            .into_iter()
+            .map(|step| {
+                let exact_values = expected
+                    .iter()
+                    .find(|(s, _)| *s == step)
+                    .map(|(_, v)| v.clone())
+                    .unwrap_or_default();
+                let floats = right.get(&step).cloned().unwrap_or_default();
+                let step_margins = margins(&floats, judging.tolerance);
+                let values: Vec<KeyValue> = exact_values
+                    .into_iter()
+                    .zip(&step_margins)
+                    .map(|(x, m)| KeyValue::new(x, *m, lang))
+                    .collect();
+                let mut mistakes: Vec<KeyMistake> = Vec::new();
+                for (mistake, alt) in &wrongs {
+                    let Some(v) = alt.get(&step) else { continue };
+                    if v.iter().any(|x| !x.is_finite()) {
+                        continue;
+                    }
+                    if within(v, &floats, &step_margins) {
+                        continue;
+                    }
+                    match mistakes
+                        .iter_mut()
+                        .find(|m| within(v, &m.values, &m.margins))
+                    {
+                        Some(known) => known.mistakes.push(*mistake),
+                        None => mistakes.push(KeyMistake {
+                            mistakes: vec![*mistake],
+                            margins: margins(v, judging.tolerance),
+                            values: v.clone(),
+                        }),
+                    }
+                }
+                KeyStep {
+                    step,
+                    values,
+                    mistakes,
+                }
+            })
+            .collect();
+        AnswerKey { judging, steps }
+    }
+
+    pub fn step(&self, step: Step) -> Option<&KeyStep> {
+        self.steps.iter().find(|s| s.step == step)
+    }
+}
+
+/// Each step's exact values; a miss has no t, points or normals.
+fn exact_values(s: &Solution<Exact>) -> Vec<(Step, Vec<Exact>)> {
+    use crate::geometry::shape::Work as _;
+    let v = |x: &crate::geometry::linalg::Vec3<Exact>| x.to_array().to_vec();
+    let m = |x: &crate::geometry::linalg::Mat4<Exact>| {
+        x.rows.iter().flat_map(|r| r.iter().cloned()).collect()
+    };
+    let mut out = vec![
+        (Step::ObjectToWorld, m(&s.object_to_world)),
+        (Step::WorldToObject, m(&s.world_to_object)),
+        (Step::RayObject, {
+            let mut ray = v(&s.ray_object.origin);
+            ray.extend(v(&s.ray_object.direction));
+            ray
+        }),
+        (
+            Step::Hit,
+            vec![Exact::from(i64::from(s.first_hit.is_some()))],
+        ),
+    ];
+    for (k, (name, x)) in s.work.quantities().into_iter().enumerate() {
+        out.push((Step::Work(k, name), vec![x.clone()]));
+    }
+    if let Some(i) = s.first_hit {
+        let h = &s.hits[i];
+        out.extend([
+            (Step::T, vec![h.t.clone()]),
+            (Step::PointObject, v(&h.point_object)),
+            (Step::PointWorld, v(&h.point_world)),
+            (Step::NormalObject, v(&h.normal_object)),
+            (Step::NormalWorld, v(&h.normal_world)),
+        ]);
+    }
+    out
+}

@@ -1,0 +1,263 @@
+//! The slips teachers see every week, each made on purpose: the problem solved again with
+//! the mistake, so that a student's value is named only when the mistaken computation
+//! reproduces it. Each mistake gives the values of the steps it reaches; the answer key
+//! keeps, per step, only the mistakes that change that step's value.
+
+use std::cmp::Ordering;
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+use crate::exact::Exact;
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::{Ray, Work};
+use crate::geometry::transform::Elementary;
+use crate::problem::Problem;
+use crate::solve::{Formulas, Hit, Solution, solve_with};
+
+use super::Step;
+
+/// The classic mistakes, in the order they are tried.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mistake {
+    NormalNotInverseTranspose,
+    NormalNotNormalised,
+    NormalFlipped,
+    ObjectNormalAsWorld,
+    DirectionNormalised,
+    WorldDirectionNormalised,
+    WrongOrder,
+    RotationSign,
+    DirectionAsPoint,
+    DegreesAsRadians,
+    SignOfB,
+    SecondRoot,
+    NegativeRoot,
+}
+
+impl Mistake {
+    pub const ALL: [Mistake; 13] = [
+        Mistake::NormalNotInverseTranspose,
+        Mistake::NormalNotNormalised,
+        Mistake::NormalFlipped,
+        Mistake::ObjectNormalAsWorld,
+        Mistake::DirectionNormalised,
+        Mistake::WorldDirectionNormalised,
+        Mistake::WrongOrder,
+        Mistake::RotationSign,
+        Mistake::DirectionAsPoint,
+        Mistake::DegreesAsRadians,
+        Mistake::SignOfB,
+        Mistake::SecondRoot,
+        Mistake::NegativeRoot,
+    ];
+
+    /// The key of the mistake's explanation in the language catalogue.
+    pub fn key(self) -> &'static str {
+        match self {
+            Mistake::NormalNotInverseTranspose => "mistake_normal_not_inverse_transpose",
+            Mistake::NormalNotNormalised => "mistake_normal_not_normalised",
+            Mistake::NormalFlipped => "mistake_normal_flipped",
+            Mistake::ObjectNormalAsWorld => "mistake_object_normal_as_world",
+            Mistake::DirectionNormalised => "mistake_direction_normalised",
+            Mistake::WorldDirectionNormalised => "mistake_world_direction_normalised",
+            Mistake::WrongOrder => "mistake_wrong_order",
+            Mistake::RotationSign => "mistake_rotation_sign",
+            Mistake::DirectionAsPoint => "mistake_direction_as_point",
+            Mistake::DegreesAsRadians => "mistake_degrees_as_radians",
+            Mistake::SignOfB => "mistake_sign_of_b",
+            Mistake::SecondRoot => "mistake_second_root",
+            Mistake::NegativeRoot => "mistake_negative_root",
+        }
+    }
+}
+
+impl Serialize for Mistake {
+    fn serialize<Z: serde::Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
+        s.serialize_str(self.key())
+    }
+}
+
+pub type Values = BTreeMap<Step, Vec<f64>>;
+
+fn flat<S: Scalar>(v: &Vec3<S>) -> Vec<f64> {
+    v.to_array().iter().map(Scalar::to_f64).collect()
+}
+
+/// The values of a hit's steps: t, the points and the normals.
+fn hit_values<S: Scalar>(h: &Hit<S>) -> Values {
+    BTreeMap::from([
+        (Step::T, vec![h.t.to_f64()]),
+        (Step::PointObject, flat(&h.point_object)),
+        (Step::PointWorld, flat(&h.point_world)),
+        (Step::NormalObject, flat(&h.normal_object)),
+        (Step::NormalWorld, flat(&h.normal_world)),
+    ])
+}
+
+/// Every step of a solution in f64, as the answers file names them.
+pub fn all_values<S: Scalar>(s: &Solution<S>) -> Values {
+    let m = |x: &crate::geometry::linalg::Mat4<S>| {
+        x.rows
+            .iter()
+            .flat_map(|r| r.iter().map(Scalar::to_f64))
+            .collect::<Vec<f64>>()
+    };
+    let mut out = BTreeMap::new();
+    out.insert(Step::ObjectToWorld, m(&s.object_to_world));
+    out.insert(Step::WorldToObject, m(&s.world_to_object));
+    let mut ray = flat(&s.ray_object.origin);
+    ray.extend(flat(&s.ray_object.direction));
+    out.insert(Step::RayObject, ray);
+    for (k, (name, x)) in s.work.quantities().into_iter().enumerate() {
+        out.insert(Step::Work(k, name), vec![x.to_f64()]);
+    }
+    out.insert(
+        Step::Hit,
+        vec![if s.first_hit.is_some() { 1.0 } else { 0.0 }],
+    );
+    if let Some(i) = s.first_hit {
+        out.extend(hit_values(&s.hits[i]));
+    }
+    out
+}
+
+/// The shape's test again on another object-space ray: the ray and the test's quantities
+/// as steps, and the roots' t, ascending.
+fn retest(problem: &Problem, origin: Vec<f64>, direction: Vec<f64>) -> Option<(Values, Vec<f64>)> {
+    let ray = Ray {
+        origin: Vec3::new(origin[0], origin[1], origin[2]),
+        direction: Vec3::new(direction[0], direction[1], direction[2]),
+    };
+    let found = problem
+        .shape
+        .in_precision::<f64>()
+        .intersect(&ray, Formulas::Textbook)
+        .ok()?;
+    let mut out = BTreeMap::new();
+    let mut flat_ray = origin;
+    flat_ray.extend(direction);
+    out.insert(Step::RayObject, flat_ray);
+    for (k, (name, x)) in found.work.quantities().into_iter().enumerate() {
+        out.insert(Step::Work(k, name), vec![*x]);
+    }
+    Some((out, found.hits.iter().map(|h| h.t).collect()))
+}
+
+/// The object-space ray with its direction divided by `length`, intersected again. The
+/// point is reached at t·length: the test's quantities and t change, the points do not.
+fn ray_scaled(problem: &Problem, exact: &Solution<Exact>, length: f64) -> Option<Values> {
+    let direction = flat(&exact.ray_object.direction)
+        .iter()
+        .map(|c| c / length)
+        .collect();
+    let (mut out, _) = retest(problem, flat(&exact.ray_object.origin), direction)?;
+    if let Some(i) = exact.first_hit {
+        out.insert(Step::T, vec![exact.hits[i].t.to_f64() * length]);
+    }
+    Some(out)
+}
+
+fn length(v: &Vec3<Exact>) -> f64 {
+    flat(v).iter().map(|c| c * c).sum::<f64>().sqrt()
+}
+
+/// The problem solved again with `mistake` made on purpose (in f64 where the mistake
+/// leaves exact forms, as degrees read as radians do): the values of the steps it reaches.
+/// `None` when the mistake cannot be made on this problem (no hit to take the normal of,
+/// no second root).
+pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) -> Option<Values> {
+    let resolve = |p: &Problem| {
+        solve_with::<f64>(p, Formulas::Textbook)
+            .ok()
+            .map(|s| all_values(&s))
+    };
+    let with_transform = |f: &dyn Fn(&Elementary) -> Elementary, reverse: bool| {
+        let mut p = problem.clone();
+        p.transform = p.transform.iter().map(f).collect();
+        if reverse {
+            p.transform.reverse();
+        }
+        p
+    };
+    let rotations = |f: &dyn Fn(&Exact) -> Exact| {
+        with_transform(
+            &|e| match e {
+                Elementary::RotateX(a) => Elementary::RotateX(f(a)),
+                Elementary::RotateY(a) => Elementary::RotateY(f(a)),
+                Elementary::RotateZ(a) => Elementary::RotateZ(f(a)),
+                other => other.clone(),
+            },
+            false,
+        )
+    };
+    let first = exact.first_hit.map(|i| &exact.hits[i]);
+    let one = |step: Step, values: Vec<f64>| Some(BTreeMap::from([(step, values)]));
+    match mistake {
+        Mistake::NormalNotInverseTranspose => one(Step::NormalWorld, flat(&first?.normal_slides)),
+        Mistake::NormalNotNormalised => one(Step::NormalWorld, flat(&first?.normal_world_raw)),
+        Mistake::NormalFlipped => {
+            let h = first?;
+            let minus = |v: &Vec3<Exact>| flat(v).iter().map(|c| -c).collect();
+            Some(BTreeMap::from([
+                (Step::NormalWorld, minus(&h.normal_world)),
+                (Step::NormalObject, minus(&h.normal_object)),
+            ]))
+        }
+        Mistake::ObjectNormalAsWorld => one(Step::NormalWorld, flat(&first?.normal_object)),
+        // With u = v/|v| in object space, the same point is reached at t·|v|.
+        Mistake::DirectionNormalised => {
+            ray_scaled(problem, exact, length(&exact.ray_object.direction))
+        }
+        // With u = v/|v| in world space, its image is v(object)/|v| and t becomes t·|v|.
+        Mistake::WorldDirectionNormalised => {
+            let v = &problem.ray.direction;
+            ray_scaled(
+                problem,
+                exact,
+                length(&Vec3::new(v[0].clone(), v[1].clone(), v[2].clone())),
+            )
+        }
+        Mistake::WrongOrder => resolve(&with_transform(&|e| e.clone(), true)),
+        Mistake::RotationSign => resolve(&rotations(&|a| -a.clone())),
+        Mistake::DegreesAsRadians => resolve(&rotations(&|a| {
+            Exact::from_f64(a.to_f64().to_degrees()).unwrap_or_default()
+        })),
+        Mistake::DirectionAsPoint => {
+            // v(object) = M⁻¹·v with the translation applied, then the same intersection.
+            let (mut out, roots) = retest(
+                problem,
+                flat(&exact.ray_object.origin),
+                flat(&exact.ray_object.direction_image),
+            )?;
+            if let Some(t) = roots.into_iter().find(|t| *t > 0.0) {
+                out.insert(Step::T, vec![t]);
+            }
+            Some(out)
+        }
+        Mistake::SignOfB => {
+            // −B for B: the roots of At² − Bt + C are the true roots negated.
+            let slipped = exact.work.wrong_sign_of_b()?;
+            let mut out = BTreeMap::new();
+            for (k, name) in problem.shape.quantity_names().iter().enumerate() {
+                if let Some((_, x)) = slipped.quantities.iter().find(|(n, _)| n == name) {
+                    out.insert(Step::Work(k, name), vec![x.to_f64()]);
+                }
+            }
+            if let Some(t) = slipped.roots.iter().find(|t| t.sign() == Ordering::Greater) {
+                out.insert(Step::T, vec![t.to_f64()]);
+            }
+            Some(out)
+        }
+        Mistake::SecondRoot => {
+            let i = exact.first_hit?;
+            let next = exact.hits.get(i + 1)?;
+            Some(hit_values(next))
+        }
+        Mistake::NegativeRoot => {
+            let behind = exact.hits.iter().find(|h| h.t.sign() == Ordering::Less)?;
+            Some(hit_values(behind))
+        }
+    }
+}

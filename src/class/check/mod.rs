@@ -1,0 +1,317 @@
+//! Checking a student's answers step by step against the problem's answer key: each given
+//! value judged on its own, each wrong step named by the classic mistake that reproduces
+//! it, every message in the problem's language.
+//!
+//! An answers file holds any subset of the steps under the names of the JSON output:
+//! `object_to_world`, `world_to_object` (rows), `ray_object = { origin, direction }`, `a`,
+//! `b`, `c`, `discriminant` (the sphere's quadratic; each shape names its own quantities),
+//! `hit` (true or false), `t` (the first hit), `point_object`, `point_world`,
+//! `normal_object`, `normal_world` (of the first hit). How values are read is
+//! [`answer`]'s; how they are judged and which mistakes are known, [`key`]'s and
+//! [`mistake`]'s; the exercise page judges from the same key.
+
+pub mod answer;
+pub mod key;
+pub mod mistake;
+
+use serde::Serialize;
+
+use crate::document::Strings;
+use crate::geometry::shape::AnyShape;
+use crate::problem::{Lang, Problem, ProblemError};
+
+use answer::{Given, read_answers, say};
+pub use key::{AnswerKey, Judging};
+pub use mistake::Mistake;
+
+/// A step of the correction a student may give, in the correction's order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Step {
+    ObjectToWorld,
+    WorldToObject,
+    RayObject,
+    /// A quantity of the shape's intersection test: its rank and name (`a`, `discriminant`).
+    Work(usize, &'static str),
+    /// Whether the ray meets the object at t > 0.
+    Hit,
+    T,
+    PointObject,
+    PointWorld,
+    NormalObject,
+    NormalWorld,
+}
+
+impl Step {
+    /// The step's name in answers files and in the JSON output.
+    pub fn name(self) -> &'static str {
+        match self {
+            Step::ObjectToWorld => "object_to_world",
+            Step::WorldToObject => "world_to_object",
+            Step::RayObject => "ray_object",
+            Step::Work(_, name) => name,
+            Step::Hit => "hit",
+            Step::T => "t",
+            Step::PointObject => "point_object",
+            Step::PointWorld => "point_world",
+            Step::NormalObject => "normal_object",
+            Step::NormalWorld => "normal_world",
+        }
+    }
+
+    /// How many numbers the step has.
+    pub fn size(self) -> usize {
+        match self {
+            Step::ObjectToWorld | Step::WorldToObject => 16,
+            Step::RayObject => 6,
+            Step::Work(..) | Step::Hit | Step::T => 1,
+            Step::PointObject | Step::PointWorld | Step::NormalObject | Step::NormalWorld => 3,
+        }
+    }
+}
+
+impl Serialize for Step {
+    fn serialize<Z: serde::Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl std::fmt::Display for Step {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// The steps of a problem with this shape, in the order of the correction.
+pub fn steps(shape: &AnyShape) -> Vec<Step> {
+    let mut out = vec![Step::ObjectToWorld, Step::WorldToObject, Step::RayObject];
+    out.extend(
+        shape
+            .quantity_names()
+            .iter()
+            .enumerate()
+            .map(|(k, name)| Step::Work(k, name)),
+    );
+    out.extend([
+        Step::Hit,
+        Step::T,
+        Step::PointObject,
+        Step::PointWorld,
+        Step::NormalObject,
+        Step::NormalWorld,
+    ]);
+    out
+}
+
+/// The judgement of one value, from best to worst.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Verdict {
+    /// Exactly right, within the tolerance, or correctly rounded to enough figures.
+    Right,
+    /// Correctly rounded, but to fewer significant figures than asked.
+    Rounded,
+    Wrong,
+    /// Not a number raysteps can read.
+    Unreadable,
+}
+
+/// The verdict on one step.
+#[derive(Clone, Debug, Serialize)]
+pub struct StepResult {
+    pub step: Step,
+    pub correct: bool,
+    /// The step's verdict: its worst value's.
+    pub verdict: Verdict,
+    /// Each value's verdict (x, y, z; a matrix row by row).
+    pub values: Vec<Verdict>,
+    /// The values that could not be read, as written.
+    pub unreadable: Vec<String>,
+    /// The expected value, as plain exact text per component.
+    pub expected: Vec<String>,
+    /// The expected value as the report shows it, per component.
+    #[serde(skip)]
+    pub shown: Vec<String>,
+    /// The mistakes that reproduce the step's wrong value (usually one, none when no
+    /// known mistake does).
+    pub diagnosis: Vec<Mistake>,
+}
+
+/// Every given step, in order.
+#[derive(Clone, Debug, Serialize)]
+pub struct Report {
+    pub steps: Vec<StepResult>,
+    /// How decimals were judged.
+    pub judging: Judging,
+}
+
+impl Report {
+    pub fn all_correct(&self) -> bool {
+        self.steps.iter().all(|s| s.correct)
+    }
+}
+
+/// Checks the answers with the default judging; errors in English.
+pub fn check(
+    problem: &Problem,
+    answers_text: &str,
+    answers_file: &str,
+    tolerance: f64,
+) -> Result<Report, ProblemError> {
+    let judging = Judging {
+        tolerance,
+        ..Judging::default()
+    };
+    check_in(problem, answers_text, answers_file, judging, Lang::En)
+}
+
+/// Checks the answers, the messages in `lang`.
+pub fn check_in(
+    problem: &Problem,
+    answers_text: &str,
+    answers_file: &str,
+    judging: Judging,
+    lang: Lang,
+) -> Result<Report, ProblemError> {
+    let error = |message: String| ProblemError {
+        file: answers_file.to_owned(),
+        place: None,
+        message,
+    };
+    let t = crate::document::strings(lang, None).map_err(|e| error(e.to_string()))?;
+    crate::exact::within_limits(|| {
+        let answers = read_answers(answers_text, answers_file, &steps(&problem.shape), &t)?;
+        let key = AnswerKey::new(problem, judging, lang).map_err(|e| {
+            error(format!(
+                "the problem has no exact solution to check against ({e})"
+            ))
+        })?;
+        Ok(judge(&key, answers))
+    })
+    .unwrap_or_else(|e| {
+        Err(error(format!(
+            "{e}; write the answers with fewer square roots, or as decimals"
+        )))
+    })
+}
+
+/// Each given step judged against the key.
+pub fn judge(key: &AnswerKey, answers: Vec<(Step, Vec<Given>)>) -> Report {
+    let steps = answers
+        .into_iter()
+        .filter_map(|(step, given)| {
+            let entry = key.step(step)?;
+            let (values, diagnosis) = entry.judge(&given, &key.judging);
+            let verdict = values.iter().copied().max().unwrap_or(Verdict::Wrong);
+            Some(StepResult {
+                step,
+                correct: verdict == Verdict::Right,
+                verdict,
+                unreadable: given
+                    .iter()
+                    .filter_map(|g| match g {
+                        Given::Unreadable(text) => Some(text.clone()),
+                        _ => None,
+                    })
+                    .collect(),
+                values,
+                expected: entry.values.iter().map(|v| v.exact_text.clone()).collect(),
+                shown: entry.values.iter().map(|v| v.shown.clone()).collect(),
+                diagnosis,
+            })
+        })
+        .collect();
+    Report {
+        steps,
+        judging: key.judging,
+    }
+}
+
+/// The name of a step's k-th value: x, y, z for a vector; origin x … direction z for the
+/// object-space ray; (row, column) for a matrix, from 1.
+fn component_name(step: Step, k: usize) -> String {
+    const XYZ: [&str; 3] = ["x", "y", "z"];
+    match step.size() {
+        16 => format!("({}, {})", k / 4 + 1, k % 4 + 1),
+        6 => format!("{} {}", if k < 3 { "r0o" } else { "vo" }, XYZ[k % 3]),
+        3 => XYZ[k].to_owned(),
+        _ => String::new(),
+    }
+}
+
+impl Report {
+    /// The report as the terminal shows it, in the language of `t` (the key chose the
+    /// decimal mark); `answers_file` names the answers.
+    pub fn to_text(&self, t: &Strings, answers_file: &str) -> String {
+        use std::fmt::Write as _;
+        let say = |k: &str| say(t, k, &[]);
+        let mut out = String::new();
+        let _ = writeln!(out, "{} — {answers_file}", say("check_title"));
+        for step in &self.steps {
+            if step.correct {
+                let _ = writeln!(
+                    out,
+                    "  {}{} {}",
+                    step.step,
+                    say("colon"),
+                    say("check_correct")
+                );
+                continue;
+            }
+            let expected = &step.shown;
+            let (name, colon) = (step.step, say("colon"));
+            let line = match step.verdict {
+                Verdict::Unreadable => format!(
+                    "{} « {} »{colon} {}",
+                    say("check_unreadable"),
+                    step.unreadable.join(" », « "),
+                    say("check_unreadable_help")
+                ),
+                Verdict::Rounded => format!(
+                    "{} {}",
+                    say("check_rounded").replace("N", &self.judging.sig_figs.to_string()),
+                    expected.join(" ; ")
+                ),
+                _ if step.step == Step::Hit => say(if step.expected == ["1"] {
+                    "check_hit_true"
+                } else {
+                    "check_hit_false"
+                }),
+                _ if expected.is_empty() => say("check_no_hit_expected"),
+                _ => {
+                    let mut text = format!("{} {}", say("check_wrong"), expected.join(" ; "));
+                    let wrong: Vec<String> = step
+                        .values
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, v)| **v != Verdict::Right)
+                        .map(|(k, _)| component_name(step.step, k))
+                        .collect();
+                    if step.values.len() > 1 && wrong.len() < step.values.len() {
+                        text = format!(
+                            "{text} ({}{colon} {})",
+                            say("check_wrong_components"),
+                            wrong.join(", ")
+                        );
+                    }
+                    text
+                }
+            };
+            let _ = writeln!(out, "  {name}{colon} {line}");
+            for (k, d) in step.diagnosis.iter().enumerate() {
+                let lead = if k == 0 {
+                    "check_likely"
+                } else {
+                    "check_likely_or"
+                };
+                let _ = writeln!(out, "    {}{colon} {}", say(lead), say(d.key()));
+            }
+        }
+        let verdict = if self.all_correct() {
+            "check_all_correct"
+        } else {
+            "check_some_wrong"
+        };
+        let _ = writeln!(out, "{}", say(verdict));
+        out
+    }
+}
