@@ -13,8 +13,9 @@
 
 use std::path::PathBuf;
 
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 
+pub use crate::class::exercise::Reveal;
 pub use crate::document::{Format, Precision};
 pub use crate::problem::Lang;
 
@@ -115,14 +116,8 @@ pub enum Command {
         /// discriminant, t, point_object, point_world, normal_object, normal_world; decimals
         /// with "." or ",", expressions with √ and −, t = "none" for a miss.
         answers: PathBuf,
-        /// Relative tolerance for answers given as decimals (exact expressions are compared
-        /// exactly).
-        #[arg(long, default_value_t = 1e-3, value_parser = tolerance)]
-        tolerance: f64,
-        /// A decimal that is the value correctly rounded is right from this many
-        /// significant figures; with fewer it is "rounded too far".
-        #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u8).range(1..=15))]
-        sig_figs: u8,
+        #[command(flatten)]
+        judging: JudgingArgs,
         /// Language of the messages (default: the problem's `lang`, else French).
         #[arg(long, value_enum)]
         lang: Option<Lang>,
@@ -130,6 +125,35 @@ pub enum Command {
         /// diagnosis).
         #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
         format: ReportFormat,
+    },
+    /// Write a self-check page: the student types each step's answer and the page judges
+    /// it as `check` does, naming the mistake it recognises, with the correction behind a
+    /// button. One HTML file that makes no network request; it holds the answers, so it is
+    /// for practice, not for graded work.
+    Exercise {
+        /// The problem file (TOML); `-` reads it from standard input; none for Situation A.
+        file: Option<PathBuf>,
+        /// Write DIR/<name>.html instead of standard output.
+        #[arg(short = 'o', long = "output", value_name = "DIR")]
+        output: Option<PathBuf>,
+        /// Language of the page (default: the file's `lang`, else French).
+        #[arg(long, value_enum)]
+        lang: Option<Lang>,
+        /// The steps asked, by their answers-file names, separated by commas (default: the
+        /// shape's quantities, t, point_world, normal_world).
+        #[arg(long, value_name = "LIST", value_delimiter = ',')]
+        steps: Option<Vec<String>>,
+        /// When the page offers the full correction.
+        #[arg(long, value_enum, default_value_t = Reveal::AfterCheck)]
+        reveal: Reveal,
+        #[command(flatten)]
+        judging: JudgingArgs,
+        /// Use the templates and catalogues of DIR where it has them.
+        #[arg(long, value_name = "DIR")]
+        templates: Option<PathBuf>,
+        /// Replace the page if it exists.
+        #[arg(long)]
+        force: bool,
     },
     /// Draw seeded variants of a template problem (numbers given as { pick = [...] } or
     /// { range = [lo, hi] }): one problem file each, an exercise sheet and an answer key,
@@ -152,9 +176,12 @@ pub enum Command {
         /// Language of the sheet and key (default: French).
         #[arg(long, value_enum)]
         lang: Option<Lang>,
-        /// Relative tolerance of the quiz's numerical answers.
-        #[arg(long, default_value_t = 1e-3, value_parser = tolerance)]
-        tolerance: f64,
+        /// How the quiz and the pages judge decimals.
+        #[command(flatten)]
+        judging: JudgingArgs,
+        /// Use the templates and catalogues of DIR where it has them (see `templates export`).
+        #[arg(long, value_name = "DIR")]
+        templates: Option<PathBuf>,
         /// Replace files that already exist.
         #[arg(long)]
         force: bool,
@@ -175,6 +202,28 @@ pub enum Command {
     },
 }
 
+/// How decimal answers are judged (`check`, `exercise`, the quiz and pages of `variants`).
+#[derive(Debug, Clone, Copy, Args)]
+pub struct JudgingArgs {
+    /// Relative tolerance for answers given as decimals (exact expressions are compared
+    /// exactly; a zero value takes the step's scale).
+    #[arg(long, default_value_t = 1e-3, value_parser = tolerance)]
+    pub tolerance: f64,
+    /// A decimal that is the value correctly rounded is right from this many significant
+    /// figures; with fewer it is "rounded too far".
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u8).range(1..=15))]
+    pub sig_figs: u8,
+}
+
+impl JudgingArgs {
+    pub fn judging(self) -> crate::class::check::Judging {
+        crate::class::check::Judging {
+            tolerance: self.tolerance,
+            sig_figs: usize::from(self.sig_figs),
+        }
+    }
+}
+
 #[derive(Debug, Subcommand)]
 pub enum TemplatesAction {
     /// Write the built-in templates and language catalogues into DIR, to edit.
@@ -193,6 +242,8 @@ pub enum VariantsFormat {
     Tex,
     Html,
     Moodle,
+    /// One self-check page per variant, and an index page.
+    Exercise,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -13,7 +13,7 @@ use std::time::Duration;
 
 use clap::Parser;
 use raysteps::accuracy;
-use raysteps::class::{check, sheet, variants};
+use raysteps::class::{check, exercise, moodle, sheet, variants};
 use raysteps::cli::{self, Cli, Command, ReportFormat, TemplatesAction};
 use raysteps::document::{self, Options, ReportError};
 use raysteps::input;
@@ -253,22 +253,51 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             Ok(())
         }
+        Command::Exercise {
+            file,
+            output,
+            lang,
+            steps,
+            reveal,
+            judging,
+            templates,
+            force,
+        } => {
+            let (problem, stem, shown) = load(file.as_deref())?;
+            let options = Options {
+                lang,
+                file: shown,
+                templates,
+                ..Options::new(document::Format::Html)
+            };
+            let spec = exercise::Exercise {
+                steps,
+                reveal,
+                judging: judging.judging(),
+            };
+            let page = exercise::exercise_page(&problem, &spec, &options, None)?;
+            match output {
+                None => say_raw!("{page}"),
+                Some(dir) => write_all(
+                    &dir,
+                    &[(format!("{stem}.html"), page.as_bytes())],
+                    force,
+                    &inputs(file.as_deref()),
+                )?,
+            }
+            Ok(())
+        }
         Command::Check {
             problem,
             answers,
-            tolerance,
-            sig_figs,
+            judging,
             lang,
             format,
         } => {
             let (problem, _, _) = load(Some(&problem))?;
             let (text, shown) = read_input(&answers, "answers file")?;
             let lang = lang.or(problem.lang).unwrap_or_default();
-            let judging = check::Judging {
-                tolerance,
-                sig_figs: usize::from(sig_figs),
-            };
-            let report = check::check_in(&problem, &text, &shown, judging, lang)
+            let report = check::check_in(&problem, &text, &shown, judging.judging(), lang)
                 .map_err(|e| bad_input(e.to_string()))?;
             match format {
                 ReportFormat::Text => {
@@ -297,7 +326,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
             output,
             format,
             lang,
-            tolerance,
+            judging,
+            templates,
             force,
         } => {
             let (text, shown) = read_input(&template, "template")?;
@@ -320,30 +350,43 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 })
                 .collect();
             let class_format = match format {
-                cli::VariantsFormat::Moodle => None,
+                cli::VariantsFormat::Moodle | cli::VariantsFormat::Exercise => None,
                 cli::VariantsFormat::Md => Some(document::Format::Markdown),
                 cli::VariantsFormat::Tex => Some(document::Format::Latex),
                 cli::VariantsFormat::Html => Some(document::Format::Html),
             };
-            match class_format {
-                None => {
-                    let quiz = variants::moodle_xml(
-                        &variants,
-                        title.as_deref().unwrap_or("raysteps"),
-                        tolerance,
-                    );
-                    files.push(("quiz.xml".into(), quiz.into_bytes()));
-                }
-                Some(format) => {
-                    let options = Options {
-                        lang,
-                        file: shown.clone(),
-                        ..Options::new(format)
-                    };
+            let options = Options {
+                lang,
+                file: shown.clone(),
+                templates,
+                ..Options::new(class_format.unwrap_or(document::Format::Html))
+            };
+            let judging = judging.judging();
+            match (format, class_format) {
+                (_, Some(_)) => {
                     let (sheet, key) = sheet::sheet_and_key(&variants, title.as_deref(), &options)?;
-                    let ext = format.extension();
+                    let ext = options.format.extension();
                     files.push((format!("sheet.{ext}"), sheet.into_bytes()));
                     files.push((format!("key.{ext}"), key.into_bytes()));
+                }
+                (cli::VariantsFormat::Exercise, None) => {
+                    let spec = exercise::Exercise {
+                        steps: None,
+                        reveal: exercise::Reveal::AfterCheck,
+                        judging,
+                    };
+                    let pages =
+                        exercise::variant_pages(&variants, title.as_deref(), &spec, &options)?;
+                    files.extend(pages.into_iter().map(|(n, p)| (n, p.into_bytes())));
+                }
+                (_, None) => {
+                    let quiz = moodle::moodle_xml(
+                        &variants,
+                        title.as_deref().unwrap_or("raysteps"),
+                        judging,
+                        &options,
+                    )?;
+                    files.push(("quiz.xml".into(), quiz.into_bytes()));
                 }
             }
             let refs: Vec<(String, &[u8])> = files

@@ -7,7 +7,8 @@ mod common;
 
 use std::process::Command;
 
-use raysteps::class::variants::{SplitMix64, generate, moodle_xml};
+use raysteps::class::moodle::moodle_xml;
+use raysteps::class::variants::{SplitMix64, generate};
 use raysteps::exact::Exact;
 use raysteps::solve::solve;
 
@@ -91,7 +92,9 @@ fn impossible_constraints_and_bad_placeholders_are_refused() {
 #[test]
 fn the_moodle_quiz_holds_each_answer() {
     let variants = generate(TEMPLATE, "t.toml", 4, 2026).unwrap();
-    let xml = moodle_xml(&variants, "Sphère <transformée>", 1e-3);
+    let options = raysteps::document::Options::new(raysteps::document::Format::Html);
+    let judging = raysteps::class::check::Judging::default();
+    let xml = moodle_xml(&variants, "Sphère <transformée>", judging, &options).unwrap();
     assert!(xml.starts_with("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<quiz>"));
     assert_eq!(xml.matches("<question type=\"cloze\">").count(), 4);
     assert!(xml.contains("Sphère &lt;transformée&gt;"));

@@ -1,7 +1,9 @@
 //! What a teacher hands a class and what comes back: seeded variants of one exercise with
-//! their sheet, answer key and Moodle quiz ([`variants`]), and the checker of a student's
-//! answers ([`check`]).
+//! their sheet, answer key and Moodle quiz ([`variants`], [`sheet`], [`moodle`]), the self-check page
+//! of an exercise ([`exercise`]), and the checker of a student's answers ([`check`]).
 
 pub mod check;
+pub mod exercise;
+pub mod moodle;
 pub mod sheet;
 pub mod variants;

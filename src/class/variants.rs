@@ -1,6 +1,7 @@
 //! A class's worth of exercises: seeded variants of a template problem, each solved, kept
 //! only when it meets the teacher's constraints, and written as problem files, an exercise
-//! sheet, an answer key and a Moodle quiz.
+//! sheet, an answer key, a Moodle quiz and self-check pages (written by `sheet`, `moodle`
+//! and `exercise`).
 //!
 //! A template is a problem file in which any number may be `{ pick = [1, 2, "sqrt(2)"] }`
 //! (one of the values) or `{ range = [lo, hi] }` with an optional `step` (an integer from
@@ -9,8 +10,6 @@
 //! characters exact), and variants are always distinct. The generator is SplitMix64
 //! seeded with `--seed`, placeholders are drawn in the file's key order, so one seed gives
 //! the same variants on every machine.
-
-use std::fmt::Write as _;
 
 use serde::Serialize;
 
@@ -262,82 +261,4 @@ pub fn generate(
         ));
     }
     Ok(variants)
-}
-
-fn xml(text: &str) -> String {
-    crate::document::escape::html_text(text)
-}
-
-/// A Moodle XML quiz: one cloze question per variant, with numerical answers for t, the
-/// hit point and the normal, each within `tolerance` relative.
-pub fn moodle_xml(variants: &[Variant], title: &str, tolerance: f64) -> String {
-    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<quiz>\n");
-    let _ = writeln!(
-        out,
-        "  <question type=\"category\"><category><text>$course$/{}</text></category></question>",
-        xml(title)
-    );
-    for v in variants {
-        let Some(a) = &v.answers else { continue };
-        let field = |(_, value): &(String, f64)| {
-            let tol = (value.abs() * tolerance).max(tolerance * 1e-3);
-            format!("{{1:NUMERICAL:={value}:{tol}}}")
-        };
-        let vector = |xs: &[(String, f64); 3]| xs.iter().map(field).collect::<Vec<_>>().join(" ; ");
-        let statement = statement_text(&v.problem);
-        let body = format!(
-            "<p>{}</p><p>t = {}</p><p>Point (world): ( {} )</p><p>Normal (world): ( {} )</p>",
-            xml(&statement),
-            field(&a.t),
-            vector(&a.point_world),
-            vector(&a.normal_world)
-        );
-        let _ = writeln!(
-            out,
-            "  <question type=\"cloze\">\n    <name><text>{} {}</text></name>\n    <questiontext format=\"html\"><text><![CDATA[{}]]></text></questiontext>\n    <generalfeedback format=\"html\"><text><![CDATA[<p>t = {}</p>]]></text></generalfeedback>\n  </question>",
-            xml(title),
-            v.number,
-            body.replace("]]>", "]]&gt;"),
-            xml(&a.t.0)
-        );
-    }
-    out.push_str("</quiz>\n");
-    out
-}
-
-/// The exercise of a variant in one sentence, from its inputs.
-pub fn statement_text(p: &Problem) -> String {
-    let v = |x: &[Exact; 3]| {
-        format!(
-            "({}, {}, {})",
-            x[0].to_unicode(),
-            x[1].to_unicode(),
-            x[2].to_unicode()
-        )
-    };
-    let steps: Vec<String> = p
-        .transform
-        .iter()
-        .map(|e| match e {
-            crate::geometry::transform::Elementary::Scale(s) => format!("Sc{}", v(s)),
-            crate::geometry::transform::Elementary::Translate(t) => format!("Tr{}", v(t)),
-            crate::geometry::transform::Elementary::RotateX(a) => {
-                format!("Rx({}°)", a.to_unicode())
-            }
-            crate::geometry::transform::Elementary::RotateY(a) => {
-                format!("Ry({}°)", a.to_unicode())
-            }
-            crate::geometry::transform::Elementary::RotateZ(a) => {
-                format!("Rz({}°)", a.to_unicode())
-            }
-            crate::geometry::transform::Elementary::Shear(_) => "Sh".to_owned(),
-        })
-        .collect();
-    let shape = p.shape.describe();
-    format!(
-        "A {shape}, transformed by {} (applied first to last); a ray from {} with direction {}.",
-        steps.join(", "),
-        v(&p.ray.origin),
-        v(&p.ray.direction)
-    )
 }

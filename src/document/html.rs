@@ -273,12 +273,19 @@ fn starts_with_entity(s: &str) -> bool {
             }))
 }
 
-/// Link targets a page may follow: the web, mail, and places in the page.
+/// Link targets a page may follow: the web, mail, places in the page, and another page of
+/// the same folder (`exercise-01.html`, as a set of exercise pages links them).
 fn safe_link(url: &str) -> bool {
     let lower = url.trim().to_ascii_lowercase();
-    ["https://", "http://", "mailto:", "#"]
-        .iter()
-        .any(|p| lower.starts_with(p))
+    let sibling_page = lower.ends_with(".html")
+        && !lower.starts_with('.')
+        && lower
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'));
+    sibling_page
+        || ["https://", "http://", "mailto:", "#"]
+            .iter()
+            .any(|p| lower.starts_with(p))
 }
 
 /// Images a self-contained page may show: embedded PNG only (the figure).

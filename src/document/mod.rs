@@ -24,7 +24,7 @@ use crate::geometry::scalar::Scalar;
 use crate::interval::{Float, Interval};
 use crate::problem::{Lang, Problem, ProblemError};
 use crate::solve::{Solution, solve};
-use backend::{FigurePlace, Job};
+use backend::{Backend, FigurePlace, Job};
 pub use precision::Precision;
 pub use templates::{Strings, Templates, strings, template_files};
 use view::{DisplayPolicy, DocumentView, FigureView, SolutionJson};
@@ -159,14 +159,24 @@ pub struct Document {
 
 /// The document for `problem`, with the files it refers to.
 pub fn render(problem: &Problem, options: &Options) -> Result<Document, ReportError> {
+    render_with(problem, options, backend::backend(options.format))
+}
+
+/// The document for `problem` by `backend`, which may be one of a page's parts
+/// ([`backend::CORRECTION_PART`], [`backend::STATEMENT_PART`]) rather than a format's.
+pub fn render_with(
+    problem: &Problem,
+    options: &Options,
+    backend: &dyn Backend,
+) -> Result<Document, ReportError> {
     let (precision, note) = precision::choose(problem, options)?;
     match precision {
-        Precision::F64 => float_document::<f64>(problem, options, note),
-        Precision::F32 => float_document::<f32>(problem, options, note),
+        Precision::F64 => float_document::<f64>(problem, options, backend, note),
+        Precision::F32 => float_document::<f32>(problem, options, backend, note),
         Precision::Exact | Precision::Auto => {
             let s =
                 solve::<Exact>(problem).map_err(|e| precision::solve_error(problem, options, e))?;
-            document(problem, &s, options, note, false)
+            document(problem, &s, options, backend, note, false)
         }
     }
 }
@@ -216,13 +226,14 @@ pub fn figure_png(problem: &Problem, options: &Options) -> Result<Vec<u8>, Repor
 fn float_document<F: Float>(
     problem: &Problem,
     options: &Options,
+    backend: &dyn Backend,
     note: Option<String>,
 ) -> Result<Document, ReportError> {
     let s = solve::<F>(problem).map_err(|e| precision::solve_error(problem, options, e))?;
     let uncertain = !solve::<Interval<F>>(problem)
         .as_ref()
         .is_ok_and(crate::accuracy::decided);
-    document(problem, &s, options, note, uncertain)
+    document(problem, &s, options, backend, note, uncertain)
 }
 
 /// The display policy of a language with the options' digits and exact-form length.
@@ -238,10 +249,10 @@ fn document<S: Scalar>(
     problem: &Problem,
     solution: &Solution<S>,
     options: &Options,
+    backend: &dyn Backend,
     note: Option<String>,
     decision_uncertain: bool,
 ) -> Result<Document, ReportError> {
-    let backend = backend::backend(options.format);
     let lang = options.lang.or(problem.lang).unwrap_or_default();
     let dir = options.templates.as_deref();
     let templates = Templates::load(dir)?;

@@ -3,7 +3,8 @@
 //! (`--templates DIR`), as zola's templates are.
 //!
 //! One template per document and format (`solution.md`, `solution.tex`, `page.html`,
-//! `sheet.*`, `key.*`), one partial per shape and format (`shape/<name>.<fmt>`, owned by
+//! `exercise.html`, `sheet.*`, `key.*`; `statement.md` is the statement both the
+//! correction and the exercise page include), one partial per shape and format (`shape/<name>.<fmt>`, owned by
 //! the shape), one catalogue of sentences per language (`strings/<lang>.toml`). A
 //! template only ever receives a serialisable view.
 
@@ -21,6 +22,11 @@ use crate::problem::Lang;
 /// The built-in templates: (name, file in a templates folder, text).
 pub const TEMPLATES: &[(&str, &str, &str)] = &[
     (
+        "statement.md",
+        "statement.md.tera",
+        include_str!("../../templates/statement.md.tera"),
+    ),
+    (
         "solution.md",
         "solution.md.tera",
         include_str!("../../templates/solution.md.tera"),
@@ -34,6 +40,11 @@ pub const TEMPLATES: &[(&str, &str, &str)] = &[
         "page.html",
         "page.html.tera",
         include_str!("../../templates/page.html.tera"),
+    ),
+    (
+        "exercise.html",
+        "exercise.html.tera",
+        include_str!("../../templates/exercise.html.tera"),
     ),
     (
         "sheet.md",

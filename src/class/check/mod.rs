@@ -21,7 +21,7 @@ use crate::geometry::shape::AnyShape;
 use crate::problem::{Lang, Problem, ProblemError};
 
 use answer::{Given, read_answers, say};
-pub use key::{AnswerKey, Judging};
+pub use key::{AnswerKey, Judging, KeyStep};
 pub use mistake::Mistake;
 
 /// A step of the correction a student may give, in the correction's order.
@@ -228,7 +228,7 @@ pub fn judge(key: &AnswerKey, answers: Vec<(Step, Vec<Given>)>) -> Report {
 
 /// The name of a step's k-th value: x, y, z for a vector; origin x … direction z for the
 /// object-space ray; (row, column) for a matrix, from 1.
-fn component_name(step: Step, k: usize) -> String {
+pub fn component_name(step: Step, k: usize) -> String {
     const XYZ: [&str; 3] = ["x", "y", "z"];
     match step.size() {
         16 => format!("({}, {})", k / 4 + 1, k % 4 + 1),

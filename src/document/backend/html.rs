@@ -3,13 +3,37 @@
 
 use serde::Serialize;
 
-use crate::document::backend::templated::MARKDOWN;
+use crate::document::backend::templated::{MARKDOWN, MARKDOWN_NESTED, STATEMENT, Templated};
 use crate::document::backend::{Backend, FigurePlace, Job};
 use crate::document::escape::{self, TextEscaper};
 use crate::document::templates::{Strings, Templates};
 use crate::document::{Document, ReportError};
 
-pub struct Html;
+/// HTML from one Markdown template, the figure inside it: the whole page
+/// (`page.html`, [`HTML`]), or a part of a page another template builds.
+pub struct Html {
+    markdown: &'static Templated,
+    /// The whole page, or the part alone.
+    page: bool,
+}
+
+/// The correction as a page: `--format html`.
+pub const HTML: Html = Html {
+    markdown: &MARKDOWN,
+    page: true,
+};
+
+/// The correction with its headings one level down, to sit inside another page.
+pub const CORRECTION_PART: Html = Html {
+    markdown: &MARKDOWN_NESTED,
+    page: false,
+};
+
+/// The statement alone.
+pub const STATEMENT_PART: Html = Html {
+    markdown: &STATEMENT,
+    page: false,
+};
 
 /// What the HTML page template receives: `body` is the document as HTML with MathML.
 #[derive(Serialize)]
@@ -30,6 +54,7 @@ pub fn page(
         "page.html",
         &Page {
             lang,
+            // Escaped here, control characters made visible; the template marks it `safe`.
             title: escape::html_text(title),
             body: crate::document::html::from_markdown(markdown),
         },
@@ -62,9 +87,13 @@ impl Backend for Html {
     }
 
     fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
-        let markdown = MARKDOWN.text(&job, false)?;
-        let title = page_title(job.view.plain_title.as_deref(), &job.t);
-        let text = page(job.templates, job.view.lang, &title, &markdown)?;
+        let markdown = self.markdown.text(&job, false)?;
+        let text = if self.page {
+            let title = page_title(job.view.plain_title.as_deref(), &job.t);
+            page(job.templates, job.view.lang, &title, &markdown)?
+        } else {
+            crate::document::html::from_markdown(&markdown)
+        };
         Ok(Document {
             body: text.into_bytes(),
             text: true,

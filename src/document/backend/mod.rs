@@ -9,7 +9,7 @@ mod templated;
 
 use serde::Serialize;
 
-pub use html::page as html_page;
+pub use html::{CORRECTION_PART, Html, STATEMENT_PART, page as html_page};
 
 use crate::document::escape::TextEscaper;
 use crate::document::templates::{Strings, Templates};
@@ -74,7 +74,7 @@ pub fn backend(format: Format) -> &'static dyn Backend {
     match format {
         Format::Markdown => &templated::MARKDOWN,
         Format::Latex => &templated::LATEX,
-        Format::Html => &html::Html,
+        Format::Html => &html::HTML,
         Format::Pdf => &pdf::Pdf,
         Format::Json => &json::Json,
     }

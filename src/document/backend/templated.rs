@@ -1,7 +1,9 @@
 //! Markdown and LaTeX: each one template of the view (`solution.md`, `solution.tex`), the
 //! figure in a file beside the document. HTML and PDF are built on their text.
 
-use crate::document::backend::{Backend, FigurePlace, Job, LATEX_HEADINGS, MARKDOWN_HEADINGS};
+use crate::document::backend::{
+    Backend, FigurePlace, Job, LATEX_HEADINGS, MARKDOWN_HEADINGS, MARKDOWN_HEADINGS_NESTED,
+};
 use crate::document::escape::{self, TextEscaper};
 use crate::document::{Document, ReportError};
 
@@ -21,6 +23,18 @@ pub const MARKDOWN: Templated = Templated {
     ext: "md",
     escaper: &escape::MARKDOWN,
     headings: MARKDOWN_HEADINGS,
+};
+
+/// Markdown one heading level down, for a correction inside another page.
+pub const MARKDOWN_NESTED: Templated = Templated {
+    headings: MARKDOWN_HEADINGS_NESTED,
+    ..MARKDOWN
+};
+
+/// The statement alone, in Markdown (`statement.md`): what an exercise page asks.
+pub const STATEMENT: Templated = Templated {
+    template: "statement.md",
+    ..MARKDOWN
 };
 
 /// LaTeX: a whole document, or with `--fragment` its body to `\input`.

@@ -219,9 +219,10 @@ pub trait ShapeSpec: Shape<crate::exact::Exact> + Sized {
     /// Reads the shape's parameters, refusing a degenerate one at its place.
     fn read(params: &mut Params<'_>) -> Result<Self, ProblemError>;
 
-    /// The shape and its parameters in a few plain words, for a one-line statement
-    /// ("unit sphere", "plane through (0, 0, 0) with normal (0, 1, 0)").
-    fn describe(&self) -> String;
+    /// The shape's parameters as Unicode text, under the capital names its catalogue
+    /// sentence `shape_<name>` uses (the plane's `POINT` and `NORMAL`), for a one-line
+    /// statement such as a Moodle question's.
+    fn parameters(&self) -> Vec<(&'static str, String)>;
 }
 
 /// A vector as plain text with Unicode symbols: `(3, −√2/2, 0)`.

@@ -186,11 +186,10 @@ impl ShapeSpec for Plane {
         }
     }
 
-    fn describe(&self) -> String {
-        format!(
-            "plane through {} with normal {}",
-            plain_vector(&self.point),
-            plain_vector(&self.normal)
-        )
+    fn parameters(&self) -> Vec<(&'static str, String)> {
+        vec![
+            ("POINT", plain_vector(&self.point)),
+            ("NORMAL", plain_vector(&self.normal)),
+        ]
     }
 }

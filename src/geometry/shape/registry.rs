@@ -135,9 +135,9 @@ impl<S: Scalar> AnyShape<S> {
 }
 
 impl AnyShape {
-    /// The shape in a few plain words (see [`ShapeSpec::describe`]).
-    pub fn describe(&self) -> String {
-        dispatch!(self, s => s.describe())
+    /// The shape's parameters as Unicode text (see [`ShapeSpec::parameters`]).
+    pub fn parameters(&self) -> Vec<(&'static str, String)> {
+        dispatch!(self, s => s.parameters())
     }
 
     /// The shape in the precision `S`.

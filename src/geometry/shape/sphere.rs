@@ -251,7 +251,7 @@ impl ShapeSpec for Sphere {
         Ok(Sphere)
     }
 
-    fn describe(&self) -> String {
-        "unit sphere".to_owned()
+    fn parameters(&self) -> Vec<(&'static str, String)> {
+        Vec::new()
     }
 }

@@ -1,0 +1,310 @@
+// The exercise page's judgement: the same rules as `raysteps check`, from the same answer
+// key (src/class/check/answer.rs reads the values, src/class/check/key.rs judges them);
+// the corpus test runs the same answers through both and requires the same verdicts.
+// The one difference: an exact expression is evaluated in floating point here and is
+// right within 10⁻⁹ of its margin, where the checker compares it exactly.
+"use strict";
+(function () {
+  const data = JSON.parse(document.getElementById("raysteps-key").textContent);
+  const key = data.key;
+  const say = data.strings;
+  const NO_HIT_WORDS = ["none", "aucune", "aucun", "no", "non"];
+  const RANK = { right: 0, rounded: 1, wrong: 2, unreadable: 3 };
+
+  // answer.rs `figures`: significant figures of a decimal literal.
+  function figures(literal) {
+    const mantissa = literal.replace(/^[+-]+/, "").split(/[eE]/)[0];
+    const digits = mantissa.replace(/[^0-9]/g, "").replace(/^0+/, "");
+    return Math.max(digits.length, 1);
+  }
+
+  // answer.rs `as_decimal`: a decimal with a point or a comma, or an exponent.
+  function asDecimal(text) {
+    const t = text.trim().split("−").join("-").split(",").join(".");
+    const cut = t.search(/[eE]/);
+    const mantissa = cut < 0 ? t : t.slice(0, cut);
+    const exponent = cut < 0 ? null : t.slice(cut + 1);
+    const body = /^[+-]/.test(mantissa) ? mantissa.slice(1) : mantissa;
+    const dot = body.indexOf(".");
+    const int = dot < 0 ? body : body.slice(0, dot);
+    const frac = dot < 0 ? null : body.slice(dot + 1);
+    if (frac === null && exponent === null) return null;
+    const digits = (s) => /^[0-9]*$/.test(s);
+    const f = frac === null ? "" : frac;
+    const exponentOk =
+      exponent === null || /^[0-9]+$/.test(exponent.replace(/^[+-]/, ""));
+    if (int === "" && f === "") return null;
+    return digits(int) && digits(f) && exponentOk ? t : null;
+  }
+
+  // answer.rs `as_expression`: √, −, ×, · in raysteps' syntax.
+  function asExpression(text) {
+    const chars = Array.from(text.trim());
+    let out = "";
+    for (let i = 0; i < chars.length; i++) {
+      const c = chars[i];
+      if (c === "−") out += "-";
+      else if (c === "×" || c === "·") out += "*";
+      else if (c === "√") {
+        if (/[0-9)]$/.test(out)) out += "*";
+        out += "sqrt";
+        if (chars[i + 1] !== "(") {
+          out += "(";
+          while (i + 1 < chars.length && /[A-Za-z0-9.]/.test(chars[i + 1])) {
+            out += chars[++i];
+          }
+          out += ")";
+        }
+      } else out += c;
+    }
+    return out;
+  }
+
+  // exact/parse.rs's grammar, evaluated in floating point; null when it does not read
+  // (or divides by zero, or takes the root of a negative number).
+  function evaluate(text) {
+    const s = text;
+    let pos = 0;
+    let depth = 0;
+    const space = () => {
+      while (pos < s.length && /\s/.test(s[pos])) pos++;
+    };
+    const eat = (c) => {
+      space();
+      if (s[pos] === c) {
+        pos++;
+        return true;
+      }
+      return false;
+    };
+    const fail = () => {
+      throw new Error("unreadable");
+    };
+    function expr() {
+      if (++depth > 64) fail();
+      let v = term();
+      for (;;) {
+        if (eat("+")) v += term();
+        else if (eat("-")) v -= term();
+        else break;
+      }
+      depth--;
+      return v;
+    }
+    function term() {
+      let v = unary();
+      for (;;) {
+        if (eat("*")) v *= unary();
+        else if (eat("/")) {
+          const d = unary();
+          if (d === 0) fail();
+          v /= d;
+        } else break;
+      }
+      return v;
+    }
+    function unary() {
+      if (eat("-")) return -unary();
+      if (eat("+")) return unary();
+      return power();
+    }
+    function power() {
+      const base = atom();
+      if (!eat("^")) return base;
+      space();
+      let sign = 1;
+      if (s[pos] === "-" || s[pos] === "+") sign = s[pos++] === "-" ? -1 : 1;
+      const m = /^[0-9]+/.exec(s.slice(pos));
+      if (!m) fail();
+      pos += m[0].length;
+      const e = sign * Number(m[0]);
+      if (base === 0 && e < 0) fail();
+      return Math.pow(base, e);
+    }
+    function atom() {
+      space();
+      if (s.startsWith("sqrt", pos)) {
+        pos += 4;
+        if (!eat("(")) fail();
+        const v = expr();
+        if (!eat(")")) fail();
+        if (v < 0) fail();
+        return Math.sqrt(v);
+      }
+      if (eat("(")) {
+        const v = expr();
+        if (!eat(")")) fail();
+        return v;
+      }
+      const m = /^([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][+-]?[0-9]+)?/.exec(s.slice(pos));
+      if (!m) fail();
+      pos += m[0].length;
+      return Number(m[0]);
+    }
+    try {
+      space();
+      if (pos >= s.length) return null;
+      const v = expr();
+      space();
+      return pos === s.length && Number.isFinite(v) ? v : null;
+    } catch (e) {
+      return null;
+    }
+  }
+
+  // answer.rs `read_value`.
+  function readValue(text) {
+    const lower = text.trim().toLowerCase();
+    if (NO_HIT_WORDS.includes(lower)) return { kind: "no_hit" };
+    const decimal = asDecimal(text);
+    if (decimal !== null && Number.isFinite(Number(decimal))) {
+      return { kind: "decimal", value: Number(decimal), figures: figures(decimal) };
+    }
+    const v = evaluate(asExpression(text));
+    return v === null ? { kind: "unreadable", text: text } : { kind: "exact", value: v };
+  }
+
+  // key.rs `KeyValue::judge`.
+  function judgeValue(given, expected) {
+    switch (given.kind) {
+      case "exact":
+        return Math.abs(given.value - expected.value) <= 1e-9 * expected.margin
+          ? "right"
+          : "wrong";
+      case "unreadable":
+        return "unreadable";
+      case "decimal": {
+        if (Math.abs(given.value - expected.value) <= expected.margin) return "right";
+        const rounded = expected.rounded[given.figures - 1];
+        if (rounded !== undefined && Number(rounded) === given.value) {
+          return given.figures >= key.judging.sig_figs ? "right" : "rounded";
+        }
+        return "wrong";
+      }
+      default:
+        return "wrong";
+    }
+  }
+
+  // key.rs `KeyStep::judge`: each value's verdict, and the mistakes that reproduce them.
+  function judgeStep(entry, given) {
+    let verdicts;
+    if (entry.values.length === 0) {
+      verdicts = given.map((g) =>
+        g.kind === "no_hit" ? "right" : g.kind === "unreadable" ? "unreadable" : "wrong",
+      );
+    } else if (given.length === entry.values.length) {
+      verdicts = given.map((g, k) => judgeValue(g, entry.values[k]));
+    } else {
+      verdicts = entry.values.map(() => "wrong");
+    }
+    const wrong = verdicts.includes("wrong") && !verdicts.includes("unreadable");
+    let mistakes = [];
+    if (wrong) {
+      const numbers = given.map((g) =>
+        g.kind === "exact" || g.kind === "decimal" ? g.value : null,
+      );
+      const found = entry.mistakes.find(
+        (m) =>
+          numbers.length === m.values.length &&
+          numbers.every((x, k) => x !== null && Math.abs(x - m.values[k]) <= m.margins[k]),
+      );
+      if (found) mistakes = found.mistakes;
+    }
+    return { verdicts: verdicts, mistakes: mistakes };
+  }
+
+  function worst(verdicts) {
+    return verdicts.reduce((a, b) => (RANK[b] > RANK[a] ? b : a), "right");
+  }
+
+  // The text of a step's feedback, as `Report::to_text` writes its line.
+  function feedback(field, entry, given, verdicts, verdict) {
+    const shown = entry.values.map((v) => v.shown).join(" ; ");
+    switch (verdict) {
+      case "right":
+        return say.check_correct;
+      case "rounded":
+        return say.check_rounded.split("N").join(String(key.judging.sig_figs)) + " " + shown;
+      case "unreadable": {
+        const texts = given.filter((g) => g.kind === "unreadable").map((g) => g.text);
+        return (
+          say.check_unreadable +
+          " « " + texts.join(" », « ") + " »" + say.colon + " " + say.check_unreadable_help
+        );
+      }
+      default: {
+        if (entry.values.length === 0) return say.check_no_hit_expected;
+        let text = say.check_wrong + " " + shown;
+        const wrong = verdicts
+          .map((v, k) => (v !== "right" ? field.components[k] : null))
+          .filter((c) => c !== null);
+        if (verdicts.length > 1 && wrong.length < verdicts.length) {
+          text += " (" + say.check_wrong_components + say.colon + " " + wrong.join(", ") + ")";
+        }
+        return text;
+      }
+    }
+  }
+
+  function check() {
+    let right = 0;
+    for (const field of data.fields) {
+      const entry = key.steps.find((s) => s.step === field.step);
+      const out = document.querySelector('[data-feedback-for="' + field.step + '"]');
+      const texts = field.inputs.map(
+        (name) => document.querySelector('input[name="' + name + '"]').value,
+      );
+      const filled = texts.filter((t) => t.trim() !== "").length;
+      out.replaceChildren();
+      out.removeAttribute("data-mistake");
+      if (filled === 0) {
+        out.setAttribute("data-verdict", "empty");
+        out.textContent = say.exercise_empty;
+        continue;
+      }
+      if (filled < texts.length) {
+        out.setAttribute("data-verdict", "unreadable");
+        out.textContent = say.exercise_incomplete;
+        continue;
+      }
+      const given = texts.map(readValue);
+      const judged = judgeStep(entry, given);
+      const verdict = worst(judged.verdicts);
+      if (verdict === "right") right++;
+      out.setAttribute("data-verdict", verdict);
+      const line = document.createElement("span");
+      line.textContent = feedback(field, entry, given, judged.verdicts, verdict);
+      out.appendChild(line);
+      if (judged.mistakes.length > 0) {
+        out.setAttribute("data-mistake", judged.mistakes.join(" "));
+        judged.mistakes.forEach((m, k) => {
+          const hint = document.createElement("span");
+          hint.className = "mistake";
+          hint.textContent =
+            (k === 0 ? say.check_likely : say.check_likely_or) + say.colon + " " + say[m];
+          out.appendChild(hint);
+        });
+      }
+    }
+    const summary = document.getElementById("summary");
+    summary.textContent = say.exercise_summary
+      .split("RIGHT").join(String(right))
+      .split("COUNT").join(String(data.fields.length));
+    const reveal = document.getElementById("show-correction");
+    if (reveal) reveal.hidden = false;
+  }
+
+  document.getElementById("check").addEventListener("click", check);
+  document.getElementById("answers").addEventListener("submit", (e) => {
+    e.preventDefault();
+    check();
+  });
+  const reveal = document.getElementById("show-correction");
+  if (reveal) {
+    reveal.addEventListener("click", () => {
+      document.getElementById("correction").hidden = false;
+      reveal.hidden = true;
+    });
+  }
+})();

@@ -1,0 +1,281 @@
+//! The self-check page of one problem: its statement, one field per asked step, and the
+//! judgement of `raysteps check` run in the browser on the problem's answer key, with the
+//! full correction behind a button. One HTML file that needs no network (its Content
+//! Security Policy allows no request and only its own script) and works opened from disk.
+//!
+//! The page contract, which the tests drive in Chromium: inputs named after the answers
+//! file's steps (`t`; a vector's `STEP.0` … `STEP.2`; a matrix's `STEP.ROW.COL`; the
+//! object-space ray's `ray_object.origin.0` …), a button `#check`, for each step an
+//! element `[data-feedback-for=STEP]` whose `data-verdict` becomes `right`, `rounded`,
+//! `wrong`, `unreadable` or `empty` (and `data-mistake` the mistakes' keys), and
+//! `#show-correction` as `--reveal` says. The page carries the expected values: it is
+//! for self-checking, not for graded work.
+
+use serde::Serialize;
+use sha2::{Digest, Sha256};
+
+use crate::class::check::{AnswerKey, Judging, Step, component_name, steps};
+use crate::class::variants::Variant;
+use crate::document::backend::{CORRECTION_PART, STATEMENT_PART, html_page};
+use crate::document::templates::{Strings, Templates, strings};
+use crate::document::{Format, Options, ReportError, render_with};
+use crate::problem::{Lang, Problem, ProblemError};
+
+/// When the page offers its correction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Reveal {
+    /// Once the student has checked their answers.
+    AfterCheck,
+    /// From the start.
+    Always,
+    /// Never: the page holds no correction.
+    Never,
+}
+
+impl Reveal {
+    fn name(self) -> &'static str {
+        match self {
+            Reveal::AfterCheck => "after-check",
+            Reveal::Always => "always",
+            Reveal::Never => "never",
+        }
+    }
+}
+
+/// What a page asks and how it judges.
+#[derive(Clone, Debug)]
+pub struct Exercise {
+    /// The steps asked, in the answers file's names; `None` for the default ones.
+    pub steps: Option<Vec<String>>,
+    pub reveal: Reveal,
+    pub judging: Judging,
+}
+
+/// The steps a page asks unless told: the quadratic's (or the shape's) quantities, t,
+/// the world hit point and the world normal.
+pub fn default_steps(problem: &Problem) -> Vec<Step> {
+    steps(&problem.shape)
+        .into_iter()
+        .filter(|s| {
+            matches!(
+                s,
+                Step::Work(..) | Step::T | Step::PointWorld | Step::NormalWorld
+            )
+        })
+        .collect()
+}
+
+/// One step's fields, as the template draws them.
+#[derive(Serialize)]
+struct Field {
+    step: &'static str,
+    label: String,
+    /// `scalar`, `vector`, `matrix` or `ray`.
+    layout: &'static str,
+    /// The inputs' names.
+    inputs: Vec<String>,
+    /// Each input's component name (x, y, z; (row, column) from 1).
+    components: Vec<String>,
+}
+
+fn field(step: Step, t: &Strings) -> Field {
+    let name = step.name();
+    let label = t
+        .get(&format!("field_{name}"))
+        .cloned()
+        .unwrap_or_else(|| name.to_owned());
+    let (layout, inputs): (&str, Vec<String>) = match step.size() {
+        1 => ("scalar", vec![name.to_owned()]),
+        3 => ("vector", (0..3).map(|k| format!("{name}.{k}")).collect()),
+        6 => (
+            "ray",
+            ["origin", "direction"]
+                .iter()
+                .flat_map(|part| (0..3).map(move |k| format!("{name}.{part}.{k}")))
+                .collect(),
+        ),
+        _ => (
+            "matrix",
+            (0..16)
+                .map(|k| format!("{name}.{}.{}", k / 4, k % 4))
+                .collect(),
+        ),
+    };
+    Field {
+        step: name,
+        label,
+        layout,
+        components: (0..inputs.len()).map(|k| component_name(step, k)).collect(),
+        inputs,
+    }
+}
+
+/// What the script reads: the key, the fields and the sentences.
+#[derive(Serialize)]
+struct Data<'a> {
+    key: &'a AnswerKey,
+    fields: &'a [Field],
+    strings: &'a Strings,
+}
+
+#[derive(Serialize)]
+struct Page<'a> {
+    lang: &'static str,
+    title: String,
+    heading: String,
+    statement: String,
+    correction: Option<String>,
+    fields: &'a [Field],
+    reveal: &'static str,
+    data: String,
+    script: &'static str,
+    script_hash: String,
+    t: &'a Strings,
+}
+
+/// The page's script.
+pub const SCRIPT: &str = include_str!("exercise.js");
+
+/// JSON that may sit inside a `<script>` element: no `<`, `>` or `&` left to end it.
+fn script_json(value: &impl Serialize) -> Result<String, ReportError> {
+    let json = serde_json::to_string(value).map_err(|e| ReportError::Internal(e.to_string()))?;
+    Ok(json
+        .replace('<', "\\u003c")
+        .replace('>', "\\u003e")
+        .replace('&', "\\u0026"))
+}
+
+/// The page of `problem`; `number` names a variant's page ("Exercice 3").
+pub fn exercise_page(
+    problem: &Problem,
+    exercise: &Exercise,
+    options: &Options,
+    number: Option<usize>,
+) -> Result<String, ReportError> {
+    let lang: Lang = options.lang.or(problem.lang).unwrap_or_default();
+    let dir = options.templates.as_deref();
+    let templates = Templates::load(dir)?;
+    let t = strings(lang, dir)?;
+    let known = steps(&problem.shape);
+    let asked = match &exercise.steps {
+        None => default_steps(problem),
+        Some(names) => names
+            .iter()
+            .map(|name| {
+                known
+                    .iter()
+                    .copied()
+                    .find(|s| s.name() == name && *s != Step::Hit)
+                    .ok_or_else(|| {
+                        let names: Vec<&str> = known
+                            .iter()
+                            .filter(|s| **s != Step::Hit)
+                            .map(|s| s.name())
+                            .collect();
+                        ReportError::Problem(ProblemError {
+                            file: "--steps".to_owned(),
+                            place: None,
+                            message: t
+                                .get("check_error_step")
+                                .cloned()
+                                .unwrap_or_default()
+                                .replace("KEY", name)
+                                .replace("STEPS", &names.join(", ")),
+                        })
+                    })
+            })
+            .collect::<Result<Vec<Step>, ReportError>>()?,
+    };
+    let fields: Vec<Field> = asked.iter().map(|s| field(*s, &t)).collect();
+    let key = AnswerKey::new(problem, exercise.judging, lang)
+        .map_err(|e| crate::document::precision::solve_error(problem, options, e))?;
+    let html = |backend, figure: bool| -> Result<String, ReportError> {
+        let options = Options {
+            format: Format::Html,
+            lang: Some(lang),
+            figure,
+            ..options.clone()
+        };
+        let document = render_with(problem, &options, backend)?;
+        String::from_utf8(document.body).map_err(|e| ReportError::Internal(e.to_string()))
+    };
+    let statement = html(&STATEMENT_PART, false)?;
+    let correction = match exercise.reveal {
+        Reveal::Never => None,
+        _ => Some(html(&CORRECTION_PART, options.figure)?),
+    };
+    let exercise_word = t.get("exercise").cloned().unwrap_or_default();
+    let title = problem.title.as_ref().map(|title| {
+        title
+            .in_lang_or_any(lang)
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
+    });
+    let heading = match (number, &title) {
+        (Some(n), _) => format!("{exercise_word} {n}"),
+        (None, Some(title)) => title.clone(),
+        (None, None) => exercise_word.clone(),
+    };
+    let hash = Sha256::digest(SCRIPT.as_bytes());
+    let page = Page {
+        lang: lang.code(),
+        // Escaped here, control characters made visible; the template marks them `safe`.
+        title: crate::document::escape::html_text(&heading),
+        heading: crate::document::escape::html_text(&heading),
+        statement,
+        correction,
+        reveal: exercise.reveal.name(),
+        data: script_json(&Data {
+            key: &key,
+            fields: &fields,
+            strings: &t,
+        })?,
+        script: SCRIPT,
+        script_hash: {
+            use base64::Engine as _;
+            format!(
+                "sha256-{}",
+                base64::engine::general_purpose::STANDARD.encode(hash)
+            )
+        },
+        fields: &fields,
+        t: &t,
+    };
+    templates.render("exercise.html", &page)
+}
+
+/// One page per variant (`exercise-01.html` …) and an index page linking them.
+pub fn variant_pages(
+    variants: &[Variant],
+    title: Option<&str>,
+    exercise: &Exercise,
+    options: &Options,
+) -> Result<Vec<(String, String)>, ReportError> {
+    let lang = options.lang.unwrap_or_default();
+    let dir = options.templates.as_deref();
+    let templates = Templates::load(dir)?;
+    let t = strings(lang, dir)?;
+    let say = |k: &str| t.get(k).cloned().unwrap_or_default();
+    let mut pages = Vec::new();
+    let mut index = format!(
+        "# {}{}\n\n",
+        say("exercise_index"),
+        title.map_or_else(String::new, |t| format!(
+            " — {}",
+            crate::document::escape::markdown_title(t)
+        ))
+    );
+    for v in variants {
+        let name = format!("exercise-{:02}.html", v.number);
+        let page = exercise_page(&v.problem, exercise, options, Some(v.number))?;
+        index.push_str(&format!("- [{} {}]({name})\n", say("exercise"), v.number));
+        pages.push((name, page));
+    }
+    let heading = say("exercise_index");
+    pages.push((
+        "index.html".to_owned(),
+        html_page(&templates, lang.code(), &heading, &index)?,
+    ));
+    Ok(pages)
+}

@@ -1,0 +1,249 @@
+//! The Moodle XML quiz of a set of variants: one cloze ("embedded answers") question per
+//! variant, its text in the catalogue's language without the identity factors, one
+//! NUMERICAL field per number asked (t, the world hit point, the world normal) from the
+//! variant's answer key: the right value within its margin (never zero), then an
+//! alternative at 0 % with its feedback for every known mistake whose value differs from
+//! the right one by more than the margin. A variant whose ray misses asks whether it hits.
+//!
+//! Moodle reads a field with the regular expressions of `question/type/multianswer`
+//! (`ANSWER_REGEX`, `NUMERICAL_ALTERNATIVE_REGEX`): a feedback ends at an unescaped `~` or
+//! `}`, and is HTML-decoded once. [`cloze_feedback`] writes text that survives both; a
+//! test parses every quiz with a port of those expressions.
+
+use std::fmt::Write as _;
+
+use crate::class::check::{AnswerKey, Judging, KeyStep, Mistake, Step};
+use crate::class::variants::Variant;
+use crate::document::escape::html_text;
+use crate::document::templates::{Strings, strings};
+use crate::document::{Options, ReportError, precision};
+use crate::exact::Exact;
+use crate::geometry::transform::Elementary;
+use crate::problem::Problem;
+use crate::solve::{Formulas, Solution, solve_with};
+
+fn say(t: &Strings, key: &str) -> String {
+    t.get(key).cloned().unwrap_or_default()
+}
+
+/// Text for a cloze feedback. Moodle HTML-decodes a feedback once and shows it as HTML, and
+/// a feedback ends at an unescaped `~` or `}`: so `<`, `>` and `&` are written escaped
+/// twice, and `}`, `~`, `#`, `\` and `"` as entities.
+pub fn cloze_feedback(text: &str) -> String {
+    let mut out = String::new();
+    for c in text.chars() {
+        match c {
+            '<' => out.push_str("&amp;lt;"),
+            '>' => out.push_str("&amp;gt;"),
+            '&' => out.push_str("&amp;amp;"),
+            '}' => out.push_str("&#125;"),
+            '~' => out.push_str("&#126;"),
+            '#' => out.push_str("&#35;"),
+            '\\' => out.push_str("&#92;"),
+            '"' => out.push_str("&quot;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Text for the question around the fields: HTML-escaped, and `{` `}` as entities so that
+/// nothing in it reads as a field.
+fn question_text(text: &str) -> String {
+    html_text(text)
+        .replace('{', "&#123;")
+        .replace('}', "&#125;")
+}
+
+/// A number as Moodle's NUMBER_REGEX reads it: positional digits, no exponent.
+fn number(x: f64) -> String {
+    if x == 0.0 {
+        "0".to_owned()
+    } else {
+        format!("{x}")
+    }
+}
+
+/// The feedback of a mistake: "Likely mistake: …", each further one "Or: …".
+fn mistake_feedback(mistakes: &[Mistake], t: &Strings) -> String {
+    mistakes
+        .iter()
+        .enumerate()
+        .map(|(k, m)| {
+            let lead = if k == 0 {
+                "check_likely"
+            } else {
+                "check_likely_or"
+            };
+            format!("{}{} {}", say(t, lead), say(t, "colon"), say(t, m.key()))
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The NUMERICAL field of component `k` of a step, judged as `check` judges: the right
+/// value within its margin; each correct rounding to `sig_figs` … 6 figures that the margin
+/// does not already take, right; each mistake's value, with its feedback; each correct
+/// rounding to fewer figures (not an integer, which `check` reads as exact), "rounded too
+/// far". Moodle takes the first alternative that matches.
+fn numerical(step: &KeyStep, k: usize, judging: &Judging, t: &Strings) -> String {
+    let right = &step.values[k];
+    let mut offered: Vec<(f64, f64)> = Vec::new();
+    let mut field = String::from("{1:NUMERICAL:");
+    let mut offer = |value: f64, margin: f64, fraction: &str, feedback: &str| {
+        if offered.iter().any(|(v, e)| (value - v).abs() <= *e) {
+            return;
+        }
+        if !offered.is_empty() {
+            field.push('~');
+        }
+        offered.push((value, margin));
+        let _ = write!(
+            field,
+            "{fraction}{}:{}#{}",
+            number(value),
+            number(margin),
+            cloze_feedback(feedback)
+        );
+    };
+    // A rounding is matched exactly: its margin is a billionth of it.
+    let exact_margin = |x: f64| if x == 0.0 { 1e-12 } else { x.abs() * 1e-9 };
+    let rounding = |figures: usize| -> Option<f64> {
+        let text = right.rounded.get(figures - 1)?;
+        text.parse::<f64>().ok()
+    };
+    let correct = say(t, "check_correct");
+    offer(right.value, right.margin, "=", &correct);
+    for figures in judging.sig_figs..=6 {
+        if let Some(r) = rounding(figures) {
+            offer(r, exact_margin(r), "=", &correct);
+        }
+    }
+    for m in &step.mistakes {
+        offer(
+            m.values[k],
+            m.margins[k],
+            "%0%",
+            &mistake_feedback(&m.mistakes, t),
+        );
+    }
+    let too_far = format!(
+        "{} {}",
+        say(t, "check_rounded").replace('N', &judging.sig_figs.to_string()),
+        right.shown
+    );
+    for figures in (1..judging.sig_figs).rev() {
+        if let Some(r) = rounding(figures).filter(|r| r.fract() != 0.0) {
+            offer(r, exact_margin(r), "%0%", &too_far);
+        }
+    }
+    field.push('}');
+    field
+}
+
+/// A vector's three fields, between parentheses.
+fn vector(step: &KeyStep, judging: &Judging, t: &Strings) -> String {
+    let fields: Vec<String> = (0..3).map(|k| numerical(step, k, judging, t)).collect();
+    format!("( {} )", fields.join(" ; "))
+}
+
+/// The variant's exercise in a few sentences of the catalogue: the object, the
+/// transformations that are not the identity in the order applied, the ray.
+pub fn statement_text(problem: &Problem, solution: &Solution<Exact>, t: &Strings) -> String {
+    let v = |x: &[Exact; 3]| {
+        let [a, b, c] = x.clone().map(|c| c.to_unicode());
+        format!("({a}, {b}, {c})")
+    };
+    let mut object = say(t, &format!("shape_{}", problem.shape.name()));
+    for (name, value) in problem.shape.parameters() {
+        object = object.replace(name, &value);
+    }
+    let factors: Vec<String> = solution
+        .steps
+        .iter()
+        .filter(|(_, pair)| !pair.forward.is_identity())
+        .map(|(e, _)| match e {
+            Elementary::Scale(s) => format!("Sc{}", v(s)),
+            Elementary::Translate(d) => format!("Tr{}", v(d)),
+            Elementary::RotateX(a) => format!("Rx({}°)", a.to_unicode()),
+            Elementary::RotateY(a) => format!("Ry({}°)", a.to_unicode()),
+            Elementary::RotateZ(a) => format!("Rz({}°)", a.to_unicode()),
+            Elementary::Shear(h) => {
+                let h: Vec<String> = h.iter().map(Exact::to_unicode).collect();
+                format!("Sh({})", h.join(", "))
+            }
+        })
+        .collect();
+    let placement = if factors.is_empty() {
+        say(t, "moodle_unchanged")
+    } else {
+        say(t, "moodle_by").replace("TRANSFORMS", &factors.join(", "))
+    };
+    let ray = say(t, "moodle_ray")
+        .replace("ORIGIN", &v(&problem.ray.origin))
+        .replace("DIRECTION", &v(&problem.ray.direction));
+    format!("{object} {placement} {ray}")
+}
+
+/// The quiz, in the options' language (its catalogue from the options' templates).
+pub fn moodle_xml(
+    variants: &[Variant],
+    title: &str,
+    judging: Judging,
+    options: &Options,
+) -> Result<String, ReportError> {
+    let lang = options.lang.unwrap_or_default();
+    let t = strings(lang, options.templates.as_deref())?;
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<quiz>\n");
+    let _ = writeln!(
+        out,
+        "  <question type=\"category\"><category><text>$course$/{}</text></category></question>",
+        html_text(title)
+    );
+    for v in variants {
+        let solution = solve_with::<Exact>(&v.problem, Formulas::Textbook)
+            .map_err(|e| precision::solve_error(&v.problem, options, e))?;
+        let key = AnswerKey::of_solution(&v.problem, &solution, judging, lang);
+        let step = |s: Step| key.step(s).filter(|k| !k.values.is_empty());
+        let statement = question_text(&statement_text(&v.problem, &solution, &t));
+        let body = match (
+            step(Step::T),
+            step(Step::PointWorld),
+            step(Step::NormalWorld),
+        ) {
+            (Some(time), Some(point), Some(normal)) => format!(
+                "<p>{statement}</p><p>{}</p><p>t = {}</p><p>{}{} {}</p><p>{}{} {}</p>",
+                question_text(&say(&t, "moodle_ask")),
+                numerical(time, 0, &judging, &t),
+                question_text(&say(&t, "answer_point")),
+                say(&t, "colon"),
+                vector(point, &judging, &t),
+                question_text(&say(&t, "answer_normal")),
+                say(&t, "colon"),
+                vector(normal, &judging, &t)
+            ),
+            _ => format!(
+                "<p>{statement}</p><p>{} {{1:MULTICHOICE:={}#{}~{}#{}}}</p>",
+                question_text(&say(&t, "moodle_hit_question")),
+                cloze_feedback(&say(&t, "moodle_no")),
+                cloze_feedback(&say(&t, "check_correct")),
+                cloze_feedback(&say(&t, "moodle_yes")),
+                cloze_feedback(&say(&t, "answer_none"))
+            ),
+        };
+        let general = match step(Step::T) {
+            Some(time) => format!("t = {}", html_text(&time.values[0].shown)),
+            None => html_text(&say(&t, "answer_none")),
+        };
+        let _ = writeln!(
+            out,
+            "  <question type=\"cloze\">\n    <name><text>{} {}</text></name>\n    <questiontext format=\"html\"><text><![CDATA[{}]]></text></questiontext>\n    <generalfeedback format=\"html\"><text><![CDATA[<p>{}</p>]]></text></generalfeedback>\n  </question>",
+            html_text(title),
+            v.number,
+            body.replace("]]>", "]]]]><![CDATA[>"),
+            general.replace("]]>", "]]]]><![CDATA[>")
+        );
+    }
+    out.push_str("</quiz>\n");
+    Ok(out)
+}

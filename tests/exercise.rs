@@ -1,0 +1,358 @@
+//! The student's channels judged alike: the corpus of answers files in `tests/answers/`
+//! (as students write them, in French and English, each with its verdicts worked out by
+//! hand in its header) run through `raysteps check` and typed into the exercise page in
+//! headless Chromium, with the same verdicts and mistakes from both; the page makes no
+//! request but its own file.
+//!
+//! A corpus file's header: `# problem: NAME` (a built-in example, or `problems/FILE` under
+//! tests/answers), `# lang: en` (optional), `# expect: STEP=VERDICT …` (every step it
+//! gives), `# mistakes: STEP=KEY,KEY …` (the mistakes named, in order; none elsewhere).
+
+mod common;
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+
+use serde_json::Value;
+
+struct Case {
+    name: String,
+    problem: PathBuf,
+    lang: Option<String>,
+    text: String,
+    expect: BTreeMap<String, String>,
+    mistakes: BTreeMap<String, Vec<String>>,
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn header<'a>(text: &'a str, key: &str) -> Option<&'a str> {
+    text.lines()
+        .find_map(|l| l.strip_prefix(&format!("# {key}: ")))
+}
+
+fn pairs(line: &str) -> BTreeMap<String, String> {
+    line.split_whitespace()
+        .map(|p| {
+            let (k, v) = p.split_once('=').unwrap();
+            (k.to_owned(), v.to_owned())
+        })
+        .collect()
+}
+
+fn corpus() -> Vec<Case> {
+    let dir = root().join("tests/answers");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    files
+        .into_iter()
+        .map(|path| {
+            let text = std::fs::read_to_string(&path).unwrap();
+            let problem = header(&text, "problem").unwrap();
+            let problem = match problem.strip_prefix("problems/") {
+                Some(file) => dir.join("problems").join(file),
+                None => root().join("examples").join(format!("{problem}.toml")),
+            };
+            Case {
+                name: path.file_stem().unwrap().to_string_lossy().into_owned(),
+                problem,
+                lang: header(&text, "lang").map(str::to_owned),
+                expect: pairs(header(&text, "expect").unwrap()),
+                mistakes: header(&text, "mistakes")
+                    .map(pairs)
+                    .unwrap_or_default()
+                    .into_iter()
+                    .map(|(k, v)| (k, v.split(',').map(str::to_owned).collect()))
+                    .collect(),
+                text,
+            }
+        })
+        .collect()
+}
+
+fn raysteps(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_raysteps"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// `raysteps check --format json`: each step's verdict and mistakes.
+fn cli_verdicts(case: &Case, answers: &Path) -> BTreeMap<String, (String, Vec<String>)> {
+    let mut args = vec![
+        "check".to_owned(),
+        case.problem.display().to_string(),
+        answers.display().to_string(),
+        "--format".to_owned(),
+        "json".to_owned(),
+    ];
+    if let Some(lang) = &case.lang {
+        args.extend(["--lang".to_owned(), lang.clone()]);
+    }
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = raysteps(&args);
+    let code = out.status.code().unwrap();
+    assert!(code == 0 || code == 1, "{}: exit {code}", case.name);
+    let report: Value = serde_json::from_slice(&out.stdout).unwrap();
+    report["steps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            let mistakes = s["diagnosis"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|m| m.as_str().unwrap().to_owned())
+                .collect();
+            (
+                s["step"].as_str().unwrap().to_owned(),
+                (s["verdict"].as_str().unwrap().to_owned(), mistakes),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn check_gives_the_verdicts_worked_by_hand() {
+    let cases = corpus();
+    assert!(cases.len() >= 40, "{} answers files", cases.len());
+    let en = cases
+        .iter()
+        .filter(|c| c.lang.as_deref() == Some("en"))
+        .count();
+    assert!(en >= 3 && cases.len() - en >= 30);
+    for case in &cases {
+        let path = root()
+            .join("tests/answers")
+            .join(format!("{}.toml", case.name));
+        let got = cli_verdicts(case, &path);
+        let verdicts: BTreeMap<String, String> = got
+            .iter()
+            .map(|(k, (v, _))| (k.clone(), v.clone()))
+            .collect();
+        assert_eq!(verdicts, case.expect, "{}", case.name);
+        for (step, (_, mistakes)) in &got {
+            let want = case.mistakes.get(step).cloned().unwrap_or_default();
+            assert_eq!(mistakes, &want, "{}: {step}", case.name);
+        }
+    }
+}
+
+/// What a student types into the page's fields for an answers file: each value's text
+/// as written (a decimal keeps its trailing zeros; a string loses its quotes).
+fn typed(text: &str) -> BTreeMap<String, String> {
+    // The literals of one array's text, split at the commas outside quotes.
+    fn items(s: &str) -> Vec<String> {
+        let mut out = vec![String::new()];
+        let mut quoted = false;
+        for c in s.chars() {
+            match c {
+                '"' => quoted = !quoted,
+                ',' if !quoted => out.push(String::new()),
+                '[' | ']' if !quoted => {}
+                c => out.last_mut().unwrap().push(c),
+            }
+        }
+        out.into_iter()
+            .map(|x| x.trim().to_owned())
+            .filter(|x| !x.is_empty())
+            .collect()
+    }
+    let mut out = BTreeMap::new();
+    for line in text
+        .lines()
+        .filter(|l| !l.starts_with('#') && l.contains('='))
+    {
+        let (key, value) = line.split_once('=').unwrap();
+        let (key, value) = (key.trim(), value.trim());
+        if key == "ray_object" {
+            for part in ["origin", "direction"] {
+                let start = value.find(&format!("{part} = [")).unwrap() + part.len() + 3;
+                let end = start + value[start..].find(']').unwrap();
+                for (k, x) in items(&value[start..=end]).into_iter().enumerate() {
+                    out.insert(format!("ray_object.{part}.{k}"), x);
+                }
+            }
+        } else if value.starts_with("[[") {
+            for (k, x) in items(value).into_iter().enumerate() {
+                out.insert(format!("{key}.{}.{}", k / 4, k % 4), x);
+            }
+        } else if value.starts_with('[') {
+            for (k, x) in items(value).into_iter().enumerate() {
+                out.insert(format!("{key}.{k}"), x);
+            }
+        } else {
+            out.insert(key.to_owned(), items(value).join(""));
+        }
+    }
+    out
+}
+
+/// Whether the page driver (playwright-core under tests/page, and Chromium) is here; in
+/// CI it must be.
+fn driver() -> bool {
+    let here = root()
+        .join("tests/page/node_modules/playwright-core")
+        .exists();
+    if !here {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "tests/page needs `npm ci` in CI (.ci/run runs it)"
+        );
+        eprintln!("skipped: run `npm ci --prefix tests/page` to drive the page");
+    }
+    here && common::tool("chromium") && common::tool("node")
+}
+
+/// Runs tests/page/drive.mjs on a page with these cases' inputs.
+fn drive(page: &Path, inputs: &[BTreeMap<String, String>], screenshot: Option<&Path>) -> Value {
+    let mut request = serde_json::json!({
+        "page": page.display().to_string(),
+        "cases": inputs.iter().map(|i| serde_json::json!({ "inputs": i })).collect::<Vec<_>>(),
+    });
+    if let Some(shot) = screenshot {
+        request["screenshot"] = Value::from(shot.display().to_string());
+    }
+    let mut child = Command::new("node")
+        .arg(root().join("tests/page/drive.mjs"))
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::inherit())
+        .spawn()
+        .unwrap();
+    use std::io::Write as _;
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(request.to_string().as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "drive.mjs failed");
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// Every step an answers file can name on the page (the page has no `hit` field: a miss is
+/// answered "aucune" in t).
+const PAGE_STEPS: &str = "object_to_world,world_to_object,ray_object,a,b,c,discriminant,t,point_object,point_world,normal_object,normal_world";
+
+#[test]
+fn the_page_judges_as_check_does_and_asks_nothing_of_the_network() {
+    if !driver() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let cases = corpus();
+    let mut groups: BTreeMap<(PathBuf, Option<String>), Vec<&Case>> = BTreeMap::new();
+    for case in cases.iter().filter(|c| !c.expect.contains_key("hit")) {
+        groups
+            .entry((case.problem.clone(), case.lang.clone()))
+            .or_default()
+            .push(case);
+    }
+    let mut judged = 0;
+    for (k, ((problem, lang), cases)) in groups.iter().enumerate() {
+        let out = dir.path().join(format!("page-{k}"));
+        let steps = if problem.ends_with("plane.toml") {
+            "numerator,denominator,t,point_world,normal_world"
+        } else {
+            PAGE_STEPS
+        };
+        let mut args = vec![
+            "exercise".to_owned(),
+            problem.display().to_string(),
+            "-o".to_owned(),
+            out.display().to_string(),
+            "--steps".to_owned(),
+            steps.to_owned(),
+        ];
+        if let Some(lang) = lang {
+            args.extend(["--lang".to_owned(), lang.clone()]);
+        }
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let status = raysteps(&args);
+        assert!(status.status.success(), "{status:?}");
+        let page = out.join(format!(
+            "{}.html",
+            problem.file_stem().unwrap().to_string_lossy()
+        ));
+        let inputs: Vec<BTreeMap<String, String>> = cases.iter().map(|c| typed(&c.text)).collect();
+        let result = drive(&page, &inputs, None);
+        let url = format!("file://{}", page.display());
+        for request in result["requests"].as_array().unwrap() {
+            assert_eq!(request.as_str().unwrap(), url, "the page asked for more");
+        }
+        assert_eq!(result["errors"].as_array().unwrap().len(), 0, "{result}");
+        for (case, got) in cases.iter().zip(result["cases"].as_array().unwrap()) {
+            let path = root()
+                .join("tests/answers")
+                .join(format!("{}.toml", case.name));
+            let cli = cli_verdicts(case, &path);
+            for (step, entry) in got["steps"].as_object().unwrap() {
+                let verdict = entry["verdict"].as_str().unwrap();
+                let mistakes: Vec<String> = entry["mistake"]
+                    .as_str()
+                    .map(|m| m.split(' ').map(str::to_owned).collect())
+                    .unwrap_or_default();
+                match cli.get(step) {
+                    Some((want, want_mistakes)) => {
+                        assert_eq!(verdict, want, "{}: {step}", case.name);
+                        assert_eq!(&mistakes, want_mistakes, "{}: {step}", case.name);
+                        judged += 1;
+                    }
+                    None => assert_eq!(verdict, "empty", "{}: {step}", case.name),
+                }
+            }
+            // After a check the correction is offered, and shows.
+            assert_eq!(got["reveal"]["before"], false);
+            assert_eq!(got["reveal"]["after"], true);
+            assert_eq!(got["reveal"]["correction"], true);
+        }
+    }
+    assert!(judged >= 50, "{judged} steps judged on the page");
+}
+
+#[test]
+fn the_page_reveals_as_asked_and_refuses_unknown_steps() {
+    let dir = tempfile::tempdir().unwrap();
+    let never = raysteps(&["exercise", "--reveal", "never"]);
+    let text = String::from_utf8(never.stdout).unwrap();
+    assert!(!text.contains("id=\"show-correction\""));
+    assert!(!text.contains("id=\"correction\""));
+    let always = raysteps(&["exercise", "--reveal", "always"]);
+    let text = String::from_utf8(always.stdout).unwrap();
+    assert!(text.contains("<button type=\"button\" id=\"show-correction\">"));
+    let bad = raysteps(&["exercise", "--steps", "t,normal"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let message = String::from_utf8(bad.stderr).unwrap();
+    assert!(message.contains("`normal`"), "{message}");
+    // `variants --format exercise`: one page per variant and an index linking them.
+    let out = dir.path().join("class");
+    let template = root().join("examples/variants-template.toml");
+    let status = raysteps(&[
+        "variants",
+        &template.display().to_string(),
+        "--count",
+        "3",
+        "--format",
+        "exercise",
+        "-o",
+        &out.display().to_string(),
+    ]);
+    assert!(status.status.success(), "{status:?}");
+    let index = std::fs::read_to_string(out.join("index.html")).unwrap();
+    for n in 1..=3 {
+        let name = format!("exercise-{n:02}.html");
+        assert!(index.contains(&format!("href=\"{name}\"")), "{index}");
+        let page = std::fs::read_to_string(out.join(&name)).unwrap();
+        assert!(page.contains(&format!("<h1>Exercice {n}</h1>")));
+    }
+}
