@@ -261,11 +261,16 @@ fn without_csp(html: &str) -> String {
         .join("\n")
 }
 
-fn assert_inert(dom: &str, what: &str) {
+/// `own_scripts`: the page's own script elements (the exercise page's key and judge).
+fn assert_inert(dom: &str, what: &str, own_scripts: usize) {
     // The tricks are in the page as text; what must not be there is their effect.
     assert!(!dom.contains("<body data-pwned"), "{what}: a script ran");
     assert!(!dom.contains("<title>1337"), "{what}: an event handler ran");
-    assert!(!dom.contains("<script"), "{what}: a script element");
+    assert_eq!(
+        dom.matches("<script").count(),
+        own_scripts,
+        "{what}: a script element"
+    );
     assert!(
         !dom.contains("<iframe") && !dom.contains("<object"),
         "{what}"
@@ -323,11 +328,23 @@ fn no_html_trick_runs_a_script_or_makes_a_request() {
         class.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // The self-check page carries the statement and the correction, and a script.
+    let exercise = dir.path().join("exercise");
+    let o = raysteps(&[
+        "exercise",
+        template.to_str().unwrap(),
+        "--reveal",
+        "always",
+        "-o",
+        exercise.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 
     for page in [
         out.join("hostile.html"),
         class.join("key.html"),
         class.join("sheet.html"),
+        exercise.join("template.html"),
     ] {
         let html = std::fs::read_to_string(&page).unwrap();
         assert!(
@@ -343,7 +360,8 @@ fn no_html_trick_runs_a_script_or_makes_a_request() {
             std::fs::write(&copy, &text).unwrap();
             let dom = common::chromium_dom(&copy, &profile);
             assert!(dom.contains("<math"), "{}: not rendered", page.display());
-            assert_inert(&dom, &format!("{} {kind}", page.display()));
+            let own = if page.starts_with(&exercise) { 2 } else { 0 };
+            assert_inert(&dom, &format!("{} {kind}", page.display()), own);
         }
     }
     let requests = seen.lock().unwrap().clone();

@@ -249,6 +249,7 @@
 
   function check() {
     let right = 0;
+    let given = 0;
     for (const field of data.fields) {
       const entry = key.steps.find((s) => s.step === field.step);
       const out = document.querySelector('[data-feedback-for="' + field.step + '"]');
@@ -258,6 +259,7 @@
       const filled = texts.filter((t) => t.trim() !== "").length;
       out.replaceChildren();
       out.removeAttribute("data-mistake");
+      if (filled > 0) given++;
       if (filled === 0) {
         out.setAttribute("data-verdict", "empty");
         out.textContent = say.exercise_empty;
@@ -268,13 +270,13 @@
         out.textContent = say.exercise_incomplete;
         continue;
       }
-      const given = texts.map(readValue);
-      const judged = judgeStep(entry, given);
+      const values = texts.map(readValue);
+      const judged = judgeStep(entry, values);
       const verdict = worst(judged.verdicts);
       if (verdict === "right") right++;
       out.setAttribute("data-verdict", verdict);
       const line = document.createElement("span");
-      line.textContent = feedback(field, entry, given, judged.verdicts, verdict);
+      line.textContent = feedback(field, entry, values, judged.verdicts, verdict);
       out.appendChild(line);
       if (judged.mistakes.length > 0) {
         out.setAttribute("data-mistake", judged.mistakes.join(" "));
@@ -290,6 +292,7 @@
     const summary = document.getElementById("summary");
     summary.textContent = say.exercise_summary
       .split("RIGHT").join(String(right))
+      .split("GIVEN").join(String(given))
       .split("COUNT").join(String(data.fields.length));
     const reveal = document.getElementById("show-correction");
     if (reveal) reveal.hidden = false;
