@@ -181,15 +181,19 @@ pub fn check_in(
     crate::exact::within_limits(|| {
         let answers = read_answers(answers_text, answers_file, &steps(&problem.shape), &t)?;
         let key = AnswerKey::new(problem, judging, lang).map_err(|e| {
-            error(format!(
-                "the problem has no exact solution to check against ({e})"
+            error(say(
+                &t,
+                "check_error_no_exact",
+                &[("REASON", &e.to_string())],
             ))
         })?;
         Ok(judge(&key, answers))
     })
     .unwrap_or_else(|e| {
-        Err(error(format!(
-            "{e}; write the answers with fewer square roots, or as decimals"
+        Err(error(say(
+            &t,
+            "check_error_too_large",
+            &[("REASON", &e.to_string())],
         )))
     })
 }
