@@ -174,6 +174,7 @@ pub const SITUATION_A_TOML: &str = include_str!("../examples/situation-a.toml");
 pub const EXAMPLES: &[(&str, &str)] = &[
     ("situation-a", SITUATION_A_TOML),
     ("plane", include_str!("../examples/plane.toml")),
+    ("cube", include_str!("../examples/cube.toml")),
     ("miss", include_str!("../examples/miss.toml")),
     ("tangent", include_str!("../examples/tangent.toml")),
     (

@@ -131,6 +131,8 @@ pub struct Hit<S> {
     pub point_world: Vec3<S>,
     /// M(object→world)·point_object, the verification of part (c).
     pub point_world_from_object: Vec3<S>,
+    /// The face the point lies on, for a shape that has faces (`"+x"` for the cube).
+    pub face: Option<&'static str>,
     /// The shape's own unit normal (outward for the sphere).
     pub normal_object: Vec3<S>,
     /// (M(world→object))ᵀ·n, before normalisation.
@@ -302,6 +304,7 @@ fn solve_within_limits<S: Scalar>(
         let t = found.t;
         let point_object = found.point.unwrap_or_else(|| ray.at(&t));
         let normal_object = shape.normal_at(&point_object, formulas)?;
+        let face = shape.face(&point_object);
         let normal_world_raw = transform::normal_to_world(&world_to_object, &normal_object);
         let point_world_from_object = object_to_world.transform_point(&point_object);
         hits.push(Hit {
@@ -323,6 +326,7 @@ fn solve_within_limits<S: Scalar>(
             normal_world_raw,
             normal_object,
             point_object,
+            face,
             t,
         });
     }

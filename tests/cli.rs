@@ -202,7 +202,7 @@ fn bad_problem_files_name_the_place() {
         ),
         (
             "unknown-shape.toml",
-            "unknown-shape.toml:2:9: unknown shape \"cube\"",
+            "unknown-shape.toml:2:9: unknown shape \"torus\"",
         ),
         ("truncated.toml", "truncated.toml:4:"),
         ("nan.toml", "must be a finite number"),

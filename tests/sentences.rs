@@ -187,8 +187,11 @@ fn claims() -> Vec<Claim> {
         ("slides_normal_same", |f| {
             f.first.is_some() && f.similarity && f.normals_agree
         }),
-        ("slides_normal_agree", |f| {
-            f.first.is_some() && !f.similarity && f.normals_agree
+        ("slides_normal_agree_sphere", |f| {
+            f.sphere && f.first.is_some() && !f.similarity && f.normals_agree
+        }),
+        ("slides_normal_agree_plane", |f| {
+            !f.sphere && f.first.is_some() && !f.similarity && f.normals_agree
         }),
         ("slides_normal_differs", |f| {
             f.first.is_some() && !f.normals_agree

@@ -68,6 +68,9 @@ pub struct HitView {
     pub normal_world: [NumberView; 3],
     /// The slides' M(object→world)·n, normalised.
     pub normal_slides: [NumberView; 3],
+    /// The face hit, for a shape that has faces.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub face: Option<&'static str>,
 }
 
 /// The JSON output of `solve`.
@@ -78,9 +81,10 @@ pub struct SolutionJson {
     pub world_to_object: [[NumberView; 4]; 4],
     pub ray_object: RayView,
     /// The shape's work under its key: `"quadratic": {"a": …, "b": …, "c": …,
-    /// "discriminant": …}` for the sphere.
+    /// "discriminant": …}` for the sphere; its groups beside the quantities (the cube's
+    /// `"slabs": {"t_min": …, "t_max": …, "x": [t_enter, t_exit] | null, …}`).
     #[serde(flatten)]
-    pub work: Named<Named<NumberView>>,
+    pub work: Named<Named<serde_json::Value>>,
     pub hits: Vec<HitView>,
     pub first_hit: Option<usize>,
 }
@@ -93,18 +97,26 @@ fn hit_view<S: Scalar>(h: &Hit<S>) -> HitView {
         normal_object: vec_view(&h.normal_object),
         normal_world: vec_view(&h.normal_world),
         normal_slides: vec_view(&h.normal_slides),
+        face: h.face,
     }
 }
 
 impl SolutionJson {
     pub fn of<S: Scalar>(s: &Solution<S>) -> SolutionJson {
-        let work = Named(
-            s.work
-                .quantities()
-                .into_iter()
-                .map(|(k, x)| (k, NumberView::of(x)))
-                .collect(),
-        );
+        let number = |x: &S| serde_json::to_value(NumberView::of(x)).unwrap_or_default();
+        let mut work: Vec<(&'static str, serde_json::Value)> = s
+            .work
+            .quantities()
+            .into_iter()
+            .map(|(k, x)| (k, number(x)))
+            .collect();
+        work.extend(s.work.groups().into_iter().map(|(k, group)| {
+            let value = group.map_or(serde_json::Value::Null, |xs| {
+                serde_json::Value::Array(xs.into_iter().map(number).collect())
+            });
+            (k, value)
+        }));
+        let work = Named(work);
         SolutionJson {
             precision: S::NAME,
             object_to_world: mat_view(&s.object_to_world),

@@ -11,6 +11,7 @@
 //! lists the shapes; none of them names a concrete one. Carrying rays and normals between
 //! spaces belongs to `solve`.
 
+pub mod cube;
 pub mod plane;
 pub mod quadratic;
 mod registry;
@@ -26,6 +27,7 @@ use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::problem::{Params, ProblemError};
 
+pub use cube::{Cube, Slabs};
 pub use plane::{Plane, PlaneIntersection};
 pub use quadratic::quadratic_roots;
 pub use registry::{AnyShape, AnyWork, SHAPES};
@@ -155,6 +157,12 @@ pub trait Work<S: Scalar>: Clone + fmt::Debug {
     fn wrong_sign_of_b(&self) -> Option<Slipped<S>> {
         None
     }
+
+    /// Named groups of numbers beside the quantities, for the JSON output: the cube's
+    /// slabs, each axis's (t_enter, t_exit), or none for an axis the ray is parallel to.
+    fn groups(&self) -> Vec<(&'static str, Option<Vec<&S>>)> {
+        Vec::new()
+    }
 }
 
 /// A shape's test redone with a slip: the quantities that change, by name, and the roots.
@@ -191,6 +199,12 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
 
     /// The unit normal at a hit's object-space point (pbrt's `InteractionFromIntersection`).
     fn normal_at(&self, point: &Vec3<S>, formulas: Formulas) -> Result<Vec3<S>, ArithError>;
+
+    /// The face a hit's object-space point lies on (`"+x"` … for the cube), for shapes
+    /// that have faces.
+    fn face(&self, _point: &Vec3<S>) -> Option<&'static str> {
+        None
+    }
 
     /// Where the shape lies in object space.
     fn bounds(&self) -> Bounds;

@@ -11,8 +11,8 @@ use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
-    Bounds, Formulas, Intersection, Plane, PlaneIntersection, Quadratic, Ray, Shape, ShapeError,
-    ShapeSpec, Slipped, Sphere, Work,
+    Bounds, Cube, Formulas, Intersection, Plane, PlaneIntersection, Quadratic, Ray, Shape,
+    ShapeError, ShapeSpec, Slabs, Slipped, Sphere, Work,
 };
 use crate::problem::{Params, ProblemError};
 
@@ -21,6 +21,7 @@ use crate::problem::{Params, ProblemError};
 pub enum AnyShape<S = Exact> {
     Sphere(Sphere),
     Plane(Plane<S>),
+    Cube(Cube),
 }
 
 /// What one of the shapes' intersection tests computed.
@@ -28,6 +29,7 @@ pub enum AnyShape<S = Exact> {
 pub enum AnyWork<S> {
     Sphere(Quadratic<S>),
     Plane(PlaneIntersection<S>),
+    Cube(Slabs<S>),
 }
 
 /// Each shape's name in problem files, its keys, and how to read it.
@@ -59,6 +61,12 @@ pub const SHAPES: &[ShapeEntry] = &[
         templates: Plane::TEMPLATES,
         read: |p| Plane::read(p).map(AnyShape::Plane),
     },
+    ShapeEntry {
+        name: <Cube as Shape<Exact>>::NAME,
+        keys: Cube::KEYS,
+        templates: Cube::TEMPLATES,
+        read: |p| Cube::read(p).map(AnyShape::Cube),
+    },
 ];
 
 /// `$body` with `$s` bound to the concrete shape of `$shape`, whichever it is.
@@ -67,6 +75,7 @@ macro_rules! dispatch {
         match $shape {
             AnyShape::Sphere($s) => $body,
             AnyShape::Plane($s) => $body,
+            AnyShape::Cube($s) => $body,
         }
     };
 }
@@ -77,6 +86,7 @@ macro_rules! dispatch_work {
         match $work {
             AnyWork::Sphere($w) => $body,
             AnyWork::Plane($w) => $body,
+            AnyWork::Cube($w) => $body,
         }
     };
 }
@@ -105,11 +115,17 @@ impl<S: Scalar> AnyShape<S> {
         match self {
             AnyShape::Sphere(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Sphere)),
             AnyShape::Plane(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Plane)),
+            AnyShape::Cube(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Cube)),
         }
     }
 
     pub fn normal_at(&self, point: &Vec3<S>, formulas: Formulas) -> Result<Vec3<S>, ArithError> {
         dispatch!(self, s => s.normal_at(point, formulas))
+    }
+
+    /// The face a hit's object-space point lies on, for shapes that have faces.
+    pub fn face(&self, point: &Vec3<S>) -> Option<&'static str> {
+        dispatch!(self, s => s.face(point))
     }
 
     pub fn bounds(&self) -> Bounds {
@@ -120,6 +136,7 @@ impl<S: Scalar> AnyShape<S> {
         match self {
             AnyShape::Sphere(s) => AnyShape::Sphere(Shape::<S>::map_scalars(s, f)),
             AnyShape::Plane(s) => AnyShape::Plane(s.map_scalars(f)),
+            AnyShape::Cube(s) => AnyShape::Cube(Shape::<S>::map_scalars(s, f)),
         }
     }
 
@@ -129,6 +146,7 @@ impl<S: Scalar> AnyShape<S> {
         match (self, work) {
             (AnyShape::Sphere(s), AnyWork::Sphere(w)) => Some(s.view(w, policy)),
             (AnyShape::Plane(s), AnyWork::Plane(w)) => Some(s.view(w, policy)),
+            (AnyShape::Cube(s), AnyWork::Cube(w)) => Some(s.view(w, policy)),
             _ => None,
         }
     }
@@ -180,5 +198,9 @@ impl<S: Scalar> Work<S> for AnyWork<S> {
 
     fn wrong_sign_of_b(&self) -> Option<Slipped<S>> {
         dispatch_work!(self, w => w.wrong_sign_of_b())
+    }
+
+    fn groups(&self) -> Vec<(&'static str, Option<Vec<&S>>)> {
+        dispatch_work!(self, w => w.groups())
     }
 }

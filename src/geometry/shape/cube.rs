@@ -1,0 +1,324 @@
+//! The axis-aligned cube [−1, 1]³ of object space, intersected by the slab method (Kay and
+//! Kajiya, 1986; The Ray Tracer Challenge, ch. 12): for each axis a the ray crosses the
+//! slab −1 ≤ a ≤ 1 between t = (−1 − o_a)/v_a and t = (1 − o_a)/v_a, ordered; it is inside
+//! the cube from the largest entry t_min to the smallest exit t_max, a hit when
+//! t_min ≤ t_max (one hit, an edge or a corner, when they are equal). An axis the ray is
+//! parallel to (v_a = 0) is a slab it never leaves when −1 ≤ o_a ≤ 1, else a miss. The
+//! normal is the hit face's: the axis of the point's largest |coordinate|, with its sign
+//! (x before y before z at an edge or a corner).
+//!
+//! Problem file: `shape = "cube"`, no other key.
+
+use std::cmp::Ordering;
+
+use serde_json::json;
+
+use crate::document::view::DisplayPolicy;
+use crate::exact::ArithError;
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::{
+    Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work,
+};
+use crate::problem::{Params, ProblemError};
+
+/// The cube [−1, 1]³.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Cube;
+
+/// One axis of the slab method.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Axis<S> {
+    /// o_a and v_a, the ray's coordinates along the axis.
+    pub origin: S,
+    pub direction: S,
+    /// (t_enter, t_exit), ordered; `None` when the ray is parallel to the axis's faces.
+    pub slab: Option<(S, S)>,
+    /// For a parallel axis, 1 − |o_a|: the origin is within the slab when it is ≥ 0.
+    pub margin: Option<S>,
+}
+
+/// The three slabs and where the ray is inside all of them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Slabs<S> {
+    pub axes: [Axis<S>; 3],
+    /// The largest entry and the smallest exit over the axes the ray crosses.
+    pub t_min: S,
+    pub t_max: S,
+    /// t_max − t_min: the ray meets the cube when it is ≥ 0 and no parallel axis's margin
+    /// is negative.
+    pub gap: S,
+}
+
+const AXES: [&str; 3] = ["x", "y", "z"];
+
+impl<S: Scalar> Work<S> for Slabs<S> {
+    const NAMES: &'static [&'static str] = &["t_min", "t_max"];
+
+    fn values(&self) -> Vec<&S> {
+        vec![&self.t_min, &self.t_max]
+    }
+
+    fn deciding(&self) -> Vec<&S> {
+        let mut out = vec![&self.gap];
+        out.extend(self.axes.iter().filter_map(|a| a.margin.as_ref()));
+        out
+    }
+
+    fn is_finite(&self, _: Formulas) -> bool {
+        self.t_min.is_finite() && self.t_max.is_finite()
+    }
+
+    /// Each axis's (t_enter, t_exit), or none for an axis the ray is parallel to.
+    fn groups(&self) -> Vec<(&'static str, Option<Vec<&S>>)> {
+        self.axes
+            .iter()
+            .zip(AXES)
+            .map(|(a, name)| (name, a.slab.as_ref().map(|(lo, hi)| vec![lo, hi])))
+            .collect()
+    }
+}
+
+impl<S: Scalar> Slabs<S> {
+    /// Whether the ray meets the cube.
+    pub fn meets(&self) -> bool {
+        self.gap.sign() != Ordering::Less
+            && self
+                .axes
+                .iter()
+                .all(|a| a.margin.as_ref().is_none_or(|m| m.sign() != Ordering::Less))
+    }
+}
+
+fn abs<S: Scalar>(x: &S) -> S {
+    if x.sign() == Ordering::Less {
+        -x.clone()
+    } else {
+        x.clone()
+    }
+}
+
+/// The index of the largest |coordinate|, x before y before z on a tie.
+fn face_axis<S: Scalar>(point: &Vec3<S>) -> usize {
+    let [x, y, z] = point.to_array().map(|c| abs(&c));
+    let at_least = |a: &S, b: &S| (a.clone() - b).sign() != Ordering::Less;
+    if at_least(&x, &y) && at_least(&x, &z) {
+        0
+    } else if at_least(&y, &z) {
+        1
+    } else {
+        2
+    }
+}
+
+impl<S: Scalar> Shape<S> for Cube {
+    type Work = Slabs<S>;
+    type In<T: Scalar> = Cube;
+    const NAME: &'static str = "cube";
+    const WORK_KEY: &'static str = "slabs";
+
+    /// The slabs, each t a division by v_a (the stable form divides once: 1/v_a, then
+    /// two products, as pbrt's bounding boxes do).
+    fn intersect(
+        &self,
+        ray: &Ray<S>,
+        formulas: Formulas,
+    ) -> Result<Intersection<S, Slabs<S>>, ShapeError> {
+        let one = S::from_i64(1);
+        let origin = ray.origin.to_array();
+        let direction = ray.direction.to_array();
+        let mut axes = Vec::with_capacity(3);
+        for (o, d) in origin.iter().zip(&direction) {
+            if d.is_zero() {
+                axes.push(Axis {
+                    origin: o.clone(),
+                    direction: d.clone(),
+                    slab: None,
+                    margin: Some(one.clone() - &abs(o)),
+                });
+                continue;
+            }
+            let (near, far) = (-one.clone() - o, one.clone() - o);
+            let (t1, t2) = match formulas {
+                Formulas::Textbook => (near.checked_div(d)?, far.checked_div(d)?),
+                Formulas::Stable => {
+                    let inverse = one.checked_div(d)?;
+                    (near * &inverse, far * &inverse)
+                }
+            };
+            let slab = if (t1.clone() - &t2).sign() == Ordering::Greater {
+                (t2, t1)
+            } else {
+                (t1, t2)
+            };
+            axes.push(Axis {
+                origin: o.clone(),
+                direction: d.clone(),
+                slab: Some(slab),
+                margin: None,
+            });
+        }
+        let crossed: Vec<&(S, S)> = axes.iter().filter_map(|a| a.slab.as_ref()).collect();
+        let Some(first) = crossed.first() else {
+            return Err(ShapeError::Degenerate("the ray's direction is zero"));
+        };
+        let (mut t_min, mut t_max) = (first.0.clone(), first.1.clone());
+        for (enter, exit) in &crossed[1..] {
+            if (enter.clone() - &t_min).sign() == Ordering::Greater {
+                t_min = enter.clone();
+            }
+            if (exit.clone() - &t_max).sign() == Ordering::Less {
+                t_max = exit.clone();
+            }
+        }
+        let gap = t_max.clone() - &t_min;
+        let axes: [Axis<S>; 3] = axes.try_into().expect("three axes");
+        let work = Slabs {
+            axes,
+            t_min,
+            t_max,
+            gap,
+        };
+        let hits = if !work.meets() {
+            Vec::new()
+        } else if work.gap.is_zero() {
+            vec![work.t_min.clone()]
+        } else {
+            vec![work.t_min.clone(), work.t_max.clone()]
+        };
+        Ok(Intersection {
+            hits: hits
+                .into_iter()
+                .map(|t| ShapeHit { t, point: None })
+                .collect(),
+            work,
+        })
+    }
+
+    /// The hit face's outward normal: ±1 along the axis of the largest |coordinate|.
+    fn normal_at(&self, point: &Vec3<S>, _: Formulas) -> Result<Vec3<S>, ArithError> {
+        let axis = face_axis(point);
+        let c = &point.to_array()[axis];
+        let sign = S::from_i64(if c.sign() == Ordering::Less { -1 } else { 1 });
+        let mut n = [S::from_i64(0), S::from_i64(0), S::from_i64(0)];
+        n[axis] = sign;
+        let [x, y, z] = n;
+        Ok(Vec3::new(x, y, z))
+    }
+
+    fn face(&self, point: &Vec3<S>) -> Option<&'static str> {
+        let axis = face_axis(point);
+        let negative = point.to_array()[axis].sign() == Ordering::Less;
+        Some(match (axis, negative) {
+            (0, false) => "+x",
+            (0, true) => "-x",
+            (1, false) => "+y",
+            (1, true) => "-y",
+            (_, false) => "+z",
+            (_, true) => "-z",
+        })
+    }
+
+    fn bounds(&self) -> Bounds {
+        Bounds::Bounded {
+            min: [-1.0; 3],
+            max: [1.0; 3],
+            radius: 3f32.sqrt(),
+        }
+    }
+
+    fn map_scalars<T: Scalar>(&self, _: &dyn Fn(&S) -> T) -> Cube {
+        Cube
+    }
+
+    fn view(&self, work: &Slabs<S>, policy: &DisplayPolicy) -> serde_json::Value {
+        let axes: Vec<serde_json::Value> = work
+            .axes
+            .iter()
+            .zip(AXES)
+            .map(|(a, name)| {
+                json!({
+                    "name": name,
+                    "origin": policy.shown(&a.origin),
+                    "direction": policy.shown(&a.direction),
+                    "parallel": a.slab.is_none(),
+                    "inside": a.margin.as_ref().is_some_and(|m| m.sign() != Ordering::Less),
+                    "enter": a.slab.as_ref().map(|(lo, _)| policy.shown(lo)),
+                    "exit": a.slab.as_ref().map(|(_, hi)| policy.shown(hi)),
+                    // Which of the two t is the entry: the face at −1 when v_a > 0.
+                    "enter_face": if a.direction.sign() == Ordering::Less { "1" } else { "-1" },
+                })
+            })
+            .collect();
+        let parallel_outside = work.axes.iter().any(|a| {
+            a.margin
+                .as_ref()
+                .is_some_and(|m| m.sign() == Ordering::Less)
+        });
+        let crossed: Vec<&str> = work
+            .axes
+            .iter()
+            .zip(AXES)
+            .filter(|(a, _)| a.slab.is_some())
+            .map(|(_, name)| name)
+            .collect();
+        json!({
+            "axes": axes,
+            "crossed": crossed,
+            "t_min": policy.shown(&work.t_min),
+            "t_max": policy.shown(&work.t_max),
+            "case": if parallel_outside {
+                "outside"
+            } else {
+                match work.gap.sign() {
+                    Ordering::Greater => "through",
+                    Ordering::Equal => "touch",
+                    Ordering::Less => "miss",
+                }
+            },
+        })
+    }
+}
+
+impl ShapeSpec for Cube {
+    const KEYS: &'static [&'static str] = &[];
+    const TEMPLATES: &'static [(&'static str, &'static str)] = &[
+        ("md", include_str!("../../../templates/shape/cube.md.tera")),
+        (
+            "tex",
+            include_str!("../../../templates/shape/cube.tex.tera"),
+        ),
+    ];
+
+    fn read(_: &mut Params<'_>) -> Result<Cube, ProblemError> {
+        Ok(Cube)
+    }
+
+    fn parameters(&self) -> Vec<(&'static str, String)> {
+        Vec::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::exact::Exact;
+
+    fn ray(o: [i64; 3], d: [i64; 3]) -> Ray<Exact> {
+        let v = |a: [i64; 3]| Vec3::new(Exact::from(a[0]), Exact::from(a[1]), Exact::from(a[2]));
+        Ray {
+            origin: v(o),
+            direction: v(d),
+        }
+    }
+
+    /// The Ray Tracer Challenge's "A ray intersects a cube" (+x face): t = 4 and 6.
+    #[test]
+    fn the_books_first_scenario() {
+        let found = Cube
+            .intersect(&ray([5, 0, 0], [-1, 0, 0]), Formulas::Textbook)
+            .unwrap();
+        let ts: Vec<Exact> = found.hits.into_iter().map(|h| h.t).collect();
+        assert_eq!(ts, [Exact::from(4), Exact::from(6)]);
+    }
+}

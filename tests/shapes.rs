@@ -1,0 +1,260 @@
+//! The shapes of issue 14, each against The Ray Tracer Challenge's published scenarios,
+//! against its own independent f64 computation with glam on random problems, on the
+//! surface exactly, and on edge cases worked by hand; each edge case's correction renders
+//! and says what the numbers say.
+
+use glam::{DMat4, DVec3};
+use proptest::prelude::*;
+use raysteps::document::{Format, Options, render_text};
+use raysteps::exact::Exact;
+use raysteps::geometry::linalg::Vec3;
+use raysteps::geometry::shape::{Cube, Formulas, Shape};
+use raysteps::problem::Problem;
+use raysteps::solve::{Solution, solve};
+
+/// A problem of `shape` with no transformation: object space is world space, as in the
+/// book's scenarios. Numbers are TOML values or exact strings ("0.5").
+fn bare(shape: &str, origin: [&str; 3], direction: [&str; 3]) -> Problem {
+    let v = |a: [&str; 3]| format!("[\"{}\", \"{}\", \"{}\"]", a[0], a[1], a[2]);
+    let text = format!(
+        "[object]\nshape = \"{shape}\"\n\n[ray]\norigin = {}\ndirection = {}\n",
+        v(origin),
+        v(direction)
+    );
+    Problem::from_toml(&text, "scenario.toml").unwrap()
+}
+
+fn ts(s: &Solution<Exact>) -> Vec<Exact> {
+    s.hits.iter().map(|h| h.t.clone()).collect()
+}
+
+fn e(text: &str) -> Exact {
+    Exact::parse(text).unwrap()
+}
+
+/// cubes.feature, "A ray intersects a cube": each face, and from inside.
+#[test]
+fn the_books_cube_intersections() {
+    let rows = [
+        (["5", "0.5", "0"], ["-1", "0", "0"], "4", "6"),
+        (["-5", "0.5", "0"], ["1", "0", "0"], "4", "6"),
+        (["0.5", "5", "0"], ["0", "-1", "0"], "4", "6"),
+        (["0.5", "-5", "0"], ["0", "1", "0"], "4", "6"),
+        (["0.5", "0", "5"], ["0", "0", "-1"], "4", "6"),
+        (["0.5", "0", "-5"], ["0", "0", "1"], "4", "6"),
+        (["0", "0.5", "0"], ["0", "0", "1"], "-1", "1"),
+    ];
+    for (origin, direction, t1, t2) in rows {
+        let s = solve::<Exact>(&bare("cube", origin, direction)).unwrap();
+        assert_eq!(ts(&s), [e(t1), e(t2)], "{origin:?}");
+    }
+}
+
+/// cubes.feature, "A ray misses a cube".
+#[test]
+fn the_books_cube_misses() {
+    let rows = [
+        (["-2", "0", "0"], ["0.2673", "0.5345", "0.8018"]),
+        (["0", "-2", "0"], ["0.8018", "0.2673", "0.5345"]),
+        (["0", "0", "-2"], ["0.5345", "0.8018", "0.2673"]),
+        (["2", "0", "2"], ["0", "0", "-1"]),
+        (["0", "2", "2"], ["0", "-1", "0"]),
+        (["2", "2", "0"], ["-1", "0", "0"]),
+    ];
+    for (origin, direction) in rows {
+        let s = solve::<Exact>(&bare("cube", origin, direction)).unwrap();
+        assert!(s.hits.is_empty(), "{origin:?} {direction:?}");
+    }
+}
+
+/// cubes.feature, "The normal on the surface of a cube" (corners: x first).
+#[test]
+fn the_books_cube_normals() {
+    let rows = [
+        (["1", "0.5", "-0.8"], [1, 0, 0]),
+        (["-1", "-0.2", "0.9"], [-1, 0, 0]),
+        (["-0.4", "1", "-0.1"], [0, 1, 0]),
+        (["0.3", "-1", "-0.7"], [0, -1, 0]),
+        (["-0.6", "0.3", "1"], [0, 0, 1]),
+        (["0.4", "0.4", "-1"], [0, 0, -1]),
+        (["1", "1", "1"], [1, 0, 0]),
+        (["-1", "-1", "-1"], [-1, 0, 0]),
+    ];
+    for (point, normal) in rows {
+        let p = Vec3::new(e(point[0]), e(point[1]), e(point[2]));
+        let n = Shape::<Exact>::normal_at(&Cube, &p, Formulas::Textbook).unwrap();
+        assert_eq!(n.to_array(), normal.map(Exact::from), "{point:?}");
+    }
+}
+
+/// The correction of a problem, in Markdown, French.
+fn correction(problem: &Problem) -> String {
+    let options = Options {
+        figure: false,
+        ..Options::new(Format::Markdown)
+    };
+    render_text(problem, &options).unwrap()
+}
+
+fn says(text: &str, key: &str) -> bool {
+    let t = raysteps::document::strings(raysteps::problem::Lang::Fr, None).unwrap();
+    text.contains(&t[key])
+}
+
+/// Edge cases worked by hand, each with its sentence.
+#[test]
+fn cube_edge_cases() {
+    // Along the diagonal through two corners: x = y = z = −2 + t, in the cube for
+    // 1 ≤ t ≤ 3; both corners are on the −x and +x faces (x first).
+    let s = solve::<Exact>(&bare("cube", ["-2", "-2", "-2"], ["1", "1", "1"])).unwrap();
+    assert_eq!(ts(&s), [e("1"), e("3")]);
+    assert_eq!(s.hits[0].face, Some("-x"));
+    assert_eq!(s.hits[1].face, Some("+x"));
+    assert!(says(
+        &correction(&bare("cube", ["-2", "-2", "-2"], ["1", "1", "1"])),
+        "cube_through"
+    ));
+    // Touching the edge x = y = 1 only: x = 2 − t ≤ 1 needs t ≥ 1, y = t ≤ 1 needs t ≤ 1.
+    let grazing = bare("cube", ["2", "0", "0"], ["-1", "1", "0"]);
+    let s = solve::<Exact>(&grazing).unwrap();
+    assert_eq!(ts(&s), [e("1")]);
+    assert_eq!(s.hits[0].face, Some("+x"));
+    assert!(says(&correction(&grazing), "cube_touch"));
+    // Along the face x = 1 (parallel to x, o_x = 1 on the slab's edge): in for 1 ≤ t ≤ 3.
+    let along = bare("cube", ["1", "-2", "0"], ["0", "1", "0"]);
+    let s = solve::<Exact>(&along).unwrap();
+    assert_eq!(ts(&s), [e("1"), e("3")]);
+    assert!(says(&correction(&along), "cube_parallel_inside"));
+    // From inside: t = −1 behind, the hit t = 1 on the +z face, from within.
+    let inside = bare("cube", ["0", "0", "0"], ["0", "0", "1"]);
+    let s = solve::<Exact>(&inside).unwrap();
+    assert_eq!(ts(&s), [e("-1"), e("1")]);
+    assert_eq!(s.first_hit, Some(1));
+    assert_eq!(s.hits[1].face, Some("+z"));
+    assert!(says(&correction(&inside), "back_face_cube"));
+    // Parallel to x outside its slab: o_x = 2.
+    let outside = bare("cube", ["2", "0", "0"], ["0", "1", "0"]);
+    let s = solve::<Exact>(&outside).unwrap();
+    assert!(s.hits.is_empty());
+    let text = correction(&outside);
+    assert!(says(&text, "cube_parallel_outside") && says(&text, "cube_outside"));
+    // Leaving the x slab before entering the y slab: x = −2 + t in [−1, 1] for 1..3,
+    // y = −5 + t in [−1, 1] for 4..6.
+    let miss = bare("cube", ["-2", "-5", "0"], ["1", "1", "0"]);
+    assert!(solve::<Exact>(&miss).unwrap().hits.is_empty());
+    assert!(says(&correction(&miss), "cube_miss"));
+}
+
+/// glam's slab method, written here: (t_min, t_max), or `None` when an axis the ray is
+/// parallel to has its origin outside the slab by more than rounding.
+fn glam_slabs(o: DVec3, d: DVec3) -> Option<(f64, f64)> {
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    for a in 0..3 {
+        if d[a].abs() < 1e-12 {
+            if o[a].abs() > 1.0 + 1e-9 {
+                return None;
+            }
+            continue;
+        }
+        let (t1, t2) = ((-1.0 - o[a]) / d[a], (1.0 - o[a]) / d[a]);
+        lo = lo.max(t1.min(t2));
+        hi = hi.min(t1.max(t2));
+    }
+    Some((lo, hi))
+}
+
+fn close(a: f64, b: f64) -> bool {
+    (a - b).abs() <= 1e-9 * a.abs().max(b.abs()).max(1.0)
+}
+
+/// A random placement and ray: scale, rotations in steps of 15° (their count), translation,
+/// origin, direction.
+type Placed = ([i64; 3], [i64; 3], [i64; 3], [i64; 3], [i64; 3]);
+
+prop_compose! {
+    fn placed()(
+        scale in prop::array::uniform3(1i64..4),
+        turns in prop::array::uniform3(-6i64..6),
+        translate in prop::array::uniform3(-3i64..4),
+        origin in prop::array::uniform3(-8i64..9),
+        direction in prop::array::uniform3(-3i64..4),
+    ) -> Placed {
+        (scale, turns, translate, origin, direction)
+    }
+}
+
+fn placed_problem(shape: &str, p: &Placed) -> Problem {
+    let (s, k, t, o, d) = p;
+    let text = format!(
+        "[object]\nshape = \"{shape}\"\nscale = {s:?}\nrotate = [{}, {}, {}]\ntranslate = {t:?}\n\n[ray]\norigin = {o:?}\ndirection = {d:?}\n",
+        15 * k[0],
+        15 * k[1],
+        15 * k[2]
+    );
+    Problem::from_toml(&text, "random.toml").unwrap()
+}
+
+fn glam_matrix(p: &Placed) -> DMat4 {
+    let (s, k, t, _, _) = p;
+    let f = |a: &[i64; 3]| DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64);
+    let rad = |k: i64| (15.0 * k as f64).to_radians();
+    DMat4::from_translation(f(t))
+        * DMat4::from_rotation_z(rad(k[2]))
+        * DMat4::from_rotation_y(rad(k[1]))
+        * DMat4::from_rotation_x(rad(k[0]))
+        * DMat4::from_scale(f(s))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    /// The exact cube against glam: t, the world point and normal; and every exact hit
+    /// point on the cube's surface exactly (its largest |coordinate| is 1).
+    #[test]
+    fn the_cube_against_glam(p in placed()) {
+        prop_assume!(p.4 != [0, 0, 0]);
+        let problem = placed_problem("cube", &p);
+        let m = glam_matrix(&p);
+        let inv = m.inverse();
+        let f = |a: &[i64; 3]| DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64);
+        let (r0, v) = (f(&p.3), f(&p.4));
+        let (o, d) = (inv.transform_point3(r0), inv.transform_vector3(v));
+        let exact = solve::<Exact>(&problem).unwrap();
+        for h in &exact.hits {
+            let [x, y, z] = h.point_object.to_array().map(|c| c.abs());
+            let largest = [x.clone(), y.clone(), z.clone()]
+                .into_iter()
+                .reduce(|a, b| if (a.clone() - b.clone()).to_f64() >= 0.0 { a } else { b })
+                .unwrap();
+            prop_assert_eq!(largest, Exact::from(1));
+        }
+        // Decide only where glam's own decision is clear of rounding.
+        match glam_slabs(o, d) {
+            None => prop_assert!(exact.hits.is_empty()),
+            Some((lo, hi)) if hi - lo < -1e-6 => prop_assert!(exact.hits.is_empty()),
+            Some((lo, hi)) if hi - lo > 1e-6 => {
+                prop_assert_eq!(exact.hits.len(), 2);
+                prop_assert!(close(lo, exact.hits[0].t.to_f64()));
+                prop_assert!(close(hi, exact.hits[1].t.to_f64()));
+                if let Some(i) = exact.first_hit {
+                    let t = exact.hits[i].t.to_f64();
+                    let point = o + d * t;
+                    let a = (0..3)
+                        .max_by(|&i, &j| point[i].abs().total_cmp(&point[j].abs()))
+                        .unwrap();
+                    let mut n = DVec3::ZERO;
+                    n[a] = point[a].signum();
+                    let world = inv.transpose().transform_vector3(n).normalize();
+                    let got = exact.hits[i].normal_world.to_array().map(|c| c.to_f64());
+                    let pw = r0 + v * t;
+                    let gp = exact.hits[i].point_world.to_array().map(|c| c.to_f64());
+                    for k in 0..3 {
+                        prop_assert!(close(world[k], got[k]), "{} {:?}", world, got);
+                        prop_assert!(close(pw[k], gp[k]));
+                    }
+                }
+            }
+            Some(_) => {}
+        }
+    }
+}
