@@ -367,3 +367,20 @@ fn no_diagnosis_for_another_step() {
     assert_eq!(diagnosis(&format!("t = {}\n", slides.x)), None);
     assert_eq!(diagnosis("t = 2.5\n"), None);
 }
+
+/// A mistake takes its shape's words: on a cube the second hit is the exit, not a root.
+#[test]
+fn a_cube_says_exit_not_second_root() {
+    use raysteps::problem::{EXAMPLES, Lang};
+    let text = EXAMPLES.iter().find(|(n, _)| *n == "cube").unwrap().1;
+    let problem = Problem::from_toml(text, "cube").unwrap();
+    // The cube example: the ray enters at t = 3/8 and leaves at t = 7/8 (worked by hand
+    // in tests/shapes.rs's terms: x = −5/2 + 4t in [−1, 1] for 3/8 ≤ t ≤ 7/8).
+    let report = check(&problem, "t = 0.875\n", "a.toml", 1e-3).unwrap();
+    let named: Vec<&str> = report.steps[0].diagnosis.iter().map(|m| m.key()).collect();
+    assert_eq!(named, ["mistake_second_root"]);
+    let t = raysteps::document::strings(Lang::Fr, None).unwrap();
+    let out = report.to_text(&t, "a.toml");
+    assert!(out.contains("c'est la sortie du cube"), "{out}");
+    assert!(!out.contains("seconde racine"), "{out}");
+}

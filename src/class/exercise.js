@@ -284,7 +284,10 @@
           const hint = document.createElement("span");
           hint.className = "mistake";
           hint.textContent =
-            (k === 0 ? say.check_likely : say.check_likely_or) + say.colon + " " + say[m];
+            (k === 0 ? say.check_likely : say.check_likely_or) +
+            say.colon +
+            " " +
+            (say[m + "_" + data.shape] || say[m]);
           out.appendChild(hint);
         });
       }

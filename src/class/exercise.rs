@@ -114,6 +114,8 @@ fn field(step: Step, t: &Strings) -> Field {
 #[derive(Serialize)]
 struct Data<'a> {
     key: &'a AnswerKey,
+    /// The shape's name: a mistake's words are `strings[<key>_<shape>]` when it has them.
+    shape: &'static str,
     fields: &'a [Field],
     strings: &'a Strings,
 }
@@ -228,6 +230,7 @@ pub fn exercise_page(
         reveal: exercise.reveal.name(),
         data: script_json(&Data {
             key: &key,
+            shape: problem.shape.name(),
             fields: &fields,
             strings: &t,
         })?,

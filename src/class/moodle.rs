@@ -12,6 +12,7 @@
 
 use std::fmt::Write as _;
 
+use crate::class::check::mistake::mistake_text;
 use crate::class::check::{AnswerKey, Judging, KeyStep, Mistake, Step};
 use crate::class::variants::Variant;
 use crate::document::escape::html_text;
@@ -65,7 +66,7 @@ fn number(x: f64) -> String {
 }
 
 /// The feedback of a mistake: "Likely mistake: …", each further one "Or: …".
-fn mistake_feedback(mistakes: &[Mistake], t: &Strings) -> String {
+fn mistake_feedback(mistakes: &[Mistake], shape: &str, t: &Strings) -> String {
     mistakes
         .iter()
         .enumerate()
@@ -75,7 +76,12 @@ fn mistake_feedback(mistakes: &[Mistake], t: &Strings) -> String {
             } else {
                 "check_likely_or"
             };
-            format!("{}{} {}", say(t, lead), say(t, "colon"), say(t, m.key()))
+            format!(
+                "{}{} {}",
+                say(t, lead),
+                say(t, "colon"),
+                mistake_text(t, *m, shape)
+            )
         })
         .collect::<Vec<_>>()
         .join(" ")
@@ -86,7 +92,7 @@ fn mistake_feedback(mistakes: &[Mistake], t: &Strings) -> String {
 /// does not already take, right; each mistake's value, with its feedback; each correct
 /// rounding to fewer figures (not an integer, which `check` reads as exact), "rounded too
 /// far". Moodle takes the first alternative that matches.
-fn numerical(step: &KeyStep, k: usize, judging: &Judging, t: &Strings) -> String {
+fn numerical(step: &KeyStep, k: usize, shape: &str, judging: &Judging, t: &Strings) -> String {
     let right = &step.values[k];
     let mut offered: Vec<(f64, f64)> = Vec::new();
     let mut field = String::from("{1:NUMERICAL:");
@@ -124,7 +130,7 @@ fn numerical(step: &KeyStep, k: usize, judging: &Judging, t: &Strings) -> String
             m.values[k],
             m.margins[k],
             "%0%",
-            &mistake_feedback(&m.mistakes, t),
+            &mistake_feedback(&m.mistakes, shape, t),
         );
     }
     let too_far = format!(
@@ -142,8 +148,10 @@ fn numerical(step: &KeyStep, k: usize, judging: &Judging, t: &Strings) -> String
 }
 
 /// A vector's three fields, between parentheses.
-fn vector(step: &KeyStep, judging: &Judging, t: &Strings) -> String {
-    let fields: Vec<String> = (0..3).map(|k| numerical(step, k, judging, t)).collect();
+fn vector(step: &KeyStep, shape: &str, judging: &Judging, t: &Strings) -> String {
+    let fields: Vec<String> = (0..3)
+        .map(|k| numerical(step, k, shape, judging, t))
+        .collect();
     format!("( {} )", fields.join(" ; "))
 }
 
@@ -205,6 +213,7 @@ pub fn moodle_xml(
             .map_err(|e| precision::solve_error(&v.problem, options, e))?;
         let key = AnswerKey::of_solution(&v.problem, &solution, judging, lang);
         let step = |s: Step| key.step(s).filter(|k| !k.values.is_empty());
+        let shape = v.problem.shape.name();
         let statement = question_text(&statement_text(&v.problem, &solution, &t));
         let body = match (
             step(Step::T),
@@ -214,13 +223,13 @@ pub fn moodle_xml(
             (Some(time), Some(point), Some(normal)) => format!(
                 "<p>{statement}</p><p>{}</p><p>t = {}</p><p>{}{} {}</p><p>{}{} {}</p>",
                 question_text(&say(&t, "moodle_ask")),
-                numerical(time, 0, &judging, &t),
+                numerical(time, 0, shape, &judging, &t),
                 question_text(&say(&t, "answer_point")),
                 say(&t, "colon"),
-                vector(point, &judging, &t),
+                vector(point, shape, &judging, &t),
                 question_text(&say(&t, "answer_normal")),
                 say(&t, "colon"),
-                vector(normal, &judging, &t)
+                vector(normal, shape, &judging, &t)
             ),
             _ => format!(
                 "<p>{statement}</p><p>{} {{1:MULTICHOICE:={}#{}~{}#{}}}</p>",

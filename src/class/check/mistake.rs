@@ -73,6 +73,15 @@ impl Mistake {
     }
 }
 
+/// A mistake's explanation for a shape: the catalogue's `<key>_<shape>` when the shape has
+/// its own words for it (the cube has no second root, but an exit), else `<key>`.
+pub fn mistake_text(t: &crate::document::Strings, mistake: Mistake, shape: &str) -> String {
+    t.get(&format!("{}_{shape}", mistake.key()))
+        .or_else(|| t.get(mistake.key()))
+        .cloned()
+        .unwrap_or_else(|| mistake.key().to_owned())
+}
+
 impl Serialize for Mistake {
     fn serialize<Z: serde::Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
         s.serialize_str(self.key())

@@ -142,6 +142,9 @@ pub struct Report {
     pub steps: Vec<StepResult>,
     /// How decimals were judged.
     pub judging: Judging,
+    /// The problem's shape, whose words some mistakes take.
+    #[serde(skip)]
+    pub shape: &'static str,
 }
 
 impl Report {
@@ -187,7 +190,7 @@ pub fn check_in(
                 &[("REASON", &e.to_string())],
             ))
         })?;
-        Ok(judge(&key, answers))
+        Ok(judge(&key, answers, problem.shape.name()))
     })
     .unwrap_or_else(|e| {
         Err(error(say(
@@ -199,7 +202,7 @@ pub fn check_in(
 }
 
 /// Each given step judged against the key.
-pub fn judge(key: &AnswerKey, answers: Vec<(Step, Vec<Given>)>) -> Report {
+pub fn judge(key: &AnswerKey, answers: Vec<(Step, Vec<Given>)>, shape: &'static str) -> Report {
     let steps = answers
         .into_iter()
         .filter_map(|(step, given)| {
@@ -227,6 +230,7 @@ pub fn judge(key: &AnswerKey, answers: Vec<(Step, Vec<Given>)>) -> Report {
     Report {
         steps,
         judging: key.judging,
+        shape,
     }
 }
 
@@ -307,7 +311,8 @@ impl Report {
                 } else {
                     "check_likely_or"
                 };
-                let _ = writeln!(out, "    {}{colon} {}", say(lead), say(d.key()));
+                let text = mistake::mistake_text(t, *d, self.shape);
+                let _ = writeln!(out, "    {}{colon} {text}", say(lead));
             }
         }
         let verdict = if self.all_correct() {
