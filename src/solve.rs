@@ -303,8 +303,8 @@ fn solve_within_limits<S: Scalar>(
     for found in intersection.hits {
         let t = found.t;
         let point_object = found.point.unwrap_or_else(|| ray.at(&t));
-        let normal_object = shape.normal_at(&point_object, formulas)?;
-        let face = shape.face(&point_object);
+        let face = found.face;
+        let normal_object = shape.normal_at(&point_object, face, formulas)?;
         let normal_world_raw = transform::normal_to_world(&world_to_object, &normal_object);
         let point_world_from_object = object_to_world.transform_point(&point_object);
         hits.push(Hit {

@@ -82,7 +82,7 @@ fn the_books_cube_normals() {
     ];
     for (point, normal) in rows {
         let p = Vec3::new(e(point[0]), e(point[1]), e(point[2]));
-        let n = Shape::<Exact>::normal_at(&Cube, &p, Formulas::Textbook).unwrap();
+        let n = Shape::<Exact>::normal_at(&Cube, &p, None, Formulas::Textbook).unwrap();
         assert_eq!(n.to_array(), normal.map(Exact::from), "{point:?}");
     }
 }

@@ -84,15 +84,18 @@ impl TracedScene {
             direction: ours(self.world_to_object.transform_vector3(direction)),
         };
         let found = self.shape.intersect(&ray, Formulas::Textbook).ok()?;
-        let (t, point) = found.hits.iter().find_map(|h| {
+        let (t, point, face) = found.hits.iter().find_map(|h| {
             let point = h.point.clone().unwrap_or_else(|| ray.at(&h.t));
             let inside = self.patch.is_none_or(|p| {
                 let d = glam_vec(&point) - p.center;
                 d.dot(p.u).abs() <= p.half && d.dot(p.v).abs() <= p.half
             });
-            (h.t > T_MIN && inside).then_some((h.t, point))
+            (h.t > T_MIN && inside).then_some((h.t, point, h.face))
         })?;
-        let normal_object = self.shape.normal_at(&point, Formulas::Textbook).ok()?;
+        let normal_object = self
+            .shape
+            .normal_at(&point, face, Formulas::Textbook)
+            .ok()?;
         Some((
             t,
             self.normal_to_world

@@ -111,6 +111,20 @@ fn face_axis<S: Scalar>(point: &Vec3<S>) -> usize {
     }
 }
 
+/// The face a point of the cube lies on: `"+x"`, `"-x"` … by [`face_axis`].
+fn face_name<S: Scalar>(point: &Vec3<S>) -> &'static str {
+    let axis = face_axis(point);
+    let negative = point.to_array()[axis].sign() == Ordering::Less;
+    match (axis, negative) {
+        (0, false) => "+x",
+        (0, true) => "-x",
+        (1, false) => "+y",
+        (1, true) => "-y",
+        (_, false) => "+z",
+        (_, true) => "-z",
+    }
+}
+
 impl<S: Scalar> Shape<S> for Cube {
     type Work = Slabs<S>;
     type In<T: Scalar> = Cube;
@@ -189,14 +203,26 @@ impl<S: Scalar> Shape<S> for Cube {
         Ok(Intersection {
             hits: hits
                 .into_iter()
-                .map(|t| ShapeHit { t, point: None })
+                .map(|t| {
+                    let face = face_name(&ray.at(&t));
+                    ShapeHit {
+                        t,
+                        point: None,
+                        face: Some(face),
+                    }
+                })
                 .collect(),
             work,
         })
     }
 
     /// The hit face's outward normal: ±1 along the axis of the largest |coordinate|.
-    fn normal_at(&self, point: &Vec3<S>, _: Formulas) -> Result<Vec3<S>, ArithError> {
+    fn normal_at(
+        &self,
+        point: &Vec3<S>,
+        _: Option<&'static str>,
+        _: Formulas,
+    ) -> Result<Vec3<S>, ArithError> {
         let axis = face_axis(point);
         let c = &point.to_array()[axis];
         let sign = S::from_i64(if c.sign() == Ordering::Less { -1 } else { 1 });
@@ -204,19 +230,6 @@ impl<S: Scalar> Shape<S> for Cube {
         n[axis] = sign;
         let [x, y, z] = n;
         Ok(Vec3::new(x, y, z))
-    }
-
-    fn face(&self, point: &Vec3<S>) -> Option<&'static str> {
-        let axis = face_axis(point);
-        let negative = point.to_array()[axis].sign() == Ordering::Less;
-        Some(match (axis, negative) {
-            (0, false) => "+x",
-            (0, true) => "-x",
-            (1, false) => "+y",
-            (1, true) => "-y",
-            (_, false) => "+z",
-            (_, true) => "-z",
-        })
     }
 
     fn bounds(&self) -> Bounds {

@@ -74,12 +74,25 @@ impl<S: Scalar> Ray<S> {
     }
 }
 
-/// One intersection as the test finds it: t, and the object-space point when the shape
-/// computes it more accurately than r₀ + v·t (the sphere's stable formulas do).
+/// One intersection as the test finds it: t, the object-space point when the shape
+/// computes it more accurately than r₀ + v·t (the sphere's stable formulas do), and the
+/// face it lies on for a shape with faces (the cube's `"+x"`, a cylinder's `"side"`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ShapeHit<S> {
     pub t: S,
     pub point: Option<Vec3<S>>,
+    pub face: Option<&'static str>,
+}
+
+impl<S> ShapeHit<S> {
+    /// A hit known by its t alone.
+    pub fn at(t: S) -> ShapeHit<S> {
+        ShapeHit {
+            t,
+            point: None,
+            face: None,
+        }
+    }
 }
 
 /// What an intersection test computed (`work`, the steps the correction shows) and its
@@ -197,14 +210,14 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
         formulas: Formulas,
     ) -> Result<Intersection<S, Self::Work>, ShapeError>;
 
-    /// The unit normal at a hit's object-space point (pbrt's `InteractionFromIntersection`).
-    fn normal_at(&self, point: &Vec3<S>, formulas: Formulas) -> Result<Vec3<S>, ArithError>;
-
-    /// The face a hit's object-space point lies on (`"+x"` … for the cube), for shapes
-    /// that have faces.
-    fn face(&self, _point: &Vec3<S>) -> Option<&'static str> {
-        None
-    }
+    /// The unit normal at a hit's object-space point on `face`, the face its test found
+    /// (pbrt's `InteractionFromIntersection`).
+    fn normal_at(
+        &self,
+        point: &Vec3<S>,
+        face: Option<&'static str>,
+        formulas: Formulas,
+    ) -> Result<Vec3<S>, ArithError>;
 
     /// Where the shape lies in object space.
     fn bounds(&self) -> Bounds;

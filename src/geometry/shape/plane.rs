@@ -100,13 +100,7 @@ impl<S: Scalar> Shape<S> for Plane<S> {
             Some(numerator.checked_div(&denominator)?)
         };
         Ok(Intersection {
-            hits: t
-                .iter()
-                .map(|t| ShapeHit {
-                    t: t.clone(),
-                    point: None,
-                })
-                .collect(),
+            hits: t.iter().map(|t| ShapeHit::at(t.clone())).collect(),
             work: PlaneIntersection {
                 numerator,
                 denominator,
@@ -116,7 +110,12 @@ impl<S: Scalar> Shape<S> for Plane<S> {
     }
 
     /// The plane's own unit normal (the same everywhere; never flipped toward the ray).
-    fn normal_at(&self, _: &Vec3<S>, _: Formulas) -> Result<Vec3<S>, ArithError> {
+    fn normal_at(
+        &self,
+        _: &Vec3<S>,
+        _: Option<&'static str>,
+        _: Formulas,
+    ) -> Result<Vec3<S>, ArithError> {
         self.normal.normalized()
     }
 

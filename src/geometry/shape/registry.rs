@@ -119,13 +119,13 @@ impl<S: Scalar> AnyShape<S> {
         }
     }
 
-    pub fn normal_at(&self, point: &Vec3<S>, formulas: Formulas) -> Result<Vec3<S>, ArithError> {
-        dispatch!(self, s => s.normal_at(point, formulas))
-    }
-
-    /// The face a hit's object-space point lies on, for shapes that have faces.
-    pub fn face(&self, point: &Vec3<S>) -> Option<&'static str> {
-        dispatch!(self, s => s.face(point))
+    pub fn normal_at(
+        &self,
+        point: &Vec3<S>,
+        face: Option<&'static str>,
+        formulas: Formulas,
+    ) -> Result<Vec3<S>, ArithError> {
+        dispatch!(self, s => s.normal_at(point, face, formulas))
     }
 
     pub fn bounds(&self) -> Bounds {

@@ -98,13 +98,7 @@ impl<S: Scalar> Shape<S> for Sphere {
         match formulas {
             Formulas::Textbook => {
                 let (discriminant, roots) = quadratic_roots(&a, &b, &c, Formulas::Textbook)?;
-                let hits = roots
-                    .iter()
-                    .map(|t| ShapeHit {
-                        t: t.clone(),
-                        point: None,
-                    })
-                    .collect();
+                let hits = roots.iter().map(|t| ShapeHit::at(t.clone())).collect();
                 Ok(Intersection {
                     work: Quadratic {
                         a,
@@ -159,6 +153,7 @@ impl<S: Scalar> Shape<S> for Sphere {
                     .map(|(t, s)| ShapeHit {
                         t: t.clone(),
                         point: Some(f.add(&u.scale(s))),
+                        face: None,
                     })
                     .collect();
                 Ok(Intersection {
@@ -178,7 +173,12 @@ impl<S: Scalar> Shape<S> for Sphere {
 
     /// The outward unit normal at a point of the unit sphere: the point itself (normalised
     /// again with the stable formulas, where rounding moves it off the sphere).
-    fn normal_at(&self, point: &Vec3<S>, formulas: Formulas) -> Result<Vec3<S>, ArithError> {
+    fn normal_at(
+        &self,
+        point: &Vec3<S>,
+        _: Option<&'static str>,
+        formulas: Formulas,
+    ) -> Result<Vec3<S>, ArithError> {
         match formulas {
             Formulas::Textbook => Ok(point.clone()),
             Formulas::Stable => point.normalized(),
