@@ -73,6 +73,15 @@ pub struct HitView {
     pub face: Option<&'static str>,
 }
 
+/// One entry of a shape's work in the JSON output: a quantity, or a group of numbers
+/// (null where the shape has none, as for an axis the ray is parallel to).
+#[derive(Clone, Debug, Serialize)]
+#[serde(untagged)]
+pub enum WorkEntry {
+    Number(NumberView),
+    Group(Option<Vec<NumberView>>),
+}
+
 /// The JSON output of `solve`.
 #[derive(Clone, Debug, Serialize)]
 pub struct SolutionJson {
@@ -84,7 +93,7 @@ pub struct SolutionJson {
     /// "discriminant": …}` for the sphere; its groups beside the quantities (the cube's
     /// `"slabs": {"t_min": …, "t_max": …, "x": [t_enter, t_exit] | null, …}`).
     #[serde(flatten)]
-    pub work: Named<Named<serde_json::Value>>,
+    pub work: Named<Named<WorkEntry>>,
     pub hits: Vec<HitView>,
     pub first_hit: Option<usize>,
 }
@@ -103,18 +112,15 @@ fn hit_view<S: Scalar>(h: &Hit<S>) -> HitView {
 
 impl SolutionJson {
     pub fn of<S: Scalar>(s: &Solution<S>) -> SolutionJson {
-        let number = |x: &S| serde_json::to_value(NumberView::of(x)).unwrap_or_default();
-        let mut work: Vec<(&'static str, serde_json::Value)> = s
+        let mut work: Vec<(&'static str, WorkEntry)> = s
             .work
             .quantities()
             .into_iter()
-            .map(|(k, x)| (k, number(x)))
+            .map(|(k, x)| (k, WorkEntry::Number(NumberView::of(x))))
             .collect();
         work.extend(s.work.groups().into_iter().map(|(k, group)| {
-            let value = group.map_or(serde_json::Value::Null, |xs| {
-                serde_json::Value::Array(xs.into_iter().map(number).collect())
-            });
-            (k, value)
+            let numbers = group.map(|xs| xs.into_iter().map(NumberView::of).collect());
+            (k, WorkEntry::Group(numbers))
         }));
         let work = Named(work);
         SolutionJson {
