@@ -175,6 +175,7 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("situation-a", SITUATION_A_TOML),
     ("plane", include_str!("../examples/plane.toml")),
     ("cube", include_str!("../examples/cube.toml")),
+    ("cylinder", include_str!("../examples/cylinder.toml")),
     ("miss", include_str!("../examples/miss.toml")),
     ("tangent", include_str!("../examples/tangent.toml")),
     (
@@ -310,6 +311,7 @@ impl<'de> Deserialize<'de> for RawObject {
 /// for the error).
 enum Value {
     Number(Number),
+    Bool(bool),
     List(Vec<Spanned<Value>>),
     Other(&'static str),
 }
@@ -325,8 +327,8 @@ impl<'de> Visitor<'de> for ValueVisitor {
 
     visit_numbers!(Value::Number);
 
-    fn visit_bool<E: de::Error>(self, _: bool) -> Result<Value, E> {
-        Ok(Value::Other("a boolean"))
+    fn visit_bool<E: de::Error>(self, b: bool) -> Result<Value, E> {
+        Ok(Value::Bool(b))
     }
 
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
@@ -359,6 +361,12 @@ pub struct Params<'a> {
 }
 
 impl Params<'_> {
+    /// The value under `key`, taken out of the keys left for the shape.
+    fn take(&mut self, key: &str) -> Option<Spanned<Value>> {
+        let i = self.keys.iter().position(|(k, _)| k.get_ref() == key)?;
+        Some(self.keys.remove(i).1)
+    }
+
     /// The vector under `key`, with its span, when the file gives one; `what` names it in
     /// errors ("the plane's normal").
     pub fn vector(
@@ -366,10 +374,9 @@ impl Params<'_> {
         key: &str,
         what: &str,
     ) -> Result<Option<Spanned<Vec3<Exact>>>, ProblemError> {
-        let Some(i) = self.keys.iter().position(|(k, _)| k.get_ref() == key) else {
+        let Some(value) = self.take(key) else {
             return Ok(None);
         };
-        let (_, value) = self.keys.remove(i);
         let span = value.span();
         let items = match value.into_inner() {
             Value::List(items) => items
@@ -393,9 +400,59 @@ impl Params<'_> {
                     &format!("{what} needs 3 numbers [x, y, z], not {kind}"),
                 ));
             }
+            Value::Bool(_) => {
+                return Err(self.reader.at(
+                    &span,
+                    &format!("{what} needs 3 numbers [x, y, z], not a boolean"),
+                ));
+            }
         };
         let [x, y, z] = self.reader.vec3_at(&items, &span, what)?;
         Ok(Some(Spanned::new(span, Vec3::new(x, y, z))))
+    }
+
+    /// The number under `key` (an integer, a decimal or an exact expression string), with
+    /// its span, when the file gives one; `what` names it in errors.
+    pub fn number(
+        &mut self,
+        key: &str,
+        what: &str,
+    ) -> Result<Option<Spanned<Exact>>, ProblemError> {
+        let Some(value) = self.take(key) else {
+            return Ok(None);
+        };
+        let span = value.span();
+        match value.into_inner() {
+            Value::Number(n) => {
+                let x = self.reader.number_at(&n, &span, what)?;
+                Ok(Some(Spanned::new(span, x)))
+            }
+            Value::List(_) => Err(self
+                .reader
+                .at(&span, &format!("{what} needs one number, not a list"))),
+            Value::Bool(_) => Err(self
+                .reader
+                .at(&span, &format!("{what} needs a number, not a boolean"))),
+            Value::Other(kind) => Err(self
+                .reader
+                .at(&span, &format!("{what} needs a number, not {kind}"))),
+        }
+    }
+
+    /// The boolean under `key`, with its span, when the file gives one.
+    pub fn boolean(
+        &mut self,
+        key: &str,
+        what: &str,
+    ) -> Result<Option<Spanned<bool>>, ProblemError> {
+        let Some(value) = self.take(key) else {
+            return Ok(None);
+        };
+        let span = value.span();
+        match value.into_inner() {
+            Value::Bool(b) => Ok(Some(Spanned::new(span, b))),
+            _ => Err(self.reader.at(&span, &format!("{what} is true or false"))),
+        }
     }
 
     /// An error at `span` of the problem file.

@@ -187,10 +187,10 @@ fn claims() -> Vec<Claim> {
         ("slides_normal_same", |f| {
             f.first.is_some() && f.similarity && f.normals_agree
         }),
-        ("slides_normal_agree_sphere", |f| {
+        ("slides_normal_agree_curved", |f| {
             f.sphere && f.first.is_some() && !f.similarity && f.normals_agree
         }),
-        ("slides_normal_agree_plane", |f| {
+        ("slides_normal_agree_flat", |f| {
             !f.sphere && f.first.is_some() && !f.similarity && f.normals_agree
         }),
         ("slides_normal_differs", |f| {

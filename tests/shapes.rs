@@ -8,7 +8,7 @@ use proptest::prelude::*;
 use raysteps::document::{Format, Options, render_text};
 use raysteps::exact::Exact;
 use raysteps::geometry::linalg::Vec3;
-use raysteps::geometry::shape::{Cube, Formulas, Shape};
+use raysteps::geometry::shape::{Cube, Cylinder, Extent, Formulas, Shape};
 use raysteps::problem::Problem;
 use raysteps::solve::{Solution, solve};
 
@@ -255,6 +255,243 @@ proptest! {
                 }
             }
             Some(_) => {}
+        }
+    }
+}
+
+/// A cylinder problem with no transformation, with its `[object]` extra lines.
+fn cylinder(extra: &str, origin: [&str; 3], direction: [&str; 3]) -> Problem {
+    let v = |a: [&str; 3]| format!("[\"{}\", \"{}\", \"{}\"]", a[0], a[1], a[2]);
+    let text = format!(
+        "[object]\nshape = \"cylinder\"\n{extra}\n\n[ray]\norigin = {}\ndirection = {}\n",
+        v(origin),
+        v(direction)
+    );
+    Problem::from_toml(&text, "scenario.toml").unwrap()
+}
+
+/// cylinders.feature: misses, strikes (the book normalises the direction: so do these
+/// files, exactly), the normals, a constrained cylinder, a closed one's caps and their
+/// normals.
+#[test]
+fn the_books_cylinder_scenarios() {
+    let misses = [
+        (["1", "0", "0"], ["0", "1", "0"]),
+        (["0", "0", "0"], ["0", "1", "0"]),
+        (["0", "0", "-5"], ["1", "1", "1"]),
+    ];
+    for (o, d) in misses {
+        assert!(
+            solve::<Exact>(&cylinder("", o, d)).unwrap().hits.is_empty(),
+            "{o:?}"
+        );
+    }
+    // A tangent is one hit (the book lists t = 5 twice).
+    let s = solve::<Exact>(&cylinder("", ["1", "0", "-5"], ["0", "0", "1"])).unwrap();
+    assert_eq!(ts(&s), [e("5")]);
+    let s = solve::<Exact>(&cylinder("", ["0", "0", "-5"], ["0", "0", "1"])).unwrap();
+    assert_eq!(ts(&s), [e("4"), e("6")]);
+    let n = "sqrt(2.01)";
+    let (dx, dy) = (format!("0.1/{n}"), format!("1/{n}"));
+    let s = solve::<Exact>(&cylinder("", ["0.5", "0", "-5"], [&dx, &dy, &dy])).unwrap();
+    let got: Vec<f64> = ts(&s).iter().map(Exact::to_f64).collect();
+    assert!(
+        (got[0] - 6.80798).abs() < 1e-5 && (got[1] - 7.08872).abs() < 1e-5,
+        "{got:?}"
+    );
+
+    let normals = [
+        (["1", "0", "0"], [1, 0, 0]),
+        (["0", "5", "-1"], [0, 0, -1]),
+        (["0", "-2", "1"], [0, 0, 1]),
+        (["-1", "1", "0"], [-1, 0, 0]),
+    ];
+    let shape = Cylinder {
+        extent: Extent {
+            minimum: None,
+            maximum: None,
+            closed: false,
+        },
+    };
+    for (p, n) in normals {
+        let p = Vec3::new(e(p[0]), e(p[1]), e(p[2]));
+        let got = Shape::<Exact>::normal_at(&shape, &p, None, Formulas::Textbook).unwrap();
+        assert_eq!(got.to_array(), n.map(Exact::from));
+    }
+
+    let constrained = [
+        (["0", "1.5", "0"], ["0.1", "1", "0"], 0),
+        (["0", "3", "-5"], ["0", "0", "1"], 0),
+        (["0", "0", "-5"], ["0", "0", "1"], 0),
+        (["0", "2", "-5"], ["0", "0", "1"], 0),
+        (["0", "1", "-5"], ["0", "0", "1"], 0),
+        (["0", "1.5", "-2"], ["0", "0", "1"], 2),
+    ];
+    for (o, d, count) in constrained {
+        let s = solve::<Exact>(&cylinder("minimum = 1\nmaximum = 2", o, d)).unwrap();
+        assert_eq!(s.hits.len(), count, "{o:?} {d:?}");
+    }
+    let caps = [
+        (["0", "3", "0"], ["0", "-1", "0"]),
+        (["0", "3", "-2"], ["0", "-1", "2"]),
+        (["0", "4", "-2"], ["0", "-1", "1"]),
+        (["0", "0", "-2"], ["0", "1", "2"]),
+        (["0", "-1", "-2"], ["0", "1", "1"]),
+    ];
+    for (o, d) in caps {
+        let s = solve::<Exact>(&cylinder("minimum = 1\nmaximum = 2\nclosed = true", o, d)).unwrap();
+        assert_eq!(s.hits.len(), 2, "{o:?} {d:?}");
+    }
+    let closed = Cylinder {
+        extent: Extent {
+            minimum: Some(e("1")),
+            maximum: Some(e("2")),
+            closed: true,
+        },
+    };
+    let cap_normals = [
+        (["0", "1", "0"], [0, -1, 0]),
+        (["0.5", "1", "0"], [0, -1, 0]),
+        (["0", "1", "0.5"], [0, -1, 0]),
+        (["0", "2", "0"], [0, 1, 0]),
+        (["0.5", "2", "0"], [0, 1, 0]),
+        (["0", "2", "0.5"], [0, 1, 0]),
+    ];
+    for (p, n) in cap_normals {
+        let p = Vec3::new(e(p[0]), e(p[1]), e(p[2]));
+        let got = Shape::<Exact>::normal_at(&closed, &p, None, Formulas::Textbook).unwrap();
+        assert_eq!(got.to_array(), n.map(Exact::from));
+    }
+}
+
+/// Edge cases worked by hand.
+#[test]
+fn cylinder_edge_cases() {
+    let closed = "minimum = 1\nmaximum = 2\nclosed = true";
+    // Parallel to the axis inside: A = 0, the caps only, at y = 1 (t = 1) and y = 2 (t = 2).
+    let p = cylinder(closed, ["0.5", "0", "0"], ["0", "1", "0"]);
+    let s = solve::<Exact>(&p).unwrap();
+    assert_eq!(ts(&s), [e("1"), e("2")]);
+    assert_eq!(s.hits[0].face, Some("minimum"));
+    let text = correction(&p);
+    assert!(says(&text, "side_parallel_cylinder") && says(&text, "kept_hits"));
+    // Grazing the side: x = 1 all along, Δ = 0, one double root t = 5 at y = 1.5.
+    let p = cylinder(closed, ["1", "1.5", "-5"], ["0", "0", "1"]);
+    let s = solve::<Exact>(&p).unwrap();
+    assert_eq!(ts(&s), [e("5")]);
+    assert_eq!(s.hits[0].face, Some("side"));
+    assert!(says(&correction(&p), "side_zero"));
+    // The top cap's rim exactly: from (0, 3, −2) along (0, −1, 1), y = 2 at t = 1 where
+    // z = −1, x² + z² = 1: on the disk (the rim counts); the side root there has y = 2,
+    // not strictly inside: the rim is the cap's. Then y = 1 at t = 2, z = 0: the bottom.
+    let p = cylinder(closed, ["0", "3", "-2"], ["0", "-1", "1"]);
+    let s = solve::<Exact>(&p).unwrap();
+    assert_eq!(ts(&s), [e("1"), e("2")]);
+    assert_eq!(s.hits[0].face, Some("maximum"));
+    assert_eq!(
+        s.hits[0].normal_object.to_array(),
+        [0, 1, 0].map(Exact::from)
+    );
+    let text = correction(&p);
+    assert!(says(&text, "side_root_above") || says(&text, "side_root_between"));
+    assert!(text.contains("le point est sur le disque, c'est une intersection"));
+    // Bounds that leave nothing are refused.
+    let bad = "[object]\nshape = \"cylinder\"\nminimum = 2\nmaximum = 1\n[ray]\norigin = [0, 0, 0]\ndirection = [1, 0, 0]\n";
+    let err = Problem::from_toml(bad, "bad.toml").unwrap_err().to_string();
+    assert!(
+        err.starts_with("bad.toml:4:11: the cylinder's maximum must be greater"),
+        "{err}"
+    );
+}
+
+/// glam's cylinder, written here: the side roots kept strictly between the bounds and
+/// the caps' t kept on the disk; every kept t, ascending.
+fn glam_cylinder(o: DVec3, d: DVec3, lo: f64, hi: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    let a = d.x * d.x + d.z * d.z;
+    if a.abs() > 1e-12 {
+        let b = 2.0 * (o.x * d.x + o.z * d.z);
+        let c = o.x * o.x + o.z * o.z - 1.0;
+        let disc = b * b - 4.0 * a * c;
+        if disc >= 0.0 {
+            for t in [
+                (-b - disc.sqrt()) / (2.0 * a),
+                (-b + disc.sqrt()) / (2.0 * a),
+            ] {
+                let y = o.y + d.y * t;
+                if lo < y && y < hi {
+                    out.push(t);
+                }
+            }
+        }
+    }
+    if d.y.abs() > 1e-12 {
+        for cap in [lo, hi] {
+            let t = (cap - o.y) / d.y;
+            let (x, z) = (o.x + d.x * t, o.z + d.z * t);
+            if x * x + z * z <= 1.0 {
+                out.push(t);
+            }
+        }
+    }
+    out.sort_by(f64::total_cmp);
+    out
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    /// The exact closed cylinder −1 < y < 2 against glam, where glam's decisions are clear
+    /// of rounding: the same hits, and every side hit exactly on x² + z² = 1.
+    #[test]
+    fn the_cylinder_against_glam(p in placed()) {
+        prop_assume!(p.4 != [0, 0, 0]);
+        let text = format!(
+            "[object]\nshape = \"cylinder\"\nminimum = -1\nmaximum = 2\nclosed = true\nscale = {:?}\nrotate = [{}, {}, {}]\ntranslate = {:?}\n\n[ray]\norigin = {:?}\ndirection = {:?}\n",
+            p.0, 15 * p.1[0], 15 * p.1[1], 15 * p.1[2], p.2, p.3, p.4
+        );
+        let problem = Problem::from_toml(&text, "random.toml").unwrap();
+        let inv = glam_matrix(&p).inverse();
+        let f = |a: &[i64; 3]| DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64);
+        let (o, d) = (inv.transform_point3(f(&p.3)), inv.transform_vector3(f(&p.4)));
+        let exact = match solve::<Exact>(&problem) {
+            Ok(s) => s,
+            // A ray lying in the side is refused, as for a plane.
+            Err(_) => return Ok(()),
+        };
+        for h in &exact.hits {
+            if h.face == Some("side") {
+                let q = &h.point_object;
+                prop_assert_eq!(q.x.clone() * q.x.clone() + q.z.clone() * q.z.clone(), Exact::from(1));
+            }
+        }
+        let glam = glam_cylinder(o, d, -1.0, 2.0);
+        // Skip rays whose decisions sit within rounding of a boundary.
+        let near = |x: f64| x.abs() < 1e-6;
+        let a = d.x * d.x + d.z * d.z;
+        let b = 2.0 * (o.x * d.x + o.z * d.z);
+        let c = o.x * o.x + o.z * o.z - 1.0;
+        let disc = b * b - 4.0 * a * c;
+        let mut clear = !near(a) && !near(disc) && !near(d.y);
+        if a.abs() > 1e-12 && disc > 0.0 {
+            for t in [(-b - disc.sqrt()) / (2.0 * a), (-b + disc.sqrt()) / (2.0 * a)] {
+                let y = o.y + d.y * t;
+                clear &= !near(y + 1.0) && !near(y - 2.0);
+            }
+        }
+        if d.y.abs() > 1e-12 {
+            for cap in [-1.0, 2.0] {
+                let t = (cap - o.y) / d.y;
+                let (x, z) = (o.x + d.x * t, o.z + d.z * t);
+                clear &= !near(x * x + z * z - 1.0);
+            }
+        }
+        if clear {
+            let got: Vec<f64> = exact.hits.iter().map(|h| h.t.to_f64()).collect();
+            prop_assert_eq!(got.len(), glam.len(), "{:?} vs {:?}", got, glam);
+            for (x, y) in got.iter().zip(&glam) {
+                prop_assert!(close(*x, *y), "{:?} vs {:?}", got, glam);
+            }
         }
     }
 }

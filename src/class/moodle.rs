@@ -162,8 +162,14 @@ pub fn statement_text(problem: &Problem, solution: &Solution<Exact>, t: &Strings
         let [a, b, c] = x.clone().map(|c| c.to_unicode());
         format!("({a}, {b}, {c})")
     };
-    let mut object = say(t, &format!("shape_{}", problem.shape.name()));
-    for (name, value) in problem.shape.parameters() {
+    // A shape with variants (an open or a closed cylinder) has a sentence for each.
+    let parameters = problem.shape.parameters();
+    let key = match parameters.iter().find(|(name, _)| *name == "VARIANT") {
+        Some((_, variant)) => format!("shape_{}_{variant}", problem.shape.name()),
+        None => format!("shape_{}", problem.shape.name()),
+    };
+    let mut object = say(t, &key);
+    for (name, value) in parameters {
         object = object.replace(name, &value);
     }
     let factors: Vec<String> = solution

@@ -42,6 +42,16 @@ pub const TEMPLATES: &[(&str, &str, &str)] = &[
         include_str!("../../templates/page.html.tera"),
     ),
     (
+        "shape/revolved.md",
+        "shape/revolved.md.tera",
+        include_str!("../../templates/shape/revolved.md.tera"),
+    ),
+    (
+        "shape/revolved.tex",
+        "shape/revolved.tex.tera",
+        include_str!("../../templates/shape/revolved.tex.tera"),
+    ),
+    (
         "exercise.html",
         "exercise.html.tera",
         include_str!("../../templates/exercise.html.tera"),
@@ -205,6 +215,8 @@ impl Templates {
             hits: &'a [crate::document::view::HitShown],
             t: &'a Strings,
             part: &'static str,
+            /// The shape's name, for the sentences shared by shapes (`caps_<shape>`).
+            shape: &'a str,
         }
         let name = format!("shape/{}.{ext}", view.shape);
         // Each part ends where its text ends; the document template lays out what follows.
@@ -214,6 +226,7 @@ impl Templates {
                 hits: &view.hits,
                 t,
                 part,
+                shape: view.shape,
             };
             Ok::<_, ReportError>(self.render(&name, &context)?.trim_end().to_owned())
         };

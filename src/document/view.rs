@@ -572,9 +572,10 @@ pub struct HitShown {
     pub normal_slides_image: VectorShown,
     pub normal_slides_raw: VectorShown,
     /// How the slides' M(object→world)·n compares with the inverse transpose's normal:
-    /// `preserved` (the transformation preserves angles, so they always agree), `agree`
-    /// (it does not, but they agree at this point: n_o is an eigenvector of LᵀL, a scale
-    /// axis), `differ`.
+    /// `preserved` (the transformation preserves angles, so they always agree),
+    /// `agree_flat` or `agree_curved` (it does not, but they agree here: n_o is an
+    /// eigenvector of LᵀL, a scale axis; on a flat face everywhere on it, on a curved
+    /// surface not where the normal turns away), `differ`.
     pub slides: &'static str,
     /// cos of the angle between the two normals, and the angle in degrees.
     pub slides_cos: Shown,
@@ -766,7 +767,8 @@ impl DocumentView {
                     normal_slides_raw: policy.vector(&h.normal_slides_raw),
                     slides: match (s.preserves_angles, same) {
                         (true, _) => "preserved",
-                        (false, true) => "agree",
+                        (false, true) if s.shape.flat(h.face) => "agree_flat",
+                        (false, true) => "agree_curved",
                         (false, false) => "differ",
                     },
                     back_face: h.normal_object.dot(&s.ray_object.direction).sign()

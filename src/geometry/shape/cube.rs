@@ -232,6 +232,10 @@ impl<S: Scalar> Shape<S> for Cube {
         Ok(Vec3::new(x, y, z))
     }
 
+    fn flat(&self, _: Option<&'static str>) -> bool {
+        true
+    }
+
     fn bounds(&self) -> Bounds {
         Bounds::Bounded {
             min: [-1.0; 3],

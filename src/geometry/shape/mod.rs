@@ -12,9 +12,11 @@
 //! spaces belongs to `solve`.
 
 pub mod cube;
+pub mod cylinder;
 pub mod plane;
 pub mod quadratic;
 mod registry;
+pub mod revolved;
 pub mod sphere;
 
 use std::fmt;
@@ -28,9 +30,11 @@ use crate::geometry::scalar::Scalar;
 use crate::problem::{Params, ProblemError};
 
 pub use cube::{Cube, Slabs};
+pub use cylinder::Cylinder;
 pub use plane::{Plane, PlaneIntersection};
 pub use quadratic::quadratic_roots;
 pub use registry::{AnyShape, AnyWork, SHAPES};
+pub use revolved::{Extent, Revolved};
 pub use sphere::{Quadratic, Sphere};
 
 /// Which formulas a shape uses: the textbook ones (the slides'; exact in exact arithmetic)
@@ -219,6 +223,12 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
         formulas: Formulas,
     ) -> Result<Vec3<S>, ArithError>;
 
+    /// Whether the normal is the same all over `face` (a plane, a cube's face, a cap),
+    /// rather than turning from point to point (a sphere, a cylinder's side).
+    fn flat(&self, _face: Option<&'static str>) -> bool {
+        false
+    }
+
     /// Where the shape lies in object space.
     fn bounds(&self) -> Bounds;
 
@@ -248,7 +258,8 @@ pub trait ShapeSpec: Shape<crate::exact::Exact> + Sized {
 
     /// The shape's parameters as Unicode text, under the capital names its catalogue
     /// sentence `shape_<name>` uses (the plane's `POINT` and `NORMAL`), for a one-line
-    /// statement such as a Moodle question's.
+    /// statement such as a Moodle question's; a `VARIANT` picks the sentence
+    /// `shape_<name>_<variant>` (the cylinder's `open` or `closed`).
     fn parameters(&self) -> Vec<(&'static str, String)>;
 }
 

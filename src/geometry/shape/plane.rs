@@ -119,6 +119,10 @@ impl<S: Scalar> Shape<S> for Plane<S> {
         self.normal.normalized()
     }
 
+    fn flat(&self, _: Option<&'static str>) -> bool {
+        true
+    }
+
     fn bounds(&self) -> Bounds {
         let n = to_f32(&self.normal);
         let len = n.iter().map(|c| c * c).sum::<f32>().sqrt();

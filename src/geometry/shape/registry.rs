@@ -11,8 +11,8 @@ use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
-    Bounds, Cube, Formulas, Intersection, Plane, PlaneIntersection, Quadratic, Ray, Shape,
-    ShapeError, ShapeSpec, Slabs, Slipped, Sphere, Work,
+    Bounds, Cube, Cylinder, Formulas, Intersection, Plane, PlaneIntersection, Quadratic, Ray,
+    Revolved, Shape, ShapeError, ShapeSpec, Slabs, Slipped, Sphere, Work,
 };
 use crate::problem::{Params, ProblemError};
 
@@ -22,6 +22,7 @@ pub enum AnyShape<S = Exact> {
     Sphere(Sphere),
     Plane(Plane<S>),
     Cube(Cube),
+    Cylinder(Cylinder<S>),
 }
 
 /// What one of the shapes' intersection tests computed.
@@ -30,6 +31,7 @@ pub enum AnyWork<S> {
     Sphere(Quadratic<S>),
     Plane(PlaneIntersection<S>),
     Cube(Slabs<S>),
+    Cylinder(Revolved<S>),
 }
 
 /// Each shape's name in problem files, its keys, and how to read it.
@@ -67,6 +69,12 @@ pub const SHAPES: &[ShapeEntry] = &[
         templates: Cube::TEMPLATES,
         read: |p| Cube::read(p).map(AnyShape::Cube),
     },
+    ShapeEntry {
+        name: <Cylinder as Shape<Exact>>::NAME,
+        keys: Cylinder::KEYS,
+        templates: Cylinder::TEMPLATES,
+        read: |p| Cylinder::read(p).map(AnyShape::Cylinder),
+    },
 ];
 
 /// `$body` with `$s` bound to the concrete shape of `$shape`, whichever it is.
@@ -76,6 +84,7 @@ macro_rules! dispatch {
             AnyShape::Sphere($s) => $body,
             AnyShape::Plane($s) => $body,
             AnyShape::Cube($s) => $body,
+            AnyShape::Cylinder($s) => $body,
         }
     };
 }
@@ -87,6 +96,7 @@ macro_rules! dispatch_work {
             AnyWork::Sphere($w) => $body,
             AnyWork::Plane($w) => $body,
             AnyWork::Cube($w) => $body,
+            AnyWork::Cylinder($w) => $body,
         }
     };
 }
@@ -116,6 +126,7 @@ impl<S: Scalar> AnyShape<S> {
             AnyShape::Sphere(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Sphere)),
             AnyShape::Plane(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Plane)),
             AnyShape::Cube(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Cube)),
+            AnyShape::Cylinder(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Cylinder)),
         }
     }
 
@@ -128,6 +139,11 @@ impl<S: Scalar> AnyShape<S> {
         dispatch!(self, s => s.normal_at(point, face, formulas))
     }
 
+    /// Whether the normal is the same all over `face` (see [`Shape::flat`]).
+    pub fn flat(&self, face: Option<&'static str>) -> bool {
+        dispatch!(self, s => Shape::<S>::flat(s, face))
+    }
+
     pub fn bounds(&self) -> Bounds {
         dispatch!(self, s => Shape::<S>::bounds(s))
     }
@@ -137,6 +153,7 @@ impl<S: Scalar> AnyShape<S> {
             AnyShape::Sphere(s) => AnyShape::Sphere(Shape::<S>::map_scalars(s, f)),
             AnyShape::Plane(s) => AnyShape::Plane(s.map_scalars(f)),
             AnyShape::Cube(s) => AnyShape::Cube(Shape::<S>::map_scalars(s, f)),
+            AnyShape::Cylinder(s) => AnyShape::Cylinder(s.map_scalars(f)),
         }
     }
 
@@ -147,6 +164,7 @@ impl<S: Scalar> AnyShape<S> {
             (AnyShape::Sphere(s), AnyWork::Sphere(w)) => Some(s.view(w, policy)),
             (AnyShape::Plane(s), AnyWork::Plane(w)) => Some(s.view(w, policy)),
             (AnyShape::Cube(s), AnyWork::Cube(w)) => Some(s.view(w, policy)),
+            (AnyShape::Cylinder(s), AnyWork::Cylinder(w)) => Some(s.view(w, policy)),
             _ => None,
         }
     }

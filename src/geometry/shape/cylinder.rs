@@ -1,0 +1,123 @@
+//! The cylinder x² + z² = 1 about the y axis of object space, for minimum < y < maximum
+//! (The Ray Tracer Challenge, ch. 13). The side: A = v_x² + v_z², B = 2(o_x v_x + o_z v_z),
+//! C = o_x² + o_z² − 1; A = 0 is a ray parallel to the axis, which never meets the side;
+//! otherwise the quadratic's roots, kept between the bounds. A closed cylinder's caps are
+//! the disks x² + z² ≤ 1 at y = minimum and y = maximum. Normals: (x, 0, z) on the side,
+//! (0, ∓1, 0) on the caps. The bounds and caps are [`revolved`](super::revolved)'s.
+//!
+//! Problem file: `minimum`, `maximum` (each optional, unbounded when absent; any number
+//! form), `closed` (true or false, default false).
+
+use crate::document::view::DisplayPolicy;
+use crate::exact::ArithError;
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::revolved::{self, Extent, Revolved};
+use crate::geometry::shape::{Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeSpec};
+use crate::problem::{Params, ProblemError};
+
+/// The unit cylinder about y between its bounds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cylinder<S = crate::exact::Exact> {
+    pub extent: Extent<S>,
+}
+
+fn one<S: Scalar>(_: &S) -> S {
+    S::from_i64(1)
+}
+
+impl<S: Scalar> Shape<S> for Cylinder<S> {
+    type Work = Revolved<S>;
+    type In<T: Scalar> = Cylinder<T>;
+    const NAME: &'static str = "cylinder";
+    const WORK_KEY: &'static str = "quadratic";
+
+    fn intersect(
+        &self,
+        ray: &Ray<S>,
+        formulas: Formulas,
+    ) -> Result<Intersection<S, Revolved<S>>, ShapeError> {
+        let (o, d) = (&ray.origin, &ray.direction);
+        let a = d.x.clone() * &d.x + &(d.z.clone() * &d.z);
+        let b = S::from_i64(2) * &(o.x.clone() * &d.x + &(o.z.clone() * &d.z));
+        let c = o.x.clone() * &o.x + &(o.z.clone() * &o.z) - S::from_i64(1);
+        revolved::intersect(ray, (a, b, c), &self.extent, one, formulas)
+    }
+
+    /// (0, ∓1, 0) on a cap, (x, 0, z) on the side (unit there; normalised again with the
+    /// stable formulas).
+    fn normal_at(
+        &self,
+        point: &Vec3<S>,
+        face: Option<&'static str>,
+        formulas: Formulas,
+    ) -> Result<Vec3<S>, ArithError> {
+        let face = face.unwrap_or_else(|| revolved::face_of(point, &self.extent, one));
+        if let Some(n) = revolved::cap_normal(face) {
+            return Ok(n);
+        }
+        revolved::unit(
+            Vec3::new(point.x.clone(), S::from_i64(0), point.z.clone()),
+            formulas,
+        )
+    }
+
+    /// The box of the bounds; an unbounded end is drawn to 2 units from the origin.
+    fn flat(&self, face: Option<&'static str>) -> bool {
+        face.is_some_and(|f| f != "side")
+    }
+
+    fn bounds(&self) -> Bounds {
+        let f = |x: &Option<S>, default: f32| x.as_ref().map_or(default, |v| v.to_f64() as f32);
+        let (lo, hi) = (f(&self.extent.minimum, -2.0), f(&self.extent.maximum, 2.0));
+        let half = (hi - lo) / 2.0;
+        Bounds::Bounded {
+            min: [-1.0, lo, -1.0],
+            max: [1.0, hi, 1.0],
+            radius: (1.0 + half * half).sqrt(),
+        }
+    }
+
+    fn map_scalars<T: Scalar>(&self, f: &dyn Fn(&S) -> T) -> Cylinder<T> {
+        Cylinder {
+            extent: self.extent.map(f),
+        }
+    }
+
+    fn view(&self, work: &Revolved<S>, policy: &DisplayPolicy) -> serde_json::Value {
+        revolved::view(work, &self.extent, policy)
+    }
+}
+
+impl ShapeSpec for Cylinder {
+    const KEYS: &'static [&'static str] = &["minimum", "maximum", "closed"];
+    const TEMPLATES: &'static [(&'static str, &'static str)] = &[
+        (
+            "md",
+            include_str!("../../../templates/shape/cylinder.md.tera"),
+        ),
+        (
+            "tex",
+            include_str!("../../../templates/shape/cylinder.tex.tera"),
+        ),
+    ];
+
+    fn read(params: &mut Params<'_>) -> Result<Cylinder, ProblemError> {
+        Ok(Cylinder {
+            extent: Extent::read(params, "cylinder")?,
+        })
+    }
+
+    fn parameters(&self) -> Vec<(&'static str, String)> {
+        let shown = |x: &Option<crate::exact::Exact>, none: &str| {
+            x.as_ref()
+                .map_or_else(|| none.to_owned(), |v| v.to_unicode())
+        };
+        let variant = if self.extent.closed { "closed" } else { "open" };
+        vec![
+            ("VARIANT", variant.to_owned()),
+            ("MINIMUM", shown(&self.extent.minimum, "−∞")),
+            ("MAXIMUM", shown(&self.extent.maximum, "+∞")),
+        ]
+    }
+}

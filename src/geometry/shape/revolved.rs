@@ -1,0 +1,347 @@
+//! What the cylinder and the cone share (The Ray Tracer Challenge, ch. 13): a side given
+//! by a quadratic At² + Bt + C = 0 whose roots are kept only between the bounds
+//! (minimum < y < maximum, strictly), and, for a closed shape, a cap at each finite bound:
+//! t = (y_cap − o_y)/v_y, kept when the point is on the cap's disk (x² + z² ≤ r², the
+//! rim included). Every decision is a sign, exact in exact mode; the hits are every kept
+//! t, ascending, each with the face it lies on (`side`, `minimum`, `maximum`).
+
+use std::cmp::Ordering;
+
+use serde_json::json;
+
+use crate::document::view::DisplayPolicy;
+use crate::exact::{ArithError, Exact};
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::{
+    Formulas, Intersection, Ray, ShapeError, ShapeHit, Slipped, Work, quadratic_roots,
+};
+use crate::problem::{Params, ProblemError};
+
+/// The bounds and caps of a cylinder or a cone.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Extent<S = Exact> {
+    /// y > minimum on the side; unbounded below when `None`.
+    pub minimum: Option<S>,
+    /// y < maximum; unbounded above when `None`.
+    pub maximum: Option<S>,
+    /// Caps at the finite bounds.
+    pub closed: bool,
+}
+
+impl<S: Scalar> Extent<S> {
+    pub fn map<T: Scalar>(&self, f: &dyn Fn(&S) -> T) -> Extent<T> {
+        Extent {
+            minimum: self.minimum.as_ref().map(f),
+            maximum: self.maximum.as_ref().map(f),
+            closed: self.closed,
+        }
+    }
+
+    /// The finite bounds with their face names, minimum first.
+    fn ends(&self) -> Vec<(&'static str, &S)> {
+        let mut out = Vec::new();
+        if let Some(m) = &self.minimum {
+            out.push(("minimum", m));
+        }
+        if let Some(m) = &self.maximum {
+            out.push(("maximum", m));
+        }
+        out
+    }
+}
+
+impl Extent {
+    /// `minimum`, `maximum` (any number form, each optional) and `closed` (default false),
+    /// refused when the bounds leave nothing (minimum ≥ maximum) or a cap has no bound.
+    pub fn read(params: &mut Params<'_>, shape: &str) -> Result<Extent, ProblemError> {
+        let minimum = params.number("minimum", &format!("the {shape}'s minimum"))?;
+        let maximum = params.number("maximum", &format!("the {shape}'s maximum"))?;
+        let closed = params.boolean("closed", &format!("the {shape}'s `closed`"))?;
+        if let (Some(lo), Some(hi)) = (&minimum, &maximum)
+            && (hi.get_ref().clone() - lo.get_ref().clone()).sign() != Ordering::Greater
+        {
+            return Err(params.error_at(
+                &hi.span(),
+                &format!(
+                    "the {shape}'s maximum must be greater than its minimum, or it has no side"
+                ),
+            ));
+        }
+        Ok(Extent {
+            minimum: minimum.map(|m| m.into_inner()),
+            maximum: maximum.map(|m| m.into_inner()),
+            closed: closed.is_some_and(|c| c.into_inner()),
+        })
+    }
+}
+
+/// A root of the side's quadratic, and whether it lies between the bounds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SideRoot<S> {
+    pub t: S,
+    /// o_y + v_y·t.
+    pub y: S,
+    /// `below`, `above` or `between` the bounds.
+    pub place: &'static str,
+}
+
+/// A cap's test.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cap<S> {
+    /// `minimum` or `maximum`.
+    pub end: &'static str,
+    /// y_cap.
+    pub y: S,
+    pub t: S,
+    /// x² + z² at the point, against `radius2`, the disk's r².
+    pub distance2: S,
+    pub radius2: S,
+    pub kept: bool,
+}
+
+/// The side's quadratic, its roots against the bounds, and the caps.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Revolved<S> {
+    pub a: S,
+    pub b: S,
+    pub c: S,
+    /// B² − 4AC (B² when A = 0).
+    pub discriminant: S,
+    /// Every real root, ascending, each against the bounds (none when A = 0 and B = 0).
+    pub roots: Vec<SideRoot<S>>,
+    /// The caps, when the shape is closed and the ray is not parallel to them.
+    pub caps: Vec<Cap<S>>,
+    pub closed: bool,
+    /// v_y = 0: the ray is parallel to the caps.
+    pub parallel_to_caps: bool,
+    /// The signs every decision rests on: Δ, each root's y against its bounds, each cap's
+    /// r² − (x² + z²).
+    pub margins: Vec<S>,
+}
+
+impl<S: Scalar> Work<S> for Revolved<S> {
+    const NAMES: &'static [&'static str] = &["a", "b", "c", "discriminant"];
+
+    fn values(&self) -> Vec<&S> {
+        vec![&self.a, &self.b, &self.c, &self.discriminant]
+    }
+
+    fn deciding(&self) -> Vec<&S> {
+        self.margins.iter().collect()
+    }
+
+    fn is_finite(&self, _: Formulas) -> bool {
+        [&self.a, &self.b, &self.c, &self.discriminant]
+            .into_iter()
+            .all(Scalar::is_finite)
+    }
+
+    /// −B for B: the side's roots negated, as for the sphere.
+    fn wrong_sign_of_b(&self) -> Option<Slipped<S>> {
+        Some(Slipped {
+            quantities: vec![("b", -self.b.clone())],
+            roots: self.roots.iter().rev().map(|r| -r.t.clone()).collect(),
+        })
+    }
+}
+
+/// Where y lies against the bounds: strictly between them, or below or above.
+fn place<S: Scalar>(y: &S, extent: &Extent<S>, margins: &mut Vec<S>) -> &'static str {
+    if let Some(lo) = &extent.minimum {
+        let m = y.clone() - lo;
+        let below = m.sign() != Ordering::Greater;
+        margins.push(m);
+        if below {
+            return "below";
+        }
+    }
+    if let Some(hi) = &extent.maximum {
+        let m = hi.clone() - y;
+        let above = m.sign() != Ordering::Greater;
+        margins.push(m);
+        if above {
+            return "above";
+        }
+    }
+    "between"
+}
+
+/// The side and caps of a shape of revolution about y: its quadratic's A, B, C, and r² of
+/// its cap at height y (1 for the cylinder, y² for the cone). A = 0 with B ≠ 0 has the one
+/// root −C/B; A = B = 0, none — even when C = 0 too, a ray that runs along the side, whose
+/// grazing contact The Ray Tracer Challenge does not count (the correction says so).
+pub fn intersect<S: Scalar>(
+    ray: &Ray<S>,
+    (a, b, c): (S, S, S),
+    extent: &Extent<S>,
+    cap_radius2: impl Fn(&S) -> S,
+    formulas: Formulas,
+) -> Result<Intersection<S, Revolved<S>>, ShapeError> {
+    let mut margins = Vec::new();
+    let (discriminant, ts) = if !a.is_zero() {
+        let (d, roots) = quadratic_roots(&a, &b, &c, formulas)?;
+        margins.push(d.clone());
+        (d, roots)
+    } else if !b.is_zero() {
+        (b.clone() * &b, vec![(-c.clone()).checked_div(&b)?])
+    } else {
+        (b.clone() * &b, Vec::new())
+    };
+    let (o, d) = (&ray.origin, &ray.direction);
+    let roots: Vec<SideRoot<S>> = ts
+        .into_iter()
+        .map(|t| {
+            let y = o.y.clone() + &(d.y.clone() * &t);
+            let place = place(&y, extent, &mut margins);
+            SideRoot { t, y, place }
+        })
+        .collect();
+    let parallel_to_caps = d.y.is_zero();
+    let mut caps = Vec::new();
+    if extent.closed && !parallel_to_caps {
+        for (end, y_cap) in extent.ends() {
+            let t = (y_cap.clone() - &o.y).checked_div(&d.y)?;
+            let x = o.x.clone() + &(d.x.clone() * &t);
+            let z = o.z.clone() + &(d.z.clone() * &t);
+            let distance2 = x.clone() * &x + &(z.clone() * &z);
+            let radius2 = cap_radius2(y_cap);
+            let margin = radius2.clone() - &distance2;
+            let kept = margin.sign() != Ordering::Less;
+            margins.push(margin);
+            caps.push(Cap {
+                end,
+                y: y_cap.clone(),
+                t,
+                distance2,
+                radius2,
+                kept,
+            });
+        }
+    }
+    let mut hits: Vec<ShapeHit<S>> = roots
+        .iter()
+        .filter(|r| r.place == "between")
+        .map(|r| ShapeHit {
+            t: r.t.clone(),
+            point: None,
+            face: Some("side"),
+        })
+        .chain(caps.iter().filter(|c| c.kept).map(|c| ShapeHit {
+            t: c.t.clone(),
+            // The cap's point has y = y_cap exactly.
+            point: Some(Vec3::new(
+                o.x.clone() + &(d.x.clone() * &c.t),
+                c.y.clone(),
+                o.z.clone() + &(d.z.clone() * &c.t),
+            )),
+            face: Some(c.end),
+        }))
+        .collect();
+    hits.sort_by(|p, q| (p.t.clone() - &q.t).sign());
+    Ok(Intersection {
+        hits,
+        work: Revolved {
+            a,
+            b,
+            c,
+            discriminant,
+            roots,
+            caps,
+            closed: extent.closed,
+            parallel_to_caps,
+            margins,
+        },
+    })
+}
+
+/// A cap's outward normal: (0, −1, 0) at the minimum, (0, 1, 0) at the maximum.
+pub fn cap_normal<S: Scalar>(face: &str) -> Option<Vec3<S>> {
+    let (zero, one) = (S::from_i64(0), S::from_i64(1));
+    match face {
+        "minimum" => Some(Vec3::new(zero.clone(), -one, zero)),
+        "maximum" => Some(Vec3::new(zero.clone(), one, zero)),
+        _ => None,
+    }
+}
+
+/// The face of a point found without its test: a cap when y is a finite bound and the
+/// point is on the disk, else the side.
+pub fn face_of<S: Scalar>(
+    point: &Vec3<S>,
+    extent: &Extent<S>,
+    cap_radius2: impl Fn(&S) -> S,
+) -> &'static str {
+    let distance2 = point.x.clone() * &point.x + &(point.z.clone() * &point.z);
+    for (end, y_cap) in extent.ends() {
+        if (point.y.clone() - y_cap).is_zero()
+            && (cap_radius2(y_cap) - &distance2).sign() != Ordering::Less
+        {
+            return end;
+        }
+    }
+    "side"
+}
+
+/// The unit normal of a side normal `n`: exact when `n` is already unit (the cylinder's on
+/// its surface), normalised with the stable formulas.
+pub fn unit<S: Scalar>(n: Vec3<S>, formulas: Formulas) -> Result<Vec3<S>, ArithError> {
+    match formulas {
+        Formulas::Textbook => Ok(n),
+        Formulas::Stable => n.normalized(),
+    }
+}
+
+/// The bounds as math: `1 < y < 2`, `y > 0`, `-\infty < y < +\infty`.
+fn bounds_tex<S: Scalar>(extent: &Extent<S>, policy: &DisplayPolicy) -> String {
+    let tex = |x: &S| policy.shown(x).tex;
+    match (&extent.minimum, &extent.maximum) {
+        (Some(lo), Some(hi)) => format!("{} < y < {}", tex(lo), tex(hi)),
+        (Some(lo), None) => format!("y > {}", tex(lo)),
+        (None, Some(hi)) => format!("y < {}", tex(hi)),
+        (None, None) => "-\\infty < y < +\\infty".to_owned(),
+    }
+}
+
+/// The view of the side, bounds and caps for a shape's partial.
+pub fn view<S: Scalar>(
+    work: &Revolved<S>,
+    extent: &Extent<S>,
+    policy: &DisplayPolicy,
+) -> serde_json::Value {
+    json!({
+        "a": policy.shown(&work.a),
+        "b": policy.shown(&work.b),
+        "c": policy.shown(&work.c),
+        "discriminant": policy.shown(&work.discriminant),
+        "a_zero": work.a.is_zero(),
+        "b_zero": work.b.is_zero(),
+        // A = B = C = 0: the ray runs along the side.
+        "in_surface": work.a.is_zero() && work.b.is_zero() && work.c.is_zero(),
+        "discriminant_sign": match work.discriminant.sign() {
+            Ordering::Greater => "positive",
+            Ordering::Equal => "zero",
+            Ordering::Less => "negative",
+        },
+        "roots": work.roots.iter().map(|r| json!({
+            "t": policy.shown(&r.t),
+            "y": policy.shown(&r.y),
+            "place": r.place,
+        })).collect::<Vec<_>>(),
+        "bounded": extent.minimum.is_some() || extent.maximum.is_some(),
+        "bounds": bounds_tex(extent, policy),
+        "minimum": extent.minimum.as_ref().map(|m| policy.shown(m)),
+        "maximum": extent.maximum.as_ref().map(|m| policy.shown(m)),
+        "closed": work.closed,
+        "open_end": extent.closed && (extent.minimum.is_none() || extent.maximum.is_none()),
+        "parallel_to_caps": work.parallel_to_caps,
+        "caps": work.caps.iter().map(|c| json!({
+            "end": c.end,
+            "y": policy.shown(&c.y),
+            "t": policy.shown(&c.t),
+            "distance2": policy.shown(&c.distance2),
+            "radius2": policy.shown(&c.radius2),
+            "kept": c.kept,
+        })).collect::<Vec<_>>(),
+    })
+}
