@@ -176,6 +176,7 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("plane", include_str!("../examples/plane.toml")),
     ("cube", include_str!("../examples/cube.toml")),
     ("cylinder", include_str!("../examples/cylinder.toml")),
+    ("cone", include_str!("../examples/cone.toml")),
     ("miss", include_str!("../examples/miss.toml")),
     ("tangent", include_str!("../examples/tangent.toml")),
     (

@@ -35,6 +35,8 @@ pub enum SolveError {
     Degenerate(&'static str),
     /// The ray lies in the surface of the shape (its name): every t is an intersection.
     RayInSurface(&'static str),
+    /// The first hit is where the shape's surface has no normal (a cone's apex).
+    NoNormal(&'static str),
     /// A floating mode left its range: a value under- or overflowed on the way (the mode's
     /// name). Exact mode never does.
     OutOfRange(&'static str),
@@ -56,6 +58,10 @@ impl fmt::Display for SolveError {
                     "the ray lies in the {shape}, so every t is an intersection"
                 )
             }
+            SolveError::NoNormal(shape) => write!(
+                f,
+                "the ray meets the {shape} at its apex, where the surface has no normal; aim the ray off the apex"
+            ),
             SolveError::OutOfRange(mode) => write!(
                 f,
                 "this problem is outside the range of {mode}: a value under- or overflows on the way"
@@ -99,7 +105,9 @@ impl SolveError {
             SolveError::Degenerate(_) | SolveError::Singular | SolveError::NoExactForm(_) => {
                 Subject::Object
             }
-            SolveError::ZeroDirection | SolveError::RayInSurface(_) => Subject::Ray,
+            SolveError::ZeroDirection | SolveError::RayInSurface(_) | SolveError::NoNormal(_) => {
+                Subject::Ray
+            }
             SolveError::OutOfRange(_) | SolveError::Arith(_) => Subject::Problem,
         }
     }
@@ -304,7 +312,13 @@ fn solve_within_limits<S: Scalar>(
         let t = found.t;
         let point_object = found.point.unwrap_or_else(|| ray.at(&t));
         let face = found.face;
-        let normal_object = shape.normal_at(&point_object, face, formulas)?;
+        let normal_object =
+            shape
+                .normal_at(&point_object, face, formulas)
+                .map_err(|e| match e {
+                    ArithError::DivisionByZero => SolveError::NoNormal(shape.name()),
+                    other => SolveError::Arith(other),
+                })?;
         let normal_world_raw = transform::normal_to_world(&world_to_object, &normal_object);
         let point_world_from_object = object_to_world.transform_point(&point_object);
         hits.push(Hit {

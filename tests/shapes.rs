@@ -495,3 +495,188 @@ proptest! {
         }
     }
 }
+
+fn cone(extra: &str, origin: [&str; 3], direction: [&str; 3]) -> Problem {
+    let v = |a: [&str; 3]| format!("[\"{}\", \"{}\", \"{}\"]", a[0], a[1], a[2]);
+    let text = format!(
+        "[object]\nshape = \"cone\"\n{extra}\n\n[ray]\norigin = {}\ndirection = {}\n",
+        v(origin),
+        v(direction)
+    );
+    Problem::from_toml(&text, "scenario.toml").unwrap()
+}
+
+/// cones.feature: intersections (directions normalised exactly, as the book does), the
+/// ray parallel to a nappe (t = √2/2: the book's 0.35355 is its −C/(2B) misprint, whose
+/// point is off the cone), the caps, and the normals (normalised here; none at the apex).
+#[test]
+fn the_books_cone_scenarios() {
+    // Along z through the apex: the double root t = 5 is the apex (the book's local
+    // intersection, which needs no normal); a correction refuses it, saying why.
+    let apex = raysteps::geometry::shape::Cone {
+        extent: Extent {
+            minimum: None,
+            maximum: None,
+            closed: false,
+        },
+    };
+    let ray = raysteps::geometry::shape::Ray {
+        origin: Vec3::new(e("0"), e("0"), e("-5")),
+        direction: Vec3::new(e("0"), e("0"), e("1")),
+    };
+    let found = Shape::<Exact>::intersect(&apex, &ray, Formulas::Textbook).unwrap();
+    let found: Vec<Exact> = found.hits.into_iter().map(|h| h.t).collect();
+    assert_eq!(found, [e("5")]);
+    let err = solve::<Exact>(&cone("", ["0", "0", "-5"], ["0", "0", "1"])).unwrap_err();
+    assert!(err.to_string().contains("apex"), "{err}");
+    let d = "1/sqrt(3)";
+    let s = solve::<Exact>(&cone("", ["0", "0", "-5"], [d, d, d])).unwrap();
+    let got: Vec<f64> = ts(&s).iter().map(Exact::to_f64).collect();
+    assert_eq!(got.len(), 1);
+    assert!((got[0] - 8.66025).abs() < 1e-5, "{got:?}");
+    let s = solve::<Exact>(&cone("", ["1", "1", "-5"], ["-1/3", "-2/3", "2/3"])).unwrap();
+    let got: Vec<f64> = ts(&s).iter().map(Exact::to_f64).collect();
+    assert!(
+        (got[0] - 4.55006).abs() < 1e-5 && (got[1] - 49.44994).abs() < 1e-5,
+        "{got:?}"
+    );
+    // Parallel to a nappe: A = 0, t = −C/B = 1/√2.
+    let h = "1/sqrt(2)";
+    let p = cone("", ["0", "0", "-1"], ["0", h, h]);
+    let s = solve::<Exact>(&p).unwrap();
+    assert_eq!(ts(&s), [e("sqrt(2)/2")]);
+    let q = &s.hits[0].point_object;
+    assert_eq!(
+        q.x.clone() * q.x.clone() + q.z.clone() * q.z.clone(),
+        q.y.clone() * q.y.clone()
+    );
+    assert!(says(&correction(&p), "side_single_root"));
+    let closed = "minimum = -0.5\nmaximum = 0.5\nclosed = true";
+    for (o, d, count) in [
+        (["0", "0", "-5"], ["0", "1", "0"], 0),
+        (["0", "0", "-0.25"], ["0", "1", "1"], 2),
+        (["0", "0", "-0.25"], ["0", "1", "0"], 4),
+    ] {
+        let s = solve::<Exact>(&cone(closed, o, d)).unwrap();
+        assert_eq!(s.hits.len(), count, "{o:?} {d:?}");
+    }
+    let shape = raysteps::geometry::shape::Cone {
+        extent: Extent {
+            minimum: None,
+            maximum: None,
+            closed: false,
+        },
+    };
+    let normal = |p: [&str; 3]| {
+        let p = Vec3::new(e(p[0]), e(p[1]), e(p[2]));
+        Shape::<Exact>::normal_at(&shape, &p, None, Formulas::Textbook)
+    };
+    // (1, −√2, 1)/2 and (−1, 1, 0)/√2.
+    assert_eq!(
+        normal(["1", "1", "1"]).unwrap().to_array(),
+        [e("1/2"), e("-sqrt(2)/2"), e("1/2")]
+    );
+    assert_eq!(
+        normal(["-1", "-1", "0"]).unwrap().to_array(),
+        [e("-sqrt(2)/2"), e("sqrt(2)/2"), e("0")]
+    );
+    assert!(normal(["0", "0", "0"]).is_err());
+}
+
+#[test]
+fn cone_edge_cases() {
+    // Through the apex along the axis of x: o = (−2, 0, 0), v = (1, 0, 0): A = 1, B = −4,
+    // C = 4, Δ = 0: the double root t = 2 is the apex, where there is no normal.
+    let p = cone("", ["-2", "0", "0"], ["1", "0", "0"]);
+    let err = solve::<Exact>(&p).unwrap_err().to_string();
+    assert!(err.contains("apex"), "{err}");
+    // Along a line of the cone: o = (−1, −1, 0), v = (1, 1, 0): A = B = C = 0, no side hit.
+    let p = cone("", ["-1", "-1", "0"], ["1", "1", "0"]);
+    assert!(solve::<Exact>(&p).unwrap().hits.is_empty());
+    assert!(says(&correction(&p), "side_in_surface_cone"));
+    // Parallel to a nappe through the apex: o = (0, 0, 0) + (0, −1, −1)… A = 0, B = 0,
+    // C ≠ 0: o = (0, 1, 0), v = (1, 1, 0): A = 0, B = 2(0 − 1) = −2: one root t = −C/B
+    // with C = −1: t = −1/2, behind.
+    let p = cone("", ["0", "1", "0"], ["1", "1", "0"]);
+    let s = solve::<Exact>(&p).unwrap();
+    assert_eq!(ts(&s), [e("-1/2")]);
+    assert_eq!(s.first_hit, None);
+}
+
+/// glam's cone: side roots kept strictly between the bounds, caps on the disks of radius
+/// |y|; every kept t, ascending.
+fn glam_cone(o: DVec3, d: DVec3, lo: f64, hi: f64) -> (Vec<f64>, bool) {
+    let mut out = Vec::new();
+    let near = |x: f64| x.abs() < 1e-6;
+    let a = d.x * d.x - d.y * d.y + d.z * d.z;
+    let b = 2.0 * (o.x * d.x - o.y * d.y + o.z * d.z);
+    let c = o.x * o.x - o.y * o.y + o.z * o.z;
+    let mut clear = !near(a) && !near(d.y);
+    let mut roots = Vec::new();
+    if a.abs() > 1e-12 {
+        let disc = b * b - 4.0 * a * c;
+        clear &= !near(disc);
+        if disc >= 0.0 {
+            roots = vec![
+                (-b - disc.sqrt()) / (2.0 * a),
+                (-b + disc.sqrt()) / (2.0 * a),
+            ];
+        }
+    }
+    for t in roots {
+        let y = o.y + d.y * t;
+        clear &= !near(y - lo) && !near(y - hi) && !near(y);
+        if lo < y && y < hi {
+            out.push(t);
+        }
+    }
+    if d.y.abs() > 1e-12 {
+        for cap in [lo, hi] {
+            let t = (cap - o.y) / d.y;
+            let (x, z) = (o.x + d.x * t, o.z + d.z * t);
+            clear &= !near(x * x + z * z - cap * cap);
+            if x * x + z * z <= cap * cap {
+                out.push(t);
+            }
+        }
+    }
+    out.sort_by(f64::total_cmp);
+    (out, clear)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    /// The exact closed cone −1 < y < 2 against glam where glam's decisions are clear of
+    /// rounding; every exact side hit exactly on x² + z² = y².
+    #[test]
+    fn the_cone_against_glam(p in placed()) {
+        prop_assume!(p.4 != [0, 0, 0]);
+        let text = format!(
+            "[object]\nshape = \"cone\"\nminimum = -1\nmaximum = 2\nclosed = true\nscale = {:?}\nrotate = [{}, {}, {}]\ntranslate = {:?}\n\n[ray]\norigin = {:?}\ndirection = {:?}\n",
+            p.0, 15 * p.1[0], 15 * p.1[1], 15 * p.1[2], p.2, p.3, p.4
+        );
+        let problem = Problem::from_toml(&text, "random.toml").unwrap();
+        let inv = glam_matrix(&p).inverse();
+        let f = |a: &[i64; 3]| DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64);
+        let (o, d) = (inv.transform_point3(f(&p.3)), inv.transform_vector3(f(&p.4)));
+        let Ok(exact) = solve::<Exact>(&problem) else { return Ok(()) };
+        for h in &exact.hits {
+            if h.face == Some("side") {
+                let q = &h.point_object;
+                prop_assert_eq!(
+                    q.x.clone() * q.x.clone() + q.z.clone() * q.z.clone(),
+                    q.y.clone() * q.y.clone()
+                );
+            }
+        }
+        let (glam, clear) = glam_cone(o, d, -1.0, 2.0);
+        if clear {
+            let got: Vec<f64> = exact.hits.iter().map(|h| h.t.to_f64()).collect();
+            prop_assert_eq!(got.len(), glam.len(), "{:?} vs {:?}", got, glam);
+            for (x, y) in got.iter().zip(&glam) {
+                prop_assert!(close(*x, *y), "{:?} vs {:?}", got, glam);
+            }
+        }
+    }
+}

@@ -54,6 +54,8 @@ pub fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> Repor
             format!("{e}; check the object")
         }
         SolveError::ZeroDirection => format!("{e}; check the ray"),
+        // The message says what to do already.
+        SolveError::NoNormal(_) => format!("{e}"),
     };
     let place = match e.subject() {
         Subject::Object => problem.object_place,

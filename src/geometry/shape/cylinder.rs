@@ -62,20 +62,12 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
         )
     }
 
-    /// The box of the bounds; an unbounded end is drawn to 2 units from the origin.
     fn flat(&self, face: Option<&'static str>) -> bool {
         face.is_some_and(|f| f != "side")
     }
 
     fn bounds(&self) -> Bounds {
-        let f = |x: &Option<S>, default: f32| x.as_ref().map_or(default, |v| v.to_f64() as f32);
-        let (lo, hi) = (f(&self.extent.minimum, -2.0), f(&self.extent.maximum, 2.0));
-        let half = (hi - lo) / 2.0;
-        Bounds::Bounded {
-            min: [-1.0, lo, -1.0],
-            max: [1.0, hi, 1.0],
-            radius: (1.0 + half * half).sqrt(),
-        }
+        revolved::bounds(&self.extent, |_| 1.0)
     }
 
     fn map_scalars<T: Scalar>(&self, f: &dyn Fn(&S) -> T) -> Cylinder<T> {
@@ -109,15 +101,6 @@ impl ShapeSpec for Cylinder {
     }
 
     fn parameters(&self) -> Vec<(&'static str, String)> {
-        let shown = |x: &Option<crate::exact::Exact>, none: &str| {
-            x.as_ref()
-                .map_or_else(|| none.to_owned(), |v| v.to_unicode())
-        };
-        let variant = if self.extent.closed { "closed" } else { "open" };
-        vec![
-            ("VARIANT", variant.to_owned()),
-            ("MINIMUM", shown(&self.extent.minimum, "−∞")),
-            ("MAXIMUM", shown(&self.extent.maximum, "+∞")),
-        ]
+        revolved::parameters(&self.extent)
     }
 }

@@ -11,6 +11,7 @@
 //! lists the shapes; none of them names a concrete one. Carrying rays and normals between
 //! spaces belongs to `solve`.
 
+pub mod cone;
 pub mod cube;
 pub mod cylinder;
 pub mod plane;
@@ -29,6 +30,7 @@ use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::problem::{Params, ProblemError};
 
+pub use cone::Cone;
 pub use cube::{Cube, Slabs};
 pub use cylinder::Cylinder;
 pub use plane::{Plane, PlaneIntersection};

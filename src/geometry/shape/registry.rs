@@ -11,7 +11,7 @@ use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
-    Bounds, Cube, Cylinder, Formulas, Intersection, Plane, PlaneIntersection, Quadratic, Ray,
+    Bounds, Cone, Cube, Cylinder, Formulas, Intersection, Plane, PlaneIntersection, Quadratic, Ray,
     Revolved, Shape, ShapeError, ShapeSpec, Slabs, Slipped, Sphere, Work,
 };
 use crate::problem::{Params, ProblemError};
@@ -23,6 +23,7 @@ pub enum AnyShape<S = Exact> {
     Plane(Plane<S>),
     Cube(Cube),
     Cylinder(Cylinder<S>),
+    Cone(Cone<S>),
 }
 
 /// What one of the shapes' intersection tests computed.
@@ -32,6 +33,7 @@ pub enum AnyWork<S> {
     Plane(PlaneIntersection<S>),
     Cube(Slabs<S>),
     Cylinder(Revolved<S>),
+    Cone(Revolved<S>),
 }
 
 /// Each shape's name in problem files, its keys, and how to read it.
@@ -75,6 +77,12 @@ pub const SHAPES: &[ShapeEntry] = &[
         templates: Cylinder::TEMPLATES,
         read: |p| Cylinder::read(p).map(AnyShape::Cylinder),
     },
+    ShapeEntry {
+        name: <Cone as Shape<Exact>>::NAME,
+        keys: Cone::KEYS,
+        templates: Cone::TEMPLATES,
+        read: |p| Cone::read(p).map(AnyShape::Cone),
+    },
 ];
 
 /// `$body` with `$s` bound to the concrete shape of `$shape`, whichever it is.
@@ -85,6 +93,7 @@ macro_rules! dispatch {
             AnyShape::Plane($s) => $body,
             AnyShape::Cube($s) => $body,
             AnyShape::Cylinder($s) => $body,
+            AnyShape::Cone($s) => $body,
         }
     };
 }
@@ -97,6 +106,7 @@ macro_rules! dispatch_work {
             AnyWork::Plane($w) => $body,
             AnyWork::Cube($w) => $body,
             AnyWork::Cylinder($w) => $body,
+            AnyWork::Cone($w) => $body,
         }
     };
 }
@@ -127,6 +137,7 @@ impl<S: Scalar> AnyShape<S> {
             AnyShape::Plane(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Plane)),
             AnyShape::Cube(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Cube)),
             AnyShape::Cylinder(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Cylinder)),
+            AnyShape::Cone(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Cone)),
         }
     }
 
@@ -154,6 +165,7 @@ impl<S: Scalar> AnyShape<S> {
             AnyShape::Plane(s) => AnyShape::Plane(s.map_scalars(f)),
             AnyShape::Cube(s) => AnyShape::Cube(Shape::<S>::map_scalars(s, f)),
             AnyShape::Cylinder(s) => AnyShape::Cylinder(s.map_scalars(f)),
+            AnyShape::Cone(s) => AnyShape::Cone(s.map_scalars(f)),
         }
     }
 
@@ -165,6 +177,7 @@ impl<S: Scalar> AnyShape<S> {
             (AnyShape::Plane(s), AnyWork::Plane(w)) => Some(s.view(w, policy)),
             (AnyShape::Cube(s), AnyWork::Cube(w)) => Some(s.view(w, policy)),
             (AnyShape::Cylinder(s), AnyWork::Cylinder(w)) => Some(s.view(w, policy)),
+            (AnyShape::Cone(s), AnyWork::Cone(w)) => Some(s.view(w, policy)),
             _ => None,
         }
     }

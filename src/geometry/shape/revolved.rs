@@ -14,7 +14,7 @@ use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
-    Formulas, Intersection, Ray, ShapeError, ShapeHit, Slipped, Work, quadratic_roots,
+    Bounds, Formulas, Intersection, Ray, ShapeError, ShapeHit, Slipped, Work, quadratic_roots,
 };
 use crate::problem::{Params, ProblemError};
 
@@ -290,6 +290,35 @@ pub fn unit<S: Scalar>(n: Vec3<S>, formulas: Formulas) -> Result<Vec3<S>, ArithE
         Formulas::Textbook => Ok(n),
         Formulas::Stable => n.normalized(),
     }
+}
+
+/// The box of the bounds for the figure, as wide as the shape's radius at either end
+/// (`radius` at a height); an unbounded end is drawn to 2 units from the origin.
+pub fn bounds<S: Scalar>(extent: &Extent<S>, radius: impl Fn(f32) -> f32) -> Bounds {
+    let f = |x: &Option<S>, default: f32| x.as_ref().map_or(default, |v| v.to_f64() as f32);
+    let (lo, hi) = (f(&extent.minimum, -2.0), f(&extent.maximum, 2.0));
+    let r = radius(lo).max(radius(hi));
+    let half = (hi - lo) / 2.0;
+    Bounds::Bounded {
+        min: [-r, lo, -r],
+        max: [r, hi, r],
+        radius: (r * r + half * half).sqrt(),
+    }
+}
+
+/// The parameters for a one-line statement: `VARIANT` (`open` or `closed`), `MINIMUM` and
+/// `MAXIMUM` (−∞ and +∞ when unbounded).
+pub fn parameters(extent: &Extent) -> Vec<(&'static str, String)> {
+    let shown = |x: &Option<Exact>, none: &str| {
+        x.as_ref()
+            .map_or_else(|| none.to_owned(), Exact::to_unicode)
+    };
+    let variant = if extent.closed { "closed" } else { "open" };
+    vec![
+        ("VARIANT", variant.to_owned()),
+        ("MINIMUM", shown(&extent.minimum, "−∞")),
+        ("MAXIMUM", shown(&extent.maximum, "+∞")),
+    ]
 }
 
 /// The bounds as math: `1 < y < 2`, `y > 0`, `-\infty < y < +\infty`.

@@ -1,0 +1,113 @@
+//! The double cone x² + z² = y² about the y axis of object space, for minimum < y < maximum
+//! (The Ray Tracer Challenge, ch. 13). The side: A = v_x² − v_y² + v_z²,
+//! B = 2(o_x v_x − o_y v_y + o_z v_z), C = o_x² − o_y² + o_z²; A = 0 is a ray parallel to
+//! one nappe: with B ≠ 0 its one hit is t = −C/B (the book prints −C/(2B), a misprint: its
+//! own scenario's t = 0.35355 puts the point off the cone, √2/2 is right); A = B = 0 meets
+//! no side. A closed cone's caps are the disks x² + z² ≤ y² at y = minimum and y = maximum.
+//! Side normal (x, y′, z) normalised, with y′ = −√(x² + z²) when y > 0, else +√(x² + z²);
+//! at the apex there is none. Caps as the cylinder's.
+//!
+//! Problem file: `minimum`, `maximum` (each optional, unbounded when absent; any number
+//! form), `closed` (true or false, default false).
+
+use crate::document::view::DisplayPolicy;
+use crate::exact::ArithError;
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::revolved::{self, Extent, Revolved};
+use crate::geometry::shape::{Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeSpec};
+use crate::problem::{Params, ProblemError};
+
+/// The double cone about y between its bounds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cone<S = crate::exact::Exact> {
+    pub extent: Extent<S>,
+}
+
+/// A cap's r² at height y: y².
+fn square<S: Scalar>(y: &S) -> S {
+    y.clone() * y
+}
+
+impl<S: Scalar> Shape<S> for Cone<S> {
+    type Work = Revolved<S>;
+    type In<T: Scalar> = Cone<T>;
+    const NAME: &'static str = "cone";
+    const WORK_KEY: &'static str = "quadratic";
+
+    fn intersect(
+        &self,
+        ray: &Ray<S>,
+        formulas: Formulas,
+    ) -> Result<Intersection<S, Revolved<S>>, ShapeError> {
+        let (o, d) = (&ray.origin, &ray.direction);
+        let a = d.x.clone() * &d.x - &(d.y.clone() * &d.y) + &(d.z.clone() * &d.z);
+        let b =
+            S::from_i64(2) * &(o.x.clone() * &d.x - &(o.y.clone() * &d.y) + &(o.z.clone() * &d.z));
+        let c = o.x.clone() * &o.x - &(o.y.clone() * &o.y) + &(o.z.clone() * &o.z);
+        revolved::intersect(ray, (a, b, c), &self.extent, square, formulas)
+    }
+
+    /// (0, ∓1, 0) on a cap; on the side (x, ∓√(x² + z²), z) normalised; none at the apex
+    /// (a division by zero, which the solver reports as such).
+    fn normal_at(
+        &self,
+        point: &Vec3<S>,
+        face: Option<&'static str>,
+        _: Formulas,
+    ) -> Result<Vec3<S>, ArithError> {
+        let face = face.unwrap_or_else(|| revolved::face_of(point, &self.extent, square));
+        if let Some(n) = revolved::cap_normal(face) {
+            return Ok(n);
+        }
+        let r = (point.x.clone() * &point.x + &(point.z.clone() * &point.z)).sqrt()?;
+        if r.is_zero() {
+            return Err(ArithError::DivisionByZero);
+        }
+        let y = if point.y.sign() == std::cmp::Ordering::Greater {
+            -r
+        } else {
+            r
+        };
+        Vec3::new(point.x.clone(), y, point.z.clone()).normalized()
+    }
+
+    fn flat(&self, face: Option<&'static str>) -> bool {
+        face.is_some_and(|f| f != "side")
+    }
+
+    fn bounds(&self) -> Bounds {
+        revolved::bounds(&self.extent, f32::abs)
+    }
+
+    fn map_scalars<T: Scalar>(&self, f: &dyn Fn(&S) -> T) -> Cone<T> {
+        Cone {
+            extent: self.extent.map(f),
+        }
+    }
+
+    fn view(&self, work: &Revolved<S>, policy: &DisplayPolicy) -> serde_json::Value {
+        revolved::view(work, &self.extent, policy)
+    }
+}
+
+impl ShapeSpec for Cone {
+    const KEYS: &'static [&'static str] = &["minimum", "maximum", "closed"];
+    const TEMPLATES: &'static [(&'static str, &'static str)] = &[
+        ("md", include_str!("../../../templates/shape/cone.md.tera")),
+        (
+            "tex",
+            include_str!("../../../templates/shape/cone.tex.tera"),
+        ),
+    ];
+
+    fn read(params: &mut Params<'_>) -> Result<Cone, ProblemError> {
+        Ok(Cone {
+            extent: Extent::read(params, "cone")?,
+        })
+    }
+
+    fn parameters(&self) -> Vec<(&'static str, String)> {
+        revolved::parameters(&self.extent)
+    }
+}
