@@ -177,6 +177,7 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("cube", include_str!("../examples/cube.toml")),
     ("cylinder", include_str!("../examples/cylinder.toml")),
     ("cone", include_str!("../examples/cone.toml")),
+    ("triangle", include_str!("../examples/triangle.toml")),
     ("miss", include_str!("../examples/miss.toml")),
     ("tangent", include_str!("../examples/tangent.toml")),
     (
@@ -355,10 +356,15 @@ impl<'de> Deserialize<'de> for Value {
     }
 }
 
+/// A point of a shape's parameters, with where the file gives it.
+pub type Point = Spanned<Vec3<Exact>>;
+
 /// The keys of the `[object]` table left for the shape, which takes those it reads.
 pub struct Params<'a> {
     reader: &'a Reader<'a>,
     keys: Vec<(Spanned<String>, Spanned<Value>)>,
+    /// Where the file names the shape, for a required key that is missing.
+    shape: Range<usize>,
 }
 
 impl Params<'_> {
@@ -375,10 +381,52 @@ impl Params<'_> {
         key: &str,
         what: &str,
     ) -> Result<Option<Spanned<Vec3<Exact>>>, ProblemError> {
+        match self.take(key) {
+            None => Ok(None),
+            Some(value) => self.vector_of(value, what).map(Some),
+        }
+    }
+
+    /// The `count` points under `key` (`[[x, y, z], …]`), with the list's span.
+    pub fn points(
+        &mut self,
+        key: &str,
+        count: usize,
+        what: &str,
+    ) -> Result<Option<Spanned<Vec<Point>>>, ProblemError> {
         let Some(value) = self.take(key) else {
             return Ok(None);
         };
         let span = value.span();
+        let need = || format!("{what} needs {count} points [[x, y, z], …]");
+        let Value::List(items) = value.into_inner() else {
+            return Err(self.reader.at(&span, &need()));
+        };
+        if items.len() != count {
+            return Err(self
+                .reader
+                .at(&span, &format!("{}, found {}", need(), items.len())));
+        }
+        let points = items
+            .into_iter()
+            .map(|item| self.vector_of(item, what))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Some(Spanned::new(span, points)))
+    }
+
+    /// A vector from its value: three numbers.
+    fn vector_of(
+        &self,
+        value: Spanned<Value>,
+        what: &str,
+    ) -> Result<Spanned<Vec3<Exact>>, ProblemError> {
+        let span = value.span();
+        let not = |kind: &str| {
+            self.reader.at(
+                &span,
+                &format!("{what} needs 3 numbers [x, y, z], not {kind}"),
+            )
+        };
         let items = match value.into_inner() {
             Value::List(items) => items
                 .into_iter()
@@ -390,26 +438,12 @@ impl Params<'_> {
                     }
                 })
                 .collect::<Result<Vec<_>, _>>()?,
-            Value::Number(_) => {
-                return Err(self
-                    .reader
-                    .at(&span, &format!("{what} needs 3 numbers [x, y, z], not one")));
-            }
-            Value::Other(kind) => {
-                return Err(self.reader.at(
-                    &span,
-                    &format!("{what} needs 3 numbers [x, y, z], not {kind}"),
-                ));
-            }
-            Value::Bool(_) => {
-                return Err(self.reader.at(
-                    &span,
-                    &format!("{what} needs 3 numbers [x, y, z], not a boolean"),
-                ));
-            }
+            Value::Number(_) => return Err(not("one")),
+            Value::Other(kind) => return Err(not(kind)),
+            Value::Bool(_) => return Err(not("a boolean")),
         };
         let [x, y, z] = self.reader.vec3_at(&items, &span, what)?;
-        Ok(Some(Spanned::new(span, Vec3::new(x, y, z))))
+        Ok(Spanned::new(span, Vec3::new(x, y, z)))
     }
 
     /// The number under `key` (an integer, a decimal or an exact expression string), with
@@ -454,6 +488,11 @@ impl Params<'_> {
             Value::Bool(b) => Ok(Some(Spanned::new(span, b))),
             _ => Err(self.reader.at(&span, &format!("{what} is true or false"))),
         }
+    }
+
+    /// An error for a required key the shape does not find: at the file's `shape = …`.
+    pub fn missing(&self, message: &str) -> ProblemError {
+        self.reader.at(&self.shape, message)
     }
 
     /// An error at `span` of the problem file.
@@ -733,6 +772,7 @@ impl Reader<'_> {
         let mut params = Params {
             reader: self,
             keys: std::mem::take(&mut object.params),
+            shape: name.span(),
         };
         let shape = entry.read(&mut params)?;
         if let Some((key, _)) = params.keys.first() {

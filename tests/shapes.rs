@@ -680,3 +680,120 @@ proptest! {
         }
     }
 }
+
+/// The book's triangle (0, 1, 0), (−1, 0, 0), (1, 0, 0) with a ray of object space.
+fn triangle(origin: [&str; 3], direction: [&str; 3]) -> Problem {
+    let v = |a: [&str; 3]| format!("[\"{}\", \"{}\", \"{}\"]", a[0], a[1], a[2]);
+    let text = format!(
+        "[object]\nshape = \"triangle\"\nvertices = [[0, 1, 0], [-1, 0, 0], [1, 0, 0]]\n\n[ray]\norigin = {}\ndirection = {}\n",
+        v(origin),
+        v(direction)
+    );
+    Problem::from_toml(&text, "scenario.toml").unwrap()
+}
+
+/// triangles.feature: the normal, a parallel ray, a miss past each edge, a strike; and an
+/// edge and a vertex, which count as hits, by hand.
+#[test]
+fn the_books_triangle_scenarios() {
+    let s = solve::<Exact>(&triangle(["0", "0.5", "-2"], ["0", "0", "1"])).unwrap();
+    assert_eq!(ts(&s), [e("2")]);
+    assert_eq!(
+        s.hits[0].normal_object.to_array(),
+        [0, 0, -1].map(Exact::from)
+    );
+    for (o, d) in [
+        (["0", "-1", "-2"], ["0", "1", "0"]),
+        (["1", "1", "-2"], ["0", "0", "1"]),
+        (["-1", "1", "-2"], ["0", "0", "1"]),
+        (["0", "-1", "-2"], ["0", "0", "1"]),
+    ] {
+        assert!(
+            solve::<Exact>(&triangle(o, d)).unwrap().hits.is_empty(),
+            "{o:?}"
+        );
+    }
+    let parallel = triangle(["0", "-1", "-2"], ["0", "1", "0"]);
+    assert!(says(&correction(&parallel), "triangle_parallel"));
+    // On the edge p1–p3 (x + y = 1): u = 0, v = 1/2… an edge counts.
+    let edge = triangle(["0.5", "0.5", "-2"], ["0", "0", "1"]);
+    let s = solve::<Exact>(&edge).unwrap();
+    assert_eq!(ts(&s), [e("2")]);
+    assert!(says(&correction(&edge), "triangle_inside"));
+    // On the vertex p1.
+    let s = solve::<Exact>(&triangle(["0", "1", "-2"], ["0", "0", "1"])).unwrap();
+    assert_eq!(ts(&s), [e("2")]);
+    // Past the p2–p3 edge (y < 0): u = … v … a miss by v or u.
+    let text = correction(&triangle(["0", "-1", "-2"], ["0", "0", "1"]));
+    assert!(says(&text, "triangle_u_outside") || says(&text, "triangle_v_outside"));
+    // Vertices on one line are refused where the file gives them.
+    let bad = "[object]\nshape = \"triangle\"\nvertices = [[0, 0, 0], [1, 1, 1], [2, 2, 2]]\n[ray]\norigin = [0, 0, -1]\ndirection = [0, 0, 1]\n";
+    let err = Problem::from_toml(bad, "bad.toml").unwrap_err().to_string();
+    assert!(
+        err.starts_with("bad.toml:3:12: the triangle's three vertices are on one line"),
+        "{err}"
+    );
+    let missing =
+        "[object]\nshape = \"triangle\"\n[ray]\norigin = [0, 0, -1]\ndirection = [0, 0, 1]\n";
+    let err = Problem::from_toml(missing, "bad.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.starts_with("bad.toml:2:9: a triangle needs `vertices"),
+        "{err}"
+    );
+}
+
+/// glam's Möller–Trumbore on the book's triangle: t, and whether every decision is clear
+/// of rounding.
+fn glam_triangle(o: DVec3, d: DVec3) -> (Option<f64>, bool) {
+    let (p1, p2, p3) = (
+        DVec3::new(0.0, 1.0, 0.0),
+        DVec3::new(-1.0, 0.0, 0.0),
+        DVec3::new(1.0, 0.0, 0.0),
+    );
+    let (e1, e2) = (p2 - p1, p3 - p1);
+    let p = d.cross(e2);
+    let det = e1.dot(p);
+    let near = |x: f64| x.abs() < 1e-6;
+    if near(det) {
+        return (None, false);
+    }
+    let s = o - p1;
+    let u = s.dot(p) / det;
+    let q = s.cross(e1);
+    let v = d.dot(q) / det;
+    let clear = !near(u) && !near(1.0 - u) && !near(v) && !near(1.0 - u - v);
+    let inside = (0.0..=1.0).contains(&u) && v >= 0.0 && u + v <= 1.0;
+    (inside.then(|| e2.dot(q) / det), clear)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    /// The exact triangle against glam where glam's decisions are clear of rounding; every
+    /// exact hit exactly in the triangle's plane z = 0.
+    #[test]
+    fn the_triangle_against_glam(p in placed()) {
+        prop_assume!(p.4 != [0, 0, 0]);
+        let text = format!(
+            "[object]\nshape = \"triangle\"\nvertices = [[0, 1, 0], [-1, 0, 0], [1, 0, 0]]\nscale = {:?}\nrotate = [{}, {}, {}]\ntranslate = {:?}\n\n[ray]\norigin = {:?}\ndirection = {:?}\n",
+            p.0, 15 * p.1[0], 15 * p.1[1], 15 * p.1[2], p.2, p.3, p.4
+        );
+        let problem = Problem::from_toml(&text, "random.toml").unwrap();
+        let inv = glam_matrix(&p).inverse();
+        let f = |a: &[i64; 3]| DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64);
+        let (o, d) = (inv.transform_point3(f(&p.3)), inv.transform_vector3(f(&p.4)));
+        let Ok(exact) = solve::<Exact>(&problem) else { return Ok(()) };
+        for h in &exact.hits {
+            prop_assert_eq!(h.point_object.z.clone(), Exact::from(0));
+        }
+        let (glam, clear) = glam_triangle(o, d);
+        if clear {
+            prop_assert_eq!(exact.hits.len(), usize::from(glam.is_some()));
+            if let Some(t) = glam {
+                prop_assert!(close(t, exact.hits[0].t.to_f64()));
+            }
+        }
+    }
+}

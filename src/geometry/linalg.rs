@@ -34,6 +34,15 @@ impl<S: Scalar> Vec3<S> {
         self.x.clone() * &o.x + &(self.y.clone() * &o.y) + &(self.z.clone() * &o.z)
     }
 
+    /// The cross product self × o.
+    pub fn cross(&self, o: &Vec3<S>) -> Vec3<S> {
+        Vec3::new(
+            self.y.clone() * &o.z - &(self.z.clone() * &o.y),
+            self.z.clone() * &o.x - &(self.x.clone() * &o.z),
+            self.x.clone() * &o.y - &(self.y.clone() * &o.x),
+        )
+    }
+
     pub fn add(&self, o: &Vec3<S>) -> Vec3<S> {
         Vec3::new(
             self.x.clone() + &o.x,

@@ -19,6 +19,7 @@ pub mod quadratic;
 mod registry;
 pub mod revolved;
 pub mod sphere;
+pub mod triangle;
 
 use std::fmt;
 
@@ -38,6 +39,7 @@ pub use quadratic::quadratic_roots;
 pub use registry::{AnyShape, AnyWork, SHAPES};
 pub use revolved::{Extent, Revolved};
 pub use sphere::{Quadratic, Sphere};
+pub use triangle::{Barycentric, Triangle};
 
 /// Which formulas a shape uses: the textbook ones (the slides'; exact in exact arithmetic)
 /// or the numerically stable ones (the default for floats). See `shape::sphere`.

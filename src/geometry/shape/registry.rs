@@ -11,8 +11,8 @@ use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
-    Bounds, Cone, Cube, Cylinder, Formulas, Intersection, Plane, PlaneIntersection, Quadratic, Ray,
-    Revolved, Shape, ShapeError, ShapeSpec, Slabs, Slipped, Sphere, Work,
+    Barycentric, Bounds, Cone, Cube, Cylinder, Formulas, Intersection, Plane, PlaneIntersection,
+    Quadratic, Ray, Revolved, Shape, ShapeError, ShapeSpec, Slabs, Slipped, Sphere, Triangle, Work,
 };
 use crate::problem::{Params, ProblemError};
 
@@ -24,6 +24,7 @@ pub enum AnyShape<S = Exact> {
     Cube(Cube),
     Cylinder(Cylinder<S>),
     Cone(Cone<S>),
+    Triangle(Triangle<S>),
 }
 
 /// What one of the shapes' intersection tests computed.
@@ -34,6 +35,7 @@ pub enum AnyWork<S> {
     Cube(Slabs<S>),
     Cylinder(Revolved<S>),
     Cone(Revolved<S>),
+    Triangle(Barycentric<S>),
 }
 
 /// Each shape's name in problem files, its keys, and how to read it.
@@ -83,6 +85,12 @@ pub const SHAPES: &[ShapeEntry] = &[
         templates: Cone::TEMPLATES,
         read: |p| Cone::read(p).map(AnyShape::Cone),
     },
+    ShapeEntry {
+        name: <Triangle as Shape<Exact>>::NAME,
+        keys: Triangle::KEYS,
+        templates: Triangle::TEMPLATES,
+        read: |p| Triangle::read(p).map(AnyShape::Triangle),
+    },
 ];
 
 /// `$body` with `$s` bound to the concrete shape of `$shape`, whichever it is.
@@ -94,6 +102,7 @@ macro_rules! dispatch {
             AnyShape::Cube($s) => $body,
             AnyShape::Cylinder($s) => $body,
             AnyShape::Cone($s) => $body,
+            AnyShape::Triangle($s) => $body,
         }
     };
 }
@@ -107,6 +116,7 @@ macro_rules! dispatch_work {
             AnyWork::Cube($w) => $body,
             AnyWork::Cylinder($w) => $body,
             AnyWork::Cone($w) => $body,
+            AnyWork::Triangle($w) => $body,
         }
     };
 }
@@ -138,6 +148,7 @@ impl<S: Scalar> AnyShape<S> {
             AnyShape::Cube(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Cube)),
             AnyShape::Cylinder(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Cylinder)),
             AnyShape::Cone(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Cone)),
+            AnyShape::Triangle(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Triangle)),
         }
     }
 
@@ -166,6 +177,7 @@ impl<S: Scalar> AnyShape<S> {
             AnyShape::Cube(s) => AnyShape::Cube(Shape::<S>::map_scalars(s, f)),
             AnyShape::Cylinder(s) => AnyShape::Cylinder(s.map_scalars(f)),
             AnyShape::Cone(s) => AnyShape::Cone(s.map_scalars(f)),
+            AnyShape::Triangle(s) => AnyShape::Triangle(s.map_scalars(f)),
         }
     }
 
@@ -178,6 +190,7 @@ impl<S: Scalar> AnyShape<S> {
             (AnyShape::Cube(s), AnyWork::Cube(w)) => Some(s.view(w, policy)),
             (AnyShape::Cylinder(s), AnyWork::Cylinder(w)) => Some(s.view(w, policy)),
             (AnyShape::Cone(s), AnyWork::Cone(w)) => Some(s.view(w, policy)),
+            (AnyShape::Triangle(s), AnyWork::Triangle(w)) => Some(s.view(w, policy)),
             _ => None,
         }
     }

@@ -1,0 +1,281 @@
+//! A triangle of object space with vertices p1, p2, p3, intersected by Möller and
+//! Trumbore's test (1997; The Ray Tracer Challenge, ch. 15): e1 = p2 − p1, e2 = p3 − p1,
+//! p = v × e2, det = e1 · p (zero: the ray is parallel to the triangle's plane, a miss);
+//! s = o − p1, u = (s · p)/det (a miss unless 0 ≤ u ≤ 1), q = s × e1, v = (v · q)/det (a
+//! miss unless v ≥ 0 and u + v ≤ 1), t = (e2 · q)/det. Edges and vertices count as hits.
+//! The normal is e2 × e1 normalised, the same all over the triangle.
+//!
+//! Problem file: `vertices = [[x, y, z], [x, y, z], [x, y, z]]`, three points not on one
+//! line.
+
+use std::cmp::Ordering;
+
+use serde_json::json;
+
+use crate::document::view::DisplayPolicy;
+use crate::exact::{ArithError, Exact};
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::{
+    Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work, plain_vector,
+};
+use crate::problem::{Params, ProblemError};
+
+/// The triangle p1 p2 p3.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Triangle<S = Exact> {
+    pub vertices: [Vec3<S>; 3],
+}
+
+/// What Möller–Trumbore computed, as far as it went.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Barycentric<S> {
+    pub e1: Vec3<S>,
+    pub e2: Vec3<S>,
+    /// v × e2.
+    pub p: Vec3<S>,
+    /// e1 · p.
+    pub det: S,
+    /// s, u, q, v and t, when det ≠ 0; q, v and t only when u is within [0, 1].
+    pub s: Option<Vec3<S>>,
+    pub u: Option<S>,
+    pub q: Option<Vec3<S>>,
+    pub v: Option<S>,
+    pub t: Option<S>,
+    /// Where the test stopped: `parallel`, `u_outside`, `v_outside` or `inside`.
+    pub case: &'static str,
+    /// The signs the decision rests on: det, u, 1 − u, v, 1 − u − v.
+    pub margins: Vec<S>,
+}
+
+impl<S: Scalar> Work<S> for Barycentric<S> {
+    const NAMES: &'static [&'static str] = &["det"];
+
+    fn values(&self) -> Vec<&S> {
+        vec![&self.det]
+    }
+
+    fn deciding(&self) -> Vec<&S> {
+        self.margins.iter().collect()
+    }
+
+    fn is_finite(&self, _: Formulas) -> bool {
+        self.det.is_finite()
+    }
+
+    /// The barycentric coordinates [u, v] where the test computed both.
+    fn groups(&self) -> Vec<(&'static str, Option<Vec<&S>>)> {
+        let uv = match (&self.u, &self.v) {
+            (Some(u), Some(v)) => Some(vec![u, v]),
+            _ => None,
+        };
+        vec![("barycentric", uv)]
+    }
+}
+
+impl<S: Scalar> Triangle<S> {
+    fn edges(&self) -> (Vec3<S>, Vec3<S>) {
+        let [p1, p2, p3] = &self.vertices;
+        (p2.sub(p1), p3.sub(p1))
+    }
+}
+
+impl<S: Scalar> Shape<S> for Triangle<S> {
+    type Work = Barycentric<S>;
+    type In<T: Scalar> = Triangle<T>;
+    const NAME: &'static str = "triangle";
+    const WORK_KEY: &'static str = "moller_trumbore";
+
+    fn intersect(
+        &self,
+        ray: &Ray<S>,
+        _: Formulas,
+    ) -> Result<Intersection<S, Barycentric<S>>, ShapeError> {
+        let (e1, e2) = self.edges();
+        if e1.cross(&e2).is_zero() {
+            return Err(ShapeError::Degenerate(
+                "the triangle's vertices are on one line",
+            ));
+        }
+        let p = ray.direction.cross(&e2);
+        let det = e1.dot(&p);
+        let mut work = Barycentric {
+            e1: e1.clone(),
+            e2: e2.clone(),
+            p: p.clone(),
+            det: det.clone(),
+            s: None,
+            u: None,
+            q: None,
+            v: None,
+            t: None,
+            case: "parallel",
+            margins: vec![det.clone()],
+        };
+        if det.is_zero() {
+            // The ray lies in the triangle's plane when its origin does too.
+            let n = e1.cross(&e2);
+            if n.dot(&ray.origin.sub(&self.vertices[0])).is_zero() {
+                return Err(ShapeError::RayInSurface);
+            }
+            return Ok(Intersection {
+                work,
+                hits: Vec::new(),
+            });
+        }
+        let one = S::from_i64(1);
+        let s = ray.origin.sub(&self.vertices[0]);
+        let u = s.dot(&p).checked_div(&det)?;
+        work.margins.push(u.clone());
+        work.margins.push(one.clone() - &u);
+        work.s = Some(s.clone());
+        work.u = Some(u.clone());
+        if u.sign() == Ordering::Less || (one.clone() - &u).sign() == Ordering::Less {
+            work.case = "u_outside";
+            return Ok(Intersection {
+                work,
+                hits: Vec::new(),
+            });
+        }
+        let q = s.cross(&e1);
+        let v = ray.direction.dot(&q).checked_div(&det)?;
+        let rest = one - &u - &v;
+        work.margins.push(v.clone());
+        work.margins.push(rest.clone());
+        work.q = Some(q.clone());
+        work.v = Some(v.clone());
+        if v.sign() == Ordering::Less || rest.sign() == Ordering::Less {
+            work.case = "v_outside";
+            return Ok(Intersection {
+                work,
+                hits: Vec::new(),
+            });
+        }
+        let t = e2.dot(&q).checked_div(&det)?;
+        work.t = Some(t.clone());
+        work.case = "inside";
+        Ok(Intersection {
+            work,
+            hits: vec![ShapeHit::at(t)],
+        })
+    }
+
+    /// e2 × e1, normalised: the same all over the triangle.
+    fn normal_at(
+        &self,
+        _: &Vec3<S>,
+        _: Option<&'static str>,
+        _: Formulas,
+    ) -> Result<Vec3<S>, ArithError> {
+        let (e1, e2) = self.edges();
+        e2.cross(&e1).normalized()
+    }
+
+    fn flat(&self, _: Option<&'static str>) -> bool {
+        true
+    }
+
+    fn bounds(&self) -> Bounds {
+        let v = self
+            .vertices
+            .iter()
+            .map(|p| p.to_array().map(|c| c.to_f64() as f32))
+            .collect::<Vec<_>>();
+        let min = [0, 1, 2].map(|k| v.iter().map(|p| p[k]).fold(f32::INFINITY, f32::min));
+        let max = [0, 1, 2].map(|k| v.iter().map(|p| p[k]).fold(f32::NEG_INFINITY, f32::max));
+        let centre = [0, 1, 2].map(|k| (min[k] + max[k]) / 2.0);
+        let radius = v
+            .iter()
+            .map(|p| {
+                (0..3)
+                    .map(|k| (p[k] - centre[k]).powi(2))
+                    .sum::<f32>()
+                    .sqrt()
+            })
+            .fold(0.0, f32::max);
+        Bounds::Bounded { min, max, radius }
+    }
+
+    fn map_scalars<T: Scalar>(&self, f: &dyn Fn(&S) -> T) -> Triangle<T> {
+        let map = |v: &Vec3<S>| Vec3::new(f(&v.x), f(&v.y), f(&v.z));
+        Triangle {
+            vertices: [
+                map(&self.vertices[0]),
+                map(&self.vertices[1]),
+                map(&self.vertices[2]),
+            ],
+        }
+    }
+
+    fn view(&self, work: &Barycentric<S>, policy: &DisplayPolicy) -> serde_json::Value {
+        let [p1, p2, p3] = &self.vertices;
+        json!({
+            "p1": policy.vector(p1),
+            "p2": policy.vector(p2),
+            "p3": policy.vector(p3),
+            "e1": policy.vector(&work.e1),
+            "e2": policy.vector(&work.e2),
+            "p": policy.vector(&work.p),
+            "det": policy.shown(&work.det),
+            "s": work.s.as_ref().map(|s| policy.vector(s)),
+            "u": work.u.as_ref().map(|u| policy.shown(u)),
+            "q": work.q.as_ref().map(|q| policy.vector(q)),
+            "v": work.v.as_ref().map(|v| policy.shown(v)),
+            "t": work.t.as_ref().map(|t| policy.shown(t)),
+            "u_plus_v": match (&work.u, &work.v) {
+                (Some(u), Some(v)) => Some(policy.shown(&(u.clone() + v))),
+                _ => None,
+            },
+            "case": work.case,
+        })
+    }
+}
+
+impl ShapeSpec for Triangle {
+    const KEYS: &'static [&'static str] = &["vertices"];
+    const TEMPLATES: &'static [(&'static str, &'static str)] = &[
+        (
+            "md",
+            include_str!("../../../templates/shape/triangle.md.tera"),
+        ),
+        (
+            "tex",
+            include_str!("../../../templates/shape/triangle.tex.tera"),
+        ),
+    ];
+
+    /// `vertices`, required: three points not on one line.
+    fn read(params: &mut Params<'_>) -> Result<Triangle, ProblemError> {
+        let Some(points) = params.points("vertices", 3, "the triangle's `vertices`")? else {
+            return Err(
+                params.missing("a triangle needs `vertices = [[x, y, z], [x, y, z], [x, y, z]]`")
+            );
+        };
+        let span = points.span();
+        let v: Vec<Vec3<Exact>> = points
+            .into_inner()
+            .into_iter()
+            .map(|p| p.into_inner())
+            .collect();
+        let triangle = Triangle {
+            vertices: [v[0].clone(), v[1].clone(), v[2].clone()],
+        };
+        let (e1, e2) = triangle.edges();
+        if e1.cross(&e2).is_zero() {
+            return Err(params.error_at(
+                &span,
+                "the triangle's three vertices are on one line; give three points that make a triangle",
+            ));
+        }
+        Ok(triangle)
+    }
+
+    fn parameters(&self) -> Vec<(&'static str, String)> {
+        let [p1, p2, p3] = &self.vertices;
+        vec![
+            ("P1", plain_vector(p1)),
+            ("P2", plain_vector(p2)),
+            ("P3", plain_vector(p3)),
+        ]
+    }
+}
