@@ -797,3 +797,39 @@ proptest! {
         }
     }
 }
+
+/// In f64 the interval twin flags the decisions that rest on an edge: a ray grazing a
+/// cube's edge, through a triangle's edge, onto a cap's rim; off the edge, no flag.
+#[test]
+fn float_modes_flag_the_edges() {
+    let flagged = |p: &Problem| {
+        let options = Options {
+            figure: false,
+            precision: raysteps::document::Precision::F64,
+            ..Options::new(Format::Markdown)
+        };
+        let text = render_text(p, &options).unwrap();
+        let t = raysteps::document::strings(raysteps::problem::Lang::Fr, None).unwrap();
+        let warning = t["uncertain_decision"]
+            .split("PRECISION")
+            .next()
+            .unwrap()
+            .to_owned();
+        text.contains(&warning)
+    };
+    assert!(flagged(&bare("cube", ["2", "0", "0"], ["-1", "1", "0"])));
+    assert!(!flagged(&bare("cube", ["5", "0.5", "0"], ["-1", "0", "0"])));
+    assert!(flagged(&triangle(["0.5", "0.5", "-2"], ["0", "0", "1"])));
+    assert!(!flagged(&triangle(["0", "0.5", "-2"], ["0", "0", "1"])));
+    let closed = "minimum = 1\nmaximum = 2\nclosed = true";
+    assert!(flagged(&cylinder(
+        closed,
+        ["0", "3", "-2"],
+        ["0", "-1", "1"]
+    )));
+    assert!(!flagged(&cylinder(
+        closed,
+        ["0", "3", "0"],
+        ["0", "-1", "0"]
+    )));
+}

@@ -34,10 +34,11 @@ pub enum Mistake {
     SignOfB,
     SecondRoot,
     NegativeRoot,
+    RootOutsideBounds,
 }
 
 impl Mistake {
-    pub const ALL: [Mistake; 13] = [
+    pub const ALL: [Mistake; 14] = [
         Mistake::NormalNotInverseTranspose,
         Mistake::NormalNotNormalised,
         Mistake::NormalFlipped,
@@ -51,6 +52,7 @@ impl Mistake {
         Mistake::SignOfB,
         Mistake::SecondRoot,
         Mistake::NegativeRoot,
+        Mistake::RootOutsideBounds,
     ];
 
     /// The key of the mistake's explanation in the language catalogue.
@@ -69,6 +71,7 @@ impl Mistake {
             Mistake::SignOfB => "mistake_sign_of_b",
             Mistake::SecondRoot => "mistake_second_root",
             Mistake::NegativeRoot => "mistake_negative_root",
+            Mistake::RootOutsideBounds => "mistake_root_outside_bounds",
         }
     }
 }
@@ -263,6 +266,16 @@ pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) ->
             let i = exact.first_hit?;
             let next = exact.hits.get(i + 1)?;
             Some(hit_values(next))
+        }
+        Mistake::RootOutsideBounds => {
+            // The smallest positive root beyond the bounds, taken as the hit.
+            let t = exact
+                .work
+                .rejected_roots()
+                .into_iter()
+                .filter(|t| t.sign() == Ordering::Greater)
+                .min_by(|a, b| ((*a).clone() - *b).sign())?;
+            Some(BTreeMap::from([(Step::T, vec![t.to_f64()])]))
         }
         Mistake::NegativeRoot => {
             let behind = exact.hits.iter().find(|h| h.t.sign() == Ordering::Less)?;

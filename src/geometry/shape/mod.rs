@@ -179,6 +179,12 @@ pub trait Work<S: Scalar>: Clone + fmt::Debug {
         None
     }
 
+    /// The roots the test found but did not keep (a cylinder's side roots beyond its
+    /// bounds): the checker names the slip of keeping one.
+    fn rejected_roots(&self) -> Vec<&S> {
+        Vec::new()
+    }
+
     /// Named groups of numbers beside the quantities, for the JSON output: the cube's
     /// slabs, each axis's (t_enter, t_exit), or none for an axis the ray is parallel to.
     fn groups(&self) -> Vec<(&'static str, Option<Vec<&S>>)> {

@@ -247,4 +247,8 @@ impl<S: Scalar> Work<S> for AnyWork<S> {
     fn groups(&self) -> Vec<(&'static str, Option<Vec<&S>>)> {
         dispatch_work!(self, w => w.groups())
     }
+
+    fn rejected_roots(&self) -> Vec<&S> {
+        dispatch_work!(self, w => w.rejected_roots())
+    }
 }

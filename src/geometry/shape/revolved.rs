@@ -137,6 +137,15 @@ impl<S: Scalar> Work<S> for Revolved<S> {
             .all(Scalar::is_finite)
     }
 
+    /// The side's roots beyond the bounds.
+    fn rejected_roots(&self) -> Vec<&S> {
+        self.roots
+            .iter()
+            .filter(|r| r.place != "between")
+            .map(|r| &r.t)
+            .collect()
+    }
+
     /// −B for B: the side's roots negated, as for the sphere.
     fn wrong_sign_of_b(&self) -> Option<Slipped<S>> {
         Some(Slipped {
