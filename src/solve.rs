@@ -141,6 +141,8 @@ pub struct Hit<S> {
     pub point_world_from_object: Vec3<S>,
     /// The face the point lies on, for a shape that has faces (`"+x"` for the cube).
     pub face: Option<&'static str>,
+    /// The point's barycentric coordinates (u, v), for a triangle.
+    pub barycentric: Option<[S; 2]>,
     /// The shape's own unit normal (outward for the sphere).
     pub normal_object: Vec3<S>,
     /// (M(world→object))ᵀ·n, before normalisation.
@@ -341,6 +343,7 @@ fn solve_within_limits<S: Scalar>(
             normal_object,
             point_object,
             face,
+            barycentric: found.barycentric,
             t,
         });
     }

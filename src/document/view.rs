@@ -71,6 +71,9 @@ pub struct HitView {
     /// The face hit, for a shape that has faces.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub face: Option<&'static str>,
+    /// [u, v], for a triangle.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub barycentric: Option<[NumberView; 2]>,
 }
 
 /// One entry of a shape's work in the JSON output: a quantity, or a group of numbers
@@ -107,6 +110,10 @@ fn hit_view<S: Scalar>(h: &Hit<S>) -> HitView {
         normal_world: vec_view(&h.normal_world),
         normal_slides: vec_view(&h.normal_slides),
         face: h.face,
+        barycentric: h
+            .barycentric
+            .as_ref()
+            .map(|[u, v]| [NumberView::of(u), NumberView::of(v)]),
     }
 }
 

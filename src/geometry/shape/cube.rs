@@ -209,6 +209,7 @@ impl<S: Scalar> Shape<S> for Cube {
                         t,
                         point: None,
                         face: Some(face),
+                        barycentric: None,
                     }
                 })
                 .collect(),

@@ -90,6 +90,8 @@ pub struct ShapeHit<S> {
     pub t: S,
     pub point: Option<Vec3<S>>,
     pub face: Option<&'static str>,
+    /// The barycentric coordinates (u, v) of the point, for a triangle.
+    pub barycentric: Option<[S; 2]>,
 }
 
 impl<S> ShapeHit<S> {
@@ -99,6 +101,7 @@ impl<S> ShapeHit<S> {
             t,
             point: None,
             face: None,
+            barycentric: None,
         }
     }
 }

@@ -235,6 +235,7 @@ pub fn intersect<S: Scalar>(
             t: r.t.clone(),
             point: None,
             face: Some("side"),
+            barycentric: None,
         })
         .chain(caps.iter().filter(|c| c.kept).map(|c| ShapeHit {
             t: c.t.clone(),
@@ -245,6 +246,7 @@ pub fn intersect<S: Scalar>(
                 o.z.clone() + &(d.z.clone() * &c.t),
             )),
             face: Some(c.end),
+            barycentric: None,
         }))
         .collect();
     hits.sort_by(|p, q| (p.t.clone() - &q.t).sign());

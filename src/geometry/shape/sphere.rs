@@ -154,6 +154,7 @@ impl<S: Scalar> Shape<S> for Sphere {
                         t: t.clone(),
                         point: Some(f.add(&u.scale(s))),
                         face: None,
+                        barycentric: None,
                     })
                     .collect();
                 Ok(Intersection {

@@ -3,7 +3,7 @@
 //! p = v × e2, det = e1 · p (zero: the ray is parallel to the triangle's plane, a miss);
 //! s = o − p1, u = (s · p)/det (a miss unless 0 ≤ u ≤ 1), q = s × e1, v = (v · q)/det (a
 //! miss unless v ≥ 0 and u + v ≤ 1), t = (e2 · q)/det. Edges and vertices count as hits.
-//! The normal is e2 × e1 normalised, the same all over the triangle.
+//! The normal is e2 × e1 normalised, the same all over the triangle; the hit carries (u, v).
 //!
 //! Problem file: `vertices = [[x, y, z], [x, y, z], [x, y, z]]`, three points not on one
 //! line.
@@ -61,15 +61,6 @@ impl<S: Scalar> Work<S> for Barycentric<S> {
 
     fn is_finite(&self, _: Formulas) -> bool {
         self.det.is_finite()
-    }
-
-    /// The barycentric coordinates [u, v] where the test computed both.
-    fn groups(&self) -> Vec<(&'static str, Option<Vec<&S>>)> {
-        let uv = match (&self.u, &self.v) {
-            (Some(u), Some(v)) => Some(vec![u, v]),
-            _ => None,
-        };
-        vec![("barycentric", uv)]
     }
 }
 
@@ -156,7 +147,12 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         work.case = "inside";
         Ok(Intersection {
             work,
-            hits: vec![ShapeHit::at(t)],
+            hits: vec![ShapeHit {
+                t,
+                point: None,
+                face: None,
+                barycentric: Some([u, v]),
+            }],
         })
     }
 
