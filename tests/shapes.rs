@@ -248,8 +248,13 @@ proptest! {
                     let got = exact.hits[i].normal_world.to_array().map(|c| c.to_f64());
                     let pw = r0 + v * t;
                     let gp = exact.hits[i].point_world.to_array().map(|c| c.to_f64());
+                    // At an edge glam's rounding may pick the other face: compare the
+                    // normal only where the largest |coordinate| is clear.
+                    let mut sizes = [point.x.abs(), point.y.abs(), point.z.abs()];
+                    sizes.sort_by(f64::total_cmp);
+                    let face_clear = sizes[2] - sizes[1] > 1e-6;
                     for k in 0..3 {
-                        prop_assert!(close(world[k], got[k]), "{} {:?}", world, got);
+                        prop_assert!(!face_clear || close(world[k], got[k]), "{} {:?}", world, got);
                         prop_assert!(close(pw[k], gp[k]));
                     }
                 }
@@ -832,4 +837,75 @@ fn float_modes_flag_the_edges() {
         ["0", "3", "0"],
         ["0", "-1", "0"]
     )));
+}
+
+/// The JSON of the new shapes: a cube's slabs (null for a parallel axis) and faces, a
+/// cylinder's quadratic null when A = 0, a triangle's barycentric (u, v).
+#[test]
+fn the_json_of_the_shapes() {
+    let json = |p: &Problem| -> serde_json::Value {
+        let options = Options::new(Format::Json);
+        serde_json::from_str(&render_text(p, &options).unwrap()).unwrap()
+    };
+    let along = json(&bare("cube", ["1", "-2", "0"], ["0", "1", "0"]));
+    assert!(along["slabs"]["x"].is_null() && along["slabs"]["z"].is_null());
+    assert_eq!(along["slabs"]["y"][0]["exact"], "1");
+    assert_eq!(along["slabs"]["y"][1]["exact"], "3");
+    assert_eq!(along["hits"][0]["face"], "+x");
+    let parallel = json(&cylinder(
+        "minimum = 1\nmaximum = 2\nclosed = true",
+        ["0", "3", "0"],
+        ["0", "-1", "0"],
+    ));
+    assert!(parallel["quadratic"].is_null());
+    assert_eq!(parallel["hits"][0]["face"], "maximum");
+    let side = json(&cylinder("", ["0", "0", "-5"], ["0", "0", "1"]));
+    assert_eq!(side["quadratic"]["a"]["exact"], "1");
+    let hit = json(&triangle(["0", "0.5", "-2"], ["0", "0", "1"]));
+    // p = (0, 0, 1) × (1, −1, 0) = (1, 1, 0), det = −2, s = (0, −1/2, −2): u = 1/4, v = 1/4.
+    assert_eq!(hit["hits"][0]["barycentric"][0]["exact"], "1/4");
+    assert_eq!(hit["hits"][0]["barycentric"][1]["exact"], "1/4");
+    assert_eq!(hit["moller_trumbore"]["det"]["exact"], "-2");
+}
+
+/// Variants, their sheet and key, the Moodle quiz and the exercise pages work for every
+/// shape: each example with a picked ray origin.
+#[test]
+fn every_shape_makes_a_class_set() {
+    use raysteps::class::{check::Judging, exercise, moodle, sheet, variants};
+    for name in ["cube", "cylinder", "cone", "triangle"] {
+        let text = raysteps::problem::EXAMPLES
+            .iter()
+            .find(|(n, _)| *n == name)
+            .unwrap()
+            .1;
+        let mut value: toml::Value = toml::from_str(text).unwrap();
+        let origin = value["ray"]["origin"].as_array_mut().unwrap();
+        let x = origin[0].as_integer().unwrap();
+        let mut pick = toml::map::Map::new();
+        pick.insert(
+            "pick".into(),
+            toml::Value::Array(vec![x.into(), (x - 1).into()]),
+        );
+        origin[0] = toml::Value::Table(pick);
+        let template = toml::to_string(&value).unwrap();
+        let set = variants::generate(&template, "t.toml", 2, 1).unwrap();
+        assert_eq!(set.len(), 2, "{name}");
+        let html = Options::new(Format::Html);
+        sheet::sheet_and_key(&set, Some(name), &Options::new(Format::Markdown)).unwrap();
+        sheet::sheet_and_key(&set, Some(name), &Options::new(Format::Latex)).unwrap();
+        let quiz = moodle::moodle_xml(&set, name, Judging::default(), &html).unwrap();
+        assert_eq!(
+            quiz.matches("<question type=\"cloze\">").count(),
+            2,
+            "{name}"
+        );
+        let spec = exercise::Exercise {
+            steps: None,
+            reveal: exercise::Reveal::AfterCheck,
+            judging: Judging::default(),
+        };
+        let pages = exercise::variant_pages(&set, Some(name), &spec, &html).unwrap();
+        assert_eq!(pages.len(), 3, "{name}");
+    }
 }

@@ -96,7 +96,7 @@ pub struct SolutionJson {
     /// "discriminant": …}` for the sphere; its groups beside the quantities (the cube's
     /// `"slabs": {"t_min": …, "t_max": …, "x": [t_enter, t_exit] | null, …}`).
     #[serde(flatten)]
-    pub work: Named<Named<WorkEntry>>,
+    pub work: Named<Option<Named<WorkEntry>>>,
     pub hits: Vec<HitView>,
     pub first_hit: Option<usize>,
 }
@@ -129,7 +129,7 @@ impl SolutionJson {
             let numbers = group.map(|xs| xs.into_iter().map(NumberView::of).collect());
             (k, WorkEntry::Group(numbers))
         }));
-        let work = Named(work);
+        let work = s.work.quantities_apply().then_some(Named(work));
         SolutionJson {
             precision: S::NAME,
             object_to_world: mat_view(&s.object_to_world),

@@ -182,6 +182,12 @@ pub trait Work<S: Scalar>: Clone + fmt::Debug {
         None
     }
 
+    /// Whether the quantities mean what their names say here: a cylinder's or cone's
+    /// quadratic is no quadratic when A = 0, and its JSON entry is then null.
+    fn quantities_apply(&self) -> bool {
+        true
+    }
+
     /// The roots the test found but did not keep (a cylinder's side roots beyond its
     /// bounds): the checker names the slip of keeping one.
     fn rejected_roots(&self) -> Vec<&S> {

@@ -251,4 +251,8 @@ impl<S: Scalar> Work<S> for AnyWork<S> {
     fn rejected_roots(&self) -> Vec<&S> {
         dispatch_work!(self, w => w.rejected_roots())
     }
+
+    fn quantities_apply(&self) -> bool {
+        dispatch_work!(self, w => w.quantities_apply())
+    }
 }

@@ -137,6 +137,11 @@ impl<S: Scalar> Work<S> for Revolved<S> {
             .all(Scalar::is_finite)
     }
 
+    /// A = 0: no quadratic (the JSON's `quadratic` is null; the checker still knows A, B, C).
+    fn quantities_apply(&self) -> bool {
+        !self.a.is_zero()
+    }
+
     /// The side's roots beyond the bounds.
     fn rejected_roots(&self) -> Vec<&S> {
         self.roots
