@@ -2,7 +2,7 @@
 //!
 //! A few hundred problems (seeded random ones and edge families: rays from inside, on the
 //! surface, tangent, behind, parallel to a plane, the unit plane, uniform and non-uniform
-//! scales) are rendered in both languages; each catalogue sentence found in a document is
+//! scales; cubes through a face, an edge, along a face, from inside, parallel outside) are rendered in both languages; each catalogue sentence found in a document is
 //! checked against its condition evaluated here, independently of raysteps' solver, with
 //! glam in f64 on the problem's own numbers. The problems use integers and quarter turns,
 //! so every quantity is a small rational: a tolerance of 1e-9 tells zero from non-zero.
@@ -19,6 +19,8 @@ const EPS: f64 = 1e-9;
 struct Case {
     /// `None` for the sphere; `Some(None)` for the unit plane; `Some(Some((point, normal)))`.
     plane: Option<Option<([i64; 3], [i64; 3])>>,
+    /// The cube [−1, 1]³ (then `plane` is `None`).
+    cube: bool,
     scale: [i64; 3],
     quarter_turns: [i64; 3],
     translate: [i64; 3],
@@ -37,6 +39,7 @@ fn d(a: [i64; 3]) -> DVec3 {
 impl Case {
     fn toml(&self) -> String {
         let shape = match self.plane {
+            None if self.cube => "shape = \"cube\"\n".to_owned(),
             None => "shape = \"sphere\"\n".to_owned(),
             Some(None) => "shape = \"plane\"\n".to_owned(),
             Some(Some((p, n))) => {
@@ -68,7 +71,14 @@ impl Case {
 #[derive(Debug)]
 struct Facts {
     sphere: bool,
+    plane: bool,
+    cube: bool,
     unit_plane: bool,
+    /// Cube: t_max − t_min, and whether an axis the ray is parallel to has its origin
+    /// within the slab (|o| ≤ 1) or outside it.
+    gap: f64,
+    parallel_inside: bool,
+    parallel_outside: bool,
     /// Sphere: A, B, C, Δ in object space.
     c: f64,
     disc: f64,
@@ -94,7 +104,12 @@ fn facts(case: &Case) -> Facts {
         inv.transform_vector3(d(case.direction)),
     );
     let mut f = Facts {
-        sphere: case.plane.is_none(),
+        sphere: case.plane.is_none() && !case.cube,
+        plane: case.plane.is_some(),
+        cube: case.cube,
+        gap: 0.0,
+        parallel_inside: false,
+        parallel_outside: false,
         // The plane y = 0: no parameters, or any point with y = 0 and the normal (0, 1, 0).
         unit_plane: match case.plane {
             Some(None) => true,
@@ -114,12 +129,47 @@ fn facts(case: &Case) -> Facts {
     };
     let normal_at = |p: DVec3| -> DVec3 {
         match case.plane {
+            None if case.cube => {
+                // The face of the largest |coordinate|, x before y before z.
+                let a = if p.x.abs() >= p.y.abs() - EPS && p.x.abs() >= p.z.abs() - EPS {
+                    0
+                } else if p.y.abs() >= p.z.abs() - EPS {
+                    1
+                } else {
+                    2
+                };
+                let mut n = DVec3::ZERO;
+                n[a] = p[a].signum();
+                n
+            }
             None => p,
             Some(None) => DVec3::Y,
             Some(Some((_, n))) => d(n).normalize(),
         }
     };
     match case.plane {
+        None if case.cube => {
+            let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+            for a in 0..3 {
+                if zero(dir[a]) {
+                    if o[a].abs() <= 1.0 + EPS {
+                        f.parallel_inside = true;
+                    } else {
+                        f.parallel_outside = true;
+                    }
+                    continue;
+                }
+                let (t1, t2) = ((-1.0 - o[a]) / dir[a], (1.0 - o[a]) / dir[a]);
+                lo = lo.max(t1.min(t2));
+                hi = hi.min(t1.max(t2));
+            }
+            f.gap = hi - lo;
+            if !f.parallel_outside && f.gap > EPS {
+                f.ts = vec![lo, hi];
+            } else if !f.parallel_outside && zero(f.gap) {
+                f.ts = vec![lo];
+            }
+        }
         None => {
             let (a, b, c) = (dir.dot(dir), 2.0 * o.dot(dir), o.dot(o) - 1.0);
             f.c = c;
@@ -182,7 +232,7 @@ fn claims() -> Vec<Claim> {
         ("no_positive_single", |f| {
             f.ts.len() == 1 && f.first.is_none()
         }),
-        ("parallel", |f| !f.sphere && f.ts.is_empty()),
+        ("parallel", |f| f.plane && f.ts.is_empty()),
         ("answer_none", |f| f.first.is_none()),
         ("slides_normal_same", |f| {
             f.first.is_some() && f.similarity && f.normals_agree
@@ -197,10 +247,26 @@ fn claims() -> Vec<Claim> {
             f.first.is_some() && !f.normals_agree
         }),
         ("slides_normal_why", |f| !f.similarity && !f.normals_agree),
-        ("back_face_plane", |f| !f.sphere && f.back_face),
+        ("back_face_plane", |f| f.plane && f.back_face),
+        ("back_face_cube", |f| f.cube && f.back_face),
+        ("generated_statement_cube", |f| f.cube),
+        ("cube_through", |f| {
+            f.cube && !f.parallel_outside && f.gap > EPS && f.ts.len() == 2
+        }),
+        ("cube_touch", |f| {
+            f.cube && !f.parallel_outside && zero(f.gap) && f.ts.len() == 1
+        }),
+        ("cube_miss", |f| {
+            f.cube && !f.parallel_outside && f.gap < -EPS && f.ts.is_empty()
+        }),
+        ("cube_outside", |f| {
+            f.cube && f.parallel_outside && f.ts.is_empty()
+        }),
+        ("cube_parallel_inside", |f| f.cube && f.parallel_inside),
+        ("cube_parallel_outside", |f| f.cube && f.parallel_outside),
         ("back_face_sphere", |f| f.sphere && f.back_face),
         ("generated_statement_unit_plane", |f| f.unit_plane),
-        ("generated_statement_plane", |f| !f.sphere && !f.unit_plane),
+        ("generated_statement_plane", |f| f.plane && !f.unit_plane),
         ("generated_statement_sphere", |f| f.sphere),
     ]
 }
@@ -223,6 +289,7 @@ fn nonzero(mut a: [i64; 3]) -> [i64; 3] {
 fn placed(plane: Option<Option<([i64; 3], [i64; 3])>>, scale: [i64; 3]) -> Case {
     Case {
         plane,
+        cube: false,
         scale,
         quarter_turns: [0, 0, 0],
         translate: [0, 0, 0],
@@ -296,7 +363,40 @@ fn cases() -> Vec<Case> {
             });
         }
     }
+    // Cubes: through a face, touching an edge, along a face, from inside, parallel outside,
+    // leaving one slab before entering another; under each scale.
+    for scale in [[1, 1, 1], [2, 2, 2], [1, 2, 3]] {
+        for (origin, direction) in [
+            ([-5, 0, 0], [1, 0, 0]),
+            ([2, 0, 0], [-1, 1, 0]),
+            ([1, -2, 0], [0, 1, 0]),
+            ([0, 0, 0], [0, 0, 1]),
+            ([2, 0, 0], [0, 1, 0]),
+            ([-2, -5, 0], [1, 1, 0]),
+            ([-2, -2, -2], [1, 1, 1]),
+        ] {
+            let s = scale;
+            out.push(Case {
+                cube: true,
+                origin: [origin[0] * s[0], origin[1] * s[1], origin[2] * s[2]],
+                direction,
+                ..placed(None, s)
+            });
+        }
+    }
     let mut rng = SplitMix64::new(20261214);
+    for _ in 0..80 {
+        let scale = triple(&mut rng, 1, 3);
+        out.push(Case {
+            plane: None,
+            cube: true,
+            scale,
+            quarter_turns: triple(&mut rng, -2, 2),
+            translate: triple(&mut rng, -3, 3),
+            origin: triple(&mut rng, -6, 6),
+            direction: nonzero(triple(&mut rng, -2, 2)),
+        });
+    }
     for k in 0..200 {
         let plane = match k % 4 {
             0 => Some(None),
@@ -314,6 +414,7 @@ fn cases() -> Vec<Case> {
         };
         out.push(Case {
             plane,
+            cube: false,
             scale,
             quarter_turns: triple(&mut rng, -2, 2),
             translate: triple(&mut rng, -3, 3),
@@ -379,7 +480,7 @@ fn every_sentence_printed_is_true_for_its_problem() {
 #[test]
 fn each_sphere_document_names_its_case() {
     let t = strings(Lang::En, None).unwrap();
-    for case in cases().into_iter().filter(|c| c.plane.is_none()) {
+    for case in cases().into_iter().filter(|c| c.plane.is_none() && !c.cube) {
         let problem = Problem::from_toml(&case.toml(), "case.toml").unwrap();
         let options = document::Options {
             lang: Some(Lang::En),
