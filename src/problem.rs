@@ -407,9 +407,10 @@ impl Params<'_> {
                 .reader
                 .at(&span, &format!("{}, found {}", need(), items.len())));
         }
+        let each = format!("each point of {what}");
         let points = items
             .into_iter()
-            .map(|item| self.vector_of(item, what))
+            .map(|item| self.vector_of(item, &each))
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Some(Spanned::new(span, points)))
     }

@@ -201,6 +201,22 @@ fn bad_problem_files_name_the_place() {
             "plane-normal-only.toml:3:10: a plane with a `normal` needs its `point` too",
         ),
         (
+            "cylinder-closed-number.toml",
+            "cylinder-closed-number.toml:3:10: the cylinder's `closed` is true or false",
+        ),
+        (
+            "cylinder-maximum-list.toml",
+            "cylinder-maximum-list.toml:3:11: the cylinder's maximum needs one number, not a list",
+        ),
+        (
+            "cone-empty-bounds.toml",
+            "cone-empty-bounds.toml:4:11: the cone's maximum must be greater than its minimum",
+        ),
+        (
+            "triangle-two-points.toml",
+            "triangle-two-points.toml:3:12: the triangle's `vertices` needs 3 points [[x, y, z], …], found 2",
+        ),
+        (
             "unknown-shape.toml",
             "unknown-shape.toml:2:9: unknown shape \"torus\"",
         ),
