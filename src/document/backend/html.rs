@@ -10,7 +10,7 @@ use crate::document::templates::{Strings, Templates};
 use crate::document::{Document, ReportError};
 
 /// HTML from one Markdown template, the figure inside it: the whole page
-/// (`page.html`, [`HTML`]), or a part of a page another template builds.
+/// (`page.html`, `HTML`), or a part of a page another template builds.
 pub struct Html {
     markdown: &'static Templated,
     /// The whole page, or the part alone.

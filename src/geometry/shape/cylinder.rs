@@ -3,7 +3,7 @@
 //! C = o_x² + o_z² − 1; A = 0 is a ray parallel to the axis, which never meets the side;
 //! otherwise the quadratic's roots, kept between the bounds. A closed cylinder's caps are
 //! the disks x² + z² ≤ 1 at y = minimum and y = maximum. Normals: (x, 0, z) on the side,
-//! (0, ∓1, 0) on the caps. The bounds and caps are [`revolved`](super::revolved)'s.
+//! (0, ∓1, 0) on the caps. The bounds and caps are [`revolved`]'s.
 //!
 //! Problem file: `minimum`, `maximum` (each optional, unbounded when absent; any number
 //! form), `closed` (true or false, default false).
