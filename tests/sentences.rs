@@ -2,7 +2,8 @@
 //!
 //! A few hundred problems (seeded random ones and edge families: rays from inside, on the
 //! surface, tangent, behind, parallel to a plane, the unit plane, uniform and non-uniform
-//! scales; cubes through a face, an edge, along a face, from inside, parallel outside) are rendered in both languages; each catalogue sentence found in a document is
+//! scales; cubes through a face, an edge, along a face, from inside, parallel outside;
+//! cylinders open and closed, along the axis, through and grazing the side, onto a rim) are rendered in both languages; each catalogue sentence found in a document is
 //! checked against its condition evaluated here, independently of raysteps' solver, with
 //! glam in f64 on the problem's own numbers. The problems use integers and quarter turns,
 //! so every quantity is a small rational: a tolerance of 1e-9 tells zero from non-zero.
@@ -21,6 +22,8 @@ struct Case {
     plane: Option<Option<([i64; 3], [i64; 3])>>,
     /// The cube [−1, 1]³ (then `plane` is `None`).
     cube: bool,
+    /// The cylinder −1 < y < 2, closed or not (then `plane` is `None`).
+    cylinder: Option<bool>,
     scale: [i64; 3],
     quarter_turns: [i64; 3],
     translate: [i64; 3],
@@ -40,6 +43,10 @@ impl Case {
     fn toml(&self) -> String {
         let shape = match self.plane {
             None if self.cube => "shape = \"cube\"\n".to_owned(),
+            None if self.cylinder.is_some() => format!(
+                "shape = \"cylinder\"\nminimum = -1\nmaximum = 2\nclosed = {}\n",
+                self.cylinder == Some(true)
+            ),
             None => "shape = \"sphere\"\n".to_owned(),
             Some(None) => "shape = \"plane\"\n".to_owned(),
             Some(Some((p, n))) => {
@@ -79,6 +86,16 @@ struct Facts {
     gap: f64,
     parallel_inside: bool,
     parallel_outside: bool,
+    /// Cylinder: A and C of the side, its roots' places (below, between, above), closed,
+    /// v_y = 0.
+    cylinder: bool,
+    a: f64,
+    places: Vec<&'static str>,
+    closed: bool,
+    dy_zero: bool,
+    /// The first hit's normal is the same all over its face (a plane, a cube's face, a
+    /// cap), not turning from point to point (a sphere, a cylinder's side).
+    flat: bool,
     /// Sphere: A, B, C, Δ in object space.
     c: f64,
     disc: f64,
@@ -104,7 +121,13 @@ fn facts(case: &Case) -> Facts {
         inv.transform_vector3(d(case.direction)),
     );
     let mut f = Facts {
-        sphere: case.plane.is_none() && !case.cube,
+        sphere: case.plane.is_none() && !case.cube && case.cylinder.is_none(),
+        cylinder: case.cylinder.is_some(),
+        a: 0.0,
+        places: Vec::new(),
+        closed: case.cylinder == Some(true),
+        dy_zero: false,
+        flat: false,
         plane: case.plane.is_some(),
         cube: case.cube,
         gap: 0.0,
@@ -129,6 +152,16 @@ fn facts(case: &Case) -> Facts {
     };
     let normal_at = |p: DVec3| -> DVec3 {
         match case.plane {
+            None if case.cylinder.is_some() => {
+                let r2 = p.x * p.x + p.z * p.z;
+                if zero(p.y - 2.0) && r2 <= 1.0 + EPS {
+                    DVec3::Y
+                } else if zero(p.y + 1.0) && r2 <= 1.0 + EPS {
+                    -DVec3::Y
+                } else {
+                    DVec3::new(p.x, 0.0, p.z)
+                }
+            }
             None if case.cube => {
                 // The face of the largest |coordinate|, x before y before z.
                 let a = if p.x.abs() >= p.y.abs() - EPS && p.x.abs() >= p.z.abs() - EPS {
@@ -148,6 +181,49 @@ fn facts(case: &Case) -> Facts {
         }
     };
     match case.plane {
+        None if case.cylinder.is_some() => {
+            let (lo, hi) = (-1.0, 2.0);
+            let a = dir.x * dir.x + dir.z * dir.z;
+            let b = 2.0 * (o.x * dir.x + o.z * dir.z);
+            let c = o.x * o.x + o.z * o.z - 1.0;
+            (f.a, f.c) = (a, c);
+            let mut kept = Vec::new();
+            if !zero(a) {
+                f.disc = b * b - 4.0 * a * c;
+                let roots = if zero(f.disc) {
+                    vec![-b / (2.0 * a)]
+                } else if f.disc > 0.0 {
+                    let r = f.disc.sqrt();
+                    vec![(-b - r) / (2.0 * a), (-b + r) / (2.0 * a)]
+                } else {
+                    Vec::new()
+                };
+                for t in roots {
+                    let y = o.y + dir.y * t;
+                    let place = if y <= lo + EPS {
+                        "below"
+                    } else if y >= hi - EPS {
+                        "above"
+                    } else {
+                        kept.push(t);
+                        "between"
+                    };
+                    f.places.push(place);
+                }
+            }
+            f.dy_zero = zero(dir.y);
+            if f.closed && !f.dy_zero {
+                for cap in [lo, hi] {
+                    let t = (cap - o.y) / dir.y;
+                    let (x, z) = (o.x + dir.x * t, o.z + dir.z * t);
+                    if x * x + z * z <= 1.0 + EPS {
+                        kept.push(t);
+                    }
+                }
+            }
+            kept.sort_by(f64::total_cmp);
+            f.ts = kept;
+        }
         None if case.cube => {
             let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
             for a in 0..3 {
@@ -192,6 +268,9 @@ fn facts(case: &Case) -> Facts {
     f.first = f.ts.iter().copied().find(|t| *t > EPS);
     if let Some(t) = f.first {
         let n_o = normal_at(o + dir * t);
+        f.flat = case.plane.is_some()
+            || case.cube
+            || (case.cylinder.is_some() && n_o.x == 0.0 && n_o.z == 0.0);
         f.back_face = n_o.dot(dir) > EPS;
         let by_inverse_transpose = inv.transpose().transform_vector3(n_o).normalize();
         let by_slides = m.transform_vector3(n_o).normalize();
@@ -238,10 +317,10 @@ fn claims() -> Vec<Claim> {
             f.first.is_some() && f.similarity && f.normals_agree
         }),
         ("slides_normal_agree_curved", |f| {
-            f.sphere && f.first.is_some() && !f.similarity && f.normals_agree
+            !f.flat && f.first.is_some() && !f.similarity && f.normals_agree
         }),
         ("slides_normal_agree_flat", |f| {
-            !f.sphere && f.first.is_some() && !f.similarity && f.normals_agree
+            f.flat && f.first.is_some() && !f.similarity && f.normals_agree
         }),
         ("slides_normal_differs", |f| {
             f.first.is_some() && !f.normals_agree
@@ -264,6 +343,29 @@ fn claims() -> Vec<Claim> {
         }),
         ("cube_parallel_inside", |f| f.cube && f.parallel_inside),
         ("cube_parallel_outside", |f| f.cube && f.parallel_outside),
+        ("side_parallel_cylinder", |f| {
+            f.cylinder && zero(f.a) && !zero(f.c)
+        }),
+        ("side_in_surface_cylinder", |f| {
+            f.cylinder && zero(f.a) && zero(f.c)
+        }),
+        ("side_positive", |f| {
+            f.cylinder && !zero(f.a) && f.disc > EPS
+        }),
+        ("side_zero", |f| f.cylinder && !zero(f.a) && zero(f.disc)),
+        ("side_negative", |f| {
+            f.cylinder && !zero(f.a) && f.disc < -EPS
+        }),
+        ("side_root_between", |f| f.places.contains(&"between")),
+        ("side_root_below", |f| f.places.contains(&"below")),
+        ("side_root_above", |f| f.places.contains(&"above")),
+        ("caps_parallel", |f| f.closed && f.dy_zero),
+        ("caps_cylinder", |f| f.closed && !f.dy_zero),
+        ("statement_closed", |f| f.closed),
+        ("kept_hits", |f| f.cylinder && f.ts.len() >= 2),
+        ("kept_hit", |f| f.cylinder && f.ts.len() == 1),
+        ("revolved_none_cylinder", |f| f.cylinder && f.ts.is_empty()),
+        ("back_face_cylinder", |f| f.cylinder && f.back_face),
         ("back_face_sphere", |f| f.sphere && f.back_face),
         ("generated_statement_unit_plane", |f| f.unit_plane),
         ("generated_statement_plane", |f| f.plane && !f.unit_plane),
@@ -290,6 +392,7 @@ fn placed(plane: Option<Option<([i64; 3], [i64; 3])>>, scale: [i64; 3]) -> Case 
     Case {
         plane,
         cube: false,
+        cylinder: None,
         scale,
         quarter_turns: [0, 0, 0],
         translate: [0, 0, 0],
@@ -384,12 +487,49 @@ fn cases() -> Vec<Case> {
             });
         }
     }
+    // Cylinders, open and closed: along the axis inside and outside, through the side,
+    // grazing it, onto the rim, from inside; under each scale; then seeded placements.
+    for scale in [[1, 1, 1], [2, 1, 2], [1, 2, 3]] {
+        for closed in [false, true] {
+            for (origin, direction) in [
+                ([0, -5, 0], [0, 1, 0]),
+                ([3, -5, 0], [0, 1, 0]),
+                ([1, -5, 0], [0, 1, 0]),
+                ([-5, 0, 0], [1, 0, 0]),
+                ([-5, 1, 1], [1, 0, 0]),
+                ([0, 3, -2], [0, -1, 1]),
+                ([0, 0, 0], [1, 1, 0]),
+                ([-5, 5, 0], [1, -1, 0]),
+            ] {
+                let s = scale;
+                out.push(Case {
+                    cylinder: Some(closed),
+                    origin: [origin[0] * s[0], origin[1] * s[1], origin[2] * s[2]],
+                    direction,
+                    ..placed(None, s)
+                });
+            }
+        }
+    }
     let mut rng = SplitMix64::new(20261214);
+    for k in 0..60 {
+        out.push(Case {
+            plane: None,
+            cube: false,
+            cylinder: Some(k % 2 == 0),
+            scale: triple(&mut rng, 1, 3),
+            quarter_turns: triple(&mut rng, -2, 2),
+            translate: triple(&mut rng, -3, 3),
+            origin: triple(&mut rng, -6, 6),
+            direction: nonzero(triple(&mut rng, -2, 2)),
+        });
+    }
     for _ in 0..80 {
         let scale = triple(&mut rng, 1, 3);
         out.push(Case {
             plane: None,
             cube: true,
+            cylinder: None,
             scale,
             quarter_turns: triple(&mut rng, -2, 2),
             translate: triple(&mut rng, -3, 3),
@@ -415,6 +555,7 @@ fn cases() -> Vec<Case> {
         out.push(Case {
             plane,
             cube: false,
+            cylinder: None,
             scale,
             quarter_turns: triple(&mut rng, -2, 2),
             translate: triple(&mut rng, -3, 3),
@@ -480,7 +621,10 @@ fn every_sentence_printed_is_true_for_its_problem() {
 #[test]
 fn each_sphere_document_names_its_case() {
     let t = strings(Lang::En, None).unwrap();
-    for case in cases().into_iter().filter(|c| c.plane.is_none() && !c.cube) {
+    for case in cases()
+        .into_iter()
+        .filter(|c| c.plane.is_none() && !c.cube && c.cylinder.is_none())
+    {
         let problem = Problem::from_toml(&case.toml(), "case.toml").unwrap();
         let options = document::Options {
             lang: Some(Lang::En),
