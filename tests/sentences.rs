@@ -1,9 +1,10 @@
 //! Every explanatory sentence a correction prints is true for its problem.
 //!
-//! A few hundred problems (seeded random ones and edge families: rays from inside, on the
-//! surface, tangent, behind, parallel to a plane, the unit plane, uniform and non-uniform
-//! scales; cubes through a face, an edge, along a face, from inside, parallel outside;
-//! cylinders open and closed, along the axis, through and grazing the side, onto a rim) are rendered in both languages; each catalogue sentence found in a document is
+//! About five hundred problems (seeded random ones and edge families: rays from inside, on
+//! the surface, tangent, behind, parallel to a plane, the unit plane, uniform and
+//! non-uniform scales; cubes through a face, an edge, along a face, from inside, parallel
+//! outside; cylinders open and closed, along the axis, through and grazing the side, onto a
+//! rim) are rendered in both languages; each catalogue sentence found in a document is
 //! checked against its condition evaluated here, independently of raysteps' solver, with
 //! glam in f64 on the problem's own numbers. The problems use integers and quarter turns,
 //! so every quantity is a small rational: a tolerance of 1e-9 tells zero from non-zero.
