@@ -12,16 +12,22 @@ use raysteps::geometry::shape::{Cube, Cylinder, Extent, Formulas, Shape};
 use raysteps::problem::Problem;
 use raysteps::solve::{Solution, solve};
 
-/// A problem of `shape` with no transformation: object space is world space, as in the
-/// book's scenarios. Numbers are TOML values or exact strings ("0.5").
-fn bare(shape: &str, origin: [&str; 3], direction: [&str; 3]) -> Problem {
+/// A problem whose `[object]` holds `object` (its shape and keys) and no transformation:
+/// object space is world space, as in the book's scenarios. The ray's numbers are exact
+/// strings ("0.5", "1/sqrt(3)").
+fn scenario(object: &str, origin: [&str; 3], direction: [&str; 3]) -> Problem {
     let v = |a: [&str; 3]| format!("[\"{}\", \"{}\", \"{}\"]", a[0], a[1], a[2]);
     let text = format!(
-        "[object]\nshape = \"{shape}\"\n\n[ray]\norigin = {}\ndirection = {}\n",
+        "[object]\n{object}\n\n[ray]\norigin = {}\ndirection = {}\n",
         v(origin),
         v(direction)
     );
     Problem::from_toml(&text, "scenario.toml").unwrap()
+}
+
+/// A bare shape without keys.
+fn bare(shape: &str, origin: [&str; 3], direction: [&str; 3]) -> Problem {
+    scenario(&format!("shape = \"{shape}\""), origin, direction)
 }
 
 fn ts(s: &Solution<Exact>) -> Vec<Exact> {
@@ -183,15 +189,27 @@ prop_compose! {
     }
 }
 
-fn placed_problem(shape: &str, p: &Placed) -> Problem {
+/// A problem whose `[object]` holds `object` (its shape and keys), placed and aimed as `p`.
+fn placed_problem(object: &str, p: &Placed) -> Problem {
     let (s, k, t, o, d) = p;
     let text = format!(
-        "[object]\nshape = \"{shape}\"\nscale = {s:?}\nrotate = [{}, {}, {}]\ntranslate = {t:?}\n\n[ray]\norigin = {o:?}\ndirection = {d:?}\n",
+        "[object]\n{object}\nscale = {s:?}\nrotate = [{}, {}, {}]\ntranslate = {t:?}\n\n[ray]\norigin = {o:?}\ndirection = {d:?}\n",
         15 * k[0],
         15 * k[1],
         15 * k[2]
     );
     Problem::from_toml(&text, "random.toml").unwrap()
+}
+
+/// glam's M(world→object) of `p`, and the ray carried into object space with it.
+fn object_ray(p: &Placed) -> (DMat4, DVec3, DVec3) {
+    let inv = glam_matrix(p).inverse();
+    let f = |a: &[i64; 3]| DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64);
+    let (o, d) = (
+        inv.transform_point3(f(&p.3)),
+        inv.transform_vector3(f(&p.4)),
+    );
+    (inv, o, d)
 }
 
 fn glam_matrix(p: &Placed) -> DMat4 {
@@ -213,12 +231,10 @@ proptest! {
     #[test]
     fn the_cube_against_glam(p in placed()) {
         prop_assume!(p.4 != [0, 0, 0]);
-        let problem = placed_problem("cube", &p);
-        let m = glam_matrix(&p);
-        let inv = m.inverse();
+        let problem = placed_problem("shape = \"cube\"", &p);
+        let (inv, o, d) = object_ray(&p);
         let f = |a: &[i64; 3]| DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64);
         let (r0, v) = (f(&p.3), f(&p.4));
-        let (o, d) = (inv.transform_point3(r0), inv.transform_vector3(v));
         let exact = solve::<Exact>(&problem).unwrap();
         for h in &exact.hits {
             let [x, y, z] = h.point_object.to_array().map(|c| c.abs());
@@ -264,15 +280,16 @@ proptest! {
     }
 }
 
-/// A cylinder problem with no transformation, with its `[object]` extra lines.
+/// A cylinder with the `[object]` lines `extra` and no transformation.
 fn cylinder(extra: &str, origin: [&str; 3], direction: [&str; 3]) -> Problem {
-    let v = |a: [&str; 3]| format!("[\"{}\", \"{}\", \"{}\"]", a[0], a[1], a[2]);
-    let text = format!(
-        "[object]\nshape = \"cylinder\"\n{extra}\n\n[ray]\norigin = {}\ndirection = {}\n",
-        v(origin),
-        v(direction)
-    );
-    Problem::from_toml(&text, "scenario.toml").unwrap()
+    scenario(
+        &format!(
+            "shape = \"cylinder\"
+{extra}"
+        ),
+        origin,
+        direction,
+    )
 }
 
 /// cylinders.feature: misses, strikes (the book normalises the direction: so do these
@@ -397,8 +414,11 @@ fn cylinder_edge_cases() {
         s.hits[0].normal_object.to_array(),
         [0, 1, 0].map(Exact::from)
     );
+    // The side's roots: A = 1, B = −4, C = 3, t = 1 (y = 2, the top: not inside) and t = 3
+    // (y = 0, below).
     let text = correction(&p);
-    assert!(says(&text, "side_root_above") || says(&text, "side_root_between"));
+    assert!(says(&text, "side_root_above") && says(&text, "side_root_below"));
+    assert!(!says(&text, "side_root_between"));
     assert!(text.contains("le point est sur le disque, c'est une intersection"));
     // Bounds that leave nothing are refused.
     let bad = "[object]\nshape = \"cylinder\"\nminimum = 2\nmaximum = 1\n[ray]\norigin = [0, 0, 0]\ndirection = [1, 0, 0]\n";
@@ -451,19 +471,13 @@ proptest! {
     #[test]
     fn the_cylinder_against_glam(p in placed()) {
         prop_assume!(p.4 != [0, 0, 0]);
-        let text = format!(
-            "[object]\nshape = \"cylinder\"\nminimum = -1\nmaximum = 2\nclosed = true\nscale = {:?}\nrotate = [{}, {}, {}]\ntranslate = {:?}\n\n[ray]\norigin = {:?}\ndirection = {:?}\n",
-            p.0, 15 * p.1[0], 15 * p.1[1], 15 * p.1[2], p.2, p.3, p.4
-        );
-        let problem = Problem::from_toml(&text, "random.toml").unwrap();
-        let inv = glam_matrix(&p).inverse();
-        let f = |a: &[i64; 3]| DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64);
-        let (o, d) = (inv.transform_point3(f(&p.3)), inv.transform_vector3(f(&p.4)));
-        let exact = match solve::<Exact>(&problem) {
-            Ok(s) => s,
-            // A ray lying in the side is refused, as for a plane.
-            Err(_) => return Ok(()),
-        };
+        let closed = "shape = \"cylinder\"
+minimum = -1
+maximum = 2
+closed = true";
+        let problem = placed_problem(closed, &p);
+        let (_, o, d) = object_ray(&p);
+        let exact = solve::<Exact>(&problem).unwrap();
         for h in &exact.hits {
             if h.face == Some("side") {
                 let q = &h.point_object;
@@ -501,14 +515,16 @@ proptest! {
     }
 }
 
+/// A cone with the `[object]` lines `extra` and no transformation.
 fn cone(extra: &str, origin: [&str; 3], direction: [&str; 3]) -> Problem {
-    let v = |a: [&str; 3]| format!("[\"{}\", \"{}\", \"{}\"]", a[0], a[1], a[2]);
-    let text = format!(
-        "[object]\nshape = \"cone\"\n{extra}\n\n[ray]\norigin = {}\ndirection = {}\n",
-        v(origin),
-        v(direction)
-    );
-    Problem::from_toml(&text, "scenario.toml").unwrap()
+    scenario(
+        &format!(
+            "shape = \"cone\"
+{extra}"
+        ),
+        origin,
+        direction,
+    )
 }
 
 /// cones.feature: intersections (directions normalised exactly, as the book does), the
@@ -657,14 +673,13 @@ proptest! {
     #[test]
     fn the_cone_against_glam(p in placed()) {
         prop_assume!(p.4 != [0, 0, 0]);
-        let text = format!(
-            "[object]\nshape = \"cone\"\nminimum = -1\nmaximum = 2\nclosed = true\nscale = {:?}\nrotate = [{}, {}, {}]\ntranslate = {:?}\n\n[ray]\norigin = {:?}\ndirection = {:?}\n",
-            p.0, 15 * p.1[0], 15 * p.1[1], 15 * p.1[2], p.2, p.3, p.4
-        );
-        let problem = Problem::from_toml(&text, "random.toml").unwrap();
-        let inv = glam_matrix(&p).inverse();
-        let f = |a: &[i64; 3]| DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64);
-        let (o, d) = (inv.transform_point3(f(&p.3)), inv.transform_vector3(f(&p.4)));
+        let closed = "shape = \"cone\"
+minimum = -1
+maximum = 2
+closed = true";
+        let problem = placed_problem(closed, &p);
+        let (_, o, d) = object_ray(&p);
+        // A first hit at the apex has no normal and is refused.
         let Ok(exact) = solve::<Exact>(&problem) else { return Ok(()) };
         for h in &exact.hits {
             if h.face == Some("side") {
@@ -688,14 +703,10 @@ proptest! {
 
 /// The book's triangle (0, 1, 0), (−1, 0, 0), (1, 0, 0) with a ray of object space.
 fn triangle(origin: [&str; 3], direction: [&str; 3]) -> Problem {
-    let v = |a: [&str; 3]| format!("[\"{}\", \"{}\", \"{}\"]", a[0], a[1], a[2]);
-    let text = format!(
-        "[object]\nshape = \"triangle\"\nvertices = [[0, 1, 0], [-1, 0, 0], [1, 0, 0]]\n\n[ray]\norigin = {}\ndirection = {}\n",
-        v(origin),
-        v(direction)
-    );
-    Problem::from_toml(&text, "scenario.toml").unwrap()
+    scenario(TRIANGLE, origin, direction)
 }
+
+const TRIANGLE: &str = "shape = \"triangle\"\nvertices = [[0, 1, 0], [-1, 0, 0], [1, 0, 0]]";
 
 /// triangles.feature: the normal, a parallel ray, a miss past each edge, a strike; and an
 /// edge and a vertex, which count as hits, by hand.
@@ -728,9 +739,10 @@ fn the_books_triangle_scenarios() {
     // On the vertex p1.
     let s = solve::<Exact>(&triangle(["0", "1", "-2"], ["0", "0", "1"])).unwrap();
     assert_eq!(ts(&s), [e("2")]);
-    // Past the p2–p3 edge (y < 0): u = … v … a miss by v or u.
+    // Past the p2–p3 edge (y < 0): p = (1, 1, 0), det = −2, s = (0, −2, −2), u = 1 (on
+    // the edge of the range), q = (−2, 2, −2), v = 1: u + v = 2 > 1, a miss by v.
     let text = correction(&triangle(["0", "-1", "-2"], ["0", "0", "1"]));
-    assert!(says(&text, "triangle_u_outside") || says(&text, "triangle_v_outside"));
+    assert!(says(&text, "triangle_v_outside") && !says(&text, "triangle_u_outside"));
     // Vertices on one line are refused where the file gives them.
     let bad = "[object]\nshape = \"triangle\"\nvertices = [[0, 0, 0], [1, 1, 1], [2, 2, 2]]\n[ray]\norigin = [0, 0, -1]\ndirection = [0, 0, 1]\n";
     let err = Problem::from_toml(bad, "bad.toml").unwrap_err().to_string();
@@ -781,14 +793,9 @@ proptest! {
     #[test]
     fn the_triangle_against_glam(p in placed()) {
         prop_assume!(p.4 != [0, 0, 0]);
-        let text = format!(
-            "[object]\nshape = \"triangle\"\nvertices = [[0, 1, 0], [-1, 0, 0], [1, 0, 0]]\nscale = {:?}\nrotate = [{}, {}, {}]\ntranslate = {:?}\n\n[ray]\norigin = {:?}\ndirection = {:?}\n",
-            p.0, 15 * p.1[0], 15 * p.1[1], 15 * p.1[2], p.2, p.3, p.4
-        );
-        let problem = Problem::from_toml(&text, "random.toml").unwrap();
-        let inv = glam_matrix(&p).inverse();
-        let f = |a: &[i64; 3]| DVec3::new(a[0] as f64, a[1] as f64, a[2] as f64);
-        let (o, d) = (inv.transform_point3(f(&p.3)), inv.transform_vector3(f(&p.4)));
+        let problem = placed_problem(TRIANGLE, &p);
+        let (_, o, d) = object_ray(&p);
+        // A ray lying in the triangle's plane is refused, as for a plane.
         let Ok(exact) = solve::<Exact>(&problem) else { return Ok(()) };
         for h in &exact.hits {
             prop_assert_eq!(h.point_object.z.clone(), Exact::from(0));

@@ -14,7 +14,7 @@ use crate::problem::{Lang, Problem};
 use crate::solve::{Formulas, Solution, SolveError, solve_with};
 
 use super::answer::Given;
-use super::mistake::{Mistake, Values, all_values, mistaken};
+use super::mistake::{Mistake, Values, mistaken, step_values};
 use super::{Step, Verdict, steps};
 
 /// The roundings the key carries: a decimal written with more figures is judged by the
@@ -220,8 +220,8 @@ impl AnswerKey {
         judging: Judging,
         lang: Lang,
     ) -> AnswerKey {
-        let expected = exact_values(exact);
-        let right = all_values(exact);
+        let mut expected: std::collections::BTreeMap<Step, Vec<Exact>> =
+            step_values(exact, Exact::clone).into_iter().collect();
         let wrongs: Vec<(Mistake, Values)> = Mistake::ALL
             .into_iter()
             .filter_map(|m| mistaken(problem, exact, m).map(|v| (m, v)))
@@ -229,12 +229,8 @@ impl AnswerKey {
         let steps = steps(&problem.shape)
             .into_iter()
             .map(|step| {
-                let exact_values = expected
-                    .iter()
-                    .find(|(s, _)| *s == step)
-                    .map(|(_, v)| v.clone())
-                    .unwrap_or_default();
-                let floats = right.get(&step).cloned().unwrap_or_default();
+                let exact_values = expected.remove(&step).unwrap_or_default();
+                let floats: Vec<f64> = exact_values.iter().map(Exact::to_f64).collect();
                 let step_margins = margins(&floats, judging.tolerance);
                 let values: Vec<KeyValue> = exact_values
                     .into_iter()
@@ -275,40 +271,4 @@ impl AnswerKey {
     pub fn step(&self, step: Step) -> Option<&KeyStep> {
         self.steps.iter().find(|s| s.step == step)
     }
-}
-
-/// Each step's exact values; a miss has no t, points or normals.
-fn exact_values(s: &Solution<Exact>) -> Vec<(Step, Vec<Exact>)> {
-    use crate::geometry::shape::Work as _;
-    let v = |x: &crate::geometry::linalg::Vec3<Exact>| x.to_array().to_vec();
-    let m = |x: &crate::geometry::linalg::Mat4<Exact>| {
-        x.rows.iter().flat_map(|r| r.iter().cloned()).collect()
-    };
-    let mut out = vec![
-        (Step::ObjectToWorld, m(&s.object_to_world)),
-        (Step::WorldToObject, m(&s.world_to_object)),
-        (Step::RayObject, {
-            let mut ray = v(&s.ray_object.origin);
-            ray.extend(v(&s.ray_object.direction));
-            ray
-        }),
-        (
-            Step::Hit,
-            vec![Exact::from(i64::from(s.first_hit.is_some()))],
-        ),
-    ];
-    for (k, (name, x)) in s.work.quantities().into_iter().enumerate() {
-        out.push((Step::Work(k, name), vec![x.clone()]));
-    }
-    if let Some(i) = s.first_hit {
-        let h = &s.hits[i];
-        out.extend([
-            (Step::T, vec![h.t.clone()]),
-            (Step::PointObject, v(&h.point_object)),
-            (Step::PointWorld, v(&h.point_world)),
-            (Step::NormalObject, v(&h.normal_object)),
-            (Step::NormalWorld, v(&h.normal_world)),
-        ]);
-    }
-    out
 }

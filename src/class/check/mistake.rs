@@ -97,42 +97,56 @@ fn flat<S: Scalar>(v: &Vec3<S>) -> Vec<f64> {
     v.to_array().iter().map(Scalar::to_f64).collect()
 }
 
-/// The values of a hit's steps: t, the points and the normals.
-fn hit_values<S: Scalar>(h: &Hit<S>) -> Values {
-    BTreeMap::from([
-        (Step::T, vec![h.t.to_f64()]),
-        (Step::PointObject, flat(&h.point_object)),
-        (Step::PointWorld, flat(&h.point_world)),
-        (Step::NormalObject, flat(&h.normal_object)),
-        (Step::NormalWorld, flat(&h.normal_world)),
-    ])
+/// A hit's steps, each value converted by `f`: t, the points and the normals.
+fn hit_steps<S: Scalar, T>(h: &Hit<S>, f: &impl Fn(&S) -> T) -> Vec<(Step, Vec<T>)> {
+    let v = |x: &Vec3<S>| x.to_array().iter().map(f).collect::<Vec<T>>();
+    vec![
+        (Step::T, vec![f(&h.t)]),
+        (Step::PointObject, v(&h.point_object)),
+        (Step::PointWorld, v(&h.point_world)),
+        (Step::NormalObject, v(&h.normal_object)),
+        (Step::NormalWorld, v(&h.normal_world)),
+    ]
 }
 
-/// Every step of a solution in f64, as the answers file names them.
-pub fn all_values<S: Scalar>(s: &Solution<S>) -> Values {
+/// Every step of a solution as the answers file names them, each value converted by `f`;
+/// a miss has no t, points or normals (and `hit` is 0).
+pub fn step_values<S: Scalar, T>(s: &Solution<S>, f: impl Fn(&S) -> T) -> Vec<(Step, Vec<T>)> {
+    let v = |x: &Vec3<S>| x.to_array().iter().map(&f).collect::<Vec<T>>();
     let m = |x: &crate::geometry::linalg::Mat4<S>| {
         x.rows
             .iter()
-            .flat_map(|r| r.iter().map(Scalar::to_f64))
-            .collect::<Vec<f64>>()
+            .flat_map(|r| r.iter().map(&f))
+            .collect::<Vec<T>>()
     };
-    let mut out = BTreeMap::new();
-    out.insert(Step::ObjectToWorld, m(&s.object_to_world));
-    out.insert(Step::WorldToObject, m(&s.world_to_object));
-    let mut ray = flat(&s.ray_object.origin);
-    ray.extend(flat(&s.ray_object.direction));
-    out.insert(Step::RayObject, ray);
+    let mut ray = v(&s.ray_object.origin);
+    ray.extend(v(&s.ray_object.direction));
+    let mut out = vec![
+        (Step::ObjectToWorld, m(&s.object_to_world)),
+        (Step::WorldToObject, m(&s.world_to_object)),
+        (Step::RayObject, ray),
+        (
+            Step::Hit,
+            vec![f(&S::from_i64(i64::from(s.first_hit.is_some())))],
+        ),
+    ];
     for (k, (name, x)) in s.work.quantities().into_iter().enumerate() {
-        out.insert(Step::Work(k, name), vec![x.to_f64()]);
+        out.push((Step::Work(k, name), vec![f(x)]));
     }
-    out.insert(
-        Step::Hit,
-        vec![if s.first_hit.is_some() { 1.0 } else { 0.0 }],
-    );
     if let Some(i) = s.first_hit {
-        out.extend(hit_values(&s.hits[i]));
+        out.extend(hit_steps(&s.hits[i], &f));
     }
     out
+}
+
+/// Every step of a solution in f64.
+pub fn all_values<S: Scalar>(s: &Solution<S>) -> Values {
+    step_values(s, Scalar::to_f64).into_iter().collect()
+}
+
+/// A hit's steps in f64.
+fn hit_values<S: Scalar>(h: &Hit<S>) -> Values {
+    hit_steps(h, &Scalar::to_f64).into_iter().collect()
 }
 
 /// The shape's test again on another object-space ray: the ray and the test's quantities

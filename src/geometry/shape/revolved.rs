@@ -94,6 +94,8 @@ pub struct Cap<S> {
     /// y_cap.
     pub y: S,
     pub t: S,
+    /// The point in the cap's plane, y = y_cap exactly.
+    pub point: Vec3<S>,
     /// x² + z² at the point, against `radius2`, the disk's r².
     pub distance2: S,
     pub radius2: S,
@@ -226,6 +228,7 @@ pub fn intersect<S: Scalar>(
             caps.push(Cap {
                 end,
                 y: y_cap.clone(),
+                point: Vec3::new(x, y_cap.clone(), z),
                 t,
                 distance2,
                 radius2,
@@ -244,12 +247,7 @@ pub fn intersect<S: Scalar>(
         })
         .chain(caps.iter().filter(|c| c.kept).map(|c| ShapeHit {
             t: c.t.clone(),
-            // The cap's point has y = y_cap exactly.
-            point: Some(Vec3::new(
-                o.x.clone() + &(d.x.clone() * &c.t),
-                c.y.clone(),
-                o.z.clone() + &(d.z.clone() * &c.t),
-            )),
+            point: Some(c.point.clone()),
             face: Some(c.end),
             barycentric: None,
         }))
