@@ -18,7 +18,7 @@ use raysteps::cli::{self, Cli, Command, ReportFormat, TemplatesAction};
 use raysteps::document::{self, Options, ReportError};
 use raysteps::input;
 use raysteps::output::{self, OutputFile, Publish};
-use raysteps::problem::{EXAMPLES, Problem};
+use raysteps::problem::{EXAMPLES, Input, Problem};
 
 /// A failure and its exit status.
 struct Failure {
@@ -130,6 +130,22 @@ fn write_all(
     })
 }
 
+/// Reads what the problem file named on the command line holds, one object or a scene
+/// (none: the built-in Situation A), with its name for output files and in messages.
+fn load_input(file: Option<&Path>) -> Result<(Input, String, String), Failure> {
+    let Some(path) = file else {
+        let (problem, stem, shown) = load(None)?;
+        return Ok((Input::Problem(Box::new(problem)), stem, shown));
+    };
+    let (text, shown) = read_input(path, "problem file")?;
+    let stem = match path.file_stem() {
+        Some(s) if path != Path::new("-") => output::portable_stem(&s.to_string_lossy(), false),
+        _ => "problem".to_owned(),
+    };
+    let input = Input::from_toml(&text, &shown).map_err(|e| bad_input(e.to_string()))?;
+    Ok((input, stem, shown))
+}
+
 /// The problem file named on the command line, as the inputs a command must not overwrite.
 fn inputs(file: Option<&Path>) -> Vec<&Path> {
     file.filter(|p| *p != Path::new("-")).into_iter().collect()
@@ -163,7 +179,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             no_figure,
             force,
         } => {
-            let (problem, stem, shown) = load(file.as_deref())?;
+            let (input, stem, shown) = load_input(file.as_deref())?;
             let options = Options {
                 lang,
                 precision,
@@ -178,7 +194,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     .then(|| format!("{}.png", output::portable_stem(&stem, true))),
                 ..Options::new(format)
             };
-            let document = document::render(&problem, &options)?;
+            let document = document::render_input(&input, &options)?;
             if document.text && output.is_none() {
                 say_raw!("{}", String::from_utf8_lossy(&document.body));
                 return Ok(());
@@ -206,14 +222,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
             lang,
             force,
         } => {
-            let (problem, _, shown) = load(file.as_deref())?;
+            let (input, _, shown) = load_input(file.as_deref())?;
             let options = Options {
                 lang,
                 file: shown,
                 figure_size: size,
                 ..Options::new(document::Format::Json)
             };
-            let png = document::figure_png(&problem, &options)?;
+            let png = document::input_figure_png(&input, &options)?;
             let (dir, name) = split_path(&output, "figure.png");
             write_all(&dir, &[(name, &png)], force, &inputs(file.as_deref()))
         }

@@ -30,7 +30,9 @@ use serde::Deserialize;
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
 use toml::Spanned;
 
-use crate::exact::{Exact, NoExactForm};
+use num_traits::ToPrimitive;
+
+use crate::exact::{Exact, NoExactForm, Rational};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::shape::{AnyShape, SHAPES};
 use crate::geometry::transform::{self, Elementary};
@@ -133,7 +135,8 @@ impl Text {
     }
 }
 
-/// A problem: the object, its placement, the ray.
+/// A problem: one object, its placement, the ray. The unit every correction works, alone
+/// or as one object of a [`Scene`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Problem {
     pub title: Option<Text>,
@@ -141,19 +144,126 @@ pub struct Problem {
     pub statement: Option<Text>,
     /// The language the file asks for, if it does.
     pub lang: Option<Lang>,
+    pub object: Object,
+    pub ray: Ray,
+    /// Where the file gives the ray, for errors found while solving.
+    pub ray_place: Option<Place>,
+}
+
+/// One object: its unit shape and its placement in the world.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Object {
+    /// The name a scene gives it (`name = "…"` in `[[objects]]`), as written.
+    pub name: Option<String>,
     /// The unit geometry in object space, exact.
     pub shape: AnyShape,
     /// Applied first to last: M(object→world) = Tₙ⋯T₁.
     pub transform: Vec<Elementary>,
     /// Whether `transform` came from scale/rotate/translate (the slides' order).
     pub slides_order: bool,
-    pub ray: Ray,
     /// Angles without an exact cosine and sine, with where the file gives them.
     pub inexact_angles: Vec<(Option<Place>, NoExactForm)>,
-    /// Where the file gives the ray, for errors found while solving.
-    pub ray_place: Option<Place>,
     /// Where the file gives the object.
-    pub object_place: Option<Place>,
+    pub place: Option<Place>,
+}
+
+/// A scene: several objects seen along one ray, given or from a camera's pixel. A file
+/// with `[[objects]]` or `[camera]` is one, even with a single object.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    pub title: Option<Text>,
+    pub statement: Option<Text>,
+    pub lang: Option<Lang>,
+    pub objects: Vec<Object>,
+    pub sight: Sight,
+}
+
+/// Where a scene's ray comes from.
+#[derive(Clone, Debug, PartialEq)]
+#[allow(
+    clippy::large_enum_variant,
+    reason = "a scene holds one, read once from its file"
+)]
+pub enum Sight {
+    /// Given in `[ray]`, with its place.
+    Ray(Ray, Option<Place>),
+    /// Through one pixel of `[camera]`.
+    Camera(Camera),
+}
+
+/// A pinhole camera, The Ray Tracer Challenge's: an eye at `from` looking at `to`, `up`
+/// giving the image's vertical, `fov` degrees across the image's longer side, an image of
+/// `size` pixels (width, height), and the pixel whose ray is worked (column, row from the
+/// top left).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Camera {
+    pub from: [Exact; 3],
+    pub to: [Exact; 3],
+    pub up: [Exact; 3],
+    /// The field of view, in degrees, strictly between 0 and 180.
+    pub fov: Exact,
+    pub size: [u32; 2],
+    pub pixel: [u32; 2],
+    /// Half the field of view has no exact tangent (then only a float mode solves it).
+    pub inexact_fov: Option<(Option<Place>, NoExactForm)>,
+    pub place: Option<Place>,
+}
+
+/// What a problem file holds: one object and a ray, or a scene.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Input {
+    Problem(Box<Problem>),
+    Scene(Box<Scene>),
+}
+
+impl From<Problem> for Input {
+    fn from(p: Problem) -> Input {
+        Input::Problem(Box::new(p))
+    }
+}
+
+/// The most objects a scene may hold: every one is worked in full.
+pub const MAX_OBJECTS: usize = 32;
+
+/// The largest image side a camera may have, in pixels.
+pub const MAX_IMAGE_SIDE: u32 = 4096;
+
+impl Scene {
+    /// Every angle of the scene without an exact cosine and sine: the objects', then the
+    /// camera's half field of view.
+    pub fn inexact_angles(&self) -> Vec<(Option<Place>, NoExactForm)> {
+        let mut all: Vec<_> = self
+            .objects
+            .iter()
+            .flat_map(|o| o.inexact_angles.iter().cloned())
+            .collect();
+        if let Sight::Camera(camera) = &self.sight
+            && let Some(e) = &camera.inexact_fov
+        {
+            all.push(e.clone());
+        }
+        all
+    }
+
+    /// Object `k` with the world ray `ray`, as a problem of its own.
+    pub fn object_problem(&self, k: usize, ray: Ray) -> Problem {
+        Problem {
+            title: None,
+            statement: None,
+            lang: self.lang,
+            object: self.objects[k].clone(),
+            ray,
+            ray_place: self.sight_place(),
+        }
+    }
+
+    /// Where the file gives the ray or the camera.
+    pub fn sight_place(&self) -> Option<Place> {
+        match &self.sight {
+            Sight::Ray(_, place) => *place,
+            Sight::Camera(c) => c.place,
+        }
+    }
 }
 
 /// The world-space ray r(t) = origin + direction·t.
@@ -161,6 +271,10 @@ pub struct Problem {
 pub struct Ray {
     pub origin: [Exact; 3],
     pub direction: [Exact; 3],
+}
+
+fn vec3(v: &[Exact; 3]) -> Vec3<Exact> {
+    Vec3::new(v[0].clone(), v[1].clone(), v[2].clone())
 }
 
 fn ints(v: [i64; 3]) -> [Exact; 3] {
@@ -178,6 +292,8 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("cylinder", include_str!("../examples/cylinder.toml")),
     ("cone", include_str!("../examples/cone.toml")),
     ("triangle", include_str!("../examples/triangle.toml")),
+    ("scene", include_str!("../examples/scene.toml")),
+    ("camera", include_str!("../examples/camera.toml")),
     ("miss", include_str!("../examples/miss.toml")),
     ("tangent", include_str!("../examples/tangent.toml")),
     (
@@ -195,8 +311,25 @@ impl Problem {
             .expect("the built-in example is valid")
     }
 
-    /// Reads a problem file; `file` names it in errors.
+    /// Reads a file of one `[object]` and a `[ray]`; `file` names it in errors. A scene
+    /// is refused: see [`Input::from_toml`] for a command that takes both.
     pub fn from_toml(text: &str, file: &str) -> Result<Problem, ProblemError> {
+        match Input::from_toml(text, file)? {
+            Input::Problem(p) => Ok(*p),
+            Input::Scene(_) => Err(ProblemError {
+                file: file.to_owned(),
+                place: None,
+                message: "this file is a scene ([[objects]] or [camera]), and this command \
+                          takes one [object] and a [ray]; `raysteps solve` works scenes"
+                    .to_owned(),
+            }),
+        }
+    }
+}
+
+impl Input {
+    /// Reads a problem file, one object or a scene; `file` names it in errors.
+    pub fn from_toml(text: &str, file: &str) -> Result<Input, ProblemError> {
         let reader = Reader { text, file };
         let raw: RawProblem = toml::from_str(text).map_err(|e| {
             let message = e.message().trim_end().trim_end_matches('.').to_owned();
@@ -205,7 +338,7 @@ impl Problem {
                 &format!("{message}; see `raysteps example` for the format"),
             )
         })?;
-        reader.problem(raw)
+        reader.input(raw)
     }
 }
 
@@ -217,8 +350,21 @@ struct RawProblem {
     title: Option<Spanned<RawText>>,
     statement: Option<Spanned<RawText>>,
     lang: Option<Spanned<String>>,
-    object: Spanned<RawObject>,
-    ray: Spanned<RawRay>,
+    object: Option<Spanned<RawObject>>,
+    objects: Option<Spanned<Vec<Spanned<RawObject>>>>,
+    ray: Option<Spanned<RawRay>>,
+    camera: Option<Spanned<RawCamera>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCamera {
+    from: Spanned<Vec<Spanned<Number>>>,
+    to: Spanned<Vec<Spanned<Number>>>,
+    up: Spanned<Vec<Spanned<Number>>>,
+    fov: Spanned<Number>,
+    size: Spanned<Vec<Spanned<Number>>>,
+    pixel: Spanned<Vec<Spanned<Number>>>,
 }
 
 /// The visits of a number (integer, float, string), each read by [`NumberVisitor`] and
@@ -253,6 +399,7 @@ macro_rules! visit_numbers {
 
 /// The `[object]` table: the shape's name, its placement, and the keys the shape reads.
 struct RawObject {
+    name: Option<Spanned<String>>,
     shape: Option<Spanned<String>>,
     scale: Option<Spanned<ScaleSpec>>,
     rotate: Option<Spanned<Vec<Spanned<Number>>>>,
@@ -279,6 +426,7 @@ impl<'de> Visitor<'de> for RawObjectVisitor {
             Ok(())
         }
         let mut object = RawObject {
+            name: None,
             shape: None,
             scale: None,
             rotate: None,
@@ -288,6 +436,7 @@ impl<'de> Visitor<'de> for RawObjectVisitor {
         };
         while let Some(key) = map.next_key::<Spanned<String>>()? {
             match key.get_ref().as_str() {
+                "name" => once(&mut object.name, "name", map.next_value()?)?,
                 "shape" => once(&mut object.shape, "shape", map.next_value()?)?,
                 "scale" => once(&mut object.scale, "scale", map.next_value()?)?,
                 "rotate" => once(&mut object.rotate, "rotate", map.next_value()?)?,
@@ -798,7 +947,7 @@ impl Reader<'_> {
         Ok(shape)
     }
 
-    fn problem(&self, raw: RawProblem) -> Result<Problem, ProblemError> {
+    fn input(&self, raw: RawProblem) -> Result<Input, ProblemError> {
         let lang = match &raw.lang {
             None => None,
             Some(l) => Some(match l.get_ref().as_str() {
@@ -812,9 +961,107 @@ impl Reader<'_> {
                 }
             }),
         };
-        let object_span = raw.object.span();
-        let mut object = raw.object.into_inner();
+        let title = raw.title.map(|t| self.text(t)).transpose()?;
+        let statement = raw.statement.map(|t| self.text(t)).transpose()?;
+        let listed = raw.objects.is_some();
+        let objects = match (raw.object, raw.objects) {
+            (Some(object), None) => vec![self.object(object, false)?],
+            (None, Some(objects)) => {
+                let span = objects.span();
+                let objects = objects.into_inner();
+                if objects.is_empty() {
+                    return Err(self.at(
+                        &span,
+                        "a scene needs at least one object; add an [[objects]] table",
+                    ));
+                }
+                if objects.len() > MAX_OBJECTS {
+                    return Err(self.at(
+                        &objects[MAX_OBJECTS].span(),
+                        &format!(
+                            "a scene holds at most {MAX_OBJECTS} objects, each worked in full; split it into several problems"
+                        ),
+                    ));
+                }
+                objects
+                    .into_iter()
+                    .map(|o| self.object(o, true))
+                    .collect::<Result<_, _>>()?
+            }
+            (Some(_), Some(objects)) => {
+                return Err(self.at(
+                    &objects.span(),
+                    "give either one [object] or a list of [[objects]], not both",
+                ));
+            }
+            (None, None) => {
+                return Err(self.error(
+                    None,
+                    "missing [object]; give an [object] with its shape, or [[objects]] for a scene",
+                ));
+            }
+        };
+        let sight = match (raw.ray, raw.camera) {
+            (Some(ray), None) => {
+                Sight::Ray(self.ray(ray.get_ref())?, Some(self.place(&ray.span())))
+            }
+            (None, Some(camera)) => Sight::Camera(self.camera(&camera)?),
+            (Some(_), Some(camera)) => {
+                return Err(self.at(
+                    &camera.span(),
+                    "give either a [ray] or a [camera], not both",
+                ));
+            }
+            (None, None) => {
+                return Err(self.error(
+                    None,
+                    "missing [ray]; give a [ray] with origin and direction, or a [camera]",
+                ));
+            }
+        };
+        let scene = listed || matches!(sight, Sight::Camera(_));
+        if scene {
+            return Ok(Input::Scene(Box::new(Scene {
+                title,
+                statement,
+                lang,
+                objects,
+                sight,
+            })));
+        }
+        let (Some(object), Sight::Ray(ray, ray_place)) = (objects.into_iter().next(), sight) else {
+            unreachable!("a file that is not a scene has one object and a ray");
+        };
+        Ok(Input::Problem(Box::new(Problem {
+            title,
+            statement,
+            lang,
+            object,
+            ray,
+            ray_place,
+        })))
+    }
+
+    /// One object: `[object]`, or an entry of `[[objects]]` (`in_scene`), which may be named.
+    fn object(&self, raw: Spanned<RawObject>, in_scene: bool) -> Result<Object, ProblemError> {
+        let object_span = raw.span();
+        let mut object = raw.into_inner();
         let mut inexact = Vec::new();
+        let name = match object.name.take() {
+            Some(name) if !in_scene => {
+                return Err(self.at(
+                    &name.span(),
+                    "`name` names an object of a scene; remove it, or write the object as [[objects]]",
+                ));
+            }
+            Some(name) if name.get_ref().trim().is_empty() => {
+                return Err(self.at(
+                    &name.span(),
+                    "this object's name is empty; give it a name or remove `name`",
+                ));
+            }
+            other => other.map(Spanned::into_inner),
+        };
 
         let shape = self.shape(&mut object, &object_span)?;
 
@@ -906,7 +1153,17 @@ impl Reader<'_> {
             (transform::slides_order(scale, rotate, translate), true)
         };
 
-        let ray = raw.ray.get_ref();
+        Ok(Object {
+            name,
+            shape,
+            transform,
+            slides_order,
+            inexact_angles: inexact,
+            place: Some(self.place(&object_span)),
+        })
+    }
+
+    fn ray(&self, ray: &RawRay) -> Result<Ray, ProblemError> {
         let origin = self.vec3(&ray.origin, "the ray's origin")?;
         let direction = self.vec3(&ray.direction, "the ray's direction")?;
         if direction.iter().all(Exact::is_zero) {
@@ -915,17 +1172,96 @@ impl Reader<'_> {
                 "the ray's direction is the zero vector; give a non-zero direction",
             ));
         }
-        Ok(Problem {
-            title: raw.title.map(|t| self.text(t)).transpose()?,
-            statement: raw.statement.map(|t| self.text(t)).transpose()?,
-            lang,
-            shape,
-            transform,
-            slides_order,
-            ray: Ray { origin, direction },
-            inexact_angles: inexact,
-            ray_place: Some(self.place(&raw.ray.span())),
-            object_place: Some(self.place(&object_span)),
+        Ok(Ray { origin, direction })
+    }
+
+    /// A positive whole number of pixels, at most `max`.
+    fn pixels(&self, n: &Spanned<Number>, what: &str, max: u32) -> Result<u32, ProblemError> {
+        let value = self.number(n, what)?;
+        value
+            .to_rational()
+            .filter(|q| q.is_integer())
+            .and_then(|q| q.to_integer().to_u32())
+            .filter(|&k| k <= max)
+            .ok_or_else(|| {
+                self.at(
+                    &n.span(),
+                    &format!("{what} must be a whole number from 0 to {max}"),
+                )
+            })
+    }
+
+    fn pair(
+        &self,
+        v: &Spanned<Vec<Spanned<Number>>>,
+        what: &str,
+        names: &str,
+    ) -> Result<[Spanned<Number>; 2], ProblemError> {
+        match v.get_ref().as_slice() {
+            [a, b] => Ok([a.clone(), b.clone()]),
+            items => Err(self.at(
+                &v.span(),
+                &format!("{what} needs 2 numbers [{names}], found {}", items.len()),
+            )),
+        }
+    }
+
+    fn camera(&self, raw: &Spanned<RawCamera>) -> Result<Camera, ProblemError> {
+        let c = raw.get_ref();
+        let from = self.vec3(&c.from, "the camera's from")?;
+        let to = self.vec3(&c.to, "the camera's to")?;
+        let up = self.vec3(&c.up, "the camera's up")?;
+        let forward: Vec3<Exact> = vec3(&to).sub(&vec3(&from));
+        if forward.is_zero() {
+            return Err(self.at(
+                &c.to.span(),
+                "the camera looks at its own position (to = from); give a point `to` away from `from`",
+            ));
+        }
+        if forward.cross(&vec3(&up)).is_zero() {
+            return Err(self.at(
+                &c.up.span(),
+                "the camera's up is zero or along its line of sight, so the image has no vertical; give an up across it",
+            ));
+        }
+        let fov = self.number(&c.fov, "the camera's fov")?;
+        if fov.sign() != std::cmp::Ordering::Greater
+            || (&fov - &Exact::from(180)).sign() != std::cmp::Ordering::Less
+        {
+            return Err(self.at(
+                &c.fov.span(),
+                "the camera's fov is an angle in degrees strictly between 0 and 180",
+            ));
+        }
+        let half = fov.clone() * &Exact::from(Rational::new(1.into(), 2.into()));
+        let inexact_fov = Exact::cos_sin_deg(&half)
+            .err()
+            .map(|e| (Some(self.place(&c.fov.span())), e));
+        let [w, h] = self.pair(&c.size, "the camera's size", "width, height")?;
+        let size = [
+            self.pixels(&w, "the image's width", MAX_IMAGE_SIDE)?,
+            self.pixels(&h, "the image's height", MAX_IMAGE_SIDE)?,
+        ];
+        if size.contains(&0) {
+            return Err(self.at(
+                &c.size.span(),
+                "the image needs at least one pixel each way; give a size such as [11, 11]",
+            ));
+        }
+        let [px, py] = self.pair(&c.pixel, "the camera's pixel", "column, row")?;
+        let pixel = [
+            self.pixels(&px, "the pixel's column", size[0] - 1)?,
+            self.pixels(&py, "the pixel's row", size[1] - 1)?,
+        ];
+        Ok(Camera {
+            from,
+            to,
+            up,
+            fov,
+            size,
+            pixel,
+            inexact_fov,
+            place: Some(self.place(&raw.span())),
         })
     }
 }

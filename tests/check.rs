@@ -185,7 +185,7 @@ fn bad_answers_files_name_the_place() {
         e.to_string(),
         format!(
             "ans.toml:2:10: unknown step `normal`; the steps are {}",
-            raysteps::class::check::steps(&Problem::situation_a().shape)
+            raysteps::class::check::steps(&Problem::situation_a().object.shape)
                 .iter()
                 .map(|s| s.name())
                 .collect::<Vec<_>>()

@@ -9,7 +9,7 @@ use raysteps::exact::Exact;
 use raysteps::geometry::shape::AnyWork;
 use raysteps::geometry::shape::{AnyShape, Sphere};
 use raysteps::geometry::transform;
-use raysteps::problem::{Problem, Ray};
+use raysteps::problem::{Object, Problem, Ray};
 use raysteps::solve::solve;
 
 fn close(a: f64, b: f64) -> bool {
@@ -32,17 +32,20 @@ prop_compose! {
             title: None,
             statement: None,
             lang: None,
-            shape: AnyShape::Sphere(Sphere),
-            transform: transform::slides_order(
-                scale.map(Exact::from),
-                turns.map(|k| Exact::from(15 * k)),
-                translate.map(Exact::from),
-            ),
-            slides_order: true,
+            object: Object {
+                name: None,
+                shape: AnyShape::Sphere(Sphere),
+                transform: transform::slides_order(
+                    scale.map(Exact::from),
+                    turns.map(|k| Exact::from(15 * k)),
+                    translate.map(Exact::from),
+                ),
+                slides_order: true,
+                inexact_angles: Vec::new(),
+                place: None,
+            },
             ray: Ray { origin: origin.map(Exact::from), direction: direction.map(Exact::from) },
-            inexact_angles: Vec::new(),
             ray_place: None,
-            object_place: None,
         };
         let mut raw = [0.0; 12];
         for (k, v) in scale.iter().chain(&turns).chain(&translate).chain(&direction).enumerate() {

@@ -4,7 +4,7 @@
 
 use pulldown_cmark::{Event, Options, Parser};
 use raysteps::document::{self, Format};
-use raysteps::problem::{EXAMPLES, Lang, Problem};
+use raysteps::problem::{EXAMPLES, Input, Lang, Problem};
 
 fn markdown(problem: &Problem, lang: Lang) -> String {
     let options = document::Options {
@@ -56,9 +56,13 @@ fn formulas(md: &str) -> Vec<String> {
 #[test]
 fn every_example_has_balanced_math_in_both_languages() {
     for (name, text) in EXAMPLES {
-        let problem = Problem::from_toml(text, name).unwrap();
+        let input = Input::from_toml(text, name).unwrap();
         for lang in [Lang::Fr, Lang::En] {
-            let md = markdown(&problem, lang);
+            let options = document::Options {
+                lang: Some(lang),
+                ..document::Options::new(Format::Markdown)
+            };
+            let md = document::render_input_text(&input, &options).unwrap();
             let found = formulas(&md);
             assert!(
                 found.len() >= 10,

@@ -10,9 +10,13 @@ use std::process::Command;
 
 use pulldown_cmark::{Event, Options, Parser};
 use raysteps::document::{self, Format};
-use raysteps::problem::{EXAMPLES, Lang, Problem};
+use raysteps::problem::{EXAMPLES, Input, Lang, Problem};
 
 fn render(problem: &Problem, format: Format, lang: Lang) -> String {
+    render_input(&problem.clone().into(), format, lang)
+}
+
+fn render_input(input: &Input, format: Format, lang: Lang) -> String {
     let options = document::Options {
         lang: Some(lang),
         // Markdown links the figure (and its caption) as HTML embeds it; the LaTeX tests
@@ -20,13 +24,14 @@ fn render(problem: &Problem, format: Format, lang: Lang) -> String {
         figure_file: (format == Format::Markdown).then(|| "figure.png".into()),
         ..document::Options::new(format)
     };
-    document::render_text(problem, &options).unwrap()
+    document::render_input_text(input, &options).unwrap()
 }
 
-fn examples() -> Vec<(&'static str, Problem)> {
+/// Every built-in example, one-object problems and scenes.
+fn examples() -> Vec<(&'static str, Input)> {
     EXAMPLES
         .iter()
-        .map(|(n, t)| (*n, Problem::from_toml(t, n).unwrap()))
+        .map(|(n, t)| (*n, Input::from_toml(t, n).unwrap()))
         .collect()
 }
 
@@ -56,12 +61,16 @@ fn pdflatex(dir: &Path, file: &str) -> Result<(), String> {
 }
 
 /// Writes each problem's LaTeX in both languages and compiles it.
-fn compile_all(problems: &[(String, Problem)]) {
+fn compile_all(problems: &[(String, Input)]) {
     let dir = tempfile::tempdir().unwrap();
     for (name, problem) in problems {
         for lang in [Lang::Fr, Lang::En] {
             let file = format!("{name}-{}.tex", lang.code());
-            std::fs::write(dir.path().join(&file), render(problem, Format::Latex, lang)).unwrap();
+            std::fs::write(
+                dir.path().join(&file),
+                render_input(problem, Format::Latex, lang),
+            )
+            .unwrap();
             if let Err(e) = pdflatex(dir.path(), &file) {
                 panic!("{file} does not compile:\n{e}");
             }
@@ -90,7 +99,7 @@ fn every_example_compiles_with_pdflatex_in_both_languages() {
     if !common::tool("pdflatex") {
         return;
     }
-    let problems: Vec<(String, Problem)> = examples()
+    let problems: Vec<(String, Input)> = examples()
         .into_iter()
         .map(|(n, p)| (n.to_owned(), p))
         .collect();
@@ -206,8 +215,8 @@ fn assert_well_formed(html: &str) {
 fn html_is_well_formed_with_mathml_for_every_formula() {
     for (name, problem) in examples() {
         for lang in [Lang::Fr, Lang::En] {
-            let md = render(&problem, Format::Markdown, lang);
-            let html = render(&problem, Format::Html, lang);
+            let md = render_input(&problem, Format::Markdown, lang);
+            let html = render_input(&problem, Format::Html, lang);
             assert_well_formed(&html);
             assert_eq!(
                 html.matches("<math").count(),
@@ -299,14 +308,23 @@ fn unusual_problems_compile_too() {
          [ray]\norigin = [5, 4, 3]\ndirection = [-1, \"-sqrt(2)/2\", \"-1/3\"]\n",
         // A ray parallel to a plane, and a title full of specials.
         "title = \"50% of {x} & $y$ \\\\ ~ #1\"\n[object]\nshape = \"plane\"\n[ray]\norigin = [0, 1, 0]\ndirection = [1, 0, 1]\n",
+        // A scene whose camera's half field of view has no exact tangent (f64 with its
+        // note), a tall image, an up vector across the line of sight, names of specials.
+        "[[objects]]\nname = \"50% & #1 {x} $y$ \\\\ ~\"\nshape = \"cube\"\n[[objects]]\nname = \"<b>plan</b>\"\nshape = \"plane\"\ntranslate = [0, -1, 0]\n\
+         [camera]\nfrom = [1, 3, -6]\nto = [0, 0, 0]\nup = [1, 1, 0]\nfov = 50\nsize = [5, 9]\npixel = [2, 4]\n",
+        // Two spheres that touch where the ray meets them: a tie.
+        "[[objects]]\nshape = \"sphere\"\n[[objects]]\nshape = \"sphere\"\ntranslate = [-2, 0, 0]\n[ray]\norigin = [-1, 0, -5]\ndirection = [0, 0, 1]\n",
+        // Every object behind the ray's origin, the up vector tilted, an exact camera.
+        "[[objects]]\nshape = \"cylinder\"\nclosed = true\n[[objects]]\nshape = \"sphere\"\ntranslate = [0, 0, 3]\n\
+         [camera]\nfrom = [0, 0, -5]\nto = [0, 0, -9]\nup = [0, 1, 1]\nfov = 60\nsize = [4, 3]\npixel = [1, 1]\n",
     ];
-    let problems: Vec<(String, Problem)> = problems
+    let problems: Vec<(String, Input)> = problems
         .iter()
         .enumerate()
         .map(|(k, text)| {
             (
                 format!("unusual-{k}"),
-                Problem::from_toml(text, "unusual").unwrap(),
+                Input::from_toml(text, "unusual").unwrap(),
             )
         })
         .collect();

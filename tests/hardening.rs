@@ -76,9 +76,15 @@ fn wrong_types_empty_arrays_and_unknown_names() {
             "number-shape.toml",
             "number-shape.toml:2:9: invalid type: integer",
         ),
-        ("no-ray.toml", "missing field `ray`"),
+        (
+            "no-ray.toml",
+            "missing [ray]; give a [ray] with origin and direction, or a [camera]",
+        ),
         ("unknown-table.toml", "unknown field `extra`"),
-        ("empty.toml", "missing field `object`"),
+        (
+            "empty.toml",
+            "missing [object]; give an [object] with its shape, or [[objects]] for a scene",
+        ),
         (
             "both-forms.toml",
             "give either `transform` or scale/rotate/translate, not both",

@@ -5,9 +5,9 @@
 mod common;
 
 use raysteps::document::{self, Format, strings};
-use raysteps::problem::{Lang, Problem};
+use raysteps::problem::{Input, Lang};
 
-fn problems() -> Vec<(String, Problem)> {
+fn problems() -> Vec<(String, Input)> {
     common::test_problems()
 }
 
@@ -38,7 +38,7 @@ fn every_document_is_in_one_language() {
                     figure: false,
                     ..document::Options::new(format)
                 };
-                let Ok(doc) = document::render_text(&problem, &options) else {
+                let Ok(doc) = document::render_input_text(&problem, &options) else {
                     continue;
                 };
                 documents += 1;

@@ -5,9 +5,9 @@
 mod common;
 
 use raysteps::document::{self, Format};
-use raysteps::problem::{Lang, Problem};
+use raysteps::problem::{Input, Lang, Problem};
 
-fn problems() -> Vec<(String, Problem)> {
+fn problems() -> Vec<(String, Input)> {
     let mut out = common::test_problems();
     // Long exact forms everywhere: a shear and three rotations.
     let unusual = "[object]\nshape = \"sphere\"\ntransform = [{ scale = [2, 1, 3] }, \
@@ -15,12 +15,12 @@ fn problems() -> Vec<(String, Problem)> {
         { translate = [0, 1, 0] }]\n[ray]\norigin = [5, 4, 3]\ndirection = [-1, \"-sqrt(2)/2\", \"-1/3\"]\n";
     out.push((
         "shear-and-three-rotations".into(),
-        Problem::from_toml(unusual, "unusual").unwrap(),
+        Problem::from_toml(unusual, "unusual").unwrap().into(),
     ));
     out.extend(
         raysteps::accuracy::stability_suite()
             .into_iter()
-            .map(|(name, p)| (name.to_owned(), p)),
+            .map(|(name, p)| (name.to_owned(), p.into())),
     );
     out
 }
@@ -49,7 +49,7 @@ fn every_correction_fits_its_page() {
                 figure: false,
                 ..document::Options::new(Format::Latex)
             };
-            let Ok(tex) = document::render_text(&problem, &options) else {
+            let Ok(tex) = document::render_input_text(&problem, &options) else {
                 continue;
             };
             let stem = format!("p{k}-{}", lang.code());

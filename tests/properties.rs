@@ -74,7 +74,7 @@ proptest! {
     fn the_pipeline_holds_exactly(problem in problems()) {
         let Ok(s) = solve_with::<Exact>(&problem, Formulas::Textbook) else {
             // Only a ray lying in its plane is refused.
-            let is_plane = matches!(problem.shape, AnyShape::Plane(_));
+            let is_plane = matches!(problem.object.shape, AnyShape::Plane(_));
             prop_assert!(is_plane);
             return Ok(());
         };

@@ -54,7 +54,7 @@ pub struct Exercise {
 /// The steps a page asks unless told: the quadratic's (or the shape's) quantities, t,
 /// the world hit point and the world normal.
 pub fn default_steps(problem: &Problem) -> Vec<Step> {
-    steps(&problem.shape)
+    steps(&problem.object.shape)
         .into_iter()
         .filter(|s| {
             matches!(
@@ -158,7 +158,7 @@ pub fn exercise_page(
     let dir = options.templates.as_deref();
     let templates = Templates::load(dir)?;
     let t = strings(lang, dir)?;
-    let known = steps(&problem.shape);
+    let known = steps(&problem.object.shape);
     let asked = match &exercise.steps {
         None => default_steps(problem),
         Some(names) => names
@@ -230,7 +230,7 @@ pub fn exercise_page(
         reveal: exercise.reveal.name(),
         data: script_json(&Data {
             key: &key,
-            shape: problem.shape.name(),
+            shape: problem.object.shape.name(),
             fields: &fields,
             strings: &t,
         })?,

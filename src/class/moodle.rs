@@ -163,10 +163,10 @@ pub fn statement_text(problem: &Problem, solution: &Solution<Exact>, t: &Strings
         format!("({a}, {b}, {c})")
     };
     // A shape with variants (an open or a closed cylinder) has a sentence for each.
-    let parameters = problem.shape.parameters();
+    let parameters = problem.object.shape.parameters();
     let key = match parameters.iter().find(|(name, _)| *name == "VARIANT") {
-        Some((_, variant)) => format!("shape_{}_{variant}", problem.shape.name()),
-        None => format!("shape_{}", problem.shape.name()),
+        Some((_, variant)) => format!("shape_{}_{variant}", problem.object.shape.name()),
+        None => format!("shape_{}", problem.object.shape.name()),
     };
     let mut object = say(t, &key);
     for (name, value) in parameters {
@@ -219,7 +219,7 @@ pub fn moodle_xml(
             .map_err(|e| precision::solve_error(&v.problem, options, e))?;
         let key = AnswerKey::of_solution(&v.problem, &solution, judging, lang);
         let step = |s: Step| key.step(s).filter(|k| !k.values.is_empty());
-        let shape = v.problem.shape.name();
+        let shape = v.problem.object.shape.name();
         let statement = question_text(&statement_text(&v.problem, &solution, &t));
         let body = match (
             step(Step::T),

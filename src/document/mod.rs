@@ -13,6 +13,7 @@ pub mod escape;
 pub mod html;
 pub mod pdflatex;
 pub mod precision;
+pub mod scene;
 pub mod templates;
 pub mod view;
 
@@ -22,7 +23,8 @@ use std::path::PathBuf;
 use crate::exact::Exact;
 use crate::geometry::scalar::Scalar;
 use crate::interval::{Float, Interval};
-use crate::problem::{Lang, Problem, ProblemError};
+use crate::problem::{Input, Lang, Problem, ProblemError};
+use crate::solve::scene::SceneSolution;
 use crate::solve::{Solution, solve};
 use backend::{Backend, FigurePlace, Job};
 pub use precision::Precision;
@@ -181,13 +183,59 @@ pub fn render_with(
     }
 }
 
+/// The document of what a problem file holds: one object and a ray, or a scene.
+pub fn render_input(input: &Input, options: &Options) -> Result<Document, ReportError> {
+    match input {
+        Input::Problem(problem) => render(problem, options),
+        Input::Scene(scene) => scene::render_scene(scene, options),
+    }
+}
+
+/// The figure of what a problem file holds, as a PNG, labelled in the options' language.
+pub fn input_figure_png(input: &Input, options: &Options) -> Result<Vec<u8>, ReportError> {
+    match input {
+        Input::Problem(problem) => figure_png(problem, options),
+        Input::Scene(s) => {
+            let lang = options.lang.or(s.lang).unwrap_or_default();
+            let t = strings(lang, options.templates.as_deref())?;
+            let solution = scene::solve_for_figure(s, options)?;
+            Ok(draw_scene_figure(&solution, &t, lang, options.figure_size))
+        }
+    }
+}
+
 /// The document as text; an error for PDF.
 pub fn render_text(problem: &Problem, options: &Options) -> Result<String, ReportError> {
-    let document = render(problem, options)?;
+    document_text(render(problem, options)?)
+}
+
+/// The document of a problem file's contents as text; an error for PDF.
+pub fn render_input_text(input: &Input, options: &Options) -> Result<String, ReportError> {
+    document_text(render_input(input, options)?)
+}
+
+fn document_text(document: Document) -> Result<String, ReportError> {
     if !document.text {
         return Err(ReportError::Internal("a PDF is not text".into()));
     }
     String::from_utf8(document.body).map_err(|e| ReportError::Internal(e.to_string()))
+}
+
+/// The figure's words from the catalogue.
+fn figure_labels(t: &Strings, lang: Lang) -> crate::figure::Labels {
+    let say = |k: &str| t.get(k).cloned().unwrap_or_default();
+    crate::figure::Labels {
+        world: say("world_space"),
+        object: say("object_space"),
+        object_number: say("object_heading"),
+        origin: say("figure_origin"),
+        ray: say("figure_ray"),
+        inside: say("figure_inside"),
+        normal: say("figure_normal"),
+        kept: say("figure_kept"),
+        rejected: say("figure_rejected"),
+        decimal_comma: DisplayPolicy::for_lang(lang).decimal_comma,
+    }
 }
 
 /// The figure of a solution as a PNG, its panels labelled from the catalogue.
@@ -197,20 +245,20 @@ pub fn draw_figure<S: Scalar>(
     lang: Lang,
     size: (u32, u32),
 ) -> Vec<u8> {
-    let say = |k: &str| t.get(k).cloned().unwrap_or_default();
-    let labels = crate::figure::Labels {
-        world: say("world_space"),
-        object: say("object_space"),
-        origin: say("figure_origin"),
-        ray: say("figure_ray"),
-        inside: say("figure_inside"),
-        normal: say("figure_normal"),
-        kept: say("figure_kept"),
-        rejected: say("figure_rejected"),
-        decimal_comma: DisplayPolicy::for_lang(lang).decimal_comma,
-    };
     let scene = crate::figure::Scene::from_solution(solution);
-    crate::figure::render(&scene, size.0, size.1, &labels).png()
+    crate::figure::render(&scene, size.0, size.1, &figure_labels(t, lang)).png()
+}
+
+/// The figure of a scene as a PNG: every object and the ray in the world (the camera too),
+/// the objects the ray meets in their own spaces.
+pub fn draw_scene_figure<S: Scalar>(
+    solution: &SceneSolution<S>,
+    t: &Strings,
+    lang: Lang,
+    size: (u32, u32),
+) -> Vec<u8> {
+    let world = crate::figure::World::from_scene(solution);
+    crate::figure::render_world(&world, size.0, size.1, &figure_labels(t, lang)).png()
 }
 
 /// The figure of `problem` as a PNG, labelled in the options' language.
@@ -220,6 +268,47 @@ pub fn figure_png(problem: &Problem, options: &Options) -> Result<Vec<u8>, Repor
     // The figure is drawn in f32 whatever the document's precision; f64 solves it.
     let s = solve::<f64>(problem).map_err(|e| precision::solve_error(problem, options, e))?;
     Ok(draw_figure(&s, &t, lang, options.figure_size))
+}
+
+/// Where a format puts the figure: `Some(Some(file))` in a file (beside Markdown and
+/// LaTeX when the caller names one, pdflatex's for PDF), `Some(None)` inside the document
+/// (HTML), `None` nowhere.
+pub(crate) fn figure_file(place: FigurePlace, options: &Options) -> Option<Option<String>> {
+    match place {
+        FigurePlace::None => None,
+        FigurePlace::Beside => options.figure_file.clone().map(Some),
+        FigurePlace::Tool(name) => Some(Some(name.to_owned())),
+        FigurePlace::Inline => Some(None),
+    }
+}
+
+/// The figure's view: a file written beside the document (added to `files`), or the PNG
+/// inside it as a data URI.
+pub(crate) fn place_figure(
+    png: Vec<u8>,
+    file: Option<String>,
+    files: &mut Vec<(String, Vec<u8>)>,
+) -> FigureView {
+    match file {
+        Some(file) => {
+            files.push((file.clone(), png));
+            FigureView {
+                file,
+                data_uri: None,
+            }
+        }
+        None => {
+            use base64::Engine as _;
+            let uri = format!(
+                "data:image/png;base64,{}",
+                base64::engine::general_purpose::STANDARD.encode(&png)
+            );
+            FigureView {
+                file: uri.clone(),
+                data_uri: Some(uri),
+            }
+        }
+    }
 }
 
 /// A float mode's document, warned when its interval twin cannot decide hit or miss.
@@ -257,52 +346,24 @@ fn document<S: Scalar>(
     let dir = options.templates.as_deref();
     let templates = Templates::load(dir)?;
     let t = strings(lang, dir)?;
-    let escaper = backend.escaper();
     let mut view = DocumentView::of(
         problem,
         solution,
         lang,
         &policy(lang, options),
-        note.map(|degrees| match Exact::parse(&degrees) {
-            Ok(angle) => format!("${}^\\circ$", angle.to_latex()),
-            Err(_) => format!("{}°", (escaper.title)(&degrees)),
-        }),
-        escaper,
+        note,
+        backend.escaper(),
     );
-    view.decision_uncertain = decision_uncertain;
+    view.head.decision_uncertain = decision_uncertain;
     if let Some(ext) = backend.partials() {
-        view.shape_text = templates.shape_text(&view, &t, ext, view.statement.is_none())?;
+        view.shape_text = templates.shape_text(&view, &t, ext, view.head.statement.is_none())?;
     }
-    // The figure: a file beside Markdown and LaTeX, inside HTML and PDF.
     let mut files = Vec::new();
-    let figure_file = match backend.figure_place() {
-        FigurePlace::None => None,
-        FigurePlace::Beside => options.figure_file.clone().map(Some),
-        FigurePlace::Tool(name) => Some(Some(name.to_owned())),
-        FigurePlace::Inline => Some(None),
-    };
-    if let (true, Some(file)) = (options.figure, figure_file) {
+    if options.figure
+        && let Some(file) = figure_file(backend.figure_place(), options)
+    {
         let png = draw_figure(solution, &t, lang, options.figure_size);
-        view.figure = Some(match file {
-            Some(file) => {
-                files.push((file.clone(), png));
-                FigureView {
-                    file,
-                    data_uri: None,
-                }
-            }
-            None => {
-                use base64::Engine as _;
-                let uri = format!(
-                    "data:image/png;base64,{}",
-                    base64::engine::general_purpose::STANDARD.encode(&png)
-                );
-                FigureView {
-                    file: uri.clone(),
-                    data_uri: Some(uri),
-                }
-            }
-        });
+        view.head.figure = Some(place_figure(png, file, &mut files));
     }
     backend.render(Job {
         json: SolutionJson::of(solution),

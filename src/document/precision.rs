@@ -2,7 +2,8 @@
 //! and where it points.
 
 use crate::document::{Options, ReportError};
-use crate::problem::{Problem, ProblemError};
+use crate::exact::NoExactForm;
+use crate::problem::{Place, Problem, ProblemError};
 use crate::solve::{SolveError, Subject};
 
 /// The arithmetic a solution is computed in.
@@ -24,7 +25,15 @@ pub fn choose(
     problem: &Problem,
     options: &Options,
 ) -> Result<(Precision, Option<String>), ReportError> {
-    match (options.precision, problem.inexact_angles.first()) {
+    choose_for(problem.object.inexact_angles.first(), options)
+}
+
+/// The same for a problem whose first angle without an exact form is `inexact`.
+pub fn choose_for(
+    inexact: Option<&(Option<Place>, NoExactForm)>,
+    options: &Options,
+) -> Result<(Precision, Option<String>), ReportError> {
+    match (options.precision, inexact) {
         (Precision::F64, _) => Ok((Precision::F64, None)),
         (Precision::F32, _) => Ok((Precision::F32, None)),
         (_, None) => Ok((Precision::Exact, None)),
@@ -58,7 +67,7 @@ pub fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> Repor
         SolveError::NoNormal(_) => format!("{e}"),
     };
     let place = match e.subject() {
-        Subject::Object => problem.object_place,
+        Subject::Object => problem.object.place,
         Subject::Ray => problem.ray_place,
         // A value out of range anywhere: the ray, where the computation starts.
         Subject::Problem => problem.ray_place,

@@ -42,6 +42,21 @@ pub const TEMPLATES: &[(&str, &str, &str)] = &[
         include_str!("../../templates/page.html.tera"),
     ),
     (
+        "scene.md",
+        "scene.md.tera",
+        include_str!("../../templates/scene.md.tera"),
+    ),
+    (
+        "scene.tex",
+        "scene.tex.tera",
+        include_str!("../../templates/scene.tex.tera"),
+    ),
+    (
+        "scene.html",
+        "scene.html.tera",
+        include_str!("../../templates/scene.html.tera"),
+    ),
+    (
         "shape/revolved.md",
         "shape/revolved.md.tera",
         include_str!("../../templates/shape/revolved.md.tera"),

@@ -15,7 +15,7 @@ use crate::geometry::linalg::{Mat4, Vec3};
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{Named, Work};
 use crate::geometry::transform::Elementary;
-use crate::problem::{Lang, Problem};
+use crate::problem::{Lang, Problem, Text};
 use crate::solve::{Hit, Solution};
 
 /// One number in every form a reader needs.
@@ -168,7 +168,7 @@ impl DisplayPolicy {
     }
 
     /// Between the coordinates of a tuple: a semicolon where the decimal mark is a comma.
-    fn separator(&self) -> &'static str {
+    pub fn separator(&self) -> &'static str {
         if self.decimal_comma {
             " ;\\; "
         } else {
@@ -345,7 +345,7 @@ impl DisplayPolicy {
 
     /// A matrix after its name: `= (exact entries)`, or `\\approx (decimals)` when the
     /// exact entries are too wide for a line.
-    fn matrix_eq<S: Scalar>(&self, m: &Mat4<S>) -> String {
+    pub fn matrix_eq<S: Scalar>(&self, m: &Mat4<S>) -> String {
         let shown: Vec<Vec<Shown>> = m
             .rows
             .iter()
@@ -382,7 +382,7 @@ impl DisplayPolicy {
         }
     }
 
-    fn matrix<S: Scalar>(&self, m: &Mat4<S>) -> String {
+    pub fn matrix<S: Scalar>(&self, m: &Mat4<S>) -> String {
         pmatrix(
             m.rows
                 .iter()
@@ -621,9 +621,10 @@ pub struct FigureView {
     pub data_uri: Option<String>,
 }
 
-/// Everything a document template receives (besides the language strings `t`).
+/// What heads every document, of one object or of a scene: its language, title,
+/// statement, figure and the notes on its precision.
 #[derive(Clone, Debug, Serialize)]
-pub struct DocumentView {
+pub struct HeadView {
     pub lang: &'static str,
     /// The problem's title and statement, escaped for the output format.
     pub title: Option<String>,
@@ -634,12 +635,47 @@ pub struct DocumentView {
     /// The figure beside the correction, when there is one.
     pub figure: Option<FigureView>,
     pub precision: &'static str,
-    /// When exact mode was not possible: the angle (in degrees, escaped for the format)
-    /// that has no exact cosine and sine; the catalogue's `precision_note` says why.
+    /// When exact mode was not possible: the angle (in degrees, as LaTeX or escaped for
+    /// the format) that has no exact cosine and sine; the catalogue's `precision_note`
+    /// says why.
     pub precision_note: Option<String>,
     /// In a float mode: hit or miss (or tangency) lies within the computation's own
     /// rounding error, so the answer may be wrong.
     pub decision_uncertain: bool,
+}
+
+impl HeadView {
+    /// The head of a document in `lang` computed in `precision`; `note` is the angle as
+    /// the file writes it that sent the document to f64.
+    pub fn of(
+        title: Option<&Text>,
+        statement: Option<&Text>,
+        lang: Lang,
+        precision: &'static str,
+        note: Option<String>,
+        escape: &TextEscaper,
+    ) -> HeadView {
+        HeadView {
+            lang: lang.code(),
+            title: title.map(|t| (escape.title)(t.in_lang_or_any(lang))),
+            plain_title: title.map(|t| t.in_lang_or_any(lang).to_owned()),
+            statement: statement.and_then(|t| t.in_lang(lang)).map(escape.statement),
+            figure: None,
+            precision,
+            precision_note: note.map(|degrees| match Exact::parse(&degrees) {
+                Ok(angle) => format!("${}^\\circ$", angle.to_latex()),
+                Err(_) => format!("{}°", (escape.title)(&degrees)),
+            }),
+            decision_uncertain: false,
+        }
+    }
+}
+
+/// Everything a document template receives (besides the language strings `t`).
+#[derive(Clone, Debug, Serialize)]
+pub struct DocumentView {
+    #[serde(flatten)]
+    pub head: HeadView,
     /// The shape's name: its template partial is `shape/<name>.<fmt>`.
     pub shape: &'static str,
     pub ray_origin: VectorShown,
@@ -683,6 +719,8 @@ pub struct DocumentView {
     pub shape_text: ShapeText,
     pub hits: Vec<HitShown>,
     pub first_hit: Option<HitShown>,
+    /// One object's section of a scene: no title, statement, figure or answer of its own.
+    pub in_scene: bool,
 }
 
 fn angle_tex(a: &Exact) -> String {
@@ -790,24 +828,14 @@ impl DocumentView {
             })
             .collect();
         DocumentView {
-            lang: lang.code(),
-            title: problem
-                .title
-                .as_ref()
-                .map(|t| (escape.title)(t.in_lang_or_any(lang))),
-            plain_title: problem
-                .title
-                .as_ref()
-                .map(|t| t.in_lang_or_any(lang).to_owned()),
-            statement: problem
-                .statement
-                .as_ref()
-                .and_then(|t| t.in_lang(lang))
-                .map(escape.statement),
-            figure: None,
-            precision: S::NAME,
-            precision_note,
-            decision_uncertain: false,
+            head: HeadView::of(
+                problem.title.as_ref(),
+                problem.statement.as_ref(),
+                lang,
+                S::NAME,
+                precision_note,
+                escape,
+            ),
             shape: s.shape.name(),
             ray_origin_4d: policy.homogeneous(&s.ray_origin, 1),
             ray_direction_4d: policy.homogeneous(&s.ray_direction, 0),
@@ -863,6 +891,7 @@ impl DocumentView {
             shape_text: ShapeText::default(),
             first_hit: s.first_hit.map(|i| hits[i].clone()),
             hits,
+            in_scene: false,
         }
     }
 }

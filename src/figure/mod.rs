@@ -16,11 +16,12 @@ use glam::{Mat4, Vec2, Vec3};
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{AnyShape, Bounds};
 use crate::solve::Solution;
+use crate::solve::scene::SceneSolution;
 
 pub use camera::Camera;
 use draw::Canvas;
 pub use trace::{BACKGROUND, OBJECT};
-use trace::{Patch, TracedScene};
+use trace::{Patch, TracedObject, TracedScene};
 
 /// A colour, RGB in 0..1.
 pub type Rgb = [f32; 3];
@@ -34,6 +35,8 @@ pub const ORIGIN: Rgb = [0.1, 0.1, 0.1];
 /// The normal at the first intersection.
 pub const NORMAL: Rgb = [0.05, 0.55, 0.25];
 const AXES: Rgb = [0.35, 0.35, 0.38];
+/// A scene's camera: its eye and image plane.
+pub const CAMERA: Rgb = [0.45, 0.2, 0.6];
 const LABEL: Rgb = [0.1, 0.1, 0.12];
 
 /// What the figure shows, in f32: the object, the ray in both spaces, the hits.
@@ -62,12 +65,16 @@ fn v3<S: Scalar>(v: &crate::geometry::linalg::Vec3<S>) -> Vec3 {
     )
 }
 
+/// A matrix of the solver's in f32, for glam.
+fn glam_mat<S: Scalar>(m: &crate::geometry::linalg::Mat4<S>) -> Mat4 {
+    Mat4::from_cols_array_2d(&std::array::from_fn(|col| {
+        std::array::from_fn(|row| m.rows[row][col].to_f64() as f32)
+    }))
+}
+
 impl Scene {
     pub fn from_solution<S: Scalar>(s: &Solution<S>) -> Scene {
-        let m = &s.object_to_world.rows;
-        let object_to_world = Mat4::from_cols_array_2d(&std::array::from_fn(|col| {
-            std::array::from_fn(|row| m[row][col].to_f64() as f32)
-        }));
+        let object_to_world = glam_mat(&s.object_to_world);
         let first = s.first_hit.map(|i| &s.hits[i]);
         Scene {
             shape: s.shape.map_scalars(&|x: &S| x.to_f64() as f32),
@@ -94,11 +101,90 @@ impl Scene {
     }
 }
 
+/// What a scene's figure shows: every object (each a [`Scene`] of its own, met by the same
+/// world ray), which one holds the visible hit, and the camera when the ray comes from one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct World {
+    pub objects: Vec<Scene>,
+    /// The object of the visible hit (its own `first_hit` is that hit).
+    pub visible: Option<usize>,
+    pub camera: Option<CameraMarks>,
+}
+
+/// The camera of a scene, drawn in the world panel: its eye, the corners of its image
+/// plane (at distance 1) and the worked pixel's centre, in the world.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CameraMarks {
+    pub eye: Vec3,
+    pub corners: [Vec3; 4],
+    pub pixel: Vec3,
+}
+
+impl World {
+    /// A scene's figure, from its solution in any precision.
+    pub fn from_scene<S: Scalar>(s: &SceneSolution<S>) -> World {
+        let mut objects: Vec<Scene> = s.objects.iter().map(Scene::from_solution).collect();
+        // Only the visible hit is kept: another object's own first hit is drawn as a hit.
+        for (k, o) in objects.iter_mut().enumerate() {
+            if s.first_hit.is_none_or(|f| f.object != k) {
+                o.first_hit = None;
+                o.normal_world = None;
+                o.normal_object = None;
+            }
+        }
+        World {
+            objects,
+            visible: s.first_hit.map(|f| f.object),
+            camera: s.camera.as_ref().map(|c| {
+                let to_world = glam_mat(&c.view_inverse);
+                let (w, h) = (c.half_width.to_f64() as f32, c.half_height.to_f64() as f32);
+                let corner =
+                    |x: f32, y: f32| to_world.transform_point3(Vec3::new(x * w, y * h, -1.0));
+                CameraMarks {
+                    eye: v3(&c.origin),
+                    corners: [
+                        corner(1.0, 1.0),
+                        corner(-1.0, 1.0),
+                        corner(-1.0, -1.0),
+                        corner(1.0, -1.0),
+                    ],
+                    pixel: v3(&c.pixel_world),
+                }
+            }),
+        }
+    }
+
+    /// A one-object problem's figure.
+    pub fn single(scene: Scene) -> World {
+        World {
+            visible: scene.first_hit.map(|_| 0),
+            objects: vec![scene],
+            camera: None,
+        }
+    }
+
+    /// The objects drawn in object space: each one the ray meets, or only the visible
+    /// one when more than three are met.
+    pub fn object_panels(&self) -> Vec<usize> {
+        let met: Vec<usize> = (0..self.objects.len())
+            .filter(|&k| !self.objects[k].hits.is_empty())
+            .collect();
+        match (met.len(), self.visible) {
+            (0, _) => vec![self.visible.unwrap_or(0)],
+            (1..=3, _) => met,
+            (_, Some(k)) => vec![k],
+            (_, None) => vec![met[0]],
+        }
+    }
+}
+
 /// The words of a figure, in the document's language: the panels' names and the legend.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Labels {
     pub world: String,
     pub object: String,
+    /// An object panel of a scene: "Objet NUMBER".
+    pub object_number: String,
     pub origin: String,
     pub ray: String,
     pub inside: String,
@@ -116,6 +202,7 @@ impl Default for Labels {
         Labels {
             world: "World space".into(),
             object: "Object space".into(),
+            object_number: "Object NUMBER".into(),
             origin: "ray origin".into(),
             ray: "ray".into(),
             inside: "inside the object".into(),
@@ -154,12 +241,13 @@ pub struct Panel {
     pub camera: Camera,
 }
 
-/// A rendered figure: RGB bytes row by row, and its two panels (world, object).
+/// A rendered figure: RGB bytes row by row, and its panels (world, then one per object
+/// drawn in object space).
 pub struct Figure {
     pub width: u32,
     pub height: u32,
     pub rgb: Vec<u8>,
-    pub panels: [Panel; 2],
+    pub panels: Vec<Panel>,
 }
 
 impl Figure {
@@ -200,7 +288,14 @@ struct PanelScene {
     traced: TracedScene,
     ray_origin: Vec3,
     ray_direction: Vec3,
+    /// Where the drawn ray ends (a t).
+    end: f32,
+    /// The hits drawn on the ray: t, and whether it is the kept one.
+    hits: Vec<(f32, bool)>,
+    /// The normal drawn at the kept hit.
     normal: Option<Vec3>,
+    /// The camera of a scene, in the world panel.
+    camera: Option<CameraMarks>,
     /// Points the camera must frame.
     frame: Vec<Vec3>,
     label: String,
@@ -227,29 +322,11 @@ fn patch(scene: &Scene, extent: f32) -> Option<Patch> {
     })
 }
 
-fn panel_scene(scene: &Scene, world: bool, label: &str) -> PanelScene {
-    let (to_world, origin, direction, normal) = if world {
-        (
-            scene.object_to_world,
-            scene.ray_origin,
-            scene.ray_direction,
-            scene.normal_world,
-        )
-    } else {
-        (
-            Mat4::IDENTITY,
-            scene.ray_origin_object,
-            scene.ray_direction_object,
-            scene.normal_object,
-        )
-    };
-    let end = origin + direction * scene.ray_end();
+/// One object as a panel traces it (moved by `to_world`), and the points that frame it.
+fn traced_object(scene: &Scene, to_world: Mat4, frame: &mut Vec<Vec3>) -> TracedObject {
     // The extent of a plane patch: the ray's extent in object space.
-    let span = (scene.ray_origin_object
-        - (scene.ray_origin_object + scene.ray_direction_object * scene.ray_end()))
-    .length();
+    let span = (scene.ray_direction_object * scene.ray_end()).length();
     let patch = patch(scene, (0.6 * span).max(1.5));
-    let mut frame = vec![origin, end];
     let bounds = scene.shape.bounds();
     match (bounds, patch) {
         (Bounds::Bounded { min, max, .. }, _) => {
@@ -269,42 +346,106 @@ fn panel_scene(scene: &Scene, world: bool, label: &str) -> PanelScene {
         }
         (Bounds::Planar { .. }, None) => unreachable!("a planar shape has a patch"),
     }
+    let world_to_object = to_world.inverse();
+    TracedObject {
+        shape: scene.shape.clone(),
+        patch,
+        world_to_object,
+        normal_to_world: world_to_object.transpose(),
+        bound: match bounds {
+            // |M·x| ≤ ‖M‖_F·|x|: the Frobenius norm of the linear part bounds the radius.
+            Bounds::Bounded { min, max, radius } => {
+                let linear = glam::Mat3::from_mat4(to_world);
+                let frobenius2 = linear.x_axis.length_squared()
+                    + linear.y_axis.length_squared()
+                    + linear.z_axis.length_squared();
+                let center = (Vec3::from(min) + Vec3::from(max)) * 0.5;
+                Some((
+                    to_world.transform_point3(center),
+                    frobenius2 * radius * radius * 1.0001,
+                ))
+            }
+            Bounds::Planar { .. } => None,
+        },
+    }
+}
+
+/// The hits an object's ray carries, with the kept one marked.
+fn hit_marks(scene: &Scene, kept: bool) -> Vec<(f32, bool)> {
+    scene
+        .hits
+        .iter()
+        .enumerate()
+        .map(|(k, t)| (*t, kept && Some(k) == scene.first_hit))
+        .collect()
+}
+
+/// The world panel: every object, the ray to past the visible hit, and the camera.
+fn world_panel(world: &World, label: &str) -> PanelScene {
+    let first = &world.objects[world.visible.unwrap_or(0)];
+    let (origin, direction) = (first.ray_origin, first.ray_direction);
+    let end = match world.visible {
+        Some(k) => world.objects[k].ray_end(),
+        None => world.objects.iter().map(Scene::ray_end).fold(0.0, f32::max),
+    };
+    let mut frame = vec![origin, origin + direction * end];
+    let objects = world
+        .objects
+        .iter()
+        .map(|o| traced_object(o, o.object_to_world, &mut frame))
+        .collect();
+    if let Some(c) = &world.camera {
+        frame.push(c.eye);
+        frame.extend(c.corners);
+    }
+    let mut hits = Vec::new();
+    for (k, o) in world.objects.iter().enumerate() {
+        hits.extend(hit_marks(o, Some(k) == world.visible));
+    }
+    PanelScene {
+        traced: ground_and_light(objects, &frame),
+        ray_origin: origin,
+        ray_direction: direction,
+        end,
+        hits,
+        normal: world.visible.and_then(|k| world.objects[k].normal_world),
+        camera: world.camera.clone(),
+        frame,
+        label: label.to_owned(),
+    }
+}
+
+/// An object panel: the unit object, the ray carried into its space.
+fn object_panel(scene: &Scene, kept: bool, label: &str) -> PanelScene {
+    let (origin, direction) = (scene.ray_origin_object, scene.ray_direction_object);
+    let end = scene.ray_end();
+    let mut frame = vec![origin, origin + direction * end];
+    let object = traced_object(scene, Mat4::IDENTITY, &mut frame);
+    PanelScene {
+        traced: ground_and_light(vec![object], &frame),
+        ray_origin: origin,
+        ray_direction: direction,
+        end,
+        hits: hit_marks(scene, kept),
+        normal: if kept { scene.normal_object } else { None },
+        camera: None,
+        frame,
+        label: label.to_owned(),
+    }
+}
+
+/// The ground under what `frame` spans, its grid, and the light.
+fn ground_and_light(objects: Vec<TracedObject>, frame: &[Vec3]) -> TracedScene {
     let (lo, hi) = frame.iter().fold(
         (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
         |(lo, hi), p| (lo.min(*p), hi.max(*p)),
     );
     let radius = (hi - lo).length() * 0.5;
-    let world_to_object = to_world.inverse();
-    PanelScene {
-        traced: TracedScene {
-            shape: scene.shape.clone(),
-            patch,
-            world_to_object,
-            normal_to_world: world_to_object.transpose(),
-            ground_y: lo.y - 0.12 * radius,
-            grid_step: nice_step(radius / 3.0),
-            light: Vec3::new(-0.45, 1.0, 0.6).normalize(),
-            bound: match bounds {
-                // |M·x| ≤ ‖M‖_F·|x|: the Frobenius norm of the linear part bounds the radius.
-                Bounds::Bounded { min, max, radius } => {
-                    let linear = glam::Mat3::from_mat4(to_world);
-                    let frobenius2 = linear.x_axis.length_squared()
-                        + linear.y_axis.length_squared()
-                        + linear.z_axis.length_squared();
-                    let center = (Vec3::from(min) + Vec3::from(max)) * 0.5;
-                    Some((
-                        to_world.transform_point3(center),
-                        frobenius2 * radius * radius * 1.0001,
-                    ))
-                }
-                Bounds::Planar { .. } => None,
-            },
-        },
-        ray_origin: origin,
-        ray_direction: direction,
-        normal,
-        frame,
-        label: label.to_owned(),
+    TracedScene {
+        objects,
+        ground_y: lo.y - 0.12 * radius,
+        grid_step: nice_step(radius / 3.0),
+        light: Vec3::new(-0.45, 1.0, 0.6).normalize(),
     }
 }
 
@@ -317,29 +458,51 @@ fn legend_height(height: u32) -> u32 {
 /// Renders the two panels side by side, `width`×`height` pixels in all, the legend in a
 /// band under them.
 pub fn render(scene: &Scene, width: u32, height: u32, labels: &Labels) -> Figure {
+    render_world(&World::single(scene.clone()), width, height, labels)
+}
+
+/// Renders a scene's figure: the world panel on the left, the objects in object space on
+/// the right (side by side, one per object of [`World::object_panels`]), the legend of the
+/// visible object's hits under them.
+pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> Figure {
     let panel_width = (width / 2).max(16);
     let height = height.max(16);
     let width = panel_width * 2;
     let band = legend_height(height);
     let panel_height = height - band;
     let mut canvas = Canvas::new(width, height, BACKGROUND);
-    let panels = [true, false].map(|world| {
-        let name = if world { &labels.world } else { &labels.object };
-        let p = panel_scene(scene, world, name);
-        let camera = Camera::framing(&p.frame, panel_width, panel_height);
-        let x = if world { 0 } else { panel_width };
-        draw_panel(&mut canvas, &p, &camera, scene, x);
-        Panel { x, camera }
-    });
-    canvas.segment(
-        Vec2::new(panel_width as f32, 0.0),
-        Vec2::new(panel_width as f32, panel_height as f32),
-        1.0,
-        AXES,
-        0.6,
-    );
+    let mut panels = Vec::new();
+    let p = world_panel(world, &labels.world);
+    let camera = Camera::framing(&p.frame, panel_width, panel_height);
+    draw_panel(&mut canvas, &p, &camera, 0);
+    panels.push(Panel { x: 0, camera });
+    let shown = world.object_panels();
+    let each = panel_width / shown.len() as u32;
+    for (n, &k) in shown.iter().enumerate() {
+        // Side by side the panels are narrow: each is named by its object alone.
+        let label = if world.objects.len() > 1 {
+            labels.object_number.replace("NUMBER", &(k + 1).to_string())
+        } else {
+            labels.object.clone()
+        };
+        let p = object_panel(&world.objects[k], Some(k) == world.visible, &label);
+        let x = panel_width + n as u32 * each;
+        let camera = Camera::framing(&p.frame, each, panel_height);
+        draw_panel(&mut canvas, &p, &camera, x);
+        panels.push(Panel { x, camera });
+    }
+    for panel in &panels[1..] {
+        canvas.segment(
+            Vec2::new(panel.x as f32, 0.0),
+            Vec2::new(panel.x as f32, panel_height as f32),
+            1.0,
+            AXES,
+            0.6,
+        );
+    }
     if band > 0 {
-        draw_legend(&mut canvas, scene, labels, panel_height, band);
+        let legend = &world.objects[world.visible.unwrap_or(shown[0])];
+        draw_legend(&mut canvas, legend, labels, panel_height, band);
     }
     let rgb = canvas
         .pixels
@@ -446,14 +609,14 @@ fn hit_mark(canvas: &mut Canvas, at: Vec2, radius: f32, hollow: bool) {
 /// The 2×2 sample offsets within a pixel.
 const SAMPLES: [(f32, f32); 4] = [(0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.75, 0.75)];
 
-fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, scene: &Scene, x0: u32) {
-    let eye_object = p.traced.world_to_object.transform_point3(camera.eye);
+fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) {
+    let eye_objects = p.traced.in_object_spaces(camera.eye);
     for y in 0..camera.height {
         for x in 0..camera.width {
             let mut sum = [0.0f32; 3];
             for (dx, dy) in SAMPLES {
                 let ray = camera.ray(x as f32 + dx, y as f32 + dy);
-                let c = p.traced.shade(camera.eye, eye_object, ray);
+                let c = p.traced.shade(camera.eye, &eye_objects, ray);
                 for i in 0..3 {
                     sum[i] += c[i] * 0.25;
                 }
@@ -501,8 +664,28 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, scene: &Scen
         }
     }
 
+    // The camera: its eye and image plane, the ray through the worked pixel.
+    if let Some(c) = &p.camera {
+        for k in 0..4 {
+            segment3(
+                canvas,
+                c.corners[k],
+                c.corners[(k + 1) % 4],
+                1.5 * size,
+                CAMERA,
+            );
+            segment3(canvas, c.eye, c.corners[k], 1.0 * size, CAMERA);
+        }
+        if let Some(e) = at(c.eye) {
+            canvas.disc(e, 5.0 * size, CAMERA);
+        }
+        if let Some(q) = at(c.pixel) {
+            canvas.disc(q, 3.0 * size, RAY);
+        }
+    }
+
     // The ray, from its origin to past its last hit, with an arrow head.
-    let end = scene.ray_end();
+    let end = p.end;
     let point = |t: f32| p.ray_origin + p.ray_direction * t;
     segment3(canvas, point(0.0), point(end * 0.97), 2.5 * size, RAY);
     if let (Some(a), Some(b)) = (at(point(end * 0.97)), at(point(end))) {
@@ -512,8 +695,8 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, scene: &Scen
 
     // The normal at the first hit, then the points on top. A normal along the ray on the
     // screen is drawn beside it, so that it does not hide the ray.
-    if let (Some(i), Some(n)) = (scene.first_hit, p.normal) {
-        let q = point(scene.hits[i]);
+    if let (Some(&(t, _)), Some(n)) = (p.hits.iter().find(|h| h.1), p.normal) {
+        let q = point(t);
         if let (Some(a), Some(b), Some(r0), Some(r1)) = (
             at(q),
             at(q + n * radius * 0.25),
@@ -533,10 +716,10 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, scene: &Scen
     if let Some(o) = at(p.ray_origin) {
         canvas.disc(o, 4.5 * size, ORIGIN);
     }
-    for (k, t) in scene.hits.iter().enumerate() {
-        if let Some(h) = at(point(*t)) {
-            let r = if Some(k) == scene.first_hit { 6.0 } else { 4.5 } * size;
-            hit_mark(canvas, h, r, *t <= 0.0);
+    for &(t, kept) in &p.hits {
+        if let Some(h) = at(point(t)) {
+            let r = if kept { 6.0 } else { 4.5 } * size;
+            hit_mark(canvas, h, r, t <= 0.0);
         }
     }
     canvas.text(i64::from(x0) + 10, 10, &p.label, 2, LABEL);

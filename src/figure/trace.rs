@@ -1,5 +1,6 @@
-//! Tracing one panel: the object (the unit sphere or a plane patch, moved by its matrix),
-//! a ground plane with a grid and the object's shadow, lit by one directional light.
+//! Tracing one panel: the objects (each a unit shape or a plane patch, moved by its
+//! matrix), a ground plane with a grid and the objects' shadows, lit by one directional
+//! light.
 //!
 //! The object is intersected the way the course teaches, by the shape's own code (the
 //! solver's, at f32): each camera ray is carried into object space by M(world→object),
@@ -33,19 +34,25 @@ fn glam_vec(v: &linalg::Vec3<f32>) -> Vec3 {
     Vec3::new(v.x, v.y, v.z)
 }
 
-/// What a panel traces.
+/// What a panel traces: its objects, the ground and the light.
 #[derive(Clone, Debug)]
 pub struct TracedScene {
+    pub objects: Vec<TracedObject>,
+    pub ground_y: f32,
+    pub grid_step: f32,
+    /// Unit vector toward the light.
+    pub light: Vec3,
+}
+
+/// One object of a panel.
+#[derive(Clone, Debug)]
+pub struct TracedObject {
     pub shape: AnyShape<f32>,
     /// For an unbounded shape, the patch shown.
     pub patch: Option<Patch>,
     pub world_to_object: Mat4,
     /// (M(world→object))ᵀ, which carries normals to world space.
     pub normal_to_world: Mat4,
-    pub ground_y: f32,
-    pub grid_step: f32,
-    /// Unit vector toward the light.
-    pub light: Vec3,
     /// A world-space sphere (centre, radius²) around the object, when it is bounded: rays
     /// that miss it skip the object test.
     pub bound: Option<(Vec3, f32)>,
@@ -57,9 +64,9 @@ const GROUND: Rgb = [0.88, 0.87, 0.84];
 const GRID: Rgb = [0.74, 0.73, 0.70];
 const AMBIENT: f32 = 0.28;
 
-impl TracedScene {
+impl TracedObject {
     /// Whether the ray (unit direction) can meet the object at t > 0.
-    fn may_hit(&self, origin: Vec3, direction: Vec3) -> bool {
+    pub fn may_hit(&self, origin: Vec3, direction: Vec3) -> bool {
         self.bound.is_none_or(|(center, r2)| {
             let oc = center - origin;
             let along = oc.dot(direction);
@@ -103,14 +110,36 @@ impl TracedScene {
                 .normalize(),
         ))
     }
+}
 
-    /// The colour seen along one camera ray from `origin` (`origin_object` in object space).
-    pub fn shade(&self, origin: Vec3, origin_object: Vec3, direction: Vec3) -> Rgb {
-        let object = if self.may_hit(origin, direction) {
-            self.hit_object_from(origin_object, direction)
-        } else {
-            None
-        };
+impl TracedScene {
+    /// The nearest intersection of the ray with any object: t and the world normal.
+    pub fn hit_object(&self, origin: Vec3, direction: Vec3) -> Option<(f32, Vec3)> {
+        self.objects
+            .iter()
+            .filter_map(|o| o.hit_object(origin, direction))
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+    }
+
+    /// Each object's copy of a point, in its object space (the camera's eye, carried once
+    /// per panel rather than once per ray).
+    pub fn in_object_spaces(&self, point: Vec3) -> Vec<Vec3> {
+        self.objects
+            .iter()
+            .map(|o| o.world_to_object.transform_point3(point))
+            .collect()
+    }
+
+    /// The colour seen along one camera ray from `origin` (`origin_objects` in each
+    /// object's space, from [`TracedScene::in_object_spaces`]).
+    pub fn shade(&self, origin: Vec3, origin_objects: &[Vec3], direction: Vec3) -> Rgb {
+        let object = self
+            .objects
+            .iter()
+            .zip(origin_objects)
+            .filter(|(o, _)| o.may_hit(origin, direction))
+            .filter_map(|(o, from)| o.hit_object_from(*from, direction))
+            .min_by(|a, b| a.0.total_cmp(&b.0));
         let ground_t = if direction.y < -1e-6 {
             (self.ground_y - origin.y) / direction.y
         } else {

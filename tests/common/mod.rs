@@ -48,11 +48,11 @@ pub fn chromium_dom(page: &std::path::Path, profile: &std::path::Path) -> String
 /// The built-in examples and every test problem (tests/cli, tests/hardening) that reads
 /// as a problem, by name.
 #[allow(dead_code, reason = "each test binary uses its own part of common")]
-pub fn test_problems() -> Vec<(String, raysteps::problem::Problem)> {
-    use raysteps::problem::{EXAMPLES, Problem};
-    let mut out: Vec<(String, Problem)> = EXAMPLES
+pub fn test_problems() -> Vec<(String, raysteps::problem::Input)> {
+    use raysteps::problem::{EXAMPLES, Input};
+    let mut out: Vec<(String, Input)> = EXAMPLES
         .iter()
-        .map(|(name, text)| ((*name).to_owned(), Problem::from_toml(text, name).unwrap()))
+        .map(|(name, text)| ((*name).to_owned(), Input::from_toml(text, name).unwrap()))
         .collect();
     for dir in ["tests/cli", "tests/hardening"] {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
@@ -63,7 +63,7 @@ pub fn test_problems() -> Vec<(String, raysteps::problem::Problem)> {
         files.sort();
         for path in files {
             let text = std::fs::read_to_string(&path).unwrap();
-            if let Ok(p) = Problem::from_toml(&text, "test.toml") {
+            if let Ok(p) = Input::from_toml(&text, "test.toml") {
                 out.push((path.display().to_string(), p));
             }
         }

@@ -226,7 +226,7 @@ impl AnswerKey {
             .into_iter()
             .filter_map(|m| mistaken(problem, exact, m).map(|v| (m, v)))
             .collect();
-        let steps = steps(&problem.shape)
+        let steps = steps(&problem.object.shape)
             .into_iter()
             .map(|step| {
                 let exact_values = expected.remove(&step).unwrap_or_default();

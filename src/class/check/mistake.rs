@@ -157,6 +157,7 @@ fn retest(problem: &Problem, origin: Vec<f64>, direction: Vec<f64>) -> Option<(V
         direction: Vec3::new(direction[0], direction[1], direction[2]),
     };
     let found = problem
+        .object
         .shape
         .in_precision::<f64>()
         .intersect(&ray, Formulas::Textbook)
@@ -201,9 +202,9 @@ pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) ->
     };
     let with_transform = |f: &dyn Fn(&Elementary) -> Elementary, reverse: bool| {
         let mut p = problem.clone();
-        p.transform = p.transform.iter().map(f).collect();
+        p.object.transform = p.object.transform.iter().map(f).collect();
         if reverse {
-            p.transform.reverse();
+            p.object.transform.reverse();
         }
         p
     };
@@ -266,7 +267,7 @@ pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) ->
             // −B for B: the roots of At² − Bt + C are the true roots negated.
             let slipped = exact.work.wrong_sign_of_b()?;
             let mut out = BTreeMap::new();
-            for (k, name) in problem.shape.quantity_names().iter().enumerate() {
+            for (k, name) in problem.object.shape.quantity_names().iter().enumerate() {
                 if let Some((_, x)) = slipped.quantities.iter().find(|(n, _)| n == name) {
                     out.insert(Step::Work(k, name), vec![x.to_f64()]);
                 }

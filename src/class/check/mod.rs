@@ -182,7 +182,12 @@ pub fn check_in(
     };
     let t = crate::document::strings(lang, None).map_err(|e| error(e.to_string()))?;
     crate::exact::within_limits(|| {
-        let answers = read_answers(answers_text, answers_file, &steps(&problem.shape), &t)?;
+        let answers = read_answers(
+            answers_text,
+            answers_file,
+            &steps(&problem.object.shape),
+            &t,
+        )?;
         let key = AnswerKey::new(problem, judging, lang).map_err(|e| {
             error(say(
                 &t,
@@ -190,7 +195,7 @@ pub fn check_in(
                 &[("REASON", &e.to_string())],
             ))
         })?;
-        Ok(judge(&key, answers, problem.shape.name()))
+        Ok(judge(&key, answers, problem.object.shape.name()))
     })
     .unwrap_or_else(|e| {
         Err(error(say(

@@ -6,6 +6,7 @@ use serde::Serialize;
 use crate::document::backend::templated::{MARKDOWN, MARKDOWN_NESTED, STATEMENT, Templated};
 use crate::document::backend::{Backend, FigurePlace, Job};
 use crate::document::escape::{self, TextEscaper};
+use crate::document::scene::SceneJob;
 use crate::document::templates::{Strings, Templates};
 use crate::document::{Document, ReportError};
 
@@ -50,15 +51,51 @@ pub fn page(
     title: &str,
     markdown: &str,
 ) -> Result<String, ReportError> {
+    page_of_html(
+        templates,
+        lang,
+        title,
+        crate::document::html::from_markdown(markdown),
+    )
+}
+
+/// The page of a body already in HTML, made from Markdown by
+/// [`crate::document::html::from_markdown`] and the backends' own templates only.
+pub fn page_of_html(
+    templates: &Templates,
+    lang: &str,
+    title: &str,
+    body: String,
+) -> Result<String, ReportError> {
     templates.render(
         "page.html",
         &Page {
             lang,
             // Escaped here, control characters made visible; the template marks it `safe`.
             title: escape::html_text(title),
-            body: crate::document::html::from_markdown(markdown),
+            body,
         },
     )
+}
+
+/// One object's section of a scene page, in the `<details>` block `scene.html` makes.
+#[derive(Serialize)]
+struct ObjectPart {
+    /// 1, 2, …
+    number: String,
+    /// The object's name, escaped for HTML.
+    summary: String,
+    /// Its correction, as HTML.
+    body: String,
+}
+
+/// What `scene.html` receives: the scene's parts before and after the objects, as HTML.
+#[derive(Serialize)]
+struct ScenePage<'a> {
+    head: String,
+    objects: Vec<ObjectPart>,
+    tail: String,
+    t: &'a Strings,
 }
 
 /// The page's title: "Correction — <the problem's title on one line>".
@@ -86,11 +123,44 @@ impl Backend for Html {
         Some("md")
     }
 
+    fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError> {
+        let from_markdown = crate::document::html::from_markdown;
+        let body = job.templates.render(
+            "scene.html",
+            &ScenePage {
+                head: from_markdown(&job.text("md", "head")?),
+                objects: job
+                    .view
+                    .objects
+                    .iter()
+                    .map(|o| ObjectPart {
+                        number: o.number.clone(),
+                        summary: o.summary.clone(),
+                        body: from_markdown(&o.section),
+                    })
+                    .collect(),
+                tail: from_markdown(&job.text("md", "tail")?),
+                t: &job.t,
+            },
+        )?;
+        let text = if self.page {
+            let title = page_title(job.view.head.plain_title.as_deref(), &job.t);
+            page_of_html(job.templates, job.view.head.lang, &title, body)?
+        } else {
+            body
+        };
+        Ok(Document {
+            body: text.into_bytes(),
+            text: true,
+            files: Vec::new(),
+        })
+    }
+
     fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
         let markdown = self.markdown.text(&job, false)?;
         let text = if self.page {
-            let title = page_title(job.view.plain_title.as_deref(), &job.t);
-            page(job.templates, job.view.lang, &title, &markdown)?
+            let title = page_title(job.view.head.plain_title.as_deref(), &job.t);
+            page(job.templates, job.view.head.lang, &title, &markdown)?
         } else {
             crate::document::html::from_markdown(&markdown)
         };

@@ -3,6 +3,7 @@
 
 use crate::document::backend::{Backend, FigurePlace, Job};
 use crate::document::escape::{MARKDOWN, TextEscaper};
+use crate::document::scene::SceneJob;
 use crate::document::{Document, ReportError};
 
 pub struct Json;
@@ -22,12 +23,20 @@ impl Backend for Json {
     }
 
     fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
-        let text = serde_json::to_string_pretty(&job.json)
-            .map_err(|e| ReportError::Internal(e.to_string()))?;
-        Ok(Document {
-            body: (text + "\n").into_bytes(),
-            text: true,
-            files: Vec::new(),
-        })
+        json(&job.json)
     }
+
+    fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError> {
+        json(&job.json)
+    }
+}
+
+fn json(value: &impl serde::Serialize) -> Result<Document, ReportError> {
+    let text =
+        serde_json::to_string_pretty(value).map_err(|e| ReportError::Internal(e.to_string()))?;
+    Ok(Document {
+        body: (text + "\n").into_bytes(),
+        text: true,
+        files: Vec::new(),
+    })
 }

@@ -9,9 +9,10 @@ mod templated;
 
 use serde::Serialize;
 
-pub use html::{CORRECTION_PART, Html, STATEMENT_PART, page as html_page};
+pub use html::{CORRECTION_PART, Html, STATEMENT_PART, page as html_page, page_of_html};
 
 use crate::document::escape::TextEscaper;
+use crate::document::scene::SceneJob;
 use crate::document::templates::{Strings, Templates};
 use crate::document::view::{DocumentView, SolutionJson};
 use crate::document::{Document, Format, ReportError};
@@ -67,6 +68,9 @@ pub trait Backend {
 
     /// The finished document.
     fn render(&self, job: Job<'_>) -> Result<Document, ReportError>;
+
+    /// The finished document of a scene.
+    fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError>;
 }
 
 /// The backend of a format.

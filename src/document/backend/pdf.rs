@@ -4,6 +4,7 @@
 use crate::document::backend::templated::LATEX;
 use crate::document::backend::{Backend, FigurePlace, Job};
 use crate::document::escape::{self, TextEscaper};
+use crate::document::scene::SceneJob;
 use crate::document::{Document, ReportError, pdflatex};
 
 pub struct Pdf;
@@ -23,6 +24,15 @@ impl Backend for Pdf {
 
     fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
         let tex = LATEX.text(&job, false)?;
+        Ok(Document {
+            body: pdflatex::pdf(&tex, &job.files)?,
+            text: false,
+            files: Vec::new(),
+        })
+    }
+
+    fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError> {
+        let tex = job.text("tex", "all")?;
         Ok(Document {
             body: pdflatex::pdf(&tex, &job.files)?,
             text: false,

@@ -5,6 +5,7 @@ use crate::document::backend::{
     Backend, FigurePlace, Job, LATEX_HEADINGS, MARKDOWN_HEADINGS, MARKDOWN_HEADINGS_NESTED,
 };
 use crate::document::escape::{self, TextEscaper};
+use crate::document::scene::SceneJob;
 use crate::document::{Document, ReportError};
 
 /// A format that is one template's text.
@@ -69,6 +70,15 @@ impl Backend for Templated {
 
     fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
         let text = self.text(&job, job.fragment)?;
+        Ok(Document {
+            body: text.into_bytes(),
+            text: true,
+            files: job.files,
+        })
+    }
+
+    fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError> {
+        let text = job.text(self.ext, "all")?;
         Ok(Document {
             body: text.into_bytes(),
             text: true,

@@ -11,6 +11,12 @@
 //!
 //! The solver is generic over [`Scalar`]: one path for exact, f64, f32 and intervals. It
 //! names no shape: step 2 goes through [`AnyShape`].
+//!
+//! A scene ([`scene`]) works its ray first — given, or a camera's through one pixel
+//! ([`camera`]) — then each object as above, then the visible hit among them.
+
+pub mod camera;
+pub mod scene;
 
 use std::fmt;
 
@@ -20,7 +26,7 @@ use crate::geometry::scalar::Scalar;
 pub use crate::geometry::shape::Formulas;
 use crate::geometry::shape::{AnyShape, AnyWork, Ray, ShapeError, Work};
 use crate::geometry::transform::{self, Elementary, MatrixPair};
-use crate::problem::Problem;
+use crate::problem::{Object, Problem};
 
 /// Why a problem has no solution in a mode.
 #[derive(Debug, Clone, PartialEq)]
@@ -192,7 +198,7 @@ pub struct Solution<S> {
     pub formulas: Formulas,
 }
 
-fn vec3<S: Scalar>(v: &[Exact; 3]) -> Vec3<S> {
+pub(crate) fn vec3<S: Scalar>(v: &[Exact; 3]) -> Vec3<S> {
     Vec3::new(
         S::from_exact(&v[0]),
         S::from_exact(&v[1]),
@@ -230,22 +236,36 @@ pub fn solve_with<S: Scalar>(
     problem: &Problem,
     formulas: Formulas,
 ) -> Result<Solution<S>, SolveError> {
-    let solution = crate::exact::within_limits(|| solve_within_limits(problem, formulas))?;
-    if S::EXACT {
-        return solution;
+    checked::<S>(|| solve_within_limits(problem, formulas))
+}
+
+/// Runs a solve within the exact engine's limits and, in a float mode, turns what can only
+/// come from a value that left the mode's range into [`SolveError::OutOfRange`]; a result
+/// that is not finite is never handed on.
+pub(crate) fn checked<S: Scalar>(
+    solve: impl FnOnce() -> Result<Solution<S>, SolveError>,
+) -> Result<Solution<S>, SolveError> {
+    match crate::exact::within_limits(solve)? {
+        Err(e) => Err(in_mode::<S>(e)),
+        Ok(s) if !S::EXACT && !s.is_finite() => Err(SolveError::OutOfRange(S::NAME)),
+        ok => ok,
     }
-    // In floating point the degenerate cases were refused with the problem (a zero scale
-    // or direction, a singular shear), so a singular matrix, a zero direction, a division
-    // by zero or a negative square root comes from a value that under- or overflowed; and
-    // a result that is not finite is never handed on.
-    match solution {
-        Err(
-            SolveError::Arith(ArithError::DivisionByZero | ArithError::NegativeSqrt)
-            | SolveError::Singular
-            | SolveError::Degenerate(_)
-            | SolveError::ZeroDirection,
-        ) => Err(SolveError::OutOfRange(S::NAME)),
-        Ok(s) if !s.is_finite() => Err(SolveError::OutOfRange(S::NAME)),
+}
+
+/// A solver error as the mode `S` reports it. In floating point the degenerate cases were
+/// refused with the problem (a zero scale or direction, a singular shear), so a singular
+/// matrix, a zero direction, a division by zero or a negative square root comes from a
+/// value that under- or overflowed.
+pub(crate) fn in_mode<S: Scalar>(e: SolveError) -> SolveError {
+    match e {
+        SolveError::Arith(ArithError::DivisionByZero | ArithError::NegativeSqrt)
+        | SolveError::Singular
+        | SolveError::Degenerate(_)
+        | SolveError::ZeroDirection
+            if !S::EXACT =>
+        {
+            SolveError::OutOfRange(S::NAME)
+        }
         other => other,
     }
 }
@@ -254,13 +274,29 @@ fn solve_within_limits<S: Scalar>(
     problem: &Problem,
     formulas: Formulas,
 ) -> Result<Solution<S>, SolveError> {
+    solve_object(
+        &problem.object,
+        vec3(&problem.ray.origin),
+        vec3(&problem.ray.direction),
+        formulas,
+    )
+}
+
+/// One object met by the world ray `ray_origin + ray_direction·t`: the whole correction of
+/// a one-object problem, and one object's part of a scene.
+pub(crate) fn solve_object<S: Scalar>(
+    object: &Object,
+    ray_origin: Vec3<S>,
+    ray_direction: Vec3<S>,
+    formulas: Formulas,
+) -> Result<Solution<S>, SolveError> {
     // (a) The matrices.
-    let mut steps = Vec::with_capacity(problem.transform.len());
-    for step in &problem.transform {
+    let mut steps = Vec::with_capacity(object.transform.len());
+    for step in &object.transform {
         let pair = step.matrices::<S>()?.ok_or(SolveError::Singular)?;
         steps.push((step.clone(), pair));
     }
-    let total = transform::compose::<S>(&problem.transform)?.ok_or(SolveError::Singular)?;
+    let total = transform::compose::<S>(&object.transform)?.ok_or(SolveError::Singular)?;
     let (object_to_world, world_to_object) = (total.forward, total.inverse);
     let inverse_checks = object_to_world.mul(&world_to_object).is_identity();
     let preserves_angles = preserves_angles(&object_to_world);
@@ -284,8 +320,6 @@ fn solve_within_limits<S: Scalar>(
     let object_origin_image = object_to_world.transform_point(&Vec3::zero());
 
     // Step 1: the ray in object space.
-    let ray_origin: Vec3<S> = vec3(&problem.ray.origin);
-    let ray_direction: Vec3<S> = vec3(&problem.ray.direction);
     if ray_direction.is_zero() {
         return Err(SolveError::ZeroDirection);
     }
@@ -299,7 +333,7 @@ fn solve_within_limits<S: Scalar>(
     };
 
     // Step 2: the intersection in object space.
-    let shape = problem.shape.in_precision::<S>();
+    let shape = object.shape.in_precision::<S>();
     let ray = Ray {
         origin: ray_object.origin.clone(),
         direction: ray_object.direction.clone(),

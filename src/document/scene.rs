@@ -1,0 +1,553 @@
+//! A scene's document: the statement, the camera's ray (when there is a camera), each
+//! object's whole correction as a one-object problem's (from `solution.<fmt>`, one section
+//! each), and the visible hit, every t of every object in one ascending table
+//! (`scene.<fmt>`). HTML puts each object's section in a collapsible block
+//! (`scene.html`); LaTeX in an appendix. JSON is [`SceneJson`].
+//!
+//! It owns the scene's view and the order of its parts; one object's view is
+//! [`DocumentView`]'s, its numbers [`DisplayPolicy`]'s.
+
+use serde::Serialize;
+
+use crate::document::backend::{Context, MARKDOWN_HEADINGS_NESTED, backend};
+use crate::document::escape;
+use crate::document::templates::{Strings, Templates, strings};
+use crate::document::view::{
+    DisplayPolicy, DocumentView, HeadView, NumberView, RayView, Shown, SolutionJson, VectorShown,
+};
+use crate::document::{Document, Format, Options, ReportError, figure_file, policy, precision};
+use crate::exact::Exact;
+use crate::geometry::linalg::{Mat4, Vec3};
+use crate::geometry::scalar::Scalar;
+use crate::interval::{Float, Interval};
+use crate::problem::{ProblemError, Ray, Scene, Sight};
+use crate::solve::camera::CameraRay;
+use crate::solve::scene::{HitRef, SceneError, SceneSolution, solve_scene};
+
+/// The camera's steps as the correction shows them.
+#[derive(Clone, Debug, Serialize)]
+pub struct CameraShown {
+    pub from: VectorShown,
+    pub to: VectorShown,
+    pub up_given: VectorShown,
+    /// The field of view and its half, in degrees (LaTeX).
+    pub fov: String,
+    pub half_fov: String,
+    /// The image's size and the pixel, as the sentences and formulas write them.
+    pub width: String,
+    pub height: String,
+    pub column: String,
+    pub row: String,
+    pub forward_raw: VectorShown,
+    pub forward: VectorShown,
+    pub up: VectorShown,
+    pub left: VectorShown,
+    pub true_up: VectorShown,
+    pub orientation: String,
+    pub translation: String,
+    pub view_eq: String,
+    pub view_inverse_eq: String,
+    pub left_length2: Shown,
+    /// |left|² = 1: the orientation is a rotation, its inverse its transpose.
+    pub orthonormal: bool,
+    pub inverse_checks: bool,
+    pub half_view: Shown,
+    pub aspect: Shown,
+    /// width ≥ height: the field of view is across the width.
+    pub wide: bool,
+    pub half_width: Shown,
+    pub half_height: Shown,
+    pub pixel_size: Shown,
+    pub pixel_camera: VectorShown,
+    pub pixel_world: VectorShown,
+    pub origin: VectorShown,
+    pub direction_raw: VectorShown,
+    pub direction: VectorShown,
+    /// Between a tuple's coordinates in the document's language.
+    pub sep: &'static str,
+}
+
+/// One object of the scene as the document shows it.
+#[derive(Clone, Debug, Serialize)]
+pub struct ObjectShown {
+    /// 1, 2, …: the object's place in the scene.
+    pub number: String,
+    /// Its name, escaped for the format: as the file gives it, or "objet 2".
+    pub name: String,
+    /// The same for an HTML summary, escaped for HTML.
+    pub summary: String,
+    pub named: bool,
+    pub shape: &'static str,
+    /// The generated sentence that states the shape, and its placement.
+    pub statement: String,
+    pub placement: Vec<String>,
+    /// Its whole correction (parts a, b, c), in the document's format.
+    pub section: String,
+    pub hit_count: usize,
+}
+
+/// One row of the table of every t.
+#[derive(Clone, Debug, Serialize)]
+pub struct OrderShown {
+    pub object: usize,
+    pub name: String,
+    pub face: Option<&'static str>,
+    pub t: Shown,
+    pub positive: bool,
+    pub visible: bool,
+    /// Another object's hit at exactly the visible t.
+    pub tie: bool,
+}
+
+/// The visible hit.
+#[derive(Clone, Debug, Serialize)]
+pub struct VisibleShown {
+    pub object: usize,
+    pub name: String,
+    /// "l'objet 2 (petite sphère)", "l'objet 2": the object in a sentence.
+    pub called: String,
+    pub face: Option<&'static str>,
+    pub t: Shown,
+    pub point_world: VectorShown,
+    pub normal_world: VectorShown,
+}
+
+/// Everything the scene templates receive (besides `t`).
+#[derive(Clone, Debug, Serialize)]
+pub struct SceneView {
+    #[serde(flatten)]
+    pub head: HeadView,
+    /// Which part a template renders: `all`, or `head` and `tail` around the objects when
+    /// a backend places the objects itself (HTML).
+    pub part: &'static str,
+    pub camera: Option<CameraShown>,
+    pub ray_origin: VectorShown,
+    pub ray_direction: VectorShown,
+    pub ray_origin_ijk: String,
+    pub ray_direction_ijk: String,
+    pub objects: Vec<ObjectShown>,
+    /// How many objects, for the sentences.
+    pub count: String,
+    pub order: Vec<OrderShown>,
+    /// Some hit lies on a named face (the table gets a face column).
+    pub faces: bool,
+    pub first_hit: Option<VisibleShown>,
+    /// The names of the objects tied with the visible one.
+    pub ties: Vec<String>,
+    /// Some hit has t ≤ 0 (then the table says such hits are behind the ray).
+    pub behind: bool,
+}
+
+/// The scene JSON, a contract with test suites: `precision`, `ray`, `camera` (null for a
+/// given ray), `objects` (each with `name`, `shape` and the one-object JSON's keys), and
+/// `first_hit` = `{"object": i, "hit": j}` (j indexes that object's `hits`) or null,
+/// `ties` the other objects' hits at the same t.
+#[derive(Clone, Debug, Serialize)]
+pub struct SceneJson {
+    pub precision: &'static str,
+    pub ray: RayView,
+    pub camera: Option<CameraJson>,
+    pub objects: Vec<ObjectJson>,
+    pub first_hit: Option<HitJson>,
+    pub ties: Vec<HitJson>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct ObjectJson {
+    pub name: String,
+    pub shape: &'static str,
+    #[serde(flatten)]
+    pub solution: SolutionJson,
+}
+
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct HitJson {
+    pub object: usize,
+    pub hit: usize,
+}
+
+impl From<HitRef> for HitJson {
+    fn from(r: HitRef) -> HitJson {
+        HitJson {
+            object: r.object,
+            hit: r.hit,
+        }
+    }
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct CameraJson {
+    pub view: [[NumberView; 4]; 4],
+    pub half_width: NumberView,
+    pub half_height: NumberView,
+    pub pixel_size: NumberView,
+    pub ray: RayView,
+}
+
+fn vec_json<S: Scalar>(v: &Vec3<S>) -> [NumberView; 3] {
+    v.to_array().map(|c| NumberView::of(&c))
+}
+
+fn mat_json<S: Scalar>(m: &Mat4<S>) -> [[NumberView; 4]; 4] {
+    std::array::from_fn(|i| std::array::from_fn(|j| NumberView::of(&m.rows[i][j])))
+}
+
+/// An object's name as written, or the catalogue's "objet N".
+fn plain_name(scene: &Scene, k: usize, t: &Strings) -> String {
+    match &scene.objects[k].name {
+        Some(name) => name.clone(),
+        None => t
+            .get("object_default")
+            .cloned()
+            .unwrap_or_default()
+            .replace("NUMBER", &(k + 1).to_string()),
+    }
+}
+
+impl SceneJson {
+    pub fn of<S: Scalar>(scene: &Scene, s: &SceneSolution<S>, t: &Strings) -> SceneJson {
+        SceneJson {
+            precision: S::NAME,
+            ray: RayView {
+                origin: vec_json(&s.ray_origin),
+                direction: vec_json(&s.ray_direction),
+            },
+            camera: s.camera.as_ref().map(|c| CameraJson {
+                view: mat_json(&c.view),
+                half_width: NumberView::of(&c.half_width),
+                half_height: NumberView::of(&c.half_height),
+                pixel_size: NumberView::of(&c.pixel_size),
+                ray: RayView {
+                    origin: vec_json(&c.origin),
+                    direction: vec_json(&c.direction),
+                },
+            }),
+            objects: s
+                .objects
+                .iter()
+                .enumerate()
+                .map(|(k, o)| ObjectJson {
+                    name: plain_name(scene, k, t),
+                    shape: o.shape.name(),
+                    solution: SolutionJson::of(o),
+                })
+                .collect(),
+            first_hit: s.first_hit.map(HitJson::from),
+            ties: s.ties.iter().copied().map(HitJson::from).collect(),
+        }
+    }
+}
+
+fn camera_shown<S: Scalar>(
+    scene: &Scene,
+    c: &CameraRay<S>,
+    policy: &DisplayPolicy,
+) -> Option<CameraShown> {
+    let Sight::Camera(given) = &scene.sight else {
+        return None;
+    };
+    let exact3 = |v: &[Exact; 3]| policy.vector(&crate::solve::vec3::<Exact>(v));
+    let half = given.fov.clone() * &Exact::from(crate::exact::Rational::new(1.into(), 2.into()));
+    Some(CameraShown {
+        from: exact3(&given.from),
+        to: exact3(&given.to),
+        up_given: exact3(&given.up),
+        fov: format!("{}^\\circ", given.fov.to_latex()),
+        half_fov: format!("{}^\\circ", half.to_latex()),
+        width: given.size[0].to_string(),
+        height: given.size[1].to_string(),
+        column: given.pixel[0].to_string(),
+        row: given.pixel[1].to_string(),
+        forward_raw: policy.vector(&c.forward_raw),
+        forward: policy.vector(&c.forward),
+        up: policy.vector(&c.up),
+        left: policy.vector(&c.left),
+        true_up: policy.vector(&c.true_up),
+        orientation: policy.matrix(&c.orientation),
+        translation: policy.matrix(&c.translation),
+        view_eq: policy.matrix_eq(&c.view),
+        view_inverse_eq: policy.matrix_eq(&c.view_inverse),
+        left_length2: policy.shown(&c.left_length2),
+        orthonormal: (c.left_length2.clone() - &S::from_i64(1)).is_zero(),
+        inverse_checks: c.inverse_checks,
+        half_view: policy.shown(&c.half_view),
+        aspect: policy.shown(&c.aspect),
+        wide: given.size[0] >= given.size[1],
+        half_width: policy.shown(&c.half_width),
+        half_height: policy.shown(&c.half_height),
+        pixel_size: policy.shown(&c.pixel_size),
+        pixel_camera: policy.vector(&c.pixel_camera),
+        pixel_world: policy.vector(&c.pixel_world),
+        origin: policy.vector(&c.origin),
+        direction_raw: policy.vector(&c.direction_raw),
+        direction: policy.vector(&c.direction),
+        sep: policy.separator(),
+    })
+}
+
+/// The world ray of a solved scene, exact, to build each object's own problem from; in a
+/// float mode the rounded ray, read back exactly.
+fn world_ray<S: Scalar>(s: &SceneSolution<S>) -> Ray {
+    let exact = |v: &Vec3<S>| {
+        v.to_array().map(|c| match c.as_exact() {
+            Some(e) => e.clone(),
+            None => Exact::parse(&format!("{:e}", c.to_f64())).unwrap_or_default(),
+        })
+    };
+    Ray {
+        origin: exact(&s.ray_origin),
+        direction: exact(&s.ray_direction),
+    }
+}
+
+/// The headings of an object's section: its parts one level under the object's heading
+/// (in LaTeX, under the appendix's `\section`).
+fn object_headings(ext: &str) -> &'static [&'static str] {
+    match ext {
+        "tex" => &["subsection*", "subsubsection*", "paragraph*"],
+        _ => MARKDOWN_HEADINGS_NESTED,
+    }
+}
+
+/// The scene's document for `options`, with the files it refers to.
+pub fn render_scene(scene: &Scene, options: &Options) -> Result<Document, ReportError> {
+    let inexact = scene.inexact_angles();
+    let (mode, note) = precision::choose_for(inexact.first(), options)?;
+    match mode {
+        precision::Precision::F64 => float_scene::<f64>(scene, options, note),
+        precision::Precision::F32 => float_scene::<f32>(scene, options, note),
+        _ => {
+            let s = solve_scene::<Exact>(scene).map_err(|e| scene_error(scene, options, e))?;
+            scene_document(scene, &s, options, note, false)
+        }
+    }
+}
+
+/// The scene solved in f64, for its figure (drawn in f32 whatever the document's mode).
+pub fn solve_for_figure(
+    scene: &Scene,
+    options: &Options,
+) -> Result<SceneSolution<f64>, ReportError> {
+    solve_scene::<f64>(scene).map_err(|e| scene_error(scene, options, e))
+}
+
+fn float_scene<F: Float>(
+    scene: &Scene,
+    options: &Options,
+    note: Option<String>,
+) -> Result<Document, ReportError> {
+    let s = solve_scene::<F>(scene).map_err(|e| scene_error(scene, options, e))?;
+    let uncertain = !solve_scene::<Interval<F>>(scene)
+        .as_ref()
+        .is_ok_and(decided);
+    scene_document(scene, &s, options, note, uncertain)
+}
+
+/// Whether a float mode's interval twin decides the visible hit: every object's hit or
+/// miss, and the visible t apart from every other positive t.
+pub fn decided<F: Float>(s: &SceneSolution<Interval<F>>) -> bool {
+    s.objects.iter().all(crate::accuracy::decided)
+        && s.first_hit.is_none_or(|first| {
+            s.order
+                .iter()
+                .filter(|r| **r != first && s.t(**r).sign() == std::cmp::Ordering::Greater)
+                .all(|r| !(*s.t(*r) - s.t(first)).contains_zero())
+        })
+}
+
+/// A scene the solver refused: the object at fault named first, its place in the file.
+fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportError {
+    let lang = options.lang.or(scene.lang).unwrap_or_default();
+    let t = strings(lang, options.templates.as_deref()).unwrap_or_default();
+    let placeholder = Ray {
+        origin: Default::default(),
+        direction: Default::default(),
+    };
+    match e.object {
+        Some(k) => {
+            let problem = scene.object_problem(k, placeholder);
+            match precision::solve_error(&problem, options, e.error) {
+                ReportError::Problem(p) => ReportError::Problem(ProblemError {
+                    message: format!("{}: {}", plain_name(scene, k, &t), p.message),
+                    ..p
+                }),
+                other => other,
+            }
+        }
+        None => ReportError::Problem(ProblemError {
+            file: options.file.clone(),
+            place: scene.sight_place(),
+            message: format!("{}; check the camera", e.error),
+        }),
+    }
+}
+
+fn scene_document<S: Scalar>(
+    scene: &Scene,
+    s: &SceneSolution<S>,
+    options: &Options,
+    note: Option<String>,
+    decision_uncertain: bool,
+) -> Result<Document, ReportError> {
+    let lang = options.lang.or(scene.lang).unwrap_or_default();
+    let dir = options.templates.as_deref();
+    let t = strings(lang, dir)?;
+    let templates = Templates::load(dir)?;
+    let backend = backend(options.format);
+    let escaper = backend.escaper();
+    let policy = policy(lang, options);
+    let ray = world_ray(s);
+    let mut objects = Vec::with_capacity(s.objects.len());
+    for (k, solution) in s.objects.iter().enumerate() {
+        let name = plain_name(scene, k, &t);
+        let mut object = ObjectShown {
+            number: (k + 1).to_string(),
+            name: (escaper.title)(&name),
+            summary: escape::html_text(&name),
+            named: scene.objects[k].name.is_some(),
+            shape: solution.shape.name(),
+            statement: String::new(),
+            placement: Vec::new(),
+            section: String::new(),
+            hit_count: solution.hits.len(),
+        };
+        if let Some(ext) = backend.partials() {
+            let problem = scene.object_problem(k, ray.clone());
+            let mut view = DocumentView::of(&problem, solution, lang, &policy, None, escaper);
+            view.in_scene = true;
+            view.shape_text = templates.shape_text(&view, &t, ext, true)?;
+            let section = templates.render(
+                &format!("solution.{ext}"),
+                &Context {
+                    view: &view,
+                    t: &t,
+                    fragment: true,
+                    headings: object_headings(ext),
+                },
+            )?;
+            object.statement = view.shape_text.statement;
+            object.placement = view.placement;
+            object.section = section.trim_end().to_owned();
+        }
+        objects.push(object);
+    }
+    let name = |k: usize| objects[k].name.clone();
+    let called = |k: usize| {
+        let key = if objects[k].named {
+            "object_called_named"
+        } else {
+            "object_called"
+        };
+        t.get(key)
+            .cloned()
+            .unwrap_or_default()
+            .replace("NUMBER", &objects[k].number)
+            .replace("NAME", &objects[k].name)
+    };
+    let order: Vec<OrderShown> = s
+        .order
+        .iter()
+        .map(|r| {
+            let hit = &s.objects[r.object].hits[r.hit];
+            OrderShown {
+                object: r.object + 1,
+                name: name(r.object),
+                face: hit.face,
+                t: policy.shown(&hit.t),
+                positive: hit.t.sign() == std::cmp::Ordering::Greater,
+                visible: Some(*r) == s.first_hit,
+                tie: s.ties.contains(r),
+            }
+        })
+        .collect();
+    let first_hit = s.first_hit.map(|r| {
+        let hit = &s.objects[r.object].hits[r.hit];
+        VisibleShown {
+            object: r.object + 1,
+            name: name(r.object),
+            called: called(r.object),
+            face: hit.face,
+            t: policy.shown(&hit.t),
+            point_world: policy.vector(&hit.point_world),
+            normal_world: policy.vector(&hit.normal_world),
+        }
+    });
+    let mut head = HeadView::of(
+        scene.title.as_ref(),
+        scene.statement.as_ref(),
+        lang,
+        S::NAME,
+        note,
+        escaper,
+    );
+    head.decision_uncertain = decision_uncertain;
+    let mut view = SceneView {
+        head,
+        part: "all",
+        camera: s
+            .camera
+            .as_ref()
+            .and_then(|c| camera_shown(scene, c, &policy)),
+        ray_origin: policy.vector(&s.ray_origin),
+        ray_direction: policy.vector(&s.ray_direction),
+        ray_origin_ijk: policy.ijk(&s.ray_origin),
+        ray_direction_ijk: policy.ijk(&s.ray_direction),
+        ties: s.ties.iter().map(|r| called(r.object)).collect(),
+        behind: order.iter().any(|o| !o.positive),
+        count: objects.len().to_string(),
+        faces: order.iter().any(|o| o.face.is_some()),
+        objects,
+        order,
+        first_hit,
+    };
+    let mut files = Vec::new();
+    if options.figure
+        && let Some(file) = figure_file(backend.figure_place(), options)
+    {
+        let png = crate::document::draw_scene_figure(s, &t, lang, options.figure_size);
+        view.head.figure = Some(crate::document::place_figure(png, file, &mut files));
+    }
+    backend.render_scene(SceneJob {
+        json: SceneJson::of(scene, s, &t),
+        view,
+        t,
+        templates: &templates,
+        fragment: options.fragment && options.format == Format::Latex,
+        files,
+    })
+}
+
+/// What a backend renders for a scene.
+pub struct SceneJob<'a> {
+    pub view: SceneView,
+    pub json: SceneJson,
+    pub t: Strings,
+    pub templates: &'a Templates,
+    pub fragment: bool,
+    pub files: Vec<(String, Vec<u8>)>,
+}
+
+/// What `scene.md` and `scene.tex` receive: the view, `t` and `fragment`.
+#[derive(Serialize)]
+pub struct SceneContext<'a> {
+    #[serde(flatten)]
+    pub view: &'a SceneView,
+    pub t: &'a Strings,
+    pub fragment: bool,
+}
+
+impl SceneJob<'_> {
+    /// The scene template of `ext` for this job's view, `part` of it.
+    pub fn text(&self, ext: &str, part: &'static str) -> Result<String, ReportError> {
+        let mut view = self.view.clone();
+        view.part = part;
+        self.templates.render(
+            &format!("scene.{ext}"),
+            &SceneContext {
+                view: &view,
+                t: &self.t,
+                fragment: self.fragment,
+            },
+        )
+    }
+}
