@@ -995,8 +995,8 @@ impl Reader<'_> {
                 ));
             }
             (None, None) => {
-                return Err(self.error(
-                    None,
+                return Err(self.at(
+                    &(0..0),
                     "missing [object]; give an [object] with its shape, or [[objects]] for a scene",
                 ));
             }
@@ -1013,8 +1013,8 @@ impl Reader<'_> {
                 ));
             }
             (None, None) => {
-                return Err(self.error(
-                    None,
+                return Err(self.at(
+                    &(0..0),
                     "missing [ray]; give a [ray] with origin and direction, or a [camera]",
                 ));
             }

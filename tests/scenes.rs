@@ -185,3 +185,405 @@ fn the_view_transform_moves_the_world() {
         assert_eq!(row.clone(), e.map(exact));
     }
 }
+
+// ------------------------------------------------------------------ against a brute force
+
+use glam::{DMat4, DVec3};
+use proptest::prelude::*;
+
+/// One random object: its shape, scale, rotation (degrees) and translation.
+#[derive(Clone, Debug)]
+struct Placed {
+    shape: &'static str,
+    scale: [i64; 3],
+    rotate: [i64; 3],
+    translate: [i64; 3],
+}
+
+impl Placed {
+    fn toml(&self) -> String {
+        format!(
+            "[[objects]]\nshape = \"{}\"\nscale = {:?}\nrotate = {:?}\ntranslate = {:?}\n",
+            self.shape, self.scale, self.rotate, self.translate
+        )
+    }
+
+    /// M(object→world) = Tr·Rz·Ry·Rx·Sc, by glam.
+    fn object_to_world(&self) -> DMat4 {
+        let f = |v: [i64; 3]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
+        let r = f(self.rotate) * std::f64::consts::PI / 180.0;
+        DMat4::from_translation(f(self.translate))
+            * DMat4::from_rotation_z(r.z)
+            * DMat4::from_rotation_y(r.y)
+            * DMat4::from_rotation_x(r.x)
+            * DMat4::from_scale(f(self.scale))
+    }
+
+    /// Every t at which the world ray meets the object, by the textbook formulas in f64:
+    /// the unit sphere's quadratic, the plane y = 0, the cube [−1, 1]³'s slabs.
+    fn ts(&self, origin: DVec3, direction: DVec3) -> Vec<f64> {
+        let inverse = self.object_to_world().inverse();
+        let o = inverse.transform_point3(origin);
+        let v = inverse.transform_vector3(direction);
+        match self.shape {
+            "sphere" => {
+                let (a, b, c) = (v.dot(v), 2.0 * o.dot(v), o.dot(o) - 1.0);
+                // A tangent ray has Δ = 0 exactly, within rounding here.
+                let d = b * b - 4.0 * a * c;
+                if d < -1e-9 * b * b {
+                    vec![]
+                } else {
+                    let r = d.max(0.0).sqrt();
+                    vec![(-b - r) / (2.0 * a), (-b + r) / (2.0 * a)]
+                }
+            }
+            // A component of v under 1e-12 is the rounding of a rotation's exact zero: the
+            // ray is parallel to that plane or slab.
+            "plane" if v.y.abs() > 1e-12 => vec![-o.y / v.y],
+            "plane" => vec![],
+            "cube" => {
+                let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+                for k in 0..3 {
+                    if v[k].abs() <= 1e-12 {
+                        if o[k].abs() > 1.0 + 1e-9 {
+                            return vec![];
+                        }
+                        continue;
+                    }
+                    let (t1, t2) = ((-1.0 - o[k]) / v[k], (1.0 - o[k]) / v[k]);
+                    lo = lo.max(t1.min(t2));
+                    hi = hi.min(t1.max(t2));
+                }
+                // A ray through an edge or a corner meets it at lo = hi, within rounding.
+                if lo <= hi + 1e-9 {
+                    vec![lo, hi]
+                } else {
+                    vec![]
+                }
+            }
+            other => unreachable!("{other}"),
+        }
+    }
+}
+
+fn placed() -> impl Strategy<Value = Placed> {
+    (
+        prop::sample::select(vec!["sphere", "sphere", "plane", "cube"]),
+        prop::array::uniform3(1i64..4),
+        prop::array::uniform3(prop::sample::select(vec![0i64, 0, 30, 45, 90, -60])),
+        prop::array::uniform3(-6i64..7),
+    )
+        .prop_map(|(shape, scale, rotate, translate)| Placed {
+            shape,
+            scale,
+            rotate,
+            translate,
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+    /// The visible hit is the brute force's nearest positive t wherever the nearest t of
+    /// two different objects are clearly apart; an object written twice ties with itself,
+    /// exactly.
+    #[test]
+    fn the_visible_hit_is_the_nearest_positive_t(
+        objects in prop::collection::vec(placed(), 2..7),
+        twice in prop::option::of(0usize..6),
+        origin in prop::array::uniform3(-12i64..13),
+        direction in prop::array::uniform3(-3i64..4),
+    ) {
+        prop_assume!(direction.iter().any(|&d| d != 0));
+        let mut objects = objects;
+        if let Some(k) = twice {
+            let copy = objects[k % objects.len()].clone();
+            objects.push(copy);
+        }
+        let mut toml: String = objects.iter().map(Placed::toml).collect();
+        toml += &format!("[ray]\norigin = {origin:?}\ndirection = {direction:?}\n");
+        let s = solve_scene::<Exact>(&scene(&toml));
+        // A ray in a plane is refused; the brute force cannot say better.
+        let Ok(s) = s else { return Ok(()); };
+        let f = |v: [i64; 3]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
+        let mut positive: Vec<(f64, usize)> = objects
+            .iter()
+            .enumerate()
+            .flat_map(|(k, o)| o.ts(f(origin), f(direction)).into_iter().map(move |t| (t, k)))
+            .filter(|(t, _)| *t > 1e-9)
+            .collect();
+        positive.sort_by(|a, b| a.0.total_cmp(&b.0));
+        match (positive.first(), s.first_hit) {
+            (None, None) => {}
+            (Some(&(t, k)), Some(first)) => {
+                // At a tangency f64 finds t only to about √ε (the discriminant's rounding
+                // under a square root), so values agree to 1e-6, and the object is compared
+                // where the two nearest t of different objects are further apart than that.
+                let exact_t = s.t(first).to_f64();
+                let near = 1e-6 * t.abs().max(1.0);
+                prop_assert!((exact_t - t).abs() <= near, "t {exact_t} against {t}");
+                let gap = positive.iter().find(|(_, j)| *j != k).map(|(u, _)| u - t);
+                if gap.is_none_or(|g| g > near) {
+                    prop_assert_eq!(first.object, k);
+                }
+            }
+            (expected, found) => prop_assert!(false, "brute force {expected:?}, exact {found:?}"),
+        }
+        // The copy of an object that is hit ties with it, exactly.
+        if let (Some(k), Some(first)) = (twice, s.first_hit) {
+            let (original, copy) = (k % (objects.len() - 1), objects.len() - 1);
+            if first.object == original || first.object == copy {
+                let other = if first.object == original { copy } else { original };
+                prop_assert!(s.ties.iter().any(|r| r.object == other), "{:?}", s.ties);
+            }
+        }
+        // No tie without an equal t.
+        for r in &s.ties {
+            prop_assert!(s.t(*r).clone() - s.t(s.first_hit.unwrap()) == Exact::from(0));
+        }
+    }
+}
+
+// ------------------------------------------------------------------ bad scene files
+
+/// The error a scene file gets, with its line and column.
+fn refused(toml: &str) -> (String, Option<(usize, usize)>) {
+    let e = Input::from_toml(toml, "bad.toml").unwrap_err();
+    (e.message, e.place.map(|p| (p.line, p.column)))
+}
+
+const SPHERE: &str = "[[objects]]\nshape = \"sphere\"\n";
+const CAMERA: &str = "from = [0, 0, -5]\nto = [0, 0, 0]\nup = [0, 1, 0]\nfov = 90\nsize = [11, 11]\npixel = [5, 5]\n";
+
+fn with_camera(line: &str) -> String {
+    // The camera with one of its lines replaced by `line` (same key).
+    let key = line.split(" =").next().unwrap();
+    let camera: String = CAMERA
+        .lines()
+        .map(|l| if l.starts_with(key) { line } else { l })
+        .map(|l| format!("{l}\n"))
+        .collect();
+    format!("{SPHERE}[camera]\n{camera}")
+}
+
+#[test]
+fn a_camera_with_a_bad_key_is_refused_at_that_key() {
+    // The camera's keys are on lines 4 (from) to 9 (pixel).
+    let cases = [
+        ("to = [0, 0, -5]", "looks at its own position", 5),
+        ("up = [0, 0, 2]", "along its line of sight", 6),
+        ("up = [0, 0, 0]", "along its line of sight", 6),
+        ("fov = 0", "strictly between 0 and 180", 7),
+        ("fov = 180", "strictly between 0 and 180", 7),
+        ("fov = -30", "strictly between 0 and 180", 7),
+        ("size = [0, 10]", "at least one pixel", 8),
+        ("size = [11]", "needs 2 numbers [width, height], found 1", 8),
+        (
+            "size = [5000, 10]",
+            "the image's width must be a whole number from 0 to 4096",
+            8,
+        ),
+        (
+            "size = [2.5, 10]",
+            "the image's width must be a whole number",
+            8,
+        ),
+        (
+            "pixel = [11, 0]",
+            "the pixel's column must be a whole number from 0 to 10",
+            9,
+        ),
+        (
+            "pixel = [0, -1]",
+            "the pixel's row must be a whole number from 0 to 10",
+            9,
+        ),
+    ];
+    for (line, message, row) in cases {
+        let (got, place) = refused(&with_camera(line));
+        assert!(got.contains(message), "{line}: {got}");
+        assert_eq!(place.map(|p| p.0), Some(row), "{line}: {got}");
+    }
+}
+
+#[test]
+fn a_scene_names_its_parts_once() {
+    let (m, place) = refused(&format!(
+        "[object]\nshape = \"sphere\"\n{SPHERE}[ray]\norigin = [0, 0, 0]\ndirection = [1, 0, 0]\n"
+    ));
+    assert!(
+        m.contains("either one [object] or a list of [[objects]]"),
+        "{m}"
+    );
+    assert_eq!(place, Some((3, 1)));
+    let (m, place) = refused(&format!(
+        "{SPHERE}[ray]\norigin = [0, 0, 0]\ndirection = [1, 0, 0]\n[camera]\n{CAMERA}"
+    ));
+    assert!(m.contains("either a [ray] or a [camera]"), "{m}");
+    assert_eq!(place.map(|p| p.0), Some(6));
+    let (m, _) = refused(
+        "[object]\nshape = \"sphere\"\nname = \"A\"\n[ray]\norigin = [0, 0, 0]\ndirection = [1, 0, 0]\n",
+    );
+    assert!(m.contains("`name` names an object of a scene"), "{m}");
+    let (m, place) = refused(&format!(
+        "[[objects]]\nshape = \"sphere\"\nname = \" \"\n[camera]\n{CAMERA}"
+    ));
+    assert!(m.contains("name is empty"), "{m}");
+    assert_eq!(place, Some((3, 8)));
+    let many: String = std::iter::repeat_n(SPHERE, 33).collect();
+    let (m, place) = refused(&format!("{many}[camera]\n{CAMERA}"));
+    assert!(m.contains("at most 32 objects"), "{m}");
+    assert_eq!(place.map(|p| p.0), Some(65));
+}
+
+#[test]
+fn a_one_object_command_refuses_a_scene_and_says_which_takes_it() {
+    let text = format!("{SPHERE}[camera]\n{CAMERA}");
+    let e = raysteps::problem::Problem::from_toml(&text, "scene.toml").unwrap_err();
+    assert!(
+        e.message.contains("`raysteps solve` works scenes"),
+        "{}",
+        e.message
+    );
+}
+
+// ------------------------------------------------------------------ what the document says
+
+fn markdown(toml: &str, lang: raysteps::problem::Lang) -> String {
+    let input = Input::from_toml(toml, "scene.toml").unwrap();
+    let options = raysteps::document::Options {
+        lang: Some(lang),
+        figure: false,
+        ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+    };
+    raysteps::document::render_input_text(&input, &options).unwrap()
+}
+
+fn say(key: &str, lang: raysteps::problem::Lang) -> String {
+    raysteps::document::strings(lang, None).unwrap()[key].clone()
+}
+
+#[test]
+fn the_visible_sentence_follows_the_hits() {
+    use raysteps::problem::Lang::En;
+    let ray = |o: &str, d: &str| format!("[ray]\norigin = {o}\ndirection = {d}\n");
+    let two = "[[objects]]\nshape = \"sphere\"\n[[objects]]\nshape = \"sphere\"\ntranslate = [-2, 0, 0]\n";
+    // Both spheres touch at (−1, 0, 0): the ray along z through that point is tangent to
+    // both at t = 5 (worked by hand: x = −1 gives z² = 0 for each).
+    let tie = markdown(&format!("{two}{}", ray("[-1, 0, -5]", "[0, 0, 1]")), En);
+    assert!(
+        tie.contains(
+            &say("visible_tie", En)
+                .replace("OTHERS", "object 2")
+                .replace("NAME", "object 1")
+        ),
+        "{tie}"
+    );
+    assert!(tie.contains("| object 2 | $5$ | $5$ | tied |"), "{tie}");
+    // Along x from x = 5 the first sphere is met at t = 4, the second at t = 6: no tie.
+    let ahead = markdown(&format!("{two}{}", ray("[5, 0, 0]", "[-1, 0, 0]")), En);
+    assert!(
+        ahead.contains(&say("visible_first", En).replace("NAME", "object 1")),
+        "{ahead}"
+    );
+    assert!(!ahead.contains(&say("visible_tie", En)[..20]), "{ahead}");
+    // Away from both: every t is negative (the first sphere at −6 and −4, the second at
+    // −8 and −6).
+    let behind = markdown(&format!("{two}{}", ray("[5, 0, 0]", "[1, 0, 0]")), En);
+    assert!(behind.contains(&say("visible_none_behind", En)), "{behind}");
+    assert_eq!(behind.matches("behind the origin").count(), 4, "{behind}");
+    // Above both: no t at all.
+    let none = markdown(&format!("{two}{}", ray("[0, 5, 0]", "[1, 0, 0]")), En);
+    assert!(none.contains(&say("visible_none", En)), "{none}");
+    assert!(!none.contains("| Object |"), "{none}");
+}
+
+#[test]
+fn the_camera_sentences_follow_its_numbers() {
+    use raysteps::problem::Lang::En;
+    let doc = |camera: &str| markdown(&format!("{SPHERE}[camera]\n{camera}"), En);
+    // up = (0, 1, 0) is perpendicular to the line of sight (0, 0, 5): |g|² = 1.
+    let square = doc(CAMERA);
+    assert!(square.contains(&say("camera_inverse_orthonormal", En)));
+    assert!(square.contains(&say("camera_wide", En)));
+    // up = (0, 1, 1) is not: f·û = 1/√2, so |g|² = 1 − 1/2 = 1/2. A 4 × 6 image is tall.
+    let tilted = doc(&CAMERA
+        .replace("up = [0, 1, 0]", "up = [0, 1, 1]")
+        .replace("size = [11, 11]", "size = [4, 6]")
+        .replace("pixel = [5, 5]", "pixel = [1, 1]"));
+    assert!(
+        tilted.contains(&format!(
+            "{} $\\lvert \\vec g \\rvert^2 = \\frac{{1}}{{2}}",
+            say("camera_inverse_scaled", En)
+        )),
+        "{tilted}"
+    );
+    assert!(tilted.contains(&say("camera_tall", En)));
+}
+
+// ------------------------------------------------------------------ the JSON contract
+
+fn json(example: &str) -> serde_json::Value {
+    let text = raysteps::problem::EXAMPLES
+        .iter()
+        .find(|(n, _)| *n == example)
+        .unwrap()
+        .1;
+    let input = Input::from_toml(text, example).unwrap();
+    let options = raysteps::document::Options::new(raysteps::document::Format::Json);
+    serde_json::from_str(&raysteps::document::render_input_text(&input, &options).unwrap()).unwrap()
+}
+
+#[test]
+fn the_scene_json_names_each_object_and_the_visible_hit() {
+    let v = json("scene");
+    assert_eq!(v["precision"], "exact");
+    assert!(v["camera"].is_null());
+    let names: Vec<&str> = v["objects"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|o| o["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["ellipsoïde A", "sphère B", "sol"]);
+    assert_eq!(v["objects"][2]["shape"], "plane");
+    // Sphère B, the unit sphere at (1, 5/2, 0): |(2 − 2t, 3/2 − t, 0)|² = 1 gives
+    // 5t² − 11t + 21/4 = 0, t = 7/10 or 3/2; the ellipsoid's t is 3 − 2√10/5 ≈ 1.735 and
+    // the floor y = −2 is met at t = 6.
+    assert_eq!(v["first_hit"], serde_json::json!({"object": 1, "hit": 0}));
+    assert_eq!(v["objects"][1]["hits"][0]["t"]["exact"], "7/10");
+    assert_eq!(v["objects"][1]["hits"][1]["t"]["exact"], "3/2");
+    assert_eq!(v["objects"][0]["hits"][0]["t"]["exact"], "3 - 2*sqrt(10)/5");
+    assert_eq!(v["objects"][2]["hits"][0]["t"]["exact"], "6");
+    // Each object carries today's one-object keys.
+    for key in [
+        "object_to_world",
+        "world_to_object",
+        "ray_object",
+        "hits",
+        "first_hit",
+    ] {
+        assert!(v["objects"][0].get(key).is_some(), "{key}");
+    }
+    assert_eq!(v["ties"], serde_json::json!([]));
+}
+
+#[test]
+fn the_camera_json_gives_the_view_and_the_pixels_ray() {
+    let v = json("camera");
+    let c = &v["camera"];
+    // Looking from (0, 0, −5) at the origin with up y: the view is diag(−1, 1, −1) with the
+    // translation (0, 0, −5) (its third row is −z − 5).
+    assert_eq!(c["view"][2][3]["exact"], "-5");
+    assert_eq!(c["view"][0][0]["exact"], "-1");
+    assert_eq!(c["pixel_size"]["exact"], "2/11");
+    assert_eq!(c["ray"]["origin"][2]["exact"], "-5");
+    // Pixel (5, 6): the centre (0, −2/11, −1) in camera space, (0, −2/11, −4) in the world;
+    // direction (0, −2, 11)/√125 = (0, −2√5/25, 11√5/25).
+    assert_eq!(c["ray"]["direction"][1]["exact"], "-2*sqrt(5)/25");
+    assert_eq!(c["ray"]["direction"][2]["exact"], "11*sqrt(5)/25");
+    assert_eq!(v["ray"], c["ray"]);
+    // The unit sphere is met at t = 2√5 (t² − (22/√5)t + 24 = 0, worked by hand).
+    assert_eq!(v["first_hit"], serde_json::json!({"object": 0, "hit": 0}));
+    assert_eq!(v["objects"][0]["hits"][0]["t"]["exact"], "2*sqrt(5)");
+}

@@ -91,6 +91,8 @@ pub struct ObjectShown {
 pub struct OrderShown {
     pub object: usize,
     pub name: String,
+    /// "2. sphère B" for a named object, "objet 2" for another: the object in a table.
+    pub label: String,
     pub face: Option<&'static str>,
     pub t: Shown,
     pub positive: bool,
@@ -104,6 +106,7 @@ pub struct OrderShown {
 pub struct VisibleShown {
     pub object: usize,
     pub name: String,
+    pub label: String,
     /// "l'objet 2 (petite sphère)", "l'objet 2": the object in a sentence.
     pub called: String,
     pub face: Option<&'static str>,
@@ -432,6 +435,13 @@ fn scene_document<S: Scalar>(
         objects.push(object);
     }
     let name = |k: usize| objects[k].name.clone();
+    let label = |k: usize| {
+        if objects[k].named {
+            format!("{}. {}", objects[k].number, objects[k].name)
+        } else {
+            objects[k].name.clone()
+        }
+    };
     let called = |k: usize| {
         let key = if objects[k].named {
             "object_called_named"
@@ -452,6 +462,7 @@ fn scene_document<S: Scalar>(
             OrderShown {
                 object: r.object + 1,
                 name: name(r.object),
+                label: label(r.object),
                 face: hit.face,
                 t: policy.shown(&hit.t),
                 positive: hit.t.sign() == std::cmp::Ordering::Greater,
@@ -465,6 +476,7 @@ fn scene_document<S: Scalar>(
         VisibleShown {
             object: r.object + 1,
             name: name(r.object),
+            label: label(r.object),
             called: called(r.object),
             face: hit.face,
             t: policy.shown(&hit.t),

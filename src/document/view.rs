@@ -659,7 +659,9 @@ impl HeadView {
             lang: lang.code(),
             title: title.map(|t| (escape.title)(t.in_lang_or_any(lang))),
             plain_title: title.map(|t| t.in_lang_or_any(lang).to_owned()),
-            statement: statement.and_then(|t| t.in_lang(lang)).map(escape.statement),
+            statement: statement
+                .and_then(|t| t.in_lang(lang))
+                .map(escape.statement),
             figure: None,
             precision,
             precision_note: note.map(|degrees| match Exact::parse(&degrees) {
