@@ -66,7 +66,8 @@ pub enum Command {
         #[arg(long)]
         force: bool,
     },
-    /// Draw the figure of a problem: world space beside object space, as a PNG.
+    /// Draw the figure of a problem: world space beside object space, as a PNG; or with
+    /// --camera the whole image a scene's camera sees.
     Render {
         /// The problem file (TOML); `-` reads it from standard input; none for Situation A.
         file: Option<PathBuf>,
@@ -79,11 +80,15 @@ pub enum Command {
         )]
         output: PathBuf,
         /// The size of the whole figure, two panels side by side.
-        #[arg(long, default_value = "960x360", value_parser = parse_size)]
+        #[arg(long, default_value = "960x360", value_parser = parse_size, conflicts_with = "camera")]
         size: (u32, u32),
         /// Language of the panel labels (default: the file's `lang`, else French).
         #[arg(long, value_enum)]
         lang: Option<Lang>,
+        /// Draw the scene as its [camera] sees it, one ray per pixel at the camera's size
+        /// (a small image enlarged), the worked pixel outlined.
+        #[arg(long)]
+        camera: bool,
         /// Replace the output file if it exists.
         #[arg(long)]
         force: bool,

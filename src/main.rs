@@ -220,6 +220,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             output,
             size,
             lang,
+            camera,
             force,
         } => {
             let (input, _, shown) = load_input(file.as_deref())?;
@@ -229,7 +230,11 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 figure_size: size,
                 ..Options::new(document::Format::Json)
             };
-            let png = document::input_figure_png(&input, &options)?;
+            let png = if camera {
+                document::camera_image_png(&input, &options)?
+            } else {
+                document::input_figure_png(&input, &options)?
+            };
             let (dir, name) = split_path(&output, "figure.png");
             write_all(&dir, &[(name, &png)], force, &inputs(file.as_deref()))
         }

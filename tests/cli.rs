@@ -345,3 +345,38 @@ fn check_exits_0_when_right_and_1_when_wrong() {
         Some(2)
     );
 }
+
+#[test]
+fn a_scene_is_solved_and_its_camera_image_rendered_from_the_command_line() {
+    let camera = raysteps(&["example", "camera"], None);
+    let camera = stdout(&camera);
+    let md = raysteps(
+        &["solve", "-", "--no-figure", "--lang", "en"],
+        Some(&camera),
+    );
+    assert_eq!(md.status.code(), Some(0));
+    assert!(stdout(&md).contains("## The camera's ray"));
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("image.png");
+    let out = raysteps(
+        &["render", "-", "--camera", "-o", png.to_str().unwrap()],
+        Some(&camera),
+    );
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(std::fs::read(&png).unwrap().starts_with(b"\x89PNG"));
+    // A file without a camera: exit 2, one sentence, nothing written.
+    let scene = stdout(&raysteps(&["example", "scene"], None));
+    let none = dir.path().join("none.png");
+    let out = raysteps(
+        &["render", "-", "--camera", "-o", none.to_str().unwrap()],
+        Some(&scene),
+    );
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("has no [camera]"));
+    assert!(!none.exists());
+}

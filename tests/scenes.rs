@@ -587,3 +587,73 @@ fn the_camera_json_gives_the_view_and_the_pixels_ray() {
     assert_eq!(v["first_hit"], serde_json::json!({"object": 0, "hit": 0}));
     assert_eq!(v["objects"][0]["hits"][0]["t"]["exact"], "2*sqrt(5)");
 }
+
+// ------------------------------------------------------------------ the camera's image
+
+fn camera_example() -> Scene {
+    let text = raysteps::problem::EXAMPLES
+        .iter()
+        .find(|(n, _)| *n == "camera")
+        .unwrap()
+        .1;
+    scene(text)
+}
+
+#[test]
+fn every_pixel_of_the_camera_image_sees_what_the_exact_solver_finds() {
+    // The image traces one f32 ray per pixel through the shapes' code; the exact solver
+    // works each pixel's ray on its own. They agree on the object seen, pixel by pixel.
+    let base = camera_example();
+    let raysteps::problem::Sight::Camera(camera) = &base.sight else {
+        unreachable!()
+    };
+    let [w, h] = camera.size;
+    let s32 = solve_scene::<f32>(&base).unwrap();
+    let world = raysteps::figure::World::from_scene(&s32);
+    let seen =
+        raysteps::figure::image::visible_objects(&world, s32.camera.as_ref().unwrap(), [w, h]);
+    let mut hits = 0;
+    for py in 0..h {
+        for px in 0..w {
+            let mut one = base.clone();
+            if let raysteps::problem::Sight::Camera(c) = &mut one.sight {
+                c.pixel = [px, py];
+            }
+            let exact = solve_scene::<Exact>(&one)
+                .unwrap()
+                .first_hit
+                .map(|r| r.object);
+            assert_eq!(seen[(py * w + px) as usize], exact, "pixel ({px}, {py})");
+            hits += usize::from(exact.is_some());
+        }
+    }
+    // The sphere and the floor are both in view, and the sky too.
+    assert!(hits > 0 && hits < (w * h) as usize);
+    assert!(seen.contains(&Some(0)) && seen.contains(&Some(2)));
+}
+
+#[test]
+fn the_camera_image_is_the_same_on_one_thread_and_on_all() {
+    let base = camera_example();
+    let raysteps::problem::Sight::Camera(camera) = &base.sight else {
+        unreachable!()
+    };
+    let s32 = solve_scene::<f32>(&base).unwrap();
+    let world = raysteps::figure::World::from_scene(&s32);
+    let steps = s32.camera.as_ref().unwrap();
+    let draw = || raysteps::figure::image::render(&world, steps, camera.size, camera.pixel).png();
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(draw);
+    let many = rayon::ThreadPoolBuilder::new()
+        .num_threads(4)
+        .build()
+        .unwrap()
+        .install(draw);
+    assert_eq!(one, many);
+    // An 11 × 11 image is enlarged by 40 to 440 × 440.
+    let f = raysteps::figure::image::render(&world, steps, camera.size, camera.pixel);
+    assert_eq!((f.width, f.height), (440, 440));
+}

@@ -204,6 +204,32 @@ pub fn input_figure_png(input: &Input, options: &Options) -> Result<Vec<u8>, Rep
     }
 }
 
+/// The camera's whole image of a scene as a PNG (see [`crate::figure::image`]); an error
+/// naming the file when it has no camera.
+pub fn camera_image_png(input: &Input, options: &Options) -> Result<Vec<u8>, ReportError> {
+    let Input::Scene(s) = input else {
+        return Err(no_camera(options));
+    };
+    let crate::problem::Sight::Camera(camera) = &s.sight else {
+        return Err(no_camera(options));
+    };
+    let solution = scene::solve_f32(s, options)?;
+    let world = crate::figure::World::from_scene(&solution);
+    let steps = solution
+        .camera
+        .as_ref()
+        .expect("a camera's scene has its steps");
+    Ok(crate::figure::image::render(&world, steps, camera.size, camera.pixel).png())
+}
+
+fn no_camera(options: &Options) -> ReportError {
+    ReportError::Problem(ProblemError {
+        file: options.file.clone(),
+        place: None,
+        message: "--camera draws a camera's image, and this file has no [camera]; add one, or leave out --camera for the figure".to_owned(),
+    })
+}
+
 /// The document as text; an error for PDF.
 pub fn render_text(problem: &Problem, options: &Options) -> Result<String, ReportError> {
     document_text(render(problem, options)?)

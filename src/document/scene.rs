@@ -334,6 +334,11 @@ pub fn solve_for_figure(
     solve_scene::<f64>(scene).map_err(|e| scene_error(scene, options, e))
 }
 
+/// The scene solved in f32, for the camera's image.
+pub fn solve_f32(scene: &Scene, options: &Options) -> Result<SceneSolution<f32>, ReportError> {
+    solve_scene::<f32>(scene).map_err(|e| scene_error(scene, options, e))
+}
+
 fn float_scene<F: Float>(
     scene: &Scene,
     options: &Options,

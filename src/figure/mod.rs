@@ -9,6 +9,7 @@
 
 pub mod camera;
 mod draw;
+pub mod image;
 mod trace;
 
 use glam::{Mat4, Vec2, Vec3};
@@ -327,6 +328,16 @@ fn traced_object(scene: &Scene, to_world: Mat4, frame: &mut Vec<Vec3>) -> Traced
     // The extent of a plane patch: the ray's extent in object space.
     let span = (scene.ray_direction_object * scene.ray_end()).length();
     let patch = patch(scene, (0.6 * span).max(1.5));
+    traced(scene, to_world, patch, frame)
+}
+
+/// One object moved by `to_world`, an unbounded shape cut to `patch` when there is one.
+fn traced(
+    scene: &Scene,
+    to_world: Mat4,
+    patch: Option<Patch>,
+    frame: &mut Vec<Vec3>,
+) -> TracedObject {
     let bounds = scene.shape.bounds();
     match (bounds, patch) {
         (Bounds::Bounded { min, max, .. }, _) => {
@@ -344,7 +355,8 @@ fn traced_object(scene: &Scene, to_world: Mat4, frame: &mut Vec<Vec3>) -> Traced
                 frame.push(to_world.transform_point3(p.center + (p.u * a + p.v * b) * p.half));
             }
         }
-        (Bounds::Planar { .. }, None) => unreachable!("a planar shape has a patch"),
+        // A whole plane, in the camera's image: nothing to frame.
+        (Bounds::Planar { .. }, None) => {}
     }
     let world_to_object = to_world.inverse();
     TracedObject {

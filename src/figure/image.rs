@@ -1,0 +1,144 @@
+//! The camera's whole image of a scene, as `render --camera` draws it: one ray through the
+//! centre of each pixel, exactly as the correction works the chosen pixel's (The Ray Tracer
+//! Challenge's camera, its numbers from the shared solver in f32), met by every object
+//! through the shapes' own intersection code at f32, the nearest t > 0 kept. It is the
+//! picture a student's own ray tracer should produce for the scene, before lights and
+//! materials: each object in its own colour, lit by a light at the eye, the background
+//! black as in the book. Rows are traced in parallel (rayon); the bytes do not depend on
+//! the number of threads.
+//!
+//! A small image is enlarged by whole pixels so that it can be read, and the worked pixel
+//! is outlined.
+
+use glam::{Mat4, Vec3};
+use rayon::prelude::*;
+
+use super::trace::TracedObject;
+use super::{Figure, Rgb, World};
+use crate::solve::camera::CameraRay;
+
+/// The objects' colours, in the scene's order (repeated past the sixth).
+pub const PALETTE: [Rgb; 6] = [
+    [0.25, 0.48, 0.85],
+    [0.90, 0.45, 0.20],
+    [0.30, 0.70, 0.35],
+    [0.75, 0.30, 0.60],
+    [0.85, 0.75, 0.25],
+    [0.35, 0.70, 0.75],
+];
+
+/// The outline of the worked pixel.
+const MARK: Rgb = [1.0, 0.1, 0.1];
+
+/// The smallest side, in output pixels, below which the image is enlarged.
+const READABLE: u32 = 440;
+
+/// What one pixel's ray sees: the colour, and which object (none for the background).
+fn shade(objects: &[TracedObject], origin: Vec3, direction: Vec3) -> (Rgb, Option<usize>) {
+    let nearest = objects
+        .iter()
+        .enumerate()
+        .filter_map(|(k, o)| o.hit_object(origin, direction).map(|(t, n)| (t, n, k)))
+        .min_by(|a, b| a.0.total_cmp(&b.0));
+    match nearest {
+        Some((_, normal, k)) => {
+            // The light is at the eye: the side facing the camera is lit, whichever it is.
+            let lambert = normal.dot(direction).abs();
+            let c = PALETTE[k % PALETTE.len()];
+            (c.map(|x| x * (0.15 + 0.85 * lambert)), Some(k))
+        }
+        None => ([0.0; 3], None),
+    }
+}
+
+/// The scene as the camera traces it.
+struct Tracer {
+    objects: Vec<TracedObject>,
+    view_inverse: Mat4,
+    origin: Vec3,
+    half_width: f32,
+    half_height: f32,
+    pixel_size: f32,
+}
+
+impl Tracer {
+    fn new(world: &World, camera: &CameraRay<f32>) -> Tracer {
+        let view_inverse = Mat4::from_cols_array_2d(&std::array::from_fn(|col| {
+            std::array::from_fn(|row| camera.view_inverse.rows[row][col])
+        }));
+        Tracer {
+            objects: world
+                .objects
+                .iter()
+                .map(|o| super::traced(o, o.object_to_world, None, &mut Vec::new()))
+                .collect(),
+            origin: view_inverse.transform_point3(Vec3::ZERO),
+            view_inverse,
+            half_width: camera.half_width,
+            half_height: camera.half_height,
+            pixel_size: camera.pixel_size,
+        }
+    }
+
+    /// What the ray through the centre of pixel (px, py) sees: the book's ray_for_pixel.
+    fn see(&self, px: u32, py: u32) -> (Rgb, Option<usize>) {
+        let x = self.half_width - (px as f32 + 0.5) * self.pixel_size;
+        let y = self.half_height - (py as f32 + 0.5) * self.pixel_size;
+        let p = self.view_inverse.transform_point3(Vec3::new(x, y, -1.0));
+        shade(&self.objects, self.origin, (p - self.origin).normalize())
+    }
+}
+
+/// The camera's image of `world`: `size` = (width, height) of the camera, `pixel` the
+/// worked one, `camera` the solver's steps in f32.
+pub fn render(world: &World, camera: &CameraRay<f32>, size: [u32; 2], pixel: [u32; 2]) -> Figure {
+    let tracer = Tracer::new(world, camera);
+    let [width, height] = size;
+    let rows: Vec<Vec<Rgb>> = (0..height)
+        .into_par_iter()
+        .map(|py| (0..width).map(|px| tracer.see(px, py).0).collect())
+        .collect();
+    let scale = (READABLE / width.max(height)).max(1);
+    let (out_width, out_height) = (width * scale, height * scale);
+    // The worked pixel's outline: two output pixels wide, or the pixel itself when the
+    // image is not enlarged enough for an outline.
+    let border = if scale >= 4 { 2 } else { scale };
+    let mut rgb = vec![0u8; (out_width * out_height * 3) as usize];
+    for y in 0..out_height {
+        for x in 0..out_width {
+            let (px, py) = (x / scale, y / scale);
+            let (ix, iy) = (x - px * scale, y - py * scale);
+            let edge = ix < border || iy < border || ix >= scale - border || iy >= scale - border;
+            let c = if [px, py] == pixel && edge {
+                MARK
+            } else {
+                rows[py as usize][px as usize]
+            };
+            let i = ((y * out_width + x) * 3) as usize;
+            for k in 0..3 {
+                rgb[i + k] = (c[k].clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+            }
+        }
+    }
+    Figure {
+        width: out_width,
+        height: out_height,
+        rgb,
+        panels: Vec::new(),
+    }
+}
+
+/// Which object each pixel's ray sees first (none for the background), row by row from
+/// the top left: the image's content without its colours.
+pub fn visible_objects(
+    world: &World,
+    camera: &CameraRay<f32>,
+    size: [u32; 2],
+) -> Vec<Option<usize>> {
+    let tracer = Tracer::new(world, camera);
+    let [width, height] = size;
+    (0..height)
+        .flat_map(|py| (0..width).map(move |px| (px, py)))
+        .map(|(px, py)| tracer.see(px, py).1)
+        .collect()
+}
