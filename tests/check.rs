@@ -384,3 +384,112 @@ fn a_cube_says_exit_not_second_root() {
     assert!(out.contains("c'est la sortie du cube"), "{out}");
     assert!(!out.contains("seconde racine"), "{out}");
 }
+
+// ------------------------------------------------------------------ scenes
+
+mod scenes {
+    use raysteps::class::check::scene::check_scene;
+    use raysteps::class::check::{Judging, Mistake, Report, Step, Verdict};
+    use raysteps::problem::{Input, Lang, Scene};
+
+    fn scene(toml: &str) -> Scene {
+        match Input::from_toml(toml, "scene.toml").unwrap() {
+            Input::Scene(s) => *s,
+            Input::Problem(_) => unreachable!(),
+        }
+    }
+
+    fn check(scene_toml: &str, answers: &str) -> Report {
+        check_scene(
+            &scene(scene_toml),
+            answers,
+            "answers.toml",
+            Judging::default(),
+            Lang::En,
+        )
+        .unwrap()
+    }
+
+    fn result(r: &Report, step: Step, object: Option<usize>) -> (Verdict, Vec<Mistake>) {
+        let s = r
+            .steps
+            .iter()
+            .find(|s| s.step == step && s.object == object)
+            .unwrap();
+        (s.verdict, s.diagnosis.clone())
+    }
+
+    /// A big sphere (radius 4, centre (0, 0, 8)) met first at t = 4, and a small one
+    /// nearer the origin (centre (0, 1/2, 6)) met later, at t = 6 − √3/2 ≈ 5.134 (from
+    /// (t − 6)² + 1/4 = 1), along the z axis from the origin.
+    const NEAR_CENTRE: &str = "[[objects]]\nshape = \"sphere\"\nscale = 4\ntranslate = [0, 0, 8]\n\
+        [[objects]]\nshape = \"sphere\"\ntranslate = [0, 0.5, 6]\n\
+        [ray]\norigin = [0, 0, 0]\ndirection = [0, 0, 1]\n";
+
+    #[test]
+    fn the_right_scene_answers_are_right() {
+        let r = check(
+            NEAR_CENTRE,
+            "first_hit = 1\nt = 4\npoint_world = [0, 0, 4]\nnormal_world = [0, 0, -1]\n\
+             [objects.2]\nt = \"6 - √3/2\"\nhit = true\n",
+        );
+        assert!(r.all_correct(), "{r:?}");
+        assert_eq!(r.steps.len(), 6);
+        assert_eq!(result(&r, Step::T, Some(2)).0, Verdict::Right);
+    }
+
+    #[test]
+    fn the_object_nearest_the_origin_is_not_the_one_seen() {
+        let r = check(NEAR_CENTRE, "first_hit = 2\nt = 5.134\n");
+        let (v, why) = result(&r, Step::FirstHit, None);
+        assert_eq!(v, Verdict::Wrong);
+        assert!(why.contains(&Mistake::NearestCentre), "{why:?}");
+        let (v, why) = result(&r, Step::T, None);
+        assert_eq!(v, Verdict::Wrong);
+        assert!(why.contains(&Mistake::NearestCentre), "{why:?}");
+        assert!(why.contains(&Mistake::OtherObject), "{why:?}");
+    }
+
+    /// From (0, 0, 3) along z: the sphere at the origin is met at t = −4 and −2 (behind),
+    /// the sphere at (0, 0, 6) at t = 2 and 4.
+    const BEHIND: &str = "[[objects]]\nshape = \"sphere\"\n[[objects]]\nshape = \"sphere\"\ntranslate = [0, 0, 6]\n\
+        [ray]\norigin = [0, 0, 3]\ndirection = [0, 0, 1]\n";
+
+    #[test]
+    fn the_smallest_t_of_the_scene_is_kept_although_negative() {
+        let r = check(BEHIND, "first_hit = 1\nt = -4\n");
+        assert_eq!(
+            result(&r, Step::FirstHit, None),
+            (Verdict::Wrong, vec![Mistake::SceneNegativeRoot])
+        );
+        assert_eq!(
+            result(&r, Step::T, None),
+            (Verdict::Wrong, vec![Mistake::SceneNegativeRoot])
+        );
+        let right = check(BEHIND, "first_hit = 2\nt = 2\n[objects.1]\nhit = false\n");
+        assert!(right.all_correct(), "{right:?}");
+    }
+
+    #[test]
+    fn a_ray_that_sees_nothing_has_no_first_hit() {
+        let away = BEHIND.replace("direction = [0, 0, 1]", "direction = [0, 1, 0]");
+        let r = check(&away, "first_hit = \"none\"\nt = \"none\"\n");
+        assert!(r.all_correct(), "{r:?}");
+        let r = check(&away, "first_hit = 1\n");
+        assert_eq!(result(&r, Step::FirstHit, None).0, Verdict::Wrong);
+    }
+
+    #[test]
+    fn an_object_number_out_of_the_scene_is_refused_at_its_place() {
+        let e = check_scene(
+            &scene(BEHIND),
+            "t = 2\n[objects.3]\nt = 1\n",
+            "answers.toml",
+            Judging::default(),
+            Lang::En,
+        )
+        .unwrap_err();
+        assert!(e.message.contains("from 1 to 2"), "{}", e.message);
+        assert_eq!(e.place.map(|p| p.line), Some(2));
+    }
+}

@@ -202,6 +202,9 @@ pub fn say(t: &Strings, key: &str, fill: &[(&str, &str)]) -> String {
     sentence
 }
 
+/// One step's values as read from an answers file.
+pub type Answers = Vec<(Step, Vec<Given>)>;
+
 /// Reads an answers file for a problem with these steps; `file` names it in errors,
 /// written in the language of `t` (the catalogue's `check_error_*` sentences).
 pub fn read_answers(
@@ -209,17 +212,98 @@ pub fn read_answers(
     file: &str,
     known: &[Step],
     t: &Strings,
-) -> Result<Vec<(Step, Vec<Given>)>, ProblemError> {
-    let error = |span: Option<Range<usize>>, message: String| ProblemError {
+) -> Result<Answers, ProblemError> {
+    let table: BTreeMap<String, Spanned<toml::Value>> = toml::from_str(text)
+        .map_err(|e| answers_error(text, file, e.span(), say(t, "check_error_syntax", &[])))?;
+    if table.is_empty() {
+        return Err(answers_error(
+            text,
+            file,
+            None,
+            say(t, "check_error_empty", &[]),
+        ));
+    }
+    read_steps(text, file, &table, known, t)
+}
+
+/// Reads a scene's answers file: the scene's own steps (`known`) at the top, and each
+/// object's (`objects[k]` for object k + 1) in its table `[objects.N]`. Returns the
+/// scene's answers, and each answered object's number with its answers.
+pub fn read_scene_answers(
+    text: &str,
+    file: &str,
+    known: &[Step],
+    objects: &[Vec<Step>],
+    t: &Strings,
+) -> Result<(Answers, Vec<(usize, Answers)>), ProblemError> {
+    #[derive(serde::Deserialize)]
+    struct Tables {
+        #[serde(default)]
+        objects: BTreeMap<Spanned<String>, BTreeMap<String, Spanned<toml::Value>>>,
+    }
+    let error = |span, message| answers_error(text, file, span, message);
+    let mut table: BTreeMap<String, Spanned<toml::Value>> =
+        toml::from_str(text).map_err(|e| error(e.span(), say(t, "check_error_syntax", &[])))?;
+    let tables: Tables = toml::from_str(text).map_err(|e| {
+        error(
+            e.span(),
+            say(
+                t,
+                "check_error_objects",
+                &[("COUNT", &objects.len().to_string())],
+            ),
+        )
+    })?;
+    table.remove("objects");
+    if table.is_empty() && tables.objects.is_empty() {
+        return Err(error(None, say(t, "check_error_empty", &[])));
+    }
+    let scene = read_steps(text, file, &table, known, t)?;
+    let mut out = Vec::new();
+    for (number, steps) in &tables.objects {
+        let k = number
+            .get_ref()
+            .parse::<usize>()
+            .ok()
+            .filter(|k| (1..=objects.len()).contains(k))
+            .ok_or_else(|| {
+                error(
+                    Some(number.span()),
+                    say(
+                        t,
+                        "check_error_objects",
+                        &[("COUNT", &objects.len().to_string())],
+                    ),
+                )
+            })?;
+        out.push((k, read_steps(text, file, steps, &objects[k - 1], t)?));
+    }
+    Ok((scene, out))
+}
+
+fn answers_error(
+    text: &str,
+    file: &str,
+    span: Option<Range<usize>>,
+    message: String,
+) -> ProblemError {
+    ProblemError {
         file: file.to_owned(),
         place: span.map(|s| Place::of(text, s.start)),
         message,
-    };
-    let table: BTreeMap<String, Spanned<toml::Value>> =
-        toml::from_str(text).map_err(|e| error(e.span(), say(t, "check_error_syntax", &[])))?;
-    if table.is_empty() {
-        return Err(error(None, say(t, "check_error_empty", &[])));
     }
+}
+
+/// The steps of one table of an answers file, each value with its literal from `text`.
+fn read_steps(
+    text: &str,
+    file: &str,
+    table: &BTreeMap<String, Spanned<toml::Value>>,
+    known: &[Step],
+    t: &Strings,
+) -> Result<Answers, ProblemError> {
+    let error =
+        |span: Option<Range<usize>>, message: String| answers_error(text, file, span, message);
     // The numbers of an array (a matrix's rows one after the other), each with its literal.
     let list = |v: &toml::Value, span: &Range<usize>, n: usize, what: &str| {
         let items: Vec<&toml::Value> = match v {
@@ -252,7 +336,7 @@ pub fn read_answers(
             .collect::<Vec<Given>>())
     };
     let mut out = Vec::new();
-    for (key, value) in &table {
+    for (key, value) in table {
         let span = value.span();
         let Some(step) = known.iter().copied().find(|s| s.name() == key) else {
             let names: Vec<&str> = known.iter().map(|s| s.name()).collect();
@@ -300,7 +384,7 @@ pub fn read_answers(
                 }
                 g
             }
-            Step::Hit | Step::Work(..) | Step::T => {
+            Step::Hit | Step::Work(..) | Step::FirstHit | Step::T => {
                 vec![given_of(v, Some(&text[span.clone()]))]
             }
             _ => list(v, &span, step.size(), key)?,

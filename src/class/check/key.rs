@@ -161,6 +161,51 @@ impl KeyValue {
 }
 
 impl KeyStep {
+    /// A step of these exact values, with no mistake yet.
+    pub fn of_values(step: Step, exact: Vec<Exact>, tolerance: f64, lang: Lang) -> KeyStep {
+        let floats: Vec<f64> = exact.iter().map(Exact::to_f64).collect();
+        let step_margins = margins(&floats, tolerance);
+        KeyStep {
+            step,
+            values: exact
+                .into_iter()
+                .zip(&step_margins)
+                .map(|(x, m)| KeyValue::new(x, *m, lang))
+                .collect(),
+            mistakes: Vec::new(),
+        }
+    }
+
+    /// Records the values `mistake` gives this step, unless they are not finite or are
+    /// the expected ones within their margins; mistakes giving the same values share an
+    /// entry.
+    pub fn add_mistake(&mut self, mistake: Mistake, v: &[f64], tolerance: f64) {
+        if v.iter().any(|x| !x.is_finite()) {
+            return;
+        }
+        let floats: Vec<f64> = self.values.iter().map(|x| x.value).collect();
+        let step_margins: Vec<f64> = self.values.iter().map(|x| x.margin).collect();
+        if within(v, &floats, &step_margins) {
+            return;
+        }
+        match self
+            .mistakes
+            .iter_mut()
+            .find(|m| within(v, &m.values, &m.margins))
+        {
+            Some(known) => {
+                if !known.mistakes.contains(&mistake) {
+                    known.mistakes.push(mistake);
+                }
+            }
+            None => self.mistakes.push(KeyMistake {
+                mistakes: vec![mistake],
+                margins: margins(v, tolerance),
+                values: v.to_vec(),
+            }),
+        }
+    }
+
     /// Each given number's verdict, and the mistakes that reproduce them when the step is
     /// wrong.
     pub fn judge(&self, given: &[Given], judging: &Judging) -> (Vec<Verdict>, Vec<Mistake>) {
@@ -230,39 +275,13 @@ impl AnswerKey {
             .into_iter()
             .map(|step| {
                 let exact_values = expected.remove(&step).unwrap_or_default();
-                let floats: Vec<f64> = exact_values.iter().map(Exact::to_f64).collect();
-                let step_margins = margins(&floats, judging.tolerance);
-                let values: Vec<KeyValue> = exact_values
-                    .into_iter()
-                    .zip(&step_margins)
-                    .map(|(x, m)| KeyValue::new(x, *m, lang))
-                    .collect();
-                let mut mistakes: Vec<KeyMistake> = Vec::new();
+                let mut entry = KeyStep::of_values(step, exact_values, judging.tolerance, lang);
                 for (mistake, alt) in &wrongs {
-                    let Some(v) = alt.get(&step) else { continue };
-                    if v.iter().any(|x| !x.is_finite()) {
-                        continue;
-                    }
-                    if within(v, &floats, &step_margins) {
-                        continue;
-                    }
-                    match mistakes
-                        .iter_mut()
-                        .find(|m| within(v, &m.values, &m.margins))
-                    {
-                        Some(known) => known.mistakes.push(*mistake),
-                        None => mistakes.push(KeyMistake {
-                            mistakes: vec![*mistake],
-                            margins: margins(v, judging.tolerance),
-                            values: v.clone(),
-                        }),
+                    if let Some(v) = alt.get(&step) {
+                        entry.add_mistake(*mistake, v, judging.tolerance);
                     }
                 }
-                KeyStep {
-                    step,
-                    values,
-                    mistakes,
-                }
+                entry
             })
             .collect();
         AnswerKey { judging, steps }

@@ -35,6 +35,13 @@ pub enum Mistake {
     SecondRoot,
     NegativeRoot,
     RootOutsideBounds,
+    /// In a scene: the t of another object than the visible one.
+    OtherObject,
+    /// In a scene: the object whose centre is nearest the ray's origin taken as the one
+    /// seen, not the one of the smallest t > 0.
+    NearestCentre,
+    /// In a scene: the smallest t of all kept, although it is not positive.
+    SceneNegativeRoot,
 }
 
 impl Mistake {
@@ -72,6 +79,9 @@ impl Mistake {
             Mistake::SecondRoot => "mistake_second_root",
             Mistake::NegativeRoot => "mistake_negative_root",
             Mistake::RootOutsideBounds => "mistake_root_outside_bounds",
+            Mistake::OtherObject => "mistake_other_object",
+            Mistake::NearestCentre => "mistake_nearest_centre",
+            Mistake::SceneNegativeRoot => "mistake_negative_root_scene",
         }
     }
 }
@@ -145,7 +155,7 @@ pub fn all_values<S: Scalar>(s: &Solution<S>) -> Values {
 }
 
 /// A hit's steps in f64.
-fn hit_values<S: Scalar>(h: &Hit<S>) -> Values {
+pub(crate) fn hit_values<S: Scalar>(h: &Hit<S>) -> Values {
     hit_steps(h, &Scalar::to_f64).into_iter().collect()
 }
 
@@ -296,5 +306,7 @@ pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) ->
             let behind = exact.hits.iter().find(|h| h.t.sign() == Ordering::Less)?;
             Some(hit_values(behind))
         }
+        // A scene's mistakes need the other objects: `check::scene` makes them.
+        Mistake::OtherObject | Mistake::NearestCentre | Mistake::SceneNegativeRoot => None,
     }
 }

@@ -13,6 +13,7 @@
 pub mod answer;
 pub mod key;
 pub mod mistake;
+pub mod scene;
 
 use serde::Serialize;
 
@@ -34,6 +35,8 @@ pub enum Step {
     Work(usize, &'static str),
     /// Whether the ray meets the object at t > 0.
     Hit,
+    /// A scene's visible object, by its number from 1 (none when the ray sees nothing).
+    FirstHit,
     T,
     PointObject,
     PointWorld,
@@ -50,6 +53,7 @@ impl Step {
             Step::RayObject => "ray_object",
             Step::Work(_, name) => name,
             Step::Hit => "hit",
+            Step::FirstHit => "first_hit",
             Step::T => "t",
             Step::PointObject => "point_object",
             Step::PointWorld => "point_world",
@@ -63,7 +67,7 @@ impl Step {
         match self {
             Step::ObjectToWorld | Step::WorldToObject => 16,
             Step::RayObject => 6,
-            Step::Work(..) | Step::Hit | Step::T => 1,
+            Step::Work(..) | Step::Hit | Step::FirstHit | Step::T => 1,
             Step::PointObject | Step::PointWorld | Step::NormalObject | Step::NormalWorld => 3,
         }
     }
@@ -119,6 +123,13 @@ pub enum Verdict {
 #[derive(Clone, Debug, Serialize)]
 pub struct StepResult {
     pub step: Step,
+    /// In a scene, the object the step is of (from 1); none for the scene's own steps.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub object: Option<usize>,
+    /// The shape the step is about, whose words some mistakes take (in a scene, the
+    /// visible object's for the scene's steps).
+    #[serde(skip)]
+    pub shape: &'static str,
     pub correct: bool,
     /// The step's verdict: its worst value's.
     pub verdict: Verdict,
@@ -142,9 +153,6 @@ pub struct Report {
     pub steps: Vec<StepResult>,
     /// How decimals were judged.
     pub judging: Judging,
-    /// The problem's shape, whose words some mistakes take.
-    #[serde(skip)]
-    pub shape: &'static str,
 }
 
 impl Report {
@@ -208,14 +216,30 @@ pub fn check_in(
 
 /// Each given step judged against the key.
 pub fn judge(key: &AnswerKey, answers: Vec<(Step, Vec<Given>)>, shape: &'static str) -> Report {
-    let steps = answers
+    Report {
+        steps: judge_steps(&key.steps, &key.judging, answers, None, shape),
+        judging: key.judging,
+    }
+}
+
+/// Each given step judged against `steps`, of `object` (from 1) in a scene.
+pub fn judge_steps(
+    steps: &[KeyStep],
+    judging: &Judging,
+    answers: Vec<(Step, Vec<Given>)>,
+    object: Option<usize>,
+    shape: &'static str,
+) -> Vec<StepResult> {
+    answers
         .into_iter()
         .filter_map(|(step, given)| {
-            let entry = key.step(step)?;
-            let (values, diagnosis) = entry.judge(&given, &key.judging);
+            let entry = steps.iter().find(|s| s.step == step)?;
+            let (values, diagnosis) = entry.judge(&given, judging);
             let verdict = values.iter().copied().max().unwrap_or(Verdict::Wrong);
             Some(StepResult {
                 step,
+                object,
+                shape,
                 correct: verdict == Verdict::Right,
                 verdict,
                 unreadable: given
@@ -231,12 +255,7 @@ pub fn judge(key: &AnswerKey, answers: Vec<(Step, Vec<Given>)>, shape: &'static 
                 diagnosis,
             })
         })
-        .collect();
-    Report {
-        steps,
-        judging: key.judging,
-        shape,
-    }
+        .collect()
 }
 
 /// The name of a step's k-th value: x, y, z for a vector; origin x … direction z for the
@@ -260,18 +279,16 @@ impl Report {
         let mut out = String::new();
         let _ = writeln!(out, "{} — {answers_file}", say("check_title"));
         for step in &self.steps {
+            let name = match step.object {
+                Some(k) => format!("objects.{k}.{}", step.step),
+                None => step.step.to_string(),
+            };
             if step.correct {
-                let _ = writeln!(
-                    out,
-                    "  {}{} {}",
-                    step.step,
-                    say("colon"),
-                    say("check_correct")
-                );
+                let _ = writeln!(out, "  {name}{} {}", say("colon"), say("check_correct"));
                 continue;
             }
             let expected = &step.shown;
-            let (name, colon) = (step.step, say("colon"));
+            let colon = say("colon");
             let line = match step.verdict {
                 Verdict::Unreadable => format!(
                     "{} « {} »{colon} {}",
@@ -316,7 +333,7 @@ impl Report {
                 } else {
                     "check_likely_or"
                 };
-                let text = mistake::mistake_text(t, *d, self.shape);
+                let text = mistake::mistake_text(t, *d, step.shape);
                 let _ = writeln!(out, "    {}{colon} {text}", say(lead));
             }
         }

@@ -1,0 +1,184 @@
+//! Checking a scene: each object's steps against its own key, exactly as a one-object
+//! problem's (under `[objects.N]` in the answers file, N from 1), and the scene's own steps
+//! — `first_hit` (the number of the object seen, or "none"), `t`, `point_world` and
+//! `normal_world` of the visible hit — against the visible object's key, with the slips a
+//! scene adds: the t of another object, the object whose centre is nearest the ray's
+//! origin, and the smallest t kept although it is negative.
+//!
+//! It owns the scene's steps and mistakes; one object's are [`super::key`]'s and
+//! [`super::mistake`]'s.
+
+use std::cmp::Ordering;
+
+use crate::exact::Exact;
+use crate::geometry::shape::Bounds;
+use crate::problem::{Lang, ProblemError, Ray, Scene};
+use crate::solve::scene::{HitRef, SceneError, SceneSolution, solve_scene_with};
+use crate::solve::{Formulas, Solution};
+
+use super::answer::{read_scene_answers, say};
+use super::key::{AnswerKey, Judging, KeyStep};
+use super::mistake::{Mistake, hit_values};
+use super::{Report, Step, judge_steps, steps};
+
+/// The scene's own steps, in order.
+pub const SCENE_STEPS: [Step; 4] = [Step::FirstHit, Step::T, Step::PointWorld, Step::NormalWorld];
+
+/// A scene's answer key: its own steps, and each object's key.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SceneKey {
+    pub judging: Judging,
+    pub steps: Vec<KeyStep>,
+    pub objects: Vec<AnswerKey>,
+    /// Each object's shape, whose words some mistakes take.
+    #[serde(skip)]
+    pub shapes: Vec<&'static str>,
+    /// The visible object (from 0), whose shape words the scene's steps.
+    #[serde(skip)]
+    pub visible: Option<usize>,
+}
+
+/// The world ray of an exact scene solution, to work each object's problem with.
+fn world_ray(s: &SceneSolution<Exact>) -> Ray {
+    Ray {
+        origin: s.ray_origin.to_array(),
+        direction: s.ray_direction.to_array(),
+    }
+}
+
+/// The object the slip "nearest centre" takes: the bounded object whose centre (the image
+/// of its object-space origin) is nearest the ray's origin, exactly.
+fn nearest_centre(s: &SceneSolution<Exact>) -> Option<usize> {
+    let distance2 = |o: &Solution<Exact>| {
+        let d = o.object_origin_image.sub(&s.ray_origin);
+        d.dot(&d)
+    };
+    (0..s.objects.len())
+        .filter(|&k| matches!(s.objects[k].shape.bounds(), Bounds::Bounded { .. }))
+        .min_by(|&a, &b| (distance2(&s.objects[a]) - &distance2(&s.objects[b])).sign())
+}
+
+impl SceneKey {
+    /// The key of a scene: its exact solution, each object's key, and the scene's slips.
+    pub fn new(scene: &Scene, judging: Judging, lang: Lang) -> Result<SceneKey, SceneError> {
+        let s = solve_scene_with::<Exact>(scene, Formulas::Textbook)?;
+        let ray = world_ray(&s);
+        let objects: Vec<AnswerKey> = s
+            .objects
+            .iter()
+            .enumerate()
+            .map(|(k, o)| {
+                AnswerKey::of_solution(&scene.object_problem(k, ray.clone()), o, judging, lang)
+            })
+            .collect();
+        let tolerance = judging.tolerance;
+        let number = |k: usize| Exact::from(k as i64 + 1);
+        let visible = s.first_hit.map(|r| r.object);
+        let mut first_hit = KeyStep::of_values(
+            Step::FirstHit,
+            visible.map(number).into_iter().collect(),
+            tolerance,
+            lang,
+        );
+        // The visible hit's steps are its object's, with that object's own slips.
+        let mut hit_steps: Vec<KeyStep> = [Step::T, Step::PointWorld, Step::NormalWorld]
+            .into_iter()
+            .map(|step| match visible {
+                Some(k) => objects[k]
+                    .step(step)
+                    .cloned()
+                    .expect("every object has the step"),
+                None => KeyStep::of_values(step, Vec::new(), tolerance, lang),
+            })
+            .collect();
+        let mut slip = |mistake: Mistake, r: HitRef, hit_steps: &mut Vec<KeyStep>| {
+            first_hit.add_mistake(mistake, &[r.object as f64 + 1.0], tolerance);
+            let values = hit_values(&s.objects[r.object].hits[r.hit]);
+            for entry in hit_steps.iter_mut() {
+                if let Some(v) = values.get(&entry.step) {
+                    entry.add_mistake(mistake, v, tolerance);
+                }
+            }
+        };
+        // The first hit of every other object.
+        for (k, o) in s.objects.iter().enumerate() {
+            if Some(k) != visible
+                && let Some(hit) = o.first_hit
+            {
+                slip(
+                    Mistake::OtherObject,
+                    HitRef { object: k, hit },
+                    &mut hit_steps,
+                );
+            }
+        }
+        if let Some(k) = nearest_centre(&s).filter(|k| Some(*k) != visible)
+            && let Some(hit) = s.objects[k].first_hit
+        {
+            slip(
+                Mistake::NearestCentre,
+                HitRef { object: k, hit },
+                &mut hit_steps,
+            );
+        }
+        // The smallest t of all, kept although it is not positive (the visible object's
+        // own negative root is already its key's slip).
+        if let Some(&r) = s.order.first()
+            && s.t(r).sign() != Ordering::Greater
+            && Some(r.object) != visible
+        {
+            slip(Mistake::SceneNegativeRoot, r, &mut hit_steps);
+        }
+        let mut steps = vec![first_hit];
+        steps.extend(hit_steps);
+        Ok(SceneKey {
+            judging,
+            steps,
+            objects,
+            shapes: s.objects.iter().map(|o| o.shape.name()).collect(),
+            visible,
+        })
+    }
+}
+
+/// Checks a scene's answers, the messages in `lang`.
+pub fn check_scene(
+    scene: &Scene,
+    answers_text: &str,
+    answers_file: &str,
+    judging: Judging,
+    lang: Lang,
+) -> Result<Report, ProblemError> {
+    let error = |message: String| ProblemError {
+        file: answers_file.to_owned(),
+        place: None,
+        message,
+    };
+    let t = crate::document::strings(lang, None).map_err(|e| error(e.to_string()))?;
+    let object_steps: Vec<Vec<Step>> = scene.objects.iter().map(|o| steps(&o.shape)).collect();
+    let (mine, theirs) =
+        read_scene_answers(answers_text, answers_file, &SCENE_STEPS, &object_steps, &t)?;
+    let key = SceneKey::new(scene, judging, lang).map_err(|e| {
+        error(say(
+            &t,
+            "check_error_no_exact",
+            &[("REASON", &e.error.to_string())],
+        ))
+    })?;
+    let visible_shape = key.visible.map_or("", |k| key.shapes[k]);
+    let mut results = judge_steps(&key.steps, &judging, mine, None, visible_shape);
+    for (number, answers) in theirs {
+        let object = &key.objects[number - 1];
+        results.extend(judge_steps(
+            &object.steps,
+            &judging,
+            answers,
+            Some(number),
+            key.shapes[number - 1],
+        ));
+    }
+    Ok(Report {
+        steps: results,
+        judging,
+    })
+}
