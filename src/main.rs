@@ -284,7 +284,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             templates,
             force,
         } => {
-            let (problem, stem, shown) = load(file.as_deref())?;
+            let (input, stem, shown) = load_input(file.as_deref())?;
             let options = Options {
                 lang,
                 file: shown,
@@ -296,7 +296,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 reveal,
                 judging: judging.judging(),
             };
-            let page = exercise::exercise_page(&problem, &spec, &options, None)?;
+            let page = exercise::exercise_page_of(&input, &spec, &options, None)?;
             match output {
                 None => say_raw!("{page}"),
                 Some(dir) => write_all(

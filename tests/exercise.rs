@@ -112,10 +112,13 @@ fn cli_verdicts(case: &Case, answers: &Path) -> BTreeMap<String, (String, Vec<St
                 .iter()
                 .map(|m| m.as_str().unwrap().to_owned())
                 .collect();
-            (
-                s["step"].as_str().unwrap().to_owned(),
-                (s["verdict"].as_str().unwrap().to_owned(), mistakes),
-            )
+            // A scene object's step is named as its page field: objects.N.step.
+            let step = s["step"].as_str().unwrap();
+            let name = match s["object"].as_u64() {
+                Some(k) => format!("objects.{k}.{step}"),
+                None => step.to_owned(),
+            };
+            (name, (s["verdict"].as_str().unwrap().to_owned(), mistakes))
         })
         .collect()
 }
@@ -167,12 +170,22 @@ fn typed(text: &str) -> BTreeMap<String, String> {
             .collect()
     }
     let mut out = BTreeMap::new();
-    for line in text
-        .lines()
-        .filter(|l| !l.starts_with('#') && l.contains('='))
-    {
-        let (key, value) = line.split_once('=').unwrap();
-        let (key, value) = (key.trim(), value.trim());
+    // Under a table [objects.N], a key is the field objects.N.key.
+    let mut table = String::new();
+    for line in text.lines().filter(|l| !l.starts_with('#')) {
+        if let Some(name) = line
+            .trim()
+            .strip_prefix('[')
+            .and_then(|l| l.strip_suffix(']'))
+        {
+            table = format!("{name}.");
+            continue;
+        }
+        let Some((key, value)) = line.split_once('=') else {
+            continue;
+        };
+        let key = format!("{table}{}", key.trim());
+        let (key, value) = (key.as_str(), value.trim());
         if key == "ray_object" {
             for part in ["origin", "direction"] {
                 let start = value.find(&format!("{part} = [")).unwrap() + part.len() + 3;
@@ -252,7 +265,11 @@ fn the_page_judges_as_check_does_and_asks_nothing_of_the_network() {
     let dir = tempfile::tempdir().unwrap();
     let cases = corpus();
     let mut groups: BTreeMap<(PathBuf, Option<String>), Vec<&Case>> = BTreeMap::new();
-    for case in cases.iter().filter(|c| !c.expect.contains_key("hit")) {
+    // The page has no field for `hit` (its t says it), of an object or not.
+    for case in cases
+        .iter()
+        .filter(|c| !c.expect.keys().any(|k| k == "hit" || k.ends_with(".hit")))
+    {
         groups
             .entry((case.problem.clone(), case.lang.clone()))
             .or_default()
@@ -261,7 +278,20 @@ fn the_page_judges_as_check_does_and_asks_nothing_of_the_network() {
     let mut judged = 0;
     for (k, ((problem, lang), cases)) in groups.iter().enumerate() {
         let out = dir.path().join(format!("page-{k}"));
-        let steps = if problem.ends_with("plane.toml") {
+        // A scene's page asks what its answers files give.
+        let scene_steps: Vec<String> = {
+            let mut all: Vec<String> = cases
+                .iter()
+                .flat_map(|c| c.expect.keys().cloned())
+                .collect();
+            all.sort();
+            all.dedup();
+            all
+        };
+        let scene_steps = scene_steps.join(",");
+        let steps = if problem.ends_with("scene.toml") || problem.ends_with("camera.toml") {
+            scene_steps.as_str()
+        } else if problem.ends_with("plane.toml") {
             "numerator,denominator,t,point_world,normal_world"
         } else if problem.ends_with("cube.toml") {
             "t_min,t_max,t,point_world,normal_world"

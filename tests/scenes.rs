@@ -657,3 +657,48 @@ fn the_camera_image_is_the_same_on_one_thread_and_on_all() {
     let f = raysteps::figure::image::render(&world, steps, camera.size, camera.pixel);
     assert_eq!((f.width, f.height), (440, 440));
 }
+
+#[test]
+fn a_scene_exercise_page_asks_without_answering_before_its_correction() {
+    use raysteps::class::exercise::{Exercise, Reveal, exercise_page_of};
+    let input = Input::from_toml(
+        raysteps::problem::EXAMPLES
+            .iter()
+            .find(|(n, _)| *n == "camera")
+            .unwrap()
+            .1,
+        "camera.toml",
+    )
+    .unwrap();
+    let spec = Exercise {
+        steps: None,
+        reveal: Reveal::AfterCheck,
+        judging: raysteps::class::check::Judging::default(),
+    };
+    let options = raysteps::document::Options {
+        lang: Some(raysteps::problem::Lang::En),
+        ..raysteps::document::Options::new(raysteps::document::Format::Html)
+    };
+    let page = exercise_page_of(&input, &spec, &options, None).unwrap();
+    let (question, rest) = page.split_once("id=\"answers\"").unwrap();
+    assert!(question.contains("A camera looks at the scene"));
+    for answer in ["The visible point", "Visible object:", "2√5"] {
+        assert!(!question.contains(answer), "{answer} before the fields");
+    }
+    // The default fields: each object's t, then the visible object, its t, point, normal.
+    for name in [
+        "objects.1.t",
+        "objects.2.t",
+        "objects.3.t",
+        "first_hit",
+        "t",
+        "point_world.0",
+        "normal_world.2",
+    ] {
+        assert!(rest.contains(&format!("name=\"{name}\"")), "{name}");
+    }
+    assert!(
+        rest.contains("The visible point"),
+        "the correction, behind its button"
+    );
+}

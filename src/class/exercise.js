@@ -287,7 +287,7 @@
             (k === 0 ? say.check_likely : say.check_likely_or) +
             say.colon +
             " " +
-            (say[m + "_" + data.shape] || say[m]);
+            (say[m + "_" + entry.shape] || say[m]);
           out.appendChild(hint);
         });
       }

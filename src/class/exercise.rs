@@ -14,12 +14,13 @@
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 
-use crate::class::check::{AnswerKey, Judging, Step, component_name, steps};
+use crate::class::check::scene::{SCENE_STEPS, SceneKey};
+use crate::class::check::{AnswerKey, Judging, KeyStep, Step, component_name, steps};
 use crate::class::variants::Variant;
 use crate::document::backend::{CORRECTION_PART, STATEMENT_PART, html_page};
 use crate::document::templates::{Strings, Templates, strings};
-use crate::document::{Format, Options, ReportError, render_with};
-use crate::problem::{Lang, Problem, ProblemError};
+use crate::document::{Format, Options, ReportError, render_input_with};
+use crate::problem::{Input, Lang, Problem, ProblemError};
 
 /// When the page offers its correction.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -68,7 +69,8 @@ pub fn default_steps(problem: &Problem) -> Vec<Step> {
 /// One step's fields, as the template draws them.
 #[derive(Serialize)]
 struct Field {
-    step: &'static str,
+    /// The step's name in the answers file: `t`, or `objects.2.t` for an object of a scene.
+    step: String,
     label: String,
     /// `scalar`, `vector`, `matrix` or `ray`.
     layout: &'static str,
@@ -78,12 +80,27 @@ struct Field {
     components: Vec<String>,
 }
 
-fn field(step: Step, t: &Strings) -> Field {
-    let name = step.name();
+/// The fields of `step`; `object` (from 1) is the scene object the step is of.
+fn field(step: Step, object: Option<usize>, t: &Strings) -> Field {
+    let bare = step.name();
     let label = t
-        .get(&format!("field_{name}"))
+        .get(&format!("field_{bare}"))
         .cloned()
-        .unwrap_or_else(|| name.to_owned());
+        .unwrap_or_else(|| bare.to_owned());
+    let (name, label) = match object {
+        Some(k) => (
+            format!("objects.{k}.{bare}"),
+            format!(
+                "{} — {label}",
+                t.get("object_heading")
+                    .cloned()
+                    .unwrap_or_default()
+                    .replace("NUMBER", &k.to_string())
+            ),
+        ),
+        None => (bare.to_owned(), label),
+    };
+    let name = name.as_str();
     let (layout, inputs): (&str, Vec<String>) = match step.size() {
         1 => ("scalar", vec![name.to_owned()]),
         3 => ("vector", (0..3).map(|k| format!("{name}.{k}")).collect()),
@@ -102,7 +119,7 @@ fn field(step: Step, t: &Strings) -> Field {
         ),
     };
     Field {
-        step: name,
+        step: name.to_owned(),
         label,
         layout,
         components: (0..inputs.len()).map(|k| component_name(step, k)).collect(),
@@ -110,14 +127,50 @@ fn field(step: Step, t: &Strings) -> Field {
     }
 }
 
+/// One step of the key as the page carries it, under its field's name.
+#[derive(Serialize)]
+struct PageStep<'a> {
+    step: String,
+    values: &'a [crate::class::check::key::KeyValue],
+    mistakes: &'a [crate::class::check::key::KeyMistake],
+    /// The shape the step is about: a mistake's words are `strings[<key>_<shape>]` when
+    /// it has them.
+    shape: &'static str,
+}
+
+/// The key as the script reads it.
+#[derive(Serialize)]
+struct PageKey<'a> {
+    judging: Judging,
+    steps: Vec<PageStep<'a>>,
+}
+
 /// What the script reads: the key, the fields and the sentences.
 #[derive(Serialize)]
 struct Data<'a> {
-    key: &'a AnswerKey,
-    /// The shape's name: a mistake's words are `strings[<key>_<shape>]` when it has them.
-    shape: &'static str,
+    key: PageKey<'a>,
     fields: &'a [Field],
     strings: &'a Strings,
+}
+
+/// The steps of a key under their names, of `object` (from 1) in a scene.
+fn page_steps<'a>(
+    steps: &'a [KeyStep],
+    object: Option<usize>,
+    shape: &'static str,
+) -> Vec<PageStep<'a>> {
+    steps
+        .iter()
+        .map(|s| PageStep {
+            step: match object {
+                Some(k) => format!("objects.{k}.{}", s.step),
+                None => s.step.name().to_owned(),
+            },
+            values: &s.values,
+            mistakes: &s.mistakes,
+            shape,
+        })
+        .collect()
 }
 
 #[derive(Serialize)]
@@ -154,43 +207,109 @@ pub fn exercise_page(
     options: &Options,
     number: Option<usize>,
 ) -> Result<String, ReportError> {
-    let lang: Lang = options.lang.or(problem.lang).unwrap_or_default();
+    exercise_page_of(&Input::from(problem.clone()), exercise, options, number)
+}
+
+/// A one-object problem's key, or a scene's.
+enum Keys {
+    One(AnswerKey, &'static str),
+    Scene(SceneKey),
+}
+
+impl Keys {
+    fn page_steps(&self) -> Vec<PageStep<'_>> {
+        match self {
+            Keys::One(key, shape) => page_steps(&key.steps, None, shape),
+            Keys::Scene(key) => {
+                let visible = key.visible.map_or("", |k| key.shapes[k]);
+                let mut out = page_steps(&key.steps, None, visible);
+                for (k, object) in key.objects.iter().enumerate() {
+                    out.extend(page_steps(&object.steps, Some(k + 1), key.shapes[k]));
+                }
+                out
+            }
+        }
+    }
+}
+
+/// The page of a problem file's contents, one object or a scene. A scene's page asks by
+/// default each object's t, then the visible object, its t, point and normal.
+pub fn exercise_page_of(
+    input: &Input,
+    exercise: &Exercise,
+    options: &Options,
+    number: Option<usize>,
+) -> Result<String, ReportError> {
+    let (file_lang, title) = match input {
+        Input::Problem(p) => (p.lang, p.title.as_ref()),
+        Input::Scene(s) => (s.lang, s.title.as_ref()),
+    };
+    let lang: Lang = options.lang.or(file_lang).unwrap_or_default();
     let dir = options.templates.as_deref();
     let templates = Templates::load(dir)?;
     let t = strings(lang, dir)?;
-    let known = steps(&problem.object.shape);
-    let asked = match &exercise.steps {
-        None => default_steps(problem),
+    // Every step a student may be asked, with its object (from 1) in a scene.
+    let (known, default): (Vec<(Step, Option<usize>)>, Vec<(Step, Option<usize>)>) = match input {
+        Input::Problem(p) => (
+            steps(&p.object.shape)
+                .into_iter()
+                .map(|s| (s, None))
+                .collect(),
+            default_steps(p).into_iter().map(|s| (s, None)).collect(),
+        ),
+        Input::Scene(s) => {
+            let mut known: Vec<(Step, Option<usize>)> =
+                SCENE_STEPS.iter().map(|s| (*s, None)).collect();
+            let mut default = Vec::new();
+            for (k, o) in s.objects.iter().enumerate() {
+                known.extend(steps(&o.shape).into_iter().map(|s| (s, Some(k + 1))));
+                default.push((Step::T, Some(k + 1)));
+            }
+            default.extend(SCENE_STEPS.iter().map(|s| (*s, None)));
+            (known, default)
+        }
+    };
+    let askable: Vec<Field> = known
+        .iter()
+        .filter(|(s, _)| *s != Step::Hit)
+        .map(|(s, k)| field(*s, *k, &t))
+        .collect();
+    let fields: Vec<Field> = match &exercise.steps {
+        None => default.iter().map(|(s, k)| field(*s, *k, &t)).collect(),
         Some(names) => names
             .iter()
             .map(|name| {
-                known
+                let found = known
                     .iter()
-                    .copied()
-                    .find(|s| s.name() == name && *s != Step::Hit)
-                    .ok_or_else(|| {
-                        let names: Vec<&str> = known
-                            .iter()
-                            .filter(|s| **s != Step::Hit)
-                            .map(|s| s.name())
-                            .collect();
-                        ReportError::Problem(ProblemError {
-                            file: "--steps".to_owned(),
-                            place: None,
-                            message: t
-                                .get("check_error_step")
-                                .cloned()
-                                .unwrap_or_default()
-                                .replace("KEY", name)
-                                .replace("STEPS", &names.join(", ")),
-                        })
+                    .filter(|(s, _)| *s != Step::Hit)
+                    .find(|(s, k)| field(*s, *k, &t).step == *name);
+                found.map(|(s, k)| field(*s, *k, &t)).ok_or_else(|| {
+                    let names: Vec<&str> = askable.iter().map(|f| f.step.as_str()).collect();
+                    ReportError::Problem(ProblemError {
+                        file: "--steps".to_owned(),
+                        place: None,
+                        message: t
+                            .get("check_error_step")
+                            .cloned()
+                            .unwrap_or_default()
+                            .replace("KEY", name)
+                            .replace("STEPS", &names.join(", ")),
                     })
+                })
             })
-            .collect::<Result<Vec<Step>, ReportError>>()?,
+            .collect::<Result<Vec<Field>, ReportError>>()?,
     };
-    let fields: Vec<Field> = asked.iter().map(|s| field(*s, &t)).collect();
-    let key = AnswerKey::new(problem, exercise.judging, lang)
-        .map_err(|e| crate::document::precision::solve_error(problem, options, e))?;
+    let keys = match input {
+        Input::Problem(problem) => Keys::One(
+            AnswerKey::new(problem, exercise.judging, lang)
+                .map_err(|e| crate::document::precision::solve_error(problem, options, e))?,
+            problem.object.shape.name(),
+        ),
+        Input::Scene(scene) => Keys::Scene(
+            SceneKey::new(scene, exercise.judging, lang)
+                .map_err(|e| crate::document::scene::scene_error(scene, options, e))?,
+        ),
+    };
     let html = |backend, figure: bool| -> Result<String, ReportError> {
         let options = Options {
             format: Format::Html,
@@ -198,7 +317,7 @@ pub fn exercise_page(
             figure,
             ..options.clone()
         };
-        let document = render_with(problem, &options, backend)?;
+        let document = render_input_with(input, &options, backend)?;
         String::from_utf8(document.body).map_err(|e| ReportError::Internal(e.to_string()))
     };
     let statement = html(&STATEMENT_PART, false)?;
@@ -207,7 +326,7 @@ pub fn exercise_page(
         _ => Some(html(&CORRECTION_PART, options.figure)?),
     };
     let exercise_word = t.get("exercise").cloned().unwrap_or_default();
-    let title = problem.title.as_ref().map(|title| {
+    let title = title.map(|title| {
         title
             .in_lang_or_any(lang)
             .split_whitespace()
@@ -229,8 +348,10 @@ pub fn exercise_page(
         correction,
         reveal: exercise.reveal.name(),
         data: script_json(&Data {
-            key: &key,
-            shape: problem.object.shape.name(),
+            key: PageKey {
+                judging: exercise.judging,
+                steps: keys.page_steps(),
+            },
             fields: &fields,
             strings: &t,
         })?,

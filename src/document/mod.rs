@@ -191,6 +191,18 @@ pub fn render_input(input: &Input, options: &Options) -> Result<Document, Report
     }
 }
 
+/// The document of what a problem file holds by `backend` (a page's part, or a format's).
+pub fn render_input_with(
+    input: &Input,
+    options: &Options,
+    backend: &dyn Backend,
+) -> Result<Document, ReportError> {
+    match input {
+        Input::Problem(problem) => render_with(problem, options, backend),
+        Input::Scene(scene) => scene::render_scene_with(scene, options, backend),
+    }
+}
+
 /// The figure of what a problem file holds, as a PNG, labelled in the options' language.
 pub fn input_figure_png(input: &Input, options: &Options) -> Result<Vec<u8>, ReportError> {
     match input {

@@ -9,7 +9,7 @@
 
 use serde::Serialize;
 
-use crate::document::backend::{Context, MARKDOWN_HEADINGS_NESTED, backend};
+use crate::document::backend::{Backend, Context, MARKDOWN_HEADINGS_NESTED, backend};
 use crate::document::escape;
 use crate::document::templates::{Strings, Templates, strings};
 use crate::document::view::{
@@ -314,14 +314,23 @@ fn object_headings(ext: &str) -> &'static [&'static str] {
 
 /// The scene's document for `options`, with the files it refers to.
 pub fn render_scene(scene: &Scene, options: &Options) -> Result<Document, ReportError> {
+    render_scene_with(scene, options, backend(options.format))
+}
+
+/// The scene's document by `backend`, which may be one of a page's parts.
+pub fn render_scene_with(
+    scene: &Scene,
+    options: &Options,
+    backend: &dyn Backend,
+) -> Result<Document, ReportError> {
     let inexact = scene.inexact_angles();
     let (mode, note) = precision::choose_for(inexact.first(), options)?;
     match mode {
-        precision::Precision::F64 => float_scene::<f64>(scene, options, note),
-        precision::Precision::F32 => float_scene::<f32>(scene, options, note),
+        precision::Precision::F64 => float_scene::<f64>(scene, options, backend, note),
+        precision::Precision::F32 => float_scene::<f32>(scene, options, backend, note),
         _ => {
             let s = solve_scene::<Exact>(scene).map_err(|e| scene_error(scene, options, e))?;
-            scene_document(scene, &s, options, note, false)
+            scene_document(scene, &s, options, backend, note, false)
         }
     }
 }
@@ -342,13 +351,14 @@ pub fn solve_f32(scene: &Scene, options: &Options) -> Result<SceneSolution<f32>,
 fn float_scene<F: Float>(
     scene: &Scene,
     options: &Options,
+    backend: &dyn Backend,
     note: Option<String>,
 ) -> Result<Document, ReportError> {
     let s = solve_scene::<F>(scene).map_err(|e| scene_error(scene, options, e))?;
     let uncertain = !solve_scene::<Interval<F>>(scene)
         .as_ref()
         .is_ok_and(decided);
-    scene_document(scene, &s, options, note, uncertain)
+    scene_document(scene, &s, options, backend, note, uncertain)
 }
 
 /// Whether a float mode's interval twin decides the visible hit: every object's hit or
@@ -364,7 +374,7 @@ pub fn decided<F: Float>(s: &SceneSolution<Interval<F>>) -> bool {
 }
 
 /// A scene the solver refused: the object at fault named first, its place in the file.
-fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportError {
+pub fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportError {
     let lang = options.lang.or(scene.lang).unwrap_or_default();
     let t = strings(lang, options.templates.as_deref()).unwrap_or_default();
     let placeholder = Ray {
@@ -394,6 +404,7 @@ fn scene_document<S: Scalar>(
     scene: &Scene,
     s: &SceneSolution<S>,
     options: &Options,
+    backend: &dyn Backend,
     note: Option<String>,
     decision_uncertain: bool,
 ) -> Result<Document, ReportError> {
@@ -401,7 +412,6 @@ fn scene_document<S: Scalar>(
     let dir = options.templates.as_deref();
     let t = strings(lang, dir)?;
     let templates = Templates::load(dir)?;
-    let backend = backend(options.format);
     let escaper = backend.escaper();
     let policy = policy(lang, options);
     let ray = world_ray(s);

@@ -42,6 +42,11 @@ pub const TEMPLATES: &[(&str, &str, &str)] = &[
         include_str!("../../templates/page.html.tera"),
     ),
     (
+        "scene_statement.md",
+        "scene_statement.md.tera",
+        include_str!("../../templates/scene_statement.md.tera"),
+    ),
+    (
         "scene.md",
         "scene.md.tera",
         include_str!("../../templates/scene.md.tera"),

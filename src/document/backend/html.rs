@@ -16,24 +16,29 @@ pub struct Html {
     markdown: &'static Templated,
     /// The whole page, or the part alone.
     page: bool,
+    /// The statement alone (of a scene, its `scene.md` part "statement").
+    statement: bool,
 }
 
 /// The correction as a page: `--format html`.
 pub const HTML: Html = Html {
     markdown: &MARKDOWN,
     page: true,
+    statement: false,
 };
 
 /// The correction with its headings one level down, to sit inside another page.
 pub const CORRECTION_PART: Html = Html {
     markdown: &MARKDOWN_NESTED,
     page: false,
+    statement: false,
 };
 
 /// The statement alone.
 pub const STATEMENT_PART: Html = Html {
     markdown: &STATEMENT,
     page: false,
+    statement: true,
 };
 
 /// What the HTML page template receives: `body` is the document as HTML with MathML.
@@ -125,6 +130,13 @@ impl Backend for Html {
 
     fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError> {
         let from_markdown = crate::document::html::from_markdown;
+        if self.statement {
+            return Ok(Document {
+                body: from_markdown(&job.text("md", "statement")?).into_bytes(),
+                text: true,
+                files: Vec::new(),
+            });
+        }
         let body = job.templates.render(
             "scene.html",
             &ScenePage {
