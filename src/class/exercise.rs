@@ -249,7 +249,8 @@ pub fn exercise_page_of(
     let templates = Templates::load(dir)?;
     let t = strings(lang, dir)?;
     // Every step a student may be asked, with its object (from 1) in a scene.
-    let (known, default): (Vec<(Step, Option<usize>)>, Vec<(Step, Option<usize>)>) = match input {
+    type Asked = Vec<(Step, Option<usize>)>;
+    let (known, default): (Asked, Asked) = match input {
         Input::Problem(p) => (
             steps(&p.object.shape)
                 .into_iter()
