@@ -364,13 +364,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let (text, shown) = read_input(&template, "template")?;
             let variants = variants::generate(&text, &shown, count as usize, seed)
                 .map_err(|e| bad_input(e.to_string()))?;
-            let title = variants.first().and_then(|v| {
-                let lang = lang.unwrap_or_default();
-                v.problem
-                    .title
-                    .as_ref()
-                    .map(|t| t.in_lang_or_any(lang).to_owned())
-            });
+            let title = variants
+                .first()
+                .and_then(|v| v.title(lang.unwrap_or_default()));
             let mut files: Vec<(String, Vec<u8>)> = variants
                 .iter()
                 .map(|v| {

@@ -51,7 +51,7 @@ fn every_variant_meets_the_constraints() {
     for v in &variants {
         assert!(seen.insert(v.toml.clone()), "two variants alike");
         // The template asks for a hit with a t short to write exactly.
-        let s = solve::<Exact>(&v.problem).unwrap();
+        let s = solve::<Exact>(v.problem().unwrap()).unwrap();
         let first = &s.hits[s.first_hit.expect("a hit")];
         assert!(first.t.to_plain().chars().count() <= 24, "{}", first.t);
         // Every drawn number is one the template allows.
@@ -66,7 +66,7 @@ fn every_variant_meets_the_constraints() {
     let rational = "[variants]\nhit = true\nt = \"rational\"\n[object]\nshape = \"sphere\"\nscale = { pick = [1, 2] }\n\
                     [ray]\norigin = [{ range = [-4, 4] }, { range = [-4, 4] }, 5]\ndirection = [0, 0, -1]\n";
     for v in generate(rational, "r.toml", 5, 3).unwrap() {
-        let s = solve::<Exact>(&v.problem).unwrap();
+        let s = solve::<Exact>(v.problem().unwrap()).unwrap();
         assert!(s.hits[s.first_hit.unwrap()].t.is_rational());
     }
 }
@@ -163,7 +163,7 @@ fn a_fixed_seed_gives_the_stored_set() {
     let template = "[object]\nshape = \"sphere\"\nscale = { pick = [1, 2, 3] }\n\
                     [ray]\norigin = [{ range = [-4, 4] }, { range = [-4, 4] }, 5]\ndirection = [0, 0, -1]\n";
     let first = &generate(template, "s.toml", 1, 2026).unwrap()[0];
-    let p = &first.problem;
+    let p = first.problem().unwrap();
     assert_eq!(
         p.ray.origin,
         [Exact::from(4), Exact::from(4), Exact::from(5)]
@@ -209,5 +209,104 @@ fn the_latex_sheet_and_key_compile() {
                 .collect::<Vec<_>>()
                 .join("\n")
         );
+    }
+}
+
+/// Two spheres on the z axis, seen from the origin along z: each is met first at its
+/// centre's z minus its radius, so the visible one is the smaller of the two (worked by
+/// hand, not by the solver).
+const SCENE_TEMPLATE: &str = "title = \"Deux sphères\"\n\
+    [[objects]]\nname = \"grande\"\nshape = \"sphere\"\nscale = { pick = [2, 3] }\ntranslate = [0, 0, { range = [6, 9] }]\n\
+    [[objects]]\nname = \"petite\"\nshape = \"sphere\"\ntranslate = [0, 0, { range = [3, 8] }]\n\
+    [ray]\norigin = [0, 0, 0]\ndirection = [0, 0, 1]\n";
+
+#[test]
+fn scene_variants_answer_with_the_visible_hit() {
+    let variants = generate(SCENE_TEMPLATE, "scene.toml", 6, 11).unwrap();
+    for v in &variants {
+        let value: toml::Table = toml::from_str(&v.toml).unwrap();
+        let objects = value["objects"].as_array().unwrap();
+        let near = |o: &toml::Value| {
+            let z = o["translate"][2].as_integer().unwrap();
+            let r = o.get("scale").map_or(1, |s| s.as_integer().unwrap());
+            z - r
+        };
+        let (big, small) = (near(&objects[0]), near(&objects[1]));
+        let a = v.answers.as_ref().unwrap();
+        let t = big.min(small);
+        assert_eq!(a.t.0, t.to_string(), "{}", v.toml);
+        // The first object wins a tie: the scene's order.
+        assert_eq!(
+            a.object,
+            Some(if big <= small { 1 } else { 2 }),
+            "{}",
+            v.toml
+        );
+        assert_eq!(a.point_world[2].0, t.to_string());
+        assert_eq!(a.normal_world[2].0, "-1");
+    }
+}
+
+#[test]
+fn scene_variants_write_every_format() {
+    let dir = tempfile::tempdir().unwrap();
+    let template = dir.path().join("scene.toml");
+    std::fs::write(&template, SCENE_TEMPLATE).unwrap();
+    for format in ["md", "tex", "html", "moodle", "exercise"] {
+        let out = dir.path().join(format);
+        let status = std::process::Command::new(env!("CARGO_BIN_EXE_raysteps"))
+            .args([
+                "variants",
+                template.to_str().unwrap(),
+                "--count",
+                "3",
+                "--seed",
+                "4",
+            ])
+            .args(["--format", format, "-o", out.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(
+            status.status.success(),
+            "{format}: {}",
+            String::from_utf8_lossy(&status.stderr)
+        );
+    }
+    let quiz = std::fs::read_to_string(dir.path().join("moodle/quiz.xml")).unwrap();
+    // The object seen is asked as a choice among the objects and "no object".
+    assert!(quiz.contains("MULTICHOICE:"), "{quiz}");
+    assert!(
+        quiz.contains("Objet 1 (grande)") && quiz.contains("aucun objet"),
+        "{quiz}"
+    );
+    let key = std::fs::read_to_string(dir.path().join("md/key.md")).unwrap();
+    assert!(
+        key.contains("### Le point visible"),
+        "one level down in the key"
+    );
+    let sheet = std::fs::read_to_string(dir.path().join("md/sheet.md")).unwrap();
+    assert!(sheet.contains("La scène compte 2 objets"));
+    assert!(
+        !sheet.contains("Le point visible"),
+        "the sheet asks, it does not answer"
+    );
+    if common::tool("pdflatex") {
+        for file in ["sheet.tex", "key.tex"] {
+            let out = std::process::Command::new("pdflatex")
+                .args([
+                    "-interaction=nonstopmode",
+                    "-halt-on-error",
+                    "-no-shell-escape",
+                    file,
+                ])
+                .current_dir(dir.path().join("tex"))
+                .output()
+                .unwrap();
+            assert!(
+                out.status.success(),
+                "{file}: {}",
+                String::from_utf8_lossy(&out.stdout)
+            );
+        }
     }
 }

@@ -393,7 +393,7 @@ pub fn variant_pages(
     );
     for v in variants {
         let name = format!("exercise-{:02}.html", v.number);
-        let page = exercise_page(&v.problem, exercise, options, Some(v.number))?;
+        let page = exercise_page_of(&v.input, exercise, options, Some(v.number))?;
         index.push_str(&format!("- [{} {}]({name})\n", say("exercise"), v.number));
         pages.push((name, page));
     }

@@ -13,6 +13,7 @@
 use std::fmt::Write as _;
 
 use crate::class::check::mistake::mistake_text;
+use crate::class::check::scene::SceneKey;
 use crate::class::check::{AnswerKey, Judging, KeyStep, Mistake, Step};
 use crate::class::variants::Variant;
 use crate::document::escape::html_text;
@@ -20,7 +21,8 @@ use crate::document::templates::{Strings, strings};
 use crate::document::{Options, ReportError, precision};
 use crate::exact::Exact;
 use crate::geometry::transform::Elementary;
-use crate::problem::Problem;
+use crate::problem::{Input, Lang, Object, Problem, Scene, Sight};
+use crate::solve::scene::{SceneSolution, solve_scene_with};
 use crate::solve::{Formulas, Solution, solve_with};
 
 fn say(t: &Strings, key: &str) -> String {
@@ -155,18 +157,66 @@ fn vector(step: &KeyStep, shape: &str, judging: &Judging, t: &Strings) -> String
     format!("( {} )", fields.join(" ; "))
 }
 
+/// A triple as the quiz writes it: `(3, 4, 0)`.
+fn triple(x: &[Exact; 3]) -> String {
+    let [a, b, c] = x.clone().map(|c| c.to_unicode());
+    format!("({a}, {b}, {c})")
+}
+
 /// The variant's exercise in a few sentences of the catalogue: the object, the
 /// transformations that are not the identity in the order applied, the ray.
 pub fn statement_text(problem: &Problem, solution: &Solution<Exact>, t: &Strings) -> String {
-    let v = |x: &[Exact; 3]| {
-        let [a, b, c] = x.clone().map(|c| c.to_unicode());
-        format!("({a}, {b}, {c})")
-    };
+    let ray = say(t, "moodle_ray")
+        .replace("ORIGIN", &triple(&problem.ray.origin))
+        .replace("DIRECTION", &triple(&problem.ray.direction));
+    format!("{} {ray}", object_text(&problem.object, solution, t))
+}
+
+/// A scene's exercise: each object in a sentence, then the ray or the camera.
+pub fn scene_statement_text(scene: &Scene, solution: &SceneSolution<Exact>, t: &Strings) -> String {
+    let mut out = Vec::new();
+    for (k, (object, s)) in scene.objects.iter().zip(&solution.objects).enumerate() {
+        let label = object_label(scene, k, t);
+        out.push(format!(
+            "{label}{} {}",
+            say(t, "colon"),
+            object_text(object, s, t)
+        ));
+    }
+    out.push(match &scene.sight {
+        Sight::Ray(ray, _) => say(t, "moodle_ray")
+            .replace("ORIGIN", &triple(&ray.origin))
+            .replace("DIRECTION", &triple(&ray.direction)),
+        Sight::Camera(c) => say(t, "moodle_camera")
+            .replace("FROM", &triple(&c.from))
+            .replace("TO", &triple(&c.to))
+            .replace("UP", &triple(&c.up))
+            .replace("FOV", &c.fov.to_unicode())
+            .replace("WIDTH", &c.size[0].to_string())
+            .replace("HEIGHT", &c.size[1].to_string())
+            .replace("COLUMN", &c.pixel[0].to_string())
+            .replace("ROW", &c.pixel[1].to_string()),
+    });
+    out.join(" ")
+}
+
+/// "Objet 2 (sphère B)", or "Objet 2".
+fn object_label(scene: &Scene, k: usize, t: &Strings) -> String {
+    let heading = say(t, "object_heading").replace("NUMBER", &(k + 1).to_string());
+    match &scene.objects[k].name {
+        Some(name) => format!("{heading} ({name})"),
+        None => heading,
+    }
+}
+
+/// One object in a sentence: its shape, and its placement.
+fn object_text(object: &Object, solution: &Solution<Exact>, t: &Strings) -> String {
+    let v = triple;
     // A shape with variants (an open or a closed cylinder) has a sentence for each.
-    let parameters = problem.object.shape.parameters();
+    let parameters = object.shape.parameters();
     let key = match parameters.iter().find(|(name, _)| *name == "VARIANT") {
-        Some((_, variant)) => format!("shape_{}_{variant}", problem.object.shape.name()),
-        None => format!("shape_{}", problem.object.shape.name()),
+        Some((_, variant)) => format!("shape_{}_{variant}", object.shape.name()),
+        None => format!("shape_{}", object.shape.name()),
     };
     let mut object = say(t, &key);
     for (name, value) in parameters {
@@ -193,10 +243,148 @@ pub fn statement_text(problem: &Problem, solution: &Solution<Exact>, t: &Strings
     } else {
         say(t, "moodle_by").replace("TRANSFORMS", &factors.join(", "))
     };
-    let ray = say(t, "moodle_ray")
-        .replace("ORIGIN", &v(&problem.ray.origin))
-        .replace("DIRECTION", &v(&problem.ray.direction));
-    format!("{object} {placement} {ray}")
+    format!("{object} {placement}")
+}
+
+/// The question of a one-object variant: t, the point and the normal, or whether the ray
+/// hits; and its general feedback.
+fn object_question(
+    problem: &Problem,
+    judging: Judging,
+    lang: Lang,
+    options: &Options,
+    t: &Strings,
+) -> Result<(String, String), ReportError> {
+    let solution = solve_with::<Exact>(problem, Formulas::Textbook)
+        .map_err(|e| precision::solve_error(problem, options, e))?;
+    let key = AnswerKey::of_solution(problem, &solution, judging, lang);
+    let step = |s: Step| key.step(s).filter(|k| !k.values.is_empty());
+    let shape = problem.object.shape.name();
+    let statement = question_text(&statement_text(problem, &solution, t));
+    let body = match (
+        step(Step::T),
+        step(Step::PointWorld),
+        step(Step::NormalWorld),
+    ) {
+        (Some(time), Some(point), Some(normal)) => {
+            format!(
+                "<p>{statement}</p>{}",
+                hit_fields(time, point, normal, shape, &judging, t)
+            )
+        }
+        _ => format!(
+            "<p>{statement}</p><p>{} {{1:MULTICHOICE:={}#{}~{}#{}}}</p>",
+            question_text(&say(t, "moodle_hit_question")),
+            cloze_feedback(&say(t, "moodle_no")),
+            cloze_feedback(&say(t, "check_correct")),
+            cloze_feedback(&say(t, "moodle_yes")),
+            cloze_feedback(&say(t, "answer_none"))
+        ),
+    };
+    let general = match step(Step::T) {
+        Some(time) => format!("t = {}", html_text(&time.values[0].shown)),
+        None => html_text(&say(t, "answer_none")),
+    };
+    Ok((body, general))
+}
+
+/// The fields of a hit: t, the world point and the world normal.
+fn hit_fields(
+    time: &KeyStep,
+    point: &KeyStep,
+    normal: &KeyStep,
+    shape: &str,
+    judging: &Judging,
+    t: &Strings,
+) -> String {
+    format!(
+        "<p>{}</p><p>t = {}</p><p>{}{} {}</p><p>{}{} {}</p>",
+        question_text(&say(t, "moodle_ask")),
+        numerical(time, 0, shape, judging, t),
+        question_text(&say(t, "answer_point")),
+        say(t, "colon"),
+        vector(point, shape, judging, t),
+        question_text(&say(t, "answer_normal")),
+        say(t, "colon"),
+        vector(normal, shape, judging, t)
+    )
+}
+
+/// The question of a scene variant: which object the ray sees (one of the objects, or
+/// none), each wrong choice with the mistake that gives it; then the visible hit's t,
+/// point and normal.
+fn scene_question(
+    scene: &Scene,
+    judging: Judging,
+    lang: Lang,
+    options: &Options,
+    t: &Strings,
+) -> Result<(String, String), ReportError> {
+    let solution = solve_scene_with::<Exact>(scene, Formulas::Textbook)
+        .map_err(|e| crate::document::scene::scene_error(scene, options, e))?;
+    let key = SceneKey::new(scene, judging, lang)
+        .map_err(|e| crate::document::scene::scene_error(scene, options, e))?;
+    let statement = question_text(&scene_statement_text(scene, &solution, t));
+    let first = key
+        .steps
+        .iter()
+        .find(|s| s.step == Step::FirstHit)
+        .expect("a scene key asks first_hit");
+    let shape = key.visible.map_or("", |k| key.shapes[k]);
+    let visible = key.visible;
+    let mut choices = Vec::new();
+    let none = say(t, "moodle_none_seen");
+    for k in (0..scene.objects.len()).map(Some).chain([None]) {
+        let label = match k {
+            Some(k) => object_label(scene, k, t),
+            None => none.clone(),
+        };
+        let feedback = if k == visible {
+            say(t, "check_correct")
+        } else {
+            let number = k.map_or(f64::NAN, |k| k as f64 + 1.0);
+            match first
+                .mistakes
+                .iter()
+                .find(|m| m.values.first() == Some(&number))
+            {
+                Some(m) => mistake_feedback(&m.mistakes, shape, t),
+                None => say(t, "check_wrong_plain"),
+            }
+        };
+        let mark = if k == visible { "=" } else { "" };
+        choices.push(format!(
+            "{mark}{}#{}",
+            cloze_feedback(&label),
+            cloze_feedback(&feedback)
+        ));
+    }
+    let mut body = format!(
+        "<p>{statement}</p><p>{} {{1:MULTICHOICE:{}}}</p>",
+        question_text(&say(t, "moodle_seen_question")),
+        choices.join("~")
+    );
+    let step = |s: Step| {
+        key.steps
+            .iter()
+            .find(|k| k.step == s && !k.values.is_empty())
+    };
+    if let (Some(time), Some(point), Some(normal)) = (
+        step(Step::T),
+        step(Step::PointWorld),
+        step(Step::NormalWorld),
+    ) {
+        body.push_str(&hit_fields(time, point, normal, shape, &judging, t));
+    }
+    let general = match (visible, step(Step::T)) {
+        (Some(k), Some(time)) => format!(
+            "{} ; t = {}",
+            html_text(&object_label(scene, k, t)),
+            html_text(&time.values[0].shown)
+        ),
+        _ => html_text(&none),
+    };
+    Ok((body, general))
 }
 
 /// The quiz, in the options' language (its catalogue from the options' templates).
@@ -215,40 +403,9 @@ pub fn moodle_xml(
         html_text(title)
     );
     for v in variants {
-        let solution = solve_with::<Exact>(&v.problem, Formulas::Textbook)
-            .map_err(|e| precision::solve_error(&v.problem, options, e))?;
-        let key = AnswerKey::of_solution(&v.problem, &solution, judging, lang);
-        let step = |s: Step| key.step(s).filter(|k| !k.values.is_empty());
-        let shape = v.problem.object.shape.name();
-        let statement = question_text(&statement_text(&v.problem, &solution, &t));
-        let body = match (
-            step(Step::T),
-            step(Step::PointWorld),
-            step(Step::NormalWorld),
-        ) {
-            (Some(time), Some(point), Some(normal)) => format!(
-                "<p>{statement}</p><p>{}</p><p>t = {}</p><p>{}{} {}</p><p>{}{} {}</p>",
-                question_text(&say(&t, "moodle_ask")),
-                numerical(time, 0, shape, &judging, &t),
-                question_text(&say(&t, "answer_point")),
-                say(&t, "colon"),
-                vector(point, shape, &judging, &t),
-                question_text(&say(&t, "answer_normal")),
-                say(&t, "colon"),
-                vector(normal, shape, &judging, &t)
-            ),
-            _ => format!(
-                "<p>{statement}</p><p>{} {{1:MULTICHOICE:={}#{}~{}#{}}}</p>",
-                question_text(&say(&t, "moodle_hit_question")),
-                cloze_feedback(&say(&t, "moodle_no")),
-                cloze_feedback(&say(&t, "check_correct")),
-                cloze_feedback(&say(&t, "moodle_yes")),
-                cloze_feedback(&say(&t, "answer_none"))
-            ),
-        };
-        let general = match step(Step::T) {
-            Some(time) => format!("t = {}", html_text(&time.values[0].shown)),
-            None => html_text(&say(&t, "answer_none")),
+        let (body, general) = match &v.input {
+            Input::Problem(problem) => object_question(problem, judging, lang, options, &t)?,
+            Input::Scene(scene) => scene_question(scene, judging, lang, options, &t)?,
         };
         let _ = writeln!(
             out,

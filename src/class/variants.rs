@@ -3,7 +3,7 @@
 //! sheet, an answer key, a Moodle quiz and self-check pages (written by `sheet`, `moodle`
 //! and `exercise`).
 //!
-//! A template is a problem file in which any number may be `{ pick = [1, 2, "sqrt(2)"] }`
+//! A template is a problem file (one object and a ray, or a scene) in which any number may be `{ pick = [1, 2, "sqrt(2)"] }`
 //! (one of the values) or `{ range = [lo, hi] }` with an optional `step` (an integer from
 //! lo to hi). An optional `[variants]` table sets the constraints: `hit = true` (the ray
 //! must hit), `t = "rational"` or `"short"` (the first t rational, or at most 24
@@ -14,8 +14,9 @@
 use serde::Serialize;
 
 use crate::exact::Exact;
-use crate::problem::{Problem, ProblemError};
-use crate::solve::{Formulas, solve_with};
+use crate::problem::{Input, Problem, ProblemError};
+use crate::solve::scene::solve_scene_with;
+use crate::solve::{Formulas, Hit, solve_with};
 
 /// SplitMix64 (Steele, Lea and Flood, 2014): tiny, fast, and the same on every platform.
 pub struct SplitMix64(u64);
@@ -60,19 +61,42 @@ pub struct Constraints {
     pub t: TForm,
 }
 
-/// One variant: its problem file, the problem, and its answers.
+/// One variant: its problem file, what it holds (one object, or a scene), and its answers.
 #[derive(Clone, Debug, Serialize)]
 pub struct Variant {
     pub number: usize,
     pub toml: String,
     #[serde(skip)]
-    pub problem: Problem,
-    /// The first t, the world hit point and the world normal (exact plain text and value).
+    pub input: Input,
+    /// The first t, the world hit point and the world normal (exact plain text and value);
+    /// of a scene, the visible hit's.
     pub answers: Option<Answers>,
+}
+
+impl Variant {
+    /// The variant's problem when it has one object and a ray.
+    pub fn problem(&self) -> Option<&Problem> {
+        match &self.input {
+            Input::Problem(p) => Some(p),
+            Input::Scene(_) => None,
+        }
+    }
+
+    /// The variant's title, in `lang`.
+    pub fn title(&self, lang: crate::problem::Lang) -> Option<String> {
+        let title = match &self.input {
+            Input::Problem(p) => p.title.as_ref(),
+            Input::Scene(s) => s.title.as_ref(),
+        };
+        title.map(|t| t.in_lang_or_any(lang).to_owned())
+    }
 }
 
 #[derive(Clone, Debug, Serialize)]
 pub struct Answers {
+    /// In a scene, the visible object's number (from 1).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub object: Option<usize>,
     pub t: (String, f64),
     pub point_world: [(String, f64); 3],
     pub normal_world: [(String, f64); 3],
@@ -153,15 +177,25 @@ fn instantiate(
     }
 }
 
-fn answers(problem: &Problem) -> Option<Answers> {
-    let s = solve_with::<Exact>(problem, Formulas::Textbook).ok()?;
-    let h = &s.hits[s.first_hit?];
+fn answers(input: &Input) -> Option<Answers> {
     let pair = |x: &Exact| (x.to_plain(), x.to_f64());
-    Some(Answers {
+    let of = |h: &Hit<Exact>, object| Answers {
+        object,
         t: pair(&h.t),
         point_world: h.point_world.to_array().each_ref().map(pair),
         normal_world: h.normal_world.to_array().each_ref().map(pair),
-    })
+    };
+    match input {
+        Input::Problem(problem) => {
+            let s = solve_with::<Exact>(problem, Formulas::Textbook).ok()?;
+            Some(of(&s.hits[s.first_hit?], None))
+        }
+        Input::Scene(scene) => {
+            let s = solve_scene_with::<Exact>(scene, Formulas::Textbook).ok()?;
+            let r = s.first_hit?;
+            Some(of(&s.objects[r.object].hits[r.hit], Some(r.object + 1)))
+        }
+    }
 }
 
 /// Draws `count` distinct variants of the template that meet its constraints.
@@ -232,8 +266,8 @@ pub fn generate(
         if variants.iter().any(|v| v.toml == text) {
             continue;
         }
-        let problem = Problem::from_toml(&text, file)?;
-        let answers = answers(&problem);
+        let input = Input::from_toml(&text, file)?;
+        let answers = answers(&input);
         let meets = match &answers {
             None => !constraints.hit && constraints.t == TForm::Any,
             Some(a) => match constraints.t {
@@ -246,7 +280,7 @@ pub fn generate(
             variants.push(Variant {
                 number: variants.len() + 1,
                 toml: text,
-                problem,
+                input,
                 answers,
             });
         }

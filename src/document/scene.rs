@@ -9,7 +9,7 @@
 
 use serde::Serialize;
 
-use crate::document::backend::{Backend, Context, MARKDOWN_HEADINGS_NESTED, backend};
+use crate::document::backend::{Backend, Context, backend};
 use crate::document::escape;
 use crate::document::templates::{Strings, Templates, strings};
 use crate::document::view::{
@@ -303,15 +303,6 @@ fn world_ray<S: Scalar>(s: &SceneSolution<S>) -> Ray {
     }
 }
 
-/// The headings of an object's section: its parts one level under the object's heading
-/// (in LaTeX, under the appendix's `\section`).
-fn object_headings(ext: &str) -> &'static [&'static str] {
-    match ext {
-        "tex" => &["subsection*", "subsubsection*", "paragraph*"],
-        _ => MARKDOWN_HEADINGS_NESTED,
-    }
-}
-
 /// The scene's document for `options`, with the files it refers to.
 pub fn render_scene(scene: &Scene, options: &Options) -> Result<Document, ReportError> {
     render_scene_with(scene, options, backend(options.format))
@@ -412,6 +403,39 @@ fn scene_document<S: Scalar>(
     let dir = options.templates.as_deref();
     let t = strings(lang, dir)?;
     let templates = Templates::load(dir)?;
+    let mut view = scene_view(scene, s, options, backend, note, &templates, &t)?;
+    view.head.decision_uncertain = decision_uncertain;
+    let mut files = Vec::new();
+    if options.figure
+        && let Some(file) = figure_file(backend.figure_place(), options)
+    {
+        let png = crate::document::draw_scene_figure(s, &t, lang, options.figure_size);
+        view.head.figure = Some(crate::document::place_figure(png, file, &mut files));
+    }
+    backend.render_scene(SceneJob {
+        json: SceneJson::of(scene, s, &t),
+        view,
+        t,
+        templates: &templates,
+        fragment: options.fragment && options.format == Format::Latex,
+        headings: backend.scene_headings(),
+        files,
+    })
+}
+
+/// The view of a solved scene for `backend`: each object's section rendered in its format,
+/// no figure yet.
+pub fn scene_view<S: Scalar>(
+    scene: &Scene,
+    s: &SceneSolution<S>,
+    options: &Options,
+    backend: &dyn Backend,
+    note: Option<String>,
+    templates: &Templates,
+    t: &Strings,
+) -> Result<SceneView, ReportError> {
+    let lang = options.lang.or(scene.lang).unwrap_or_default();
+    let t = t.clone();
     let escaper = backend.escaper();
     let policy = policy(lang, options);
     let ray = world_ray(s);
@@ -440,7 +464,8 @@ fn scene_document<S: Scalar>(
                     view: &view,
                     t: &t,
                     fragment: true,
-                    headings: object_headings(ext),
+                    // Its parts one level under the object's heading.
+                    headings: &backend.scene_headings()[1..],
                 },
             )?;
             object.statement = view.shape_text.statement;
@@ -499,7 +524,7 @@ fn scene_document<S: Scalar>(
             normal_world: policy.vector(&hit.normal_world),
         }
     });
-    let mut head = HeadView::of(
+    let head = HeadView::of(
         scene.title.as_ref(),
         scene.statement.as_ref(),
         lang,
@@ -507,8 +532,7 @@ fn scene_document<S: Scalar>(
         note,
         escaper,
     );
-    head.decision_uncertain = decision_uncertain;
-    let mut view = SceneView {
+    let view = SceneView {
         head,
         part: "all",
         camera: s
@@ -527,21 +551,7 @@ fn scene_document<S: Scalar>(
         order,
         first_hit,
     };
-    let mut files = Vec::new();
-    if options.figure
-        && let Some(file) = figure_file(backend.figure_place(), options)
-    {
-        let png = crate::document::draw_scene_figure(s, &t, lang, options.figure_size);
-        view.head.figure = Some(crate::document::place_figure(png, file, &mut files));
-    }
-    backend.render_scene(SceneJob {
-        json: SceneJson::of(scene, s, &t),
-        view,
-        t,
-        templates: &templates,
-        fragment: options.fragment && options.format == Format::Latex,
-        files,
-    })
+    Ok(view)
 }
 
 /// What a backend renders for a scene.
@@ -551,6 +561,7 @@ pub struct SceneJob<'a> {
     pub t: Strings,
     pub templates: &'a Templates,
     pub fragment: bool,
+    pub headings: &'static [&'static str],
     pub files: Vec<(String, Vec<u8>)>,
 }
 
@@ -561,6 +572,7 @@ pub struct SceneContext<'a> {
     pub view: &'a SceneView,
     pub t: &'a Strings,
     pub fragment: bool,
+    pub headings: &'static [&'static str],
 }
 
 impl SceneJob<'_> {
@@ -574,6 +586,7 @@ impl SceneJob<'_> {
                 view: &view,
                 t: &self.t,
                 fragment: self.fragment,
+                headings: self.headings,
             },
         )
     }

@@ -47,6 +47,11 @@ pub const TEMPLATES: &[(&str, &str, &str)] = &[
         include_str!("../../templates/scene_statement.md.tera"),
     ),
     (
+        "scene_statement.tex",
+        "scene_statement.tex.tera",
+        include_str!("../../templates/scene_statement.tex.tera"),
+    ),
+    (
         "scene.md",
         "scene.md.tera",
         include_str!("../../templates/scene.md.tera"),

@@ -128,6 +128,10 @@ impl Backend for Html {
         Some("md")
     }
 
+    fn scene_headings(&self) -> &'static [&'static str] {
+        self.markdown.scene_headings()
+    }
+
     fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError> {
         let from_markdown = crate::document::html::from_markdown;
         if self.statement {

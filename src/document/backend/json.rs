@@ -26,6 +26,11 @@ impl Backend for Json {
         json(&job.json)
     }
 
+    fn scene_headings(&self) -> &'static [&'static str] {
+        // No document: no heading.
+        &[]
+    }
+
     fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError> {
         json(&job.json)
     }

@@ -5,7 +5,7 @@
 mod html;
 mod json;
 mod pdf;
-mod templated;
+pub(crate) mod templated;
 
 use serde::Serialize;
 
@@ -68,6 +68,11 @@ pub trait Backend {
 
     /// The finished document.
     fn render(&self, job: Job<'_>) -> Result<Document, ReportError>;
+
+    /// A scene's headings from the top down: its title, its parts, its objects' parts in
+    /// turn (the objects' sections take them from the second on), and in LaTeX its
+    /// appendix's objects.
+    fn scene_headings(&self) -> &'static [&'static str];
 
     /// The finished document of a scene.
     fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError>;

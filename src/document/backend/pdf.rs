@@ -31,6 +31,10 @@ impl Backend for Pdf {
         })
     }
 
+    fn scene_headings(&self) -> &'static [&'static str] {
+        LATEX.scene_headings()
+    }
+
     fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError> {
         let tex = job.text("tex", "all")?;
         Ok(Document {

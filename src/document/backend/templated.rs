@@ -2,7 +2,8 @@
 //! figure in a file beside the document. HTML and PDF are built on their text.
 
 use crate::document::backend::{
-    Backend, FigurePlace, Job, LATEX_HEADINGS, MARKDOWN_HEADINGS, MARKDOWN_HEADINGS_NESTED,
+    Backend, FigurePlace, Job, LATEX_HEADINGS, LATEX_HEADINGS_NESTED, MARKDOWN_HEADINGS,
+    MARKDOWN_HEADINGS_NESTED,
 };
 use crate::document::escape::{self, TextEscaper};
 use crate::document::scene::SceneJob;
@@ -16,6 +17,9 @@ pub struct Templated {
     ext: &'static str,
     escaper: &'static TextEscaper,
     headings: &'static [&'static str],
+    /// A scene's headings: its title, its parts, its objects' parts in turn, and (LaTeX)
+    /// its appendix's objects.
+    scene_headings: &'static [&'static str],
 }
 
 /// Markdown, math in `$…$` and `$$…$$`.
@@ -24,11 +28,13 @@ pub const MARKDOWN: Templated = Templated {
     ext: "md",
     escaper: &escape::MARKDOWN,
     headings: MARKDOWN_HEADINGS,
+    scene_headings: &["#", "##", "###", "####"],
 };
 
 /// Markdown one heading level down, for a correction inside another page.
 pub const MARKDOWN_NESTED: Templated = Templated {
     headings: MARKDOWN_HEADINGS_NESTED,
+    scene_headings: &["##", "###", "####", "#####"],
     ..MARKDOWN
 };
 
@@ -44,10 +50,24 @@ pub const LATEX: Templated = Templated {
     ext: "tex",
     escaper: &escape::LATEX,
     headings: LATEX_HEADINGS,
+    scene_headings: &["section*", "subsection*", "subsubsection*", "section"],
+};
+
+/// LaTeX one heading level down and without preamble, for a correction inside an answer
+/// key.
+pub const LATEX_NESTED: Templated = Templated {
+    headings: LATEX_HEADINGS_NESTED,
+    scene_headings: &["subsection*", "subsubsection*", "paragraph*", "subsection*"],
+    ..LATEX
 };
 
 impl Templated {
     /// The template's text for the job; `fragment` is LaTeX's body-only switch.
+    /// The scene headings, for a backend built on this template.
+    pub fn scene_headings(&self) -> &'static [&'static str] {
+        self.scene_headings
+    }
+
     pub fn text(&self, job: &Job<'_>, fragment: bool) -> Result<String, ReportError> {
         let mut context = job.context(self.headings);
         context.fragment = fragment;
@@ -66,6 +86,10 @@ impl Backend for Templated {
 
     fn partials(&self) -> Option<&'static str> {
         Some(self.ext)
+    }
+
+    fn scene_headings(&self) -> &'static [&'static str] {
+        self.scene_headings
     }
 
     fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
