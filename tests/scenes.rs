@@ -702,3 +702,36 @@ fn a_scene_exercise_page_asks_without_answering_before_its_correction() {
         "the correction, behind its button"
     );
 }
+
+#[test]
+fn an_objects_name_is_inert_in_every_format() {
+    let name = r#"<script>alert(1)</script> \input{/etc/hostname} $x$ ^^5c & 50% #1 `c` **b**"#;
+    let toml = format!(
+        "[[objects]]\nname = '{name}'\nshape = \"sphere\"\n[[objects]]\nshape = \"plane\"\ntranslate = [0, -2, 0]\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n"
+    );
+    let input = Input::from_toml(&toml, "hostile.toml").unwrap();
+    let text = |format| {
+        let options = raysteps::document::Options {
+            figure: false,
+            ..raysteps::document::Options::new(format)
+        };
+        raysteps::document::render_input_text(&input, &options).unwrap()
+    };
+    use raysteps::document::Format;
+    let html = text(Format::Html);
+    assert!(!html.contains("<script>alert"), "a script in the page");
+    assert!(
+        html.contains("&lt;script&gt;alert(1)&lt;/script&gt;"),
+        "the name, shown"
+    );
+    let tex = text(Format::Latex);
+    assert!(!tex.contains("\\input{/etc"), "a LaTeX command");
+    assert!(!tex.contains("^^5c"), "a TeX escape");
+    let md = text(Format::Markdown);
+    assert!(!md.contains("<script>"), "raw HTML in Markdown");
+    let json: serde_json::Value = serde_json::from_str(&text(Format::Json)).unwrap();
+    assert_eq!(
+        json["objects"][0]["name"], name,
+        "JSON keeps the name as written"
+    );
+}

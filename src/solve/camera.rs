@@ -5,7 +5,7 @@
 //! field of view has an exact tangent (every multiple of 1.5°).
 //!
 //! It owns the camera's steps only; the ray it finds is worked against each object by the
-//! object solver ([`super::solve_object`]).
+//! object solver (`solve_object`, the one-object correction).
 
 use crate::exact::{Exact, Rational};
 use crate::geometry::linalg::{Mat4, Vec3};

@@ -4,7 +4,7 @@
 //! mode, with ties between objects kept.
 //!
 //! It owns the comparison between objects; everything about one object is
-//! [`super::solve_object`]'s.
+//! `solve_object`'s, the one-object correction's.
 
 use std::cmp::Ordering;
 

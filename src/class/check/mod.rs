@@ -183,29 +183,34 @@ pub fn check_in(
     judging: Judging,
     lang: Lang,
 ) -> Result<Report, ProblemError> {
-    let error = |message: String| ProblemError {
-        file: answers_file.to_owned(),
-        place: None,
-        message,
-    };
-    let t = crate::document::strings(lang, None).map_err(|e| error(e.to_string()))?;
-    crate::exact::within_limits(|| {
-        let answers = read_answers(
-            answers_text,
-            answers_file,
-            &steps(&problem.object.shape),
-            &t,
-        )?;
+    checking(answers_file, lang, |t, error| {
+        let answers = read_answers(answers_text, answers_file, &steps(&problem.object.shape), t)?;
         let key = AnswerKey::new(problem, judging, lang).map_err(|e| {
             error(say(
-                &t,
+                t,
                 "check_error_no_exact",
                 &[("REASON", &e.to_string())],
             ))
         })?;
         Ok(judge(&key, answers, problem.object.shape.name()))
     })
-    .unwrap_or_else(|e| {
+}
+
+/// Runs a check with the catalogue of `lang` and an error maker for the answers file,
+/// within the exact engine's limits: a key too large for exact arithmetic is an error in
+/// that language, never a panic.
+pub(crate) fn checking(
+    answers_file: &str,
+    lang: Lang,
+    check: impl FnOnce(&Strings, &dyn Fn(String) -> ProblemError) -> Result<Report, ProblemError>,
+) -> Result<Report, ProblemError> {
+    let error = |message: String| ProblemError {
+        file: answers_file.to_owned(),
+        place: None,
+        message,
+    };
+    let t = crate::document::strings(lang, None).map_err(|e| error(e.to_string()))?;
+    crate::exact::within_limits(|| check(&t, &error)).unwrap_or_else(|e| {
         Err(error(say(
             &t,
             "check_error_too_large",

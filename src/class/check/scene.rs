@@ -19,7 +19,7 @@ use crate::solve::{Formulas, Solution};
 use super::answer::{read_scene_answers, say};
 use super::key::{AnswerKey, Judging, KeyStep};
 use super::mistake::{Mistake, hit_values};
-use super::{Report, Step, judge_steps, steps};
+use super::{Report, Step, checking, judge_steps, steps};
 
 /// The scene's own steps, in order.
 pub const SCENE_STEPS: [Step; 4] = [Step::FirstHit, Step::T, Step::PointWorld, Step::NormalWorld];
@@ -60,7 +60,18 @@ fn nearest_centre(s: &SceneSolution<Exact>) -> Option<usize> {
 
 impl SceneKey {
     /// The key of a scene: its exact solution, each object's key, and the scene's slips.
+    /// Within the exact engine's limits: comparing two objects' values may join their
+    /// fields.
     pub fn new(scene: &Scene, judging: Judging, lang: Lang) -> Result<SceneKey, SceneError> {
+        crate::exact::within_limits(|| SceneKey::build(scene, judging, lang)).unwrap_or_else(|e| {
+            Err(SceneError {
+                object: None,
+                error: e.into(),
+            })
+        })
+    }
+
+    fn build(scene: &Scene, judging: Judging, lang: Lang) -> Result<SceneKey, SceneError> {
         let s = solve_scene_with::<Exact>(scene, Formulas::Textbook)?;
         let ray = world_ray(&s);
         let objects: Vec<AnswerKey> = s
@@ -149,36 +160,32 @@ pub fn check_scene(
     judging: Judging,
     lang: Lang,
 ) -> Result<Report, ProblemError> {
-    let error = |message: String| ProblemError {
-        file: answers_file.to_owned(),
-        place: None,
-        message,
-    };
-    let t = crate::document::strings(lang, None).map_err(|e| error(e.to_string()))?;
-    let object_steps: Vec<Vec<Step>> = scene.objects.iter().map(|o| steps(&o.shape)).collect();
-    let (mine, theirs) =
-        read_scene_answers(answers_text, answers_file, &SCENE_STEPS, &object_steps, &t)?;
-    let key = SceneKey::new(scene, judging, lang).map_err(|e| {
-        error(say(
-            &t,
-            "check_error_no_exact",
-            &[("REASON", &e.error.to_string())],
-        ))
-    })?;
-    let visible_shape = key.visible.map_or("", |k| key.shapes[k]);
-    let mut results = judge_steps(&key.steps, &judging, mine, None, visible_shape);
-    for (number, answers) in theirs {
-        let object = &key.objects[number - 1];
-        results.extend(judge_steps(
-            &object.steps,
-            &judging,
-            answers,
-            Some(number),
-            key.shapes[number - 1],
-        ));
-    }
-    Ok(Report {
-        steps: results,
-        judging,
+    checking(answers_file, lang, |t, error| {
+        let object_steps: Vec<Vec<Step>> = scene.objects.iter().map(|o| steps(&o.shape)).collect();
+        let (mine, theirs) =
+            read_scene_answers(answers_text, answers_file, &SCENE_STEPS, &object_steps, t)?;
+        let key = SceneKey::new(scene, judging, lang).map_err(|e| {
+            error(say(
+                t,
+                "check_error_no_exact",
+                &[("REASON", &e.error.to_string())],
+            ))
+        })?;
+        let visible_shape = key.visible.map_or("", |k| key.shapes[k]);
+        let mut results = judge_steps(&key.steps, &judging, mine, None, visible_shape);
+        for (number, answers) in theirs {
+            let object = &key.objects[number - 1];
+            results.extend(judge_steps(
+                &object.steps,
+                &judging,
+                answers,
+                Some(number),
+                key.shapes[number - 1],
+            ));
+        }
+        Ok(Report {
+            steps: results,
+            judging,
+        })
     })
 }
