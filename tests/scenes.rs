@@ -735,3 +735,40 @@ fn an_objects_name_is_inert_in_every_format() {
         "JSON keeps the name as written"
     );
 }
+
+#[test]
+fn a_float_scene_says_when_its_bounds_cannot_order_the_nearest_two() {
+    use raysteps::document::precision::Precision;
+    use raysteps::document::{Format, Options};
+    // Two planes 1e-20 apart, met at t = 1 − 1e-20 and t = 1 (worked by hand): f64
+    // rounds both to 1, and its interval twin cannot order them; exact mode can.
+    let toml = "[[objects]]\nshape = \"plane\"\n[[objects]]\nshape = \"plane\"\ntranslate = [0, \"1e-20\", 0]\n\
+                [ray]\norigin = [0, 1, 0]\ndirection = [0, -1, 0]\n";
+    let input = Input::from_toml(toml, "close.toml").unwrap();
+    let doc = |precision| {
+        let options = Options {
+            precision,
+            lang: Some(raysteps::problem::Lang::En),
+            figure: false,
+            ..Options::new(Format::Markdown)
+        };
+        raysteps::document::render_input_text(&input, &options).unwrap()
+    };
+    let en = raysteps::problem::Lang::En;
+    let warning = say("uncertain_visible", en).replace("PRECISION", "f64");
+    let f64_doc = doc(Precision::F64);
+    assert!(f64_doc.contains(&warning), "{f64_doc}");
+    // Rounded, the two t are one value: said as rounding's tie, not as a true one.
+    let tie = say("visible_tie_float", en)
+        .replace("PRECISION", "f64")
+        .replace("OTHERS", "object 2")
+        .replace("NAME", "object 1");
+    assert!(f64_doc.contains(&tie), "{f64_doc}");
+    let exact_doc = doc(Precision::Exact);
+    assert!(!exact_doc.contains(&warning));
+    assert!(!exact_doc.contains("tied"), "{exact_doc}");
+    // Exactly, the second plane is met first.
+    let s = solve_scene::<Exact>(&scene(toml)).unwrap();
+    assert_eq!(s.first_hit.map(|r| r.object), Some(1));
+    assert_eq!(s.t(s.first_hit.unwrap()).clone(), exact("1 - 1e-20"));
+}
