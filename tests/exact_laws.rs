@@ -72,8 +72,12 @@ proptest! {
         let x = value(&a);
         let reference = fixed::eval(&a);
         let expected = match reference.signum() { 1 => Ordering::Greater, -1 => Ordering::Less, _ => Ordering::Equal };
-        // The reference is exact to 1e-150; only a value that small could fool it.
-        if reference.approx().abs() > 1e-100 || x.is_zero() {
+        // The reference is exact to 1e-150: a value larger than 1e-100 has its sign, and
+        // an exact zero is a reference within its rounding of zero (8/9 in fixed point is
+        // not 8/9, so (8/9)·(−6) + 16/3 is a few 1e-150 there).
+        if x.is_zero() {
+            prop_assert!(reference.approx().abs() < 1e-100, "{} = 0, the reference {}", a, reference.approx());
+        } else if reference.approx().abs() > 1e-100 {
             prop_assert_eq!(x.sign(), expected, "{} = {}", a, x);
         }
         prop_assert!(fixed::eval(&x.to_plain()).close_to(&reference, 60), "{} printed {}", a, x);
