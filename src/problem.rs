@@ -165,6 +165,50 @@ pub struct Object {
     pub inexact_angles: Vec<(Option<Place>, NoExactForm)>,
     /// Where the file gives the object.
     pub place: Option<Place>,
+    /// How it is lit (`material = { … }`), in a scene with lights; the book's defaults
+    /// otherwise.
+    pub material: Material,
+}
+
+/// The Ray Tracer Challenge's material: a colour (RGB, 0 … 1 each) and the Phong
+/// coefficients. Reflection and refraction are read but worked only at depth 0 today.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Material {
+    pub colour: [Exact; 3],
+    pub ambient: Exact,
+    pub diffuse: Exact,
+    pub specular: Exact,
+    /// The specular exponent: a whole number from 1 to 10,000.
+    pub shininess: u32,
+    pub reflective: Exact,
+    pub transparency: Exact,
+    pub refractive_index: Exact,
+}
+
+impl Default for Material {
+    /// The book's: white, ambient 0.1, diffuse 0.9, specular 0.9, shininess 200, neither
+    /// reflective nor transparent, refractive index 1.
+    fn default() -> Material {
+        let tenth = |k: i64| Exact::from(Rational::new(k.into(), 10.into()));
+        Material {
+            colour: ints([1, 1, 1]),
+            ambient: tenth(1),
+            diffuse: tenth(9),
+            specular: tenth(9),
+            shininess: 200,
+            reflective: Exact::from(0),
+            transparency: Exact::from(0),
+            refractive_index: Exact::from(1),
+        }
+    }
+}
+
+/// A point light: its position and its intensity (RGB).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Light {
+    pub position: [Exact; 3],
+    pub intensity: [Exact; 3],
+    pub place: Option<Place>,
 }
 
 /// A scene: several objects seen along one ray, given or from a camera's pixel. A file
@@ -176,6 +220,8 @@ pub struct Scene {
     pub lang: Option<Lang>,
     pub objects: Vec<Object>,
     pub sight: Sight,
+    /// The point lights (`[[lights]]`); none: the correction stops at the visible point.
+    pub lights: Vec<Light>,
 }
 
 /// Where a scene's ray comes from.
@@ -224,6 +270,9 @@ impl From<Problem> for Input {
 
 /// The most objects a scene may hold: every one is worked in full.
 pub const MAX_OBJECTS: usize = 32;
+
+/// The most lights a scene may hold: each casts a shadow ray through every object.
+pub const MAX_LIGHTS: usize = 8;
 
 /// The largest image side a camera may have, in pixels.
 pub const MAX_IMAGE_SIDE: u32 = 4096;
@@ -354,6 +403,27 @@ struct RawProblem {
     objects: Option<Spanned<Vec<Spanned<RawObject>>>>,
     ray: Option<Spanned<RawRay>>,
     camera: Option<Spanned<RawCamera>>,
+    lights: Option<Spanned<Vec<Spanned<RawLight>>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLight {
+    position: Spanned<Vec<Spanned<Number>>>,
+    intensity: Option<Spanned<Vec<Spanned<Number>>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMaterial {
+    colour: Option<Spanned<Vec<Spanned<Number>>>>,
+    ambient: Option<Spanned<Number>>,
+    diffuse: Option<Spanned<Number>>,
+    specular: Option<Spanned<Number>>,
+    shininess: Option<Spanned<Number>>,
+    reflective: Option<Spanned<Number>>,
+    transparency: Option<Spanned<Number>>,
+    refractive_index: Option<Spanned<Number>>,
 }
 
 #[derive(Deserialize)]
@@ -400,6 +470,7 @@ macro_rules! visit_numbers {
 /// The `[object]` table: the shape's name, its placement, and the keys the shape reads.
 struct RawObject {
     name: Option<Spanned<String>>,
+    material: Option<Spanned<RawMaterial>>,
     shape: Option<Spanned<String>>,
     scale: Option<Spanned<ScaleSpec>>,
     rotate: Option<Spanned<Vec<Spanned<Number>>>>,
@@ -427,6 +498,7 @@ impl<'de> Visitor<'de> for RawObjectVisitor {
         }
         let mut object = RawObject {
             name: None,
+            material: None,
             shape: None,
             scale: None,
             rotate: None,
@@ -437,6 +509,7 @@ impl<'de> Visitor<'de> for RawObjectVisitor {
         while let Some(key) = map.next_key::<Spanned<String>>()? {
             match key.get_ref().as_str() {
                 "name" => once(&mut object.name, "name", map.next_value()?)?,
+                "material" => once(&mut object.material, "material", map.next_value()?)?,
                 "shape" => once(&mut object.shape, "shape", map.next_value()?)?,
                 "scale" => once(&mut object.scale, "scale", map.next_value()?)?,
                 "rotate" => once(&mut object.rotate, "rotate", map.next_value()?)?,
@@ -760,6 +833,12 @@ impl<'de> Deserialize<'de> for ScaleSpec {
 
 // ------------------------------------------------------------------ validation
 
+/// An object as read, with where its material is (a material without a light is refused).
+struct ReadObject {
+    object: Object,
+    material_place: Option<Place>,
+}
+
 struct Reader<'a> {
     text: &'a str,
     file: &'a str,
@@ -1019,7 +1098,40 @@ impl Reader<'_> {
                 ));
             }
         };
-        let scene = listed || matches!(sight, Sight::Camera(_));
+        let lights = match raw.lights {
+            None => Vec::new(),
+            Some(lights) => {
+                let span = lights.span();
+                let lights = lights.into_inner();
+                if lights.is_empty() {
+                    return Err(self.at(
+                        &span,
+                        "[[lights]] holds no light; give each a position, or remove it",
+                    ));
+                }
+                if lights.len() > MAX_LIGHTS {
+                    return Err(self.at(
+                        &lights[MAX_LIGHTS].span(),
+                        &format!("a scene holds at most {MAX_LIGHTS} lights; remove some"),
+                    ));
+                }
+                lights
+                    .iter()
+                    .map(|l| self.light(l))
+                    .collect::<Result<_, _>>()?
+            }
+        };
+        if lights.is_empty()
+            && let Some(place) = objects.iter().find_map(|o| o.material_place)
+        {
+            return Err(ProblemError {
+                file: self.file.to_owned(),
+                place: Some(place),
+                message: "a material says how an object is lit, and this scene has no light; add [[lights]] with a position, or remove `material`".to_owned(),
+            });
+        }
+        let objects: Vec<Object> = objects.into_iter().map(|o| o.object).collect();
+        let scene = listed || matches!(sight, Sight::Camera(_)) || !lights.is_empty();
         if scene {
             return Ok(Input::Scene(Box::new(Scene {
                 title,
@@ -1027,6 +1139,7 @@ impl Reader<'_> {
                 lang,
                 objects,
                 sight,
+                lights,
             })));
         }
         let (Some(object), Sight::Ray(ray, ray_place)) = (objects.into_iter().next(), sight) else {
@@ -1043,10 +1156,15 @@ impl Reader<'_> {
     }
 
     /// One object: `[object]`, or an entry of `[[objects]]` (`in_scene`), which may be named.
-    fn object(&self, raw: Spanned<RawObject>, in_scene: bool) -> Result<Object, ProblemError> {
+    fn object(&self, raw: Spanned<RawObject>, in_scene: bool) -> Result<ReadObject, ProblemError> {
         let object_span = raw.span();
         let mut object = raw.into_inner();
         let mut inexact = Vec::new();
+        let material_place = object.material.as_ref().map(|m| self.place(&m.span()));
+        let material = match object.material.take() {
+            Some(m) => self.material(m.get_ref())?,
+            None => Material::default(),
+        };
         let name = match object.name.take() {
             Some(name) if !in_scene => {
                 return Err(self.at(
@@ -1153,13 +1271,143 @@ impl Reader<'_> {
             (transform::slides_order(scale, rotate, translate), true)
         };
 
-        Ok(Object {
-            name,
-            shape,
-            transform,
-            slides_order,
-            inexact_angles: inexact,
-            place: Some(self.place(&object_span)),
+        Ok(ReadObject {
+            object: Object {
+                name,
+                shape,
+                transform,
+                slides_order,
+                inexact_angles: inexact,
+                place: Some(self.place(&object_span)),
+                material,
+            },
+            material_place,
+        })
+    }
+
+    /// A number of a material between `lo` and `hi` (`hi` none: no upper bound).
+    fn coefficient(
+        &self,
+        n: &Option<Spanned<Number>>,
+        what: &str,
+        default: Exact,
+        hi: Option<i64>,
+    ) -> Result<Exact, ProblemError> {
+        let Some(n) = n else { return Ok(default) };
+        let x = self.number(n, what)?;
+        let below_zero = x.sign() == std::cmp::Ordering::Less;
+        let above =
+            hi.is_some_and(|h| (&x - &Exact::from(h)).sign() == std::cmp::Ordering::Greater);
+        if below_zero || above {
+            let range = match hi {
+                Some(h) => format!("from 0 to {h}"),
+                None => "0 or more".to_owned(),
+            };
+            return Err(self.at(
+                &n.span(),
+                &format!("the material's {what} is a number {range}"),
+            ));
+        }
+        Ok(x)
+    }
+
+    fn material(&self, m: &RawMaterial) -> Result<Material, ProblemError> {
+        let d = Material::default();
+        let colour = match &m.colour {
+            None => d.colour,
+            Some(c) => {
+                let colour = self.vec3(c, "the material's colour")?;
+                if colour.iter().any(|x| x.sign() == std::cmp::Ordering::Less) {
+                    return Err(self.at(
+                        &c.span(),
+                        "a colour's red, green and blue are 0 or more (1 is full)",
+                    ));
+                }
+                colour
+            }
+        };
+        let shininess = match &m.shininess {
+            None => d.shininess,
+            Some(n) => self
+                .number(n, "the material's shininess")?
+                .to_rational()
+                .filter(|q| q.is_integer())
+                .and_then(|q| q.to_integer().to_u32())
+                .filter(|k| (1..=10_000).contains(k))
+                .ok_or_else(|| {
+                    self.at(
+                        &n.span(),
+                        "the material's shininess is a whole number from 1 to 10000",
+                    )
+                })?,
+        };
+        let refractive_index = match &m.refractive_index {
+            None => d.refractive_index,
+            Some(n) => {
+                let x = self.number(n, "the material's refractive_index")?;
+                if x.sign() != std::cmp::Ordering::Greater {
+                    return Err(self.at(
+                        &n.span(),
+                        "a refractive index is a positive number (1 for air, 1.5 for glass)",
+                    ));
+                }
+                x
+            }
+        };
+        let material = Material {
+            colour,
+            ambient: self.coefficient(&m.ambient, "ambient", d.ambient, None)?,
+            diffuse: self.coefficient(&m.diffuse, "diffuse", d.diffuse, None)?,
+            specular: self.coefficient(&m.specular, "specular", d.specular, None)?,
+            shininess,
+            reflective: self.coefficient(&m.reflective, "reflective", d.reflective, Some(1))?,
+            transparency: self.coefficient(
+                &m.transparency,
+                "transparency",
+                d.transparency,
+                Some(1),
+            )?,
+            refractive_index,
+        };
+        // Reflection and refraction are the next part of the shading to be worked.
+        for (n, x) in [
+            (&m.reflective, &material.reflective),
+            (&m.transparency, &material.transparency),
+        ] {
+            if let Some(n) = n
+                && !x.is_zero()
+            {
+                return Err(self.at(
+                    &n.span(),
+                    "reflection and refraction are not worked yet (only the direct light: ambient, diffuse, specular and shadows); set it to 0 or remove it",
+                ));
+            }
+        }
+        Ok(material)
+    }
+
+    fn light(&self, raw: &Spanned<RawLight>) -> Result<Light, ProblemError> {
+        let l = raw.get_ref();
+        let intensity = match &l.intensity {
+            None => ints([1, 1, 1]),
+            Some(i) => {
+                let intensity = self.vec3(i, "the light's intensity")?;
+                if intensity
+                    .iter()
+                    .any(|x| x.sign() == std::cmp::Ordering::Less)
+                {
+                    return Err(self.at(
+                        &i.span(),
+                        "a light's intensity is 0 or more in red, green and blue",
+                    ));
+                }
+                intensity
+            }
+        };
+        Ok(Light {
+            position: self.vec3(&l.position, "the light's position")?,
+            intensity,
+            place: Some(self.place(&raw.span())),
         })
     }
 

@@ -43,6 +43,7 @@ prop_compose! {
                 slides_order: true,
                 inexact_angles: Vec::new(),
                 place: None,
+                material: Default::default(),
             },
             ray: Ray { origin: origin.map(Exact::from), direction: direction.map(Exact::from) },
             ray_place: None,

@@ -17,6 +17,7 @@
 
 pub mod camera;
 pub mod scene;
+pub mod shading;
 
 use std::fmt;
 

@@ -12,6 +12,7 @@ use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::problem::{Scene, Sight};
 use crate::solve::camera::{CameraRay, camera_ray};
+use crate::solve::shading::{Shading, shade};
 use crate::solve::{Formulas, Solution, SolveError, solve_object, vec3};
 
 /// One hit of one object: the object's index in the scene and the hit's in its `hits`.
@@ -38,6 +39,8 @@ pub struct SceneSolution<S> {
     /// The hits of other objects at exactly the visible hit's t (in exact mode; equal
     /// rounded values in a float mode).
     pub ties: Vec<HitRef>,
+    /// The colour seen at the visible hit, in a scene with lights.
+    pub shading: Option<Shading<S>>,
     pub formulas: Formulas,
 }
 
@@ -130,6 +133,24 @@ fn solve_within_limits<S: Scalar>(
             .collect(),
         None => Vec::new(),
     };
+    let shading = match first_hit {
+        Some(r) if !scene.lights.is_empty() => {
+            let hit = &objects[r.object].hits[r.hit];
+            Some(
+                shade(
+                    &hit.point_world,
+                    &hit.normal_world,
+                    &ray_direction,
+                    &scene.objects[r.object].material,
+                    &scene.lights,
+                    &scene.objects,
+                    formulas,
+                )
+                .map_err(whole)?,
+            )
+        }
+        _ => None,
+    };
     Ok(SceneSolution {
         camera,
         ray_origin,
@@ -138,6 +159,7 @@ fn solve_within_limits<S: Scalar>(
         order,
         first_hit,
         ties,
+        shading,
         formulas,
     })
 }

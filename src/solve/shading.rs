@@ -1,0 +1,295 @@
+//! What the ray sees at its visible point: The Ray Tracer Challenge's Phong model (chapter
+//! 6) with its shadows (chapter 8), worked for each light. At the hit: the point, eyev (the
+//! way back to the eye, normalised) and normalv (the world normal, turned toward the eye
+//! when the ray starts inside). For each light: the shadow ray from the point to the light,
+//! met by every object (the light is hidden when some object is met with 0 < s < 1 along
+//! it, decided exactly: the point's own surface, at s = 0, does not count, and needs no
+//! offset); then the ambient, diffuse and specular terms. The sum over the lights is the
+//! surface colour.
+//!
+//! Every quantity is exact (rationals and square roots) except the specular power
+//! (reflect·eye)^shininess, which is given as a rigorous enclosure of the exact base's
+//! power (outward-rounded interval arithmetic), so the colour's channels are exact when no
+//! specular highlight reaches them and rigorously rounded decimals otherwise.
+
+use std::cmp::Ordering;
+
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
+use crate::interval::Interval;
+use crate::problem::{Light, Material, Object};
+use crate::solve::{Formulas, SolveError, solve_object, vec3};
+
+/// A colour channel: its exact part (ambient and diffuse), and the specular part as an
+/// enclosure [lo, hi] (both 0 when no highlight reaches it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Channel<S> {
+    pub exact: S,
+    pub specular: (f64, f64),
+}
+
+impl<S: Scalar> Channel<S> {
+    fn exact(x: S) -> Channel<S> {
+        Channel {
+            exact: x,
+            specular: (0.0, 0.0),
+        }
+    }
+
+    /// Whether the channel is exact: no specular part.
+    pub fn is_exact(&self) -> bool {
+        self.specular == (0.0, 0.0)
+    }
+
+    /// An enclosure of the channel's value.
+    pub fn bounds(&self) -> (f64, f64) {
+        let e = Interval::<f64>::from_exact_scalar(&self.exact);
+        (down(e.lo + self.specular.0), up(e.hi + self.specular.1))
+    }
+
+    /// The channel's value, the middle of its enclosure.
+    pub fn value(&self) -> f64 {
+        let (lo, hi) = self.bounds();
+        if self.is_exact() {
+            self.exact.to_f64()
+        } else {
+            0.5 * (lo + hi)
+        }
+    }
+
+    fn add(&self, o: &Channel<S>) -> Channel<S> {
+        Channel {
+            exact: self.exact.clone() + &o.exact,
+            specular: (
+                down(self.specular.0 + o.specular.0),
+                up(self.specular.1 + o.specular.1),
+            ),
+        }
+    }
+}
+
+fn up(x: f64) -> f64 {
+    if x == 0.0 { 0.0 } else { x.next_up() }
+}
+
+fn down(x: f64) -> f64 {
+    if x == 0.0 { 0.0 } else { x.next_down() }
+}
+
+impl Interval<f64> {
+    /// The enclosure of a scalar of any mode: an exact value's rounded outward, a float's
+    /// the point itself.
+    pub fn from_exact_scalar<S: Scalar>(x: &S) -> Interval<f64> {
+        match x.as_exact() {
+            Some(e) => Interval::from_exact(e),
+            None => {
+                let v = x.to_f64();
+                Interval { lo: v, hi: v }
+            }
+        }
+    }
+}
+
+/// One object met by the shadow ray: its values of s, and the first in (0, 1) if any.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShadowHits<S> {
+    pub object: usize,
+    pub s: Vec<S>,
+    /// The first s with 0 < s < 1: the object stands between the point and the light.
+    pub blocking: Option<usize>,
+}
+
+/// One light's part of the colour.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LightShading<S> {
+    pub position: Vec3<S>,
+    pub intensity: [S; 3],
+    /// light − point: the shadow ray's direction, so that s = 1 is the light.
+    pub to_light: Vec3<S>,
+    /// The objects the shadow ray's line meets (those with a root).
+    pub shadow: Vec<ShadowHits<S>>,
+    /// Some object stands between the point and the light.
+    pub shadowed: bool,
+    /// colour × intensity, per channel.
+    pub effective: [S; 3],
+    pub ambient: [S; 3],
+    /// normalise(light − point).
+    pub lightv: Vec3<S>,
+    pub light_dot_normal: S,
+    /// Zero when the light is behind the surface or hidden.
+    pub diffuse: [S; 3],
+    /// reflect(−lightv, normalv) and its dot product with eyev, when the light reaches
+    /// the surface.
+    pub reflectv: Option<Vec3<S>>,
+    pub reflect_dot_eye: Option<S>,
+    /// (reflect·eye)^shininess, as an enclosure, when reflect·eye > 0.
+    pub power: Option<(f64, f64)>,
+    pub specular: [Channel<S>; 3],
+    /// ambient + diffuse + specular.
+    pub total: [Channel<S>; 3],
+}
+
+/// The colour seen at the visible point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shading<S> {
+    pub point: Vec3<S>,
+    /// −direction, normalised.
+    pub eyev: Vec3<S>,
+    /// The world normal, normalised, as the solver found it.
+    pub normal: Vec3<S>,
+    /// normalv · eyev < 0: the ray is inside the object, and normalv is −normal.
+    pub inside: bool,
+    pub normalv: Vec3<S>,
+    pub shininess: u32,
+    pub lights: Vec<LightShading<S>>,
+    /// The sum over the lights.
+    pub colour: [Channel<S>; 3],
+}
+
+fn channels<S: Scalar>(v: &[S; 3], f: impl Fn(&S) -> S) -> [S; 3] {
+    std::array::from_fn(|k| f(&v[k]))
+}
+
+/// x^n enclosed, by squaring in outward-rounded f64 intervals, for 0 < x ≤ 1 (the cosine
+/// of an angle).
+fn power_enclosure<S: Scalar>(x: &S, n: u32) -> (f64, f64) {
+    let base = Interval::<f64>::from_exact_scalar(x);
+    let mut result = Interval { lo: 1.0, hi: 1.0 };
+    let mut square = base;
+    let mut k = n;
+    while k > 0 {
+        if k & 1 == 1 {
+            result = result * square;
+        }
+        square = square * square;
+        k >>= 1;
+    }
+    (result.lo.max(0.0), result.hi)
+}
+
+/// The shading at `point` with world normal `normal`, seen along `direction`, lit by
+/// `lights`, the objects casting shadows.
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the hit's parts, named as the book names them"
+)]
+pub fn shade<S: Scalar>(
+    point: &Vec3<S>,
+    normal: &Vec3<S>,
+    direction: &Vec3<S>,
+    material: &Material,
+    lights: &[Light],
+    objects: &[Object],
+    formulas: Formulas,
+) -> Result<Shading<S>, SolveError> {
+    let eyev = Vec3::<S>::zero().sub(&direction.normalized()?);
+    let inside = normal.dot(&eyev).sign() == Ordering::Less;
+    let normalv = if inside {
+        Vec3::<S>::zero().sub(normal)
+    } else {
+        normal.clone()
+    };
+    let colour: [S; 3] = vec3(&material.colour).to_array();
+    let (ambient_k, diffuse_k, specular_k) = (
+        S::from_exact(&material.ambient),
+        S::from_exact(&material.diffuse),
+        S::from_exact(&material.specular),
+    );
+    let mut out = Vec::with_capacity(lights.len());
+    for light in lights {
+        let position: Vec3<S> = vec3(&light.position);
+        let intensity: [S; 3] = vec3(&light.intensity).to_array();
+        let to_light = position.sub(point);
+        let mut shadow = Vec::new();
+        for (k, object) in objects.iter().enumerate() {
+            let s = solve_object(object, point.clone(), to_light.clone(), formulas)?;
+            if s.hits.is_empty() {
+                continue;
+            }
+            let values: Vec<S> = s.hits.into_iter().map(|h| h.t).collect();
+            let one = S::from_i64(1);
+            let blocking = values.iter().position(|s| {
+                s.sign() == Ordering::Greater && (s.clone() - &one).sign() == Ordering::Less
+            });
+            shadow.push(ShadowHits {
+                object: k,
+                s: values,
+                blocking,
+            });
+        }
+        let shadowed = shadow.iter().any(|h| h.blocking.is_some());
+        let effective: [S; 3] = std::array::from_fn(|k| colour[k].clone() * &intensity[k]);
+        let ambient = channels(&effective, |e| e.clone() * &ambient_k);
+        let lightv = to_light.normalized()?;
+        let light_dot_normal = lightv.dot(&normalv);
+        let zero = || S::from_i64(0);
+        let lit = !shadowed && light_dot_normal.sign() == Ordering::Greater;
+        let (diffuse, reflectv, reflect_dot_eye, power, specular) = if lit {
+            let diffuse = channels(&effective, |e| e.clone() * &diffuse_k * &light_dot_normal);
+            // reflect(−lightv, normalv) = −lightv + 2(lightv·normalv)·normalv.
+            let two_ldn = light_dot_normal.clone() + &light_dot_normal;
+            let reflectv = normalv.scale(&two_ldn).sub(&lightv);
+            let rde = reflectv.dot(&eyev);
+            let (power, specular) = if rde.sign() == Ordering::Greater {
+                let p = power_enclosure(&rde, material.shininess);
+                let specular = std::array::from_fn(|k| {
+                    let factor =
+                        Interval::<f64>::from_exact_scalar(&(intensity[k].clone() * &specular_k));
+                    let product = factor * Interval { lo: p.0, hi: p.1 };
+                    let (lo, hi) = (product.lo, product.hi);
+                    Channel {
+                        exact: zero(),
+                        specular: (lo.max(0.0), hi),
+                    }
+                });
+                (Some(p), specular)
+            } else {
+                (None, std::array::from_fn(|_| Channel::exact(zero())))
+            };
+            (diffuse, Some(reflectv), Some(rde), power, specular)
+        } else {
+            (
+                std::array::from_fn(|_| zero()),
+                None,
+                None,
+                None,
+                std::array::from_fn(|_| Channel::exact(zero())),
+            )
+        };
+        let total: [Channel<S>; 3] = std::array::from_fn(|k| {
+            Channel::exact(ambient[k].clone() + &diffuse[k]).add(&specular[k])
+        });
+        out.push(LightShading {
+            position,
+            intensity,
+            to_light,
+            shadow,
+            shadowed,
+            effective,
+            ambient,
+            lightv,
+            light_dot_normal,
+            diffuse,
+            reflectv,
+            reflect_dot_eye,
+            power,
+            specular,
+            total,
+        });
+    }
+    let colour = std::array::from_fn(|k| {
+        out.iter().fold(Channel::exact(S::from_i64(0)), |sum, l| {
+            sum.add(&l.total[k])
+        })
+    });
+    Ok(Shading {
+        point: point.clone(),
+        eyev,
+        normal: normal.clone(),
+        inside,
+        normalv,
+        shininess: material.shininess,
+        lights: out,
+        colour,
+    })
+}
