@@ -343,6 +343,7 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("triangle", include_str!("../examples/triangle.toml")),
     ("scene", include_str!("../examples/scene.toml")),
     ("camera", include_str!("../examples/camera.toml")),
+    ("lit", include_str!("../examples/lit.toml")),
     ("miss", include_str!("../examples/miss.toml")),
     ("tangent", include_str!("../examples/tangent.toml")),
     (

@@ -153,3 +153,187 @@ fn the_surface_itself_does_not_shadow_its_point() {
     assert_eq!(own.s, ["-18/281", "0"].map(|x| Exact::parse(x).unwrap()));
     assert!(own.blocking.is_none() && !s.lights[0].shadowed);
 }
+
+/// The `lit` example shaded again by an f64 Phong written here with glam: the ellipsoid
+/// M = Tr(−3, 1, 0)·Rz(45°)·Sc(3, 2, 1) and the floor y = −2, the slides' ray, two lights.
+#[test]
+fn the_lit_example_matches_an_f64_phong_written_here() {
+    use glam::{DMat4, DVec3};
+    let m = DMat4::from_translation(DVec3::new(-3.0, 1.0, 0.0))
+        * DMat4::from_rotation_z(std::f64::consts::FRAC_PI_4)
+        * DMat4::from_scale(DVec3::new(3.0, 2.0, 1.0));
+    let inv = m.inverse();
+    // Every t > 1e-9 of a ray with the two objects.
+    let hits = |o: DVec3, d: DVec3| -> Vec<(f64, usize)> {
+        let (oo, dd) = (inv.transform_point3(o), inv.transform_vector3(d));
+        let (a, b, c) = (dd.dot(dd), 2.0 * oo.dot(dd), oo.dot(oo) - 1.0);
+        let disc = b * b - 4.0 * a * c;
+        let mut out = Vec::new();
+        if disc >= 0.0 {
+            out.push(((-b - disc.sqrt()) / (2.0 * a), 0));
+            out.push(((-b + disc.sqrt()) / (2.0 * a), 0));
+        }
+        if d.y != 0.0 {
+            out.push(((-2.0 - o.y) / d.y, 1));
+        }
+        out.retain(|(t, _)| *t > 1e-9);
+        out.sort_by(|x, y| x.0.total_cmp(&y.0));
+        out
+    };
+    let (o, v) = (DVec3::new(3.0, 4.0, 0.0), DVec3::new(-2.0, -1.0, 0.0));
+    let (t, k) = hits(o, v)[0];
+    assert_eq!(k, 0, "the ellipsoid is seen");
+    let p = o + v * t;
+    let n = (inv.transpose().transform_vector3(inv.transform_point3(p))).normalize();
+    let eye = -v.normalize();
+    let colour = DVec3::new(1.0, 0.2, 0.2);
+    let (ka, kd, ks, shininess) = (0.1, 0.7, 0.3, 50);
+    let mut total = DVec3::ZERO;
+    for (light, intensity) in [
+        (DVec3::new(10.0, 10.0, 0.0), 1.0),
+        (DVec3::new(0.0, -10.0, 0.0), 0.5),
+    ] {
+        let effective = colour * intensity;
+        total += effective * ka;
+        // Hidden when the ray toward the light meets an object before it (u in (ε, 1)).
+        let shadowed = hits(p + (light - p) * 1e-9, light - p)
+            .iter()
+            .any(|(u, _)| *u < 1.0);
+        let l = (light - p).normalize();
+        let ldn = l.dot(n);
+        if shadowed || ldn <= 0.0 {
+            continue;
+        }
+        total += effective * kd * ldn;
+        let r = n * 2.0 * ldn - l;
+        let rde = r.dot(eye);
+        if rde > 0.0 {
+            total += DVec3::splat(intensity * ks * rde.powi(shininess));
+        }
+    }
+    let text = raysteps::problem::EXAMPLES
+        .iter()
+        .find(|(n, _)| *n == "lit")
+        .unwrap()
+        .1;
+    let s = shading(text);
+    assert!(
+        !s.lights[0].shadowed && s.lights[1].shadowed,
+        "the light under the floor is hidden"
+    );
+    for (k, want) in total.to_array().into_iter().enumerate() {
+        let (lo, hi) = s.colour[k].bounds();
+        assert!(
+            (s.colour[k].value() - want).abs() < 1e-9,
+            "channel {k}: {} against {want}",
+            s.colour[k].value()
+        );
+        assert!(lo <= s.colour[k].value() && s.colour[k].value() <= hi);
+    }
+}
+
+fn document(toml: &str) -> String {
+    let input = Input::from_toml(toml, "lit.toml").unwrap();
+    let options = raysteps::document::Options {
+        lang: Some(raysteps::problem::Lang::En),
+        figure: false,
+        ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+    };
+    raysteps::document::render_input_text(&input, &options).unwrap()
+}
+
+fn say(key: &str) -> String {
+    raysteps::document::strings(raysteps::problem::Lang::En, None).unwrap()[key].clone()
+}
+
+#[test]
+fn the_illumination_sentences_follow_the_numbers() {
+    // The light behind the surface: ℓ·n = −1 (light at (0, 0, 10), normal (0, 0, −1)).
+    let behind = document(&surface("[0, 0, -1]", "[0, 0, 1]", "[0, 0, 10]"));
+    assert!(behind.contains(&say("light_behind")));
+    assert!(!behind.contains(&say("diffuse_term")));
+    // Light at (0, 10, −10), eye at (0, 1, −1): r = (0, −√2/2, −√2/2) and
+    // e = (0, √2/2, −√2/2), so r·e = 0 exactly: no highlight.
+    let grazing = document(&surface("[0, 1, -1]", "[0, -1, 1]", "[0, 10, -10]"));
+    assert!(grazing.contains(&say("diffuse_term")));
+    assert!(grazing.contains(&say("no_highlight")), "{grazing}");
+    assert!(grazing.contains("\\vec r \\cdot \\vec e = 0"));
+    // The eye between the light and the surface: r·e = 1, a highlight.
+    let facing = document(&surface("[0, 0, -1]", "[0, 0, 1]", "[0, 0, -10]"));
+    assert!(facing.contains(&say("specular_term").replace("SHININESS", "200")));
+    assert!(facing.contains(&say("shading_outside")));
+    assert!(facing.contains(&say("not_shadowed")));
+    // From inside the small sphere of the default world: the normal is turned round.
+    let inside = document(&default_world(
+        "[ray]\norigin = [0, 0, 0]\ndirection = [0, 0, 1]\n",
+        "[0, 0.25, 0]",
+    ));
+    assert!(inside.contains(&say("shading_inside")));
+    // A ray that sees nothing is black.
+    let nothing = document(&surface("[0, 0, -1]", "[0, 0, -1]", "[0, 0, -10]"));
+    assert!(nothing.contains(&say("shading_black")));
+    // In shadow: the book's second sphere behind the first.
+    let shadow = document(
+        "[[objects]]\nshape = \"sphere\"\n[[objects]]\nshape = \"sphere\"\ntranslate = [0, 0, 10]\n\
+         [[lights]]\nposition = [0, 0, -10]\n[ray]\norigin = [0, 0, 5]\ndirection = [0, 0, 1]\n",
+    );
+    assert!(
+        shadow.contains(&say("shadowed").replace("OBJECT", "object 1")),
+        "{shadow}"
+    );
+    assert!(shadow.contains(&say("shadow_only_ambient")));
+}
+
+#[test]
+fn a_material_without_a_light_and_light_in_float_modes_are_refused() {
+    let e = Input::from_toml(
+        "[[objects]]\nshape = \"sphere\"\nmaterial = { diffuse = 0.5 }\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+        "m.toml",
+    )
+    .unwrap_err();
+    assert!(e.message.contains("has no light"), "{}", e.message);
+    assert_eq!(e.place.map(|p| p.line), Some(3));
+    let e = Input::from_toml(
+        "[[objects]]\nshape = \"sphere\"\nmaterial = { reflective = 0.5 }\n[[lights]]\nposition = [0, 0, -5]\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+        "m.toml",
+    )
+    .unwrap_err();
+    assert!(e.message.contains("not worked yet"), "{}", e.message);
+    let lit = scene(&surface("[0, 0, -1]", "[0, 0, 1]", "[0, 0, -10]"));
+    let e = raysteps::solve::scene::solve_scene::<f64>(&lit).unwrap_err();
+    assert!(matches!(
+        e.error,
+        raysteps::solve::SolveError::ExactOnly("f64")
+    ));
+}
+
+#[test]
+fn the_json_gives_the_shading() {
+    let input = Input::from_toml(
+        &surface("[0, 0, -1]", "[0, 0, 1]", "[0, 10, -10]"),
+        "lit.toml",
+    )
+    .unwrap();
+    let options = raysteps::document::Options::new(raysteps::document::Format::Json);
+    let v: serde_json::Value =
+        serde_json::from_str(&raysteps::document::render_input_text(&input, &options).unwrap())
+            .unwrap();
+    let sh = &v["shading"];
+    assert_eq!(sh["inside"], false);
+    assert_eq!(sh["lights"][0]["shadowed"], false);
+    // 0.1 + 0.9·√2/2 (the book's 0.7364) plus a highlight of 0.9·2^-100.
+    let c = &sh["colour"][0];
+    assert!((c["value"].as_f64().unwrap() - 0.736396).abs() < 1e-6);
+    assert_eq!(sh["lights"][0]["diffuse"][0]["exact"], "9*sqrt(2)/20");
+    assert_eq!(sh["rgb8"], serde_json::json!([188, 188, 188]));
+    // A scene without lights has no `shading` key at all.
+    let unlit = Input::from_toml(
+        "[[objects]]\nshape = \"sphere\"\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+        "s.toml",
+    )
+    .unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&raysteps::document::render_input_text(&unlit, &options).unwrap())
+            .unwrap();
+    assert!(v.get("shading").is_none());
+}

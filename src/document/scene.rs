@@ -23,6 +23,7 @@ use crate::interval::{Float, Interval};
 use crate::problem::{ProblemError, Ray, Scene, Sight};
 use crate::solve::camera::CameraRay;
 use crate::solve::scene::{HitRef, SceneError, SceneSolution, solve_scene};
+use crate::solve::shading::{Channel, Shading};
 
 /// The camera's steps as the correction shows them.
 #[derive(Clone, Debug, Serialize)]
@@ -115,6 +116,70 @@ pub struct VisibleShown {
     pub normal_world: VectorShown,
 }
 
+/// One colour, per channel: exact where no highlight reaches it, else a decimal of its
+/// rigorous enclosure; and its 8-bit RGB.
+#[derive(Clone, Debug, Serialize)]
+pub struct ColourShown {
+    /// `\left(r ;\; g ;\; b\right)` in the document's numbers.
+    pub tex: String,
+    /// Every channel is exact.
+    pub exact: bool,
+    /// Each channel × 255, rounded and clamped to 0 … 255.
+    pub rgb8: [u8; 3],
+    /// `#rrggbb`.
+    pub hex: String,
+}
+
+/// One object the shadow ray's line meets.
+#[derive(Clone, Debug, Serialize)]
+pub struct ShadowShown {
+    pub label: String,
+    /// Its values of s, in LaTeX, ascending.
+    pub s: Vec<String>,
+    pub blocking: bool,
+}
+
+/// One light's part of the colour, as the correction shows it.
+#[derive(Clone, Debug, Serialize)]
+pub struct LightShown {
+    pub number: String,
+    pub position: VectorShown,
+    pub intensity: VectorShown,
+    pub to_light: VectorShown,
+    pub shadow: Vec<ShadowShown>,
+    pub shadowed: bool,
+    /// The first object standing between the point and the light, in a sentence.
+    pub blocker: Option<String>,
+    pub effective: VectorShown,
+    pub ambient: VectorShown,
+    pub lightv: VectorShown,
+    pub light_dot_normal: Shown,
+    /// light·normal ≤ 0: the light is behind the surface.
+    pub behind: bool,
+    pub diffuse: VectorShown,
+    pub reflectv: Option<VectorShown>,
+    pub reflect_dot_eye: Option<Shown>,
+    /// reflect·eye > 0: a highlight, (reflect·eye)^shininess.
+    pub highlight: bool,
+    /// The power's enclosure's decimal.
+    pub power: Option<String>,
+    pub specular: ColourShown,
+    pub total: ColourShown,
+}
+
+/// The illumination at the visible point.
+#[derive(Clone, Debug, Serialize)]
+pub struct ShadingShown {
+    pub point: VectorShown,
+    pub eyev: VectorShown,
+    pub normal: VectorShown,
+    pub inside: bool,
+    pub normalv: VectorShown,
+    pub shininess: String,
+    pub lights: Vec<LightShown>,
+    pub colour: ColourShown,
+}
+
 /// Everything the scene templates receive (besides `t`).
 #[derive(Clone, Debug, Serialize)]
 pub struct SceneView {
@@ -139,6 +204,9 @@ pub struct SceneView {
     pub ties: Vec<String>,
     /// Some hit has t ≤ 0 (then the table says such hits are behind the ray).
     pub behind: bool,
+    /// The scene has lights: the correction goes on to the colour.
+    pub lit: bool,
+    pub shading: Option<ShadingShown>,
 }
 
 /// The scene JSON, a contract with test suites: `precision`, `ray`, `camera` (null for a
@@ -153,6 +221,91 @@ pub struct SceneJson {
     pub objects: Vec<ObjectJson>,
     pub first_hit: Option<HitJson>,
     pub ties: Vec<HitJson>,
+    /// The colour at the visible point, in a scene with lights (absent without; null
+    /// when the ray sees nothing, which is black).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shading: Option<Option<ShadingJson>>,
+}
+
+/// A colour channel in JSON: exact ones as every number, the others as their enclosure
+/// with its middle as the value.
+#[derive(Clone, Debug, Serialize)]
+pub struct ChannelJson {
+    pub value: f64,
+    pub exact: Option<String>,
+    pub latex: String,
+    /// [lo, hi], a rigorous enclosure of the channel's exact value.
+    pub bounds: [f64; 2],
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct LightJson {
+    pub lightv: [NumberView; 3],
+    pub shadowed: bool,
+    pub ambient: [NumberView; 3],
+    pub diffuse: [NumberView; 3],
+    pub specular: [ChannelJson; 3],
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct ShadingJson {
+    pub point: [NumberView; 3],
+    pub eyev: [NumberView; 3],
+    pub normalv: [NumberView; 3],
+    pub inside: bool,
+    pub lights: Vec<LightJson>,
+    pub colour: [ChannelJson; 3],
+    /// The colour as 8-bit RGB.
+    pub rgb8: [u8; 3],
+}
+
+fn channel_json<S: Scalar>(c: &Channel<S>) -> ChannelJson {
+    let (lo, hi) = c.bounds();
+    if c.is_exact() {
+        let n = NumberView::of(&c.exact);
+        return ChannelJson {
+            value: n.value,
+            exact: n.exact,
+            latex: n.latex,
+            bounds: [lo, hi],
+        };
+    }
+    let value = c.value();
+    ChannelJson {
+        value,
+        exact: None,
+        latex: format!("{value}"),
+        bounds: [lo, hi],
+    }
+}
+
+impl ShadingJson {
+    fn of<S: Scalar>(s: &Shading<S>) -> ShadingJson {
+        let triple = |v: &[S; 3]| v.clone().map(|c| NumberView::of(&c));
+        let colour: [ChannelJson; 3] = s.colour.each_ref().map(channel_json);
+        ShadingJson {
+            point: vec_json(&s.point),
+            eyev: vec_json(&s.eyev),
+            normalv: vec_json(&s.normalv),
+            inside: s.inside,
+            lights: s
+                .lights
+                .iter()
+                .map(|l| LightJson {
+                    lightv: vec_json(&l.lightv),
+                    shadowed: l.shadowed,
+                    ambient: triple(&l.ambient),
+                    diffuse: triple(&l.diffuse),
+                    specular: l.specular.each_ref().map(channel_json),
+                })
+                .collect(),
+            rgb8: s
+                .colour
+                .each_ref()
+                .map(|c| (c.value().clamp(0.0, 1.0) * 255.0).round() as u8),
+            colour,
+        }
+    }
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -237,7 +390,103 @@ impl SceneJson {
                 .collect(),
             first_hit: s.first_hit.map(HitJson::from),
             ties: s.ties.iter().copied().map(HitJson::from).collect(),
+            shading: (!scene.lights.is_empty()).then(|| s.shading.as_ref().map(ShadingJson::of)),
         }
+    }
+}
+
+/// A decimal of an enclosure [lo, hi], to the policy's digits (more when the two ends
+/// round apart, at most 15), as LaTeX.
+fn enclosure_tex(lo: f64, hi: f64, policy: &DisplayPolicy) -> String {
+    let mid = 0.5 * (lo + hi);
+    let mut digits = policy.digits;
+    let decimal = |x: f64, d: usize| {
+        Exact::parse(&format!("{x:e}"))
+            .unwrap_or_default()
+            .to_decimal(d)
+            .format(true, '.')
+    };
+    while digits < 15 && decimal(lo, digits) != decimal(hi, digits) {
+        digits += 1;
+    }
+    DisplayPolicy { digits, ..*policy }.shown(&mid).tex
+}
+
+fn colour_shown<S: Scalar>(channels: &[Channel<S>; 3], policy: &DisplayPolicy) -> ColourShown {
+    let exact = channels.iter().all(Channel::is_exact);
+    let items: Vec<String> = channels
+        .iter()
+        .map(|c| {
+            if c.is_exact() {
+                policy.shown(&c.exact).tex
+            } else {
+                let (lo, hi) = c.bounds();
+                enclosure_tex(lo, hi, policy)
+            }
+        })
+        .collect();
+    let rgb8 = std::array::from_fn(|k| (channels[k].value().clamp(0.0, 1.0) * 255.0).round() as u8);
+    ColourShown {
+        tex: format!("\\left({}\\right)", items.join(policy.separator())),
+        exact,
+        hex: format!("#{:02x}{:02x}{:02x}", rgb8[0], rgb8[1], rgb8[2]),
+        rgb8,
+    }
+}
+
+fn shading_shown<S: Scalar>(
+    s: &Shading<S>,
+    policy: &DisplayPolicy,
+    label: &dyn Fn(usize) -> String,
+    called: &dyn Fn(usize) -> String,
+) -> ShadingShown {
+    let triple = |v: &[S; 3]| policy.vector(&Vec3::new(v[0].clone(), v[1].clone(), v[2].clone()));
+    ShadingShown {
+        point: policy.vector(&s.point),
+        eyev: policy.vector(&s.eyev),
+        normal: policy.vector(&s.normal),
+        inside: s.inside,
+        normalv: policy.vector(&s.normalv),
+        shininess: s.shininess.to_string(),
+        lights: s
+            .lights
+            .iter()
+            .enumerate()
+            .map(|(k, l)| LightShown {
+                number: (k + 1).to_string(),
+                position: policy.vector(&l.position),
+                intensity: triple(&l.intensity),
+                to_light: policy.vector(&l.to_light),
+                shadow: l
+                    .shadow
+                    .iter()
+                    .map(|h| ShadowShown {
+                        label: label(h.object),
+                        s: h.s.iter().map(|x| policy.shown(x).tex).collect(),
+                        blocking: h.blocking.is_some(),
+                    })
+                    .collect(),
+                shadowed: l.shadowed,
+                blocker: l
+                    .shadow
+                    .iter()
+                    .find(|h| h.blocking.is_some())
+                    .map(|h| called(h.object)),
+                effective: triple(&l.effective),
+                ambient: triple(&l.ambient),
+                lightv: policy.vector(&l.lightv),
+                light_dot_normal: policy.shown(&l.light_dot_normal),
+                behind: l.light_dot_normal.sign() != std::cmp::Ordering::Greater,
+                diffuse: triple(&l.diffuse),
+                reflectv: l.reflectv.as_ref().map(|r| policy.vector(r)),
+                reflect_dot_eye: l.reflect_dot_eye.as_ref().map(|r| policy.shown(r)),
+                highlight: l.power.is_some(),
+                power: l.power.map(|(lo, hi)| enclosure_tex(lo, hi, policy)),
+                specular: colour_shown(&l.specular, policy),
+                total: colour_shown(&l.total, policy),
+            })
+            .collect(),
+        colour: colour_shown(&s.colour, policy),
     }
 }
 
@@ -334,9 +583,14 @@ pub fn solve_for_figure(
     solve_scene::<f64>(scene).map_err(|e| scene_error(scene, options, e))
 }
 
-/// The scene solved in f32, for the camera's image.
+/// The scene solved in f32 for the camera's image: its geometry and camera (the image is
+/// not lit by the scene's lights yet).
 pub fn solve_f32(scene: &Scene, options: &Options) -> Result<SceneSolution<f32>, ReportError> {
-    solve_scene::<f32>(scene).map_err(|e| scene_error(scene, options, e))
+    let unlit = Scene {
+        lights: Vec::new(),
+        ..scene.clone()
+    };
+    solve_scene::<f32>(&unlit).map_err(|e| scene_error(scene, options, e))
 }
 
 fn float_scene<F: Float>(
@@ -386,7 +640,15 @@ pub fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportErr
         None => ReportError::Problem(ProblemError {
             file: options.file.clone(),
             place: scene.sight_place(),
-            message: format!("{}; check the camera", e.error),
+            message: match e.error {
+                crate::solve::SolveError::ExactOnly(_) => {
+                    format!(
+                        "{}; use --precision exact, with angles at multiples of 1.5°",
+                        e.error
+                    )
+                }
+                _ => format!("{}; check the camera", e.error),
+            },
         }),
     }
 }
@@ -546,6 +808,11 @@ pub fn scene_view<S: Scalar>(
         ties: s.ties.iter().map(|r| called(r.object)).collect(),
         behind: order.iter().any(|o| !o.positive),
         count: objects.len().to_string(),
+        lit: !scene.lights.is_empty(),
+        shading: s
+            .shading
+            .as_ref()
+            .map(|sh| shading_shown(sh, &policy, &label, &called)),
         faces: order.iter().any(|o| o.face.is_some()),
         objects,
         order,

@@ -182,6 +182,9 @@ pub fn shade<S: Scalar>(
     objects: &[Object],
     formulas: Formulas,
 ) -> Result<Shading<S>, SolveError> {
+    if !S::EXACT {
+        return Err(SolveError::ExactOnly(S::NAME));
+    }
     let eyev = Vec3::<S>::zero().sub(&direction.normalized()?);
     let inside = normal.dot(&eyev).sign() == Ordering::Less;
     let normalv = if inside {

@@ -100,6 +100,8 @@ struct ScenePage<'a> {
     head: String,
     objects: Vec<ObjectPart>,
     tail: String,
+    /// The colour seen, `#rrggbb` (hex digits only), for its swatch.
+    swatch: Option<String>,
     t: &'a Strings,
 }
 
@@ -156,6 +158,7 @@ impl Backend for Html {
                     })
                     .collect(),
                 tail: from_markdown(&job.text("md", "tail")?),
+                swatch: job.view.shading.as_ref().map(|s| s.colour.hex.clone()),
                 t: &job.t,
             },
         )?;
