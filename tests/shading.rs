@@ -337,3 +337,188 @@ fn the_json_gives_the_shading() {
             .unwrap();
     assert!(v.get("shading").is_none());
 }
+
+// ------------------------------------------------------------------ against a brute force
+
+use glam::{DMat4, DVec3};
+use raysteps::class::variants::SplitMix64;
+
+/// A random sphere or plane: shape, uniform-or-not scale, rotation, translation.
+#[derive(Clone, Debug)]
+struct Thing {
+    sphere: bool,
+    scale: [i64; 3],
+    rotate: [i64; 3],
+    translate: [i64; 3],
+}
+
+impl Thing {
+    fn to_world(&self) -> DMat4 {
+        let f = |v: [i64; 3]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
+        let r = f(self.rotate) * std::f64::consts::PI / 180.0;
+        DMat4::from_translation(f(self.translate))
+            * DMat4::from_rotation_z(r.z)
+            * DMat4::from_rotation_y(r.y)
+            * DMat4::from_rotation_x(r.x)
+            * DMat4::from_scale(f(self.scale))
+    }
+
+    /// Every root of the line o + t·d with the object, and the world normal at a point.
+    fn roots(&self, o: DVec3, d: DVec3) -> Vec<f64> {
+        let inv = self.to_world().inverse();
+        let (oo, dd) = (inv.transform_point3(o), inv.transform_vector3(d));
+        if self.sphere {
+            let (a, b, c) = (dd.dot(dd), 2.0 * oo.dot(dd), oo.dot(oo) - 1.0);
+            let disc = b * b - 4.0 * a * c;
+            if disc < 0.0 {
+                return vec![];
+            }
+            vec![
+                (-b - disc.sqrt()) / (2.0 * a),
+                (-b + disc.sqrt()) / (2.0 * a),
+            ]
+        } else if dd.y.abs() > 1e-12 {
+            vec![-oo.y / dd.y]
+        } else {
+            vec![]
+        }
+    }
+
+    fn normal(&self, p: DVec3) -> DVec3 {
+        let inv = self.to_world().inverse();
+        let n = if self.sphere {
+            inv.transform_point3(p)
+        } else {
+            DVec3::Y
+        };
+        inv.transpose().transform_vector3(n).normalize()
+    }
+
+    fn toml(&self, material: &str) -> String {
+        format!(
+            "[[objects]]\nshape = \"{}\"\nscale = {:?}\nrotate = {:?}\ntranslate = {:?}\nmaterial = {material}\n",
+            if self.sphere { "sphere" } else { "plane" },
+            self.scale,
+            self.rotate,
+            self.translate
+        )
+    }
+}
+
+/// One random lit scene and its ray, aimed near the first object's centre so that most
+/// scenes have a visible point; None when the brute force cannot decide it.
+fn compare_one(rng: &mut SplitMix64) -> Option<Result<(), String>> {
+    let mut pick = |lo: i64, hi: i64| lo + rng.below((hi - lo + 1) as u64) as i64;
+    let count = pick(1, 3) as usize;
+    let angles = [0, 0, 30, 45, 90];
+    let things: Vec<Thing> = (0..count)
+        .map(|_| Thing {
+            sphere: pick(0, 3) > 0,
+            scale: [pick(1, 3), pick(1, 3), pick(1, 3)],
+            rotate: [0, 0, 0].map(|_: i64| angles[pick(0, 4) as usize]),
+            translate: [pick(-5, 5), pick(-5, 5), pick(-5, 5)],
+        })
+        .collect();
+    let lights: Vec<[i64; 3]> = (0..pick(1, 2))
+        .map(|_| [pick(-9, 9), pick(-9, 9), pick(-9, 9)])
+        .collect();
+    let origin = [pick(-9, 9), pick(-9, 9), pick(-9, 9)];
+    let aim = things[0].translate;
+    let direction: [i64; 3] = std::array::from_fn(|i| aim[i] - origin[i] + pick(-1, 1));
+    let shininess = [1u32, 2, 10, 50, 200][pick(0, 4) as usize];
+    if direction == [0, 0, 0] {
+        return None;
+    }
+    let material = format!(
+        "{{ colour = [1, 0.5, 0.25], ambient = 0.1, diffuse = 0.9, specular = 0.9, shininess = {shininess} }}"
+    );
+    let mut toml: String = things.iter().map(|t| t.toml(&material)).collect();
+    for l in &lights {
+        toml += &format!("[[lights]]\nposition = {l:?}\n");
+    }
+    toml += &format!("[ray]\norigin = {origin:?}\ndirection = {direction:?}\n");
+    let Input::Scene(sc) = Input::from_toml(&toml, "random.toml").ok()? else {
+        unreachable!()
+    };
+    let s = solve_scene::<Exact>(&sc).ok()?;
+    let f = |v: [i64; 3]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
+    let (o, d) = (f(origin), f(direction));
+    let mut all: Vec<(f64, usize)> = things
+        .iter()
+        .enumerate()
+        .flat_map(|(k, t)| t.roots(o, d).into_iter().map(move |r| (r, k)))
+        .filter(|(r, _)| *r > 1e-9)
+        .collect();
+    all.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let &(t, k) = all.first()?;
+    // Too close to call: two objects within 1e-6, or a hit at t ≈ 0.
+    if all.iter().any(|(u, j)| *j != k && (u - t).abs() < 1e-6) || t < 1e-6 {
+        return None;
+    }
+    let sh = s.shading.as_ref()?;
+    let p = o + d * t;
+    let mut n = things[k].normal(p);
+    let eye = -d.normalize();
+    if n.dot(eye) < 0.0 {
+        n = -n;
+    }
+    let mut colour = DVec3::ZERO;
+    let base = DVec3::new(1.0, 0.5, 0.25);
+    for l in &lights {
+        let lp = f(*l);
+        let to = lp - p;
+        let us: Vec<f64> = things.iter().flat_map(|t| t.roots(p, to)).collect();
+        // A shadow decision within 1e-9 of 0 or 1 is too close to call, but the point's
+        // own root is an exact zero, which never shadows.
+        if us
+            .iter()
+            .any(|u| (u.abs() < 1e-9 && u.abs() > 1e-12) || (u - 1.0).abs() < 1e-9)
+        {
+            return None;
+        }
+        let shadowed = us.iter().any(|u| *u > 1e-9 && *u < 1.0);
+        colour += base * 0.1;
+        let lv = to.normalize();
+        let ldn = lv.dot(n);
+        if ldn.abs() < 1e-9 {
+            return None;
+        }
+        if shadowed || ldn < 0.0 {
+            continue;
+        }
+        colour += base * 0.9 * ldn;
+        let r = n * 2.0 * ldn - lv;
+        let rde = r.dot(eye);
+        if rde.abs() < 1e-9 {
+            return None;
+        }
+        if rde > 0.0 {
+            colour += DVec3::splat(0.9 * rde.powi(shininess as i32));
+        }
+    }
+    for (c, want) in sh.colour.iter().zip(colour.to_array()) {
+        if (c.value() - want).abs() > 1e-9 * want.abs().max(1.0) {
+            return Some(Err(format!("{} against {want}\n{toml}", c.value())));
+        }
+    }
+    Some(Ok(()))
+}
+
+/// The exact colour equals an f64 Phong shader written here (the book's model, shadows by
+/// a brute-force shadow ray) to 1e-9, on 200 random lit scenes (SplitMix64, seed 16)
+/// where no decision is within 1e-9 of its threshold.
+#[test]
+fn the_colour_is_the_brute_force_phong_on_200_random_scenes() {
+    let mut rng = SplitMix64::new(16);
+    let mut compared = 0;
+    for _ in 0..20_000 {
+        if compared == 200 {
+            break;
+        }
+        if let Some(result) = compare_one(&mut rng) {
+            result.unwrap();
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, 200);
+}

@@ -210,8 +210,14 @@ pub fn input_figure_png(input: &Input, options: &Options) -> Result<Vec<u8>, Rep
         Input::Scene(s) => {
             let lang = options.lang.or(s.lang).unwrap_or_default();
             let t = strings(lang, options.templates.as_deref())?;
-            let solution = scene::solve_for_figure(s, options)?;
-            Ok(draw_scene_figure(&solution, &t, lang, options.figure_size))
+            // Exactly when the scene allows it (its lights need exact mode), else in f64.
+            match crate::solve::scene::solve_scene::<crate::Exact>(s) {
+                Ok(solution) => Ok(draw_scene_figure(&solution, &t, lang, options.figure_size)),
+                Err(_) => {
+                    let solution = scene::solve_for_figure(s, options)?;
+                    Ok(draw_scene_figure(&solution, &t, lang, options.figure_size))
+                }
+            }
         }
     }
 }

@@ -575,12 +575,17 @@ pub fn render_scene_with(
     }
 }
 
-/// The scene solved in f64, for its figure (drawn in f32 whatever the document's mode).
+/// The scene solved in f64, for a figure that cannot be drawn from the exact solution
+/// (an angle without an exact form): its geometry, without its lights.
 pub fn solve_for_figure(
     scene: &Scene,
     options: &Options,
 ) -> Result<SceneSolution<f64>, ReportError> {
-    solve_scene::<f64>(scene).map_err(|e| scene_error(scene, options, e))
+    let unlit = Scene {
+        lights: Vec::new(),
+        ..scene.clone()
+    };
+    solve_scene::<f64>(&unlit).map_err(|e| scene_error(scene, options, e))
 }
 
 /// The scene solved in f32 for the camera's image: its geometry and camera (the image is

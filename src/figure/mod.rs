@@ -38,6 +38,10 @@ pub const NORMAL: Rgb = [0.05, 0.55, 0.25];
 const AXES: Rgb = [0.35, 0.35, 0.38];
 /// A scene's camera: its eye and image plane.
 pub const CAMERA: Rgb = [0.45, 0.2, 0.6];
+/// A light, and a shadow ray that reaches the point.
+pub const LIGHT: Rgb = [0.95, 0.75, 0.05];
+/// A shadow ray an object blocks.
+pub const SHADOW: Rgb = [0.35, 0.35, 0.35];
 const LABEL: Rgb = [0.1, 0.1, 0.12];
 
 /// What the figure shows, in f32: the object, the ray in both spaces, the hits.
@@ -110,6 +114,17 @@ pub struct World {
     /// The object of the visible hit (its own `first_hit` is that hit).
     pub visible: Option<usize>,
     pub camera: Option<CameraMarks>,
+    /// The lights, with the shadow ray from the visible point to each.
+    pub lights: Vec<LightMark>,
+}
+
+/// A light drawn in the world panel, and its shadow ray from the visible point: whether
+/// an object hides it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LightMark {
+    pub position: Vec3,
+    pub from: Vec3,
+    pub shadowed: bool,
 }
 
 /// The camera of a scene, drawn in the world panel: its eye, the corners of its image
@@ -136,6 +151,16 @@ impl World {
         World {
             objects,
             visible: s.first_hit.map(|f| f.object),
+            lights: s.shading.as_ref().map_or_else(Vec::new, |sh| {
+                sh.lights
+                    .iter()
+                    .map(|l| LightMark {
+                        position: v3(&l.position),
+                        from: v3(&sh.point),
+                        shadowed: l.shadowed,
+                    })
+                    .collect()
+            }),
             camera: s.camera.as_ref().map(|c| {
                 let to_world = glam_mat(&c.view_inverse);
                 let (w, h) = (c.half_width.to_f64() as f32, c.half_height.to_f64() as f32);
@@ -161,6 +186,7 @@ impl World {
             visible: scene.first_hit.map(|_| 0),
             objects: vec![scene],
             camera: None,
+            lights: Vec::new(),
         }
     }
 
@@ -297,6 +323,8 @@ struct PanelScene {
     normal: Option<Vec3>,
     /// The camera of a scene, in the world panel.
     camera: Option<CameraMarks>,
+    /// The lights and their shadow rays, in the world panel.
+    lights: Vec<LightMark>,
     /// Points the camera must frame.
     frame: Vec<Vec3>,
     label: String,
@@ -410,6 +438,7 @@ fn world_panel(world: &World, label: &str) -> PanelScene {
         frame.push(c.eye);
         frame.extend(c.corners);
     }
+    frame.extend(world.lights.iter().map(|l| l.position));
     let mut hits = Vec::new();
     for (k, o) in world.objects.iter().enumerate() {
         hits.extend(hit_marks(o, Some(k) == world.visible));
@@ -422,6 +451,7 @@ fn world_panel(world: &World, label: &str) -> PanelScene {
         hits,
         normal: world.visible.and_then(|k| world.objects[k].normal_world),
         camera: world.camera.clone(),
+        lights: world.lights.clone(),
         frame,
         label: label.to_owned(),
     }
@@ -441,6 +471,7 @@ fn object_panel(scene: &Scene, kept: bool, label: &str) -> PanelScene {
         hits: hit_marks(scene, kept),
         normal: if kept { scene.normal_object } else { None },
         camera: None,
+        lights: Vec::new(),
         frame,
         label: label.to_owned(),
     }
@@ -693,6 +724,28 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) {
         }
         if let Some(q) = at(c.pixel) {
             canvas.disc(q, 3.0 * size, RAY);
+        }
+    }
+
+    // Each light, and its shadow ray from the visible point: solid when it reaches the
+    // point, faint where an object hides it.
+    for l in &p.lights {
+        let colour = if l.shadowed { SHADOW } else { LIGHT };
+        segment3(canvas, l.from, l.position, 1.5 * size, colour);
+        // A sun: a disc with eight short rays, unlike the hits' ringed discs.
+        if let Some(q) = at(l.position) {
+            for k in 0..8 {
+                let a = k as f32 * std::f32::consts::FRAC_PI_4;
+                let d = Vec2::new(a.cos(), a.sin());
+                canvas.segment(
+                    q + d * 6.0 * size,
+                    q + d * 10.0 * size,
+                    1.5 * size,
+                    LIGHT,
+                    1.0,
+                );
+            }
+            canvas.disc(q, 4.5 * size, LIGHT);
         }
     }
 
