@@ -156,8 +156,14 @@ pub fn publish(how: &Publish<'_>, files: &[OutputFile<'_>]) -> Result<(), WriteE
         _ => PathBuf::from("."),
     };
     fs::create_dir_all(&parent).map_err(io_at(&parent))?;
-    remove_abandoned(&parent, false)?;
-    let staging = Staging::new(&parent)?;
+    // Under the parent's lock, as every run that cleans it up takes it: a staging folder
+    // is locked before another run can see it unlocked and take it for an abandoned one.
+    let staging = {
+        let parent_lock = File::open(&parent).map_err(io_at(&parent))?;
+        parent_lock.lock().map_err(io_at(&parent))?;
+        remove_abandoned(&parent, false)?;
+        Staging::new(&parent)?
+    };
     staging.write(files)?;
     match fs::rename(staging.path(), dir) {
         Ok(()) => {

@@ -222,6 +222,9 @@ pub struct Scene {
     pub sight: Sight,
     /// The point lights (`[[lights]]`); none: the correction stops at the visible point.
     pub lights: Vec<Light>,
+    /// How many bounces of a reflected ray are followed (`[trace] depth`; 1 by default
+    /// when some material reflects, else 0).
+    pub depth: u32,
 }
 
 /// Where a scene's ray comes from.
@@ -344,6 +347,7 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("scene", include_str!("../examples/scene.toml")),
     ("camera", include_str!("../examples/camera.toml")),
     ("lit", include_str!("../examples/lit.toml")),
+    ("mirror", include_str!("../examples/mirror.toml")),
     ("miss", include_str!("../examples/miss.toml")),
     ("tangent", include_str!("../examples/tangent.toml")),
     (
@@ -405,7 +409,17 @@ struct RawProblem {
     ray: Option<Spanned<RawRay>>,
     camera: Option<Spanned<RawCamera>>,
     lights: Option<Spanned<Vec<Spanned<RawLight>>>>,
+    trace: Option<Spanned<RawTrace>>,
 }
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawTrace {
+    depth: Spanned<Number>,
+}
+
+/// The most bounces a reflected ray may be followed: each is worked in full.
+pub const MAX_DEPTH: u32 = 5;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -1132,6 +1146,29 @@ impl Reader<'_> {
             });
         }
         let objects: Vec<Object> = objects.into_iter().map(|o| o.object).collect();
+        let reflects = objects.iter().any(|o| !o.material.reflective.is_zero());
+        let depth = match &raw.trace {
+            None => u32::from(reflects),
+            Some(trace) => {
+                if lights.is_empty() {
+                    return Err(self.at(&trace.span(), "[trace] follows reflections of lit scenes, and this scene has no light; add [[lights]] or remove [trace]"));
+                }
+                let d = &trace.get_ref().depth;
+                self.number(d, "the depth")?
+                    .to_rational()
+                    .filter(|q| q.is_integer())
+                    .and_then(|q| q.to_integer().to_u32())
+                    .filter(|k| *k <= MAX_DEPTH)
+                    .ok_or_else(|| {
+                        self.at(
+                            &d.span(),
+                            &format!(
+                                "the depth is a whole number of bounces from 0 to {MAX_DEPTH}"
+                            ),
+                        )
+                    })?
+            }
+        };
         let scene = listed || matches!(sight, Sight::Camera(_)) || !lights.is_empty();
         if scene {
             return Ok(Input::Scene(Box::new(Scene {
@@ -1141,6 +1178,7 @@ impl Reader<'_> {
                 objects,
                 sight,
                 lights,
+                depth,
             })));
         }
         let (Some(object), Sight::Ray(ray, ray_place)) = (objects.into_iter().next(), sight) else {
@@ -1370,19 +1408,14 @@ impl Reader<'_> {
             )?,
             refractive_index,
         };
-        // Reflection and refraction are the next part of the shading to be worked.
-        for (n, x) in [
-            (&m.reflective, &material.reflective),
-            (&m.transparency, &material.transparency),
-        ] {
-            if let Some(n) = n
-                && !x.is_zero()
-            {
-                return Err(self.at(
-                    &n.span(),
-                    "reflection and refraction are not worked yet (only the direct light: ambient, diffuse, specular and shadows); set it to 0 or remove it",
-                ));
-            }
+        // Refraction is the next part of the shading to be worked.
+        if let Some(n) = &m.transparency
+            && !material.transparency.is_zero()
+        {
+            return Err(self.at(
+                &n.span(),
+                "refraction is not worked yet (the direct light, shadows and reflection are); set transparency to 0 or remove it",
+            ));
         }
         Ok(material)
     }

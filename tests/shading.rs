@@ -134,7 +134,7 @@ fn the_shadow_when_an_object_is_between_the_point_and_the_light() {
     // (0, 0, 9) toward (0, 0, −10), z = 9 − 19s meets |z| = 1 at s = 8/19 and 10/19).
     let blocker = s.lights[0].shadow.iter().find(|h| h.object == 0).unwrap();
     assert_eq!(
-        blocker.s,
+        blocker.values,
         ["8/19", "10/19"].map(|x| Exact::parse(x).unwrap())
     );
 }
@@ -150,8 +150,11 @@ fn the_surface_itself_does_not_shadow_its_point() {
     // Its roots along P + s(L − P): s = 0, the point itself, and s = −18/281 behind it
     // (|P + s(L − P)|² = 1 with P = (0, 0, −1), L − P = (−10, 10, −9): 281s² + 18s = 0).
     let own = &s.lights[0].shadow[0];
-    assert_eq!(own.s, ["-18/281", "0"].map(|x| Exact::parse(x).unwrap()));
-    assert!(own.blocking.is_none() && !s.lights[0].shadowed);
+    assert_eq!(
+        own.values,
+        ["-18/281", "0"].map(|x| Exact::parse(x).unwrap())
+    );
+    assert!(own.kept.is_none() && !s.lights[0].shadowed);
 }
 
 /// The `lit` example shaded again by an f64 Phong written here with glam: the ellipsoid
@@ -294,11 +297,15 @@ fn a_material_without_a_light_and_light_in_float_modes_are_refused() {
     assert!(e.message.contains("has no light"), "{}", e.message);
     assert_eq!(e.place.map(|p| p.line), Some(3));
     let e = Input::from_toml(
-        "[[objects]]\nshape = \"sphere\"\nmaterial = { reflective = 0.5 }\n[[lights]]\nposition = [0, 0, -5]\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+        "[[objects]]\nshape = \"sphere\"\nmaterial = { transparency = 0.5 }\n[[lights]]\nposition = [0, 0, -5]\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
         "m.toml",
     )
     .unwrap_err();
-    assert!(e.message.contains("not worked yet"), "{}", e.message);
+    assert!(
+        e.message.contains("refraction is not worked yet"),
+        "{}",
+        e.message
+    );
     let lit = scene(&surface("[0, 0, -1]", "[0, 0, 1]", "[0, 0, -10]"));
     let e = raysteps::solve::scene::solve_scene::<f64>(&lit).unwrap_err();
     assert!(matches!(
@@ -521,4 +528,111 @@ fn the_colour_is_the_brute_force_phong_on_200_random_scenes() {
         }
     }
     assert_eq!(compared, 200);
+}
+
+// ------------------------------------------------------------------ reflection
+
+/// The book's default world with a plane y = −1 of reflectivity 0.5 (chapter 11), seen
+/// from (0, 0, −3) along (0, −√2/2, √2/2): the plane is met at t = √2.
+fn reflective_world(extra: &str) -> String {
+    default_world(
+        &format!(
+            "[[objects]]\nshape = \"plane\"\ntranslate = [0, -1, 0]\nmaterial = {{ reflective = 0.5 }}\n{extra}\
+             [ray]\norigin = [0, 0, -3]\ndirection = [0, \"-sqrt(2)/2\", \"sqrt(2)/2\"]\n"
+        ),
+        "[-10, 10, -10]",
+    )
+}
+
+#[test]
+fn the_reflected_colour_for_a_reflective_material() {
+    let s = shading(&reflective_world(""));
+    let r = s.reflected.as_ref().unwrap();
+    assert!(r.followed);
+    // reflectv = (0, √2/2, √2/2): the book's "Precomputing the reflection vector".
+    assert_eq!(
+        r.direction.to_array(),
+        ["0", "sqrt(2)/2", "sqrt(2)/2"].map(|x| Exact::parse(x).unwrap())
+    );
+    // The book's reflected_color, with its over_point offset of 1e-4 along the normal; the
+    // exact point is on the plane, so the fifth digit may differ.
+    close(
+        std::array::from_fn(|k| r.colour[k].value()),
+        [0.19032, 0.2379, 0.14274],
+    );
+}
+
+#[test]
+fn shade_hit_with_a_reflective_material() {
+    let s = shading(&reflective_world(""));
+    close(colour(&s), [0.87677, 0.92436, 0.82918]);
+}
+
+#[test]
+fn the_reflected_colour_at_the_maximum_recursive_depth() {
+    // depth 0: the reflected ray is not followed, its colour black.
+    let s = shading(&reflective_world("[trace]\ndepth = 0\n"));
+    let r = s.reflected.as_ref().unwrap();
+    assert!(!r.followed && r.shading.is_none());
+    assert!(
+        r.colour
+            .iter()
+            .all(|c| c.is_exact() && c.exact == Exact::from(0))
+    );
+}
+
+#[test]
+fn mutually_reflective_surfaces_stop_at_the_depth() {
+    // The book's two facing mirrors (planes y = −1 and y = 1, reflective 1) with a light
+    // between them: the bounces stop after `depth`, each one worked.
+    let text = "[[objects]]\nshape = \"plane\"\ntranslate = [0, -1, 0]\nmaterial = { reflective = 1 }\n\
+                [[objects]]\nshape = \"plane\"\nrotate = [180, 0, 0]\ntranslate = [0, 1, 0]\nmaterial = { reflective = 1 }\n\
+                [[lights]]\nposition = [0, 0, 0]\n[trace]\ndepth = 4\n\
+                [ray]\norigin = [0, 0, 0]\ndirection = [0, 1, 0]\n";
+    let mut s = &shading(text);
+    let mut bounces = 0;
+    while let Some(r) = &s.reflected {
+        if !r.followed {
+            break;
+        }
+        bounces += 1;
+        s = r.shading.as_ref().unwrap();
+    }
+    assert_eq!(bounces, 4);
+}
+
+#[test]
+fn the_reflection_sentences_follow_the_bounces() {
+    let followed = document(&reflective_world(""));
+    assert!(followed.contains(&say("reflects").replace("NUMBER", "1")));
+    assert!(followed.contains(&say("bounce_heading").replace("NUMBER", "1")));
+    assert!(followed.contains(&say("reflected_seen").replace("OBJECT", "object 1")));
+    assert!(followed.contains(&say("colour_reflected")));
+    let spent = document(&reflective_world("[trace]\ndepth = 0\n"));
+    assert!(spent.contains(&say("reflects_depth_spent")));
+    assert!(!spent.contains(&say("bounce_heading").replace("NUMBER", "1")));
+    // The mirror seen from above, reflecting the empty sky: the reflected ray meets nothing.
+    let sky = document(
+        "[[objects]]\nshape = \"plane\"\nmaterial = { reflective = 0.5 }\n[[lights]]\nposition = [0, 10, 0]\n\
+         [ray]\norigin = [0, 5, -5]\ndirection = [0, -1, 1]\n",
+    );
+    assert!(sky.contains(&say("reflected_nothing")), "{sky}");
+}
+
+#[test]
+fn the_json_gives_the_reflection() {
+    let input = Input::from_toml(&reflective_world(""), "mirror.toml").unwrap();
+    let options = raysteps::document::Options::new(raysteps::document::Format::Json);
+    let v: serde_json::Value =
+        serde_json::from_str(&raysteps::document::render_input_text(&input, &options).unwrap())
+            .unwrap();
+    let r = &v["shading"]["reflected"];
+    assert_eq!(r["direction"][1]["exact"], "sqrt(2)/2");
+    assert!((r["colour"][0]["value"].as_f64().unwrap() - 0.19032).abs() < 5e-5);
+    // colour = surface + reflected, channel by channel.
+    for k in 0..3 {
+        let sum = v["shading"]["surface"][k]["value"].as_f64().unwrap()
+            + r["colour"][k]["value"].as_f64().unwrap();
+        assert!((v["shading"]["colour"][k]["value"].as_f64().unwrap() - sum).abs() < 1e-12);
+    }
 }

@@ -177,7 +177,46 @@ pub struct ShadingShown {
     pub normalv: VectorShown,
     pub shininess: String,
     pub lights: Vec<LightShown>,
+    /// The sum over the lights.
+    pub surface: ColourShown,
+    /// What the surface reflects, when it does.
+    pub reflect: Option<ReflectShown>,
+    /// surface + reflected.
     pub colour: ColourShown,
+}
+
+/// A reflective surface's reflection, as one bounce shows it.
+#[derive(Clone, Debug, Serialize)]
+pub struct ReflectShown {
+    pub reflective: Shown,
+    /// The reflected ray is followed (the depth was not spent).
+    pub followed: bool,
+    /// reflective × the colour the reflected ray sees.
+    pub colour: ColourShown,
+}
+
+/// A reflected ray, as the next bounce shows it: its direction, every object its line
+/// meets, the one seen.
+#[derive(Clone, Debug, Serialize)]
+pub struct ReflectedRayShown {
+    pub direction: VectorShown,
+    pub hits: Vec<ShadowShown>,
+    /// The object seen, in a sentence, and its t; none: the reflected ray sees nothing.
+    pub seen: Option<String>,
+    pub t: Option<Shown>,
+}
+
+/// One point where the colour is worked: the visible point (bounce 0), then each point
+/// a reflected ray sees.
+#[derive(Clone, Debug, Serialize)]
+pub struct BounceShown {
+    pub number: String,
+    /// The next bounce's number, for the sentence that points to it.
+    pub next: String,
+    /// The reflected ray that reached this point (none for the visible point).
+    pub ray: Option<ReflectedRayShown>,
+    /// The point's shading; none when the reflected ray sees nothing.
+    pub sh: Option<ShadingShown>,
 }
 
 /// Everything the scene templates receive (besides `t`).
@@ -207,6 +246,8 @@ pub struct SceneView {
     /// The scene has lights: the correction goes on to the colour.
     pub lit: bool,
     pub shading: Option<ShadingShown>,
+    /// The visible point's shading, then each point its reflections see.
+    pub bounces: Vec<BounceShown>,
 }
 
 /// The scene JSON, a contract with test suites: `precision`, `ray`, `camera` (null for a
@@ -254,9 +295,19 @@ pub struct ShadingJson {
     pub normalv: [NumberView; 3],
     pub inside: bool,
     pub lights: Vec<LightJson>,
+    /// The surface's own colour, the sum over the lights.
+    pub surface: [ChannelJson; 3],
+    /// The reflected ray's direction and reflective × the colour it sees, or null.
+    pub reflected: Option<ReflectedJson>,
     pub colour: [ChannelJson; 3],
     /// The colour as 8-bit RGB.
     pub rgb8: [u8; 3],
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct ReflectedJson {
+    pub direction: [NumberView; 3],
+    pub colour: [ChannelJson; 3],
 }
 
 fn channel_json<S: Scalar>(c: &Channel<S>) -> ChannelJson {
@@ -303,6 +354,11 @@ impl ShadingJson {
                 .colour
                 .each_ref()
                 .map(|c| (c.value().clamp(0.0, 1.0) * 255.0).round() as u8),
+            surface: s.surface.each_ref().map(channel_json),
+            reflected: s.reflected.as_ref().map(|r| ReflectedJson {
+                direction: vec_json(&r.direction),
+                colour: r.colour.each_ref().map(channel_json),
+            }),
             colour,
         }
     }
@@ -462,15 +518,15 @@ fn shading_shown<S: Scalar>(
                     .iter()
                     .map(|h| ShadowShown {
                         label: label(h.object),
-                        s: h.s.iter().map(|x| policy.shown(x).tex).collect(),
-                        blocking: h.blocking.is_some(),
+                        s: h.values.iter().map(|x| policy.shown(x).tex).collect(),
+                        blocking: h.kept.is_some(),
                     })
                     .collect(),
                 shadowed: l.shadowed,
                 blocker: l
                     .shadow
                     .iter()
-                    .find(|h| h.blocking.is_some())
+                    .find(|h| h.kept.is_some())
                     .map(|h| called(h.object)),
                 effective: triple(&l.effective),
                 ambient: triple(&l.ambient),
@@ -486,8 +542,60 @@ fn shading_shown<S: Scalar>(
                 total: colour_shown(&l.total, policy),
             })
             .collect(),
+        surface: colour_shown(&s.surface, policy),
+        reflect: s.reflected.as_ref().map(|r| ReflectShown {
+            reflective: policy.shown(&r.reflective),
+            followed: r.followed,
+            colour: colour_shown(&r.colour, policy),
+        }),
         colour: colour_shown(&s.colour, policy),
     }
+}
+
+/// The chain of bounces from the visible point: each followed reflected ray and what it
+/// sees, in order.
+fn bounces<S: Scalar>(
+    s: &Shading<S>,
+    policy: &DisplayPolicy,
+    label: &dyn Fn(usize) -> String,
+    called: &dyn Fn(usize) -> String,
+) -> Vec<BounceShown> {
+    let mut out = vec![BounceShown {
+        number: "0".to_owned(),
+        next: "1".to_owned(),
+        ray: None,
+        sh: Some(shading_shown(s, policy, label, called)),
+    }];
+    let mut here = s;
+    while let Some(r) = here.reflected.as_deref().filter(|r| r.followed) {
+        out.push(BounceShown {
+            number: out.len().to_string(),
+            next: (out.len() + 1).to_string(),
+            ray: Some(ReflectedRayShown {
+                direction: policy.vector(&r.direction),
+                hits: r
+                    .hits
+                    .iter()
+                    .map(|h| ShadowShown {
+                        label: label(h.object),
+                        s: h.values.iter().map(|x| policy.shown(x).tex).collect(),
+                        blocking: r.seen.as_ref().is_some_and(|(k, _)| *k == h.object),
+                    })
+                    .collect(),
+                seen: r.seen.as_ref().map(|(k, _)| called(*k)),
+                t: r.seen.as_ref().map(|(_, t)| policy.shown(t)),
+            }),
+            sh: r
+                .shading
+                .as_ref()
+                .map(|sh| shading_shown(sh, policy, label, called)),
+        });
+        match &r.shading {
+            Some(next) => here = next,
+            None => break,
+        }
+    }
+    out
 }
 
 fn camera_shown<S: Scalar>(
@@ -818,6 +926,10 @@ pub fn scene_view<S: Scalar>(
             .shading
             .as_ref()
             .map(|sh| shading_shown(sh, &policy, &label, &called)),
+        bounces: s
+            .shading
+            .as_ref()
+            .map_or_else(Vec::new, |sh| bounces(sh, &policy, &label, &called)),
         faces: order.iter().any(|o| o.face.is_some()),
         objects,
         order,

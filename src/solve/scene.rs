@@ -144,6 +144,7 @@ fn solve_within_limits<S: Scalar>(
                     &scene.objects[r.object].material,
                     &scene.lights,
                     &scene.objects,
+                    scene.depth,
                     formulas,
                 )
                 .map_err(whole)?,

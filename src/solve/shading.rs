@@ -57,6 +57,24 @@ impl<S: Scalar> Channel<S> {
         }
     }
 
+    /// The channel times k ≥ 0.
+    fn scale(&self, k: &S) -> Channel<S> {
+        let factor = Interval::<f64>::from_exact_scalar(k);
+        let specular = factor
+            * Interval {
+                lo: self.specular.0,
+                hi: self.specular.1,
+            };
+        Channel {
+            exact: self.exact.clone() * k,
+            specular: if self.is_exact() {
+                (0.0, 0.0)
+            } else {
+                (specular.lo.max(0.0), specular.hi)
+            },
+        }
+    }
+
     fn add(&self, o: &Channel<S>) -> Channel<S> {
         Channel {
             exact: self.exact.clone() + &o.exact,
@@ -90,13 +108,15 @@ impl Interval<f64> {
     }
 }
 
-/// One object met by the shadow ray: its values of s, and the first in (0, 1) if any.
+/// One object met by a secondary ray's line (a shadow ray, a reflected ray): its values
+/// of the ray's parameter, ascending, and the one that counts if any — for a shadow ray
+/// the first in (0, 1), where the object stands between the point and the light; for a
+/// reflected ray the first > 0.
 #[derive(Clone, Debug, PartialEq)]
-pub struct ShadowHits<S> {
+pub struct LineHits<S> {
     pub object: usize,
-    pub s: Vec<S>,
-    /// The first s with 0 < s < 1: the object stands between the point and the light.
-    pub blocking: Option<usize>,
+    pub values: Vec<S>,
+    pub kept: Option<usize>,
 }
 
 /// One light's part of the colour.
@@ -107,7 +127,7 @@ pub struct LightShading<S> {
     /// light − point: the shadow ray's direction, so that s = 1 is the light.
     pub to_light: Vec3<S>,
     /// The objects the shadow ray's line meets (those with a root).
-    pub shadow: Vec<ShadowHits<S>>,
+    pub shadow: Vec<LineHits<S>>,
     /// Some object stands between the point and the light.
     pub shadowed: bool,
     /// colour × intensity, per channel.
@@ -142,7 +162,30 @@ pub struct Shading<S> {
     pub normalv: Vec3<S>,
     pub shininess: u32,
     pub lights: Vec<LightShading<S>>,
-    /// The sum over the lights.
+    /// The sum over the lights: the surface's own colour.
+    pub surface: [Channel<S>; 3],
+    /// What the surface reflects, when its material is reflective.
+    pub reflected: Option<Box<Reflection<S>>>,
+    /// surface + reflected.
+    pub colour: [Channel<S>; 3],
+}
+
+/// The reflected ray of a reflective surface (The Ray Tracer Challenge, chapter 11).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Reflection<S> {
+    /// The material's reflectivity.
+    pub reflective: S,
+    /// Whether the ray is followed: depth was left (the `[trace]` depth).
+    pub followed: bool,
+    /// reflectv = d − 2(d·n)·n, d the ray's unit direction.
+    pub direction: Vec3<S>,
+    /// Every object the reflected ray's line meets, with its values of t.
+    pub hits: Vec<LineHits<S>>,
+    /// The first object met at t > 0 and its t.
+    pub seen: Option<(usize, S)>,
+    /// The colour there, worked the same way with one bounce less.
+    pub shading: Option<Shading<S>>,
+    /// reflective × that colour (black when nothing is met or the ray is not followed).
     pub colour: [Channel<S>; 3],
 }
 
@@ -180,6 +223,7 @@ pub fn shade<S: Scalar>(
     material: &Material,
     lights: &[Light],
     objects: &[Object],
+    depth: u32,
     formulas: Formulas,
 ) -> Result<Shading<S>, SolveError> {
     if !S::EXACT {
@@ -211,16 +255,16 @@ pub fn shade<S: Scalar>(
             }
             let values: Vec<S> = s.hits.into_iter().map(|h| h.t).collect();
             let one = S::from_i64(1);
-            let blocking = values.iter().position(|s| {
+            let kept = values.iter().position(|s| {
                 s.sign() == Ordering::Greater && (s.clone() - &one).sign() == Ordering::Less
             });
-            shadow.push(ShadowHits {
+            shadow.push(LineHits {
                 object: k,
-                s: values,
-                blocking,
+                values,
+                kept,
             });
         }
-        let shadowed = shadow.iter().any(|h| h.blocking.is_some());
+        let shadowed = shadow.iter().any(|h| h.kept.is_some());
         let effective: [S; 3] = std::array::from_fn(|k| colour[k].clone() * &intensity[k]);
         let ambient = channels(&effective, |e| e.clone() * &ambient_k);
         let lightv = to_light.normalized()?;
@@ -280,10 +324,26 @@ pub fn shade<S: Scalar>(
             total,
         });
     }
-    let colour = std::array::from_fn(|k| {
+    let surface: [Channel<S>; 3] = std::array::from_fn(|k| {
         out.iter().fold(Channel::exact(S::from_i64(0)), |sum, l| {
             sum.add(&l.total[k])
         })
+    });
+    let reflective = S::from_exact(&material.reflective);
+    let reflected = if reflective.is_zero() {
+        None
+    } else {
+        // reflectv = d − 2(d·n)·n with d = −eyev, the ray's unit direction.
+        let d = Vec3::<S>::zero().sub(&eyev);
+        let dn = d.dot(&normalv);
+        let reflectv = d.sub(&normalv.scale(&(dn.clone() + &dn)));
+        Some(Box::new(reflect(
+            point, reflectv, reflective, lights, objects, depth, formulas,
+        )?))
+    };
+    let colour = std::array::from_fn(|k| match &reflected {
+        Some(r) => surface[k].add(&r.colour[k]),
+        None => surface[k].clone(),
     });
     Ok(Shading {
         point: point.clone(),
@@ -293,6 +353,91 @@ pub fn shade<S: Scalar>(
         normalv,
         shininess: material.shininess,
         lights: out,
+        surface,
+        reflected,
+        colour,
+    })
+}
+
+/// The reflected ray from `point` along `direction`: the first object it meets at t > 0
+/// (exactly: the point's own surface, at t = 0, does not count), shaded with one bounce
+/// less.
+#[allow(
+    clippy::too_many_arguments,
+    reason = "the reflection's parts, as the book names them"
+)]
+fn reflect<S: Scalar>(
+    point: &Vec3<S>,
+    direction: Vec3<S>,
+    reflective: S,
+    lights: &[Light],
+    objects: &[Object],
+    depth: u32,
+    formulas: Formulas,
+) -> Result<Reflection<S>, SolveError> {
+    let black = || std::array::from_fn(|_| Channel::exact(S::from_i64(0)));
+    if depth == 0 {
+        return Ok(Reflection {
+            reflective,
+            followed: false,
+            direction,
+            hits: Vec::new(),
+            seen: None,
+            shading: None,
+            colour: black(),
+        });
+    }
+    let mut hits = Vec::new();
+    let mut seen: Option<(usize, S, Vec3<S>, Vec3<S>)> = None;
+    for (k, object) in objects.iter().enumerate() {
+        let s = solve_object(object, point.clone(), direction.clone(), formulas)?;
+        if s.hits.is_empty() {
+            continue;
+        }
+        if let Some(i) = s.first_hit {
+            let h = &s.hits[i];
+            let nearer = seen
+                .as_ref()
+                .is_none_or(|(_, t, _, _)| (h.t.clone() - t).sign() == Ordering::Less);
+            if nearer {
+                seen = Some((
+                    k,
+                    h.t.clone(),
+                    h.point_world.clone(),
+                    h.normal_world.clone(),
+                ));
+            }
+        }
+        hits.push(LineHits {
+            object: k,
+            values: s.hits.iter().map(|h| h.t.clone()).collect(),
+            kept: s.first_hit,
+        });
+    }
+    let (shading, colour, seen) = match seen {
+        Some((k, t, p, n)) => {
+            let there = shade(
+                &p,
+                &n,
+                &direction,
+                &objects[k].material,
+                lights,
+                objects,
+                depth - 1,
+                formulas,
+            )?;
+            let colour = std::array::from_fn(|c| there.colour[c].scale(&reflective));
+            (Some(there), colour, Some((k, t)))
+        }
+        None => (None, black(), None),
+    };
+    Ok(Reflection {
+        reflective,
+        followed: true,
+        direction,
+        hits,
+        seen,
+        shading,
         colour,
     })
 }
