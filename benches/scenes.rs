@@ -1,6 +1,7 @@
-//! The cost of a scene: the built-in `scene` (three objects along a given ray) and
-//! `camera` (three objects seen through a pixel) solved exactly and in f64, their Markdown
-//! documents, and the camera's whole image (`render --camera`, 11 × 11 rays enlarged to
+//! The cost of a scene: the built-in `scene` (three objects along a given ray), `camera`
+//! (three objects seen through a pixel), `lit` (two lights and their shadow rays) and
+//! `mirror` (one reflection) solved exactly (and in f64 where there is no light), their
+//! Markdown documents, and the camera's whole image (`render --camera`, 11 × 11 rays enlarged to
 //! 440 × 440, and a 400 × 400 image of the same scene) on every core.
 
 use std::hint::black_box;
@@ -21,14 +22,17 @@ fn example(name: &str) -> Scene {
 
 fn scenes(c: &mut Criterion) {
     let mut group = c.benchmark_group("scenes");
-    for name in ["scene", "camera"] {
+    for name in ["scene", "camera", "lit", "mirror"] {
         let scene = example(name);
         group.bench_function(format!("{name}/exact"), |b| {
             b.iter(|| solve_scene::<Exact>(black_box(&scene)).unwrap())
         });
-        group.bench_function(format!("{name}/f64"), |b| {
-            b.iter(|| solve_scene::<f64>(black_box(&scene)).unwrap())
-        });
+        // Lights are worked in exact mode only.
+        if scene.lights.is_empty() {
+            group.bench_function(format!("{name}/f64"), |b| {
+                b.iter(|| solve_scene::<f64>(black_box(&scene)).unwrap())
+            });
+        }
         let input = Input::Scene(Box::new(scene.clone()));
         let options = Options {
             figure: false,
