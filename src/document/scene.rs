@@ -14,10 +14,11 @@ use crate::document::escape;
 use crate::document::templates::{Strings, Templates, strings};
 use crate::document::view::{
     DisplayPolicy, DocumentView, HeadView, NumberView, RayView, Shown, SolutionJson, VectorShown,
+    mat_view, vec_view,
 };
 use crate::document::{Document, Format, Options, ReportError, figure_file, policy, precision};
 use crate::exact::Exact;
-use crate::geometry::linalg::{Mat4, Vec3};
+use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::interval::{Float, Interval};
 use crate::problem::{ProblemError, Ray, Scene, Sight};
@@ -335,15 +336,15 @@ impl ShadingJson {
         let triple = |v: &[S; 3]| v.clone().map(|c| NumberView::of(&c));
         let colour: [ChannelJson; 3] = s.colour.each_ref().map(channel_json);
         ShadingJson {
-            point: vec_json(&s.point),
-            eyev: vec_json(&s.eyev),
-            normalv: vec_json(&s.normalv),
+            point: vec_view(&s.point),
+            eyev: vec_view(&s.eyev),
+            normalv: vec_view(&s.normalv),
             inside: s.inside,
             lights: s
                 .lights
                 .iter()
                 .map(|l| LightJson {
-                    lightv: vec_json(&l.lightv),
+                    lightv: vec_view(&l.lightv),
                     shadowed: l.shadowed,
                     ambient: triple(&l.ambient),
                     diffuse: triple(&l.diffuse),
@@ -356,7 +357,7 @@ impl ShadingJson {
                 .map(|c| (c.value().clamp(0.0, 1.0) * 255.0).round() as u8),
             surface: s.surface.each_ref().map(channel_json),
             reflected: s.reflected.as_ref().map(|r| ReflectedJson {
-                direction: vec_json(&r.direction),
+                direction: vec_view(&r.direction),
                 colour: r.colour.each_ref().map(channel_json),
             }),
             colour,
@@ -396,14 +397,6 @@ pub struct CameraJson {
     pub ray: RayView,
 }
 
-fn vec_json<S: Scalar>(v: &Vec3<S>) -> [NumberView; 3] {
-    v.to_array().map(|c| NumberView::of(&c))
-}
-
-fn mat_json<S: Scalar>(m: &Mat4<S>) -> [[NumberView; 4]; 4] {
-    std::array::from_fn(|i| std::array::from_fn(|j| NumberView::of(&m.rows[i][j])))
-}
-
 /// An object's name as written, or the catalogue's "objet N".
 fn plain_name(scene: &Scene, k: usize, t: &Strings) -> String {
     match &scene.objects[k].name {
@@ -421,17 +414,17 @@ impl SceneJson {
         SceneJson {
             precision: S::NAME,
             ray: RayView {
-                origin: vec_json(&s.ray_origin),
-                direction: vec_json(&s.ray_direction),
+                origin: vec_view(&s.ray_origin),
+                direction: vec_view(&s.ray_direction),
             },
             camera: s.camera.as_ref().map(|c| CameraJson {
-                view: mat_json(&c.view),
+                view: mat_view(&c.view),
                 half_width: NumberView::of(&c.half_width),
                 half_height: NumberView::of(&c.half_height),
                 pixel_size: NumberView::of(&c.pixel_size),
                 ray: RayView {
-                    origin: vec_json(&c.origin),
-                    direction: vec_json(&c.direction),
+                    origin: vec_view(&c.origin),
+                    direction: vec_view(&c.direction),
                 },
             }),
             objects: s

@@ -45,11 +45,11 @@ impl NumberView {
     }
 }
 
-fn vec_view<S: Scalar>(v: &Vec3<S>) -> [NumberView; 3] {
+pub(crate) fn vec_view<S: Scalar>(v: &Vec3<S>) -> [NumberView; 3] {
     v.to_array().map(|c| NumberView::of(&c))
 }
 
-fn mat_view<S: Scalar>(m: &Mat4<S>) -> [[NumberView; 4]; 4] {
+pub(crate) fn mat_view<S: Scalar>(m: &Mat4<S>) -> [[NumberView; 4]; 4] {
     std::array::from_fn(|i| std::array::from_fn(|j| NumberView::of(&m.rows[i][j])))
 }
 
