@@ -4,8 +4,10 @@
 //! M(object→world) = Tr·Rz·Ry·Rx·Sc.
 //!
 //! The pipeline, one module per arrow:
-//! problem file → [`problem`] (typed, exact) → [`solve`] (every step, as data) →
-//! [`document::view`] → a [`document::backend`] and its template → document, and beside
+//! problem file → [`problem`] (typed, exact: one object and a ray, or a scene of objects,
+//! a ray or a camera, and lights) → [`solve`] (every step, as data: each object, the
+//! camera's ray, the visible hit, its shading) → [`document::view`] and
+//! [`document::scene`] → a [`document::backend`] and its template → document, and beside
 //! it solution → [`figure`].
 //!
 //! - [`exact`]: exact real numbers (rationals and nested square roots) with exact sign

@@ -3,7 +3,8 @@
 //! placed, and the format's backend ([`backend`], one per format) renders the view through
 //! its template ([`templates`]). HTML is the Markdown turned into a page with MathML
 //! ([`html`]), PDF the LaTeX run through pdflatex ([`pdflatex`]); [`escape`] makes the
-//! problem's own text inert in every format.
+//! problem's own text inert in every format. A scene's document is [`scene`]'s: its view,
+//! each object's section from the same templates, and its JSON.
 //!
 //! The class documents (sheet and answer key) are `class::sheet`'s; they use the same
 //! templates, catalogues and backends' pieces.

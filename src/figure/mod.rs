@@ -1,6 +1,8 @@
 //! The figure beside each correction: a small ray-traced picture of the problem, world space
 //! on the left and object space on the right, the same ray hitting the moved object and the
-//! unit one at the same t.
+//! unit one at the same t. A scene's figure ([`World`]) shows every object, its camera and
+//! lights on the left and the objects the ray meets on the right; [`image`] is the camera's
+//! whole picture.
 //!
 //! It owns the scene taken from a solution (`Scene`), the panels' framing (`camera`), the
 //! tracing (`trace`), the marks drawn on top (`draw`) and the PNG. Everything is f32

@@ -13,7 +13,8 @@
 //! names no shape: step 2 goes through [`AnyShape`].
 //!
 //! A scene ([`scene`]) works its ray first — given, or a camera's through one pixel
-//! ([`camera`]) — then each object as above, then the visible hit among them.
+//! ([`camera`]) — then each object as above, then the visible hit among them, and with
+//! lights the colour seen there ([`shading`]: Phong, shadows, reflection).
 
 pub mod camera;
 pub mod scene;
