@@ -296,3 +296,17 @@ impl<F: Float> Scalar for Interval<F> {
         self.lo.is_finite() && self.hi.is_finite()
     }
 }
+
+impl Interval<f64> {
+    /// An exact value's enclosure, rounded outward; for a float its value as a point (the
+    /// shading that uses it runs in exact mode, where every channel is enclosed).
+    pub fn from_exact_scalar<S: Scalar>(x: &S) -> Interval<f64> {
+        match x.as_exact() {
+            Some(e) => Interval::from_exact(e),
+            None => {
+                let v = x.to_f64();
+                Interval { lo: v, hi: v }
+            }
+        }
+    }
+}

@@ -638,21 +638,6 @@ fn camera_shown<S: Scalar>(
     })
 }
 
-/// The world ray of a solved scene, exact, to build each object's own problem from; in a
-/// float mode the rounded ray, read back exactly.
-fn world_ray<S: Scalar>(s: &SceneSolution<S>) -> Ray {
-    let exact = |v: &Vec3<S>| {
-        v.to_array().map(|c| match c.as_exact() {
-            Some(e) => e.clone(),
-            None => Exact::parse(&format!("{:e}", c.to_f64())).unwrap_or_default(),
-        })
-    };
-    Ray {
-        origin: exact(&s.ray_origin),
-        direction: exact(&s.ray_direction),
-    }
-}
-
 /// The scene's document for `options`, with the files it refers to.
 pub fn render_scene(scene: &Scene, options: &Options) -> Result<Document, ReportError> {
     render_scene_with(scene, options, backend(options.format))
@@ -806,7 +791,7 @@ pub fn scene_view<S: Scalar>(
     let t = t.clone();
     let escaper = backend.escaper();
     let policy = policy(lang, options);
-    let ray = world_ray(s);
+    let ray = s.world_ray();
     let mut objects = Vec::with_capacity(s.objects.len());
     for (k, solution) in s.objects.iter().enumerate() {
         let name = plain_name(scene, k, &t);

@@ -63,9 +63,7 @@ struct Tracer {
 
 impl Tracer {
     fn new(world: &World, camera: &CameraRay<f32>) -> Tracer {
-        let view_inverse = Mat4::from_cols_array_2d(&std::array::from_fn(|col| {
-            std::array::from_fn(|row| camera.view_inverse.rows[row][col])
-        }));
+        let view_inverse = super::glam_mat(&camera.view_inverse);
         Tracer {
             objects: world
                 .objects

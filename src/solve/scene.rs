@@ -8,9 +8,10 @@
 
 use std::cmp::Ordering;
 
+use crate::exact::Exact;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
-use crate::problem::{Scene, Sight};
+use crate::problem::{Ray, Scene, Sight};
 use crate::solve::camera::{CameraRay, camera_ray};
 use crate::solve::shading::{Shading, shade};
 use crate::solve::{Formulas, Solution, SolveError, solve_object, vec3};
@@ -48,6 +49,22 @@ impl<S: Scalar> SceneSolution<S> {
     /// The t of a hit.
     pub fn t(&self, r: HitRef) -> &S {
         &self.objects[r.object].hits[r.hit].t
+    }
+
+    /// The world ray every object was met by, exact, to build each object's own problem
+    /// from: in exact mode the ray itself, in a float mode the rounded one read back from
+    /// its shortest decimal.
+    pub fn world_ray(&self) -> Ray {
+        let exact = |v: &Vec3<S>| {
+            v.to_array().map(|c| match c.as_exact() {
+                Some(e) => e.clone(),
+                None => Exact::parse(&format!("{:e}", c.to_f64())).unwrap_or_default(),
+            })
+        };
+        Ray {
+            origin: exact(&self.ray_origin),
+            direction: exact(&self.ray_direction),
+        }
     }
 }
 

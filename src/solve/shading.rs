@@ -49,12 +49,11 @@ impl<S: Scalar> Channel<S> {
 
     /// The channel's value, the middle of its enclosure.
     pub fn value(&self) -> f64 {
-        let (lo, hi) = self.bounds();
         if self.is_exact() {
-            self.exact.to_f64()
-        } else {
-            0.5 * (lo + hi)
+            return self.exact.to_f64();
         }
+        let (lo, hi) = self.bounds();
+        0.5 * (lo + hi)
     }
 
     /// The channel times k ≥ 0.
@@ -92,20 +91,6 @@ fn up(x: f64) -> f64 {
 
 fn down(x: f64) -> f64 {
     if x == 0.0 { 0.0 } else { x.next_down() }
-}
-
-impl Interval<f64> {
-    /// The enclosure of a scalar of any mode: an exact value's rounded outward, a float's
-    /// the point itself.
-    pub fn from_exact_scalar<S: Scalar>(x: &S) -> Interval<f64> {
-        match x.as_exact() {
-            Some(e) => Interval::from_exact(e),
-            None => {
-                let v = x.to_f64();
-                Interval { lo: v, hi: v }
-            }
-        }
-    }
 }
 
 /// One object met by a secondary ray's line (a shadow ray, a reflected ray): its values

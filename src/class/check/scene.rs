@@ -12,7 +12,7 @@ use std::cmp::Ordering;
 
 use crate::exact::Exact;
 use crate::geometry::shape::Bounds;
-use crate::problem::{Lang, ProblemError, Ray, Scene};
+use crate::problem::{Lang, ProblemError, Scene};
 use crate::solve::scene::{HitRef, SceneError, SceneSolution, solve_scene_with};
 use crate::solve::{Formulas, Solution};
 
@@ -36,14 +36,6 @@ pub struct SceneKey {
     /// The visible object (from 0), whose shape words the scene's steps.
     #[serde(skip)]
     pub visible: Option<usize>,
-}
-
-/// The world ray of an exact scene solution, to work each object's problem with.
-fn world_ray(s: &SceneSolution<Exact>) -> Ray {
-    Ray {
-        origin: s.ray_origin.to_array(),
-        direction: s.ray_direction.to_array(),
-    }
 }
 
 /// The object the slip "nearest centre" takes: the bounded object whose centre (the image
@@ -73,7 +65,7 @@ impl SceneKey {
 
     fn build(scene: &Scene, judging: Judging, lang: Lang) -> Result<SceneKey, SceneError> {
         let s = solve_scene_with::<Exact>(scene, Formulas::Textbook)?;
-        let ray = world_ray(&s);
+        let ray = s.world_ray();
         let objects: Vec<AnswerKey> = s
             .objects
             .iter()
