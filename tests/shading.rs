@@ -636,3 +636,27 @@ fn the_json_gives_the_reflection() {
         assert!((v["shading"]["colour"][k]["value"].as_f64().unwrap() - sum).abs() < 1e-12);
     }
 }
+
+#[test]
+fn a_lit_scenes_statement_gives_its_lights_and_materials() {
+    let text = raysteps::problem::EXAMPLES
+        .iter()
+        .find(|(n, _)| *n == "lit")
+        .unwrap()
+        .1;
+    let lit = document(text);
+    let question = lit.split("## Object 1").next().unwrap();
+    assert!(
+        question.contains("Light 1: $\\vec L = \\left(10,\\; 10,\\; 0\\right)$"),
+        "{question}"
+    );
+    assert!(question.contains("Light 2:"));
+    // The ellipsoid's colour (1, 0.2, 0.2), its diffuse 0.7 and its shininess 50.
+    assert!(question.contains("Its material: $c = \\left(1,\\; \\frac{1}{5},\\; \\frac{1}{5}\\right)$, $k_a = \\frac{1}{10}$, $k_d = \\frac{7}{10}$"), "{question}");
+    assert!(question.contains("shininess 50"));
+    // No light, no material and no light in the statement.
+    let unlit = document(
+        "[[objects]]\nshape = \"sphere\"\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+    );
+    assert!(!unlit.contains("Its material") && !unlit.contains("Light 1"));
+}

@@ -86,6 +86,28 @@ pub struct ObjectShown {
     /// Its whole correction (parts a, b, c), in the document's format.
     pub section: String,
     pub hit_count: usize,
+    /// Its material, stated in a lit scene.
+    pub material: Option<MaterialShown>,
+}
+
+/// A material as the statement gives it (LaTeX).
+#[derive(Clone, Debug, Serialize)]
+pub struct MaterialShown {
+    pub colour: String,
+    pub ambient: String,
+    pub diffuse: String,
+    pub specular: String,
+    pub shininess: String,
+    /// The reflectivity, when the material reflects.
+    pub reflective: Option<String>,
+}
+
+/// A light as the statement gives it (LaTeX).
+#[derive(Clone, Debug, Serialize)]
+pub struct LightGiven {
+    pub number: String,
+    pub position: String,
+    pub intensity: String,
 }
 
 /// One row of the table of every t.
@@ -249,6 +271,8 @@ pub struct SceneView {
     pub shading: Option<ShadingShown>,
     /// The visible point's shading, then each point its reflections see.
     pub bounces: Vec<BounceShown>,
+    /// The lights, as the statement gives them.
+    pub lights_given: Vec<LightGiven>,
 }
 
 /// The scene JSON, a contract with test suites: `precision`, `ray`, `camera` (null for a
@@ -805,6 +829,18 @@ pub fn scene_view<S: Scalar>(
             placement: Vec::new(),
             section: String::new(),
             hit_count: solution.hits.len(),
+            material: (!scene.lights.is_empty()).then(|| {
+                let m = &scene.objects[k].material;
+                let tex = |x: &Exact| policy.shown(x).tex;
+                MaterialShown {
+                    colour: policy.vector(&crate::solve::vec3::<Exact>(&m.colour)).tex,
+                    ambient: tex(&m.ambient),
+                    diffuse: tex(&m.diffuse),
+                    specular: tex(&m.specular),
+                    shininess: m.shininess.to_string(),
+                    reflective: (!m.reflective.is_zero()).then(|| tex(&m.reflective)),
+                }
+            }),
         };
         if let Some(ext) = backend.partials() {
             let problem = scene.object_problem(k, ray.clone());
@@ -904,6 +940,18 @@ pub fn scene_view<S: Scalar>(
             .shading
             .as_ref()
             .map(|sh| shading_shown(sh, &policy, &label, &called)),
+        lights_given: scene
+            .lights
+            .iter()
+            .enumerate()
+            .map(|(k, l)| LightGiven {
+                number: (k + 1).to_string(),
+                position: policy.vector(&crate::solve::vec3::<Exact>(&l.position)).tex,
+                intensity: policy
+                    .vector(&crate::solve::vec3::<Exact>(&l.intensity))
+                    .tex,
+            })
+            .collect(),
         bounces: s
             .shading
             .as_ref()
