@@ -348,6 +348,7 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("camera", include_str!("../examples/camera.toml")),
     ("lit", include_str!("../examples/lit.toml")),
     ("mirror", include_str!("../examples/mirror.toml")),
+    ("glass", include_str!("../examples/glass.toml")),
     ("miss", include_str!("../examples/miss.toml")),
     ("tangent", include_str!("../examples/tangent.toml")),
     (
@@ -1146,12 +1147,14 @@ impl Reader<'_> {
             });
         }
         let objects: Vec<Object> = objects.into_iter().map(|o| o.object).collect();
-        let reflects = objects.iter().any(|o| !o.material.reflective.is_zero());
+        let bounces = objects
+            .iter()
+            .any(|o| !o.material.reflective.is_zero() || !o.material.transparency.is_zero());
         let depth = match &raw.trace {
-            None => u32::from(reflects),
+            None => u32::from(bounces),
             Some(trace) => {
                 if lights.is_empty() {
-                    return Err(self.at(&trace.span(), "[trace] follows reflections of lit scenes, and this scene has no light; add [[lights]] or remove [trace]"));
+                    return Err(self.at(&trace.span(), "[trace] follows reflections and refractions of lit scenes, and this scene has no light; add [[lights]] or remove [trace]"));
                 }
                 let d = &trace.get_ref().depth;
                 self.number(d, "the depth")?
@@ -1408,15 +1411,6 @@ impl Reader<'_> {
             )?,
             refractive_index,
         };
-        // Refraction is the next part of the shading to be worked.
-        if let Some(n) = &m.transparency
-            && !material.transparency.is_zero()
-        {
-            return Err(self.at(
-                &n.span(),
-                "refraction is not worked yet (the direct light, shadows and reflection are); set transparency to 0 or remove it",
-            ));
-        }
         Ok(material)
     }
 

@@ -3,6 +3,9 @@
 //! a scene. Exact arithmetic needs no epsilon offset for the shadow ray; where that makes a
 //! value differ from the book's, the test says why.
 
+#[path = "common/lit.rs"]
+mod lit;
+use lit::{document, say};
 use raysteps::Exact;
 use raysteps::problem::{Input, Scene};
 use raysteps::solve::scene::solve_scene;
@@ -235,20 +238,6 @@ fn the_lit_example_matches_an_f64_phong_written_here() {
     }
 }
 
-fn document(toml: &str) -> String {
-    let input = Input::from_toml(toml, "lit.toml").unwrap();
-    let options = raysteps::document::Options {
-        lang: Some(raysteps::problem::Lang::En),
-        figure: false,
-        ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
-    };
-    raysteps::document::render_input_text(&input, &options).unwrap()
-}
-
-fn say(key: &str) -> String {
-    raysteps::document::strings(raysteps::problem::Lang::En, None).unwrap()[key].clone()
-}
-
 #[test]
 fn the_illumination_sentences_follow_the_numbers() {
     // The light behind the surface: ℓ·n = −1 (light at (0, 0, 10), normal (0, 0, −1)).
@@ -288,7 +277,7 @@ fn the_illumination_sentences_follow_the_numbers() {
 }
 
 #[test]
-fn a_material_without_a_light_and_light_in_float_modes_are_refused() {
+fn a_material_without_a_light_and_lights_in_float_modes_are_refused() {
     let e = Input::from_toml(
         "[[objects]]\nshape = \"sphere\"\nmaterial = { diffuse = 0.5 }\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
         "m.toml",
@@ -296,16 +285,6 @@ fn a_material_without_a_light_and_light_in_float_modes_are_refused() {
     .unwrap_err();
     assert!(e.message.contains("has no light"), "{}", e.message);
     assert_eq!(e.place.map(|p| p.line), Some(3));
-    let e = Input::from_toml(
-        "[[objects]]\nshape = \"sphere\"\nmaterial = { transparency = 0.5 }\n[[lights]]\nposition = [0, 0, -5]\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
-        "m.toml",
-    )
-    .unwrap_err();
-    assert!(
-        e.message.contains("refraction is not worked yet"),
-        "{}",
-        e.message
-    );
     let lit = scene(&surface("[0, 0, -1]", "[0, 0, 1]", "[0, 0, -10]"));
     let e = raysteps::solve::scene::solve_scene::<f64>(&lit).unwrap_err();
     assert!(matches!(
@@ -605,12 +584,12 @@ fn mutually_reflective_surfaces_stop_at_the_depth() {
 fn the_reflection_sentences_follow_the_bounces() {
     let followed = document(&reflective_world(""));
     assert!(followed.contains(&say("reflects").replace("NUMBER", "1")));
-    assert!(followed.contains(&say("bounce_heading").replace("NUMBER", "1")));
+    assert!(followed.contains(&say("bounce_heading_reflected").replace("NUMBER", "1")));
     assert!(followed.contains(&say("reflected_seen").replace("OBJECT", "object 1")));
     assert!(followed.contains(&say("colour_reflected")));
     let spent = document(&reflective_world("[trace]\ndepth = 0\n"));
     assert!(spent.contains(&say("reflects_depth_spent")));
-    assert!(!spent.contains(&say("bounce_heading").replace("NUMBER", "1")));
+    assert!(!spent.contains(&say("bounce_heading_reflected").replace("NUMBER", "1")));
     // The mirror seen from above, reflecting the empty sky: the reflected ray meets nothing.
     let sky = document(
         "[[objects]]\nshape = \"plane\"\nmaterial = { reflective = 0.5 }\n[[lights]]\nposition = [0, 10, 0]\n\

@@ -24,7 +24,7 @@ use crate::interval::{Float, Interval};
 use crate::problem::{ProblemError, Ray, Scene, Sight};
 use crate::solve::camera::CameraRay;
 use crate::solve::scene::{HitRef, SceneError, SceneSolution, solve_scene};
-use crate::solve::shading::{Channel, Shading};
+use crate::solve::shading::{Channel, Refraction, Shading};
 
 /// The camera's steps as the correction shows them.
 #[derive(Clone, Debug, Serialize)]
@@ -100,6 +100,10 @@ pub struct MaterialShown {
     pub shininess: String,
     /// The reflectivity, when the material reflects.
     pub reflective: Option<String>,
+    /// The transparency, when the material lets light through.
+    pub transparency: Option<String>,
+    /// The refractive index, when the material is transparent or its index is not 1.
+    pub refractive_index: Option<String>,
 }
 
 /// A light as the statement gives it (LaTeX).
@@ -204,8 +208,55 @@ pub struct ShadingShown {
     pub surface: ColourShown,
     /// What the surface reflects, when it does.
     pub reflect: Option<ReflectShown>,
-    /// surface + reflected.
+    /// What the surface lets through, when it does.
+    pub refract: Option<RefractShown>,
+    /// Schlick's reflectance, when the surface both reflects and refracts.
+    pub schlick: Option<SchlickShown>,
+    /// surface + reflected + refracted (weighed by Schlick's R when both).
     pub colour: ColourShown,
+}
+
+/// A transparent surface's refraction, as one bounce shows it.
+#[derive(Clone, Debug, Serialize)]
+pub struct RefractShown {
+    pub transparency: Shown,
+    /// The media left and entered, in words.
+    pub left: String,
+    pub entered: String,
+    pub n1: Shown,
+    pub n2: Shown,
+    pub n_ratio: Shown,
+    pub cos_i: Shown,
+    pub sin2_t: Shown,
+    /// θi in degrees, a decimal.
+    pub theta_i: String,
+    pub total: bool,
+    /// arcsin(n2/n1) in degrees, when n1 > n2.
+    pub critical: Option<String>,
+    pub cos_t: Option<Shown>,
+    /// θt in degrees, when there is a refracted ray.
+    pub theta_t: Option<String>,
+    /// n1 sin θi = n2 sin θt, a decimal.
+    pub snell: Option<String>,
+    pub direction: Option<VectorShown>,
+    /// The refracted ray is followed (there is one and the depth was not spent).
+    pub followed: bool,
+    /// The bounce that works what the refracted ray sees.
+    pub next: String,
+    /// transparency × the colour the refracted ray sees.
+    pub colour: ColourShown,
+}
+
+/// Schlick's reflectance, as the correction shows it.
+#[derive(Clone, Debug, Serialize)]
+pub struct SchlickShown {
+    pub r0: Shown,
+    /// The cosine used (none under total internal reflection, R = 1).
+    pub cos: Option<Shown>,
+    /// The cosine is cos θt (n1 > n2).
+    pub uses_cos_t: bool,
+    pub reflectance: Shown,
+    pub rest: Shown,
 }
 
 /// A reflective surface's reflection, as one bounce shows it.
@@ -214,14 +265,20 @@ pub struct ReflectShown {
     pub reflective: Shown,
     /// The reflected ray is followed (the depth was not spent).
     pub followed: bool,
+    /// The bounce that works what the reflected ray sees.
+    pub next: String,
     /// reflective × the colour the reflected ray sees.
     pub colour: ColourShown,
 }
 
-/// A reflected ray, as the next bounce shows it: its direction, every object its line
-/// meets, the one seen.
+/// A reflected or refracted ray, as the next bounce shows it: its direction, every object
+/// its line meets, the one seen.
 #[derive(Clone, Debug, Serialize)]
 pub struct ReflectedRayShown {
+    /// `reflected` or `refracted`.
+    pub kind: &'static str,
+    /// The bounce whose surface it leaves.
+    pub from: String,
     pub direction: VectorShown,
     pub hits: Vec<ShadowShown>,
     /// The object seen, in a sentence, and its t; none: the reflected ray sees nothing.
@@ -230,13 +287,12 @@ pub struct ReflectedRayShown {
 }
 
 /// One point where the colour is worked: the visible point (bounce 0), then each point
-/// a reflected ray sees.
+/// a reflected or refracted ray sees, depth first (a surface's reflected ray and what
+/// follows it before its refracted ray).
 #[derive(Clone, Debug, Serialize)]
 pub struct BounceShown {
     pub number: String,
-    /// The next bounce's number, for the sentence that points to it.
-    pub next: String,
-    /// The reflected ray that reached this point (none for the visible point).
+    /// The ray that reached this point (none for the visible point).
     pub ray: Option<ReflectedRayShown>,
     /// The point's shading; none when the reflected ray sees nothing.
     pub sh: Option<ShadingShown>,
@@ -324,6 +380,11 @@ pub struct ShadingJson {
     pub surface: [ChannelJson; 3],
     /// The reflected ray's direction and reflective × the colour it sees, or null.
     pub reflected: Option<ReflectedJson>,
+    /// The refraction's steps and transparency × the colour the refracted ray sees, or
+    /// null.
+    pub refracted: Option<RefractedJson>,
+    /// Schlick's reflectance R, when the material both reflects and refracts, or null.
+    pub schlick: Option<NumberView>,
     pub colour: [ChannelJson; 3],
     /// The colour as 8-bit RGB.
     pub rgb8: [u8; 3],
@@ -332,6 +393,18 @@ pub struct ShadingJson {
 #[derive(Clone, Debug, Serialize)]
 pub struct ReflectedJson {
     pub direction: [NumberView; 3],
+    pub colour: [ChannelJson; 3],
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct RefractedJson {
+    pub n1: NumberView,
+    pub n2: NumberView,
+    pub cos_i: NumberView,
+    pub sin2_t: NumberView,
+    pub total_internal_reflection: bool,
+    /// The refracted ray's unit direction, null under total internal reflection.
+    pub direction: Option<[NumberView; 3]>,
     pub colour: [ChannelJson; 3],
 }
 
@@ -384,6 +457,16 @@ impl ShadingJson {
                 direction: vec_view(&r.direction),
                 colour: r.colour.each_ref().map(channel_json),
             }),
+            refracted: s.refracted.as_ref().map(|r| RefractedJson {
+                n1: NumberView::of(&s.media.n1),
+                n2: NumberView::of(&s.media.n2),
+                cos_i: NumberView::of(&r.cos_i),
+                sin2_t: NumberView::of(&r.sin2_t),
+                total_internal_reflection: r.total_internal_reflection,
+                direction: r.ray.as_ref().map(|ray| vec_view(&ray.direction)),
+                colour: r.colour.each_ref().map(channel_json),
+            }),
+            schlick: s.schlick.as_ref().map(|r| NumberView::of(&r.reflectance)),
             colour,
         }
     }
@@ -507,12 +590,58 @@ fn colour_shown<S: Scalar>(channels: &[Channel<S>; 3], policy: &DisplayPolicy) -
     }
 }
 
-fn shading_shown<S: Scalar>(
+/// How the correction names an object: in a table (`label`), in a sentence (`called`),
+/// and the medium outside every object (`space`).
+struct Names<'a> {
+    label: &'a dyn Fn(usize) -> String,
+    called: &'a dyn Fn(usize) -> String,
+    space: String,
+}
+
+/// An angle in degrees, as a decimal.
+fn degrees(x: f64, policy: &DisplayPolicy) -> String {
+    policy.shown(&x).tex
+}
+
+fn refract_shown<S: Scalar>(
     s: &Shading<S>,
+    r: &Refraction<S>,
     policy: &DisplayPolicy,
-    label: &dyn Fn(usize) -> String,
-    called: &dyn Fn(usize) -> String,
-) -> ShadingShown {
+    names: &Names,
+) -> RefractShown {
+    let medium = |o: Option<usize>| match o {
+        Some(k) => (names.called)(k),
+        None => names.space.clone(),
+    };
+    let (n1, n2) = (s.media.n1.to_f64(), s.media.n2.to_f64());
+    let sin_i = (1.0 - r.cos_i.to_f64().powi(2)).max(0.0).sqrt();
+    RefractShown {
+        transparency: policy.shown(&r.transparency),
+        left: medium(s.media.left),
+        entered: medium(s.media.entered),
+        n1: policy.shown(&s.media.n1),
+        n2: policy.shown(&s.media.n2),
+        n_ratio: policy.shown(&r.n_ratio),
+        cos_i: policy.shown(&r.cos_i),
+        sin2_t: policy.shown(&r.sin2_t),
+        theta_i: degrees(r.incidence_deg(), policy),
+        total: r.total_internal_reflection,
+        critical: (s.media.n1.clone() - &s.media.n2)
+            .sign()
+            .is_gt()
+            .then(|| degrees((n2 / n1).asin().to_degrees(), policy)),
+        cos_t: r.cos_t.as_ref().map(|c| policy.shown(c)),
+        theta_t: r.refraction_deg().map(|d| degrees(d, policy)),
+        snell: r.cos_t.as_ref().map(|_| degrees(n1 * sin_i, policy)),
+        direction: r.ray.as_ref().map(|ray| policy.vector(&ray.direction)),
+        followed: r.ray.as_ref().is_some_and(|ray| ray.followed),
+        next: String::new(),
+        colour: colour_shown(&r.colour, policy),
+    }
+}
+
+fn shading_shown<S: Scalar>(s: &Shading<S>, policy: &DisplayPolicy, names: &Names) -> ShadingShown {
+    let (label, called) = (names.label, names.called);
     let triple = |v: &[S; 3]| policy.vector(&Vec3::new(v[0].clone(), v[1].clone(), v[2].clone()));
     ShadingShown {
         point: policy.vector(&s.point),
@@ -561,58 +690,90 @@ fn shading_shown<S: Scalar>(
             .collect(),
         surface: colour_shown(&s.surface, policy),
         reflect: s.reflected.as_ref().map(|r| ReflectShown {
-            reflective: policy.shown(&r.reflective),
+            reflective: policy.shown(&r.weight),
             followed: r.followed,
+            next: String::new(),
             colour: colour_shown(&r.colour, policy),
+        }),
+        refract: s
+            .refracted
+            .as_ref()
+            .map(|r| refract_shown(s, r, policy, names)),
+        schlick: s.schlick.as_ref().map(|sc| SchlickShown {
+            r0: policy.shown(&sc.r0),
+            cos: sc.cos.as_ref().map(|c| policy.shown(c)),
+            uses_cos_t: (s.media.n1.clone() - &s.media.n2).sign().is_gt(),
+            reflectance: policy.shown(&sc.reflectance),
+            rest: policy.shown(&(S::from_i64(1) - &sc.reflectance)),
         }),
         colour: colour_shown(&s.colour, policy),
     }
 }
 
-/// The chain of bounces from the visible point: each followed reflected ray and what it
-/// sees, in order.
-fn bounces<S: Scalar>(
+/// The bounces from the visible point: each followed reflected or refracted ray and what
+/// it sees, depth first.
+fn bounces<S: Scalar>(s: &Shading<S>, policy: &DisplayPolicy, names: &Names) -> Vec<BounceShown> {
+    let mut out = Vec::new();
+    walk(s, None, policy, names, &mut out);
+    out
+}
+
+fn walk<S: Scalar>(
     s: &Shading<S>,
+    ray: Option<ReflectedRayShown>,
     policy: &DisplayPolicy,
-    label: &dyn Fn(usize) -> String,
-    called: &dyn Fn(usize) -> String,
-) -> Vec<BounceShown> {
-    let mut out = vec![BounceShown {
-        number: "0".to_owned(),
-        next: "1".to_owned(),
-        ray: None,
-        sh: Some(shading_shown(s, policy, label, called)),
-    }];
-    let mut here = s;
-    while let Some(r) = here.reflected.as_deref().filter(|r| r.followed) {
-        out.push(BounceShown {
-            number: out.len().to_string(),
-            next: (out.len() + 1).to_string(),
-            ray: Some(ReflectedRayShown {
-                direction: policy.vector(&r.direction),
-                hits: r
-                    .hits
-                    .iter()
-                    .map(|h| ShadowShown {
-                        label: label(h.object),
-                        s: h.values.iter().map(|x| policy.shown(x).tex).collect(),
-                        blocking: r.seen.as_ref().is_some_and(|(k, _)| *k == h.object),
-                    })
-                    .collect(),
-                seen: r.seen.as_ref().map(|(k, _)| called(*k)),
-                t: r.seen.as_ref().map(|(_, t)| policy.shown(t)),
-            }),
-            sh: r
-                .shading
-                .as_ref()
-                .map(|sh| shading_shown(sh, policy, label, called)),
-        });
+    names: &Names,
+    out: &mut Vec<BounceShown>,
+) {
+    let here = out.len();
+    out.push(BounceShown {
+        number: here.to_string(),
+        ray,
+        sh: Some(shading_shown(s, policy, names)),
+    });
+    let followed = [
+        ("reflected", s.reflected.as_deref()),
+        (
+            "refracted",
+            s.refracted.as_ref().and_then(|r| r.ray.as_ref()),
+        ),
+    ];
+    for (kind, r) in followed {
+        let Some(r) = r.filter(|r| r.followed) else {
+            continue;
+        };
+        let next = out.len().to_string();
+        if let Some(sh) = out[here].sh.as_mut() {
+            match kind {
+                "reflected" => sh.reflect.iter_mut().for_each(|x| x.next.clone_from(&next)),
+                _ => sh.refract.iter_mut().for_each(|x| x.next.clone_from(&next)),
+            }
+        }
+        let shown = ReflectedRayShown {
+            kind,
+            from: here.to_string(),
+            direction: policy.vector(&r.direction),
+            hits: r
+                .hits
+                .iter()
+                .map(|h| ShadowShown {
+                    label: (names.label)(h.object),
+                    s: h.values.iter().map(|x| policy.shown(x).tex).collect(),
+                    blocking: r.seen.as_ref().is_some_and(|(k, _)| *k == h.object),
+                })
+                .collect(),
+            seen: r.seen.as_ref().map(|(k, _)| (names.called)(*k)),
+            t: r.seen.as_ref().map(|(_, t)| policy.shown(t)),
+        };
         match &r.shading {
-            Some(next) => here = next,
-            None => break,
+            Some(next) => walk(next, Some(shown), policy, names, out),
+            None => out.push(BounceShown {
+                number: out.len().to_string(),
+                ray: Some(shown),
+                sh: None,
+            }),
         }
     }
-    out
 }
 
 fn camera_shown<S: Scalar>(
@@ -839,6 +1000,10 @@ pub fn scene_view<S: Scalar>(
                     specular: tex(&m.specular),
                     shininess: m.shininess.to_string(),
                     reflective: (!m.reflective.is_zero()).then(|| tex(&m.reflective)),
+                    transparency: (!m.transparency.is_zero()).then(|| tex(&m.transparency)),
+                    refractive_index: (!m.transparency.is_zero()
+                        || m.refractive_index != Exact::from(1))
+                    .then(|| tex(&m.refractive_index)),
                 }
             }),
         };
@@ -882,6 +1047,11 @@ pub fn scene_view<S: Scalar>(
             .unwrap_or_default()
             .replace("NUMBER", &objects[k].number)
             .replace("NAME", &objects[k].name)
+    };
+    let names = Names {
+        label: &label,
+        called: &called,
+        space: t.get("empty_space").cloned().unwrap_or_default(),
     };
     let order: Vec<OrderShown> = s
         .order
@@ -939,7 +1109,7 @@ pub fn scene_view<S: Scalar>(
         shading: s
             .shading
             .as_ref()
-            .map(|sh| shading_shown(sh, &policy, &label, &called)),
+            .map(|sh| shading_shown(sh, &policy, &names)),
         lights_given: scene
             .lights
             .iter()
@@ -955,7 +1125,7 @@ pub fn scene_view<S: Scalar>(
         bounces: s
             .shading
             .as_ref()
-            .map_or_else(Vec::new, |sh| bounces(sh, &policy, &label, &called)),
+            .map_or_else(Vec::new, |sh| bounces(sh, &policy, &names)),
         faces: order.iter().any(|o| o.face.is_some()),
         objects,
         order,

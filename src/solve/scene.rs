@@ -13,7 +13,7 @@ use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::problem::{Ray, Scene, Sight};
 use crate::solve::camera::{CameraRay, camera_ray};
-use crate::solve::shading::{Shading, shade};
+use crate::solve::shading::{Media, Shading, shade};
 use crate::solve::{Formulas, Solution, SolveError, solve_object, vec3};
 
 /// One hit of one object: the object's index in the scene and the hit's in its `hits`.
@@ -153,12 +153,16 @@ fn solve_within_limits<S: Scalar>(
     let shading = match first_hit {
         Some(r) if !scene.lights.is_empty() => {
             let hit = &objects[r.object].hits[r.hit];
+            let crossings: Vec<usize> = order.iter().map(|c| c.object).collect();
+            let at = order.iter().position(|c| *c == r).unwrap_or_default();
+            let media = Media::at(&crossings, at, &scene.objects);
             Some(
                 shade(
                     &hit.point_world,
                     &hit.normal_world,
                     &ray_direction,
                     &scene.objects[r.object].material,
+                    &media,
                     &scene.lights,
                     &scene.objects,
                     scene.depth,

@@ -5,12 +5,16 @@
 //! met by every object (the light is hidden when some object is met with 0 < s < 1 along
 //! it, decided exactly: the point's own surface, at s = 0, does not count, and needs no
 //! offset); then the ambient, diffuse and specular terms. The sum over the lights is the
-//! surface colour.
+//! surface colour. A reflective surface adds what its reflected ray sees (chapter 11), a
+//! transparent one what its refracted ray sees, the media's indices found by the book's
+//! containers rule, Snell's law as the book writes it, total internal reflection, and
+//! Schlick's reflectance weighing the two when a surface both reflects and refracts.
 //!
 //! Every quantity is exact (rationals and square roots) except the specular power
 //! (reflect·eye)^shininess, which is given as a rigorous enclosure of the exact base's
 //! power (outward-rounded interval arithmetic), so the colour's channels are exact when no
-//! specular highlight reaches them and rigorously rounded decimals otherwise.
+//! specular highlight reaches them and rigorously rounded decimals otherwise. Schlick's
+//! (1 − cos)⁵ is a whole power of an exact number, and stays exact.
 
 use std::cmp::Ordering;
 
@@ -149,20 +153,122 @@ pub struct Shading<S> {
     pub lights: Vec<LightShading<S>>,
     /// The sum over the lights: the surface's own colour.
     pub surface: [Channel<S>; 3],
+    /// The media on either side of the surface, by the containers rule.
+    pub media: Media<S>,
     /// What the surface reflects, when its material is reflective.
-    pub reflected: Option<Box<Reflection<S>>>,
-    /// surface + reflected.
+    pub reflected: Option<Box<FollowedRay<S>>>,
+    /// What the surface lets through, when its material is transparent.
+    pub refracted: Option<Box<Refraction<S>>>,
+    /// Schlick's reflectance R, when the material both reflects and refracts.
+    pub schlick: Option<Schlick<S>>,
+    /// surface + reflected + refracted, or surface + R·reflected + (1 − R)·refracted.
     pub colour: [Channel<S>; 3],
 }
 
-/// The reflected ray of a reflective surface (The Ray Tracer Challenge, chapter 11).
+/// The media a ray passes between at a surface (The Ray Tracer Challenge's containers
+/// rule): walking the ray's line by ascending t, each object's surface is entered the
+/// first time and left the next; n1 is the index of the innermost object containing the
+/// ray before the hit, n2 after it, 1 outside every object.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Reflection<S> {
-    /// The material's reflectivity.
-    pub reflective: S,
+pub struct Media<S> {
+    pub n1: S,
+    pub n2: S,
+    /// The object whose medium is left (n1); none: the empty space.
+    pub left: Option<usize>,
+    /// The object whose medium is entered (n2); none: the empty space.
+    pub entered: Option<usize>,
+}
+
+impl<S: Scalar> Media<S> {
+    /// The media at the `at`-th crossing of a line whose crossings are the objects
+    /// `line`, by ascending t.
+    pub fn at(line: &[usize], at: usize, objects: &[Object]) -> Media<S> {
+        let mut containers: Vec<usize> = Vec::new();
+        let mut left = None;
+        for (i, &k) in line.iter().enumerate().take(at + 1) {
+            if i == at {
+                left = containers.last().copied();
+            }
+            match containers.iter().position(|&c| c == k) {
+                Some(j) => {
+                    containers.remove(j);
+                }
+                None => containers.push(k),
+            }
+        }
+        let entered = containers.last().copied();
+        let index = |o: Option<usize>| match o {
+            Some(k) => S::from_exact(&objects[k].material.refractive_index),
+            None => S::from_i64(1),
+        };
+        Media {
+            n1: index(left),
+            n2: index(entered),
+            left,
+            entered,
+        }
+    }
+}
+
+/// The refracted ray of a transparent surface (The Ray Tracer Challenge, chapter 11).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refraction<S> {
+    /// The material's transparency.
+    pub transparency: S,
+    /// n1 / n2.
+    pub n_ratio: S,
+    /// cos θi = eyev · normalv.
+    pub cos_i: S,
+    /// sin²θt = (n1/n2)² (1 − cos²θi).
+    pub sin2_t: S,
+    /// sin²θt > 1: no refracted ray.
+    pub total_internal_reflection: bool,
+    /// cos θt = √(1 − sin²θt), when there is a refracted ray.
+    pub cos_t: Option<S>,
+    /// The refracted ray, when there is one: direction normalv·(n1/n2·cos θi − cos θt)
+    /// − eyev·n1/n2, followed as a reflected ray is.
+    pub ray: Option<FollowedRay<S>>,
+    /// transparency × the colour the refracted ray sees (black under total internal
+    /// reflection).
+    pub colour: [Channel<S>; 3],
+}
+
+impl<S: Scalar> Refraction<S> {
+    /// θi, in degrees.
+    pub fn incidence_deg(&self) -> f64 {
+        self.cos_i.to_f64().clamp(-1.0, 1.0).acos().to_degrees()
+    }
+
+    /// θt, in degrees, when there is a refracted ray.
+    pub fn refraction_deg(&self) -> Option<f64> {
+        self.cos_t
+            .as_ref()
+            .map(|c| c.to_f64().clamp(-1.0, 1.0).acos().to_degrees())
+    }
+}
+
+/// Schlick's approximation of the Fresnel reflectance.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Schlick<S> {
+    /// r0 = ((n1 − n2)/(n1 + n2))².
+    pub r0: S,
+    /// The cosine it uses: cos θt when n1 > n2, else cos θi; none under total internal
+    /// reflection (R = 1).
+    pub cos: Option<S>,
+    /// R = r0 + (1 − r0)(1 − cos)⁵.
+    pub reflectance: S,
+}
+
+/// A ray followed from a surface — its reflected or its refracted ray — through the
+/// scene, and the colour it brings back.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FollowedRay<S> {
+    /// The material's reflectivity or transparency: what the colour it sees is scaled by.
+    pub weight: S,
     /// Whether the ray is followed: depth was left (the `[trace]` depth).
     pub followed: bool,
-    /// reflectv = d − 2(d·n)·n, d the ray's unit direction.
+    /// A reflected ray's is reflectv = d − 2(d·n)·n, d the ray's unit direction; a
+    /// refracted ray's is Snell's.
     pub direction: Vec3<S>,
     /// Every object the reflected ray's line meets, with its values of t.
     pub hits: Vec<LineHits<S>>,
@@ -170,7 +276,7 @@ pub struct Reflection<S> {
     pub seen: Option<(usize, S)>,
     /// The colour there, worked the same way with one bounce less.
     pub shading: Option<Shading<S>>,
-    /// reflective × that colour (black when nothing is met or the ray is not followed).
+    /// weight × that colour (black when nothing is met or the ray is not followed).
     pub colour: [Channel<S>; 3],
 }
 
@@ -195,8 +301,9 @@ fn power_enclosure<S: Scalar>(x: &S, n: u32) -> (f64, f64) {
     (result.lo.max(0.0), result.hi)
 }
 
-/// The shading at `point` with world normal `normal`, seen along `direction`, lit by
-/// `lights`, the objects casting shadows.
+/// The shading at `point` with world normal `normal`, seen along `direction`, between
+/// the media `media`, lit by `lights`, the objects casting shadows; the reflected and
+/// refracted rays followed while `depth` is left.
 #[allow(
     clippy::too_many_arguments,
     reason = "the hit's parts, named as the book names them"
@@ -206,6 +313,7 @@ pub fn shade<S: Scalar>(
     normal: &Vec3<S>,
     direction: &Vec3<S>,
     material: &Material,
+    media: &Media<S>,
     lights: &[Light],
     objects: &[Object],
     depth: u32,
@@ -314,6 +422,8 @@ pub fn shade<S: Scalar>(
             sum.add(&l.total[k])
         })
     });
+    let zero = || S::from_i64(0);
+    let one = || S::from_i64(1);
     let reflective = S::from_exact(&material.reflective);
     let reflected = if reflective.is_zero() {
         None
@@ -322,13 +432,78 @@ pub fn shade<S: Scalar>(
         let d = Vec3::<S>::zero().sub(&eyev);
         let dn = d.dot(&normalv);
         let reflectv = d.sub(&normalv.scale(&(dn.clone() + &dn)));
-        Some(Box::new(reflect(
+        Some(Box::new(follow(
             point, reflectv, reflective, lights, objects, depth, formulas,
         )?))
     };
-    let colour = std::array::from_fn(|k| match &reflected {
-        Some(r) => surface[k].add(&r.colour[k]),
-        None => surface[k].clone(),
+    let transparency = S::from_exact(&material.transparency);
+    let refracted = if transparency.is_zero() {
+        None
+    } else {
+        let n_ratio = media.n1.checked_div(&media.n2)?;
+        let cos_i = eyev.dot(&normalv);
+        let sin2_t = n_ratio.clone() * &n_ratio * &(one() - &(cos_i.clone() * &cos_i));
+        let total = (sin2_t.clone() - &one()).sign() == Ordering::Greater;
+        let (cos_t, ray) = if total {
+            (None, None)
+        } else {
+            let cos_t = (one() - &sin2_t).sqrt()?;
+            // direction = normalv·(n_ratio·cos_i − cos_t) − eyev·n_ratio.
+            let direction = normalv
+                .scale(&(n_ratio.clone() * &cos_i - &cos_t))
+                .sub(&eyev.scale(&n_ratio));
+            let ray = follow(
+                point,
+                direction,
+                transparency.clone(),
+                lights,
+                objects,
+                depth,
+                formulas,
+            )?;
+            (Some(cos_t), Some(ray))
+        };
+        let colour = match &ray {
+            Some(r) => r.colour.clone(),
+            None => std::array::from_fn(|_| Channel::exact(zero())),
+        };
+        Some(Box::new(Refraction {
+            transparency,
+            n_ratio,
+            cos_i,
+            sin2_t,
+            total_internal_reflection: total,
+            cos_t,
+            ray,
+            colour,
+        }))
+    };
+    let schlick = match (&reflected, &refracted) {
+        (Some(_), Some(r)) => Some(schlick(media, r)?),
+        _ => None,
+    };
+    let colour = std::array::from_fn(|k| {
+        let mut c = surface[k].clone();
+        match &schlick {
+            Some(sc) => {
+                let rest = one() - &sc.reflectance;
+                if let Some(r) = &reflected {
+                    c = c.add(&r.colour[k].scale(&sc.reflectance));
+                }
+                if let Some(r) = &refracted {
+                    c = c.add(&r.colour[k].scale(&rest));
+                }
+            }
+            None => {
+                if let Some(r) = &reflected {
+                    c = c.add(&r.colour[k]);
+                }
+                if let Some(r) = &refracted {
+                    c = c.add(&r.colour[k]);
+                }
+            }
+        }
+        c
     });
     Ok(Shading {
         point: point.clone(),
@@ -339,31 +514,64 @@ pub fn shade<S: Scalar>(
         shininess: material.shininess,
         lights: out,
         surface,
+        media: media.clone(),
         reflected,
+        refracted,
+        schlick,
         colour,
     })
 }
 
-/// The reflected ray from `point` along `direction`: the first object it meets at t > 0
-/// (exactly: the point's own surface, at t = 0, does not count), shaded with one bounce
-/// less.
+/// Schlick's reflectance at a surface between the media `media`: R = 1 under total
+/// internal reflection, else r0 + (1 − r0)(1 − cos)⁵ with cos = cos θt when n1 > n2 and
+/// cos θi otherwise.
+fn schlick<S: Scalar>(media: &Media<S>, r: &Refraction<S>) -> Result<Schlick<S>, SolveError> {
+    let one = S::from_i64(1);
+    let ratio = (media.n1.clone() - &media.n2).checked_div(&(media.n1.clone() + &media.n2))?;
+    let r0 = ratio.clone() * &ratio;
+    let cos = if r.total_internal_reflection {
+        None
+    } else if (media.n1.clone() - &media.n2).sign() == Ordering::Greater {
+        r.cos_t.clone()
+    } else {
+        Some(r.cos_i.clone())
+    };
+    let reflectance = match &cos {
+        None => one.clone(),
+        Some(c) => {
+            let x = one.clone() - c;
+            let x2 = x.clone() * &x;
+            r0.clone() + &((one - &r0) * &(x2.clone() * &x2 * &x))
+        }
+    };
+    Ok(Schlick {
+        r0,
+        cos,
+        reflectance,
+    })
+}
+
+/// A ray from `point` along `direction` — a reflected or a refracted ray: the first
+/// object it meets at t > 0 (exactly: the point's own surface, at t = 0, does not count),
+/// shaded with one bounce less, the media there found by the containers rule along the
+/// ray's whole line.
 #[allow(
     clippy::too_many_arguments,
-    reason = "the reflection's parts, as the book names them"
+    reason = "the followed ray's parts, as the book names them"
 )]
-fn reflect<S: Scalar>(
+fn follow<S: Scalar>(
     point: &Vec3<S>,
     direction: Vec3<S>,
-    reflective: S,
+    weight: S,
     lights: &[Light],
     objects: &[Object],
     depth: u32,
     formulas: Formulas,
-) -> Result<Reflection<S>, SolveError> {
+) -> Result<FollowedRay<S>, SolveError> {
     let black = || std::array::from_fn(|_| Channel::exact(S::from_i64(0)));
     if depth == 0 {
-        return Ok(Reflection {
-            reflective,
+        return Ok(FollowedRay {
+            weight,
             followed: false,
             direction,
             hits: Vec::new(),
@@ -373,51 +581,50 @@ fn reflect<S: Scalar>(
         });
     }
     let mut hits = Vec::new();
-    let mut seen: Option<(usize, S, Vec3<S>, Vec3<S>)> = None;
+    // Every crossing of the line, (object, t, the solver's hit), for the containers rule.
+    let mut line: Vec<(usize, S, usize)> = Vec::new();
+    let mut solutions = Vec::new();
     for (k, object) in objects.iter().enumerate() {
         let s = solve_object(object, point.clone(), direction.clone(), formulas)?;
         if s.hits.is_empty() {
+            solutions.push(s);
             continue;
         }
-        if let Some(i) = s.first_hit {
-            let h = &s.hits[i];
-            let nearer = seen
-                .as_ref()
-                .is_none_or(|(_, t, _, _)| (h.t.clone() - t).sign() == Ordering::Less);
-            if nearer {
-                seen = Some((
-                    k,
-                    h.t.clone(),
-                    h.point_world.clone(),
-                    h.normal_world.clone(),
-                ));
-            }
-        }
+        line.extend(s.hits.iter().enumerate().map(|(i, h)| (k, h.t.clone(), i)));
         hits.push(LineHits {
             object: k,
             values: s.hits.iter().map(|h| h.t.clone()).collect(),
             kept: s.first_hit,
         });
+        solutions.push(s);
     }
-    let (shading, colour, seen) = match seen {
-        Some((k, t, p, n)) => {
+    // A stable sort: equal t keep the scene's order, as the primary ray's do.
+    line.sort_by(|a, b| (a.1.clone() - &b.1).sign());
+    let at = line.iter().position(|c| c.1.sign() == Ordering::Greater);
+    let (shading, colour, seen) = match at {
+        Some(at) => {
+            let (k, ref t, i) = line[at];
+            let crossings: Vec<usize> = line.iter().map(|c| c.0).collect();
+            let media = Media::at(&crossings, at, objects);
+            let hit = &solutions[k].hits[i];
             let there = shade(
-                &p,
-                &n,
+                &hit.point_world,
+                &hit.normal_world,
                 &direction,
                 &objects[k].material,
+                &media,
                 lights,
                 objects,
                 depth - 1,
                 formulas,
             )?;
-            let colour = std::array::from_fn(|c| there.colour[c].scale(&reflective));
-            (Some(there), colour, Some((k, t)))
+            let colour = std::array::from_fn(|c| there.colour[c].scale(&weight));
+            (Some(there), colour, Some((k, t.clone())))
         }
         None => (None, black(), None),
     };
-    Ok(Reflection {
-        reflective,
+    Ok(FollowedRay {
+        weight,
         followed: true,
         direction,
         hits,
