@@ -53,7 +53,7 @@ fn scenes(c: &mut Criterion) {
         let steps = s.camera.clone().unwrap();
         let pixel = [size[0] / 2, size[1] / 2];
         group.bench_function(format!("camera-image/{label}"), |b| {
-            b.iter(|| raysteps::figure::image::render(black_box(&world), &steps, size, pixel))
+            b.iter(|| raysteps::figure::image::render(black_box(&world), &steps, size, pixel, None))
         });
     }
     group.finish();

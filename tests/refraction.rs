@@ -584,3 +584,189 @@ fn the_colour_is_a_brute_force_glass_shader_on_100_random_scenes() {
         seen.schlick
     );
 }
+
+// ------------------------------------------------------------------ the figure
+
+use raysteps::figure::{Labels, REFLECTED, REFRACTED, render_world};
+
+#[test]
+fn the_figure_draws_the_reflected_and_the_refracted_ray() {
+    let sc = scene(&glass_floor(", reflective = 0.5"));
+    let s = solve_scene::<Exact>(&sc).unwrap();
+    let world = raysteps::figure::World::from_scene(&s);
+    assert_eq!(world.bounces.len(), 2);
+    let (reflected, refracted) = (&world.bounces[0], &world.bounces[1]);
+    assert!(!reflected.refracted && refracted.refracted);
+    // Both leave the visible point (0, −1, −2).
+    for b in &world.bounces {
+        assert!(b.from.distance(glam::Vec3::new(0.0, -1.0, -2.0)) < 1e-6);
+    }
+    // The reflected ray (0, 1, 1)/√2 meets the unit sphere at (0, 0, −1), by hand.
+    assert!(
+        reflected
+            .to
+            .unwrap()
+            .distance(glam::Vec3::new(0.0, 0.0, -1.0))
+            < 1e-6
+    );
+    // The refracted ray (0, −√7, √2)/3 meets the ball (centre (0, −3.5, −0.5), radius 1):
+    // solved here in f64.
+    let d = DVec3::new(0.0, -(7f64.sqrt()), 2f64.sqrt()) / 3.0;
+    let oc = DVec3::new(0.0, -1.0, -2.0) - DVec3::new(0.0, -3.5, -0.5);
+    let h = oc.dot(d);
+    let t = -h - (h * h - (oc.dot(oc) - 1.0)).sqrt();
+    let p = DVec3::new(0.0, -1.0, -2.0) + d * t;
+    assert!(refracted.to.unwrap().as_dvec3().distance(p) < 1e-5);
+    // Both are drawn: pixels of their colours in the world panel (the light moved near, so
+    // that the panel frames the floor closely; the reflected ray, behind the big sphere,
+    // shows only where it leaves the floor).
+    let near_light = glass_floor(", reflective = 0.5").replace("[-10, 10, -10]", "[-2, 2, -4]");
+    let s = solve_scene::<Exact>(&scene(&near_light)).unwrap();
+    let figure = render_world(
+        &raysteps::figure::World::from_scene(&s),
+        1440,
+        540,
+        &Labels::default(),
+    );
+    let near = |c: [u8; 3], want: [f32; 3]| {
+        (0..3).all(|k| (f32::from(c[k]) / 255.0 - want[k]).abs() < 0.04)
+    };
+    for colour in [REFLECTED, REFRACTED] {
+        let count = (0..480)
+            .flat_map(|y| (0..720).map(move |x| (x, y)))
+            .filter(|&(x, y)| near(figure.pixel(x, y), colour))
+            .count();
+        assert!(count >= 5, "{count} pixels of {colour:?}");
+    }
+    // A scene without a reflective or transparent surface has none.
+    let plain = scene(&sphere_ray("[0, 0, -5]", "[0, 0, 1]", "", 0));
+    assert!(
+        raysteps::figure::World::from_scene(&solve_scene::<Exact>(&plain).unwrap())
+            .bounces
+            .is_empty()
+    );
+}
+
+// ------------------------------------------------------------------ the camera's image
+
+/// The camera's image of a lit scene, as `render --camera` draws it: each camera pixel's
+/// 8-bit colour (an image this small is enlarged by whole pixels; the centre of each is
+/// read, away from the worked pixel's outline).
+fn lit_image(sc: &Scene) -> Vec<[u8; 3]> {
+    let raysteps::problem::Sight::Camera(camera) = &sc.sight else {
+        panic!("a camera")
+    };
+    let options = raysteps::document::Options::new(raysteps::document::Format::Markdown);
+    let s32 = raysteps::document::scene::solve_f32(sc, &options).unwrap();
+    let world = raysteps::figure::World::from_scene(&s32);
+    let lighting = raysteps::figure::image::Lighting::of(sc);
+    let f = raysteps::figure::image::render(
+        &world,
+        s32.camera.as_ref().unwrap(),
+        camera.size,
+        camera.pixel,
+        lighting.as_ref(),
+    );
+    let [w, h] = camera.size;
+    let scale = f.width / w;
+    (0..h)
+        .flat_map(|py| (0..w).map(move |px| (px, py)))
+        .map(|(px, py)| f.pixel(px * scale + scale / 2, py * scale + scale / 2))
+        .collect()
+}
+
+#[test]
+fn the_camera_image_of_the_books_world_has_its_published_pixel() {
+    // Chapter 7, "Rendering a world with a camera": 11 × 11, fov π/2, from (0, 0, −5);
+    // pixel (5, 5) is (0.38066, 0.47583, 0.2855), 8-bit (97, 121, 73).
+    let sc = scene(
+        "[[objects]]\nshape = \"sphere\"\nmaterial = { colour = [0.8, 1.0, 0.6], diffuse = 0.7, specular = 0.2 }\n\
+         [[objects]]\nshape = \"sphere\"\nscale = 0.5\n[[lights]]\nposition = [-10, 10, -10]\n\
+         [camera]\nfrom = [0, 0, -5]\nto = [0, 0, 0]\nup = [0, 1, 0]\nfov = 90\nsize = [11, 11]\npixel = [5, 5]\n",
+    );
+    assert_eq!(lit_image(&sc)[5 * 11 + 5], [97, 121, 73]);
+}
+
+#[test]
+fn every_pixel_of_a_lit_camera_image_is_the_exact_colour() {
+    // A glass ball over a mirror floor, a green ball beside: shadows, reflection,
+    // refraction and Schlick in every pixel's colour, depth 1.
+    let toml = |px: u32, py: u32| {
+        format!(
+            "[[objects]]\nshape = \"sphere\"\ntranslate = [0, 1, 0]\n\
+             material = {{ colour = [0.1, 0.1, 0.1], diffuse = 0.1, shininess = 50, reflective = 0.5, transparency = 0.9, refractive_index = 1.5 }}\n\
+             [[objects]]\nshape = \"sphere\"\ntranslate = [2, 0.5, 1]\nscale = 0.5\n\
+             material = {{ colour = [0.1, 1, 0.5], specular = 0.3, shininess = 10 }}\n\
+             [[objects]]\nshape = \"plane\"\nmaterial = {{ specular = 0, reflective = 0.25 }}\n\
+             [[lights]]\nposition = [-10, 10, -10]\n[trace]\ndepth = 1\n\
+             [camera]\nfrom = [0, 1.5, -2.5]\nto = [0, 1, 0]\nup = [0, 1, 0]\nfov = 90\nsize = [8, 6]\npixel = [{px}, {py}]\n"
+        )
+    };
+    let image = lit_image(&scene(&toml(0, 0)));
+    let (mut agree, mut total, mut seen) = (0, 0, Seen::default());
+    for py in 0..6 {
+        for px in 0..8 {
+            let s = solve_scene::<Exact>(&scene(&toml(px, py))).unwrap();
+            if let Some(sh) = &s.shading {
+                seen.count(sh);
+            }
+            let exact = s.shading.as_ref().map_or([0; 3], |sh| {
+                sh.colour
+                    .each_ref()
+                    .map(|c| (c.value().clamp(0.0, 1.0) * 255.0).round() as u8)
+            });
+            let got = image[(py * 8 + px) as usize];
+            total += 1;
+            // One 8-bit step for f32's rounding of the colour.
+            agree += usize::from((0..3).all(|k| got[k].abs_diff(exact[k]) <= 1));
+        }
+    }
+    assert_eq!(
+        agree, total,
+        "{agree} of {total} pixels within one 8-bit step"
+    );
+    // The glass ball fills much of the image: many pixels refract.
+    assert!(
+        seen.refracted >= 8 && seen.schlick >= 8,
+        "{} refracted, {} Schlick",
+        seen.refracted,
+        seen.schlick
+    );
+}
+
+#[test]
+fn check_names_n1_and_n2_swapped() {
+    use raysteps::class::check::scene::check_scene;
+    use raysteps::class::check::{Judging, Mistake};
+    let glass = scene(&glass_floor(", reflective = 0.5"));
+    // From the air into the floor: n1 = 1, n2 = 3/2; swapped, sin²θt = (3/2)²·(1/2) = 9/8.
+    let r = check_scene(
+        &glass,
+        "shading.refracted.n1 = 1.5\nshading.refracted.n2 = 1\nshading.refracted.sin2_t = 1.125\n\
+         shading.refracted.cos_i = \"√2/2\"\nshading.schlick = 0.04207\n",
+        "answers.toml",
+        Judging::default(),
+        raysteps::problem::Lang::En,
+    )
+    .unwrap();
+    for name in [
+        "shading.refracted.n1",
+        "shading.refracted.n2",
+        "shading.refracted.sin2_t",
+    ] {
+        let s = r.steps.iter().find(|s| s.step.name() == name).unwrap();
+        assert!(
+            !s.correct && s.diagnosis == [Mistake::IndicesInverted],
+            "{name}"
+        );
+    }
+    for name in ["shading.refracted.cos_i", "shading.schlick"] {
+        assert!(
+            r.steps
+                .iter()
+                .find(|s| s.step.name() == name)
+                .unwrap()
+                .correct
+        );
+    }
+}

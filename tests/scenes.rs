@@ -641,7 +641,8 @@ fn the_camera_image_is_the_same_on_one_thread_and_on_all() {
     let s32 = solve_scene::<f32>(&base).unwrap();
     let world = raysteps::figure::World::from_scene(&s32);
     let steps = s32.camera.as_ref().unwrap();
-    let draw = || raysteps::figure::image::render(&world, steps, camera.size, camera.pixel).png();
+    let draw =
+        || raysteps::figure::image::render(&world, steps, camera.size, camera.pixel, None).png();
     let one = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()
@@ -654,7 +655,7 @@ fn the_camera_image_is_the_same_on_one_thread_and_on_all() {
         .install(draw);
     assert_eq!(one, many);
     // An 11 × 11 image is enlarged by 40 to 440 × 440.
-    let f = raysteps::figure::image::render(&world, steps, camera.size, camera.pixel);
+    let f = raysteps::figure::image::render(&world, steps, camera.size, camera.pixel, None);
     assert_eq!((f.width, f.height), (440, 440));
 }
 

@@ -639,3 +639,134 @@ fn a_lit_scenes_statement_gives_its_lights_and_materials() {
     );
     assert!(!unlit.contains("Its material") && !unlit.contains("Light 1"));
 }
+
+// ------------------------------------------------------------------ checking the shading
+
+use raysteps::class::check::scene::check_scene;
+use raysteps::class::check::{Judging, Mistake, Report};
+
+fn checked(toml: &str, answers: &str) -> Report {
+    check_scene(
+        &scene(toml),
+        answers,
+        "answers.toml",
+        Judging::default(),
+        raysteps::problem::Lang::En,
+    )
+    .unwrap()
+}
+
+/// The verdict on the step named `name`, and its diagnosis.
+fn verdict(report: &Report, name: &str) -> (bool, Vec<Mistake>) {
+    let s = report
+        .steps
+        .iter()
+        .find(|s| s.step.name() == name)
+        .unwrap_or_else(|| panic!("{name} judged"));
+    (s.correct, s.diagnosis.clone())
+}
+
+#[test]
+fn check_names_the_phong_slips() {
+    let world = default_world(
+        "[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+        "[-10, 10, -10]",
+    );
+    // By hand: P = (0, 0, −1), n = (0, 0, −1), L − P = (−10, 10, −9), |L − P| = √281,
+    // ℓ·n = 9/√281, diffuse = (0.8, 1, 0.6)·0.7·9/√281.
+    let ldn = 9.0 / 281f64.sqrt();
+    let answers = format!(
+        "shading.point = [0, 0, -1]\n\
+         shading.lights.0.lightv = [-10, 10, -9]\n\
+         shading.lights.0.light_dot_normal = 9\n\
+         shading.lights.0.diffuse = [{}, {}, {}]\n\
+         shading.colour = [0, 0, 0]\n",
+        0.8 * 0.7 * ldn,
+        0.7 * ldn,
+        0.6 * 0.7 * ldn
+    );
+    let r = checked(&world, &answers);
+    assert_eq!(verdict(&r, "shading.point"), (true, vec![]));
+    assert_eq!(
+        verdict(&r, "shading.lights.0.lightv"),
+        (false, vec![Mistake::LightvNotNormalised])
+    );
+    assert_eq!(
+        verdict(&r, "shading.lights.0.light_dot_normal"),
+        (false, vec![Mistake::LightvNotNormalised])
+    );
+    assert!(verdict(&r, "shading.lights.0.diffuse").0);
+    assert!(!verdict(&r, "shading.colour").0);
+    // The shadow ray's u = 0 counted: no diffuse, no highlight; the colour is the
+    // ambient (0.8, 1, 0.6)·0.1.
+    let r = checked(
+        &world,
+        "shading.lights.0.diffuse = [0, 0, 0]\nshading.colour = [0.08, 0.1, 0.06]\n",
+    );
+    assert_eq!(
+        verdict(&r, "shading.lights.0.diffuse"),
+        (false, vec![Mistake::ShadowSelfHit])
+    );
+    assert_eq!(
+        verdict(&r, "shading.colour"),
+        (false, vec![Mistake::ShadowSelfHit])
+    );
+    // The book's colour, to its five figures, is right.
+    let r = checked(&world, "shading.colour = [0.38066, 0.47583, 0.2855]\n");
+    assert!(r.all_correct());
+}
+
+#[test]
+fn check_names_the_normal_kept_inside_and_the_light_reflected_without_its_sign() {
+    // The book's "shading an intersection from the inside": the inner sphere met at
+    // (0, 0, 0.5) with n = (0, 0, 1) while e = (0, 0, −1), so n is turned round.
+    let inside = default_world(
+        "[ray]\norigin = [0, 0, 0]\ndirection = [0, 0, 1]\n",
+        "[0, 0.25, 0]",
+    );
+    let r = checked(&inside, "shading.normalv = [0, 0, 1]\n");
+    assert_eq!(
+        verdict(&r, "shading.normalv"),
+        (false, vec![Mistake::NormalNotFlippedInside])
+    );
+    assert!(checked(&inside, "shading.normalv = [0, 0, -1]\n").all_correct());
+    // The eye in the path of the light's reflection: r·e = 1, specular 0.9 each; with
+    // reflect(ℓ, n), r·e = −1 and no highlight.
+    let mirror = surface("[0, -1, -1]", "[0, 1, 1]", "[0, 10, -10]");
+    let r = checked(&mirror, "shading.lights.0.specular = [0, 0, 0]\n");
+    let (correct, diagnosis) = verdict(&r, "shading.lights.0.specular");
+    assert!(!correct && diagnosis.contains(&Mistake::ReflectedLightv));
+    assert!(checked(&mirror, "shading.lights.0.specular = [0.9, 0.9, 0.9]\n").all_correct());
+}
+
+#[test]
+fn an_unknown_shading_step_is_refused_at_its_place() {
+    let world = default_world(
+        "[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+        "[-10, 10, -10]",
+    );
+    let e = check_scene(
+        &scene(&world),
+        "t = 4\nshading.glow = [1, 2, 3]\n",
+        "answers.toml",
+        Judging::default(),
+        raysteps::problem::Lang::En,
+    )
+    .unwrap_err();
+    assert_eq!(e.place.map(|p| p.line), Some(2));
+    assert!(e.message.contains("shading.colour"), "{}", e.message);
+    // A light the scene does not have.
+    let e = check_scene(
+        &scene(&world),
+        "shading.lights.1.diffuse = [1, 2, 3]\n",
+        "answers.toml",
+        Judging::default(),
+        raysteps::problem::Lang::En,
+    )
+    .unwrap_err();
+    assert!(
+        e.message.contains("shading.lights.1.diffuse"),
+        "{}",
+        e.message
+    );
+}

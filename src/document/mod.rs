@@ -238,7 +238,11 @@ pub fn camera_image_png(input: &Input, options: &Options) -> Result<Vec<u8>, Rep
         .camera
         .as_ref()
         .expect("a camera's scene has its steps");
-    Ok(crate::figure::image::render(&world, steps, camera.size, camera.pixel).png())
+    let lighting = crate::figure::image::Lighting::of(s);
+    Ok(
+        crate::figure::image::render(&world, steps, camera.size, camera.pixel, lighting.as_ref())
+            .png(),
+    )
 }
 
 fn no_camera(options: &Options) -> ReportError {

@@ -20,6 +20,7 @@ use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{AnyShape, Bounds};
 use crate::solve::Solution;
 use crate::solve::scene::SceneSolution;
+use crate::solve::shading::Shading;
 
 pub use camera::Camera;
 use draw::Canvas;
@@ -44,6 +45,10 @@ pub const CAMERA: Rgb = [0.45, 0.2, 0.6];
 pub const LIGHT: Rgb = [0.95, 0.75, 0.05];
 /// A shadow ray an object blocks.
 pub const SHADOW: Rgb = [0.35, 0.35, 0.35];
+/// Reflected rays: a lighter red than the ray's.
+pub const REFLECTED: Rgb = [0.95, 0.45, 0.35];
+/// Refracted rays.
+pub const REFRACTED: Rgb = [0.05, 0.6, 0.75];
 const LABEL: Rgb = [0.1, 0.1, 0.12];
 
 /// What the figure shows, in f32: the object, the ray in both spaces, the hits.
@@ -118,6 +123,41 @@ pub struct World {
     pub camera: Option<CameraMarks>,
     /// The lights, with the shadow ray from the visible point to each.
     pub lights: Vec<LightMark>,
+    /// The reflected and refracted rays followed from the visible point, and from each
+    /// point they see.
+    pub bounces: Vec<BounceMark>,
+}
+
+/// A reflected or refracted ray drawn in the world panel: from the point it leaves to the
+/// point it sees, or along its direction when it sees nothing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BounceMark {
+    pub from: Vec3,
+    pub direction: Vec3,
+    pub to: Option<Vec3>,
+    pub refracted: bool,
+}
+
+/// The followed rays of a shading and of the shadings they reach, depth first.
+fn bounce_marks<S: Scalar>(sh: &Shading<S>, out: &mut Vec<BounceMark>) {
+    let followed = [
+        (false, sh.reflected.as_deref()),
+        (true, sh.refracted.as_ref().and_then(|r| r.ray.as_ref())),
+    ];
+    for (refracted, ray) in followed {
+        let Some(ray) = ray.filter(|r| r.followed) else {
+            continue;
+        };
+        out.push(BounceMark {
+            from: v3(&sh.point),
+            direction: v3(&ray.direction),
+            to: ray.shading.as_ref().map(|next| v3(&next.point)),
+            refracted,
+        });
+        if let Some(next) = &ray.shading {
+            bounce_marks(next, out);
+        }
+    }
 }
 
 /// A light drawn in the world panel, and its shadow ray from the visible point: whether
@@ -163,6 +203,11 @@ impl World {
                     })
                     .collect()
             }),
+            bounces: s.shading.as_ref().map_or_else(Vec::new, |sh| {
+                let mut out = Vec::new();
+                bounce_marks(sh, &mut out);
+                out
+            }),
             camera: s.camera.as_ref().map(|c| {
                 let to_world = glam_mat(&c.view_inverse);
                 let (w, h) = (c.half_width.to_f64() as f32, c.half_height.to_f64() as f32);
@@ -189,6 +234,7 @@ impl World {
             objects: vec![scene],
             camera: None,
             lights: Vec::new(),
+            bounces: Vec::new(),
         }
     }
 
@@ -327,6 +373,8 @@ struct PanelScene {
     camera: Option<CameraMarks>,
     /// The lights and their shadow rays, in the world panel.
     lights: Vec<LightMark>,
+    /// The reflected and refracted rays, in the world panel.
+    bounces: Vec<BounceMark>,
     /// Points the camera must frame.
     frame: Vec<Vec3>,
     label: String,
@@ -441,6 +489,7 @@ fn world_panel(world: &World, label: &str) -> PanelScene {
         frame.extend(c.corners);
     }
     frame.extend(world.lights.iter().map(|l| l.position));
+    frame.extend(world.bounces.iter().filter_map(|b| b.to));
     let mut hits = Vec::new();
     for (k, o) in world.objects.iter().enumerate() {
         hits.extend(hit_marks(o, Some(k) == world.visible));
@@ -454,6 +503,7 @@ fn world_panel(world: &World, label: &str) -> PanelScene {
         normal: world.visible.and_then(|k| world.objects[k].normal_world),
         camera: world.camera.clone(),
         lights: world.lights.clone(),
+        bounces: world.bounces.clone(),
         frame,
         label: label.to_owned(),
     }
@@ -474,6 +524,7 @@ fn object_panel(scene: &Scene, kept: bool, label: &str) -> PanelScene {
         normal: if kept { scene.normal_object } else { None },
         camera: None,
         lights: Vec::new(),
+        bounces: Vec::new(),
         frame,
         label: label.to_owned(),
     }
@@ -748,6 +799,18 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) {
                 );
             }
             canvas.disc(q, 4.5 * size, LIGHT);
+        }
+    }
+
+    // The reflected and refracted rays, each with an arrow head where it arrives (a ray
+    // that sees nothing is drawn as long as a quarter of the figure's span).
+    for b in &p.bounces {
+        let colour = if b.refracted { REFRACTED } else { REFLECTED };
+        let to =
+            b.to.unwrap_or(b.from + b.direction.normalize_or_zero() * radius * 0.5);
+        segment3(canvas, b.from, b.from.lerp(to, 0.95), 2.0 * size, colour);
+        if let (Some(a), Some(tip)) = (at(b.from.lerp(to, 0.95)), at(to)) {
+            canvas.arrow(a, tip, 2.0 * size, 8.0 * size, colour);
         }
     }
 

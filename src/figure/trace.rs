@@ -24,7 +24,7 @@ pub struct Patch {
 }
 
 /// The nearest t the tracer accepts, so that a ray leaving a surface does not meet it again.
-const T_MIN: f32 = 1e-4;
+pub const T_MIN: f32 = 1e-4;
 
 fn ours(v: Vec3) -> linalg::Vec3<f32> {
     linalg::Vec3::new(v.x, v.y, v.z)
@@ -81,6 +81,19 @@ impl TracedObject {
             return None;
         }
         self.hit_object_from(self.world_to_object.transform_point3(origin), direction)
+    }
+
+    /// Every t at which the ray's line crosses the object's surface, ascending (none when
+    /// the line misses it), for the containers rule of refraction.
+    pub fn crossings(&self, origin: Vec3, direction: Vec3) -> Vec<f32> {
+        let ray = Ray {
+            origin: ours(self.world_to_object.transform_point3(origin)),
+            direction: ours(self.world_to_object.transform_vector3(direction)),
+        };
+        self.shape
+            .intersect(&ray, Formulas::Textbook)
+            .map(|found| found.hits.iter().map(|h| h.t).collect())
+            .unwrap_or_default()
     }
 
     /// The same, with the ray's origin already in object space (the camera's eye, carried

@@ -229,6 +229,29 @@ pub fn read_answers(
 /// Reads a scene's answers file: the scene's own steps (`known`) at the top, and each
 /// object's (`objects[k]` for object k + 1) in its table `[objects.N]`. Returns the
 /// scene's answers, and each answered object's number with its answers.
+/// A lit scene's `shading` table as TOML reads it, each value with its place.
+#[derive(serde::Deserialize)]
+struct ShadingTables {
+    shading: ShadingTable,
+}
+
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ShadingTable {
+    point: Option<Spanned<toml::Value>>,
+    eyev: Option<Spanned<toml::Value>>,
+    normalv: Option<Spanned<toml::Value>>,
+    surface: Option<Spanned<toml::Value>>,
+    schlick: Option<Spanned<toml::Value>>,
+    colour: Option<Spanned<toml::Value>>,
+    #[serde(default)]
+    lights: BTreeMap<Spanned<String>, BTreeMap<String, Spanned<toml::Value>>>,
+    #[serde(default)]
+    reflected: BTreeMap<String, Spanned<toml::Value>>,
+    #[serde(default)]
+    refracted: BTreeMap<String, Spanned<toml::Value>>,
+}
+
 pub fn read_scene_answers(
     text: &str,
     file: &str,
@@ -257,6 +280,46 @@ pub fn read_scene_answers(
     table.remove("objects");
     if table.is_empty() && tables.objects.is_empty() {
         return Err(error(None, say(t, "check_error_empty", &[])));
+    }
+    // The illumination's steps, `shading.…`: TOML reads them as nested tables, put back
+    // under their dotted names.
+    if table.remove("shading").is_some() {
+        let names: Vec<&str> = known.iter().map(|s| s.name()).collect();
+        let unknown = |span| {
+            error(
+                span,
+                say(
+                    t,
+                    "check_error_step",
+                    &[("KEY", "shading"), ("STEPS", &names.join(", "))],
+                ),
+            )
+        };
+        let shading: ShadingTables = toml::from_str(text).map_err(|e| unknown(e.span()))?;
+        let s = shading.shading;
+        let leaves = [
+            ("point", s.point),
+            ("eyev", s.eyev),
+            ("normalv", s.normalv),
+            ("surface", s.surface),
+            ("schlick", s.schlick),
+            ("colour", s.colour),
+        ];
+        for (name, value) in leaves {
+            if let Some(v) = value {
+                table.insert(format!("shading.{name}"), v);
+            }
+        }
+        for (k, parts) in s.lights {
+            for (part, v) in parts {
+                table.insert(format!("shading.lights.{}.{part}", k.get_ref()), v);
+            }
+        }
+        for (name, entries) in [("reflected", s.reflected), ("refracted", s.refracted)] {
+            for (part, v) in entries {
+                table.insert(format!("shading.{name}.{part}"), v);
+            }
+        }
     }
     let scene = read_steps(text, file, &table, known, t)?;
     let mut out = Vec::new();
@@ -385,6 +448,10 @@ fn read_steps(
                 g
             }
             Step::Hit | Step::Work(..) | Step::FirstHit | Step::T => {
+                vec![given_of(v, Some(&text[span.clone()]))]
+            }
+            // A one-number illumination step may be written bare, as t is.
+            Step::Shade(s) if s.size() == 1 && !matches!(v, toml::Value::Array(_)) => {
                 vec![given_of(v, Some(&text[span.clone()]))]
             }
             _ => list(v, &span, step.size(), key)?,

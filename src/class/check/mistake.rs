@@ -42,6 +42,16 @@ pub enum Mistake {
     NearestCentre,
     /// In a scene: the smallest t of all kept, although it is not positive.
     SceneNegativeRoot,
+    /// In a lit scene: ℓ = L − P used without normalising it.
+    LightvNotNormalised,
+    /// In a lit scene: the normal kept although the ray is inside the object.
+    NormalNotFlippedInside,
+    /// In a lit scene: the shadow ray's u = 0, the point's own surface, taken as a shadow.
+    ShadowSelfHit,
+    /// In a lit scene: reflect(ℓ, n) for the light's reflection reflect(−ℓ, n).
+    ReflectedLightv,
+    /// In a lit scene: n1 and n2 swapped.
+    IndicesInverted,
 }
 
 impl Mistake {
@@ -82,6 +92,11 @@ impl Mistake {
             Mistake::OtherObject => "mistake_other_object",
             Mistake::NearestCentre => "mistake_nearest_centre",
             Mistake::SceneNegativeRoot => "mistake_negative_root_scene",
+            Mistake::LightvNotNormalised => "mistake_lightv_not_normalised",
+            Mistake::NormalNotFlippedInside => "mistake_normal_not_flipped_inside",
+            Mistake::ShadowSelfHit => "mistake_shadow_self_hit",
+            Mistake::ReflectedLightv => "mistake_reflected_lightv",
+            Mistake::IndicesInverted => "mistake_indices_inverted",
         }
     }
 }
@@ -307,6 +322,15 @@ pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) ->
             Some(hit_values(behind))
         }
         // A scene's mistakes need the other objects: `check::scene` makes them.
-        Mistake::OtherObject | Mistake::NearestCentre | Mistake::SceneNegativeRoot => None,
+        // A scene's slips are worked by the scene's key, and the illumination's by
+        // `shading`'s.
+        Mistake::OtherObject
+        | Mistake::NearestCentre
+        | Mistake::SceneNegativeRoot
+        | Mistake::LightvNotNormalised
+        | Mistake::NormalNotFlippedInside
+        | Mistake::ShadowSelfHit
+        | Mistake::ReflectedLightv
+        | Mistake::IndicesInverted => None,
     }
 }

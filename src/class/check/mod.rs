@@ -6,14 +6,17 @@
 //! `object_to_world`, `world_to_object` (rows), `ray_object = { origin, direction }`, `a`,
 //! `b`, `c`, `discriminant` (the sphere's quadratic; each shape names its own quantities),
 //! `hit` (true or false), `t` (the first hit), `point_object`, `point_world`,
-//! `normal_object`, `normal_world` (of the first hit). How values are read is
-//! [`answer`]'s; how they are judged and which mistakes are known, [`key`]'s and
-//! [`mistake`]'s; the exercise page judges from the same key.
+//! `normal_object`, `normal_world` (of the first hit); a scene adds `first_hit`, each
+//! object's steps under `[objects.N]` and, when lit, the illumination's `shading.…`. How
+//! values are read is [`answer`]'s; how they are judged and which mistakes are known,
+//! [`key`]'s and [`mistake`]'s ([`shading`]'s for the illumination); the exercise page
+//! judges from the same key.
 
 pub mod answer;
 pub mod key;
 pub mod mistake;
 pub mod scene;
+pub mod shading;
 
 use serde::Serialize;
 
@@ -42,6 +45,8 @@ pub enum Step {
     PointWorld,
     NormalObject,
     NormalWorld,
+    /// A step of a lit scene's illumination, `shading.…`.
+    Shade(shading::ShadeStep),
 }
 
 impl Step {
@@ -59,6 +64,7 @@ impl Step {
             Step::PointWorld => "point_world",
             Step::NormalObject => "normal_object",
             Step::NormalWorld => "normal_world",
+            Step::Shade(s) => s.name(),
         }
     }
 
@@ -69,6 +75,7 @@ impl Step {
             Step::RayObject => 6,
             Step::Work(..) | Step::Hit | Step::FirstHit | Step::T => 1,
             Step::PointObject | Step::PointWorld | Step::NormalObject | Step::NormalWorld => 3,
+            Step::Shade(s) => s.size(),
         }
     }
 }

@@ -3,7 +3,8 @@
 //! — `first_hit` (the number of the object seen, or "none"), `t`, `point_world` and
 //! `normal_world` of the visible hit — against the visible object's key, with the slips a
 //! scene adds: the t of another object, the object whose centre is nearest the ray's
-//! origin, and the smallest t kept although it is negative.
+//! origin, and the smallest t kept although it is negative. A lit scene adds the
+//! illumination's steps, `shading.…` ([`super::shading`]'s).
 //!
 //! It owns the scene's steps and mistakes; one object's are [`super::key`]'s and
 //! [`super::mistake`]'s.
@@ -134,6 +135,22 @@ impl SceneKey {
         }
         let mut steps = vec![first_hit];
         steps.extend(hit_steps);
+        match (&s.shading, visible) {
+            (Some(sh), Some(k)) => steps.extend(super::shading::shading_key(
+                sh,
+                &scene.objects[k].material,
+                tolerance,
+                lang,
+            )),
+            // A lit scene whose ray sees nothing: its colour is black.
+            _ if !scene.lights.is_empty() => steps.push(KeyStep::of_values(
+                Step::Shade(super::shading::ShadeStep::Colour),
+                vec![Exact::from(0); 3],
+                tolerance,
+                lang,
+            )),
+            _ => {}
+        }
         Ok(SceneKey {
             judging,
             steps,
@@ -154,8 +171,12 @@ pub fn check_scene(
 ) -> Result<Report, ProblemError> {
     checking(answers_file, lang, |t, error| {
         let object_steps: Vec<Vec<Step>> = scene.objects.iter().map(|o| steps(&o.shape)).collect();
+        let mut known = SCENE_STEPS.to_vec();
+        if !scene.lights.is_empty() {
+            known.extend(super::shading::shading_steps(scene.lights.len()));
+        }
         let (mine, theirs) =
-            read_scene_answers(answers_text, answers_file, &SCENE_STEPS, &object_steps, t)?;
+            read_scene_answers(answers_text, answers_file, &known, &object_steps, t)?;
         let key = SceneKey::new(scene, judging, lang).map_err(|e| {
             error(say(
                 t,
