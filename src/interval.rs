@@ -92,7 +92,7 @@ pub struct Interval<F> {
 }
 
 impl<F: Float> Interval<F> {
-    fn point(x: F) -> Interval<F> {
+    pub fn point(x: F) -> Interval<F> {
         Interval { lo: x, hi: x }
     }
 
@@ -199,6 +199,16 @@ by_ref!(Add add, Sub sub, Mul mul);
 
 impl<F: Float> Scalar for Interval<F> {
     const NAME: &'static str = "interval";
+    const ROUNDOFF: f64 = F::ROUNDOFF;
+    type Twin = Interval<F>;
+
+    fn twin(&self) -> Interval<F> {
+        *self
+    }
+
+    fn width(&self) -> f64 {
+        (self.hi.to_f64_value() - self.lo.to_f64_value()).next_up()
+    }
 
     fn from_exact(x: &Exact) -> Interval<F> {
         let v = F::from_exact(x);

@@ -532,6 +532,19 @@ fn glass_compare_one(rng: &mut SplitMix64, seen: &mut Seen) -> Option<Result<(),
             return Some(Err(format!("{got:?} against {want}\n{toml}")));
         }
     }
+    // The f64 mode, its secondary rays offset by the point's error bound, agrees too.
+    let f64_colour: [f64; 3] = match solve_scene::<f64>(&sc) {
+        Ok(s) => s
+            .shading
+            .as_ref()
+            .map_or([0.0; 3], |sh| std::array::from_fn(|k| sh.colour[k].value())),
+        Err(e) => return Some(Err(format!("f64: {e:?}\n{toml}"))),
+    };
+    for (g, w) in f64_colour.iter().zip(want.to_array()) {
+        if (g - w).abs() > 1e-7 {
+            return Some(Err(format!("f64 {f64_colour:?} against {want}\n{toml}")));
+        }
+    }
     if let Some(sh) = &s.shading {
         seen.count(sh);
     }
@@ -559,7 +572,7 @@ impl Seen {
 
 /// The exact colour equals the book's recursive shader written here in f64 (spheres met
 /// in world space without matrices, the containers rule, Snell, total internal reflection,
-/// Schlick) to 1e-9, on 100 random scenes of glass, mirror and plain spheres (SplitMix64,
+/// Schlick) to 1e-9, and the f64 mode's to 1e-7, on 100 random scenes of glass, mirror and plain spheres (SplitMix64,
 /// seed 14) where no decision is within the f64 shader's rounding of its threshold.
 #[test]
 fn the_colour_is_a_brute_force_glass_shader_on_100_random_scenes() {

@@ -277,7 +277,7 @@ fn the_illumination_sentences_follow_the_numbers() {
 }
 
 #[test]
-fn a_material_without_a_light_and_lights_in_float_modes_are_refused() {
+fn a_material_without_a_light_is_refused() {
     let e = Input::from_toml(
         "[[objects]]\nshape = \"sphere\"\nmaterial = { diffuse = 0.5 }\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
         "m.toml",
@@ -285,12 +285,48 @@ fn a_material_without_a_light_and_lights_in_float_modes_are_refused() {
     .unwrap_err();
     assert!(e.message.contains("has no light"), "{}", e.message);
     assert_eq!(e.place.map(|p| p.line), Some(3));
-    let lit = scene(&surface("[0, 0, -1]", "[0, 0, 1]", "[0, 0, -10]"));
-    let e = raysteps::solve::scene::solve_scene::<f64>(&lit).unwrap_err();
-    assert!(matches!(
-        e.error,
-        raysteps::solve::SolveError::ExactOnly("f64")
-    ));
+}
+
+/// The book's values in f64 and f32: the shading's secondary rays start off the surface by
+/// the point's rounding-error bound (pbrt-v4's offset), never by a fixed epsilon.
+#[test]
+fn the_float_modes_shade_the_books_scenarios() {
+    let cases = [
+        (
+            surface("[0, 0, -1]", "[0, 0, 1]", "[0, 0, -10]"),
+            [1.9, 1.9, 1.9],
+        ),
+        (
+            default_world(
+                "[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+                "[-10, 10, -10]",
+            ),
+            [0.38066, 0.47583, 0.2855],
+        ),
+        (
+            default_world(
+                "[ray]\norigin = [0, 0, 0]\ndirection = [0, 0, 1]\n",
+                "[0, 0.25, 0]",
+            ),
+            [0.90498, 0.90498, 0.90498],
+        ),
+        (reflective_world(""), [0.87677, 0.92436, 0.82918]),
+    ];
+    for (toml, book) in cases {
+        let sc = scene(&toml);
+        let s64 = solve_scene::<f64>(&sc).unwrap().shading.unwrap();
+        close(std::array::from_fn(|k| s64.colour[k].value()), book);
+        let s32 = solve_scene::<f32>(&sc).unwrap().shading.unwrap();
+        close(std::array::from_fn(|k| s32.colour[k].value()), book);
+        // The offset is the point's rounding-error bound: tiny, and not zero.
+        assert!(s64.offset > 0.0 && s64.offset < 1e-12, "{}", s64.offset);
+        assert!(s32.offset > 0.0 && s32.offset < 1e-4, "{}", s32.offset);
+        // No light is hidden by the point's own surface: the float decisions are exact's.
+        let exact = shading(&toml);
+        for (l, e) in s64.lights.iter().zip(&exact.lights) {
+            assert_eq!(l.shadowed, e.shadowed);
+        }
+    }
 }
 
 #[test]
@@ -487,12 +523,21 @@ fn compare_one(rng: &mut SplitMix64) -> Option<Result<(), String>> {
             return Some(Err(format!("{} against {want}\n{toml}", c.value())));
         }
     }
+    // The f64 mode, its shadow rays offset by the point's error bound, agrees too.
+    let Some(s64) = solve_scene::<f64>(&sc).ok().and_then(|s| s.shading) else {
+        return Some(Err(format!("no f64 shading\n{toml}")));
+    };
+    for (c, want) in s64.colour.iter().zip(colour.to_array()) {
+        if (c.value() - want).abs() > 1e-7 * want.abs().max(1.0) {
+            return Some(Err(format!("f64 {} against {want}\n{toml}", c.value())));
+        }
+    }
     Some(Ok(()))
 }
 
 /// The exact colour equals an f64 Phong shader written here (the book's model, shadows by
-/// a brute-force shadow ray) to 1e-9, on 200 random lit scenes (SplitMix64, seed 16)
-/// where no decision is within 1e-9 of its threshold.
+/// a brute-force shadow ray) to 1e-9, and the f64 mode's to 1e-7, on 200 random lit
+/// scenes (SplitMix64, seed 16) where no decision is within 1e-9 of its threshold.
 #[test]
 fn the_colour_is_the_brute_force_phong_on_200_random_scenes() {
     let mut rng = SplitMix64::new(16);
@@ -769,4 +814,30 @@ fn an_unknown_shading_step_is_refused_at_its_place() {
         "{}",
         e.message
     );
+}
+
+#[test]
+fn a_float_document_says_where_its_shadow_rays_start() {
+    let toml = default_world(
+        "[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+        "[-10, 10, -10]",
+    );
+    let input = Input::from_toml(&toml, "lit.toml").unwrap();
+    let options = raysteps::document::Options {
+        lang: Some(raysteps::problem::Lang::En),
+        figure: false,
+        precision: raysteps::document::precision::Precision::F64,
+        ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+    };
+    let f64_doc = raysteps::document::render_input_text(&input, &options).unwrap();
+    let float_start = say("shadow_ray_float");
+    let float_start = float_start.split("PRECISION").nth(1).unwrap();
+    let float_start = &float_start[..float_start.find("OFFSET").unwrap()];
+    assert!(f64_doc.contains(float_start) && f64_doc.contains("In f64 the point"));
+    assert!(f64_doc.contains(&say("not_shadowed_float")));
+    assert!(!f64_doc.contains(&say("not_shadowed")));
+    // The exact correction needs no offset, and says so.
+    let exact_doc = document(&toml);
+    assert!(exact_doc.contains(&say("not_shadowed")));
+    assert!(!exact_doc.contains(float_start));
 }

@@ -55,9 +55,6 @@ pub fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> Repor
     let message = match &e {
         SolveError::RayInSurface(shape) => format!("{e}; move the ray's origin off the {shape}"),
         SolveError::OutOfRange(_) => format!("{e}; use --precision exact"),
-        SolveError::ExactOnly(_) => {
-            format!("{e}; use --precision exact, with angles at multiples of 1.5°")
-        }
         SolveError::Arith(crate::exact::ArithError::TooLarge(_)) => {
             format!("{e}; use --precision f64, which computes in floating point")
         }

@@ -172,6 +172,8 @@ pub struct LightShown {
     pub number: String,
     pub position: VectorShown,
     pub intensity: VectorShown,
+    /// The shadow ray's origin, in a float mode (the point moved off the surface).
+    pub origin: VectorShown,
     pub to_light: VectorShown,
     pub shadow: Vec<ShadowShown>,
     pub shadowed: bool,
@@ -198,6 +200,8 @@ pub struct LightShown {
 #[derive(Clone, Debug, Serialize)]
 pub struct ShadingShown {
     pub point: VectorShown,
+    /// In a float mode, how far the secondary rays start off the surface (a decimal).
+    pub offset: Option<String>,
     pub eyev: VectorShown,
     pub normal: VectorShown,
     pub inside: bool,
@@ -279,6 +283,8 @@ pub struct ReflectedRayShown {
     pub kind: &'static str,
     /// The bounce whose surface it leaves.
     pub from: String,
+    /// In a float mode, how far off that surface it starts (a decimal).
+    pub offset: Option<String>,
     pub direction: VectorShown,
     pub hits: Vec<ShadowShown>,
     /// The object seen, in a sentence, and its t; none: the reflected ray sees nothing.
@@ -645,6 +651,7 @@ fn shading_shown<S: Scalar>(s: &Shading<S>, policy: &DisplayPolicy, names: &Name
     let triple = |v: &[S; 3]| policy.vector(&Vec3::new(v[0].clone(), v[1].clone(), v[2].clone()));
     ShadingShown {
         point: policy.vector(&s.point),
+        offset: (!S::EXACT).then(|| policy.shown(&s.offset).tex),
         eyev: policy.vector(&s.eyev),
         normal: policy.vector(&s.normal),
         inside: s.inside,
@@ -658,6 +665,7 @@ fn shading_shown<S: Scalar>(s: &Shading<S>, policy: &DisplayPolicy, names: &Name
                 number: (k + 1).to_string(),
                 position: policy.vector(&l.position),
                 intensity: triple(&l.intensity),
+                origin: policy.vector(&l.origin),
                 to_light: policy.vector(&l.to_light),
                 shadow: l
                     .shadow
@@ -752,6 +760,7 @@ fn walk<S: Scalar>(
         let shown = ReflectedRayShown {
             kind,
             from: here.to_string(),
+            offset: (!S::EXACT).then(|| policy.shown(&s.offset).tex),
             direction: policy.vector(&r.direction),
             hits: r
                 .hits
@@ -847,20 +856,16 @@ pub fn render_scene_with(
 }
 
 /// The scene solved in f64, for a figure that cannot be drawn from the exact solution
-/// (an angle without an exact form): its geometry, without its lights.
+/// (an angle without an exact form).
 pub fn solve_for_figure(
     scene: &Scene,
     options: &Options,
 ) -> Result<SceneSolution<f64>, ReportError> {
-    let unlit = Scene {
-        lights: Vec::new(),
-        ..scene.clone()
-    };
-    solve_scene::<f64>(&unlit).map_err(|e| scene_error(scene, options, e))
+    solve_scene::<f64>(scene).map_err(|e| scene_error(scene, options, e))
 }
 
-/// The scene solved in f32 for the camera's image: its geometry and camera (the image is
-/// not lit by the scene's lights yet).
+/// The scene solved in f32 for the camera's image: its geometry and camera, without its
+/// lights (the image shades every pixel itself, [`crate::figure::image`]).
 pub fn solve_f32(scene: &Scene, options: &Options) -> Result<SceneSolution<f32>, ReportError> {
     let unlit = Scene {
         lights: Vec::new(),
@@ -876,7 +881,12 @@ fn float_scene<F: Float>(
     note: Option<String>,
 ) -> Result<Document, ReportError> {
     let s = solve_scene::<F>(scene).map_err(|e| scene_error(scene, options, e))?;
-    let uncertain = !solve_scene::<Interval<F>>(scene)
+    // The interval twin decides the visible hit, the geometry alone.
+    let unlit = Scene {
+        lights: Vec::new(),
+        ..scene.clone()
+    };
+    let uncertain = !solve_scene::<Interval<F>>(&unlit)
         .as_ref()
         .is_ok_and(decided);
     scene_document(scene, &s, options, backend, note, uncertain)
@@ -916,14 +926,15 @@ pub fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportErr
         None => ReportError::Problem(ProblemError {
             file: options.file.clone(),
             place: scene.sight_place(),
-            message: match e.error {
-                crate::solve::SolveError::ExactOnly(_) => {
+            message: match (&e.error, &scene.sight) {
+                (crate::solve::SolveError::Arith(crate::exact::ArithError::TooLarge(_)), _) => {
                     format!(
-                        "{}; use --precision exact, with angles at multiples of 1.5°",
+                        "{}; use --precision f64, which computes in floating point",
                         e.error
                     )
                 }
-                _ => format!("{}; check the camera", e.error),
+                (_, Sight::Camera(_)) => format!("{}; check the camera", e.error),
+                _ => e.error.to_string(),
             },
         }),
     }

@@ -33,6 +33,23 @@ pub trait Scalar:
     /// Whether arithmetic is exact (then the textbook formulas are already exact).
     const EXACT: bool = false;
 
+    /// The unit roundoff of the mode's arithmetic: 2⁻⁵³ for f64, 2⁻²⁴ for f32, 0 for
+    /// `Exact`.
+    const ROUNDOFF: f64 = 0.0;
+
+    /// The mode's rigorous twin, from which a float's rounding error is read: the interval
+    /// enclosure of the same computation for the floats, the mode itself for `Exact` and
+    /// for the intervals.
+    type Twin: Scalar;
+
+    /// The value as its twin (a float as a one-point interval).
+    fn twin(&self) -> Self::Twin;
+
+    /// The width of the value's enclosure: hi − lo for an interval, 0 for a number.
+    fn width(&self) -> f64 {
+        0.0
+    }
+
     /// An exact input in this mode (rounded once for the floats).
     fn from_exact(x: &Exact) -> Self;
 
@@ -84,6 +101,11 @@ pub trait Scalar:
 impl Scalar for Exact {
     const NAME: &'static str = "exact";
     const EXACT: bool = true;
+    type Twin = Exact;
+
+    fn twin(&self) -> Exact {
+        self.clone()
+    }
 
     fn from_exact(x: &Exact) -> Exact {
         x.clone()
@@ -154,6 +176,12 @@ macro_rules! float_scalar {
     ($t:ty, $name:literal) => {
         impl Scalar for $t {
             const NAME: &'static str = $name;
+            const ROUNDOFF: f64 = <$t>::EPSILON as f64 / 2.0;
+            type Twin = crate::interval::Interval<$t>;
+
+            fn twin(&self) -> crate::interval::Interval<$t> {
+                crate::interval::Interval::point(*self)
+            }
 
             fn from_exact(x: &Exact) -> $t {
                 x.to_f64() as $t

@@ -48,8 +48,6 @@ pub enum SolveError {
     /// A floating mode left its range: a value under- or overflowed on the way (the mode's
     /// name). Exact mode never does.
     OutOfRange(&'static str),
-    /// What is asked is worked in exact arithmetic only (the mode's name).
-    ExactOnly(&'static str),
     Arith(ArithError),
 }
 
@@ -75,10 +73,6 @@ impl fmt::Display for SolveError {
             SolveError::OutOfRange(mode) => write!(
                 f,
                 "this problem is outside the range of {mode}: a value under- or overflows on the way"
-            ),
-            SolveError::ExactOnly(mode) => write!(
-                f,
-                "lights and shadows are worked in exact arithmetic only so far, not in {mode} (a float shadow ray needs its origin moved off the surface by the point's rounding error, still to come)"
             ),
             SolveError::Arith(e) => e.fmt(f),
         }
@@ -122,9 +116,7 @@ impl SolveError {
             SolveError::ZeroDirection | SolveError::RayInSurface(_) | SolveError::NoNormal(_) => {
                 Subject::Ray
             }
-            SolveError::OutOfRange(_) | SolveError::Arith(_) | SolveError::ExactOnly(_) => {
-                Subject::Problem
-            }
+            SolveError::OutOfRange(_) | SolveError::Arith(_) => Subject::Problem,
         }
     }
 

@@ -13,7 +13,7 @@ use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::problem::{Ray, Scene, Sight};
 use crate::solve::camera::{CameraRay, camera_ray};
-use crate::solve::shading::{Media, Shading, shade};
+use crate::solve::shading::{Media, Shading, point_error, shade};
 use crate::solve::{Formulas, Solution, SolveError, solve_object, vec3};
 
 /// One hit of one object: the object's index in the scene and the hit's in its `hits`.
@@ -156,6 +156,13 @@ fn solve_within_limits<S: Scalar>(
             let crossings: Vec<usize> = order.iter().map(|c| c.object).collect();
             let at = order.iter().position(|c| *c == r).unwrap_or_default();
             let media = Media::at(&crossings, at, &scene.objects);
+            let error = point_error(
+                &scene.objects[r.object],
+                &ray_origin,
+                &ray_direction,
+                &hit.t,
+                formulas,
+            );
             Some(
                 shade(
                     &hit.point_world,
@@ -163,6 +170,7 @@ fn solve_within_limits<S: Scalar>(
                     &ray_direction,
                     &scene.objects[r.object].material,
                     &media,
+                    error,
                     &scene.lights,
                     &scene.objects,
                     scene.depth,

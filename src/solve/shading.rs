@@ -18,6 +18,7 @@
 
 use std::cmp::Ordering;
 
+use crate::exact::Exact;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::interval::Interval;
@@ -113,7 +114,10 @@ pub struct LineHits<S> {
 pub struct LightShading<S> {
     pub position: Vec3<S>,
     pub intensity: [S; 3],
-    /// light − point: the shadow ray's direction, so that s = 1 is the light.
+    /// Where the shadow ray starts: the point itself in exact mode, moved off the surface
+    /// by its rounding-error bound in a float mode.
+    pub origin: Vec3<S>,
+    /// light − origin: the shadow ray's direction, so that u = 1 is the light.
     pub to_light: Vec3<S>,
     /// The objects the shadow ray's line meets (those with a root).
     pub shadow: Vec<LineHits<S>>,
@@ -142,6 +146,9 @@ pub struct LightShading<S> {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Shading<S> {
     pub point: Vec3<S>,
+    /// How far a float mode's secondary rays start off the surface, along the normal (0
+    /// in exact mode).
+    pub offset: f64,
     /// −direction, normalised.
     pub eyev: Vec3<S>,
     /// The world normal, normalised, as the solver found it.
@@ -303,7 +310,9 @@ fn power_enclosure<S: Scalar>(x: &S, n: u32) -> (f64, f64) {
 
 /// The shading at `point` with world normal `normal`, seen along `direction`, between
 /// the media `media`, lit by `lights`, the objects casting shadows; the reflected and
-/// refracted rays followed while `depth` is left.
+/// refracted rays followed while `depth` is left. `error` bounds the point's rounding
+/// error per coordinate (zero in exact mode), by which a float mode's secondary rays
+/// leave the surface.
 #[allow(
     clippy::too_many_arguments,
     reason = "the hit's parts, named as the book names them"
@@ -314,14 +323,12 @@ pub fn shade<S: Scalar>(
     direction: &Vec3<S>,
     material: &Material,
     media: &Media<S>,
+    error: [f64; 3],
     lights: &[Light],
     objects: &[Object],
     depth: u32,
     formulas: Formulas,
 ) -> Result<Shading<S>, SolveError> {
-    if !S::EXACT {
-        return Err(SolveError::ExactOnly(S::NAME));
-    }
     let eyev = Vec3::<S>::zero().sub(&direction.normalized()?);
     let inside = normal.dot(&eyev).sign() == Ordering::Less;
     let normalv = if inside {
@@ -339,10 +346,11 @@ pub fn shade<S: Scalar>(
     for light in lights {
         let position: Vec3<S> = vec3(&light.position);
         let intensity: [S; 3] = vec3(&light.intensity).to_array();
-        let to_light = position.sub(point);
+        let (origin, _) = offset_origin(point, &normalv, error, &position.sub(point));
+        let to_light = position.sub(&origin);
         let mut shadow = Vec::new();
         for (k, object) in objects.iter().enumerate() {
-            let s = solve_object(object, point.clone(), to_light.clone(), formulas)?;
+            let s = solve_object(object, origin.clone(), to_light.clone(), formulas)?;
             if s.hits.is_empty() {
                 continue;
             }
@@ -360,7 +368,7 @@ pub fn shade<S: Scalar>(
         let shadowed = shadow.iter().any(|h| h.kept.is_some());
         let effective: [S; 3] = std::array::from_fn(|k| colour[k].clone() * &intensity[k]);
         let ambient = channels(&effective, |e| e.clone() * &ambient_k);
-        let lightv = to_light.normalized()?;
+        let lightv = position.sub(point).normalized()?;
         let light_dot_normal = lightv.dot(&normalv);
         let zero = || S::from_i64(0);
         let lit = !shadowed && light_dot_normal.sign() == Ordering::Greater;
@@ -402,6 +410,7 @@ pub fn shade<S: Scalar>(
         out.push(LightShading {
             position,
             intensity,
+            origin,
             to_light,
             shadow,
             shadowed,
@@ -432,8 +441,9 @@ pub fn shade<S: Scalar>(
         let d = Vec3::<S>::zero().sub(&eyev);
         let dn = d.dot(&normalv);
         let reflectv = d.sub(&normalv.scale(&(dn.clone() + &dn)));
+        let (origin, _) = offset_origin(point, &normalv, error, &reflectv);
         Some(Box::new(follow(
-            point, reflectv, reflective, lights, objects, depth, formulas,
+            &origin, reflectv, reflective, lights, objects, depth, formulas,
         )?))
     };
     let transparency = S::from_exact(&material.transparency);
@@ -452,8 +462,9 @@ pub fn shade<S: Scalar>(
             let direction = normalv
                 .scale(&(n_ratio.clone() * &cos_i - &cos_t))
                 .sub(&eyev.scale(&n_ratio));
+            let (origin, _) = offset_origin(point, &normalv, error, &direction);
             let ray = follow(
-                point,
+                &origin,
                 direction,
                 transparency.clone(),
                 lights,
@@ -507,6 +518,7 @@ pub fn shade<S: Scalar>(
     });
     Ok(Shading {
         point: point.clone(),
+        offset: offset_origin(point, &normalv, error, &normalv).1,
         eyev,
         normal: normal.clone(),
         inside,
@@ -551,7 +563,83 @@ fn schlick<S: Scalar>(media: &Media<S>, r: &Refraction<S>) -> Result<Schlick<S>,
     })
 }
 
-/// A ray from `point` along `direction` — a reflected or a refracted ray: the first
+/// A bound on the rounding error of the point where the ray from `origin` along
+/// `direction` meets `object` at `t`, per coordinate: the width of the point's interval
+/// twin, which holds both the float point and the exact one (0 in exact mode). When the
+/// twin cannot be worked (an interval square root straddling 0 at a near-tangent hit),
+/// 2¹⁰ units of roundoff of the point's size.
+pub fn point_error<S: Scalar>(
+    object: &Object,
+    origin: &Vec3<S>,
+    direction: &Vec3<S>,
+    t: &S,
+    formulas: Formulas,
+) -> [f64; 3] {
+    if S::EXACT {
+        return [0.0; 3];
+    }
+    let twin = |v: &Vec3<S>| {
+        let [x, y, z] = v.to_array();
+        Vec3::new(x.twin(), y.twin(), z.twin())
+    };
+    let t = t.to_f64();
+    let found = solve_object::<S::Twin>(object, twin(origin), twin(direction), formulas)
+        .ok()
+        .and_then(|s| {
+            s.hits.into_iter().min_by(|a, b| {
+                (a.t.to_f64() - t)
+                    .abs()
+                    .total_cmp(&(b.t.to_f64() - t).abs())
+            })
+        });
+    match found {
+        Some(hit) => hit.point_world.to_array().map(|c| c.width()),
+        None => {
+            let p = origin
+                .add(&direction.scale(&S::from_exact(&Exact::from_f64(t).unwrap_or_default())));
+            p.to_array()
+                .map(|c| 1024.0 * S::ROUNDOFF * (c.to_f64().abs() + 1.0))
+        }
+    }
+}
+
+/// A secondary ray's origin, as pbrt-v4's OffsetRayOrigin has it: the point moved along
+/// the normal by d = Σ|nᵢ|·errorᵢ, to the side the ray leaves toward, so that the surface
+/// it leaves cannot be met again; and d. pbrt rounds each coordinate away from the point;
+/// the generic arithmetic rounds to nearest, so each step grows by two units of roundoff
+/// of the coordinate, which the rounding of the sum cannot take back. The point itself,
+/// and 0, in exact mode.
+fn offset_origin<S: Scalar>(
+    point: &Vec3<S>,
+    normal: &Vec3<S>,
+    error: [f64; 3],
+    toward: &Vec3<S>,
+) -> (Vec3<S>, f64) {
+    if S::EXACT {
+        return (point.clone(), 0.0);
+    }
+    let n = normal.to_array().map(|c| c.to_f64());
+    let d: f64 = n.iter().zip(error).map(|(n, e)| n.abs() * e).sum();
+    let side = if toward.dot(normal).sign() == Ordering::Less {
+        -1.0
+    } else {
+        1.0
+    };
+    let p = point.to_array();
+    let moved: [S; 3] = std::array::from_fn(|i| {
+        let step = side * d * n[i];
+        if step == 0.0 {
+            return p[i].clone();
+        }
+        let margin = 4.0 * S::ROUNDOFF * (p[i].to_f64().abs() + step.abs());
+        let step = step + step.signum() * margin;
+        p[i].clone() + &S::from_exact(&Exact::from_f64(step).unwrap_or_default())
+    });
+    let [x, y, z] = moved;
+    (Vec3::new(x, y, z), d)
+}
+
+/// A ray from `origin` along `direction` — a reflected or a refracted ray: the first
 /// object it meets at t > 0 (exactly: the point's own surface, at t = 0, does not count),
 /// shaded with one bounce less, the media there found by the containers rule along the
 /// ray's whole line.
@@ -560,7 +648,7 @@ fn schlick<S: Scalar>(media: &Media<S>, r: &Refraction<S>) -> Result<Schlick<S>,
     reason = "the followed ray's parts, as the book names them"
 )]
 fn follow<S: Scalar>(
-    point: &Vec3<S>,
+    origin: &Vec3<S>,
     direction: Vec3<S>,
     weight: S,
     lights: &[Light],
@@ -585,7 +673,7 @@ fn follow<S: Scalar>(
     let mut line: Vec<(usize, S, usize)> = Vec::new();
     let mut solutions = Vec::new();
     for (k, object) in objects.iter().enumerate() {
-        let s = solve_object(object, point.clone(), direction.clone(), formulas)?;
+        let s = solve_object(object, origin.clone(), direction.clone(), formulas)?;
         if s.hits.is_empty() {
             solutions.push(s);
             continue;
@@ -607,12 +695,14 @@ fn follow<S: Scalar>(
             let crossings: Vec<usize> = line.iter().map(|c| c.0).collect();
             let media = Media::at(&crossings, at, objects);
             let hit = &solutions[k].hits[i];
+            let error = point_error(&objects[k], origin, &direction, t, formulas);
             let there = shade(
                 &hit.point_world,
                 &hit.normal_world,
                 &direction,
                 &objects[k].material,
                 &media,
+                error,
                 lights,
                 objects,
                 depth - 1,
