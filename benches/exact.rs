@@ -6,8 +6,9 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use raysteps::document;
 use raysteps::exact::Exact;
+use raysteps::geometry::linalg::Vec3;
 use raysteps::problem::Problem;
-use raysteps::solve::{Formulas, solve, solve_with};
+use raysteps::solve::{Formulas, Prepared, solve, solve_with, trace};
 
 fn situation_a(c: &mut Criterion) {
     let problem = Problem::situation_a();
@@ -27,6 +28,28 @@ fn situation_a(c: &mut Criterion) {
     group.bench_function("f32_textbook", |b| {
         b.iter(|| solve_with::<f32>(black_box(&problem), Formulas::Textbook).unwrap())
     });
+    // The lean solve on a problem converted once (the conversion timed apart): the
+    // matrices applied to the ray, the quadratic, both roots, the points, the normals.
+    fn lean<S: raysteps::geometry::scalar::Scalar>(
+        group: &mut criterion::BenchmarkGroup<criterion::measurement::WallTime>,
+        name: &str,
+        problem: &Problem,
+    ) {
+        let prepared = Prepared::<S>::new(&problem.object).unwrap();
+        let origin: Vec3<S> = raysteps::solve::vec3(&problem.ray.origin);
+        let direction: Vec3<S> = raysteps::solve::vec3(&problem.ray.direction);
+        let formulas = Formulas::default_for::<S>();
+        group.bench_function(format!("{name}_trace"), |b| {
+            b.iter(|| trace(black_box(&prepared), &origin, &direction, formulas).unwrap())
+        });
+        group.bench_function(format!("{name}_prepare"), |b| {
+            b.iter(|| Prepared::<S>::new(black_box(&problem.object)).unwrap())
+        });
+    }
+    lean::<f64>(&mut group, "f64", &problem);
+    lean::<f32>(&mut group, "f32", &problem);
+    lean::<raysteps::interval::Interval<f64>>(&mut group, "interval_f64", &problem);
+    lean::<Exact>(&mut group, "exact", &problem);
     let options = document::Options::new(document::Format::Markdown);
     group.bench_function("markdown_document", |b| {
         b.iter(|| document::render_text(black_box(&problem), &options).unwrap())

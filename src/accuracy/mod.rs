@@ -1,5 +1,6 @@
 //! What each precision costs and loses on a problem: f32 and f64, each with the textbook
-//! and the stable formulas, against the exact solution — time per solve, relative error of
+//! and the stable formulas, against the exact solution — time per solve (the lean solve on
+//! the problem converted once, the conversion timed apart), relative error of
 //! t, distance of the hit point, angle of the normal, and whether hit or miss is right —
 //! with each float mode's rigorous bound (its interval twin through the same solver), and
 //! the built-in suite of numerical extremes ([`suite`]) and its plot ([`plot`]).
@@ -15,7 +16,7 @@ use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{Work, quadratic_roots};
 use crate::interval::{Float, Interval};
 use crate::problem::Problem;
-use crate::solve::{Formulas, Solution, SolveError, solve_with};
+use crate::solve::{Formulas, Prepared, Solution, SolveError, solve_with, trace, vec3};
 
 pub mod plot;
 pub mod suite;
@@ -29,6 +30,9 @@ pub struct ModeRow {
     pub mode: String,
     /// Median time of one solve, in nanoseconds.
     pub time_ns: f64,
+    /// The median time of converting the problem into the mode once (its matrices and
+    /// shape), apart from the solve; none for a bare quadratic.
+    pub prepare_ns: Option<f64>,
     /// Whether the mode finds a hit (t > 0).
     pub hit: Option<bool>,
     /// Whether that agrees with the exact solution.
@@ -123,6 +127,30 @@ pub fn decided<F: Float>(s: &Solution<Interval<F>>) -> bool {
         && s.hits.iter().all(|h| !h.t.contains_zero())
 }
 
+/// The median times of the lean solve on the problem converted once ([`trace`]), and of
+/// that conversion ([`Prepared::new`]); the solve's time is the full solution's where the
+/// conversion fails.
+fn lean_times<S: Scalar>(
+    problem: &Problem,
+    formulas: Formulas,
+    budget: Duration,
+) -> (f64, Option<f64>) {
+    let origin: Vec3<S> = vec3(&problem.ray.origin);
+    let direction: Vec3<S> = vec3(&problem.ray.direction);
+    match Prepared::<S>::new(&problem.object) {
+        Ok(prepared) => (
+            time(budget, || {
+                trace(&prepared, &origin, &direction, formulas).is_ok()
+            }),
+            Some(time(budget, || Prepared::<S>::new(&problem.object).is_ok())),
+        ),
+        Err(_) => (
+            time(budget, || solve_with::<S>(problem, formulas).is_ok()),
+            None,
+        ),
+    }
+}
+
 fn float_row<F: Float>(
     problem: &Problem,
     exact: &Solution<Exact>,
@@ -137,9 +165,11 @@ fn float_row<F: Float>(
     let s = match result {
         Ok(s) => s,
         Err(e) => {
+            let (time_ns, prepare_ns) = lean_times::<F>(problem, formulas, budget);
             return ModeRow {
                 mode,
-                time_ns: time(budget, || solve_with::<F>(problem, formulas).is_ok()),
+                time_ns,
+                prepare_ns,
                 hit: None,
                 hit_right: false,
                 t_error: None,
@@ -171,9 +201,11 @@ fn float_row<F: Float>(
         _ => (None, None, None, None),
     };
     let nonfinite = first.is_some_and(|h| !h.t.to_f64().is_finite());
+    let (time_ns, prepare_ns) = lean_times::<F>(problem, formulas, budget);
     ModeRow {
         mode,
-        time_ns: time(budget, || solve_with::<F>(problem, formulas).is_ok()),
+        time_ns,
+        prepare_ns,
         hit: Some(hit),
         hit_right: hit == exact_first.is_some() && !nonfinite,
         t_error,
@@ -196,11 +228,11 @@ pub fn measure(name: &str, problem: &Problem, budget: Duration) -> Result<Table,
     for formulas in [Formulas::Textbook, Formulas::Stable] {
         rows.push(float_row::<f64>(problem, &exact, formulas, budget));
     }
+    let (time_ns, prepare_ns) = lean_times::<Exact>(problem, Formulas::Textbook, budget);
     rows.push(ModeRow {
         mode: "exact".into(),
-        time_ns: time(budget, || {
-            solve_with::<Exact>(problem, Formulas::Textbook).is_ok()
-        }),
+        time_ns,
+        prepare_ns,
         hit: Some(exact.first_hit.is_some()),
         hit_right: true,
         t_error: exact.first_hit.map(|_| 0.0),
@@ -250,6 +282,7 @@ pub fn kahan_table(budget: Duration) -> Table {
         ModeRow {
             mode: format!("{} {}", F::NAME, formulas.name()),
             time_ns: time(budget, || quadratic_roots(&fa, &fb, &fc, formulas).is_ok()),
+            prepare_ns: None,
             hit: None,
             hit_right: roots.len() == exact.len(),
             t_error: larger.and_then(|t| relative(t, &exact[1])),
@@ -276,6 +309,7 @@ pub fn kahan_table(budget: Duration) -> Table {
         time_ns: time(budget, || {
             quadratic_roots(&a, &b, &c, Formulas::Textbook).is_ok()
         }),
+        prepare_ns: None,
         hit: Some(true),
         hit_right: true,
         t_error: Some(0.0),
@@ -321,8 +355,8 @@ impl Table {
         } else {
             out.push_str("Exact: no hit.\n\n");
         }
-        out.push_str("| mode | time | hit | hit/miss right | rel. error of t | bound on it | rel. error of the point | normal angle (°) | decision certain |\n");
-        out.push_str("|---|---:|:-:|:-:|---:|---:|---:|---:|:-:|\n");
+        out.push_str("| mode | time | conversion | hit | hit/miss right | rel. error of t | bound on it | rel. error of the point | normal angle (°) | decision certain |\n");
+        out.push_str("|---|---:|---:|:-:|:-:|---:|---:|---:|---:|:-:|\n");
         for r in &self.rows {
             let hit = match (&r.failure, r.hit) {
                 (Some(f), _) => format!("failed: {f}"),
@@ -336,9 +370,10 @@ impl Table {
                 (None, None) => "—".into(),
             };
             out.push_str(&format!(
-                "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
                 r.mode,
                 duration(r.time_ns),
+                r.prepare_ns.map_or("—".to_owned(), duration),
                 hit,
                 if r.hit_right { "yes" } else { "**no**" },
                 sci(r.t_error),

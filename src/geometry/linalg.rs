@@ -132,6 +132,15 @@ impl<S: Scalar> Mat4<S> {
         )
     }
 
+    /// Mᵀ·(v, 0), without building Mᵀ: the same sums in the same order.
+    pub fn transpose_transform_vector(&self, v: &Vec3<S>) -> Vec3<S> {
+        let column = |j: usize| {
+            let r = &self.rows;
+            r[0][j].clone() * &v.x + &(r[1][j].clone() * &v.y) + &(r[2][j].clone() * &v.z)
+        };
+        Vec3::new(column(0), column(1), column(2))
+    }
+
     /// M·(v, 0): no translation.
     pub fn transform_vector(&self, v: &Vec3<S>) -> Vec3<S> {
         Vec3::new(

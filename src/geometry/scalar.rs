@@ -172,8 +172,27 @@ fn quarter_turns(degrees: &Exact) -> (i64, f64) {
     (turns, rest.to_f64().unwrap_or(0.0))
 }
 
+/// The layout of an IEEE binary float, for exponent2 and mul_pow2.
+trait Layout {
+    const EXP_SHIFT: u32;
+    const EXP_MASK: i32;
+    const EXP_BIAS: i32;
+}
+
+impl Layout for f64 {
+    const EXP_SHIFT: u32 = 52;
+    const EXP_MASK: i32 = 0x7ff;
+    const EXP_BIAS: i32 = 1023;
+}
+
+impl Layout for f32 {
+    const EXP_SHIFT: u32 = 23;
+    const EXP_MASK: i32 = 0xff;
+    const EXP_BIAS: i32 = 127;
+}
+
 macro_rules! float_scalar {
-    ($t:ty, $name:literal) => {
+    ($t:ty, $bits:ty, $name:literal) => {
         impl Scalar for $t {
             const NAME: &'static str = $name;
             const ROUNDOFF: f64 = <$t>::EPSILON as f64 / 2.0;
@@ -229,9 +248,15 @@ macro_rules! float_scalar {
 
             fn exponent2(&self) -> i32 {
                 if *self == 0.0 || !self.is_finite() {
-                    0
-                } else {
+                    return 0;
+                }
+                // The biased exponent field, for a normal number; a subnormal through log₂.
+                let bits = self.to_bits();
+                let field = (bits >> <$t>::EXP_SHIFT) as i32 & <$t>::EXP_MASK;
+                if field == 0 {
                     self.abs().log2().floor() as i32
+                } else {
+                    field - <$t>::EXP_BIAS
                 }
             }
 
@@ -244,11 +269,13 @@ macro_rules! float_scalar {
             }
 
             fn mul_pow2(&self, e: i32) -> $t {
-                // In steps that cannot overflow the factor itself.
+                // In steps that cannot overflow the factor itself, each factor 2^step built
+                // from its exponent field (a normal number for |step| ≤ 100).
                 let (mut x, mut e) = (*self, e);
                 while e != 0 {
                     let step = e.clamp(-100, 100);
-                    x *= (2.0 as $t).powi(step);
+                    let field = (step + <$t>::EXP_BIAS) as $bits;
+                    x *= <$t>::from_bits(field << <$t>::EXP_SHIFT);
                     e -= step;
                 }
                 x
@@ -257,5 +284,5 @@ macro_rules! float_scalar {
     };
 }
 
-float_scalar!(f64, "f64");
-float_scalar!(f32, "f32");
+float_scalar!(f64, u64, "f64");
+float_scalar!(f32, u32, "f32");

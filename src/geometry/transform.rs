@@ -126,14 +126,25 @@ impl Elementary {
 /// M(object→world) and M(world→object) of a sequence applied first to last, or `None`
 /// when a step is singular (a zero scale, a degenerate shear).
 pub fn compose<S: Scalar>(steps: &[Elementary]) -> Result<Option<MatrixPair<S>>, NoExactForm> {
-    let mut total = MatrixPair {
-        forward: Mat4::identity(),
-        inverse: Mat4::identity(),
-    };
+    let mut pairs = Vec::with_capacity(steps.len());
     for step in steps {
         let Some(pair) = step.matrices::<S>()? else {
             return Ok(None);
         };
+        pairs.push(pair);
+    }
+    Ok(Some(compose_pairs(pairs.iter())))
+}
+
+/// The product of elementary matrix pairs, applied in order: Tₙ⋯T₁ and T₁⁻¹⋯Tₙ⁻¹.
+pub fn compose_pairs<'a, S: Scalar + 'a>(
+    pairs: impl Iterator<Item = &'a MatrixPair<S>>,
+) -> MatrixPair<S> {
+    let mut total = MatrixPair {
+        forward: Mat4::identity(),
+        inverse: Mat4::identity(),
+    };
+    for pair in pairs {
         // An identity factor (θ = 0, a unit scale) is named in the correction, not multiplied.
         if pair.forward.is_identity() {
             continue;
@@ -143,7 +154,7 @@ pub fn compose<S: Scalar>(steps: &[Elementary]) -> Result<Option<MatrixPair<S>>,
             inverse: total.inverse.mul(&pair.inverse),
         };
     }
-    Ok(Some(total))
+    total
 }
 
 /// The slides' sequence: Sc, then Rx, Ry, Rz, then Tr (M = Tr·Rz·Ry·Rx·Sc).
@@ -164,5 +175,5 @@ pub fn slides_order(
 
 /// The world normal by the inverse transpose: (M(world→object))ᵀ·n, not normalised.
 pub fn normal_to_world<S: Scalar>(world_to_object: &Mat4<S>, normal_object: &Vec3<S>) -> Vec3<S> {
-    world_to_object.transpose().transform_vector(normal_object)
+    world_to_object.transpose_transform_vector(normal_object)
 }

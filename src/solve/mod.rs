@@ -102,7 +102,8 @@ pub struct RayObject<S> {
     pub world_origin_image: Vec3<S>,
     /// M(world→object)·v, the direction transformed as if it were a point.
     pub direction_image: Vec3<S>,
-    /// The difference of the two images: the object-space direction, not normalised.
+    /// The object-space direction, not normalised: M(world→object)'s linear part times v,
+    /// the difference of the two images.
     pub direction: Vec3<S>,
 }
 
@@ -200,7 +201,8 @@ pub struct Solution<S> {
     pub formulas: Formulas,
 }
 
-pub(crate) fn vec3<S: Scalar>(v: &[Exact; 3]) -> Vec3<S> {
+/// An exact triple in the precision `S`.
+pub fn vec3<S: Scalar>(v: &[Exact; 3]) -> Vec3<S> {
     Vec3::new(
         S::from_exact(&v[0]),
         S::from_exact(&v[1]),
@@ -284,22 +286,147 @@ fn solve_within_limits<S: Scalar>(
     )
 }
 
+/// An object converted into the precision `S` once — each elementary transformation's
+/// matrix pair, their composition M(object→world) and its inverse, the shape — so that
+/// rays can be met without converting the problem's exact numbers again (a float mode's
+/// inputs are rounded here, once; quarter turns stay exact).
+#[derive(Clone, Debug)]
+pub struct Prepared<S> {
+    pub steps: Vec<(Elementary, MatrixPair<S>)>,
+    pub object_to_world: Mat4<S>,
+    pub world_to_object: Mat4<S>,
+    pub shape: AnyShape<S>,
+}
+
+impl<S: Scalar> Prepared<S> {
+    pub fn new(object: &Object) -> Result<Prepared<S>, SolveError> {
+        let mut steps = Vec::with_capacity(object.transform.len());
+        for step in &object.transform {
+            let pair = step.matrices::<S>()?.ok_or(SolveError::Singular)?;
+            steps.push((step.clone(), pair));
+        }
+        let total = transform::compose_pairs(steps.iter().map(|(_, p)| p));
+        Ok(Prepared {
+            steps,
+            object_to_world: total.forward,
+            world_to_object: total.inverse,
+            shape: object.shape.in_precision::<S>(),
+        })
+    }
+}
+
+/// One intersection as the lean solve finds it: t, the point in both spaces, the normal.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TracedHit<S> {
+    pub t: S,
+    pub point_object: Vec3<S>,
+    pub point_world: Vec3<S>,
+    /// M(object→world)·point_object.
+    pub point_world_from_object: Vec3<S>,
+    pub face: Option<&'static str>,
+    pub barycentric: Option<[S; 2]>,
+    pub normal_object: Vec3<S>,
+    /// (M(world→object))ᵀ·n, before normalisation.
+    pub normal_world_raw: Vec3<S>,
+    pub normal_world: Vec3<S>,
+}
+
+/// What the lean solve finds: the ray in object space, the shape's intersection test and
+/// every hit by ascending t.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Traced<S> {
+    pub origin_object: Vec3<S>,
+    pub direction_object: Vec3<S>,
+    pub work: AnyWork<S>,
+    pub hits: Vec<TracedHit<S>>,
+    /// The index in `hits` of the smallest t > 0.
+    pub first_hit: Option<usize>,
+}
+
+/// The world ray `ray_origin + ray_direction·t` met by a prepared object: carried into
+/// object space by M(world→object) (the direction by its linear part, not normalised, so t
+/// is the same in both spaces), intersected with the unit shape, each hit's point carried
+/// back and its normal by the inverse transpose. The part of the solve every mode, every
+/// caller and the accuracy measurements share; the correction adds its display
+/// quantities around it ([`solve_object`]).
+pub fn trace<S: Scalar>(
+    p: &Prepared<S>,
+    ray_origin: &Vec3<S>,
+    ray_direction: &Vec3<S>,
+    formulas: Formulas,
+) -> Result<Traced<S>, SolveError> {
+    if ray_direction.is_zero() {
+        return Err(SolveError::ZeroDirection);
+    }
+    let ray = Ray {
+        origin: p.world_to_object.transform_point(ray_origin),
+        direction: p.world_to_object.transform_vector(ray_direction),
+    };
+    let intersection = p
+        .shape
+        .intersect(&ray, formulas)
+        .map_err(|e| SolveError::from_shape(e, p.shape.name()))?;
+    let mut hits = Vec::with_capacity(intersection.hits.len());
+    for found in intersection.hits {
+        let t = found.t;
+        let point_object = found.point.unwrap_or_else(|| ray.at(&t));
+        let face = found.face;
+        let normal_object =
+            p.shape
+                .normal_at(&point_object, face, formulas)
+                .map_err(|e| match e {
+                    ArithError::DivisionByZero => SolveError::NoNormal(p.shape.name()),
+                    other => SolveError::Arith(other),
+                })?;
+        let normal_world_raw = transform::normal_to_world(&p.world_to_object, &normal_object);
+        let point_world_from_object = p.object_to_world.transform_point(&point_object);
+        hits.push(TracedHit {
+            // The stable formulas take the world point from the object point, never from a
+            // far origin plus a long t·v.
+            point_world: match formulas {
+                Formulas::Textbook => ray_origin.add(&ray_direction.scale(&t)),
+                Formulas::Stable => point_world_from_object.clone(),
+            },
+            point_world_from_object,
+            normal_world: normal_world_raw.normalized()?,
+            normal_world_raw,
+            normal_object,
+            point_object,
+            face,
+            barycentric: found.barycentric,
+            t,
+        });
+    }
+    let first_hit = hits
+        .iter()
+        .position(|h| h.t.sign() == std::cmp::Ordering::Greater);
+    Ok(Traced {
+        origin_object: ray.origin,
+        direction_object: ray.direction,
+        work: intersection.work,
+        hits,
+        first_hit,
+    })
+}
+
 /// One object met by the world ray `ray_origin + ray_direction·t`: the whole correction of
-/// a one-object problem, and one object's part of a scene.
+/// a one-object problem, and one object's part of a scene — the lean solve ([`trace`]) and
+/// what the correction shows besides.
 pub(crate) fn solve_object<S: Scalar>(
     object: &Object,
     ray_origin: Vec3<S>,
     ray_direction: Vec3<S>,
     formulas: Formulas,
 ) -> Result<Solution<S>, SolveError> {
-    // (a) The matrices.
-    let mut steps = Vec::with_capacity(object.transform.len());
-    for step in &object.transform {
-        let pair = step.matrices::<S>()?.ok_or(SolveError::Singular)?;
-        steps.push((step.clone(), pair));
-    }
-    let total = transform::compose::<S>(&object.transform)?.ok_or(SolveError::Singular)?;
-    let (object_to_world, world_to_object) = (total.forward, total.inverse);
+    let prepared = Prepared::<S>::new(object)?;
+    let traced = trace(&prepared, &ray_origin, &ray_direction, formulas)?;
+    let Prepared {
+        steps,
+        object_to_world,
+        world_to_object,
+        shape,
+    } = prepared;
+    // (a) The matrices, their check and their partial products.
     let inverse_checks = object_to_world.mul(&world_to_object).is_identity();
     let preserves_angles = preserves_angles(&object_to_world);
     let moving: Vec<usize> = (0..steps.len())
@@ -321,71 +448,39 @@ pub(crate) fn solve_object<S: Scalar>(
     }
     let object_origin_image = object_to_world.transform_point(&Vec3::zero());
 
-    // Step 1: the ray in object space.
-    if ray_direction.is_zero() {
-        return Err(SolveError::ZeroDirection);
-    }
+    // Step 1: the ray in object space, as the slides write it: the images of the world
+    // origin and of the direction taken as a point, whose difference is the direction.
     let world_origin_image = world_to_object.transform_point(&Vec3::zero());
     let direction_image = world_to_object.transform_point(&ray_direction);
     let ray_object = RayObject {
-        origin: world_to_object.transform_point(&ray_origin),
-        direction: direction_image.sub(&world_origin_image),
+        origin: traced.origin_object,
+        direction: traced.direction_object,
         world_origin_image,
         direction_image,
     };
 
-    // Step 2: the intersection in object space.
-    let shape = object.shape.in_precision::<S>();
-    let ray = Ray {
-        origin: ray_object.origin.clone(),
-        direction: ray_object.direction.clone(),
-    };
-    let intersection = shape
-        .intersect(&ray, formulas)
-        .map_err(|e| SolveError::from_shape(e, shape.name()))?;
-
-    // Step 3 and (c), for each hit.
-    let mut hits = Vec::with_capacity(intersection.hits.len());
-    for found in intersection.hits {
-        let t = found.t;
-        let point_object = found.point.unwrap_or_else(|| ray.at(&t));
-        let face = found.face;
-        let normal_object =
-            shape
-                .normal_at(&point_object, face, formulas)
-                .map_err(|e| match e {
-                    ArithError::DivisionByZero => SolveError::NoNormal(shape.name()),
-                    other => SolveError::Arith(other),
-                })?;
-        let normal_world_raw = transform::normal_to_world(&world_to_object, &normal_object);
-        let point_world_from_object = object_to_world.transform_point(&point_object);
+    // Step 3 and (c), for each hit: the slides' normal besides the inverse transpose's.
+    let mut hits = Vec::with_capacity(traced.hits.len());
+    for h in traced.hits {
         hits.push(Hit {
-            // The stable formulas take the world point from the object point, never from a
-            // far origin plus a long t·v.
-            point_world: match formulas {
-                Formulas::Textbook => ray_origin.add(&ray_direction.scale(&t)),
-                Formulas::Stable => point_world_from_object.clone(),
-            },
-            point_world_from_object,
-            normal_world: normal_world_raw.normalized()?,
             normal_slides: object_to_world
-                .transform_vector(&normal_object)
+                .transform_vector(&h.normal_object)
                 .normalized()?,
-            normal_slides_image: object_to_world.transform_point(&normal_object),
+            normal_slides_image: object_to_world.transform_point(&h.normal_object),
             normal_slides_raw: object_to_world
-                .transform_point(&normal_object)
+                .transform_point(&h.normal_object)
                 .sub(&object_origin_image),
-            normal_world_raw,
-            normal_object,
-            point_object,
-            face,
-            barycentric: found.barycentric,
-            t,
+            t: h.t,
+            point_object: h.point_object,
+            point_world: h.point_world,
+            point_world_from_object: h.point_world_from_object,
+            face: h.face,
+            barycentric: h.barycentric,
+            normal_object: h.normal_object,
+            normal_world_raw: h.normal_world_raw,
+            normal_world: h.normal_world,
         });
     }
-    let first_hit = hits
-        .iter()
-        .position(|h| h.t.sign() == std::cmp::Ordering::Greater);
 
     Ok(Solution {
         steps,
@@ -399,9 +494,9 @@ pub(crate) fn solve_object<S: Scalar>(
         ray_direction,
         ray_object,
         shape,
-        work: intersection.work,
+        work: traced.work,
         hits,
-        first_hit,
+        first_hit: traced.first_hit,
         formulas,
     })
 }

@@ -125,9 +125,23 @@ impl<S: Scalar> Shape<S> for Sphere {
                 let one = S::from_i64(1);
                 let disc_u = S::from_i64(4) * &a_u * &(one.clone() - &len_f) * &(one + &len_f);
                 let b_u = S::from_i64(2) * &origin.dot(&u);
-                let (roots_u, offsets) = match disc_u.sign() {
-                    Ordering::Less => (Vec::new(), Vec::new()),
-                    Ordering::Equal => (vec![t_closest.clone()], vec![S::from_i64(0)]),
+                // Each root t_u with its offset s from the closest point f along u: the
+                // point is f + s·u, where rounding keeps it nearest the sphere.
+                let mut roots = Vec::with_capacity(2);
+                let mut hits = Vec::with_capacity(2);
+                let mut push = |t_u: S, s: S| {
+                    let t = t_u.mul_pow2(-e);
+                    hits.push(ShapeHit {
+                        t: t.clone(),
+                        point: Some(f.add(&u.scale(&s))),
+                        face: None,
+                        barycentric: None,
+                    });
+                    roots.push(t);
+                };
+                match disc_u.sign() {
+                    Ordering::Less => {}
+                    Ordering::Equal => push(t_closest.clone(), S::from_i64(0)),
                     Ordering::Greater => {
                         let root = disc_u.sqrt()?;
                         let signed_root = if b_u.sign() == Ordering::Less {
@@ -143,20 +157,10 @@ impl<S: Scalar> Shape<S> for Sphere {
                             (t0, t1)
                         };
                         let half_chord = root.checked_div(&(S::from_i64(2) * &a_u))?;
-                        (vec![lo, hi], vec![-half_chord.clone(), half_chord])
+                        push(lo, -half_chord.clone());
+                        push(hi, half_chord);
                     }
-                };
-                let roots: Vec<S> = roots_u.iter().map(|t| t.mul_pow2(-e)).collect();
-                let hits = roots
-                    .iter()
-                    .zip(&offsets)
-                    .map(|(t, s)| ShapeHit {
-                        t: t.clone(),
-                        point: Some(f.add(&u.scale(s))),
-                        face: None,
-                        barycentric: None,
-                    })
-                    .collect();
+                }
                 Ok(Intersection {
                     work: Quadratic {
                         // Δ scales as |v|²: B² − 4AC = Δ_u·4^e.
