@@ -348,7 +348,7 @@ pub struct Traced<S> {
 /// is the same in both spaces), intersected with the unit shape, each hit's point carried
 /// back and its normal by the inverse transpose. The part of the solve every mode, every
 /// caller and the accuracy measurements share; the correction adds its display
-/// quantities around it ([`solve_object`]).
+/// quantities around it (`solve_object`).
 pub fn trace<S: Scalar>(
     p: &Prepared<S>,
     ray_origin: &Vec3<S>,
