@@ -258,3 +258,22 @@ fn the_legend_names_the_marks_and_the_hits() {
     assert_eq!(legend[1].text, "t2 = 1.000 (kept)");
     assert!(legend[1].kept && !legend[1].hollow);
 }
+
+#[test]
+fn the_figure_is_the_same_on_one_thread_and_on_all() {
+    // Rows are traced in parallel and a pixel gets its 2×2 samples only at an edge; each
+    // pixel's colour depends on its own rays, so the bytes do not depend on the threads.
+    let problem = Problem::situation_a();
+    let draw = || figure_of(&problem).png();
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(draw);
+    let many = rayon::ThreadPoolBuilder::new()
+        .num_threads(4)
+        .build()
+        .unwrap()
+        .install(draw);
+    assert_eq!(one, many);
+}

@@ -6,8 +6,10 @@
 //!
 //! It owns the scene taken from a solution (`Scene`), the panels' framing (`camera`), the
 //! tracing (`trace`), the marks drawn on top (`draw`) and the PNG. Everything is f32
-//! (glam's SIMD `Vec3A` in the intersection), antialiased by 2×2 samples per pixel, and
-//! deterministic: one problem gives the same bytes on every run.
+//! (glam's SIMD `Vec3A` in the intersection), traced row by row on every core, one ray a
+//! pixel where the picture is flat and 2×2 samples where a pixel's centre differs from a
+//! neighbour's (edges), and deterministic: one problem gives the same bytes on every run,
+//! whatever the number of threads.
 
 pub mod camera;
 mod draw;
@@ -15,6 +17,7 @@ pub mod image;
 mod trace;
 
 use glam::{Mat4, Vec2, Vec3};
+use rayon::prelude::*;
 
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{AnyShape, Bounds};
@@ -705,20 +708,54 @@ fn hit_mark(canvas: &mut Canvas, at: Vec2, radius: f32, hollow: bool) {
 /// The 2×2 sample offsets within a pixel.
 const SAMPLES: [(f32, f32); 4] = [(0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.75, 0.75)];
 
+/// Two colours closer than this on every channel make a flat region, drawn from one sample.
+const FLAT: f32 = 1.0 / 512.0;
+
 fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) {
     let eye_objects = p.traced.in_object_spaces(camera.eye);
-    for y in 0..camera.height {
-        for x in 0..camera.width {
-            let mut sum = [0.0f32; 3];
-            for (dx, dy) in SAMPLES {
-                let ray = camera.ray(x as f32 + dx, y as f32 + dy);
-                let c = p.traced.shade(camera.eye, &eye_objects, ray);
-                for i in 0..3 {
-                    sum[i] += c[i] * 0.25;
-                }
-            }
-            canvas.pixels[(y * canvas.width + x0 + x) as usize] = sum;
-        }
+    let (w, h) = (camera.width as usize, camera.height as usize);
+    let sample = |x: f32, y: f32| p.traced.shade(camera.eye, &eye_objects, camera.ray(x, y));
+    // One sample at each pixel's centre, rows on every core; then the 2×2 samples only
+    // where a centre differs from a neighbour's (an edge, a shadow's border, a grid line),
+    // so that flat regions cost one ray a pixel. Each pixel's colour depends on its own
+    // rays only: the bytes do not depend on the number of threads.
+    let centres: Vec<Vec<Rgb>> = (0..h)
+        .into_par_iter()
+        .map(|y| {
+            (0..w)
+                .map(|x| sample(x as f32 + 0.5, y as f32 + 0.5))
+                .collect()
+        })
+        .collect();
+    let differs = |a: Rgb, b: Rgb| (0..3).any(|i| (a[i] - b[i]).abs() > FLAT);
+    let rows: Vec<Vec<Rgb>> = (0..h)
+        .into_par_iter()
+        .map(|y| {
+            (0..w)
+                .map(|x| {
+                    let c = centres[y][x];
+                    let edge = (x > 0 && differs(c, centres[y][x - 1]))
+                        || (x + 1 < w && differs(c, centres[y][x + 1]))
+                        || (y > 0 && differs(c, centres[y - 1][x]))
+                        || (y + 1 < h && differs(c, centres[y + 1][x]));
+                    if !edge {
+                        return c;
+                    }
+                    let mut sum = [0.0f32; 3];
+                    for (dx, dy) in SAMPLES {
+                        let s = sample(x as f32 + dx, y as f32 + dy);
+                        for i in 0..3 {
+                            sum[i] += s[i] * 0.25;
+                        }
+                    }
+                    sum
+                })
+                .collect()
+        })
+        .collect();
+    for (y, row) in rows.into_iter().enumerate() {
+        let start = y * canvas.width as usize + x0 as usize;
+        canvas.pixels[start..start + w].copy_from_slice(&row);
     }
     let offset = Vec2::new(x0 as f32, 0.0);
     let at = |q: Vec3| camera.project(q).map(|s| s + offset);
