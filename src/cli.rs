@@ -95,17 +95,30 @@ pub enum Command {
     },
     /// Compare f32, f64 (textbook and stable formulas) and exact on a problem: time,
     /// errors against exact, hit/miss, and each float mode's rigorous bound.
+    #[command(group = clap::ArgGroup::new("plot_source").args(["suite", "random"]))]
     Accuracy {
         /// The problem file (TOML); `-` reads it from standard input; none for Situation A.
         file: Option<PathBuf>,
         /// Run a built-in suite instead: `stability`, the numerical extremes.
-        #[arg(long, value_name = "NAME", conflicts_with = "file")]
+        #[arg(long, value_name = "NAME", conflicts_with_all = ["file", "random"])]
         suite: Option<String>,
+        /// Draw N problems instead and report each mode over all of them (time, errors'
+        /// median, p99 and max, hit/miss disagreements, certified decisions, certified
+        /// but wrong).
+        #[arg(long, value_name = "N", conflicts_with = "file", value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+        random: Option<u32>,
+        /// With --random: the seed (the same seed draws the same problems).
+        #[arg(long, default_value_t = 1, requires = "random")]
+        seed: u64,
+        /// With --random: teacher-like problems, extreme ones, or half of each.
+        #[arg(long, value_enum, default_value_t = FamilyArg::Teacher, requires = "random")]
+        family: FamilyArg,
         /// Output format: a Markdown table or JSON.
         #[arg(long, value_enum, default_value_t = TableFormat::Md)]
         format: TableFormat,
-        /// With --suite: also write the plot of error against the problem's scale (SVG).
-        #[arg(long, value_name = "FILE", requires = "suite")]
+        /// With --suite: also write the plot of error against the problem's scale; with
+        /// --random: the cumulative distribution of each mode's error of t (SVG).
+        #[arg(long, value_name = "FILE", requires = "plot_source")]
         plot: Option<PathBuf>,
         /// Replace the plot file if it exists.
         #[arg(long)]
@@ -255,6 +268,14 @@ pub enum VariantsFormat {
 pub enum ReportFormat {
     Text,
     Json,
+}
+
+/// The problems `accuracy --random` draws.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum FamilyArg {
+    Teacher,
+    Extreme,
+    All,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -241,10 +241,35 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Accuracy {
             file,
             suite,
+            random,
+            seed,
+            family,
             format,
             plot,
             force,
         } => {
+            if let Some(count) = random {
+                let family = match family {
+                    cli::FamilyArg::Teacher => accuracy::random::Family::Teacher,
+                    cli::FamilyArg::Extreme => accuracy::random::Family::Extreme,
+                    cli::FamilyArg::All => accuracy::random::Family::All,
+                };
+                let report = accuracy::random::run(count as usize, seed, family);
+                if let Some(path) = &plot {
+                    let svg = report.plot_svg();
+                    let (dir, name) = split_path(path, "plot.svg");
+                    write_all(&dir, &[(name, svg.as_bytes())], force, &[])?;
+                }
+                match format {
+                    cli::TableFormat::Md => say!("{}", report.markdown()),
+                    cli::TableFormat::Json => {
+                        let json = serde_json::to_string_pretty(&report)
+                            .map_err(|e| internal(e.to_string()))?;
+                        say!("{json}");
+                    }
+                }
+                return Ok(());
+            }
             let budget = Duration::from_millis(60);
             let tables = match suite.as_deref() {
                 None => {
@@ -475,7 +500,14 @@ fn main() -> ExitCode {
         }
     };
     // The work runs beside a clock: past the budget the process stops, before any file
-    // has been written (files are written last, all at once).
+    // has been written (files are written last, all at once). A random accuracy run is
+    // many problems, each within the exact engine's limits: 20 ms a problem.
+    let budget = match &cli.command {
+        Command::Accuracy {
+            random: Some(n), ..
+        } => TIME_BUDGET.max(Duration::from_millis(20 * u64::from(*n))),
+        _ => TIME_BUDGET,
+    };
     let (done, finished) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
         // A field grown past the limit where no entry point caught it still ends cleanly.
@@ -486,7 +518,7 @@ fn main() -> ExitCode {
         });
         let _ = done.send(outcome);
     });
-    let outcome = match finished.recv_timeout(TIME_BUDGET) {
+    let outcome = match finished.recv_timeout(budget) {
         Ok(outcome) => outcome,
         // The worker ended without an answer: it panicked, and its message is printed.
         Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => Err(internal(
@@ -496,7 +528,7 @@ fn main() -> ExitCode {
         Err(std::sync::mpsc::RecvTimeoutError::Timeout) => Err(bad_input(format!(
             "the computation did not finish within {} s (exact arithmetic on these numbers grows too large); \
              use --precision f64",
-            TIME_BUDGET.as_secs()
+            budget.as_secs()
         ))),
     };
     match outcome {

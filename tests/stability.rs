@@ -305,3 +305,75 @@ fn f64_past_its_range_says_so() {
         }
     }
 }
+
+// ------------------------------------------------------------------ the trade over many problems
+
+use raysteps::accuracy::random::{Family, run};
+
+/// 2,000 drawn problems, half teacher-like and half extreme: no certified result is wrong
+/// in any mode (its decision against exact, and exact's t inside its enclosure), the
+/// stable f64 formulas never get hit or miss wrong, and the report holds what it says.
+#[test]
+fn no_certified_result_is_wrong_over_2000_random_problems() {
+    let report = run(2000, 2, Family::All);
+    assert_eq!(report.count, 2000);
+    // The exact engine leaves out only problems past its limits (a radicand too large to
+    // factor, at a near-tangent extreme): at most a tenth.
+    assert!(report.skipped < 200, "{} left out", report.skipped);
+    assert_eq!(report.modes.len(), 4);
+    for m in &report.modes {
+        assert_eq!(m.certified_wrong, 0, "{}", m.mode);
+        assert!(m.certified > 0, "{}", m.mode);
+        let t = m.t_error.unwrap();
+        assert!(t.median <= t.p99 && t.p99 <= t.max, "{}", m.mode);
+        assert!(m.time_ns.is_finite() && m.time_ns > 0.0);
+    }
+    let f64_stable = &report.modes[3];
+    assert_eq!(f64_stable.mode, "f64 stable");
+    assert_eq!(f64_stable.disagreements, 0);
+    assert!(f64_stable.t_error.unwrap().median < 1e-14);
+    // f32 with the textbook formulas does get hit or miss wrong on the extremes.
+    assert!(report.modes[0].disagreements > 0);
+    // The same seed draws the same problems: the same errors.
+    let again = run(200, 2, Family::All);
+    let first = run(200, 2, Family::All);
+    for (a, b) in again.modes.iter().zip(&first.modes) {
+        assert_eq!(a.t_error, b.t_error);
+        assert_eq!(a.disagreements, b.disagreements);
+    }
+}
+
+#[test]
+fn the_random_run_from_the_command_line_writes_json_rows_and_a_plot() {
+    let dir = tempfile::tempdir().unwrap();
+    let plot = dir.path().join("cdf.svg");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_raysteps"))
+        .args([
+            "accuracy", "--random", "40", "--seed", "3", "--format", "json", "--plot",
+        ])
+        .arg(&plot)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["count"], 40);
+    assert_eq!(v["family"], "teacher");
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 4);
+    for m in modes {
+        for key in [
+            "mode",
+            "time_ns",
+            "t_error",
+            "point_error",
+            "normal_angle_deg",
+            "disagreements",
+            "certified",
+            "certified_wrong",
+        ] {
+            assert!(m.get(key).is_some(), "{key}");
+        }
+    }
+    let svg = std::fs::read_to_string(&plot).unwrap();
+    assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 4);
+}

@@ -19,6 +19,7 @@ use crate::problem::Problem;
 use crate::solve::{Formulas, Prepared, Solution, SolveError, solve_with, trace, vec3};
 
 pub mod plot;
+pub mod random;
 pub mod suite;
 
 pub use plot::{FAMILY_RADIUS, plot_svg};
