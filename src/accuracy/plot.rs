@@ -3,6 +3,14 @@
 use crate::accuracy::Table;
 use crate::exact::Exact;
 
+/// An SVG document's opening, `w` × `h`, on white.
+pub(super) fn svg_start(w: f64, h: f64) -> String {
+    format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" font-family=\"sans-serif\" font-size=\"12\">\n\
+         <rect width=\"{w}\" height=\"{h}\" fill=\"white\"/>\n"
+    )
+}
+
 /// The radius of the distance family's sphere.
 pub const FAMILY_RADIUS: f64 = 0.1;
 
@@ -23,10 +31,7 @@ pub fn plot_svg(points: &[(f64, Table)]) -> String {
             * (H - top - bottom)
     };
     let colors = ["#d62728", "#ff7f0e", "#1f77b4", "#2ca02c"];
-    let mut svg = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\" font-family=\"sans-serif\" font-size=\"12\">\n\
-         <rect width=\"{W}\" height=\"{H}\" fill=\"white\"/>\n"
-    );
+    let mut svg = svg_start(W, H);
     for k in (y_min as i32..=y_max as i32).step_by(3) {
         let py = y(10f64.powi(k));
         svg.push_str(&format!(

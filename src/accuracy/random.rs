@@ -212,12 +212,6 @@ fn lean_time<S: crate::geometry::scalar::Scalar>(
     start.elapsed().as_nanos() as f64 / f64::from(runs)
 }
 
-fn relative(a: f64, b: &Exact) -> f64 {
-    let d = (a - b.to_f64()).abs();
-    let b = b.to_f64().abs();
-    if b > 0.0 { d / b } else { d }
-}
-
 fn mode_outcome<F: Float>(
     problem: &Problem,
     exact: &Solution<Exact>,
@@ -244,26 +238,11 @@ fn mode_outcome<F: Float>(
         _ => false,
     };
     let errors = match (first, exact_hit) {
-        (Some(h), Some(e)) => {
-            let p = h.point_world.to_array().map(|c| c.to_f64());
-            let q = e.point_world.to_array().map(|c| c.to_f64());
-            let d = (0..3).map(|k| (p[k] - q[k]).powi(2)).sum::<f64>().sqrt();
-            let n = (0..3).map(|k| q[k].powi(2)).sum::<f64>().sqrt();
-            let a = h.normal_world.to_array().map(|c| c.to_f64());
-            let b = e.normal_world.to_array().map(|c| c.to_f64());
-            let cross = [
-                a[1] * b[2] - a[2] * b[1],
-                a[2] * b[0] - a[0] * b[2],
-                a[0] * b[1] - a[1] * b[0],
-            ];
-            let sin = cross.iter().map(|c| c * c).sum::<f64>().sqrt();
-            let cos = (0..3).map(|k| a[k] * b[k]).sum::<f64>();
-            Some((
-                relative(h.t.to_f64(), &e.t),
-                if n > 0.0 { d / n } else { d },
-                sin.atan2(cos).to_degrees(),
-            ))
-        }
+        (Some(h), Some(e)) => Some((
+            super::relative(h.t.to_f64(), &e.t).unwrap_or(f64::INFINITY),
+            super::point_error(&h.point_world, &e.point_world).unwrap_or(f64::INFINITY),
+            super::angle_deg(&h.normal_world, &e.normal_world),
+        )),
         _ => None,
     };
     ModeOutcome {
@@ -425,10 +404,7 @@ impl Report {
         };
         let y = |q: f64| top + (1.0 - q) * (H - top - bottom);
         let colours = ["#d62728", "#ff7f0e", "#1f77b4", "#2ca02c"];
-        let mut svg = format!(
-            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{W}\" height=\"{H}\" viewBox=\"0 0 {W} {H}\" font-family=\"sans-serif\" font-size=\"12\">\n\
-             <rect width=\"{W}\" height=\"{H}\" fill=\"white\"/>\n"
-        );
+        let mut svg = super::plot::svg_start(W, H);
         for k in (x_min as i32..=x_max as i32).step_by(4) {
             let px = x(10f64.powi(k));
             svg.push_str(&format!(
