@@ -500,12 +500,16 @@ fn main() -> ExitCode {
         }
     };
     // The work runs beside a clock: past the budget the process stops, before any file
-    // has been written (files are written last, all at once). A random accuracy run is
-    // many problems, each within the exact engine's limits: 20 ms a problem.
+    // has been written (files are written last, all at once). A command asked for many
+    // problems gets a budget in proportion, each problem within the exact engine's
+    // limits: 20 ms a problem of a random accuracy run, 50 ms a variant of a class.
     let budget = match &cli.command {
         Command::Accuracy {
             random: Some(n), ..
         } => TIME_BUDGET.max(Duration::from_millis(20 * u64::from(*n))),
+        Command::Variants { count, .. } => {
+            TIME_BUDGET.max(Duration::from_millis(50 * u64::from(*count)))
+        }
         _ => TIME_BUDGET,
     };
     let (done, finished) = std::sync::mpsc::channel();
