@@ -3,6 +3,8 @@
 //! each panel reports, the ellipsoid is tested as a quadric in f64 built from the slides'
 //! matrices, and the Situation A points are the values worked by hand in situation_a.rs.
 
+#[path = "common/threads.rs"]
+mod threads;
 use glam::camera::rh;
 use glam::{DMat4, DVec3, Vec2, Vec3};
 use raysteps::figure::{self, BACKGROUND, Camera, Figure, HIT, Scene};
@@ -265,15 +267,6 @@ fn the_figure_is_the_same_on_one_thread_and_on_all() {
     // pixel's colour depends on its own rays, so the bytes do not depend on the threads.
     let problem = Problem::situation_a();
     let draw = || figure_of(&problem).png();
-    let one = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap()
-        .install(draw);
-    let many = rayon::ThreadPoolBuilder::new()
-        .num_threads(4)
-        .build()
-        .unwrap()
-        .install(draw);
+    let (one, many) = threads::on_one_and_four_threads(draw);
     assert_eq!(one, many);
 }

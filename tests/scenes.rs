@@ -2,6 +2,8 @@
 //! expected values are The Ray Tracer Challenge's (chapters 7 and 8), worked by hand from
 //! its formulas, or an f64 brute force written here with glam.
 
+#[path = "common/threads.rs"]
+mod threads;
 use raysteps::Exact;
 use raysteps::problem::{Input, Scene};
 use raysteps::solve::scene::{HitRef, solve_scene};
@@ -643,16 +645,7 @@ fn the_camera_image_is_the_same_on_one_thread_and_on_all() {
     let steps = s32.camera.as_ref().unwrap();
     let draw =
         || raysteps::figure::image::render(&world, steps, camera.size, camera.pixel, None).png();
-    let one = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .unwrap()
-        .install(draw);
-    let many = rayon::ThreadPoolBuilder::new()
-        .num_threads(4)
-        .build()
-        .unwrap()
-        .install(draw);
+    let (one, many) = threads::on_one_and_four_threads(draw);
     assert_eq!(one, many);
     // An 11 × 11 image is enlarged by 40 to 440 × 440.
     let f = raysteps::figure::image::render(&world, steps, camera.size, camera.pixel, None);

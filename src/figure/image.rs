@@ -258,20 +258,27 @@ impl Tracer {
         }
     }
 
-    /// What the ray through the centre of pixel (px, py) sees: the book's ray_for_pixel.
-    fn see(&self, px: u32, py: u32) -> (Rgb, Option<usize>) {
+    /// The unit direction of the ray through the centre of pixel (px, py): the book's
+    /// ray_for_pixel.
+    fn direction(&self, px: u32, py: u32) -> Vec3 {
         let x = self.half_width - (px as f32 + 0.5) * self.pixel_size;
         let y = self.half_height - (py as f32 + 0.5) * self.pixel_size;
         let p = self.view_inverse.transform_point3(Vec3::new(x, y, -1.0));
-        let direction = (p - self.origin).normalize();
-        let seen = shade(&self.objects, self.origin, direction);
+        (p - self.origin).normalize()
+    }
+
+    /// The colour pixel (px, py) sees: the scene's lighting, or the light at the eye.
+    fn colour(&self, px: u32, py: u32) -> Rgb {
+        let direction = self.direction(px, py);
         match &self.lighting {
-            Some(l) => (
-                trace(&self.objects, l, self.origin, direction, l.depth),
-                seen.1,
-            ),
-            None => seen,
+            Some(l) => trace(&self.objects, l, self.origin, direction, l.depth),
+            None => shade(&self.objects, self.origin, direction).0,
         }
+    }
+
+    /// The object pixel (px, py) sees first, if any.
+    fn object(&self, px: u32, py: u32) -> Option<usize> {
+        shade(&self.objects, self.origin, self.direction(px, py)).1
     }
 }
 
@@ -289,7 +296,7 @@ pub fn render(
     let [width, height] = size;
     let rows: Vec<Vec<Rgb>> = (0..height)
         .into_par_iter()
-        .map(|py| (0..width).map(|px| tracer.see(px, py).0).collect())
+        .map(|py| (0..width).map(|px| tracer.colour(px, py)).collect())
         .collect();
     let scale = (READABLE / width.max(height)).max(1);
     let (out_width, out_height) = (width * scale, height * scale);
@@ -332,6 +339,6 @@ pub fn visible_objects(
     let [width, height] = size;
     (0..height)
         .flat_map(|py| (0..width).map(move |px| (px, py)))
-        .map(|(px, py)| tracer.see(px, py).1)
+        .map(|(px, py)| tracer.object(px, py))
         .collect()
 }

@@ -346,7 +346,7 @@ pub fn shade<S: Scalar>(
     for light in lights {
         let position: Vec3<S> = vec3(&light.position);
         let intensity: [S; 3] = vec3(&light.intensity).to_array();
-        let (origin, _) = offset_origin(point, &normalv, error, &position.sub(point));
+        let origin = offset_origin(point, &normalv, error, &position.sub(point));
         let to_light = position.sub(&origin);
         let mut shadow = Vec::new();
         for (k, object) in objects.iter().enumerate() {
@@ -441,7 +441,7 @@ pub fn shade<S: Scalar>(
         let d = Vec3::<S>::zero().sub(&eyev);
         let dn = d.dot(&normalv);
         let reflectv = d.sub(&normalv.scale(&(dn.clone() + &dn)));
-        let (origin, _) = offset_origin(point, &normalv, error, &reflectv);
+        let origin = offset_origin(point, &normalv, error, &reflectv);
         Some(Box::new(follow(
             &origin, reflectv, reflective, lights, objects, depth, formulas,
         )?))
@@ -462,7 +462,7 @@ pub fn shade<S: Scalar>(
             let direction = normalv
                 .scale(&(n_ratio.clone() * &cos_i - &cos_t))
                 .sub(&eyev.scale(&n_ratio));
-            let (origin, _) = offset_origin(point, &normalv, error, &direction);
+            let origin = offset_origin(point, &normalv, error, &direction);
             let ray = follow(
                 &origin,
                 direction,
@@ -518,7 +518,7 @@ pub fn shade<S: Scalar>(
     });
     Ok(Shading {
         point: point.clone(),
-        offset: offset_origin(point, &normalv, error, &normalv).1,
+        offset: offset_distance(&normalv, error),
         eyev,
         normal: normal.clone(),
         inside,
@@ -603,23 +603,34 @@ pub fn point_error<S: Scalar>(
     }
 }
 
+/// How far a float mode's secondary rays start off the surface: d = Σ|nᵢ|·errorᵢ (0 in
+/// exact mode, whose error is 0).
+fn offset_distance<S: Scalar>(normal: &Vec3<S>, error: [f64; 3]) -> f64 {
+    normal
+        .to_array()
+        .iter()
+        .zip(error)
+        .map(|(n, e)| n.to_f64().abs() * e)
+        .sum()
+}
+
 /// A secondary ray's origin, as pbrt-v4's OffsetRayOrigin has it: the point moved along
 /// the normal by d = Σ|nᵢ|·errorᵢ, to the side the ray leaves toward, so that the surface
-/// it leaves cannot be met again; and d. pbrt rounds each coordinate away from the point;
+/// it leaves cannot be met again. pbrt rounds each coordinate away from the point;
 /// the generic arithmetic rounds to nearest, so each step grows by two units of roundoff
-/// of the coordinate, which the rounding of the sum cannot take back. The point itself,
-/// and 0, in exact mode.
+/// of the coordinate, which the rounding of the sum cannot take back. The point itself in
+/// exact mode.
 fn offset_origin<S: Scalar>(
     point: &Vec3<S>,
     normal: &Vec3<S>,
     error: [f64; 3],
     toward: &Vec3<S>,
-) -> (Vec3<S>, f64) {
+) -> Vec3<S> {
     if S::EXACT {
-        return (point.clone(), 0.0);
+        return point.clone();
     }
     let n = normal.to_array().map(|c| c.to_f64());
-    let d: f64 = n.iter().zip(error).map(|(n, e)| n.abs() * e).sum();
+    let d = offset_distance(normal, error);
     let side = if toward.dot(normal).sign() == Ordering::Less {
         -1.0
     } else {
@@ -636,7 +647,7 @@ fn offset_origin<S: Scalar>(
         p[i].clone() + &S::from_exact(&Exact::from_f64(step).unwrap_or_default())
     });
     let [x, y, z] = moved;
-    (Vec3::new(x, y, z), d)
+    Vec3::new(x, y, z)
 }
 
 /// A ray from `origin` along `direction` — a reflected or a refracted ray: the first
