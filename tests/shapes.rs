@@ -545,8 +545,9 @@ fn the_books_cone_scenarios() {
         origin: Vec3::new(e("0"), e("0"), e("-5")),
         direction: Vec3::new(e("0"), e("0"), e("1")),
     };
-    let found = Shape::<Exact>::intersect(&apex, &ray, Formulas::Textbook).unwrap();
-    let found: Vec<Exact> = found.hits.into_iter().map(|h| h.t).collect();
+    let mut hits = raysteps::geometry::shape::Hits::new();
+    Shape::<Exact>::intersect(&apex, &ray, Formulas::Textbook, &mut hits).unwrap();
+    let found: Vec<Exact> = hits.into_iter().map(|h| h.t).collect();
     assert_eq!(found, [e("5")]);
     let err = solve::<Exact>(&cone("", ["0", "0", "-5"], ["0", "0", "1"])).unwrap_err();
     assert!(err.to_string().contains("apex"), "{err}");

@@ -82,7 +82,7 @@ fn step_2_the_quadratic_and_its_roots() {
         (x("5/8"), x("-15/4"), x("37/8"))
     );
     assert_eq!(q.discriminant, x("5/2"));
-    assert_eq!(q.roots, vec![x("3 - 2*sqrt(10)/5"), x("3 + 2*sqrt(10)/5")]);
+    assert_eq!(q.roots[..], [x("3 - 2*sqrt(10)/5"), x("3 + 2*sqrt(10)/5")]);
     assert_eq!(s.first_hit, Some(0));
     assert_eq!(q.roots[0].to_plain(), "3 - 2*sqrt(10)/5");
     assert_eq!(q.roots[0].to_decimal(7).to_string(), "1.735089");

@@ -86,7 +86,7 @@ fn an_exact_tangent_is_one_root_and_undecidable_in_floats() {
         panic!()
     };
     assert!(q.discriminant.is_zero());
-    assert_eq!(q.roots, vec![Exact::from(5)]);
+    assert_eq!(q.roots[..], [Exact::from(5)]);
     let t = table("tangent-ellipsoid");
     for mode in ["f32 textbook", "f32 stable", "f64 textbook", "f64 stable"] {
         assert!(
@@ -219,7 +219,7 @@ fn kahans_quadratic() {
     )
     .unwrap();
     assert_eq!(exact_disc, x("121/16"));
-    assert_eq!(exact_roots, vec![Exact::one(), x("759250147/759250125")]);
+    assert_eq!(exact_roots[..], [Exact::one(), x("759250147/759250125")]);
 }
 
 #[test]

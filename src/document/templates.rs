@@ -7,9 +7,14 @@
 //! correction and the exercise page include), one partial per shape and format (`shape/<name>.<fmt>`, owned by
 //! the shape), one catalogue of sentences per language (`strings/<lang>.toml`). A
 //! template only ever receives a serialisable view.
+//!
+//! Templates are compiled on first use, one format at a time (the `.md`, the `.tex` or the
+//! `.html` ones, which include only their own format's): a JSON solve compiles none, a
+//! Markdown correction only the Markdown ones. A teacher's broken template is reported by
+//! the first command that uses its format.
 
 use std::collections::BTreeMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::{Arc, OnceLock};
 
 use serde::Serialize;
@@ -173,52 +178,84 @@ pub fn strings(lang: Lang, dir: Option<&Path>) -> Result<Strings, ReportError> {
     })
 }
 
-/// The templates, and for each the name errors show (the teacher's file, or "built-in …").
-pub struct Templates {
+/// The formats templates are written in; a template includes only its own format's.
+const FORMATS: [&str; 3] = ["md", "tex", "html"];
+
+/// The format of a template: what its name ends with (`shape/cone.tex` is `tex`).
+fn format_of(name: &str) -> &str {
+    name.rsplit('.').next().unwrap_or(name)
+}
+
+/// The templates of one format, compiled, and for each the name errors show (the
+/// teacher's file, or "built-in …").
+struct Compiled {
     tera: tera::Tera,
     shown: BTreeMap<String, String>,
 }
 
-impl Templates {
-    /// The built-in templates, each replaced by the file in `dir` that has its path. The
-    /// built-ins alone are parsed once per process.
-    pub fn load(dir: Option<&Path>) -> Result<Arc<Templates>, ReportError> {
-        static BUILT_IN: OnceLock<Arc<Templates>> = OnceLock::new();
-        if dir.is_none() {
-            if let Some(t) = BUILT_IN.get() {
-                return Ok(Arc::clone(t));
-            }
-            let t = Arc::new(Templates::parse(None)?);
-            return Ok(Arc::clone(BUILT_IN.get_or_init(|| t)));
-        }
-        Templates::parse(dir).map(Arc::new)
-    }
-
-    fn parse(dir: Option<&Path>) -> Result<Templates, ReportError> {
+impl Compiled {
+    fn parse(dir: Option<&Path>, format: &str) -> Result<Compiled, String> {
         let mut tera = tera::Tera::new();
         let mut shown_names = BTreeMap::new();
         for (name, file, builtin) in all_templates() {
-            let (shown, text) = source(dir, &file, builtin)?;
+            if format_of(&name) != format {
+                continue;
+            }
+            let (shown, text) = source(dir, &file, builtin).map_err(|e| e.to_string())?;
             tera.add_raw_template(&name, &text)
-                .map_err(|e| ReportError::Template(format!("{shown}: {}", error_chain(&e))))?;
+                .map_err(|e| format!("{shown}: {}", error_chain(&e)))?;
             shown_names.insert(name, shown);
         }
-        Ok(Templates {
+        Ok(Compiled {
             tera,
             shown: shown_names,
         })
     }
+}
+
+/// The templates: the built-in ones, each replaced by the file of its path in a teacher's
+/// folder, each format compiled when it is first rendered.
+pub struct Templates {
+    dir: Option<PathBuf>,
+    compiled: [OnceLock<Result<Compiled, String>>; FORMATS.len()],
+}
+
+impl Templates {
+    /// The built-in templates, each replaced by the file in `dir` that has its path. The
+    /// built-ins alone are kept for the whole process, so that each format of them is
+    /// compiled at most once.
+    pub fn load(dir: Option<&Path>) -> Result<Arc<Templates>, ReportError> {
+        static BUILT_IN: OnceLock<Arc<Templates>> = OnceLock::new();
+        let new = || Templates {
+            dir: dir.map(Path::to_path_buf),
+            compiled: Default::default(),
+        };
+        Ok(match dir {
+            None => Arc::clone(BUILT_IN.get_or_init(|| Arc::new(new()))),
+            Some(_) => Arc::new(new()),
+        })
+    }
+
+    /// The compiled templates of the format of `name`, compiling them on first use.
+    fn compiled(&self, name: &str) -> Result<&Compiled, ReportError> {
+        let format = format_of(name);
+        let index = FORMATS
+            .iter()
+            .position(|f| *f == format)
+            .ok_or_else(|| ReportError::Internal(format!("no template format for {name}")))?;
+        self.compiled[index]
+            .get_or_init(|| Compiled::parse(self.dir.as_deref(), format))
+            .as_ref()
+            .map_err(|e| ReportError::Template(e.clone()))
+    }
 
     /// Renders the template `name` with `context`.
     pub fn render(&self, name: &str, context: &impl Serialize) -> Result<String, ReportError> {
+        let compiled = self.compiled(name)?;
         let context = tera::Context::from_serialize(context)
             .map_err(|e| ReportError::Internal(error_chain(&e)))?;
-        self.render_context(name, &context)
-    }
-
-    fn render_context(&self, name: &str, context: &tera::Context) -> Result<String, ReportError> {
-        self.tera.render(name, context).map_err(|e| {
-            let shown = self.shown.get(name).map_or(name, String::as_str);
+        compiled.tera.render(name, &context).map_err(|e| {
+            let shown = compiled.shown.get(name).map_or(name, String::as_str);
             ReportError::Template(format!("{shown}: {}", error_chain(&e)))
         })
     }

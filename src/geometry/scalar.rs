@@ -268,7 +268,11 @@ macro_rules! float_scalar {
                 <$t>::is_finite(*self)
             }
 
+            #[inline]
             fn mul_pow2(&self, e: i32) -> $t {
+                if e == 0 {
+                    return *self;
+                }
                 // In steps that cannot overflow the factor itself, each factor 2^step built
                 // from its exponent field (a normal number for |step| ≤ 100).
                 let (mut x, mut e) = (*self, e);

@@ -26,7 +26,7 @@ use crate::exact::{ArithError, Exact, NoExactForm};
 use crate::geometry::linalg::{Mat4, Vec3};
 use crate::geometry::scalar::Scalar;
 pub use crate::geometry::shape::Formulas;
-use crate::geometry::shape::{AnyShape, AnyWork, Ray, ShapeError, Work};
+use crate::geometry::shape::{AnyShape, AnyWork, Hits, Ray, ShapeError, Work};
 use crate::geometry::transform::{self, Elementary, MatrixPair};
 use crate::problem::{Object, Problem};
 
@@ -362,14 +362,15 @@ pub fn trace<S: Scalar>(
         origin: p.world_to_object.transform_point(ray_origin),
         direction: p.world_to_object.transform_vector(ray_direction),
     };
-    let intersection = p
+    let mut found_hits = Hits::new();
+    let work = p
         .shape
-        .intersect(&ray, formulas)
+        .intersect_into(&ray, formulas, &mut found_hits)
         .map_err(|e| SolveError::from_shape(e, p.shape.name()))?;
-    let mut hits = Vec::with_capacity(intersection.hits.len());
-    for found in intersection.hits {
-        let t = found.t;
-        let point_object = found.point.unwrap_or_else(|| ray.at(&t));
+    let mut hits = Vec::with_capacity(found_hits.len());
+    for found in &found_hits {
+        let t = found.t.clone();
+        let point_object = found.point.clone().unwrap_or_else(|| ray.at(&t));
         let face = found.face;
         let normal_object =
             p.shape
@@ -393,7 +394,7 @@ pub fn trace<S: Scalar>(
             normal_object,
             point_object,
             face,
-            barycentric: found.barycentric,
+            barycentric: found.barycentric.clone(),
             t,
         });
     }
@@ -403,7 +404,7 @@ pub fn trace<S: Scalar>(
     Ok(Traced {
         origin_object: ray.origin,
         direction_object: ray.direction,
-        work: intersection.work,
+        work,
         hits,
         first_hit,
     })

@@ -15,7 +15,7 @@ use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::revolved::{self, Extent, Revolved};
-use crate::geometry::shape::{Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeSpec};
+use crate::geometry::shape::{Bounds, Formulas, Hits, Ray, Shape, ShapeError, ShapeHit, ShapeSpec};
 use crate::problem::{Params, ProblemError};
 
 /// The double cone about y between its bounds.
@@ -39,13 +39,14 @@ impl<S: Scalar> Shape<S> for Cone<S> {
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
-    ) -> Result<Intersection<S, Revolved<S>>, ShapeError> {
+        hits: &mut Hits<ShapeHit<S>>,
+    ) -> Result<Revolved<S>, ShapeError> {
         let (o, d) = (&ray.origin, &ray.direction);
         let a = d.x.clone() * &d.x - &(d.y.clone() * &d.y) + &(d.z.clone() * &d.z);
         let b =
             S::from_i64(2) * &(o.x.clone() * &d.x - &(o.y.clone() * &d.y) + &(o.z.clone() * &d.z));
         let c = o.x.clone() * &o.x - &(o.y.clone() * &o.y) + &(o.z.clone() * &o.z);
-        revolved::intersect(ray, (a, b, c), &self.extent, square, formulas)
+        revolved::intersect(ray, (a, b, c), &self.extent, square, formulas, hits)
     }
 
     /// (0, ∓1, 0) on a cap; on the side (x, ∓√(x² + z²), z) normalised; none at the apex

@@ -18,7 +18,7 @@ use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
-    Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work,
+    Bounds, Formulas, Hits, Ray, Roots, Shape, ShapeError, ShapeHit, ShapeSpec, Work,
 };
 use crate::problem::{Params, ProblemError};
 
@@ -137,7 +137,8 @@ impl<S: Scalar> Shape<S> for Cube {
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
-    ) -> Result<Intersection<S, Slabs<S>>, ShapeError> {
+        hits: &mut Hits<ShapeHit<S>>,
+    ) -> Result<Slabs<S>, ShapeError> {
         let one = S::from_i64(1);
         let origin = ray.origin.to_array();
         let direction = ray.direction.to_array();
@@ -193,28 +194,23 @@ impl<S: Scalar> Shape<S> for Cube {
             t_max,
             gap,
         };
-        let hits = if !work.meets() {
-            Vec::new()
+        let ts = if !work.meets() {
+            Roots::new()
         } else if work.gap.is_zero() {
-            vec![work.t_min.clone()]
+            Roots::from_iter([work.t_min.clone()])
         } else {
-            vec![work.t_min.clone(), work.t_max.clone()]
+            Roots::from([work.t_min.clone(), work.t_max.clone()])
         };
-        Ok(Intersection {
-            hits: hits
-                .into_iter()
-                .map(|t| {
-                    let face = face_name(&ray.at(&t));
-                    ShapeHit {
-                        t,
-                        point: None,
-                        face: Some(face),
-                        barycentric: None,
-                    }
-                })
-                .collect(),
-            work,
-        })
+        hits.extend(ts.into_iter().map(|t| {
+            let face = face_name(&ray.at(&t));
+            ShapeHit {
+                t,
+                point: None,
+                face: Some(face),
+                barycentric: None,
+            }
+        }));
+        Ok(work)
     }
 
     /// The hit face's outward normal: ±1 along the axis of the largest |coordinate|.
@@ -333,10 +329,10 @@ mod tests {
     /// The Ray Tracer Challenge's "A ray intersects a cube" (+x face): t = 4 and 6.
     #[test]
     fn the_books_first_scenario() {
-        let found = Cube
-            .intersect(&ray([5, 0, 0], [-1, 0, 0]), Formulas::Textbook)
+        let mut hits = Hits::new();
+        Cube.intersect(&ray([5, 0, 0], [-1, 0, 0]), Formulas::Textbook, &mut hits)
             .unwrap();
-        let ts: Vec<Exact> = found.hits.into_iter().map(|h| h.t).collect();
+        let ts: Vec<Exact> = hits.into_iter().map(|h| h.t).collect();
         assert_eq!(ts, [Exact::from(4), Exact::from(6)]);
     }
 }

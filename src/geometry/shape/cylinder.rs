@@ -13,7 +13,7 @@ use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::revolved::{self, Extent, Revolved};
-use crate::geometry::shape::{Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeSpec};
+use crate::geometry::shape::{Bounds, Formulas, Hits, Ray, Shape, ShapeError, ShapeHit, ShapeSpec};
 use crate::problem::{Params, ProblemError};
 
 /// The unit cylinder about y between its bounds.
@@ -36,12 +36,13 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
-    ) -> Result<Intersection<S, Revolved<S>>, ShapeError> {
+        hits: &mut Hits<ShapeHit<S>>,
+    ) -> Result<Revolved<S>, ShapeError> {
         let (o, d) = (&ray.origin, &ray.direction);
         let a = d.x.clone() * &d.x + &(d.z.clone() * &d.z);
         let b = S::from_i64(2) * &(o.x.clone() * &d.x + &(o.z.clone() * &d.z));
         let c = o.x.clone() * &o.x + &(o.z.clone() * &o.z) - S::from_i64(1);
-        revolved::intersect(ray, (a, b, c), &self.extent, one, formulas)
+        revolved::intersect(ray, (a, b, c), &self.extent, one, formulas, hits)
     }
 
     /// (0, ∓1, 0) on a cap, (x, 0, z) on the side (unit there; normalised again with the

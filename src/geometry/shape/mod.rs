@@ -23,6 +23,7 @@ pub mod triangle;
 
 use std::fmt;
 
+use arrayvec::ArrayVec;
 use serde::Serialize;
 
 use crate::document::view::DisplayPolicy;
@@ -106,15 +107,27 @@ impl<S> ShapeHit<S> {
     }
 }
 
+/// The most intersections a line has with one unit shape: a closed cone's two side roots
+/// and its two caps (a sphere, cube or cylinder has two, a plane or triangle one).
+pub const MAX_HITS: usize = 4;
+
+/// A list of at most [`MAX_HITS`] items held inline, so that meeting a ray allocates
+/// nothing.
+pub type Hits<T> = ArrayVec<T, MAX_HITS>;
+
+/// The real roots of a quadratic, ascending: none, one or two, held inline.
+pub type Roots<S> = ArrayVec<S, 2>;
+
 /// What an intersection test computed (`work`, the steps the correction shows) and its
 /// hits, by ascending t.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Intersection<S, W> {
     pub work: W,
-    pub hits: Vec<ShapeHit<S>>,
+    pub hits: Hits<ShapeHit<S>>,
 }
 
 impl<S, W> Intersection<S, W> {
+    #[inline]
     pub fn map_work<V>(self, f: impl FnOnce(W) -> V) -> Intersection<S, V> {
         Intersection {
             work: f(self.work),
@@ -226,12 +239,16 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
     /// The key of the work in the JSON output (`quadratic` for the sphere).
     const WORK_KEY: &'static str;
 
-    /// The intersections of the ray with the shape (pbrt's `BasicIntersect`).
+    /// The intersections of the ray with the shape (pbrt's `BasicIntersect`): what the test
+    /// computed, its hits appended to `hits` by ascending t (an empty list on entry). The
+    /// hits are written in place rather than returned, so that meeting a ray moves no
+    /// list about; [`AnyShape::intersect`] returns both as an [`Intersection`].
     fn intersect(
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
-    ) -> Result<Intersection<S, Self::Work>, ShapeError>;
+        hits: &mut Hits<ShapeHit<S>>,
+    ) -> Result<Self::Work, ShapeError>;
 
     /// The unit normal at a hit's object-space point on `face`, the face its test found
     /// (pbrt's `InteractionFromIntersection`).

@@ -11,7 +11,7 @@ use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
-    Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work, plain_vector,
+    Bounds, Formulas, Hits, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work, plain_vector,
 };
 use crate::problem::{Params, ProblemError};
 
@@ -83,7 +83,8 @@ impl<S: Scalar> Shape<S> for Plane<S> {
         &self,
         ray: &Ray<S>,
         _: Formulas,
-    ) -> Result<Intersection<S, PlaneIntersection<S>>, ShapeError> {
+        hits: &mut Hits<ShapeHit<S>>,
+    ) -> Result<PlaneIntersection<S>, ShapeError> {
         if self.normal.is_zero() {
             return Err(ShapeError::Degenerate(
                 "the plane's normal is the zero vector",
@@ -99,13 +100,11 @@ impl<S: Scalar> Shape<S> for Plane<S> {
         } else {
             Some(numerator.checked_div(&denominator)?)
         };
-        Ok(Intersection {
-            hits: t.iter().map(|t| ShapeHit::at(t.clone())).collect(),
-            work: PlaneIntersection {
-                numerator,
-                denominator,
-                t,
-            },
+        hits.extend(t.iter().map(|t| ShapeHit::at(t.clone())));
+        Ok(PlaneIntersection {
+            numerator,
+            denominator,
+            t,
         })
     }
 

@@ -1,11 +1,11 @@
 //! The real roots of a quadratic a·t² + b·t + c = 0, the textbook way and the stable way:
-//! the sphere's test rests on it, as the cylinder's and the cone's will.
+//! the tests of the sphere, the cylinder and the cone rest on it.
 
 use std::cmp::Ordering;
 
 use crate::exact::ArithError;
 use crate::geometry::scalar::Scalar;
-use crate::geometry::shape::Formulas;
+use crate::geometry::shape::{Formulas, Roots};
 
 /// The discriminant and the real roots, ascending, of a·t² + b·t + c = 0 (a ≠ 0).
 ///
@@ -18,7 +18,7 @@ pub fn quadratic_roots<S: Scalar>(
     b: &S,
     c: &S,
     formulas: Formulas,
-) -> Result<(S, Vec<S>), ArithError> {
+) -> Result<(S, Roots<S>), ArithError> {
     let four_a = S::from_i64(4) * a;
     let discriminant = match formulas {
         Formulas::Textbook => b.clone() * b - &(four_a.clone() * c),
@@ -32,15 +32,15 @@ pub fn quadratic_roots<S: Scalar>(
     };
     let two_a = S::from_i64(2) * a;
     let roots = match discriminant.sign() {
-        Ordering::Less => Vec::new(),
-        Ordering::Equal => vec![(-b.clone()).checked_div(&two_a)?],
+        Ordering::Less => Roots::new(),
+        Ordering::Equal => Roots::from_iter([(-b.clone()).checked_div(&two_a)?]),
         Ordering::Greater => {
             let root = discriminant.sqrt()?;
             match formulas {
-                Formulas::Textbook => vec![
+                Formulas::Textbook => Roots::from([
                     (-b.clone() - &root).checked_div(&two_a)?,
                     (-b.clone() + &root).checked_div(&two_a)?,
-                ],
+                ]),
                 Formulas::Stable => {
                     let signed = if b.sign() == Ordering::Less {
                         -root
@@ -50,9 +50,9 @@ pub fn quadratic_roots<S: Scalar>(
                     let q = -(b.clone() + &signed).mul_pow2(-1);
                     let (t0, t1) = (q.checked_div(a)?, c.checked_div(&q)?);
                     if (t0.clone() - &t1).sign() == Ordering::Greater {
-                        vec![t1, t0]
+                        Roots::from([t1, t0])
                     } else {
-                        vec![t0, t1]
+                        Roots::from([t0, t1])
                     }
                 }
             }

@@ -11,8 +11,9 @@ use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
-    Barycentric, Bounds, Cone, Cube, Cylinder, Formulas, Intersection, Plane, PlaneIntersection,
-    Quadratic, Ray, Revolved, Shape, ShapeError, ShapeSpec, Slabs, Slipped, Sphere, Triangle, Work,
+    Barycentric, Bounds, Cone, Cube, Cylinder, Formulas, Hits, Intersection, Plane,
+    PlaneIntersection, Quadratic, Ray, Revolved, Shape, ShapeError, ShapeHit, ShapeSpec, Slabs,
+    Slipped, Sphere, Triangle, Work,
 };
 use crate::problem::{Params, ProblemError};
 
@@ -137,21 +138,37 @@ impl<S: Scalar> AnyShape<S> {
         dispatch!(self, s => quantity_names::<S, _>(s))
     }
 
+    /// The shape's intersection test: what it computed and its hits by ascending t.
     pub fn intersect(
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
     ) -> Result<Intersection<S, AnyWork<S>>, ShapeError> {
-        match self {
-            AnyShape::Sphere(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Sphere)),
-            AnyShape::Plane(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Plane)),
-            AnyShape::Cube(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Cube)),
-            AnyShape::Cylinder(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Cylinder)),
-            AnyShape::Cone(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Cone)),
-            AnyShape::Triangle(s) => Ok(s.intersect(ray, formulas)?.map_work(AnyWork::Triangle)),
-        }
+        let mut hits = Hits::new();
+        let work = self.intersect_into(ray, formulas, &mut hits)?;
+        Ok(Intersection { work, hits })
     }
 
+    /// The same with the hits appended to `hits` (empty on entry), for the lean solve,
+    /// which reads them where they were written.
+    #[inline]
+    pub fn intersect_into(
+        &self,
+        ray: &Ray<S>,
+        formulas: Formulas,
+        hits: &mut Hits<ShapeHit<S>>,
+    ) -> Result<AnyWork<S>, ShapeError> {
+        Ok(match self {
+            AnyShape::Sphere(s) => AnyWork::Sphere(s.intersect(ray, formulas, hits)?),
+            AnyShape::Plane(s) => AnyWork::Plane(s.intersect(ray, formulas, hits)?),
+            AnyShape::Cube(s) => AnyWork::Cube(s.intersect(ray, formulas, hits)?),
+            AnyShape::Cylinder(s) => AnyWork::Cylinder(s.intersect(ray, formulas, hits)?),
+            AnyShape::Cone(s) => AnyWork::Cone(s.intersect(ray, formulas, hits)?),
+            AnyShape::Triangle(s) => AnyWork::Triangle(s.intersect(ray, formulas, hits)?),
+        })
+    }
+
+    #[inline]
     pub fn normal_at(
         &self,
         point: &Vec3<S>,

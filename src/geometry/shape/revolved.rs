@@ -14,7 +14,7 @@ use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
-    Bounds, Formulas, Intersection, Ray, ShapeError, ShapeHit, Slipped, Work, quadratic_roots,
+    Bounds, Formulas, Hits, Ray, Roots, ShapeError, ShapeHit, Slipped, Work, quadratic_roots,
 };
 use crate::problem::{Params, ProblemError};
 
@@ -193,16 +193,20 @@ pub fn intersect<S: Scalar>(
     extent: &Extent<S>,
     cap_radius2: impl Fn(&S) -> S,
     formulas: Formulas,
-) -> Result<Intersection<S, Revolved<S>>, ShapeError> {
+    hits: &mut Hits<ShapeHit<S>>,
+) -> Result<Revolved<S>, ShapeError> {
     let mut margins = Vec::new();
     let (discriminant, ts) = if !a.is_zero() {
         let (d, roots) = quadratic_roots(&a, &b, &c, formulas)?;
         margins.push(d.clone());
         (d, roots)
     } else if !b.is_zero() {
-        (b.clone() * &b, vec![(-c.clone()).checked_div(&b)?])
+        (
+            b.clone() * &b,
+            Roots::from_iter([(-c.clone()).checked_div(&b)?]),
+        )
     } else {
-        (b.clone() * &b, Vec::new())
+        (b.clone() * &b, Roots::new())
     };
     let (o, d) = (&ray.origin, &ray.direction);
     let roots: Vec<SideRoot<S>> = ts
@@ -236,36 +240,34 @@ pub fn intersect<S: Scalar>(
             });
         }
     }
-    let mut hits: Vec<ShapeHit<S>> = roots
-        .iter()
-        .filter(|r| r.place == "between")
-        .map(|r| ShapeHit {
-            t: r.t.clone(),
-            point: None,
-            face: Some("side"),
-            barycentric: None,
-        })
-        .chain(caps.iter().filter(|c| c.kept).map(|c| ShapeHit {
-            t: c.t.clone(),
-            point: Some(c.point.clone()),
-            face: Some(c.end),
-            barycentric: None,
-        }))
-        .collect();
+    hits.extend(
+        roots
+            .iter()
+            .filter(|r| r.place == "between")
+            .map(|r| ShapeHit {
+                t: r.t.clone(),
+                point: None,
+                face: Some("side"),
+                barycentric: None,
+            })
+            .chain(caps.iter().filter(|c| c.kept).map(|c| ShapeHit {
+                t: c.t.clone(),
+                point: Some(c.point.clone()),
+                face: Some(c.end),
+                barycentric: None,
+            })),
+    );
     hits.sort_by(|p, q| (p.t.clone() - &q.t).sign());
-    Ok(Intersection {
-        hits,
-        work: Revolved {
-            a,
-            b,
-            c,
-            discriminant,
-            roots,
-            caps,
-            closed: extent.closed,
-            parallel_to_caps,
-            margins,
-        },
+    Ok(Revolved {
+        a,
+        b,
+        c,
+        discriminant,
+        roots,
+        caps,
+        closed: extent.closed,
+        parallel_to_caps,
+        margins,
     })
 }
 

@@ -19,7 +19,7 @@ use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
-    Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Slipped, Work,
+    Bounds, Formulas, Hits, Ray, Roots, Shape, ShapeError, ShapeHit, ShapeSpec, Slipped, Work,
     quadratic_roots,
 };
 use crate::problem::{Params, ProblemError};
@@ -37,7 +37,7 @@ pub struct Quadratic<S> {
     /// B² − 4AC.
     pub discriminant: S,
     /// Two roots when Δ > 0, one (the tangent) when Δ = 0, none when Δ < 0.
-    pub roots: Vec<S>,
+    pub roots: Roots<S>,
 }
 
 fn largest_exponent<S: Scalar>(v: &Vec3<S>) -> i32 {
@@ -90,7 +90,8 @@ impl<S: Scalar> Shape<S> for Sphere {
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
-    ) -> Result<Intersection<S, Quadratic<S>>, ShapeError> {
+        hits: &mut Hits<ShapeHit<S>>,
+    ) -> Result<Quadratic<S>, ShapeError> {
         let (origin, direction) = (&ray.origin, &ray.direction);
         let a = direction.dot(direction);
         let b = S::from_i64(2) * &origin.dot(direction);
@@ -98,16 +99,13 @@ impl<S: Scalar> Shape<S> for Sphere {
         match formulas {
             Formulas::Textbook => {
                 let (discriminant, roots) = quadratic_roots(&a, &b, &c, Formulas::Textbook)?;
-                let hits = roots.iter().map(|t| ShapeHit::at(t.clone())).collect();
-                Ok(Intersection {
-                    work: Quadratic {
-                        a,
-                        b,
-                        c,
-                        discriminant,
-                        roots,
-                    },
-                    hits,
+                hits.extend(roots.iter().map(|t| ShapeHit::at(t.clone())));
+                Ok(Quadratic {
+                    a,
+                    b,
+                    c,
+                    discriminant,
+                    roots,
                 })
             }
             Formulas::Stable => {
@@ -127,8 +125,7 @@ impl<S: Scalar> Shape<S> for Sphere {
                 let b_u = S::from_i64(2) * &origin.dot(&u);
                 // Each root t_u with its offset s from the closest point f along u: the
                 // point is f + s·u, where rounding keeps it nearest the sphere.
-                let mut roots = Vec::with_capacity(2);
-                let mut hits = Vec::with_capacity(2);
+                let mut roots = Roots::new();
                 let mut push = |t_u: S, s: S| {
                     let t = t_u.mul_pow2(-e);
                     hits.push(ShapeHit {
@@ -161,16 +158,13 @@ impl<S: Scalar> Shape<S> for Sphere {
                         push(hi, half_chord);
                     }
                 }
-                Ok(Intersection {
-                    work: Quadratic {
-                        // Δ scales as |v|²: B² − 4AC = Δ_u·4^e.
-                        discriminant: disc_u.mul_pow2(2 * e),
-                        roots,
-                        a,
-                        b,
-                        c,
-                    },
-                    hits,
+                Ok(Quadratic {
+                    // Δ scales as |v|²: B² − 4AC = Δ_u·4^e.
+                    discriminant: disc_u.mul_pow2(2 * e),
+                    roots,
+                    a,
+                    b,
+                    c,
                 })
             }
         }

@@ -17,7 +17,7 @@ use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{
-    Bounds, Formulas, Intersection, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work, plain_vector,
+    Bounds, Formulas, Hits, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work, plain_vector,
 };
 use crate::problem::{Params, ProblemError};
 
@@ -81,7 +81,8 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         &self,
         ray: &Ray<S>,
         _: Formulas,
-    ) -> Result<Intersection<S, Barycentric<S>>, ShapeError> {
+        hits: &mut Hits<ShapeHit<S>>,
+    ) -> Result<Barycentric<S>, ShapeError> {
         let (e1, e2) = self.edges();
         if e1.cross(&e2).is_zero() {
             return Err(ShapeError::Degenerate(
@@ -109,10 +110,7 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
             if n.dot(&ray.origin.sub(&self.vertices[0])).is_zero() {
                 return Err(ShapeError::RayInSurface);
             }
-            return Ok(Intersection {
-                work,
-                hits: Vec::new(),
-            });
+            return Ok(work);
         }
         let one = S::from_i64(1);
         let s = ray.origin.sub(&self.vertices[0]);
@@ -123,10 +121,7 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         work.u = Some(u.clone());
         if u.sign() == Ordering::Less || (one.clone() - &u).sign() == Ordering::Less {
             work.case = "u_outside";
-            return Ok(Intersection {
-                work,
-                hits: Vec::new(),
-            });
+            return Ok(work);
         }
         let q = s.cross(&e1);
         let v = ray.direction.dot(&q).checked_div(&det)?;
@@ -137,23 +132,18 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         work.v = Some(v.clone());
         if v.sign() == Ordering::Less || rest.sign() == Ordering::Less {
             work.case = "v_outside";
-            return Ok(Intersection {
-                work,
-                hits: Vec::new(),
-            });
+            return Ok(work);
         }
         let t = e2.dot(&q).checked_div(&det)?;
         work.t = Some(t.clone());
         work.case = "inside";
-        Ok(Intersection {
-            work,
-            hits: vec![ShapeHit {
-                t,
-                point: None,
-                face: None,
-                barycentric: Some([u, v]),
-            }],
-        })
+        hits.push(ShapeHit {
+            t,
+            point: None,
+            face: None,
+            barycentric: Some([u, v]),
+        });
+        Ok(work)
     }
 
     /// e2 × e1, normalised: the same all over the triangle.
