@@ -200,6 +200,10 @@ pub enum Command {
         /// Use the templates and catalogues of DIR where it has them (see `templates export`).
         #[arg(long, value_name = "DIR")]
         templates: Option<PathBuf>,
+        /// Leave out the figures of the answer key's corrections (each written beside the
+        /// key as figure-NN.png).
+        #[arg(long)]
+        no_figure: bool,
         /// Replace files that already exist.
         #[arg(long)]
         force: bool,

@@ -384,6 +384,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             lang,
             judging,
             templates,
+            no_figure,
             force,
         } => {
             let (text, shown) = read_input(&template, "template")?;
@@ -411,15 +412,17 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 lang,
                 file: shown.clone(),
                 templates,
+                figure: !no_figure,
                 ..Options::new(class_format.unwrap_or(document::Format::Html))
             };
             let judging = judging.judging();
             match (format, class_format) {
                 (_, Some(_)) => {
-                    let (sheet, key) = sheet::sheet_and_key(&variants, title.as_deref(), &options)?;
+                    let class = sheet::sheet_and_key(&variants, title.as_deref(), &options)?;
                     let ext = options.format.extension();
-                    files.push((format!("sheet.{ext}"), sheet.into_bytes()));
-                    files.push((format!("key.{ext}"), key.into_bytes()));
+                    files.push((format!("sheet.{ext}"), class.sheet.into_bytes()));
+                    files.push((format!("key.{ext}"), class.key.into_bytes()));
+                    files.extend(class.figures);
                 }
                 (cli::VariantsFormat::Exercise, None) => {
                     let spec = exercise::Exercise {
@@ -502,13 +505,17 @@ fn main() -> ExitCode {
     // The work runs beside a clock: past the budget the process stops, before any file
     // has been written (files are written last, all at once). A command asked for many
     // problems gets a budget in proportion, each problem within the exact engine's
-    // limits: 20 ms a problem of a random accuracy run, 50 ms a variant of a class.
+    // limits: 20 ms a problem of a random accuracy run, 50 ms a variant of a class and
+    // 200 ms more for each figure of its key (a debug build on one core draws one in 0.3 s).
     let budget = match &cli.command {
         Command::Accuracy {
             random: Some(n), ..
         } => TIME_BUDGET.max(Duration::from_millis(20 * u64::from(*n))),
-        Command::Variants { count, .. } => {
-            TIME_BUDGET.max(Duration::from_millis(50 * u64::from(*count)))
+        Command::Variants {
+            count, no_figure, ..
+        } => {
+            let each = if *no_figure { 50 } else { 250 };
+            TIME_BUDGET.max(Duration::from_millis(each * u64::from(*count)))
         }
         _ => TIME_BUDGET,
     };

@@ -27,7 +27,9 @@ fn template() -> String {
         .to_string()
 }
 
-/// `variants` on the example template: 300 variants of `seed` into `out`.
+/// `variants` on the example template: 300 variants of `seed` into `out`, without the
+/// key's figures (what is tested is how a set is published, and 300 figures in a debug
+/// build would take most of a minute a run).
 fn class_args<'a>(seed: &'a str, out: &'a str, force: bool) -> Vec<String> {
     let mut args: Vec<String> = [
         "variants",
@@ -38,6 +40,7 @@ fn class_args<'a>(seed: &'a str, out: &'a str, force: bool) -> Vec<String> {
         seed,
         "-o",
         out,
+        "--no-figure",
     ]
     .map(str::to_owned)
     .to_vec();

@@ -135,6 +135,44 @@ fn the_command_writes_files_sheet_and_key() {
             && key.matches("## Worked solution — Exercise").count() == 5,
         "{key}"
     );
+    // Each correction shows its figure, written beside the key: the very figure `solve -o`
+    // writes for that variant's file.
+    for n in 1..=5 {
+        let name = format!("figure-{n:02}.png");
+        assert!(key.contains(&format!("]({name})")), "{name} in {key}");
+        let png = std::fs::read(dir.path().join(&name)).unwrap();
+        let alone = tempfile::tempdir().unwrap();
+        let variant = dir.path().join(format!("variant-{n:02}.toml"));
+        let o = run(&[
+            "solve",
+            variant.to_str().unwrap(),
+            "--lang",
+            "en",
+            "-o",
+            alone.path().to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let own = std::fs::read(alone.path().join(format!("variant-{n:02}.png"))).unwrap();
+        assert!(png == own, "{name} differs from the variant's own figure");
+    }
+    // --no-figure leaves them out.
+    let bare = tempfile::tempdir().unwrap();
+    let b = bare.path().to_str().unwrap();
+    let o = run(&[
+        "variants",
+        &template,
+        "--count",
+        "2",
+        "--seed",
+        "2026",
+        "-o",
+        b,
+        "--no-figure",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(!bare.path().join("figure-01.png").exists());
+    let key = std::fs::read_to_string(bare.path().join("key.md")).unwrap();
+    assert!(!key.contains("figure-01.png"), "{key}");
     // A variant's file is a problem raysteps solves.
     let v1 = dir.path().join("variant-01.toml");
     assert!(
@@ -308,5 +346,62 @@ fn scene_variants_write_every_format() {
                 String::from_utf8_lossy(&out.stdout)
             );
         }
+    }
+}
+
+/// The class is worked on every core, and its files are the same bytes on one thread as on
+/// three: each variant's correction and figure depend on that variant alone and are put
+/// together in the variants' order.
+#[test]
+fn the_class_is_the_same_bytes_on_one_thread_and_on_three() {
+    let template = format!(
+        "{}/examples/variants-template.toml",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let class = |threads: &str| {
+        let dir = tempfile::tempdir().unwrap();
+        let o = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+            .args([
+                "variants",
+                &template,
+                "--count",
+                "6",
+                "--seed",
+                "11",
+                "-o",
+                dir.path().to_str().unwrap(),
+                "--format",
+                "tex",
+            ])
+            .env("RAYON_NUM_THREADS", threads)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let mut files: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir.path())
+            .unwrap()
+            .map(|e| {
+                let e = e.unwrap();
+                let name = e.file_name().to_string_lossy().into_owned();
+                (name, std::fs::read(e.path()).unwrap())
+            })
+            .collect();
+        files.sort();
+        files
+    };
+    let one = class("1");
+    let three = class("3");
+    let names: Vec<&str> = one.iter().map(|(n, _)| n.as_str()).collect();
+    // 6 problem files, the sheet, the key and 6 figures.
+    assert_eq!(names.len(), 14, "{names:?}");
+    assert!(names.contains(&"figure-06.png") && names.contains(&"key.tex"));
+    let key =
+        String::from_utf8_lossy(&one.iter().find(|(n, _)| n == "key.tex").unwrap().1).into_owned();
+    assert_eq!(key.matches("\\includegraphics").count(), 6, "{key}");
+    assert_eq!(
+        names,
+        three.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>()
+    );
+    for ((name, a), (_, b)) in one.iter().zip(&three) {
+        assert!(a == b, "{name} differs between one thread and three");
     }
 }

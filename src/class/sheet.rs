@@ -1,8 +1,9 @@
 //! The class documents of a set of variants: the exercise sheet (each variant's statement)
 //! and the answer key (a table of the answers, then each variant's full correction one
 //! heading level down), in Markdown, LaTeX or HTML, from their own templates
-//! (`sheet.<fmt>`, `key.<fmt>`).
+//! (`sheet.<fmt>`, `key.<fmt>`), each correction in the key with its figure beside it.
 
+use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::class::variants::Variant;
@@ -13,7 +14,10 @@ use crate::document::backend::{
 use crate::document::scene::SceneContext;
 use crate::document::templates::{Strings, Templates, strings};
 use crate::document::view::DocumentView;
-use crate::document::{Format, Options, ReportError, escape, policy, precision};
+use crate::document::{
+    Format, Options, ReportError, draw_figure, draw_scene_figure, escape, place_figure, policy,
+    precision,
+};
 use crate::exact::Exact;
 use crate::problem::Input;
 use crate::solve::scene::solve_scene;
@@ -47,13 +51,145 @@ struct Set<'a, T: Serialize> {
     lang: &'static str,
 }
 
+/// The class documents of a set of variants: the sheet, the key, and the files the key
+/// refers to (each variant's figure, `figure-NN.png`, beside the key).
+#[derive(Debug)]
+pub struct ClassDocuments {
+    pub sheet: String,
+    pub key: String,
+    pub figures: Vec<(String, Vec<u8>)>,
+}
+
+/// The name of a variant's figure beside the answer key.
+pub fn figure_name(number: usize) -> String {
+    format!("figure-{number:02}.png")
+}
+
+/// What the sheet and the key need of every variant, shared by the variants' workers.
+struct Shared<'a> {
+    options: &'a Options,
+    templates: &'a Templates,
+    t: &'a Strings,
+    lang: crate::problem::Lang,
+    latex: bool,
+    ext: &'static str,
+    headings: &'static [&'static str],
+}
+
+/// One variant's part of the class documents: its view on the sheet, its entry in the key,
+/// and its figure when the options ask for figures.
+type VariantPart = (serde_json::Value, KeyEntry, Option<(String, Vec<u8>)>);
+
+/// One variant worked for the sheet and the key: solved exactly, its correction rendered
+/// one heading level down, its figure drawn and placed beside the key.
+fn variant_part(v: &Variant, c: &Shared<'_>) -> Result<VariantPart, ReportError> {
+    let (options, templates, t) = (c.options, c.templates, c.t);
+    let exercise_title = |number: usize| {
+        crate::problem::Text::Plain(format!(
+            "{} {number}",
+            t.get("exercise").cloned().unwrap_or_default()
+        ))
+    };
+    let mut files = Vec::new();
+    let problem = match &v.input {
+        Input::Problem(p) => p,
+        Input::Scene(scene) => {
+            // A scene: its statement for the sheet, its correction a level down.
+            let nested = if c.latex {
+                &LATEX_NESTED
+            } else {
+                &MARKDOWN_NESTED
+            };
+            let mut scene = (**scene).clone();
+            scene.title = Some(exercise_title(v.number));
+            let solution = solve_scene::<Exact>(&scene)
+                .map_err(|e| crate::document::scene::scene_error(&scene, options, e))?;
+            let mut view = crate::document::scene::scene_view(
+                &scene, &solution, options, nested, None, templates, t,
+            )?;
+            let sheet = {
+                let context = SceneContext {
+                    view: &view,
+                    t,
+                    fragment: true,
+                    headings: nested.scene_headings(),
+                };
+                let statement =
+                    templates.render(&format!("scene_statement.{}", c.ext), &context)?;
+                sheet_view(&view, Some(statement))
+            };
+            if options.figure {
+                let png = draw_scene_figure(&solution, t, c.lang, options.figure_size);
+                view.head.figure = Some(place_figure(png, Some(figure_name(v.number)), &mut files));
+            }
+            let context = SceneContext {
+                view: &view,
+                t,
+                fragment: true,
+                headings: nested.scene_headings(),
+            };
+            let correction = templates.render(&format!("scene.{}", c.ext), &context)?;
+            let entry = KeyEntry {
+                view: serde_json::to_value(&view).unwrap_or_default(),
+                correction: correction.trim_end().to_owned(),
+            };
+            return Ok((sheet, entry, files.pop()));
+        }
+    };
+    let solution =
+        solve::<Exact>(problem).map_err(|e| precision::solve_error(problem, options, e))?;
+    let mut problem = (**problem).clone();
+    problem.title = Some(exercise_title(v.number));
+    let mut view = DocumentView::of(
+        &problem,
+        &solution,
+        c.lang,
+        &policy(c.lang, options),
+        None,
+        escaper(c.latex),
+    );
+    view.shape_text = templates.shape_text(&view, t, c.ext, true)?;
+    let sheet = sheet_view(&view, None);
+    if options.figure {
+        let png = draw_figure(&solution, t, c.lang, options.figure_size);
+        view.head.figure = Some(place_figure(png, Some(figure_name(v.number)), &mut files));
+    }
+    let correction = templates.render(
+        &format!("solution.{}", c.ext),
+        &crate::document::backend::Context {
+            view: &view,
+            t,
+            fragment: true,
+            headings: c.headings,
+        },
+    )?;
+    let entry = KeyEntry {
+        view: serde_json::to_value(&view).unwrap_or_default(),
+        correction: correction.trim_end().to_owned(),
+    };
+    Ok((sheet, entry, files.pop()))
+}
+
+/// The escaper of the problems' own text on the sheet and in the key.
+fn escaper(latex: bool) -> &'static escape::TextEscaper {
+    backend(if latex {
+        Format::Latex
+    } else {
+        Format::Markdown
+    })
+    .escaper()
+}
+
 /// The exercise sheet and the answer key of a set of variants, in the options' format
-/// (Markdown, LaTeX or HTML).
+/// (Markdown, LaTeX or HTML), with each variant's figure beside the key when
+/// `options.figure` is set. The variants are worked on every core; each one's part depends
+/// on it alone and the parts are put together in the variants' order, so the documents and
+/// figures are the same bytes whatever the number of threads.
 pub fn sheet_and_key(
     variants: &[Variant],
     title: Option<&str>,
     options: &Options,
-) -> Result<(String, String), ReportError> {
+) -> Result<ClassDocuments, ReportError> {
     let lang = options.lang.unwrap_or_default();
     let dir = options.templates.as_deref();
     let templates = Templates::load(dir)?;
@@ -64,74 +200,26 @@ pub fn sheet_and_key(
     } else {
         ("md", MARKDOWN_HEADINGS_NESTED)
     };
-    let escaper = backend(if latex {
-        Format::Latex
-    } else {
-        Format::Markdown
-    })
-    .escaper();
-    let policy = policy(lang, options);
-    let mut views = Vec::new();
-    let mut entries = Vec::new();
-    let exercise_title = |number: usize| {
-        crate::problem::Text::Plain(format!(
-            "{} {number}",
-            t.get("exercise").cloned().unwrap_or_default()
-        ))
+    let shared = Shared {
+        options,
+        templates: &templates,
+        t: &t,
+        lang,
+        latex,
+        ext,
+        headings,
     };
-    for v in variants {
-        let problem = match &v.input {
-            Input::Problem(p) => p,
-            Input::Scene(scene) => {
-                // A scene: its statement for the sheet, its correction a level down.
-                let nested = if latex {
-                    &LATEX_NESTED
-                } else {
-                    &MARKDOWN_NESTED
-                };
-                let mut scene = (**scene).clone();
-                scene.title = Some(exercise_title(v.number));
-                let solution = solve_scene::<Exact>(&scene)
-                    .map_err(|e| crate::document::scene::scene_error(&scene, options, e))?;
-                let view = crate::document::scene::scene_view(
-                    &scene, &solution, options, nested, None, &templates, &t,
-                )?;
-                let context = SceneContext {
-                    view: &view,
-                    t: &t,
-                    fragment: true,
-                    headings: nested.scene_headings(),
-                };
-                let statement = templates.render(&format!("scene_statement.{ext}"), &context)?;
-                let correction = templates.render(&format!("scene.{ext}"), &context)?;
-                views.push(sheet_view(&view, Some(statement)));
-                entries.push(KeyEntry {
-                    view: serde_json::to_value(&view).unwrap_or_default(),
-                    correction: correction.trim_end().to_owned(),
-                });
-                continue;
-            }
-        };
-        let solution =
-            solve::<Exact>(problem).map_err(|e| precision::solve_error(problem, options, e))?;
-        let mut problem = (**problem).clone();
-        problem.title = Some(exercise_title(v.number));
-        let mut view = DocumentView::of(&problem, &solution, lang, &policy, None, escaper);
-        view.shape_text = templates.shape_text(&view, &t, ext, true)?;
-        let correction = templates.render(
-            &format!("solution.{ext}"),
-            &crate::document::backend::Context {
-                view: &view,
-                t: &t,
-                fragment: true,
-                headings,
-            },
-        )?;
-        views.push(sheet_view(&view, None));
-        entries.push(KeyEntry {
-            view: serde_json::to_value(&view).unwrap_or_default(),
-            correction: correction.trim_end().to_owned(),
-        });
+    let parts: Vec<VariantPart> = variants
+        .par_iter()
+        .map(|v| variant_part(v, &shared))
+        .collect::<Result<_, _>>()?;
+    let mut views = Vec::with_capacity(parts.len());
+    let mut entries = Vec::with_capacity(parts.len());
+    let mut figures = Vec::new();
+    for (view, entry, figure) in parts {
+        views.push(view);
+        entries.push(entry);
+        figures.extend(figure);
     }
     let title = title.map(if latex {
         escape::latex_text
@@ -157,12 +245,17 @@ pub fn sheet_and_key(
         },
     )?;
     if options.format != Format::Html {
-        return Ok((sheet, key));
+        return Ok(ClassDocuments {
+            sheet,
+            key,
+            figures,
+        });
     }
     let page =
         |markdown: &str, heading: &str| html_page(&templates, lang.code(), heading, markdown);
-    Ok((
-        page(&sheet, t.get("sheet_title").map_or("", String::as_str))?,
-        page(&key, t.get("key_title").map_or("", String::as_str))?,
-    ))
+    Ok(ClassDocuments {
+        sheet: page(&sheet, t.get("sheet_title").map_or("", String::as_str))?,
+        key: page(&key, t.get("key_title").map_or("", String::as_str))?,
+        figures,
+    })
 }

@@ -391,6 +391,10 @@ fn document<S: Scalar>(
     note: Option<String>,
     decision_uncertain: bool,
 ) -> Result<Document, ReportError> {
+    let json = SolutionJson::of(solution);
+    if let Some(numbers) = backend.render_numbers(&json) {
+        return numbers;
+    }
     let lang = options.lang.or(problem.lang).unwrap_or_default();
     let dir = options.templates.as_deref();
     let templates = Templates::load(dir)?;
@@ -415,7 +419,7 @@ fn document<S: Scalar>(
         view.head.figure = Some(place_figure(png, file, &mut files));
     }
     backend.render(Job {
-        json: SolutionJson::of(solution),
+        json,
         view,
         t,
         templates: &templates,

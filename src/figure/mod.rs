@@ -708,26 +708,33 @@ fn hit_mark(canvas: &mut Canvas, at: Vec2, radius: f32, hollow: bool) {
 /// The 2×2 sample offsets within a pixel.
 const SAMPLES: [(f32, f32); 4] = [(0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.75, 0.75)];
 
-/// Two colours closer than this on every channel make a flat region, drawn from one sample.
-const FLAT: f32 = 1.0 / 512.0;
-
 fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) {
     let eye_objects = p.traced.in_object_spaces(camera.eye);
     let (w, h) = (camera.width as usize, camera.height as usize);
-    let sample = |x: f32, y: f32| p.traced.shade(camera.eye, &eye_objects, camera.ray(x, y));
+    // A sample at (x, y) whose footprint reaches `spread` pixels across and down.
+    let sample = |x: f32, y: f32, spread: f32| {
+        let ray = trace::CameraRay {
+            origin: camera.eye,
+            direction: camera.ray(x, y),
+            across: camera.ray(x + spread, y),
+            down: camera.ray(x, y + spread),
+        };
+        p.traced.shade(&ray, &eye_objects)
+    };
     // One sample at each pixel's centre, rows on every core; then the 2×2 samples only
-    // where a centre differs from a neighbour's (an edge, a shadow's border, a grid line),
-    // so that flat regions cost one ray a pixel. Each pixel's colour depends on its own
-    // rays only: the bytes do not depend on the number of threads.
-    let centres: Vec<Vec<Rgb>> = (0..h)
+    // where a centre sees another region than a neighbour's (an outline, a cube's edge, a
+    // shadow's border), so that smooth shading and the filtered grid cost one ray a pixel.
+    // Each pixel's colour depends on its own rays only: the bytes do not depend on the
+    // number of threads.
+    let centres: Vec<Vec<(Rgb, trace::Region)>> = (0..h)
         .into_par_iter()
         .map(|y| {
             (0..w)
-                .map(|x| sample(x as f32 + 0.5, y as f32 + 0.5))
+                .map(|x| sample(x as f32 + 0.5, y as f32 + 0.5, 1.0))
                 .collect()
         })
         .collect();
-    let differs = |a: Rgb, b: Rgb| (0..3).any(|i| (a[i] - b[i]).abs() > FLAT);
+    let differs = |a: (Rgb, trace::Region), b: (Rgb, trace::Region)| a.1 != b.1;
     let rows: Vec<Vec<Rgb>> = (0..h)
         .into_par_iter()
         .map(|y| {
@@ -739,11 +746,11 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) {
                         || (y > 0 && differs(c, centres[y - 1][x]))
                         || (y + 1 < h && differs(c, centres[y + 1][x]));
                     if !edge {
-                        return c;
+                        return c.0;
                     }
                     let mut sum = [0.0f32; 3];
                     for (dx, dy) in SAMPLES {
-                        let s = sample(x as f32 + dx, y as f32 + dy);
+                        let (s, _) = sample(x as f32 + dx, y as f32 + dy, 0.5);
                         for i in 0..3 {
                             sum[i] += s[i] * 0.25;
                         }

@@ -6,6 +6,11 @@
 //! solver's, at f32): each camera ray is carried into object space by M(world→object),
 //! intersected with the unit shape there (t is the same in both spaces), and the normal is
 //! carried back by the inverse transpose.
+//!
+//! The ground's grid is drawn filtered: each line's coverage of the pixel's footprint on the
+//! ground (from the ray's differentials toward the next pixel across and down), so that it
+//! needs no supersampling and shows no moiré toward the horizon. Supersampling is kept for
+//! where a pixel's neighbours see another [`Region`].
 
 use glam::{Mat4, Vec3};
 
@@ -58,6 +63,51 @@ pub struct TracedObject {
     pub bound: Option<(Vec3, f32)>,
 }
 
+/// What a camera ray sees, as far as sharp edges in the picture go: between two
+/// neighbouring pixels that see the same region the colour varies smoothly (a sphere's
+/// light and shade, the ground's fade, its filtered grid), so one sample a pixel draws it;
+/// where they see different regions (an outline, a cube's edge, a shadow's border) the
+/// pixel is supersampled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Region {
+    Background,
+    /// The object of this index, on this face (a cube's `"+x"`, a cylinder's cap).
+    Object(usize, Option<&'static str>),
+    Ground {
+        shadowed: bool,
+    },
+}
+
+/// A grid line's half width, in grid steps.
+const LINE_HALF_WIDTH: f32 = 0.02;
+
+/// The fraction of the interval `q ± width/2` (in grid steps) that the grid lines at the
+/// integers cover: the box-filtered line pattern, exact for a footprint of any width.
+fn line_coverage(q: f32, width: f32) -> f32 {
+    let band = 2.0 * LINE_HALF_WIDTH;
+    // The measure of the lines' part of (−∞, x], up to a constant.
+    let covered = |x: f32| {
+        let shifted = x + LINE_HALF_WIDTH;
+        shifted.floor() * band + (shifted - shifted.floor()).min(band)
+    };
+    if width <= 1e-6 {
+        return f32::from(u8::from(
+            (q + LINE_HALF_WIDTH - (q + LINE_HALF_WIDTH).floor()) < band,
+        ));
+    }
+    ((covered(q + width / 2.0) - covered(q - width / 2.0)) / width).clamp(0.0, 1.0)
+}
+
+/// A camera ray: its origin, its direction, and the directions of the rays one sample
+/// across and one sample down, whose ground points give the sample's footprint.
+#[derive(Clone, Copy, Debug)]
+pub struct CameraRay {
+    pub origin: Vec3,
+    pub direction: Vec3,
+    pub across: Vec3,
+    pub down: Vec3,
+}
+
 pub const BACKGROUND: Rgb = [0.97, 0.975, 0.98];
 pub const OBJECT: Rgb = [0.25, 0.48, 0.85];
 const GROUND: Rgb = [0.88, 0.87, 0.84];
@@ -99,6 +149,16 @@ impl TracedObject {
     /// The same, with the ray's origin already in object space (the camera's eye, carried
     /// once per panel rather than once per ray).
     pub fn hit_object_from(&self, origin_object: Vec3, direction: Vec3) -> Option<(f32, Vec3)> {
+        self.hit_face_from(origin_object, direction)
+            .map(|(t, normal, _)| (t, normal))
+    }
+
+    /// The same with the face the hit lies on.
+    fn hit_face_from(
+        &self,
+        origin_object: Vec3,
+        direction: Vec3,
+    ) -> Option<(f32, Vec3, Option<&'static str>)> {
         let ray = Ray {
             origin: ours(origin_object),
             direction: ours(self.world_to_object.transform_vector3(direction)),
@@ -121,11 +181,31 @@ impl TracedObject {
             self.normal_to_world
                 .transform_vector3(glam_vec(&normal_object))
                 .normalize(),
+            face,
         ))
     }
 }
 
 impl TracedScene {
+    /// How much of the sample's footprint around the ground point `p` the grid's lines
+    /// cover (0 to 1): the footprint's extent along x and z is the spread of the ground
+    /// points of the next samples across and down (GLSL's `fwidth`); a neighbour ray that
+    /// misses the ground leaves the footprint a whole grid step wide.
+    fn grid_line(&self, p: Vec3, ray: &CameraRay) -> f32 {
+        let on_ground = |d: Vec3| {
+            (d.y < -1e-6).then(|| ray.origin + d * ((self.ground_y - ray.origin.y) / d.y))
+        };
+        let step = self.grid_step;
+        let (across, down) = (on_ground(ray.across), on_ground(ray.down));
+        let spread = |axis: fn(Vec3) -> f32| match (across, down) {
+            (Some(a), Some(b)) => ((axis(a) - axis(p)).abs() + (axis(b) - axis(p)).abs()) / step,
+            _ => 1.0,
+        };
+        let cover_x = line_coverage(p.x / step, spread(|v| v.x));
+        let cover_z = line_coverage(p.z / step, spread(|v| v.z));
+        1.0 - (1.0 - cover_x) * (1.0 - cover_z)
+    }
+
     /// The nearest intersection of the ray with any object: t and the world normal.
     pub fn hit_object(&self, origin: Vec3, direction: Vec3) -> Option<(f32, Vec3)> {
         self.objects
@@ -143,15 +223,20 @@ impl TracedScene {
             .collect()
     }
 
-    /// The colour seen along one camera ray from `origin` (`origin_objects` in each
-    /// object's space, from [`TracedScene::in_object_spaces`]).
-    pub fn shade(&self, origin: Vec3, origin_objects: &[Vec3], direction: Vec3) -> Rgb {
+    /// The colour seen along one camera ray (`origin_objects`, its origin in each object's
+    /// space, from [`TracedScene::in_object_spaces`]), and the region it lies in.
+    pub fn shade(&self, ray: &CameraRay, origin_objects: &[Vec3]) -> (Rgb, Region) {
+        let (origin, direction) = (ray.origin, ray.direction);
         let object = self
             .objects
             .iter()
             .zip(origin_objects)
-            .filter(|(o, _)| o.may_hit(origin, direction))
-            .filter_map(|(o, from)| o.hit_object_from(*from, direction))
+            .enumerate()
+            .filter(|(_, (o, _))| o.may_hit(origin, direction))
+            .filter_map(|(k, (o, from))| {
+                o.hit_face_from(*from, direction)
+                    .map(|(t, normal, face)| (t, normal, Region::Object(k, face)))
+            })
             .min_by(|a, b| a.0.total_cmp(&b.0));
         let ground_t = if direction.y < -1e-6 {
             (self.ground_y - origin.y) / direction.y
@@ -159,35 +244,30 @@ impl TracedScene {
             f32::INFINITY
         };
         match object {
-            Some((t, mut normal)) if t < ground_t => {
+            Some((t, mut normal, region)) if t < ground_t => {
                 if normal.dot(direction) > 0.0 {
                     // The back of a plane patch is lit like its front.
                     normal = -normal;
                 }
                 let diffuse = normal.dot(self.light).max(0.0);
                 let k = AMBIENT + (1.0 - AMBIENT) * diffuse;
-                OBJECT.map(|c| c * k)
+                (OBJECT.map(|c| c * k), region)
             }
             _ if ground_t.is_finite() && ground_t > 0.0 => {
                 let p = origin + direction * ground_t;
-                let on_grid = |x: f32| {
-                    let q = x / self.grid_step;
-                    let f = q - q.floor();
-                    f.min(1.0 - f) < 0.02
-                };
-                let base = if on_grid(p.x) || on_grid(p.z) {
-                    GRID
-                } else {
-                    GROUND
-                };
+                let line = self.grid_line(p, ray);
+                let base: Rgb = std::array::from_fn(|i| GROUND[i] + (GRID[i] - GROUND[i]) * line);
                 let lift = p + Vec3::Y * 1e-3;
                 let shadowed = self.hit_object(lift, self.light).is_some();
                 let k = if shadowed { 0.62 } else { 1.0 };
                 // Fade the ground into the background far away.
                 let fade = (-(ground_t / (self.grid_step * 30.0))).exp();
-                std::array::from_fn(|i| base[i] * k * fade + BACKGROUND[i] * (1.0 - fade))
+                (
+                    std::array::from_fn(|i| base[i] * k * fade + BACKGROUND[i] * (1.0 - fade)),
+                    Region::Ground { shadowed },
+                )
             }
-            _ => BACKGROUND,
+            _ => (BACKGROUND, Region::Background),
         }
     }
 }

@@ -4,6 +4,7 @@
 use crate::document::backend::{Backend, FigurePlace, Job};
 use crate::document::escape::{MARKDOWN, TextEscaper};
 use crate::document::scene::SceneJob;
+use crate::document::view::SolutionJson;
 use crate::document::{Document, ReportError};
 
 pub struct Json;
@@ -24,6 +25,10 @@ impl Backend for Json {
 
     fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
         json(&job.json)
+    }
+
+    fn render_numbers(&self, json_view: &SolutionJson) -> Option<Result<Document, ReportError>> {
+        Some(json(json_view))
     }
 
     fn scene_headings(&self) -> &'static [&'static str] {

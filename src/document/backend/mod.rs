@@ -69,6 +69,12 @@ pub trait Backend {
     /// The finished document.
     fn render(&self, job: Job<'_>) -> Result<Document, ReportError>;
 
+    /// The document of a format that writes the solution's numbers alone (JSON), from them
+    /// alone: no sentence, template or view is built for it. `None` for a format with text.
+    fn render_numbers(&self, _json: &SolutionJson) -> Option<Result<Document, ReportError>> {
+        None
+    }
+
     /// A scene's headings from the top down: its title, its parts, its objects' parts in
     /// turn (the objects' sections take them from the second on), and in LaTeX its
     /// appendix's objects.
