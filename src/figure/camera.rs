@@ -63,9 +63,16 @@ impl Camera {
 
     /// The direction of the ray through the image point (x, y), in pixels from the top left.
     pub fn ray(&self, x: f32, y: f32) -> Vec3 {
+        self.toward(x, y).normalize()
+    }
+
+    /// The same direction, not normalised: the point (x, y) of the image plane at distance
+    /// 1 in front of the eye, less the eye. What a plane's intersection needs, at no square
+    /// root.
+    pub fn toward(&self, x: f32, y: f32) -> Vec3 {
         let sx = (2.0 * x / self.width as f32 - 1.0) * self.tan_half_fov * self.aspect();
         let sy = (1.0 - 2.0 * y / self.height as f32) * self.tan_half_fov;
-        (self.forward + self.right * sx + self.up * sy).normalize()
+        self.forward + self.right * sx + self.up * sy
     }
 
     /// Where a point appears in the image, in pixels; `None` behind the camera.

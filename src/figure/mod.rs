@@ -713,11 +713,12 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) {
     let (w, h) = (camera.width as usize, camera.height as usize);
     // A sample at (x, y) whose footprint reaches `spread` pixels across and down.
     let sample = |x: f32, y: f32, spread: f32| {
+        let toward = camera.toward(x, y);
         let ray = trace::CameraRay {
             origin: camera.eye,
-            direction: camera.ray(x, y),
-            across: camera.ray(x + spread, y),
-            down: camera.ray(x, y + spread),
+            direction: toward.normalize(),
+            across: camera.toward(x + spread, y),
+            down: camera.toward(x, y + spread),
         };
         p.traced.shade(&ray, &eye_objects)
     };
@@ -726,44 +727,40 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) {
     // shadow's border), so that smooth shading and the filtered grid cost one ray a pixel.
     // Each pixel's colour depends on its own rays only: the bytes do not depend on the
     // number of threads.
-    let centres: Vec<Vec<(Rgb, trace::Region)>> = (0..h)
-        .into_par_iter()
-        .map(|y| {
-            (0..w)
-                .map(|x| sample(x as f32 + 0.5, y as f32 + 0.5, 1.0))
-                .collect()
-        })
-        .collect();
-    let differs = |a: (Rgb, trace::Region), b: (Rgb, trace::Region)| a.1 != b.1;
-    let rows: Vec<Vec<Rgb>> = (0..h)
-        .into_par_iter()
-        .map(|y| {
-            (0..w)
-                .map(|x| {
-                    let c = centres[y][x];
-                    let edge = (x > 0 && differs(c, centres[y][x - 1]))
-                        || (x + 1 < w && differs(c, centres[y][x + 1]))
-                        || (y > 0 && differs(c, centres[y - 1][x]))
-                        || (y + 1 < h && differs(c, centres[y + 1][x]));
-                    if !edge {
-                        return c.0;
+    let mut centres = vec![(BACKGROUND, trace::Region::Background); w * h];
+    centres.par_chunks_mut(w).enumerate().for_each(|(y, row)| {
+        for (x, c) in row.iter_mut().enumerate() {
+            *c = sample(x as f32 + 0.5, y as f32 + 0.5, 1.0);
+        }
+    });
+    let region = |x: usize, y: usize| centres[y * w + x].1;
+    let left = x0 as usize;
+    canvas
+        .pixels
+        .par_chunks_mut(canvas.width as usize)
+        .take(h)
+        .enumerate()
+        .for_each(|(y, row)| {
+            for (x, pixel) in row[left..left + w].iter_mut().enumerate() {
+                let here = region(x, y);
+                let edge = (x > 0 && region(x - 1, y) != here)
+                    || (x + 1 < w && region(x + 1, y) != here)
+                    || (y > 0 && region(x, y - 1) != here)
+                    || (y + 1 < h && region(x, y + 1) != here);
+                if !edge {
+                    *pixel = centres[y * w + x].0;
+                    continue;
+                }
+                let mut sum = [0.0f32; 3];
+                for (dx, dy) in SAMPLES {
+                    let (s, _) = sample(x as f32 + dx, y as f32 + dy, 0.5);
+                    for i in 0..3 {
+                        sum[i] += s[i] * 0.25;
                     }
-                    let mut sum = [0.0f32; 3];
-                    for (dx, dy) in SAMPLES {
-                        let (s, _) = sample(x as f32 + dx, y as f32 + dy, 0.5);
-                        for i in 0..3 {
-                            sum[i] += s[i] * 0.25;
-                        }
-                    }
-                    sum
-                })
-                .collect()
-        })
-        .collect();
-    for (y, row) in rows.into_iter().enumerate() {
-        let start = y * canvas.width as usize + x0 as usize;
-        canvas.pixels[start..start + w].copy_from_slice(&row);
-    }
+                }
+                *pixel = sum;
+            }
+        });
     let offset = Vec2::new(x0 as f32, 0.0);
     let at = |q: Vec3| camera.project(q).map(|s| s + offset);
     let size = camera.height as f32 / 360.0;

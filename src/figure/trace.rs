@@ -71,11 +71,33 @@ pub struct TracedObject {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Region {
     Background,
-    /// The object of this index, on this face (a cube's `"+x"`, a cylinder's cap).
-    Object(usize, Option<&'static str>),
+    /// The object of this index, on the face of this key (a cube's `"+x"`, a cylinder's
+    /// cap; see [`face_key`]).
+    Object(u32, u64),
     Ground {
         shadowed: bool,
     },
+}
+
+/// A face's name as a number that is cheap to keep for every pixel: its FNV-1a hash (0 for
+/// a shape without faces).
+fn face_key(face: Option<&str>) -> u64 {
+    face.map_or(0, |name| {
+        name.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
+            (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+        })
+    })
+}
+
+/// ⌊x⌋ without a call into libm (the baseline x86-64 target has no rounding instruction):
+/// a float of magnitude 2²³ or more is already a whole number, and below that the
+/// conversion to i32 is exact.
+fn floor(x: f32) -> f32 {
+    if x.abs() >= 8_388_608.0 {
+        return x;
+    }
+    let whole = x as i32 as f32;
+    if whole > x { whole - 1.0 } else { whole }
 }
 
 /// A grid line's half width, in grid steps.
@@ -88,18 +110,19 @@ fn line_coverage(q: f32, width: f32) -> f32 {
     // The measure of the lines' part of (−∞, x], up to a constant.
     let covered = |x: f32| {
         let shifted = x + LINE_HALF_WIDTH;
-        shifted.floor() * band + (shifted - shifted.floor()).min(band)
+        let whole = floor(shifted);
+        whole * band + (shifted - whole).min(band)
     };
     if width <= 1e-6 {
-        return f32::from(u8::from(
-            (q + LINE_HALF_WIDTH - (q + LINE_HALF_WIDTH).floor()) < band,
-        ));
+        let shifted = q + LINE_HALF_WIDTH;
+        return f32::from(u8::from(shifted - floor(shifted) < band));
     }
     ((covered(q + width / 2.0) - covered(q - width / 2.0)) / width).clamp(0.0, 1.0)
 }
 
-/// A camera ray: its origin, its direction, and the directions of the rays one sample
-/// across and one sample down, whose ground points give the sample's footprint.
+/// A camera ray: its origin, its unit direction, and the directions (of any length) of the
+/// rays one sample across and one sample down, whose ground points give the sample's
+/// footprint.
 #[derive(Clone, Copy, Debug)]
 pub struct CameraRay {
     pub origin: Vec3,
@@ -235,7 +258,7 @@ impl TracedScene {
             .filter(|(_, (o, _))| o.may_hit(origin, direction))
             .filter_map(|(k, (o, from))| {
                 o.hit_face_from(*from, direction)
-                    .map(|(t, normal, face)| (t, normal, Region::Object(k, face)))
+                    .map(|(t, normal, face)| (t, normal, Region::Object(k as u32, face_key(face))))
             })
             .min_by(|a, b| a.0.total_cmp(&b.0));
         let ground_t = if direction.y < -1e-6 {
