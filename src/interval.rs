@@ -36,6 +36,7 @@ pub trait Float: Scalar + Copy + PartialOrd + fmt::Debug {
 macro_rules! float_impl {
     ($t:ty) => {
         impl Float for $t {
+            #[inline]
             fn down(self) -> $t {
                 if self.is_finite() {
                     self.next_down()
@@ -43,6 +44,7 @@ macro_rules! float_impl {
                     self
                 }
             }
+            #[inline]
             fn up(self) -> $t {
                 if self.is_finite() {
                     self.next_up()
@@ -109,7 +111,16 @@ impl<F: Float> Interval<F> {
     /// honest: a lower end of +∞ becomes the largest float (the true value is finite), an
     /// upper end of −∞ its negative; a NaN end makes the interval every number. Underflow
     /// needs nothing more: one ulp down from 0 is below the smallest subnormal's true value.
+    #[inline]
     fn widened(lo: F, hi: F) -> Interval<F> {
+        let max = F::max_finite();
+        // Both ends finite (so neither is NaN): the common case, one step each way.
+        if lo >= -max && lo <= max && hi >= -max && hi <= max {
+            return Interval {
+                lo: lo.down(),
+                hi: hi.up(),
+            };
+        }
         if lo.is_nan_value() || hi.is_nan_value() {
             return Interval::whole();
         }
@@ -121,12 +132,21 @@ impl<F: Float> Interval<F> {
     }
 
     /// The enclosure of four candidate ends (of a product or a quotient).
-    fn hull(ends: [F; 4]) -> Interval<F> {
-        if ends.iter().any(|e| e.is_nan_value()) {
-            return Interval::whole();
-        }
-        let lo = ends.iter().copied().fold(ends[0], F::min_of);
-        let hi = ends.iter().copied().fold(ends[0], F::max_of);
+    #[inline]
+    fn hull([a, b, c, d]: [F; 4]) -> Interval<F> {
+        // The smallest and largest by plain comparisons; a NaN among them (0·∞) makes an
+        // end NaN or leaves the comparisons unordered, and `widened` then gives every number.
+        let pick = |x: F, y: F, smaller: bool| {
+            if x.is_nan_value() || y.is_nan_value() {
+                x + y
+            } else if (x < y) == smaller {
+                x
+            } else {
+                y
+            }
+        };
+        let lo = pick(pick(a, b, true), pick(c, d, true), true);
+        let hi = pick(pick(a, b, false), pick(c, d, false), false);
         Interval::widened(lo, hi)
     }
 

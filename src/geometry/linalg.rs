@@ -111,24 +111,21 @@ impl<S: Scalar> Mat4<S> {
         }
     }
 
-    /// Row i of M·(x, y, z, w).
-    fn row_times(&self, i: usize, v: &Vec3<S>, w: Option<&S>) -> S {
+    /// Row i of M·(x, y, z, w) for w = 1 (a point: the translation added, with no product
+    /// by one) or w = 0 (a vector).
+    fn row_times(&self, i: usize, v: &Vec3<S>, point: bool) -> S {
         let r = &self.rows[i];
         let xyz = r[0].clone() * &v.x + &(r[1].clone() * &v.y) + &(r[2].clone() * &v.z);
-        match w {
-            Some(w) => xyz + &(r[3].clone() * w),
-            None => xyz,
-        }
+        if point { xyz + &r[3] } else { xyz }
     }
 
     /// M·(p, 1), the homogeneous row dropped: for the affine matrices of a scene, whose
     /// last row is (0, 0, 0, 1).
     pub fn transform_point(&self, p: &Vec3<S>) -> Vec3<S> {
-        let one = S::from_i64(1);
         Vec3::new(
-            self.row_times(0, p, Some(&one)),
-            self.row_times(1, p, Some(&one)),
-            self.row_times(2, p, Some(&one)),
+            self.row_times(0, p, true),
+            self.row_times(1, p, true),
+            self.row_times(2, p, true),
         )
     }
 
@@ -144,9 +141,9 @@ impl<S: Scalar> Mat4<S> {
     /// M·(v, 0): no translation.
     pub fn transform_vector(&self, v: &Vec3<S>) -> Vec3<S> {
         Vec3::new(
-            self.row_times(0, v, None),
-            self.row_times(1, v, None),
-            self.row_times(2, v, None),
+            self.row_times(0, v, false),
+            self.row_times(1, v, false),
+            self.row_times(2, v, false),
         )
     }
 

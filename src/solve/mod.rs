@@ -368,9 +368,12 @@ pub fn trace<S: Scalar>(
         .intersect_into(&ray, formulas, &mut found_hits)
         .map_err(|e| SolveError::from_shape(e, p.shape.name()))?;
     let mut hits = Vec::with_capacity(found_hits.len());
-    for found in &found_hits {
-        let t = found.t.clone();
-        let point_object = found.point.clone().unwrap_or_else(|| ray.at(&t));
+    // Each hit's numbers taken out where they were written: no exact number is cloned and
+    // the list is not moved.
+    for found in found_hits.iter_mut() {
+        let t = std::mem::replace(&mut found.t, S::from_i64(0));
+        let barycentric = found.barycentric.take();
+        let point_object = found.point.take().unwrap_or_else(|| ray.at(&t));
         let face = found.face;
         let normal_object =
             p.shape
@@ -394,7 +397,7 @@ pub fn trace<S: Scalar>(
             normal_object,
             point_object,
             face,
-            barycentric: found.barycentric.clone(),
+            barycentric,
             t,
         });
     }
