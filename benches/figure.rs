@@ -1,5 +1,6 @@
-//! The figure: the default two-panel Situation A picture (960×360, 2×2 samples per pixel,
-//! one thread), and the PNG encoding on its own.
+//! The figure: the default two-panel Situation A picture (960×360, traced on every core,
+//! one sample a pixel and 2×2 where neighbouring pixels see different regions), and the
+//! PNG encoding on its own.
 
 use std::hint::black_box;
 
