@@ -316,13 +316,15 @@ impl<S: Scalar> Prepared<S> {
 }
 
 /// One intersection as the lean solve finds it: t, the point in both spaces, the normal.
+/// (The correction's verification M(object→world)·point_object is the correction's:
+/// `solve_object` computes it.)
 #[derive(Clone, Debug, PartialEq)]
 pub struct TracedHit<S> {
     pub t: S,
     pub point_object: Vec3<S>,
+    /// r₀ + v·t with the textbook formulas; M(object→world)·point_object with the stable
+    /// ones, never a far origin plus a long t·v.
     pub point_world: Vec3<S>,
-    /// M(object→world)·point_object.
-    pub point_world_from_object: Vec3<S>,
     pub face: Option<&'static str>,
     pub barycentric: Option<[S; 2]>,
     pub normal_object: Vec3<S>,
@@ -383,15 +385,11 @@ pub fn trace<S: Scalar>(
                     other => SolveError::Arith(other),
                 })?;
         let normal_world_raw = transform::normal_to_world(&p.world_to_object, &normal_object);
-        let point_world_from_object = p.object_to_world.transform_point(&point_object);
         hits.push(TracedHit {
-            // The stable formulas take the world point from the object point, never from a
-            // far origin plus a long t·v.
             point_world: match formulas {
                 Formulas::Textbook => ray_origin.add(&ray_direction.scale(&t)),
-                Formulas::Stable => point_world_from_object.clone(),
+                Formulas::Stable => p.object_to_world.transform_point(&point_object),
             },
-            point_world_from_object,
             normal_world: normal_world_raw.normalized()?,
             normal_world_raw,
             normal_object,
@@ -466,6 +464,11 @@ pub(crate) fn solve_object<S: Scalar>(
     // Step 3 and (c), for each hit: the slides' normal besides the inverse transpose's.
     let mut hits = Vec::with_capacity(traced.hits.len());
     for h in traced.hits {
+        // (c): the stable formulas' world point is already M(object→world)·p_object.
+        let point_world_from_object = match formulas {
+            Formulas::Textbook => object_to_world.transform_point(&h.point_object),
+            Formulas::Stable => h.point_world.clone(),
+        };
         hits.push(Hit {
             normal_slides: object_to_world
                 .transform_vector(&h.normal_object)
@@ -477,7 +480,7 @@ pub(crate) fn solve_object<S: Scalar>(
             t: h.t,
             point_object: h.point_object,
             point_world: h.point_world,
-            point_world_from_object: h.point_world_from_object,
+            point_world_from_object,
             face: h.face,
             barycentric: h.barycentric,
             normal_object: h.normal_object,
