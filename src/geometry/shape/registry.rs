@@ -28,15 +28,17 @@ pub enum AnyShape<S = Exact> {
     Triangle(Triangle<S>),
 }
 
-/// What one of the shapes' intersection tests computed.
+/// What one of the shapes' intersection tests computed. The two works of many optional
+/// quantities (the cube's three slabs, the triangle's Möller–Trumbore steps) are boxed, so
+/// that the work a solve carries about is the size of a quadratic's.
 #[derive(Clone, Debug, PartialEq)]
 pub enum AnyWork<S> {
     Sphere(Quadratic<S>),
     Plane(PlaneIntersection<S>),
-    Cube(Slabs<S>),
+    Cube(Box<Slabs<S>>),
     Cylinder(Revolved<S>),
     Cone(Revolved<S>),
-    Triangle(Barycentric<S>),
+    Triangle(Box<Barycentric<S>>),
 }
 
 /// Each shape's name in problem files, its keys, and how to read it.
@@ -161,10 +163,10 @@ impl<S: Scalar> AnyShape<S> {
         Ok(match self {
             AnyShape::Sphere(s) => AnyWork::Sphere(s.intersect(ray, formulas, hits)?),
             AnyShape::Plane(s) => AnyWork::Plane(s.intersect(ray, formulas, hits)?),
-            AnyShape::Cube(s) => AnyWork::Cube(s.intersect(ray, formulas, hits)?),
+            AnyShape::Cube(s) => AnyWork::Cube(Box::new(s.intersect(ray, formulas, hits)?)),
             AnyShape::Cylinder(s) => AnyWork::Cylinder(s.intersect(ray, formulas, hits)?),
             AnyShape::Cone(s) => AnyWork::Cone(s.intersect(ray, formulas, hits)?),
-            AnyShape::Triangle(s) => AnyWork::Triangle(s.intersect(ray, formulas, hits)?),
+            AnyShape::Triangle(s) => AnyWork::Triangle(Box::new(s.intersect(ray, formulas, hits)?)),
         })
     }
 
