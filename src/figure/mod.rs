@@ -5,11 +5,12 @@
 //! whole picture.
 //!
 //! It owns the scene taken from a solution (`Scene`), the panels' framing (`camera`), the
-//! tracing (`trace`), the marks drawn on top (`draw`) and the PNG. Everything is f32
-//! (glam's SIMD `Vec3A` in the intersection), traced row by row on every core, one ray a
-//! pixel where the picture is flat and 2×2 samples where a pixel's centre differs from a
-//! neighbour's (edges), and deterministic: one problem gives the same bytes on every run,
-//! whatever the number of threads.
+//! tracing (`trace`), the marks drawn on top (`draw`) and the PNG. Everything is f32 (glam
+//! for the cameras and matrices, the shapes' own intersection at f32), traced row by row on
+//! every core, one ray a pixel and 2×2 samples only where a pixel's neighbours see another
+//! region (an outline, a cube's edge, a shadow's border; the ground's grid is filtered
+//! instead), and deterministic: one problem gives the same bytes on every run, whatever
+//! the number of threads.
 
 pub mod camera;
 mod draw;
