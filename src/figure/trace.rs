@@ -294,3 +294,82 @@ impl TracedScene {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn floor_without_libm_is_floor() {
+        let mut x = -70_000_000.0f32;
+        let mut checked = 0;
+        // Steps that land on whole numbers, halves and in between, across ±2²³ and beyond.
+        while x < 70_000_000.0 {
+            for v in [x, x + 0.5, x - 0.25, x.next_up(), x.next_down()] {
+                assert_eq!(floor(v).to_bits(), v.floor().to_bits(), "floor({v})");
+                checked += 1;
+            }
+            x += 123_456.75;
+        }
+        for v in [
+            0.0f32,
+            -0.0,
+            0.3,
+            -0.3,
+            1.0,
+            -1.0,
+            8_388_607.5,
+            -8_388_607.5,
+            1e30,
+            -1e30,
+        ] {
+            assert_eq!(floor(v), v.floor(), "floor({v})");
+        }
+        assert!(checked > 5000);
+    }
+
+    #[test]
+    fn the_filtered_grid_covers_what_its_lines_cover() {
+        let band = 2.0 * LINE_HALF_WIDTH;
+        // A point footprint: on a line within its half width, off it beyond.
+        assert_eq!(line_coverage(3.0, 0.0), 1.0);
+        assert_eq!(line_coverage(3.0 + 0.9 * LINE_HALF_WIDTH, 0.0), 1.0);
+        assert_eq!(line_coverage(-2.0 - 0.9 * LINE_HALF_WIDTH, 0.0), 1.0);
+        assert_eq!(line_coverage(3.5, 0.0), 0.0);
+        // A footprint of whole grid steps covers the lines' share of a step, wherever it is.
+        for q in [0.0f32, 0.13, 0.5, 7.77, -3.2] {
+            for steps in [1.0f32, 2.0, 5.0] {
+                let c = line_coverage(q, steps);
+                assert!((c - band).abs() < 1e-4, "q = {q}, width = {steps}: {c}");
+            }
+        }
+        // A footprint of a tenth of a step centred on a line holds the whole line (0.04 of
+        // a step) in its 0.1: coverage 0.4; centred between two lines, none.
+        assert!((line_coverage(4.0, 0.1) - 0.4).abs() < 1e-4);
+        assert_eq!(line_coverage(4.5, 0.1), 0.0);
+        // Half inside: a footprint from the line's centre outward.
+        let c = line_coverage(4.0 + 0.05, 0.1);
+        assert!((c - LINE_HALF_WIDTH / 0.1).abs() < 1e-4, "{c}");
+    }
+
+    #[test]
+    fn faces_have_distinct_keys() {
+        let faces = [
+            None,
+            Some("+x"),
+            Some("-x"),
+            Some("+y"),
+            Some("-y"),
+            Some("+z"),
+            Some("-z"),
+            Some("side"),
+            Some("minimum"),
+            Some("maximum"),
+        ];
+        for (i, a) in faces.iter().enumerate() {
+            for b in &faces[i + 1..] {
+                assert_ne!(face_key(*a), face_key(*b), "{a:?} and {b:?}");
+            }
+        }
+    }
+}
