@@ -1,7 +1,8 @@
 //! The class documents of a set of variants: the exercise sheet (each variant's statement)
 //! and the answer key (a table of the answers, then each variant's full correction one
 //! heading level down), in Markdown, LaTeX or HTML, from their own templates
-//! (`sheet.<fmt>`, `key.<fmt>`), each correction in the key with its figure beside it.
+//! (`sheet.<fmt>`, `key.<fmt>`), each correction in the key with its figure written beside
+//! the key unless the options leave figures out. The variants are worked on every core.
 
 use rayon::prelude::*;
 use serde::Serialize;
