@@ -19,7 +19,6 @@ use crate::geometry::scalar::Scalar;
 pub trait Float: Scalar + Copy + PartialOrd + fmt::Debug {
     fn down(self) -> Self;
     fn up(self) -> Self;
-    fn min_of(self, o: Self) -> Self;
     fn max_of(self, o: Self) -> Self;
     fn zero() -> Self;
     fn raw_sqrt(self) -> Self;
@@ -51,9 +50,6 @@ macro_rules! float_impl {
                 } else {
                     self
                 }
-            }
-            fn min_of(self, o: $t) -> $t {
-                self.min(o)
             }
             fn max_of(self, o: $t) -> $t {
                 self.max(o)
@@ -134,19 +130,13 @@ impl<F: Float> Interval<F> {
     /// The enclosure of four candidate ends (of a product or a quotient).
     #[inline]
     fn hull([a, b, c, d]: [F; 4]) -> Interval<F> {
-        // The smallest and largest by plain comparisons; a NaN among them (0·∞) makes an
-        // end NaN or leaves the comparisons unordered, and `widened` then gives every number.
-        let pick = |x: F, y: F, smaller: bool| {
-            if x.is_nan_value() || y.is_nan_value() {
-                x + y
-            } else if (x < y) == smaller {
-                x
-            } else {
-                y
-            }
-        };
-        let lo = pick(pick(a, b, true), pick(c, d, true), true);
-        let hi = pick(pick(a, b, false), pick(c, d, false), false);
+        if [a, b, c, d].iter().any(|e| e.is_nan_value()) {
+            return Interval::whole();
+        }
+        // No NaN among them: plain comparisons.
+        let min = |x: F, y: F| if x < y { x } else { y };
+        let max = |x: F, y: F| if x > y { x } else { y };
+        let (lo, hi) = (min(min(a, b), min(c, d)), max(max(a, b), max(c, d)));
         Interval::widened(lo, hi)
     }
 

@@ -246,7 +246,7 @@ pub fn exercise_page_of(
     };
     let lang: Lang = options.lang.or(file_lang).unwrap_or_default();
     let dir = options.templates.as_deref();
-    let templates = Templates::load(dir)?;
+    let templates = Templates::load(dir);
     let t = strings(lang, dir)?;
     // Every step a student may be asked, with its object (from 1) in a scene.
     type Asked = Vec<(Step, Option<usize>)>;
@@ -379,7 +379,7 @@ pub fn variant_pages(
 ) -> Result<Vec<(String, String)>, ReportError> {
     let lang = options.lang.unwrap_or_default();
     let dir = options.templates.as_deref();
-    let templates = Templates::load(dir)?;
+    let templates = Templates::load(dir);
     let t = strings(lang, dir)?;
     let say = |k: &str| t.get(k).cloned().unwrap_or_default();
     let mut pages = Vec::new();

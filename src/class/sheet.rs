@@ -62,7 +62,7 @@ pub struct ClassDocuments {
 }
 
 /// The name of a variant's figure beside the answer key.
-pub fn figure_name(number: usize) -> String {
+fn figure_name(number: usize) -> String {
     format!("figure-{number:02}.png")
 }
 
@@ -193,7 +193,7 @@ pub fn sheet_and_key(
 ) -> Result<ClassDocuments, ReportError> {
     let lang = options.lang.unwrap_or_default();
     let dir = options.templates.as_deref();
-    let templates = Templates::load(dir)?;
+    let templates = Templates::load(dir);
     let t = strings(lang, dir)?;
     let latex = options.format == Format::Latex;
     let (ext, headings) = if latex {

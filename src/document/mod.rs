@@ -397,7 +397,7 @@ fn document<S: Scalar>(
     }
     let lang = options.lang.or(problem.lang).unwrap_or_default();
     let dir = options.templates.as_deref();
-    let templates = Templates::load(dir)?;
+    let templates = Templates::load(dir);
     let t = strings(lang, dir)?;
     let mut view = DocumentView::of(
         problem,

@@ -951,7 +951,7 @@ fn scene_document<S: Scalar>(
     let lang = options.lang.or(scene.lang).unwrap_or_default();
     let dir = options.templates.as_deref();
     let t = strings(lang, dir)?;
-    let templates = Templates::load(dir)?;
+    let templates = Templates::load(dir);
     let mut view = scene_view(scene, s, options, backend, note, &templates, &t)?;
     view.head.decision_uncertain = decision_uncertain;
     let mut files = Vec::new();

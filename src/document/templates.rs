@@ -223,17 +223,18 @@ pub struct Templates {
 impl Templates {
     /// The built-in templates, each replaced by the file in `dir` that has its path. The
     /// built-ins alone are kept for the whole process, so that each format of them is
-    /// compiled at most once.
-    pub fn load(dir: Option<&Path>) -> Result<Arc<Templates>, ReportError> {
+    /// compiled at most once. Nothing is read yet: a template's error comes with its first
+    /// use.
+    pub fn load(dir: Option<&Path>) -> Arc<Templates> {
         static BUILT_IN: OnceLock<Arc<Templates>> = OnceLock::new();
         let new = || Templates {
             dir: dir.map(Path::to_path_buf),
             compiled: Default::default(),
         };
-        Ok(match dir {
+        match dir {
             None => Arc::clone(BUILT_IN.get_or_init(|| Arc::new(new()))),
             Some(_) => Arc::new(new()),
-        })
+        }
     }
 
     /// The compiled templates of the format of `name`, compiling them on first use.

@@ -126,16 +126,6 @@ pub struct Intersection<S, W> {
     pub hits: Hits<ShapeHit<S>>,
 }
 
-impl<S, W> Intersection<S, W> {
-    #[inline]
-    pub fn map_work<V>(self, f: impl FnOnce(W) -> V) -> Intersection<S, V> {
-        Intersection {
-            work: f(self.work),
-            hits: self.hits,
-        }
-    }
-}
-
 /// Why an intersection test has no finite answer.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ShapeError {
