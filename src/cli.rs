@@ -200,8 +200,8 @@ pub enum Command {
         /// Use the templates and catalogues of DIR where it has them (see `templates export`).
         #[arg(long, value_name = "DIR")]
         templates: Option<PathBuf>,
-        /// Leave out the figures of the answer key's corrections (each written beside the
-        /// key as figure-NN.png).
+        /// Leave out the figures of the answer key's corrections (each written beside a
+        /// Markdown or LaTeX key as figure-NN.png, inside an HTML key).
         #[arg(long)]
         no_figure: bool,
         /// Replace files that already exist.

@@ -155,6 +155,24 @@ fn the_command_writes_files_sheet_and_key() {
         let own = std::fs::read(alone.path().join(format!("variant-{n:02}.png"))).unwrap();
         assert!(png == own, "{name} differs from the variant's own figure");
     }
+    // An HTML key holds its figures inside the page (a page shows no image from a file).
+    let page = tempfile::tempdir().unwrap();
+    let o = run(&[
+        "variants",
+        &template,
+        "--count",
+        "2",
+        "--seed",
+        "2026",
+        "-o",
+        page.path().to_str().unwrap(),
+        "--format",
+        "html",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let key = std::fs::read_to_string(page.path().join("key.html")).unwrap();
+    assert_eq!(key.matches("<img src=\"data:image/png;base64,").count(), 2);
+    assert!(!page.path().join("figure-01.png").exists());
     // --no-figure leaves them out.
     let bare = tempfile::tempdir().unwrap();
     let b = bare.path().to_str().unwrap();

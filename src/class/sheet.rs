@@ -1,8 +1,9 @@
 //! The class documents of a set of variants: the exercise sheet (each variant's statement)
 //! and the answer key (a table of the answers, then each variant's full correction one
 //! heading level down), in Markdown, LaTeX or HTML, from their own templates
-//! (`sheet.<fmt>`, `key.<fmt>`), each correction in the key with its figure written beside
-//! the key unless the options leave figures out. The variants are worked on every core.
+//! (`sheet.<fmt>`, `key.<fmt>`), each correction in the key with its figure (a file beside a
+//! Markdown or LaTeX key, inside an HTML one) unless the options leave figures out. The
+//! variants are worked on every core.
 
 use rayon::prelude::*;
 use serde::Serialize;
@@ -53,17 +54,12 @@ struct Set<'a, T: Serialize> {
 }
 
 /// The class documents of a set of variants: the sheet, the key, and the files the key
-/// refers to (each variant's figure, `figure-NN.png`, beside the key).
+/// refers to (each variant's figure, `figure-NN.png`, beside a Markdown or LaTeX key).
 #[derive(Debug)]
 pub struct ClassDocuments {
     pub sheet: String,
     pub key: String,
     pub figures: Vec<(String, Vec<u8>)>,
-}
-
-/// The name of a variant's figure beside the answer key.
-fn figure_name(number: usize) -> String {
-    format!("figure-{number:02}.png")
 }
 
 /// What the sheet and the key need of every variant, shared by the variants' workers.
@@ -75,6 +71,15 @@ struct Shared<'a> {
     latex: bool,
     ext: &'static str,
     headings: &'static [&'static str],
+}
+
+impl Shared<'_> {
+    /// Where a variant's figure goes: the file `figure-NN.png` beside a Markdown or LaTeX
+    /// key, or inside an HTML key as a data URI (`None`), since a page shows no image from
+    /// a file (`document::html`), as `solve --format html` embeds its figure.
+    fn figure_file(&self, number: usize) -> Option<String> {
+        (self.options.format != Format::Html).then(|| format!("figure-{number:02}.png"))
+    }
 }
 
 /// One variant's part of the class documents: its view on the sheet, its entry in the key,
@@ -121,7 +126,7 @@ fn variant_part(v: &Variant, c: &Shared<'_>) -> Result<VariantPart, ReportError>
             };
             if options.figure {
                 let png = draw_scene_figure(&solution, t, c.lang, options.figure_size);
-                view.head.figure = Some(place_figure(png, Some(figure_name(v.number)), &mut files));
+                view.head.figure = Some(place_figure(png, c.figure_file(v.number), &mut files));
             }
             let context = SceneContext {
                 view: &view,
@@ -153,7 +158,7 @@ fn variant_part(v: &Variant, c: &Shared<'_>) -> Result<VariantPart, ReportError>
     let sheet = sheet_view(&view, None);
     if options.figure {
         let png = draw_figure(&solution, t, c.lang, options.figure_size);
-        view.head.figure = Some(place_figure(png, Some(figure_name(v.number)), &mut files));
+        view.head.figure = Some(place_figure(png, c.figure_file(v.number), &mut files));
     }
     let correction = templates.render(
         &format!("solution.{}", c.ext),
@@ -182,8 +187,7 @@ fn escaper(latex: bool) -> &'static escape::TextEscaper {
 }
 
 /// The exercise sheet and the answer key of a set of variants, in the options' format
-/// (Markdown, LaTeX or HTML), with each variant's figure beside the key when
-/// `options.figure` is set. The variants are worked on every core; each one's part depends
+/// (Markdown, LaTeX or HTML), with each variant's figure when `options.figure` is set. The variants are worked on every core; each one's part depends
 /// on it alone and the parts are put together in the variants' order, so the documents and
 /// figures are the same bytes whatever the number of threads.
 pub fn sheet_and_key(
