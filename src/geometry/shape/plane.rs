@@ -109,6 +109,11 @@ impl<S: Scalar> Shape<S> for Plane<S> {
     }
 
     /// The plane's own unit normal (the same everywhere; never flipped toward the ray).
+    // Not inlined: the normal is the same for every hit, so an optimiser that inlines it
+    // into a caller's loop over hits hoists it out of the loop and computes it, square
+    // root and division, on every call whatever the shape (seen in the f64 solve of a
+    // sphere).
+    #[inline(never)]
     fn normal_at(
         &self,
         _: &Vec3<S>,
