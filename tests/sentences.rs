@@ -647,3 +647,54 @@ fn each_sphere_document_names_its_case() {
         assert_eq!(named, 1, "{}", case.toml());
     }
 }
+
+/// The figure's caption names the marks the figure draws and no other: the kept
+/// intersection and its normal, other intersections ahead, roots at or behind the origin,
+/// no root at all — each sentence printed exactly when the roots' signs, found here with
+/// glam, call for it.
+#[test]
+fn the_figure_caption_names_exactly_the_marks_drawn() {
+    type Mark = (&'static str, fn(&Facts) -> bool);
+    let marks: [Mark; 4] = [
+        ("figure_caption_kept", |f| f.first.is_some()),
+        ("figure_caption_others", |f| {
+            f.ts.iter().filter(|t| **t > EPS).count() > usize::from(f.first.is_some())
+        }),
+        ("figure_caption_behind", |f| f.ts.iter().any(|t| *t < EPS)),
+        ("figure_caption_no_root", |f| f.ts.is_empty()),
+    ];
+    let mut seen = [0usize; 4];
+    for (k, case) in cases().into_iter().enumerate() {
+        let lang = if k % 2 == 0 { Lang::Fr } else { Lang::En };
+        let t = strings(lang, None).unwrap();
+        let problem = Problem::from_toml(&case.toml(), "case.toml").unwrap();
+        let options = document::Options {
+            lang: Some(lang),
+            figure: true,
+            figure_file: Some("case.png".to_owned()),
+            // The caption does not depend on the picture: a small one is quick.
+            figure_size: (64, 24),
+            ..document::Options::new(Format::Markdown)
+        };
+        let Ok(md) = document::render_text(&problem, &options) else {
+            assert!(case.plane.is_some(), "{}", case.toml());
+            continue;
+        };
+        assert!(md.contains(t["figure_caption"].as_str()), "{md}");
+        let f = facts(&case);
+        for (n, (key, holds)) in marks.iter().enumerate() {
+            let printed = md.contains(t[*key].as_str());
+            assert_eq!(
+                printed,
+                holds(&f),
+                "{lang:?}: \"{key}\" printed: {printed}, for\n{}\n{f:?}",
+                case.toml()
+            );
+            seen[n] += usize::from(printed);
+        }
+    }
+    assert!(
+        seen.iter().all(|&n| n > 0),
+        "each caption sentence met: {seen:?}"
+    );
+}

@@ -721,8 +721,36 @@ pub struct DocumentView {
     pub shape_text: ShapeText,
     pub hits: Vec<HitShown>,
     pub first_hit: Option<HitShown>,
+    /// What the figure marks on the ray, for its caption to name only what it shows.
+    pub figure_marks: FigureMarks,
     /// One object's section of a scene: no title, statement, figure or answer of its own.
     pub in_scene: bool,
+}
+
+/// The marks the figure draws on the ray of a one-object problem, from the signs of the
+/// roots: the kept intersection (a large disc and the normal), other intersections ahead
+/// (small discs), roots at or behind the origin (rings), or no root at all.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct FigureMarks {
+    pub kept: bool,
+    pub others_ahead: bool,
+    pub behind: bool,
+    pub no_root: bool,
+}
+
+impl FigureMarks {
+    pub fn of<S: Scalar>(hits: &[Hit<S>], first_hit: Option<usize>) -> FigureMarks {
+        let ahead = hits
+            .iter()
+            .filter(|h| h.t.sign() == std::cmp::Ordering::Greater)
+            .count();
+        FigureMarks {
+            kept: first_hit.is_some(),
+            others_ahead: ahead > usize::from(first_hit.is_some()),
+            behind: ahead < hits.len(),
+            no_root: hits.is_empty(),
+        }
+    }
 }
 
 fn angle_tex(a: &Exact) -> String {
@@ -892,6 +920,7 @@ impl DocumentView {
                 .expect("a solution's work comes from its shape"),
             shape_text: ShapeText::default(),
             first_hit: s.first_hit.map(|i| hits[i].clone()),
+            figure_marks: FigureMarks::of(&s.hits, s.first_hit),
             hits,
             in_scene: false,
         }

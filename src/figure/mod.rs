@@ -648,9 +648,12 @@ fn draw_legend(canvas: &mut Canvas, scene: &Scene, labels: &Labels, top: u32, ba
     entry(canvas, &mut x, y, &labels.inside, &|c, at| {
         c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, RAY, 0.3)
     });
-    entry(canvas, &mut x, y, &labels.normal, &|c, at| {
-        c.arrow(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, 8.0, NORMAL)
-    });
+    // The normal is drawn at the kept hit only: no hit, no normal in the legend.
+    if scene.first_hit.is_some() {
+        entry(canvas, &mut x, y, &labels.normal, &|c, at| {
+            c.arrow(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, 8.0, NORMAL)
+        });
+    }
     // Row 2: the hits, t₁ and t₂ (or t), the kept one large, a root t ≤ 0 hollow.
     let mut x = 10.0;
     let y = row(1);
