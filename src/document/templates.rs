@@ -165,17 +165,33 @@ pub type Strings = BTreeMap<String, String>;
 
 /// The language catalogue: the teacher's file in `dir` when there is one.
 pub fn strings(lang: Lang, dir: Option<&Path>) -> Result<Strings, ReportError> {
-    let (_, file, builtin) = CATALOGUES
+    let index = CATALOGUES
         .iter()
-        .find(|(l, _, _)| *l == lang)
+        .position(|(l, _, _)| *l == lang)
         .expect("a catalogue per language");
+    let (_, file, builtin) = CATALOGUES[index];
     let (shown, text) = source(dir, file, builtin)?;
-    toml::from_str(&text).map_err(|e| {
-        let message = e.message().trim_end().to_owned();
-        ReportError::Template(format!(
-            "{shown}: {message}; a catalogue is `key = \"sentence\"` lines"
-        ))
-    })
+    let parse = |text: &str| {
+        toml::from_str(text).map_err(|e| {
+            let message = e.message().trim_end().to_owned();
+            ReportError::Template(format!(
+                "{shown}: {message}; a catalogue is `key = \"sentence\"` lines"
+            ))
+        })
+    };
+    if text != builtin {
+        return parse(&text);
+    }
+    // The built-in catalogue is parsed once a process (a document asks for it several
+    // times; parsing it was a tenth of a correction's time).
+    static BUILT_IN: [OnceLock<Strings>; CATALOGUES.len()] =
+        [const { OnceLock::new() }; CATALOGUES.len()];
+    let slot = &BUILT_IN[index];
+    if let Some(strings) = slot.get() {
+        return Ok(strings.clone());
+    }
+    let strings: Strings = parse(&text)?;
+    Ok(slot.get_or_init(|| strings).clone())
 }
 
 /// The formats templates are written in; a template includes only its own format's.

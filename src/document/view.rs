@@ -233,8 +233,9 @@ impl DisplayPolicy {
                 let decimal_is_exact = e.is_rational()
                     && Exact::parse(&decimal.format(true, '.')).is_ok_and(|d| d == *e);
                 let decimal_tex = self.decimal_tex(&decimal, decimal_is_exact);
-                let magnitude = e.to_f64().abs();
-                let scientific = magnitude != 0.0 && !(1e-4..1e6).contains(&magnitude);
+                // For a decimal that is the value, 10^exponent ≤ |x| < 10^(exponent + 1)
+                // exactly: outside 10⁻⁴ ≤ |x| < 10⁶ it is written in scientific form.
+                let scientific = !e.is_zero() && !(-4..6).contains(&decimal.exponent);
                 if decimal_is_exact && scientific {
                     // 10^{20}, not 100000000000000000000: the decimal is the exact form.
                     return Shown::exact(decimal_tex.clone(), decimal_tex, false);

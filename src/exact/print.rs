@@ -264,9 +264,13 @@ pub(super) fn to_f64(x: &Exact) -> f64 {
     let mut bits = 64;
     loop {
         let (lo, hi) = enclosure(x, bits);
+        // The ends as n/2^bits, not reduced: the conversion rounds the quotient as it is.
+        let scale = BigInt::one() << bits;
         let (a, b) = (
-            lo.to_f64().unwrap_or(f64::NAN),
-            hi.to_f64().unwrap_or(f64::NAN),
+            Rational::new_raw(lo, scale.clone())
+                .to_f64()
+                .unwrap_or(f64::NAN),
+            Rational::new_raw(hi, scale).to_f64().unwrap_or(f64::NAN),
         );
         if a == b || bits >= MAX_BITS {
             return a;
@@ -278,12 +282,16 @@ pub(super) fn to_f64(x: &Exact) -> f64 {
 pub(super) fn to_decimal(x: &Exact, digits: usize) -> Decimal {
     let digits = digits.max(1);
     if let Some(q) = x.to_rational() {
-        return round_rational(q, digits);
+        return round_quotient(q.numer(), q.denom(), digits);
     }
     let mut bits = 64;
     loop {
         let (lo, hi) = enclosure(x, bits);
-        let (a, b) = (round_rational(&lo, digits), round_rational(&hi, digits));
+        let scale = BigInt::one() << bits;
+        let (a, b) = (
+            round_quotient(&lo, &scale, digits),
+            round_quotient(&hi, &scale, digits),
+        );
         if a == b || bits >= MAX_BITS {
             return a;
         }
@@ -291,50 +299,64 @@ pub(super) fn to_decimal(x: &Exact, digits: usize) -> Decimal {
     }
 }
 
-/// q rounded to `digits` significant digits, half away from zero.
-fn round_rational(q: &Rational, digits: usize) -> Decimal {
-    if q.is_zero() {
+/// n/d (d > 0) rounded to `digits` significant digits, half away from zero, in integers:
+/// no fraction is reduced (a gcd per operation was most of a correction's display time).
+fn round_quotient(n: &BigInt, d: &BigInt, digits: usize) -> Decimal {
+    if n.is_zero() {
         return Decimal {
             negative: false,
             digits: "0".to_owned(),
             exponent: 0,
         };
     }
-    let a = q.abs();
-    // 10^e ≤ a < 10^(e+1), starting from the estimate log10(a) ≈ (bits(n) − bits(d))·log10 2.
-    let estimate = (a.numer().bits() as f64 - a.denom().bits() as f64) * std::f64::consts::LOG10_2;
+    let a = n.abs();
+    // 10^e ≤ a/d < 10^(e+1), starting from the estimate log10(a/d) ≈ (bits(a) − bits(d))·log10 2.
+    let at_least = |e: i64| {
+        if e >= 0 {
+            pow10(e) * d <= a
+        } else {
+            *d <= &a * pow10(-e)
+        }
+    };
+    let estimate = (a.bits() as f64 - d.bits() as f64) * std::f64::consts::LOG10_2;
     let mut e = estimate.floor() as i64;
-    while pow10(e) > a {
+    while !at_least(e) {
         e -= 1;
     }
-    while pow10(e + 1) <= a {
+    while at_least(e + 1) {
         e += 1;
     }
-    let scaled = &a * pow10(digits as i64 - 1 - e);
-    let mut k = scaled.floor();
-    if &scaled - &k >= Rational::new(1.into(), 2.into()) {
-        k += Rational::one();
+    // k = a/d·10^shift rounded half up, with shift = digits − 1 − e.
+    let shift = digits as i64 - 1 - e;
+    let (numerator, denominator) = if shift >= 0 {
+        (a * pow10(shift), d.clone())
+    } else {
+        (a, d * pow10(-shift))
+    };
+    let (mut k, remainder) = numerator.div_rem(&denominator);
+    if remainder * 2 >= denominator {
+        k += 1;
     }
-    let mut k = k.to_integer();
-    if k == num_traits::pow(BigInt::from(10), digits) {
+    if k == pow10(digits as i64) {
         k /= 10;
         e += 1;
     }
     Decimal {
-        negative: q.is_negative(),
+        negative: n.is_negative(),
         digits: k.to_string(),
         exponent: e,
     }
 }
 
-fn pow10(e: i64) -> Rational {
-    let p = Rational::from_integer(num_traits::pow(BigInt::from(10), e.unsigned_abs() as usize));
-    if e < 0 { p.recip() } else { p }
+/// 10^e for e ≥ 0.
+fn pow10(e: i64) -> BigInt {
+    num_traits::pow(BigInt::from(10), e as usize)
 }
 
-/// A rational interval [lo, hi] that contains x, found in fixed point: every generator and
-/// every partial result is an integer multiple of 2^-bits, rounded outward.
-fn enclosure(x: &Exact, bits: u64) -> (Rational, Rational) {
+/// An interval [lo·2^-bits, hi·2^-bits] that contains x, found in fixed point: every
+/// generator and every partial result is an integer multiple of 2^-bits, rounded outward.
+/// The integers lo and hi are returned.
+fn enclosure(x: &Exact, bits: u64) -> (BigInt, BigInt) {
     let gens = x.tower.gens();
     let mut gen_bounds: Vec<(BigInt, BigInt)> = Vec::with_capacity(gens.len());
     for g in gens {
@@ -344,9 +366,7 @@ fn enclosure(x: &Exact, bits: u64) -> (Rational, Rational) {
         };
         gen_bounds.push((sqrt_fixed_floor(&lo, bits), sqrt_fixed_ceil(&hi, bits)));
     }
-    let (lo, hi) = eval_fixed(&gen_bounds, &x.coeffs, bits);
-    let scale = BigInt::one() << bits;
-    (Rational::new(lo, scale.clone()), Rational::new(hi, scale))
+    eval_fixed(&gen_bounds, &x.coeffs, bits)
 }
 
 /// Σ c_mask·∏ gᵢ, as fixed-point bounds (value·2^bits) from those of the generators (> 0).
