@@ -270,3 +270,52 @@ fn the_figure_is_the_same_on_one_thread_and_on_all() {
     let (one, many) = threads::on_one_and_four_threads(draw);
     assert_eq!(one, many);
 }
+
+/// The legend in either language fits in the figure (nothing written over its right
+/// edge), and it names the faint ray only when a part of the ray is hidden, and the normal
+/// only when one is drawn: Situation A's ray runs inside the ellipsoid between its two
+/// hits t > 0; `miss.toml`'s ray has no root and passes beside its sphere in both panels.
+#[test]
+fn the_legend_fits_and_names_only_what_is_drawn() {
+    use raysteps::document::{self, Format};
+    use raysteps::problem::Lang;
+    // The PNG's pixels as RGB rows of W.
+    let decode = |png: Vec<u8>| {
+        let mut reader = png::Decoder::new(std::io::Cursor::new(png))
+            .read_info()
+            .unwrap();
+        let info = reader.info();
+        assert_eq!((info.width, info.height), (W, H));
+        assert_eq!(info.color_type, png::ColorType::Rgb);
+        let mut rgb = vec![0; reader.output_buffer_size().unwrap()];
+        reader.next_frame(&mut rgb).unwrap();
+        rgb
+    };
+    let miss = Problem::from_toml(include_str!("../examples/miss.toml"), "miss.toml").unwrap();
+    for problem in [&Problem::situation_a(), &miss] {
+        for lang in [Lang::Fr, Lang::En] {
+            let options = document::Options {
+                lang: Some(lang),
+                ..document::Options::new(Format::Markdown)
+            };
+            let rgb = decode(document::figure_png(problem, &options).unwrap());
+            let dark_at_edge = (H - 48..H)
+                .flat_map(|y| (W - 3..W).map(move |x| ((y * W + x) * 3) as usize))
+                .filter(|&i| rgb[i..i + 3].iter().all(|c| *c < 60))
+                .count();
+            assert_eq!(
+                dark_at_edge, 0,
+                "{lang:?}: the legend runs over the right edge"
+            );
+        }
+    }
+    let labels = figure::Labels::default();
+    let names = |problem: &Problem| figure_of(problem).legend;
+    let a = names(&Problem::situation_a());
+    assert_eq!(
+        a[..4],
+        [&labels.origin, &labels.ray, &labels.hidden, &labels.normal].map(|s| s.clone())
+    );
+    let m = names(&miss);
+    assert_eq!(m, [labels.origin.clone(), labels.ray.clone()]);
+}

@@ -279,7 +279,7 @@ fn figure_labels(t: &Strings, lang: Lang) -> crate::figure::Labels {
         object_number: say("object_heading"),
         origin: say("figure_origin"),
         ray: say("figure_ray"),
-        inside: say("figure_inside"),
+        hidden: say("figure_hidden"),
         normal: say("figure_normal"),
         kept: say("figure_kept"),
         rejected: say("figure_rejected"),

@@ -325,6 +325,7 @@ pub fn render(
         height: out_height,
         rgb,
         panels: Vec::new(),
+        legend: Vec::new(),
     }
 }
 

@@ -266,7 +266,8 @@ pub struct Labels {
     pub object_number: String,
     pub origin: String,
     pub ray: String,
-    pub inside: String,
+    /// The faint part of a ray: where an object hides it (inside it, or behind it).
+    pub hidden: String,
     pub normal: String,
     /// After the kept hit's t, and after a root that is not a hit (t ≤ 0).
     pub kept: String,
@@ -284,7 +285,7 @@ impl Default for Labels {
             object_number: "Object NUMBER".into(),
             origin: "ray origin".into(),
             ray: "ray".into(),
-            inside: "inside the object".into(),
+            hidden: "ray hidden".into(),
             normal: "normal (world)".into(),
             kept: "(kept)".into(),
             rejected: "(rejected)".into(),
@@ -327,6 +328,9 @@ pub struct Figure {
     pub height: u32,
     pub rgb: Vec<u8>,
     pub panels: Vec<Panel>,
+    /// What the legend names, in its words: the marks, then the hits (nothing without a
+    /// legend band).
+    pub legend: Vec<String>,
 }
 
 impl Figure {
@@ -574,7 +578,7 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
     let mut panels = Vec::new();
     let p = world_panel(world, &labels.world);
     let camera = Camera::framing(&p.frame, panel_width, panel_height);
-    draw_panel(&mut canvas, &p, &camera, 0);
+    let mut ray_hidden = draw_panel(&mut canvas, &p, &camera, 0);
     panels.push(Panel { x: 0, camera });
     let shown = world.object_panels();
     let each = panel_width / shown.len() as u32;
@@ -588,7 +592,7 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
         let p = object_panel(&world.objects[k], Some(k) == world.visible, &label);
         let x = panel_width + n as u32 * each;
         let camera = Camera::framing(&p.frame, each, panel_height);
-        draw_panel(&mut canvas, &p, &camera, x);
+        ray_hidden |= draw_panel(&mut canvas, &p, &camera, x);
         panels.push(Panel { x, camera });
     }
     for panel in &panels[1..] {
@@ -600,9 +604,10 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
             0.6,
         );
     }
+    let mut legend = Vec::new();
     if band > 0 {
-        let legend = &world.objects[world.visible.unwrap_or(shown[0])];
-        draw_legend(&mut canvas, legend, labels, panel_height, band);
+        let scene = &world.objects[world.visible.unwrap_or(shown[0])];
+        legend = draw_legend(&mut canvas, scene, labels, ray_hidden, (panel_height, band));
     }
     let rgb = canvas
         .pixels
@@ -614,11 +619,20 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
         height,
         rgb,
         panels,
+        legend,
     }
 }
 
 /// The legend band: what each mark is, and the hits with their t, in two rows.
-fn draw_legend(canvas: &mut Canvas, scene: &Scene, labels: &Labels, top: u32, band: u32) {
+/// `ray_hidden`: a panel drew a part of its ray faint, and the legend says what that is.
+/// Returns what it names, row by row: the marks, then the hits.
+fn draw_legend(
+    canvas: &mut Canvas,
+    scene: &Scene,
+    labels: &Labels,
+    ray_hidden: bool,
+    (top, band): (u32, u32),
+) -> Vec<String> {
     let width = canvas.width as f32;
     canvas.segment(
         Vec2::new(0.0, top as f32),
@@ -632,11 +646,13 @@ fn draw_legend(canvas: &mut Canvas, scene: &Scene, labels: &Labels, top: u32, ba
     let glyph = 8.0 * scale as f32;
     // Row 1: the marks.
     let mut x = 10.0;
-    let entry =
+    let mut named = Vec::new();
+    let mut entry =
         |canvas: &mut Canvas, x: &mut f32, y: f32, text: &str, mark: &dyn Fn(&mut Canvas, Vec2)| {
             mark(canvas, Vec2::new(*x + 10.0, y + glyph * 0.5));
             canvas.text((*x + 26.0) as i64, y as i64, text, scale, LABEL);
             *x += 26.0 + glyph * text.chars().count() as f32 + 22.0;
+            named.push(text.to_owned());
         };
     let y = row(0);
     entry(canvas, &mut x, y, &labels.origin, &|c, at| {
@@ -645,9 +661,11 @@ fn draw_legend(canvas: &mut Canvas, scene: &Scene, labels: &Labels, top: u32, ba
     entry(canvas, &mut x, y, &labels.ray, &|c, at| {
         c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, RAY, 1.0)
     });
-    entry(canvas, &mut x, y, &labels.inside, &|c, at| {
-        c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, RAY, 0.3)
-    });
+    if ray_hidden {
+        entry(canvas, &mut x, y, &labels.hidden, &|c, at| {
+            c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, RAY, 0.3)
+        });
+    }
     // The normal is drawn at the kept hit only: no hit, no normal in the legend.
     if scene.first_hit.is_some() {
         entry(canvas, &mut x, y, &labels.normal, &|c, at| {
@@ -663,6 +681,7 @@ fn draw_legend(canvas: &mut Canvas, scene: &Scene, labels: &Labels, top: u32, ba
             hit_mark(c, at, if kept { 6.0 } else { 4.5 }, hollow)
         });
     }
+    named
 }
 
 /// One hit in the legend: its text, whether it is the kept one, whether it is a root
@@ -712,7 +731,8 @@ fn hit_mark(canvas: &mut Canvas, at: Vec2, radius: f32, hollow: bool) {
 /// The 2×2 sample offsets within a pixel.
 const SAMPLES: [(f32, f32); 4] = [(0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.75, 0.75)];
 
-fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) {
+/// Draws one panel; whether a part of its ray is hidden by an object (drawn faint).
+fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> bool {
     let eye_objects = p.traced.in_object_spaces(camera.eye);
     let (w, h) = (camera.width as usize, camera.height as usize);
     // A sample at (x, y) whose footprint reaches `spread` pixels across and down.
@@ -776,16 +796,20 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) {
             .hit_object(camera.eye, to / dist)
             .is_none_or(|(t, _)| t >= dist * 0.999)
     };
+    // A segment in 3D, faint where an object hides it; whether a drawn piece was hidden.
     let segment3 = |canvas: &mut Canvas, a: Vec3, b: Vec3, width: f32, color: Rgb| {
         const PIECES: usize = 32;
+        let mut hidden = false;
         for k in 0..PIECES {
             let (u, v) = (k as f32 / PIECES as f32, (k + 1) as f32 / PIECES as f32);
             let (qa, qb) = (a.lerp(b, u), a.lerp(b, v));
             if let (Some(sa), Some(sb)) = (at(qa), at(qb)) {
-                let alpha = if visible(qa.lerp(qb, 0.5)) { 1.0 } else { 0.3 };
-                canvas.segment(sa, sb, width, color, alpha);
+                let seen = visible(qa.lerp(qb, 0.5));
+                hidden |= !seen;
+                canvas.segment(sa, sb, width, color, if seen { 1.0 } else { 0.3 });
             }
         }
+        hidden
     };
 
     // The axes of the panel's space, from its origin.
@@ -862,7 +886,7 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) {
     // The ray, from its origin to past its last hit, with an arrow head.
     let end = p.end;
     let point = |t: f32| p.ray_origin + p.ray_direction * t;
-    segment3(canvas, point(0.0), point(end * 0.97), 2.5 * size, RAY);
+    let ray_hidden = segment3(canvas, point(0.0), point(end * 0.97), 2.5 * size, RAY);
     if let (Some(a), Some(b)) = (at(point(end * 0.97)), at(point(end))) {
         let tip = b + (b - a).normalize_or_zero() * 2.0;
         canvas.arrow(a, tip, 2.5 * size, 9.0 * size, RAY);
@@ -898,4 +922,5 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) {
         }
     }
     canvas.text(i64::from(x0) + 10, 10, &p.label, 2, LABEL);
+    ray_hidden
 }
