@@ -13,6 +13,7 @@
 //! Markdown correction only the Markdown ones. A teacher's broken template is reported by
 //! the first command that uses its format.
 
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, OnceLock};
@@ -147,17 +148,21 @@ pub fn template_files() -> Vec<(String, &'static str)> {
 }
 
 /// The text of a template or catalogue: the teacher's file when the folder has one.
-fn source(dir: Option<&Path>, file: &str, builtin: &str) -> Result<(String, String), ReportError> {
+fn source(
+    dir: Option<&Path>,
+    file: &str,
+    builtin: &'static str,
+) -> Result<(String, Cow<'static, str>), ReportError> {
     if let Some(dir) = dir {
         let path = dir.join(file);
         if path.exists() {
             let shown = path.display().to_string();
             let text = crate::input::read_text(&path)
                 .map_err(|e| ReportError::Template(e.message(&shown, "template")))?;
-            return Ok((shown, text));
+            return Ok((shown, Cow::Owned(text)));
         }
     }
-    Ok((format!("built-in {file}"), builtin.to_owned()))
+    Ok((format!("built-in {file}"), Cow::Borrowed(builtin)))
 }
 
 /// The sentences of one language, by key.
@@ -179,8 +184,8 @@ pub fn strings(lang: Lang, dir: Option<&Path>) -> Result<Strings, ReportError> {
             ))
         })
     };
-    if text != builtin {
-        return parse(&text);
+    if let Cow::Owned(text) = &text {
+        return parse(text);
     }
     // The built-in catalogue is parsed once a process (a document asks for it several
     // times; parsing it was a tenth of a correction's time).

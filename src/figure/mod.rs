@@ -67,6 +67,9 @@ pub struct Scene {
     pub ray_direction_object: Vec3,
     /// Every intersection's t, ascending.
     pub hits: Vec<f32>,
+    /// For each of `hits`, whether it is ahead of the origin (t > 0 by the solver's own
+    /// sign, exact in exact mode): a hit, drawn filled, or a root drawn as a ring.
+    pub ahead: Vec<bool>,
     pub first_hit: Option<usize>,
     /// The unit normals at the first hit.
     pub normal_world: Option<Vec3>,
@@ -100,6 +103,11 @@ impl Scene {
             ray_origin_object: v3(&s.ray_object.origin),
             ray_direction_object: v3(&s.ray_object.direction),
             hits: s.hits.iter().map(|h| h.t.to_f64() as f32).collect(),
+            ahead: s
+                .hits
+                .iter()
+                .map(|h| h.t.sign() == std::cmp::Ordering::Greater)
+                .collect(),
             first_hit: s.first_hit,
             normal_world: first.map(|h| v3(&h.normal_world)),
             normal_object: first.map(|h| v3(&h.normal_object)),
@@ -366,6 +374,15 @@ fn nice_step(x: f32) -> f32 {
         .unwrap_or(10.0 * p)
 }
 
+/// A root drawn on the ray: its t, whether it is the kept hit (a large disc), whether it
+/// is not a hit at all (t ≤ 0, a ring).
+#[derive(Clone, Copy)]
+struct Mark {
+    t: f32,
+    kept: bool,
+    hollow: bool,
+}
+
 /// One panel's content, in the panel's own space.
 struct PanelScene {
     traced: TracedScene,
@@ -373,8 +390,8 @@ struct PanelScene {
     ray_direction: Vec3,
     /// Where the drawn ray ends (a t).
     end: f32,
-    /// The hits drawn on the ray: t, and whether it is the kept one.
-    hits: Vec<(f32, bool)>,
+    /// The roots drawn on the ray.
+    hits: Vec<Mark>,
     /// The normal drawn at the kept hit.
     normal: Option<Vec3>,
     /// The camera of a scene, in the world panel.
@@ -468,13 +485,18 @@ fn traced(
     }
 }
 
-/// The hits an object's ray carries, with the kept one marked.
-fn hit_marks(scene: &Scene, kept: bool) -> Vec<(f32, bool)> {
+/// The roots an object's ray carries, with the kept one marked.
+fn hit_marks(scene: &Scene, kept: bool) -> Vec<Mark> {
     scene
         .hits
         .iter()
+        .zip(&scene.ahead)
         .enumerate()
-        .map(|(k, t)| (*t, kept && Some(k) == scene.first_hit))
+        .map(|(k, (&t, &ahead))| Mark {
+            t,
+            kept: kept && Some(k) == scene.first_hit,
+            hollow: !ahead,
+        })
         .collect()
 }
 
@@ -702,7 +724,7 @@ pub fn hit_legend(scene: &Scene, labels: &Labels) -> Vec<HitLegend> {
         .enumerate()
         .map(|(k, t)| {
             let kept = Some(k) == scene.first_hit;
-            let hollow = *t <= 0.0;
+            let hollow = !scene.ahead[k];
             let name = if named {
                 format!("t{}", k + 1)
             } else {
@@ -894,7 +916,7 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
 
     // The normal at the first hit, then the points on top. A normal along the ray on the
     // screen is drawn beside it, so that it does not hide the ray.
-    if let (Some(&(t, _)), Some(n)) = (p.hits.iter().find(|h| h.1), p.normal) {
+    if let (Some(&Mark { t, .. }), Some(n)) = (p.hits.iter().find(|h| h.kept), p.normal) {
         let q = point(t);
         if let (Some(a), Some(b), Some(r0), Some(r1)) = (
             at(q),
@@ -915,10 +937,10 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
     if let Some(o) = at(p.ray_origin) {
         canvas.disc(o, 4.5 * size, ORIGIN);
     }
-    for &(t, kept) in &p.hits {
+    for &Mark { t, kept, hollow } in &p.hits {
         if let Some(h) = at(point(t)) {
             let r = if kept { 6.0 } else { 4.5 } * size;
-            hit_mark(canvas, h, r, t <= 0.0);
+            hit_mark(canvas, h, r, hollow);
         }
     }
     canvas.text(i64::from(x0) + 10, 10, &p.label, 2, LABEL);
