@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use std::os::unix::fs::symlink;
 use std::path::Path;
 use std::process::{Command, Output, Stdio};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 fn raysteps(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_raysteps"))
@@ -27,15 +27,14 @@ fn template() -> String {
         .to_string()
 }
 
-/// `variants` on the example template: 300 variants of `seed` into `out`, without the
-/// key's figures (what is tested is how a set is published, and 300 figures in a debug
-/// build would take most of a minute a run).
+/// `variants` on the example template: 20 variants of `seed` into `out`, without the
+/// key's figures (what is tested is how a set is published, not how fast it is made).
 fn class_args<'a>(seed: &'a str, out: &'a str, force: bool) -> Vec<String> {
     let mut args: Vec<String> = [
         "variants",
         &template(),
         "--count",
-        "300",
+        "20",
         "--seed",
         seed,
         "-o",
@@ -202,26 +201,58 @@ fn parallel_runs_into_one_folder_all_succeed() {
     assert_eq!(files["situation-a.html"], expected);
 }
 
-/// The class folder after `variants --seed SEED` (302 files), made once.
-fn reference(seed: &str, dir: &Path) -> BTreeMap<String, Vec<u8>> {
+/// The class folder after `variants --seed SEED` (22 files), made once, and how long
+/// making it took.
+fn reference(seed: &str, dir: &Path) -> (BTreeMap<String, Vec<u8>>, Duration) {
     let out = dir.join(format!("ref-{seed}"));
+    let start = Instant::now();
     run_class(seed, out.to_str().unwrap(), false);
-    contents(&out)
+    (contents(&out), start.elapsed())
+}
+
+/// What a reader of `class` will find once the staged set a killed run marked complete
+/// is moved into place (as the next run does): the visible files with the staged ones
+/// over them. `None` when no staging folder is marked complete.
+fn rolled_forward(
+    all: &BTreeMap<String, Vec<u8>>,
+    visible: &BTreeMap<String, Vec<u8>>,
+) -> Option<BTreeMap<String, Vec<u8>>> {
+    let staged = || {
+        all.iter()
+            .filter(|(k, _)| k.starts_with(".raysteps-staging-"))
+            .filter_map(|(k, v)| k.split_once('/').map(|(folder, name)| (folder, name, v)))
+    };
+    let complete: Vec<&str> = staged()
+        .filter(|(_, name, _)| *name == ".complete")
+        .map(|(folder, _, _)| folder)
+        .collect();
+    let [folder] = complete.as_slice() else {
+        return None;
+    };
+    let mut set = visible.clone();
+    for (_, name, bytes) in staged().filter(|(f, name, _)| f == folder && *name != ".complete") {
+        set.insert(name.to_owned(), bytes.clone());
+    }
+    Some(set)
 }
 
 #[test]
 fn a_killed_run_leaves_the_old_set_or_the_new_one() {
     let dir = tempfile::tempdir().unwrap();
-    let old = reference("1", dir.path());
-    let new = reference("2", dir.path());
-    assert_eq!(old.len(), 302);
+    let (old, _) = reference("1", dir.path());
+    let (new, took) = reference("2", dir.path());
+    assert_eq!(old.len(), 22);
     let class = dir.path().join("class");
     let c = class.to_str().unwrap();
-    // Kills spread over the run: during the solving, the staging and the renames.
-    for (k, wait_ms) in [0u64, 50, 200, 400, 600, 800, 1000, 1200, 1400, 1600, 2000]
-        .into_iter()
-        .enumerate()
+    // Kills spread over a run as long as the one just measured (so over the solving, the
+    // staging and the renames, in a debug build or a release one, on a busy machine or not).
+    for (k, fraction) in [
+        0.0, 0.05, 0.15, 0.3, 0.45, 0.6, 0.75, 0.85, 0.92, 0.97, 1.0, 1.1,
+    ]
+    .into_iter()
+    .enumerate()
     {
+        let wait = took.mul_f64(fraction);
         // Every other try starts from the old set (published with --force), else from none.
         let from_old = k % 2 == 1;
         let _ = std::fs::remove_dir_all(&class);
@@ -233,17 +264,22 @@ fn a_killed_run_leaves_the_old_set_or_the_new_one() {
             .stdout(Stdio::null())
             .spawn()
             .unwrap();
-        std::thread::sleep(Duration::from_millis(wait_ms));
+        std::thread::sleep(wait);
         let _ = child.kill();
         let _ = child.wait();
-        let visible: BTreeMap<_, _> = contents(&class)
-            .into_iter()
+        let all = contents(&class);
+        let visible: BTreeMap<_, _> = all
+            .iter()
             .filter(|(name, _)| !name.starts_with(".raysteps-staging-"))
+            .map(|(k, v)| (k.clone(), v.clone()))
             .collect();
         let none = visible.is_empty() && !from_old;
+        // Killed during the renames into an existing folder: a mix is visible, but only
+        // beside a staged set marked complete that makes it the new set.
+        let finishing = rolled_forward(&all, &visible).is_some_and(|set| set == new);
         assert!(
-            none || visible == old || visible == new,
-            "killed after {wait_ms} ms: a mix of {} files",
+            none || visible == old || visible == new || finishing,
+            "killed after {wait:?}: a mix of {} files and no complete staged set to finish it",
             visible.len()
         );
         // The next run finds no half-written set in its way, and leaves no staging folder.
@@ -260,7 +296,7 @@ fn a_killed_run_leaves_the_old_set_or_the_new_one() {
             .collect();
         assert!(
             strays.is_empty(),
-            "killed after {wait_ms} ms: stray staging folders beside the class"
+            "killed after {wait:?}: stray staging folders beside the class"
         );
     }
 }
