@@ -73,11 +73,12 @@ fn a_template_error_names_the_template_and_line() {
     let o = raysteps(&["solve", "--templates", dir.path().to_str().unwrap()]);
     let err = text(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("solution.md.tera"), "{err}");
-    assert!(
-        err.contains(":3") || err.contains(":4") || err.contains(":5"),
-        "no line in: {err}"
-    );
+    // One line, as a compiler's: the file, where the unclosed `if` ran out (the end of its
+    // four lines), what is wrong and what to do.
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(!err.contains("\\u{a}"), "{err}");
+    assert!(err.contains("solution.md.tera:5:1: "), "{err}");
+    assert!(err.contains("correct the template"), "{err}");
     // A variable the context does not have.
     std::fs::write(
         dir.path().join("solution.md.tera"),
@@ -86,11 +87,19 @@ fn a_template_error_names_the_template_and_line() {
     .unwrap();
     let o = raysteps(&["solve", "--templates", dir.path().to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(
-        text(&o.stderr).contains("no_such_value"),
-        "{}",
-        text(&o.stderr)
-    );
+    let err = text(&o.stderr);
+    assert!(err.contains("solution.md.tera:1:4: "), "{err}");
+    assert!(err.contains("no_such_value"), "{err}");
+    // An error in a template the correction includes names that template's file.
+    std::fs::write(
+        dir.path().join("solution.md.tera"),
+        "{% include \"statement.md\" %}\n",
+    )
+    .unwrap();
+    std::fs::write(dir.path().join("statement.md.tera"), "ok\n{{ nope.x }}\n").unwrap();
+    let o = raysteps(&["solve", "--templates", dir.path().to_str().unwrap()]);
+    let err = text(&o.stderr);
+    assert!(err.contains("statement.md.tera:2:4: "), "{err}");
 }
 
 #[test]
@@ -120,4 +129,47 @@ fn pdf_output_is_a_pdf() {
     assert!(o.status.success(), "{}", text(&o.stderr));
     let pdf = std::fs::read(dir.path().join("situation-a.pdf")).unwrap();
     assert!(pdf.starts_with(b"%PDF-"));
+}
+
+#[test]
+fn only_the_templates_a_document_uses_are_compiled() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path().to_str().unwrap();
+    // A scene's template that does not compile (line 2 opens a block it never closes).
+    std::fs::write(
+        dir.path().join("scene.md.tera"),
+        "# Scene\n{% for o in objects %}\n",
+    )
+    .unwrap();
+    // A one-object correction does not use it: it is not compiled, and not in the way.
+    let one = raysteps(&["solve", "--templates", d]);
+    assert!(one.status.success(), "{}", text(&one.stderr));
+    assert_eq!(text(&one.stdout), text(&raysteps(&["solve"]).stdout));
+    // A scene's correction uses it: the error names it.
+    let scene = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/scene.toml");
+    let o = raysteps(&["solve", scene, "--templates", d]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("scene.md.tera"), "{err}");
+}
+
+#[test]
+fn a_teachers_template_is_compiled_with_the_ones_it_includes() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path().to_str().unwrap();
+    // The correction includes the statement, which the folder replaces too, and a shape's
+    // partial the built-in one.
+    std::fs::write(
+        dir.path().join("solution.md.tera"),
+        "{%- include \"statement.md\" -%}\n[{{ shape_text.intersection | length > 0 }}]\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.path().join("statement.md.tera"),
+        "Statement of my own.\n",
+    )
+    .unwrap();
+    let o = raysteps(&["solve", "--templates", d]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(text(&o.stdout), "Statement of my own.\n[true]\n");
 }

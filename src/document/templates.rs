@@ -8,15 +8,15 @@
 //! the shape), one catalogue of sentences per language (`strings/<lang>.toml`). A
 //! template only ever receives a serialisable view.
 //!
-//! Templates are compiled on first use, one format at a time (the `.md`, the `.tex` or the
-//! `.html` ones, which include only their own format's): a JSON solve compiles none, a
-//! Markdown correction only the Markdown ones. A teacher's broken template is reported by
-//! the first command that uses its format.
+//! Templates are compiled on first use, each with the templates it includes (a template
+//! includes only its own format's): a JSON solve compiles none, a one-object Markdown
+//! correction `solution.md`, `statement.md` and its shape's partial, not the scene's
+//! templates. A teacher's broken template is reported by the first command that uses it.
 
 use std::borrow::Cow;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 
 use serde::Serialize;
 
@@ -204,18 +204,79 @@ const FORMATS: [&str; 3] = ["md", "tex", "html"];
 
 /// The format of a template: what its name ends with (`shape/cone.tex` is `tex`).
 fn format_of(name: &str) -> &str {
-    name.rsplit('.').next().unwrap_or(name)
+    name.rsplit('.').next().unwrap_or("")
 }
 
-/// The templates of one format, compiled, and for each the name errors show (the
-/// teacher's file, or "built-in …").
+/// The names a template's text includes: each `{% include "name" %}` (with or without the
+/// whitespace-trimming dashes).
+fn included_names(text: &str) -> Vec<&str> {
+    text.split("{%")
+        .skip(1)
+        .filter_map(|tag| {
+            let tag = tag.split("%}").next()?.trim_start_matches('-').trim_start();
+            let rest = tag.strip_prefix("include")?.trim_start();
+            let rest = rest.strip_prefix('"')?;
+            rest.split('"').next()
+        })
+        .collect()
+}
+
+/// One template compiled with the templates it includes, and for each the name errors show
+/// (the teacher's file, or "built-in …").
 struct Compiled {
     tera: tera::Tera,
     shown: BTreeMap<String, String>,
 }
 
 impl Compiled {
-    fn parse(dir: Option<&Path>, format: &str) -> Result<Compiled, String> {
+    /// `root` and, before it, every template it includes, transitively; where that fails
+    /// (a teacher's template includes one the scan above cannot see) every template of
+    /// `root`'s format.
+    fn parse(dir: Option<&Path>, root: &str) -> Result<Compiled, String> {
+        let all = all_templates();
+        let mut order: Vec<(String, String, Cow<'static, str>)> = Vec::new();
+        let mut pending = vec![(root.to_owned(), false)];
+        // Depth first, each template after the ones it includes (tera checks an include
+        // when the template is added).
+        while let Some((name, expanded)) = pending.pop() {
+            if order.iter().any(|(n, ..)| *n == name) {
+                continue;
+            }
+            let Some((_, file, builtin)) = all.iter().find(|(n, ..)| *n == name) else {
+                return Compiled::parse_format(dir, format_of(root));
+            };
+            let (shown, text) = source(dir, file, builtin).map_err(|e| e.to_string())?;
+            let includes: Vec<String> = included_names(&text)
+                .into_iter()
+                .filter(|n| !order.iter().any(|(done, ..)| done == n))
+                .map(str::to_owned)
+                .collect();
+            if expanded || includes.is_empty() {
+                order.push((name, shown, text));
+            } else {
+                pending.push((name, true));
+                pending.extend(includes.into_iter().map(|n| (n, false)));
+            }
+        }
+        let mut tera = tera::Tera::new();
+        let mut shown_names = BTreeMap::new();
+        for (name, shown, text) in order {
+            if let Err(e) = tera.add_raw_template(&name, &text) {
+                // The whole format, in case the template includes one the scan cannot see;
+                // if that fails too, the error is this template's.
+                return Compiled::parse_format(dir, format_of(root))
+                    .map_err(|_| template_error(&shown, &shown_names, &e));
+            }
+            shown_names.insert(name, shown);
+        }
+        Ok(Compiled {
+            tera,
+            shown: shown_names,
+        })
+    }
+
+    /// Every template of one format.
+    fn parse_format(dir: Option<&Path>, format: &str) -> Result<Compiled, String> {
         let mut tera = tera::Tera::new();
         let mut shown_names = BTreeMap::new();
         for (name, file, builtin) in all_templates() {
@@ -224,7 +285,7 @@ impl Compiled {
             }
             let (shown, text) = source(dir, &file, builtin).map_err(|e| e.to_string())?;
             tera.add_raw_template(&name, &text)
-                .map_err(|e| format!("{shown}: {}", error_chain(&e)))?;
+                .map_err(|e| template_error(&shown, &shown_names, &e))?;
             shown_names.insert(name, shown);
         }
         Ok(Compiled {
@@ -235,22 +296,21 @@ impl Compiled {
 }
 
 /// The templates: the built-in ones, each replaced by the file of its path in a teacher's
-/// folder, each format compiled when it is first rendered.
+/// folder, each compiled (with what it includes) when it is first rendered.
 pub struct Templates {
     dir: Option<PathBuf>,
-    compiled: [OnceLock<Result<Compiled, String>>; FORMATS.len()],
+    compiled: Mutex<BTreeMap<String, Arc<Result<Compiled, String>>>>,
 }
 
 impl Templates {
     /// The built-in templates, each replaced by the file in `dir` that has its path. The
-    /// built-ins alone are kept for the whole process, so that each format of them is
-    /// compiled at most once. Nothing is read yet: a template's error comes with its first
-    /// use.
+    /// built-ins alone are kept for the whole process, so that each of them is compiled at
+    /// most once. Nothing is read yet: a template's error comes with its first use.
     pub fn load(dir: Option<&Path>) -> Arc<Templates> {
         static BUILT_IN: OnceLock<Arc<Templates>> = OnceLock::new();
         let new = || Templates {
             dir: dir.map(Path::to_path_buf),
-            compiled: Default::default(),
+            compiled: Mutex::default(),
         };
         match dir {
             None => Arc::clone(BUILT_IN.get_or_init(|| Arc::new(new()))),
@@ -258,27 +318,33 @@ impl Templates {
         }
     }
 
-    /// The compiled templates of the format of `name`, compiling them on first use.
-    fn compiled(&self, name: &str) -> Result<&Compiled, ReportError> {
-        let format = format_of(name);
-        let index = FORMATS
-            .iter()
-            .position(|f| *f == format)
-            .ok_or_else(|| ReportError::Internal(format!("no template format for {name}")))?;
-        self.compiled[index]
-            .get_or_init(|| Compiled::parse(self.dir.as_deref(), format))
-            .as_ref()
-            .map_err(|e| ReportError::Template(e.clone()))
+    /// The compiled template `name`, compiling it on first use.
+    fn compiled(&self, name: &str) -> Result<Arc<Result<Compiled, String>>, ReportError> {
+        if !FORMATS.contains(&format_of(name)) {
+            return Err(ReportError::Internal(format!(
+                "no template format for {name}"
+            )));
+        }
+        // Compiled under the lock: parallel documents wait for the first to compile it
+        // rather than each compiling it again.
+        let mut compiled = self.compiled.lock().unwrap_or_else(|e| e.into_inner());
+        Ok(Arc::clone(compiled.entry(name.to_owned()).or_insert_with(
+            || Arc::new(Compiled::parse(self.dir.as_deref(), name)),
+        )))
     }
 
     /// Renders the template `name` with `context`.
     pub fn render(&self, name: &str, context: &impl Serialize) -> Result<String, ReportError> {
         let compiled = self.compiled(name)?;
+        let compiled = compiled
+            .as_ref()
+            .as_ref()
+            .map_err(|e| ReportError::Template(e.clone()))?;
         let context = tera::Context::from_serialize(context)
             .map_err(|e| ReportError::Internal(error_chain(&e)))?;
         compiled.tera.render(name, &context).map_err(|e| {
             let shown = compiled.shown.get(name).map_or(name, String::as_str);
-            ReportError::Template(format!("{shown}: {}", error_chain(&e)))
+            ReportError::Template(template_error(shown, &compiled.shown, &e))
         })
     }
 
@@ -325,6 +391,41 @@ impl Templates {
     }
 }
 
+/// A template's error on one line, as a compiler's: `file:line:column: what`, and what to do.
+/// Tera reports it on several lines (the message, ` --> name:line:column`, the source line
+/// underlined), which a terminal would show with its line breaks escaped.
+/// `shown` is the file of the template being compiled or rendered; an error located in a
+/// template it includes names that one's file, from `files`.
+fn template_error(shown: &str, files: &BTreeMap<String, String>, e: &tera::Error) -> String {
+    let text = error_chain(e);
+    let mut message = Vec::new();
+    let mut place = None;
+    let mut file = shown;
+    for line in text.lines() {
+        let line = line.trim();
+        if let Some(at) = line.strip_prefix("-->") {
+            // `name:line:column`; the name is the template's, the file is `shown`.
+            let mut parts = at.trim().rsplitn(3, ':');
+            if let (Some(column), Some(row)) = (parts.next(), parts.next()) {
+                place = Some(format!("{row}:{column}"));
+            }
+            if let Some(name) = parts.next().and_then(|name| files.get(name)) {
+                file = name;
+            }
+            break;
+        }
+        if !line.is_empty() {
+            message.push(line.strip_prefix("error:").unwrap_or(line).trim());
+        }
+    }
+    let message = message.join(" ");
+    let message = message.trim_end_matches('.');
+    let at = place.map_or_else(|| file.to_owned(), |p| format!("{file}:{p}"));
+    format!(
+        "{at}: {message}; correct the template, or remove it from the templates folder to use the built-in one"
+    )
+}
+
 /// An error and its sources, on one line.
 pub fn error_chain(e: &dyn std::error::Error) -> String {
     let mut text = e.to_string();
@@ -335,4 +436,33 @@ pub fn error_chain(e: &dyn std::error::Error) -> String {
         source = s.source();
     }
     text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_includes_of_a_template_are_found_and_nothing_else() {
+        let text = "{% include \"statement.md\" %}\n{%- include \"shape/revolved.md\" -%}\n\
+                    \\includegraphics{x} {{ include }} {% if a %}{% endif %}\n{%include \"c\"%}";
+        assert_eq!(
+            included_names(text),
+            ["statement.md", "shape/revolved.md", "c"]
+        );
+        assert!(included_names("no tags at all").is_empty());
+    }
+
+    #[test]
+    fn every_built_in_template_compiles_alone_with_its_includes() {
+        for (name, ..) in all_templates() {
+            let compiled = Compiled::parse(None, &name).unwrap_or_else(|e| panic!("{name}: {e}"));
+            assert!(compiled.shown.contains_key(&name), "{name}");
+            // Only its own includes: the scene's templates are not in a correction's.
+            if name == "solution.md" {
+                let names: Vec<&String> = compiled.shown.keys().collect();
+                assert_eq!(names, ["solution.md", "statement.md"]);
+            }
+        }
+    }
 }
