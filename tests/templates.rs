@@ -173,3 +173,50 @@ fn a_teachers_template_is_compiled_with_the_ones_it_includes() {
     assert!(o.status.success(), "{}", text(&o.stderr));
     assert_eq!(text(&o.stdout), "Statement of my own.\n[true]\n");
 }
+
+#[test]
+fn a_teachers_catalogue_must_have_every_sentence_and_be_toml() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path().to_str().unwrap();
+    raysteps(&["templates", "export", d]);
+    let en = dir.path().join("strings/en.toml");
+    // Two keys left out: the correction's answer heading and the figure's ray label, which
+    // would have printed nothing. (A JSON solve prints no sentence and reads no catalogue.)
+    let kept: String = std::fs::read_to_string(&en)
+        .unwrap()
+        .lines()
+        .filter(|l| !l.starts_with("answer = ") && !l.starts_with("figure_ray = "))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    std::fs::write(&en, kept).unwrap();
+    for format in ["md", "html", "tex"] {
+        let o = raysteps(&[
+            "solve",
+            "--lang",
+            "en",
+            "--format",
+            format,
+            "--templates",
+            d,
+        ]);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{format}: {err}");
+        assert!(o.stdout.is_empty(), "{format}");
+        assert!(
+            err.contains("strings/en.toml: no sentence for `answer`, `figure_ray`; add them"),
+            "{format}: {err}"
+        );
+    }
+    // The other language's catalogue is the exported one, whole.
+    assert!(
+        raysteps(&["solve", "--lang", "fr", "--templates", d])
+            .status
+            .success()
+    );
+    // Not TOML: the line, and the column where the unclosed string's `"` is missing (just
+    // past `answer = "Answer`, 16 characters).
+    std::fs::write(&en, "title = \"x\"\nanswer = \"Answer\n").unwrap();
+    let err = text(&raysteps(&["solve", "--lang", "en", "--templates", d]).stderr);
+    assert!(err.contains("strings/en.toml:2:17: "), "{err}");
+    assert!(err.contains("`key = \"sentence\"` lines"), "{err}");
+}

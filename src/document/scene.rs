@@ -907,7 +907,11 @@ pub fn decided<F: Float>(s: &SceneSolution<Interval<F>>) -> bool {
 /// A scene the solver refused: the object at fault named first, its place in the file.
 pub fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportError {
     let lang = options.lang.or(scene.lang).unwrap_or_default();
-    let t = strings(lang, options.templates.as_deref()).unwrap_or_default();
+    // The error being reported comes first: with a teacher's broken catalogue its words
+    // are the built-in ones (the catalogue's own error comes with the next run).
+    let t = strings(lang, options.templates.as_deref())
+        .or_else(|_| strings(lang, None))
+        .unwrap_or_default();
     let placeholder = Ray {
         origin: Default::default(),
         direction: Default::default(),

@@ -177,25 +177,66 @@ pub fn strings(lang: Lang, dir: Option<&Path>) -> Result<Strings, ReportError> {
     let (_, file, builtin) = CATALOGUES[index];
     let (shown, text) = source(dir, file, builtin)?;
     let parse = |text: &str| {
-        toml::from_str(text).map_err(|e| {
-            let message = e.message().trim_end().to_owned();
+        toml::from_str::<Strings>(text).map_err(|e| {
+            let message = e.message().trim_end().trim_end_matches('.').to_owned();
+            let at = e.span().map_or_else(
+                || shown.clone(),
+                |span| {
+                    let place = crate::problem::Place::of(text, span.start);
+                    format!("{shown}:{}:{}", place.line, place.column)
+                },
+            );
             ReportError::Template(format!(
-                "{shown}: {message}; a catalogue is `key = \"sentence\"` lines"
+                "{at}: {message}; a catalogue is `key = \"sentence\"` lines"
             ))
         })
     };
     if let Cow::Owned(text) = &text {
-        return parse(text);
+        let strings = parse(text)?;
+        // Every sentence the documents may print: a key left out would print nothing.
+        let built_in = strings_built_in(index, &parse)?;
+        let missing: Vec<&String> = built_in
+            .keys()
+            .filter(|k| !strings.contains_key(*k))
+            .collect();
+        if !missing.is_empty() {
+            const NAMED: usize = 5;
+            let mut keys: Vec<String> = missing
+                .iter()
+                .take(NAMED)
+                .map(|k| format!("`{k}`"))
+                .collect();
+            if missing.len() > NAMED {
+                keys.push(format!("{} more", missing.len() - NAMED));
+            }
+            let (them, keys) = match keys.len() {
+                1 => ("it", keys.join("")),
+                _ => ("them", keys.join(", ")),
+            };
+            return Err(ReportError::Template(format!(
+                "{shown}: no sentence for {keys}; add {them} (the built-in catalogue, which \
+                 `raysteps templates export DIR` writes, has every key), or remove the file to \
+                 use the built-in one"
+            )));
+        }
+        return Ok(strings);
     }
-    // The built-in catalogue is parsed once a process (a document asks for it several
-    // times; parsing it was a tenth of a correction's time).
+    strings_built_in(index, &parse)
+}
+
+/// The built-in catalogue of `CATALOGUES[index]`, parsed once a process (a document asks for
+/// it several times; parsing it was a tenth of a correction's time).
+fn strings_built_in(
+    index: usize,
+    parse: &dyn Fn(&str) -> Result<Strings, ReportError>,
+) -> Result<Strings, ReportError> {
     static BUILT_IN: [OnceLock<Strings>; CATALOGUES.len()] =
         [const { OnceLock::new() }; CATALOGUES.len()];
     let slot = &BUILT_IN[index];
     if let Some(strings) = slot.get() {
         return Ok(strings.clone());
     }
-    let strings: Strings = parse(&text)?;
+    let strings: Strings = parse(CATALOGUES[index].2)?;
     Ok(slot.get_or_init(|| strings).clone())
 }
 
