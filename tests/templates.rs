@@ -220,3 +220,52 @@ fn a_teachers_catalogue_must_have_every_sentence_and_be_toml() {
     assert!(err.contains("strings/en.toml:2:17: "), "{err}");
     assert!(err.contains("`key = \"sentence\"` lines"), "{err}");
 }
+
+#[test]
+fn a_class_from_exported_templates_is_the_built_in_class() {
+    // The exported folder's templates, compiled once for the whole class, write the same
+    // sheet, key and variants as the built-in ones.
+    let dir = tempfile::tempdir().unwrap();
+    let folder = dir.path().join("templates");
+    let f = folder.to_str().unwrap();
+    raysteps(&["templates", "export", f]);
+    let template = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/variants-template.toml"
+    );
+    let class = |out: &str, extra: &[&str]| {
+        let out = dir.path().join(out);
+        let mut args = vec![
+            "variants",
+            template,
+            "--count",
+            "6",
+            "--seed",
+            "4",
+            "--no-figure",
+        ];
+        args.extend_from_slice(extra);
+        args.extend_from_slice(&["-o", out.to_str().unwrap()]);
+        let o = raysteps(&args);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let mut files: Vec<(String, Vec<u8>)> = std::fs::read_dir(&out)
+            .unwrap()
+            .flatten()
+            .map(|e| {
+                (
+                    e.file_name().to_string_lossy().into_owned(),
+                    std::fs::read(e.path()).unwrap(),
+                )
+            })
+            .collect();
+        files.sort();
+        files
+    };
+    let built_in = class("built-in", &[]);
+    assert_eq!(built_in.len(), 8);
+    assert_eq!(class("exported", &["--templates", f]), built_in);
+    assert_eq!(
+        class("exported-tex", &["--templates", f, "--format", "tex"]).len(),
+        8
+    );
+}

@@ -344,18 +344,28 @@ pub struct Templates {
 }
 
 impl Templates {
-    /// The built-in templates, each replaced by the file in `dir` that has its path. The
-    /// built-ins alone are kept for the whole process, so that each of them is compiled at
-    /// most once. Nothing is read yet: a template's error comes with its first use.
+    /// The built-in templates, each replaced by the file in `dir` that has its path. They
+    /// are kept for the whole process, the built-ins and each folder's, so that each
+    /// template is compiled at most once (a class's hundreds of documents compile a
+    /// teacher's templates once, as one document does): a folder's template is read when
+    /// it is first used, and an edit after that is seen by the next process. Nothing is read
+    /// yet: a template's error comes with its first use.
     pub fn load(dir: Option<&Path>) -> Arc<Templates> {
         static BUILT_IN: OnceLock<Arc<Templates>> = OnceLock::new();
+        static FOLDERS: Mutex<BTreeMap<PathBuf, Arc<Templates>>> = Mutex::new(BTreeMap::new());
         let new = || Templates {
             dir: dir.map(Path::to_path_buf),
             compiled: Mutex::default(),
         };
         match dir {
             None => Arc::clone(BUILT_IN.get_or_init(|| Arc::new(new()))),
-            Some(_) => Arc::new(new()),
+            Some(dir) => Arc::clone(
+                FOLDERS
+                    .lock()
+                    .unwrap_or_else(|e| e.into_inner())
+                    .entry(dir.to_path_buf())
+                    .or_insert_with(|| Arc::new(new())),
+            ),
         }
     }
 
