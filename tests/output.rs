@@ -320,3 +320,53 @@ fn a_full_disk_leaves_the_old_files() {
     assert!(stderr(&o).contains("cannot write"), "{}", stderr(&o));
     assert_eq!(contents(&out), before, "the old set was changed");
 }
+
+/// A class folder as a run killed during its renames leaves it: `situation-a.md` from an
+/// earlier run, and a staging folder holding what the killed run had not moved yet (a new
+/// `situation-a.md` and `notes.md`), marked complete or not.
+fn killed_during_renames(complete: bool) -> (tempfile::TempDir, std::path::PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let o = raysteps(&["solve", "--no-figure", "-o", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let staging = out.join(".raysteps-staging-killed");
+    std::fs::create_dir(&staging).unwrap();
+    std::fs::write(
+        staging.join("situation-a.md"),
+        "the killed run's correction\n",
+    )
+    .unwrap();
+    std::fs::write(staging.join("notes.md"), "the killed run's notes\n").unwrap();
+    if complete {
+        std::fs::write(staging.join(".complete"), "").unwrap();
+    }
+    (dir, out)
+}
+
+#[test]
+fn the_next_run_finishes_a_complete_set_a_killed_run_left() {
+    let (_dir, out) = killed_during_renames(true);
+    let o = raysteps(&["solve", "--format", "json", "-o", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let files = contents(&out);
+    assert_eq!(
+        files.keys().collect::<Vec<_>>(),
+        ["notes.md", "situation-a.json", "situation-a.md"]
+    );
+    assert_eq!(files["situation-a.md"], b"the killed run's correction\n");
+    assert_eq!(files["notes.md"], b"the killed run's notes\n");
+}
+
+#[test]
+fn the_next_run_discards_an_incomplete_set_a_killed_run_left() {
+    let (_dir, out) = killed_during_renames(false);
+    let before = raysteps(&["solve"]).stdout;
+    let o = raysteps(&["solve", "--format", "json", "-o", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let files = contents(&out);
+    assert_eq!(
+        files.keys().collect::<Vec<_>>(),
+        ["situation-a.json", "situation-a.md"]
+    );
+    assert_eq!(files["situation-a.md"], before);
+}
