@@ -308,12 +308,18 @@ proptest! {
         // A ray in a plane is refused; the brute force cannot say better.
         let Ok(s) = s else { return Ok(()); };
         let f = |v: [i64; 3]| DVec3::new(v[0] as f64, v[1] as f64, v[2] as f64);
-        let mut positive: Vec<(f64, usize)> = objects
+        let all: Vec<(f64, usize)> = objects
             .iter()
             .enumerate()
             .flat_map(|(k, o)| o.ts(f(origin), f(direction)).into_iter().map(move |t| (t, k)))
-            .filter(|(t, _)| *t > 1e-9)
             .collect();
+        // A root within f64's reach of 0 (a ray from a surface point; at a tangency there
+        // f64 finds t only to about √ε, 1.5e-8) has a sign the brute force cannot decide:
+        // the case says nothing about the exact decision, which the tangency tests check.
+        if all.iter().any(|(t, _)| t.abs() <= 1e-6) {
+            return Ok(());
+        }
+        let mut positive: Vec<(f64, usize)> = all.into_iter().filter(|(t, _)| *t > 0.0).collect();
         positive.sort_by(|a, b| a.0.total_cmp(&b.0));
         match (positive.first(), s.first_hit) {
             (None, None) => {}
