@@ -319,3 +319,61 @@ fn the_legend_fits_and_names_only_what_is_drawn() {
     let m = names(&miss);
     assert_eq!(m, [labels.origin.clone(), labels.ray.clone()]);
 }
+
+/// A teacher's catalogue may name the marks at any length: the legend then draws its text at
+/// half size, and shortens the longest labels (ending in "..") until each row fits the
+/// figure's width; labels that fit at the usual size are drawn whole.
+#[test]
+fn long_labels_are_fitted_to_the_legend() {
+    let s = solve::<f64>(&Problem::situation_a()).unwrap();
+    let scene = Scene::from_solution(&s);
+    let dark_at_right_edge = |f: &Figure| {
+        (H - 48..H)
+            .flat_map(|y| (W - 3..W).map(move |x| (x, y)))
+            .filter(|&(x, y)| f.pixel(x, y).iter().all(|c| *c < 60))
+            .count()
+    };
+    let ink = |f: &Figure| {
+        (H - 48..H)
+            .flat_map(|y| (0..W).map(move |x| (x, y)))
+            .filter(|&(x, y)| f.pixel(x, y).iter().all(|c| *c < 60))
+            .count()
+    };
+    let usual = figure::render(&scene, W, H, &figure::Labels::default());
+    // Four marks of 30 characters: 4 × (26 + 16·30 + 22) = 2112 px at the usual size, 1152 at
+    // half size: still too wide for 960, so the labels are shortened.
+    let long = |word: &str| format!("{word} {}", "x".repeat(29 - word.len()));
+    let labels = figure::Labels {
+        origin: long("origin"),
+        ray: long("ray"),
+        hidden: long("hidden"),
+        normal: long("normal"),
+        ..figure::Labels::default()
+    };
+    let fitted = figure::render(&scene, W, H, &labels);
+    assert_eq!(dark_at_right_edge(&fitted), 0, "{:?}", fitted.legend);
+    for (drawn, asked) in
+        fitted.legend[..4]
+            .iter()
+            .zip([&labels.origin, &labels.ray, &labels.hidden, &labels.normal])
+    {
+        let kept = drawn
+            .strip_suffix("..")
+            .unwrap_or_else(|| panic!("{drawn:?} not shortened"));
+        assert!(
+            asked.starts_with(kept) && kept.len() > 5,
+            "{drawn:?} from {asked:?}"
+        );
+    }
+    // The hits' row is the usual one, at half size.
+    assert_eq!(fitted.legend[4..], usual.legend[4..]);
+    assert!(ink(&fitted) > 0);
+    // Labels a little too long for the usual size fit at half size, whole.
+    let labels = figure::Labels {
+        origin: long("origin"),
+        ..figure::Labels::default()
+    };
+    let half = figure::render(&scene, W, H, &labels);
+    assert_eq!(half.legend[0], labels.origin);
+    assert_eq!(dark_at_right_edge(&half), 0);
+}

@@ -663,47 +663,109 @@ fn draw_legend(
         AXES,
         0.6,
     );
-    let scale = 2;
     let row = |k: u32| top as f32 + 6.0 + k as f32 * (band as f32 - 8.0) / 2.0;
-    let glyph = 8.0 * scale as f32;
+    type Mark<'a> = Box<dyn Fn(&mut Canvas, Vec2) + 'a>;
     // Row 1: the marks.
-    let mut x = 10.0;
-    let mut named = Vec::new();
-    let mut entry =
-        |canvas: &mut Canvas, x: &mut f32, y: f32, text: &str, mark: &dyn Fn(&mut Canvas, Vec2)| {
-            mark(canvas, Vec2::new(*x + 10.0, y + glyph * 0.5));
-            canvas.text((*x + 26.0) as i64, y as i64, text, scale, LABEL);
-            *x += 26.0 + glyph * text.chars().count() as f32 + 22.0;
-            named.push(text.to_owned());
-        };
-    let y = row(0);
-    entry(canvas, &mut x, y, &labels.origin, &|c, at| {
-        c.disc(at, 4.5, ORIGIN)
-    });
-    entry(canvas, &mut x, y, &labels.ray, &|c, at| {
-        c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, RAY, 1.0)
-    });
+    let mut marks: Vec<(String, Mark)> = vec![
+        (
+            labels.origin.clone(),
+            Box::new(|c: &mut Canvas, at: Vec2| c.disc(at, 4.5, ORIGIN)),
+        ),
+        (
+            labels.ray.clone(),
+            Box::new(|c: &mut Canvas, at: Vec2| {
+                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, RAY, 1.0)
+            }),
+        ),
+    ];
     if ray_hidden {
-        entry(canvas, &mut x, y, &labels.hidden, &|c, at| {
-            c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, RAY, 0.3)
-        });
+        marks.push((
+            labels.hidden.clone(),
+            Box::new(|c: &mut Canvas, at: Vec2| {
+                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, RAY, 0.3)
+            }),
+        ));
     }
     // The normal is drawn at the kept hit only: no hit, no normal in the legend.
     if scene.first_hit.is_some() {
-        entry(canvas, &mut x, y, &labels.normal, &|c, at| {
-            c.arrow(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, 8.0, NORMAL)
-        });
+        marks.push((
+            labels.normal.clone(),
+            Box::new(|c: &mut Canvas, at: Vec2| {
+                c.arrow(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, 8.0, NORMAL)
+            }),
+        ));
     }
     // Row 2: the hits, t₁ and t₂ (or t), the kept one large, a root t ≤ 0 hollow.
-    let mut x = 10.0;
-    let y = row(1);
-    for entry_text in hit_legend(scene, labels) {
-        let (kept, hollow) = (entry_text.kept, entry_text.hollow);
-        entry(canvas, &mut x, y, &entry_text.text, &|c, at| {
-            hit_mark(c, at, if kept { 6.0 } else { 4.5 }, hollow)
-        });
+    let hits: Vec<(String, Mark)> = hit_legend(scene, labels)
+        .into_iter()
+        .map(|h| {
+            let (kept, hollow) = (h.kept, h.hollow);
+            let mark: Mark = Box::new(move |c: &mut Canvas, at: Vec2| {
+                hit_mark(c, at, if kept { 6.0 } else { 4.5 }, hollow)
+            });
+            (h.text, mark)
+        })
+        .collect();
+    let rows = [marks, hits];
+    let texts: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| r.iter().map(|(t, _)| t.clone()).collect())
+        .collect();
+    let (scale, fitted) = fit_legend(&texts, width);
+    let glyph = 8.0 * scale as f32;
+    let mut named = Vec::new();
+    for (k, (entries, texts)) in rows.iter().zip(fitted).enumerate() {
+        let y = row(k as u32);
+        let mut x = LEGEND_MARGIN;
+        for ((_, mark), text) in entries.iter().zip(texts) {
+            mark(canvas, Vec2::new(x + 10.0, y + 8.0));
+            let text_y = y + 8.0 - glyph * 0.5;
+            canvas.text((x + 26.0) as i64, text_y as i64, &text, scale, LABEL);
+            x += entry_width(&text, glyph);
+            named.push(text);
+        }
     }
     named
+}
+
+/// The left margin of a legend row, in pixels.
+const LEGEND_MARGIN: f32 = 10.0;
+
+/// The width of one legend entry with its gap to the next: its mark, its text.
+fn entry_width(text: &str, glyph: f32) -> f32 {
+    26.0 + glyph * text.chars().count() as f32 + 22.0
+}
+
+/// The legend's text scale and its rows' texts as drawn: the labels at 16 px a character
+/// where every row fits the figure's width, else at 8 px, and at 8 px the longest label
+/// shortened (ending in "..") until its row fits (a teacher's catalogue may name a mark at
+/// any length).
+fn fit_legend(rows: &[Vec<String>], width: f32) -> (i64, Vec<Vec<String>>) {
+    let row_width = |row: &[String], glyph: f32| {
+        LEGEND_MARGIN + row.iter().map(|t| entry_width(t, glyph)).sum::<f32>() - 22.0
+    };
+    if rows.iter().all(|r| row_width(r, 16.0) <= width) {
+        return (2, rows.to_vec());
+    }
+    let fitted = rows
+        .iter()
+        .map(|row| {
+            let mut row = row.clone();
+            while row_width(&row, 8.0) > width {
+                let Some(longest) = row
+                    .iter_mut()
+                    .filter(|t| t.chars().count() > 5)
+                    .max_by_key(|t| t.chars().count())
+                else {
+                    break;
+                };
+                let keep = longest.chars().count() - 3;
+                *longest = longest.chars().take(keep).collect::<String>() + "..";
+            }
+            row
+        })
+        .collect();
+    (1, fitted)
 }
 
 /// One hit in the legend: its text, whether it is the kept one, whether it is a root
