@@ -269,3 +269,26 @@ fn a_class_from_exported_templates_is_the_built_in_class() {
         8
     );
 }
+
+#[test]
+fn templates_that_include_each_other_are_an_error_not_a_hang() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("solution.md.tera"),
+        "{% include \"statement.md\" %}\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.path().join("statement.md.tera"),
+        "{% include \"solution.md\" %}\n",
+    )
+    .unwrap();
+    let o = raysteps(&["solve", "--templates", dir.path().to_str().unwrap()]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("solution.md.tera: "), "{err}");
+    assert!(
+        err.contains("\"solution.md\" includes \"statement.md\" includes \"solution.md\" again"),
+        "{err}"
+    );
+}

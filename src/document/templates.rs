@@ -277,11 +277,29 @@ impl Compiled {
         let all = all_templates();
         let mut order: Vec<(String, String, Cow<'static, str>)> = Vec::new();
         let mut pending = vec![(root.to_owned(), false)];
+        // The templates whose includes are being added: one met again includes itself.
+        let mut expanding: Vec<String> = Vec::new();
         // Depth first, each template after the ones it includes (tera checks an include
         // when the template is added).
         while let Some((name, expanded)) = pending.pop() {
             if order.iter().any(|(n, ..)| *n == name) {
                 continue;
+            }
+            if let Some(at) = expanding
+                .iter()
+                .position(|n| *n == name)
+                .filter(|_| !expanded)
+            {
+                let chain = expanding[at..].join("\" includes \"");
+                let shown = all
+                    .iter()
+                    .find(|(n, ..)| *n == name)
+                    .and_then(|(_, file, builtin)| source(dir, file, builtin).ok())
+                    .map_or_else(|| name.clone(), |(shown, _)| shown);
+                return Err(format!(
+                    "{shown}: \"{chain}\" includes \"{name}\" again: a template cannot include itself; \
+                     remove one of these includes"
+                ));
             }
             let Some((_, file, builtin)) = all.iter().find(|(n, ..)| *n == name) else {
                 return Compiled::parse_format(dir, format_of(root));
@@ -295,6 +313,7 @@ impl Compiled {
             if expanded || includes.is_empty() {
                 order.push((name, shown, text));
             } else {
+                expanding.push(name.clone());
                 pending.push((name, true));
                 pending.extend(includes.into_iter().map(|n| (n, false)));
             }

@@ -728,12 +728,13 @@ fn draw_legend(
     named
 }
 
-/// The left margin of a legend row, in pixels.
+/// The left margin of a legend row, and the gap after each entry, in pixels.
 const LEGEND_MARGIN: f32 = 10.0;
+const LEGEND_GAP: f32 = 22.0;
 
 /// The width of one legend entry with its gap to the next: its mark, its text.
 fn entry_width(text: &str, glyph: f32) -> f32 {
-    26.0 + glyph * text.chars().count() as f32 + 22.0
+    26.0 + glyph * text.chars().count() as f32 + LEGEND_GAP
 }
 
 /// The legend's text scale and its rows' texts as drawn: the labels at 16 px a character
@@ -742,7 +743,7 @@ fn entry_width(text: &str, glyph: f32) -> f32 {
 /// any length).
 fn fit_legend(rows: &[Vec<String>], width: f32) -> (i64, Vec<Vec<String>>) {
     let row_width = |row: &[String], glyph: f32| {
-        LEGEND_MARGIN + row.iter().map(|t| entry_width(t, glyph)).sum::<f32>() - 22.0
+        LEGEND_MARGIN + row.iter().map(|t| entry_width(t, glyph)).sum::<f32>() - LEGEND_GAP
     };
     if rows.iter().all(|r| row_width(r, 16.0) <= width) {
         return (2, rows.to_vec());
