@@ -1,4 +1,4 @@
-//! The properties the fuzz targets check, shared with `tests/fuzz_corpus.rs`, which replays
+//! The properties the fuzz targets check, shared with `tests/suite/fuzz_corpus.rs`, which replays
 //! the stored corpus through them on every `cargo test` (no nightly toolchain needed).
 //! Each check panics on a violation; returning normally means the input was handled.
 

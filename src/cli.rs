@@ -25,6 +25,12 @@ pub use crate::problem::Lang;
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
+    /// The CPU time the command may use, in seconds, all its threads together (default:
+    /// 10, more for a class, a random accuracy run or a large render, in proportion to
+    /// the work asked). A machine that is only busy never stops a command: waiting for
+    /// the processor counts nothing.
+    #[arg(long, global = true, value_name = "SECONDS", value_parser = clap::value_parser!(u64).range(1..=86_400))]
+    pub time_limit: Option<u64>,
 }
 
 #[derive(Debug, Subcommand)]
@@ -288,7 +294,7 @@ pub enum TableFormat {
     Json,
 }
 
-/// `WxH`, each from 32 to 8192 pixels.
+/// `WxH`, each from 32 to 8192 pixels, at most [`MAX_FIGURE_PIXELS`] in all.
 fn parse_size(text: &str) -> Result<(u32, u32), String> {
     let (w, h) = text
         .split_once(['x', 'X'])
@@ -304,8 +310,22 @@ fn parse_size(text: &str) -> Result<(u32, u32), String> {
             Err(format!("{v} pixels is outside 32..8192"))
         }
     };
-    Ok((parse(w)?, parse(h)?))
+    let (w, h) = (parse(w)?, parse(h)?);
+    // Every size accepted renders within the memory ceiling: a figure's pixel is some
+    // 25 bytes while it is drawn (4096×4096 takes about 460 MB).
+    if u64::from(w) * u64::from(h) > MAX_FIGURE_PIXELS {
+        return Err(format!(
+            "{w}x{h} is {:.1} million pixels; a figure has at most {:.1} million (4096x4096, \
+             or 8192x2048), which it draws within the 1 GiB memory limit",
+            (u64::from(w) * u64::from(h)) as f64 / 1e6,
+            MAX_FIGURE_PIXELS as f64 / 1e6
+        ));
+    }
+    Ok((w, h))
 }
+
+/// The most pixels a figure may have (see `parse_size`).
+pub const MAX_FIGURE_PIXELS: u64 = 4096 * 4096;
 
 /// A relative tolerance: a finite number in (0, 1).
 fn tolerance(text: &str) -> Result<f64, String> {

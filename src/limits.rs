@@ -8,14 +8,17 @@
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::io::Write;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
 
 /// The system allocator with a ceiling on the bytes in use.
 pub struct Ceiling {
     used: AtomicUsize,
     limit: usize,
-    /// Printed (with nothing allocated) when the ceiling is reached.
+    /// Printed (with nothing allocated) when the ceiling is reached, unless
+    /// [`Ceiling::say`] chose another.
     message: &'static str,
+    /// The message chosen for the work under way (what it is, what helps), or null.
+    chosen: AtomicPtr<&'static str>,
 }
 
 impl Ceiling {
@@ -24,6 +27,24 @@ impl Ceiling {
             used: AtomicUsize::new(0),
             limit,
             message,
+            chosen: AtomicPtr::new(std::ptr::null_mut()),
+        }
+    }
+
+    /// The message to print from now on when the ceiling is reached: one naming the work
+    /// under way and what helps for it.
+    pub fn say(&self, message: &'static &'static str) {
+        self.chosen
+            .store(std::ptr::from_ref(message).cast_mut(), Ordering::Release);
+    }
+
+    fn message(&self) -> &'static str {
+        let chosen = self.chosen.load(Ordering::Acquire);
+        if chosen.is_null() {
+            self.message
+        } else {
+            // SAFETY: only `say` stores here, a pointer made from a `&'static &'static str`.
+            unsafe { *chosen }
         }
     }
 
@@ -38,7 +59,7 @@ impl Ceiling {
         if before.saturating_add(size) > self.limit {
             self.used.fetch_sub(size, Ordering::Relaxed);
             // Stderr is unbuffered and its lock is static: this allocates nothing.
-            let _ = std::io::stderr().write_all(self.message.as_bytes());
+            let _ = std::io::stderr().write_all(self.message().as_bytes());
             std::process::exit(2);
         }
     }
@@ -93,4 +114,84 @@ unsafe impl GlobalAlloc for Ceiling {
         }
         p
     }
+}
+
+/// CPU time granted, beyond a command's budget, for work the library finds only once it
+/// has read the input (a camera's pixels, a scene's depth): the binary's clock adds it.
+static GRANTED_MS: AtomicUsize = AtomicUsize::new(0);
+
+/// Grants `cpu` more CPU time to the command under way, for work its input asks.
+pub fn grant(cpu: std::time::Duration) {
+    let ms = usize::try_from(cpu.as_millis()).unwrap_or(usize::MAX);
+    GRANTED_MS.fetch_add(ms, Ordering::Relaxed);
+}
+
+/// The CPU time granted so far by [`grant`].
+pub fn granted() -> std::time::Duration {
+    std::time::Duration::from_millis(GRANTED_MS.load(Ordering::Relaxed) as u64)
+}
+
+/// The CPU time this process has used, all its threads together (user and system).
+pub fn process_cpu_time() -> std::time::Duration {
+    #[cfg(unix)]
+    return cpu_clock(libc::CLOCK_PROCESS_CPUTIME_ID);
+    #[cfg(not(unix))]
+    std::time::Duration::ZERO
+}
+
+/// The CPU time the calling thread has used (user and system).
+pub fn thread_cpu_time() -> std::time::Duration {
+    #[cfg(unix)]
+    return cpu_clock(libc::CLOCK_THREAD_CPUTIME_ID);
+    #[cfg(not(unix))]
+    std::time::Duration::ZERO
+}
+
+#[cfg(unix)]
+fn cpu_clock(clock: libc::clockid_t) -> std::time::Duration {
+    let mut now = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `now` is a valid timespec for the call to fill.
+    if unsafe { libc::clock_gettime(clock, &mut now) } == 0 {
+        std::time::Duration::new(now.tv_sec as u64, now.tv_nsec as u32)
+    } else {
+        std::time::Duration::ZERO
+    }
+}
+
+/// The CPU time the command under way may use, before grants (set once by the binary).
+static BUDGET_MS: AtomicUsize = AtomicUsize::new(usize::MAX);
+/// Whether the budget was given on the command line, and so takes no grant.
+static FIXED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Sets the CPU time the command under way may use; `fixed` when the user gave it, so
+/// that no [`grant`] adds to it.
+pub fn set_budget(cpu: std::time::Duration, fixed: bool) {
+    BUDGET_MS.store(
+        usize::try_from(cpu.as_millis()).unwrap_or(usize::MAX - 1),
+        Ordering::Relaxed,
+    );
+    FIXED.store(fixed, Ordering::Relaxed);
+}
+
+/// The CPU time the command under way may use: its budget and the grants since (none
+/// when the user fixed it); `None` when no budget is set (the library used on its own).
+pub fn budget() -> Option<std::time::Duration> {
+    let budget = BUDGET_MS.load(Ordering::Relaxed);
+    if budget == usize::MAX {
+        return None;
+    }
+    let base = std::time::Duration::from_millis(budget as u64);
+    Some(if FIXED.load(Ordering::Relaxed) {
+        base
+    } else {
+        base + granted()
+    })
+}
+
+/// The CPU time the command under way has left (see [`budget`]).
+pub fn cpu_left() -> Option<std::time::Duration> {
+    budget().map(|b| b.saturating_sub(process_cpu_time()))
 }

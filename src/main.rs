@@ -3,8 +3,9 @@
 //!
 //! Limits, so that no input can exhaust the machine: every input is read through
 //! `raysteps::input` (at most 1 MiB, a device or FIFO at most 3 s); a command has
-//! `TIME_BUDGET` to finish and `MEMORY_CEILING` bytes of memory, past which it stops with
-//! a message; output files are written through `raysteps::output`, all or none, and never
+//! `TIME_BUDGET` of CPU time to finish (more in proportion to the work it asks, or
+//! `--time-limit`) and `MEMORY_CEILING` bytes of memory, past which it stops with a
+//! message naming what ran out and what helps; output files are written through `raysteps::output`, all or none, and never
 //! over an existing file without `--force`.
 
 use std::path::{Path, PathBuf};
@@ -15,6 +16,7 @@ use clap::Parser;
 use raysteps::accuracy;
 use raysteps::class::{check, exercise, moodle, sheet, variants};
 use raysteps::cli::{self, Cli, Command, ReportFormat, TemplatesAction};
+use raysteps::document::escape::{terminal_lines, terminal_text};
 use raysteps::document::{self, Options, ReportError};
 use raysteps::input;
 use raysteps::output::{self, OutputFile, Publish};
@@ -65,18 +67,15 @@ macro_rules! say_raw {
     ($($arg:tt)*) => { emit(&format!($($arg)*)) };
 }
 
-/// How long one command may run.
+/// The CPU time one command may use, unless it asks for more work or `--time-limit`.
 const TIME_BUDGET: Duration = Duration::from_secs(10);
 
 /// The most memory one command may use.
 const MEMORY_CEILING: usize = 1 << 30;
 
 #[global_allocator]
-static ALLOCATOR: raysteps::limits::Ceiling = raysteps::limits::Ceiling::new(
-    MEMORY_CEILING,
-    "raysteps: the computation needs more than 1 GiB of memory and was stopped (exact \
-     arithmetic on these numbers grows too large); use smaller numbers, or --precision f64\n",
-);
+static ALLOCATOR: raysteps::limits::Ceiling =
+    raysteps::limits::Ceiling::new(MEMORY_CEILING, MEMORY_OTHER);
 
 /// The text of an input file (`-` for standard input), bounded in size and time.
 fn read_input(path: &Path, what: &str) -> Result<(String, String), Failure> {
@@ -124,7 +123,16 @@ fn write_all(
             bytes,
         })
         .collect();
-    output::publish(&Publish { dir, force, inputs }, &files).map_err(|e| Failure {
+    let notify = |notice: &output::Notice| {
+        eprintln!("raysteps: {}", terminal_text(&notice.to_string()));
+    };
+    let how = Publish {
+        dir,
+        force,
+        inputs,
+        notify: &notify,
+    };
+    output::publish(&how, &files).map_err(|e| Failure {
         status: e.exit_code(),
         message: e.to_string(),
     })
@@ -149,6 +157,12 @@ fn load_input(file: Option<&Path>) -> Result<(Input, String, String), Failure> {
 /// The problem file named on the command line, as the inputs a command must not overwrite.
 fn inputs(file: Option<&Path>) -> Vec<&Path> {
     file.filter(|p| *p != Path::new("-")).into_iter().collect()
+}
+
+/// A path as the terminal shows it: a control or bidirectional character in a file name
+/// written visibly (`\u{1b}`), never sent raw.
+fn shown_path(path: &Path) -> String {
+    terminal_text(&path.display().to_string())
 }
 
 /// The folder and file name of an output path.
@@ -211,7 +225,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             );
             write_all(&dir, &files, force, &inputs(file.as_deref()))?;
             if !document.text {
-                eprintln!("raysteps: wrote {}", dir.join(&name).display());
+                eprintln!("raysteps: wrote {}", shown_path(&dir.join(&name)));
             }
             Ok(())
         }
@@ -358,7 +372,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             match format {
                 ReportFormat::Text => {
                     let t = document::strings(lang, None)?;
-                    say_raw!("{}", report.to_text(&t, &shown));
+                    say_raw!("{}", terminal_lines(&report.to_text(&t, &shown)));
                 }
                 ReportFormat::Json => {
                     let json = serde_json::to_string_pretty(&report)
@@ -450,7 +464,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .collect();
             write_all(&output, &refs, force, &[&template])?;
             for (name, _) in &files {
-                say!("{}", output.join(name).display());
+                say!("{}", shown_path(&output.join(name)));
             }
             Ok(())
         }
@@ -465,7 +479,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 .collect();
             write_all(&dir, &files, force, &[])?;
             for (file, _) in &files {
-                say!("{}", dir.join(file).display());
+                say!("{}", shown_path(&dir.join(file)));
             }
             Ok(())
         }
@@ -493,6 +507,116 @@ fn run(cli: Cli) -> Result<(), Failure> {
     }
 }
 
+/// What a command is doing, for the sentence that stops it at a limit: the CPU time it
+/// may use, what it is, and what helps.
+struct Work {
+    /// The CPU time the command may use, all threads together.
+    budget: Duration,
+    /// "the correction", "the class of 300 variants": what did not finish.
+    what: String,
+    /// What helps for this command, besides `--time-limit`.
+    helps: &'static str,
+    /// The memory ceiling's sentence for this command.
+    memory: &'static &'static str,
+}
+
+static MEMORY_EXACT: &str = "raysteps: the computation needs more than 1 GiB of memory and was \
+    stopped (exact arithmetic on these numbers grows too large); use smaller numbers, or \
+    --precision f64\n";
+static MEMORY_RENDER: &str = "raysteps: the image needs more than 1 GiB of memory and was \
+    stopped; use a smaller --size, or a smaller camera\n";
+static MEMORY_CLASS: &str = "raysteps: the class needs more than 1 GiB of memory and was \
+    stopped; use a smaller --count, or --no-figure\n";
+static MEMORY_CHECK: &str = "raysteps: judging the answers needs more than 1 GiB of memory \
+    and was stopped; an answer is too large to judge: write it shorter\n";
+static MEMORY_OTHER: &str = "raysteps: the command needs more than 1 GiB of memory and was \
+    stopped; use smaller numbers, or fewer problems\n";
+
+/// The work `command` asks, before any input is read (the library grants more for what it
+/// finds, see `raysteps::limits::grant`). A command asked for many problems gets a budget
+/// in proportion: 20 ms a problem of a random accuracy run, 100 ms a variant of a class
+/// and 400 ms more for each figure of its key (a debug build on one core draws one in
+/// 0.3 s), 5 µs a pixel of a figure (a debug build draws 4096×4096 in some 30 s of CPU).
+fn work_of(command: &Command, time_limit: Option<u64>) -> Work {
+    let base = TIME_BUDGET;
+    let (budget, what, helps, memory) = match command {
+        Command::Solve { precision, .. } => (
+            base,
+            "the correction".to_owned(),
+            if *precision == document::Precision::F64 {
+                "use smaller numbers"
+            } else {
+                "exact arithmetic on these numbers may grow too large: use --precision f64"
+            },
+            &MEMORY_EXACT,
+        ),
+        Command::Render { size, camera, .. } => {
+            let pixels = u64::from(size.0) * u64::from(size.1);
+            (
+                base.max(Duration::from_micros(5 * pixels)),
+                if *camera {
+                    "the camera's image".to_owned()
+                } else {
+                    format!("the {}×{} figure", size.0, size.1)
+                },
+                "use a smaller --size, or a smaller camera",
+                &MEMORY_RENDER,
+            )
+        }
+        Command::Accuracy {
+            random: Some(n), ..
+        } => (
+            base.max(Duration::from_millis(20 * u64::from(*n))),
+            format!("the accuracy run of {n} problems"),
+            "use a smaller --random",
+            &MEMORY_OTHER,
+        ),
+        Command::Accuracy { .. } => (
+            base,
+            "the accuracy tables".to_owned(),
+            "use smaller numbers",
+            &MEMORY_EXACT,
+        ),
+        Command::Variants {
+            count, no_figure, ..
+        } => {
+            let each = if *no_figure { 100 } else { 500 };
+            (
+                base.max(Duration::from_millis(each * u64::from(*count))),
+                format!("the class of {count} variants"),
+                "use a smaller --count, or --no-figure",
+                &MEMORY_CLASS,
+            )
+        }
+        Command::Check { .. } => (
+            base,
+            "judging the answers".to_owned(),
+            "an answer may be too large to judge: write it shorter",
+            &MEMORY_CHECK,
+        ),
+        Command::Exercise { .. } => (
+            base,
+            "the exercise page".to_owned(),
+            "exact arithmetic on these numbers may grow too large: use smaller numbers",
+            &MEMORY_EXACT,
+        ),
+        Command::Templates { .. } | Command::Example { .. } => {
+            (base, "the command".to_owned(), "", &MEMORY_OTHER)
+        }
+    };
+    Work {
+        budget: time_limit.map_or(budget, Duration::from_secs),
+        what,
+        helps,
+        memory,
+    }
+}
+
+/// How long a command may wait, in wall-clock time, for all its budget of CPU time: a
+/// command that waits (for a pipe that gives no end, on a machine that starves it) is
+/// stopped only past this many times its budget.
+const WALL_FACTOR: u32 = 30;
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -502,23 +626,13 @@ fn main() -> ExitCode {
             return ExitCode::from(status);
         }
     };
-    // The work runs beside a clock: past the budget the process stops, before any file
-    // has been written (files are written last, all at once). A command asked for many
-    // problems gets a budget in proportion, each problem within the exact engine's
-    // limits: 20 ms a problem of a random accuracy run, 50 ms a variant of a class and
-    // 200 ms more for each figure of its key (a debug build on one core draws one in 0.3 s).
-    let budget = match &cli.command {
-        Command::Accuracy {
-            random: Some(n), ..
-        } => TIME_BUDGET.max(Duration::from_millis(20 * u64::from(*n))),
-        Command::Variants {
-            count, no_figure, ..
-        } => {
-            let each = if *no_figure { 50 } else { 250 };
-            TIME_BUDGET.max(Duration::from_millis(each * u64::from(*count)))
-        }
-        _ => TIME_BUDGET,
-    };
+    // The work runs beside a clock of the process's CPU time: past the budget the process
+    // stops, before any file has been written (files are written last, all at once). A
+    // busy machine, which only slows the work, never stops it.
+    let work = work_of(&cli.command, cli.time_limit);
+    let fixed = cli.time_limit.is_some();
+    ALLOCATOR.say(work.memory);
+    raysteps::limits::set_budget(work.budget, fixed);
     let (done, finished) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
         // A field grown past the limit where no entry point caught it still ends cleanly.
@@ -529,27 +643,51 @@ fn main() -> ExitCode {
         });
         let _ = done.send(outcome);
     });
-    let outcome = match finished.recv_timeout(budget) {
-        Ok(outcome) => outcome,
-        // The worker ended without an answer: it panicked, and its message is printed.
-        Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => Err(internal(
-            "an internal error stopped the computation; please report it with the problem file"
-                .into(),
-        )),
-        Err(std::sync::mpsc::RecvTimeoutError::Timeout) => Err(bad_input(format!(
-            "the computation did not finish within {} s (exact arithmetic on these numbers grows too large); \
-             use --precision f64",
-            budget.as_secs()
-        ))),
+    let started = std::time::Instant::now();
+    let outcome = loop {
+        let budget = raysteps::limits::budget().unwrap_or(work.budget);
+        match finished.recv_timeout(Duration::from_millis(50)) {
+            Ok(outcome) => break outcome,
+            // The worker ended without an answer: it panicked, and its message is printed.
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                break Err(internal(
+                    "an internal error stopped the computation; please report it with the \
+                     problem file"
+                        .into(),
+                ));
+            }
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {}
+        }
+        let helps = if work.helps.is_empty() {
+            String::new()
+        } else {
+            format!("{}, or ", work.helps)
+        };
+        if raysteps::limits::process_cpu_time() > budget {
+            break Err(bad_input(format!(
+                "{} did not finish within its {} s of CPU time; {helps}give it more with \
+                 --time-limit SECONDS",
+                work.what,
+                budget.as_secs()
+            )));
+        }
+        if started.elapsed() > budget * WALL_FACTOR {
+            break Err(bad_input(format!(
+                "{} waited {} s without finishing (for its input, or on a machine too busy to \
+                 run it); give the input as a file, or try again later",
+                work.what,
+                started.elapsed().as_secs()
+            )));
+        }
     };
+    // Nothing started for this command outlives it: pdflatex's process groups end and
+    // their folders go, whether the work finished or was stopped.
+    raysteps::document::pdflatex::end_all();
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
             if !f.message.is_empty() {
-                eprintln!(
-                    "raysteps: {}",
-                    raysteps::document::escape::terminal_text(&f.message)
-                );
+                eprintln!("raysteps: {}", terminal_text(&f.message));
             }
             ExitCode::from(f.status)
         }

@@ -8,19 +8,36 @@
 //! - a target folder that does not exist yet is the staging folder itself, renamed into
 //!   place in one step: a kill or a full disk leaves no folder or the whole new one;
 //! - into an existing folder the files are renamed one by one under an exclusive lock on
-//!   the folder, after a marker says the staged set is complete. A run killed during those
-//!   renames leaves its staging folder, marked and unlocked; the next run into the folder
-//!   finishes the move (so the new set is whole), and removes a staging folder killed
-//!   before its marker (so the old set stays whole). Parallel runs take turns: the last
-//!   one wins, none fails.
+//!   the folder, after a marker in the staging folder lists the staged set as complete. A
+//!   run killed during those renames (renames only, a few milliseconds) can leave some
+//!   files new and some old, beside its staging folder marked complete; the next run into
+//!   the folder finishes that move first (so the new set is whole), and removes a staging
+//!   folder killed before its marker (so the old set stays whole). Parallel runs take
+//!   turns: the last one wins, none fails.
 //!
-//! Before anything is moved, an existing target (a file, a symbolic link, a dangling one)
-//! is refused unless `force`, a target that is one of the command's inputs is refused
-//! always, and a target that is a folder is refused.
+//! Only what this user's own runs made is finished or removed: a staging folder is
+//! finished only when it, its marker and every file in it are owned by the user running
+//! the command, no entry is a link or anything but a regular file or a folder, and the
+//! marker names exactly the files it holds; anything else named like a staging folder (a
+//! planted one, in a folder others can write) is left alone with a notice.
+//!
+//! **A set replaces the set it replaces, whole.** A manifest in the folder
+//! ([`MANIFEST`], this user's, never trusted otherwise) lists the sets earlier runs wrote;
+//! a new set that shares a file name with an earlier set replaces it, and that set's files
+//! the new one does not write are removed (a class of 30 variants written over a class of
+//! 300 leaves no variant 31). Sets sharing no name (two problems' corrections side by
+//! side) and every file raysteps did not write are left alone.
+//!
+//! Before anything is moved, an existing target is refused unless `force`, and even then
+//! only a regular file or a symbolic link is replaced (the link itself, never what it
+//! points to; a device, a FIFO or a socket never); a target that is one of the command's
+//! inputs is refused always, and a target that is a folder is refused.
 
+use std::collections::BTreeSet;
 use std::fs::{self, File};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
 
 /// Why a set of files was not written.
 #[derive(Debug)]
@@ -32,6 +49,10 @@ pub enum WriteError {
     /// The output folder is a file, or a target is a folder.
     NotAFolder(PathBuf),
     IsAFolder(PathBuf),
+    /// A target is a device, a FIFO or a socket: never replaced.
+    NotRegular(PathBuf),
+    /// The folder's lock stayed held by another process for [`LOCK_WAIT`].
+    Locked(PathBuf),
     /// The file system refused (permissions, a full disk).
     Io(PathBuf, io::Error),
 }
@@ -40,7 +61,7 @@ impl WriteError {
     /// 2 when the command line asks for something refused, 1 when the system failed.
     pub fn exit_code(&self) -> u8 {
         match self {
-            WriteError::Io(..) => 1,
+            WriteError::Io(..) | WriteError::Locked(..) => 1,
             _ => 2,
         }
     }
@@ -48,28 +69,43 @@ impl WriteError {
 
 impl std::fmt::Display for WriteError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let shown = |p: &Path| p.display().to_string();
         match self {
             WriteError::Exists(p) => write!(
                 f,
                 "{} already exists; use --force to replace it, or another -o",
-                p.display()
+                shown(p)
             ),
             WriteError::IsInput(p) => write!(
                 f,
                 "{} is an input of this command; choose another -o so it is not overwritten",
-                p.display()
+                shown(p)
             ),
             WriteError::NotAFolder(p) => write!(
                 f,
                 "{} is a file, not a folder; -o names the folder to write into",
-                p.display()
+                shown(p)
             ),
             WriteError::IsAFolder(p) => write!(
                 f,
                 "{} is a folder; remove it or choose another -o",
-                p.display()
+                shown(p)
             ),
-            WriteError::Io(p, e) => write!(f, "{}: cannot write ({e})", p.display()),
+            WriteError::NotRegular(p) => write!(
+                f,
+                "{} is a device, a FIFO or a socket, not a regular file; raysteps replaces \
+                 only regular files, even with --force: choose another -o",
+                shown(p)
+            ),
+            WriteError::Locked(p) => write!(
+                f,
+                "{} stayed locked by another process for {} s (another raysteps run writing \
+                 there, or someone holding its lock); try again once it has finished, or \
+                 choose another -o",
+                shown(p),
+                LOCK_WAIT.as_secs()
+            ),
+            WriteError::Io(p, e) => write!(f, "{}: cannot write ({e})", shown(p)),
         }
     }
 }
@@ -79,6 +115,36 @@ impl std::error::Error for WriteError {
         match self {
             WriteError::Io(_, e) => Some(e),
             _ => None,
+        }
+    }
+}
+
+/// What the publisher tells the user while it works, through [`Publish::notify`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Notice {
+    /// Another process holds the folder's lock: the run waits, at most [`LOCK_WAIT`].
+    Waiting(PathBuf),
+    /// A folder named like a staging folder that this user's runs did not make, or that
+    /// holds more or other than its marker says: neither finished nor removed.
+    LeftAlone(PathBuf, &'static str),
+}
+
+impl std::fmt::Display for Notice {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let shown = |p: &Path| p.display().to_string();
+        match self {
+            Notice::Waiting(p) => write!(
+                f,
+                "{} is locked by another process (another raysteps run writing there?); \
+                 waiting for it, at most {} s",
+                shown(p),
+                LOCK_WAIT.as_secs()
+            ),
+            Notice::LeftAlone(p, why) => write!(
+                f,
+                "left alone {}: {why}; it was neither finished nor removed",
+                shown(p)
+            ),
         }
     }
 }
@@ -94,10 +160,12 @@ pub struct OutputFile<'a> {
 pub struct Publish<'a> {
     /// The folder the files go into; created when missing.
     pub dir: &'a Path,
-    /// Replace existing files (and symbolic links, never followed).
+    /// Replace existing regular files (and symbolic links, never followed).
     pub force: bool,
     /// The command's input files, which are never replaced.
     pub inputs: &'a [&'a Path],
+    /// Told what the user should know while the set is published.
+    pub notify: &'a dyn Fn(&Notice),
 }
 
 /// A file name made from `stem` that the document formats and their tools take as it
@@ -132,8 +200,29 @@ pub fn portable_stem(stem: &str, ascii: bool) -> String {
 
 /// Names of staging folders start with this; the rest of the name is random.
 const STAGING_PREFIX: &str = ".raysteps-staging-";
-/// In a staging folder: the staged set is complete and may be moved into place.
+/// In a staging folder: the staged set is complete and may be moved into place. It holds
+/// a [`Marker`]: the files staged, and those of the sets they replace.
 const COMPLETE_MARKER: &str = ".complete";
+/// In an output folder: the sets this user's runs wrote there (a [`Manifest`]).
+pub const MANIFEST: &str = ".raysteps-manifest.json";
+/// How long a run waits for another process to release an output folder's lock.
+pub const LOCK_WAIT: Duration = Duration::from_secs(20);
+
+/// A staging folder's marker: what a run killed during its renames leaves for the next
+/// run to finish.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct Marker {
+    /// Every file staged, relative to the staging folder, sorted.
+    files: Vec<String>,
+    /// Files of the replaced sets to remove once the staged ones are in place.
+    obsolete: Vec<String>,
+}
+
+/// The sets of files raysteps wrote into a folder, each a sorted list of names.
+#[derive(serde::Serialize, serde::Deserialize, Default)]
+struct Manifest {
+    sets: Vec<Vec<String>>,
+}
 
 fn io_at(path: &Path) -> impl FnOnce(io::Error) -> WriteError + '_ {
     move |e| WriteError::Io(path.to_path_buf(), e)
@@ -160,11 +249,15 @@ pub fn publish(how: &Publish<'_>, files: &[OutputFile<'_>]) -> Result<(), WriteE
     // is locked before another run can see it unlocked and take it for an abandoned one.
     let staging = {
         let parent_lock = File::open(&parent).map_err(io_at(&parent))?;
-        parent_lock.lock().map_err(io_at(&parent))?;
-        remove_abandoned(&parent, false)?;
+        lock_within(&parent_lock, &parent, how.notify)?;
+        remove_abandoned(&parent, false, how.notify)?;
         Staging::new(&parent)?
     };
+    let manifest = Manifest {
+        sets: vec![set_names(files)],
+    };
     staging.write(files)?;
+    staging.write_manifest(&manifest)?;
     match fs::rename(staging.path(), dir) {
         Ok(()) => {
             staging.release();
@@ -180,12 +273,18 @@ pub fn publish(how: &Publish<'_>, files: &[OutputFile<'_>]) -> Result<(), WriteE
     }
 }
 
+/// The names of a set, sorted.
+fn set_names(files: &[OutputFile<'_>]) -> Vec<String> {
+    let names: BTreeSet<&str> = files.iter().map(|f| f.name.as_str()).collect();
+    names.into_iter().map(str::to_owned).collect()
+}
+
 fn publish_into_existing(how: &Publish<'_>, files: &[OutputFile<'_>]) -> Result<(), WriteError> {
     let dir = how.dir;
     // One publisher at a time in a folder: checks and renames are one step for the others.
     let lock = File::open(dir).map_err(io_at(dir))?;
-    lock.lock().map_err(io_at(dir))?;
-    remove_abandoned(dir, true)?;
+    lock_within(&lock, dir, how.notify)?;
+    remove_abandoned(dir, true, how.notify)?;
     let inputs: Vec<FileId> = how.inputs.iter().filter_map(|p| FileId::of(p)).collect();
     for file in files {
         let target = dir.join(&file.name);
@@ -207,51 +306,162 @@ fn publish_into_existing(how: &Publish<'_>, files: &[OutputFile<'_>]) -> Result<
         if FileId::of(&target).is_some_and(|id| inputs.contains(&id)) {
             return Err(WriteError::IsInput(target));
         }
+        if !meta.is_file() && !meta.file_type().is_symlink() {
+            return Err(WriteError::NotRegular(target));
+        }
         if !how.force {
             return Err(WriteError::Exists(target));
         }
     }
+    // The earlier sets this one replaces: those sharing a name with it.
+    let names = set_names(files);
+    let earlier = read_manifest(dir);
+    let (replaced, kept): (Vec<_>, Vec<_>) = earlier
+        .sets
+        .into_iter()
+        .partition(|set| set.iter().any(|n| names.binary_search(n).is_ok()));
+    let obsolete: BTreeSet<String> = replaced
+        .into_iter()
+        .flatten()
+        .filter(|n| names.binary_search(n).is_err())
+        .filter(|n| FileId::of(&dir.join(n)).is_none_or(|id| !inputs.contains(&id)))
+        .collect();
+    let mut manifest = Manifest { sets: kept };
+    manifest.sets.push(names);
     let staging = Staging::new(dir)?;
     staging.write(files)?;
-    staging.mark_complete()?;
-    move_into_place(staging.path(), dir)?;
+    staging.write_manifest(&manifest)?;
+    staging.mark_complete(obsolete.into_iter().collect())?;
+    finish_move(staging.path(), dir)?;
     staging.finish()?;
     sync_dir(dir);
     drop(lock);
     Ok(())
 }
 
-/// Moves every staged file (depth-first) from `staging` into `dir`, then the marker.
-fn move_into_place(staging: &Path, dir: &Path) -> Result<(), WriteError> {
-    for entry in fs::read_dir(staging).map_err(io_at(staging))? {
-        let entry = entry.map_err(io_at(staging))?;
-        let name = entry.file_name();
-        if name == COMPLETE_MARKER {
-            continue;
+/// Takes `lock`'s exclusive lock, waiting for another holder at most [`LOCK_WAIT`] (and
+/// saying so once).
+fn lock_within(lock: &File, path: &Path, notify: &dyn Fn(&Notice)) -> Result<(), WriteError> {
+    let start = Instant::now();
+    let mut told = false;
+    loop {
+        match lock.try_lock() {
+            Ok(()) => return Ok(()),
+            Err(fs::TryLockError::WouldBlock) => {}
+            Err(fs::TryLockError::Error(e)) => return Err(WriteError::Io(path.to_path_buf(), e)),
         }
-        let from = entry.path();
-        let to = dir.join(&name);
-        if entry.file_type().map_err(io_at(&from))?.is_dir() {
-            match fs::create_dir(&to) {
+        if start.elapsed() >= LOCK_WAIT {
+            return Err(WriteError::Locked(path.to_path_buf()));
+        }
+        if !told {
+            notify(&Notice::Waiting(path.to_path_buf()));
+            told = true;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// The manifest of `dir`, when it is a regular file of this user's; none otherwise (a
+/// manifest someone else planted could name the teacher's own files).
+fn read_manifest(dir: &Path) -> Manifest {
+    let path = dir.join(MANIFEST);
+    let Ok(meta) = fs::symlink_metadata(&path) else {
+        return Manifest::default();
+    };
+    if !meta.is_file() || !owned_by_user(&meta) || meta.len() > crate::input::MAX_INPUT_BYTES {
+        return Manifest::default();
+    }
+    fs::read(&path)
+        .ok()
+        .and_then(|bytes| serde_json::from_slice::<Manifest>(&bytes).ok())
+        .map(|m| Manifest {
+            sets: m
+                .sets
+                .into_iter()
+                .map(|set| set.into_iter().filter(|n| safe_name(n)).collect())
+                .collect(),
+        })
+        .unwrap_or_default()
+}
+
+/// A name a set may hold: relative, without `..`, at most one sub-folder deep.
+fn safe_name(name: &str) -> bool {
+    let path = Path::new(name);
+    let parts: Vec<_> = path.components().collect();
+    !parts.is_empty()
+        && parts.len() <= 2
+        && parts
+            .iter()
+            .all(|c| matches!(c, std::path::Component::Normal(_)))
+}
+
+/// Moves a complete staging folder's files into `dir` (each a rename, which replaces a
+/// file or a link and never follows one), then removes the files of the sets it replaces.
+fn finish_move(staging: &Path, dir: &Path) -> Result<(), WriteError> {
+    let marker = read_marker(staging).ok_or_else(|| {
+        WriteError::Io(
+            staging.join(COMPLETE_MARKER),
+            io::Error::new(io::ErrorKind::InvalidData, "unreadable marker"),
+        )
+    })?;
+    for name in &marker.files {
+        let from = staging.join(name);
+        let to = dir.join(name);
+        if let Some(sub) = Path::new(name)
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+        {
+            let sub = dir.join(sub);
+            match fs::create_dir(&sub) {
                 Ok(()) => {}
                 Err(e) if e.kind() == io::ErrorKind::AlreadyExists => {}
-                Err(e) => return Err(WriteError::Io(to, e)),
+                Err(e) => return Err(WriteError::Io(sub, e)),
             }
-            if !fs::symlink_metadata(&to).is_ok_and(|m| m.is_dir()) {
-                return Err(WriteError::NotAFolder(to));
+            if !fs::symlink_metadata(&sub).is_ok_and(|m| m.is_dir()) {
+                return Err(WriteError::NotAFolder(sub));
             }
-            move_into_place(&from, &to)?;
-        } else {
-            fs::rename(&from, &to).map_err(io_at(&to))?;
+        }
+        match fs::rename(&from, &to) {
+            Ok(()) => {}
+            // Moved already, by the run that was killed.
+            Err(e) if e.kind() == io::ErrorKind::NotFound && fs::symlink_metadata(&to).is_ok() => {}
+            Err(e) => return Err(WriteError::Io(to, e)),
+        }
+    }
+    for name in &marker.obsolete {
+        let path = dir.join(name);
+        // Only a regular file of this user's: never a link, a folder or another's file.
+        if fs::symlink_metadata(&path).is_ok_and(|m| m.is_file() && owned_by_user(&m)) {
+            let _ = fs::remove_file(&path);
         }
     }
     Ok(())
 }
 
+fn read_marker(staging: &Path) -> Option<Marker> {
+    let path = staging.join(COMPLETE_MARKER);
+    let meta = fs::symlink_metadata(&path).ok()?;
+    if !meta.is_file() || meta.len() > crate::input::MAX_INPUT_BYTES {
+        return None;
+    }
+    let marker: Marker = serde_json::from_slice(&fs::read(&path).ok()?).ok()?;
+    (marker
+        .files
+        .iter()
+        .chain(&marker.obsolete)
+        .all(|n| safe_name(n)))
+    .then_some(marker)
+}
+
 /// Staging folders left by killed runs: a complete one is moved into place (when
-/// `roll_forward`: the caller holds the folder's lock), an incomplete one removed. A
-/// staging folder still locked is a live run's and is left alone.
-fn remove_abandoned(dir: &Path, roll_forward: bool) -> Result<(), WriteError> {
+/// `roll_forward`: the caller holds the folder's lock), an incomplete one removed; only
+/// this user's, made as a staging folder is made (see the module's summary). A staging
+/// folder still locked is a live run's and is left alone.
+fn remove_abandoned(
+    dir: &Path,
+    roll_forward: bool,
+    notify: &dyn Fn(&Notice),
+) -> Result<(), WriteError> {
     let Ok(entries) = fs::read_dir(dir) else {
         return Ok(());
     };
@@ -261,7 +471,15 @@ fn remove_abandoned(dir: &Path, roll_forward: bool) -> Result<(), WriteError> {
             continue;
         }
         let path = entry.path();
-        if !entry.file_type().is_ok_and(|t| t.is_dir()) {
+        let Ok(meta) = fs::symlink_metadata(&path) else {
+            continue;
+        };
+        if !meta.is_dir() {
+            notify(&Notice::LeftAlone(path, "it is not a folder"));
+            continue;
+        }
+        if !owned_by_user(&meta) {
+            notify(&Notice::LeftAlone(path, "another user made it"));
             continue;
         }
         let Ok(lock) = File::open(&path) else {
@@ -270,16 +488,86 @@ fn remove_abandoned(dir: &Path, roll_forward: bool) -> Result<(), WriteError> {
         if lock.try_lock().is_err() {
             continue;
         }
-        if path.join(COMPLETE_MARKER).exists() {
+        let held = match staged_files(&path) {
+            Ok(held) => held,
+            Err(why) => {
+                notify(&Notice::LeftAlone(path, why));
+                continue;
+            }
+        };
+        if held.contains(COMPLETE_MARKER) {
             if !roll_forward {
                 // Only a run holding the folder's lock may finish another's move.
                 continue;
             }
-            move_into_place(&path, dir)?;
+            let Some(marker) = read_marker(&path) else {
+                notify(&Notice::LeftAlone(path, "its marker is unreadable"));
+                continue;
+            };
+            // Files the killed run moved already are gone from it; none may be added.
+            let listed: BTreeSet<&str> = marker.files.iter().map(String::as_str).collect();
+            if held
+                .iter()
+                .any(|n| n != COMPLETE_MARKER && !listed.contains(n.as_str()))
+            {
+                notify(&Notice::LeftAlone(
+                    path,
+                    "it holds files its marker does not name",
+                ));
+                continue;
+            }
+            finish_move(&path, dir)?;
         }
         let _ = fs::remove_dir_all(&path);
     }
     Ok(())
+}
+
+/// The files under a staging folder (relative names), when every entry is a regular file
+/// or a folder owned by this user; why not otherwise.
+fn staged_files(staging: &Path) -> Result<BTreeSet<String>, &'static str> {
+    fn walk(
+        dir: &Path,
+        prefix: &str,
+        depth: usize,
+        out: &mut BTreeSet<String>,
+    ) -> Result<(), &'static str> {
+        let entries = fs::read_dir(dir).map_err(|_| "it cannot be read")?;
+        for entry in entries {
+            let entry = entry.map_err(|_| "it cannot be read")?;
+            let meta = fs::symlink_metadata(entry.path()).map_err(|_| "it cannot be read")?;
+            if !owned_by_user(&meta) {
+                return Err("it holds another user's file");
+            }
+            let name = format!("{prefix}{}", entry.file_name().to_string_lossy());
+            if meta.is_dir() && depth == 0 {
+                walk(&entry.path(), &format!("{name}/"), 1, out)?;
+            } else if meta.is_file() {
+                out.insert(name);
+            } else {
+                return Err("it holds a link or a special file");
+            }
+        }
+        Ok(())
+    }
+    let mut out = BTreeSet::new();
+    walk(staging, "", 0, &mut out)?;
+    Ok(out)
+}
+
+/// Whether a file (its metadata, from `lstat`) belongs to the user running this process.
+fn owned_by_user(meta: &fs::Metadata) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        // SAFETY: geteuid has no preconditions and cannot fail.
+        meta.uid() == unsafe { libc::geteuid() }
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = meta;
+        true
+    }
 }
 
 /// A staging folder with a random name, locked while this run uses it, removed on drop
@@ -287,6 +575,8 @@ fn remove_abandoned(dir: &Path, roll_forward: bool) -> Result<(), WriteError> {
 struct Staging {
     dir: Option<tempfile::TempDir>,
     _lock: File,
+    /// The files written, in their order.
+    written: std::cell::RefCell<Vec<String>>,
 }
 
 impl Staging {
@@ -307,6 +597,7 @@ impl Staging {
         Ok(Staging {
             dir: Some(dir),
             _lock: lock,
+            written: Default::default(),
         })
     }
 
@@ -317,28 +608,46 @@ impl Staging {
     /// Every file created anew (never an existing path), written and flushed to disk.
     fn write(&self, files: &[OutputFile<'_>]) -> Result<(), WriteError> {
         for file in files {
-            let path = self.path().join(&file.name);
-            if let Some(sub) = path.parent() {
-                fs::create_dir_all(sub).map_err(io_at(sub))?;
-            }
-            let mut f = fs::OpenOptions::new()
-                .write(true)
-                .create_new(true)
-                .open(&path)
-                .map_err(io_at(&path))?;
-            f.write_all(file.bytes)
-                .and_then(|()| f.sync_all())
-                .map_err(io_at(&path))?;
+            self.write_one(&file.name, file.bytes)?;
         }
         sync_dir(self.path());
         Ok(())
     }
 
-    fn mark_complete(&self) -> Result<(), WriteError> {
-        let marker = self.path().join(COMPLETE_MARKER);
-        File::create_new(&marker)
-            .and_then(|f| f.sync_all())
-            .map_err(io_at(&marker))?;
+    fn write_one(&self, name: &str, bytes: &[u8]) -> Result<(), WriteError> {
+        let path = self.path().join(name);
+        if let Some(sub) = path.parent() {
+            fs::create_dir_all(sub).map_err(io_at(sub))?;
+        }
+        let mut f = fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&path)
+            .map_err(io_at(&path))?;
+        f.write_all(bytes)
+            .and_then(|()| f.sync_all())
+            .map_err(io_at(&path))?;
+        self.written.borrow_mut().push(name.to_owned());
+        Ok(())
+    }
+
+    fn write_manifest(&self, manifest: &Manifest) -> Result<(), WriteError> {
+        let json = serde_json::to_vec_pretty(manifest).expect("a manifest serialises");
+        self.write_one(MANIFEST, &json)?;
+        sync_dir(self.path());
+        Ok(())
+    }
+
+    /// The marker naming every file staged and the replaced sets' files to remove.
+    fn mark_complete(&self, obsolete: Vec<String>) -> Result<(), WriteError> {
+        let mut files = self.written.borrow().clone();
+        files.sort();
+        let marker = Marker { files, obsolete };
+        let path = self.path().join(COMPLETE_MARKER);
+        let json = serde_json::to_vec(&marker).expect("a marker serialises");
+        File::create_new(&path)
+            .and_then(|mut f| f.write_all(&json).and_then(|()| f.sync_all()))
+            .map_err(io_at(&path))?;
         sync_dir(self.path());
         Ok(())
     }

@@ -8,8 +8,9 @@
 //! object-space ray's `ray_object.origin.0` …), a button `#check`, for each step an
 //! element `[data-feedback-for=STEP]` whose `data-verdict` becomes `right`, `rounded`,
 //! `wrong`, `unreadable` or `empty` (and `data-mistake` the mistakes' keys), and
-//! `#show-correction` as `--reveal` says. The page carries the expected values: it is
-//! for self-checking, not for graded work.
+//! `#show-correction` as `--reveal` says. The page carries the expected values of the
+//! steps it asks, and of no other step (nor, with `--reveal never`, the correction): it is
+//! for self-checking, not for graded work, which goes through the Moodle quiz.
 
 use serde::Serialize;
 use sha2::{Digest, Sha256};
@@ -351,7 +352,13 @@ pub fn exercise_page_of(
         data: script_json(&Data {
             key: PageKey {
                 judging: exercise.judging,
-                steps: keys.page_steps(),
+                // Only the steps the page asks: the key of a step not asked would be an
+                // answer given away to whoever reads the page's source.
+                steps: keys
+                    .page_steps()
+                    .into_iter()
+                    .filter(|s| fields.iter().any(|f| f.step == s.step))
+                    .collect(),
             },
             fields: &fields,
             strings: &t,

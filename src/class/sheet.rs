@@ -14,7 +14,7 @@ use crate::document::backend::{
     LATEX_HEADINGS_NESTED, MARKDOWN_HEADINGS_NESTED, backend, html_page,
 };
 use crate::document::scene::SceneContext;
-use crate::document::templates::{Strings, Templates, strings};
+use crate::document::templates::{Strings, Templates};
 use crate::document::view::DocumentView;
 use crate::document::{
     Format, Options, ReportError, draw_figure, draw_scene_figure, escape, place_figure, policy,
@@ -198,8 +198,8 @@ pub fn sheet_and_key(
     let lang = options.lang.unwrap_or_default();
     let dir = options.templates.as_deref();
     let templates = Templates::load(dir);
-    let t = strings(lang, dir)?;
     let latex = options.format == Format::Latex;
+    let t = crate::document::templates::strings_for(lang, dir, escaper(latex))?;
     let (ext, headings) = if latex {
         ("tex", LATEX_HEADINGS_NESTED)
     } else {

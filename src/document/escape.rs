@@ -12,18 +12,23 @@ use pulldown_cmark::{Event, Options, Parser, Tag, TagEnd};
 pub struct TextEscaper {
     pub title: fn(&str) -> String,
     pub statement: fn(&str) -> String,
+    /// A teacher's catalogue sentence (key, text) as this format takes it, when it is not
+    /// taken as it is.
+    pub sentence: Option<fn(&str, &str) -> String>,
 }
 
-/// Markdown (and so HTML, which is made from it).
+/// Markdown (and so HTML, which is made from it, where raw HTML is shown as text).
 pub const MARKDOWN: TextEscaper = TextEscaper {
     title: markdown_title,
     statement: markdown_statement,
+    sentence: None,
 };
 
 /// LaTeX.
 pub const LATEX: TextEscaper = TextEscaper {
     title: latex_text,
     statement: latex_statement,
+    sentence: Some(crate::document::templates::latex_sentence),
 };
 
 /// A title for a Markdown heading: one line, Markdown punctuation and HTML made literal.
@@ -107,21 +112,56 @@ fn push_html_char(out: &mut String, c: char) {
     }
 }
 
-/// A character, or a control character (ESC, BEL, NUL…) as the text `\u{1b}`.
+/// A character, or one that would act instead of showing as the text `\u{1b}`: a
+/// control character (ESC, BEL, NUL…), a bidirectional override or isolate (which
+/// reverses the text shown around it), and U+FFFE and U+FFFF (which XML 1.0 forbids).
 fn push_visible(out: &mut String, c: char) {
-    if c.is_control() {
+    if acts_unseen(c) {
         out.extend(c.escape_unicode());
     } else {
         out.push(c);
     }
 }
 
+/// Whether a character changes how text around it is shown, or breaks a format, instead
+/// of showing as a glyph: see [`push_visible`].
+pub fn acts_unseen(c: char) -> bool {
+    c.is_control()
+        || matches!(
+            c,
+            '\u{061c}'
+                | '\u{200e}'
+                | '\u{200f}'
+                | '\u{202a}'..='\u{202e}'
+                | '\u{2066}'..='\u{2069}'
+                | '\u{fffe}'
+                | '\u{ffff}'
+        )
+}
+
 /// A message for a terminal: every control character from a file shown as `\u{1b}`,
-/// never sent raw (no escape sequence, bell or title change reaches the terminal).
+/// never sent raw (no escape sequence, bell, carriage return or title change reaches the
+/// terminal), and bidirectional overrides likewise (see [`acts_unseen`]). Line breaks are
+/// escaped too: a message is one line; a report of several lines escapes each piece of
+/// text from a file with [`terminal_text`] before it joins them.
 pub fn terminal_text(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
     for c in text.chars() {
         push_visible(&mut out, c);
+    }
+    out
+}
+
+/// A report of several lines for a terminal: as [`terminal_text`], but its line breaks
+/// kept (each piece of text from a file already escaped on its own, line breaks included).
+pub fn terminal_lines(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if c == '\n' {
+            out.push(c);
+        } else {
+            push_visible(&mut out, c);
+        }
     }
     out
 }
@@ -159,6 +199,9 @@ const SAFE_MATH_COMMANDS: &[&str] = &[
     "iota",
     "kappa",
     "lambda",
+    "ell",
+    "arcsin",
+    "det",
     "mu",
     "nu",
     "xi",
@@ -400,7 +443,7 @@ fn push_latex_char(out: &mut String, c: char) {
                 out.push_str(&format!("$_{d}$"));
             } else if let Some(d) = superscript_digit(c) {
                 out.push_str(&format!("$^{d}$"));
-            } else if c.is_control() {
+            } else if acts_unseen(c) {
                 out.push(' ');
             } else if (c as u32) < 0x180
                 || matches!(c, '–' | '—' | '‘' | '’' | '“' | '”' | '…' | '«' | '»' | '€')

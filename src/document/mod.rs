@@ -232,6 +232,12 @@ pub fn camera_image_png(input: &Input, options: &Options) -> Result<Vec<u8>, Rep
     let crate::problem::Sight::Camera(camera) = &s.sight else {
         return Err(no_camera(options));
     };
+    // The time a large image takes is the image's, not a runaway's: a whole ray tree per
+    // pixel (each bounce may both reflect and refract, 2^(depth+1) − 1 rays at most), at
+    // a generous 40 µs a ray (a debug build's).
+    let pixels = u64::from(camera.size[0]) * u64::from(camera.size[1]);
+    let rays = pixels.saturating_mul((2u64 << s.depth.min(16)) - 1);
+    crate::limits::grant(std::time::Duration::from_micros(rays.saturating_mul(40)));
     let solution = scene::solve_f32(s, options)?;
     let world = crate::figure::World::from_scene(&solution);
     let steps = solution
@@ -398,7 +404,7 @@ fn document<S: Scalar>(
     let lang = options.lang.or(problem.lang).unwrap_or_default();
     let dir = options.templates.as_deref();
     let templates = Templates::load(dir);
-    let t = strings(lang, dir)?;
+    let t = templates::strings_for(lang, dir, backend.escaper())?;
     let mut view = DocumentView::of(
         problem,
         solution,

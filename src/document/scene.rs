@@ -954,7 +954,7 @@ fn scene_document<S: Scalar>(
 ) -> Result<Document, ReportError> {
     let lang = options.lang.or(scene.lang).unwrap_or_default();
     let dir = options.templates.as_deref();
-    let t = strings(lang, dir)?;
+    let t = crate::document::templates::strings_for(lang, dir, backend.escaper())?;
     let templates = Templates::load(dir);
     let mut view = scene_view(scene, s, options, backend, note, &templates, &t)?;
     view.head.decision_uncertain = decision_uncertain;

@@ -155,14 +155,138 @@ fn source(
 ) -> Result<(String, Cow<'static, str>), ReportError> {
     if let Some(dir) = dir {
         let path = dir.join(file);
-        if path.exists() {
+        if std::fs::symlink_metadata(&path).is_ok() {
             let shown = path.display().to_string();
+            inside_folder(dir, &path, &shown)?;
             let text = crate::input::read_text(&path)
                 .map_err(|e| ReportError::Template(e.message(&shown, "template")))?;
             return Ok((shown, Cow::Owned(text)));
         }
     }
     Ok((format!("built-in {file}"), Cow::Borrowed(builtin)))
+}
+
+/// Refuses a template or catalogue that is, or lies under, a symbolic link leading out of
+/// the templates folder (`solution.md.tera → /etc/passwd`, a linked `shape/` folder): a
+/// template pack is read as what it holds, never as a way to read the machine's files.
+fn inside_folder(dir: &Path, path: &Path, shown: &str) -> Result<(), ReportError> {
+    let outside = || {
+        ReportError::Template(format!(
+            "{shown}: a link to a file outside the templates folder {}; copy the file into \
+             the folder instead of linking to it",
+            dir.display()
+        ))
+    };
+    let (Ok(root), Ok(real)) = (std::fs::canonicalize(dir), std::fs::canonicalize(path)) else {
+        // A dangling link, or one the system will not resolve.
+        return Err(outside());
+    };
+    if real.starts_with(&root) {
+        Ok(())
+    } else {
+        Err(outside())
+    }
+}
+
+/// A teacher's catalogue sentence as a LaTeX document takes it: text, with math between
+/// `$…$` kept where [`math_is_safe`] keeps a statement's (else shown as text); every TeX
+/// special character of the text made literal, so that no sentence runs a command
+/// (`Correction \input{/etc/hostname}` would put the host's name into the PDF). A `*_tex`
+/// key (the book's title, set in italics) is TeX: it is kept when it uses only `\emph`,
+/// `\textit` and `\textbf` on plain text, and made literal otherwise. Every built-in
+/// sentence a LaTeX document prints is unchanged by it (the exported catalogue writes the
+/// built-in documents, a test).
+///
+/// [`math_is_safe`]: crate::document::escape::math_is_safe
+pub fn latex_sentence(key: &str, sentence: &str) -> String {
+    use crate::document::escape::math_is_safe;
+    if key.ends_with("_tex") && tex_markup_is_safe(sentence) {
+        return sentence.to_owned();
+    }
+    let push_text = |out: &mut String, c: char| match c {
+        '\\' => out.push_str("\\textbackslash{}"),
+        '{' | '}' | '#' | '%' | '&' | '_' | '$' => {
+            out.push('\\');
+            out.push(c);
+        }
+        '~' => out.push_str("\\textasciitilde{}"),
+        '^' => out.push_str("\\textasciicircum{}"),
+        c if crate::document::escape::acts_unseen(c) => out.push(' '),
+        c => out.push(c),
+    };
+    let chars: Vec<char> = sentence.chars().collect();
+    let mut out = String::with_capacity(sentence.len());
+    let mut i = 0;
+    while i < chars.len() {
+        if chars[i] != '$' {
+            push_text(&mut out, chars[i]);
+            i += 1;
+            continue;
+        }
+        // A formula: from this dollar (or pair) to the matching one.
+        let display = chars.get(i + 1) == Some(&'$');
+        let open = if display { 2 } else { 1 };
+        let close = (i + open..chars.len())
+            .find(|&j| chars[j] == '$' && (!display || chars.get(j + 1) == Some(&'$')));
+        let Some(end) = close else {
+            push_text(&mut out, '$');
+            i += 1;
+            continue;
+        };
+        let body: String = chars[i + open..end].iter().collect();
+        let fence = if display { "$$" } else { "$" };
+        if math_is_safe(&body) {
+            out.push_str(fence);
+            out.push_str(&body);
+            out.push_str(fence);
+        } else {
+            // Shown as text, between literal dollars.
+            out.push_str("\\$");
+            body.chars().for_each(|c| push_text(&mut out, c));
+            out.push_str("\\$");
+        }
+        i = end + open;
+    }
+    out
+}
+
+/// Whether a `*_tex` sentence is text under `\emph`, `\textit` or `\textbf` only.
+fn tex_markup_is_safe(sentence: &str) -> bool {
+    if sentence.contains("^^") || sentence.contains(['$', '#', '%', '&', '~', '^', '_']) {
+        return false;
+    }
+    let mut rest = sentence;
+    while let Some(at) = rest.find('\\') {
+        let name: String = rest[at + 1..]
+            .chars()
+            .take_while(char::is_ascii_alphabetic)
+            .collect();
+        if !["emph", "textit", "textbf"].contains(&name.as_str()) {
+            return false;
+        }
+        rest = &rest[at + 1 + name.len()..];
+    }
+    !sentence.chars().any(crate::document::escape::acts_unseen)
+}
+
+/// The catalogue of `lang` for a document written by `escaper`: a teacher's sentences
+/// made safe for its format (see [`latex_sentence`]); the built-in ones as they are.
+pub fn strings_for(
+    lang: Lang,
+    dir: Option<&Path>,
+    escaper: &crate::document::escape::TextEscaper,
+) -> Result<Strings, ReportError> {
+    let t = strings(lang, dir)?;
+    match (dir, escaper.sentence) {
+        (Some(_), Some(sentence)) => Ok(t
+            .into_iter()
+            .map(|(k, v)| {
+                let v = sentence(&k, &v);
+                (k, v)
+            })
+            .collect()),
+        _ => Ok(t),
+    }
 }
 
 /// The sentences of one language, by key.
@@ -533,6 +657,42 @@ mod tests {
                 let names: Vec<&String> = compiled.shown.keys().collect();
                 assert_eq!(names, ["solution.md", "statement.md"]);
             }
+        }
+    }
+
+    #[test]
+    fn a_sentence_that_would_run_tex_is_made_text() {
+        let made = |key: &str, sentence: &str| latex_sentence(key, sentence);
+        assert_eq!(
+            made("correction", "Correction \\input{/etc/hostname}"),
+            "Correction \\textbackslash{}input\\{/etc/hostname\\}"
+        );
+        assert_eq!(
+            made("correction", "Correction $\\input{x}$"),
+            "Correction \\$\\textbackslash{}input\\{x\\}\\$"
+        );
+        assert_eq!(
+            made("correction", "^^5cinput{x}"),
+            "\\textasciicircum{}\\textasciicircum{}5cinput\\{x\\}"
+        );
+        assert_eq!(
+            made("book_tex", "\\input{x}"),
+            "\\textbackslash{}input\\{x\\}"
+        );
+        assert_eq!(
+            made("c", "100 % & t_min #1 ~"),
+            "100 \\% \\& t\\_min \\#1 \\textasciitilde{}"
+        );
+        // Kept: safe math, and the book's title in italics.
+        let kept = [
+            (
+                "correction",
+                "Correction : $t = \\dfrac{1}{2}$ et $$x^2$$ ; $\\vec \\ell$",
+            ),
+            ("book_tex", "\\emph{Le lancer de rayons}"),
+        ];
+        for (key, sentence) in kept {
+            assert_eq!(made(key, sentence), sentence, "{sentence}");
         }
     }
 }

@@ -95,6 +95,11 @@ pub(super) fn mul(gens: &[Generator], x: &[Rational], y: &[Rational]) -> Vec<Rat
     if is_zero(x) || is_zero(y) {
         return zeros(x.len());
     }
+    // A product of 64 coordinates or more is thousands of rational products: reading the
+    // thread's clock beside it costs nothing.
+    if x.len() >= 64 {
+        super::check_deadline();
+    }
     let half = x.len() / 2;
     let (a, b) = x.split_at(half);
     let (c, d) = y.split_at(half);

@@ -85,6 +85,51 @@ pub(crate) fn field_too_large() -> ! {
     std::panic::resume_unwind(Box::new(FieldTooLarge))
 }
 
+/// What exact arithmetic unwinds with when one evaluation run by [`within_cpu_time`]
+/// passes its CPU time.
+struct OutOfTime;
+
+thread_local! {
+    /// The thread CPU time past which the evaluation under way stops (see
+    /// [`within_cpu_time`]); none outside one.
+    static DEADLINE: std::cell::Cell<Option<std::time::Duration>> =
+        const { std::cell::Cell::new(None) };
+}
+
+/// Runs `f` with at most `limit` of this thread's CPU time for its exact arithmetic:
+/// past it, the next large product unwinds and this returns [`ArithError::TooLarge`]
+/// (a field past its square roots likewise, as [`within_limits`]). One student's answer
+/// `(1 + √2 + … + √47)^64` is then judged too large, and the others are judged.
+pub fn within_cpu_time<T>(
+    limit: std::time::Duration,
+    f: impl FnOnce() -> T,
+) -> Result<T, ArithError> {
+    let outer = DEADLINE.get();
+    let deadline = crate::limits::thread_cpu_time() + limit;
+    DEADLINE.set(Some(outer.map_or(deadline, |o| o.min(deadline))));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f));
+    DEADLINE.set(outer);
+    result.map_err(|payload| {
+        if payload.is::<OutOfTime>() {
+            ArithError::TooLarge("the work this value asks")
+        } else if payload.is::<FieldTooLarge>() {
+            ArithError::TooLarge("a field of more than 16 square roots")
+        } else {
+            std::panic::resume_unwind(payload)
+        }
+    })
+}
+
+/// Unwinds with [`OutOfTime`] when the evaluation under way has spent its CPU time. Called
+/// before products large enough that reading the clock costs nothing beside them.
+pub(crate) fn check_deadline() {
+    if let Some(deadline) = DEADLINE.get()
+        && crate::limits::thread_cpu_time() > deadline
+    {
+        std::panic::resume_unwind(Box::new(OutOfTime))
+    }
+}
+
 /// Runs `f`, turning a field grown past [`Exact::MAX_GENERATORS`] into
 /// [`ArithError::TooLarge`]; any other panic goes on unwinding.
 pub fn within_limits<T>(f: impl FnOnce() -> T) -> Result<T, ArithError> {

@@ -30,13 +30,21 @@ pub enum Given {
     Hit,
     /// Something that reads as no number; the text as written.
     Unreadable(String),
+    /// An expression whose exact value takes more than [`ANSWER_CPU_TIME`] to work out or
+    /// to judge (`(1 + √2 + … + √47)^64`); the text as written.
+    TooLarge(String),
 }
+
+/// The CPU time one answer may take to be read and judged: a student's expression is
+/// worked out in milliseconds; one far larger is "too large to judge", and the others
+/// are judged.
+pub const ANSWER_CPU_TIME: std::time::Duration = std::time::Duration::from_secs(1);
 
 impl Given {
     pub fn to_f64(&self) -> Option<f64> {
         match self {
             Given::Exact(x) | Given::Decimal { value: x, .. } => Some(x.to_f64()),
-            Given::NoHit | Given::Hit | Given::Unreadable(_) => None,
+            Given::NoHit | Given::Hit | Given::Unreadable(_) | Given::TooLarge(_) => None,
         }
     }
 }
@@ -129,9 +137,10 @@ pub fn read_value(text: &str) -> Given {
             value,
         };
     }
-    match Exact::parse(&as_expression(text)) {
-        Ok(x) => Given::Exact(x),
-        Err(_) => Given::Unreadable(text.to_owned()),
+    match crate::exact::within_cpu_time(ANSWER_CPU_TIME, || Exact::parse(&as_expression(text))) {
+        Ok(Ok(x)) => Given::Exact(x),
+        Ok(Err(_)) => Given::Unreadable(text.to_owned()),
+        Err(_) => Given::TooLarge(text.to_owned()),
     }
 }
 

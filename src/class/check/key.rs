@@ -141,7 +141,7 @@ impl KeyValue {
         match given {
             Given::Exact(x) if *x == self.exact => Verdict::Right,
             Given::Exact(_) | Given::NoHit | Given::Hit => Verdict::Wrong,
-            Given::Unreadable(_) => Verdict::Unreadable,
+            Given::Unreadable(_) | Given::TooLarge(_) => Verdict::Unreadable,
             Given::Decimal { value, figures } => {
                 if (value.to_f64() - self.value).abs() <= self.margin {
                     return Verdict::Right;
@@ -216,7 +216,7 @@ impl KeyStep {
                 .map(|g| match g {
                     Given::Hit if hit => Verdict::Right,
                     Given::NoHit if !hit => Verdict::Right,
-                    Given::Unreadable(_) => Verdict::Unreadable,
+                    Given::Unreadable(_) | Given::TooLarge(_) => Verdict::Unreadable,
                     _ => Verdict::Wrong,
                 })
                 .collect()
@@ -226,7 +226,7 @@ impl KeyStep {
                 .iter()
                 .map(|g| match g {
                     Given::NoHit => Verdict::Right,
-                    Given::Unreadable(_) => Verdict::Unreadable,
+                    Given::Unreadable(_) | Given::TooLarge(_) => Verdict::Unreadable,
                     _ => Verdict::Wrong,
                 })
                 .collect()

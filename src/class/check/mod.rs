@@ -144,6 +144,8 @@ pub struct StepResult {
     pub values: Vec<Verdict>,
     /// The values that could not be read, as written.
     pub unreadable: Vec<String>,
+    /// Whether a value was too large to work out or judge within its CPU time.
+    pub too_large: bool,
     /// The expected value, as plain exact text per component.
     pub expected: Vec<String>,
     /// The expected value as the report shows it, per component.
@@ -246,7 +248,28 @@ pub fn judge_steps(
         .into_iter()
         .filter_map(|(step, given)| {
             let entry = steps.iter().find(|s| s.step == step)?;
-            let (values, diagnosis) = entry.judge(&given, judging);
+            // Each step within its own CPU time: one costly answer is too large to judge,
+            // and the others are judged.
+            let judged = crate::exact::within_cpu_time(answer::ANSWER_CPU_TIME, || {
+                entry.judge(&given, judging)
+            });
+            let (given, (values, diagnosis)) = match judged {
+                Ok(judged) => (given, judged),
+                Err(_) => {
+                    let texts: Vec<Given> = given
+                        .iter()
+                        .map(|g| match g {
+                            Given::Unreadable(text) | Given::TooLarge(text) => {
+                                Given::TooLarge(text.clone())
+                            }
+                            // Its value is what takes too long to write out.
+                            _ => Given::TooLarge("…".to_owned()),
+                        })
+                        .collect();
+                    let verdicts = vec![Verdict::Unreadable; texts.len()];
+                    (texts, (verdicts, Vec::new()))
+                }
+            };
             let verdict = values.iter().copied().max().unwrap_or(Verdict::Wrong);
             Some(StepResult {
                 step,
@@ -257,10 +280,11 @@ pub fn judge_steps(
                 unreadable: given
                     .iter()
                     .filter_map(|g| match g {
-                        Given::Unreadable(text) => Some(text.clone()),
+                        Given::Unreadable(text) | Given::TooLarge(text) => Some(text.clone()),
                         _ => None,
                     })
                     .collect(),
+                too_large: given.iter().any(|g| matches!(g, Given::TooLarge(_))),
                 values,
                 expected: entry.values.iter().map(|v| v.exact_text.clone()).collect(),
                 shown: entry.values.iter().map(|v| v.shown.clone()).collect(),
@@ -289,7 +313,11 @@ impl Report {
         use std::fmt::Write as _;
         let say = |k: &str| say(t, k, &[]);
         let mut out = String::new();
-        let _ = writeln!(out, "{} — {answers_file}", say("check_title"));
+        // Text from the answers file (its name, what a student typed) reaches the
+        // terminal only escaped: a carriage return or an escape sequence there could
+        // rewrite the verdicts shown above it.
+        let shown = crate::document::escape::terminal_text;
+        let _ = writeln!(out, "{} — {}", say("check_title"), shown(answers_file));
         for step in &self.steps {
             let name = match step.object {
                 Some(k) => format!("objects.{k}.{}", step.step),
@@ -304,9 +332,21 @@ impl Report {
             let line = match step.verdict {
                 Verdict::Unreadable => format!(
                     "{} « {} »{colon} {}",
-                    say("check_unreadable"),
-                    step.unreadable.join(" », « "),
-                    say("check_unreadable_help")
+                    say(if step.too_large {
+                        "check_too_large"
+                    } else {
+                        "check_unreadable"
+                    }),
+                    step.unreadable
+                        .iter()
+                        .map(|u| shown(u))
+                        .collect::<Vec<_>>()
+                        .join(" », « "),
+                    say(if step.too_large {
+                        "check_too_large_help"
+                    } else {
+                        "check_unreadable_help"
+                    })
                 ),
                 Verdict::Rounded => format!(
                     "{} {}",

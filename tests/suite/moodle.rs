@@ -5,7 +5,7 @@
 //! normal offered as a mistake with its feedback wherever it differs, the feedback text
 //! intact through Moodle's escaping, the question in French without identity factors.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

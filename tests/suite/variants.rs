@@ -3,7 +3,7 @@
 //! meets the template's constraints when solved again, and the Moodle quiz carries each
 //! variant's exact answers.
 
-mod common;
+use crate::common;
 
 use std::process::Command;
 
@@ -12,7 +12,7 @@ use raysteps::class::variants::{SplitMix64, generate};
 use raysteps::exact::Exact;
 use raysteps::solve::solve;
 
-const TEMPLATE: &str = include_str!("../examples/variants-template.toml");
+const TEMPLATE: &str = include_str!("../../examples/variants-template.toml");
 
 #[test]
 fn splitmix64_matches_its_reference() {
@@ -409,8 +409,8 @@ fn the_class_is_the_same_bytes_on_one_thread_and_on_three() {
     let one = class("1");
     let three = class("3");
     let names: Vec<&str> = one.iter().map(|(n, _)| n.as_str()).collect();
-    // 6 problem files, the sheet, the key and 6 figures.
-    assert_eq!(names.len(), 14, "{names:?}");
+    // 6 problem files, the sheet, the key, 6 figures and the manifest.
+    assert_eq!(names.len(), 15, "{names:?}");
     assert!(names.contains(&"figure-06.png") && names.contains(&"key.tex"));
     let key =
         String::from_utf8_lossy(&one.iter().find(|(n, _)| n == "key.tex").unwrap().1).into_owned();

@@ -4,7 +4,7 @@
 //! Checked by the real tools: pdflatex and pdftotext, and headless Chromium against a
 //! local HTTP server that records every request.
 
-mod common;
+use crate::common;
 
 use std::io::{BufRead, BufReader, Write};
 use std::net::TcpListener;

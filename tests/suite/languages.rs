@@ -2,7 +2,7 @@
 //! catalogue and no common English word outside its formulas, and the other way round,
 //! for every example and every test problem, in Markdown and LaTeX.
 
-mod common;
+use crate::common;
 
 use raysteps::document::{self, Format, strings};
 use raysteps::problem::{Input, Lang};

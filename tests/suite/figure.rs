@@ -3,8 +3,7 @@
 //! each panel reports, the ellipsoid is tested as a quadric in f64 built from the slides'
 //! matrices, and the Situation A points are the values worked by hand in situation_a.rs.
 
-#[path = "common/threads.rs"]
-mod threads;
+use crate::common::threads;
 use glam::camera::rh;
 use glam::{DMat4, DVec3, Vec2, Vec3};
 use raysteps::figure::{self, BACKGROUND, Camera, Figure, HIT, Scene};
@@ -291,7 +290,7 @@ fn the_legend_fits_and_names_only_what_is_drawn() {
         reader.next_frame(&mut rgb).unwrap();
         rgb
     };
-    let miss = Problem::from_toml(include_str!("../examples/miss.toml"), "miss.toml").unwrap();
+    let miss = Problem::from_toml(include_str!("../../examples/miss.toml"), "miss.toml").unwrap();
     for problem in [&Problem::situation_a(), &miss] {
         for lang in [Lang::Fr, Lang::En] {
             let options = document::Options {

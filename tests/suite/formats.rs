@@ -3,7 +3,7 @@
 //! statements come out as text in every format. pdflatex, pdftotext and Chromium are
 //! installed by `.ci/run`; where one is missing outside CI, its test says so and passes.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::process::Command;

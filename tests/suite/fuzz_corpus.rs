@@ -3,7 +3,7 @@
 //! every input the fuzzers kept stays handled. The fuzzing itself
 //! needs a nightly toolchain and cargo-fuzz: see fuzz/README.md.
 
-#[path = "../fuzz/checks.rs"]
+#[path = "../../fuzz/checks.rs"]
 mod checks;
 
 use std::path::Path;

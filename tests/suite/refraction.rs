@@ -5,8 +5,7 @@
 //! starts the refracted ray at the hit itself (the book offsets it by 1e-4 below the
 //! surface); where that moves the book's fifth digit, the test says so.
 
-#[path = "common/lit.rs"]
-mod lit;
+use crate::common::lit;
 use lit::{document, say};
 use raysteps::Exact;
 use raysteps::problem::{Input, Scene};

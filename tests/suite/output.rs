@@ -1,7 +1,9 @@
 //! How raysteps writes its files, tried as an attacker sharing the folder and as an
 //! unlucky user would: planted symbolic links are never followed, an existing file is
-//! replaced only with `--force`, an input never, parallel runs all succeed, and a killed
-//! run or a full disk leaves the old set of files or the new one, never a mix.
+//! replaced only with `--force`, an input never, parallel runs all succeed, a killed run
+//! or a full disk leaves the old set of files or the new one (or, killed during its
+//! renames, a mix beside the staged set the next run finishes), a staging folder someone
+//! else planted is never installed, and a smaller set replaces the set it replaces whole.
 
 use std::collections::BTreeMap;
 use std::os::unix::fs::symlink;
@@ -71,6 +73,13 @@ fn contents(dir: &Path) -> BTreeMap<String, Vec<u8>> {
         }
     }
     out
+}
+
+/// The files under `dir` a teacher sees: without the hidden manifest.
+fn visible(dir: &Path) -> BTreeMap<String, Vec<u8>> {
+    let mut files = contents(dir);
+    files.remove(".raysteps-manifest.json");
+    files
 }
 
 #[test]
@@ -196,12 +205,15 @@ fn parallel_runs_into_one_folder_all_succeed() {
         assert!(o.status.success(), "{}", stderr(&o));
     }
     let files = contents(&out);
-    assert_eq!(files.keys().collect::<Vec<_>>(), ["situation-a.html"]);
+    assert_eq!(
+        files.keys().collect::<Vec<_>>(),
+        [".raysteps-manifest.json", "situation-a.html"]
+    );
     let expected = raysteps(&["solve", "--format", "html"]).stdout;
     assert_eq!(files["situation-a.html"], expected);
 }
 
-/// The class folder after `variants --seed SEED` (22 files), made once, and how long
+/// The class folder after `variants --seed SEED` (22 files and the manifest), made once, and how long
 /// making it took.
 fn reference(seed: &str, dir: &Path) -> (BTreeMap<String, Vec<u8>>, Duration) {
     let out = dir.join(format!("ref-{seed}"));
@@ -241,7 +253,8 @@ fn a_killed_run_leaves_the_old_set_or_the_new_one() {
     let dir = tempfile::tempdir().unwrap();
     let (old, _) = reference("1", dir.path());
     let (new, took) = reference("2", dir.path());
-    assert_eq!(old.len(), 22);
+    // 20 variants, the sheet and the key, and the manifest.
+    assert_eq!(old.len(), 23);
     let class = dir.path().join("class");
     let c = class.to_str().unwrap();
     // Kills spread over a run as long as the one just measured (so over the solving, the
@@ -308,7 +321,7 @@ fn a_full_disk_leaves_the_old_files() {
     let o = raysteps(&["solve", "--lang", "en", "-o", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     let before = contents(&out);
-    assert_eq!(before.len(), 2, "{:?}", before.keys());
+    assert_eq!(visible(&out).len(), 2, "{:?}", before.keys());
     // A 16 KiB limit on any file written: the document fits, the figure does not.
     let script = format!(
         "trap '' XFSZ; ulimit -f 16; exec {} solve --lang fr --force -o {}",
@@ -338,7 +351,11 @@ fn killed_during_renames(complete: bool) -> (tempfile::TempDir, std::path::PathB
     .unwrap();
     std::fs::write(staging.join("notes.md"), "the killed run's notes\n").unwrap();
     if complete {
-        std::fs::write(staging.join(".complete"), "").unwrap();
+        std::fs::write(
+            staging.join(".complete"),
+            r#"{"files": ["notes.md", "situation-a.md"], "obsolete": []}"#,
+        )
+        .unwrap();
     }
     (dir, out)
 }
@@ -348,7 +365,7 @@ fn the_next_run_finishes_a_complete_set_a_killed_run_left() {
     let (_dir, out) = killed_during_renames(true);
     let o = raysteps(&["solve", "--format", "json", "-o", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let files = contents(&out);
+    let files = visible(&out);
     assert_eq!(
         files.keys().collect::<Vec<_>>(),
         ["notes.md", "situation-a.json", "situation-a.md"]
@@ -363,10 +380,212 @@ fn the_next_run_discards_an_incomplete_set_a_killed_run_left() {
     let before = raysteps(&["solve"]).stdout;
     let o = raysteps(&["solve", "--format", "json", "-o", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let files = contents(&out);
+    let files = visible(&out);
     assert_eq!(
         files.keys().collect::<Vec<_>>(),
         ["situation-a.json", "situation-a.md"]
     );
     assert_eq!(files["situation-a.md"], before);
+}
+
+/// Whether this test runs as root, the only user that can make files of another user.
+fn root() -> bool {
+    // SAFETY: geteuid has no preconditions.
+    unsafe { libc::geteuid() == 0 }
+}
+
+/// A staging folder as someone sharing `out` could plant it: a fake key, the sheet a
+/// link to a file of the teacher's, and a marker naming both.
+fn plant_staging(out: &Path, victim: &Path) -> std::path::PathBuf {
+    let staging = out.join(".raysteps-staging-planted");
+    std::fs::create_dir(&staging).unwrap();
+    std::fs::write(staging.join("key.md"), "the other user's key\n").unwrap();
+    symlink(victim, staging.join("sheet.md")).unwrap();
+    std::fs::write(
+        staging.join(".complete"),
+        r#"{"files": ["key.md", "sheet.md"], "obsolete": []}"#,
+    )
+    .unwrap();
+    staging
+}
+
+#[test]
+fn a_staging_folder_another_user_planted_is_left_alone() {
+    if !root() {
+        eprintln!("skipped: only root can make another user's files here");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let shared = dir.path().join("shared");
+    std::fs::create_dir(&shared).unwrap();
+    std::fs::set_permissions(
+        &shared,
+        std::os::unix::fs::PermissionsExt::from_mode(0o1777),
+    )
+    .unwrap();
+    let victim = dir.path().join("passwd");
+    std::fs::write(&victim, "root:x:0:0\n").unwrap();
+    let staging = plant_staging(&shared, &victim);
+    // Everything in it made by another user (uid 65534, "nobody").
+    for p in [
+        staging.join("key.md"),
+        staging.join("sheet.md"),
+        staging.join(".complete"),
+        staging.clone(),
+    ] {
+        std::os::unix::fs::lchown(&p, Some(65534), Some(65534)).unwrap();
+    }
+    let o = raysteps(&["solve", "--no-figure", "-o", shared.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("left alone") && stderr(&o).contains("another user made it"),
+        "{}",
+        stderr(&o)
+    );
+    let files = visible(&shared);
+    assert!(
+        !files.contains_key("key.md"),
+        "the planted key was installed"
+    );
+    assert!(std::fs::symlink_metadata(shared.join("sheet.md")).is_err());
+    assert!(files.contains_key("situation-a.md"));
+    assert!(
+        staging.join("key.md").exists(),
+        "another user's folder was removed"
+    );
+    assert_eq!(std::fs::read_to_string(&victim).unwrap(), "root:x:0:0\n");
+}
+
+#[test]
+fn a_staging_folder_holding_a_link_is_neither_finished_nor_removed() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    std::fs::create_dir(&out).unwrap();
+    let victim = dir.path().join("precious.txt");
+    std::fs::write(&victim, "precious").unwrap();
+    let staging = plant_staging(&out, &victim);
+    let o = raysteps(&["solve", "--no-figure", "-o", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("left alone") && stderr(&o).contains("a link"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(std::fs::symlink_metadata(out.join("sheet.md")).is_err());
+    assert!(!out.join("key.md").exists());
+    assert!(staging.join("key.md").exists());
+    assert_eq!(std::fs::read_to_string(&victim).unwrap(), "precious");
+}
+
+#[test]
+fn a_staging_folder_holding_files_its_marker_does_not_name_is_left_alone() {
+    let (_dir, out) = killed_during_renames(true);
+    let staging = out.join(".raysteps-staging-killed");
+    std::fs::write(staging.join("extra.md"), "slipped in\n").unwrap();
+    let o = raysteps(&["solve", "--format", "json", "-o", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("its marker does not name"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!out.join("extra.md").exists());
+    assert!(!out.join("notes.md").exists());
+}
+
+#[test]
+fn force_replaces_only_regular_files_never_a_fifo() {
+    let dir = tempfile::tempdir().unwrap();
+    let fifo = dir.path().join("figure.png");
+    let made = Command::new("mkfifo").arg(&fifo).status().unwrap();
+    assert!(made.success());
+    let o = raysteps(&["render", "-o", fifo.to_str().unwrap(), "--force"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("not a regular file"), "{}", stderr(&o));
+    assert!(std::os::unix::fs::FileTypeExt::is_fifo(
+        &std::fs::symlink_metadata(&fifo).unwrap().file_type()
+    ));
+    if root() {
+        // As root, the device every program writes to.
+        let o = raysteps(&["render", "-o", "/dev/null", "--force"]);
+        assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+        let null = std::fs::symlink_metadata("/dev/null").unwrap();
+        assert!(std::os::unix::fs::FileTypeExt::is_char_device(
+            &null.file_type()
+        ));
+    }
+}
+
+fn variants_into(out: &Path, count: &str, force: bool) -> Output {
+    let mut args = vec![
+        "variants".to_owned(),
+        template(),
+        "--count".into(),
+        count.into(),
+        "--seed".into(),
+        "3".into(),
+        "--no-figure".into(),
+        "-o".into(),
+        out.display().to_string(),
+    ];
+    if force {
+        args.push("--force".into());
+    }
+    raysteps(&args.iter().map(String::as_str).collect::<Vec<_>>())
+}
+
+#[test]
+fn a_smaller_class_replaces_the_larger_one_whole_and_leaves_other_files_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("class");
+    let o = variants_into(&out, "5", false);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // The teacher's own file, and another command's set beside the class.
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    let o = raysteps(&["solve", "--no-figure", "-o", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = variants_into(&out, "2", true);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let names: Vec<String> = visible(&out).into_keys().collect();
+    assert_eq!(
+        names,
+        [
+            "key.md",
+            "notes.txt",
+            "sheet.md",
+            "situation-a.md",
+            "variant-01.toml",
+            "variant-02.toml"
+        ]
+    );
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.txt")).unwrap(),
+        "mine"
+    );
+}
+
+#[test]
+fn a_lock_held_by_another_process_is_waited_for_and_said() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    std::fs::create_dir(&out).unwrap();
+    let lock = std::fs::File::open(&out).unwrap();
+    lock.lock().unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+        .args(["solve", "--no-figure", "-o"])
+        .arg(&out)
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    lock.unlock().unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("is locked by another process") && stderr(&o).contains("waiting"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!stderr(&o).contains("exact arithmetic"), "{}", stderr(&o));
+    assert!(out.join("situation-a.md").exists());
 }

@@ -2,7 +2,7 @@
 //! stability suite, in both languages, compiled by pdflatex without an overfull line wider
 //! than 1 pt (read from the .log, as a teacher's TeX would report it).
 
-mod common;
+use crate::common;
 
 use raysteps::document::{self, Format};
 use raysteps::problem::{Input, Lang, Problem};

@@ -8,7 +8,7 @@
 //! tests/answers), `# lang: en` (optional), `# expect: STEP=VERDICT …` (every step it
 //! gives), `# mistakes: STEP=KEY,KEY …` (the mistakes named, in order; none elsewhere).
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

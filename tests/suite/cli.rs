@@ -112,8 +112,8 @@ fn output_folder_receives_the_named_file() {
     files.sort();
     assert_eq!(
         files,
-        ["sphere.md", "sphere.png"],
-        "the document, its figure, and no temporary file"
+        [".raysteps-manifest.json", "sphere.md", "sphere.png"],
+        "the document, its figure, the manifest of what was written, and no temporary file"
     );
     assert!(written.contains("![") && written.contains("](sphere.png)"));
     let bare = dir.path().join("bare");

@@ -1,6 +1,8 @@
 //! Test helpers shared by the integration tests.
 
 pub mod fixed;
+pub mod lit;
+pub mod threads;
 
 /// Whether an external tool (pdflatex, chromium, …) runs here. In CI (`CI` set, where
 /// `.ci/run` installs them) a missing tool fails the test; elsewhere it is skipped with a

@@ -2,7 +2,7 @@
 //! decimals and f64. Expected values are identities worked by hand (each noted), or come
 //! from the independent fixed-point evaluator in `common::fixed`.
 
-mod common;
+use crate::common;
 
 use std::cmp::Ordering;
 

@@ -2,8 +2,7 @@
 //! expected values are The Ray Tracer Challenge's (chapters 7 and 8), worked by hand from
 //! its formulas, or an f64 brute force written here with glam.
 
-#[path = "common/threads.rs"]
-mod threads;
+use crate::common::threads;
 use raysteps::Exact;
 use raysteps::problem::{Input, Scene};
 use raysteps::solve::scene::{HitRef, solve_scene};

@@ -1,7 +1,7 @@
 //! Field laws and exact decisions on random exact numbers (proptest), checked against the
 //! independent fixed-point evaluator where a value is needed.
 
-mod common;
+use crate::common;
 
 use std::cmp::Ordering;
 

@@ -3,8 +3,7 @@
 //! a scene. Exact arithmetic needs no epsilon offset for the shadow ray; where that makes a
 //! value differ from the book's, the test says why.
 
-#[path = "common/lit.rs"]
-mod lit;
+use crate::common::lit;
 use lit::{document, say};
 use raysteps::Exact;
 use raysteps::problem::{Input, Scene};

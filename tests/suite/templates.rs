@@ -1,7 +1,7 @@
 //! A teacher's own templates and catalogues, the display options, and the PDF output,
 //! through the command line.
 
-mod common;
+use crate::common;
 
 use std::process::{Command, Output};
 
@@ -262,12 +262,37 @@ fn a_class_from_exported_templates_is_the_built_in_class() {
         files
     };
     let built_in = class("built-in", &[]);
-    assert_eq!(built_in.len(), 8);
+    // Six variants, the sheet, the key and the manifest.
+    assert_eq!(built_in.len(), 9);
     assert_eq!(class("exported", &["--templates", f]), built_in);
+    // In LaTeX a teacher's sentences are made text (no sentence runs TeX): the built-in
+    // ones, exported, are unchanged by it.
     assert_eq!(
-        class("exported-tex", &["--templates", f, "--format", "tex"]).len(),
-        8
+        class("exported-tex", &["--templates", f, "--format", "tex"]),
+        class("built-in-tex", &["--format", "tex"])
     );
+    let list = raysteps(&["example", "--list"]);
+    for name in text(&list.stdout).lines() {
+        let problem = dir.path().join(format!("{name}.toml"));
+        std::fs::write(&problem, raysteps(&["example", name]).stdout).unwrap();
+        let p = problem.to_str().unwrap();
+        let built_in = raysteps(&["solve", p, "--format", "tex", "--no-figure"]);
+        let exported = raysteps(&[
+            "solve",
+            p,
+            "--format",
+            "tex",
+            "--no-figure",
+            "--templates",
+            f,
+        ]);
+        assert!(
+            built_in.status.success(),
+            "{name}: {}",
+            text(&built_in.stderr)
+        );
+        assert_eq!(text(&exported.stdout), text(&built_in.stdout), "{name}");
+    }
 }
 
 #[test]

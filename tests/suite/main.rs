@@ -1,0 +1,34 @@
+//! The integration tests, one crate: each file a module, linked once (thirty separately
+//! linked test binaries took most of CI's build), run in parallel by `cargo nextest run`.
+//! The memory ceiling's test stays its own crate: it installs a global allocator.
+
+mod attacks;
+mod check;
+mod cli;
+mod common;
+mod cross_check;
+mod documents;
+mod exact;
+mod exact_laws;
+mod exact_trig;
+mod exercise;
+mod figure;
+mod formats;
+mod fuzz_corpus;
+mod hardening;
+mod hostile;
+mod interval;
+mod languages;
+mod moodle;
+mod output;
+mod pdf_fit;
+mod properties;
+mod refraction;
+mod scenes;
+mod sentences;
+mod shading;
+mod shapes;
+mod situation_a;
+mod stability;
+mod templates;
+mod variants;
