@@ -188,87 +188,6 @@ fn inside_folder(dir: &Path, path: &Path, shown: &str) -> Result<(), ReportError
     }
 }
 
-/// A teacher's catalogue sentence as a LaTeX document takes it: text, with math between
-/// `$…$` kept where [`math_is_safe`] keeps a statement's (else shown as text); every TeX
-/// special character of the text made literal, so that no sentence runs a command
-/// (`Correction \input{/etc/hostname}` would put the host's name into the PDF). A `*_tex`
-/// key (the book's title, set in italics) is TeX: it is kept when it uses only `\emph`,
-/// `\textit` and `\textbf` on plain text, and made literal otherwise. Every built-in
-/// sentence a LaTeX document prints is unchanged by it (the exported catalogue writes the
-/// built-in documents, a test).
-///
-/// [`math_is_safe`]: crate::document::escape::math_is_safe
-pub fn latex_sentence(key: &str, sentence: &str) -> String {
-    use crate::document::escape::math_is_safe;
-    if key.ends_with("_tex") && tex_markup_is_safe(sentence) {
-        return sentence.to_owned();
-    }
-    let push_text = |out: &mut String, c: char| match c {
-        '\\' => out.push_str("\\textbackslash{}"),
-        '{' | '}' | '#' | '%' | '&' | '_' | '$' => {
-            out.push('\\');
-            out.push(c);
-        }
-        '~' => out.push_str("\\textasciitilde{}"),
-        '^' => out.push_str("\\textasciicircum{}"),
-        c if crate::document::escape::acts_unseen(c) => out.push(' '),
-        c => out.push(c),
-    };
-    let chars: Vec<char> = sentence.chars().collect();
-    let mut out = String::with_capacity(sentence.len());
-    let mut i = 0;
-    while i < chars.len() {
-        if chars[i] != '$' {
-            push_text(&mut out, chars[i]);
-            i += 1;
-            continue;
-        }
-        // A formula: from this dollar (or pair) to the matching one.
-        let display = chars.get(i + 1) == Some(&'$');
-        let open = if display { 2 } else { 1 };
-        let close = (i + open..chars.len())
-            .find(|&j| chars[j] == '$' && (!display || chars.get(j + 1) == Some(&'$')));
-        let Some(end) = close else {
-            push_text(&mut out, '$');
-            i += 1;
-            continue;
-        };
-        let body: String = chars[i + open..end].iter().collect();
-        let fence = if display { "$$" } else { "$" };
-        if math_is_safe(&body) {
-            out.push_str(fence);
-            out.push_str(&body);
-            out.push_str(fence);
-        } else {
-            // Shown as text, between literal dollars.
-            out.push_str("\\$");
-            body.chars().for_each(|c| push_text(&mut out, c));
-            out.push_str("\\$");
-        }
-        i = end + open;
-    }
-    out
-}
-
-/// Whether a `*_tex` sentence is text under `\emph`, `\textit` or `\textbf` only.
-fn tex_markup_is_safe(sentence: &str) -> bool {
-    if sentence.contains("^^") || sentence.contains(['$', '#', '%', '&', '~', '^', '_']) {
-        return false;
-    }
-    let mut rest = sentence;
-    while let Some(at) = rest.find('\\') {
-        let name: String = rest[at + 1..]
-            .chars()
-            .take_while(char::is_ascii_alphabetic)
-            .collect();
-        if !["emph", "textit", "textbf"].contains(&name.as_str()) {
-            return false;
-        }
-        rest = &rest[at + 1 + name.len()..];
-    }
-    !sentence.chars().any(crate::document::escape::acts_unseen)
-}
-
 /// The catalogue of `lang` for a document written by `escaper`: a teacher's sentences
 /// made safe for its format (see [`latex_sentence`]); the built-in ones as they are.
 pub fn strings_for(
@@ -657,42 +576,6 @@ mod tests {
                 let names: Vec<&String> = compiled.shown.keys().collect();
                 assert_eq!(names, ["solution.md", "statement.md"]);
             }
-        }
-    }
-
-    #[test]
-    fn a_sentence_that_would_run_tex_is_made_text() {
-        let made = |key: &str, sentence: &str| latex_sentence(key, sentence);
-        assert_eq!(
-            made("correction", "Correction \\input{/etc/hostname}"),
-            "Correction \\textbackslash{}input\\{/etc/hostname\\}"
-        );
-        assert_eq!(
-            made("correction", "Correction $\\input{x}$"),
-            "Correction \\$\\textbackslash{}input\\{x\\}\\$"
-        );
-        assert_eq!(
-            made("correction", "^^5cinput{x}"),
-            "\\textasciicircum{}\\textasciicircum{}5cinput\\{x\\}"
-        );
-        assert_eq!(
-            made("book_tex", "\\input{x}"),
-            "\\textbackslash{}input\\{x\\}"
-        );
-        assert_eq!(
-            made("c", "100 % & t_min #1 ~"),
-            "100 \\% \\& t\\_min \\#1 \\textasciitilde{}"
-        );
-        // Kept: safe math, and the book's title in italics.
-        let kept = [
-            (
-                "correction",
-                "Correction : $t = \\dfrac{1}{2}$ et $$x^2$$ ; $\\vec \\ell$",
-            ),
-            ("book_tex", "\\emph{Le lancer de rayons}"),
-        ];
-        for (key, sentence) in kept {
-            assert_eq!(made(key, sentence), sentence, "{sentence}");
         }
     }
 }

@@ -29,6 +29,7 @@ mod sentences;
 mod shading;
 mod shapes;
 mod situation_a;
+mod snapshots;
 mod stability;
 mod templates;
 mod variants;

@@ -18,7 +18,7 @@ const EPS: f64 = 1e-9;
 
 /// A problem as the test knows it: the shape, the slides' factors and the ray.
 #[derive(Clone, Debug)]
-struct Case {
+pub(crate) struct Case {
     /// `None` for the sphere; `Some(None)` for the unit plane; `Some(Some((point, normal)))`.
     plane: Option<Option<([i64; 3], [i64; 3])>>,
     /// The cube [−1, 1]³ (then `plane` is `None`).
@@ -41,7 +41,7 @@ fn d(a: [i64; 3]) -> DVec3 {
 }
 
 impl Case {
-    fn toml(&self) -> String {
+    pub(crate) fn toml(&self) -> String {
         let shape = match self.plane {
             None if self.cube => "shape = \"cube\"\n".to_owned(),
             None if self.cylinder.is_some() => format!(
@@ -403,7 +403,7 @@ fn placed(plane: Option<Option<([i64; 3], [i64; 3])>>, scale: [i64; 3]) -> Case 
 }
 
 /// The problems: edge families first, then random ones.
-fn cases() -> Vec<Case> {
+pub(crate) fn cases() -> Vec<Case> {
     let mut out = Vec::new();
     for scale in [[1, 1, 1], [2, 2, 2], [1, 2, 3], [3, 2, 1], [2, 1, 1]] {
         let s = scale;
