@@ -157,7 +157,7 @@ pub fn whole_solve(data: &[u8]) {
     let twin = solve::<Interval<f64>>(&problem);
     let float = solve::<f64>(&problem);
     if let (Ok(twin), Ok(float)) = (twin, float)
-        && raysteps::accuracy::decided(&twin)
+        && raysteps::solve::decided(&twin)
         && twin.hits.len() == exact.hits.len()
     {
         assert_eq!(

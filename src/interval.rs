@@ -7,16 +7,27 @@
 //! both its true value and the value the plain float solver computes with the same
 //! formulas, so its width bounds that solver's error. Sine and cosine come from the
 //! platform's libm, whose error is below one ulp; their enclosure is widened by two.
+//!
+//! This module is numbers only: the interval's arithmetic over a [`Float`]. It becomes one
+//! of the solver's scalars in `geometry::scalar`.
 
-use std::cmp::Ordering;
 use std::fmt;
 use std::ops::{Add, Mul, Neg, Sub};
 
-use crate::exact::{ArithError, Exact, NoExactForm};
-use crate::geometry::scalar::Scalar;
-
-/// The float types an interval can be made of.
-pub trait Float: Scalar + Copy + PartialOrd + fmt::Debug {
+/// The float types an interval can be made of: the primitive operations its arithmetic
+/// rounds outward. (That an interval is a [`Scalar`] the solver computes with is said in
+/// `geometry::scalar`, which knows all four modes; this module knows only floats.)
+///
+/// [`Scalar`]: crate::geometry::scalar::Scalar
+pub trait Float:
+    Copy
+    + PartialOrd
+    + fmt::Debug
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Neg<Output = Self>
+{
     fn down(self) -> Self;
     fn up(self) -> Self;
     fn max_of(self, o: Self) -> Self;
@@ -108,7 +119,7 @@ impl<F: Float> Interval<F> {
     /// upper end of −∞ its negative; a NaN end makes the interval every number. Underflow
     /// needs nothing more: one ulp down from 0 is below the smallest subnormal's true value.
     #[inline]
-    fn widened(lo: F, hi: F) -> Interval<F> {
+    pub fn widened(lo: F, hi: F) -> Interval<F> {
         let max = F::max_finite();
         // Both ends finite (so neither is NaN): the common case, one step each way.
         if lo >= -max && lo <= max && hi >= -max && hi <= max {
@@ -129,7 +140,7 @@ impl<F: Float> Interval<F> {
 
     /// The enclosure of four candidate ends (of a product or a quotient).
     #[inline]
-    fn hull([a, b, c, d]: [F; 4]) -> Interval<F> {
+    pub fn hull([a, b, c, d]: [F; 4]) -> Interval<F> {
         if [a, b, c, d].iter().any(|e| e.is_nan_value()) {
             return Interval::whole();
         }
@@ -206,127 +217,3 @@ macro_rules! by_ref {
     )*};
 }
 by_ref!(Add add, Sub sub, Mul mul);
-
-impl<F: Float> Scalar for Interval<F> {
-    const NAME: &'static str = "interval";
-    const ROUNDOFF: f64 = F::ROUNDOFF;
-    type Twin = Interval<F>;
-
-    fn twin(&self) -> Interval<F> {
-        *self
-    }
-
-    fn width(&self) -> f64 {
-        (self.hi.to_f64_value() - self.lo.to_f64_value()).next_up()
-    }
-
-    fn from_exact(x: &Exact) -> Interval<F> {
-        let v = F::from_exact(x);
-        // A point only when the float is exactly the value (not merely its shortest decimal).
-        if x.is_rational() && Exact::from_f64(v.to_f64_value()).is_some_and(|f| f == *x) {
-            Interval::point(v)
-        } else {
-            Interval::widened(v, v)
-        }
-    }
-
-    fn from_i64(n: i64) -> Interval<F> {
-        Interval::point(F::from_i64(n))
-    }
-
-    /// The sign of the midpoint: the branch the plain float solver most likely takes. Where
-    /// the interval contains zero the decision is not certain; see [`Interval::contains_zero`].
-    fn sign(&self) -> Ordering {
-        if self.lo > F::zero() {
-            Ordering::Greater
-        } else if self.hi < F::zero() {
-            Ordering::Less
-        } else if self.lo == F::zero() && self.hi == F::zero() {
-            Ordering::Equal
-        } else {
-            self.mid().partial_cmp(&0.0).unwrap_or(Ordering::Equal)
-        }
-    }
-
-    fn sqrt(&self) -> Result<Interval<F>, ArithError> {
-        if self.hi < F::zero() {
-            return Err(ArithError::NegativeSqrt);
-        }
-        let lo = self.lo.max_of(F::zero());
-        Ok(Interval {
-            lo: lo.raw_sqrt().down().max_of(F::zero()),
-            hi: self.hi.raw_sqrt().up(),
-        })
-    }
-
-    fn checked_div(&self, o: &Interval<F>) -> Result<Interval<F>, ArithError> {
-        if o.contains_zero() {
-            return Err(ArithError::DivisionByZero);
-        }
-        Ok(Interval::hull([
-            self.lo.raw_div(o.lo),
-            self.lo.raw_div(o.hi),
-            self.hi.raw_div(o.lo),
-            self.hi.raw_div(o.hi),
-        ]))
-    }
-
-    fn cos_sin_deg(degrees: &Exact) -> Result<(Interval<F>, Interval<F>), NoExactForm> {
-        let (c, s) = F::cos_sin_deg(degrees)?;
-        let wide = |x: F| {
-            if x == F::zero() || x == F::from_i64(1) || x == F::from_i64(-1) {
-                // Multiples of 90° are reduced exactly before the float sine is taken.
-                Interval::point(x)
-            } else {
-                Interval {
-                    lo: x.down().down(),
-                    hi: x.up().up(),
-                }
-            }
-        };
-        Ok((wide(c), wide(s)))
-    }
-
-    fn to_f64(&self) -> f64 {
-        self.mid()
-    }
-
-    fn exponent2(&self) -> i32 {
-        F::exponent2(&self.hi.max_of(-self.lo))
-    }
-
-    fn mul_add(&self, a: &Interval<F>, b: &Interval<F>) -> Interval<F> {
-        // Two rounded operations enclose the fused one.
-        *self * *a + *b
-    }
-
-    fn mul_pow2(&self, e: i32) -> Interval<F> {
-        let (lo, hi) = (self.lo.mul_pow2(e), self.hi.mul_pow2(e));
-        // Scaling by a power of two is exact where the result is a normal float (or the
-        // end was zero); a subnormal, zero or infinite result was rounded, and is widened.
-        let exact = |from: F, to: F| to.is_normal_value() || from == F::zero();
-        if exact(self.lo, lo) && exact(self.hi, hi) {
-            Interval { lo, hi }
-        } else {
-            Interval::widened(lo, hi)
-        }
-    }
-
-    fn is_finite(&self) -> bool {
-        self.lo.is_finite() && self.hi.is_finite()
-    }
-}
-
-impl Interval<f64> {
-    /// An exact value's enclosure, rounded outward; for a float its value as a point (the
-    /// shading that uses it runs in exact mode, where every channel is enclosed).
-    pub fn from_exact_scalar<S: Scalar>(x: &S) -> Interval<f64> {
-        match x.as_exact() {
-            Some(e) => Interval::from_exact(e),
-            None => {
-                let v = x.to_f64();
-                Interval { lo: v, hi: v }
-            }
-        }
-    }
-}

@@ -51,6 +51,7 @@ pub mod interval;
 pub mod limits;
 pub mod output;
 pub mod problem;
+pub mod rng;
 pub mod solve;
 
 pub use exact::{ArithError, Exact, Rational};

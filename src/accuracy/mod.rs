@@ -12,11 +12,12 @@ use serde::Serialize;
 
 use crate::exact::Exact;
 use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::FloatMode;
 use crate::geometry::scalar::Scalar;
-use crate::geometry::shape::{Work, quadratic_roots};
-use crate::interval::{Float, Interval};
+use crate::geometry::shape::quadratic_roots;
+use crate::interval::Interval;
 use crate::problem::Problem;
-use crate::solve::{Formulas, Prepared, Solution, SolveError, solve_with, trace, vec3};
+use crate::solve::{Formulas, Prepared, Solution, SolveError, decided, solve_with, trace, vec3};
 
 pub mod plot;
 pub mod random;
@@ -120,14 +121,6 @@ fn angle_deg<S: Scalar>(n: &Vec3<S>, e: &Vec3<Exact>) -> f64 {
     sin.atan2(cos).to_degrees()
 }
 
-/// Whether the interval twin decides hit or miss: the signs the shape decides on (the
-/// sphere's discriminant, the plane's n·v) and every t's sign lie outside their
-/// enclosures' zero.
-pub fn decided<F: Float>(s: &Solution<Interval<F>>) -> bool {
-    s.work.deciding().into_iter().all(|x| !x.contains_zero())
-        && s.hits.iter().all(|h| !h.t.contains_zero())
-}
-
 /// The median times of the lean solve on the problem converted once ([`trace`]), and of
 /// that conversion ([`Prepared::new`]); the solve's time is the full solution's where the
 /// conversion fails.
@@ -152,7 +145,7 @@ fn lean_times<S: Scalar>(
     }
 }
 
-fn float_row<F: Float>(
+fn float_row<F: FloatMode>(
     problem: &Problem,
     exact: &Solution<Exact>,
     formulas: Formulas,
@@ -262,7 +255,7 @@ pub fn kahan_table(budget: Duration) -> Table {
     );
     let (_, exact_roots) =
         quadratic_roots(&a, &b, &c, Formulas::Textbook).expect("Kahan's quadratic has real roots");
-    fn row<F: Float>(
+    fn row<F: FloatMode>(
         a: &Exact,
         b: &Exact,
         c: &Exact,

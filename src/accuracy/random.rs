@@ -16,11 +16,12 @@ use std::time::Instant;
 use rayon::prelude::*;
 use serde::Serialize;
 
-use crate::class::variants::SplitMix64;
 use crate::exact::Exact;
 use crate::geometry::linalg::Vec3;
-use crate::interval::{Float, Interval};
+use crate::geometry::scalar::FloatMode;
+use crate::interval::Interval;
 use crate::problem::Problem;
+use crate::rng::SplitMix64;
 use crate::solve::{Formulas, Prepared, Solution, solve_with, trace, vec3};
 
 /// Which problems are drawn.
@@ -212,7 +213,7 @@ fn lean_time<S: crate::geometry::scalar::Scalar>(
     start.elapsed().as_nanos() as f64 / f64::from(runs)
 }
 
-fn mode_outcome<F: Float>(
+fn mode_outcome<F: FloatMode>(
     problem: &Problem,
     exact: &Solution<Exact>,
     formulas: Formulas,
@@ -225,7 +226,7 @@ fn mode_outcome<F: Float>(
         .and_then(|s| s.first_hit.map(|i| &s.hits[i]))
         .filter(|h| h.t.to_f64().is_finite());
     let hit = first.is_some();
-    let certified = twin.as_ref().is_some_and(super::decided);
+    let certified = twin.as_ref().is_some_and(crate::solve::decided);
     // The twin's decision, and whether its enclosure of the first t holds the exact one.
     let twin_first = twin.as_ref().and_then(|s| s.first_hit.map(|i| &s.hits[i]));
     let twin_hit = twin_first.is_some();

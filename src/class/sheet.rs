@@ -9,11 +9,11 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::class::variants::Variant;
+use crate::document::backend::SceneContext;
 use crate::document::backend::templated::{LATEX_NESTED, MARKDOWN_NESTED};
 use crate::document::backend::{
     LATEX_HEADINGS_NESTED, MARKDOWN_HEADINGS_NESTED, backend, html_page,
 };
-use crate::document::scene::SceneContext;
 use crate::document::templates::{Strings, Templates};
 use crate::document::view::DocumentView;
 use crate::document::{

@@ -18,33 +18,7 @@ use crate::problem::{Input, Problem, ProblemError};
 use crate::solve::scene::solve_scene_with;
 use crate::solve::{Formulas, Hit, solve_with};
 
-/// SplitMix64 (Steele, Lea and Flood, 2014): tiny, fast, and the same on every platform.
-pub struct SplitMix64(u64);
-
-impl SplitMix64 {
-    pub fn new(seed: u64) -> SplitMix64 {
-        SplitMix64(seed)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// A uniform integer in 0..n (n > 0), without modulo bias.
-    pub fn below(&mut self, n: u64) -> u64 {
-        let limit = u64::MAX - u64::MAX % n;
-        loop {
-            let x = self.next_u64();
-            if x < limit {
-                return x % n;
-            }
-        }
-    }
-}
+use crate::rng::SplitMix64;
 
 /// What a variant's first t must look like.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

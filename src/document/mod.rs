@@ -15,6 +15,7 @@ pub mod html;
 pub mod pdflatex;
 pub mod precision;
 pub mod scene;
+pub mod scene_view;
 pub mod templates;
 pub mod view;
 
@@ -22,8 +23,9 @@ use std::fmt;
 use std::path::PathBuf;
 
 use crate::exact::Exact;
+use crate::geometry::scalar::FloatMode;
 use crate::geometry::scalar::Scalar;
-use crate::interval::{Float, Interval};
+use crate::interval::Interval;
 use crate::problem::{Input, Lang, Problem, ProblemError};
 use crate::solve::scene::SceneSolution;
 use crate::solve::{Solution, solve};
@@ -367,7 +369,7 @@ pub(crate) fn place_figure(
 }
 
 /// A float mode's document, warned when its interval twin cannot decide hit or miss.
-fn float_document<F: Float>(
+fn float_document<F: FloatMode>(
     problem: &Problem,
     options: &Options,
     backend: &dyn Backend,
@@ -376,7 +378,7 @@ fn float_document<F: Float>(
     let s = solve::<F>(problem).map_err(|e| precision::solve_error(problem, options, e))?;
     let uncertain = !solve::<Interval<F>>(problem)
         .as_ref()
-        .is_ok_and(crate::accuracy::decided);
+        .is_ok_and(crate::solve::decided);
     document(problem, &s, options, backend, note, uncertain)
 }
 

@@ -158,6 +158,21 @@ pub struct DisplayPolicy {
     pub decimal_comma: bool,
 }
 
+/// A shape writes its steps' numbers through the display policy, knowing no document.
+impl crate::geometry::shape::ShowNumbers for DisplayPolicy {
+    fn number<S: Scalar>(&self, x: &S) -> serde_json::Value {
+        serde_json::to_value(self.shown(x)).expect("a number's view serialises")
+    }
+
+    fn vector<S: Scalar>(&self, v: &Vec3<S>) -> serde_json::Value {
+        serde_json::to_value(DisplayPolicy::vector(self, v)).expect("a vector's view serialises")
+    }
+
+    fn tex<S: Scalar>(&self, x: &S) -> String {
+        self.shown(x).tex
+    }
+}
+
 impl DisplayPolicy {
     pub fn for_lang(lang: Lang) -> DisplayPolicy {
         DisplayPolicy {

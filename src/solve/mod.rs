@@ -536,3 +536,13 @@ fn preserves_angles<S: Scalar>(m: &Mat4<S>) -> bool {
         && negligible(&(gram(1, 1) - &k))
         && negligible(&(gram(2, 2) - &k))
 }
+
+/// Whether the interval twin decides hit or miss: the signs the shape decides on (the
+/// sphere's discriminant, the plane's n·v) and every t's sign lie outside their
+/// enclosures' zero.
+pub fn decided<F: crate::geometry::scalar::FloatMode>(
+    s: &Solution<crate::interval::Interval<F>>,
+) -> bool {
+    s.work.deciding().into_iter().all(|x| !x.contains_zero())
+        && s.hits.iter().all(|h| !h.t.contains_zero())
+}

@@ -104,7 +104,7 @@ proptest! {
         ) else {
             return Ok(());
         };
-        prop_assume!(raysteps::accuracy::decided(&twin));
+        prop_assume!(raysteps::solve::decided(&twin));
         prop_assert_eq!(float.first_hit.is_some(), exact.first_hit.is_some());
         prop_assert_eq!(float.hits.len(), exact.hits.len());
         for ((e, f), i) in exact.hits.iter().zip(&float.hits).zip(&twin.hits) {

@@ -313,7 +313,7 @@ fn the_json_gives_the_refraction() {
 // ------------------------------------------------------------------ against a brute force
 
 use glam::DVec3;
-use raysteps::class::variants::SplitMix64;
+use raysteps::rng::SplitMix64;
 
 /// A sphere of centre `c` and radius `r` with its material, met in world space directly
 /// (no matrices): |o + t·d − c|² = r².

@@ -10,9 +10,9 @@
 //! so every quantity is a small rational: a tolerance of 1e-9 tells zero from non-zero.
 
 use glam::{DMat4, DVec3};
-use raysteps::class::variants::SplitMix64;
 use raysteps::document::{self, Format, strings};
 use raysteps::problem::{Lang, Problem};
+use raysteps::rng::SplitMix64;
 
 const EPS: f64 = 1e-9;
 

@@ -362,7 +362,7 @@ fn the_json_gives_the_shading() {
 // ------------------------------------------------------------------ against a brute force
 
 use glam::{DMat4, DVec3};
-use raysteps::class::variants::SplitMix64;
+use raysteps::rng::SplitMix64;
 
 /// A random sphere or plane: shape, uniform-or-not scale, rotation, translation.
 #[derive(Clone, Debug)]

@@ -8,8 +8,9 @@ use crate::common;
 use std::process::Command;
 
 use raysteps::class::moodle::moodle_xml;
-use raysteps::class::variants::{SplitMix64, generate};
+use raysteps::class::variants::generate;
 use raysteps::exact::Exact;
+use raysteps::rng::SplitMix64;
 use raysteps::solve::solve;
 
 const TEMPLATE: &str = include_str!("../../examples/variants-template.toml");

@@ -3,10 +3,10 @@
 
 use serde::Serialize;
 
+use crate::document::backend::SceneJob;
 use crate::document::backend::templated::{MARKDOWN, MARKDOWN_NESTED, STATEMENT, Templated};
 use crate::document::backend::{Backend, FigurePlace, Job};
 use crate::document::escape::{self, TextEscaper};
-use crate::document::scene::SceneJob;
 use crate::document::templates::{Strings, Templates};
 use crate::document::{Document, ReportError};
 

@@ -1,9 +1,9 @@
 //! JSON: the solution's numbers (see `view::SolutionJson`, a contract with test suites),
 //! no template, no figure.
 
+use crate::document::backend::SceneJob;
 use crate::document::backend::{Backend, FigurePlace, Job};
 use crate::document::escape::{MARKDOWN, TextEscaper};
-use crate::document::scene::SceneJob;
 use crate::document::view::SolutionJson;
 use crate::document::{Document, ReportError};
 

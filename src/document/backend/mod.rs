@@ -12,7 +12,7 @@ use serde::Serialize;
 pub use html::{CORRECTION_PART, Html, STATEMENT_PART, page as html_page, page_of_html};
 
 use crate::document::escape::TextEscaper;
-use crate::document::scene::SceneJob;
+use crate::document::scene_view::{SceneJson, SceneView};
 use crate::document::templates::{Strings, Templates};
 use crate::document::view::{DocumentView, SolutionJson};
 use crate::document::{Document, Format, ReportError};
@@ -112,5 +112,43 @@ impl Job<'_> {
             fragment: self.fragment,
             headings,
         }
+    }
+}
+
+/// What a backend renders for a scene.
+pub struct SceneJob<'a> {
+    pub view: SceneView,
+    pub json: SceneJson,
+    pub t: Strings,
+    pub templates: &'a Templates,
+    pub fragment: bool,
+    pub headings: &'static [&'static str],
+    pub files: Vec<(String, Vec<u8>)>,
+}
+
+/// What `scene.md` and `scene.tex` receive: the view, `t` and `fragment`.
+#[derive(Serialize)]
+pub struct SceneContext<'a> {
+    #[serde(flatten)]
+    pub view: &'a SceneView,
+    pub t: &'a Strings,
+    pub fragment: bool,
+    pub headings: &'static [&'static str],
+}
+
+impl SceneJob<'_> {
+    /// The scene template of `ext` for this job's view, `part` of it.
+    pub fn text(&self, ext: &str, part: &'static str) -> Result<String, ReportError> {
+        let mut view = self.view.clone();
+        view.part = part;
+        self.templates.render(
+            &format!("scene.{ext}"),
+            &SceneContext {
+                view: &view,
+                t: &self.t,
+                fragment: self.fragment,
+                headings: self.headings,
+            },
+        )
     }
 }

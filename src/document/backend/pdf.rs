@@ -1,10 +1,10 @@
 //! PDF: the LaTeX document (never a fragment) run through pdflatex, the figure beside it in
 //! pdflatex's folder.
 
+use crate::document::backend::SceneJob;
 use crate::document::backend::templated::LATEX;
 use crate::document::backend::{Backend, FigurePlace, Job};
 use crate::document::escape::{self, TextEscaper};
-use crate::document::scene::SceneJob;
 use crate::document::{Document, ReportError, pdflatex};
 
 pub struct Pdf;

@@ -1,12 +1,12 @@
 //! Markdown and LaTeX: each one template of the view (`solution.md`, `solution.tex`), the
 //! figure in a file beside the document. HTML and PDF are built on their text.
 
+use crate::document::backend::SceneJob;
 use crate::document::backend::{
     Backend, FigurePlace, Job, LATEX_HEADINGS, LATEX_HEADINGS_NESTED, MARKDOWN_HEADINGS,
     MARKDOWN_HEADINGS_NESTED,
 };
 use crate::document::escape::{self, TextEscaper};
-use crate::document::scene::SceneJob;
 use crate::document::{Document, ReportError};
 
 /// A format that is one template's text.

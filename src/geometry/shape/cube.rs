@@ -13,14 +13,14 @@ use std::cmp::Ordering;
 
 use serde_json::json;
 
-use crate::document::view::DisplayPolicy;
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::ShowNumbers;
+use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
     Bounds, Formulas, Hits, Ray, Roots, Shape, ShapeError, ShapeHit, ShapeSpec, Work,
 };
-use crate::problem::{Params, ProblemError};
 
 /// The cube [−1, 1]³.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -245,7 +245,7 @@ impl<S: Scalar> Shape<S> for Cube {
         Cube
     }
 
-    fn view(&self, work: &Slabs<S>, policy: &DisplayPolicy) -> serde_json::Value {
+    fn view(&self, work: &Slabs<S>, policy: &impl ShowNumbers) -> serde_json::Value {
         let axes: Vec<serde_json::Value> = work
             .axes
             .iter()
@@ -253,12 +253,12 @@ impl<S: Scalar> Shape<S> for Cube {
             .map(|(a, name)| {
                 json!({
                     "name": name,
-                    "origin": policy.shown(&a.origin),
-                    "direction": policy.shown(&a.direction),
+                    "origin": policy.number(&a.origin),
+                    "direction": policy.number(&a.direction),
                     "parallel": a.slab.is_none(),
                     "inside": a.margin.as_ref().is_some_and(|m| m.sign() != Ordering::Less),
-                    "enter": a.slab.as_ref().map(|(lo, _)| policy.shown(lo)),
-                    "exit": a.slab.as_ref().map(|(_, hi)| policy.shown(hi)),
+                    "enter": a.slab.as_ref().map(|(lo, _)| policy.number(lo)),
+                    "exit": a.slab.as_ref().map(|(_, hi)| policy.number(hi)),
                     // Which of the two t is the entry: the face at −1 when v_a > 0.
                     "enter_face": if a.direction.sign() == Ordering::Less { "1" } else { "-1" },
                 })
@@ -279,8 +279,8 @@ impl<S: Scalar> Shape<S> for Cube {
         json!({
             "axes": axes,
             "crossed": crossed,
-            "t_min": policy.shown(&work.t_min),
-            "t_max": policy.shown(&work.t_max),
+            "t_min": policy.number(&work.t_min),
+            "t_max": policy.number(&work.t_max),
             "case": if parallel_outside {
                 "outside"
             } else {
@@ -304,7 +304,7 @@ impl ShapeSpec for Cube {
         ),
     ];
 
-    fn read(_: &mut Params<'_>) -> Result<Cube, ProblemError> {
+    fn read(_: &mut dyn ShapeParams) -> Result<Cube, ParamError> {
         Ok(Cube)
     }
 

@@ -8,13 +8,13 @@
 //! Problem file: `minimum`, `maximum` (each optional, unbounded when absent; any number
 //! form), `closed` (true or false, default false).
 
-use crate::document::view::DisplayPolicy;
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::ShowNumbers;
+use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::revolved::{self, Extent, Revolved};
 use crate::geometry::shape::{Bounds, Formulas, Hits, Ray, Shape, ShapeError, ShapeHit, ShapeSpec};
-use crate::problem::{Params, ProblemError};
 
 /// The unit cylinder about y between its bounds.
 #[derive(Clone, Debug, PartialEq)]
@@ -77,7 +77,7 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
         }
     }
 
-    fn view(&self, work: &Revolved<S>, policy: &DisplayPolicy) -> serde_json::Value {
+    fn view(&self, work: &Revolved<S>, policy: &impl ShowNumbers) -> serde_json::Value {
         revolved::view(work, &self.extent, policy)
     }
 }
@@ -95,7 +95,7 @@ impl ShapeSpec for Cylinder {
         ),
     ];
 
-    fn read(params: &mut Params<'_>) -> Result<Cylinder, ProblemError> {
+    fn read(params: &mut dyn ShapeParams) -> Result<Cylinder, ParamError> {
         Ok(Cylinder {
             extent: Extent::read(params, "cylinder")?,
         })

@@ -14,6 +14,7 @@
 pub mod cone;
 pub mod cube;
 pub mod cylinder;
+pub mod params;
 pub mod plane;
 pub mod quadratic;
 mod registry;
@@ -26,11 +27,10 @@ use std::fmt;
 use arrayvec::ArrayVec;
 use serde::Serialize;
 
-use crate::document::view::DisplayPolicy;
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
-use crate::problem::{Params, ProblemError};
+pub use params::{ParamError, Point, ShapeParams};
 
 pub use cone::Cone;
 pub use cube::{Cube, Slabs};
@@ -267,7 +267,7 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
 
     /// What the shape's template partial receives: its parameters and its work, each
     /// number shown by `policy`.
-    fn view(&self, work: &Self::Work, policy: &DisplayPolicy) -> serde_json::Value;
+    fn view(&self, work: &Self::Work, policy: &impl ShowNumbers) -> serde_json::Value;
 }
 
 /// A shape as a problem file gives it: its keys in the `[object]` table.
@@ -280,13 +280,26 @@ pub trait ShapeSpec: Shape<crate::exact::Exact> + Sized {
     const TEMPLATES: &'static [(&'static str, &'static str)];
 
     /// Reads the shape's parameters, refusing a degenerate one at its place.
-    fn read(params: &mut Params<'_>) -> Result<Self, ProblemError>;
+    fn read(params: &mut dyn ShapeParams) -> Result<Self, ParamError>;
 
     /// The shape's parameters as Unicode text, under the capital names its catalogue
     /// sentence `shape_<name>` uses (the plane's `POINT` and `NORMAL`), for a one-line
     /// statement such as a Moodle question's; a `VARIANT` picks the sentence
     /// `shape_<name>_<variant>` (the cylinder's `open` or `closed`).
     fn parameters(&self) -> Vec<(&'static str, String)>;
+}
+
+/// How a shape's numbers are written into the view of its steps (what its template
+/// partial receives): the documents' display policy implements it, so that a shape knows
+/// no document. A number's view is an object with its forms (`tex`, `decimal`, …); see
+/// `document::view::Shown`.
+pub trait ShowNumbers {
+    /// A number's view.
+    fn number<S: Scalar>(&self, x: &S) -> serde_json::Value;
+    /// A vector's view.
+    fn vector<S: Scalar>(&self, v: &Vec3<S>) -> serde_json::Value;
+    /// A number as LaTeX alone.
+    fn tex<S: Scalar>(&self, x: &S) -> String;
 }
 
 /// A vector as plain text with Unicode symbols: `(3, −√2/2, 0)`.

@@ -6,14 +6,14 @@
 
 use serde_json::json;
 
-use crate::document::view::DisplayPolicy;
 use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::ShowNumbers;
+use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
     Bounds, Formulas, Hits, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work, plain_vector,
 };
-use crate::problem::{Params, ProblemError};
 
 /// The plane through `point` with normal `normal` (non-zero).
 #[derive(Clone, Debug, PartialEq)]
@@ -144,12 +144,12 @@ impl<S: Scalar> Shape<S> for Plane<S> {
         }
     }
 
-    fn view(&self, work: &PlaneIntersection<S>, policy: &DisplayPolicy) -> serde_json::Value {
+    fn view(&self, work: &PlaneIntersection<S>, policy: &impl ShowNumbers) -> serde_json::Value {
         json!({
             "point": policy.vector(&self.point),
             "normal": policy.vector(&self.normal),
-            "numerator": policy.shown(&work.numerator),
-            "denominator": policy.shown(&work.denominator),
+            "numerator": policy.number(&work.numerator),
+            "denominator": policy.number(&work.denominator),
             "parallel": work.t.is_none(),
             "unit": self.is_unit(),
         })
@@ -169,7 +169,7 @@ impl ShapeSpec for Plane {
     /// Both `point` and `normal`, or neither: the unit plane y = 0 of object space, as the
     /// sphere is the unit sphere. One without the other is refused, never completed by a
     /// silent default.
-    fn read(params: &mut Params<'_>) -> Result<Plane, ProblemError> {
+    fn read(params: &mut dyn ShapeParams) -> Result<Plane, ParamError> {
         let point = params.vector("point", "the plane's point")?;
         let normal = params.vector("normal", "the plane's normal")?;
         match (point, normal) {

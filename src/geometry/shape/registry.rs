@@ -6,16 +6,16 @@
 //! shape is a variant in [`AnyShape`] and [`AnyWork`], a line in `dispatch!` and one in
 //! [`SHAPES`]; see `docs/adding-a-shape.md`.
 
-use crate::document::view::DisplayPolicy;
 use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::ShowNumbers;
+use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
     Barycentric, Bounds, Cone, Cube, Cylinder, Formulas, Hits, Intersection, Plane,
     PlaneIntersection, Quadratic, Ray, Revolved, Shape, ShapeError, ShapeHit, ShapeSpec, Slabs,
     Slipped, Sphere, Triangle, Work,
 };
-use crate::problem::{Params, ProblemError};
 
 /// One of the shapes, in the precision `S` (exact as the problem gives it).
 #[derive(Clone, Debug, PartialEq)]
@@ -47,11 +47,11 @@ pub struct ShapeEntry {
     pub keys: &'static [&'static str],
     /// (format, built-in partial text).
     pub templates: &'static [(&'static str, &'static str)],
-    read: fn(&mut Params<'_>) -> Result<AnyShape, ProblemError>,
+    read: fn(&mut dyn ShapeParams) -> Result<AnyShape, ParamError>,
 }
 
 impl ShapeEntry {
-    pub fn read(&self, params: &mut Params<'_>) -> Result<AnyShape, ProblemError> {
+    pub fn read(&self, params: &mut dyn ShapeParams) -> Result<AnyShape, ParamError> {
         (self.read)(params)
     }
 }
@@ -202,7 +202,7 @@ impl<S: Scalar> AnyShape<S> {
 
     /// The view of the shape's work for its template partial; `None` when the work is not
     /// this shape's.
-    pub fn view(&self, work: &AnyWork<S>, policy: &DisplayPolicy) -> Option<serde_json::Value> {
+    pub fn view(&self, work: &AnyWork<S>, policy: &impl ShowNumbers) -> Option<serde_json::Value> {
         match (self, work) {
             (AnyShape::Sphere(s), AnyWork::Sphere(w)) => Some(s.view(w, policy)),
             (AnyShape::Plane(s), AnyWork::Plane(w)) => Some(s.view(w, policy)),

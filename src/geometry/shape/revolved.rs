@@ -9,14 +9,14 @@ use std::cmp::Ordering;
 
 use serde_json::json;
 
-use crate::document::view::DisplayPolicy;
 use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::ShowNumbers;
+use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
     Bounds, Formulas, Hits, Ray, Roots, ShapeError, ShapeHit, Slipped, Work, quadratic_roots,
 };
-use crate::problem::{Params, ProblemError};
 
 /// The bounds and caps of a cylinder or a cone.
 #[derive(Clone, Debug, PartialEq)]
@@ -54,7 +54,7 @@ impl<S: Scalar> Extent<S> {
 impl Extent {
     /// `minimum`, `maximum` (any number form, each optional) and `closed` (default false),
     /// refused when the bounds leave nothing (minimum ≥ maximum) or a cap has no bound.
-    pub fn read(params: &mut Params<'_>, shape: &str) -> Result<Extent, ProblemError> {
+    pub fn read(params: &mut dyn ShapeParams, shape: &str) -> Result<Extent, ParamError> {
         let minimum = params.number("minimum", &format!("the {shape}'s minimum"))?;
         let maximum = params.number("maximum", &format!("the {shape}'s maximum"))?;
         let closed = params.boolean("closed", &format!("the {shape}'s `closed`"))?;
@@ -338,8 +338,8 @@ pub fn parameters(extent: &Extent) -> Vec<(&'static str, String)> {
 }
 
 /// The bounds as math: `1 < y < 2`, `y > 0`, `-\infty < y < +\infty`.
-fn bounds_tex<S: Scalar>(extent: &Extent<S>, policy: &DisplayPolicy) -> String {
-    let tex = |x: &S| policy.shown(x).tex;
+fn bounds_tex<S: Scalar>(extent: &Extent<S>, policy: &impl ShowNumbers) -> String {
+    let tex = |x: &S| policy.tex(x);
     match (&extent.minimum, &extent.maximum) {
         (Some(lo), Some(hi)) => format!("{} < y < {}", tex(lo), tex(hi)),
         (Some(lo), None) => format!("y > {}", tex(lo)),
@@ -352,13 +352,13 @@ fn bounds_tex<S: Scalar>(extent: &Extent<S>, policy: &DisplayPolicy) -> String {
 pub fn view<S: Scalar>(
     work: &Revolved<S>,
     extent: &Extent<S>,
-    policy: &DisplayPolicy,
+    policy: &impl ShowNumbers,
 ) -> serde_json::Value {
     json!({
-        "a": policy.shown(&work.a),
-        "b": policy.shown(&work.b),
-        "c": policy.shown(&work.c),
-        "discriminant": policy.shown(&work.discriminant),
+        "a": policy.number(&work.a),
+        "b": policy.number(&work.b),
+        "c": policy.number(&work.c),
+        "discriminant": policy.number(&work.discriminant),
         "a_zero": work.a.is_zero(),
         "b_zero": work.b.is_zero(),
         // A = B = C = 0: the ray runs along the side.
@@ -369,23 +369,23 @@ pub fn view<S: Scalar>(
             Ordering::Less => "negative",
         },
         "roots": work.roots.iter().map(|r| json!({
-            "t": policy.shown(&r.t),
-            "y": policy.shown(&r.y),
+            "t": policy.number(&r.t),
+            "y": policy.number(&r.y),
             "place": r.place,
         })).collect::<Vec<_>>(),
         "bounded": extent.minimum.is_some() || extent.maximum.is_some(),
         "bounds": bounds_tex(extent, policy),
-        "minimum": extent.minimum.as_ref().map(|m| policy.shown(m)),
-        "maximum": extent.maximum.as_ref().map(|m| policy.shown(m)),
+        "minimum": extent.minimum.as_ref().map(|m| policy.number(m)),
+        "maximum": extent.maximum.as_ref().map(|m| policy.number(m)),
         "closed": work.closed,
         "open_end": extent.closed && (extent.minimum.is_none() || extent.maximum.is_none()),
         "parallel_to_caps": work.parallel_to_caps,
         "caps": work.caps.iter().map(|c| json!({
             "end": c.end,
-            "y": policy.shown(&c.y),
-            "t": policy.shown(&c.t),
-            "distance2": policy.shown(&c.distance2),
-            "radius2": policy.shown(&c.radius2),
+            "y": policy.number(&c.y),
+            "t": policy.number(&c.t),
+            "distance2": policy.number(&c.distance2),
+            "radius2": policy.number(&c.radius2),
             "kept": c.kept,
         })).collect::<Vec<_>>(),
     })

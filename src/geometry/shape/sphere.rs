@@ -14,15 +14,15 @@ use std::cmp::Ordering;
 
 use serde_json::json;
 
-use crate::document::view::DisplayPolicy;
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::ShowNumbers;
+use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
     Bounds, Formulas, Hits, Ray, Roots, Shape, ShapeError, ShapeHit, ShapeSpec, Slipped, Work,
     quadratic_roots,
 };
-use crate::problem::{Params, ProblemError};
 
 /// The unit sphere (R = 1, centre r_S = 0).
 #[derive(Clone, Debug, PartialEq)]
@@ -196,19 +196,19 @@ impl<S: Scalar> Shape<S> for Sphere {
         Sphere
     }
 
-    fn view(&self, work: &Quadratic<S>, policy: &DisplayPolicy) -> serde_json::Value {
+    fn view(&self, work: &Quadratic<S>, policy: &impl ShowNumbers) -> serde_json::Value {
         json!({
-            "a": policy.shown(&work.a),
-            "b": policy.shown(&work.b),
-            "c": policy.shown(&work.c),
-            "discriminant": policy.shown(&work.discriminant),
+            "a": policy.number(&work.a),
+            "b": policy.number(&work.b),
+            "c": policy.number(&work.c),
+            "discriminant": policy.number(&work.discriminant),
             "discriminant_sign": match work.discriminant.sign() {
                 Ordering::Greater => "positive",
                 Ordering::Equal => "zero",
                 Ordering::Less => "negative",
             },
             "case": case(work),
-            "roots": work.roots.iter().map(|r| policy.shown(r)).collect::<Vec<_>>(),
+            "roots": work.roots.iter().map(|r| policy.number(r)).collect::<Vec<_>>(),
         })
     }
 }
@@ -246,7 +246,7 @@ impl ShapeSpec for Sphere {
         ),
     ];
 
-    fn read(_: &mut Params<'_>) -> Result<Sphere, ProblemError> {
+    fn read(_: &mut dyn ShapeParams) -> Result<Sphere, ParamError> {
         Ok(Sphere)
     }
 

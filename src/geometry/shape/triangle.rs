@@ -12,14 +12,14 @@ use std::cmp::Ordering;
 
 use serde_json::json;
 
-use crate::document::view::DisplayPolicy;
 use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::ShowNumbers;
+use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
     Bounds, Formulas, Hits, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work, plain_vector,
 };
-use crate::problem::{Params, ProblemError};
 
 /// The triangle p1 p2 p3.
 #[derive(Clone, Debug, PartialEq)]
@@ -198,7 +198,7 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         }
     }
 
-    fn view(&self, work: &Barycentric<S>, policy: &DisplayPolicy) -> serde_json::Value {
+    fn view(&self, work: &Barycentric<S>, policy: &impl ShowNumbers) -> serde_json::Value {
         let [p1, p2, p3] = &self.vertices;
         json!({
             "p1": policy.vector(p1),
@@ -207,14 +207,14 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
             "e1": policy.vector(&work.e1),
             "e2": policy.vector(&work.e2),
             "p": policy.vector(&work.p),
-            "det": policy.shown(&work.det),
+            "det": policy.number(&work.det),
             "s": work.s.as_ref().map(|s| policy.vector(s)),
-            "u": work.u.as_ref().map(|u| policy.shown(u)),
+            "u": work.u.as_ref().map(|u| policy.number(u)),
             "q": work.q.as_ref().map(|q| policy.vector(q)),
-            "v": work.v.as_ref().map(|v| policy.shown(v)),
-            "t": work.t.as_ref().map(|t| policy.shown(t)),
+            "v": work.v.as_ref().map(|v| policy.number(v)),
+            "t": work.t.as_ref().map(|t| policy.number(t)),
             "u_plus_v": match (&work.u, &work.v) {
-                (Some(u), Some(v)) => Some(policy.shown(&(u.clone() + v))),
+                (Some(u), Some(v)) => Some(policy.number(&(u.clone() + v))),
                 _ => None,
             },
             "case": work.case,
@@ -236,7 +236,7 @@ impl ShapeSpec for Triangle {
     ];
 
     /// `vertices`, required: three points not on one line.
-    fn read(params: &mut Params<'_>) -> Result<Triangle, ProblemError> {
+    fn read(params: &mut dyn ShapeParams) -> Result<Triangle, ParamError> {
         let Some(points) = params.points("vertices", 3, "the triangle's `vertices`")? else {
             return Err(
                 params.missing("a triangle needs `vertices = [[x, y, z], [x, y, z], [x, y, z]]`")

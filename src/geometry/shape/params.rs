@@ -1,0 +1,52 @@
+//! What a shape reads from its table in a problem file, without knowing the file: the
+//! shape asks [`ShapeParams`] for its keys by name and gets exact values with the spans
+//! where the file gives them, and refuses a degenerate one at its span. The problem's
+//! reader implements it (and so the file format stays the problem's); a shape's error
+//! comes back as a [`ParamError`], to which the reader adds the file's name.
+
+use std::ops::Range;
+
+use toml::Spanned;
+
+use crate::exact::Exact;
+use crate::geometry::linalg::Vec3;
+
+/// A point of a shape's parameters, with where the file gives it.
+pub type Point = Spanned<Vec3<Exact>>;
+
+/// Why a shape's parameters are refused: one sentence, at a line and column of the file
+/// when it has one.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ParamError {
+    /// (line, column), from 1.
+    pub at: Option<(usize, usize)>,
+    pub message: String,
+}
+
+/// The keys of a shape's table left for the shape, which takes those it reads. `what`
+/// names a value in error sentences ("the plane's normal").
+pub trait ShapeParams {
+    /// The vector under `key` (three numbers), with its span, when the file gives one.
+    fn vector(&mut self, key: &str, what: &str) -> Result<Option<Point>, ParamError>;
+
+    /// The `count` points under `key` (`[[x, y, z], …]`), with the list's span.
+    fn points(
+        &mut self,
+        key: &str,
+        count: usize,
+        what: &str,
+    ) -> Result<Option<Spanned<Vec<Point>>>, ParamError>;
+
+    /// The number under `key` (an integer, a decimal or an exact expression string), with
+    /// its span, when the file gives one.
+    fn number(&mut self, key: &str, what: &str) -> Result<Option<Spanned<Exact>>, ParamError>;
+
+    /// The boolean under `key`, with its span, when the file gives one.
+    fn boolean(&mut self, key: &str, what: &str) -> Result<Option<Spanned<bool>>, ParamError>;
+
+    /// An error for a required key the shape does not find: at the file's `shape = …`.
+    fn missing(&self, message: &str) -> ParamError;
+
+    /// An error at `span` of the problem file.
+    fn error_at(&self, span: &Range<usize>, message: &str) -> ParamError;
+}

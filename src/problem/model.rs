@@ -1,0 +1,306 @@
+//! The typed problem, as the rest of raysteps sees it: one object or a scene (objects
+//! with their materials, lights, a ray or a camera), every number exact as the teacher
+//! wrote it, and the error every reading step reports (file, line, column, what to do).
+
+use std::fmt;
+
+use crate::exact::{Exact, NoExactForm, Rational};
+use crate::geometry::linalg::Vec3;
+use crate::geometry::shape::AnyShape;
+use crate::geometry::transform::Elementary;
+
+/// A line and column (1-based, in characters) of a problem file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Place {
+    pub line: usize,
+    pub column: usize,
+}
+
+impl Place {
+    /// The place of a byte offset in `text`.
+    pub(crate) fn of(text: &str, offset: usize) -> Place {
+        let before = &text[..offset.min(text.len())];
+        let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+        Place {
+            line: before.matches('\n').count() + 1,
+            column: before[line_start..].chars().count() + 1,
+        }
+    }
+}
+
+/// Why a problem file cannot be used: where, and what to do about it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ProblemError {
+    pub file: String,
+    pub place: Option<Place>,
+    pub message: String,
+}
+
+impl fmt::Display for ProblemError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.place {
+            Some(p) => write!(f, "{}:{}:{}: {}", self.file, p.line, p.column, self.message),
+            None => write!(f, "{}: {}", self.file, self.message),
+        }
+    }
+}
+
+impl std::error::Error for ProblemError {}
+
+/// The language of the correction.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum Lang {
+    #[default]
+    Fr,
+    En,
+}
+
+impl Lang {
+    pub fn code(self) -> &'static str {
+        match self {
+            Lang::Fr => "fr",
+            Lang::En => "en",
+        }
+    }
+}
+
+/// A text of the problem file: one string, as written, or one per language
+/// (`statement = { fr = "…", en = "…" }`), so that a document is in one language.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Text {
+    Plain(String),
+    Languages(Vec<(Lang, String)>),
+}
+
+impl From<&str> for Text {
+    fn from(text: &str) -> Text {
+        Text::Plain(text.to_owned())
+    }
+}
+
+impl From<String> for Text {
+    fn from(text: String) -> Text {
+        Text::Plain(text)
+    }
+}
+
+impl Text {
+    /// The text for a document in `lang`: the plain text, or that language's; `None` when
+    /// the file gives other languages only.
+    pub fn in_lang(&self, lang: Lang) -> Option<&str> {
+        match self {
+            Text::Plain(text) => Some(text),
+            Text::Languages(texts) => texts
+                .iter()
+                .find(|(l, _)| *l == lang)
+                .map(|(_, t)| t.as_str()),
+        }
+    }
+
+    /// The text in `lang`, else in any language the file gives (a title is a name).
+    pub fn in_lang_or_any(&self, lang: Lang) -> &str {
+        match (self.in_lang(lang), self) {
+            (Some(text), _) => text,
+            (None, Text::Languages(texts)) => texts.first().map_or("", |(_, t)| t.as_str()),
+            (None, Text::Plain(text)) => text,
+        }
+    }
+}
+
+/// A problem: one object, its placement, the ray. The unit every correction works, alone
+/// or as one object of a [`Scene`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    pub title: Option<Text>,
+    /// Markdown text of the exercise.
+    pub statement: Option<Text>,
+    /// The language the file asks for, if it does.
+    pub lang: Option<Lang>,
+    pub object: Object,
+    pub ray: Ray,
+    /// Where the file gives the ray, for errors found while solving.
+    pub ray_place: Option<Place>,
+}
+
+/// One object: its unit shape and its placement in the world.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Object {
+    /// The name a scene gives it (`name = "…"` in `[[objects]]`), as written.
+    pub name: Option<String>,
+    /// The unit geometry in object space, exact.
+    pub shape: AnyShape,
+    /// Applied first to last: M(object→world) = Tₙ⋯T₁.
+    pub transform: Vec<Elementary>,
+    /// Whether `transform` came from scale/rotate/translate (the slides' order).
+    pub slides_order: bool,
+    /// Angles without an exact cosine and sine, with where the file gives them.
+    pub inexact_angles: Vec<(Option<Place>, NoExactForm)>,
+    /// Where the file gives the object.
+    pub place: Option<Place>,
+    /// How it is lit (`material = { … }`), in a scene with lights; the book's defaults
+    /// otherwise.
+    pub material: Material,
+}
+
+/// The Ray Tracer Challenge's material: a colour (RGB, 0 … 1 each) and the Phong
+/// coefficients. Reflection and refraction are read but worked only at depth 0 today.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Material {
+    pub colour: [Exact; 3],
+    pub ambient: Exact,
+    pub diffuse: Exact,
+    pub specular: Exact,
+    /// The specular exponent: a whole number from 1 to 10,000.
+    pub shininess: u32,
+    pub reflective: Exact,
+    pub transparency: Exact,
+    pub refractive_index: Exact,
+}
+
+impl Default for Material {
+    /// The book's: white, ambient 0.1, diffuse 0.9, specular 0.9, shininess 200, neither
+    /// reflective nor transparent, refractive index 1.
+    fn default() -> Material {
+        let tenth = |k: i64| Exact::from(Rational::new(k.into(), 10.into()));
+        Material {
+            colour: ints([1, 1, 1]),
+            ambient: tenth(1),
+            diffuse: tenth(9),
+            specular: tenth(9),
+            shininess: 200,
+            reflective: Exact::from(0),
+            transparency: Exact::from(0),
+            refractive_index: Exact::from(1),
+        }
+    }
+}
+
+/// A point light: its position and its intensity (RGB).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Light {
+    pub position: [Exact; 3],
+    pub intensity: [Exact; 3],
+    pub place: Option<Place>,
+}
+
+/// A scene: several objects seen along one ray, given or from a camera's pixel. A file
+/// with `[[objects]]` or `[camera]` is one, even with a single object.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    pub title: Option<Text>,
+    pub statement: Option<Text>,
+    pub lang: Option<Lang>,
+    pub objects: Vec<Object>,
+    pub sight: Sight,
+    /// The point lights (`[[lights]]`); none: the correction stops at the visible point.
+    pub lights: Vec<Light>,
+    /// How many bounces of a reflected ray are followed (`[trace] depth`; 1 by default
+    /// when some material reflects, else 0).
+    pub depth: u32,
+}
+
+/// Where a scene's ray comes from.
+#[derive(Clone, Debug, PartialEq)]
+#[allow(
+    clippy::large_enum_variant,
+    reason = "a scene holds one, read once from its file"
+)]
+pub enum Sight {
+    /// Given in `[ray]`, with its place.
+    Ray(Ray, Option<Place>),
+    /// Through one pixel of `[camera]`.
+    Camera(Camera),
+}
+
+/// A pinhole camera, The Ray Tracer Challenge's: an eye at `from` looking at `to`, `up`
+/// giving the image's vertical, `fov` degrees across the image's longer side, an image of
+/// `size` pixels (width, height), and the pixel whose ray is worked (column, row from the
+/// top left).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Camera {
+    pub from: [Exact; 3],
+    pub to: [Exact; 3],
+    pub up: [Exact; 3],
+    /// The field of view, in degrees, strictly between 0 and 180.
+    pub fov: Exact,
+    pub size: [u32; 2],
+    pub pixel: [u32; 2],
+    /// Half the field of view has no exact tangent (then only a float mode solves it).
+    pub inexact_fov: Option<(Option<Place>, NoExactForm)>,
+    pub place: Option<Place>,
+}
+
+/// What a problem file holds: one object and a ray, or a scene.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Input {
+    Problem(Box<Problem>),
+    Scene(Box<Scene>),
+}
+
+impl From<Problem> for Input {
+    fn from(p: Problem) -> Input {
+        Input::Problem(Box::new(p))
+    }
+}
+
+/// The most objects a scene may hold: every one is worked in full.
+pub const MAX_OBJECTS: usize = 32;
+
+/// The most lights a scene may hold: each casts a shadow ray through every object.
+pub const MAX_LIGHTS: usize = 8;
+
+/// The largest image side a camera may have, in pixels.
+pub const MAX_IMAGE_SIDE: u32 = 4096;
+
+impl Scene {
+    /// Every angle of the scene without an exact cosine and sine: the objects', then the
+    /// camera's half field of view.
+    pub fn inexact_angles(&self) -> Vec<(Option<Place>, NoExactForm)> {
+        let mut all: Vec<_> = self
+            .objects
+            .iter()
+            .flat_map(|o| o.inexact_angles.iter().cloned())
+            .collect();
+        if let Sight::Camera(camera) = &self.sight
+            && let Some(e) = &camera.inexact_fov
+        {
+            all.push(e.clone());
+        }
+        all
+    }
+
+    /// Object `k` with the world ray `ray`, as a problem of its own.
+    pub fn object_problem(&self, k: usize, ray: Ray) -> Problem {
+        Problem {
+            title: None,
+            statement: None,
+            lang: self.lang,
+            object: self.objects[k].clone(),
+            ray,
+            ray_place: self.sight_place(),
+        }
+    }
+
+    /// Where the file gives the ray or the camera.
+    pub fn sight_place(&self) -> Option<Place> {
+        match &self.sight {
+            Sight::Ray(_, place) => *place,
+            Sight::Camera(c) => c.place,
+        }
+    }
+}
+
+/// The world-space ray r(t) = origin + direction·t.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ray {
+    pub origin: [Exact; 3],
+    pub direction: [Exact; 3],
+}
+
+pub(crate) fn vec3(v: &[Exact; 3]) -> Vec3<Exact> {
+    Vec3::new(v[0].clone(), v[1].clone(), v[2].clone())
+}
+
+pub(crate) fn ints(v: [i64; 3]) -> [Exact; 3] {
+    v.map(Exact::from)
+}

@@ -1,0 +1,946 @@
+//! The problem file validated into the model: every key checked, every number made exact,
+//! every error one sentence naming the file, the line and the column, and what to do. The
+//! keys of an `[object]` table left for its shape are [`Params`], which the shape reads
+//! through `ShapeParams`.
+
+use std::ops::Range;
+
+use toml::Spanned;
+
+use num_traits::ToPrimitive;
+
+use crate::exact::{Exact, NoExactForm, Rational};
+use crate::geometry::linalg::Vec3;
+use crate::geometry::shape::{AnyShape, SHAPES};
+use crate::geometry::transform::{self, Elementary};
+
+use super::examples::SITUATION_A_TOML;
+use super::model::*;
+use crate::geometry::shape::{ParamError, Point, ShapeParams};
+
+use super::raw::*;
+
+// ------------------------------------------------------------------ validation
+
+/// An object as read, with where its material is (a material without a light is refused).
+pub(super) struct ReadObject {
+    pub(super) object: Object,
+    pub(super) material_place: Option<Place>,
+}
+
+pub(super) struct Reader<'a> {
+    pub(super) text: &'a str,
+    pub(super) file: &'a str,
+}
+
+impl Reader<'_> {
+    pub(super) fn place(&self, span: &Range<usize>) -> Place {
+        Place::of(self.text, span.start)
+    }
+
+    pub(super) fn error(&self, span: Option<Range<usize>>, message: &str) -> ProblemError {
+        ProblemError {
+            file: self.file.to_owned(),
+            place: span.map(|s| self.place(&s)),
+            message: message.to_owned(),
+        }
+    }
+
+    pub(super) fn at(&self, span: &Range<usize>, message: &str) -> ProblemError {
+        self.error(Some(span.clone()), message)
+    }
+
+    fn number(&self, n: &Spanned<Number>, what: &str) -> Result<Exact, ProblemError> {
+        self.number_at(n.get_ref(), &n.span(), what)
+    }
+
+    pub(super) fn number_at(
+        &self,
+        n: &Number,
+        span: &Range<usize>,
+        what: &str,
+    ) -> Result<Exact, ProblemError> {
+        match n {
+            Number::Int(i) => Ok(Exact::from(*i)),
+            Number::Float => {
+                let literal: String = self.text[span.clone()].chars().filter(|&c| c != '_').collect();
+                if literal.contains("inf") || literal.contains("nan") {
+                    return Err(self.at(span, &format!("{what} must be a finite number, not {literal}")));
+                }
+                Exact::parse(&literal).map_err(|e| self.at(span, &format!("{what}: {}", e.message)))
+            }
+            Number::Text(t) => Exact::parse(t).map_err(|e| {
+                // The expression starts after the opening quote.
+                let start = span.start + 1 + t.char_indices().nth(e.column - 1).map_or(t.len(), |(i, _)| i);
+                self.at(
+                    &(start..start),
+                    &format!("{what}: {} in \"{t}\"; write a number or an expression such as \"sqrt(2)/2\"", e.message),
+                )
+            }),
+        }
+    }
+
+    pub(super) fn vec3(
+        &self,
+        v: &Spanned<Vec<Spanned<Number>>>,
+        what: &str,
+    ) -> Result<[Exact; 3], ProblemError> {
+        self.vec3_at(v.get_ref(), &v.span(), what)
+    }
+
+    pub(super) fn vec3_at(
+        &self,
+        items: &[Spanned<Number>],
+        span: &Range<usize>,
+        what: &str,
+    ) -> Result<[Exact; 3], ProblemError> {
+        if items.len() != 3 {
+            return Err(self.at(
+                span,
+                &format!("{what} needs 3 numbers [x, y, z], found {}", items.len()),
+            ));
+        }
+        Ok([
+            self.number(&items[0], what)?,
+            self.number(&items[1], what)?,
+            self.number(&items[2], what)?,
+        ])
+    }
+
+    pub(super) fn scale(
+        &self,
+        spec: &ScaleSpec,
+        span: &Range<usize>,
+    ) -> Result<[Exact; 3], ProblemError> {
+        let factors = match spec {
+            ScaleSpec::Uniform(n) => {
+                let k = self.number_at(n, span, "scale")?;
+                [k.clone(), k.clone(), k]
+            }
+            ScaleSpec::Axes(items) => self.vec3_at(items, span, "scale")?,
+        };
+        if factors.iter().any(Exact::is_zero) {
+            return Err(self.at(span, "a zero scale flattens the object and makes the matrix singular; use non-zero factors"));
+        }
+        Ok(factors)
+    }
+
+    pub(super) fn angle(
+        &self,
+        n: &Spanned<Number>,
+        what: &str,
+        inexact: &mut Vec<(Option<Place>, NoExactForm)>,
+    ) -> Result<Exact, ProblemError> {
+        let a = self.number(n, what)?;
+        if let Err(e) = Exact::cos_sin_deg(&a) {
+            inexact.push((Some(self.place(&n.span())), e));
+        }
+        Ok(a)
+    }
+
+    /// A title or statement: a string, or one per language (`fr`, `en`).
+    pub(super) fn text(&self, raw: Spanned<RawText>) -> Result<Text, ProblemError> {
+        let span = raw.span();
+        match raw.into_inner() {
+            RawText::Plain(text) => Ok(Text::Plain(text)),
+            RawText::Languages(texts) => {
+                let mut out = Vec::new();
+                for (code, text) in texts {
+                    let lang = match code.as_str() {
+                        "fr" => Lang::Fr,
+                        "en" => Lang::En,
+                        _ => {
+                            return Err(self.at(
+                                &span,
+                                &format!("unknown language \"{code}\" in this text; use fr = \"…\" and en = \"…\""),
+                            ));
+                        }
+                    };
+                    out.push((lang, text));
+                }
+                if out.is_empty() {
+                    return Err(self.at(
+                        &span,
+                        "this text is empty; give fr = \"…\" and/or en = \"…\", or a string",
+                    ));
+                }
+                Ok(Text::Languages(out))
+            }
+        }
+    }
+
+    /// The shape named by `shape = "…"`, reading its own keys; any key left is refused.
+    pub(super) fn shape(
+        &self,
+        object: &mut RawObject,
+        table: &Range<usize>,
+    ) -> Result<AnyShape, ProblemError> {
+        let names = || {
+            let names: Vec<String> = SHAPES.iter().map(|e| format!("\"{}\"", e.name)).collect();
+            names.join(" or ")
+        };
+        let Some(name) = &object.shape else {
+            return Err(self.at(
+                table,
+                &format!("missing field `shape`; give shape = {}", names()),
+            ));
+        };
+        let Some(entry) = SHAPES.iter().find(|e| e.name == name.get_ref()) else {
+            return Err(self.at(
+                &name.span(),
+                &format!("unknown shape \"{}\"; use {}", name.get_ref(), names()),
+            ));
+        };
+        let mut params = Params {
+            reader: self,
+            keys: std::mem::take(&mut object.params),
+            shape: name.span(),
+        };
+        let shape = entry.read(&mut params).map_err(|e| ProblemError {
+            file: self.file.to_owned(),
+            place: e.at.map(|(line, column)| Place { line, column }),
+            message: e.message,
+        })?;
+        if let Some((key, _)) = params.keys.first() {
+            let key_name = key.get_ref();
+            let message = match SHAPES.iter().find(|e| e.keys.contains(&key_name.as_str())) {
+                Some(owner) => format!(
+                    "`{key_name}` is a key of the {}, not of the {}; remove it, or set shape = \"{}\"",
+                    owner.name, entry.name, owner.name
+                ),
+                None => {
+                    let mut keys = vec!["shape", "scale", "rotate", "translate", "transform"];
+                    keys.extend(entry.keys);
+                    format!(
+                        "unknown field `{key_name}`; the keys of the {} are {}",
+                        entry.name,
+                        keys.join(", ")
+                    )
+                }
+            };
+            return Err(self.at(&key.span(), &message));
+        }
+        Ok(shape)
+    }
+
+    pub(super) fn input(&self, raw: RawProblem) -> Result<Input, ProblemError> {
+        let lang = match &raw.lang {
+            None => None,
+            Some(l) => Some(match l.get_ref().as_str() {
+                "fr" => Lang::Fr,
+                "en" => Lang::En,
+                other => {
+                    return Err(self.at(
+                        &l.span(),
+                        &format!("unknown language \"{other}\"; use \"fr\" or \"en\""),
+                    ));
+                }
+            }),
+        };
+        let title = raw.title.map(|t| self.text(t)).transpose()?;
+        let statement = raw.statement.map(|t| self.text(t)).transpose()?;
+        let listed = raw.objects.is_some();
+        let objects = match (raw.object, raw.objects) {
+            (Some(object), None) => vec![self.object(object, false)?],
+            (None, Some(objects)) => {
+                let span = objects.span();
+                let objects = objects.into_inner();
+                if objects.is_empty() {
+                    return Err(self.at(
+                        &span,
+                        "a scene needs at least one object; add an [[objects]] table",
+                    ));
+                }
+                if objects.len() > MAX_OBJECTS {
+                    return Err(self.at(
+                        &objects[MAX_OBJECTS].span(),
+                        &format!(
+                            "a scene holds at most {MAX_OBJECTS} objects, each worked in full; split it into several problems"
+                        ),
+                    ));
+                }
+                objects
+                    .into_iter()
+                    .map(|o| self.object(o, true))
+                    .collect::<Result<_, _>>()?
+            }
+            (Some(_), Some(objects)) => {
+                return Err(self.at(
+                    &objects.span(),
+                    "give either one [object] or a list of [[objects]], not both",
+                ));
+            }
+            (None, None) => {
+                return Err(self.at(
+                    &(0..0),
+                    "missing [object]; give an [object] with its shape, or [[objects]] for a scene",
+                ));
+            }
+        };
+        let sight = match (raw.ray, raw.camera) {
+            (Some(ray), None) => {
+                Sight::Ray(self.ray(ray.get_ref())?, Some(self.place(&ray.span())))
+            }
+            (None, Some(camera)) => Sight::Camera(self.camera(&camera)?),
+            (Some(_), Some(camera)) => {
+                return Err(self.at(
+                    &camera.span(),
+                    "give either a [ray] or a [camera], not both",
+                ));
+            }
+            (None, None) => {
+                return Err(self.at(
+                    &(0..0),
+                    "missing [ray]; give a [ray] with origin and direction, or a [camera]",
+                ));
+            }
+        };
+        let lights = match raw.lights {
+            None => Vec::new(),
+            Some(lights) => {
+                let span = lights.span();
+                let lights = lights.into_inner();
+                if lights.is_empty() {
+                    return Err(self.at(
+                        &span,
+                        "[[lights]] holds no light; give each a position, or remove it",
+                    ));
+                }
+                if lights.len() > MAX_LIGHTS {
+                    return Err(self.at(
+                        &lights[MAX_LIGHTS].span(),
+                        &format!("a scene holds at most {MAX_LIGHTS} lights; remove some"),
+                    ));
+                }
+                lights
+                    .iter()
+                    .map(|l| self.light(l))
+                    .collect::<Result<_, _>>()?
+            }
+        };
+        if lights.is_empty()
+            && let Some(place) = objects.iter().find_map(|o| o.material_place)
+        {
+            return Err(ProblemError {
+                file: self.file.to_owned(),
+                place: Some(place),
+                message: "a material says how an object is lit, and this scene has no light; add [[lights]] with a position, or remove `material`".to_owned(),
+            });
+        }
+        let objects: Vec<Object> = objects.into_iter().map(|o| o.object).collect();
+        let bounces = objects
+            .iter()
+            .any(|o| !o.material.reflective.is_zero() || !o.material.transparency.is_zero());
+        let depth = match &raw.trace {
+            None => u32::from(bounces),
+            Some(trace) => {
+                if lights.is_empty() {
+                    return Err(self.at(&trace.span(), "[trace] follows reflections and refractions of lit scenes, and this scene has no light; add [[lights]] or remove [trace]"));
+                }
+                let d = &trace.get_ref().depth;
+                self.number(d, "the depth")?
+                    .to_rational()
+                    .filter(|q| q.is_integer())
+                    .and_then(|q| q.to_integer().to_u32())
+                    .filter(|k| *k <= MAX_DEPTH)
+                    .ok_or_else(|| {
+                        self.at(
+                            &d.span(),
+                            &format!(
+                                "the depth is a whole number of bounces from 0 to {MAX_DEPTH}"
+                            ),
+                        )
+                    })?
+            }
+        };
+        let scene = listed || matches!(sight, Sight::Camera(_)) || !lights.is_empty();
+        if scene {
+            return Ok(Input::Scene(Box::new(Scene {
+                title,
+                statement,
+                lang,
+                objects,
+                sight,
+                lights,
+                depth,
+            })));
+        }
+        let (Some(object), Sight::Ray(ray, ray_place)) = (objects.into_iter().next(), sight) else {
+            unreachable!("a file that is not a scene has one object and a ray");
+        };
+        Ok(Input::Problem(Box::new(Problem {
+            title,
+            statement,
+            lang,
+            object,
+            ray,
+            ray_place,
+        })))
+    }
+
+    /// One object: `[object]`, or an entry of `[[objects]]` (`in_scene`), which may be named.
+    pub(super) fn object(
+        &self,
+        raw: Spanned<RawObject>,
+        in_scene: bool,
+    ) -> Result<ReadObject, ProblemError> {
+        let object_span = raw.span();
+        let mut object = raw.into_inner();
+        let mut inexact = Vec::new();
+        let material_place = object.material.as_ref().map(|m| self.place(&m.span()));
+        let material = match object.material.take() {
+            Some(m) => self.material(m.get_ref())?,
+            None => Material::default(),
+        };
+        let name = match object.name.take() {
+            Some(name) if !in_scene => {
+                return Err(self.at(
+                    &name.span(),
+                    "`name` names an object of a scene; remove it, or write the object as [[objects]]",
+                ));
+            }
+            Some(name) if name.get_ref().trim().is_empty() => {
+                return Err(self.at(
+                    &name.span(),
+                    "this object's name is empty; give it a name or remove `name`",
+                ));
+            }
+            other => other.map(Spanned::into_inner),
+        };
+
+        let shape = self.shape(&mut object, &object_span)?;
+
+        let (transform, slides_order) = if let Some(steps) = &object.transform {
+            if let Some(span) = [
+                object.scale.as_ref().map(|s| s.span()),
+                object.rotate.as_ref().map(|s| s.span()),
+                object.translate.as_ref().map(|s| s.span()),
+            ]
+            .into_iter()
+            .flatten()
+            .next()
+            {
+                return Err(self.at(
+                    &span,
+                    "give either `transform` or scale/rotate/translate, not both",
+                ));
+            }
+            let mut out = Vec::new();
+            for step in steps.get_ref() {
+                let span = step.span();
+                let elementary = match step.get_ref() {
+                    RawStep::Scale(s) => Elementary::Scale(self.scale(s, &span)?),
+                    RawStep::Translate(t) => {
+                        Elementary::Translate(self.vec3_at(t, &span, "translate")?)
+                    }
+                    RawStep::RotateX(a) => {
+                        Elementary::RotateX(self.angle(a, "rotate_x", &mut inexact)?)
+                    }
+                    RawStep::RotateY(a) => {
+                        Elementary::RotateY(self.angle(a, "rotate_y", &mut inexact)?)
+                    }
+                    RawStep::RotateZ(a) => {
+                        Elementary::RotateZ(self.angle(a, "rotate_z", &mut inexact)?)
+                    }
+                    RawStep::Shear(h) => {
+                        if h.len() != 6 {
+                            return Err(self.at(
+                                &span,
+                                &format!(
+                                    "shear needs 6 numbers [xy, xz, yx, yz, zx, zy], found {}",
+                                    h.len()
+                                ),
+                            ));
+                        }
+                        let mut v = Vec::with_capacity(6);
+                        for n in h {
+                            v.push(self.number(n, "shear")?);
+                        }
+                        let shear = Elementary::Shear(std::array::from_fn(|k| v[k].clone()));
+                        if matches!(shear.matrices::<Exact>(), Ok(None)) {
+                            return Err(self.at(&span, "this shear is singular (its matrix has no inverse); change its factors"));
+                        }
+                        shear
+                    }
+                };
+                out.push(elementary);
+            }
+            (out, false)
+        } else {
+            let scale = match &object.scale {
+                Some(s) => self.scale(s.get_ref(), &s.span())?,
+                None => ints([1, 1, 1]),
+            };
+            let rotate = match &object.rotate {
+                Some(r) => {
+                    let items = r.get_ref();
+                    if items.len() != 3 {
+                        return Err(self.at(
+                            &r.span(),
+                            &format!(
+                                "rotate needs 3 angles [x, y, z] in degrees, found {}",
+                                items.len()
+                            ),
+                        ));
+                    }
+                    [
+                        self.angle(&items[0], "rotate", &mut inexact)?,
+                        self.angle(&items[1], "rotate", &mut inexact)?,
+                        self.angle(&items[2], "rotate", &mut inexact)?,
+                    ]
+                }
+                None => ints([0, 0, 0]),
+            };
+            let translate = match &object.translate {
+                Some(t) => self.vec3(t, "translate")?,
+                None => ints([0, 0, 0]),
+            };
+            (transform::slides_order(scale, rotate, translate), true)
+        };
+
+        Ok(ReadObject {
+            object: Object {
+                name,
+                shape,
+                transform,
+                slides_order,
+                inexact_angles: inexact,
+                place: Some(self.place(&object_span)),
+                material,
+            },
+            material_place,
+        })
+    }
+
+    /// A number of a material between `lo` and `hi` (`hi` none: no upper bound).
+    pub(super) fn coefficient(
+        &self,
+        n: &Option<Spanned<Number>>,
+        what: &str,
+        default: Exact,
+        hi: Option<i64>,
+    ) -> Result<Exact, ProblemError> {
+        let Some(n) = n else { return Ok(default) };
+        let x = self.number(n, what)?;
+        let below_zero = x.sign() == std::cmp::Ordering::Less;
+        let above =
+            hi.is_some_and(|h| (&x - &Exact::from(h)).sign() == std::cmp::Ordering::Greater);
+        if below_zero || above {
+            let range = match hi {
+                Some(h) => format!("from 0 to {h}"),
+                None => "0 or more".to_owned(),
+            };
+            return Err(self.at(
+                &n.span(),
+                &format!("the material's {what} is a number {range}"),
+            ));
+        }
+        Ok(x)
+    }
+
+    pub(super) fn material(&self, m: &RawMaterial) -> Result<Material, ProblemError> {
+        let d = Material::default();
+        let colour = match &m.colour {
+            None => d.colour,
+            Some(c) => {
+                let colour = self.vec3(c, "the material's colour")?;
+                if colour.iter().any(|x| x.sign() == std::cmp::Ordering::Less) {
+                    return Err(self.at(
+                        &c.span(),
+                        "a colour's red, green and blue are 0 or more (1 is full)",
+                    ));
+                }
+                colour
+            }
+        };
+        let shininess = match &m.shininess {
+            None => d.shininess,
+            Some(n) => self
+                .number(n, "the material's shininess")?
+                .to_rational()
+                .filter(|q| q.is_integer())
+                .and_then(|q| q.to_integer().to_u32())
+                .filter(|k| (1..=10_000).contains(k))
+                .ok_or_else(|| {
+                    self.at(
+                        &n.span(),
+                        "the material's shininess is a whole number from 1 to 10000",
+                    )
+                })?,
+        };
+        let refractive_index = match &m.refractive_index {
+            None => d.refractive_index,
+            Some(n) => {
+                let x = self.number(n, "the material's refractive_index")?;
+                if x.sign() != std::cmp::Ordering::Greater {
+                    return Err(self.at(
+                        &n.span(),
+                        "a refractive index is a positive number (1 for air, 1.5 for glass)",
+                    ));
+                }
+                x
+            }
+        };
+        let material = Material {
+            colour,
+            ambient: self.coefficient(&m.ambient, "ambient", d.ambient, None)?,
+            diffuse: self.coefficient(&m.diffuse, "diffuse", d.diffuse, None)?,
+            specular: self.coefficient(&m.specular, "specular", d.specular, None)?,
+            shininess,
+            reflective: self.coefficient(&m.reflective, "reflective", d.reflective, Some(1))?,
+            transparency: self.coefficient(
+                &m.transparency,
+                "transparency",
+                d.transparency,
+                Some(1),
+            )?,
+            refractive_index,
+        };
+        Ok(material)
+    }
+
+    pub(super) fn light(&self, raw: &Spanned<RawLight>) -> Result<Light, ProblemError> {
+        let l = raw.get_ref();
+        let intensity = match &l.intensity {
+            None => ints([1, 1, 1]),
+            Some(i) => {
+                let intensity = self.vec3(i, "the light's intensity")?;
+                if intensity
+                    .iter()
+                    .any(|x| x.sign() == std::cmp::Ordering::Less)
+                {
+                    return Err(self.at(
+                        &i.span(),
+                        "a light's intensity is 0 or more in red, green and blue",
+                    ));
+                }
+                intensity
+            }
+        };
+        Ok(Light {
+            position: self.vec3(&l.position, "the light's position")?,
+            intensity,
+            place: Some(self.place(&raw.span())),
+        })
+    }
+
+    pub(super) fn ray(&self, ray: &RawRay) -> Result<Ray, ProblemError> {
+        let origin = self.vec3(&ray.origin, "the ray's origin")?;
+        let direction = self.vec3(&ray.direction, "the ray's direction")?;
+        if direction.iter().all(Exact::is_zero) {
+            return Err(self.at(
+                &ray.direction.span(),
+                "the ray's direction is the zero vector; give a non-zero direction",
+            ));
+        }
+        Ok(Ray { origin, direction })
+    }
+
+    /// A positive whole number of pixels, at most `max`.
+    pub(super) fn pixels(
+        &self,
+        n: &Spanned<Number>,
+        what: &str,
+        max: u32,
+    ) -> Result<u32, ProblemError> {
+        let value = self.number(n, what)?;
+        value
+            .to_rational()
+            .filter(|q| q.is_integer())
+            .and_then(|q| q.to_integer().to_u32())
+            .filter(|&k| k <= max)
+            .ok_or_else(|| {
+                self.at(
+                    &n.span(),
+                    &format!("{what} must be a whole number from 0 to {max}"),
+                )
+            })
+    }
+
+    pub(super) fn pair(
+        &self,
+        v: &Spanned<Vec<Spanned<Number>>>,
+        what: &str,
+        names: &str,
+    ) -> Result<[Spanned<Number>; 2], ProblemError> {
+        match v.get_ref().as_slice() {
+            [a, b] => Ok([a.clone(), b.clone()]),
+            items => Err(self.at(
+                &v.span(),
+                &format!("{what} needs 2 numbers [{names}], found {}", items.len()),
+            )),
+        }
+    }
+
+    pub(super) fn camera(&self, raw: &Spanned<RawCamera>) -> Result<Camera, ProblemError> {
+        let c = raw.get_ref();
+        let from = self.vec3(&c.from, "the camera's from")?;
+        let to = self.vec3(&c.to, "the camera's to")?;
+        let up = self.vec3(&c.up, "the camera's up")?;
+        let forward: Vec3<Exact> = vec3(&to).sub(&vec3(&from));
+        if forward.is_zero() {
+            return Err(self.at(
+                &c.to.span(),
+                "the camera looks at its own position (to = from); give a point `to` away from `from`",
+            ));
+        }
+        if forward.cross(&vec3(&up)).is_zero() {
+            return Err(self.at(
+                &c.up.span(),
+                "the camera's up is zero or along its line of sight, so the image has no vertical; give an up across it",
+            ));
+        }
+        let fov = self.number(&c.fov, "the camera's fov")?;
+        if fov.sign() != std::cmp::Ordering::Greater
+            || (&fov - &Exact::from(180)).sign() != std::cmp::Ordering::Less
+        {
+            return Err(self.at(
+                &c.fov.span(),
+                "the camera's fov is an angle in degrees strictly between 0 and 180",
+            ));
+        }
+        let half = fov.clone() * &Exact::from(Rational::new(1.into(), 2.into()));
+        let inexact_fov = Exact::cos_sin_deg(&half)
+            .err()
+            .map(|e| (Some(self.place(&c.fov.span())), e));
+        let [w, h] = self.pair(&c.size, "the camera's size", "width, height")?;
+        let size = [
+            self.pixels(&w, "the image's width", MAX_IMAGE_SIDE)?,
+            self.pixels(&h, "the image's height", MAX_IMAGE_SIDE)?,
+        ];
+        if size.contains(&0) {
+            return Err(self.at(
+                &c.size.span(),
+                "the image needs at least one pixel each way; give a size such as [11, 11]",
+            ));
+        }
+        let [px, py] = self.pair(&c.pixel, "the camera's pixel", "column, row")?;
+        let pixel = [
+            self.pixels(&px, "the pixel's column", size[0] - 1)?,
+            self.pixels(&py, "the pixel's row", size[1] - 1)?,
+        ];
+        Ok(Camera {
+            from,
+            to,
+            up,
+            fov,
+            size,
+            pixel,
+            inexact_fov,
+            place: Some(self.place(&raw.span())),
+        })
+    }
+}
+
+impl Problem {
+    /// The slides' worked example (section 6, "Un exemple"): a unit sphere scaled by
+    /// (3, 2, 1), rotated 45° about z, translated by (−3, 1, 0); a ray from (3, 4, 0)
+    /// with direction (−2, −1, 0).
+    pub fn situation_a() -> Problem {
+        Problem::from_toml(SITUATION_A_TOML, "situation-a.toml")
+            .expect("the built-in example is valid")
+    }
+
+    /// Reads a file of one `[object]` and a `[ray]`; `file` names it in errors. A scene
+    /// is refused: see [`Input::from_toml`] for a command that takes both.
+    pub fn from_toml(text: &str, file: &str) -> Result<Problem, ProblemError> {
+        match Input::from_toml(text, file)? {
+            Input::Problem(p) => Ok(*p),
+            Input::Scene(_) => Err(ProblemError {
+                file: file.to_owned(),
+                place: None,
+                message: "this file is a scene ([[objects]] or [camera]), and this command \
+                          takes one [object] and a [ray]; `raysteps solve` works scenes"
+                    .to_owned(),
+            }),
+        }
+    }
+}
+
+impl Input {
+    /// Reads a problem file, one object or a scene; `file` names it in errors.
+    pub fn from_toml(text: &str, file: &str) -> Result<Input, ProblemError> {
+        let reader = Reader { text, file };
+        let raw: RawProblem = toml::from_str(text).map_err(|e| {
+            let message = e.message().trim_end().trim_end_matches('.').to_owned();
+            reader.error(
+                e.span(),
+                &format!("{message}; see `raysteps example` for the format"),
+            )
+        })?;
+        reader.input(raw)
+    }
+}
+
+/// The keys of the `[object]` table left for the shape, which takes those it reads.
+pub struct Params<'a> {
+    pub(super) reader: &'a Reader<'a>,
+    pub(super) keys: Vec<(Spanned<String>, Spanned<Value>)>,
+    /// Where the file names the shape, for a required key that is missing.
+    pub(super) shape: Range<usize>,
+}
+
+impl Params<'_> {
+    /// The value under `key`, taken out of the keys left for the shape.
+    pub(super) fn take(&mut self, key: &str) -> Option<Spanned<Value>> {
+        let i = self.keys.iter().position(|(k, _)| k.get_ref() == key)?;
+        Some(self.keys.remove(i).1)
+    }
+
+    /// The vector under `key`, with its span, when the file gives one; `what` names it in
+    /// errors ("the plane's normal").
+    pub(super) fn take_vector(
+        &mut self,
+        key: &str,
+        what: &str,
+    ) -> Result<Option<Spanned<Vec3<Exact>>>, ProblemError> {
+        match self.take(key) {
+            None => Ok(None),
+            Some(value) => self.vector_of(value, what).map(Some),
+        }
+    }
+
+    /// The `count` points under `key` (`[[x, y, z], …]`), with the list's span.
+    pub(super) fn take_points(
+        &mut self,
+        key: &str,
+        count: usize,
+        what: &str,
+    ) -> Result<Option<Spanned<Vec<Point>>>, ProblemError> {
+        let Some(value) = self.take(key) else {
+            return Ok(None);
+        };
+        let span = value.span();
+        let need = || format!("{what} needs {count} points [[x, y, z], …]");
+        let Value::List(items) = value.into_inner() else {
+            return Err(self.reader.at(&span, &need()));
+        };
+        if items.len() != count {
+            return Err(self
+                .reader
+                .at(&span, &format!("{}, found {}", need(), items.len())));
+        }
+        let each = format!("each point of {what}");
+        let points = items
+            .into_iter()
+            .map(|item| self.vector_of(item, &each))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Some(Spanned::new(span, points)))
+    }
+
+    /// A vector from its value: three numbers.
+    pub(super) fn vector_of(
+        &self,
+        value: Spanned<Value>,
+        what: &str,
+    ) -> Result<Spanned<Vec3<Exact>>, ProblemError> {
+        let span = value.span();
+        let not = |kind: &str| {
+            self.reader.at(
+                &span,
+                &format!("{what} needs 3 numbers [x, y, z], not {kind}"),
+            )
+        };
+        let items = match value.into_inner() {
+            Value::List(items) => items
+                .into_iter()
+                .map(|item| {
+                    let span = item.span();
+                    match item.into_inner() {
+                        Value::Number(n) => Ok(Spanned::new(span, n)),
+                        _ => Err(self.reader.at(&span, &format!("{what} needs numbers"))),
+                    }
+                })
+                .collect::<Result<Vec<_>, _>>()?,
+            Value::Number(_) => return Err(not("one")),
+            Value::Other(kind) => return Err(not(kind)),
+            Value::Bool(_) => return Err(not("a boolean")),
+        };
+        let [x, y, z] = self.reader.vec3_at(&items, &span, what)?;
+        Ok(Spanned::new(span, Vec3::new(x, y, z)))
+    }
+
+    /// The number under `key` (an integer, a decimal or an exact expression string), with
+    /// its span, when the file gives one; `what` names it in errors.
+    pub(super) fn take_number(
+        &mut self,
+        key: &str,
+        what: &str,
+    ) -> Result<Option<Spanned<Exact>>, ProblemError> {
+        let Some(value) = self.take(key) else {
+            return Ok(None);
+        };
+        let span = value.span();
+        match value.into_inner() {
+            Value::Number(n) => {
+                let x = self.reader.number_at(&n, &span, what)?;
+                Ok(Some(Spanned::new(span, x)))
+            }
+            Value::List(_) => Err(self
+                .reader
+                .at(&span, &format!("{what} needs one number, not a list"))),
+            Value::Bool(_) => Err(self
+                .reader
+                .at(&span, &format!("{what} needs a number, not a boolean"))),
+            Value::Other(kind) => Err(self
+                .reader
+                .at(&span, &format!("{what} needs a number, not {kind}"))),
+        }
+    }
+
+    /// The boolean under `key`, with its span, when the file gives one.
+    pub(super) fn take_boolean(
+        &mut self,
+        key: &str,
+        what: &str,
+    ) -> Result<Option<Spanned<bool>>, ProblemError> {
+        let Some(value) = self.take(key) else {
+            return Ok(None);
+        };
+        let span = value.span();
+        match value.into_inner() {
+            Value::Bool(b) => Ok(Some(Spanned::new(span, b))),
+            _ => Err(self.reader.at(&span, &format!("{what} is true or false"))),
+        }
+    }
+}
+
+impl From<ProblemError> for ParamError {
+    fn from(e: ProblemError) -> ParamError {
+        ParamError {
+            at: e.place.map(|p| (p.line, p.column)),
+            message: e.message,
+        }
+    }
+}
+
+impl ShapeParams for Params<'_> {
+    fn vector(&mut self, key: &str, what: &str) -> Result<Option<Point>, ParamError> {
+        Ok(self.take_vector(key, what)?)
+    }
+
+    fn points(
+        &mut self,
+        key: &str,
+        count: usize,
+        what: &str,
+    ) -> Result<Option<Spanned<Vec<Point>>>, ParamError> {
+        Ok(self.take_points(key, count, what)?)
+    }
+
+    fn number(&mut self, key: &str, what: &str) -> Result<Option<Spanned<Exact>>, ParamError> {
+        Ok(self.take_number(key, what)?)
+    }
+
+    fn boolean(&mut self, key: &str, what: &str) -> Result<Option<Spanned<bool>>, ParamError> {
+        Ok(self.take_boolean(key, what)?)
+    }
+
+    fn missing(&self, message: &str) -> ParamError {
+        self.reader.at(&self.shape, message).into()
+    }
+
+    fn error_at(&self, span: &Range<usize>, message: &str) -> ParamError {
+        self.reader.at(span, message).into()
+    }
+}
