@@ -5,8 +5,10 @@
 //! picture a student's own ray tracer should produce for the scene. Without lights, each
 //! object in its own colour, lit by a light at the eye; with lights, the correction's model
 //! — Phong with shadows, reflection, refraction by the containers rule, Schlick, to the
-//! scene's depth — in f32, a ray leaving a surface accepting only t > 10⁻⁴ (a picture's
-//! usual offset: the correction's exact colour needs none). The background is black as in
+//! scene's depth — in f32, a ray leaving a surface from just off it, the book's over_point
+//! (under_point for a refracted ray), moved along the normal by 2⁻¹⁴ of the size of the
+//! numbers the point came from, so that no surface shadows itself (the correction's exact
+//! colour needs no offset). The background is black as in
 //! the book. Rows are traced in parallel (rayon); the bytes do not depend on the number of
 //! threads.
 //!
@@ -30,6 +32,11 @@ pub const PALETTE: [Rgb; 6] = [
     [0.85, 0.75, 0.25],
     [0.35, 0.70, 0.75],
 ];
+
+/// How far secondary rays start off the surface, relative to the size of the numbers the
+/// point was computed from: 2⁻¹⁴ (some 140 units of f32's roundoff), far below anything a
+/// picture shows.
+const SURFACE_OFFSET: f32 = 1.0 / 16384.0;
 
 /// The outline of the worked pixel.
 const MARK: Rgb = [1.0, 0.1, 0.1];
@@ -168,6 +175,13 @@ fn trace(
     } else {
         normal
     };
+    // The book's over_point and under_point: secondary rays leave from just off the
+    // surface, on the side they go to, by more than f32's rounding of the point (which is
+    // some units of roundoff of the point's size and of the distance it was reached from),
+    // so that a surface never shadows itself (acne).
+    let reach = point.abs().max_element().max(origin.abs().max_element()) + t;
+    let off = normal * (SURFACE_OFFSET * (1.0 + reach));
+    let (over, under) = (point + off, point - off);
     let mut colour = Vec3::ZERO;
     for &(position, intensity) in &lighting.lights {
         let effective = m.colour * intensity;
@@ -176,7 +190,7 @@ fn trace(
         let distance = to.length();
         let lightv = to / distance;
         let shadowed = objects.iter().any(|o| {
-            o.hit_object(point, lightv)
+            o.hit_object(over, lightv)
                 .is_some_and(|(u, _)| u < distance)
         });
         let ldn = lightv.dot(normal);
@@ -189,15 +203,15 @@ fn trace(
             colour += intensity * m.specular * rde.powi(m.shininess);
         }
     }
-    let follow = |d: Vec3| -> Vec3 {
+    let follow = |from: Vec3, d: Vec3| -> Vec3 {
         if depth == 0 {
             Vec3::ZERO
         } else {
-            Vec3::from(trace(objects, lighting, point, d.normalize(), depth - 1))
+            Vec3::from(trace(objects, lighting, from, d.normalize(), depth - 1))
         }
     };
     let reflected = if m.reflective > 0.0 {
-        follow(direction - normal * 2.0 * direction.dot(normal)) * m.reflective
+        follow(over, direction - normal * 2.0 * direction.dot(normal)) * m.reflective
     } else {
         Vec3::ZERO
     };
@@ -206,7 +220,7 @@ fn trace(
     let sin2_t = ratio * ratio * (1.0 - cos_i * cos_i);
     let refracted = if m.transparency > 0.0 && sin2_t <= 1.0 {
         let cos_t = (1.0 - sin2_t).sqrt();
-        follow(normal * (ratio * cos_i - cos_t) - eye * ratio) * m.transparency
+        follow(under, normal * (ratio * cos_i - cos_t) - eye * ratio) * m.transparency
     } else {
         Vec3::ZERO
     };

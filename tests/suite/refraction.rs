@@ -782,3 +782,74 @@ fn check_names_n1_and_n2_swapped() {
         );
     }
 }
+
+/// The scene of the shadow-acne report: Situation A's ellipsoid lit from (10, 10, 0), seen
+/// from about 17 units, where f32 puts hit points some 10⁻⁵ off the surface (a field of
+/// view of 90°, whose pixels' rays the exact solver works in a fraction of a second).
+fn acne_scene(px: u32, py: u32) -> String {
+    format!(
+        "[[objects]]\nshape = \"sphere\"\nscale = [3, 2, 1]\nrotate = [0, 0, 45]\ntranslate = [-3, 1, 0]\n\
+         material = {{ colour = [1, 0.2, 0.2], diffuse = 0.7, specular = 0.3, shininess = 50 }}\n\
+         [[lights]]\nposition = [10, 10, 0]\n\
+         [camera]\nfrom = [8, 6, -14]\nto = [-2, 0, 0]\nup = [0, 1, 0]\nfov = 90\nsize = [120, 90]\npixel = [{px}, {py}]\n"
+    )
+}
+
+fn eight_bit(sh: Option<&Shading<impl raysteps::Scalar>>) -> [u8; 3] {
+    sh.map_or([0; 3], |sh| {
+        sh.colour
+            .each_ref()
+            .map(|c| (c.value().clamp(0.0, 1.0) * 255.0).round() as u8)
+    })
+}
+
+#[test]
+fn no_pixel_of_a_float_image_shadows_itself() {
+    let image = lit_image(&scene(&acne_scene(0, 0)));
+    let (mut agree, mut object, mut grazing) = (0usize, 0usize, Vec::new());
+    let mut object_off = 0usize;
+    for py in 0..90u32 {
+        for px in 0..120u32 {
+            // The correction in f64, whose secondary rays leave the surface by the point's
+            // rounding-error bound (its interval twin's): certified against acne.
+            let s = solve_scene::<f64>(&scene(&acne_scene(px, py))).unwrap();
+            let expected = eight_bit(s.shading.as_ref());
+            let got = image[(py * 120 + px) as usize];
+            if let Some(sh) = &s.shading {
+                object += 1;
+                let ldn = sh.lights[0].light_dot_normal;
+                if !sh.lights[0].shadowed && ldn > 0.0 && ldn < 0.15 {
+                    grazing.push((px, py));
+                }
+            }
+            let within = (0..3).all(|k| got[k].abs_diff(expected[k]) <= 1);
+            agree += usize::from(within);
+            object_off += usize::from(!within && s.shading.is_some());
+        }
+    }
+    let total = 120 * 90;
+    // Acne darkens lit pixels of the object itself: at most one in a hundred may differ (a
+    // silhouette pixel where f32 and f64 part ways on hit or miss).
+    assert!(
+        object_off * 100 <= object,
+        "{object_off} of the object's {object} pixels off by more than one step"
+    );
+    assert!(object > 100, "the ellipsoid is seen: {object} pixels");
+    assert!(
+        agree * 1000 >= total * 999,
+        "{agree} of {total} pixels within one 8-bit step of the correction's colour"
+    );
+    // Where the light grazes the surface (ℓ·n < 0.15), acne's pixels: against the exact
+    // colour itself, a few of them.
+    assert!(grazing.len() >= 4, "{} grazing pixels", grazing.len());
+    let step = grazing.len() / 4;
+    for &(px, py) in grazing.iter().step_by(step).take(4) {
+        let s = solve_scene::<Exact>(&scene(&acne_scene(px, py))).unwrap();
+        let expected = eight_bit(s.shading.as_ref());
+        let got = image[(py * 120 + px) as usize];
+        assert!(
+            (0..3).all(|k| got[k].abs_diff(expected[k]) <= 1),
+            "pixel ({px}, {py}): {got:?} against the exact {expected:?}"
+        );
+    }
+}
