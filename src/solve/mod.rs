@@ -19,6 +19,7 @@
 pub mod camera;
 pub mod scene;
 pub mod shading;
+pub mod world;
 
 use std::fmt;
 

@@ -14,6 +14,7 @@ use crate::geometry::scalar::Scalar;
 use crate::problem::{Ray, Scene, Sight};
 use crate::solve::camera::{CameraRay, camera_ray};
 use crate::solve::shading::{Media, Shading, point_error, shade};
+use crate::solve::world::{Full, Offset, World};
 use crate::solve::{Formulas, Solution, SolveError, solve_object, vec3};
 
 /// One hit of one object: the object's index in the scene and the hit's in its `hits`.
@@ -155,7 +156,15 @@ fn solve_within_limits<S: Scalar>(
             let hit = &objects[r.object].hits[r.hit];
             let crossings: Vec<usize> = order.iter().map(|c| c.object).collect();
             let at = order.iter().position(|c| *c == r).unwrap_or_default();
-            let media = Media::at(&crossings, at, &scene.objects);
+            // The world the shading's rays are traced through, prepared once.
+            let world = World::<S>::new(
+                &scene.objects,
+                &scene.lights,
+                formulas,
+                Offset::ErrorBound,
+            )
+            .map_err(whole)?;
+            let media = Media::at(&crossings, at, &world);
             let error = point_error(
                 &scene.objects[r.object],
                 &ray_origin,
@@ -164,17 +173,15 @@ fn solve_within_limits<S: Scalar>(
                 formulas,
             );
             Some(
-                shade(
+                shade::<S, Full>(
                     &hit.point_world,
                     &hit.normal_world,
                     &ray_direction,
-                    &scene.objects[r.object].material,
+                    &world.objects[r.object].surface,
                     &media,
                     error,
-                    &scene.lights,
-                    &scene.objects,
+                    &world,
                     scene.depth,
-                    formulas,
                 )
                 .map_err(whole)?,
             )

@@ -10,6 +10,12 @@
 //! containers rule, Snell's law as the book writes it, total internal reflection, and
 //! Schlick's reflectance weighing the two when a surface both reflects and refracts.
 //!
+//! This is the one trace of raysteps: the correction's scene, its secondary rays and the
+//! camera's image all shade through [`shade`] and [`follow`] over a prepared
+//! [`World`], each ray met by every object's lean solve ([`trace`]); the correction records
+//! every step ([`crate::solve::world::Full`]), a picture nothing but the colour
+//! ([`crate::solve::world::Silent`]).
+//!
 //! Every quantity is exact (rationals and square roots) except the specular power
 //! (reflect·eye)^shininess, which is given as a rigorous enclosure of the exact base's
 //! power (outward-rounded interval arithmetic), so the colour's channels are exact when no
@@ -22,8 +28,9 @@ use crate::exact::Exact;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::interval::Interval;
-use crate::problem::{Light, Material, Object};
-use crate::solve::{Formulas, SolveError, solve_object, vec3};
+use crate::problem::Object;
+use crate::solve::world::{Offset, Record, Surface, World, relative_error};
+use crate::solve::{Formulas, SolveError, solve_object, trace};
 
 /// A colour channel: its exact part (ambient and diffuse), and the specular part as an
 /// enclosure [lo, hi] (both 0 when no highlight reaches it).
@@ -188,8 +195,8 @@ pub struct Media<S> {
 
 impl<S: Scalar> Media<S> {
     /// The media at the `at`-th crossing of a line whose crossings are the objects
-    /// `line`, by ascending t.
-    pub fn at(line: &[usize], at: usize, objects: &[Object]) -> Media<S> {
+    /// `line`, by ascending t, in `world`.
+    pub fn at(line: &[usize], at: usize, world: &World<'_, S>) -> Media<S> {
         let mut containers: Vec<usize> = Vec::new();
         let mut left = None;
         for (i, &k) in line.iter().enumerate().take(at + 1) {
@@ -204,13 +211,9 @@ impl<S: Scalar> Media<S> {
             }
         }
         let entered = containers.last().copied();
-        let index = |o: Option<usize>| match o {
-            Some(k) => S::from_exact(&objects[k].material.refractive_index),
-            None => S::from_i64(1),
-        };
         Media {
-            n1: index(left),
-            n2: index(entered),
+            n1: world.index(left),
+            n2: world.index(entered),
             left,
             entered,
         }
@@ -308,26 +311,25 @@ fn power_enclosure<S: Scalar>(x: &S, n: u32) -> (f64, f64) {
     (result.lo.max(0.0), result.hi)
 }
 
-/// The shading at `point` with world normal `normal`, seen along `direction`, between
-/// the media `media`, lit by `lights`, the objects casting shadows; the reflected and
-/// refracted rays followed while `depth` is left. `error` bounds the point's rounding
-/// error per coordinate (zero in exact mode), by which a float mode's secondary rays
-/// leave the surface.
+/// The shading at `point` with world normal `normal`, seen along `direction`, of a
+/// surface of `surface` between the media `media`, lit by the world's lights, its objects
+/// casting shadows; the reflected and refracted rays followed while `depth` is left.
+/// `error` bounds the point's rounding error per coordinate (zero in exact mode), by which
+/// a float mode's secondary rays leave the surface. `R` says what is recorded besides the
+/// colour: every step for the correction, nothing for a picture.
 #[allow(
     clippy::too_many_arguments,
     reason = "the hit's parts, named as the book names them"
 )]
-pub fn shade<S: Scalar>(
+pub fn shade<S: Scalar, R: Record>(
     point: &Vec3<S>,
     normal: &Vec3<S>,
     direction: &Vec3<S>,
-    material: &Material,
+    surface_of: &Surface<S>,
     media: &Media<S>,
     error: [f64; 3],
-    lights: &[Light],
-    objects: &[Object],
+    world: &World<'_, S>,
     depth: u32,
-    formulas: Formulas,
 ) -> Result<Shading<S>, SolveError> {
     let eyev = Vec3::<S>::zero().sub(&direction.normalized()?);
     let inside = normal.dot(&eyev).sign() == Ordering::Less;
@@ -336,53 +338,59 @@ pub fn shade<S: Scalar>(
     } else {
         normal.clone()
     };
-    let colour: [S; 3] = vec3(&material.colour).to_array();
+    let colour = &surface_of.colour;
     let (ambient_k, diffuse_k, specular_k) = (
-        S::from_exact(&material.ambient),
-        S::from_exact(&material.diffuse),
-        S::from_exact(&material.specular),
+        &surface_of.ambient,
+        &surface_of.diffuse,
+        &surface_of.specular,
     );
-    let mut out = Vec::with_capacity(lights.len());
-    for light in lights {
-        let position: Vec3<S> = vec3(&light.position);
-        let intensity: [S; 3] = vec3(&light.intensity).to_array();
+    let mut out = Vec::with_capacity(if R::KEEPS { world.lights.len() } else { 0 });
+    let mut surface: [Channel<S>; 3] = std::array::from_fn(|_| Channel::exact(S::from_i64(0)));
+    for light in &world.lights {
+        let position = light.position.clone();
+        let intensity = light.intensity.clone();
         let origin = offset_origin(point, &normalv, error, &position.sub(point));
         let to_light = position.sub(&origin);
         let mut shadow = Vec::new();
-        for (k, object) in objects.iter().enumerate() {
-            let s = solve_object(object, origin.clone(), to_light.clone(), formulas)?;
+        let mut shadowed = false;
+        let one = S::from_i64(1);
+        for (k, object) in world.objects.iter().enumerate() {
+            let s = trace(&object.prepared, &origin, &to_light, world.formulas)?;
             if s.hits.is_empty() {
                 continue;
             }
-            let values: Vec<S> = s.hits.into_iter().map(|h| h.t).collect();
-            let one = S::from_i64(1);
-            let kept = values.iter().position(|s| {
-                s.sign() == Ordering::Greater && (s.clone() - &one).sign() == Ordering::Less
+            let kept = s.hits.iter().position(|h| {
+                h.t.sign() == Ordering::Greater && (h.t.clone() - &one).sign() == Ordering::Less
             });
-            shadow.push(LineHits {
-                object: k,
-                values,
-                kept,
-            });
+            shadowed |= kept.is_some();
+            if R::KEEPS {
+                shadow.push(LineHits {
+                    object: k,
+                    values: s.hits.into_iter().map(|h| h.t).collect(),
+                    kept,
+                });
+            } else if shadowed {
+                // Nothing recorded: one object between the point and the light is enough.
+                break;
+            }
         }
-        let shadowed = shadow.iter().any(|h| h.kept.is_some());
         let effective: [S; 3] = std::array::from_fn(|k| colour[k].clone() * &intensity[k]);
-        let ambient = channels(&effective, |e| e.clone() * &ambient_k);
+        let ambient = channels(&effective, |e| e.clone() * ambient_k);
         let lightv = position.sub(point).normalized()?;
         let light_dot_normal = lightv.dot(&normalv);
         let zero = || S::from_i64(0);
         let lit = !shadowed && light_dot_normal.sign() == Ordering::Greater;
         let (diffuse, reflectv, reflect_dot_eye, power, specular) = if lit {
-            let diffuse = channels(&effective, |e| e.clone() * &diffuse_k * &light_dot_normal);
+            let diffuse = channels(&effective, |e| e.clone() * diffuse_k * &light_dot_normal);
             // reflect(−lightv, normalv) = −lightv + 2(lightv·normalv)·normalv.
             let two_ldn = light_dot_normal.clone() + &light_dot_normal;
             let reflectv = normalv.scale(&two_ldn).sub(&lightv);
             let rde = reflectv.dot(&eyev);
             let (power, specular) = if rde.sign() == Ordering::Greater {
-                let p = power_enclosure(&rde, material.shininess);
+                let p = power_enclosure(&rde, surface_of.shininess);
                 let specular = std::array::from_fn(|k| {
                     let factor =
-                        Interval::<f64>::from_exact_scalar(&(intensity[k].clone() * &specular_k));
+                        Interval::<f64>::from_exact_scalar(&(intensity[k].clone() * specular_k));
                     let product = factor * Interval { lo: p.0, hi: p.1 };
                     let (lo, hi) = (product.lo, product.hi);
                     Channel {
@@ -407,6 +415,10 @@ pub fn shade<S: Scalar>(
         let total: [Channel<S>; 3] = std::array::from_fn(|k| {
             Channel::exact(ambient[k].clone() + &diffuse[k]).add(&specular[k])
         });
+        surface = std::array::from_fn(|k| surface[k].add(&total[k]));
+        if !R::KEEPS {
+            continue;
+        }
         out.push(LightShading {
             position,
             intensity,
@@ -426,14 +438,9 @@ pub fn shade<S: Scalar>(
             total,
         });
     }
-    let surface: [Channel<S>; 3] = std::array::from_fn(|k| {
-        out.iter().fold(Channel::exact(S::from_i64(0)), |sum, l| {
-            sum.add(&l.total[k])
-        })
-    });
     let zero = || S::from_i64(0);
     let one = || S::from_i64(1);
-    let reflective = S::from_exact(&material.reflective);
+    let reflective = surface_of.reflective.clone();
     let reflected = if reflective.is_zero() {
         None
     } else {
@@ -442,11 +449,11 @@ pub fn shade<S: Scalar>(
         let dn = d.dot(&normalv);
         let reflectv = d.sub(&normalv.scale(&(dn.clone() + &dn)));
         let origin = offset_origin(point, &normalv, error, &reflectv);
-        Some(Box::new(follow(
-            &origin, reflectv, reflective, lights, objects, depth, formulas,
+        Some(Box::new(follow::<S, R>(
+            &origin, reflectv, reflective, world, depth,
         )?))
     };
-    let transparency = S::from_exact(&material.transparency);
+    let transparency = surface_of.transparency.clone();
     let refracted = if transparency.is_zero() {
         None
     } else {
@@ -463,15 +470,7 @@ pub fn shade<S: Scalar>(
                 .scale(&(n_ratio.clone() * &cos_i - &cos_t))
                 .sub(&eyev.scale(&n_ratio));
             let origin = offset_origin(point, &normalv, error, &direction);
-            let ray = follow(
-                &origin,
-                direction,
-                transparency.clone(),
-                lights,
-                objects,
-                depth,
-                formulas,
-            )?;
+            let ray = follow::<S, R>(&origin, direction, transparency.clone(), world, depth)?;
             (Some(cos_t), Some(ray))
         };
         let colour = match &ray {
@@ -523,7 +522,7 @@ pub fn shade<S: Scalar>(
         normal: normal.clone(),
         inside,
         normalv,
-        shininess: material.shininess,
+        shininess: surface_of.shininess,
         lights: out,
         surface,
         media: media.clone(),
@@ -654,18 +653,12 @@ fn offset_origin<S: Scalar>(
 /// object it meets at t > 0 (exactly: the point's own surface, at t = 0, does not count),
 /// shaded with one bounce less, the media there found by the containers rule along the
 /// ray's whole line.
-#[allow(
-    clippy::too_many_arguments,
-    reason = "the followed ray's parts, as the book names them"
-)]
-fn follow<S: Scalar>(
+pub fn follow<S: Scalar, R: Record>(
     origin: &Vec3<S>,
     direction: Vec3<S>,
     weight: S,
-    lights: &[Light],
-    objects: &[Object],
+    world: &World<'_, S>,
     depth: u32,
-    formulas: Formulas,
 ) -> Result<FollowedRay<S>, SolveError> {
     let black = || std::array::from_fn(|_| Channel::exact(S::from_i64(0)));
     if depth == 0 {
@@ -683,18 +676,19 @@ fn follow<S: Scalar>(
     // Every crossing of the line, (object, t, the solver's hit), for the containers rule.
     let mut line: Vec<(usize, S, usize)> = Vec::new();
     let mut solutions = Vec::new();
-    for (k, object) in objects.iter().enumerate() {
-        let s = solve_object(object, origin.clone(), direction.clone(), formulas)?;
-        if s.hits.is_empty() {
-            solutions.push(s);
-            continue;
+    for object in &world.objects {
+        let s = trace(&object.prepared, origin, &direction, world.formulas)?;
+        let k = solutions.len();
+        if !s.hits.is_empty() {
+            line.extend(s.hits.iter().enumerate().map(|(i, h)| (k, h.t.clone(), i)));
+            if R::KEEPS {
+                hits.push(LineHits {
+                    object: k,
+                    values: s.hits.iter().map(|h| h.t.clone()).collect(),
+                    kept: s.first_hit,
+                });
+            }
         }
-        line.extend(s.hits.iter().enumerate().map(|(i, h)| (k, h.t.clone(), i)));
-        hits.push(LineHits {
-            object: k,
-            values: s.hits.iter().map(|h| h.t.clone()).collect(),
-            kept: s.first_hit,
-        });
         solutions.push(s);
     }
     // A stable sort: equal t keep the scene's order, as the primary ray's do.
@@ -704,23 +698,28 @@ fn follow<S: Scalar>(
         Some(at) => {
             let (k, ref t, i) = line[at];
             let crossings: Vec<usize> = line.iter().map(|c| c.0).collect();
-            let media = Media::at(&crossings, at, objects);
+            let media = Media::at(&crossings, at, world);
             let hit = &solutions[k].hits[i];
-            let error = point_error(&objects[k], origin, &direction, t, formulas);
-            let there = shade(
+            let error = match world.offset {
+                Offset::ErrorBound => {
+                    point_error(&world.source[k], origin, &direction, t, world.formulas)
+                }
+                Offset::Relative(fraction) => {
+                    relative_error(fraction, &hit.point_world, origin, t)
+                }
+            };
+            let there = shade::<S, R>(
                 &hit.point_world,
                 &hit.normal_world,
                 &direction,
-                &objects[k].material,
+                &world.objects[k].surface,
                 &media,
                 error,
-                lights,
-                objects,
+                world,
                 depth - 1,
-                formulas,
             )?;
             let colour = std::array::from_fn(|c| there.colour[c].scale(&weight));
-            (Some(there), colour, Some((k, t.clone())))
+            (R::KEEPS.then_some(there), colour, Some((k, t.clone())))
         }
         None => (None, black(), None),
     };

@@ -62,8 +62,15 @@ fn n1_and_n2_at_every_crossing_of_three_glass_spheres() {
         (2.5, 1.5),
         (1.5, 1.0),
     ];
+    let world = raysteps::solve::world::World::<Exact>::new(
+        &sc.objects,
+        &sc.lights,
+        raysteps::solve::Formulas::Textbook,
+        raysteps::solve::world::Offset::ErrorBound,
+    )
+    .unwrap();
     for (at, (n1, n2)) in book.into_iter().enumerate() {
-        let m = Media::<Exact>::at(&crossings, at, &sc.objects);
+        let m = Media::<Exact>::at(&crossings, at, &world);
         assert_eq!((m.n1.to_f64(), m.n2.to_f64()), (n1, n2), "crossing {at}");
     }
     // The visible hit is the first crossing: from empty space into A.

@@ -1,0 +1,156 @@
+//! The world a ray is traced through, prepared once in a precision: each object's matrices
+//! composed and its shape converted ([`Prepared`]), its material's numbers, the lights,
+//! the depth, and how a secondary ray leaves a surface. The correction's shading, its
+//! secondary rays and the camera's image all trace through one `World`, with the one
+//! trace of `solve::shading`; only what they record differs ([`Record`]).
+
+use crate::geometry::linalg::Vec3;
+use crate::geometry::scalar::Scalar;
+use crate::problem::{Light, Material, Object};
+use crate::solve::{Formulas, Prepared, SolveError, vec3};
+
+/// A material's numbers in the precision of the trace.
+#[derive(Clone, Debug)]
+pub struct Surface<S> {
+    pub colour: [S; 3],
+    pub ambient: S,
+    pub diffuse: S,
+    pub specular: S,
+    pub shininess: u32,
+    pub reflective: S,
+    pub transparency: S,
+    pub refractive_index: S,
+}
+
+impl<S: Scalar> Surface<S> {
+    pub fn of(m: &Material) -> Surface<S> {
+        Surface {
+            colour: vec3::<S>(&m.colour).to_array(),
+            ambient: S::from_exact(&m.ambient),
+            diffuse: S::from_exact(&m.diffuse),
+            specular: S::from_exact(&m.specular),
+            shininess: m.shininess,
+            reflective: S::from_exact(&m.reflective),
+            transparency: S::from_exact(&m.transparency),
+            refractive_index: S::from_exact(&m.refractive_index),
+        }
+    }
+}
+
+/// A point light in the precision of the trace.
+#[derive(Clone, Debug)]
+pub struct WorldLight<S> {
+    pub position: Vec3<S>,
+    pub intensity: [S; 3],
+}
+
+/// One object of the world: prepared, with its material.
+#[derive(Clone, Debug)]
+pub struct WorldObject<S> {
+    pub prepared: Prepared<S>,
+    pub surface: Surface<S>,
+}
+
+/// How a secondary ray leaves a surface in a float mode (in exact mode it leaves from the
+/// point itself: no rounding to step over).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Offset {
+    /// By the point's rounding-error bound, its interval twin's width: the correction's,
+    /// which certifies that the ray cannot meet the surface it leaves.
+    ErrorBound,
+    /// By this fraction of the size of the numbers the point came from, per coordinate:
+    /// the book's over_point scaled to the point, for a picture, where a twin per pixel
+    /// would cost more than the picture.
+    Relative(f64),
+}
+
+/// The world a ray is traced through.
+#[derive(Clone, Debug)]
+pub struct World<'a, S> {
+    pub objects: Vec<WorldObject<S>>,
+    pub lights: Vec<WorldLight<S>>,
+    /// The problem's objects, for the correction's error bounds (a twin solve).
+    pub source: &'a [Object],
+    pub formulas: Formulas,
+    pub offset: Offset,
+}
+
+impl<'a, S: Scalar> World<'a, S> {
+    /// The objects and lights converted into `S` once.
+    pub fn new(
+        objects: &'a [Object],
+        lights: &[Light],
+        formulas: Formulas,
+        offset: Offset,
+    ) -> Result<World<'a, S>, SolveError> {
+        Ok(World {
+            objects: objects
+                .iter()
+                .map(|o| {
+                    Ok(WorldObject {
+                        prepared: Prepared::new(o)?,
+                        surface: Surface::of(&o.material),
+                    })
+                })
+                .collect::<Result<_, SolveError>>()?,
+            lights: lights
+                .iter()
+                .map(|l| WorldLight {
+                    position: vec3(&l.position),
+                    intensity: vec3::<S>(&l.intensity).to_array(),
+                })
+                .collect(),
+            source: objects,
+            formulas,
+            offset,
+        })
+    }
+
+    /// The refractive index of object `k`'s medium, or the empty space's (1).
+    pub fn index(&self, k: Option<usize>) -> S {
+        match k {
+            Some(k) => self.objects[k].surface.refractive_index.clone(),
+            None => S::from_i64(1),
+        }
+    }
+}
+
+/// What a trace records. The correction records every step it shows ([`Full`]); a picture
+/// only the colour ([`Silent`]): its lists stay empty and its branches are folded away at
+/// compile time, as `std::io::sink()` is a writer that keeps nothing.
+pub trait Record {
+    /// Whether the steps are kept.
+    const KEEPS: bool;
+}
+
+/// Keeps every step: the correction's recorder.
+pub struct Full;
+
+impl Record for Full {
+    const KEEPS: bool = true;
+}
+
+/// Keeps the colour alone: the camera image's recorder.
+pub struct Silent;
+
+impl Record for Silent {
+    const KEEPS: bool = false;
+}
+
+/// A point's rounding-error bound per coordinate under [`Offset::Relative`]: `fraction` of
+/// the size of the numbers it came from (its own, the ray's origin's, and t).
+pub fn relative_error<S: Scalar>(
+    fraction: f64,
+    point: &Vec3<S>,
+    origin: &Vec3<S>,
+    t: &S,
+) -> [f64; 3] {
+    let size = |v: &Vec3<S>| {
+        v.to_array()
+            .iter()
+            .map(|c| c.to_f64().abs())
+            .fold(0.0, f64::max)
+    };
+    let reach = size(point).max(size(origin)) + t.to_f64().abs();
+    [fraction * (1.0 + reach); 3]
+}
