@@ -66,7 +66,7 @@ fn scenes(c: &mut Criterion) {
     let s = document::scene::solve_f32(&glass, &options).unwrap();
     let world = raysteps::figure::World::from_scene(&s);
     let steps = s.camera.clone().unwrap();
-    let lighting = raysteps::figure::image::Lighting::of(&glass);
+    let lighting = raysteps::figure::image::Lighting::of(&glass).unwrap();
     group.bench_function("camera-image/glass-300x150-lit", |b| {
         b.iter(|| {
             raysteps::figure::image::render(

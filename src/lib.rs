@@ -6,9 +6,9 @@
 //! The pipeline, one module per arrow:
 //! problem file → [`problem`] (typed, exact: one object and a ray, or a scene of objects,
 //! a ray or a camera, and lights) → [`solve`] (every step, as data: each object, the
-//! camera's ray, the visible hit, its shading) → [`document::view`] and
-//! [`document::scene`] → a [`document::backend`] and its template → document, and beside
-//! it solution → [`figure`].
+//! camera's ray, the visible hit, its shading, all traced through one prepared world by one
+//! trace) → [`document::view`] and [`document::scene_view`] → a [`document::backend`] and
+//! its template → document, and beside it solution → [`figure`].
 //!
 //! - [`exact`]: exact real numbers (rationals and nested square roots) with exact sign
 //!   decisions, canonical forms, parsing and printing; [`interval`]: the rigorous bounds
@@ -32,8 +32,10 @@
 //!
 //! Around the pipeline, the edges a hostile or unlucky input meets: [`input`] reads every
 //! file with a size and time bound, [`output`] writes a command's files all or none and
-//! never through a planted link, [`limits`] is the memory ceiling the binary installs, and
-//! [`document::escape`] and [`document::html`] make a problem's text inert in every format.
+//! never through a planted link nor into another user's staging folder, [`limits`] is the
+//! memory ceiling the binary installs and the CPU time it counts, and [`document::escape`]
+//! and [`document::html`] make a problem's text inert in every format and on the terminal.
+//! [`rng`] is the seeded generator of classes and random accuracy runs.
 //! [`cli`] is the command line's definition, for the thin binary.
 //!
 //! Conventions, stated once: column vectors (M·v), matrices displayed row by row,

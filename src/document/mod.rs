@@ -246,7 +246,16 @@ pub fn camera_image_png(input: &Input, options: &Options) -> Result<Vec<u8>, Rep
         .camera
         .as_ref()
         .expect("a camera's scene has its steps");
-    let lighting = crate::figure::image::Lighting::of(s);
+    let lighting = crate::figure::image::Lighting::of(s).map_err(|e| {
+        scene::scene_error(
+            s,
+            options,
+            crate::solve::scene::SceneError {
+                object: None,
+                error: e,
+            },
+        )
+    })?;
     Ok(
         crate::figure::image::render(&world, steps, camera.size, camera.pixel, lighting.as_ref())
             .png(),

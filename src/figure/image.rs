@@ -1,14 +1,14 @@
 //! The camera's whole image of a scene, as `render --camera` draws it: one ray through the
 //! centre of each pixel, exactly as the correction works the chosen pixel's (The Ray Tracer
-//! Challenge's camera, its numbers from the shared solver in f32), met by every object
-//! through the shapes' own intersection code at f32, the nearest t > 0 kept. It is the
-//! picture a student's own ray tracer should produce for the scene. Without lights, each
-//! object in its own colour, lit by a light at the eye; with lights, the correction's model
-//! — Phong with shadows, reflection, refraction by the containers rule, Schlick, to the
-//! scene's depth — in f32, a ray leaving a surface from just off it, the book's over_point
-//! (under_point for a refracted ray), moved along the normal by 2⁻¹⁴ of the size of the
-//! numbers the point came from, so that no surface shadows itself (the correction's exact
-//! colour needs no offset). The background is black as in
+//! Challenge's camera, its numbers from the shared solver in f32), the nearest t > 0
+//! kept. It is the picture a student's own ray tracer should produce for the scene.
+//! Without lights, each object in its own colour, lit by a light at the eye (a drawing);
+//! with lights, the correction's own trace (`solve::shading`, over the scene's world
+//! prepared once in f32, recording nothing but the colour) — Phong with shadows,
+//! reflection, refraction by the containers rule, Schlick, to the scene's depth — a ray
+//! leaving a surface from just off it, the book's over_point (under_point for a refracted
+//! ray), moved along the normal by 2⁻¹⁴ of the size of the numbers the point came from, so
+//! that no surface shadows itself (the correction's exact colour needs no offset). The background is black as in
 //! the book. Rows are traced in parallel (rayon); the bytes do not depend on the number of
 //! threads.
 //!
@@ -18,10 +18,14 @@
 use glam::{Mat4, Vec3};
 use rayon::prelude::*;
 
-use super::trace::{T_MIN, TracedObject};
-use super::{Figure, Rgb, World};
+use super::trace::TracedObject;
+use super::{Figure, Rgb, World as FigureWorld};
+use crate::geometry::linalg;
 use crate::problem::Scene;
 use crate::solve::camera::CameraRay;
+use crate::solve::shading::follow;
+use crate::solve::world::{Offset, Silent, World};
+use crate::solve::{Formulas, SolveError};
 
 /// The objects' colours, in the scene's order (repeated past the sixth).
 pub const PALETTE: [Rgb; 6] = [
@@ -36,7 +40,7 @@ pub const PALETTE: [Rgb; 6] = [
 /// How far secondary rays start off the surface, relative to the size of the numbers the
 /// point was computed from: 2⁻¹⁴ (some 140 units of f32's roundoff), far below anything a
 /// picture shows.
-const SURFACE_OFFSET: f32 = 1.0 / 16384.0;
+const SURFACE_OFFSET: f64 = 1.0 / 16384.0;
 
 /// The outline of the worked pixel.
 const MARK: Rgb = [1.0, 0.1, 0.1];
@@ -62,191 +66,55 @@ fn shade(objects: &[TracedObject], origin: Vec3, direction: Vec3) -> (Rgb, Optio
     }
 }
 
-/// A material in f32.
+/// A lit scene as the camera's image traces it: the scene's world prepared once in f32,
+/// shaded by the correction's one trace (`solve::shading`), recording nothing but the
+/// colour, its secondary rays leaving from the book's over_point.
 #[derive(Clone, Debug)]
-struct Surface {
-    colour: Vec3,
-    ambient: f32,
-    diffuse: f32,
-    specular: f32,
-    shininess: i32,
-    reflective: f32,
-    transparency: f32,
-    index: f32,
-}
-
-/// A lit scene's materials, lights and depth, in f32, for the camera's image.
-#[derive(Clone, Debug)]
-pub struct Lighting {
-    surfaces: Vec<Surface>,
-    /// Position and intensity of each light.
-    lights: Vec<(Vec3, Vec3)>,
+pub struct Lighting<'a> {
+    world: World<'a, f32>,
     depth: u32,
 }
 
-impl Lighting {
-    /// The scene's lighting, when it has lights.
-    pub fn of(scene: &Scene) -> Option<Lighting> {
+impl<'a> Lighting<'a> {
+    /// The scene's lighting in f32, when it has lights.
+    pub fn of(scene: &'a Scene) -> Result<Option<Lighting<'a>>, SolveError> {
         if scene.lights.is_empty() {
-            return None;
+            return Ok(None);
         }
-        let f = |x: &crate::Exact| x.to_f64() as f32;
-        let v = |x: &[crate::Exact; 3]| Vec3::new(f(&x[0]), f(&x[1]), f(&x[2]));
-        Some(Lighting {
-            surfaces: scene
-                .objects
-                .iter()
-                .map(|o| {
-                    let m = &o.material;
-                    Surface {
-                        colour: v(&m.colour),
-                        ambient: f(&m.ambient),
-                        diffuse: f(&m.diffuse),
-                        specular: f(&m.specular),
-                        shininess: i32::try_from(m.shininess).unwrap_or(i32::MAX),
-                        reflective: f(&m.reflective),
-                        transparency: f(&m.transparency),
-                        index: f(&m.refractive_index),
-                    }
-                })
-                .collect(),
-            lights: scene
-                .lights
-                .iter()
-                .map(|l| (v(&l.position), v(&l.intensity)))
-                .collect(),
+        let world = World::new(
+            &scene.objects,
+            &scene.lights,
+            Formulas::default_for::<f32>(),
+            Offset::Relative(SURFACE_OFFSET),
+        )?;
+        Ok(Some(Lighting {
+            world,
             depth: scene.depth,
-        })
+        }))
     }
-}
 
-/// The colour seen along a ray in a lit scene: the correction's model in f32.
-fn trace(
-    objects: &[TracedObject],
-    lighting: &Lighting,
-    origin: Vec3,
-    direction: Vec3,
-    depth: u32,
-) -> Rgb {
-    // Every crossing of the line, for the containers rule; the hit is the first beyond
-    // T_MIN.
-    let mut line: Vec<(f32, usize)> = objects
-        .iter()
-        .enumerate()
-        .flat_map(|(k, o)| {
-            o.crossings(origin, direction)
-                .into_iter()
-                .map(move |t| (t, k))
-        })
-        .collect();
-    line.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let Some(at) = line.iter().position(|(t, _)| *t > T_MIN) else {
-        return [0.0; 3];
-    };
-    let k = line[at].1;
-    let Some((t, normal)) = objects[k].hit_object(origin, direction) else {
-        return [0.0; 3];
-    };
-    let mut containers: Vec<usize> = Vec::new();
-    let (mut n1, mut n2) = (1.0, 1.0);
-    for (i, &(_, j)) in line.iter().enumerate().take(at + 1) {
-        if i == at {
-            n1 = containers
-                .last()
-                .map_or(1.0, |&c| lighting.surfaces[c].index);
-        }
-        match containers.iter().position(|&c| c == j) {
-            Some(p) => {
-                containers.remove(p);
-            }
-            None => containers.push(j),
-        }
-        if i == at {
-            n2 = containers
-                .last()
-                .map_or(1.0, |&c| lighting.surfaces[c].index);
+    /// The colour seen along a ray from `origin` along the unit `direction`: the ray
+    /// followed as a bounce is, with the scene's depth still to go.
+    fn colour(&self, origin: Vec3, direction: Vec3) -> Rgb {
+        let ours = |v: Vec3| linalg::Vec3::new(v.x, v.y, v.z);
+        match follow::<f32, Silent>(
+            &ours(origin),
+            ours(direction),
+            1.0,
+            &self.world,
+            self.depth + 1,
+        ) {
+            Ok(ray) => ray.colour.each_ref().map(|c| c.value() as f32),
+            // A ray f32 cannot work (an overflow): the background.
+            Err(_) => [0.0; 3],
         }
     }
-    let m = &lighting.surfaces[k];
-    let point = origin + direction * t;
-    let eye = -direction;
-    let normal = if normal.dot(eye) < 0.0 {
-        -normal
-    } else {
-        normal
-    };
-    // The book's over_point and under_point: secondary rays leave from just off the
-    // surface, on the side they go to, by more than f32's rounding of the point (which is
-    // some units of roundoff of the point's size and of the distance it was reached from),
-    // so that a surface never shadows itself (acne).
-    let reach = point.abs().max_element().max(origin.abs().max_element()) + t;
-    let off = normal * (SURFACE_OFFSET * (1.0 + reach));
-    let (over, under) = (point + off, point - off);
-    let mut colour = Vec3::ZERO;
-    for &(position, intensity) in &lighting.lights {
-        let effective = m.colour * intensity;
-        colour += effective * m.ambient;
-        let to = position - point;
-        let distance = to.length();
-        let lightv = to / distance;
-        let shadowed = objects.iter().any(|o| {
-            o.hit_object(over, lightv)
-                .is_some_and(|(u, _)| u < distance)
-        });
-        let ldn = lightv.dot(normal);
-        if shadowed || ldn <= 0.0 {
-            continue;
-        }
-        colour += effective * m.diffuse * ldn;
-        let rde = (normal * 2.0 * ldn - lightv).dot(eye);
-        if rde > 0.0 {
-            colour += intensity * m.specular * rde.powi(m.shininess);
-        }
-    }
-    let follow = |from: Vec3, d: Vec3| -> Vec3 {
-        if depth == 0 {
-            Vec3::ZERO
-        } else {
-            Vec3::from(trace(objects, lighting, from, d.normalize(), depth - 1))
-        }
-    };
-    let reflected = if m.reflective > 0.0 {
-        follow(over, direction - normal * 2.0 * direction.dot(normal)) * m.reflective
-    } else {
-        Vec3::ZERO
-    };
-    let ratio = n1 / n2;
-    let cos_i = eye.dot(normal);
-    let sin2_t = ratio * ratio * (1.0 - cos_i * cos_i);
-    let refracted = if m.transparency > 0.0 && sin2_t <= 1.0 {
-        let cos_t = (1.0 - sin2_t).sqrt();
-        follow(under, normal * (ratio * cos_i - cos_t) - eye * ratio) * m.transparency
-    } else {
-        Vec3::ZERO
-    };
-    if m.reflective > 0.0 && m.transparency > 0.0 {
-        let r0 = ((n1 - n2) / (n1 + n2)).powi(2);
-        let reflectance = if n1 > n2 && sin2_t > 1.0 {
-            1.0
-        } else {
-            let cos = if n1 > n2 {
-                (1.0 - sin2_t).sqrt()
-            } else {
-                cos_i
-            };
-            r0 + (1.0 - r0) * (1.0 - cos).powi(5)
-        };
-        colour += reflected * reflectance + refracted * (1.0 - reflectance);
-    } else {
-        colour += reflected + refracted;
-    }
-    colour.to_array()
 }
 
 /// The scene as the camera traces it.
-struct Tracer {
+struct Tracer<'a> {
     objects: Vec<TracedObject>,
-    lighting: Option<Lighting>,
+    lighting: Option<&'a Lighting<'a>>,
     view_inverse: Mat4,
     origin: Vec3,
     half_width: f32,
@@ -254,11 +122,15 @@ struct Tracer {
     pixel_size: f32,
 }
 
-impl Tracer {
-    fn new(world: &World, camera: &CameraRay<f32>, lighting: Option<&Lighting>) -> Tracer {
+impl<'a> Tracer<'a> {
+    fn new(
+        world: &FigureWorld,
+        camera: &CameraRay<f32>,
+        lighting: Option<&'a Lighting<'a>>,
+    ) -> Tracer<'a> {
         let view_inverse = super::glam_mat(&camera.view_inverse);
         Tracer {
-            lighting: lighting.cloned(),
+            lighting,
             objects: world
                 .objects
                 .iter()
@@ -284,8 +156,8 @@ impl Tracer {
     /// The colour pixel (px, py) sees: the scene's lighting, or the light at the eye.
     fn colour(&self, px: u32, py: u32) -> Rgb {
         let direction = self.direction(px, py);
-        match &self.lighting {
-            Some(l) => trace(&self.objects, l, self.origin, direction, l.depth),
+        match self.lighting {
+            Some(l) => l.colour(self.origin, direction),
             None => shade(&self.objects, self.origin, direction).0,
         }
     }
@@ -300,11 +172,11 @@ impl Tracer {
 /// worked one, `camera` the solver's steps in f32, `lighting` the scene's lights and
 /// materials when it has lights.
 pub fn render(
-    world: &World,
+    world: &FigureWorld,
     camera: &CameraRay<f32>,
     size: [u32; 2],
     pixel: [u32; 2],
-    lighting: Option<&Lighting>,
+    lighting: Option<&Lighting<'_>>,
 ) -> Figure {
     let tracer = Tracer::new(world, camera, lighting);
     let [width, height] = size;
@@ -346,7 +218,7 @@ pub fn render(
 /// Which object each pixel's ray sees first (none for the background), row by row from
 /// the top left: the image's content without its colours.
 pub fn visible_objects(
-    world: &World,
+    world: &FigureWorld,
     camera: &CameraRay<f32>,
     size: [u32; 2],
 ) -> Vec<Option<usize>> {

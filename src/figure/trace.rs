@@ -156,19 +156,6 @@ impl TracedObject {
         self.hit_object_from(self.world_to_object.transform_point3(origin), direction)
     }
 
-    /// Every t at which the ray's line crosses the object's surface, ascending (none when
-    /// the line misses it), for the containers rule of refraction.
-    pub fn crossings(&self, origin: Vec3, direction: Vec3) -> Vec<f32> {
-        let ray = Ray {
-            origin: ours(self.world_to_object.transform_point3(origin)),
-            direction: ours(self.world_to_object.transform_vector3(direction)),
-        };
-        self.shape
-            .intersect(&ray, Formulas::Textbook)
-            .map(|found| found.hits.iter().map(|h| h.t).collect())
-            .unwrap_or_default()
-    }
-
     /// The same, with the ray's origin already in object space (the camera's eye, carried
     /// once per panel rather than once per ray).
     pub fn hit_object_from(&self, origin_object: Vec3, direction: Vec3) -> Option<(f32, Vec3)> {

@@ -57,6 +57,12 @@ pub trait Scalar:
     /// A small integer.
     fn from_i64(n: i64) -> Self;
 
+    /// A binary64 value in this mode: exactly for `Exact` (a float is a dyadic rational),
+    /// rounded once for the floats, enclosed for the intervals. A non-finite one is 0.
+    fn from_f64(x: f64) -> Self {
+        Self::from_exact(&Exact::from_f64(x).unwrap_or_default())
+    }
+
     /// The sign: exact for `Exact`, of the rounded value for the floats.
     fn sign(&self) -> Ordering;
 
@@ -209,6 +215,11 @@ macro_rules! float_scalar {
 
             fn from_i64(n: i64) -> $t {
                 n as $t
+            }
+
+            fn from_f64(x: f64) -> $t {
+                // As `from_exact` of the float's exact value would give, without building it.
+                if x.is_finite() { x as $t } else { 0.0 }
             }
 
             fn sign(&self) -> Ordering {

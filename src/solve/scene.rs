@@ -157,13 +157,9 @@ fn solve_within_limits<S: Scalar>(
             let crossings: Vec<usize> = order.iter().map(|c| c.object).collect();
             let at = order.iter().position(|c| *c == r).unwrap_or_default();
             // The world the shading's rays are traced through, prepared once.
-            let world = World::<S>::new(
-                &scene.objects,
-                &scene.lights,
-                formulas,
-                Offset::ErrorBound,
-            )
-            .map_err(whole)?;
+            let world =
+                World::<S>::new(&scene.objects, &scene.lights, formulas, Offset::ErrorBound)
+                    .map_err(whole)?;
             let media = Media::at(&crossings, at, &world);
             let error = point_error(
                 &scene.objects[r.object],

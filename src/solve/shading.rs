@@ -24,7 +24,6 @@
 
 use std::cmp::Ordering;
 
-use crate::exact::Exact;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::interval::Interval;
@@ -594,8 +593,7 @@ pub fn point_error<S: Scalar>(
     match found {
         Some(hit) => hit.point_world.to_array().map(|c| c.width()),
         None => {
-            let p = origin
-                .add(&direction.scale(&S::from_exact(&Exact::from_f64(t).unwrap_or_default())));
+            let p = origin.add(&direction.scale(&S::from_f64(t)));
             p.to_array()
                 .map(|c| 1024.0 * S::ROUNDOFF * (c.to_f64().abs() + 1.0))
         }
@@ -643,7 +641,7 @@ fn offset_origin<S: Scalar>(
         }
         let margin = 4.0 * S::ROUNDOFF * (p[i].to_f64().abs() + step.abs());
         let step = step + step.signum() * margin;
-        p[i].clone() + &S::from_exact(&Exact::from_f64(step).unwrap_or_default())
+        p[i].clone() + &S::from_f64(step)
     });
     let [x, y, z] = moved;
     Vec3::new(x, y, z)
@@ -704,9 +702,7 @@ pub fn follow<S: Scalar, R: Record>(
                 Offset::ErrorBound => {
                     point_error(&world.source[k], origin, &direction, t, world.formulas)
                 }
-                Offset::Relative(fraction) => {
-                    relative_error(fraction, &hit.point_world, origin, t)
-                }
+                Offset::Relative(fraction) => relative_error(fraction, &hit.point_world, origin, t),
             };
             let there = shade::<S, R>(
                 &hit.point_world,

@@ -678,7 +678,7 @@ fn lit_image(sc: &Scene) -> Vec<[u8; 3]> {
     let options = raysteps::document::Options::new(raysteps::document::Format::Markdown);
     let s32 = raysteps::document::scene::solve_f32(sc, &options).unwrap();
     let world = raysteps::figure::World::from_scene(&s32);
-    let lighting = raysteps::figure::image::Lighting::of(sc);
+    let lighting = raysteps::figure::image::Lighting::of(sc).unwrap();
     let f = raysteps::figure::image::render(
         &world,
         s32.camera.as_ref().unwrap(),
