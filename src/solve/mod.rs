@@ -346,18 +346,50 @@ pub struct Traced<S> {
     pub first_hit: Option<usize>,
 }
 
+/// One intersection as the ray's meeting with a shape finds it, before anything is built
+/// on it: t, the object-space point, the face, the barycentric coordinates.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MetHit<S> {
+    pub t: S,
+    pub point_object: Vec3<S>,
+    pub face: Option<&'static str>,
+    pub barycentric: Option<[S; 2]>,
+}
+
+/// The world ray met by a prepared object, its hits found but not yet carried back: what a
+/// shadow ray needs (the t's), and what a reflected ray needs before it knows which hit it
+/// keeps. [`Met::surface`] builds a hit's world point and normal; [`trace`] builds every
+/// hit's.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Met<S> {
+    /// The ray in object space.
+    pub ray: Ray<S>,
+    pub work: AnyWork<S>,
+    /// By ascending t, held inline: meeting a ray allocates nothing for its hits.
+    pub hits: Hits<MetHit<S>>,
+    /// The index in `hits` of the smallest t > 0.
+    pub first_hit: Option<usize>,
+}
+
+/// A hit carried back to the world: its point, and its normal in both spaces.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Surface<S> {
+    pub point_world: Vec3<S>,
+    pub normal_object: Vec3<S>,
+    /// (M(world→object))ᵀ·n, before normalisation.
+    pub normal_world_raw: Vec3<S>,
+    pub normal_world: Vec3<S>,
+}
+
 /// The world ray `ray_origin + ray_direction·t` met by a prepared object: carried into
 /// object space by M(world→object) (the direction by its linear part, not normalised, so t
-/// is the same in both spaces), intersected with the unit shape, each hit's point carried
-/// back and its normal by the inverse transpose. The part of the solve every mode, every
-/// caller and the accuracy measurements share; the correction adds its display
-/// quantities around it (`solve_object`).
-pub fn trace<S: Scalar>(
+/// is the same in both spaces) and intersected with the unit shape.
+pub fn meet<S: Scalar>(
     p: &Prepared<S>,
     ray_origin: &Vec3<S>,
     ray_direction: &Vec3<S>,
     formulas: Formulas,
-) -> Result<Traced<S>, SolveError> {
+) -> Result<Met<S>, SolveError> {
     if ray_direction.is_zero() {
         return Err(SolveError::ZeroDirection);
     }
@@ -370,39 +402,96 @@ pub fn trace<S: Scalar>(
         .shape
         .intersect_into(&ray, formulas, &mut found_hits)
         .map_err(|e| SolveError::from_shape(e, p.shape.name()))?;
-    let mut hits = Vec::with_capacity(found_hits.len());
+    let mut hits = Hits::new();
     // Each hit's numbers taken out where they were written: no exact number is cloned and
     // the list is not moved.
     for found in found_hits.iter_mut() {
         let t = std::mem::replace(&mut found.t, S::from_i64(0));
-        let barycentric = found.barycentric.take();
-        let point_object = found.point.take().unwrap_or_else(|| ray.at(&t));
-        let face = found.face;
-        let normal_object =
-            p.shape
-                .normal_at(&point_object, face, formulas)
-                .map_err(|e| match e {
-                    ArithError::DivisionByZero => SolveError::NoNormal(p.shape.name()),
-                    other => SolveError::Arith(other),
-                })?;
-        let normal_world_raw = transform::normal_to_world(&p.world_to_object, &normal_object);
-        hits.push(TracedHit {
-            point_world: match formulas {
-                Formulas::Textbook => ray_origin.add(&ray_direction.scale(&t)),
-                Formulas::Stable => p.object_to_world.transform_point(&point_object),
-            },
-            normal_world: normal_world_raw.normalized()?,
-            normal_world_raw,
-            normal_object,
-            point_object,
-            face,
-            barycentric,
+        hits.push(MetHit {
+            point_object: found.point.take().unwrap_or_else(|| ray.at(&t)),
+            face: found.face,
+            barycentric: found.barycentric.take(),
             t,
         });
     }
     let first_hit = hits
         .iter()
         .position(|h| h.t.sign() == std::cmp::Ordering::Greater);
+    Ok(Met {
+        ray,
+        work,
+        hits,
+        first_hit,
+    })
+}
+
+impl<S: Scalar> Met<S> {
+    /// Hit `i` carried back to the world: its point (r₀ + v·t with the textbook formulas;
+    /// M(object→world)·point_object with the stable ones, never a far origin plus a long
+    /// t·v), its normal by the inverse transpose.
+    pub fn surface(
+        &self,
+        p: &Prepared<S>,
+        i: usize,
+        ray_origin: &Vec3<S>,
+        ray_direction: &Vec3<S>,
+        formulas: Formulas,
+    ) -> Result<Surface<S>, SolveError> {
+        let hit = &self.hits[i];
+        let normal_object = p
+            .shape
+            .normal_at(&hit.point_object, hit.face, formulas)
+            .map_err(|e| match e {
+                ArithError::DivisionByZero => SolveError::NoNormal(p.shape.name()),
+                other => SolveError::Arith(other),
+            })?;
+        let normal_world_raw = transform::normal_to_world(&p.world_to_object, &normal_object);
+        Ok(Surface {
+            point_world: match formulas {
+                Formulas::Textbook => ray_origin.add(&ray_direction.scale(&hit.t)),
+                Formulas::Stable => p.object_to_world.transform_point(&hit.point_object),
+            },
+            normal_world: normal_world_raw.normalized()?,
+            normal_world_raw,
+            normal_object,
+        })
+    }
+}
+
+/// The world ray met by a prepared object ([`meet`]), every hit carried back
+/// ([`Met::surface`]): the part of the solve every mode, every caller and the accuracy
+/// measurements share; the correction adds its display quantities around it
+/// (`solve_object`).
+pub fn trace<S: Scalar>(
+    p: &Prepared<S>,
+    ray_origin: &Vec3<S>,
+    ray_direction: &Vec3<S>,
+    formulas: Formulas,
+) -> Result<Traced<S>, SolveError> {
+    let met = meet(p, ray_origin, ray_direction, formulas)?;
+    let surfaces = (0..met.hits.len())
+        .map(|i| met.surface(p, i, ray_origin, ray_direction, formulas))
+        .collect::<Result<Vec<_>, _>>()?;
+    let Met {
+        ray,
+        work,
+        hits: met_hits,
+        first_hit,
+    } = met;
+    let hits = met_hits
+        .into_iter()
+        .zip(surfaces)
+        .map(|(h, s)| TracedHit {
+            t: h.t,
+            point_object: h.point_object,
+            point_world: s.point_world,
+            face: h.face,
+            barycentric: h.barycentric,
+            normal_object: s.normal_object,
+            normal_world_raw: s.normal_world_raw,
+            normal_world: s.normal_world,
+        })
+        .collect();
     Ok(Traced {
         origin_object: ray.origin,
         direction_object: ray.direction,

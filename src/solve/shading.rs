@@ -12,7 +12,8 @@
 //!
 //! This is the one trace of raysteps: the correction's scene, its secondary rays and the
 //! camera's image all shade through [`shade`] and [`follow`] over a prepared
-//! [`World`], each ray met by every object's lean solve ([`trace`]); the correction records
+//! [`World`], each ray met by every object ([`crate::solve::meet`]: the t's, the kept hit
+//! alone carried back to the world with its normal); the correction records
 //! every step ([`crate::solve::world::Full`]), a picture nothing but the colour
 //! ([`crate::solve::world::Silent`]).
 //!
@@ -29,7 +30,7 @@ use crate::geometry::scalar::Scalar;
 use crate::interval::Interval;
 use crate::problem::Object;
 use crate::solve::world::{Offset, Record, Surface, World, relative_error};
-use crate::solve::{Formulas, SolveError, solve_object, trace};
+use crate::solve::{Formulas, SolveError, meet, solve_object};
 
 /// A colour channel: its exact part (ambient and diffuse), and the specular part as an
 /// enclosure [lo, hi] (both 0 when no highlight reaches it).
@@ -354,7 +355,8 @@ pub fn shade<S: Scalar, R: Record>(
         let mut shadowed = false;
         let one = S::from_i64(1);
         for (k, object) in world.objects.iter().enumerate() {
-            let s = trace(&object.prepared, &origin, &to_light, world.formulas)?;
+            // The t's alone: where the shadow ray meets an object, not what is built there.
+            let s = meet(&object.prepared, &origin, &to_light, world.formulas)?;
             if s.hits.is_empty() {
                 continue;
             }
@@ -675,7 +677,8 @@ pub fn follow<S: Scalar, R: Record>(
     let mut line: Vec<(usize, S, usize)> = Vec::new();
     let mut solutions = Vec::new();
     for object in &world.objects {
-        let s = trace(&object.prepared, origin, &direction, world.formulas)?;
+        // Every object's t's, for the containers rule; the kept hit is carried back below.
+        let s = meet(&object.prepared, origin, &direction, world.formulas)?;
         let k = solutions.len();
         if !s.hits.is_empty() {
             line.extend(s.hits.iter().enumerate().map(|(i, h)| (k, h.t.clone(), i)));
@@ -697,7 +700,13 @@ pub fn follow<S: Scalar, R: Record>(
             let (k, ref t, i) = line[at];
             let crossings: Vec<usize> = line.iter().map(|c| c.0).collect();
             let media = Media::at(&crossings, at, world);
-            let hit = &solutions[k].hits[i];
+            let hit = solutions[k].surface(
+                &world.objects[k].prepared,
+                i,
+                origin,
+                &direction,
+                world.formulas,
+            )?;
             let error = match world.offset {
                 Offset::ErrorBound => {
                     point_error(&world.source[k], origin, &direction, t, world.formulas)
