@@ -48,25 +48,92 @@ impl Ceiling {
         }
     }
 
-    /// The bytes in use now.
+    /// The bytes counted now: those in use, and each thread's small credit (at most
+    /// 2 × [`CHUNK`] a thread).
     pub fn used(&self) -> usize {
         self.used.load(Ordering::Relaxed)
     }
 
-    /// Counts `size` more bytes, or ends the process when they would pass the limit.
+    /// Adds `n` to the shared count, unless that passes the limit.
+    fn take(&self, n: usize) -> bool {
+        let before = self.used.fetch_add(n, Ordering::Relaxed);
+        if before.saturating_add(n) > self.limit {
+            self.used.fetch_sub(n, Ordering::Relaxed);
+            return false;
+        }
+        true
+    }
+
+    /// Ends the process with the message: the ceiling is reached.
+    fn stop(&self) -> ! {
+        // Stderr is unbuffered and its lock is static: this allocates nothing.
+        let _ = std::io::stderr().write_all(self.message().as_bytes());
+        std::process::exit(2);
+    }
+
+    /// Counts `size` more bytes, or ends the process when they would pass the limit. A
+    /// thread takes the shared count [`CHUNK`] at a time and hands small allocations out
+    /// of its own credit, so that the cores do not contend for one counter on every
+    /// allocation; a request the limit cannot take in a chunk is tried for its own size.
     fn reserve(&self, size: usize) {
-        let before = self.used.fetch_add(size, Ordering::Relaxed);
-        if before.saturating_add(size) > self.limit {
-            self.used.fetch_sub(size, Ordering::Relaxed);
-            // Stderr is unbuffered and its lock is static: this allocates nothing.
-            let _ = std::io::stderr().write_all(self.message().as_bytes());
-            std::process::exit(2);
+        let counted = CREDIT.try_with(|credit| {
+            let have = credit.get();
+            if have >= size {
+                credit.set(have - size);
+                return true;
+            }
+            let need = size - have;
+            let chunk = need.max(CHUNK);
+            if self.take(chunk) {
+                credit.set(have + chunk - size);
+                true
+            } else if chunk > need && self.take(need) {
+                credit.set(0);
+                true
+            } else {
+                false
+            }
+        });
+        match counted {
+            Ok(true) => {}
+            Ok(false) => self.stop(),
+            // The thread's storage is gone (it is ending): the shared count alone.
+            Err(_) => {
+                if !self.take(size) {
+                    self.stop()
+                }
+            }
         }
     }
 
+    /// `size` bytes given back: to the thread's credit, and past 2 × [`CHUNK`] of it to the
+    /// shared count.
     fn release(&self, size: usize) {
-        self.used.fetch_sub(size, Ordering::Relaxed);
+        let kept = CREDIT.try_with(|credit| {
+            let have = credit.get() + size;
+            if have > 2 * CHUNK {
+                self.used.fetch_sub(have - CHUNK, Ordering::Relaxed);
+                credit.set(CHUNK);
+            } else {
+                credit.set(have);
+            }
+        });
+        if kept.is_err() {
+            self.used.fetch_sub(size, Ordering::Relaxed);
+        }
     }
+}
+
+/// How many bytes a thread takes from the shared count at a time: a parallel render's
+/// many small allocations then touch only the thread's own credit (the one counter every
+/// core updated was a fifth of a lit camera image's time). The ceiling is enforced to
+/// within 2 × CHUNK a thread.
+pub const CHUNK: usize = 256 << 10;
+
+thread_local! {
+    /// Bytes this thread has counted in the shared total and not handed out yet. (No
+    /// destructor: a thread that ends leaves its credit counted, at most 2 × CHUNK.)
+    static CREDIT: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
 }
 
 // SAFETY: every method forwards to `System` with the caller's layout; the counting
