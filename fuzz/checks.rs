@@ -318,3 +318,74 @@ pub fn html_escaper(data: &[u8]) {
         }
     }
 }
+
+/// Whether a character would act on a terminal instead of showing: a control (C0, C1,
+/// DEL) or a bidirectional override or isolate.
+fn acts_on_a_terminal(c: char) -> bool {
+    c.is_control()
+        || matches!(
+            c,
+            '\u{061c}' | '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}'
+        )
+}
+
+/// Any text, as a message or a report's line for the terminal: nothing in it acts on the
+/// terminal (no escape sequence, carriage return, bell, or override); a report keeps its
+/// line breaks and nothing else.
+pub fn terminal_escaper(data: &[u8]) {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    let line = raysteps::document::escape::terminal_text(text);
+    assert!(
+        !line.chars().any(acts_on_a_terminal),
+        "{text:?} printed as {line:?}"
+    );
+    let report = raysteps::document::escape::terminal_lines(text);
+    assert!(
+        !report.chars().any(|c| c != '\n' && acts_on_a_terminal(c)),
+        "{text:?} printed as {report:?}"
+    );
+    assert_eq!(report.lines().count(), text.lines().count(), "{text:?}");
+}
+
+/// Whether XML 1.0 allows a character in a document.
+fn xml_char(c: char) -> bool {
+    matches!(c, '\t' | '\n' | '\r' | '\u{20}'..='\u{d7ff}' | '\u{e000}'..='\u{fffd}' | '\u{10000}'..)
+}
+
+/// Any text, as the Moodle quiz writes a title, a question's text and a feedback: only
+/// characters XML allows, every `<` and `>` escaped, every `&` an entity's start, and no
+/// feedback that ends its cloze field early (an unescaped `}` or `~`).
+pub fn xml_writer(data: &[u8]) {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    let html = raysteps::document::escape::html_text(text);
+    let feedback = raysteps::class::moodle::cloze_feedback(text);
+    for written in [&html, &feedback] {
+        assert!(
+            written.chars().all(xml_char),
+            "{text:?} written as {written:?}"
+        );
+        assert!(
+            !written.contains('<') && !written.contains('>'),
+            "{written:?}"
+        );
+        for (at, _) in written.match_indices('&') {
+            let entity = &written[at..];
+            assert!(
+                entity.find(';').is_some_and(|end| end <= 10
+                    && entity[1..end]
+                        .chars()
+                        .all(|c| c.is_ascii_alphanumeric() || c == '#')),
+                "a bare & in {written:?}"
+            );
+        }
+    }
+    // A feedback ends at an unescaped `}` or `~`: none is left raw.
+    assert!(
+        !feedback.contains('}') && !feedback.contains('~'),
+        "{feedback:?}"
+    );
+}

@@ -36,8 +36,14 @@ impl InputError {
     pub fn message(&self, shown: &str, what: &str) -> String {
         match self {
             InputError::TooLarge => format!(
-                "{shown}: the {what} is larger than {} KiB; a problem file holds one exercise",
-                MAX_INPUT_BYTES / 1024
+                "{shown}: the {what} is larger than {} KiB; {}",
+                MAX_INPUT_BYTES / 1024,
+                match what {
+                    "problem file" | "variants template" => "a problem file holds one exercise",
+                    "answers file" => "an answers file holds one student's answers",
+                    "template" | "catalogue" => "a template or a catalogue is text of one document",
+                    _ => "give a smaller file",
+                }
             ),
             InputError::NoEnd => format!(
                 "{shown}: the {what} gave no end of file within {} s; give a regular file",

@@ -401,7 +401,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             no_figure,
             force,
         } => {
-            let (text, shown) = read_input(&template, "template")?;
+            let (text, shown) = read_input(&template, "variants template")?;
             let variants = variants::generate(&text, &shown, count as usize, seed)
                 .map_err(|e| bad_input(e.to_string()))?;
             let title = variants

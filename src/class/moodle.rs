@@ -32,9 +32,10 @@ fn say(t: &Strings, key: &str) -> String {
 /// Text for a cloze feedback. Moodle HTML-decodes a feedback once and shows it as HTML, and
 /// a feedback ends at an unescaped `~` or `}`: so `<`, `>` and `&` are written escaped
 /// twice, and `}`, `~`, `#`, `\` and `"` as entities.
+/// A character that would act instead of showing (a control, an override, U+FFFE, which
+/// XML forbids) is written as the text `\u{fffe}`, itself escaped.
 pub fn cloze_feedback(text: &str) -> String {
-    let mut out = String::new();
-    for c in text.chars() {
+    fn push(out: &mut String, c: char) {
         match c {
             '<' => out.push_str("&amp;lt;"),
             '>' => out.push_str("&amp;gt;"),
@@ -45,6 +46,14 @@ pub fn cloze_feedback(text: &str) -> String {
             '\\' => out.push_str("&#92;"),
             '"' => out.push_str("&quot;"),
             c => out.push(c),
+        }
+    }
+    let mut out = String::new();
+    for c in text.chars() {
+        if crate::document::escape::acts_unseen(c) {
+            c.escape_unicode().for_each(|e| push(&mut out, e));
+        } else {
+            push(&mut out, c);
         }
     }
     out

@@ -30,7 +30,7 @@ use crate::geometry::scalar::Scalar;
 use crate::interval::Interval;
 use crate::problem::Object;
 use crate::solve::world::{Offset, Record, Surface, World, relative_error};
-use crate::solve::{Formulas, SolveError, meet, solve_object};
+use crate::solve::{Formulas, Met, SolveError, meet, solve_object};
 
 /// A colour channel: its exact part (ambient and diffuse), and the specular part as an
 /// enclosure [lo, hi] (both 0 when no highlight reaches it).
@@ -356,7 +356,11 @@ pub fn shade<S: Scalar, R: Record>(
         let one = S::from_i64(1);
         for (k, object) in world.objects.iter().enumerate() {
             // The t's alone: where the shadow ray meets an object, not what is built there.
-            let s = meet(&object.prepared, &origin, &to_light, world.formulas)?;
+            let Some(s) =
+                met_or_missed(meet(&object.prepared, &origin, &to_light, world.formulas))?
+            else {
+                continue;
+            };
             if s.hits.is_empty() {
                 continue;
             }
@@ -534,6 +538,18 @@ pub fn shade<S: Scalar, R: Record>(
     })
 }
 
+/// A secondary ray's meeting with an object, or none when the ray lies in the object's
+/// surface (a light at the height of the floor): a plane seen edge-on is not met, as The
+/// Ray Tracer Challenge has it (its `local_intersect` of a plane returns no hit for a
+/// parallel ray), so the shading goes on with the other objects.
+fn met_or_missed<S>(met: Result<Met<S>, SolveError>) -> Result<Option<Met<S>>, SolveError> {
+    match met {
+        Ok(met) => Ok(Some(met)),
+        Err(SolveError::RayInSurface(_)) => Ok(None),
+        Err(e) => Err(e),
+    }
+}
+
 /// Schlick's reflectance at a surface between the media `media`: R = 1 under total
 /// internal reflection, else r0 + (1 − r0)(1 − cos)⁵ with cos = cos θt when n1 > n2 and
 /// cos θi otherwise.
@@ -678,9 +694,9 @@ pub fn follow<S: Scalar, R: Record>(
     let mut solutions = Vec::new();
     for object in &world.objects {
         // Every object's t's, for the containers rule; the kept hit is carried back below.
-        let s = meet(&object.prepared, origin, &direction, world.formulas)?;
+        let met = met_or_missed(meet(&object.prepared, origin, &direction, world.formulas))?;
         let k = solutions.len();
-        if !s.hits.is_empty() {
+        if let Some(s) = met.as_ref().filter(|s| !s.hits.is_empty()) {
             line.extend(s.hits.iter().enumerate().map(|(i, h)| (k, h.t.clone(), i)));
             if R::KEEPS {
                 hits.push(LineHits {
@@ -690,7 +706,7 @@ pub fn follow<S: Scalar, R: Record>(
                 });
             }
         }
-        solutions.push(s);
+        solutions.push(met);
     }
     // A stable sort: equal t keep the scene's order, as the primary ray's do.
     line.sort_by(|a, b| (a.1.clone() - &b.1).sign());
@@ -700,13 +716,16 @@ pub fn follow<S: Scalar, R: Record>(
             let (k, ref t, i) = line[at];
             let crossings: Vec<usize> = line.iter().map(|c| c.0).collect();
             let media = Media::at(&crossings, at, world);
-            let hit = solutions[k].surface(
-                &world.objects[k].prepared,
-                i,
-                origin,
-                &direction,
-                world.formulas,
-            )?;
+            let hit = solutions[k]
+                .as_ref()
+                .expect("a crossing is listed only for an object the ray met")
+                .surface(
+                    &world.objects[k].prepared,
+                    i,
+                    origin,
+                    &direction,
+                    world.formulas,
+                )?;
             let error = match world.offset {
                 Offset::ErrorBound => {
                     point_error(&world.source[k], origin, &direction, t, world.formulas)

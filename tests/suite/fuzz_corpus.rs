@@ -50,3 +50,13 @@ fn tex_escaper_corpus() {
 fn html_escaper_corpus() {
     replay("html_escaper", checks::html_escaper);
 }
+
+#[test]
+fn terminal_escaper_corpus() {
+    replay("terminal_escaper", checks::terminal_escaper);
+}
+
+#[test]
+fn xml_writer_corpus() {
+    replay("xml_writer", checks::xml_writer);
+}

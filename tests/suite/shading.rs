@@ -840,3 +840,34 @@ fn a_float_document_says_where_its_shadow_rays_start() {
     assert!(exact_doc.contains(&say("not_shadowed")));
     assert!(!exact_doc.contains(float_start));
 }
+
+#[test]
+fn a_shadow_ray_lying_in_the_floor_meets_it_nowhere() {
+    // The visible point is on the floor y = 0 at (0, 0, −4) and the light at the floor's
+    // height: the shadow ray lies in the plane, which the book counts as no intersection
+    // (a plane seen edge-on). The correction goes on: ℓ·n = 0, so the colour is the
+    // ambient term alone, 0.1 × (1, 1, 1).
+    let toml = "[[objects]]\nshape = \"sphere\"\ntranslate = [0, 1, 0]\n\
+                [[objects]]\nshape = \"plane\"\n\
+                [[lights]]\nposition = [-10, 0, -10]\n\
+                [ray]\norigin = [0, 1, -5]\ndirection = [0, -1, 1]\n";
+    let scene = match raysteps::problem::Input::from_toml(toml, "floor.toml").unwrap() {
+        raysteps::problem::Input::Scene(s) => *s,
+        raysteps::problem::Input::Problem(_) => panic!("a scene"),
+    };
+    let exact = raysteps::solve::scene::solve_scene::<Exact>(&scene).unwrap();
+    let sh = exact.shading.unwrap();
+    assert_eq!(sh.point.to_array().map(|c| c.to_plain()), ["0", "0", "-4"]);
+    assert!(!sh.lights[0].shadowed);
+    assert!(
+        sh.lights[0].shadow.iter().all(|h| h.object != 1),
+        "the floor is not met"
+    );
+    assert_eq!(sh.lights[0].light_dot_normal.to_plain(), "0");
+    for c in &sh.colour {
+        assert_eq!(c.value(), 0.1);
+    }
+    let f64s = raysteps::solve::scene::solve_scene::<f64>(&scene).unwrap();
+    let colour = f64s.shading.unwrap().colour.map(|c| c.value());
+    assert!(colour.iter().all(|c| (c - 0.1).abs() < 1e-12), "{colour:?}");
+}
