@@ -53,6 +53,7 @@ pub mod interval;
 pub mod limits;
 pub mod output;
 pub mod problem;
+pub mod progress;
 pub mod rng;
 pub mod solve;
 

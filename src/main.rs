@@ -629,6 +629,10 @@ fn main() -> ExitCode {
     // The work runs beside a clock of the process's CPU time: past the budget the process
     // stops, before any file has been written (files are written last, all at once). A
     // busy machine, which only slows the work, never stops it.
+    // Long work shows its progress where someone watches it.
+    if std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+        raysteps::progress::enable();
+    }
     let work = work_of(&cli.command, cli.time_limit);
     let fixed = cli.time_limit.is_some();
     ALLOCATOR.say(work.memory);

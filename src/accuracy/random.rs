@@ -292,16 +292,22 @@ pub fn run(count: usize, seed: u64, family: Family) -> Report {
             Family::All => extreme(&mut rng),
         })
         .collect();
+    let progress = crate::progress::Progress::start(count as u64, "problems");
     let outcomes: Vec<Option<Outcome>> = texts
         .par_iter()
         .enumerate()
         .map(|(k, text)| {
-            let problem = Problem::from_toml(text, "random.toml").ok()?;
-            crate::exact::within_limits(|| outcome(&problem, k % 8 == 0))
-                .ok()
-                .flatten()
+            let problem = Problem::from_toml(text, "random.toml").ok();
+            let found = problem.and_then(|problem| {
+                crate::exact::within_limits(|| outcome(&problem, k % 8 == 0))
+                    .ok()
+                    .flatten()
+            });
+            progress.step();
+            found
         })
         .collect();
+    drop(progress);
     let solved: Vec<&Outcome> = outcomes.iter().flatten().collect();
     let median = |mut v: Vec<f64>| {
         v.retain(|x| x.is_finite());

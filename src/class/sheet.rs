@@ -214,10 +214,16 @@ pub fn sheet_and_key(
         ext,
         headings,
     };
+    let progress = crate::progress::Progress::start(variants.len() as u64, "variants");
     let parts: Vec<VariantPart> = variants
         .par_iter()
-        .map(|v| variant_part(v, &shared))
+        .map(|v| {
+            let part = variant_part(v, &shared);
+            progress.step();
+            part
+        })
         .collect::<Result<_, _>>()?;
+    drop(progress);
     let mut views = Vec::with_capacity(parts.len());
     let mut entries = Vec::with_capacity(parts.len());
     let mut figures = Vec::new();

@@ -180,10 +180,16 @@ pub fn render(
 ) -> Figure {
     let tracer = Tracer::new(world, camera, lighting);
     let [width, height] = size;
+    let progress = crate::progress::Progress::start(u64::from(height), "rows");
     let rows: Vec<Vec<Rgb>> = (0..height)
         .into_par_iter()
-        .map(|py| (0..width).map(|px| tracer.colour(px, py)).collect())
+        .map(|py| {
+            let row = (0..width).map(|px| tracer.colour(px, py)).collect();
+            progress.step();
+            row
+        })
         .collect();
+    drop(progress);
     let scale = (READABLE / width.max(height)).max(1);
     let (out_width, out_height) = (width * scale, height * scale);
     // The worked pixel's outline: two output pixels wide, or the pixel itself when the

@@ -763,10 +763,15 @@ impl Input {
         let reader = Reader { text, file };
         let raw: RawProblem = toml::from_str(text).map_err(|e| {
             let message = e.message().trim_end().trim_end_matches('.').to_owned();
-            reader.error(
-                e.span(),
-                &format!("{message}; see `raysteps example` for the format"),
-            )
+            // TOML's own floats stop at f64's range; raysteps reads any number exactly
+            // from a string.
+            let help = if message.contains("overflowed") {
+                "a number beyond 1.8e308 is written as a string, such as \"1e309\", which \
+                 raysteps reads exactly"
+            } else {
+                "see `raysteps example` for the format"
+            };
+            reader.error(e.span(), &format!("{message}; {help}"))
         })?;
         reader.input(raw)
     }

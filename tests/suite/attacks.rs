@@ -522,3 +522,52 @@ fn every_figure_size_the_command_line_accepts_is_drawn() {
     let reader = decoder.read_info().unwrap();
     assert_eq!((reader.info().width, reader.info().height), (4096, 4096));
 }
+
+#[test]
+fn a_number_past_f64_in_a_file_says_how_to_write_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = String::from_utf8(raysteps(&["example"]).stdout)
+        .unwrap()
+        .replace("origin = [3, 4, 0]", "origin = [1e309, 4, 0]");
+    assert!(text.contains("1e309"));
+    let path = dir.path().join("big.toml");
+    std::fs::write(&path, &text).unwrap();
+    let o = raysteps(&["solve", path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("written as a string, such as \"1e309\""),
+        "{}",
+        stderr(&o)
+    );
+    // Written so, it is solved exactly; in f64 it is outside the range, and said so.
+    std::fs::write(&path, text.replace("[1e309,", "[\"1e309\",")).unwrap();
+    let o = raysteps(&["solve", path.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = raysteps(&["solve", path.to_str().unwrap(), "--precision", "f64"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("use --precision exact"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn long_work_shows_its_progress_on_a_terminal_and_nowhere_else() {
+    let exe = env!("CARGO_BIN_EXE_raysteps");
+    let command = format!("{exe} accuracy --random 80 --format json");
+    // Not a terminal: nothing but the result.
+    let o = Command::new("sh").arg("-c").arg(&command).output().unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stderr(&o), "");
+    // A terminal (util-linux's `script` gives the command one): the bar, counting problems.
+    let Ok(o) = Command::new("script")
+        .args(["-qc", &command, "/dev/null"])
+        .output()
+    else {
+        eprintln!("skipped: script is not installed");
+        return;
+    };
+    let shown = String::from_utf8_lossy(&o.stdout);
+    assert!(shown.contains("/80 problems"), "{shown}");
+}
