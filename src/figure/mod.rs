@@ -461,28 +461,28 @@ fn traced(
         // A whole plane, in the camera's image: nothing to frame.
         (Bounds::Planar { .. }, None) => {}
     }
-    let world_to_object = to_world.inverse();
-    TracedObject {
-        shape: scene.shape.clone(),
+    let bound = match bounds {
+        // |M·x| ≤ ‖M‖_F·|x|: the Frobenius norm of the linear part bounds the radius.
+        Bounds::Bounded { min, max, radius } => {
+            let linear = glam::Mat3::from_mat4(to_world);
+            let frobenius2 = linear.x_axis.length_squared()
+                + linear.y_axis.length_squared()
+                + linear.z_axis.length_squared();
+            let center = (Vec3::from(min) + Vec3::from(max)) * 0.5;
+            Some((
+                to_world.transform_point3(center),
+                frobenius2 * radius * radius * 1.0001,
+            ))
+        }
+        Bounds::Planar { .. } => None,
+    };
+    TracedObject::new(
+        scene.shape.clone(),
+        to_world,
+        to_world.inverse(),
         patch,
-        world_to_object,
-        normal_to_world: world_to_object.transpose(),
-        bound: match bounds {
-            // |M·x| ≤ ‖M‖_F·|x|: the Frobenius norm of the linear part bounds the radius.
-            Bounds::Bounded { min, max, radius } => {
-                let linear = glam::Mat3::from_mat4(to_world);
-                let frobenius2 = linear.x_axis.length_squared()
-                    + linear.y_axis.length_squared()
-                    + linear.z_axis.length_squared();
-                let center = (Vec3::from(min) + Vec3::from(max)) * 0.5;
-                Some((
-                    to_world.transform_point3(center),
-                    frobenius2 * radius * radius * 1.0001,
-                ))
-            }
-            Bounds::Planar { .. } => None,
-        },
-    }
+        bound,
+    )
 }
 
 /// The roots an object's ray carries, with the kept one marked.
@@ -818,7 +818,6 @@ const SAMPLES: [(f32, f32); 4] = [(0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.7
 
 /// Draws one panel; whether a part of its ray is hidden by an object (drawn faint).
 fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> bool {
-    let eye_objects = p.traced.in_object_spaces(camera.eye);
     let (w, h) = (camera.width as usize, camera.height as usize);
     // A sample at (x, y) whose footprint reaches `spread` pixels across and down.
     let sample = |x: f32, y: f32, spread: f32| {
@@ -829,7 +828,7 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
             across: camera.toward(x + spread, y),
             down: camera.toward(x, y + spread),
         };
-        p.traced.shade(&ray, &eye_objects)
+        p.traced.shade(&ray)
     };
     // One sample at each pixel's centre, rows on every core; then the 2×2 samples only
     // where a centre sees another region than a neighbour's (an outline, a cube's edge, a

@@ -2,10 +2,12 @@
 //! matrix), a ground plane with a grid and the objects' shadows, lit by one directional
 //! light.
 //!
-//! The object is intersected the way the course teaches, by the shape's own code (the
-//! solver's, at f32): each camera ray is carried into object space by M(world→object),
-//! intersected with the unit shape there (t is the same in both spaces), and the normal is
-//! carried back by the inverse transpose.
+//! The object is intersected the way the course teaches, by the correction's own meeting
+//! of a ray (`solve::meet`, at f32): each camera ray is carried into object space by
+//! M(world→object), intersected with the unit shape there (t is the same in both spaces),
+//! and the hit's normal carried back by the inverse transpose (`solve::Met::surface`).
+//! This file keeps only what a picture adds: the patch of an unbounded shape, a bounding
+//! sphere to skip objects a ray cannot meet, the ground, its grid and the light.
 //!
 //! The ground's grid is drawn filtered: each line's coverage of the pixel's footprint on the
 //! ground (from the ray's differentials toward the next pixel across and down), so that it
@@ -16,7 +18,7 @@ use glam::{Mat4, Vec3};
 
 use super::Rgb;
 use crate::geometry::linalg;
-use crate::geometry::shape::{AnyShape, Formulas, Ray};
+use crate::solve::{Formulas, Prepared, meet};
 
 /// The part of an unbounded shape a panel shows: a square through `center`, half side
 /// `half` along the tangents `u` and `v` (object space).
@@ -39,6 +41,12 @@ fn glam_vec(v: &linalg::Vec3<f32>) -> Vec3 {
     Vec3::new(v.x, v.y, v.z)
 }
 
+fn ours_mat(m: Mat4) -> linalg::Mat4<f32> {
+    linalg::Mat4 {
+        rows: std::array::from_fn(|row| m.row(row).to_array()),
+    }
+}
+
 /// What a panel traces: its objects, the ground and the light.
 #[derive(Clone, Debug)]
 pub struct TracedScene {
@@ -52,12 +60,10 @@ pub struct TracedScene {
 /// One object of a panel.
 #[derive(Clone, Debug)]
 pub struct TracedObject {
-    pub shape: AnyShape<f32>,
+    /// The shape and its matrices in the panel's space, as the correction meets a ray.
+    pub prepared: Prepared<f32>,
     /// For an unbounded shape, the patch shown.
     pub patch: Option<Patch>,
-    pub world_to_object: Mat4,
-    /// (M(world→object))ᵀ, which carries normals to world space.
-    pub normal_to_world: Mat4,
     /// A world-space sphere (centre, radius²) around the object, when it is bounded: rays
     /// that miss it skip the object test.
     pub bound: Option<(Vec3, f32)>,
@@ -148,50 +154,50 @@ impl TracedObject {
         })
     }
 
+    /// The object placed by `object_to_world` (its inverse `world_to_object`).
+    pub fn new(
+        shape: crate::geometry::shape::AnyShape<f32>,
+        object_to_world: Mat4,
+        world_to_object: Mat4,
+        patch: Option<Patch>,
+        bound: Option<(Vec3, f32)>,
+    ) -> TracedObject {
+        TracedObject {
+            prepared: Prepared::placed(ours_mat(object_to_world), ours_mat(world_to_object), shape),
+            patch,
+            bound,
+        }
+    }
+
     /// The nearest intersection of the ray with the object: t and the world normal.
     pub fn hit_object(&self, origin: Vec3, direction: Vec3) -> Option<(f32, Vec3)> {
         if !self.may_hit(origin, direction) {
             return None;
         }
-        self.hit_object_from(self.world_to_object.transform_point3(origin), direction)
-    }
-
-    /// The same, with the ray's origin already in object space (the camera's eye, carried
-    /// once per panel rather than once per ray).
-    pub fn hit_object_from(&self, origin_object: Vec3, direction: Vec3) -> Option<(f32, Vec3)> {
-        self.hit_face_from(origin_object, direction)
+        self.hit_face(origin, direction)
             .map(|(t, normal, _)| (t, normal))
     }
 
-    /// The same with the face the hit lies on.
-    fn hit_face_from(
-        &self,
-        origin_object: Vec3,
-        direction: Vec3,
-    ) -> Option<(f32, Vec3, Option<&'static str>)> {
-        let ray = Ray {
-            origin: ours(origin_object),
-            direction: ours(self.world_to_object.transform_vector3(direction)),
-        };
-        let found = self.shape.intersect(&ray, Formulas::Textbook).ok()?;
-        let (t, point, face) = found.hits.iter().find_map(|h| {
-            let point = h.point.clone().unwrap_or_else(|| ray.at(&h.t));
+    /// The nearest intersection past [`T_MIN`] and inside the patch, with the face it lies
+    /// on: the correction's meeting of the ray, the hit carried back by its inverse
+    /// transpose. A hit without a normal (a cone's apex) is no hit for a picture.
+    fn hit_face(&self, origin: Vec3, direction: Vec3) -> Option<(f32, Vec3, Option<&'static str>)> {
+        let (origin, direction) = (ours(origin), ours(direction));
+        let met = meet(&self.prepared, &origin, &direction, Formulas::Textbook).ok()?;
+        let i = met.hits.iter().position(|h| {
             let inside = self.patch.is_none_or(|p| {
-                let d = glam_vec(&point) - p.center;
+                let d = glam_vec(&h.point_object) - p.center;
                 d.dot(p.u).abs() <= p.half && d.dot(p.v).abs() <= p.half
             });
-            (h.t > T_MIN && inside).then_some((h.t, point, h.face))
+            h.t > T_MIN && inside
         })?;
-        let normal_object = self
-            .shape
-            .normal_at(&point, face, Formulas::Textbook)
+        let surface = met
+            .surface(&self.prepared, i, &origin, &direction, Formulas::Textbook)
             .ok()?;
         Some((
-            t,
-            self.normal_to_world
-                .transform_vector3(glam_vec(&normal_object))
-                .normalize(),
-            face,
+            met.hits[i].t,
+            glam_vec(&surface.normal_world),
+            met.hits[i].face,
         ))
     }
 }
@@ -224,27 +230,16 @@ impl TracedScene {
             .min_by(|a, b| a.0.total_cmp(&b.0))
     }
 
-    /// Each object's copy of a point, in its object space (the camera's eye, carried once
-    /// per panel rather than once per ray).
-    pub fn in_object_spaces(&self, point: Vec3) -> Vec<Vec3> {
-        self.objects
-            .iter()
-            .map(|o| o.world_to_object.transform_point3(point))
-            .collect()
-    }
-
-    /// The colour seen along one camera ray (`origin_objects`, its origin in each object's
-    /// space, from [`TracedScene::in_object_spaces`]), and the region it lies in.
-    pub fn shade(&self, ray: &CameraRay, origin_objects: &[Vec3]) -> (Rgb, Region) {
+    /// The colour seen along one camera ray, and the region it lies in.
+    pub fn shade(&self, ray: &CameraRay) -> (Rgb, Region) {
         let (origin, direction) = (ray.origin, ray.direction);
         let object = self
             .objects
             .iter()
-            .zip(origin_objects)
             .enumerate()
-            .filter(|(_, (o, _))| o.may_hit(origin, direction))
-            .filter_map(|(k, (o, from))| {
-                o.hit_face_from(*from, direction)
+            .filter(|(_, o)| o.may_hit(origin, direction))
+            .filter_map(|(k, o)| {
+                o.hit_face(origin, direction)
                     .map(|(t, normal, face)| (t, normal, Region::Object(k as u32, face_key(face))))
             })
             .min_by(|a, b| a.0.total_cmp(&b.0));

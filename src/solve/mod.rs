@@ -287,32 +287,56 @@ fn solve_within_limits<S: Scalar>(
     )
 }
 
-/// An object converted into the precision `S` once — each elementary transformation's
-/// matrix pair, their composition M(object→world) and its inverse, the shape — so that
-/// rays can be met without converting the problem's exact numbers again (a float mode's
-/// inputs are rounded here, once; quarter turns stay exact).
+/// An object converted into the precision `S` once — its composition M(object→world), its
+/// inverse, the shape — so that rays can be met without converting the problem's exact
+/// numbers again (a float mode's inputs are rounded here, once; quarter turns stay exact).
+/// It is all that meeting a ray needs: the correction's elementary matrices come with it
+/// from [`Prepared::with_steps`]; the figure places its panels' objects by their matrices
+/// alone ([`Prepared::placed`]).
 #[derive(Clone, Debug)]
 pub struct Prepared<S> {
-    pub steps: Vec<(Elementary, MatrixPair<S>)>,
     pub object_to_world: Mat4<S>,
     pub world_to_object: Mat4<S>,
     pub shape: AnyShape<S>,
 }
 
+/// Each elementary transformation of an object with its matrix pair in a precision.
+pub type Steps<S> = Vec<(Elementary, MatrixPair<S>)>;
+
 impl<S: Scalar> Prepared<S> {
     pub fn new(object: &Object) -> Result<Prepared<S>, SolveError> {
+        Prepared::with_steps(object).map(|(p, _)| p)
+    }
+
+    /// The object prepared, and the elementary matrices its composition was made of.
+    pub fn with_steps(object: &Object) -> Result<(Prepared<S>, Steps<S>), SolveError> {
         let mut steps = Vec::with_capacity(object.transform.len());
         for step in &object.transform {
             let pair = step.matrices::<S>()?.ok_or(SolveError::Singular)?;
             steps.push((step.clone(), pair));
         }
         let total = transform::compose_pairs(steps.iter().map(|(_, p)| p));
-        Ok(Prepared {
+        Ok((
+            Prepared {
+                object_to_world: total.forward,
+                world_to_object: total.inverse,
+                shape: object.shape.in_precision::<S>(),
+            },
             steps,
-            object_to_world: total.forward,
-            world_to_object: total.inverse,
-            shape: object.shape.in_precision::<S>(),
-        })
+        ))
+    }
+
+    /// A shape placed by a matrix and its inverse, already composed.
+    pub fn placed(
+        object_to_world: Mat4<S>,
+        world_to_object: Mat4<S>,
+        shape: AnyShape<S>,
+    ) -> Prepared<S> {
+        Prepared {
+            object_to_world,
+            world_to_object,
+            shape,
+        }
     }
 }
 
@@ -510,10 +534,9 @@ pub(crate) fn solve_object<S: Scalar>(
     ray_direction: Vec3<S>,
     formulas: Formulas,
 ) -> Result<Solution<S>, SolveError> {
-    let prepared = Prepared::<S>::new(object)?;
+    let (prepared, steps) = Prepared::<S>::with_steps(object)?;
     let traced = trace(&prepared, &ray_origin, &ray_direction, formulas)?;
     let Prepared {
-        steps,
         object_to_world,
         world_to_object,
         shape,
