@@ -8,7 +8,7 @@ use raysteps::document;
 use raysteps::exact::Exact;
 use raysteps::geometry::linalg::Vec3;
 use raysteps::problem::Problem;
-use raysteps::solve::{Formulas, Prepared, solve, solve_with, trace};
+use raysteps::solve::{Formulas, Prepared, first_hit, solve, solve_with, trace};
 
 fn situation_a(c: &mut Criterion) {
     let problem = Problem::situation_a();
@@ -41,6 +41,21 @@ fn situation_a(c: &mut Criterion) {
         let formulas = Formulas::default_for::<S>();
         group.bench_function(format!("{name}_trace"), |b| {
             b.iter(|| trace(black_box(&prepared), &origin, &direction, formulas).unwrap())
+        });
+        // The first hit only, as a shadow ray or a camera pixel asks: no step recorded,
+        // the hits written into a buffer the caller keeps.
+        let mut hits = raysteps::geometry::shape::Hits::new();
+        group.bench_function(format!("{name}_first_hit"), |b| {
+            b.iter(|| {
+                first_hit(
+                    black_box(&prepared),
+                    &origin,
+                    &direction,
+                    formulas,
+                    &mut hits,
+                )
+                .unwrap()
+            })
         });
         group.bench_function(format!("{name}_prepare"), |b| {
             b.iter(|| Prepared::<S>::new(black_box(&problem.object)).unwrap())

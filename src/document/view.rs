@@ -109,7 +109,7 @@ fn hit_view<S: Scalar>(h: &Hit<S>) -> HitView {
         normal_object: vec_view(&h.normal_object),
         normal_world: vec_view(&h.normal_world),
         normal_slides: vec_view(&h.normal_slides),
-        face: h.face,
+        face: h.face_name,
         barycentric: h
             .barycentric
             .as_ref()
@@ -858,7 +858,7 @@ impl DocumentView {
                     normal_slides_raw: policy.vector(&h.normal_slides_raw),
                     slides: match (s.preserves_angles, same) {
                         (true, _) => "preserved",
-                        (false, true) if s.shape.flat(h.face) => "agree_flat",
+                        (false, true) if s.shape.flat(Some(h.face)) => "agree_flat",
                         (false, true) => "agree_curved",
                         (false, false) => "differ",
                     },

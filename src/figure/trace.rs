@@ -18,6 +18,7 @@ use glam::{Mat4, Vec3};
 
 use super::Rgb;
 use crate::geometry::linalg;
+use crate::geometry::shape::{Face, Silent};
 use crate::solve::{Formulas, Prepared, meet};
 
 /// The part of an unbounded shape a panel shows: a square through `center`, half side
@@ -77,22 +78,11 @@ pub struct TracedObject {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Region {
     Background,
-    /// The object of this index, on the face of this key (a cube's `"+x"`, a cylinder's
-    /// cap; see [`face_key`]).
-    Object(u32, u64),
+    /// The object of this index, on this face (a cube's `"+x"`, a cylinder's cap).
+    Object(u32, Face),
     Ground {
         shadowed: bool,
     },
-}
-
-/// A face's name as a number that is cheap to keep for every pixel: its FNV-1a hash (0 for
-/// a shape without faces).
-fn face_key(face: Option<&str>) -> u64 {
-    face.map_or(0, |name| {
-        name.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
-            (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-        })
-    })
 }
 
 /// ⌊x⌋ without a call into libm (the baseline x86-64 target has no rounding instruction):
@@ -181,9 +171,10 @@ impl TracedObject {
     /// The nearest intersection past [`T_MIN`] and inside the patch, with the face it lies
     /// on: the correction's meeting of the ray, the hit carried back by its inverse
     /// transpose. A hit without a normal (a cone's apex) is no hit for a picture.
-    fn hit_face(&self, origin: Vec3, direction: Vec3) -> Option<(f32, Vec3, Option<&'static str>)> {
+    fn hit_face(&self, origin: Vec3, direction: Vec3) -> Option<(f32, Vec3, Face)> {
         let (origin, direction) = (ours(origin), ours(direction));
-        let met = meet(&self.prepared, &origin, &direction, Formulas::Textbook).ok()?;
+        let met =
+            meet::<f32, Silent>(&self.prepared, &origin, &direction, Formulas::Textbook).ok()?;
         let i = met.hits.iter().position(|h| {
             let inside = self.patch.is_none_or(|p| {
                 let d = glam_vec(&h.point_object) - p.center;
@@ -240,7 +231,7 @@ impl TracedScene {
             .filter(|(_, o)| o.may_hit(origin, direction))
             .filter_map(|(k, o)| {
                 o.hit_face(origin, direction)
-                    .map(|(t, normal, face)| (t, normal, Region::Object(k as u32, face_key(face))))
+                    .map(|(t, normal, face)| (t, normal, Region::Object(k as u32, face)))
             })
             .min_by(|a, b| a.0.total_cmp(&b.0));
         let ground_t = if direction.y < -1e-6 {
@@ -332,26 +323,5 @@ mod tests {
         // Half inside: a footprint from the line's centre outward.
         let c = line_coverage(4.0 + 0.05, 0.1);
         assert!((c - LINE_HALF_WIDTH / 0.1).abs() < 1e-4, "{c}");
-    }
-
-    #[test]
-    fn faces_have_distinct_keys() {
-        let faces = [
-            None,
-            Some("+x"),
-            Some("-x"),
-            Some("+y"),
-            Some("-y"),
-            Some("+z"),
-            Some("-z"),
-            Some("side"),
-            Some("minimum"),
-            Some("maximum"),
-        ];
-        for (i, a) in faces.iter().enumerate() {
-            for b in &faces[i + 1..] {
-                assert_ne!(face_key(*a), face_key(*b), "{a:?} and {b:?}");
-            }
-        }
     }
 }

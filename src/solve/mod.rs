@@ -27,7 +27,9 @@ use crate::exact::{ArithError, Exact, NoExactForm};
 use crate::geometry::linalg::{Mat4, Vec3};
 use crate::geometry::scalar::Scalar;
 pub use crate::geometry::shape::Formulas;
-use crate::geometry::shape::{AnyShape, AnyWork, Hits, Ray, ShapeError, Work};
+use crate::geometry::shape::{
+    AnyShape, AnyWork, Face, Full, Hits, Ray, Record, ShapeError, ShapeHit, Silent, Work,
+};
 use crate::geometry::transform::{self, Elementary, MatrixPair};
 use crate::problem::{Object, Problem};
 
@@ -149,8 +151,10 @@ pub struct Hit<S> {
     pub point_world: Vec3<S>,
     /// M(object→world)·point_object, the verification of part (c).
     pub point_world_from_object: Vec3<S>,
-    /// The face the point lies on, for a shape that has faces (`"+x"` for the cube).
-    pub face: Option<&'static str>,
+    /// The face the point lies on, and its name for a shape that has faces (`"+x"` for
+    /// the cube).
+    pub face: Face,
+    pub face_name: Option<&'static str>,
     /// The point's barycentric coordinates (u, v), for a triangle.
     pub barycentric: Option<[S; 2]>,
     /// The shape's own unit normal (outward for the sphere).
@@ -350,7 +354,7 @@ pub struct TracedHit<S> {
     /// r₀ + v·t with the textbook formulas; M(object→world)·point_object with the stable
     /// ones, never a far origin plus a long t·v.
     pub point_world: Vec3<S>,
-    pub face: Option<&'static str>,
+    pub face: Face,
     pub barycentric: Option<[S; 2]>,
     pub normal_object: Vec3<S>,
     /// (M(world→object))ᵀ·n, before normalisation.
@@ -376,7 +380,7 @@ pub struct Traced<S> {
 pub struct MetHit<S> {
     pub t: S,
     pub point_object: Vec3<S>,
-    pub face: Option<&'static str>,
+    pub face: Face,
     pub barycentric: Option<[S; 2]>,
 }
 
@@ -388,8 +392,9 @@ pub struct MetHit<S> {
 pub struct Met<S> {
     /// The ray in object space.
     pub ray: Ray<S>,
-    pub work: AnyWork<S>,
-    /// By ascending t, held inline: meeting a ray allocates nothing for its hits.
+    /// The shape's work, when the recorder keeps it.
+    pub work: Option<AnyWork<S>>,
+    /// By ascending t, held inline: meeting a unit shape allocates nothing for its hits.
     pub hits: Hits<MetHit<S>>,
     /// The index in `hits` of the smallest t > 0.
     pub first_hit: Option<usize>,
@@ -405,39 +410,69 @@ pub struct Surface<S> {
     pub normal_world: Vec3<S>,
 }
 
+/// The first hit at t > 0 as the lean trace finds it ([`first_hit`]): t, the face and
+/// its surface coordinates, the object-space point, and the hit carried back.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FirstHit<S> {
+    pub t: S,
+    pub face: Face,
+    pub barycentric: Option<[S; 2]>,
+    pub point_object: Vec3<S>,
+    pub surface: Surface<S>,
+}
+
+/// The world ray carried into object space by M(world→object): the direction by its
+/// linear part, not normalised, so that t is the same in both spaces.
+fn to_object<S: Scalar>(
+    p: &Prepared<S>,
+    ray_origin: &Vec3<S>,
+    ray_direction: &Vec3<S>,
+) -> Result<Ray<S>, SolveError> {
+    if ray_direction.is_zero() {
+        return Err(SolveError::ZeroDirection);
+    }
+    Ok(Ray {
+        origin: p.world_to_object.transform_point(ray_origin),
+        direction: p.world_to_object.transform_vector(ray_direction),
+    })
+}
+
+/// The shape's test on the object-space ray, its hits written into the caller's `hits`.
+#[inline]
+fn intersect<S: Scalar, R: Record>(
+    p: &Prepared<S>,
+    ray: &Ray<S>,
+    formulas: Formulas,
+    hits: &mut Hits<ShapeHit<S>>,
+) -> Result<Option<AnyWork<S>>, SolveError> {
+    p.shape
+        .intersect_into::<R>(ray, formulas, hits)
+        .map_err(|e| SolveError::from_shape(e, p.shape.name()))
+}
+
 /// The world ray `ray_origin + ray_direction·t` met by a prepared object: carried into
-/// object space by M(world→object) (the direction by its linear part, not normalised, so t
-/// is the same in both spaces) and intersected with the unit shape.
-pub fn meet<S: Scalar>(
+/// object space ([`to_object`]) and intersected with the unit shape, the shape's work kept
+/// when `R` records it.
+pub fn meet<S: Scalar, R: Record>(
     p: &Prepared<S>,
     ray_origin: &Vec3<S>,
     ray_direction: &Vec3<S>,
     formulas: Formulas,
 ) -> Result<Met<S>, SolveError> {
-    if ray_direction.is_zero() {
-        return Err(SolveError::ZeroDirection);
-    }
-    let ray = Ray {
-        origin: p.world_to_object.transform_point(ray_origin),
-        direction: p.world_to_object.transform_vector(ray_direction),
-    };
+    let ray = to_object(p, ray_origin, ray_direction)?;
     let mut found_hits = Hits::new();
-    let work = p
-        .shape
-        .intersect_into(&ray, formulas, &mut found_hits)
-        .map_err(|e| SolveError::from_shape(e, p.shape.name()))?;
-    let mut hits = Hits::new();
-    // Each hit's numbers taken out where they were written: no exact number is cloned and
-    // the list is not moved.
-    for found in found_hits.iter_mut() {
-        let t = std::mem::replace(&mut found.t, S::from_i64(0));
-        hits.push(MetHit {
-            point_object: found.point.take().unwrap_or_else(|| ray.at(&t)),
+    let work = intersect::<S, R>(p, &ray, formulas, &mut found_hits)?;
+    // Each hit's numbers moved out of where they were written, the buffer left in place: no
+    // exact number is cloned and the list is not moved.
+    let hits: Hits<MetHit<S>> = found_hits
+        .drain(..)
+        .map(|found| MetHit {
+            point_object: found.point.unwrap_or_else(|| ray.at(&found.t)),
             face: found.face,
-            barycentric: found.barycentric.take(),
-            t,
-        });
-    }
+            barycentric: found.barycentric,
+            t: found.t,
+        })
+        .collect();
     let first_hit = hits
         .iter()
         .position(|h| h.t.sign() == std::cmp::Ordering::Greater);
@@ -449,10 +484,39 @@ pub fn meet<S: Scalar>(
     })
 }
 
+/// A hit carried back to the world: its point (r₀ + v·t with the textbook formulas;
+/// M(object→world)·point_object with the stable ones, never a far origin plus a long t·v),
+/// its normal by the inverse transpose.
+#[inline]
+fn carry_back<S: Scalar>(
+    p: &Prepared<S>,
+    t: &S,
+    point_object: &Vec3<S>,
+    face: Face,
+    (ray_origin, ray_direction): (&Vec3<S>, &Vec3<S>),
+    formulas: Formulas,
+) -> Result<Surface<S>, SolveError> {
+    let normal_object = p
+        .shape
+        .normal_at(point_object, Some(face), formulas)
+        .map_err(|e| match e {
+            ArithError::DivisionByZero => SolveError::NoNormal(p.shape.name()),
+            other => SolveError::Arith(other),
+        })?;
+    let normal_world_raw = transform::normal_to_world(&p.world_to_object, &normal_object);
+    Ok(Surface {
+        point_world: match formulas {
+            Formulas::Textbook => ray_origin.add(&ray_direction.scale(t)),
+            Formulas::Stable => p.object_to_world.transform_point(point_object),
+        },
+        normal_world: normal_world_raw.normalized()?,
+        normal_world_raw,
+        normal_object,
+    })
+}
+
 impl<S: Scalar> Met<S> {
-    /// Hit `i` carried back to the world: its point (r₀ + v·t with the textbook formulas;
-    /// M(object→world)·point_object with the stable ones, never a far origin plus a long
-    /// t·v), its normal by the inverse transpose.
+    /// Hit `i` carried back to the world ([`carry_back`]).
     pub fn surface(
         &self,
         p: &Prepared<S>,
@@ -462,60 +526,97 @@ impl<S: Scalar> Met<S> {
         formulas: Formulas,
     ) -> Result<Surface<S>, SolveError> {
         let hit = &self.hits[i];
-        let normal_object = p
-            .shape
-            .normal_at(&hit.point_object, hit.face, formulas)
-            .map_err(|e| match e {
-                ArithError::DivisionByZero => SolveError::NoNormal(p.shape.name()),
-                other => SolveError::Arith(other),
-            })?;
-        let normal_world_raw = transform::normal_to_world(&p.world_to_object, &normal_object);
-        Ok(Surface {
-            point_world: match formulas {
-                Formulas::Textbook => ray_origin.add(&ray_direction.scale(&hit.t)),
-                Formulas::Stable => p.object_to_world.transform_point(&hit.point_object),
-            },
-            normal_world: normal_world_raw.normalized()?,
-            normal_world_raw,
-            normal_object,
-        })
+        carry_back(
+            p,
+            &hit.t,
+            &hit.point_object,
+            hit.face,
+            (ray_origin, ray_direction),
+            formulas,
+        )
     }
 }
 
-/// The world ray met by a prepared object ([`meet`]), every hit carried back
-/// ([`Met::surface`]): the part of the solve every mode, every caller and the accuracy
-/// measurements share; the correction adds its display quantities around it
-/// (`solve_object`).
+/// The lean trace: the world ray met by a prepared object and only its first hit at
+/// t > 0 carried back, nothing else built — what a picture, the accuracy timings and a
+/// visibility test need. `hits` is the caller's buffer (emptied here), reused from ray to
+/// ray; it is left holding the object-space hits by ascending t.
+#[inline]
+pub fn first_hit<S: Scalar>(
+    p: &Prepared<S>,
+    ray_origin: &Vec3<S>,
+    ray_direction: &Vec3<S>,
+    formulas: Formulas,
+    hits: &mut Hits<ShapeHit<S>>,
+) -> Result<Option<FirstHit<S>>, SolveError> {
+    hits.clear();
+    let ray = to_object(p, ray_origin, ray_direction)?;
+    intersect::<S, Silent>(p, &ray, formulas, hits)?;
+    let Some(hit) = hits
+        .iter_mut()
+        .find(|h| h.t.sign() == std::cmp::Ordering::Greater)
+    else {
+        return Ok(None);
+    };
+    let point_object = hit.point.take().unwrap_or_else(|| ray.at(&hit.t));
+    let surface = carry_back(
+        p,
+        &hit.t,
+        &point_object,
+        hit.face,
+        (ray_origin, ray_direction),
+        formulas,
+    )?;
+    Ok(Some(FirstHit {
+        t: hit.t.clone(),
+        face: hit.face,
+        barycentric: hit.barycentric.clone(),
+        point_object,
+        surface,
+    }))
+}
+
+/// The world ray met by a prepared object ([`meet`], every step of the shape's test kept),
+/// every hit carried back ([`Met::surface`]): the correction's solve of one object, which
+/// `solve_object` dresses with its display quantities. A trace that needs only the first
+/// hit is [`first_hit`].
 pub fn trace<S: Scalar>(
     p: &Prepared<S>,
     ray_origin: &Vec3<S>,
     ray_direction: &Vec3<S>,
     formulas: Formulas,
 ) -> Result<Traced<S>, SolveError> {
-    let met = meet(p, ray_origin, ray_direction, formulas)?;
-    let surfaces = (0..met.hits.len())
-        .map(|i| met.surface(p, i, ray_origin, ray_direction, formulas))
-        .collect::<Result<Vec<_>, _>>()?;
-    let Met {
-        ray,
-        work,
-        hits: met_hits,
-        first_hit,
-    } = met;
-    let hits = met_hits
-        .into_iter()
-        .zip(surfaces)
-        .map(|(h, s)| TracedHit {
-            t: h.t,
-            point_object: h.point_object,
+    let ray = to_object(p, ray_origin, ray_direction)?;
+    let mut found_hits = Hits::new();
+    let work = intersect::<S, Full>(p, &ray, formulas, &mut found_hits)?
+        .expect("the full recorder keeps the work");
+    // One pass: each hit's numbers moved out of where the test wrote them (no exact number
+    // is cloned), carried back, and written once into a list of the right size.
+    let mut hits = Vec::with_capacity(found_hits.len());
+    for found in found_hits.drain(..) {
+        let point_object = found.point.unwrap_or_else(|| ray.at(&found.t));
+        let s = carry_back(
+            p,
+            &found.t,
+            &point_object,
+            found.face,
+            (ray_origin, ray_direction),
+            formulas,
+        )?;
+        hits.push(TracedHit {
+            t: found.t,
+            point_object,
             point_world: s.point_world,
-            face: h.face,
-            barycentric: h.barycentric,
+            face: found.face,
+            barycentric: found.barycentric,
             normal_object: s.normal_object,
             normal_world_raw: s.normal_world_raw,
             normal_world: s.normal_world,
-        })
-        .collect();
+        });
+    }
+    let first_hit = hits
+        .iter()
+        .position(|h| h.t.sign() == std::cmp::Ordering::Greater);
     Ok(Traced {
         origin_object: ray.origin,
         direction_object: ray.direction,
@@ -594,6 +695,7 @@ pub(crate) fn solve_object<S: Scalar>(
             point_object: h.point_object,
             point_world: h.point_world,
             point_world_from_object,
+            face_name: shape.face_name(h.face),
             face: h.face,
             barycentric: h.barycentric,
             normal_object: h.normal_object,

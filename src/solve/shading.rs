@@ -29,7 +29,7 @@ use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::interval::Interval;
 use crate::problem::Object;
-use crate::solve::world::{Offset, Record, Surface, World, relative_error};
+use crate::solve::world::{Offset, Record, Silent, Surface, World, relative_error};
 use crate::solve::{Formulas, Met, SolveError, meet, solve_object};
 
 /// A colour channel: its exact part (ambient and diffuse), and the specular part as an
@@ -356,8 +356,12 @@ pub fn shade<S: Scalar, R: Record>(
         let one = S::from_i64(1);
         for (k, object) in world.objects.iter().enumerate() {
             // The t's alone: where the shadow ray meets an object, not what is built there.
-            let Some(s) =
-                met_or_missed(meet(&object.prepared, &origin, &to_light, world.formulas))?
+            let Some(s) = met_or_missed(meet::<S, Silent>(
+                &object.prepared,
+                &origin,
+                &to_light,
+                world.formulas,
+            ))?
             else {
                 continue;
             };
@@ -694,7 +698,12 @@ pub fn follow<S: Scalar, R: Record>(
     let mut solutions = Vec::new();
     for object in &world.objects {
         // Every object's t's, for the containers rule; the kept hit is carried back below.
-        let met = met_or_missed(meet(&object.prepared, origin, &direction, world.formulas))?;
+        let met = met_or_missed(meet::<S, Silent>(
+            &object.prepared,
+            origin,
+            &direction,
+            world.formulas,
+        ))?;
         let k = solutions.len();
         if let Some(s) = met.as_ref().filter(|s| !s.hits.is_empty()) {
             line.extend(s.hits.iter().enumerate().map(|(i, h)| (k, h.t.clone(), i)));

@@ -6,6 +6,8 @@
 
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+/// What a trace records: the shapes' recorder, which the shading's steps follow too.
+pub use crate::geometry::shape::{Full, Record, Silent};
 use crate::problem::{Light, Material, Object};
 use crate::solve::{Formulas, Prepared, SolveError, vec3};
 
@@ -113,28 +115,6 @@ impl<'a, S: Scalar> World<'a, S> {
             None => S::from_i64(1),
         }
     }
-}
-
-/// What a trace records. The correction records every step it shows ([`Full`]); a picture
-/// only the colour ([`Silent`]): its lists stay empty and its branches are folded away at
-/// compile time, as `std::io::sink()` is a writer that keeps nothing.
-pub trait Record {
-    /// Whether the steps are kept.
-    const KEEPS: bool;
-}
-
-/// Keeps every step: the correction's recorder.
-pub struct Full;
-
-impl Record for Full {
-    const KEEPS: bool = true;
-}
-
-/// Keeps the colour alone: the camera image's recorder.
-pub struct Silent;
-
-impl Record for Silent {
-    const KEEPS: bool = false;
 }
 
 /// A point's rounding-error bound per coordinate under [`Offset::Relative`]: `fraction` of

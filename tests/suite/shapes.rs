@@ -8,7 +8,7 @@ use proptest::prelude::*;
 use raysteps::document::{Format, Options, render_text};
 use raysteps::exact::Exact;
 use raysteps::geometry::linalg::Vec3;
-use raysteps::geometry::shape::{Cube, Cylinder, Extent, Formulas, Shape};
+use raysteps::geometry::shape::{Cube, Cylinder, Extent, Formulas, Full, Shape, revolved};
 use raysteps::problem::Problem;
 use raysteps::solve::{Solution, solve};
 
@@ -114,8 +114,8 @@ fn cube_edge_cases() {
     // 1 ≤ t ≤ 3; both corners are on the −x and +x faces (x first).
     let s = solve::<Exact>(&bare("cube", ["-2", "-2", "-2"], ["1", "1", "1"])).unwrap();
     assert_eq!(ts(&s), [e("1"), e("3")]);
-    assert_eq!(s.hits[0].face, Some("-x"));
-    assert_eq!(s.hits[1].face, Some("+x"));
+    assert_eq!(s.hits[0].face_name, Some("-x"));
+    assert_eq!(s.hits[1].face_name, Some("+x"));
     assert!(says(
         &correction(&bare("cube", ["-2", "-2", "-2"], ["1", "1", "1"])),
         "cube_through"
@@ -124,7 +124,7 @@ fn cube_edge_cases() {
     let grazing = bare("cube", ["2", "0", "0"], ["-1", "1", "0"]);
     let s = solve::<Exact>(&grazing).unwrap();
     assert_eq!(ts(&s), [e("1")]);
-    assert_eq!(s.hits[0].face, Some("+x"));
+    assert_eq!(s.hits[0].face_name, Some("+x"));
     assert!(says(&correction(&grazing), "cube_touch"));
     // Along the face x = 1 (parallel to x, o_x = 1 on the slab's edge): in for 1 ≤ t ≤ 3.
     let along = bare("cube", ["1", "-2", "0"], ["0", "1", "0"]);
@@ -136,7 +136,7 @@ fn cube_edge_cases() {
     let s = solve::<Exact>(&inside).unwrap();
     assert_eq!(ts(&s), [e("-1"), e("1")]);
     assert_eq!(s.first_hit, Some(1));
-    assert_eq!(s.hits[1].face, Some("+z"));
+    assert_eq!(s.hits[1].face_name, Some("+z"));
     assert!(says(&correction(&inside), "back_face_cube"));
     // Parallel to x outside its slab: o_x = 2.
     let outside = bare("cube", ["2", "0", "0"], ["0", "1", "0"]);
@@ -394,14 +394,14 @@ fn cylinder_edge_cases() {
     let p = cylinder(closed, ["0.5", "0", "0"], ["0", "1", "0"]);
     let s = solve::<Exact>(&p).unwrap();
     assert_eq!(ts(&s), [e("1"), e("2")]);
-    assert_eq!(s.hits[0].face, Some("minimum"));
+    assert_eq!(s.hits[0].face_name, Some("minimum"));
     let text = correction(&p);
     assert!(says(&text, "side_parallel_cylinder") && says(&text, "kept_hits"));
     // Grazing the side: x = 1 all along, Δ = 0, one double root t = 5 at y = 1.5.
     let p = cylinder(closed, ["1", "1.5", "-5"], ["0", "0", "1"]);
     let s = solve::<Exact>(&p).unwrap();
     assert_eq!(ts(&s), [e("5")]);
-    assert_eq!(s.hits[0].face, Some("side"));
+    assert_eq!(s.hits[0].face_name, Some("side"));
     assert!(says(&correction(&p), "side_zero"));
     // The top cap's rim exactly: from (0, 3, −2) along (0, −1, 1), y = 2 at t = 1 where
     // z = −1, x² + z² = 1: on the disk (the rim counts); the side root there has y = 2,
@@ -409,7 +409,7 @@ fn cylinder_edge_cases() {
     let p = cylinder(closed, ["0", "3", "-2"], ["0", "-1", "1"]);
     let s = solve::<Exact>(&p).unwrap();
     assert_eq!(ts(&s), [e("1"), e("2")]);
-    assert_eq!(s.hits[0].face, Some("maximum"));
+    assert_eq!(s.hits[0].face_name, Some("maximum"));
     assert_eq!(
         s.hits[0].normal_object.to_array(),
         [0, 1, 0].map(Exact::from)
@@ -479,7 +479,7 @@ closed = true";
         let (_, o, d) = object_ray(&p);
         let exact = solve::<Exact>(&problem).unwrap();
         for h in &exact.hits {
-            if h.face == Some("side") {
+            if h.face == revolved::SIDE {
                 let q = &h.point_object;
                 prop_assert_eq!(q.x.clone() * q.x.clone() + q.z.clone() * q.z.clone(), Exact::from(1));
             }
@@ -546,7 +546,7 @@ fn the_books_cone_scenarios() {
         direction: Vec3::new(e("0"), e("0"), e("1")),
     };
     let mut hits = raysteps::geometry::shape::Hits::new();
-    Shape::<Exact>::intersect(&apex, &ray, Formulas::Textbook, &mut hits).unwrap();
+    Shape::<Exact>::intersect::<Full>(&apex, &ray, Formulas::Textbook, &mut hits).unwrap();
     let found: Vec<Exact> = hits.into_iter().map(|h| h.t).collect();
     assert_eq!(found, [e("5")]);
     let err = solve::<Exact>(&cone("", ["0", "0", "-5"], ["0", "0", "1"])).unwrap_err();
@@ -683,7 +683,7 @@ closed = true";
         // A first hit at the apex has no normal and is refused.
         let Ok(exact) = solve::<Exact>(&problem) else { return Ok(()) };
         for h in &exact.hits {
-            if h.face == Some("side") {
+            if h.face == revolved::SIDE {
                 let q = &h.point_object;
                 prop_assert_eq!(
                     q.x.clone() * q.x.clone() + q.z.clone() * q.z.clone(),

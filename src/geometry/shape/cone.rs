@@ -16,7 +16,9 @@ use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::revolved::{self, Extent, Revolved};
-use crate::geometry::shape::{Bounds, Formulas, Hits, Ray, Shape, ShapeError, ShapeHit, ShapeSpec};
+use crate::geometry::shape::{
+    Bounds, Face, Formulas, Hits, Ray, Record, Shape, ShapeError, ShapeHit, ShapeSpec,
+};
 
 /// The double cone about y between its bounds.
 #[derive(Clone, Debug, PartialEq)]
@@ -35,18 +37,18 @@ impl<S: Scalar> Shape<S> for Cone<S> {
     const NAME: &'static str = "cone";
     const WORK_KEY: &'static str = "quadratic";
 
-    fn intersect(
+    fn intersect<R: Record>(
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
         hits: &mut Hits<ShapeHit<S>>,
-    ) -> Result<Revolved<S>, ShapeError> {
+    ) -> Result<Option<Revolved<S>>, ShapeError> {
         let (o, d) = (&ray.origin, &ray.direction);
         let a = d.x.clone() * &d.x - &(d.y.clone() * &d.y) + &(d.z.clone() * &d.z);
         let b =
             S::from_i64(2) * &(o.x.clone() * &d.x - &(o.y.clone() * &d.y) + &(o.z.clone() * &d.z));
         let c = o.x.clone() * &o.x - &(o.y.clone() * &o.y) + &(o.z.clone() * &o.z);
-        revolved::intersect(ray, (a, b, c), &self.extent, square, formulas, hits)
+        revolved::intersect::<S, R>(ray, (a, b, c), &self.extent, square, formulas, hits)
     }
 
     /// (0, ∓1, 0) on a cap; on the side (x, ∓√(x² + z²), z) normalised; none at the apex
@@ -54,7 +56,7 @@ impl<S: Scalar> Shape<S> for Cone<S> {
     fn normal_at(
         &self,
         point: &Vec3<S>,
-        face: Option<&'static str>,
+        face: Option<Face>,
         _: Formulas,
     ) -> Result<Vec3<S>, ArithError> {
         let face = face.unwrap_or_else(|| revolved::face_of(point, &self.extent, square));
@@ -73,8 +75,12 @@ impl<S: Scalar> Shape<S> for Cone<S> {
         Vec3::new(point.x.clone(), y, point.z.clone()).normalized()
     }
 
-    fn flat(&self, face: Option<&'static str>) -> bool {
-        face.is_some_and(|f| f != "side")
+    fn flat(&self, face: Option<Face>) -> bool {
+        face.is_some_and(|f| f != revolved::SIDE)
+    }
+
+    fn face_name(&self, face: Face) -> Option<&'static str> {
+        revolved::face_name(face)
     }
 
     fn bounds(&self) -> Bounds {

@@ -19,7 +19,7 @@ use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
-    Bounds, Formulas, Hits, Ray, Roots, Shape, ShapeError, ShapeHit, ShapeSpec, Work,
+    Bounds, Face, Formulas, Hits, Ray, Record, Shape, ShapeError, ShapeHit, ShapeSpec, Work,
 };
 
 /// The cube [−1, 1]³.
@@ -111,18 +111,14 @@ fn face_axis<S: Scalar>(point: &Vec3<S>) -> usize {
     }
 }
 
-/// The face a point of the cube lies on: `"+x"`, `"-x"` … by [`face_axis`].
-fn face_name<S: Scalar>(point: &Vec3<S>) -> &'static str {
+/// The cube's faces by their [`Face`] number: 2·axis, plus one on the negative side.
+const FACE_NAMES: [&str; 6] = ["+x", "-x", "+y", "-y", "+z", "-z"];
+
+/// The face a point of the cube lies on, by [`face_axis`] and its sign.
+fn face_of<S: Scalar>(point: &Vec3<S>) -> Face {
     let axis = face_axis(point);
     let negative = point.to_array()[axis].sign() == Ordering::Less;
-    match (axis, negative) {
-        (0, false) => "+x",
-        (0, true) => "-x",
-        (1, false) => "+y",
-        (1, true) => "-y",
-        (_, false) => "+z",
-        (_, true) => "-z",
-    }
+    Face(2 * axis as u32 + u32::from(negative))
 }
 
 impl<S: Scalar> Shape<S> for Cube {
@@ -133,31 +129,31 @@ impl<S: Scalar> Shape<S> for Cube {
 
     /// The slabs, each t a division by v_a (the stable form divides once: 1/v_a, then
     /// two products, as pbrt's bounding boxes do).
-    fn intersect(
+    fn intersect<R: Record>(
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
         hits: &mut Hits<ShapeHit<S>>,
-    ) -> Result<Slabs<S>, ShapeError> {
+    ) -> Result<Option<Slabs<S>>, ShapeError> {
         let one = S::from_i64(1);
         let origin = ray.origin.to_array();
         let direction = ray.direction.to_array();
-        let mut axes = Vec::with_capacity(3);
-        for (o, d) in origin.iter().zip(&direction) {
+        let mut axes = arrayvec::ArrayVec::<Axis<S>, 3>::new();
+        for (o, d) in origin.into_iter().zip(direction) {
             if d.is_zero() {
                 axes.push(Axis {
-                    origin: o.clone(),
-                    direction: d.clone(),
+                    margin: Some(one.clone() - &abs(&o)),
+                    origin: o,
+                    direction: d,
                     slab: None,
-                    margin: Some(one.clone() - &abs(o)),
                 });
                 continue;
             }
-            let (near, far) = (-one.clone() - o, one.clone() - o);
+            let (near, far) = (-one.clone() - &o, one.clone() - &o);
             let (t1, t2) = match formulas {
-                Formulas::Textbook => (near.checked_div(d)?, far.checked_div(d)?),
+                Formulas::Textbook => (near.checked_div(&d)?, far.checked_div(&d)?),
                 Formulas::Stable => {
-                    let inverse = one.checked_div(d)?;
+                    let inverse = one.checked_div(&d)?;
                     (near * &inverse, far * &inverse)
                 }
             };
@@ -167,18 +163,18 @@ impl<S: Scalar> Shape<S> for Cube {
                 (t1, t2)
             };
             axes.push(Axis {
-                origin: o.clone(),
-                direction: d.clone(),
+                origin: o,
+                direction: d,
                 slab: Some(slab),
                 margin: None,
             });
         }
-        let crossed: Vec<&(S, S)> = axes.iter().filter_map(|a| a.slab.as_ref()).collect();
-        let Some(first) = crossed.first() else {
+        let mut crossed = axes.iter().filter_map(|a| a.slab.as_ref());
+        let Some(first) = crossed.next() else {
             return Err(ShapeError::Degenerate("the ray's direction is zero"));
         };
         let (mut t_min, mut t_max) = (first.0.clone(), first.1.clone());
-        for (enter, exit) in &crossed[1..] {
+        for (enter, exit) in crossed {
             if (enter.clone() - &t_min).sign() == Ordering::Greater {
                 t_min = enter.clone();
             }
@@ -187,37 +183,29 @@ impl<S: Scalar> Shape<S> for Cube {
             }
         }
         let gap = t_max.clone() - &t_min;
-        let axes: [Axis<S>; 3] = axes.try_into().expect("three axes");
         let work = Slabs {
-            axes,
+            axes: axes
+                .into_inner()
+                .unwrap_or_else(|_| unreachable!("three axes")),
             t_min,
             t_max,
             gap,
         };
-        let ts = if !work.meets() {
-            Roots::new()
-        } else if work.gap.is_zero() {
-            Roots::from_iter([work.t_min.clone()])
-        } else {
-            Roots::from([work.t_min.clone(), work.t_max.clone()])
-        };
-        hits.extend(ts.into_iter().map(|t| {
-            let face = face_name(&ray.at(&t));
-            ShapeHit {
-                t,
-                point: None,
-                face: Some(face),
-                barycentric: None,
+        if work.meets() {
+            let hit = |t: &S| ShapeHit::on(t.clone(), face_of(&ray.at(t)));
+            hits.push(hit(&work.t_min));
+            if !work.gap.is_zero() {
+                hits.push(hit(&work.t_max));
             }
-        }));
-        Ok(work)
+        }
+        Ok(R::keep(|| work))
     }
 
     /// The hit face's outward normal: ±1 along the axis of the largest |coordinate|.
     fn normal_at(
         &self,
         point: &Vec3<S>,
-        _: Option<&'static str>,
+        _: Option<Face>,
         _: Formulas,
     ) -> Result<Vec3<S>, ArithError> {
         let axis = face_axis(point);
@@ -229,8 +217,12 @@ impl<S: Scalar> Shape<S> for Cube {
         Ok(Vec3::new(x, y, z))
     }
 
-    fn flat(&self, _: Option<&'static str>) -> bool {
+    fn flat(&self, _: Option<Face>) -> bool {
         true
+    }
+
+    fn face_name(&self, face: Face) -> Option<&'static str> {
+        FACE_NAMES.get(face.0 as usize).copied()
     }
 
     fn bounds(&self) -> Bounds {
@@ -330,8 +322,12 @@ mod tests {
     #[test]
     fn the_books_first_scenario() {
         let mut hits = Hits::new();
-        Cube.intersect(&ray([5, 0, 0], [-1, 0, 0]), Formulas::Textbook, &mut hits)
-            .unwrap();
+        Cube.intersect::<crate::geometry::shape::Silent>(
+            &ray([5, 0, 0], [-1, 0, 0]),
+            Formulas::Textbook,
+            &mut hits,
+        )
+        .unwrap();
         let ts: Vec<Exact> = hits.into_iter().map(|h| h.t).collect();
         assert_eq!(ts, [Exact::from(4), Exact::from(6)]);
     }

@@ -14,7 +14,9 @@ use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::revolved::{self, Extent, Revolved};
-use crate::geometry::shape::{Bounds, Formulas, Hits, Ray, Shape, ShapeError, ShapeHit, ShapeSpec};
+use crate::geometry::shape::{
+    Bounds, Face, Formulas, Hits, Ray, Record, Shape, ShapeError, ShapeHit, ShapeSpec,
+};
 
 /// The unit cylinder about y between its bounds.
 #[derive(Clone, Debug, PartialEq)]
@@ -32,17 +34,17 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
     const NAME: &'static str = "cylinder";
     const WORK_KEY: &'static str = "quadratic";
 
-    fn intersect(
+    fn intersect<R: Record>(
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
         hits: &mut Hits<ShapeHit<S>>,
-    ) -> Result<Revolved<S>, ShapeError> {
+    ) -> Result<Option<Revolved<S>>, ShapeError> {
         let (o, d) = (&ray.origin, &ray.direction);
         let a = d.x.clone() * &d.x + &(d.z.clone() * &d.z);
         let b = S::from_i64(2) * &(o.x.clone() * &d.x + &(o.z.clone() * &d.z));
         let c = o.x.clone() * &o.x + &(o.z.clone() * &o.z) - S::from_i64(1);
-        revolved::intersect(ray, (a, b, c), &self.extent, one, formulas, hits)
+        revolved::intersect::<S, R>(ray, (a, b, c), &self.extent, one, formulas, hits)
     }
 
     /// (0, ∓1, 0) on a cap, (x, 0, z) on the side (unit there; normalised again with the
@@ -50,7 +52,7 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
     fn normal_at(
         &self,
         point: &Vec3<S>,
-        face: Option<&'static str>,
+        face: Option<Face>,
         formulas: Formulas,
     ) -> Result<Vec3<S>, ArithError> {
         let face = face.unwrap_or_else(|| revolved::face_of(point, &self.extent, one));
@@ -63,8 +65,12 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
         )
     }
 
-    fn flat(&self, face: Option<&'static str>) -> bool {
-        face.is_some_and(|f| f != "side")
+    fn flat(&self, face: Option<Face>) -> bool {
+        face.is_some_and(|f| f != revolved::SIDE)
+    }
+
+    fn face_name(&self, face: Face) -> Option<&'static str> {
+        revolved::face_name(face)
     }
 
     fn bounds(&self) -> Bounds {

@@ -26,6 +26,7 @@ use std::fmt;
 
 use arrayvec::ArrayVec;
 use serde::Serialize;
+use smallvec::SmallVec;
 
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
@@ -83,37 +84,88 @@ impl<S: Scalar> Ray<S> {
     }
 }
 
-/// One intersection as the test finds it: t, the object-space point when the shape
-/// computes it more accurately than r₀ + v·t (the sphere's stable formulas do), and the
-/// face it lies on for a shape with faces (the cube's `"+x"`, a cylinder's `"side"`).
+/// Which part of a shape a hit lies on, as a small integer the shape names
+/// ([`Shape::face_name`]): the cube's six faces, a revolved shape's side and caps, and —
+/// for a shape made of many — the k-th triangle. A shape of one surface has the one face
+/// [`Face::SURFACE`]. An integer rather than a name, so that a hit stays a few words and a
+/// mesh's millionth triangle is named as cheaply as a cube's face.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Face(pub u32);
+
+impl Face {
+    /// The one face of a shape of one surface (a sphere, a plane, a triangle).
+    pub const SURFACE: Face = Face(0);
+}
+
+/// One intersection as the test finds it: t, the face it lies on, the object-space point
+/// when the shape computes it more accurately than r₀ + v·t (the sphere's stable formulas
+/// do) or has it already (a cap's), and the surface coordinates where the shape has them
+/// (a triangle's barycentric u, v).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ShapeHit<S> {
     pub t: S,
+    pub face: Face,
     pub point: Option<Vec3<S>>,
-    pub face: Option<&'static str>,
     /// The barycentric coordinates (u, v) of the point, for a triangle.
     pub barycentric: Option<[S; 2]>,
 }
 
 impl<S> ShapeHit<S> {
-    /// A hit known by its t alone.
+    /// A hit of a one-surface shape known by its t alone.
     pub fn at(t: S) -> ShapeHit<S> {
+        ShapeHit::on(t, Face::SURFACE)
+    }
+
+    /// A hit known by its t and its face.
+    pub fn on(t: S, face: Face) -> ShapeHit<S> {
         ShapeHit {
             t,
+            face,
             point: None,
-            face: None,
             barycentric: None,
         }
     }
 }
 
-/// The most intersections a line has with one unit shape: a closed cone's two side roots
-/// and its two caps (a sphere, cube or cylinder has two, a plane or triangle one).
-pub const MAX_HITS: usize = 4;
+/// How many hits a buffer holds before it spills to the heap: a closed cone's two side
+/// roots and its two caps (a sphere, cube or cylinder has two, a plane or triangle one).
+pub const INLINE_HITS: usize = 4;
 
-/// A list of at most [`MAX_HITS`] items held inline, so that meeting a ray allocates
-/// nothing.
-pub type Hits<T> = ArrayVec<T, MAX_HITS>;
+/// The buffer an intersection test writes its hits into, which its caller owns and may
+/// reuse: [`INLINE_HITS`] held inline, so that meeting a unit shape allocates nothing, and
+/// any number beyond on the heap (no limit on what a shape may find).
+pub type Hits<T> = SmallVec<[T; INLINE_HITS]>;
+
+/// What a test records beside its hits. The correction records the work it shows
+/// ([`Full`]); a picture, the accuracy timings and a shadow ray only the hits ([`Silent`]):
+/// with it, [`Record::keep`] builds nothing and its branch is folded away at compile time,
+/// as `std::io::sink()` is a writer that keeps nothing. The one trace of `solve::shading`
+/// takes the same recorder for its steps.
+pub trait Record {
+    /// Whether the steps are kept.
+    const KEEPS: bool;
+
+    /// `build()` when steps are kept, else nothing (and `build` is never called).
+    #[inline(always)]
+    fn keep<W>(build: impl FnOnce() -> W) -> Option<W> {
+        if Self::KEEPS { Some(build()) } else { None }
+    }
+}
+
+/// Keeps every step: the correction's recorder.
+pub struct Full;
+
+impl Record for Full {
+    const KEEPS: bool = true;
+}
+
+/// Keeps the answer alone: the recorder of a picture, of the accuracy timings, of a
+/// shadow ray.
+pub struct Silent;
+
+impl Record for Silent {
+    const KEEPS: bool = false;
+}
 
 /// The real roots of a quadratic, ascending: none, one or two, held inline.
 pub type Roots<S> = ArrayVec<S, 2>;
@@ -229,30 +281,38 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
     /// The key of the work in the JSON output (`quadratic` for the sphere).
     const WORK_KEY: &'static str;
 
-    /// The intersections of the ray with the shape (pbrt's `BasicIntersect`): what the test
-    /// computed, its hits appended to `hits` by ascending t (an empty list on entry). The
-    /// hits are written in place rather than returned, so that meeting a ray moves no
-    /// list about; [`AnyShape::intersect`] returns both as an [`Intersection`].
-    fn intersect(
+    /// The intersections of the ray with the shape (pbrt's `BasicIntersect`): its hits
+    /// appended to `hits` by ascending t (an empty buffer on entry), and what the test
+    /// computed when `R` keeps it (`None` with [`Silent`], which builds nothing the hits
+    /// do not need). The hits are written in place rather than returned, so that meeting a
+    /// ray moves no list about; [`AnyShape::intersect`] returns both as an
+    /// [`Intersection`].
+    fn intersect<R: Record>(
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
         hits: &mut Hits<ShapeHit<S>>,
-    ) -> Result<Self::Work, ShapeError>;
+    ) -> Result<Option<Self::Work>, ShapeError>;
 
-    /// The unit normal at a hit's object-space point on `face`, the face its test found
-    /// (pbrt's `InteractionFromIntersection`).
+    /// The unit normal at a hit's object-space point on `face`, the face its test found, or
+    /// found from the point when `None` (pbrt's `InteractionFromIntersection`).
     fn normal_at(
         &self,
         point: &Vec3<S>,
-        face: Option<&'static str>,
+        face: Option<Face>,
         formulas: Formulas,
     ) -> Result<Vec3<S>, ArithError>;
 
     /// Whether the normal is the same all over `face` (a plane, a cube's face, a cap),
     /// rather than turning from point to point (a sphere, a cylinder's side).
-    fn flat(&self, _face: Option<&'static str>) -> bool {
+    fn flat(&self, _face: Option<Face>) -> bool {
         false
+    }
+
+    /// The name the documents give `face` (the cube's `"+x"`, a cylinder's `"side"`), or
+    /// `None` for a shape of one surface.
+    fn face_name(&self, _face: Face) -> Option<&'static str> {
+        None
     }
 
     /// Where the shape lies in object space.

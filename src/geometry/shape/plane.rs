@@ -12,7 +12,8 @@ use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
-    Bounds, Formulas, Hits, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work, plain_vector,
+    Bounds, Face, Formulas, Hits, Ray, Record, Shape, ShapeError, ShapeHit, ShapeSpec, Work,
+    plain_vector,
 };
 
 /// The plane through `point` with normal `normal` (non-zero).
@@ -79,12 +80,12 @@ impl<S: Scalar> Shape<S> for Plane<S> {
     const NAME: &'static str = "plane";
     const WORK_KEY: &'static str = "plane";
 
-    fn intersect(
+    fn intersect<R: Record>(
         &self,
         ray: &Ray<S>,
         _: Formulas,
         hits: &mut Hits<ShapeHit<S>>,
-    ) -> Result<PlaneIntersection<S>, ShapeError> {
+    ) -> Result<Option<PlaneIntersection<S>>, ShapeError> {
         if self.normal.is_zero() {
             return Err(ShapeError::Degenerate(
                 "the plane's normal is the zero vector",
@@ -100,12 +101,16 @@ impl<S: Scalar> Shape<S> for Plane<S> {
         } else {
             Some(numerator.checked_div(&denominator)?)
         };
+        if !R::KEEPS {
+            hits.extend(t.map(ShapeHit::at));
+            return Ok(None);
+        }
         hits.extend(t.iter().map(|t| ShapeHit::at(t.clone())));
-        Ok(PlaneIntersection {
+        Ok(Some(PlaneIntersection {
             numerator,
             denominator,
             t,
-        })
+        }))
     }
 
     /// The plane's own unit normal (the same everywhere; never flipped toward the ray).
@@ -114,16 +119,11 @@ impl<S: Scalar> Shape<S> for Plane<S> {
     // root and division, on every call whatever the shape (seen in the f64 solve of a
     // sphere).
     #[inline(never)]
-    fn normal_at(
-        &self,
-        _: &Vec3<S>,
-        _: Option<&'static str>,
-        _: Formulas,
-    ) -> Result<Vec3<S>, ArithError> {
+    fn normal_at(&self, _: &Vec3<S>, _: Option<Face>, _: Formulas) -> Result<Vec3<S>, ArithError> {
         self.normal.normalized()
     }
 
-    fn flat(&self, _: Option<&'static str>) -> bool {
+    fn flat(&self, _: Option<Face>) -> bool {
         true
     }
 

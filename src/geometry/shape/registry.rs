@@ -12,9 +12,9 @@ use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
-    Barycentric, Bounds, Cone, Cube, Cylinder, Formulas, Hits, Intersection, Plane,
-    PlaneIntersection, Quadratic, Ray, Revolved, Shape, ShapeError, ShapeHit, ShapeSpec, Slabs,
-    Slipped, Sphere, Triangle, Work,
+    Barycentric, Bounds, Cone, Cube, Cylinder, Face, Formulas, Full, Hits, Intersection, Plane,
+    PlaneIntersection, Quadratic, Ray, Record, Revolved, Shape, ShapeError, ShapeHit, ShapeSpec,
+    Slabs, Slipped, Sphere, Triangle, Work,
 };
 
 /// One of the shapes, in the precision `S` (exact as the problem gives it).
@@ -28,16 +28,18 @@ pub enum AnyShape<S = Exact> {
     Triangle(Triangle<S>),
 }
 
-/// What one of the shapes' intersection tests computed. The two works of many optional
-/// quantities (the cube's three slabs, the triangle's Möller–Trumbore steps) are boxed, so
-/// that the work a solve carries about is the size of a quadratic's.
+/// What one of the shapes' intersection tests computed. The works of many quantities (the
+/// cube's three slabs, a revolved shape's side and caps, the triangle's Möller–Trumbore
+/// steps) are boxed, so that the work a solve carries about is the size of a quadratic's
+/// (a sphere's trace moved a cone's inline work about: a fifth of its f64 time). Only the
+/// correction builds a work ([`Full`]).
 #[derive(Clone, Debug, PartialEq)]
 pub enum AnyWork<S> {
     Sphere(Quadratic<S>),
     Plane(PlaneIntersection<S>),
     Cube(Box<Slabs<S>>),
-    Cylinder(Revolved<S>),
-    Cone(Revolved<S>),
+    Cylinder(Box<Revolved<S>>),
+    Cone(Box<Revolved<S>>),
     Triangle(Box<Barycentric<S>>),
 }
 
@@ -140,33 +142,45 @@ impl<S: Scalar> AnyShape<S> {
         dispatch!(self, s => quantity_names::<S, _>(s))
     }
 
-    /// The shape's intersection test: what it computed and its hits by ascending t.
+    /// The shape's intersection test with every step recorded: what it computed and its
+    /// hits by ascending t.
     pub fn intersect(
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
     ) -> Result<Intersection<S, AnyWork<S>>, ShapeError> {
         let mut hits = Hits::new();
-        let work = self.intersect_into(ray, formulas, &mut hits)?;
+        let work = self
+            .intersect_into::<Full>(ray, formulas, &mut hits)?
+            .expect("the full recorder keeps the work");
         Ok(Intersection { work, hits })
     }
 
-    /// The same with the hits appended to `hits` (empty on entry), for the lean solve,
-    /// which reads them where they were written.
+    /// The test with its hits appended to `hits` (empty on entry), which the caller owns
+    /// and reads them in where they were written; the work when `R` records it (a boxed
+    /// one only then).
     #[inline]
-    pub fn intersect_into(
+    pub fn intersect_into<R: Record>(
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
         hits: &mut Hits<ShapeHit<S>>,
-    ) -> Result<AnyWork<S>, ShapeError> {
+    ) -> Result<Option<AnyWork<S>>, ShapeError> {
         Ok(match self {
-            AnyShape::Sphere(s) => AnyWork::Sphere(s.intersect(ray, formulas, hits)?),
-            AnyShape::Plane(s) => AnyWork::Plane(s.intersect(ray, formulas, hits)?),
-            AnyShape::Cube(s) => AnyWork::Cube(Box::new(s.intersect(ray, formulas, hits)?)),
-            AnyShape::Cylinder(s) => AnyWork::Cylinder(s.intersect(ray, formulas, hits)?),
-            AnyShape::Cone(s) => AnyWork::Cone(s.intersect(ray, formulas, hits)?),
-            AnyShape::Triangle(s) => AnyWork::Triangle(Box::new(s.intersect(ray, formulas, hits)?)),
+            AnyShape::Sphere(s) => s.intersect::<R>(ray, formulas, hits)?.map(AnyWork::Sphere),
+            AnyShape::Plane(s) => s.intersect::<R>(ray, formulas, hits)?.map(AnyWork::Plane),
+            AnyShape::Cube(s) => s
+                .intersect::<R>(ray, formulas, hits)?
+                .map(|w| AnyWork::Cube(Box::new(w))),
+            AnyShape::Cylinder(s) => s
+                .intersect::<R>(ray, formulas, hits)?
+                .map(|w| AnyWork::Cylinder(Box::new(w))),
+            AnyShape::Cone(s) => s
+                .intersect::<R>(ray, formulas, hits)?
+                .map(|w| AnyWork::Cone(Box::new(w))),
+            AnyShape::Triangle(s) => s
+                .intersect::<R>(ray, formulas, hits)?
+                .map(|w| AnyWork::Triangle(Box::new(w))),
         })
     }
 
@@ -174,15 +188,20 @@ impl<S: Scalar> AnyShape<S> {
     pub fn normal_at(
         &self,
         point: &Vec3<S>,
-        face: Option<&'static str>,
+        face: Option<Face>,
         formulas: Formulas,
     ) -> Result<Vec3<S>, ArithError> {
         dispatch!(self, s => s.normal_at(point, face, formulas))
     }
 
     /// Whether the normal is the same all over `face` (see [`Shape::flat`]).
-    pub fn flat(&self, face: Option<&'static str>) -> bool {
+    pub fn flat(&self, face: Option<Face>) -> bool {
         dispatch!(self, s => Shape::<S>::flat(s, face))
+    }
+
+    /// The name the documents give `face` (see [`Shape::face_name`]).
+    pub fn face_name(&self, face: Face) -> Option<&'static str> {
+        dispatch!(self, s => Shape::<S>::face_name(s, face))
     }
 
     pub fn bounds(&self) -> Bounds {

@@ -14,9 +14,32 @@ use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
+use arrayvec::ArrayVec;
+
 use crate::geometry::shape::{
-    Bounds, Formulas, Hits, Ray, Roots, ShapeError, ShapeHit, Slipped, Work, quadratic_roots,
+    Bounds, Face, Formulas, Hits, Ray, Record, Roots, ShapeError, ShapeHit, Slipped, Work,
+    quadratic_roots,
 };
+
+/// The side of a shape of revolution, and its caps at the minimum and the maximum.
+pub const SIDE: Face = Face(0);
+pub const MINIMUM: Face = Face(1);
+pub const MAXIMUM: Face = Face(2);
+
+/// The name the documents give a face of a shape of revolution.
+pub fn face_name(face: Face) -> Option<&'static str> {
+    match face {
+        SIDE => Some("side"),
+        MINIMUM => Some("minimum"),
+        MAXIMUM => Some("maximum"),
+        _ => None,
+    }
+}
+
+/// The face a cap's `end` names.
+fn cap_face(end: &str) -> Face {
+    if end == "minimum" { MINIMUM } else { MAXIMUM }
+}
 
 /// The bounds and caps of a cylinder or a cone.
 #[derive(Clone, Debug, PartialEq)]
@@ -111,15 +134,15 @@ pub struct Revolved<S> {
     /// B² − 4AC (B² when A = 0).
     pub discriminant: S,
     /// Every real root, ascending, each against the bounds (none when A = 0 and B = 0).
-    pub roots: Vec<SideRoot<S>>,
+    pub roots: ArrayVec<SideRoot<S>, 2>,
     /// The caps, when the shape is closed and the ray is not parallel to them.
-    pub caps: Vec<Cap<S>>,
+    pub caps: ArrayVec<Cap<S>, 2>,
     pub closed: bool,
     /// v_y = 0: the ray is parallel to the caps.
     pub parallel_to_caps: bool,
     /// The signs every decision rests on: Δ, each root's y against its bounds, each cap's
-    /// r² − (x² + z²).
-    pub margins: Vec<S>,
+    /// r² − (x² + z²): at most 1 + 2·2 + 2.
+    pub margins: ArrayVec<S, 7>,
 }
 
 impl<S: Scalar> Work<S> for Revolved<S> {
@@ -163,7 +186,7 @@ impl<S: Scalar> Work<S> for Revolved<S> {
 }
 
 /// Where y lies against the bounds: strictly between them, or below or above.
-fn place<S: Scalar>(y: &S, extent: &Extent<S>, margins: &mut Vec<S>) -> &'static str {
+fn place<S: Scalar>(y: &S, extent: &Extent<S>, margins: &mut ArrayVec<S, 7>) -> &'static str {
     if let Some(lo) = &extent.minimum {
         let m = y.clone() - lo;
         let below = m.sign() != Ordering::Greater;
@@ -187,15 +210,15 @@ fn place<S: Scalar>(y: &S, extent: &Extent<S>, margins: &mut Vec<S>) -> &'static
 /// its cap at height y (1 for the cylinder, y² for the cone). A = 0 with B ≠ 0 has the one
 /// root −C/B; A = B = 0, none — even when C = 0 too, a ray that runs along the side, whose
 /// grazing contact The Ray Tracer Challenge does not count (the correction says so).
-pub fn intersect<S: Scalar>(
+pub fn intersect<S: Scalar, R: Record>(
     ray: &Ray<S>,
     (a, b, c): (S, S, S),
     extent: &Extent<S>,
     cap_radius2: impl Fn(&S) -> S,
     formulas: Formulas,
     hits: &mut Hits<ShapeHit<S>>,
-) -> Result<Revolved<S>, ShapeError> {
-    let mut margins = Vec::new();
+) -> Result<Option<Revolved<S>>, ShapeError> {
+    let mut margins = ArrayVec::new();
     let (discriminant, ts) = if !a.is_zero() {
         let (d, roots) = quadratic_roots(&a, &b, &c, formulas)?;
         margins.push(d.clone());
@@ -209,7 +232,7 @@ pub fn intersect<S: Scalar>(
         (b.clone() * &b, Roots::new())
     };
     let (o, d) = (&ray.origin, &ray.direction);
-    let roots: Vec<SideRoot<S>> = ts
+    let roots: ArrayVec<SideRoot<S>, 2> = ts
         .into_iter()
         .map(|t| {
             let y = o.y.clone() + &(d.y.clone() * &t);
@@ -218,7 +241,7 @@ pub fn intersect<S: Scalar>(
         })
         .collect();
     let parallel_to_caps = d.y.is_zero();
-    let mut caps = Vec::new();
+    let mut caps = ArrayVec::new();
     if extent.closed && !parallel_to_caps {
         for (end, y_cap) in extent.ends() {
             let t = (y_cap.clone() - &o.y).checked_div(&d.y)?;
@@ -244,21 +267,16 @@ pub fn intersect<S: Scalar>(
         roots
             .iter()
             .filter(|r| r.place == "between")
-            .map(|r| ShapeHit {
-                t: r.t.clone(),
-                point: None,
-                face: Some("side"),
-                barycentric: None,
-            })
+            .map(|r| ShapeHit::on(r.t.clone(), SIDE))
             .chain(caps.iter().filter(|c| c.kept).map(|c| ShapeHit {
                 t: c.t.clone(),
+                face: cap_face(c.end),
                 point: Some(c.point.clone()),
-                face: Some(c.end),
                 barycentric: None,
             })),
     );
     hits.sort_by(|p, q| (p.t.clone() - &q.t).sign());
-    Ok(Revolved {
+    Ok(R::keep(|| Revolved {
         a,
         b,
         c,
@@ -268,15 +286,15 @@ pub fn intersect<S: Scalar>(
         closed: extent.closed,
         parallel_to_caps,
         margins,
-    })
+    }))
 }
 
 /// A cap's outward normal: (0, −1, 0) at the minimum, (0, 1, 0) at the maximum.
-pub fn cap_normal<S: Scalar>(face: &str) -> Option<Vec3<S>> {
+pub fn cap_normal<S: Scalar>(face: Face) -> Option<Vec3<S>> {
     let (zero, one) = (S::from_i64(0), S::from_i64(1));
     match face {
-        "minimum" => Some(Vec3::new(zero.clone(), -one, zero)),
-        "maximum" => Some(Vec3::new(zero.clone(), one, zero)),
+        MINIMUM => Some(Vec3::new(zero.clone(), -one, zero)),
+        MAXIMUM => Some(Vec3::new(zero.clone(), one, zero)),
         _ => None,
     }
 }
@@ -287,16 +305,16 @@ pub fn face_of<S: Scalar>(
     point: &Vec3<S>,
     extent: &Extent<S>,
     cap_radius2: impl Fn(&S) -> S,
-) -> &'static str {
+) -> Face {
     let distance2 = point.x.clone() * &point.x + &(point.z.clone() * &point.z);
     for (end, y_cap) in extent.ends() {
         if (point.y.clone() - y_cap).is_zero()
             && (cap_radius2(y_cap) - &distance2).sign() != Ordering::Less
         {
-            return end;
+            return cap_face(end);
         }
     }
-    "side"
+    SIDE
 }
 
 /// The unit normal of a side normal `n`: exact when `n` is already unit (the cylinder's on

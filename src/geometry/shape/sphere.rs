@@ -20,8 +20,8 @@ use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
-    Bounds, Formulas, Hits, Ray, Roots, Shape, ShapeError, ShapeHit, ShapeSpec, Slipped, Work,
-    quadratic_roots,
+    Bounds, Face, Formulas, Hits, Ray, Record, Roots, Shape, ShapeError, ShapeHit, ShapeSpec,
+    Slipped, Work, quadratic_roots,
 };
 
 /// The unit sphere (R = 1, centre r_S = 0).
@@ -86,27 +86,27 @@ impl<S: Scalar> Shape<S> for Sphere {
     const WORK_KEY: &'static str = "quadratic";
 
     /// The quadratic of the ray r₀ + v·t (v ≠ 0) and its roots.
-    fn intersect(
+    fn intersect<R: Record>(
         &self,
         ray: &Ray<S>,
         formulas: Formulas,
         hits: &mut Hits<ShapeHit<S>>,
-    ) -> Result<Quadratic<S>, ShapeError> {
+    ) -> Result<Option<Quadratic<S>>, ShapeError> {
         let (origin, direction) = (&ray.origin, &ray.direction);
-        let a = direction.dot(direction);
-        let b = S::from_i64(2) * &origin.dot(direction);
         let c = origin.dot(origin) - S::from_i64(1);
         match formulas {
             Formulas::Textbook => {
+                let a = direction.dot(direction);
+                let b = S::from_i64(2) * &origin.dot(direction);
                 let (discriminant, roots) = quadratic_roots(&a, &b, &c, Formulas::Textbook)?;
                 hits.extend(roots.iter().map(|t| ShapeHit::at(t.clone())));
-                Ok(Quadratic {
+                Ok(R::keep(|| Quadratic {
                     a,
                     b,
                     c,
                     discriminant,
                     roots,
-                })
+                }))
             }
             Formulas::Stable => {
                 // u = v·2^-e, exactly; t = t_u·2^-e since r₀ + t·v = r₀ + t_u·u.
@@ -127,14 +127,15 @@ impl<S: Scalar> Shape<S> for Sphere {
                 // point is f + s·u, where rounding keeps it nearest the sphere.
                 let mut roots = Roots::new();
                 let mut push = |t_u: S, s: S| {
-                    let t = t_u.mul_pow2(-e);
                     hits.push(ShapeHit {
-                        t: t.clone(),
+                        t: t_u.mul_pow2(-e),
+                        face: Face::SURFACE,
                         point: Some(f.add(&u.scale(&s))),
-                        face: None,
                         barycentric: None,
                     });
-                    roots.push(t);
+                    if R::KEEPS {
+                        roots.push(hits[hits.len() - 1].t.clone());
+                    }
                 };
                 match disc_u.sign() {
                     Ordering::Less => {}
@@ -158,14 +159,15 @@ impl<S: Scalar> Shape<S> for Sphere {
                         push(hi, half_chord);
                     }
                 }
-                Ok(Quadratic {
+                // The unscaled quadratic is the correction's alone: the roots came from u.
+                Ok(R::keep(|| Quadratic {
                     // Δ scales as |v|²: B² − 4AC = Δ_u·4^e.
                     discriminant: disc_u.mul_pow2(2 * e),
                     roots,
-                    a,
-                    b,
+                    a: direction.dot(direction),
+                    b: S::from_i64(2) * &origin.dot(direction),
                     c,
-                })
+                }))
             }
         }
     }
@@ -175,7 +177,7 @@ impl<S: Scalar> Shape<S> for Sphere {
     fn normal_at(
         &self,
         point: &Vec3<S>,
-        _: Option<&'static str>,
+        _: Option<Face>,
         formulas: Formulas,
     ) -> Result<Vec3<S>, ArithError> {
         match formulas {

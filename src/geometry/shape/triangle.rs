@@ -18,7 +18,8 @@ use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
-    Bounds, Formulas, Hits, Ray, Shape, ShapeError, ShapeHit, ShapeSpec, Work, plain_vector,
+    Bounds, Face, Formulas, Hits, Ray, Record, Shape, ShapeError, ShapeHit, ShapeSpec, Work,
+    plain_vector,
 };
 
 /// The triangle p1 p2 p3.
@@ -77,12 +78,12 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
     const NAME: &'static str = "triangle";
     const WORK_KEY: &'static str = "moller_trumbore";
 
-    fn intersect(
+    fn intersect<R: Record>(
         &self,
         ray: &Ray<S>,
         _: Formulas,
         hits: &mut Hits<ShapeHit<S>>,
-    ) -> Result<Barycentric<S>, ShapeError> {
+    ) -> Result<Option<Barycentric<S>>, ShapeError> {
         let (e1, e2) = self.edges();
         if e1.cross(&e2).is_zero() {
             return Err(ShapeError::Degenerate(
@@ -91,7 +92,8 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         }
         let p = ray.direction.cross(&e2);
         let det = e1.dot(&p);
-        let mut work = Barycentric {
+        // The steps as far as the test goes, built only when they are recorded.
+        let mut work = R::keep(|| Barycentric {
             e1: e1.clone(),
             e2: e2.clone(),
             p: p.clone(),
@@ -103,7 +105,7 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
             t: None,
             case: "parallel",
             margins: vec![det.clone()],
-        };
+        });
         if det.is_zero() {
             // The ray lies in the triangle's plane when its origin does too.
             let n = e1.cross(&e2);
@@ -115,32 +117,43 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         let one = S::from_i64(1);
         let s = ray.origin.sub(&self.vertices[0]);
         let u = s.dot(&p).checked_div(&det)?;
-        work.margins.push(u.clone());
-        work.margins.push(one.clone() - &u);
-        work.s = Some(s.clone());
-        work.u = Some(u.clone());
-        if u.sign() == Ordering::Less || (one.clone() - &u).sign() == Ordering::Less {
-            work.case = "u_outside";
+        let u_rest = one.clone() - &u;
+        let u_outside = u.sign() == Ordering::Less || u_rest.sign() == Ordering::Less;
+        if let Some(w) = &mut work {
+            w.margins.extend([u.clone(), u_rest]);
+            w.s = Some(s.clone());
+            w.u = Some(u.clone());
+            if u_outside {
+                w.case = "u_outside";
+            }
+        }
+        if u_outside {
             return Ok(work);
         }
         let q = s.cross(&e1);
         let v = ray.direction.dot(&q).checked_div(&det)?;
         let rest = one - &u - &v;
-        work.margins.push(v.clone());
-        work.margins.push(rest.clone());
-        work.q = Some(q.clone());
-        work.v = Some(v.clone());
-        if v.sign() == Ordering::Less || rest.sign() == Ordering::Less {
-            work.case = "v_outside";
+        let v_outside = v.sign() == Ordering::Less || rest.sign() == Ordering::Less;
+        if let Some(w) = &mut work {
+            w.margins.extend([v.clone(), rest]);
+            w.q = Some(q.clone());
+            w.v = Some(v.clone());
+            if v_outside {
+                w.case = "v_outside";
+            }
+        }
+        if v_outside {
             return Ok(work);
         }
         let t = e2.dot(&q).checked_div(&det)?;
-        work.t = Some(t.clone());
-        work.case = "inside";
+        if let Some(w) = &mut work {
+            w.t = Some(t.clone());
+            w.case = "inside";
+        }
         hits.push(ShapeHit {
             t,
+            face: Face::SURFACE,
             point: None,
-            face: None,
             barycentric: Some([u, v]),
         });
         Ok(work)
@@ -152,17 +165,12 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
     // root and division, on every call whatever the shape (seen in the f64 solve of a
     // sphere).
     #[inline(never)]
-    fn normal_at(
-        &self,
-        _: &Vec3<S>,
-        _: Option<&'static str>,
-        _: Formulas,
-    ) -> Result<Vec3<S>, ArithError> {
+    fn normal_at(&self, _: &Vec3<S>, _: Option<Face>, _: Formulas) -> Result<Vec3<S>, ArithError> {
         let (e1, e2) = self.edges();
         e2.cross(&e1).normalized()
     }
 
-    fn flat(&self, _: Option<&'static str>) -> bool {
+    fn flat(&self, _: Option<Face>) -> bool {
         true
     }
 
