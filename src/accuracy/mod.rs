@@ -1,6 +1,7 @@
 //! What each precision costs and loses on a problem: f32 and f64, each with the textbook
-//! and the stable formulas, against the exact solution — time per solve (the lean solve on
-//! the problem converted once, the conversion timed apart), relative error of
+//! and the stable formulas, against the exact solution — the time of the correction's
+//! solve and of the silent trace a picture runs (the first hit alone, on the problem
+//! converted once; the conversion timed apart), relative error of
 //! t, distance of the hit point, angle of the normal, and whether hit or miss is right —
 //! with each float mode's rigorous bound (its interval twin through the same solver), and
 //! the built-in suite of numerical extremes ([`suite`]) and its plot ([`plot`]).
@@ -14,10 +15,13 @@ use crate::exact::Exact;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::FloatMode;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::Hits;
 use crate::geometry::shape::quadratic_roots;
 use crate::interval::Interval;
 use crate::problem::Problem;
-use crate::solve::{Formulas, Prepared, Solution, SolveError, decided, solve_with, trace, vec3};
+use crate::solve::{
+    Formulas, Prepared, Solution, SolveError, decided, first_hit, solve_with, vec3,
+};
 
 pub mod plot;
 pub mod random;
@@ -30,8 +34,12 @@ pub use suite::{distance_family, stability_suite};
 pub struct ModeRow {
     /// `f32 textbook`, `f64 stable`, `exact`, …
     pub mode: String,
-    /// Median time of one solve, in nanoseconds.
+    /// The median time of the correction's solve (every step it shows), in nanoseconds.
     pub time_ns: f64,
+    /// The median time of the silent trace on the problem converted once (the first hit,
+    /// its world point and normal, no step recorded: what a picture's pixel costs), in
+    /// nanoseconds; none for a bare quadratic or a problem the mode cannot convert.
+    pub trace_ns: Option<f64>,
     /// The median time of converting the problem into the mode once (its matrices and
     /// shape), apart from the solve; none for a bare quadratic.
     pub prepare_ns: Option<f64>,
@@ -121,27 +129,37 @@ fn angle_deg<S: Scalar>(n: &Vec3<S>, e: &Vec3<Exact>) -> f64 {
     sin.atan2(cos).to_degrees()
 }
 
-/// The median times of the lean solve on the problem converted once ([`trace`]), and of
-/// that conversion ([`Prepared::new`]); the solve's time is the full solution's where the
-/// conversion fails.
-fn lean_times<S: Scalar>(
-    problem: &Problem,
-    formulas: Formulas,
-    budget: Duration,
-) -> (f64, Option<f64>) {
+/// A mode's times on a problem: the correction's solve, the silent trace and the
+/// conversion, each a median in nanoseconds.
+struct Times {
+    solve_ns: f64,
+    trace_ns: Option<f64>,
+    prepare_ns: Option<f64>,
+}
+
+/// The median times of the correction's solve ([`solve_with`]), of the silent trace on
+/// the problem converted once ([`first_hit`], its hits' buffer reused as a picture reuses
+/// it) and of that conversion ([`Prepared::new`]); no trace where the conversion fails.
+fn times<S: Scalar>(problem: &Problem, formulas: Formulas, budget: Duration) -> Times {
     let origin: Vec3<S> = vec3(&problem.ray.origin);
     let direction: Vec3<S> = vec3(&problem.ray.direction);
+    let solve_ns = time(budget, || solve_with::<S>(problem, formulas).is_ok());
     match Prepared::<S>::new(&problem.object) {
-        Ok(prepared) => (
-            time(budget, || {
-                trace(&prepared, &origin, &direction, formulas).is_ok()
-            }),
-            Some(time(budget, || Prepared::<S>::new(&problem.object).is_ok())),
-        ),
-        Err(_) => (
-            time(budget, || solve_with::<S>(problem, formulas).is_ok()),
-            None,
-        ),
+        Ok(prepared) => {
+            let mut hits = Hits::new();
+            Times {
+                solve_ns,
+                trace_ns: Some(time(budget, || {
+                    first_hit(&prepared, &origin, &direction, formulas, &mut hits).is_ok()
+                })),
+                prepare_ns: Some(time(budget, || Prepared::<S>::new(&problem.object).is_ok())),
+            }
+        }
+        Err(_) => Times {
+            solve_ns,
+            trace_ns: None,
+            prepare_ns: None,
+        },
     }
 }
 
@@ -159,11 +177,12 @@ fn float_row<F: FloatMode>(
     let s = match result {
         Ok(s) => s,
         Err(e) => {
-            let (time_ns, prepare_ns) = lean_times::<F>(problem, formulas, budget);
+            let times = times::<F>(problem, formulas, budget);
             return ModeRow {
                 mode,
-                time_ns,
-                prepare_ns,
+                time_ns: times.solve_ns,
+                trace_ns: times.trace_ns,
+                prepare_ns: times.prepare_ns,
                 hit: None,
                 hit_right: false,
                 t_error: None,
@@ -195,11 +214,12 @@ fn float_row<F: FloatMode>(
         _ => (None, None, None, None),
     };
     let nonfinite = first.is_some_and(|h| !h.t.to_f64().is_finite());
-    let (time_ns, prepare_ns) = lean_times::<F>(problem, formulas, budget);
+    let times = times::<F>(problem, formulas, budget);
     ModeRow {
         mode,
-        time_ns,
-        prepare_ns,
+        time_ns: times.solve_ns,
+        trace_ns: times.trace_ns,
+        prepare_ns: times.prepare_ns,
         hit: Some(hit),
         hit_right: hit == exact_first.is_some() && !nonfinite,
         t_error,
@@ -222,11 +242,12 @@ pub fn measure(name: &str, problem: &Problem, budget: Duration) -> Result<Table,
     for formulas in [Formulas::Textbook, Formulas::Stable] {
         rows.push(float_row::<f64>(problem, &exact, formulas, budget));
     }
-    let (time_ns, prepare_ns) = lean_times::<Exact>(problem, Formulas::Textbook, budget);
+    let times = times::<Exact>(problem, Formulas::Textbook, budget);
     rows.push(ModeRow {
         mode: "exact".into(),
-        time_ns,
-        prepare_ns,
+        time_ns: times.solve_ns,
+        trace_ns: times.trace_ns,
+        prepare_ns: times.prepare_ns,
         hit: Some(exact.first_hit.is_some()),
         hit_right: true,
         t_error: exact.first_hit.map(|_| 0.0),
@@ -276,6 +297,7 @@ pub fn kahan_table(budget: Duration) -> Table {
         ModeRow {
             mode: format!("{} {}", F::NAME, formulas.name()),
             time_ns: time(budget, || quadratic_roots(&fa, &fb, &fc, formulas).is_ok()),
+            trace_ns: None,
             prepare_ns: None,
             hit: None,
             hit_right: roots.len() == exact.len(),
@@ -303,6 +325,7 @@ pub fn kahan_table(budget: Duration) -> Table {
         time_ns: time(budget, || {
             quadratic_roots(&a, &b, &c, Formulas::Textbook).is_ok()
         }),
+        trace_ns: None,
         prepare_ns: None,
         hit: Some(true),
         hit_right: true,
@@ -349,8 +372,8 @@ impl Table {
         } else {
             out.push_str("Exact: no hit.\n\n");
         }
-        out.push_str("| mode | time | conversion | hit | hit/miss right | rel. error of t | bound on it | rel. error of the point | normal angle (°) | decision certain |\n");
-        out.push_str("|---|---:|---:|:-:|:-:|---:|---:|---:|---:|:-:|\n");
+        out.push_str("| mode | solve | trace | conversion | hit | hit/miss right | rel. error of t | bound on it | rel. error of the point | normal angle (°) | decision certain |\n");
+        out.push_str("|---|---:|---:|---:|:-:|:-:|---:|---:|---:|---:|:-:|\n");
         for r in &self.rows {
             let hit = match (&r.failure, r.hit) {
                 (Some(f), _) => format!("failed: {f}"),
@@ -364,9 +387,10 @@ impl Table {
                 (None, None) => "—".into(),
             };
             out.push_str(&format!(
-                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
                 r.mode,
                 duration(r.time_ns),
+                r.trace_ns.map_or("—".to_owned(), duration),
                 r.prepare_ns.map_or("—".to_owned(), duration),
                 hit,
                 if r.hit_right { "yes" } else { "**no**" },
@@ -377,7 +401,32 @@ impl Table {
                 if r.decision_certain { "yes" } else { "no" },
             ));
         }
+        if let Some(ratio) = self.exact_over_f64_trace() {
+            out.push_str(&format!(
+                "\nThe exact trace takes {} times the f64 stable trace's time.\n",
+                times_ratio(ratio)
+            ));
+        }
         out
+    }
+
+    /// The exact silent trace's time over the f64 stable one's, where both were timed.
+    pub fn exact_over_f64_trace(&self) -> Option<f64> {
+        let of = |mode: &str| self.rows.iter().find(|r| r.mode == mode)?.trace_ns;
+        Some(of("exact")? / of("f64 stable")?)
+    }
+}
+
+/// A ratio of times, to three significant figures ("1650", "12.5", "3.14").
+fn times_ratio(r: f64) -> String {
+    if r >= 100.0 {
+        let rounded = (r / 10f64.powi(r.log10().floor() as i32 - 2)).round()
+            * 10f64.powi(r.log10().floor() as i32 - 2);
+        format!("{rounded:.0}")
+    } else if r >= 10.0 {
+        format!("{r:.1}")
+    } else {
+        format!("{r:.2}")
     }
 }
 

@@ -2,8 +2,8 @@
 //! teacher-like (small integers, multiples of 15°, non-uniform scales, rays aimed near the
 //! object) or extreme (far origins, tiny and huge scales, near-tangent rays, rays almost
 //! parallel to a plane) — each solved exactly and in f32 and f64 with the textbook and the
-//! stable formulas, every float result beside its interval twin. Per mode: the lean solve's
-//! median time, the relative error of t and of the hit point and the normal's angle
+//! stable formulas, every float result beside its interval twin. Per mode: the median time
+//! of the correction's solve and of the silent trace (a picture's pixel), the relative error of t and of the hit point and the normal's angle
 //! (median, p99, max), how often hit or miss disagrees with exact, how often the twin
 //! certifies the decision, and how often a certified result was wrong — the decision
 //! against exact, or the exact t outside the twin's enclosure. That last count must be 0.
@@ -19,10 +19,11 @@ use serde::Serialize;
 use crate::exact::Exact;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::FloatMode;
+use crate::geometry::shape::Hits;
 use crate::interval::Interval;
 use crate::problem::Problem;
 use crate::rng::SplitMix64;
-use crate::solve::{Formulas, Prepared, Solution, solve_with, trace, vec3};
+use crate::solve::{Formulas, Prepared, Solution, first_hit, solve_with, vec3};
 
 /// Which problems are drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -78,8 +79,11 @@ impl Spread {
 #[derive(Clone, Debug, Serialize)]
 pub struct ModeSummary {
     pub mode: String,
-    /// The median time of the lean solve on the problem converted once, in ns.
+    /// The median time of the correction's solve (every step it shows), in ns.
     pub time_ns: f64,
+    /// The median time of the silent trace (the first hit on the problem converted once,
+    /// nothing recorded: a picture's pixel), in ns.
+    pub trace_ns: f64,
     /// Over the problems both the mode and exact hit.
     pub t_error: Option<Spread>,
     pub point_error: Option<Spread>,
@@ -104,8 +108,10 @@ pub struct Report {
     pub seed: u64,
     /// Problems the exact solver could not work (within its limits); left out.
     pub skipped: usize,
-    /// The exact solve's median time (the lean solve), in ns.
+    /// The exact correction's median solve time, in ns.
     pub exact_time_ns: f64,
+    /// The exact silent trace's median time, in ns.
+    pub exact_trace_ns: f64,
     pub modes: Vec<ModeSummary>,
 }
 
@@ -183,11 +189,13 @@ fn extreme(rng: &mut SplitMix64) -> String {
 /// What one problem gives each mode.
 struct Outcome {
     exact_time_ns: f64,
+    exact_trace_ns: f64,
     modes: Vec<ModeOutcome>,
 }
 
 struct ModeOutcome {
     time_ns: f64,
+    trace_ns: f64,
     /// t, point and normal errors, when both hit.
     errors: Option<(f64, f64, f64)>,
     disagrees: bool,
@@ -195,22 +203,35 @@ struct ModeOutcome {
     certified_wrong: bool,
 }
 
-/// The lean solve's time on the problem converted once, in ns (the mean of `runs`).
-fn lean_time<S: crate::geometry::scalar::Scalar>(
+/// The mean times, in ns over `runs` runs, of the correction's solve and of the silent
+/// trace on the problem converted once (NaN where the mode cannot convert it).
+fn times<S: crate::geometry::scalar::Scalar>(
     problem: &Problem,
     formulas: Formulas,
     runs: u32,
-) -> f64 {
+) -> (f64, f64) {
+    let mean = |f: &mut dyn FnMut()| {
+        let start = Instant::now();
+        for _ in 0..runs {
+            f();
+        }
+        start.elapsed().as_nanos() as f64 / f64::from(runs)
+    };
+    let solve_ns = mean(&mut || {
+        std::hint::black_box(solve_with::<S>(problem, formulas).is_ok());
+    });
     let origin: Vec3<S> = vec3(&problem.ray.origin);
     let direction: Vec3<S> = vec3(&problem.ray.direction);
     let Ok(prepared) = Prepared::<S>::new(&problem.object) else {
-        return f64::NAN;
+        return (solve_ns, f64::NAN);
     };
-    let start = Instant::now();
-    for _ in 0..runs {
-        std::hint::black_box(trace(&prepared, &origin, &direction, formulas).is_ok());
-    }
-    start.elapsed().as_nanos() as f64 / f64::from(runs)
+    let mut hits = Hits::new();
+    let trace_ns = mean(&mut || {
+        std::hint::black_box(
+            first_hit(&prepared, &origin, &direction, formulas, &mut hits).is_ok(),
+        );
+    });
+    (solve_ns, trace_ns)
 }
 
 fn mode_outcome<F: FloatMode>(
@@ -246,9 +267,11 @@ fn mode_outcome<F: FloatMode>(
         )),
         _ => None,
     };
+    // Sixteen runs: a float trace is tens of ns, near the clock's own cost.
+    let (time_ns, trace_ns) = times::<F>(problem, formulas, 16);
     ModeOutcome {
-        // Sixteen runs: a float solve is a few hundred ns, near the clock's own cost.
-        time_ns: lean_time::<F>(problem, formulas, 16),
+        time_ns,
+        trace_ns,
         errors,
         disagrees: hit != exact_hit.is_some(),
         certified,
@@ -256,9 +279,9 @@ fn mode_outcome<F: FloatMode>(
     }
 }
 
-/// The problem's outcome in every mode; the exact lean solve is timed on one problem in
-/// eight (`timed`), once: it takes about a millisecond, which the clock reads well, and
-/// timing it on every problem would double the run.
+/// The problem's outcome in every mode; the exact solve and trace are timed on one problem
+/// in eight (`timed`), once: they take a tenth of a millisecond or more, which the clock
+/// reads well, and timing them on every problem would double the run.
 fn outcome(problem: &Problem, timed: bool) -> Option<Outcome> {
     let exact = solve_with::<Exact>(problem, Formulas::Textbook).ok()?;
     let modes = MODES
@@ -271,12 +294,14 @@ fn outcome(problem: &Problem, timed: bool) -> Option<Outcome> {
             }
         })
         .collect();
+    let (exact_time_ns, exact_trace_ns) = if timed {
+        times::<Exact>(problem, Formulas::Textbook, 1)
+    } else {
+        (f64::NAN, f64::NAN)
+    };
     Some(Outcome {
-        exact_time_ns: if timed {
-            lean_time::<Exact>(problem, Formulas::Textbook, 1)
-        } else {
-            f64::NAN
-        },
+        exact_time_ns,
+        exact_trace_ns,
         modes,
     })
 }
@@ -327,6 +352,7 @@ pub fn run(count: usize, seed: u64, family: Family) -> Report {
             ModeSummary {
                 mode: name.to_owned(),
                 time_ns: median(solved.iter().map(|o| o.modes[m].time_ns).collect()),
+                trace_ns: median(solved.iter().map(|o| o.modes[m].trace_ns).collect()),
                 t_error: Spread::of(&mut t_errors.clone()),
                 point_error: Spread::of(&mut of(|e| e.1)),
                 normal_angle_deg: Spread::of(&mut of(|e| e.2)),
@@ -343,6 +369,7 @@ pub fn run(count: usize, seed: u64, family: Family) -> Report {
         seed,
         skipped: outcomes.iter().filter(|o| o.is_none()).count(),
         exact_time_ns: median(solved.iter().map(|o| o.exact_time_ns).collect()),
+        exact_trace_ns: median(solved.iter().map(|o| o.exact_trace_ns).collect()),
         modes,
     }
 }
@@ -366,7 +393,7 @@ impl Report {
     pub fn markdown(&self) -> String {
         let solved = self.count - self.skipped;
         let mut out = format!(
-            "### {} random {} problems (seed {})\n\n{solved} solved exactly{}; the exact lean solve takes {} (median).\n\n",
+            "### {} random {} problems (seed {})\n\n{solved} solved exactly{}; the exact correction's solve takes {} and its silent trace {} (medians), {} times the f64 stable trace's.\n\n",
             self.count,
             self.family,
             self.seed,
@@ -378,15 +405,23 @@ impl Report {
             } else {
                 String::new()
             },
-            super::duration(self.exact_time_ns)
+            super::duration(self.exact_time_ns),
+            super::duration(self.exact_trace_ns),
+            self.modes
+                .iter()
+                .find(|m| m.mode == "f64 stable")
+                .map_or("—".to_owned(), |m| super::times_ratio(
+                    self.exact_trace_ns / m.trace_ns
+                )),
         );
-        out.push_str("| mode | time | rel. error of t (median / p99 / max) | rel. error of the point | normal angle (°) | hit/miss wrong | certified | certified but wrong |\n");
-        out.push_str("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+        out.push_str("| mode | solve | trace | rel. error of t (median / p99 / max) | rel. error of the point | normal angle (°) | hit/miss wrong | certified | certified but wrong |\n");
+        out.push_str("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
         for m in &self.modes {
             out.push_str(&format!(
-                "| {} | {} | {} | {} | {} | {} | {:.1} % | {} |\n",
+                "| {} | {} | {} | {} | {} | {} | {} | {:.1} % | {} |\n",
                 m.mode,
                 super::duration(m.time_ns),
+                super::duration(m.trace_ns),
                 spread(&m.t_error),
                 spread(&m.point_error),
                 spread(&m.normal_angle_deg),

@@ -327,6 +327,7 @@ fn no_certified_result_is_wrong_over_2000_random_problems() {
         let t = m.t_error.unwrap();
         assert!(t.median <= t.p99 && t.p99 <= t.max, "{}", m.mode);
         assert!(m.time_ns.is_finite() && m.time_ns > 0.0);
+        assert!(m.trace_ns.is_finite() && m.trace_ns > 0.0);
     }
     let f64_stable = &report.modes[3];
     assert_eq!(f64_stable.mode, "f64 stable");
@@ -364,6 +365,7 @@ fn the_random_run_from_the_command_line_writes_json_rows_and_a_plot() {
         for key in [
             "mode",
             "time_ns",
+            "trace_ns",
             "t_error",
             "point_error",
             "normal_angle_deg",
@@ -376,4 +378,35 @@ fn the_random_run_from_the_command_line_writes_json_rows_and_a_plot() {
     }
     let svg = std::fs::read_to_string(&plot).unwrap();
     assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 4);
+}
+
+/// Every row of a problem's table times the correction's solve and the silent trace, and
+/// the Markdown says how many times the f64 stable trace the exact trace takes: the ratio
+/// of the two rows' own times.
+#[test]
+fn the_table_times_the_solve_and_the_silent_trace_and_gives_their_ratio() {
+    let t = accuracy::measure(
+        "situation-a",
+        &raysteps::problem::Problem::situation_a(),
+        Duration::from_micros(200),
+    )
+    .unwrap();
+    for r in &t.rows {
+        assert!(r.time_ns.is_finite() && r.time_ns > 0.0, "{}", r.mode);
+        let trace = r.trace_ns.unwrap();
+        assert!(trace.is_finite() && trace > 0.0, "{}", r.mode);
+    }
+    let ratio = row(&t, "exact").trace_ns.unwrap() / row(&t, "f64 stable").trace_ns.unwrap();
+    let md = t.markdown();
+    assert!(md.contains("| mode | solve | trace | conversion |"), "{md}");
+    let said = md
+        .split("The exact trace takes ")
+        .nth(1)
+        .and_then(|rest| rest.split(" times").next())
+        .unwrap_or_else(|| panic!("{md}"));
+    let said: f64 = said.replace(' ', "").parse().unwrap();
+    assert!(
+        (said - ratio).abs() <= 0.01 * ratio,
+        "{said} against {ratio}"
+    );
 }
