@@ -218,6 +218,7 @@ pub fn render(
         rgb,
         panels: Vec::new(),
         legend: Vec::new(),
+        camera_rays: u64::from(width) * u64::from(height),
     }
 }
 

@@ -339,6 +339,9 @@ pub struct Figure {
     /// What the legend names, in its words: the marks, then the hits (nothing without a
     /// legend band).
     pub legend: Vec<String>,
+    /// How many camera rays were traced: one a pixel, and four more on each pixel at an
+    /// edge between regions (the figure's cost, for its rays per second).
+    pub camera_rays: u64,
 }
 
 impl Figure {
@@ -600,7 +603,7 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
     let mut panels = Vec::new();
     let p = world_panel(world, &labels.world);
     let camera = Camera::framing(&p.frame, panel_width, panel_height);
-    let mut ray_hidden = draw_panel(&mut canvas, &p, &camera, 0);
+    let (mut ray_hidden, mut camera_rays) = draw_panel(&mut canvas, &p, &camera, 0);
     panels.push(Panel { x: 0, camera });
     let shown = world.object_panels();
     let each = panel_width / shown.len() as u32;
@@ -614,7 +617,9 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
         let p = object_panel(&world.objects[k], Some(k) == world.visible, &label);
         let x = panel_width + n as u32 * each;
         let camera = Camera::framing(&p.frame, each, panel_height);
-        ray_hidden |= draw_panel(&mut canvas, &p, &camera, x);
+        let (hidden, rays) = draw_panel(&mut canvas, &p, &camera, x);
+        ray_hidden |= hidden;
+        camera_rays += rays;
         panels.push(Panel { x, camera });
     }
     for panel in &panels[1..] {
@@ -642,6 +647,7 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
         rgb,
         panels,
         legend,
+        camera_rays,
     }
 }
 
@@ -817,7 +823,7 @@ fn hit_mark(canvas: &mut Canvas, at: Vec2, radius: f32, hollow: bool) {
 const SAMPLES: [(f32, f32); 4] = [(0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.75, 0.75)];
 
 /// Draws one panel; whether a part of its ray is hidden by an object (drawn faint).
-fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> bool {
+fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> (bool, u64) {
     let (w, h) = (camera.width as usize, camera.height as usize);
     // A sample at (x, y) whose footprint reaches `spread` pixels across and down.
     let sample = |x: f32, y: f32, spread: f32| {
@@ -843,12 +849,13 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
     });
     let region = |x: usize, y: usize| centres[y * w + x].1;
     let left = x0 as usize;
-    canvas
+    let edge_pixels: u64 = canvas
         .pixels
         .par_chunks_mut(canvas.width as usize)
         .take(h)
         .enumerate()
-        .for_each(|(y, row)| {
+        .map(|(y, row)| {
+            let mut edges = 0;
             for (x, pixel) in row[left..left + w].iter_mut().enumerate() {
                 let here = region(x, y);
                 let edge = (x > 0 && region(x - 1, y) != here)
@@ -859,6 +866,7 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
                     *pixel = centres[y * w + x].0;
                     continue;
                 }
+                edges += 1;
                 let mut sum = [0.0f32; 3];
                 for (dx, dy) in SAMPLES {
                     let (s, _) = sample(x as f32 + dx, y as f32 + dy, 0.5);
@@ -868,7 +876,10 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
                 }
                 *pixel = sum;
             }
-        });
+            edges
+        })
+        .sum();
+    let camera_rays = (w * h) as u64 + SAMPLES.len() as u64 * edge_pixels;
     let offset = Vec2::new(x0 as f32, 0.0);
     let at = |q: Vec3| camera.project(q).map(|s| s + offset);
     let size = camera.height as f32 / 360.0;
@@ -1006,5 +1017,5 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
         }
     }
     canvas.text(i64::from(x0) + 10, 10, &p.label, 2, LABEL);
-    ray_hidden
+    (ray_hidden, camera_rays)
 }

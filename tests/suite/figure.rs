@@ -376,3 +376,21 @@ fn long_labels_are_fitted_to_the_legend() {
     assert_eq!(half.legend[0], labels.origin);
     assert_eq!(dark_at_right_edge(&half), 0);
 }
+
+/// The figure counts the camera rays it traced: one for each panel pixel, and four more
+/// for each pixel on an edge between regions — Situation A has outlines, so some, and no
+/// more than every pixel's four.
+#[test]
+fn the_figure_counts_its_camera_rays() {
+    let f = figure_of(&Problem::situation_a());
+    let pixels: u64 = f
+        .panels
+        .iter()
+        .map(|p| u64::from(p.camera.width) * u64::from(p.camera.height))
+        .sum();
+    let extra = f.camera_rays - pixels;
+    assert!(
+        extra > 0 && extra.is_multiple_of(4) && extra <= 4 * pixels,
+        "{extra} of {pixels}"
+    );
+}
