@@ -356,19 +356,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
         } => {
             let (input, _, _) = load_input(Some(&problem))?;
             let (text, shown) = read_input(&answers, "answers file")?;
-            let report = match &input {
-                Input::Problem(problem) => {
-                    let lang = lang.or(problem.lang).unwrap_or_default();
-                    check::check_in(problem, &text, &shown, judging.judging(), lang)
-                        .map(|r| (r, lang))
-                }
-                Input::Scene(scene) => {
-                    let lang = lang.or(scene.lang).unwrap_or_default();
-                    check::scene::check_scene(scene, &text, &shown, judging.judging(), lang)
-                        .map(|r| (r, lang))
-                }
-            };
-            let (report, lang) = report.map_err(|e| bad_input(e.to_string()))?;
+            let lang = lang.or(input.lang()).unwrap_or_default();
+            let report = check::check_input(&input, &text, &shown, judging.judging(), lang)
+                .map_err(|e| bad_input(e.to_string()))?;
             match format {
                 ReportFormat::Text => {
                     let t = document::strings(lang, None)?;

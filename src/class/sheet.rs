@@ -9,16 +9,12 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::class::variants::Variant;
-use crate::document::backend::SceneContext;
-use crate::document::backend::templated::{LATEX_NESTED, MARKDOWN_NESTED};
-use crate::document::backend::{
-    LATEX_HEADINGS_NESTED, MARKDOWN_HEADINGS_NESTED, backend, html_page,
-};
+use crate::document::backend::templated::Templated;
+use crate::document::backend::{Backend, SceneContext, html_page};
 use crate::document::templates::{Strings, Templates};
 use crate::document::view::DocumentView;
 use crate::document::{
-    Format, Options, ReportError, draw_figure, draw_scene_figure, escape, place_figure, policy,
-    precision,
+    Format, Options, ReportError, draw_figure, draw_scene_figure, place_figure, policy, precision,
 };
 use crate::exact::Exact;
 use crate::problem::Input;
@@ -68,9 +64,8 @@ struct Shared<'a> {
     templates: &'a Templates,
     t: &'a Strings,
     lang: crate::problem::Lang,
-    latex: bool,
-    ext: &'static str,
-    headings: &'static [&'static str],
+    /// The backend the sheet and the key are written through ([`Templated::class`]).
+    backend: &'static Templated,
 }
 
 impl Shared<'_> {
@@ -101,11 +96,8 @@ fn variant_part(v: &Variant, c: &Shared<'_>) -> Result<VariantPart, ReportError>
         Input::Problem(p) => p,
         Input::Scene(scene) => {
             // A scene: its statement for the sheet, its correction a level down.
-            let nested = if c.latex {
-                &LATEX_NESTED
-            } else {
-                &MARKDOWN_NESTED
-            };
+            let nested = c.backend;
+            let ext = nested.ext();
             let mut scene = (**scene).clone();
             scene.title = Some(exercise_title(v.number));
             let solution = solve_scene::<Exact>(&scene)
@@ -120,8 +112,7 @@ fn variant_part(v: &Variant, c: &Shared<'_>) -> Result<VariantPart, ReportError>
                     fragment: true,
                     headings: nested.scene_headings(),
                 };
-                let statement =
-                    templates.render(&format!("scene_statement.{}", c.ext), &context)?;
+                let statement = templates.render(&format!("scene_statement.{ext}"), &context)?;
                 sheet_view(&view, Some(statement))
             };
             if options.figure {
@@ -134,7 +125,7 @@ fn variant_part(v: &Variant, c: &Shared<'_>) -> Result<VariantPart, ReportError>
                 fragment: true,
                 headings: nested.scene_headings(),
             };
-            let correction = templates.render(&format!("scene.{}", c.ext), &context)?;
+            let correction = templates.render(&format!("scene.{ext}"), &context)?;
             let entry = KeyEntry {
                 view: serde_json::to_value(&view).unwrap_or_default(),
                 correction: correction.trim_end().to_owned(),
@@ -152,21 +143,21 @@ fn variant_part(v: &Variant, c: &Shared<'_>) -> Result<VariantPart, ReportError>
         c.lang,
         &policy(c.lang, options),
         None,
-        escaper(c.latex),
+        c.backend.escaper(),
     );
-    view.shape_text = templates.shape_text(&view, t, c.ext, true)?;
+    view.shape_text = templates.shape_text(&view, t, c.backend.ext(), true)?;
     let sheet = sheet_view(&view, None);
     if options.figure {
         let png = draw_figure(&solution, t, c.lang, options.figure_size);
         view.head.figure = Some(place_figure(png, c.figure_file(v.number), &mut files));
     }
     let correction = templates.render(
-        &format!("solution.{}", c.ext),
+        &format!("solution.{}", c.backend.ext()),
         &crate::document::backend::Context {
             view: &view,
             t,
             fragment: true,
-            headings: c.headings,
+            headings: c.backend.headings(),
         },
     )?;
     let entry = KeyEntry {
@@ -174,16 +165,6 @@ fn variant_part(v: &Variant, c: &Shared<'_>) -> Result<VariantPart, ReportError>
         correction: correction.trim_end().to_owned(),
     };
     Ok((sheet, entry, files.pop()))
-}
-
-/// The escaper of the problems' own text on the sheet and in the key.
-fn escaper(latex: bool) -> &'static escape::TextEscaper {
-    backend(if latex {
-        Format::Latex
-    } else {
-        Format::Markdown
-    })
-    .escaper()
 }
 
 /// The exercise sheet and the answer key of a set of variants, in the options' format
@@ -198,21 +179,15 @@ pub fn sheet_and_key(
     let lang = options.lang.unwrap_or_default();
     let dir = options.templates.as_deref();
     let templates = Templates::load(dir);
-    let latex = options.format == Format::Latex;
-    let t = crate::document::templates::strings_for(lang, dir, escaper(latex))?;
-    let (ext, headings) = if latex {
-        ("tex", LATEX_HEADINGS_NESTED)
-    } else {
-        ("md", MARKDOWN_HEADINGS_NESTED)
-    };
+    let backend = Templated::class(options.format);
+    let t = crate::document::templates::strings_for(lang, dir, backend.escaper())?;
+    let ext = backend.ext();
     let shared = Shared {
         options,
         templates: &templates,
         t: &t,
         lang,
-        latex,
-        ext,
-        headings,
+        backend,
     };
     let progress = crate::progress::Progress::start(variants.len() as u64, "variants");
     let parts: Vec<VariantPart> = variants
@@ -232,11 +207,7 @@ pub fn sheet_and_key(
         entries.push(entry);
         figures.extend(figure);
     }
-    let title = title.map(if latex {
-        escape::latex_text
-    } else {
-        escape::markdown_title
-    });
+    let title = title.map(backend.escaper().title);
     let sheet = templates.render(
         &format!("sheet.{ext}"),
         &Set {

@@ -243,6 +243,16 @@ impl From<Problem> for Input {
     }
 }
 
+impl Input {
+    /// The language the file asks for (`lang = "en"`), if it asks.
+    pub fn lang(&self) -> Option<Lang> {
+        match self {
+            Input::Problem(p) => p.lang,
+            Input::Scene(s) => s.lang,
+        }
+    }
+}
+
 /// The most objects a scene may hold: every one is worked in full.
 pub const MAX_OBJECTS: usize = 32;
 

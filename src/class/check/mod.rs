@@ -22,7 +22,7 @@ use serde::Serialize;
 
 use crate::document::Strings;
 use crate::geometry::shape::AnyShape;
-use crate::problem::{Lang, Problem, ProblemError};
+use crate::problem::{Input, Lang, Problem, ProblemError};
 
 use answer::{Given, read_answers, say};
 pub use key::{AnswerKey, Judging, KeyStep};
@@ -182,6 +182,21 @@ pub fn check(
         ..Judging::default()
     };
     check_in(problem, answers_text, answers_file, judging, Lang::En)
+}
+
+/// Checks the answers to what a problem file holds, one object or a scene, the messages in
+/// `lang`.
+pub fn check_input(
+    input: &Input,
+    answers_text: &str,
+    answers_file: &str,
+    judging: Judging,
+    lang: Lang,
+) -> Result<Report, ProblemError> {
+    match input {
+        Input::Problem(problem) => check_in(problem, answers_text, answers_file, judging, lang),
+        Input::Scene(scene) => scene::check_scene(scene, answers_text, answers_file, judging, lang),
+    }
 }
 
 /// Checks the answers, the messages in `lang`.

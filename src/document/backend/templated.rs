@@ -7,7 +7,7 @@ use crate::document::backend::{
     MARKDOWN_HEADINGS_NESTED,
 };
 use crate::document::escape::{self, TextEscaper};
-use crate::document::{Document, ReportError};
+use crate::document::{Document, Format, ReportError};
 
 /// A format that is one template's text.
 pub struct Templated {
@@ -62,12 +62,33 @@ pub const LATEX_NESTED: Templated = Templated {
 };
 
 impl Templated {
-    /// The template's text for the job; `fragment` is LaTeX's body-only switch.
     /// The scene headings, for a backend built on this template.
     pub fn scene_headings(&self) -> &'static [&'static str] {
         self.scene_headings
     }
 
+    /// A one-object correction's headings.
+    pub fn headings(&self) -> &'static [&'static str] {
+        self.headings
+    }
+
+    /// The extension of its templates (`md`, `tex`): `solution.<ext>`, `scene.<ext>`, a
+    /// class's `sheet.<ext>` and `key.<ext>`.
+    pub fn ext(&self) -> &'static str {
+        self.ext
+    }
+
+    /// The backend of a class's documents in `format`: its sheet and its key, each
+    /// correction in the key one heading level down. LaTeX's, or Markdown's (an HTML key
+    /// is Markdown made into a page).
+    pub fn class(format: Format) -> &'static Templated {
+        match format {
+            Format::Latex => &LATEX_NESTED,
+            _ => &MARKDOWN_NESTED,
+        }
+    }
+
+    /// The template's text for the job; `fragment` is LaTeX's body-only switch.
     pub fn text(&self, job: &Job<'_>, fragment: bool) -> Result<String, ReportError> {
         let mut context = job.context(self.headings);
         context.fragment = fragment;
