@@ -203,7 +203,7 @@ const STAGING_PREFIX: &str = ".raysteps-staging-";
 /// In a staging folder: the staged set is complete and may be moved into place. It holds
 /// a [`Marker`]: the files staged, and those of the sets they replace.
 const COMPLETE_MARKER: &str = ".complete";
-/// In an output folder: the sets this user's runs wrote there (a [`Manifest`]).
+/// In an output folder: the sets this user's runs wrote there (a `Manifest`).
 pub const MANIFEST: &str = ".raysteps-manifest.json";
 /// How long a run waits for another process to release an output folder's lock.
 pub const LOCK_WAIT: Duration = Duration::from_secs(20);

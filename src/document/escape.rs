@@ -124,7 +124,7 @@ fn push_visible(out: &mut String, c: char) {
 }
 
 /// Whether a character changes how text around it is shown, or breaks a format, instead
-/// of showing as a glyph: see [`push_visible`].
+/// of showing as a glyph: see `push_visible`.
 pub fn acts_unseen(c: char) -> bool {
     c.is_control()
         || matches!(

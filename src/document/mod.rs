@@ -1,5 +1,6 @@
-//! From a problem to a finished document: the precision mode is chosen ([`precision`]),
-//! the solver runs, the solution becomes a view ([`view`]), the figure is drawn and
+//! From a problem to a finished document, by one pipeline for a one-object problem and a
+//! scene alike ([`pipeline`] over what is [`Worked`]): the precision mode is chosen once
+//! ([`precision`]), the solver runs, a float mode's interval twin decides or not, the solution becomes a view ([`view`]), the figure is drawn and
 //! placed, and the format's backend ([`backend`], one per format) renders the view through
 //! its template ([`templates`]). HTML is the Markdown turned into a page with MathML
 //! ([`html`]), PDF the LaTeX run through pdflatex ([`pdflatex`]); [`escape`] makes the
@@ -164,45 +165,112 @@ pub struct Document {
 
 /// The document for `problem`, with the files it refers to.
 pub fn render(problem: &Problem, options: &Options) -> Result<Document, ReportError> {
-    render_with(problem, options, backend::backend(options.format))
+    pipeline(problem, options, backend::backend(options.format))
 }
 
-/// The document for `problem` by `backend`, which may be one of a page's parts
-/// ([`backend::CORRECTION_PART`], [`backend::STATEMENT_PART`]) rather than a format's.
-pub fn render_with(
-    problem: &Problem,
+/// What a document is written about — one object and a ray ([`Problem`]), or a scene —
+/// as the one pipeline sees it: solved in any precision, its float result decided or not
+/// by its interval twin, and its solution written by a backend. [`pipeline`] chooses the
+/// precision once for both.
+pub trait Worked {
+    /// The solution in the precision `S`.
+    type Solution<S: Scalar>;
+
+    /// The first angle without an exact cosine and sine, which sends `auto` to f64.
+    fn inexact(&self) -> Option<(Option<crate::problem::Place>, crate::exact::NoExactForm)>;
+
+    /// Solved in `S`; a refusal is an error naming the file and the part at fault.
+    fn solve_in<S: Scalar>(&self, options: &Options) -> Result<Self::Solution<S>, ReportError>;
+
+    /// Whether the interval twin of the float mode `F` decides what the document says
+    /// (hit or miss, and for a scene which hit is seen).
+    fn decided_in<F: FloatMode>(&self) -> bool;
+
+    /// The document of a solution; `note` is the fallback to f64's angle, and
+    /// `decision_uncertain` says the twin does not decide.
+    fn document<S: Scalar>(
+        &self,
+        solution: &Self::Solution<S>,
+        options: &Options,
+        backend: &dyn Backend,
+        note: Option<String>,
+        decision_uncertain: bool,
+    ) -> Result<Document, ReportError>;
+}
+
+/// The one pipeline: the precision chosen ([`precision::choose_for`]), the solve, for a
+/// float mode the interval twin's verdict, and the document by `backend`.
+pub fn pipeline<W: Worked>(
+    worked: &W,
     options: &Options,
     backend: &dyn Backend,
 ) -> Result<Document, ReportError> {
-    let (precision, note) = precision::choose(problem, options)?;
+    fn float<F: FloatMode, W: Worked>(
+        worked: &W,
+        options: &Options,
+        backend: &dyn Backend,
+        note: Option<String>,
+    ) -> Result<Document, ReportError> {
+        let s = worked.solve_in::<F>(options)?;
+        let uncertain = !worked.decided_in::<F>();
+        worked.document(&s, options, backend, note, uncertain)
+    }
+    let (precision, note) = precision::choose_for(worked.inexact().as_ref(), options)?;
     match precision {
-        Precision::F64 => float_document::<f64>(problem, options, backend, note),
-        Precision::F32 => float_document::<f32>(problem, options, backend, note),
+        Precision::F64 => float::<f64, W>(worked, options, backend, note),
+        Precision::F32 => float::<f32, W>(worked, options, backend, note),
         Precision::Exact | Precision::Auto => {
-            let s =
-                solve::<Exact>(problem).map_err(|e| precision::solve_error(problem, options, e))?;
-            document(problem, &s, options, backend, note, false)
+            let s = worked.solve_in::<Exact>(options)?;
+            worked.document(&s, options, backend, note, false)
         }
+    }
+}
+
+impl Worked for Problem {
+    type Solution<S: Scalar> = Solution<S>;
+
+    fn inexact(&self) -> Option<(Option<crate::problem::Place>, crate::exact::NoExactForm)> {
+        self.object.inexact_angles.first().cloned()
+    }
+
+    fn solve_in<S: Scalar>(&self, options: &Options) -> Result<Solution<S>, ReportError> {
+        solve::<S>(self).map_err(|e| precision::solve_error(self, options, e))
+    }
+
+    fn decided_in<F: FloatMode>(&self) -> bool {
+        solve::<Interval<F>>(self)
+            .as_ref()
+            .is_ok_and(crate::solve::decided)
+    }
+
+    fn document<S: Scalar>(
+        &self,
+        solution: &Solution<S>,
+        options: &Options,
+        backend: &dyn Backend,
+        note: Option<String>,
+        decision_uncertain: bool,
+    ) -> Result<Document, ReportError> {
+        document(self, solution, options, backend, note, decision_uncertain)
     }
 }
 
 /// The document of what a problem file holds: one object and a ray, or a scene.
 pub fn render_input(input: &Input, options: &Options) -> Result<Document, ReportError> {
-    match input {
-        Input::Problem(problem) => render(problem, options),
-        Input::Scene(scene) => scene::render_scene(scene, options),
-    }
+    render_input_with(input, options, backend::backend(options.format))
 }
 
-/// The document of what a problem file holds by `backend` (a page's part, or a format's).
+/// The document of what a problem file holds by `backend`, which may be one of a page's
+/// parts ([`backend::CORRECTION_PART`], [`backend::STATEMENT_PART`]) rather than a
+/// format's.
 pub fn render_input_with(
     input: &Input,
     options: &Options,
     backend: &dyn Backend,
 ) -> Result<Document, ReportError> {
     match input {
-        Input::Problem(problem) => render_with(problem, options, backend),
-        Input::Scene(scene) => scene::render_scene_with(scene, options, backend),
+        Input::Problem(problem) => pipeline(&**problem, options, backend),
+        Input::Scene(scene) => pipeline(&**scene, options, backend),
     }
 }
 
@@ -375,20 +443,6 @@ pub(crate) fn place_figure(
             }
         }
     }
-}
-
-/// A float mode's document, warned when its interval twin cannot decide hit or miss.
-fn float_document<F: FloatMode>(
-    problem: &Problem,
-    options: &Options,
-    backend: &dyn Backend,
-    note: Option<String>,
-) -> Result<Document, ReportError> {
-    let s = solve::<F>(problem).map_err(|e| precision::solve_error(problem, options, e))?;
-    let uncertain = !solve::<Interval<F>>(problem)
-        .as_ref()
-        .is_ok_and(crate::solve::decided);
-    document(problem, &s, options, backend, note, uncertain)
 }
 
 /// The display policy of a language with the options' digits and exact-form length.

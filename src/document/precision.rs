@@ -19,16 +19,9 @@ pub enum Precision {
     F32,
 }
 
-/// The mode a problem is solved in, and for a fallback to f64 the angle that caused it
-/// (in degrees, as written).
-pub fn choose(
-    problem: &Problem,
-    options: &Options,
-) -> Result<(Precision, Option<String>), ReportError> {
-    choose_for(problem.object.inexact_angles.first(), options)
-}
-
-/// The same for a problem whose first angle without an exact form is `inexact`.
+/// The mode a problem or a scene is solved in, when its first angle without an exact form
+/// is `inexact`, and for a fallback to f64 the angle that caused it (in degrees, as
+/// written).
 pub fn choose_for(
     inexact: Option<&(Option<Place>, NoExactForm)>,
     options: &Options,

@@ -4,12 +4,13 @@
 //! (`scene.<fmt>`). HTML puts each object's section in a collapsible block
 //! (`scene.html`); LaTeX in an appendix. JSON is [`SceneJson`].
 //!
-//! It owns the scene's pipeline and the order of its parts (the precision, the solve, the
-//! view for a backend, the figure); the view's types are [`crate::document::scene_view`]'s,
+//! It is the scene's side of the one pipeline ([`crate::document::pipeline`], which
+//! chooses the precision for a problem and a scene alike): the scene's solve, its interval
+//! twin's verdict, its view for a backend and its figure; the view's types are [`crate::document::scene_view`]'s,
 //! one object's view is [`DocumentView`]'s, its numbers
 //! [`crate::document::view::DisplayPolicy`]'s.
 
-use crate::document::backend::{Backend, Context, SceneJob, backend};
+use crate::document::backend::{Backend, Context, SceneJob};
 use crate::document::escape;
 use crate::document::scene_view::{
     LightGiven, MaterialShown, Names, ObjectShown, OrderShown, SceneJson, SceneView, VisibleShown,
@@ -17,34 +18,48 @@ use crate::document::scene_view::{
 };
 use crate::document::templates::{Strings, Templates, strings};
 use crate::document::view::{DocumentView, HeadView};
-use crate::document::{Document, Format, Options, ReportError, figure_file, policy, precision};
+use crate::document::{
+    Document, Format, Options, ReportError, Worked, figure_file, policy, precision,
+};
 use crate::exact::Exact;
+use crate::exact::NoExactForm;
 use crate::geometry::scalar::FloatMode;
 use crate::geometry::scalar::Scalar;
 use crate::interval::Interval;
-use crate::problem::{ProblemError, Ray, Scene, Sight};
+use crate::problem::{Place, ProblemError, Ray, Scene, Sight};
 use crate::solve::scene::{SceneError, SceneSolution, solve_scene};
 
-/// The scene's document for `options`, with the files it refers to.
-pub fn render_scene(scene: &Scene, options: &Options) -> Result<Document, ReportError> {
-    render_scene_with(scene, options, backend(options.format))
-}
+impl Worked for Scene {
+    type Solution<S: Scalar> = SceneSolution<S>;
 
-/// The scene's document by `backend`, which may be one of a page's parts.
-pub fn render_scene_with(
-    scene: &Scene,
-    options: &Options,
-    backend: &dyn Backend,
-) -> Result<Document, ReportError> {
-    let inexact = scene.inexact_angles();
-    let (mode, note) = precision::choose_for(inexact.first(), options)?;
-    match mode {
-        precision::Precision::F64 => float_scene::<f64>(scene, options, backend, note),
-        precision::Precision::F32 => float_scene::<f32>(scene, options, backend, note),
-        _ => {
-            let s = solve_scene::<Exact>(scene).map_err(|e| scene_error(scene, options, e))?;
-            scene_document(scene, &s, options, backend, note, false)
-        }
+    fn inexact(&self) -> Option<(Option<Place>, NoExactForm)> {
+        self.inexact_angles().into_iter().next()
+    }
+
+    fn solve_in<S: Scalar>(&self, options: &Options) -> Result<SceneSolution<S>, ReportError> {
+        solve_scene::<S>(self).map_err(|e| scene_error(self, options, e))
+    }
+
+    /// The interval twin decides the visible hit, the geometry alone.
+    fn decided_in<F: FloatMode>(&self) -> bool {
+        let unlit = Scene {
+            lights: Vec::new(),
+            ..self.clone()
+        };
+        solve_scene::<Interval<F>>(&unlit)
+            .as_ref()
+            .is_ok_and(decided)
+    }
+
+    fn document<S: Scalar>(
+        &self,
+        solution: &SceneSolution<S>,
+        options: &Options,
+        backend: &dyn Backend,
+        note: Option<String>,
+        decision_uncertain: bool,
+    ) -> Result<Document, ReportError> {
+        scene_document(self, solution, options, backend, note, decision_uncertain)
     }
 }
 
@@ -65,24 +80,6 @@ pub fn solve_f32(scene: &Scene, options: &Options) -> Result<SceneSolution<f32>,
         ..scene.clone()
     };
     solve_scene::<f32>(&unlit).map_err(|e| scene_error(scene, options, e))
-}
-
-fn float_scene<F: FloatMode>(
-    scene: &Scene,
-    options: &Options,
-    backend: &dyn Backend,
-    note: Option<String>,
-) -> Result<Document, ReportError> {
-    let s = solve_scene::<F>(scene).map_err(|e| scene_error(scene, options, e))?;
-    // The interval twin decides the visible hit, the geometry alone.
-    let unlit = Scene {
-        lights: Vec::new(),
-        ..scene.clone()
-    };
-    let uncertain = !solve_scene::<Interval<F>>(&unlit)
-        .as_ref()
-        .is_ok_and(decided);
-    scene_document(scene, &s, options, backend, note, uncertain)
 }
 
 /// Whether a float mode's interval twin decides the visible hit: every object's hit or

@@ -189,7 +189,7 @@ fn inside_folder(dir: &Path, path: &Path, shown: &str) -> Result<(), ReportError
 }
 
 /// The catalogue of `lang` for a document written by `escaper`: a teacher's sentences
-/// made safe for its format (see [`latex_sentence`]); the built-in ones as they are.
+/// made safe for its format (see `escape::latex_sentence`); the built-in ones as they are.
 pub fn strings_for(
     lang: Lang,
     dir: Option<&Path>,

@@ -451,7 +451,7 @@ fn intersect<S: Scalar, R: Record>(
 }
 
 /// The world ray `ray_origin + ray_direction·t` met by a prepared object: carried into
-/// object space ([`to_object`]) and intersected with the unit shape, the shape's work kept
+/// object space (`to_object`) and intersected with the unit shape, the shape's work kept
 /// when `R` records it.
 pub fn meet<S: Scalar, R: Record>(
     p: &Prepared<S>,
@@ -516,7 +516,7 @@ fn carry_back<S: Scalar>(
 }
 
 impl<S: Scalar> Met<S> {
-    /// Hit `i` carried back to the world ([`carry_back`]).
+    /// Hit `i` carried back to the world (`carry_back`).
     pub fn surface(
         &self,
         p: &Prepared<S>,
