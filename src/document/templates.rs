@@ -480,7 +480,18 @@ impl Templates {
             part: &'static str,
             /// The shape's name, for the sentences shared by shapes (`caps_<shape>`).
             shape: &'a str,
+            /// How the statement says the object is placed (its `PLACED`): by the
+            /// transformations listed after it, or not moved when none is given (every
+            /// step the identity: M = I).
+            placed: &'a str,
         }
+        let placed = t
+            .get(if view.placement.is_empty() {
+                "placed_unmoved"
+            } else {
+                "placed_by_transformations"
+            })
+            .map_or("", String::as_str);
         let name = format!("shape/{}.{ext}", view.shape);
         // Each part ends where its text ends; the document template lays out what follows.
         let part = |part: &'static str| {
@@ -490,6 +501,7 @@ impl Templates {
                 t,
                 part,
                 shape: view.shape,
+                placed,
             };
             Ok::<_, ReportError>(self.render(&name, &context)?.trim_end().to_owned())
         };

@@ -108,6 +108,9 @@ struct Facts {
     back_face: bool,
     normals_agree: bool,
     similarity: bool,
+    /// Every factor of M(object→world) is the identity (no scale, each rotation a whole
+    /// number of turns, no translation): the object is not moved.
+    unmoved: bool,
 }
 
 fn zero(x: f64) -> bool {
@@ -149,6 +152,15 @@ fn facts(case: &Case) -> Facts {
         similarity: {
             let s = case.scale.map(i64::abs);
             s[0] == s[1] && s[1] == s[2]
+        },
+        unmoved: {
+            let angle = |k: i64| (90.0 * k as f64).to_radians();
+            let identity = |m: DMat4| m.abs_diff_eq(DMat4::IDENTITY, EPS);
+            identity(DMat4::from_scale(d(case.scale)))
+                && identity(DMat4::from_rotation_x(angle(case.quarter_turns[0])))
+                && identity(DMat4::from_rotation_y(angle(case.quarter_turns[1])))
+                && identity(DMat4::from_rotation_z(angle(case.quarter_turns[2])))
+                && case.translate == [0, 0, 0]
         },
     };
     let normal_at = |p: DVec3| -> DVec3 {
@@ -371,6 +383,8 @@ fn claims() -> Vec<Claim> {
         ("generated_statement_unit_plane", |f| f.unit_plane),
         ("generated_statement_plane", |f| f.plane && !f.unit_plane),
         ("generated_statement_sphere", |f| f.sphere),
+        ("placed_unmoved", |f| f.unmoved),
+        ("placed_by_transformations", |f| !f.unmoved),
     ]
 }
 
@@ -591,8 +605,9 @@ fn every_sentence_printed_is_true_for_its_problem() {
             problems += 1;
             let f = facts(&case);
             for (key, holds) in &claims {
-                let sentence = &t[*key];
-                if md.contains(sentence.as_str()) {
+                // A sentence with a blank (PLACED) is found by its words before it.
+                let sentence = t[*key].split("PLACED").next().unwrap();
+                if md.contains(sentence) {
                     checked += 1;
                     seen.insert(*key);
                     assert!(
