@@ -871,3 +871,39 @@ fn a_shadow_ray_lying_in_the_floor_meets_it_nowhere() {
     let colour = f64s.shading.unwrap().colour.map(|c| c.value());
     assert!(colour.iter().all(|c| (c - 0.1).abs() < 1e-12), "{colour:?}");
 }
+
+/// A float document's highlight power is taken of the float r·e, and says so; only the
+/// exact correction says the power is taken of the exact value (#29: "calculée sur la
+/// valeur exacte" was printed in f64 documents).
+#[test]
+fn a_float_document_does_not_call_its_r_dot_e_exact() {
+    // The eye between the light and the surface: r·e = 1, a highlight.
+    let toml = surface("[0, 0, -1]", "[0, 0, 1]", "[0, 0, -10]");
+    let input = Input::from_toml(&toml, "lit.toml").unwrap();
+    for lang in [raysteps::problem::Lang::En, raysteps::problem::Lang::Fr] {
+        let t = raysteps::document::strings(lang, None).unwrap();
+        let exact_words = t["specular_term"].replace("SHININESS", "200");
+        let float_words = t["specular_term_float"]
+            .replace("SHININESS", "200")
+            .replace("PRECISION", "f64");
+        let options = raysteps::document::Options {
+            lang: Some(lang),
+            figure: false,
+            precision: raysteps::document::precision::Precision::F64,
+            ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+        };
+        let f64_doc = raysteps::document::render_input_text(&input, &options).unwrap();
+        assert!(f64_doc.contains(&float_words), "{f64_doc}");
+        assert!(!f64_doc.contains(&exact_words));
+        let exact_doc = raysteps::document::render_input_text(
+            &input,
+            &raysteps::document::Options {
+                precision: raysteps::document::precision::Precision::Exact,
+                ..options
+            },
+        )
+        .unwrap();
+        assert!(exact_doc.contains(&exact_words));
+        assert!(!exact_doc.contains(&float_words));
+    }
+}
