@@ -197,7 +197,11 @@ pub struct ShadingShown {
     pub offset: Option<String>,
     pub eyev: VectorShown,
     pub normal: VectorShown,
+    /// The ray meets the surface from behind: the normal is turned.
     pub inside: bool,
+    /// The surface bounds a solid: met from behind, the ray is inside it; else it meets
+    /// the back face of a surface with no inside.
+    pub solid: bool,
     pub normalv: VectorShown,
     pub shininess: String,
     pub lights: Vec<LightShown>,
@@ -655,6 +659,7 @@ pub(crate) fn shading_shown<S: Scalar>(
         eyev: policy.vector(&s.eyev),
         normal: policy.vector(&s.normal),
         inside: s.inside,
+        solid: s.solid,
         normalv: policy.vector(&s.normalv),
         shininess: s.shininess.to_string(),
         lights: s

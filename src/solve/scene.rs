@@ -173,7 +173,7 @@ fn solve_within_limits<S: Scalar>(
                     &hit.point_world,
                     &hit.normal_world,
                     &ray_direction,
-                    &world.objects[r.object].surface,
+                    r.object,
                     &media,
                     error,
                     &world,

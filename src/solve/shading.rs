@@ -160,8 +160,14 @@ pub struct Shading<S> {
     pub eyev: Vec3<S>,
     /// The world normal, normalised, as the solver found it.
     pub normal: Vec3<S>,
-    /// normalv · eyev < 0: the ray is inside the object, and normalv is −normal.
+    /// normalv · eyev < 0: the ray meets the surface from behind, and normalv is −normal.
     pub inside: bool,
+    /// The object shaded (its index in the scene).
+    pub object: usize,
+    /// The surface bounds a solid ([`crate::geometry::shape::Shape::encloses`]): met from
+    /// behind, the ray is inside the object; else (a plane, a triangle, an open tube) it
+    /// meets the surface's back face from outside.
+    pub solid: bool,
     pub normalv: Vec3<S>,
     pub shininess: u32,
     pub lights: Vec<LightShading<S>>,
@@ -325,12 +331,13 @@ pub fn shade<S: Scalar, R: Record>(
     point: &Vec3<S>,
     normal: &Vec3<S>,
     direction: &Vec3<S>,
-    surface_of: &Surface<S>,
+    object: usize,
     media: &Media<S>,
     error: [f64; 3],
     world: &World<'_, S>,
     depth: u32,
 ) -> Result<Shading<S>, SolveError> {
+    let surface_of: &Surface<S> = &world.objects[object].surface;
     let eyev = Vec3::<S>::zero().sub(&direction.normalized()?);
     let inside = normal.dot(&eyev).sign() == Ordering::Less;
     let normalv = if inside {
@@ -530,6 +537,8 @@ pub fn shade<S: Scalar, R: Record>(
         eyev,
         normal: normal.clone(),
         inside,
+        object,
+        solid: world.objects[object].prepared.shape.encloses(),
         normalv,
         shininess: surface_of.shininess,
         lights: out,
@@ -745,7 +754,7 @@ pub fn follow<S: Scalar, R: Record>(
                 &hit.point_world,
                 &hit.normal_world,
                 &direction,
-                &world.objects[k].surface,
+                k,
                 &media,
                 error,
                 world,

@@ -907,3 +907,32 @@ fn a_float_document_does_not_call_its_r_dot_e_exact() {
         assert!(!exact_doc.contains(&float_words));
     }
 }
+
+/// A surface with no inside met from behind is not said to hold the ray (#29, false
+/// sentence 2): the floor seen from below and an open tube seen through its open end are
+/// back faces met from outside; a sphere met from inside holds the ray. Each normal turned
+/// round, n·e < 0, by hand: the floor's (0, 1, 0) against e = (0, −1, −1)/√2; the tube's
+/// outward (1, 0, 0) at (1, 0, 0), the ray from (0, 5, 0) along (1, −5, 0) entering by the
+/// open top (y = 1 at x = 4/5 < 1), against e = (−1, 5, 0)/√26.
+#[test]
+fn a_back_face_of_a_surface_with_no_inside_is_not_the_inside_of_an_object() {
+    let light = "[[lights]]\nposition = [-10, 10, -10]\n";
+    let floor = format!(
+        "[[objects]]\nshape = \"plane\"\n{light}[ray]\norigin = [0, -1, -5]\ndirection = [0, 1, 1]\n"
+    );
+    let tube = format!(
+        "[[objects]]\nshape = \"cylinder\"\nminimum = -1\nmaximum = 1\n{light}\
+         [ray]\norigin = [0, 5, 0]\ndirection = [1, -5, 0]\n"
+    );
+    let ball = format!(
+        "[[objects]]\nshape = \"sphere\"\n{light}[ray]\norigin = [0, 0, 0]\ndirection = [0, 0, 1]\n"
+    );
+    for (toml, solid) in [(floor, false), (tube, false), (ball, true)] {
+        let sh = shading(&toml);
+        assert!(sh.inside, "{toml}");
+        assert_eq!(sh.solid, solid, "{toml}");
+        let doc = document(&toml);
+        assert_eq!(doc.contains(&say("shading_inside")), solid, "{doc}");
+        assert_eq!(doc.contains(&say("shading_back_face")), !solid, "{doc}");
+    }
+}

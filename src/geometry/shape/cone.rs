@@ -79,6 +79,10 @@ impl<S: Scalar> Shape<S> for Cone<S> {
         face.is_some_and(|f| f != revolved::SIDE)
     }
 
+    fn encloses(&self) -> bool {
+        self.extent.encloses()
+    }
+
     fn face_name(&self, face: Face) -> Option<&'static str> {
         revolved::face_name(face)
     }

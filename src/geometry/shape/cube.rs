@@ -225,6 +225,10 @@ impl<S: Scalar> Shape<S> for Cube {
         FACE_NAMES.get(face.0 as usize).copied()
     }
 
+    fn encloses(&self) -> bool {
+        true
+    }
+
     fn bounds(&self) -> Bounds {
         Bounds::Bounded {
             min: [-1.0; 3],

@@ -69,6 +69,10 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
         face.is_some_and(|f| f != revolved::SIDE)
     }
 
+    fn encloses(&self) -> bool {
+        self.extent.encloses()
+    }
+
     fn face_name(&self, face: Face) -> Option<&'static str> {
         revolved::face_name(face)
     }

@@ -309,6 +309,14 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
         false
     }
 
+    /// Whether the surface bounds a solid, so that a ray meeting it from behind (the
+    /// outward normal pointing along the ray) is inside it: a sphere, a cube, a cylinder or
+    /// cone whose every end is capped or unbounded. A plane, a triangle, an open tube have
+    /// no inside: a ray meets their back face from outside.
+    fn encloses(&self) -> bool {
+        false
+    }
+
     /// The name the documents give `face` (the cube's `"+x"`, a cylinder's `"side"`), or
     /// `None` for a shape of one surface.
     fn face_name(&self, _face: Face) -> Option<&'static str> {

@@ -199,6 +199,11 @@ impl<S: Scalar> AnyShape<S> {
         dispatch!(self, s => Shape::<S>::flat(s, face))
     }
 
+    /// Whether the surface bounds a solid (see [`Shape::encloses`]).
+    pub fn encloses(&self) -> bool {
+        dispatch!(self, s => Shape::<S>::encloses(s))
+    }
+
     /// The name the documents give `face` (see [`Shape::face_name`]).
     pub fn face_name(&self, face: Face) -> Option<&'static str> {
         dispatch!(self, s => Shape::<S>::face_name(s, face))

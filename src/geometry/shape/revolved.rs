@@ -61,6 +61,12 @@ impl<S: Scalar> Extent<S> {
         }
     }
 
+    /// Whether every end is capped or unbounded: the surface then bounds a solid (see
+    /// [`crate::geometry::shape::Shape::encloses`]).
+    pub fn encloses(&self) -> bool {
+        self.closed || (self.minimum.is_none() && self.maximum.is_none())
+    }
+
     /// The finite bounds with their face names, minimum first.
     fn ends(&self) -> Vec<(&'static str, &S)> {
         let mut out = Vec::new();

@@ -186,6 +186,10 @@ impl<S: Scalar> Shape<S> for Sphere {
         }
     }
 
+    fn encloses(&self) -> bool {
+        true
+    }
+
     fn bounds(&self) -> Bounds {
         Bounds::Bounded {
             min: [-1.0; 3],
