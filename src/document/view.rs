@@ -696,6 +696,13 @@ pub struct DocumentView {
     pub head: HeadView,
     /// The shape's name: its template partial is `shape/<name>.<fmt>`.
     pub shape: &'static str,
+    /// The shape bounds a solid ([`crate::geometry::shape::Shape::encloses`]): a hit on its
+    /// back face is the ray leaving it (`back_face_<shape>`); on a surface with no inside,
+    /// the ray meets its back side from outside (`back_side_<shape>`).
+    pub encloses: bool,
+    /// A hit is at t = 0: the ray starts on the surface (`back_face_from_surface` when it
+    /// then crosses a solid and leaves it).
+    pub origin_on_surface: bool,
     pub ray_origin: VectorShown,
     pub ray_direction: VectorShown,
     /// The ray as 4D homogeneous vectors: the origin a point (w = 1), the direction a
@@ -883,6 +890,8 @@ impl DocumentView {
                 escape,
             ),
             shape: s.shape.name(),
+            encloses: s.shape.encloses(),
+            origin_on_surface: s.hits.iter().any(|h| h.t.is_zero()),
             ray_origin_4d: policy.homogeneous(&s.ray_origin, 1),
             ray_direction_4d: policy.homogeneous(&s.ray_direction, 0),
             ray_direction_point_4d: policy.homogeneous(&s.ray_direction, 1),

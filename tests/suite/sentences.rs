@@ -106,6 +106,8 @@ struct Facts {
     /// At the first hit: the object normal's dot with the object direction, and the angle
     /// between the inverse transpose's world normal and M·n.
     back_face: bool,
+    /// Some t is 0: the ray starts on the surface.
+    on_surface: bool,
     normals_agree: bool,
     similarity: bool,
     /// Every factor of M(object→world) is the identity (no scale, each rotation a whole
@@ -148,6 +150,7 @@ fn facts(case: &Case) -> Facts {
         ts: Vec::new(),
         first: None,
         back_face: false,
+        on_surface: false,
         normals_agree: false,
         similarity: {
             let s = case.scale.map(i64::abs);
@@ -279,6 +282,7 @@ fn facts(case: &Case) -> Facts {
         }
     }
     f.first = f.ts.iter().copied().find(|t| *t > EPS);
+    f.on_surface = f.ts.iter().any(|t| zero(*t));
     if let Some(t) = f.first {
         let n_o = normal_at(o + dir * t);
         f.flat = case.plane.is_some()
@@ -339,8 +343,11 @@ fn claims() -> Vec<Claim> {
             f.first.is_some() && !f.normals_agree
         }),
         ("slides_normal_why", |f| !f.similarity && !f.normals_agree),
-        ("back_face_plane", |f| f.plane && f.back_face),
-        ("back_face_cube", |f| f.cube && f.back_face),
+        ("back_side_plane", |f| f.plane && f.back_face),
+        ("back_face_cube", |f| f.cube && f.back_face && !f.on_surface),
+        ("back_face_from_surface", |f| {
+            (f.sphere || f.cube || f.closed) && f.back_face && f.on_surface
+        }),
         ("generated_statement_cube", |f| f.cube),
         ("cube_through", |f| {
             f.cube && !f.parallel_outside && f.gap > EPS && f.ts.len() == 2
@@ -378,8 +385,15 @@ fn claims() -> Vec<Claim> {
         ("kept_hits", |f| f.cylinder && f.ts.len() >= 2),
         ("kept_hit", |f| f.cylinder && f.ts.len() == 1),
         ("revolved_none_cylinder", |f| f.cylinder && f.ts.is_empty()),
-        ("back_face_cylinder", |f| f.cylinder && f.back_face),
-        ("back_face_sphere", |f| f.sphere && f.back_face),
+        ("back_face_cylinder", |f| {
+            f.cylinder && f.closed && f.back_face && !f.on_surface
+        }),
+        ("back_side_cylinder", |f| {
+            f.cylinder && !f.closed && f.back_face
+        }),
+        ("back_face_sphere", |f| {
+            f.sphere && f.back_face && !f.on_surface
+        }),
         ("generated_statement_unit_plane", |f| f.unit_plane),
         ("generated_statement_plane", |f| f.plane && !f.unit_plane),
         ("generated_statement_sphere", |f| f.sphere),

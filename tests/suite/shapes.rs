@@ -917,3 +917,32 @@ fn every_shape_makes_a_class_set() {
         assert_eq!(pages.len(), 3, "{name}");
     }
 }
+
+/// #29's open tube: M = Rz(90°)·Sc(0.8, 2, 1.2), the ray from (5, 0, 0) along (−2, 0.3, 0),
+/// in object space from (0, −5/2, 0) along (3/8, 1, 0) (by hand: Rz(−90°) takes (x, y) to
+/// (y, −x), then the inverse scale). It enters the tube −1 < y < 1 by its open bottom
+/// (y = −1 at t = 3/2, x = 9/16 inside the radius) and meets the side x = 1 from inside at
+/// t = 8/3 (y = 1/6). The origin is outside the tube: the document must not say the ray
+/// starts inside the cylinder, and says it reaches the side from inside the tube.
+#[test]
+fn a_ray_entering_an_open_tube_by_its_end_does_not_start_inside_it() {
+    let problem = Problem::from_toml(
+        "[object]\nshape = \"cylinder\"\nminimum = -1\nmaximum = 1\n\
+         scale = [0.8, 2, 1.2]\nrotate = [0, 0, 90]\n\
+         [ray]\norigin = [5, 0, 0]\ndirection = [-2, 0.3, 0]\n",
+        "tube.toml",
+    )
+    .unwrap();
+    let s = solve::<Exact>(&problem).unwrap();
+    let first = &s.hits[s.first_hit.unwrap()];
+    assert_eq!(first.t.to_plain(), "8/3");
+    assert_eq!(first.face, revolved::SIDE);
+    let options = Options {
+        lang: Some(raysteps::problem::Lang::Fr),
+        figure: false,
+        ..Options::new(Format::Markdown)
+    };
+    let md = render_text(&problem, &options).unwrap();
+    assert!(says(&md, "back_side_cylinder"), "{md}");
+    assert!(!says(&md, "back_face_cylinder"), "{md}");
+}
