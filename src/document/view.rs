@@ -16,6 +16,7 @@ use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::{Named, Work};
 use crate::geometry::transform::Elementary;
 use crate::problem::{Lang, Problem, Text};
+use crate::solve::SlidesAgreement;
 use crate::solve::{Hit, Solution};
 
 /// One number in every form a reader needs.
@@ -595,10 +596,12 @@ pub struct HitShown {
     pub normal_slides_image: VectorShown,
     pub normal_slides_raw: VectorShown,
     /// How the slides' M(object→world)·n compares with the inverse transpose's normal:
-    /// `preserved` (the transformation preserves angles, so they always agree),
-    /// `agree_flat` or `agree_curved` (it does not, but they agree here: n_o is an
-    /// eigenvector of LᵀL, a scale axis; on a flat face everywhere on it, on a curved
-    /// surface not where the normal turns away), `differ`.
+    /// `preserved` (the transformation preserves angles, so they always agree), or, when
+    /// it does not but they agree here (n_o an eigenvector of LᵀL, a scale axis; see
+    /// [`SlidesAgreement`]): `agree_everywhere` (on every part of the surface),
+    /// `agree_single` (all over a surface of one part), `agree_flat` (all over this face,
+    /// not on some face of another orientation), `agree_part` (the same for a curved
+    /// part), `agree_curved` (here only: not where the normal turns away); else `differ`.
     pub slides: &'static str,
     /// cos of the angle between the two normals, and the angle in degrees.
     pub slides_cos: Shown,
@@ -847,7 +850,8 @@ impl DocumentView {
         let hits: Vec<HitShown> = s
             .hits
             .iter()
-            .map(|h| {
+            .enumerate()
+            .map(|(k, h)| {
                 let cos = h.normal_world.dot(&h.normal_slides);
                 let angle = cos.to_f64().clamp(-1.0, 1.0).acos().to_degrees();
                 let same = h.normal_world.sub(&h.normal_slides).is_zero() || angle < 1e-7;
@@ -865,9 +869,17 @@ impl DocumentView {
                     normal_slides_raw: policy.vector(&h.normal_slides_raw),
                     slides: match (s.preserves_angles, same) {
                         (true, _) => "preserved",
-                        (false, true) if s.shape.flat(Some(h.face)) => "agree_flat",
-                        (false, true) => "agree_curved",
                         (false, false) => "differ",
+                        (false, true) => match s.slides_agreement(k) {
+                            SlidesAgreement::Everywhere => "agree_everywhere",
+                            SlidesAgreement::Single => "agree_single",
+                            SlidesAgreement::ThisPart if s.shape.flat(Some(h.face)) => "agree_flat",
+                            SlidesAgreement::ThisPart => "agree_part",
+                            // Agreeing at the hit by the angle's rounding alone: as here.
+                            SlidesAgreement::HereOnly
+                            | SlidesAgreement::Differs
+                            | SlidesAgreement::Preserved => "agree_curved",
+                        },
                     },
                     back_face: h.normal_object.dot(&s.ray_object.direction).sign()
                         == std::cmp::Ordering::Greater,

@@ -215,7 +215,78 @@ pub fn vec3<S: Scalar>(v: &[Exact; 3]) -> Vec3<S> {
     )
 }
 
+/// Where the slides' M·n agrees with the inverse transpose (M⁻¹)ᵀ·n on a shape's surface,
+/// seen from one hit: the sentence the correction prints about the slides' method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SlidesAgreement {
+    /// L preserves angles (LᵀL = k·I): the two agree at every normal.
+    Preserved,
+    /// They give different directions at this hit.
+    Differs,
+    /// They agree at this hit but not all over its part of the surface (a curved side
+    /// whose normal turns to directions L does more than stretch).
+    HereOnly,
+    /// They agree all over this hit's part (a flat face, or a side all of whose normals L
+    /// only stretches), but not on some other part.
+    ThisPart,
+    /// The surface is one part and they agree all over it (a plane, a triangle).
+    Single,
+    /// The surface has several parts and they agree all over every one (a cube under
+    /// Tr·R·Sc: every face normal is an eigenvector of LᵀL).
+    Everywhere,
+}
+
+/// Whether M·n ∥ (M⁻¹)ᵀ·n for the object-space direction `n`: exactly, or in a float mode
+/// to a relative 10⁻⁹ of the angle between them. (Their dot product is n·n > 0, so
+/// parallel means the same direction.)
+pub fn slides_agree_at<S: Scalar>(
+    object_to_world: &Mat4<S>,
+    world_to_object: &Mat4<S>,
+    n: &Vec3<S>,
+) -> bool {
+    let by_slides = object_to_world.transform_vector(n);
+    let by_inverse_transpose = transform::normal_to_world(world_to_object, n);
+    let cross = by_slides.cross(&by_inverse_transpose);
+    if S::EXACT {
+        cross.is_zero()
+    } else {
+        cross.dot(&cross).to_f64()
+            <= 1e-18
+                * by_slides.dot(&by_slides).to_f64()
+                * by_inverse_transpose.dot(&by_inverse_transpose).to_f64()
+    }
+}
+
 impl<S: Scalar> Solution<S> {
+    /// Where the slides' M·n agrees with the inverse transpose, seen from hit `i`: at the
+    /// hit, all over its part of the surface, on the other parts ([`Shape::normal_parts`]).
+    ///
+    /// [`Shape::normal_parts`]: crate::geometry::shape::Shape::normal_parts
+    pub fn slides_agreement(&self, i: usize) -> SlidesAgreement {
+        let hit = &self.hits[i];
+        if self.preserves_angles {
+            return SlidesAgreement::Preserved;
+        }
+        let agree = |n: &Vec3<S>| slides_agree_at(&self.object_to_world, &self.world_to_object, n);
+        if !agree(&hit.normal_object) {
+            return SlidesAgreement::Differs;
+        }
+        let parts = self.shape.normal_parts();
+        let (own, others): (Vec<_>, Vec<_>) = parts
+            .iter()
+            .partition(|part| part.faces.contains(&hit.face));
+        if !own.iter().all(|part| part.samples.iter().all(&agree)) {
+            return SlidesAgreement::HereOnly;
+        }
+        if others.is_empty() {
+            SlidesAgreement::Single
+        } else if others.iter().all(|part| part.samples.iter().all(&agree)) {
+            SlidesAgreement::Everywhere
+        } else {
+            SlidesAgreement::ThisPart
+        }
+    }
+
     /// Whether every matrix entry, ray, intersection and hit quantity is a finite number.
     pub fn is_finite(&self) -> bool {
         let vec = |v: &Vec3<S>| v.to_array().iter().all(Scalar::is_finite);

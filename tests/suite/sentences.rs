@@ -109,6 +109,12 @@ struct Facts {
     /// Some t is 0: the ray starts on the surface.
     on_surface: bool,
     normals_agree: bool,
+    /// The slides' method agrees with the inverse transpose all over the first hit's part
+    /// of the surface (its cube face pair, the cylinder's side or caps, the whole sphere
+    /// or plane), and on the other parts (`None` when there are none), each decided here
+    /// by LᵀL's eigenvectors, the curved parts sampled every 5°.
+    own_part_agrees: bool,
+    other_parts_agree: Option<bool>,
     similarity: bool,
     /// Every factor of M(object→world) is the identity (no scale, each rotation a whole
     /// number of turns, no translation): the object is not moved.
@@ -152,6 +158,8 @@ fn facts(case: &Case) -> Facts {
         back_face: false,
         on_surface: false,
         normals_agree: false,
+        own_part_agrees: false,
+        other_parts_agree: None,
         similarity: {
             let s = case.scale.map(i64::abs);
             s[0] == s[1] && s[1] == s[2]
@@ -292,6 +300,48 @@ fn facts(case: &Case) -> Facts {
         let by_inverse_transpose = inv.transpose().transform_vector3(n_o).normalize();
         let by_slides = m.transform_vector3(n_o).normalize();
         f.normals_agree = by_inverse_transpose.dot(by_slides) > 1.0 - 1e-12;
+        // n is carried the same way by both when it is an eigenvector of LᵀL.
+        let l = glam::DMat3::from_mat4(m);
+        let gram = l.transpose() * l;
+        let eigen = |n: DVec3| (gram * n).cross(n).length() <= 1e-9 * (gram * n).length();
+        let circle = |plane: fn(f64, f64) -> DVec3| {
+            (0..72).all(|k| {
+                let a = (5.0 * k as f64).to_radians();
+                eigen(plane(a.cos(), a.sin()))
+            })
+        };
+        let sphere_all = || {
+            (0..36).all(|i| {
+                let polar = (5.0 * i as f64).to_radians();
+                (0..72).all(|k| {
+                    let a = (5.0 * k as f64).to_radians();
+                    eigen(DVec3::new(
+                        polar.sin() * a.cos(),
+                        polar.cos(),
+                        polar.sin() * a.sin(),
+                    ))
+                })
+            })
+        };
+        let side = || circle(|c, s| DVec3::new(c, 0.0, s));
+        (f.own_part_agrees, f.other_parts_agree) = if case.cube {
+            let axis = (0..3)
+                .max_by(|&i, &j| n_o[i].abs().total_cmp(&n_o[j].abs()))
+                .unwrap();
+            let others = (0..3).filter(|&j| j != axis).all(|j| eigen(DVec3::AXES[j]));
+            (eigen(DVec3::AXES[axis]), Some(others))
+        } else if case.cylinder.is_some() {
+            let caps = f.closed.then(|| eigen(DVec3::Y));
+            if f.flat {
+                (eigen(DVec3::Y), Some(side()))
+            } else {
+                (side(), caps)
+            }
+        } else if case.plane.is_some() {
+            (f.normals_agree, None)
+        } else {
+            (sphere_all(), None)
+        };
     }
     f
 }
@@ -334,10 +384,29 @@ fn claims() -> Vec<Claim> {
             f.first.is_some() && f.similarity && f.normals_agree
         }),
         ("slides_normal_agree_curved", |f| {
-            !f.flat && f.first.is_some() && !f.similarity && f.normals_agree
+            !f.flat && f.first.is_some() && !f.similarity && f.normals_agree && !f.own_part_agrees
         }),
         ("slides_normal_agree_flat", |f| {
-            f.flat && f.first.is_some() && !f.similarity && f.normals_agree
+            f.flat
+                && f.first.is_some()
+                && !f.similarity
+                && f.normals_agree
+                && f.own_part_agrees
+                && f.other_parts_agree == Some(false)
+        }),
+        ("slides_normal_agree_everywhere", |f| {
+            f.first.is_some()
+                && !f.similarity
+                && f.normals_agree
+                && f.own_part_agrees
+                && f.other_parts_agree == Some(true)
+        }),
+        ("slides_normal_agree_single", |f| {
+            f.first.is_some()
+                && !f.similarity
+                && f.normals_agree
+                && f.own_part_agrees
+                && f.other_parts_agree.is_none()
         }),
         ("slides_normal_differs", |f| {
             f.first.is_some() && !f.normals_agree

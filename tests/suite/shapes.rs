@@ -946,3 +946,37 @@ fn a_ray_entering_an_open_tube_by_its_end_does_not_start_inside_it() {
     assert!(says(&md, "back_side_cylinder"), "{md}");
     assert!(!says(&md, "back_face_cylinder"), "{md}");
 }
+
+/// #29's cube: under M = Tr·R·Sc the linear part is L = R·Sc and LᵀL = Sc² is diagonal,
+/// so every face normal (an axis) is carried the same way by the slides' M·n and by the
+/// inverse transpose: the correction says they agree on every face, not "but not on a
+/// face of another orientation". With a shear the other faces' normals are no longer
+/// eigenvectors of LᵀL (Sh(x by y) turns e_x·e_y's Gram entry non-zero), and it says so.
+#[test]
+fn the_slides_normal_on_a_cube_is_decided_face_by_face() {
+    let options = Options {
+        lang: Some(raysteps::problem::Lang::Fr),
+        figure: false,
+        ..Options::new(Format::Markdown)
+    };
+    let placed = Problem::from_toml(
+        "[object]\nshape = \"cube\"\nscale = [2, 1, 1]\nrotate = [0, 30, 0]\n\
+         [ray]\norigin = [0, 5, 0]\ndirection = [0, -1, 0]\n",
+        "cube.toml",
+    )
+    .unwrap();
+    let md = render_text(&placed, &options).unwrap();
+    assert!(says(&md, "slides_normal_agree_everywhere"), "{md}");
+    assert!(!says(&md, "slides_normal_agree_flat"), "{md}");
+    // L = Sh·Sc with Sh taking x by y (x' = x + y): LᵀL's (x, y) entry is 2·1 ≠ 0, so the
+    // ±x and ±y faces' normals are not eigenvectors; the ±z faces' still are. The ray
+    // meets the −z face from (0, 0, −5): there the two agree, on the other faces not.
+    let sheared = Problem::from_toml(
+        "[object]\nshape = \"cube\"\ntransform = [{ scale = [2, 1, 1] }, { shear = [1, 0, 0, 0, 0, 0] }]\n\
+         [ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+        "sheared.toml",
+    )
+    .unwrap();
+    let md = render_text(&sheared, &options).unwrap();
+    assert!(says(&md, "slides_normal_agree_flat"), "{md}");
+}

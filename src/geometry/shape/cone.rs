@@ -13,6 +13,7 @@
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::NormalPart;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::revolved::{self, Extent, Revolved};
@@ -77,6 +78,13 @@ impl<S: Scalar> Shape<S> for Cone<S> {
 
     fn flat(&self, face: Option<Face>) -> bool {
         face.is_some_and(|f| f != revolved::SIDE)
+    }
+
+    /// The side, whose normals take every direction at 45° to the axis, and the caps.
+    fn normal_parts(&self) -> Vec<NormalPart<S>> {
+        let mut parts = vec![NormalPart::every_direction(vec![revolved::SIDE])];
+        parts.extend(revolved::caps_part(&self.extent));
+        parts
     }
 
     fn encloses(&self) -> bool {

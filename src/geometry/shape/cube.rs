@@ -16,6 +16,7 @@ use serde_json::json;
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::NormalPart;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
@@ -223,6 +224,18 @@ impl<S: Scalar> Shape<S> for Cube {
 
     fn face_name(&self, face: Face) -> Option<&'static str> {
         FACE_NAMES.get(face.0 as usize).copied()
+    }
+
+    /// Three parts, one an axis: the faces ±x, ±y, ±z, each pair's normal along its axis.
+    fn normal_parts(&self) -> Vec<NormalPart<S>> {
+        (0..3u32)
+            .map(|axis| {
+                let mut n = [S::from_i64(0), S::from_i64(0), S::from_i64(0)];
+                n[axis as usize] = S::from_i64(1);
+                let [x, y, z] = n;
+                NormalPart::flat(vec![Face(2 * axis), Face(2 * axis + 1)], Vec3::new(x, y, z))
+            })
+            .collect()
     }
 
     fn encloses(&self) -> bool {

@@ -11,6 +11,7 @@
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::NormalPart;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::revolved::{self, Extent, Revolved};
@@ -67,6 +68,21 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
 
     fn flat(&self, face: Option<Face>) -> bool {
         face.is_some_and(|f| f != revolved::SIDE)
+    }
+
+    /// The side, whose normals (x, 0, z) span the xz plane, and the caps, along y.
+    fn normal_parts(&self) -> Vec<NormalPart<S>> {
+        let (o, i) = (S::from_i64(0), S::from_i64(1));
+        let mut parts = vec![NormalPart {
+            faces: vec![revolved::SIDE],
+            samples: vec![
+                Vec3::new(i.clone(), o.clone(), o.clone()),
+                Vec3::new(o.clone(), o.clone(), i.clone()),
+                Vec3::new(i.clone(), o.clone(), i.clone()),
+            ],
+        }];
+        parts.extend(revolved::caps_part(&self.extent));
+        parts
     }
 
     fn encloses(&self) -> bool {

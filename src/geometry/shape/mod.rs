@@ -167,6 +167,42 @@ impl Record for Silent {
     const KEEPS: bool = false;
 }
 
+/// A part of a shape's surface, for deciding where two ways of carrying normals agree
+/// ([`Shape::normal_parts`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NormalPart<S> {
+    /// The faces the part is made of.
+    pub faces: Vec<Face>,
+    /// Directions (not normalised) whose agreement decides the part's.
+    pub samples: Vec<Vec3<S>>,
+}
+
+impl<S: Scalar> NormalPart<S> {
+    /// A part with one normal direction (a flat face).
+    pub fn flat(faces: Vec<Face>, normal: Vec3<S>) -> NormalPart<S> {
+        NormalPart {
+            faces,
+            samples: vec![normal],
+        }
+    }
+
+    /// The samples of a part whose normals take every direction (a sphere, a cone's side):
+    /// the three axes and two bisectors, agreeing only for a multiple of the identity.
+    pub fn every_direction(faces: Vec<Face>) -> NormalPart<S> {
+        let (o, i) = (S::from_i64(0), S::from_i64(1));
+        NormalPart {
+            faces,
+            samples: vec![
+                Vec3::new(i.clone(), o.clone(), o.clone()),
+                Vec3::new(o.clone(), i.clone(), o.clone()),
+                Vec3::new(o.clone(), o.clone(), i.clone()),
+                Vec3::new(i.clone(), i.clone(), o.clone()),
+                Vec3::new(o, i.clone(), i),
+            ],
+        }
+    }
+}
+
 /// The real roots of a quadratic, ascending: none, one or two, held inline.
 pub type Roots<S> = ArrayVec<S, 2>;
 
@@ -308,6 +344,17 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
     fn flat(&self, _face: Option<Face>) -> bool {
         false
     }
+
+    /// The parts of the surface by the directions of their normals: for each part (a flat
+    /// face, a cap, a curved side), the faces it is made of and directions whose normals
+    /// decide, for any symmetric map A, whether A·n ∥ n at every normal of the part. A flat
+    /// face's one normal; a cylinder's side x, z and their bisector (a symmetric map with
+    /// three eigenvectors in a plane is a multiple of the identity there); a sphere's or a
+    /// cone's side the axes and two bisectors, whose agreement makes A a multiple of the
+    /// identity, as agreement all over those curved parts does. The correction decides by
+    /// them whether the slides' M·n agrees with the inverse transpose all over a part, on
+    /// the other parts, or somewhere only (A = LᵀL for the linear part L of M).
+    fn normal_parts(&self) -> Vec<NormalPart<S>>;
 
     /// Whether the surface bounds a solid, so that a ray meeting it from behind (the
     /// outward normal pointing along the ray) is inside it: a sphere, a cube, a cylinder or

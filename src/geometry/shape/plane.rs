@@ -9,6 +9,7 @@ use serde_json::json;
 use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::NormalPart;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
@@ -125,6 +126,10 @@ impl<S: Scalar> Shape<S> for Plane<S> {
 
     fn flat(&self, _: Option<Face>) -> bool {
         true
+    }
+
+    fn normal_parts(&self) -> Vec<NormalPart<S>> {
+        vec![NormalPart::flat(vec![Face::SURFACE], self.normal.clone())]
     }
 
     fn bounds(&self) -> Bounds {

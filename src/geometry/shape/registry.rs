@@ -12,9 +12,9 @@ use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
-    Barycentric, Bounds, Cone, Cube, Cylinder, Face, Formulas, Full, Hits, Intersection, Plane,
-    PlaneIntersection, Quadratic, Ray, Record, Revolved, Shape, ShapeError, ShapeHit, ShapeSpec,
-    Slabs, Slipped, Sphere, Triangle, Work,
+    Barycentric, Bounds, Cone, Cube, Cylinder, Face, Formulas, Full, Hits, Intersection,
+    NormalPart, Plane, PlaneIntersection, Quadratic, Ray, Record, Revolved, Shape, ShapeError,
+    ShapeHit, ShapeSpec, Slabs, Slipped, Sphere, Triangle, Work,
 };
 
 /// One of the shapes, in the precision `S` (exact as the problem gives it).
@@ -197,6 +197,11 @@ impl<S: Scalar> AnyShape<S> {
     /// Whether the normal is the same all over `face` (see [`Shape::flat`]).
     pub fn flat(&self, face: Option<Face>) -> bool {
         dispatch!(self, s => Shape::<S>::flat(s, face))
+    }
+
+    /// The parts of the surface by their normals' directions (see [`Shape::normal_parts`]).
+    pub fn normal_parts(&self) -> Vec<NormalPart<S>> {
+        dispatch!(self, s => Shape::<S>::normal_parts(s))
     }
 
     /// Whether the surface bounds a solid (see [`Shape::encloses`]).

@@ -12,6 +12,7 @@ use serde_json::json;
 use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::NormalPart;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use arrayvec::ArrayVec;
@@ -39,6 +40,26 @@ pub fn face_name(face: Face) -> Option<&'static str> {
 /// The face a cap's `end` names.
 fn cap_face(end: &str) -> Face {
     if end == "minimum" { MINIMUM } else { MAXIMUM }
+}
+
+/// The caps of a closed cylinder or cone, as one part of the surface whose normal is
+/// along y ([`crate::geometry::shape::Shape::normal_parts`]); none when open or unbounded.
+pub fn caps_part<S: Scalar>(extent: &Extent<S>) -> Option<NormalPart<S>> {
+    let mut faces = Vec::new();
+    if extent.closed {
+        if extent.minimum.is_some() {
+            faces.push(MINIMUM);
+        }
+        if extent.maximum.is_some() {
+            faces.push(MAXIMUM);
+        }
+    }
+    (!faces.is_empty()).then(|| {
+        NormalPart::flat(
+            faces,
+            Vec3::new(S::from_i64(0), S::from_i64(1), S::from_i64(0)),
+        )
+    })
 }
 
 /// The bounds and caps of a cylinder or a cone.

@@ -17,6 +17,7 @@ use serde_json::json;
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::NormalPart;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
@@ -184,6 +185,10 @@ impl<S: Scalar> Shape<S> for Sphere {
             Formulas::Textbook => Ok(point.clone()),
             Formulas::Stable => point.normalized(),
         }
+    }
+
+    fn normal_parts(&self) -> Vec<NormalPart<S>> {
+        vec![NormalPart::every_direction(vec![Face::SURFACE])]
     }
 
     fn encloses(&self) -> bool {

@@ -15,6 +15,7 @@ use serde_json::json;
 use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::NormalPart;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
@@ -172,6 +173,11 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
 
     fn flat(&self, _: Option<Face>) -> bool {
         true
+    }
+
+    fn normal_parts(&self) -> Vec<NormalPart<S>> {
+        let (e1, e2) = self.edges();
+        vec![NormalPart::flat(vec![Face::SURFACE], e2.cross(&e1))]
     }
 
     fn bounds(&self) -> Bounds {
