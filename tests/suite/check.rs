@@ -493,3 +493,53 @@ mod scenes {
         assert_eq!(e.place.map(|p| p.line), Some(2));
     }
 }
+
+/// Every mistake's explanation fits the shape it is said about (#29: a cylinder's checker
+/// said "the sphere's outward normal at P is P itself"): for every shape and every
+/// mistake, in both languages, the text names no other shape.
+#[test]
+fn every_mistake_text_fits_its_shape() {
+    use raysteps::class::check::mistake::{Mistake, mistake_text};
+    let nouns = |lang: raysteps::problem::Lang| -> Vec<(&str, &str)> {
+        match lang {
+            raysteps::problem::Lang::Fr => vec![
+                ("sphere", "sphère"),
+                ("cube", "cube"),
+                ("cylinder", "cylindre"),
+                ("cone", "cône"),
+                ("plane", "plan"),
+                ("triangle", "triangle"),
+            ],
+            raysteps::problem::Lang::En => vec![
+                ("sphere", "sphere"),
+                ("cube", "cube"),
+                ("cylinder", "cylinder"),
+                ("cone", "cone"),
+                ("plane", "plane"),
+                ("triangle", "triangle"),
+            ],
+        }
+    };
+    for lang in [raysteps::problem::Lang::Fr, raysteps::problem::Lang::En] {
+        let t = raysteps::document::strings(lang, None).unwrap();
+        for entry in raysteps::geometry::shape::SHAPES {
+            for mistake in Mistake::ALL {
+                let text = mistake_text(&t, mistake, entry.name);
+                let words: Vec<String> = text
+                    .split(|c: char| !c.is_alphanumeric())
+                    .map(str::to_lowercase)
+                    .collect();
+                for (shape, noun) in nouns(lang) {
+                    if shape != entry.name {
+                        assert!(
+                            !words.iter().any(|w| w == noun),
+                            "{lang:?} {}: {:?} names the {shape}: {text}",
+                            entry.name,
+                            mistake
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
