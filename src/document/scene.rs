@@ -296,6 +296,10 @@ pub fn scene_view<S: Scalar>(
         note,
         escaper,
     );
+    let (reflected_followed, refracted_followed) = s
+        .shading
+        .as_ref()
+        .map_or((false, false), |sh| sh.followed_kinds());
     let view = SceneView {
         head,
         part: "all",
@@ -331,6 +335,8 @@ pub fn scene_view<S: Scalar>(
             .shading
             .as_ref()
             .map_or_else(Vec::new, |sh| bounces(sh, &policy, &names)),
+        reflected_followed,
+        refracted_followed,
         faces: order.iter().any(|o| o.face.is_some()),
         objects,
         order,

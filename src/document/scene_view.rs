@@ -330,6 +330,10 @@ pub struct SceneView {
     pub shading: Option<ShadingShown>,
     /// The visible point's shading, then each point its reflections see.
     pub bounces: Vec<BounceShown>,
+    /// Whether a reflected and whether a refracted ray is followed (the figure draws them,
+    /// its caption names them).
+    pub reflected_followed: bool,
+    pub refracted_followed: bool,
     /// The lights, as the statement gives them.
     pub lights_given: Vec<LightGiven>,
 }

@@ -300,6 +300,36 @@ fn channels<S: Scalar>(v: &[S; 3], f: impl Fn(&S) -> S) -> [S; 3] {
     std::array::from_fn(|k| f(&v[k]))
 }
 
+impl<S> Shading<S> {
+    /// Whether a reflected ray and whether a refracted ray is followed anywhere in this
+    /// shading's tree of rays (from this point, and from every point they see): what the
+    /// figure draws and its caption names.
+    pub fn followed_kinds(&self) -> (bool, bool) {
+        let mut kinds = (false, false);
+        let mut visit = |ray: &FollowedRay<S>, refracted: bool| {
+            if ray.followed {
+                if refracted {
+                    kinds.1 = true;
+                } else {
+                    kinds.0 = true;
+                }
+                if let Some(next) = &ray.shading {
+                    let (reflected, refracted) = next.followed_kinds();
+                    kinds.0 |= reflected;
+                    kinds.1 |= refracted;
+                }
+            }
+        };
+        if let Some(ray) = self.reflected.as_deref() {
+            visit(ray, false);
+        }
+        if let Some(ray) = self.refracted.as_ref().and_then(|r| r.ray.as_ref()) {
+            visit(ray, true);
+        }
+        kinds
+    }
+}
+
 /// x^n enclosed, by squaring in outward-rounded f64 intervals, for 0 < x ≤ 1 (the cosine
 /// of an angle).
 fn power_enclosure<S: Scalar>(x: &S, n: u32) -> (f64, f64) {

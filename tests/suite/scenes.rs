@@ -771,3 +771,35 @@ fn a_float_scene_says_when_its_bounds_cannot_order_the_nearest_two() {
     assert_eq!(s.first_hit.map(|r| r.object), Some(1));
     assert_eq!(s.t(s.first_hit.unwrap()).clone(), exact("1 - 1e-20"));
 }
+
+/// The scene figure's caption names the kinds of followed rays the figure draws, and no
+/// other (#29: "en cyan les rayons réfractés" in a scene with no refraction). The mirror
+/// example has a reflective floor and nothing transparent: reflected rays only. The glass
+/// example's sphere reflects and refracts (transparency 1/2): both.
+#[test]
+fn the_scene_caption_names_only_the_followed_rays_drawn() {
+    for lang in [raysteps::problem::Lang::Fr, raysteps::problem::Lang::En] {
+        let t = raysteps::document::strings(lang, None).unwrap();
+        let caption = |name: &str| {
+            let text = raysteps::problem::EXAMPLES
+                .iter()
+                .find(|(n, _)| *n == name)
+                .unwrap()
+                .1;
+            let input = raysteps::problem::Input::from_toml(text, "example.toml").unwrap();
+            let options = raysteps::document::Options {
+                lang: Some(lang),
+                figure_file: Some("figure.png".to_owned()),
+                figure_size: (64, 24),
+                ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+            };
+            raysteps::document::render_input_text(&input, &options).unwrap()
+        };
+        let mirror = caption("mirror");
+        assert!(mirror.contains(&t["scene_figure_reflected"]), "{mirror}");
+        assert!(!mirror.contains(&t["scene_figure_refracted"]));
+        assert!(!mirror.contains(&t["scene_figure_bounces"]));
+        let glass = caption("glass");
+        assert!(glass.contains(&t["scene_figure_bounces"]), "{glass}");
+    }
+}
