@@ -86,6 +86,9 @@ struct Facts {
     /// within the slab (|o| ≤ 1) or outside it.
     gap: f64,
     parallel_inside: bool,
+    /// Cube: an axis the ray is parallel to has its origin on a face (|o| = 1): the ray
+    /// lies in that face's plane.
+    in_face_plane: bool,
     parallel_outside: bool,
     /// Cylinder: A and C of the side, its roots' places (below, between, above), closed,
     /// v_y = 0.
@@ -144,6 +147,7 @@ fn facts(case: &Case) -> Facts {
         cube: case.cube,
         gap: 0.0,
         parallel_inside: false,
+        in_face_plane: false,
         parallel_outside: false,
         // The plane y = 0: no parameters, or any point with y = 0 and the normal (0, 1, 0).
         unit_plane: match case.plane {
@@ -254,6 +258,7 @@ fn facts(case: &Case) -> Facts {
                 if zero(dir[a]) {
                     if o[a].abs() <= 1.0 + EPS {
                         f.parallel_inside = true;
+                        f.in_face_plane |= zero(o[a].abs() - 1.0);
                     } else {
                         f.parallel_outside = true;
                     }
@@ -419,7 +424,13 @@ fn claims() -> Vec<Claim> {
         }),
         ("generated_statement_cube", |f| f.cube),
         ("cube_through", |f| {
-            f.cube && !f.parallel_outside && f.gap > EPS && f.ts.len() == 2
+            f.cube && !f.parallel_outside && f.gap > EPS && f.ts.len() == 2 && !f.in_face_plane
+        }),
+        ("cube_along", |f| {
+            f.cube && !f.parallel_outside && f.gap > EPS && f.in_face_plane && f.ts[0] > EPS
+        }),
+        ("cube_along_from_face", |f| {
+            f.cube && !f.parallel_outside && f.gap > EPS && f.in_face_plane && f.ts[0] < EPS
         }),
         ("cube_touch", |f| {
             f.cube && !f.parallel_outside && zero(f.gap) && f.ts.len() == 1
@@ -688,9 +699,13 @@ fn every_sentence_printed_is_true_for_its_problem() {
             problems += 1;
             let f = facts(&case);
             for (key, holds) in &claims {
-                // A sentence with a blank (PLACED) is found by its words before it.
-                let sentence = t[*key].split("PLACED").next().unwrap();
-                if md.contains(sentence) {
+                // A sentence with blanks (PLACED, FACES, KEPT) is found by its words
+                // between them, every piece of it.
+                let mut pieces = vec![t[*key].as_str()];
+                for blank in ["PLACED", "FACES", "KEPT"] {
+                    pieces = pieces.iter().flat_map(|p| p.split(blank)).collect();
+                }
+                if pieces.iter().all(|p| md.contains(p)) {
                     checked += 1;
                     seen.insert(*key);
                     assert!(

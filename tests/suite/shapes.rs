@@ -980,3 +980,41 @@ fn the_slides_normal_on_a_cube_is_decided_face_by_face() {
     let md = render_text(&sheared, &options).unwrap();
     assert!(says(&md, "slides_normal_agree_flat"), "{md}");
 }
+
+/// #29's ray in a face's plane: a cube scaled (2, 1, 1) and turned 30° about y, the ray
+/// from (−5, 1, −5√3/3) along (1, 0, √3/3). In object space (by hand: Ry(−30°), then the
+/// inverse scale) it starts at (−5√3/6, 1, −5) along (√3/6, 0, 1): o_y = 1 and v_y = 0, it
+/// lies in the plane of the face y = 1. The z slab gives t from 4 to 6, the x slab a wider
+/// range, so it runs along the face from t = 4 to t = 6 and never crosses the cube. At
+/// t = 4 the point (−√3/6, 1, −1) has |y| = |z| = 1: the book's tie rule (x before y
+/// before z) gives the face +y.
+#[test]
+fn a_ray_in_a_face_plane_runs_along_the_cube_and_does_not_cross_it() {
+    let problem = Problem::from_toml(
+        "[object]\nshape = \"cube\"\nscale = [2, 1, 1]\nrotate = [0, 30, 0]\n\
+         [ray]\norigin = [-5, 1, \"-5*sqrt(3)/3\"]\ndirection = [1, 0, \"sqrt(3)/3\"]\n",
+        "along.toml",
+    )
+    .unwrap();
+    let s = solve::<Exact>(&problem).unwrap();
+    let t: Vec<String> = s.hits.iter().map(|h| h.t.to_plain()).collect();
+    assert_eq!(t, ["4", "6"]);
+    assert_eq!(s.hits[0].face_name, Some("+y"));
+    for lang in [raysteps::problem::Lang::Fr, raysteps::problem::Lang::En] {
+        let strings = raysteps::document::strings(lang, None).unwrap();
+        let md = render_text(
+            &problem,
+            &Options {
+                lang: Some(lang),
+                figure: false,
+                ..Options::new(Format::Markdown)
+            },
+        )
+        .unwrap();
+        let along = strings["cube_along"]
+            .replace("FACES", "y = 1")
+            .replace("KEPT", "+y");
+        assert!(md.contains(&along), "{md}");
+        assert!(!md.contains(&strings["cube_through"]), "{md}");
+    }
+}

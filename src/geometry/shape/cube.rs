@@ -285,16 +285,43 @@ impl<S: Scalar> Shape<S> for Cube {
             .filter(|(a, _)| a.slab.is_some())
             .map(|(_, name)| name)
             .collect();
+        // The face planes the ray lies in: an axis it is parallel to, its origin on ±1.
+        let along: Vec<String> = work
+            .axes
+            .iter()
+            .zip(AXES)
+            .filter(|(a, _)| a.margin.as_ref().is_some_and(Scalar::is_zero))
+            .map(|(a, name)| {
+                let side = if a.origin.sign() == Ordering::Less {
+                    "-1"
+                } else {
+                    "1"
+                };
+                format!("{name} = {side}")
+            })
+            .collect();
+        // The face the kept hit is given (see `face_of`): where the ray runs along a face,
+        // the segment's start lies on an edge, or its end when the origin is on the face
+        // (t_min ≤ 0), and the tie is broken there.
+        let at = |t: &S| {
+            let c = |k: usize| work.axes[k].origin.clone() + work.axes[k].direction.clone() * t;
+            FACE_NAMES[face_of(&Vec3::new(c(0), c(1), c(2))).0 as usize]
+        };
+        let starts_on_face = work.t_min.sign() != Ordering::Greater;
         json!({
             "axes": axes,
             "crossed": crossed,
             "t_min": policy.number(&work.t_min),
             "t_max": policy.number(&work.t_max),
+            "along": along,
+            "kept_face": at(if starts_on_face { &work.t_max } else { &work.t_min }),
             "case": if parallel_outside {
                 "outside"
             } else {
                 match work.gap.sign() {
-                    Ordering::Greater => "through",
+                    Ordering::Greater if along.is_empty() => "through",
+                    Ordering::Greater if starts_on_face => "along_from_face",
+                    Ordering::Greater => "along",
                     Ordering::Equal => "touch",
                     Ordering::Less => "miss",
                 }
