@@ -169,6 +169,25 @@ fn an_angle_without_exact_form_falls_back_to_f64_with_a_note() {
     );
 }
 
+/// A ray lying in its plane is a correction, not a refusal (#29): the plane seen edge-on
+/// is not hit, as the book has it; the document says why, in exit 0, and the JSON has no
+/// hit and no error.
+#[test]
+fn a_ray_lying_in_its_plane_is_a_miss_with_its_reason() {
+    let md = raysteps(&["solve", &fixture("ray-in-plane.toml")], None);
+    assert!(md.status.success(), "{}", stderr(&md));
+    let t = raysteps::document::strings(raysteps::problem::Lang::Fr, None).unwrap();
+    assert!(stdout(&md).contains(&t["ray_in_plane"]), "{}", stdout(&md));
+    let json = raysteps(
+        &["solve", &fixture("ray-in-plane.toml"), "--format", "json"],
+        None,
+    );
+    assert!(json.status.success());
+    let v: serde_json::Value = serde_json::from_str(&stdout(&json)).unwrap();
+    assert_eq!(v["hits"].as_array().unwrap().len(), 0);
+    assert!(v["first_hit"].is_null());
+}
+
 /// Each bad file: exit 2, one line on standard error naming the file, line and column.
 #[test]
 fn bad_problem_files_name_the_place() {
@@ -191,7 +210,6 @@ fn bad_problem_files_name_the_place() {
             "plane-zero-normal.toml",
             "plane-zero-normal.toml:3:10: the plane's normal is the zero vector",
         ),
-        ("ray-in-plane.toml", "the ray lies in the plane"),
         (
             "plane-point-only.toml",
             "plane-point-only.toml:3:9: a plane with a `point` needs its `normal` too",

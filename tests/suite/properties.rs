@@ -6,7 +6,6 @@
 use proptest::prelude::*;
 use raysteps::exact::Exact;
 use raysteps::geometry::linalg::Vec3;
-use raysteps::geometry::shape::AnyShape;
 use raysteps::interval::Interval;
 use raysteps::problem::Problem;
 use raysteps::solve::{Formulas, solve, solve_with};
@@ -72,12 +71,8 @@ proptest! {
 
     #[test]
     fn the_pipeline_holds_exactly(problem in problems()) {
-        let Ok(s) = solve_with::<Exact>(&problem, Formulas::Textbook) else {
-            // Only a ray lying in its plane is refused.
-            let is_plane = matches!(problem.object.shape, AnyShape::Plane(_));
-            prop_assert!(is_plane);
-            return Ok(());
-        };
+        // Every problem is solved: a ray lying in its plane too (no hit).
+        let s = solve_with::<Exact>(&problem, Formulas::Textbook).unwrap();
         prop_assert!(s.inverse_checks);
         prop_assert!(s.object_to_world.mul(&s.world_to_object).is_identity());
         for h in &s.hits {

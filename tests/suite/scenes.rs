@@ -803,3 +803,39 @@ fn the_scene_caption_names_only_the_followed_rays_drawn() {
         assert!(glass.contains(&t["scene_figure_bounces"]), "{glass}");
     }
 }
+
+/// A scene whose ray runs along its floor is solved (#29: it was refused as a whole): the
+/// floor y = 0 seen edge-on is not hit, and the sphere at the origin is, at t = 4 (the ray
+/// from (0, 0, −5) along z meets the unit sphere at z = −1). A triangle whose plane holds
+/// the ray is likewise a miss with its reason.
+#[test]
+fn a_ray_along_the_floor_or_in_a_triangles_plane_is_a_miss_not_a_refusal() {
+    use raysteps::problem::Lang::En;
+    let toml = "[[objects]]\nshape = \"sphere\"\n[[objects]]\nshape = \"plane\"\n\
+                [ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n";
+    let scene = match raysteps::problem::Input::from_toml(toml, "floor.toml").unwrap() {
+        raysteps::problem::Input::Scene(s) => *s,
+        raysteps::problem::Input::Problem(_) => panic!("a scene"),
+    };
+    let s = raysteps::solve::scene::solve_scene::<raysteps::Exact>(&scene).unwrap();
+    let first = s.first_hit.unwrap();
+    assert_eq!(first.object, 0);
+    assert_eq!(s.t(first).to_plain(), "4");
+    assert!(s.objects[1].hits.is_empty());
+    let triangle = raysteps::problem::Problem::from_toml(
+        "[object]\nshape = \"triangle\"\nvertices = [[0, 1, 0], [-1, 0, 0], [1, 0, 0]]\n\
+         [ray]\norigin = [-5, 0.5, 0]\ndirection = [1, 0, 0]\n",
+        "triangle.toml",
+    )
+    .unwrap();
+    let md = raysteps::document::render_text(
+        &triangle,
+        &raysteps::document::Options {
+            lang: Some(En),
+            figure: false,
+            ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+        },
+    )
+    .unwrap();
+    assert!(md.contains(&say("triangle_in_plane", En)), "{md}");
+}

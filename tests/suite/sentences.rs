@@ -111,6 +111,8 @@ struct Facts {
     back_face: bool,
     /// Some t is 0: the ray starts on the surface.
     on_surface: bool,
+    /// Plane: the ray lies in it (n·v = 0 and n·(r_P − r₀) = 0).
+    in_plane: bool,
     normals_agree: bool,
     /// The slides' method agrees with the inverse transpose all over the first hit's part
     /// of the surface (its cube face pair, the cylinder's side or caps, the whole sphere
@@ -161,6 +163,7 @@ fn facts(case: &Case) -> Facts {
         first: None,
         back_face: false,
         on_surface: false,
+        in_plane: false,
         normals_agree: false,
         own_part_agrees: false,
         other_parts_agree: None,
@@ -292,6 +295,7 @@ fn facts(case: &Case) -> Facts {
             if !zero(den) {
                 f.ts = vec![n.dot(p - o) / den];
             }
+            f.in_plane = zero(den) && zero(n.dot(p - o));
         }
     }
     f.first = f.ts.iter().copied().find(|t| *t > EPS);
@@ -418,6 +422,7 @@ fn claims() -> Vec<Claim> {
         }),
         ("slides_normal_why", |f| !f.similarity && !f.normals_agree),
         ("back_side_plane", |f| f.plane && f.back_face),
+        ("ray_in_plane", |f| f.plane && f.in_plane),
         ("back_face_cube", |f| f.cube && f.back_face && !f.on_surface),
         ("back_face_from_surface", |f| {
             (f.sphere || f.cube || f.closed) && f.back_face && f.on_surface
@@ -557,11 +562,13 @@ pub(crate) fn cases() -> Vec<Case> {
             direction: [1, 0, 0],
             ..placed(None, s)
         });
-        // Planes: the unit plane from above and below, a given plane, a parallel ray.
+        // Planes: the unit plane from above and below, a given plane, a parallel ray, a
+        // ray lying in the unit plane (and parallel to the given one).
         for (origin, dir) in [
             ([0, 3, 0], [1, -1, 0]),
             ([0, -3, 0], [1, -1, 0]),
             ([0, 2, 0], [1, 0, 1]),
+            ([0, 0, 0], [1, 0, 1]),
         ] {
             out.push(Case {
                 origin,
@@ -691,11 +698,8 @@ fn every_sentence_printed_is_true_for_its_problem() {
                 figure: false,
                 ..document::Options::new(Format::Markdown)
             };
-            let Ok(md) = document::render_text(&problem, &options) else {
-                // Only a ray lying in its plane is refused.
-                assert!(case.plane.is_some(), "{}", case.toml());
-                continue;
-            };
+            // Every problem is solved: a ray lying in its plane too (no hit).
+            let md = document::render_text(&problem, &options).unwrap();
             problems += 1;
             let f = facts(&case);
             for (key, holds) in &claims {
@@ -789,10 +793,7 @@ fn the_figure_caption_names_exactly_the_marks_drawn() {
             figure_size: (64, 24),
             ..document::Options::new(Format::Markdown)
         };
-        let Ok(md) = document::render_text(&problem, &options) else {
-            assert!(case.plane.is_some(), "{}", case.toml());
-            continue;
-        };
+        let md = document::render_text(&problem, &options).unwrap();
         assert!(md.contains(t["figure_caption"].as_str()), "{md}");
         let f = facts(&case);
         for (n, (key, holds)) in marks.iter().enumerate() {

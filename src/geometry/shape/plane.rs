@@ -94,10 +94,9 @@ impl<S: Scalar> Shape<S> for Plane<S> {
         }
         let numerator = self.normal.dot(&self.point.sub(&ray.origin));
         let denominator = self.normal.dot(&ray.direction);
+        // Parallel (n·v = 0): no t. The ray then lies in the plane when n·(r_P − r₀) = 0
+        // too; seen edge-on, the plane is not hit, as The Ray Tracer Challenge has it.
         let t = if denominator.is_zero() {
-            if numerator.is_zero() {
-                return Err(ShapeError::RayInSurface);
-            }
             None
         } else {
             Some(numerator.checked_div(&denominator)?)
@@ -156,6 +155,7 @@ impl<S: Scalar> Shape<S> for Plane<S> {
             "numerator": policy.number(&work.numerator),
             "denominator": policy.number(&work.denominator),
             "parallel": work.t.is_none(),
+            "in_plane": work.t.is_none() && work.numerator.is_zero(),
             "unit": self.is_unit(),
         })
     }

@@ -108,10 +108,13 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
             margins: vec![det.clone()],
         });
         if det.is_zero() {
-            // The ray lies in the triangle's plane when its origin does too.
-            let n = e1.cross(&e2);
-            if n.dot(&ray.origin.sub(&self.vertices[0])).is_zero() {
-                return Err(ShapeError::RayInSurface);
+            // The ray lies in the triangle's plane when its origin does too: seen edge-on,
+            // the triangle is not hit, as the book has it (and as a plane is not).
+            if let Some(w) = &mut work {
+                let n = e1.cross(&e2);
+                if n.dot(&ray.origin.sub(&self.vertices[0])).is_zero() {
+                    w.case = "in_plane";
+                }
             }
             return Ok(work);
         }
