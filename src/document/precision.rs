@@ -46,7 +46,6 @@ pub fn choose_for(
 /// of the part at fault (the object, or the ray).
 pub fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> ReportError {
     let message = match &e {
-        SolveError::RayInSurface(shape) => format!("{e}; move the ray's origin off the {shape}"),
         SolveError::OutOfRange(_) => format!("{e}; use --precision exact"),
         SolveError::Arith(crate::exact::ArithError::TooLarge(_)) => {
             format!("{e}; use --precision f64, which computes in floating point")

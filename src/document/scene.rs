@@ -288,14 +288,17 @@ pub fn scene_view<S: Scalar>(
             normal_world: policy.vector(&hit.normal_world),
         }
     });
-    let head = HeadView::of(
-        scene.title.as_ref(),
-        scene.statement.as_ref(),
-        lang,
-        S::NAME,
-        note,
-        escaper,
-    );
+    let head = HeadView {
+        unlit_material: scene.unlit_material,
+        ..HeadView::of(
+            scene.title.as_ref(),
+            scene.statement.as_ref(),
+            lang,
+            S::NAME,
+            note,
+            escaper,
+        )
+    };
     let (reflected_followed, refracted_followed) = s
         .shading
         .as_ref()

@@ -661,6 +661,9 @@ pub struct HeadView {
     /// In a float mode: hit or miss (or tangency) lies within the computation's own
     /// rounding error, so the answer may be wrong.
     pub decision_uncertain: bool,
+    /// The file gives a material but no light: the catalogue's `unlit_material` says it
+    /// is not used.
+    pub unlit_material: bool,
 }
 
 impl HeadView {
@@ -688,6 +691,7 @@ impl HeadView {
                 Err(_) => format!("{}°", (escape.title)(&degrees)),
             }),
             decision_uncertain: false,
+            unlit_material: false,
         }
     }
 }
@@ -893,14 +897,17 @@ impl DocumentView {
             })
             .collect();
         DocumentView {
-            head: HeadView::of(
-                problem.title.as_ref(),
-                problem.statement.as_ref(),
-                lang,
-                S::NAME,
-                precision_note,
-                escape,
-            ),
+            head: HeadView {
+                unlit_material: problem.unlit_material,
+                ..HeadView::of(
+                    problem.title.as_ref(),
+                    problem.statement.as_ref(),
+                    lang,
+                    S::NAME,
+                    precision_note,
+                    escape,
+                )
+            },
             shape: s.shape.name(),
             encloses: s.shape.encloses(),
             origin_on_surface: s.hits.iter().any(|h| h.t.is_zero()),

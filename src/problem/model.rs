@@ -120,6 +120,9 @@ pub struct Problem {
     pub ray: Ray,
     /// Where the file gives the ray, for errors found while solving.
     pub ray_place: Option<Place>,
+    /// The file gives a material but no light: nothing is lit, the material is not used,
+    /// and the correction says so.
+    pub unlit_material: bool,
 }
 
 /// One object: its unit shape and its placement in the world.
@@ -197,6 +200,9 @@ pub struct Scene {
     /// How many bounces of a reflected ray are followed (`[trace] depth`; 1 by default
     /// when some material reflects, else 0).
     pub depth: u32,
+    /// A material is given but no light: nothing is lit, the material is not used, and
+    /// the correction says so.
+    pub unlit_material: bool,
 }
 
 /// Where a scene's ray comes from.
@@ -288,6 +294,7 @@ impl Scene {
             object: self.objects[k].clone(),
             ray,
             ray_place: self.sight_place(),
+            unlit_material: false,
         }
     }
 

@@ -22,7 +22,7 @@ use super::raw::*;
 
 // ------------------------------------------------------------------ validation
 
-/// An object as read, with where its material is (a material without a light is refused).
+/// An object as read, with where its material is (a material without a light is noted).
 pub(super) struct ReadObject {
     pub(super) object: Object,
     pub(super) material_place: Option<Place>,
@@ -318,15 +318,9 @@ impl Reader<'_> {
                     .collect::<Result<_, _>>()?
             }
         };
-        if lights.is_empty()
-            && let Some(place) = objects.iter().find_map(|o| o.material_place)
-        {
-            return Err(ProblemError {
-                file: self.file.to_owned(),
-                place: Some(place),
-                message: "a material says how an object is lit, and this scene has no light; add [[lights]] with a position, or remove `material`".to_owned(),
-            });
-        }
+        // A material without a light is noted, not refused: nothing is lit (#29).
+        let unlit_material =
+            lights.is_empty() && objects.iter().any(|o| o.material_place.is_some());
         let objects: Vec<Object> = objects.into_iter().map(|o| o.object).collect();
         let bounces = objects
             .iter()
@@ -363,6 +357,7 @@ impl Reader<'_> {
                 sight,
                 lights,
                 depth,
+                unlit_material,
             })));
         }
         let (Some(object), Sight::Ray(ray, ray_place)) = (objects.into_iter().next(), sight) else {
@@ -375,6 +370,7 @@ impl Reader<'_> {
             object,
             ray,
             ray_place,
+            unlit_material,
         })))
     }
 

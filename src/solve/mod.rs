@@ -44,8 +44,6 @@ pub enum SolveError {
     ZeroDirection,
     /// A parameter of the object is degenerate (what is wrong with it).
     Degenerate(&'static str),
-    /// The ray lies in the surface of the shape (its name): every t is an intersection.
-    RayInSurface(&'static str),
     /// The first hit is where the shape's surface has no normal (a cone's apex).
     NoNormal(&'static str),
     /// A floating mode left its range: a value under- or overflowed on the way (the mode's
@@ -63,12 +61,6 @@ impl fmt::Display for SolveError {
             }
             SolveError::ZeroDirection => f.write_str("the ray's direction is the zero vector"),
             SolveError::Degenerate(what) => f.write_str(what),
-            SolveError::RayInSurface(shape) => {
-                write!(
-                    f,
-                    "the ray lies in the {shape}, so every t is an intersection"
-                )
-            }
             SolveError::NoNormal(shape) => write!(
                 f,
                 "the ray meets the {shape} at its apex, where the surface has no normal; aim the ray off the apex"
@@ -117,16 +109,13 @@ impl SolveError {
             SolveError::Degenerate(_) | SolveError::Singular | SolveError::NoExactForm(_) => {
                 Subject::Object
             }
-            SolveError::ZeroDirection | SolveError::RayInSurface(_) | SolveError::NoNormal(_) => {
-                Subject::Ray
-            }
+            SolveError::ZeroDirection | SolveError::NoNormal(_) => Subject::Ray,
             SolveError::OutOfRange(_) | SolveError::Arith(_) => Subject::Problem,
         }
     }
 
-    fn from_shape(e: ShapeError, shape: &'static str) -> SolveError {
+    fn from_shape(e: ShapeError) -> SolveError {
         match e {
-            ShapeError::RayInSurface => SolveError::RayInSurface(shape),
             ShapeError::Degenerate(what) => SolveError::Degenerate(what),
             ShapeError::Arith(e) => SolveError::Arith(e),
         }
@@ -518,7 +507,7 @@ fn intersect<S: Scalar, R: Record>(
 ) -> Result<Option<AnyWork<S>>, SolveError> {
     p.shape
         .intersect_into::<R>(ray, formulas, hits)
-        .map_err(|e| SolveError::from_shape(e, p.shape.name()))
+        .map_err(SolveError::from_shape)
 }
 
 /// The world ray `ray_origin + ray_direction·t` met by a prepared object: carried into

@@ -30,7 +30,7 @@ use crate::geometry::scalar::Scalar;
 use crate::interval::Interval;
 use crate::problem::Object;
 use crate::solve::world::{Offset, Record, Silent, Surface, World, relative_error};
-use crate::solve::{Formulas, Met, SolveError, meet, solve_object};
+use crate::solve::{Formulas, SolveError, meet, solve_object};
 
 /// A colour channel: its exact part (ambient and diffuse), and the specular part as an
 /// enclosure [lo, hi] (both 0 when no highlight reaches it).
@@ -393,15 +393,9 @@ pub fn shade<S: Scalar, R: Record>(
         let one = S::from_i64(1);
         for (k, object) in world.objects.iter().enumerate() {
             // The t's alone: where the shadow ray meets an object, not what is built there.
-            let Some(s) = met_or_missed(meet::<S, Silent>(
-                &object.prepared,
-                &origin,
-                &to_light,
-                world.formulas,
-            ))?
-            else {
-                continue;
-            };
+            // A shadow ray lying in a plane (a light at the floor's height) meets it nowhere:
+            // seen edge-on, a plane is not hit, and the shading goes on.
+            let s = meet::<S, Silent>(&object.prepared, &origin, &to_light, world.formulas)?;
             if s.hits.is_empty() {
                 continue;
             }
@@ -581,18 +575,6 @@ pub fn shade<S: Scalar, R: Record>(
     })
 }
 
-/// A secondary ray's meeting with an object, or none when the ray lies in the object's
-/// surface (a light at the height of the floor): a plane seen edge-on is not met, as The
-/// Ray Tracer Challenge has it (its `local_intersect` of a plane returns no hit for a
-/// parallel ray), so the shading goes on with the other objects.
-fn met_or_missed<S>(met: Result<Met<S>, SolveError>) -> Result<Option<Met<S>>, SolveError> {
-    match met {
-        Ok(met) => Ok(Some(met)),
-        Err(SolveError::RayInSurface(_)) => Ok(None),
-        Err(e) => Err(e),
-    }
-}
-
 /// Schlick's reflectance at a surface between the media `media`: R = 1 under total
 /// internal reflection, else r0 + (1 − r0)(1 − cos)⁵ with cos = cos θt when n1 > n2 and
 /// cos θi otherwise.
@@ -737,12 +719,12 @@ pub fn follow<S: Scalar, R: Record>(
     let mut solutions = Vec::new();
     for object in &world.objects {
         // Every object's t's, for the containers rule; the kept hit is carried back below.
-        let met = met_or_missed(meet::<S, Silent>(
+        let met = Some(meet::<S, Silent>(
             &object.prepared,
             origin,
             &direction,
             world.formulas,
-        ))?;
+        )?);
         let k = solutions.len();
         if let Some(s) = met.as_ref().filter(|s| !s.hits.is_empty()) {
             line.extend(s.hits.iter().enumerate().map(|(i, h)| (k, h.t.clone(), i)));

@@ -177,7 +177,8 @@ fn a_ray_lying_in_its_plane_is_a_miss_with_its_reason() {
     let md = raysteps(&["solve", &fixture("ray-in-plane.toml")], None);
     assert!(md.status.success(), "{}", stderr(&md));
     let t = raysteps::document::strings(raysteps::problem::Lang::Fr, None).unwrap();
-    assert!(stdout(&md).contains(&t["ray_in_plane"]), "{}", stdout(&md));
+    let reason = t["ray_in_plane"].replace("BOOK", &t["book_md"]);
+    assert!(stdout(&md).contains(&reason), "{}", stdout(&md));
     let json = raysteps(
         &["solve", &fixture("ray-in-plane.toml"), "--format", "json"],
         None,

@@ -108,7 +108,6 @@ fn the_cli_corpus_writes_nothing_either() {
         "zero-direction.toml",
         "bad-expression.toml",
         "singular-shear.toml",
-        "ray-in-plane.toml",
         "truncated.toml",
         "nan.toml",
     ] {

@@ -837,5 +837,6 @@ fn a_ray_along_the_floor_or_in_a_triangles_plane_is_a_miss_not_a_refusal() {
         },
     )
     .unwrap();
-    assert!(md.contains(&say("triangle_in_plane", En)), "{md}");
+    let reason = say("triangle_in_plane", En).replace("BOOK", &say("book_md", En));
+    assert!(md.contains(&reason), "{md}");
 }

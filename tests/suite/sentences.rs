@@ -703,10 +703,10 @@ fn every_sentence_printed_is_true_for_its_problem() {
             problems += 1;
             let f = facts(&case);
             for (key, holds) in &claims {
-                // A sentence with blanks (PLACED, FACES, KEPT) is found by its words
+                // A sentence with blanks (PLACED, FACES, KEPT, BOOK) is found by its words
                 // between them, every piece of it.
                 let mut pieces = vec![t[*key].as_str()];
-                for blank in ["PLACED", "FACES", "KEPT"] {
+                for blank in ["PLACED", "FACES", "KEPT", "BOOK"] {
                     pieces = pieces.iter().flat_map(|p| p.split(blank)).collect();
                 }
                 if pieces.iter().all(|p| md.contains(p)) {

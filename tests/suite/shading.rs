@@ -275,15 +275,21 @@ fn the_illumination_sentences_follow_the_numbers() {
     assert!(shadow.contains(&say("shadow_only_ambient")));
 }
 
+/// A material in a scene without lights is a note, not an error (#29): nothing is lit, the
+/// correction stops at the visible point and says the material is not used; the same for
+/// a one-object problem. A scene with a light uses it and says nothing of the kind.
 #[test]
-fn a_material_without_a_light_is_refused() {
-    let e = Input::from_toml(
+fn a_material_without_a_light_is_noted_not_refused() {
+    for toml in [
         "[[objects]]\nshape = \"sphere\"\nmaterial = { diffuse = 0.5 }\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
-        "m.toml",
-    )
-    .unwrap_err();
-    assert!(e.message.contains("has no light"), "{}", e.message);
-    assert_eq!(e.place.map(|p| p.line), Some(3));
+        "[object]\nshape = \"sphere\"\nmaterial = { diffuse = 0.5 }\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+    ] {
+        let doc = document(toml);
+        assert!(doc.contains(&say("unlit_material")), "{doc}");
+        assert!(!doc.contains(&say("diffuse_term")), "{doc}");
+    }
+    let lit = document(&surface("[0, 0, -1]", "[0, 0, 1]", "[0, 0, -10]"));
+    assert!(!lit.contains(&say("unlit_material")));
 }
 
 /// The book's values in f64 and f32: the shading's secondary rays start off the surface by

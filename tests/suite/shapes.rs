@@ -104,7 +104,7 @@ fn correction(problem: &Problem) -> String {
 
 fn says(text: &str, key: &str) -> bool {
     let t = raysteps::document::strings(raysteps::problem::Lang::Fr, None).unwrap();
-    text.contains(&t[key])
+    text.contains(&t[key].replace("BOOK", &t["book_md"]))
 }
 
 /// Edge cases worked by hand, each with its sentence.
@@ -1012,6 +1012,7 @@ fn a_ray_in_a_face_plane_runs_along_the_cube_and_does_not_cross_it() {
         )
         .unwrap();
         let along = strings["cube_along"]
+            .replace("BOOK", &strings["book_md"])
             .replace("FACES", "y = 1")
             .replace("KEPT", "+y");
         assert!(md.contains(&along), "{md}");

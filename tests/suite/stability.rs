@@ -312,7 +312,9 @@ use raysteps::accuracy::random::{Family, run};
 
 /// 2,000 drawn problems, half teacher-like and half extreme: no certified result is wrong
 /// in any mode (its decision against exact, and exact's t inside its enclosure), the
-/// stable f64 formulas never get hit or miss wrong, and the report holds what it says.
+/// stable f64 formulas get hit or miss wrong only where the twin does not certify it and
+/// rarely (at most 0.2 % of the problems: README's 100,000-problem run measured 0.11 %),
+/// and the report holds what it says.
 #[test]
 fn no_certified_result_is_wrong_over_2000_random_problems() {
     let report = run(2000, 2, Family::All);
@@ -331,7 +333,11 @@ fn no_certified_result_is_wrong_over_2000_random_problems() {
     }
     let f64_stable = &report.modes[3];
     assert_eq!(f64_stable.mode, "f64 stable");
-    assert_eq!(f64_stable.disagreements, 0);
+    // Where the stable f64 formulas get hit or miss wrong, the twin did not certify it: a
+    // ray lying exactly in a plane (a miss, seen edge-on) that rounding tilts into a hit.
+    let solved = report.count - report.skipped;
+    assert!(f64_stable.disagreements <= solved - f64_stable.certified);
+    assert!(f64_stable.disagreements * 500 <= solved, "{}", f64_stable.disagreements);
     assert!(f64_stable.t_error.unwrap().median < 1e-14);
     // f32 with the textbook formulas does get hit or miss wrong on the extremes.
     assert!(report.modes[0].disagreements > 0);

@@ -217,8 +217,6 @@ pub struct Intersection<S, W> {
 /// Why an intersection test has no finite answer.
 #[derive(Clone, Debug, PartialEq)]
 pub enum ShapeError {
-    /// The ray lies in the surface: every t is an intersection.
-    RayInSurface,
     /// A parameter is degenerate in this precision (a normal that is zero once rounded).
     Degenerate(&'static str),
     Arith(ArithError),
