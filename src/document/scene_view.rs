@@ -385,10 +385,11 @@ pub struct ShadingJson {
     pub lights: Vec<LightJson>,
     /// The surface's own colour, the sum over the lights.
     pub surface: [ChannelJson; 3],
-    /// The reflected ray's direction and reflective × the colour it sees, or null.
+    /// The reflected ray's direction and reflective × the colour it sees, or null (the
+    /// material does not reflect, or the depth is spent: the ray is not followed).
     pub reflected: Option<ReflectedJson>,
     /// The refraction's steps and transparency × the colour the refracted ray sees, or
-    /// null.
+    /// null (the material is opaque, or the depth is spent: the ray is not followed).
     pub refracted: Option<RefractedJson>,
     /// Schlick's reflectance R, when the material both reflects and refracts, or null.
     pub schlick: Option<NumberView>,
@@ -460,19 +461,28 @@ impl ShadingJson {
                 .each_ref()
                 .map(|c| (c.value().clamp(0.0, 1.0) * 255.0).round() as u8),
             surface: s.surface.each_ref().map(channel_json),
-            reflected: s.reflected.as_ref().map(|r| ReflectedJson {
-                direction: vec_view(&r.direction),
-                colour: r.colour.each_ref().map(channel_json),
-            }),
-            refracted: s.refracted.as_ref().map(|r| RefractedJson {
-                n1: NumberView::of(&s.media.n1),
-                n2: NumberView::of(&s.media.n2),
-                cos_i: NumberView::of(&r.cos_i),
-                sin2_t: NumberView::of(&r.sin2_t),
-                total_internal_reflection: r.total_internal_reflection,
-                direction: r.ray.as_ref().map(|ray| vec_view(&ray.direction)),
-                colour: r.colour.each_ref().map(channel_json),
-            }),
+            // A ray the spent depth does not follow is not there (the document says so).
+            reflected: s
+                .reflected
+                .as_ref()
+                .filter(|r| r.followed)
+                .map(|r| ReflectedJson {
+                    direction: vec_view(&r.direction),
+                    colour: r.colour.each_ref().map(channel_json),
+                }),
+            refracted: s
+                .refracted
+                .as_ref()
+                .filter(|r| r.ray.as_ref().is_none_or(|ray| ray.followed))
+                .map(|r| RefractedJson {
+                    n1: NumberView::of(&s.media.n1),
+                    n2: NumberView::of(&s.media.n2),
+                    cos_i: NumberView::of(&r.cos_i),
+                    sin2_t: NumberView::of(&r.sin2_t),
+                    total_internal_reflection: r.total_internal_reflection,
+                    direction: r.ray.as_ref().map(|ray| vec_view(&ray.direction)),
+                    colour: r.colour.each_ref().map(channel_json),
+                }),
             schlick: s.schlick.as_ref().map(|r| NumberView::of(&r.reflectance)),
             colour,
         }

@@ -608,6 +608,24 @@ fn the_reflected_colour_at_the_maximum_recursive_depth() {
             .iter()
             .all(|c| c.is_exact() && c.exact == Exact::from(0))
     );
+    // The JSON's reflected ray is null: not followed, it is not there (#29).
+    let input = Input::from_toml(&reflective_world("[trace]\ndepth = 0\n"), "d.toml").unwrap();
+    let json = raysteps::document::render_input_text(
+        &input,
+        &raysteps::document::Options::new(raysteps::document::Format::Json),
+    )
+    .unwrap();
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert!(v["shading"]["reflected"].is_null(), "{}", v["shading"]);
+    assert!(v["shading"]["refracted"].is_null());
+    let followed = Input::from_toml(&reflective_world(""), "d.toml").unwrap();
+    let json = raysteps::document::render_input_text(
+        &followed,
+        &raysteps::document::Options::new(raysteps::document::Format::Json),
+    )
+    .unwrap();
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert!(v["shading"]["reflected"]["direction"].is_array());
 }
 
 #[test]

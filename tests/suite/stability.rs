@@ -337,7 +337,11 @@ fn no_certified_result_is_wrong_over_2000_random_problems() {
     // ray lying exactly in a plane (a miss, seen edge-on) that rounding tilts into a hit.
     let solved = report.count - report.skipped;
     assert!(f64_stable.disagreements <= solved - f64_stable.certified);
-    assert!(f64_stable.disagreements * 500 <= solved, "{}", f64_stable.disagreements);
+    assert!(
+        f64_stable.disagreements * 500 <= solved,
+        "{}",
+        f64_stable.disagreements
+    );
     assert!(f64_stable.t_error.unwrap().median < 1e-14);
     // f32 with the textbook formulas does get hit or miss wrong on the extremes.
     assert!(report.modes[0].disagreements > 0);
