@@ -267,15 +267,21 @@ impl DisplayPolicy {
             }
             None => {
                 let v = x.to_f64();
-                let tex = if v.is_finite() {
-                    let parsed = Exact::parse(&format!("{v:e}")).unwrap_or_default();
-                    let decimal = parsed.to_decimal(self.digits);
-                    let exact = Exact::parse(&decimal.format(true, '.')).is_ok_and(|d| d == parsed);
-                    self.decimal_tex(&decimal, exact)
+                if !v.is_finite() {
+                    return Shown::decimal(format!("{v}"));
+                }
+                let parsed = Exact::parse(&format!("{v:e}")).unwrap_or_default();
+                let decimal = parsed.to_decimal(self.digits);
+                let short = Exact::parse(&decimal.format(true, '.')).is_ok_and(|d| d == parsed);
+                let tex = self.decimal_tex(&decimal, short);
+                // A float whose binary value is the decimal written (10, 0,5, −4: data given
+                // in the file, most often) is that decimal: "=", not "≈". One whose value
+                // the decimal only rounds (0,1 is not a binary number) keeps "≈".
+                if short && Exact::from_f64(v).is_some_and(|b| b == parsed) {
+                    Shown::exact(tex.clone(), tex, false)
                 } else {
-                    format!("{v}")
-                };
-                Shown::decimal(tex)
+                    Shown::decimal(tex)
+                }
             }
         }
     }

@@ -197,8 +197,12 @@ fn numbers_keep_their_significant_figures() {
     );
     assert_eq!(en.shown(&x("123456789")).decimal, "1.235 \\cdot 10^{8}");
     assert_eq!(en.shown(&x("0.0001")).eq, "= \\frac{1}{10000} = 0.0001");
-    // Floats: the same figures, always "≈".
+    // Floats: the same figures, "≈" unless the float is the decimal written: 1.25 = 5/4
+    // and 10 are binary numbers, 0.1 and 2.5·10⁻⁹ are not (their float only rounds them).
     assert_eq!(en.shown(&0.052704627_f64).eq, "\\approx 0.05270");
-    assert_eq!(en.shown(&1.25_f64).eq, "\\approx 1.25");
+    assert_eq!(en.shown(&1.25_f64).eq, "= 1.25");
+    assert_eq!(en.shown(&10.0_f64).eq, "= 10");
+    assert_eq!(fr.shown(&-4.0_f32).eq, "= -4");
+    assert_eq!(en.shown(&0.1_f64).eq, "\\approx 0.1");
     assert_eq!(en.shown(&2.5e-9_f64).eq, "\\approx 2.5 \\cdot 10^{-9}");
 }
