@@ -390,3 +390,55 @@ fn the_page_reveals_as_asked_and_refuses_unknown_steps() {
         assert!(page.contains(&format!("<h1>Exercice {n}</h1>")));
     }
 }
+
+/// The hints and examples of notation give nothing away (#30): the numbers they use as
+/// examples (0,417; 1 + √7/3; √7/4; [0.183, 0.467, 0.641]) are none of any example problem's
+/// numbers, every value of its JSON correction, to 3 significant figures.
+#[test]
+fn the_notation_examples_are_no_examples_answer() {
+    let neutral = [
+        0.417,
+        1.0 + 7f64.sqrt() / 3.0,
+        7f64.sqrt() / 4.0,
+        0.183,
+        0.467,
+        0.641,
+    ];
+    fn values(v: &serde_json::Value, out: &mut Vec<f64>) {
+        match v {
+            serde_json::Value::Number(n) => out.extend(n.as_f64()),
+            serde_json::Value::Array(a) => a.iter().for_each(|x| values(x, out)),
+            serde_json::Value::Object(m) => m.values().for_each(|x| values(x, out)),
+            _ => {}
+        }
+    }
+    let t = raysteps::document::strings(raysteps::problem::Lang::Fr, None).unwrap();
+    for key in [
+        "exercise_intro",
+        "check_unreadable_help",
+        "check_error_empty",
+    ] {
+        assert!(
+            t[key].contains("0,417") || t[key].contains("0.417"),
+            "{key}"
+        );
+    }
+    for (name, text) in raysteps::problem::EXAMPLES {
+        let input = raysteps::problem::Input::from_toml(text, "example.toml").unwrap();
+        let json = raysteps::document::render_input_text(
+            &input,
+            &raysteps::document::Options::new(raysteps::document::Format::Json),
+        )
+        .unwrap();
+        let mut found = Vec::new();
+        values(&serde_json::from_str(&json).unwrap(), &mut found);
+        for x in found {
+            for n in neutral {
+                assert!(
+                    (x.abs() - n).abs() > 5e-3 * n,
+                    "{name}: {x} is the notation example {n}"
+                );
+            }
+        }
+    }
+}
