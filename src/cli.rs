@@ -167,8 +167,10 @@ pub enum Command {
         /// shape's quantities, t, point_world, normal_world).
         #[arg(long, value_name = "LIST", value_delimiter = ',')]
         steps: Option<Vec<String>>,
-        /// When the page offers the full correction.
-        #[arg(long, value_enum, default_value_t = Reveal::AfterCheck)]
+        /// When the page shows expected values and the correction: never (whatever is
+        /// typed, and no correction on the page), after:N (a step's expected value after N
+        /// tries of it; the correction when asked, once checked) or always.
+        #[arg(long, value_name = "POLICY", default_value = "after:3")]
         reveal: Reveal,
         #[command(flatten)]
         judging: JudgingArgs,

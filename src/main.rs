@@ -431,7 +431,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 (cli::VariantsFormat::Exercise, None) => {
                     let spec = exercise::Exercise {
                         steps: None,
-                        reveal: exercise::Reveal::AfterCheck,
+                        reveal: exercise::Reveal::default(),
                         judging,
                     };
                     let pages =

@@ -7,6 +7,16 @@
 (function () {
   const data = JSON.parse(document.getElementById("raysteps-key").textContent);
   const key = data.key;
+  // When a step's expected value shows (`--reveal`): never; after `tries` tries of the
+  // step that are not right, or once the correction is open; or always.
+  const policy = data.reveal;
+  const tries = {};
+  let correctionOpen = false;
+  function showsValue(step) {
+    if (policy.mode === "never") return false;
+    if (policy.mode === "always" || correctionOpen) return true;
+    return (tries[step] || 0) >= policy.tries;
+  }
   const say = data.strings;
   const NO_HIT_WORDS = ["none", "aucune", "aucun", "no", "non"];
   const RANK = { right: 0, rounded: 1, wrong: 2, unreadable: 3 };
@@ -218,14 +228,27 @@
     return verdicts.reduce((a, b) => (RANK[b] > RANK[a] ? b : a), "right");
   }
 
-  // The text of a step's feedback, as `Report::to_text` writes its line.
+  // The text of a step's feedback, as `Report::to_text` writes its line; the expected
+  // value only when `showsValue` says so.
   function feedback(field, entry, given, verdicts, verdict) {
     const shown = entry.values.map((v) => v.shown).join(" ; ");
+    const value = showsValue(field.step);
+    const pending = () =>
+      policy.mode === "after"
+        ? " " +
+          say.exercise_tries
+            .split("K").join(String(tries[field.step] || 0))
+            .split("N").join(String(policy.tries))
+        : "";
     switch (verdict) {
       case "right":
         return say.check_correct;
-      case "rounded":
-        return say.check_rounded.split("N").join(String(key.judging.sig_figs)) + " " + shown;
+      case "rounded": {
+        const rounded = say.check_rounded_hidden.split("N").join(String(key.judging.sig_figs));
+        return value
+          ? say.check_rounded.split("N").join(String(key.judging.sig_figs)) + " " + shown
+          : rounded + pending();
+      }
       case "unreadable": {
         const texts = given.filter((g) => g.kind === "unreadable").map((g) => g.text);
         return (
@@ -235,14 +258,15 @@
       }
       default: {
         if (entry.values.length === 0) return say.check_no_hit_expected;
-        let text = say.check_wrong + " " + shown;
+        // "faux ; valeur attendue …", or without the value "faux (…). (essai 1 …)".
+        let text = value ? say.check_wrong + " " + shown : say.check_wrong_plain.replace(/\.$/, "");
         const wrong = verdicts
           .map((v, k) => (v !== "right" ? field.components[k] : null))
           .filter((c) => c !== null);
         if (verdicts.length > 1 && wrong.length < verdicts.length) {
           text += " (" + say.check_wrong_components + say.colon + " " + wrong.join(", ") + ")";
         }
-        return text;
+        return value ? text : text + "." + pending();
       }
     }
   }
@@ -274,6 +298,9 @@
       const judged = judgeStep(entry, values);
       const verdict = worst(judged.verdicts);
       if (verdict === "right") right++;
+      if (verdict === "wrong" || verdict === "rounded") {
+        tries[field.step] = (tries[field.step] || 0) + 1;
+      }
       out.setAttribute("data-verdict", verdict);
       const line = document.createElement("span");
       line.textContent = feedback(field, entry, values, judged.verdicts, verdict);
@@ -301,7 +328,7 @@
     if (reveal) reveal.hidden = false;
   }
 
-  document.getElementById("check").addEventListener("click", check);
+  // The check button submits the form (as Enter in a field does): one check a try.
   document.getElementById("answers").addEventListener("submit", (e) => {
     e.preventDefault();
     check();
@@ -311,6 +338,8 @@
     reveal.addEventListener("click", () => {
       document.getElementById("correction").hidden = false;
       reveal.hidden = true;
+      // With the correction open, the feedback may say every expected value.
+      correctionOpen = true;
     });
   }
 })();

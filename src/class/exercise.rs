@@ -23,23 +23,66 @@ use crate::document::templates::{Strings, Templates, strings};
 use crate::document::{Format, Options, ReportError, render_input_with};
 use crate::problem::{Input, Lang, Problem, ProblemError};
 
-/// When the page offers its correction.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+/// When the page shows what the student should have found: a step's expected value in
+/// its feedback, and the full correction (`--reveal never|after:N|always`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Reveal {
-    /// Once the student has checked their answers.
-    AfterCheck,
-    /// From the start.
-    Always,
-    /// Never: the page holds no correction.
+    /// Never: no expected value is shown, whatever is typed, and the page holds no
+    /// correction.
     Never,
+    /// A step's expected value after N tries of it that are not right; the correction
+    /// when the student asks for it, once they have checked, and every expected value
+    /// with it.
+    After(u32),
+    /// From the start: each wrong step's expected value, and the correction.
+    Always,
+}
+
+impl Default for Reveal {
+    /// After three tries of a step.
+    fn default() -> Reveal {
+        Reveal::After(3)
+    }
 }
 
 impl Reveal {
     fn name(self) -> &'static str {
         match self {
-            Reveal::AfterCheck => "after-check",
-            Reveal::Always => "always",
             Reveal::Never => "never",
+            Reveal::After(_) => "after",
+            Reveal::Always => "always",
+        }
+    }
+
+    /// The tries of a step before its expected value shows (0 when it never shows by
+    /// tries alone).
+    fn tries(self) -> u32 {
+        match self {
+            Reveal::After(n) => n,
+            Reveal::Never | Reveal::Always => 0,
+        }
+    }
+}
+
+impl std::str::FromStr for Reveal {
+    type Err = String;
+
+    /// `never`, `always`, `after:N` (N from 1 to 99), and `after-check` for `after:1`.
+    fn from_str(text: &str) -> Result<Reveal, String> {
+        match text {
+            "never" => Ok(Reveal::Never),
+            "always" => Ok(Reveal::Always),
+            "after-check" => Ok(Reveal::After(1)),
+            _ => text
+                .strip_prefix("after:")
+                .and_then(|n| n.parse::<u32>().ok())
+                .filter(|n| (1..=99).contains(n))
+                .map(Reveal::After)
+                .ok_or_else(|| {
+                    format!(
+                        "\"{text}\" is not a reveal policy; use never, always, or after:N with N from 1 to 99 tries"
+                    )
+                }),
         }
     }
 }
@@ -152,6 +195,15 @@ struct Data<'a> {
     key: PageKey<'a>,
     fields: &'a [Field],
     strings: &'a Strings,
+    reveal: RevealData,
+}
+
+/// When the script shows a step's expected value: `mode` is `never`, `after` (after
+/// `tries` tries of the step, or once the correction is open) or `always`.
+#[derive(Serialize)]
+struct RevealData {
+    mode: &'static str,
+    tries: u32,
 }
 
 /// The steps of a key under their names, of `object` (from 1) in a scene.
@@ -183,6 +235,8 @@ struct Page<'a> {
     correction: Option<String>,
     fields: &'a [Field],
     reveal: &'static str,
+    /// The tries of a step before its expected value shows (`after:N`).
+    reveal_tries: u32,
     data: String,
     script: &'static str,
     script_hash: String,
@@ -349,7 +403,12 @@ pub fn exercise_page_of(
         statement,
         correction,
         reveal: exercise.reveal.name(),
+        reveal_tries: exercise.reveal.tries(),
         data: script_json(&Data {
+            reveal: RevealData {
+                mode: exercise.reveal.name(),
+                tries: exercise.reveal.tries(),
+            },
             key: PageKey {
                 judging: exercise.judging,
                 // Only the steps the page asks: the key of a step not asked would be an

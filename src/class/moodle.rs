@@ -144,11 +144,9 @@ fn numerical(step: &KeyStep, k: usize, shape: &str, judging: &Judging, t: &Strin
             &mistake_feedback(&m.mistakes, shape, t),
         );
     }
-    let too_far = format!(
-        "{} {}",
-        say(t, "check_rounded").replace('N', &judging.sig_figs.to_string()),
-        right.shown
-    );
+    // Without the value: in interactive mode the student would resubmit it (#30); the
+    // quiz shows the right answer as the teacher's Moodle settings say.
+    let too_far = say(t, "check_rounded_hidden").replace('N', &judging.sig_figs.to_string());
     for figures in (1..judging.sig_figs).rev() {
         if let Some(r) = rounding(figures).filter(|r| r.fract() != 0.0) {
             offer(r, exact_margin(r), "%0%", &too_far);

@@ -5,7 +5,10 @@
 //
 // Input (stdin, JSON): { "page": "/abs/path.html", "cases": [{ "inputs": { "t": "1,735" } }],
 //                        "screenshot": "/abs/path.png" (optional, after the first case) }
-// Output (stdout, JSON): { "cases": [{ "steps": { "t": { "verdict", "mistake", "text" } } }],
+//        a case may give "repeat": N, to click "check" N times on the same page (tries)
+// Output (stdout, JSON): { "cases": [{ "steps": { "t": { "verdict", "mistake", "text" } },
+//                                     "rounds": [steps of each check], "opened": steps of a
+//                                     check once the correction is open, or null }],
 //                          "requests": [urls], "correction": { "before", "after" } }
 import { chromium } from "playwright-core";
 import { readFileSync } from "node:fs";
@@ -38,18 +41,25 @@ for (const [k, c] of input.cases.entries()) {
   for (const [name, value] of Object.entries(c.inputs)) {
     await page.fill(`input[name="${name}"]`, value);
   }
-  await page.click("#check");
-  const steps = await page.evaluate(() => {
-    const r = {};
-    for (const e of document.querySelectorAll("[data-feedback-for]")) {
-      r[e.getAttribute("data-feedback-for")] = {
-        verdict: e.getAttribute("data-verdict"),
-        mistake: e.getAttribute("data-mistake"),
-        text: e.textContent,
-      };
-    }
-    return r;
-  });
+  const read = () =>
+    page.evaluate(() => {
+      const r = {};
+      for (const e of document.querySelectorAll("[data-feedback-for]")) {
+        r[e.getAttribute("data-feedback-for")] = {
+          verdict: e.getAttribute("data-verdict"),
+          mistake: e.getAttribute("data-mistake"),
+          text: e.textContent,
+        };
+      }
+      return r;
+    });
+  // Each check's feedback, in order: the tries of the same answers.
+  const rounds = [];
+  for (let n = 0; n < (c.repeat || 1); n++) {
+    await page.click("#check");
+    rounds.push(await read());
+  }
+  const steps = rounds[rounds.length - 1];
   const after = await visible("#show-correction");
   let correction = null;
   if (after) {
@@ -64,7 +74,13 @@ for (const [k, c] of input.cases.entries()) {
     await page.click("#check");
     await page.screenshot({ path: input.screenshot, fullPage: true });
   }
-  out.cases.push({ steps, reveal: { before, after, correction } });
+  // With the correction open, a check says every expected value.
+  let opened = null;
+  if (correction) {
+    await page.click("#check");
+    opened = await read();
+  }
+  out.cases.push({ steps, rounds, opened, reveal: { before, after, correction } });
 }
 await browser.close();
 process.stdout.write(JSON.stringify(out));

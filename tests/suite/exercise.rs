@@ -227,9 +227,22 @@ fn driver() -> bool {
 
 /// Runs tests/page/drive.mjs on a page with these cases' inputs.
 fn drive(page: &Path, inputs: &[BTreeMap<String, String>], screenshot: Option<&Path>) -> Value {
+    drive_repeated(page, inputs, 1, screenshot)
+}
+
+/// The same, each case's answers checked `repeat` times on one page load (its tries).
+fn drive_repeated(
+    page: &Path,
+    inputs: &[BTreeMap<String, String>],
+    repeat: usize,
+    screenshot: Option<&Path>,
+) -> Value {
     let mut request = serde_json::json!({
         "page": page.display().to_string(),
-        "cases": inputs.iter().map(|i| serde_json::json!({ "inputs": i })).collect::<Vec<_>>(),
+        "cases": inputs
+            .iter()
+            .map(|i| serde_json::json!({ "inputs": i, "repeat": repeat }))
+            .collect::<Vec<_>>(),
     });
     if let Some(shot) = screenshot {
         request["screenshot"] = Value::from(shot.display().to_string());
@@ -251,6 +264,49 @@ fn drive(page: &Path, inputs: &[BTreeMap<String, String>], screenshot: Option<&P
     let out = child.wait_with_output().unwrap();
     assert!(out.status.success(), "drive.mjs failed");
     serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// Nothing given away (#30): a page shows a step's expected value only as `--reveal`
+/// says — never, whatever is typed; after three tries of the step by default; from the
+/// first try with `always`; and every value once the correction is open. Situation A's t
+/// is 3 − 2√10/5 ≈ 1.735; the student types 4.26 (the second root) four times.
+#[test]
+fn the_page_shows_an_expected_value_only_as_the_teacher_says() {
+    if !driver() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let expected = "1,735";
+    let wrong = BTreeMap::from([("t".to_owned(), "4,26".to_owned())]);
+    for (policy, first_shown) in [("never", None), ("after:3", Some(2)), ("always", Some(0))] {
+        let out = raysteps(&["exercise", "--steps", "t", "--reveal", policy]);
+        assert!(out.status.success(), "{policy}");
+        let page = dir
+            .path()
+            .join(format!("{}.html", policy.replace(':', "-")));
+        std::fs::write(&page, &out.stdout).unwrap();
+        let result = drive_repeated(&page, std::slice::from_ref(&wrong), 4, None);
+        let case = &result["cases"][0];
+        let rounds = case["rounds"].as_array().unwrap();
+        for (k, round) in rounds.iter().enumerate() {
+            let text = round["t"]["text"].as_str().unwrap();
+            assert_eq!(round["t"]["verdict"], "wrong", "{policy} {k}: {text}");
+            let shown = first_shown.is_some_and(|first| k >= first);
+            assert_eq!(
+                text.contains(expected),
+                shown,
+                "{policy}, try {}: {text}",
+                k + 1
+            );
+        }
+        match policy {
+            "never" => assert!(case["opened"].is_null()),
+            _ => {
+                let text = case["opened"]["t"]["text"].as_str().unwrap();
+                assert!(text.contains(expected), "{policy}, correction open: {text}");
+            }
+        }
+    }
 }
 
 /// Every step an answers file can name on the page (the page has no `hit` field: a miss is

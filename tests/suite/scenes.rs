@@ -671,7 +671,7 @@ fn a_scene_exercise_page_asks_without_answering_before_its_correction() {
     .unwrap();
     let spec = Exercise {
         steps: None,
-        reveal: Reveal::AfterCheck,
+        reveal: Reveal::default(),
         judging: raysteps::class::check::Judging::default(),
     };
     let options = raysteps::document::Options {

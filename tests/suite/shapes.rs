@@ -910,7 +910,7 @@ fn every_shape_makes_a_class_set() {
         );
         let spec = exercise::Exercise {
             steps: None,
-            reveal: exercise::Reveal::AfterCheck,
+            reveal: exercise::Reveal::default(),
             judging: Judging::default(),
         };
         let pages = exercise::variant_pages(&set, Some(name), &spec, &html).unwrap();
