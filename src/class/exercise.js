@@ -211,13 +211,17 @@
     const wrong = verdicts.includes("wrong") && !verdicts.includes("unreadable");
     let mistakes = [];
     if (wrong) {
-      const numbers = given.map((g) =>
-        g.kind === "exact" || g.kind === "decimal" ? g.value : null,
-      );
+      // key.rs `KeyMistake::reproduces`: within the margin, or the mistake's value
+      // correctly rounded to the figures written, with at least sig_figs of them.
+      const reproduces = (m, g, k) => {
+        if (g.kind !== "exact" && g.kind !== "decimal") return false;
+        if (Math.abs(g.value - m.values[k]) <= m.margins[k]) return true;
+        if (g.kind !== "decimal" || g.figures < key.judging.sig_figs) return false;
+        const rounded = m.rounded[k][g.figures - 1];
+        return rounded !== undefined && Number(rounded) === g.value;
+      };
       const found = entry.mistakes.find(
-        (m) =>
-          numbers.length === m.values.length &&
-          numbers.every((x, k) => x !== null && Math.abs(x - m.values[k]) <= m.margins[k]),
+        (m) => given.length === m.values.length && given.every((g, k) => reproduces(m, g, k)),
       );
       if (found) mistakes = found.mistakes;
     }

@@ -100,7 +100,8 @@ fn mistake_feedback(mistakes: &[Mistake], shape: &str, t: &Strings) -> String {
 
 /// The NUMERICAL field of component `k` of a step, judged as `check` judges: the right
 /// value within its margin; each correct rounding to `sig_figs` … 6 figures that the margin
-/// does not already take, right; each mistake's value, with its feedback; each correct
+/// does not already take, right; each mistake's value and its roundings to `sig_figs`
+/// figures or more, with its feedback; each correct
 /// rounding to fewer figures (not an integer, which `check` reads as exact), "rounded too
 /// far". Moodle takes the first alternative that matches.
 fn numerical(step: &KeyStep, k: usize, shape: &str, judging: &Judging, t: &Strings) -> String {
@@ -137,12 +138,15 @@ fn numerical(step: &KeyStep, k: usize, shape: &str, judging: &Judging, t: &Strin
         }
     }
     for m in &step.mistakes {
-        offer(
-            m.values[k],
-            m.margins[k],
-            "%0%",
-            &mistake_feedback(&m.mistakes, shape, t),
-        );
+        let feedback = mistake_feedback(&m.mistakes, shape, t);
+        offer(m.values[k], m.margins[k], "%0%", &feedback);
+        // The mistake's value as a student writes it, to `sig_figs` figures or more, as
+        // `check` names it (beyond MISTAKE_ROUNDED_FIGURES the margin holds them).
+        for r in m.rounded[k].iter().skip(judging.sig_figs.saturating_sub(1)) {
+            if let Ok(r) = r.parse::<f64>() {
+                offer(r, exact_margin(r), "%0%", &feedback);
+            }
+        }
     }
     // Without the value: in interactive mode the student would resubmit it (#30); the
     // quiz shows the right answer as the teacher's Moodle settings say.

@@ -186,6 +186,19 @@ fn every_field_is_read_by_moodle_as_meant() {
                             .starts_with("Erreur probable : M·n } ~ # \\ ; la normale"),
                         "{offered}"
                     );
+                    // Typed to 3 significant figures, as students type it, the mistake
+                    // is named too (#30): its rounding is an alternative of its own.
+                    let three: f64 = format!("{wrong:.2e}").parse().unwrap();
+                    if (three - wrong).abs() > margin {
+                        assert!(
+                            answers.iter().any(|a| {
+                                a["fraction"] == 0
+                                    && a["feedback"].as_str().unwrap().contains("M·n } ~ #")
+                                    && close(f(&a["answer"]), three)
+                            }),
+                            "{three} not offered: {answers:?}"
+                        );
+                    }
                     slides_offered += 1;
                 } else {
                     assert!(offered.is_none(), "{offered:?}");

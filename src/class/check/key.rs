@@ -68,7 +68,15 @@ pub struct KeyMistake {
     pub values: Vec<f64>,
     /// Each value's margin, as [`KeyValue::margin`].
     pub margins: Vec<f64>,
+    /// Each value correctly rounded to 1 … [`MISTAKE_ROUNDED_FIGURES`] significant
+    /// figures: a student who made the mistake writes one of these (beyond, the margin
+    /// holds every rounding).
+    pub rounded: Vec<Vec<String>>,
 }
+
+/// The figures a mistake's roundings are kept to: from 4 on, a correct rounding is within
+/// the margin (10⁻³ of the value).
+pub const MISTAKE_ROUNDED_FIGURES: usize = 4;
 
 /// One step of the key.
 #[derive(Clone, Debug, Serialize)]
@@ -106,13 +114,35 @@ fn within(numbers: &[f64], values: &[f64], margins: &[f64]) -> bool {
             .all(|(x, (v, m))| (x - v).abs() <= *m)
 }
 
-/// Whether every given number is within its margin of the value.
-fn reproduces(given: &[Given], values: &[f64], margins: &[f64]) -> bool {
-    given
-        .iter()
-        .map(Given::to_f64)
-        .collect::<Option<Vec<f64>>>()
-        .is_some_and(|numbers| within(&numbers, values, margins))
+impl KeyMistake {
+    /// Whether the given numbers are what the mistake gives, by the rule that accepts a
+    /// right answer: each within its margin, or a decimal that is the mistake's value
+    /// correctly rounded to the figures written, with at least `sig_figs` of them (a
+    /// student who took the second root of Situation A writes 4,26, not 4,2649).
+    fn reproduces(&self, given: &[Given], sig_figs: usize) -> bool {
+        given.len() == self.values.len()
+            && given.iter().enumerate().all(|(k, g)| {
+                let Some(x) = g.to_f64() else { return false };
+                if (x - self.values[k]).abs() <= self.margins[k] {
+                    return true;
+                }
+                match g {
+                    Given::Decimal { value, figures } if *figures >= sig_figs => self.rounded[k]
+                        .get(figures - 1)
+                        .and_then(|r| Exact::parse(r).ok())
+                        .is_some_and(|r| r == *value),
+                    _ => false,
+                }
+            })
+    }
+}
+
+/// A value's correct roundings to 1 … [`MISTAKE_ROUNDED_FIGURES`] figures.
+fn mistake_roundings(v: f64) -> Vec<String> {
+    let exact = Exact::from_f64(v).unwrap_or_default();
+    (1..=MISTAKE_ROUNDED_FIGURES)
+        .map(|k| exact.to_decimal(k).format(true, '.'))
+        .collect()
 }
 
 impl KeyValue {
@@ -201,6 +231,7 @@ impl KeyStep {
             None => self.mistakes.push(KeyMistake {
                 mistakes: vec![mistake],
                 margins: margins(v, tolerance),
+                rounded: v.iter().map(|x| mistake_roundings(*x)).collect(),
                 values: v.to_vec(),
             }),
         }
@@ -244,7 +275,7 @@ impl KeyStep {
         let mistakes = self
             .mistakes
             .iter()
-            .find(|m| wrong && reproduces(given, &m.values, &m.margins))
+            .find(|m| wrong && m.reproduces(given, judging.sig_figs))
             .map(|m| m.mistakes.clone())
             .unwrap_or_default();
         (verdicts, mistakes)
