@@ -178,7 +178,8 @@
   function judgeValue(given, expected) {
     switch (given.kind) {
       case "exact":
-        return Math.abs(given.value - expected.value) <= 1e-9 * expected.margin
+        return Math.abs(given.value - expected.value) <= 1e-9 * expected.margin ||
+          Math.abs(given.value - expected.value) <= expected.negligible
           ? "right"
           : "wrong";
       case "unreadable":

@@ -543,3 +543,35 @@ fn every_mistake_text_fits_its_shape() {
         }
     }
 }
+
+/// A value negligible at the student's precision is right (#30): in the lit example the
+/// first light's specular term is (r·e)^200 ≈ 1,83·10⁻⁹ in each channel (the JSON's own
+/// value), which a student writes 0, exact or decimal; it was judged wrong and blamed on
+/// shadow acne. A colour channel is on the scale of 1: 0 is within 10⁻³ of it. A wrong
+/// value, 0,5, stays wrong.
+#[test]
+fn a_colour_negligible_at_the_students_precision_is_right() {
+    let lit = raysteps::problem::EXAMPLES
+        .iter()
+        .find(|(n, _)| *n == "lit")
+        .unwrap()
+        .1;
+    let input = raysteps::problem::Input::from_toml(lit, "lit.toml").unwrap();
+    let judging = raysteps::class::check::Judging::default();
+    for (answer, right) in [
+        ("[0, 0, 0]", true),
+        ("[\"0,000\", \"0,000\", \"0,000\"]", true),
+        ("[0.5, 0, 0]", false),
+    ] {
+        let text = format!("[shading.lights.0]\nspecular = {answer}\n");
+        let report = raysteps::class::check::check_input(
+            &input,
+            &text,
+            "answers.toml",
+            judging,
+            raysteps::problem::Lang::Fr,
+        )
+        .unwrap();
+        assert_eq!(report.all_correct(), right, "{answer}: {report:?}");
+    }
+}

@@ -52,6 +52,10 @@ pub struct KeyValue {
     /// How far a decimal may be from the value: the tolerance times |value|, or times the
     /// step's scale (its largest |value|, else 1) for a zero value.
     pub margin: f64,
+    /// How far any answer, an exact one too, may be from the value and be right: zero, or
+    /// for a quantity of a known scale (a colour channel) the tolerance times that scale,
+    /// so that 0 is right for a specular term of 1,83·10⁻⁹.
+    pub negligible: f64,
     /// As the report shows it: `3 − 2√10/5 ≈ 1,73509`.
     pub shown: String,
     /// `rounded[k]`: the value correctly rounded (half away from zero) to k + 1
@@ -146,7 +150,7 @@ fn mistake_roundings(v: f64) -> Vec<String> {
 }
 
 impl KeyValue {
-    fn new(exact: Exact, margin: f64, lang: Lang) -> KeyValue {
+    fn new(exact: Exact, margin: f64, negligible: f64, lang: Lang) -> KeyValue {
         let mark = if lang == Lang::Fr { ',' } else { '.' };
         let decimal = exact.to_decimal(6).format(false, mark).replace('-', "−");
         let shown = if exact.is_rational() && exact.to_unicode() == decimal {
@@ -158,6 +162,7 @@ impl KeyValue {
             exact_text: exact.to_plain(),
             value: exact.to_f64(),
             margin,
+            negligible,
             shown,
             rounded: (1..=ROUNDED_FIGURES)
                 .map(|k| exact.to_decimal(k).format(true, '.'))
@@ -170,6 +175,7 @@ impl KeyValue {
     pub fn judge(&self, given: &Given, judging: &Judging) -> Verdict {
         match given {
             Given::Exact(x) if *x == self.exact => Verdict::Right,
+            Given::Exact(x) if (x.to_f64() - self.value).abs() <= self.negligible => Verdict::Right,
             Given::Exact(_) | Given::NoHit | Given::Hit => Verdict::Wrong,
             Given::Unreadable(_) | Given::TooLarge(_) => Verdict::Unreadable,
             Given::Decimal { value, figures } => {
@@ -193,14 +199,31 @@ impl KeyValue {
 impl KeyStep {
     /// A step of these exact values, with no mistake yet.
     pub fn of_values(step: Step, exact: Vec<Exact>, tolerance: f64, lang: Lang) -> KeyStep {
+        KeyStep::of_values_on_scale(step, exact, tolerance, 0.0, lang)
+    }
+
+    /// The same for a quantity of a known `scale` (a colour channel's is 1): each margin is
+    /// at least `tolerance × scale`, so that a value negligible at the student's precision
+    /// (a specular term of 1,83·10⁻⁹ written 0) is right.
+    pub fn of_values_on_scale(
+        step: Step,
+        exact: Vec<Exact>,
+        tolerance: f64,
+        scale: f64,
+        lang: Lang,
+    ) -> KeyStep {
         let floats: Vec<f64> = exact.iter().map(Exact::to_f64).collect();
-        let step_margins = margins(&floats, tolerance);
+        let negligible = tolerance * scale;
+        let step_margins: Vec<f64> = margins(&floats, tolerance)
+            .into_iter()
+            .map(|m| m.max(negligible))
+            .collect();
         KeyStep {
             step,
             values: exact
                 .into_iter()
                 .zip(&step_margins)
-                .map(|(x, m)| KeyValue::new(x, *m, lang))
+                .map(|(x, m)| KeyValue::new(x, *m, negligible, lang))
                 .collect(),
             mistakes: Vec::new(),
         }

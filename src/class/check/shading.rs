@@ -173,8 +173,21 @@ pub fn shading_key(
     lang: Lang,
 ) -> Vec<KeyStep> {
     let (diffuse_k, specular_k) = (material.diffuse.to_f64(), material.specular.to_f64());
+    // A colour's channels are on the scale of 1: a channel negligible at the student's
+    // precision (a specular term of 10⁻⁹ written 0) is right.
     let step = |st: ShadeStep, values: Vec<Exact>| {
-        KeyStep::of_values(Step::Shade(st), values, tolerance, lang)
+        let colour = matches!(
+            st,
+            ShadeStep::Light(
+                _,
+                LightPart::Ambient | LightPart::Diffuse | LightPart::Specular
+            ) | ShadeStep::Surface
+                | ShadeStep::ReflectedColour
+                | ShadeStep::RefractedColour
+                | ShadeStep::Colour
+        );
+        let scale = if colour { 1.0 } else { 0.0 };
+        KeyStep::of_values_on_scale(Step::Shade(st), values, tolerance, scale, lang)
     };
     let vector = |v: &Vec3<Exact>| v.to_array().to_vec();
     let channels = |c: &[Channel<Exact>; 3]| c.iter().map(channel_value).collect::<Vec<_>>();
