@@ -18,7 +18,40 @@
     return (tries[step] || 0) >= policy.tries;
   }
   const say = data.strings;
-  const NO_HIT_WORDS = ["none", "aucune", "aucun", "no", "non"];
+  // answer.rs `NO_HIT_WORDS`.
+  const NO_HIT_WORDS = [
+    "none", "aucune", "aucun", "no", "non", "∅", "aucune intersection",
+    "pas d'intersection", "pas d’intersection", "no intersection", "no hit", "rien", "nothing",
+  ];
+
+  // answer.rs `bare`: a value without a leading ≈, ~ or =, a step's name before = or ≈, a space
+  // after a leading minus, ÷ for a division.
+  function bare(text) {
+    let t = text.trim();
+    const eq = t.search(/[=≈]/);
+    if (eq > 0) {
+      const name = t.slice(0, eq).trim();
+      if (/^\p{L}[\p{L}\p{N}_. ']*$/u.test(name)) t = t.slice(eq + 1).trim();
+    }
+    t = t.replace(/^[≈~=]+/, "").trim();
+    t = t.replace(/^([−-])\s+/, "$1");
+    return t.split("÷").join("/");
+  }
+
+  // answer.rs `split_vector`: a vector typed in one box, as its n items, or null.
+  function splitVector(text, n) {
+    const inner = text.trim().replace(/^[(\[{]+/, "").replace(/[)\]}]+$/, "").trim();
+    let parts;
+    if (inner.includes(";")) parts = inner.split(";").map((p) => p.trim());
+    else {
+      const bySpace = inner
+        .split(/\s+/)
+        .map((p) => p.replace(/,+$/, ""))
+        .filter((p) => p !== "");
+      parts = bySpace.length === n ? bySpace : inner.split(",").map((p) => p.trim());
+    }
+    return parts.length === n && parts.every((p) => p !== "") ? parts : null;
+  }
   const RANK = { right: 0, rounded: 1, wrong: 2, unreadable: 3 };
 
   // answer.rs `figures`: significant figures of a decimal literal.
@@ -163,15 +196,16 @@
   }
 
   // answer.rs `read_value`.
-  function readValue(text) {
-    const lower = text.trim().toLowerCase();
+  function readValue(written) {
+    const lower = written.trim().replace(/\.$/, "").toLowerCase();
     if (NO_HIT_WORDS.includes(lower)) return { kind: "no_hit" };
+    const text = bare(written);
     const decimal = asDecimal(text);
     if (decimal !== null && Number.isFinite(Number(decimal))) {
       return { kind: "decimal", value: Number(decimal), figures: figures(decimal) };
     }
     const v = evaluate(asExpression(text));
-    return v === null ? { kind: "unreadable", text: text } : { kind: "exact", value: v };
+    return v === null ? { kind: "unreadable", text: written } : { kind: "exact", value: v };
   }
 
   // key.rs `KeyValue::judge`.
@@ -282,9 +316,14 @@
     for (const field of data.fields) {
       const entry = key.steps.find((s) => s.step === field.step);
       const out = document.querySelector('[data-feedback-for="' + field.step + '"]');
-      const texts = field.inputs.map(
+      let texts = field.inputs.map(
         (name) => document.querySelector('input[name="' + name + '"]').value,
       );
+      // A vector pasted into its first box, the others empty: its items.
+      if (texts.length > 1 && texts.slice(1).every((t) => t.trim() === "")) {
+        const parts = splitVector(texts[0], texts.length);
+        if (parts) texts = parts;
+      }
       const filled = texts.filter((t) => t.trim() !== "").length;
       out.replaceChildren();
       out.removeAttribute("data-mistake");

@@ -202,6 +202,13 @@ fn typed(text: &str) -> BTreeMap<String, String> {
             for (k, x) in items(value).into_iter().enumerate() {
                 out.insert(format!("{key}.{k}"), x);
             }
+        } else if let Some(vector) = value
+            .strip_prefix('"')
+            .and_then(|v| v.strip_suffix('"'))
+            .filter(|v| v.starts_with('(') || v.contains(';'))
+        {
+            // A vector typed in one string is pasted into the step's first box.
+            out.insert(format!("{key}.0"), vector.to_owned());
         } else {
             out.insert(key.to_owned(), items(value).join(""));
         }

@@ -50,7 +50,81 @@ impl Given {
 }
 
 /// The words that answer "no intersection", lower case.
-pub const NO_HIT_WORDS: [&str; 5] = ["none", "aucune", "aucun", "no", "non"];
+pub const NO_HIT_WORDS: [&str; 13] = [
+    "none",
+    "aucune",
+    "aucun",
+    "no",
+    "non",
+    "∅",
+    "aucune intersection",
+    "pas d'intersection",
+    "pas d’intersection",
+    "no intersection",
+    "no hit",
+    "rien",
+    "nothing",
+];
+
+/// A value as students decorate it, bare: a leading `≈`, `~` or `=`, a step's name before
+/// `=` or `≈` (`t = 1,735`), a space after a minus sign (`− 3,75`), `÷` for a division.
+pub fn bare(text: &str) -> String {
+    let mut t = text.trim();
+    // "t = 1,735", "B=−3,75", "t ≈ 1,735": the name of the step, then the value.
+    if let Some((name, rest)) = t.split_once(['=', '≈'])
+        && !name.trim().is_empty()
+        && name
+            .trim()
+            .chars()
+            .all(|c| c.is_alphanumeric() || matches!(c, '_' | '.' | ' ' | '\''))
+        && name.trim().chars().next().is_some_and(char::is_alphabetic)
+    {
+        t = rest.trim();
+    }
+    let t = t.trim_start_matches(['≈', '~', '=']).trim();
+    let mut out = String::with_capacity(t.len());
+    let mut chars = t.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '÷' => out.push('/'),
+            '−' | '-' if out.trim().is_empty() => {
+                out.clear();
+                out.push(c);
+                while chars.peek().is_some_and(|d| d.is_whitespace()) {
+                    chars.next();
+                }
+            }
+            other => out.push(other),
+        }
+    }
+    out
+}
+
+/// A vector or a matrix row typed in one string — `(−0,470 ; 2,265 ; 0)`,
+/// `[−0.470 2.265 0]`, `−0,470;2,265;0`, `(1, 2, 3)` — as its `n` items; `None` when it
+/// does not split into `n`.
+pub fn split_vector(text: &str, n: usize) -> Option<Vec<String>> {
+    let inner = text
+        .trim()
+        .trim_start_matches(['(', '[', '{'])
+        .trim_end_matches([')', ']', '}'])
+        .trim();
+    let parts: Vec<String> = if inner.contains(';') {
+        inner.split(';').map(|p| p.trim().to_owned()).collect()
+    } else {
+        let by_space: Vec<String> = inner
+            .split_whitespace()
+            .map(|p| p.trim_end_matches(',').to_owned())
+            .filter(|p| !p.is_empty())
+            .collect();
+        if by_space.len() == n {
+            by_space
+        } else {
+            inner.split(',').map(|p| p.trim().to_owned()).collect()
+        }
+    };
+    (parts.len() == n && parts.iter().all(|p| !p.is_empty())).then_some(parts)
+}
 
 /// How many significant figures a decimal literal is written with (`0.990` has 3).
 pub fn figures(literal: &str) -> usize {
@@ -124,11 +198,13 @@ pub fn as_expression(text: &str) -> String {
 }
 
 /// A value typed as text: a field of the exercise page, or a quoted TOML string.
-pub fn read_value(text: &str) -> Given {
-    let lower = text.trim().to_lowercase();
+pub fn read_value(written: &str) -> Given {
+    let lower = written.trim().trim_end_matches('.').to_lowercase();
     if NO_HIT_WORDS.contains(&lower.as_str()) {
         return Given::NoHit;
     }
+    let bare = bare(written);
+    let text = bare.as_str();
     if let Some(decimal) = as_decimal(text)
         && let Ok(value) = Exact::parse(&decimal)
     {
@@ -139,8 +215,8 @@ pub fn read_value(text: &str) -> Given {
     }
     match crate::exact::within_cpu_time(ANSWER_CPU_TIME, || Exact::parse(&as_expression(text))) {
         Ok(Ok(x)) => Given::Exact(x),
-        Ok(Err(_)) => Given::Unreadable(text.to_owned()),
-        Err(_) => Given::TooLarge(text.to_owned()),
+        Ok(Err(_)) => Given::Unreadable(written.to_owned()),
+        Err(_) => Given::TooLarge(written.to_owned()),
     }
 }
 
@@ -378,6 +454,13 @@ fn read_steps(
         |span: Option<Range<usize>>, message: String| answers_error(text, file, span, message);
     // The numbers of an array (a matrix's rows one after the other), each with its literal.
     let list = |v: &toml::Value, span: &Range<usize>, n: usize, what: &str| {
+        // A vector typed in one string, "(−0,470 ; 2,265 ; 0)": its items, read as typed.
+        if let toml::Value::String(one) = v
+            && n > 1
+            && let Some(parts) = split_vector(one, n)
+        {
+            return Ok(parts.iter().map(|p| read_value(p)).collect::<Vec<Given>>());
+        }
         let items: Vec<&toml::Value> = match v {
             toml::Value::Array(a) => a
                 .iter()
@@ -501,5 +584,25 @@ mod tests {
         assert_eq!(as_decimal("1e-3").as_deref(), Some("1e-3"));
         assert_eq!(figures("0.990"), 3);
         assert_eq!(figures("1.20e5"), 3);
+    }
+
+    #[test]
+    fn decorations_and_vectors_in_one_string() {
+        assert_eq!(bare("t = 1,735"), "1,735");
+        assert_eq!(bare("t ≈ 1,735"), "1,735");
+        assert_eq!(bare("≈1,735"), "1,735");
+        assert_eq!(bare(" − 3,75"), "−3,75");
+        assert_eq!(bare("3−2√10÷5"), "3−2√10/5");
+        // An expression is not a step's name.
+        assert_eq!(bare("2*3 = 6"), "2*3 = 6");
+        let v = |s: &str| split_vector(s, 3);
+        let items = |a: [&str; 3]| Some(a.map(str::to_owned).to_vec());
+        assert_eq!(v("(−0,470 ; 2,265 ; 0)"), items(["−0,470", "2,265", "0"]));
+        assert_eq!(v("[−0.470 2.265 0]"), items(["−0.470", "2.265", "0"]));
+        assert_eq!(v("−0,470;2,265;0"), items(["−0,470", "2,265", "0"]));
+        assert_eq!(v("(1, 2, 3)"), items(["1", "2", "3"]));
+        assert_eq!(v("1,5"), None);
+        assert_eq!(read_value("Pas d'intersection."), Given::NoHit);
+        assert_eq!(read_value("∅"), Given::NoHit);
     }
 }
