@@ -575,3 +575,60 @@ fn a_colour_negligible_at_the_students_precision_is_right() {
         assert_eq!(report.all_correct(), right, "{answer}: {report:?}");
     }
 }
+
+/// Errors carried forward (#30), on Situation A (A = 5/8, B = −15/4, C = 37/8, Δ = 5/2):
+/// a student who found C = 4,5 and went on correctly has, by hand, Δ = 225/16 − 4·(5/8)·4,5
+/// = 2,8125, t = (15/4 − √2,8125)/(5/4) ≈ 1,658, and the world point
+/// (3, 4, 0) + t·(−2, −1, 0) ≈ (−0,3167 ; 2,342 ; 0). Each is wrong, and consistent with
+/// the student's own earlier steps; a t that follows from nothing they wrote is not.
+#[test]
+fn a_later_step_is_judged_against_the_students_own_earlier_values() {
+    let problem = Problem::situation_a();
+    let input = raysteps::problem::Input::Problem(Box::new(problem));
+    let judging = raysteps::class::check::Judging::default();
+    let judge = |text: &str| {
+        raysteps::class::check::check_input(
+            &input,
+            text,
+            "answers.toml",
+            judging,
+            raysteps::problem::Lang::Fr,
+        )
+        .unwrap()
+    };
+    let report = judge(
+        "a = \"5/8\"\nb = -3.75\nc = 4.5\ndiscriminant = 2.8125\nt = 1.658\n\
+         point_world = [-0.3167, 2.342, 0]\n",
+    );
+    let json = serde_json::to_value(&report).unwrap();
+    let consistent = |step: &str| -> Vec<String> {
+        json["steps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| s["step"] == step)
+            .unwrap()["consistent_with"]
+            .as_array()
+            .map(|a| a.iter().map(|x| x.as_str().unwrap().to_owned()).collect())
+            .unwrap_or_default()
+    };
+    assert_eq!(consistent("c"), Vec::<String>::new());
+    assert_eq!(consistent("discriminant"), ["a", "b", "c"]);
+    assert_eq!(consistent("t"), ["a", "b", "discriminant"]);
+    assert_eq!(consistent("point_world"), ["t"]);
+    for s in json["steps"].as_array().unwrap() {
+        if s["step"] != "a" && s["step"] != "b" {
+            assert_eq!(s["verdict"], "wrong", "{s}");
+        }
+    }
+    // 1,9 follows from no quadratic the student wrote: not consistent.
+    let report = judge("a = \"5/8\"\nb = -3.75\nc = 4.5\nt = 1.9\n");
+    let json = serde_json::to_value(&report).unwrap();
+    let t = json["steps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["step"] == "t")
+        .unwrap();
+    assert!(t.get("consistent_with").is_none(), "{t}");
+}

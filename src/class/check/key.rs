@@ -98,6 +98,10 @@ pub struct KeyStep {
 pub struct AnswerKey {
     pub judging: Judging,
     pub steps: Vec<KeyStep>,
+    /// The rays, to judge a later step from a student's own earlier values
+    /// ([`super::carried`]).
+    #[serde(skip)]
+    pub carry: Option<super::carried::Carry>,
 }
 
 fn margins(values: &[f64], tolerance: f64) -> Vec<f64> {
@@ -338,7 +342,19 @@ impl AnswerKey {
                 entry
             })
             .collect();
-        AnswerKey { judging, steps }
+        let f = |v: &crate::geometry::linalg::Vec3<Exact>| v.to_array().map(|x| x.to_f64());
+        let g = |v: &[Exact; 3]| v.each_ref().map(Exact::to_f64);
+        let carry = super::carried::Carry {
+            origin_world: g(&problem.ray.origin),
+            direction_world: g(&problem.ray.direction),
+            origin_object: f(&exact.ray_object.origin),
+            direction_object: f(&exact.ray_object.direction),
+        };
+        AnswerKey {
+            judging,
+            steps,
+            carry: Some(carry),
+        }
     }
 
     pub fn step(&self, step: Step) -> Option<&KeyStep> {

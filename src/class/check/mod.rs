@@ -13,6 +13,7 @@
 //! judges from the same key.
 
 pub mod answer;
+pub mod carried;
 pub mod key;
 pub mod mistake;
 pub mod scene;
@@ -154,6 +155,11 @@ pub struct StepResult {
     /// The mistakes that reproduce the step's wrong value (usually one, none when no
     /// known mistake does).
     pub diagnosis: Vec<Mistake>,
+    /// A wrong step worked correctly from the student's own earlier values: those steps
+    /// (their A, B, C for Δ; their t for the point). Errors carried forward, as STACK and
+    /// Numbas judge them ([`carried`]).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub consistent_with: Vec<Step>,
 }
 
 /// Every given step, in order.
@@ -245,8 +251,19 @@ pub(crate) fn checking(
 
 /// Each given step judged against the key.
 pub fn judge(key: &AnswerKey, answers: Vec<(Step, Vec<Given>)>, shape: &'static str) -> Report {
+    let given = key.carry.as_ref().map(|_| answers.clone());
+    let mut steps = judge_steps(&key.steps, &key.judging, answers, None, shape);
+    if let (Some(carry), Some(given)) = (&key.carry, given) {
+        carried::carry_forward(
+            &mut steps,
+            &given,
+            carry,
+            key.judging.tolerance,
+            key.judging.sig_figs,
+        );
+    }
     Report {
-        steps: judge_steps(&key.steps, &key.judging, answers, None, shape),
+        steps,
         judging: key.judging,
     }
 }
@@ -304,6 +321,7 @@ pub fn judge_steps(
                 expected: entry.values.iter().map(|v| v.exact_text.clone()).collect(),
                 shown: entry.values.iter().map(|v| v.shown.clone()).collect(),
                 diagnosis,
+                consistent_with: Vec::new(),
             })
         })
         .collect()
@@ -394,6 +412,14 @@ impl Report {
                 }
             };
             let _ = writeln!(out, "  {name}{colon} {line}");
+            if !step.consistent_with.is_empty() {
+                let names: Vec<&str> = step.consistent_with.iter().map(|s| s.name()).collect();
+                let _ = writeln!(
+                    out,
+                    "    {}",
+                    say("check_consistent").replace("STEPS", &names.join(", "))
+                );
+            }
             for (k, d) in step.diagnosis.iter().enumerate() {
                 let lead = if k == 0 {
                     "check_likely"

@@ -1,0 +1,143 @@
+//! Errors carried forward, as STACK and Numbas judge: when a student's earlier step is
+//! wrong, a later step worked correctly from it is wrong, but consistent — their Δ from
+//! their A, B, C; their t from their quadratic; their point from their t. The verdict stays
+//! "wrong" (the answer is not the problem's), and the report and the JSON say which of the
+//! student's own steps it is consistent with (`consistent_with`), so that a teacher's mark
+//! and the student's next try go to the step where the error was made.
+
+use super::answer::Given;
+use super::{Step, StepResult, Verdict};
+use crate::exact::Exact;
+
+/// What the key knows of the problem to redo a step from a student's values: the world ray
+/// and the object-space ray, in f64.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Carry {
+    pub origin_world: [f64; 3],
+    pub direction_world: [f64; 3],
+    pub origin_object: [f64; 3],
+    pub direction_object: [f64; 3],
+}
+
+/// Whether a given value is `value` by the rule that accepts a right answer: within the
+/// relative `tolerance` (of the value, or of 1 for a value near 0), or a decimal that is
+/// the value correctly rounded to its figures, with at least `sig_figs` of them.
+fn agrees(given: &Given, value: f64, tolerance: f64, sig_figs: usize) -> bool {
+    let Some(x) = given.to_f64() else {
+        return false;
+    };
+    if !value.is_finite() {
+        return false;
+    }
+    if (x - value).abs() <= tolerance * value.abs().max(f64::MIN_POSITIVE) {
+        return true;
+    }
+    match given {
+        Given::Decimal {
+            value: written,
+            figures,
+        } if *figures >= sig_figs => Exact::from_f64(value).is_some_and(|v| {
+            Exact::parse(&v.to_decimal(*figures).format(true, '.')).is_ok_and(|r| r == *written)
+        }),
+        _ => false,
+    }
+}
+
+/// The student's value of a one-number step, when given and readable.
+fn one(answers: &[(Step, Vec<Given>)], step: Step) -> Option<(&Given, f64)> {
+    let (_, given) = answers.iter().find(|(s, _)| *s == step)?;
+    let g = given.first().filter(|_| given.len() == 1)?;
+    Some((g, g.to_f64()?))
+}
+
+/// Marks each wrong step that follows from the student's own earlier values: Δ from A, B,
+/// C; t (the smallest positive root) from A, B and Δ (their Δ, else B² − 4AC); the object
+/// and world points from t, along the object-space and the world ray.
+pub fn carry_forward(
+    results: &mut [StepResult],
+    answers: &[(Step, Vec<Given>)],
+    carry: &Carry,
+    tolerance: f64,
+    sig_figs: usize,
+) {
+    let work = |name: &str| {
+        answers
+            .iter()
+            .map(|(s, _)| *s)
+            .find(|s| matches!(s, Step::Work(_, n) if *n == name))
+    };
+    let wrong = |results: &[StepResult], step: Step| {
+        results
+            .iter()
+            .any(|r| r.step == step && r.verdict == Verdict::Wrong)
+    };
+    let given_of = |step: Step| answers.iter().find(|(s, _)| *s == step).map(|(_, g)| g);
+    let mut consistent: Vec<(Step, Vec<Step>)> = Vec::new();
+    let (a, b, c, d) = (work("a"), work("b"), work("c"), work("discriminant"));
+    let number = |step: Option<Step>| step.and_then(|s| one(answers, s).map(|(_, v)| (s, v)));
+    // Δ from the student's A, B, C.
+    if let (Some((sa, va)), Some((sb, vb)), Some((sc, vc)), Some(sd)) =
+        (number(a), number(b), number(c), d)
+        && wrong(results, sd)
+        && let Some((g, _)) = one(answers, sd)
+        && agrees(g, vb * vb - 4.0 * va * vc, tolerance, sig_figs)
+    {
+        consistent.push((sd, vec![sa, sb, sc]));
+    }
+    // t from the student's quadratic: their Δ when given, else B² − 4AC.
+    if let (Some((sa, va)), Some((sb, vb))) = (number(a), number(b))
+        && wrong(results, Step::T)
+        && let Some((g, _)) = one(answers, Step::T)
+        && va != 0.0
+    {
+        let (delta, from) = match (number(d), number(c)) {
+            (Some((sd, vd)), _) => (vd, vec![sa, sb, sd]),
+            (None, Some((sc, vc))) => (vb * vb - 4.0 * va * vc, vec![sa, sb, sc]),
+            (None, None) => (f64::NAN, Vec::new()),
+        };
+        if delta >= 0.0 {
+            let root = delta.sqrt();
+            let mut roots = [(-vb - root) / (2.0 * va), (-vb + root) / (2.0 * va)];
+            roots.sort_by(f64::total_cmp);
+            if let Some(t) = roots.into_iter().find(|t| *t > 0.0)
+                && agrees(g, t, tolerance, sig_figs)
+            {
+                consistent.push((Step::T, from));
+            }
+        }
+    }
+    // The points from the student's t.
+    if let Some((_, t)) = one(answers, Step::T) {
+        for (step, origin, direction) in [
+            (
+                Step::PointObject,
+                carry.origin_object,
+                carry.direction_object,
+            ),
+            (Step::PointWorld, carry.origin_world, carry.direction_world),
+        ] {
+            if wrong(results, step)
+                && let Some(given) = given_of(step).filter(|g| g.len() == 3)
+                && (0..3).all(|k| {
+                    let value = origin[k] + direction[k] * t;
+                    // A coordinate near 0 is judged on the point's own scale.
+                    let scale = (0..3)
+                        .map(|j| (origin[j] + direction[j] * t).abs())
+                        .fold(0.0_f64, f64::max)
+                        .max(1.0);
+                    agrees(&given[k], value, tolerance, sig_figs)
+                        || given[k]
+                            .to_f64()
+                            .is_some_and(|x| (x - value).abs() <= tolerance * scale)
+                })
+            {
+                consistent.push((step, vec![Step::T]));
+            }
+        }
+    }
+    for (step, from) in consistent {
+        if let Some(r) = results.iter_mut().find(|r| r.step == step) {
+            r.consistent_with = from;
+        }
+    }
+}
