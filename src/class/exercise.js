@@ -310,9 +310,74 @@
     }
   }
 
+  // carried.rs `agrees`: a typed value is `value` by the rule that accepts a right answer.
+  function agrees(g, value) {
+    if (g.kind !== "exact" && g.kind !== "decimal") return false;
+    if (!Number.isFinite(value)) return false;
+    const tolerance = key.judging.tolerance;
+    if (Math.abs(g.value - value) <= tolerance * Math.max(Math.abs(value), Number.MIN_VALUE)) {
+      return true;
+    }
+    return (
+      g.kind === "decimal" &&
+      g.figures >= key.judging.sig_figs &&
+      Number(value.toPrecision(g.figures)) === g.value
+    );
+  }
+
+  // carried.rs `carry_forward`: each wrong step worked correctly from the student's own
+  // earlier values — Δ from A, B, C; t from A, B and Δ (else B² − 4AC); the world point
+  // from t along the statement's ray.
+  function carryForward(typed) {
+    const num = (step) => {
+      const e = typed[step];
+      if (!e || e.values.length !== 1) return null;
+      const g = e.values[0];
+      return g.kind === "exact" || g.kind === "decimal" ? g.value : null;
+    };
+    const wrong = (step) => typed[step] && typed[step].verdict === "wrong";
+    const out = [];
+    const [a, b, c, d] = ["a", "b", "c", "discriminant"].map(num);
+    if (a !== null && b !== null && c !== null && wrong("discriminant") &&
+        agrees(typed.discriminant.values[0], b * b - 4 * a * c)) {
+      out.push(["discriminant", ["a", "b", "c"]]);
+    }
+    if (a !== null && b !== null && a !== 0 && wrong("t")) {
+      const [delta, from] =
+        d !== null ? [d, ["a", "b", "discriminant"]] : c !== null ? [b * b - 4 * a * c, ["a", "b", "c"]] : [NaN, []];
+      if (delta >= 0) {
+        const roots = [(-b - Math.sqrt(delta)) / (2 * a), (-b + Math.sqrt(delta)) / (2 * a)].sort((x, y) => x - y);
+        const t = roots.find((r) => r > 0);
+        if (t !== undefined && agrees(typed.t.values[0], t)) out.push(["t", from]);
+      }
+    }
+    const t = num("t");
+    const p = typed.point_world;
+    if (t !== null && key.ray && wrong("point_world") && p.values.length === 3) {
+      const [o, v] = key.ray;
+      const point = [0, 1, 2].map((k) => o[k] + v[k] * t);
+      const scale = Math.max(1, ...point.map(Math.abs));
+      const ok = [0, 1, 2].every(
+        (k) =>
+          agrees(p.values[k], point[k]) ||
+          ((p.values[k].kind === "exact" || p.values[k].kind === "decimal") &&
+            Math.abs(p.values[k].value - point[k]) <= key.judging.tolerance * scale),
+      );
+      if (ok) out.push(["point_world", ["t"]]);
+    }
+    for (const [step, from] of out) {
+      const line = document.createElement("span");
+      line.className = "consistent";
+      line.textContent = say.check_consistent.split("STEPS").join(from.join(", "));
+      typed[step].out.setAttribute("data-consistent", from.join(" "));
+      typed[step].out.appendChild(line);
+    }
+  }
+
   function check() {
     let right = 0;
     let given = 0;
+    const typed = {};
     for (const field of data.fields) {
       const entry = key.steps.find((s) => s.step === field.step);
       const out = document.querySelector('[data-feedback-for="' + field.step + '"]');
@@ -327,6 +392,7 @@
       const filled = texts.filter((t) => t.trim() !== "").length;
       out.replaceChildren();
       out.removeAttribute("data-mistake");
+      out.removeAttribute("data-consistent");
       if (filled > 0) given++;
       if (filled === 0) {
         out.setAttribute("data-verdict", "empty");
@@ -341,6 +407,7 @@
       const values = texts.map(readValue);
       const judged = judgeStep(entry, values);
       const verdict = worst(judged.verdicts);
+      typed[field.step] = { values: values, verdict: verdict, out: out };
       if (verdict === "right") right++;
       if (verdict === "wrong" || verdict === "rounded") {
         tries[field.step] = (tries[field.step] || 0) + 1;
@@ -363,6 +430,7 @@
         });
       }
     }
+    carryForward(typed);
     const summary = document.getElementById("summary");
     summary.textContent = say.exercise_summary
       .split("RIGHT").join(String(right))

@@ -187,6 +187,10 @@ struct PageStep<'a> {
 struct PageKey<'a> {
     judging: Judging,
     steps: Vec<PageStep<'a>>,
+    /// The world ray, as the statement gives it, to judge a point from the student's own t
+    /// (errors carried forward); none for a scene. The object-space ray is an answer and
+    /// is not on the page.
+    ray: Option<[[f64; 3]; 2]>,
 }
 
 /// What the script reads: the key, the fields and the sentences.
@@ -410,6 +414,13 @@ pub fn exercise_page_of(
                 tries: exercise.reveal.tries(),
             },
             key: PageKey {
+                ray: match &keys {
+                    Keys::One(key, _) => key
+                        .carry
+                        .as_ref()
+                        .map(|c| [c.origin_world, c.direction_world]),
+                    Keys::Scene(_) => None,
+                },
                 judging: exercise.judging,
                 // Only the steps the page asks: the key of a step not asked would be an
                 // answer given away to whoever reads the page's source.

@@ -316,6 +316,55 @@ fn the_page_shows_an_expected_value_only_as_the_teacher_says() {
     }
 }
 
+/// Errors carried forward on the page too (#30), as `check` judges them: Situation A with
+/// C = 4,5 and the steps worked on from it (by hand: Δ = 2,8125, t ≈ 1,658, the point
+/// (−0,3167 ; 2,342 ; 0); see check.rs's test of the same answers).
+#[test]
+fn the_page_carries_errors_forward_as_check_does() {
+    if !driver() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let out = raysteps(&["exercise", "--steps", "a,b,c,discriminant,t,point_world"]);
+    assert!(out.status.success());
+    let page = dir.path().join("page.html");
+    std::fs::write(&page, &out.stdout).unwrap();
+    let typed = BTreeMap::from(
+        [
+            ("a", "5/8"),
+            ("b", "-3,75"),
+            ("c", "4,5"),
+            ("discriminant", "2,8125"),
+            ("t", "1,658"),
+            ("point_world.0", "-0,3167"),
+            ("point_world.1", "2,342"),
+            ("point_world.2", "0"),
+        ]
+        .map(|(k, v)| (k.to_owned(), v.to_owned())),
+    );
+    let result = drive(&page, &[typed], None);
+    assert_eq!(result["errors"], serde_json::json!([]));
+    let steps = &result["cases"][0]["steps"];
+    let t = raysteps::document::strings(raysteps::problem::Lang::Fr, None).unwrap();
+    let consistent = |from: &str| t["check_consistent"].replace("STEPS", from);
+    for (step, from) in [
+        ("discriminant", Some("a, b, c")),
+        ("t", Some("a, b, discriminant")),
+        ("point_world", Some("t")),
+        ("c", None),
+    ] {
+        let text = steps[step]["text"].as_str().unwrap();
+        assert_eq!(steps[step]["verdict"], "wrong", "{step}: {text}");
+        match from {
+            Some(from) => assert!(text.contains(&consistent(from)), "{step}: {text}"),
+            None => {
+                let lead = t["check_consistent"].split("STEPS").next().unwrap();
+                assert!(!text.contains(lead), "{step}: {text}");
+            }
+        }
+    }
+}
+
 /// Every step an answers file can name on the page (the page has no `hit` field: a miss is
 /// answered "aucune" in t).
 const PAGE_STEPS: &str = "object_to_world,world_to_object,ray_object,a,b,c,discriminant,t,point_object,point_world,normal_object,normal_world";
