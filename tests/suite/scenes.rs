@@ -754,12 +754,12 @@ fn a_float_scene_says_when_its_bounds_cannot_order_the_nearest_two() {
         raysteps::document::render_input_text(&input, &options).unwrap()
     };
     let en = raysteps::problem::Lang::En;
-    let warning = say("uncertain_visible", en).replace("PRECISION", "f64");
+    let warning = say("uncertain_visible", en).replace("PRECISION", &say("precision_f64", en));
     let f64_doc = doc(Precision::F64);
     assert!(f64_doc.contains(&warning), "{f64_doc}");
     // Rounded, the two t are one value: said as rounding's tie, not as a true one.
     let tie = say("visible_tie_float", en)
-        .replace("PRECISION", "f64")
+        .replace("PRECISION", &say("precision_f64", en))
         .replace("OTHERS", "object 2")
         .replace("NAME", "object 1");
     assert!(f64_doc.contains(&tie), "{f64_doc}");

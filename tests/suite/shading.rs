@@ -856,7 +856,7 @@ fn a_float_document_says_where_its_shadow_rays_start() {
     let float_start = say("shadow_ray_float");
     let float_start = float_start.split("PRECISION").nth(1).unwrap();
     let float_start = &float_start[..float_start.find("OFFSET").unwrap()];
-    assert!(f64_doc.contains(float_start) && f64_doc.contains("In f64 the point"));
+    assert!(f64_doc.contains(float_start) && f64_doc.contains("In double precision the point"));
     assert!(f64_doc.contains(&say("not_shadowed_float")));
     assert!(!f64_doc.contains(&say("not_shadowed")));
     // The exact correction needs no offset, and says so.
@@ -909,7 +909,7 @@ fn a_float_document_does_not_call_its_r_dot_e_exact() {
         let exact_words = t["specular_term"].replace("SHININESS", "200");
         let float_words = t["specular_term_float"]
             .replace("SHININESS", "200")
-            .replace("PRECISION", "f64");
+            .replace("PRECISION", &t["precision_f64"]);
         let options = raysteps::document::Options {
             lang: Some(lang),
             figure: false,
