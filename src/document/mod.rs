@@ -179,8 +179,9 @@ pub trait Worked {
     /// The first angle without an exact cosine and sine, which sends `auto` to f64.
     fn inexact(&self) -> Option<(Option<crate::problem::Place>, crate::exact::NoExactForm)>;
 
-    /// Solved in `S`; a refusal is an error naming the file and the part at fault.
-    fn solve_in<S: Scalar>(&self, options: &Options) -> Result<Self::Solution<S>, ReportError>;
+    /// Solved in `S`; a refusal is an error naming the file and the part at fault, and says
+    /// whether exact arithmetic ran past its limits (which `auto` answers in f64).
+    fn solve_in<S: Scalar>(&self, options: &Options) -> Result<Self::Solution<S>, Refusal>;
 
     /// Whether the interval twin of the float mode `F` decides what the document says
     /// (hit or miss, and for a scene which hit is seen).
@@ -193,9 +194,36 @@ pub trait Worked {
         solution: &Self::Solution<S>,
         options: &Options,
         backend: &dyn Backend,
-        note: Option<String>,
+        note: Option<crate::document::precision::Fallback>,
         decision_uncertain: bool,
     ) -> Result<Document, ReportError>;
+}
+
+/// Why a solve was refused: the error to report, and what ran out when exact arithmetic
+/// went past its limits (`ArithError::TooLarge`), for `--precision auto` to fall back to
+/// f64 with a note rather than stop.
+pub struct Refusal {
+    pub error: ReportError,
+    pub past_exact_limits: Option<String>,
+}
+
+impl Refusal {
+    /// The refusal of a solver error, reported by `report`.
+    fn of(
+        e: crate::solve::SolveError,
+        report: impl FnOnce(crate::solve::SolveError) -> ReportError,
+    ) -> Refusal {
+        let past_exact_limits = match &e {
+            crate::solve::SolveError::Arith(crate::exact::ArithError::TooLarge(what)) => {
+                Some((*what).to_owned())
+            }
+            _ => None,
+        };
+        Refusal {
+            error: report(e),
+            past_exact_limits,
+        }
+    }
 }
 
 /// The one pipeline: the precision chosen ([`precision::choose_for`]), the solve, for a
@@ -209,9 +237,9 @@ pub fn pipeline<W: Worked>(
         worked: &W,
         options: &Options,
         backend: &dyn Backend,
-        note: Option<String>,
+        note: Option<crate::document::precision::Fallback>,
     ) -> Result<Document, ReportError> {
-        let s = worked.solve_in::<F>(options)?;
+        let s = worked.solve_in::<F>(options).map_err(|r| r.error)?;
         let uncertain = !worked.decided_in::<F>();
         worked.document(&s, options, backend, note, uncertain)
     }
@@ -219,10 +247,23 @@ pub fn pipeline<W: Worked>(
     match precision {
         Precision::F64 => float::<f64, W>(worked, options, backend, note),
         Precision::F32 => float::<f32, W>(worked, options, backend, note),
-        Precision::Exact | Precision::Auto => {
-            let s = worked.solve_in::<Exact>(options)?;
-            worked.document(&s, options, backend, note, false)
-        }
+        Precision::Exact | Precision::Auto => match worked.solve_in::<Exact>(options) {
+            Ok(s) => worked.document(&s, options, backend, note, false),
+            // `auto` past the exact engine's limits: f64, with a note saying why — unless
+            // f64 cannot do it either (a number past its range), when the exact refusal and
+            // its advice stand.
+            Err(Refusal {
+                past_exact_limits: Some(what),
+                error,
+            }) if options.precision == Precision::Auto => float::<f64, W>(
+                worked,
+                options,
+                backend,
+                Some(precision::Fallback::ExactLimits(what)),
+            )
+            .or(Err(error)),
+            Err(r) => Err(r.error),
+        },
     }
 }
 
@@ -233,8 +274,8 @@ impl Worked for Problem {
         self.object.inexact_angles.first().cloned()
     }
 
-    fn solve_in<S: Scalar>(&self, options: &Options) -> Result<Solution<S>, ReportError> {
-        solve::<S>(self).map_err(|e| precision::solve_error(self, options, e))
+    fn solve_in<S: Scalar>(&self, options: &Options) -> Result<Solution<S>, Refusal> {
+        solve::<S>(self).map_err(|e| Refusal::of(e, |e| precision::solve_error(self, options, e)))
     }
 
     fn decided_in<F: FloatMode>(&self) -> bool {
@@ -248,7 +289,7 @@ impl Worked for Problem {
         solution: &Solution<S>,
         options: &Options,
         backend: &dyn Backend,
-        note: Option<String>,
+        note: Option<crate::document::precision::Fallback>,
         decision_uncertain: bool,
     ) -> Result<Document, ReportError> {
         document(self, solution, options, backend, note, decision_uncertain)
@@ -459,7 +500,7 @@ fn document<S: Scalar>(
     solution: &Solution<S>,
     options: &Options,
     backend: &dyn Backend,
-    note: Option<String>,
+    note: Option<crate::document::precision::Fallback>,
     decision_uncertain: bool,
 ) -> Result<Document, ReportError> {
     let json = SolutionJson::of(solution);

@@ -6,6 +6,17 @@ use crate::exact::NoExactForm;
 use crate::problem::{Place, Problem, ProblemError};
 use crate::solve::{SolveError, Subject};
 
+/// Why a document asked for in exact arithmetic (`--precision auto`) is computed in f64,
+/// which it says in a note.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Fallback {
+    /// An angle without an exact cosine and sine, in degrees as written.
+    Angle(String),
+    /// The exact numbers grow past the exact engine's limits (what ran out: "a radicand",
+    /// "more than 16 square roots").
+    ExactLimits(String),
+}
+
 /// The arithmetic a solution is computed in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Precision {
@@ -25,7 +36,7 @@ pub enum Precision {
 pub fn choose_for(
     inexact: Option<&(Option<Place>, NoExactForm)>,
     options: &Options,
-) -> Result<(Precision, Option<String>), ReportError> {
+) -> Result<(Precision, Option<Fallback>), ReportError> {
     match (options.precision, inexact) {
         (Precision::F64, _) => Ok((Precision::F64, None)),
         (Precision::F32, _) => Ok((Precision::F32, None)),
@@ -38,7 +49,9 @@ pub fn choose_for(
             ),
         }
         .into()),
-        (Precision::Auto, Some((_, e))) => Ok((Precision::F64, Some(e.degrees.clone()))),
+        (Precision::Auto, Some((_, e))) => {
+            Ok((Precision::F64, Some(Fallback::Angle(e.degrees.clone()))))
+        }
     }
 }
 

@@ -36,8 +36,19 @@ impl Worked for Scene {
         self.inexact_angles().into_iter().next()
     }
 
-    fn solve_in<S: Scalar>(&self, options: &Options) -> Result<SceneSolution<S>, ReportError> {
-        solve_scene::<S>(self).map_err(|e| scene_error(self, options, e))
+    fn solve_in<S: Scalar>(
+        &self,
+        options: &Options,
+    ) -> Result<SceneSolution<S>, crate::document::Refusal> {
+        solve_scene::<S>(self).map_err(|e| crate::document::Refusal {
+            past_exact_limits: match &e.error {
+                crate::solve::SolveError::Arith(crate::exact::ArithError::TooLarge(what)) => {
+                    Some((*what).to_owned())
+                }
+                _ => None,
+            },
+            error: scene_error(self, options, e),
+        })
     }
 
     /// The interval twin decides the visible hit, the geometry alone.
@@ -56,7 +67,7 @@ impl Worked for Scene {
         solution: &SceneSolution<S>,
         options: &Options,
         backend: &dyn Backend,
-        note: Option<String>,
+        note: Option<crate::document::precision::Fallback>,
         decision_uncertain: bool,
     ) -> Result<Document, ReportError> {
         scene_document(self, solution, options, backend, note, decision_uncertain)
@@ -139,7 +150,7 @@ fn scene_document<S: Scalar>(
     s: &SceneSolution<S>,
     options: &Options,
     backend: &dyn Backend,
-    note: Option<String>,
+    note: Option<crate::document::precision::Fallback>,
     decision_uncertain: bool,
 ) -> Result<Document, ReportError> {
     let lang = options.lang.or(scene.lang).unwrap_or_default();
@@ -173,7 +184,7 @@ pub fn scene_view<S: Scalar>(
     s: &SceneSolution<S>,
     options: &Options,
     backend: &dyn Backend,
-    note: Option<String>,
+    note: Option<crate::document::precision::Fallback>,
     templates: &Templates,
     t: &Strings,
 ) -> Result<SceneView, ReportError> {

@@ -664,6 +664,9 @@ pub struct HeadView {
     /// the format) that has no exact cosine and sine; the catalogue's `precision_note`
     /// says why.
     pub precision_note: Option<String>,
+    /// When exact mode ran past its limits under `--precision auto`: what ran out; the
+    /// catalogue's `precision_note_limits` says the document is in f64 for it.
+    pub exact_limits: Option<String>,
     /// In a float mode: hit or miss (or tangency) lies within the computation's own
     /// rounding error, so the answer may be wrong.
     pub decision_uncertain: bool,
@@ -680,9 +683,15 @@ impl HeadView {
         statement: Option<&Text>,
         lang: Lang,
         precision: &'static str,
-        note: Option<String>,
+        note: Option<crate::document::precision::Fallback>,
         escape: &TextEscaper,
     ) -> HeadView {
+        use crate::document::precision::Fallback;
+        let (angle, limits) = match note {
+            Some(Fallback::Angle(a)) => (Some(a), None),
+            Some(Fallback::ExactLimits(what)) => (None, Some((escape.title)(&what))),
+            None => (None, None),
+        };
         HeadView {
             lang: lang.code(),
             title: title.map(|t| (escape.title)(t.in_lang_or_any(lang))),
@@ -692,7 +701,8 @@ impl HeadView {
                 .map(escape.statement),
             figure: None,
             precision,
-            precision_note: note.map(|degrees| match Exact::parse(&degrees) {
+            exact_limits: limits,
+            precision_note: angle.map(|degrees| match Exact::parse(&degrees) {
                 Ok(angle) => format!("${}^\\circ$", angle.to_latex()),
                 Err(_) => format!("{}°", (escape.title)(&degrees)),
             }),
@@ -805,7 +815,7 @@ impl DocumentView {
         s: &Solution<S>,
         lang: Lang,
         policy: &DisplayPolicy,
-        precision_note: Option<String>,
+        precision_note: Option<crate::document::precision::Fallback>,
         escape: &TextEscaper,
     ) -> DocumentView {
         let steps: Vec<StepShown> = s

@@ -236,7 +236,7 @@ fn a_field_past_sixteen_roots_is_refused_at_once() {
     for n in [20, 30] {
         let file = dir.path().join(format!("roots-{n}.toml"));
         std::fs::write(&file, many_roots(n)).unwrap();
-        let (o, took) = timed(&["solve", file.to_str().unwrap()]);
+        let (o, took) = timed(&["solve", file.to_str().unwrap(), "--precision", "exact"]);
         one_line_error(
             &o,
             "more than 16 square roots is too large for exact arithmetic; use --precision f64",
@@ -245,6 +245,12 @@ fn a_field_past_sixteen_roots_is_refused_at_once() {
         // The advice holds: in f64 the same file is solved.
         let o = raysteps(&["solve", file.to_str().unwrap(), "--precision", "f64"]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        // And `auto`, the default, falls back to f64 itself, with a note (#29).
+        let o = raysteps(&["solve", file.to_str().unwrap(), "--lang", "en"]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let t = raysteps::document::strings(raysteps::problem::Lang::En, None).unwrap();
+        let text = String::from_utf8_lossy(&o.stdout);
+        assert!(text.contains(&t["precision_note_limits"]), "{text}");
     }
     // One number with 20 roots cannot be read exactly at all: said where it is.
     let sum: Vec<String> = [
