@@ -47,6 +47,8 @@ struct Set<'a, T: Serialize> {
     variants: &'a [T],
     t: &'a Strings,
     lang: &'static str,
+    /// Every variant's test is a quadratic (A, B, C, Δ): the key tabulates them.
+    quadratic: bool,
 }
 
 /// The class documents of a set of variants: the sheet, the key, and the files the key
@@ -215,6 +217,7 @@ pub fn sheet_and_key(
             variants: &views,
             t: &t,
             lang: lang.code(),
+            quadratic: false,
         },
     )?;
     let key = templates.render(
@@ -224,6 +227,12 @@ pub fn sheet_and_key(
             variants: &entries,
             t: &t,
             lang: lang.code(),
+            quadratic: !entries.is_empty()
+                && entries.iter().all(|e| {
+                    e.view
+                        .pointer("/work/discriminant")
+                        .is_some_and(|d| !d.is_null())
+                }),
         },
     )?;
     if options.format != Format::Html {

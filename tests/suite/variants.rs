@@ -136,6 +136,31 @@ fn the_command_writes_files_sheet_and_key() {
             && key.matches("## Worked solution — Exercise").count() == 5,
         "{key}"
     );
+    // The key's second table gives each variant's A, B, C and Δ (#29), as its own JSON
+    // correction has them; the table's t is a root of that quadratic.
+    for n in 1..=5 {
+        let file = dir.path().join(format!("variant-{n:02}.toml"));
+        let o = run(&["solve", file.to_str().unwrap(), "--format", "json"]);
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let q = &v["quadratic"];
+        let row = format!(
+            "| {n} | ${}$ | ${}$ | ${}$ | ${}$ |",
+            q["a"]["latex"].as_str().unwrap(),
+            q["b"]["latex"].as_str().unwrap(),
+            q["c"]["latex"].as_str().unwrap(),
+            q["discriminant"]["latex"].as_str().unwrap()
+        );
+        assert!(key.contains(&row), "{row} in {key}");
+        let f = |k: &str| q[k]["value"].as_f64().unwrap();
+        if let Some(i) = v["first_hit"].as_u64() {
+            let t = v["hits"][i as usize]["t"]["value"].as_f64().unwrap();
+            let residual = f("a") * t * t + f("b") * t + f("c");
+            assert!(
+                residual.abs() < 1e-9 * (f("c").abs() + 1.0),
+                "variant {n}: {residual}"
+            );
+        }
+    }
     // Each correction shows its figure, written beside the key: the very figure `solve -o`
     // writes for that variant's file.
     for n in 1..=5 {
