@@ -6,7 +6,8 @@
 //! A template is a problem file (one object and a ray, or a scene) in which any number may be `{ pick = [1, 2, "sqrt(2)"] }`
 //! (one of the values) or `{ range = [lo, hi] }` with an optional `step` (an integer from
 //! lo to hi). An optional `[variants]` table sets the constraints: `hit = true` (the ray
-//! must hit), `t = "rational"` or `"short"` (the first t rational, or at most 24
+//! must hit, crossing the surface: a grazing first hit — tangent, or one point of a
+//! solid — only with `tangent = true`), `t = "rational"` or `"short"` (the first t rational, or at most 24
 //! characters exact), and variants are always distinct. The generator is SplitMix64
 //! seeded with `--seed`, placeholders are drawn in the file's key order, so one seed gives
 //! the same variants on every machine.
@@ -33,6 +34,9 @@ pub enum TForm {
 pub struct Constraints {
     pub hit: bool,
     pub t: TForm,
+    /// `tangent = true`: a grazing first hit is allowed; by default a class's `hit = true`
+    /// asks for proper crossings (a tangent variant is a different exercise).
+    pub tangent: bool,
 }
 
 /// One variant: its problem file, what it holds (one object, or a scene), and its answers.
@@ -74,6 +78,18 @@ pub struct Answers {
     pub t: (String, f64),
     pub point_world: [(String, f64); 3],
     pub normal_world: [(String, f64); 3],
+    /// The first hit only grazes the surface: the ray is tangent there (its normal is
+    /// perpendicular to the ray), or it touches a solid at one point (a double root, a
+    /// cube's edge).
+    #[serde(skip)]
+    pub grazing: bool,
+}
+
+/// Whether hit `i` of a solution grazes its surface (see [`Answers::grazing`]).
+fn grazes(s: &crate::solve::Solution<Exact>, i: usize) -> bool {
+    let h = &s.hits[i];
+    h.normal_object.dot(&s.ray_object.direction).is_zero()
+        || (s.shape.encloses() && s.hits.len() == 1)
 }
 
 fn error(file: &str, message: String) -> ProblemError {
@@ -153,21 +169,28 @@ fn instantiate(
 
 fn answers(input: &Input) -> Option<Answers> {
     let pair = |x: &Exact| (x.to_plain(), x.to_f64());
-    let of = |h: &Hit<Exact>, object| Answers {
+    let of = |h: &Hit<Exact>, object, grazing| Answers {
         object,
         t: pair(&h.t),
         point_world: h.point_world.to_array().each_ref().map(pair),
         normal_world: h.normal_world.to_array().each_ref().map(pair),
+        grazing,
     };
     match input {
         Input::Problem(problem) => {
             let s = solve_with::<Exact>(problem, Formulas::Textbook).ok()?;
-            Some(of(&s.hits[s.first_hit?], None))
+            let i = s.first_hit?;
+            Some(of(&s.hits[i], None, grazes(&s, i)))
         }
         Input::Scene(scene) => {
             let s = solve_scene_with::<Exact>(scene, Formulas::Textbook).ok()?;
             let r = s.first_hit?;
-            Some(of(&s.objects[r.object].hits[r.hit], Some(r.object + 1)))
+            let object = &s.objects[r.object];
+            Some(of(
+                &object.hits[r.hit],
+                Some(r.object + 1),
+                grazes(object, r.hit),
+            ))
         }
     }
 }
@@ -193,9 +216,14 @@ pub fn generate(
         None => Constraints {
             hit: false,
             t: TForm::Any,
+            tangent: true,
         },
         Some(toml::Value::Table(c)) => {
             let hit = c.get("hit").and_then(toml::Value::as_bool).unwrap_or(false);
+            let tangent = c
+                .get("tangent")
+                .and_then(toml::Value::as_bool)
+                .unwrap_or(!hit);
             let t = match c.get("t").and_then(toml::Value::as_str) {
                 None | Some("any") => TForm::Any,
                 Some("rational") => TForm::Rational,
@@ -209,13 +237,16 @@ pub fn generate(
                     ));
                 }
             };
-            if let Some(k) = c.keys().find(|k| *k != "hit" && *k != "t") {
+            if let Some(k) = c
+                .keys()
+                .find(|k| !["hit", "t", "tangent"].contains(&k.as_str()))
+            {
                 return Err(error(
                     file,
-                    format!("[variants] has an unknown key `{k}`; it takes hit and t"),
+                    format!("[variants] has an unknown key `{k}`; it takes hit, t and tangent"),
                 ));
             }
-            Constraints { hit, t }
+            Constraints { hit, t, tangent }
         }
         Some(_) => {
             return Err(error(
@@ -244,6 +275,7 @@ pub fn generate(
         let answers = answers(&input);
         let meets = match &answers {
             None => !constraints.hit && constraints.t == TForm::Any,
+            Some(a) if a.grazing && !constraints.tangent => false,
             Some(a) => match constraints.t {
                 TForm::Any => true,
                 TForm::Rational => Exact::parse(&a.t.0).is_ok_and(|t| t.is_rational()),

@@ -64,12 +64,38 @@ fn every_variant_meets_the_constraints() {
             "{scale_x}"
         );
     }
-    let rational = "[variants]\nhit = true\nt = \"rational\"\n[object]\nshape = \"sphere\"\nscale = { pick = [1, 2] }\n\
+    // Rational t with these numbers is mostly a tangent's: asked for.
+    let rational = "[variants]\nhit = true\ntangent = true\nt = \"rational\"\n[object]\nshape = \"sphere\"\nscale = { pick = [1, 2] }\n\
                     [ray]\norigin = [{ range = [-4, 4] }, { range = [-4, 4] }, 5]\ndirection = [0, 0, -1]\n";
     for v in generate(rational, "r.toml", 5, 3).unwrap() {
         let s = solve::<Exact>(v.problem().unwrap()).unwrap();
         assert!(s.hits[s.first_hit.unwrap()].t.is_rational());
     }
+}
+
+/// `hit = true` asks for proper crossings, unless the template says `tangent = true`
+/// (#29: a class drew a tangent variant and the key did not flag it). The unit sphere and
+/// a ray along −z from (x, y, 5), x and y in {−1, 0, 1}: by hand it crosses when
+/// x² + y² < 1 (only (0, 0)), is tangent when x² + y² = 1 (four origins), misses otherwise.
+#[test]
+fn a_hit_is_a_crossing_unless_tangents_are_asked_for() {
+    let template = |tangent: &str| {
+        format!(
+            "[variants]\nhit = true\n{tangent}[object]\nshape = \"sphere\"\n\
+             [ray]\norigin = [{{ range = [-1, 1] }}, {{ range = [-1, 1] }}, 5]\ndirection = [0, 0, -1]\n"
+        )
+    };
+    let origin = |v: &raysteps::class::variants::Variant| {
+        let p = v.problem().unwrap();
+        let x = |k: usize| p.ray.origin[k].to_f64();
+        x(0) * x(0) + x(1) * x(1)
+    };
+    let crossing = generate(&template(""), "c.toml", 1, 1).unwrap();
+    assert_eq!(origin(&crossing[0]), 0.0);
+    assert!(generate(&template(""), "c.toml", 2, 1).is_err());
+    let all = generate(&template("tangent = true\n"), "t.toml", 5, 1).unwrap();
+    let tangent = all.iter().filter(|v| origin(v) == 1.0).count();
+    assert_eq!(tangent, 4);
 }
 
 #[test]
