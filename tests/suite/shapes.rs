@@ -572,7 +572,7 @@ fn the_books_cone_scenarios() {
         q.x.clone() * q.x.clone() + q.z.clone() * q.z.clone(),
         q.y.clone() * q.y.clone()
     );
-    assert!(says(&correction(&p), "side_single_root"));
+    assert!(says(&correction(&p), "side_single_root_cone"));
     let closed = "minimum = -0.5\nmaximum = 0.5\nclosed = true";
     for (o, d, count) in [
         (["0", "0", "-5"], ["0", "1", "0"], 0),
@@ -1018,4 +1018,44 @@ fn a_ray_in_a_face_plane_runs_along_the_cube_and_does_not_cross_it() {
         assert!(md.contains(&along), "{md}");
         assert!(!md.contains(&strings["cube_through"]), "{md}");
     }
+}
+
+/// The cone's quadratic when A ≤ 0 (#29), by hand. From (0, −2, 1/2) along (0, 1, 0):
+/// A = 0 + 0 − 1 = −1, B = 2(0 − (−2)(1) + 0) = 4, C = 0 − 4 + 1/4 = −15/4, Δ = 16 − 15
+/// = 1, so (−B − √Δ)/2A = 5/2 is the larger root and (−B + √Δ)/2A = 3/2 the smaller: the
+/// correction says why and numbers them ascending with their own formulas (y = −1/2 and
+/// 1/2, both on x² + z² = y²). Along (1, 1, 0): A = 1 − 1 = 0 and B = 4, the ray is
+/// parallel to a generator, one root t = −C/B = 15/16.
+#[test]
+fn the_cones_quadratic_with_a_negative_or_zero_says_why() {
+    let cone = |direction: &str| {
+        Problem::from_toml(
+            &format!(
+                "[object]\nshape = \"cone\"\n[ray]\norigin = [0, -2, 0.5]\ndirection = {direction}\n"
+            ),
+            "cone.toml",
+        )
+        .unwrap()
+    };
+    let options = Options {
+        lang: Some(raysteps::problem::Lang::Fr),
+        figure: false,
+        ..Options::new(Format::Markdown)
+    };
+    let steep = cone("[0, 1, 0]");
+    let s = solve::<Exact>(&steep).unwrap();
+    let t: Vec<String> = s.hits.iter().map(|h| h.t.to_plain()).collect();
+    assert_eq!(t, ["3/2", "5/2"]);
+    let md = render_text(&steep, &options).unwrap();
+    assert!(says(&md, "side_a_negative"), "{md}");
+    assert!(
+        md.contains("t_1 = \\frac{-B + \\sqrt{\\Delta}}{2A} = \\frac{3}{2}"),
+        "{md}"
+    );
+    let along = cone("[1, 1, 0]");
+    let s = solve::<Exact>(&along).unwrap();
+    let t: Vec<String> = s.hits.iter().map(|h| h.t.to_plain()).collect();
+    assert_eq!(t, ["15/16"]);
+    let md = render_text(&along, &options).unwrap();
+    assert!(says(&md, "side_single_root_cone"), "{md}");
 }

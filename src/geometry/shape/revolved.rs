@@ -405,6 +405,9 @@ pub fn view<S: Scalar>(
         "c": policy.number(&work.c),
         "discriminant": policy.number(&work.discriminant),
         "a_zero": work.a.is_zero(),
+        // A < 0 (a cone, whose A = v_x² + v_z² − v_y² can be): (−B − √Δ)/2A is then the
+        // larger root, and the roots, numbered ascending, swap their formulas.
+        "a_negative": work.a.sign() == Ordering::Less,
         "b_zero": work.b.is_zero(),
         // A = B = C = 0: the ray runs along the side.
         "in_surface": work.a.is_zero() && work.b.is_zero() && work.c.is_zero(),
