@@ -292,7 +292,42 @@ impl Worked for Problem {
         note: Option<crate::document::precision::Fallback>,
         decision_uncertain: bool,
     ) -> Result<Document, ReportError> {
-        document(self, solution, options, backend, note, decision_uncertain)
+        let json = SolutionJson::of(solution);
+        if let Some(numbers) = backend.render_numbers(&json) {
+            return numbers;
+        }
+        let lang = options.lang.or(self.lang).unwrap_or_default();
+        let dir = options.templates.as_deref();
+        let templates = Templates::load(dir);
+        let t = templates::strings_for(lang, dir, backend.escaper())?;
+        let mut view = DocumentView::of(
+            self,
+            solution,
+            lang,
+            &policy(lang, options),
+            note,
+            backend.escaper(),
+        );
+        view.head.decision_uncertain = decision_uncertain;
+        if let Some(ext) = backend.partials() {
+            view.shape_text =
+                templates.shape_text(&view, &t, ext, view.head.statement.is_none())?;
+        }
+        let mut files = Vec::new();
+        if options.figure
+            && let Some(file) = figure_file(backend.figure_place(), options)
+        {
+            let png = draw_figure(solution, &t, lang, options.figure_size);
+            view.head.figure = Some(place_figure(png, file, &mut files));
+        }
+        backend.render(Job {
+            json,
+            view,
+            t,
+            templates: &templates,
+            fragment: options.fragment && options.format == Format::Latex,
+            files,
+        })
     }
 }
 
@@ -493,49 +528,4 @@ pub fn policy(lang: Lang, options: &Options) -> DisplayPolicy {
         max_exact_len: options.max_exact_len,
         ..DisplayPolicy::for_lang(lang)
     }
-}
-
-fn document<S: Scalar>(
-    problem: &Problem,
-    solution: &Solution<S>,
-    options: &Options,
-    backend: &dyn Backend,
-    note: Option<crate::document::precision::Fallback>,
-    decision_uncertain: bool,
-) -> Result<Document, ReportError> {
-    let json = SolutionJson::of(solution);
-    if let Some(numbers) = backend.render_numbers(&json) {
-        return numbers;
-    }
-    let lang = options.lang.or(problem.lang).unwrap_or_default();
-    let dir = options.templates.as_deref();
-    let templates = Templates::load(dir);
-    let t = templates::strings_for(lang, dir, backend.escaper())?;
-    let mut view = DocumentView::of(
-        problem,
-        solution,
-        lang,
-        &policy(lang, options),
-        note,
-        backend.escaper(),
-    );
-    view.head.decision_uncertain = decision_uncertain;
-    if let Some(ext) = backend.partials() {
-        view.shape_text = templates.shape_text(&view, &t, ext, view.head.statement.is_none())?;
-    }
-    let mut files = Vec::new();
-    if options.figure
-        && let Some(file) = figure_file(backend.figure_place(), options)
-    {
-        let png = draw_figure(solution, &t, lang, options.figure_size);
-        view.head.figure = Some(place_figure(png, file, &mut files));
-    }
-    backend.render(Job {
-        json,
-        view,
-        t,
-        templates: &templates,
-        fragment: options.fragment && options.format == Format::Latex,
-        files,
-    })
 }

@@ -70,7 +70,28 @@ impl Worked for Scene {
         note: Option<crate::document::precision::Fallback>,
         decision_uncertain: bool,
     ) -> Result<Document, ReportError> {
-        scene_document(self, solution, options, backend, note, decision_uncertain)
+        let lang = options.lang.or(self.lang).unwrap_or_default();
+        let dir = options.templates.as_deref();
+        let t = crate::document::templates::strings_for(lang, dir, backend.escaper())?;
+        let templates = Templates::load(dir);
+        let mut view = scene_view(self, solution, options, backend, note, &templates, &t)?;
+        view.head.decision_uncertain = decision_uncertain;
+        let mut files = Vec::new();
+        if options.figure
+            && let Some(file) = figure_file(backend.figure_place(), options)
+        {
+            let png = crate::document::draw_scene_figure(solution, &t, lang, options.figure_size);
+            view.head.figure = Some(crate::document::place_figure(png, file, &mut files));
+        }
+        backend.render_scene(SceneJob {
+            json: SceneJson::of(self, solution, &t),
+            view,
+            t,
+            templates: &templates,
+            fragment: options.fragment && options.format == Format::Latex,
+            headings: backend.scene_headings(),
+            files,
+        })
     }
 }
 
@@ -143,38 +164,6 @@ pub fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportErr
             },
         }),
     }
-}
-
-fn scene_document<S: Scalar>(
-    scene: &Scene,
-    s: &SceneSolution<S>,
-    options: &Options,
-    backend: &dyn Backend,
-    note: Option<crate::document::precision::Fallback>,
-    decision_uncertain: bool,
-) -> Result<Document, ReportError> {
-    let lang = options.lang.or(scene.lang).unwrap_or_default();
-    let dir = options.templates.as_deref();
-    let t = crate::document::templates::strings_for(lang, dir, backend.escaper())?;
-    let templates = Templates::load(dir);
-    let mut view = scene_view(scene, s, options, backend, note, &templates, &t)?;
-    view.head.decision_uncertain = decision_uncertain;
-    let mut files = Vec::new();
-    if options.figure
-        && let Some(file) = figure_file(backend.figure_place(), options)
-    {
-        let png = crate::document::draw_scene_figure(s, &t, lang, options.figure_size);
-        view.head.figure = Some(crate::document::place_figure(png, file, &mut files));
-    }
-    backend.render_scene(SceneJob {
-        json: SceneJson::of(scene, s, &t),
-        view,
-        t,
-        templates: &templates,
-        fragment: options.fragment && options.format == Format::Latex,
-        headings: backend.scene_headings(),
-        files,
-    })
 }
 
 /// The view of a solved scene for `backend`: each object's section rendered in its format,
