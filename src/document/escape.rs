@@ -604,7 +604,8 @@ pub fn latex_sentence(key: &str, sentence: &str) -> String {
     out
 }
 
-/// Whether a `*_tex` sentence is text under `\emph`, `\textit` or `\textbf` only.
+/// Whether a `*_tex` sentence is text under `\emph`, `\textit`, `\textbf`, `\text` or
+/// `\vec` only: markup that reads no file and defines nothing.
 fn tex_markup_is_safe(sentence: &str) -> bool {
     if sentence.contains("^^") || sentence.contains(['$', '#', '%', '&', '~', '^', '_']) {
         return false;
@@ -615,7 +616,7 @@ fn tex_markup_is_safe(sentence: &str) -> bool {
             .chars()
             .take_while(char::is_ascii_alphabetic)
             .collect();
-        if !["emph", "textit", "textbf"].contains(&name.as_str()) {
+        if !["emph", "textit", "textbf", "vec", "text"].contains(&name.as_str()) {
             return false;
         }
         rest = &rest[at + 1 + name.len()..];
