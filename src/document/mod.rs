@@ -320,14 +320,14 @@ impl Worked for Problem {
             let png = draw_figure(solution, &t, lang, options.figure_size);
             view.head.figure = Some(place_figure(png, file, &mut files));
         }
-        backend.render(Job {
+        backend.render(backend::Render::Problem(Job {
             json,
             view,
             t,
             templates: &templates,
             fragment: options.fragment && options.format == Format::Latex,
             files,
-        })
+        }))
     }
 }
 

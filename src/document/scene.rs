@@ -83,7 +83,7 @@ impl Worked for Scene {
             let png = crate::document::draw_scene_figure(solution, &t, lang, options.figure_size);
             view.head.figure = Some(crate::document::place_figure(png, file, &mut files));
         }
-        backend.render_scene(SceneJob {
+        backend.render(crate::document::backend::Render::Scene(SceneJob {
             json: SceneJson::of(self, solution, &t),
             view,
             t,
@@ -91,7 +91,7 @@ impl Worked for Scene {
             fragment: options.fragment && options.format == Format::Latex,
             headings: backend.scene_headings(),
             files,
-        })
+        }))
     }
 }
 

@@ -3,9 +3,8 @@
 
 use serde::Serialize;
 
-use crate::document::backend::SceneJob;
 use crate::document::backend::templated::{MARKDOWN, MARKDOWN_NESTED, STATEMENT, Templated};
-use crate::document::backend::{Backend, FigurePlace, Job};
+use crate::document::backend::{Backend, FigurePlace, Render};
 use crate::document::escape::{self, TextEscaper};
 use crate::document::templates::{Strings, Templates};
 use crate::document::{Document, ReportError};
@@ -134,59 +133,62 @@ impl Backend for Html {
         self.markdown.scene_headings()
     }
 
-    fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError> {
-        let from_markdown = crate::document::html::from_markdown;
-        if self.statement {
-            return Ok(Document {
-                body: from_markdown(&job.text("md", "statement")?).into_bytes(),
-                text: true,
-                files: Vec::new(),
-            });
+    fn render(&self, job: Render<'_>) -> Result<Document, ReportError> {
+        match job {
+            Render::Problem(job) => {
+                let markdown = self.markdown.text(&job, false)?;
+                let text = if self.page {
+                    let title = page_title(job.view.head.plain_title.as_deref(), &job.t);
+                    page(job.templates, job.view.head.lang, &title, &markdown)?
+                } else {
+                    crate::document::html::from_markdown(&markdown)
+                };
+                Ok(Document {
+                    body: text.into_bytes(),
+                    text: true,
+                    files: Vec::new(),
+                })
+            }
+            Render::Scene(job) => {
+                let from_markdown = crate::document::html::from_markdown;
+                if self.statement {
+                    return Ok(Document {
+                        body: from_markdown(&job.text("md", "statement")?).into_bytes(),
+                        text: true,
+                        files: Vec::new(),
+                    });
+                }
+                let body = job.templates.render(
+                    "scene.html",
+                    &ScenePage {
+                        head: from_markdown(&job.text("md", "head")?),
+                        objects: job
+                            .view
+                            .objects
+                            .iter()
+                            .map(|o| ObjectPart {
+                                number: o.number.clone(),
+                                summary: o.summary.clone(),
+                                body: from_markdown(&o.section),
+                            })
+                            .collect(),
+                        tail: from_markdown(&job.text("md", "tail")?),
+                        swatch: job.view.shading.as_ref().map(|s| s.colour.hex.clone()),
+                        t: &job.t,
+                    },
+                )?;
+                let text = if self.page {
+                    let title = page_title(job.view.head.plain_title.as_deref(), &job.t);
+                    page_of_html(job.templates, job.view.head.lang, &title, body)?
+                } else {
+                    body
+                };
+                Ok(Document {
+                    body: text.into_bytes(),
+                    text: true,
+                    files: Vec::new(),
+                })
+            }
         }
-        let body = job.templates.render(
-            "scene.html",
-            &ScenePage {
-                head: from_markdown(&job.text("md", "head")?),
-                objects: job
-                    .view
-                    .objects
-                    .iter()
-                    .map(|o| ObjectPart {
-                        number: o.number.clone(),
-                        summary: o.summary.clone(),
-                        body: from_markdown(&o.section),
-                    })
-                    .collect(),
-                tail: from_markdown(&job.text("md", "tail")?),
-                swatch: job.view.shading.as_ref().map(|s| s.colour.hex.clone()),
-                t: &job.t,
-            },
-        )?;
-        let text = if self.page {
-            let title = page_title(job.view.head.plain_title.as_deref(), &job.t);
-            page_of_html(job.templates, job.view.head.lang, &title, body)?
-        } else {
-            body
-        };
-        Ok(Document {
-            body: text.into_bytes(),
-            text: true,
-            files: Vec::new(),
-        })
-    }
-
-    fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
-        let markdown = self.markdown.text(&job, false)?;
-        let text = if self.page {
-            let title = page_title(job.view.head.plain_title.as_deref(), &job.t);
-            page(job.templates, job.view.head.lang, &title, &markdown)?
-        } else {
-            crate::document::html::from_markdown(&markdown)
-        };
-        Ok(Document {
-            body: text.into_bytes(),
-            text: true,
-            files: Vec::new(),
-        })
     }
 }

@@ -1,8 +1,7 @@
 //! JSON: the solution's numbers (see `view::SolutionJson`, a contract with test suites),
 //! no template, no figure.
 
-use crate::document::backend::SceneJob;
-use crate::document::backend::{Backend, FigurePlace, Job};
+use crate::document::backend::{Backend, FigurePlace, Render};
 use crate::document::escape::{MARKDOWN, TextEscaper};
 use crate::document::view::SolutionJson;
 use crate::document::{Document, ReportError};
@@ -23,10 +22,6 @@ impl Backend for Json {
         None
     }
 
-    fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
-        json(&job.json)
-    }
-
     fn render_numbers(&self, json_view: &SolutionJson) -> Option<Result<Document, ReportError>> {
         Some(json(json_view))
     }
@@ -36,8 +31,11 @@ impl Backend for Json {
         &[]
     }
 
-    fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError> {
-        json(&job.json)
+    fn render(&self, job: Render<'_>) -> Result<Document, ReportError> {
+        match job {
+            Render::Problem(job) => json(&job.json),
+            Render::Scene(job) => json(&job.json),
+        }
     }
 }
 

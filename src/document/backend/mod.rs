@@ -66,8 +66,8 @@ pub trait Backend {
     /// The extension of the templates this format renders its shape partials from, if any.
     fn partials(&self) -> Option<&'static str>;
 
-    /// The finished document.
-    fn render(&self, job: Job<'_>) -> Result<Document, ReportError>;
+    /// The finished document of a one-object problem or of a scene.
+    fn render(&self, job: Render<'_>) -> Result<Document, ReportError>;
 
     /// The document of a format that writes the solution's numbers alone (JSON), from them
     /// alone: no sentence, template or view is built for it. `None` for a format with text.
@@ -79,9 +79,16 @@ pub trait Backend {
     /// turn (the objects' sections take them from the second on), and in LaTeX its
     /// appendix's objects.
     fn scene_headings(&self) -> &'static [&'static str];
+}
 
-    /// The finished document of a scene.
-    fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError>;
+/// What a backend renders: a one-object problem's view, or a scene's.
+#[allow(
+    clippy::large_enum_variant,
+    reason = "one a document, built and moved once"
+)]
+pub enum Render<'a> {
+    Problem(Job<'a>),
+    Scene(SceneJob<'a>),
 }
 
 /// The backend of a format.

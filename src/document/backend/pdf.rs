@@ -1,9 +1,8 @@
 //! PDF: the LaTeX document (never a fragment) run through pdflatex, the figure beside it in
 //! pdflatex's folder.
 
-use crate::document::backend::SceneJob;
 use crate::document::backend::templated::LATEX;
-use crate::document::backend::{Backend, FigurePlace, Job};
+use crate::document::backend::{Backend, FigurePlace, Render};
 use crate::document::escape::{self, TextEscaper};
 use crate::document::{Document, ReportError, pdflatex};
 
@@ -22,25 +21,28 @@ impl Backend for Pdf {
         Some("tex")
     }
 
-    fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
-        let tex = LATEX.text(&job, false)?;
-        Ok(Document {
-            body: pdflatex::pdf(&tex, &job.files)?,
-            text: false,
-            files: Vec::new(),
-        })
-    }
-
     fn scene_headings(&self) -> &'static [&'static str] {
         LATEX.scene_headings()
     }
 
-    fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError> {
-        let tex = job.text("tex", "all")?;
-        Ok(Document {
-            body: pdflatex::pdf(&tex, &job.files)?,
-            text: false,
-            files: Vec::new(),
-        })
+    fn render(&self, job: Render<'_>) -> Result<Document, ReportError> {
+        match job {
+            Render::Problem(job) => {
+                let tex = LATEX.text(&job, false)?;
+                Ok(Document {
+                    body: pdflatex::pdf(&tex, &job.files)?,
+                    text: false,
+                    files: Vec::new(),
+                })
+            }
+            Render::Scene(job) => {
+                let tex = job.text("tex", "all")?;
+                Ok(Document {
+                    body: pdflatex::pdf(&tex, &job.files)?,
+                    text: false,
+                    files: Vec::new(),
+                })
+            }
+        }
     }
 }

@@ -1,10 +1,9 @@
 //! Markdown and LaTeX: each one template of the view (`solution.md`, `solution.tex`), the
 //! figure in a file beside the document. HTML and PDF are built on their text.
 
-use crate::document::backend::SceneJob;
 use crate::document::backend::{
     Backend, FigurePlace, Job, LATEX_HEADINGS, LATEX_HEADINGS_NESTED, MARKDOWN_HEADINGS,
-    MARKDOWN_HEADINGS_NESTED,
+    MARKDOWN_HEADINGS_NESTED, Render,
 };
 use crate::document::escape::{self, TextEscaper};
 use crate::document::{Document, Format, ReportError};
@@ -113,21 +112,24 @@ impl Backend for Templated {
         self.scene_headings
     }
 
-    fn render(&self, job: Job<'_>) -> Result<Document, ReportError> {
-        let text = self.text(&job, job.fragment)?;
-        Ok(Document {
-            body: text.into_bytes(),
-            text: true,
-            files: job.files,
-        })
-    }
-
-    fn render_scene(&self, job: SceneJob<'_>) -> Result<Document, ReportError> {
-        let text = job.text(self.ext, "all")?;
-        Ok(Document {
-            body: text.into_bytes(),
-            text: true,
-            files: job.files,
-        })
+    fn render(&self, job: Render<'_>) -> Result<Document, ReportError> {
+        match job {
+            Render::Problem(job) => {
+                let text = self.text(&job, job.fragment)?;
+                Ok(Document {
+                    body: text.into_bytes(),
+                    text: true,
+                    files: job.files,
+                })
+            }
+            Render::Scene(job) => {
+                let text = job.text(self.ext, "all")?;
+                Ok(Document {
+                    body: text.into_bytes(),
+                    text: true,
+                    files: job.files,
+                })
+            }
+        }
     }
 }
