@@ -632,3 +632,34 @@ fn a_later_step_is_judged_against_the_students_own_earlier_values() {
         .unwrap();
     assert!(t.get("consistent_with").is_none(), "{t}");
 }
+
+/// The visible object answered by its name, as the statement writes it (#30): the camera
+/// example's objects are "sphère", "petite sphère" and "sol", and the pixel's ray sees the
+/// sphère first (its t = 2√5 is the smallest, by the example's own file: the floor's is
+/// 5√5/2). A name is read as the object's number, whatever its case.
+#[test]
+fn the_visible_object_may_be_answered_by_its_name() {
+    let camera = raysteps::problem::EXAMPLES
+        .iter()
+        .find(|(n, _)| *n == "camera")
+        .unwrap()
+        .1;
+    let input = raysteps::problem::Input::from_toml(camera, "camera.toml").unwrap();
+    let judging = raysteps::class::check::Judging::default();
+    for (answer, right) in [
+        ("\"Sphère\"", true),
+        ("\"1. sphère\"", true),
+        ("1", true),
+        ("\"sol\"", false),
+    ] {
+        let report = raysteps::class::check::check_input(
+            &input,
+            &format!("first_hit = {answer}\n"),
+            "answers.toml",
+            judging,
+            raysteps::problem::Lang::Fr,
+        )
+        .unwrap();
+        assert_eq!(report.all_correct(), right, "{answer}: {report:?}");
+    }
+}

@@ -11,13 +11,14 @@
 
 use std::cmp::Ordering;
 
+use crate::document::Strings;
 use crate::exact::Exact;
 use crate::geometry::shape::Bounds;
 use crate::problem::{Lang, ProblemError, Scene};
 use crate::solve::scene::{HitRef, SceneError, SceneSolution, solve_scene_with};
 use crate::solve::{Formulas, Solution};
 
-use super::answer::{read_scene_answers, say};
+use super::answer::{Given, read_scene_answers, say};
 use super::key::{AnswerKey, Judging, KeyStep};
 use super::mistake::{Mistake, hit_values};
 use super::{Report, Step, checking, judge_steps, steps};
@@ -162,6 +163,23 @@ impl SceneKey {
 }
 
 /// Checks a scene's answers, the messages in `lang`.
+/// The object a student names (case and spaces aside): its own name, the name the
+/// documents give it ("objet 2"), either after its number ("2. sol").
+fn object_named(scene: &Scene, text: &str, t: &Strings) -> Option<usize> {
+    let norm = |s: &str| {
+        s.split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
+            .to_lowercase()
+    };
+    let said = norm(text.trim().trim_end_matches('.'));
+    (0..scene.objects.len()).find(|&k| {
+        let name = crate::document::scene_view::plain_name(scene, k, t);
+        let names = [name.clone(), format!("{}. {name}", k + 1)];
+        names.iter().any(|n| norm(n) == said)
+    })
+}
+
 pub fn check_scene(
     scene: &Scene,
     answers_text: &str,
@@ -175,8 +193,22 @@ pub fn check_scene(
         if !scene.lights.is_empty() {
             known.extend(super::shading::shading_steps(scene.lights.len()));
         }
-        let (mine, theirs) =
+        let (mut mine, theirs) =
             read_scene_answers(answers_text, answers_file, &known, &object_steps, t)?;
+        // The visible object may be answered by its name, as the statement writes it
+        // ("sphère B", "2. sol", "objet 3"): its number.
+        for (step, given) in &mut mine {
+            if *step != Step::FirstHit {
+                continue;
+            }
+            for g in given.iter_mut() {
+                if let Given::Unreadable(text) = g
+                    && let Some(k) = object_named(scene, text, t)
+                {
+                    *g = Given::Exact(Exact::from(k as i64 + 1));
+                }
+            }
+        }
         let key = SceneKey::new(scene, judging, lang).map_err(|e| {
             error(say(
                 t,
