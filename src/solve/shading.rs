@@ -719,14 +719,9 @@ pub fn follow<S: Scalar, R: Record>(
     let mut solutions = Vec::new();
     for object in &world.objects {
         // Every object's t's, for the containers rule; the kept hit is carried back below.
-        let met = Some(meet::<S, Silent>(
-            &object.prepared,
-            origin,
-            &direction,
-            world.formulas,
-        )?);
+        let s = meet::<S, Silent>(&object.prepared, origin, &direction, world.formulas)?;
         let k = solutions.len();
-        if let Some(s) = met.as_ref().filter(|s| !s.hits.is_empty()) {
+        if !s.hits.is_empty() {
             line.extend(s.hits.iter().enumerate().map(|(i, h)| (k, h.t.clone(), i)));
             if R::KEEPS {
                 hits.push(LineHits {
@@ -736,7 +731,7 @@ pub fn follow<S: Scalar, R: Record>(
                 });
             }
         }
-        solutions.push(met);
+        solutions.push(s);
     }
     // A stable sort: equal t keep the scene's order, as the primary ray's do.
     line.sort_by(|a, b| (a.1.clone() - &b.1).sign());
@@ -746,16 +741,13 @@ pub fn follow<S: Scalar, R: Record>(
             let (k, ref t, i) = line[at];
             let crossings: Vec<usize> = line.iter().map(|c| c.0).collect();
             let media = Media::at(&crossings, at, world);
-            let hit = solutions[k]
-                .as_ref()
-                .expect("a crossing is listed only for an object the ray met")
-                .surface(
-                    &world.objects[k].prepared,
-                    i,
-                    origin,
-                    &direction,
-                    world.formulas,
-                )?;
+            let hit = solutions[k].surface(
+                &world.objects[k].prepared,
+                i,
+                origin,
+                &direction,
+                world.formulas,
+            )?;
             let error = match world.offset {
                 Offset::ErrorBound => {
                     point_error(&world.source[k], origin, &direction, t, world.formulas)

@@ -7,7 +7,6 @@
 
 use super::answer::Given;
 use super::{Step, StepResult, Verdict};
-use crate::exact::Exact;
 
 /// What the key knows of the problem to redo a step from a student's values: the world ray
 /// and the object-space ray, in f64.
@@ -19,28 +18,16 @@ pub struct Carry {
     pub direction_object: [f64; 3],
 }
 
-/// Whether a given value is `value` by the rule that accepts a right answer: within the
-/// relative `tolerance` (of the value, or of 1 for a value near 0), or a decimal that is
-/// the value correctly rounded to its figures, with at least `sig_figs` of them.
+/// Whether a given value is `value` by the rule that accepts a right answer
+/// ([`super::key::agrees`]), its margin the relative `tolerance` of the value.
 fn agrees(given: &Given, value: f64, tolerance: f64, sig_figs: usize) -> bool {
-    let Some(x) = given.to_f64() else {
-        return false;
-    };
-    if !value.is_finite() {
-        return false;
-    }
-    if (x - value).abs() <= tolerance * value.abs().max(f64::MIN_POSITIVE) {
-        return true;
-    }
-    match given {
-        Given::Decimal {
-            value: written,
-            figures,
-        } if *figures >= sig_figs => Exact::from_f64(value).is_some_and(|v| {
-            Exact::parse(&v.to_decimal(*figures).format(true, '.')).is_ok_and(|r| r == *written)
-        }),
-        _ => false,
-    }
+    value.is_finite()
+        && super::key::agrees(
+            given,
+            value,
+            tolerance * value.abs().max(f64::MIN_POSITIVE),
+            sig_figs,
+        )
 }
 
 /// The student's value of a one-number step, when given and readable.

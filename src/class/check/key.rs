@@ -129,28 +129,47 @@ impl KeyMistake {
     /// student who took the second root of Situation A writes 4,26, not 4,2649).
     fn reproduces(&self, given: &[Given], sig_figs: usize) -> bool {
         given.len() == self.values.len()
-            && given.iter().enumerate().all(|(k, g)| {
-                let Some(x) = g.to_f64() else { return false };
-                if (x - self.values[k]).abs() <= self.margins[k] {
-                    return true;
-                }
-                match g {
-                    Given::Decimal { value, figures } if *figures >= sig_figs => self.rounded[k]
-                        .get(figures - 1)
-                        .and_then(|r| Exact::parse(r).ok())
-                        .is_some_and(|r| r == *value),
-                    _ => false,
-                }
-            })
+            && given
+                .iter()
+                .enumerate()
+                .all(|(k, g)| agrees(g, self.values[k], self.margins[k], sig_figs))
     }
 }
 
 /// A value's correct roundings to 1 … [`MISTAKE_ROUNDED_FIGURES`] figures.
 fn mistake_roundings(v: f64) -> Vec<String> {
-    let exact = Exact::from_f64(v).unwrap_or_default();
     (1..=MISTAKE_ROUNDED_FIGURES)
-        .map(|k| exact.to_decimal(k).format(true, '.'))
+        .map(|k| rounded(v, k))
         .collect()
+}
+
+/// `v` correctly rounded to `figures` significant figures, as text with a point.
+fn rounded(v: f64, figures: usize) -> String {
+    Exact::from_f64(v)
+        .unwrap_or_default()
+        .to_decimal(figures)
+        .format(true, '.')
+}
+
+/// Whether `given` is `value` by the rule that accepts a right answer: within `margin`, or
+/// a decimal that is `value` correctly rounded to the figures written, with at least
+/// `sig_figs` of them. A mistake is named by it, and an error carried forward.
+pub fn agrees(given: &Given, value: f64, margin: f64, sig_figs: usize) -> bool {
+    let Some(x) = given.to_f64() else {
+        return false;
+    };
+    if (x - value).abs() <= margin {
+        return true;
+    }
+    match given {
+        Given::Decimal {
+            value: written,
+            figures,
+        } if *figures >= sig_figs && value.is_finite() => {
+            Exact::parse(&rounded(value, *figures)).is_ok_and(|r| r == *written)
+        }
+        _ => false,
+    }
 }
 
 impl KeyValue {

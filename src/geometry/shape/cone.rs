@@ -13,12 +13,11 @@
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
-use crate::geometry::shape::NormalPart;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::revolved::{self, Extent, Revolved};
 use crate::geometry::shape::{
-    Bounds, Face, Formulas, Hits, Ray, Record, Shape, ShapeError, ShapeHit, ShapeSpec,
+    Bounds, Face, Formulas, Hits, NormalPart, Ray, Record, Shape, ShapeError, ShapeHit, ShapeSpec,
 };
 
 /// The double cone about y between its bounds.

@@ -9,12 +9,11 @@ use serde_json::json;
 use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
-use crate::geometry::shape::NormalPart;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
-    Bounds, Face, Formulas, Hits, Ray, Record, Shape, ShapeError, ShapeHit, ShapeSpec, Work,
-    plain_vector,
+    Bounds, Face, Formulas, Hits, NormalPart, Ray, Record, Shape, ShapeError, ShapeHit, ShapeSpec,
+    Work, plain_vector,
 };
 
 /// The plane through `point` with normal `normal` (non-zero).

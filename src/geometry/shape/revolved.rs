@@ -12,14 +12,13 @@ use serde_json::json;
 use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
-use crate::geometry::shape::NormalPart;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use arrayvec::ArrayVec;
 
 use crate::geometry::shape::{
-    Bounds, Face, Formulas, Hits, Ray, Record, Roots, ShapeError, ShapeHit, Slipped, Work,
-    quadratic_roots,
+    Bounds, Face, Formulas, Hits, NormalPart, Ray, Record, Roots, ShapeError, ShapeHit, Slipped,
+    Work, quadratic_roots,
 };
 
 /// The side of a shape of revolution, and its caps at the minimum and the maximum.

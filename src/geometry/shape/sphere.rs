@@ -17,12 +17,11 @@ use serde_json::json;
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
-use crate::geometry::shape::NormalPart;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
-    Bounds, Face, Formulas, Hits, Ray, Record, Roots, Shape, ShapeError, ShapeHit, ShapeSpec,
-    Slipped, Work, quadratic_roots,
+    Bounds, Face, Formulas, Hits, NormalPart, Ray, Record, Roots, Shape, ShapeError, ShapeHit,
+    ShapeSpec, Slipped, Work, quadratic_roots,
 };
 
 /// The unit sphere (R = 1, centre r_S = 0).
