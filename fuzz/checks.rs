@@ -389,3 +389,22 @@ pub fn xml_writer(data: &[u8]) {
         "{feedback:?}"
     );
 }
+
+/// Any bytes: the image reader answers an image of the size its header gives, or an error,
+/// never a panic; no header makes it store more than its pixels; an image it reads writes
+/// back as PPM and PNG that read as the same image.
+pub fn image_reader(data: &[u8]) {
+    use raysteps::figure::raster::{MAX_PIXELS, Raster};
+    match Raster::read(data) {
+        Ok(image) => {
+            let pixels = u64::from(image.width) * u64::from(image.height);
+            assert!(pixels <= MAX_PIXELS);
+            assert_eq!(image.rgb.len() as u64, 3 * pixels);
+            if pixels <= 4096 {
+                assert_eq!(Raster::read(&image.to_ppm()).as_ref(), Ok(&image));
+                assert_eq!(Raster::read(&image.to_png()).as_ref(), Ok(&image));
+            }
+        }
+        Err(e) => assert!(!e.to_string().is_empty()),
+    }
+}

@@ -77,7 +77,9 @@ pub enum Command {
     Render {
         /// The problem file (TOML); `-` reads it from standard input; none for Situation A.
         file: Option<PathBuf>,
-        /// The PNG file to write.
+        /// The file to write: PNG; with --camera, a name ending in .ppm writes the image at
+        /// the camera's size as PPM P3, as the book's canvas_to_ppm does (no enlargement,
+        /// no outline: what a student's ray tracer should write).
         #[arg(
             short = 'o',
             long = "output",
@@ -130,6 +132,36 @@ pub enum Command {
         #[arg(long)]
         force: bool,
     },
+    /// Compare a student's image of a scene with its camera image, pixel by pixel: which
+    /// pixels differ (by more than one 8-bit step), how, the mistake that explains them
+    /// when one of the catalogue reproduces the image, and the worst pixel worked in full.
+    /// Exit status 0 when no pixel differs, 1 otherwise.
+    Compare {
+        /// The scene (TOML), with a [camera] and lights.
+        scene: PathBuf,
+        /// The student's image: PPM (P3 or P6) or PNG, at the camera's size.
+        image: PathBuf,
+        /// Write the report and its pictures (diff.png, side-by-side.png) into DIR
+        /// instead of printing the report.
+        #[arg(short = 'o', long = "output", value_name = "DIR")]
+        output: Option<PathBuf>,
+        /// A pixel to work in full, as COLUMN,ROW from the top left (default: the one
+        /// with the largest difference); may be given up to 8 times.
+        #[arg(long = "pixel", value_name = "X,Y", value_parser = parse_pixel)]
+        pixels: Vec<[u32; 2]>,
+        /// The report's format.
+        #[arg(long, value_enum, default_value_t = CompareFormat::Md)]
+        format: CompareFormat,
+        /// Language of the report (default: the scene's `lang`, else French).
+        #[arg(long, value_enum)]
+        lang: Option<Lang>,
+        /// Use the templates and catalogues of DIR where it has them.
+        #[arg(long, value_name = "DIR")]
+        templates: Option<PathBuf>,
+        /// Replace output files that already exist.
+        #[arg(long)]
+        force: bool,
+    },
     /// Check a student's answers step by step against the exact solution, and name the
     /// classic mistake behind the first wrong step. Exit status 0 when every given step is
     /// right, 1 otherwise.
@@ -167,6 +199,11 @@ pub enum Command {
         /// shape's quantities, t, point_world, normal_world).
         #[arg(long, value_name = "LIST", value_delimiter = ',')]
         steps: Option<Vec<String>>,
+        /// The image task instead of the steps: a scene's page where the student gives
+        /// the image their ray tracer wrote (PPM or PNG) and sees it compared offline as
+        /// `compare` compares it, the mistake that reproduces it named.
+        #[arg(long, conflicts_with_all = ["steps", "reveal"])]
+        image: bool,
         /// When the page shows expected values and the correction: never (whatever is
         /// typed, and no correction on the page), after:N (a step's expected value after N
         /// tries of it; the correction when asked, once checked) or always.
@@ -297,6 +334,46 @@ pub enum TableFormat {
 }
 
 /// `WxH`, each from 32 to 8192 pixels, at most [`MAX_FIGURE_PIXELS`] in all.
+/// The formats of `compare`'s report.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum CompareFormat {
+    Md,
+    Html,
+    Json,
+}
+
+impl CompareFormat {
+    /// The document format it is written in.
+    pub fn format(self) -> crate::document::Format {
+        match self {
+            CompareFormat::Md => crate::document::Format::Markdown,
+            CompareFormat::Html => crate::document::Format::Html,
+            CompareFormat::Json => crate::document::Format::Json,
+        }
+    }
+
+    pub fn extension(self) -> &'static str {
+        match self {
+            CompareFormat::Md => "md",
+            CompareFormat::Html => "html",
+            CompareFormat::Json => "json",
+        }
+    }
+}
+
+/// A pixel as COLUMN,ROW.
+fn parse_pixel(text: &str) -> Result<[u32; 2], String> {
+    let (x, y) = text
+        .split_once(',')
+        .ok_or("expected COLUMN,ROW, such as 12,40")?;
+    let parse = |s: &str| -> Result<u32, String> {
+        s.trim()
+            .parse()
+            .map_err(|_| format!("\"{s}\" is not a whole number of pixels"))
+    };
+    Ok([parse(x)?, parse(y)?])
+}
+
 fn parse_size(text: &str) -> Result<(u32, u32), String> {
     let (w, h) = text
         .split_once(['x', 'X'])

@@ -1,7 +1,7 @@
 //! Reading a command's input files with a bound on size and time, whatever they are.
 //!
 //! A problem file, a variants template, an answers file or a teacher's template is at
-//! most [`MAX_INPUT_BYTES`]. A regular file is checked by its size before it is read; a
+//! most [`MAX_INPUT_BYTES`]; a student's image (`compare`) at most [`MAX_IMAGE_BYTES`]. A regular file is checked by its size before it is read; a
 //! device, a FIFO or standard input (`/dev/zero`, `<(…)`, a pipe) is read with the same
 //! cap, and a device or FIFO that gives no end within [`NON_REGULAR_WAIT`] is refused, so no
 //! input can fill the memory or hold a command until its time budget runs out.
@@ -14,14 +14,18 @@ use std::time::Duration;
 /// The largest input read: far more than any exercise needs.
 pub const MAX_INPUT_BYTES: u64 = 1 << 20;
 
+/// The largest image read: a PPM P3 of a 1920 × 1080 image, at twelve characters a pixel,
+/// with room to spare.
+pub const MAX_IMAGE_BYTES: u64 = 64 << 20;
+
 /// How long a device, FIFO or pipe may take to give its whole content.
 pub const NON_REGULAR_WAIT: Duration = Duration::from_secs(3);
 
 /// Why an input was not read.
 #[derive(Debug)]
 pub enum InputError {
-    /// More than [`MAX_INPUT_BYTES`].
-    TooLarge,
+    /// More than this many bytes.
+    TooLarge(u64),
     /// A device, FIFO or pipe that did not end in time.
     NoEnd,
     /// Not text in UTF-8: the offset of the first bad byte.
@@ -35,13 +39,14 @@ impl InputError {
     /// file", "template").
     pub fn message(&self, shown: &str, what: &str) -> String {
         match self {
-            InputError::TooLarge => format!(
+            InputError::TooLarge(cap) => format!(
                 "{shown}: the {what} is larger than {} KiB; {}",
-                MAX_INPUT_BYTES / 1024,
+                cap / 1024,
                 match what {
                     "problem file" | "variants template" => "a problem file holds one exercise",
                     "answers file" => "an answers file holds one student's answers",
                     "template" | "catalogue" => "a template or a catalogue is text of one document",
+                    "image" => "give the image at the camera's size, as PNG (smaller than PPM)",
                     _ => "give a smaller file",
                 }
             ),
@@ -77,18 +82,21 @@ fn io_reason(e: &io::Error) -> String {
     }
 }
 
-/// At most `MAX_INPUT_BYTES + 1` bytes of `reader`, so that "too large" can be told.
-fn read_capped(reader: impl Read) -> io::Result<Vec<u8>> {
+/// At most `cap + 1` bytes of `reader`, so that "too large" can be told.
+fn read_capped(reader: impl Read, cap: u64) -> io::Result<Vec<u8>> {
     let mut bytes = Vec::new();
-    reader.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes)?;
+    reader.take(cap + 1).read_to_end(&mut bytes)?;
     Ok(bytes)
 }
 
 /// Reads `reader` on its own thread, waiting at most [`NON_REGULAR_WAIT`] for its end.
-fn read_with_deadline<R: Read + Send + 'static>(reader: R) -> Result<Vec<u8>, InputError> {
+fn read_with_deadline<R: Read + Send + 'static>(
+    reader: R,
+    cap: u64,
+) -> Result<Vec<u8>, InputError> {
     let (send, receive) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
-        let _ = send.send(read_capped(reader));
+        let _ = send.send(read_capped(reader, cap));
     });
     match receive.recv_timeout(NON_REGULAR_WAIT) {
         Ok(read) => read.map_err(InputError::Io),
@@ -97,14 +105,16 @@ fn read_with_deadline<R: Read + Send + 'static>(reader: R) -> Result<Vec<u8>, In
 }
 
 fn checked(bytes: Vec<u8>) -> Result<String, InputError> {
-    if bytes.len() as u64 > MAX_INPUT_BYTES {
-        return Err(InputError::TooLarge);
-    }
     String::from_utf8(bytes).map_err(|e| InputError::NotUtf8(e.utf8_error().valid_up_to()))
 }
 
 /// The text of the file at `path`, bounded in size and time.
 pub fn read_text(path: &Path) -> Result<String, InputError> {
+    checked(read_bytes(path, MAX_INPUT_BYTES)?)
+}
+
+/// The bytes of the file at `path`, at most `cap` of them, bounded in time.
+pub fn read_bytes(path: &Path, cap: u64) -> Result<Vec<u8>, InputError> {
     let meta = std::fs::metadata(path).map_err(InputError::Io)?;
     if meta.is_dir() {
         return Err(InputError::Io(io::Error::new(
@@ -112,21 +122,34 @@ pub fn read_text(path: &Path) -> Result<String, InputError> {
             "it is a folder",
         )));
     }
-    if meta.is_file() {
-        if meta.len() > MAX_INPUT_BYTES {
-            return Err(InputError::TooLarge);
+    let bytes = if meta.is_file() {
+        if meta.len() > cap {
+            return Err(InputError::TooLarge(cap));
         }
         let file = std::fs::File::open(path).map_err(InputError::Io)?;
-        return checked(read_capped(file).map_err(InputError::Io)?);
+        read_capped(file, cap).map_err(InputError::Io)?
+    } else {
+        // Opening a FIFO waits for a writer: the open is on the reading thread too.
+        read_with_deadline(OpenLater(path.to_path_buf(), None), cap)?
+    };
+    if bytes.len() as u64 > cap {
+        return Err(InputError::TooLarge(cap));
     }
-    // Opening a FIFO waits for a writer: the open is on the reading thread too.
-    let path = path.to_path_buf();
-    checked(read_with_deadline(OpenLater(path, None))?)
+    Ok(bytes)
 }
 
 /// Standard input, bounded in size (in time by the command's budget: a pipe may be slow).
 pub fn read_stdin() -> Result<String, InputError> {
-    checked(read_capped(io::stdin().lock()).map_err(InputError::Io)?)
+    checked(stdin_bytes(MAX_INPUT_BYTES)?)
+}
+
+/// Standard input's bytes, at most `cap` of them.
+pub fn stdin_bytes(cap: u64) -> Result<Vec<u8>, InputError> {
+    let bytes = read_capped(io::stdin().lock(), cap).map_err(InputError::Io)?;
+    if bytes.len() as u64 > cap {
+        return Err(InputError::TooLarge(cap));
+    }
+    Ok(bytes)
 }
 
 /// A file opened at its first read, on the thread that reads it.

@@ -14,7 +14,7 @@ use std::time::Duration;
 
 use clap::Parser;
 use raysteps::accuracy;
-use raysteps::class::{check, exercise, moodle, sheet, variants};
+use raysteps::class::{check, compare, exercise, moodle, sheet, variants};
 use raysteps::cli::{self, Cli, Command, ReportFormat, TemplatesAction};
 use raysteps::document::escape::{terminal_lines, terminal_text};
 use raysteps::document::{self, Options, ReportError};
@@ -244,13 +244,28 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 figure_size: size,
                 ..Options::new(document::Format::Json)
             };
-            let png = if camera {
-                document::camera_image_png(&input, &options)?
-            } else {
-                document::input_figure_png(&input, &options)?
+            let ppm = output
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("ppm"));
+            let bytes = match (camera, ppm) {
+                (true, true) => document::CameraImage::of(&input, &options)?
+                    .raster(
+                        raysteps::figure::image::Aim::BOOK,
+                        raysteps::solve::world::Departures::NONE,
+                        None,
+                    )
+                    .to_ppm(),
+                (true, false) => document::camera_image_png(&input, &options)?,
+                (false, true) => {
+                    return Err(bad_input(
+                        "a .ppm file holds a camera's image: add --camera, or name the figure .png"
+                            .into(),
+                    ));
+                }
+                (false, false) => document::input_figure_png(&input, &options)?,
             };
             let (dir, name) = split_path(&output, "figure.png");
-            write_all(&dir, &[(name, &png)], force, &inputs(file.as_deref()))
+            write_all(&dir, &[(name, &bytes)], force, &inputs(file.as_deref()))
         }
         Command::Accuracy {
             file,
@@ -318,6 +333,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             output,
             lang,
             steps,
+            image,
             reveal,
             judging,
             templates,
@@ -330,12 +346,16 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 templates,
                 ..Options::new(document::Format::Html)
             };
-            let spec = exercise::Exercise {
-                steps,
-                reveal,
-                judging: judging.judging(),
+            let page = if image {
+                compare::image_page(&input, &options)?
+            } else {
+                let spec = exercise::Exercise {
+                    steps,
+                    reveal,
+                    judging: judging.judging(),
+                };
+                exercise::exercise_page_of(&input, &spec, &options, None)?
             };
-            let page = exercise::exercise_page_of(&input, &spec, &options, None)?;
             match output {
                 None => say_raw!("{page}"),
                 Some(dir) => write_all(
@@ -371,6 +391,70 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 }
             }
             if report.all_correct() {
+                Ok(())
+            } else {
+                Err(Failure {
+                    status: 1,
+                    message: String::new(),
+                })
+            }
+        }
+        Command::Compare {
+            scene,
+            image,
+            output,
+            pixels,
+            format,
+            lang,
+            templates,
+            force,
+        } => {
+            let (input, stem, shown) = load_input(Some(&scene))?;
+            let image_shown = image.display().to_string();
+            let bytes = if image == Path::new("-") {
+                input::stdin_bytes(input::MAX_IMAGE_BYTES)
+            } else {
+                input::read_bytes(&image, input::MAX_IMAGE_BYTES)
+            }
+            .map_err(|e| bad_input(e.message(&image_shown, "image")))?;
+            let student = raysteps::figure::raster::Raster::read(&bytes)
+                .map_err(|e| bad_input(format!("{image_shown}: {e}")))?;
+            let lang = lang.or(input.lang()).unwrap_or_default();
+            let comparison = compare::compare(compare::Request {
+                input: &input,
+                file: &shown,
+                student,
+                image_file: &image_shown,
+                pixels: &pixels,
+                format: format.format(),
+                lang,
+                templates: templates.clone(),
+            })?;
+            let names = compare::Names {
+                scene: shown.clone(),
+                image: image_shown,
+            };
+            let (report, pictures) = compare::report(
+                &comparison,
+                format.format(),
+                lang,
+                &names,
+                templates.as_deref(),
+                output.is_some(),
+            )?;
+            match &output {
+                None if format == cli::CompareFormat::Md => say_raw!("{}", terminal_lines(&report)),
+                None => say_raw!("{report}"),
+                Some(dir) => {
+                    let name = format!("{stem}-compare.{}", format.extension());
+                    let mut files: Vec<(String, &[u8])> = vec![(name.clone(), report.as_bytes())];
+                    files.extend(pictures.iter().map(|(n, b)| (n.clone(), b.as_slice())));
+                    let keep = [scene.as_path(), image.as_path()];
+                    write_all(dir, &files, force, &keep)?;
+                    eprintln!("raysteps: wrote {}", shown_path(&dir.join(&name)));
+                }
+            }
+            if comparison.differing == 0 {
                 Ok(())
             } else {
                 Err(Failure {
@@ -578,6 +662,12 @@ fn work_of(command: &Command, time_limit: Option<u64>) -> Work {
                 &MEMORY_CLASS,
             )
         }
+        Command::Compare { .. } => (
+            base,
+            "the comparison (eleven renders of the camera's image and its worked pixel)".to_owned(),
+            "use a smaller camera, or fewer lights, objects or bounces",
+            &MEMORY_RENDER,
+        ),
         Command::Check { .. } => (
             base,
             "judging the answers".to_owned(),

@@ -251,7 +251,7 @@ struct Page<'a> {
 pub const SCRIPT: &str = include_str!("exercise.js");
 
 /// JSON that may sit inside a `<script>` element: no `<`, `>` or `&` left to end it.
-fn script_json(value: &impl Serialize) -> Result<String, ReportError> {
+pub(crate) fn script_json(value: &impl Serialize) -> Result<String, ReportError> {
     let json = serde_json::to_string(value).map_err(|e| ReportError::Internal(e.to_string()))?;
     Ok(json
         .replace('<', "\\u003c")

@@ -3,6 +3,7 @@
 //! of an exercise ([`exercise`]), and the checker of a student's answers ([`check`]).
 
 pub mod check;
+pub mod compare;
 pub mod exercise;
 pub mod moodle;
 pub mod sheet;

@@ -370,40 +370,99 @@ pub fn input_figure_png(input: &Input, options: &Options) -> Result<Vec<u8>, Rep
 }
 
 /// The camera's whole image of a scene as a PNG (see [`crate::figure::image`]); an error
-/// naming the file when it has no camera.
-pub fn camera_image_png(input: &Input, options: &Options) -> Result<Vec<u8>, ReportError> {
-    let Input::Scene(s) = input else {
-        return Err(no_camera(options));
-    };
-    let crate::problem::Sight::Camera(camera) = &s.sight else {
-        return Err(no_camera(options));
-    };
-    // The time a large image takes is the image's, not a runaway's: a whole ray tree per
-    // pixel (each bounce may both reflect and refract, 2^(depth+1) − 1 rays at most), at
-    // a generous 40 µs a ray (a debug build's).
-    let pixels = u64::from(camera.size[0]) * u64::from(camera.size[1]);
-    let rays = pixels.saturating_mul((2u64 << s.depth.min(16)) - 1);
-    crate::limits::grant(std::time::Duration::from_micros(rays.saturating_mul(40)));
-    let solution = scene::solve_f32(s, options)?;
-    let world = crate::figure::World::from_scene(&solution);
-    let steps = solution
-        .camera
-        .as_ref()
-        .expect("a camera's scene has its steps");
-    let lighting = crate::figure::image::Lighting::of(s).map_err(|e| {
-        scene::scene_error(
-            s,
-            options,
-            crate::solve::scene::SceneError {
-                object: None,
-                error: e,
-            },
+/// A scene's camera image, prepared once in f32 for every render of it: the correction's
+/// figure (`render --camera`), the image at the camera's own size (`.ppm`), and a
+/// student's mistakes rendered by `compare`.
+pub struct CameraImage<'a> {
+    world: crate::figure::World,
+    steps: crate::solve::camera::CameraRay<f32>,
+    pub size: [u32; 2],
+    pub pixel: [u32; 2],
+    lighting: Option<crate::figure::image::Lighting<'a>>,
+}
+
+impl<'a> CameraImage<'a> {
+    /// The image of the scene in `input`, which must have a camera.
+    pub fn of(input: &'a Input, options: &Options) -> Result<CameraImage<'a>, ReportError> {
+        let Input::Scene(s) = input else {
+            return Err(no_camera(options));
+        };
+        let crate::problem::Sight::Camera(camera) = &s.sight else {
+            return Err(no_camera(options));
+        };
+        // The time a large image takes is the image's, not a runaway's: a whole ray tree
+        // per pixel (each bounce may both reflect and refract, 2^(depth+1) − 1 rays at
+        // most), at a generous 40 µs a ray (a debug build's).
+        let pixels = u64::from(camera.size[0]) * u64::from(camera.size[1]);
+        let rays = pixels.saturating_mul((2u64 << s.depth.min(16)) - 1);
+        crate::limits::grant(std::time::Duration::from_micros(rays.saturating_mul(40)));
+        let mut solution = scene::solve_f32(s, options)?;
+        let world = crate::figure::World::from_scene(&solution);
+        let steps = solution
+            .camera
+            .take()
+            .expect("a camera's scene has its steps");
+        let lighting = crate::figure::image::Lighting::of(s).map_err(|e| {
+            scene::scene_error(
+                s,
+                options,
+                crate::solve::scene::SceneError {
+                    object: None,
+                    error: e,
+                },
+            )
+        })?;
+        Ok(CameraImage {
+            world,
+            steps,
+            size: camera.size,
+            pixel: camera.pixel,
+            lighting,
+        })
+    }
+
+    /// Whether the scene has lights (else the image is a drawing, each object in its own
+    /// colour lit from the eye).
+    pub fn lit(&self) -> bool {
+        self.lighting.is_some()
+    }
+
+    /// The figure `render --camera` draws: enlarged when small, the worked pixel outlined.
+    pub fn figure(&self) -> crate::figure::Figure {
+        crate::figure::image::render(
+            &self.world,
+            &self.steps,
+            self.size,
+            self.pixel,
+            self.lighting.as_ref(),
         )
-    })?;
-    Ok(
-        crate::figure::image::render(&world, steps, camera.size, camera.pixel, lighting.as_ref())
-            .png(),
-    )
+    }
+
+    /// The image at the camera's size, traced with the book's model, or with a student's
+    /// departures from it (`aim` for the camera, `departures` and `depth` for the trace).
+    pub fn raster(
+        &self,
+        aim: crate::figure::image::Aim,
+        departures: crate::solve::world::Departures,
+        depth: Option<u32>,
+    ) -> crate::figure::raster::Raster {
+        let departed = self
+            .lighting
+            .as_ref()
+            .map(|l| l.departing(departures, depth));
+        crate::figure::image::raster(&self.world, &self.steps, self.size, departed.as_ref(), aim)
+    }
+
+    /// The object each pixel sees first (none for the background), row by row.
+    pub fn objects(&self) -> Vec<Option<usize>> {
+        crate::figure::image::visible_objects(&self.world, &self.steps, self.size)
+    }
+}
+
+/// The camera's image of a scene, as PNG (the figure: enlarged when small, the worked
+/// pixel outlined).
+pub fn camera_image_png(input: &Input, options: &Options) -> Result<Vec<u8>, ReportError> {
+    Ok(CameraImage::of(input, options)?.figure().png())
 }
 
 fn no_camera(options: &Options) -> ReportError {

@@ -20,6 +20,15 @@ use crate::solve::scene::{HitRef, SceneSolution};
 use crate::solve::shading::{Channel, Refraction, Shading};
 
 /// The camera's steps as the correction shows them.
+/// The book's view matrix, shown beside the normalised one when its left is not a unit
+/// vector.
+#[derive(Clone, Debug, Serialize)]
+pub struct BookShown {
+    pub left: VectorShown,
+    pub true_up: VectorShown,
+    pub view_eq: String,
+}
+
 #[derive(Clone, Debug, Serialize)]
 pub struct CameraShown {
     pub from: VectorShown,
@@ -42,9 +51,11 @@ pub struct CameraShown {
     pub translation: String,
     pub view_eq: String,
     pub view_inverse_eq: String,
+    /// |f × û|², the book's left's length squared.
     pub left_length2: Shown,
-    /// |left|² = 1: the orientation is a rotation, its inverse its transpose.
-    pub orthonormal: bool,
+    /// The book's left f × û, its vertical and its view matrix, when |f × û| ≠ 1 (the book
+    /// does not normalise its left).
+    pub book: Option<BookShown>,
     pub inverse_checks: bool,
     pub half_view: Shown,
     pub aspect: Shown,
@@ -514,7 +525,10 @@ impl From<HitRef> for HitJson {
 
 #[derive(Clone, Debug, Serialize)]
 pub struct CameraJson {
+    /// M(world→camera), its left normalised.
     pub view: [[NumberView; 4]; 4],
+    /// The book's view_transform, whose left is not normalised; null when the two agree.
+    pub view_book: Option<[[NumberView; 4]; 4]>,
     pub half_width: NumberView,
     pub half_height: NumberView,
     pub pixel_size: NumberView,
@@ -543,6 +557,7 @@ impl SceneJson {
             },
             camera: s.camera.as_ref().map(|c| CameraJson {
                 view: mat_view(&c.view),
+                view_book: c.book.as_ref().map(|b| mat_view(&b.view)),
                 half_width: NumberView::of(&c.half_width),
                 half_height: NumberView::of(&c.half_height),
                 pixel_size: NumberView::of(&c.pixel_size),
@@ -838,7 +853,11 @@ pub(crate) fn camera_shown<S: Scalar>(
         view_eq: policy.matrix_eq(&c.view),
         view_inverse_eq: policy.matrix_eq(&c.view_inverse),
         left_length2: policy.shown(&c.left_length2),
-        orthonormal: (c.left_length2.clone() - &S::from_i64(1)).is_zero(),
+        book: c.book.as_ref().map(|b| BookShown {
+            left: policy.vector(&c.left_raw),
+            true_up: policy.vector(&b.true_up),
+            view_eq: policy.matrix_eq(&b.view),
+        }),
         inverse_checks: c.inverse_checks,
         half_view: policy.shown(&c.half_view),
         aspect: policy.shown(&c.aspect),

@@ -88,6 +88,11 @@ pub const TEMPLATES: &[(&str, &str, &str)] = &[
         include_str!("../../templates/exercise.html.tera"),
     ),
     (
+        "image.html",
+        "image.html.tera",
+        include_str!("../../templates/image.html.tera"),
+    ),
+    (
         "sheet.md",
         "sheet.md.tera",
         include_str!("../../templates/sheet.md.tera"),

@@ -24,7 +24,7 @@ use crate::geometry::linalg;
 use crate::problem::Scene;
 use crate::solve::camera::CameraRay;
 use crate::solve::shading::follow;
-use crate::solve::world::{Offset, Silent, World};
+use crate::solve::world::{Departures, Offset, Silent, World};
 use crate::solve::{Formulas, SolveError};
 
 /// The objects' colours, in the scene's order (repeated past the sixth).
@@ -93,6 +93,18 @@ impl<'a> Lighting<'a> {
         }))
     }
 
+    /// The same lighting traced with a student's departures from the book's model, and
+    /// `depth` bounces instead of the scene's when given (0: reflection and refraction not
+    /// followed).
+    pub fn departing(&self, departures: Departures, depth: Option<u32>) -> Lighting<'a> {
+        let mut world = self.world.clone();
+        world.departures = departures;
+        Lighting {
+            world,
+            depth: depth.unwrap_or(self.depth),
+        }
+    }
+
     /// The colour seen along a ray from `origin` along the unit `direction`: the ray
     /// followed as a bounce is, with the scene's depth still to go.
     fn colour(&self, origin: Vec3, direction: Vec3) -> Rgb {
@@ -111,6 +123,30 @@ impl<'a> Lighting<'a> {
     }
 }
 
+/// Ways a student's camera departs from the book's, which `compare` renders to name a
+/// mistake by reproducing it; none for the correction's image ([`Aim::BOOK`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Aim {
+    /// Rows counted from the bottom: the image upside down.
+    pub flipped_rows: bool,
+    /// The ray through the pixel's top left corner instead of its centre.
+    pub pixel_corner: bool,
+    /// The field of view across the image's shorter side instead of its longer.
+    pub fov_shorter_side: bool,
+    /// The book's view transform, whose left is not normalised.
+    pub book_left: bool,
+}
+
+impl Aim {
+    /// The book's camera, its left normalised.
+    pub const BOOK: Aim = Aim {
+        flipped_rows: false,
+        pixel_corner: false,
+        fov_shorter_side: false,
+        book_left: false,
+    };
+}
+
 /// The scene as the camera traces it.
 struct Tracer<'a> {
     objects: Vec<TracedObject>,
@@ -120,15 +156,32 @@ struct Tracer<'a> {
     half_width: f32,
     half_height: f32,
     pixel_size: f32,
+    /// Where in its pixel the ray goes through: ½ for the centre.
+    within: f32,
 }
 
 impl<'a> Tracer<'a> {
     fn new(
         world: &FigureWorld,
         camera: &CameraRay<f32>,
+        size: [u32; 2],
         lighting: Option<&'a Lighting<'a>>,
+        aim: Aim,
     ) -> Tracer<'a> {
-        let view_inverse = super::glam_mat(&camera.view_inverse);
+        let view_inverse = super::glam_mat(match (&camera.book, aim.book_left) {
+            (Some(book), true) => &book.view_inverse,
+            _ => &camera.view_inverse,
+        });
+        let (mut half_width, mut half_height) = (camera.half_width, camera.half_height);
+        if aim.fov_shorter_side {
+            // tan(fov/2) across the shorter side, the longer one a times (or 1/a) longer.
+            let (half_view, aspect) = (camera.half_view, camera.aspect);
+            (half_width, half_height) = if size[0] >= size[1] {
+                (half_view * aspect, half_view)
+            } else {
+                (half_view, half_view / aspect)
+            };
+        }
         Tracer {
             lighting,
             objects: world
@@ -138,17 +191,18 @@ impl<'a> Tracer<'a> {
                 .collect(),
             origin: view_inverse.transform_point3(Vec3::ZERO),
             view_inverse,
-            half_width: camera.half_width,
-            half_height: camera.half_height,
-            pixel_size: camera.pixel_size,
+            half_width,
+            half_height,
+            pixel_size: 2.0 * half_width / size[0] as f32,
+            within: if aim.pixel_corner { 0.0 } else { 0.5 },
         }
     }
 
     /// The unit direction of the ray through the centre of pixel (px, py): the book's
     /// ray_for_pixel.
     fn direction(&self, px: u32, py: u32) -> Vec3 {
-        let x = self.half_width - (px as f32 + 0.5) * self.pixel_size;
-        let y = self.half_height - (py as f32 + 0.5) * self.pixel_size;
+        let x = self.half_width - (px as f32 + self.within) * self.pixel_size;
+        let y = self.half_height - (py as f32 + self.within) * self.pixel_size;
         let p = self.view_inverse.transform_point3(Vec3::new(x, y, -1.0));
         (p - self.origin).normalize()
     }
@@ -178,18 +232,8 @@ pub fn render(
     pixel: [u32; 2],
     lighting: Option<&Lighting<'_>>,
 ) -> Figure {
-    let tracer = Tracer::new(world, camera, lighting);
+    let rows = colours(world, camera, size, lighting, Aim::BOOK);
     let [width, height] = size;
-    let progress = crate::progress::Progress::start(u64::from(height), "rows");
-    let rows: Vec<Vec<Rgb>> = (0..height)
-        .into_par_iter()
-        .map(|py| {
-            let row = (0..width).map(|px| tracer.colour(px, py)).collect();
-            progress.step();
-            row
-        })
-        .collect();
-    drop(progress);
     let scale = (READABLE / width.max(height)).max(1);
     let (out_width, out_height) = (width * scale, height * scale);
     // The worked pixel's outline: two output pixels wide, or the pixel itself when the
@@ -208,7 +252,7 @@ pub fn render(
             };
             let i = ((y * out_width + x) * 3) as usize;
             for k in 0..3 {
-                rgb[i + k] = (c[k].clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+                rgb[i + k] = eight_bit(c[k]);
             }
         }
     }
@@ -222,6 +266,61 @@ pub fn render(
     }
 }
 
+/// The colour of every pixel of the camera's image, row by row from the top left, traced
+/// as the camera `aim`s (the book's, or a student's mistake).
+pub fn colours(
+    world: &FigureWorld,
+    camera: &CameraRay<f32>,
+    size: [u32; 2],
+    lighting: Option<&Lighting<'_>>,
+    aim: Aim,
+) -> Vec<Vec<Rgb>> {
+    let tracer = Tracer::new(world, camera, size, lighting, aim);
+    let [width, height] = size;
+    let progress = crate::progress::Progress::start(u64::from(height), "rows");
+    let rows = (0..height)
+        .into_par_iter()
+        .map(|py| {
+            let traced = if aim.flipped_rows {
+                height - 1 - py
+            } else {
+                py
+            };
+            let row = (0..width).map(|px| tracer.colour(px, traced)).collect();
+            progress.step();
+            row
+        })
+        .collect();
+    drop(progress);
+    rows
+}
+
+/// A colour channel in 8 bits, as the images write it: clamped to [0, 1], rounded.
+pub fn eight_bit(c: f32) -> u8 {
+    (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+}
+
+/// The camera's image at its own size, 8-bit, without the worked pixel's outline: what a
+/// student's ray tracer should write (`render --camera -o image.ppm`, `compare`).
+pub fn raster(
+    world: &FigureWorld,
+    camera: &CameraRay<f32>,
+    size: [u32; 2],
+    lighting: Option<&Lighting<'_>>,
+    aim: Aim,
+) -> super::raster::Raster {
+    let rows = colours(world, camera, size, lighting, aim);
+    super::raster::Raster {
+        width: size[0],
+        height: size[1],
+        rgb: rows
+            .iter()
+            .flatten()
+            .flat_map(|c| c.map(eight_bit))
+            .collect(),
+    }
+}
+
 /// Which object each pixel's ray sees first (none for the background), row by row from
 /// the top left: the image's content without its colours.
 pub fn visible_objects(
@@ -229,7 +328,7 @@ pub fn visible_objects(
     camera: &CameraRay<f32>,
     size: [u32; 2],
 ) -> Vec<Option<usize>> {
-    let tracer = Tracer::new(world, camera, None);
+    let tracer = Tracer::new(world, camera, size, None, Aim::BOOK);
     let [width, height] = size;
     (0..height)
         .flat_map(|py| (0..width).map(move |px| (px, py)))

@@ -15,6 +15,7 @@
 pub mod camera;
 mod draw;
 pub mod image;
+pub mod raster;
 mod trace;
 
 use glam::{Mat4, Vec2, Vec3};

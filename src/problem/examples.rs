@@ -15,6 +15,7 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("scene", include_str!("../../examples/scene.toml")),
     ("camera", include_str!("../../examples/camera.toml")),
     ("lit", include_str!("../../examples/lit.toml")),
+    ("image", include_str!("../../examples/image.toml")),
     ("mirror", include_str!("../../examples/mirror.toml")),
     ("glass", include_str!("../../examples/glass.toml")),
     ("miss", include_str!("../../examples/miss.toml")),

@@ -1,7 +1,11 @@
 //! The camera's ray through one pixel, with The Ray Tracer Challenge's pinhole camera
 //! (chapter 7): the view transform from `from`, `to` and `up`, the image plane at z = −1 in
 //! camera space, the pixel's centre carried back to the world, and the ray from the eye
-//! through it. Generic over the scalar like the rest of the solver, exact where the half
+//! through it. The image's left is normalised, as pbrt-v4's LookAt does: the book's
+//! view_transform leaves it of length sin(forward, up), so that when `up` is not
+//! perpendicular to the line of sight its orientation is not a rotation (the image plane
+//! grows by 1/|left| across and along); the book's matrices are kept beside (`book`), for
+//! the document to show and for the student's mistake `book_left` to be reproduced. Generic over the scalar like the rest of the solver, exact where the half
 //! field of view has an exact tangent (every multiple of 1.5°).
 //!
 //! It owns the camera's steps only; the ray it finds is worked against each object by the
@@ -22,21 +26,26 @@ pub struct CameraRay<S> {
     pub forward: Vec3<S>,
     /// normalise(up).
     pub up: Vec3<S>,
-    /// forward × normalise(up): the image's left, of length sin(forward, up).
+    /// forward × normalise(up), the book's left, of length sin(forward, up).
+    pub left_raw: Vec3<S>,
+    /// normalise(forward × normalise(up)): the image's left, a unit vector.
     pub left: Vec3<S>,
-    /// left × forward: the image's vertical, of the same length as `left`.
+    /// left × forward: the image's vertical, a unit vector.
     pub true_up: Vec3<S>,
-    /// The rows left, true_up, −forward: the world's axes turned onto the camera's.
+    /// The rows left, true_up, −forward: the world's axes turned onto the camera's, a
+    /// rotation.
     pub orientation: Mat4<S>,
     /// The translation by −from, which brings the eye to the origin.
     pub translation: Mat4<S>,
     /// orientation · translation: M(world→camera).
     pub view: Mat4<S>,
-    /// M(camera→world) = Tr(from) · orientation⁻¹, where orientation⁻¹ is its transpose
-    /// with the first two columns divided by |left|² (its rows are orthogonal).
+    /// M(camera→world) = Tr(from) · orientationᵀ (its rows are orthonormal).
     pub view_inverse: Mat4<S>,
-    /// |left|², which is 1 exactly when `up` is perpendicular to the line of sight.
+    /// |forward × normalise(up)|², which is 1 exactly when `up` is perpendicular to the
+    /// line of sight.
     pub left_length2: S,
+    /// The book's view, whose left is not normalised, when it differs (|left_raw| ≠ 1).
+    pub book: Option<BookView<S>>,
     /// view · view⁻¹ is the identity.
     pub inverse_checks: bool,
     /// tan(fov/2): half the image plane's width (or height) at distance 1.
@@ -58,6 +67,19 @@ pub struct CameraRay<S> {
     pub direction_raw: Vec3<S>,
     /// normalise(pixel_world − origin): the ray's direction, a unit vector.
     pub direction: Vec3<S>,
+}
+
+/// The book's view_transform, whose left (forward × normalise(up)) is not normalised.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BookView<S> {
+    /// left × forward, of the same length as the book's left.
+    pub true_up: Vec3<S>,
+    /// The rows left_raw, true_up, −forward: orthogonal, not orthonormal.
+    pub orientation: Mat4<S>,
+    /// orientation · translation.
+    pub view: Mat4<S>,
+    /// Its inverse, Tr(from) · orientationᵀ with the first two columns divided by |left|².
+    pub view_inverse: Mat4<S>,
 }
 
 fn half() -> Exact {
@@ -94,28 +116,41 @@ pub fn camera_ray<S: Scalar>(camera: &Camera) -> Result<CameraRay<S>, SolveError
     let forward_raw = vec3::<S>(&camera.to).sub(&from);
     let forward = forward_raw.normalized()?;
     let up = vec3::<S>(&camera.up).normalized()?;
-    let left = forward.cross(&up);
-    let true_up = left.cross(&forward);
-    let left_length2 = left.dot(&left);
+    let left_raw = forward.cross(&up);
+    let left_length2 = left_raw.dot(&left_raw);
     if left_length2.is_zero() {
         // Refused with the problem in exact mode; a float's rounding can still get here.
         return Err(SolveError::Degenerate(
             "the camera's up is along its line of sight",
         ));
     }
+    let left = left_raw.normalized()?;
+    let true_up = left.cross(&forward);
     let back = Vec3::<S>::zero().sub(&forward);
     let orientation = frame(&left, &true_up, &back, true);
     let translation_matrix = translation(&Vec3::<S>::zero().sub(&from));
     let view = orientation.mul(&translation_matrix);
-    let inverse_scale = S::from_i64(1).checked_div(&left_length2)?;
-    let orientation_inverse = frame(
-        &left.scale(&inverse_scale),
-        &true_up.scale(&inverse_scale),
-        &back,
-        false,
-    );
-    let view_inverse = translation(&from).mul(&orientation_inverse);
+    let view_inverse = translation(&from).mul(&frame(&left, &true_up, &back, false));
     let inverse_checks = view.mul(&view_inverse).is_identity();
+    let book = if (left_length2.clone() - &S::from_i64(1)).is_zero() {
+        None
+    } else {
+        let true_up = left_raw.cross(&forward);
+        let orientation = frame(&left_raw, &true_up, &back, true);
+        let inverse_scale = S::from_i64(1).checked_div(&left_length2)?;
+        let orientation_inverse = frame(
+            &left_raw.scale(&inverse_scale),
+            &true_up.scale(&inverse_scale),
+            &back,
+            false,
+        );
+        Some(BookView {
+            view: orientation.mul(&translation_matrix),
+            view_inverse: translation(&from).mul(&orientation_inverse),
+            true_up,
+            orientation,
+        })
+    };
 
     let (cos, sin) = S::cos_sin_deg(&(camera.fov.clone() * &half()))?;
     let half_view = sin.checked_div(&cos)?;
@@ -143,6 +178,7 @@ pub fn camera_ray<S: Scalar>(camera: &Camera) -> Result<CameraRay<S>, SolveError
         forward_raw,
         forward,
         up,
+        left_raw,
         left,
         true_up,
         orientation,
@@ -150,6 +186,7 @@ pub fn camera_ray<S: Scalar>(camera: &Camera) -> Result<CameraRay<S>, SolveError
         view,
         view_inverse,
         left_length2,
+        book,
         inverse_checks,
         half_view,
         aspect,

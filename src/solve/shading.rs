@@ -367,6 +367,7 @@ pub fn shade<S: Scalar, R: Record>(
     world: &World<'_, S>,
     depth: u32,
 ) -> Result<Shading<S>, SolveError> {
+    let object_index = object;
     let surface_of: &Surface<S> = &world.objects[object].surface;
     let eyev = Vec3::<S>::zero().sub(&direction.normalized()?);
     let inside = normal.dot(&eyev).sign() == Ordering::Less;
@@ -395,6 +396,13 @@ pub fn shade<S: Scalar, R: Record>(
             // The t's alone: where the shadow ray meets an object, not what is built there.
             // A shadow ray lying in a plane (a light at the floor's height) meets it nowhere:
             // seen edge-on, a plane is not hit, and the shading goes on.
+            if world.departures.self_shadow && k == object_index {
+                // A student's shadow ray that meets the surface it leaves.
+                shadowed = true;
+                if !R::KEEPS {
+                    break;
+                }
+            }
             let s = meet::<S, Silent>(&object.prepared, &origin, &to_light, world.formulas)?;
             if s.hits.is_empty() {
                 continue;
@@ -415,8 +423,16 @@ pub fn shade<S: Scalar, R: Record>(
             }
         }
         let effective: [S; 3] = std::array::from_fn(|k| colour[k].clone() * &intensity[k]);
-        let ambient = channels(&effective, |e| e.clone() * ambient_k);
-        let lightv = position.sub(point).normalized()?;
+        let ambient = if world.departures.no_ambient {
+            channels(&effective, |_| S::from_i64(0))
+        } else {
+            channels(&effective, |e| e.clone() * ambient_k)
+        };
+        let lightv = if world.departures.light_not_normalised {
+            position.sub(point)
+        } else {
+            position.sub(point).normalized()?
+        };
         let light_dot_normal = lightv.dot(&normalv);
         let zero = || S::from_i64(0);
         let lit = !shadowed && light_dot_normal.sign() == Ordering::Greater;
@@ -529,6 +545,7 @@ pub fn shade<S: Scalar, R: Record>(
         }))
     };
     let schlick = match (&reflected, &refracted) {
+        (Some(_), Some(_)) if world.departures.no_schlick => None,
         (Some(_), Some(r)) => Some(schlick(media, r)?),
         _ => None,
     };
@@ -741,13 +758,21 @@ pub fn follow<S: Scalar, R: Record>(
             let (k, ref t, i) = line[at];
             let crossings: Vec<usize> = line.iter().map(|c| c.0).collect();
             let media = Media::at(&crossings, at, world);
-            let hit = solutions[k].surface(
+            let mut hit = solutions[k].surface(
                 &world.objects[k].prepared,
                 i,
                 origin,
                 &direction,
                 world.formulas,
             )?;
+            if world.departures.normal_m_n {
+                // A student's normal: M(object→world)·n, normalised.
+                hit.normal_world = world.objects[k]
+                    .prepared
+                    .object_to_world
+                    .transform_vector(&hit.normal_object)
+                    .normalized()?;
+            }
             let error = match world.offset {
                 Offset::ErrorBound => {
                     point_error(&world.source[k], origin, &direction, t, world.formulas)

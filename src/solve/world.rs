@@ -66,6 +66,35 @@ pub enum Offset {
     Relative(f64),
 }
 
+/// Ways a student's ray tracer departs from the book's model, which `compare` renders to
+/// name a mistake by reproducing it; none in the correction ([`Departures::NONE`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Departures {
+    /// The normal carried to the world by M(object→world)·n, the slides' method, instead of
+    /// the inverse transpose.
+    pub normal_m_n: bool,
+    /// The surface shadows its own point (a shadow ray from the point itself, no offset):
+    /// acne's colour where the light is seen.
+    pub self_shadow: bool,
+    /// The ambient term left out.
+    pub no_ambient: bool,
+    /// The light vector L − P used without normalising it.
+    pub light_not_normalised: bool,
+    /// The reflected and refracted colours added whole, without Schlick's weights.
+    pub no_schlick: bool,
+}
+
+impl Departures {
+    /// The book's model.
+    pub const NONE: Departures = Departures {
+        normal_m_n: false,
+        self_shadow: false,
+        no_ambient: false,
+        light_not_normalised: false,
+        no_schlick: false,
+    };
+}
+
 /// The world a ray is traced through.
 #[derive(Clone, Debug)]
 pub struct World<'a, S> {
@@ -75,6 +104,8 @@ pub struct World<'a, S> {
     pub source: &'a [Object],
     pub formulas: Formulas,
     pub offset: Offset,
+    /// The book's model, or a student's mistakes (`compare` only).
+    pub departures: Departures,
 }
 
 impl<'a, S: Scalar> World<'a, S> {
@@ -105,6 +136,7 @@ impl<'a, S: Scalar> World<'a, S> {
             source: objects,
             formulas,
             offset,
+            departures: Departures::NONE,
         })
     }
 

@@ -60,3 +60,8 @@ fn terminal_escaper_corpus() {
 fn xml_writer_corpus() {
     replay("xml_writer", checks::xml_writer);
 }
+
+#[test]
+fn image_reader_corpus() {
+    replay("image_reader", checks::image_reader);
+}

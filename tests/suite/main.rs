@@ -6,6 +6,7 @@ mod attacks;
 mod check;
 mod cli;
 mod common;
+mod compare;
 mod cross_check;
 mod documents;
 mod exact;

@@ -137,9 +137,23 @@ fn an_arbitrary_view_transformation() {
         [-0.35857, 0.59761, -0.71714, 0.00000],
         [0.00000, 0.00000, 0.00000, 1.00000],
     ];
-    for (row, book_row) in c.view.rows.iter().zip(book) {
+    let book_view = &c.book.as_ref().expect("up is not perpendicular").view;
+    for (row, book_row) in book_view.rows.iter().zip(book) {
         for (x, b) in row.iter().zip(book_row) {
             assert!((x.to_f64() - b).abs() < 5e-6, "{} against {b}", x.to_f64());
+        }
+    }
+    // Normalised, the left and the vertical rows are the book's divided by |left| =
+    // √(34/35); the line of sight's row is the same.
+    let length = (34.0f64 / 35.0).sqrt();
+    for (r, (row, book_row)) in c.view.rows.iter().zip(book).enumerate() {
+        for (x, b) in row.iter().zip(book_row) {
+            let expected = if r < 2 { b / length } else { b };
+            assert!(
+                (x.to_f64() - expected).abs() < 1e-5,
+                "{} against {expected}",
+                x.to_f64()
+            );
         }
     }
     assert!(c.inverse_checks);
@@ -511,21 +525,41 @@ fn the_camera_sentences_follow_its_numbers() {
     let doc = |camera: &str| markdown(&format!("{SPHERE}[camera]\n{camera}"), En);
     // up = (0, 1, 0) is perpendicular to the line of sight (0, 0, 5): |g|² = 1.
     let square = doc(CAMERA);
-    assert!(square.contains(&say("camera_inverse_orthonormal", En)));
+    assert!(square.contains(&say("camera_inverse", En)));
+    assert!(!square.contains(&say("camera_left_book", En)), "{square}");
     assert!(square.contains(&say("camera_wide", En)));
     // up = (0, 1, 1) is not: f·û = 1/√2, so |g|² = 1 − 1/2 = 1/2. A 4 × 6 image is tall.
     let tilted = doc(&CAMERA
         .replace("up = [0, 1, 0]", "up = [0, 1, 1]")
         .replace("size = [11, 11]", "size = [4, 6]")
         .replace("pixel = [5, 5]", "pixel = [1, 1]"));
+    // f = (0, 0, 1), û = (0, 1, 1)/√2: f × û = (−1/√2, 0, 0), |f × û|² = 1/2; normalised,
+    // g = (−1, 0, 0) and h = g × f = (0, 1, 0); the book's h = (0, 1/√2, 0).
     assert!(
         tilted.contains(&format!(
-            "{} $\\lvert \\vec g \\rvert^2 = \\frac{{1}}{{2}}",
-            say("camera_inverse_scaled", En)
+            "{} $\\lvert \\vec f \\times \\hat u \\rvert^2 = \\frac{{1}}{{2}}",
+            say("camera_left_book", En)
         )),
         "{tilted}"
     );
+    assert!(tilted.contains("\\rvert} = \\left(-1,\\; 0,\\; 0\\right), \\qquad \\vec h = \\vec g \\times \\vec f = \\left(0,\\; 1,\\; 0\\right)"), "{tilted}");
+    assert!(tilted.contains("\\vec h_{\\text{book}} = \\vec g_{\\text{book}} \\times \\vec f = \\left(0,\\; \\frac{\\sqrt{2}}{2},\\; 0\\right)"), "{tilted}");
+    assert!(tilted.contains(&say("camera_inverse", En)));
     assert!(tilted.contains(&say("camera_tall", En)));
+    // The JSON: `view` normalised, `view_book` the book's, null when the two agree.
+    let json = |camera: &str| -> serde_json::Value {
+        let input = Input::from_toml(&format!("{SPHERE}[camera]\n{camera}"), "c.toml").unwrap();
+        let options = raysteps::document::Options::new(raysteps::document::Format::Json);
+        serde_json::from_str(&raysteps::document::render_input_text(&input, &options).unwrap())
+            .unwrap()
+    };
+    assert!(json(CAMERA)["camera"]["view_book"].is_null());
+    let v = json(&CAMERA.replace("up = [0, 1, 0]", "up = [0, 1, 1]"));
+    assert_eq!(v["camera"]["view"][0][0]["exact"], "-1");
+    assert_eq!(v["camera"]["view"][1][1]["exact"], "1");
+    assert_eq!(v["camera"]["view_book"][0][0]["exact"], "-sqrt(2)/2");
+    assert_eq!(v["camera"]["view_book"][1][1]["exact"], "sqrt(2)/2");
+    assert_eq!(v["camera"]["view_book"][2][3]["exact"], "-5");
 }
 
 // ------------------------------------------------------------------ the JSON contract

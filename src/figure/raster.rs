@@ -1,0 +1,348 @@
+//! An image as 8-bit RGB pixels, row by row from the top left: what `render --camera`
+//! writes and what `compare` reads from a student's ray tracer.
+//!
+//! Written as PNG or as PPM P3 the way The Ray Tracer Challenge's canvas_to_ppm writes it
+//! (chapter 2): the header `P3`, the width and height, 255; then every channel's value,
+//! lines of at most 70 characters, a line never splitting a number, and a final newline.
+//! Read back from PPM P3 (comments, any whitespace, any maximum up to 65535, each value
+//! scaled to 0–255 by rounding), PPM P6 (one or two bytes a channel) and PNG (8 or 16 bits,
+//! RGB, RGBA, grey or grey with alpha, palette; alpha is dropped). The header's size is
+//! checked against [`MAX_PIXELS`] before any pixel is stored, so no header can claim the
+//! memory.
+
+use std::fmt;
+
+/// The most pixels an image read may have: a camera's largest image (4096 × 4096).
+pub const MAX_PIXELS: u64 = 4096 * 4096;
+
+/// The longest line canvas_to_ppm writes.
+const PPM_LINE: usize = 70;
+
+/// An image's pixels, 8-bit RGB, row by row from the top left.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Raster {
+    pub width: u32,
+    pub height: u32,
+    /// width × height × 3 bytes.
+    pub rgb: Vec<u8>,
+}
+
+/// Why an image was not read: the sentence names the place in the file when there is one.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RasterError {
+    /// Neither PPM (P3, P6) nor PNG.
+    NotAnImage,
+    /// The header claims more pixels than [`MAX_PIXELS`].
+    TooLarge { width: u64, height: u64 },
+    /// The file ends before its last pixel: how many values were read of how many.
+    Truncated { read: u64, expected: u64 },
+    /// A P3 or P6 header or value that is not what the format allows, at line and column.
+    Malformed {
+        line: usize,
+        column: usize,
+        what: String,
+    },
+    /// A PNG the decoder refused.
+    Png(String),
+}
+
+impl fmt::Display for RasterError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            RasterError::NotAnImage => {
+                f.write_str("not an image raysteps reads: give a PPM (P3 or P6) or a PNG file")
+            }
+            RasterError::TooLarge { width, height } => write!(
+                f,
+                "the image claims {width} × {height} pixels, more than the {} × {} a camera may have; give the image at the camera's size",
+                4096, 4096
+            ),
+            RasterError::Truncated { read, expected } => write!(
+                f,
+                "the image ends after {read} of its {expected} channel values; write the whole image (and close the file before reading it)"
+            ),
+            RasterError::Malformed { line, column, what } => {
+                write!(f, "line {line}, column {column}: {what}")
+            }
+            RasterError::Png(e) => write!(
+                f,
+                "the PNG cannot be decoded ({e}); save it again as an 8-bit RGB PNG"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for RasterError {}
+
+impl Raster {
+    /// A black image.
+    pub fn new(width: u32, height: u32) -> Raster {
+        Raster {
+            width,
+            height,
+            rgb: vec![0; width as usize * height as usize * 3],
+        }
+    }
+
+    /// The pixel in column `x`, row `y`.
+    pub fn pixel(&self, x: u32, y: u32) -> [u8; 3] {
+        let i = (y as usize * self.width as usize + x as usize) * 3;
+        [self.rgb[i], self.rgb[i + 1], self.rgb[i + 2]]
+    }
+
+    /// Sets the pixel in column `x`, row `y`.
+    pub fn set(&mut self, x: u32, y: u32, c: [u8; 3]) {
+        let i = (y as usize * self.width as usize + x as usize) * 3;
+        self.rgb[i..i + 3].copy_from_slice(&c);
+    }
+
+    /// The image as PPM P3, as the book's canvas_to_ppm writes it.
+    pub fn to_ppm(&self) -> Vec<u8> {
+        let mut out = format!("P3\n{} {}\n255\n", self.width, self.height).into_bytes();
+        for row in self.rgb.chunks(self.width.max(1) as usize * 3) {
+            // Each row starts a line; a line takes values while they fit in 70 characters.
+            let mut line = 0;
+            for v in row {
+                let text = v.to_string();
+                if line > 0 && line + 1 + text.len() > PPM_LINE {
+                    out.push(b'\n');
+                    line = 0;
+                }
+                if line > 0 {
+                    out.push(b' ');
+                    line += 1;
+                }
+                out.extend_from_slice(text.as_bytes());
+                line += text.len();
+            }
+            out.push(b'\n');
+        }
+        out
+    }
+
+    /// The image as PNG (8-bit RGB, the same bytes on every run).
+    pub fn to_png(&self) -> Vec<u8> {
+        let mut out = Vec::new();
+        let mut encoder = png::Encoder::new(&mut out, self.width, self.height);
+        encoder.set_color(png::ColorType::Rgb);
+        encoder.set_depth(png::BitDepth::Eight);
+        encoder.set_compression(png::Compression::Fast);
+        let mut writer = encoder.write_header().expect("a PNG header into memory");
+        writer
+            .write_image_data(&self.rgb)
+            .expect("PNG data into memory");
+        writer.finish().expect("a PNG into memory");
+        out
+    }
+
+    /// Reads a PPM (P3 or P6) or PNG image.
+    pub fn read(bytes: &[u8]) -> Result<Raster, RasterError> {
+        match bytes {
+            [b'P', b'3', ..] => read_ppm(bytes, false),
+            [b'P', b'6', ..] => read_ppm(bytes, true),
+            [0x89, b'P', b'N', b'G', ..] => read_png(bytes),
+            _ => Err(RasterError::NotAnImage),
+        }
+    }
+}
+
+/// A cursor over a PPM's bytes that knows its line and column.
+struct Cursor<'a> {
+    bytes: &'a [u8],
+    at: usize,
+    line: usize,
+    line_start: usize,
+}
+
+impl<'a> Cursor<'a> {
+    fn place(&self) -> (usize, usize) {
+        (self.line, self.at - self.line_start + 1)
+    }
+
+    fn malformed(&self, what: impl Into<String>) -> RasterError {
+        let (line, column) = self.place();
+        RasterError::Malformed {
+            line,
+            column,
+            what: what.into(),
+        }
+    }
+
+    fn advance(&mut self) {
+        if self.bytes[self.at] == b'\n' {
+            self.line += 1;
+            self.line_start = self.at + 1;
+        }
+        self.at += 1;
+    }
+
+    /// Skips whitespace and `#` comments (to the end of their line).
+    fn skip_blank(&mut self) {
+        while self.at < self.bytes.len() {
+            match self.bytes[self.at] {
+                b' ' | b'\t' | b'\n' | b'\r' | 0x0b | 0x0c => self.advance(),
+                b'#' => {
+                    while self.at < self.bytes.len() && self.bytes[self.at] != b'\n' {
+                        self.advance();
+                    }
+                }
+                _ => break,
+            }
+        }
+    }
+
+    /// The next unsigned decimal number, or None at the end of the file.
+    fn number(&mut self, what: &str) -> Result<Option<u64>, RasterError> {
+        self.skip_blank();
+        if self.at >= self.bytes.len() {
+            return Ok(None);
+        }
+        let start = self.place();
+        let mut value: u64 = 0;
+        let mut digits = 0;
+        while self.at < self.bytes.len() && self.bytes[self.at].is_ascii_digit() {
+            value = value
+                .saturating_mul(10)
+                .saturating_add(u64::from(self.bytes[self.at] - b'0'));
+            digits += 1;
+            self.advance();
+        }
+        let ends_well = self.at >= self.bytes.len()
+            || matches!(
+                self.bytes[self.at],
+                b' ' | b'\t' | b'\n' | b'\r' | 0x0b | 0x0c | b'#'
+            );
+        if digits == 0 || !ends_well {
+            return Err(RasterError::Malformed {
+                line: start.0,
+                column: start.1,
+                what: format!("{what} must be a whole number written in digits"),
+            });
+        }
+        Ok(Some(value))
+    }
+}
+
+fn read_ppm(bytes: &[u8], binary: bool) -> Result<Raster, RasterError> {
+    let mut c = Cursor {
+        bytes,
+        at: 2,
+        line: 1,
+        line_start: 0,
+    };
+    let mut header = [0u64; 3];
+    for (k, what) in ["the width", "the height", "the maximum value"]
+        .into_iter()
+        .enumerate()
+    {
+        header[k] = c
+            .number(what)?
+            .ok_or_else(|| c.malformed(format!("the file ends before {what}")))?;
+    }
+    let [width, height, maximum] = header;
+    if width == 0 || height == 0 {
+        return Err(c.malformed("the image has no pixel (a width or height of 0)"));
+    }
+    if width.saturating_mul(height) > MAX_PIXELS || width > u64::from(u32::MAX) {
+        return Err(RasterError::TooLarge { width, height });
+    }
+    if !(1..=65535).contains(&maximum) {
+        return Err(c.malformed(format!(
+            "the maximum value is {maximum}; PPM allows 1 to 65535"
+        )));
+    }
+    let expected = width * height * 3;
+    let mut rgb = Vec::with_capacity(expected as usize);
+    let scale = |v: u64| ((v * 255 + maximum / 2) / maximum) as u8;
+    if binary {
+        // One whitespace byte after the maximum, then the samples.
+        if c.at >= bytes.len() {
+            return Err(RasterError::Truncated { read: 0, expected });
+        }
+        let data = &bytes[c.at + 1..];
+        let size = if maximum < 256 { 1 } else { 2 };
+        let available = (data.len() / size) as u64;
+        if available < expected {
+            return Err(RasterError::Truncated {
+                read: available,
+                expected,
+            });
+        }
+        for k in 0..expected as usize {
+            let v = if size == 1 {
+                u64::from(data[k])
+            } else {
+                u64::from(data[2 * k]) << 8 | u64::from(data[2 * k + 1])
+            };
+            if v > maximum {
+                return Err(RasterError::Malformed {
+                    line: c.line,
+                    column: c.at - c.line_start + 2 + k * size,
+                    what: format!("a value of {v}, above the maximum {maximum}"),
+                });
+            }
+            rgb.push(scale(v));
+        }
+    } else {
+        for read in 0..expected {
+            let (line, column) = {
+                c.skip_blank();
+                c.place()
+            };
+            let v = c
+                .number("a channel value")?
+                .ok_or(RasterError::Truncated { read, expected })?;
+            if v > maximum {
+                return Err(RasterError::Malformed {
+                    line,
+                    column,
+                    what: format!("a value of {v}, above the maximum {maximum}"),
+                });
+            }
+            rgb.push(scale(v));
+        }
+    }
+    Ok(Raster {
+        width: width as u32,
+        height: height as u32,
+        rgb,
+    })
+}
+
+fn read_png(bytes: &[u8]) -> Result<Raster, RasterError> {
+    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    decoder.set_transformations(png::Transformations::normalize_to_color8());
+    let mut reader = decoder
+        .read_info()
+        .map_err(|e| RasterError::Png(e.to_string()))?;
+    let (width, height) = {
+        let info = reader.info();
+        (u64::from(info.width), u64::from(info.height))
+    };
+    if width.saturating_mul(height) > MAX_PIXELS {
+        return Err(RasterError::TooLarge { width, height });
+    }
+    let size = reader
+        .output_buffer_size()
+        .ok_or_else(|| RasterError::Png("its size overflows".into()))?;
+    let mut buffer = vec![0; size];
+    let frame = reader
+        .next_frame(&mut buffer)
+        .map_err(|e| RasterError::Png(e.to_string()))?;
+    let data = &buffer[..frame.buffer_size()];
+    let channels = frame.color_type.samples();
+    let mut rgb = Vec::with_capacity((width * height * 3) as usize);
+    for row in data.chunks(frame.line_size).take(height as usize) {
+        for p in row[..width as usize * channels].chunks(channels) {
+            match channels {
+                1 | 2 => rgb.extend_from_slice(&[p[0]; 3]),
+                _ => rgb.extend_from_slice(&p[..3]),
+            }
+        }
+    }
+    Ok(Raster {
+        width: width as u32,
+        height: height as u32,
+        rgb,
+    })
+}
