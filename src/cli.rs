@@ -1,7 +1,7 @@
 //! The command line: clap's derive, whose doc comments are the help text. The domain's
 //! enums (format, precision, language) are clap's `ValueEnum`s themselves, so each is
-//! mapped once. No arithmetic here; `main` hands each subcommand's arguments to the
-//! library.
+//! mapped once. No arithmetic here: each command's arguments are one struct, which
+//! `commands` resolves and runs.
 
 // The doc comments below are the terminal's help text, written for a terminal: `<name>`
 // and `[variants]` there are words, not HTML or links.
@@ -36,237 +36,269 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Solve a problem step by step (the slides' Situation A when no FILE is given).
-    Solve {
-        /// The problem file (TOML); `-` reads it from standard input.
-        file: Option<PathBuf>,
-        /// Output format.
-        #[arg(long, value_enum, default_value_t = Format::Markdown)]
-        format: Format,
-        /// Language of the correction (default: the file's `lang`, else French).
-        #[arg(long, value_enum)]
-        lang: Option<Lang>,
-        /// Exact arithmetic, f64, or exact when every input has an exact form (else f64).
-        #[arg(long, value_enum, default_value_t = Precision::Auto)]
-        precision: Precision,
-        /// Write DIR/<name>.<ext> instead of standard output (a PDF goes to the current
-        /// folder when no DIR is given).
-        #[arg(short = 'o', long = "output", value_name = "DIR")]
-        output: Option<PathBuf>,
-        /// LaTeX: write the body only, to \input into your own document.
-        #[arg(long)]
-        fragment: bool,
-        /// Significant digits of the decimals in the text.
-        #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u8).range(1..=30))]
-        digits: u8,
-        /// Exact forms longer than this many characters are shown as decimals.
-        #[arg(long, default_value_t = 48, value_name = "CHARS")]
-        max_exact: usize,
-        /// Use the templates and catalogues of DIR where it has them (see `templates export`).
-        #[arg(long, value_name = "DIR")]
-        templates: Option<PathBuf>,
-        /// Leave the figure out (it is embedded in HTML and PDF, and written beside
-        /// Markdown and LaTeX with -o).
-        #[arg(long)]
-        no_figure: bool,
-        /// Replace output files that already exist.
-        #[arg(long)]
-        force: bool,
-    },
+    Solve(SolveArgs),
     /// Draw the figure of a problem: world space beside object space, as a PNG; or with
     /// --camera the whole image a scene's camera sees.
-    Render {
-        /// The problem file (TOML); `-` reads it from standard input; none for Situation A.
-        file: Option<PathBuf>,
-        /// The file to write: PNG; with --camera, a name ending in .ppm writes the image at
-        /// the camera's size as PPM P3, as the book's canvas_to_ppm does (no enlargement,
-        /// no outline: what a student's ray tracer should write).
-        #[arg(
-            short = 'o',
-            long = "output",
-            value_name = "FILE",
-            default_value = "figure.png"
-        )]
-        output: PathBuf,
-        /// The size of the whole figure, two panels side by side.
-        #[arg(long, default_value = "960x360", value_parser = parse_size, conflicts_with = "camera")]
-        size: (u32, u32),
-        /// Language of the panel labels (default: the file's `lang`, else French).
-        #[arg(long, value_enum)]
-        lang: Option<Lang>,
-        /// Draw the scene as its [camera] sees it, one ray per pixel at the camera's size
-        /// (a small image enlarged), the worked pixel outlined.
-        #[arg(long)]
-        camera: bool,
-        /// Replace the output file if it exists.
-        #[arg(long)]
-        force: bool,
-    },
+    Render(RenderArgs),
     /// Compare f32, f64 (textbook and stable formulas) and exact on a problem: time,
     /// errors against exact, hit/miss, and each float mode's rigorous bound.
-    #[command(group = clap::ArgGroup::new("plot_source").args(["suite", "random"]))]
-    Accuracy {
-        /// The problem file (TOML); `-` reads it from standard input; none for Situation A.
-        file: Option<PathBuf>,
-        /// Run a built-in suite instead: `stability`, the numerical extremes.
-        #[arg(long, value_name = "NAME", conflicts_with_all = ["file", "random"])]
-        suite: Option<String>,
-        /// Draw N problems instead and report each mode over all of them (time, errors'
-        /// median, p99 and max, hit/miss disagreements, certified decisions, certified
-        /// but wrong).
-        #[arg(long, value_name = "N", conflicts_with = "file", value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
-        random: Option<u32>,
-        /// With --random: the seed (the same seed draws the same problems).
-        #[arg(long, default_value_t = 1, requires = "random")]
-        seed: u64,
-        /// With --random: teacher-like problems, extreme ones, or half of each.
-        #[arg(long, value_enum, default_value_t = FamilyArg::Teacher, requires = "random")]
-        family: FamilyArg,
-        /// Output format: a Markdown table or JSON.
-        #[arg(long, value_enum, default_value_t = TableFormat::Md)]
-        format: TableFormat,
-        /// With --suite: also write the plot of error against the problem's scale; with
-        /// --random: the cumulative distribution of each mode's error of t (SVG).
-        #[arg(long, value_name = "FILE", requires = "plot_source")]
-        plot: Option<PathBuf>,
-        /// Replace the plot file if it exists.
-        #[arg(long)]
-        force: bool,
-    },
+    Accuracy(AccuracyArgs),
     /// Compare a student's image of a scene with its camera image, pixel by pixel: which
     /// pixels differ (by more than one 8-bit step), how, the mistake that explains them
     /// when one of the catalogue reproduces the image, and the worst pixel worked in full.
     /// Exit status 0 when no pixel differs, 1 otherwise.
-    Compare {
-        /// The scene (TOML), with a [camera] and lights.
-        scene: PathBuf,
-        /// The student's image: PPM (P3 or P6) or PNG, at the camera's size.
-        image: PathBuf,
-        /// Write the report and its pictures (diff.png, side-by-side.png) into DIR
-        /// instead of printing the report.
-        #[arg(short = 'o', long = "output", value_name = "DIR")]
-        output: Option<PathBuf>,
-        /// A pixel to work in full, as COLUMN,ROW from the top left (default: the one
-        /// with the largest difference); may be given up to 8 times.
-        #[arg(long = "pixel", value_name = "X,Y", value_parser = parse_pixel)]
-        pixels: Vec<[u32; 2]>,
-        /// The report's format.
-        #[arg(long, value_enum, default_value_t = CompareFormat::Md)]
-        format: CompareFormat,
-        /// Language of the report (default: the scene's `lang`, else French).
-        #[arg(long, value_enum)]
-        lang: Option<Lang>,
-        /// Use the templates and catalogues of DIR where it has them.
-        #[arg(long, value_name = "DIR")]
-        templates: Option<PathBuf>,
-        /// Replace output files that already exist.
-        #[arg(long)]
-        force: bool,
-    },
+    Compare(CompareArgs),
     /// Check a student's answers step by step against the exact solution, and name the
     /// classic mistake behind the first wrong step. Exit status 0 when every given step is
     /// right, 1 otherwise.
-    Check {
-        /// The problem file (TOML).
-        problem: PathBuf,
-        /// The answers (TOML): any of object_to_world, world_to_object, ray_object, a, b, c,
-        /// discriminant, t, point_object, point_world, normal_object, normal_world; decimals
-        /// with "." or ",", expressions with √ and −, t = "none" for a miss.
-        answers: PathBuf,
-        #[command(flatten)]
-        judging: JudgingArgs,
-        /// Language of the messages (default: the problem's `lang`, else French).
-        #[arg(long, value_enum)]
-        lang: Option<Lang>,
-        /// The report as text, or as JSON (each step's verdicts, expected values and
-        /// diagnosis).
-        #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
-        format: ReportFormat,
-    },
+    Check(CheckArgs),
     /// Write a self-check page: the student types each step's answer and the page judges
     /// it as `check` does, naming the mistake it recognises, with the correction behind a
     /// button. One HTML file that makes no network request; it holds the answers, so it is
     /// for practice, not for graded work.
-    Exercise {
-        /// The problem file (TOML); `-` reads it from standard input; none for Situation A.
-        file: Option<PathBuf>,
-        /// Write DIR/<name>.html instead of standard output.
-        #[arg(short = 'o', long = "output", value_name = "DIR")]
-        output: Option<PathBuf>,
-        /// Language of the page (default: the file's `lang`, else French).
-        #[arg(long, value_enum)]
-        lang: Option<Lang>,
-        /// The steps asked, by their answers-file names, separated by commas (default: the
-        /// shape's quantities, t, point_world, normal_world).
-        #[arg(long, value_name = "LIST", value_delimiter = ',')]
-        steps: Option<Vec<String>>,
-        /// The image task instead of the steps: a scene's page where the student gives
-        /// the image their ray tracer wrote (PPM or PNG) and sees it compared offline as
-        /// `compare` compares it, the mistake that reproduces it named.
-        #[arg(long, conflicts_with_all = ["steps", "reveal"])]
-        image: bool,
-        /// When the page shows expected values and the correction: never (whatever is
-        /// typed, and no correction on the page), after:N (a step's expected value after N
-        /// tries of it; the correction when asked, once checked) or always.
-        #[arg(long, value_name = "POLICY", default_value = "after:3")]
-        reveal: Reveal,
-        #[command(flatten)]
-        judging: JudgingArgs,
-        /// Use the templates and catalogues of DIR where it has them.
-        #[arg(long, value_name = "DIR")]
-        templates: Option<PathBuf>,
-        /// Replace the page if it exists.
-        #[arg(long)]
-        force: bool,
-    },
+    Exercise(ExerciseArgs),
     /// Draw seeded variants of a template problem (numbers given as { pick = [...] } or
     /// { range = [lo, hi] }): one problem file each, an exercise sheet and an answer key,
     /// or a Moodle quiz.
-    Variants {
-        /// The template problem file (TOML), with an optional [variants] table of constraints.
-        template: PathBuf,
-        /// How many variants.
-        #[arg(long, default_value_t = 30, value_parser = clap::value_parser!(u32).range(1..=500))]
-        count: u32,
-        /// The seed: the same seed gives the same variants.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// The folder to write into.
-        #[arg(short = 'o', long = "output", value_name = "DIR")]
-        output: PathBuf,
-        /// The sheet and key as Markdown, LaTeX or HTML, or a Moodle XML quiz.
-        #[arg(long, value_enum, default_value_t = VariantsFormat::Md)]
-        format: VariantsFormat,
-        /// Language of the sheet and key (default: French).
-        #[arg(long, value_enum)]
-        lang: Option<Lang>,
-        /// How the quiz and the pages judge decimals.
-        #[command(flatten)]
-        judging: JudgingArgs,
-        /// Use the templates and catalogues of DIR where it has them (see `templates export`).
-        #[arg(long, value_name = "DIR")]
-        templates: Option<PathBuf>,
-        /// Leave out the figures of the answer key's corrections (each written beside a
-        /// Markdown or LaTeX key as figure-NN.png, inside an HTML key).
-        #[arg(long)]
-        no_figure: bool,
-        /// Replace files that already exist.
-        #[arg(long)]
-        force: bool,
-    },
+    Variants(VariantsArgs),
     /// Work with the document templates.
     Templates {
         #[command(subcommand)]
         action: TemplatesAction,
     },
     /// Print a built-in example problem file to start from.
-    Example {
-        /// The example's name; `raysteps example --list` lists them.
-        #[arg(default_value = "situation-a")]
-        name: String,
-        /// List the examples instead.
-        #[arg(long)]
-        list: bool,
-    },
+    Example(ExampleArgs),
+}
+
+/// The arguments of `solve`.
+#[derive(Debug, Args)]
+pub struct SolveArgs {
+    /// The problem file (TOML); `-` reads it from standard input.
+    pub file: Option<PathBuf>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Markdown)]
+    pub format: Format,
+    /// Language of the correction (default: the file's `lang`, else French).
+    #[arg(long, value_enum)]
+    pub lang: Option<Lang>,
+    /// Exact arithmetic, f64, or exact when every input has an exact form (else f64).
+    #[arg(long, value_enum, default_value_t = Precision::Auto)]
+    pub precision: Precision,
+    /// Write DIR/<name>.<ext> instead of standard output (a PDF goes to the current
+    /// folder when no DIR is given).
+    #[arg(short = 'o', long = "output", value_name = "DIR")]
+    pub output: Option<PathBuf>,
+    /// LaTeX: write the body only, to \input into your own document.
+    #[arg(long)]
+    pub fragment: bool,
+    /// Significant digits of the decimals in the text.
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u8).range(1..=30))]
+    pub digits: u8,
+    /// Exact forms longer than this many characters are shown as decimals.
+    #[arg(long, default_value_t = 48, value_name = "CHARS")]
+    pub max_exact: usize,
+    /// Use the templates and catalogues of DIR where it has them (see `templates export`).
+    #[arg(long, value_name = "DIR")]
+    pub templates: Option<PathBuf>,
+    /// Leave the figure out (it is embedded in HTML and PDF, and written beside
+    /// Markdown and LaTeX with -o).
+    #[arg(long)]
+    pub no_figure: bool,
+    /// Replace output files that already exist.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// The arguments of `render`.
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// The problem file (TOML); `-` reads it from standard input; none for Situation A.
+    pub file: Option<PathBuf>,
+    /// The file to write: PNG; with --camera, a name ending in .ppm writes the image at
+    /// the camera's size as PPM P3, as the book's canvas_to_ppm does (no enlargement,
+    /// no outline: what a student's ray tracer should write).
+    #[arg(
+        short = 'o',
+        long = "output",
+        value_name = "FILE",
+        default_value = "figure.png"
+    )]
+    pub output: PathBuf,
+    /// The size of the whole figure, two panels side by side.
+    #[arg(long, default_value = "960x360", value_parser = parse_size, conflicts_with = "camera")]
+    pub size: (u32, u32),
+    /// Language of the panel labels (default: the file's `lang`, else French).
+    #[arg(long, value_enum)]
+    pub lang: Option<Lang>,
+    /// Draw the scene as its [camera] sees it, one ray per pixel at the camera's size
+    /// (a small image enlarged), the worked pixel outlined.
+    #[arg(long)]
+    pub camera: bool,
+    /// Replace the output file if it exists.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// The arguments of `accuracy`.
+#[derive(Debug, Args)]
+#[command(group = clap::ArgGroup::new("plot_source").args(["suite", "random"]))]
+pub struct AccuracyArgs {
+    /// The problem file (TOML); `-` reads it from standard input; none for Situation A.
+    pub file: Option<PathBuf>,
+    /// Run a built-in suite instead: `stability`, the numerical extremes.
+    #[arg(long, value_name = "NAME", conflicts_with_all = ["file", "random"])]
+    pub suite: Option<String>,
+    /// Draw N problems instead and report each mode over all of them (time, errors'
+    /// median, p99 and max, hit/miss disagreements, certified decisions, certified
+    /// but wrong).
+    #[arg(long, value_name = "N", conflicts_with = "file", value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    pub random: Option<u32>,
+    /// With --random: the seed (the same seed draws the same problems).
+    #[arg(long, default_value_t = 1, requires = "random")]
+    pub seed: u64,
+    /// With --random: teacher-like problems, extreme ones, or half of each.
+    #[arg(long, value_enum, default_value_t = FamilyArg::Teacher, requires = "random")]
+    pub family: FamilyArg,
+    /// Output format: a Markdown table or JSON.
+    #[arg(long, value_enum, default_value_t = TableFormat::Md)]
+    pub format: TableFormat,
+    /// With --suite: also write the plot of error against the problem's scale; with
+    /// --random: the cumulative distribution of each mode's error of t (SVG).
+    #[arg(long, value_name = "FILE", requires = "plot_source")]
+    pub plot: Option<PathBuf>,
+    /// Replace the plot file if it exists.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// The arguments of `compare`.
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// The scene (TOML), with a [camera] and lights.
+    pub scene: PathBuf,
+    /// The student's image: PPM (P3 or P6) or PNG, at the camera's size.
+    pub image: PathBuf,
+    /// Write the report and its pictures (diff.png, side-by-side.png) into DIR
+    /// instead of printing the report.
+    #[arg(short = 'o', long = "output", value_name = "DIR")]
+    pub output: Option<PathBuf>,
+    /// A pixel to work in full, as COLUMN,ROW from the top left (default: the one
+    /// with the largest difference); may be given up to 8 times.
+    #[arg(long = "pixel", value_name = "X,Y", value_parser = parse_pixel)]
+    pub pixels: Vec<[u32; 2]>,
+    /// The report's format.
+    #[arg(long, value_enum, default_value_t = CompareFormat::Md)]
+    pub format: CompareFormat,
+    /// Language of the report (default: the scene's `lang`, else French).
+    #[arg(long, value_enum)]
+    pub lang: Option<Lang>,
+    /// Use the templates and catalogues of DIR where it has them.
+    #[arg(long, value_name = "DIR")]
+    pub templates: Option<PathBuf>,
+    /// Replace output files that already exist.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// The arguments of `check`.
+#[derive(Debug, Args)]
+pub struct CheckArgs {
+    /// The problem file (TOML).
+    pub problem: PathBuf,
+    /// The answers (TOML): any of object_to_world, world_to_object, ray_object, a, b, c,
+    /// discriminant, t, point_object, point_world, normal_object, normal_world; decimals
+    /// with "." or ",", expressions with √ and −, t = "none" for a miss.
+    pub answers: PathBuf,
+    #[command(flatten)]
+    pub judging: JudgingArgs,
+    /// Language of the messages (default: the problem's `lang`, else French).
+    #[arg(long, value_enum)]
+    pub lang: Option<Lang>,
+    /// The report as text, or as JSON (each step's verdicts, expected values and
+    /// diagnosis).
+    #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
+    pub format: ReportFormat,
+}
+
+/// The arguments of `exercise`.
+#[derive(Debug, Args)]
+pub struct ExerciseArgs {
+    /// The problem file (TOML); `-` reads it from standard input; none for Situation A.
+    pub file: Option<PathBuf>,
+    /// Write DIR/<name>.html instead of standard output.
+    #[arg(short = 'o', long = "output", value_name = "DIR")]
+    pub output: Option<PathBuf>,
+    /// Language of the page (default: the file's `lang`, else French).
+    #[arg(long, value_enum)]
+    pub lang: Option<Lang>,
+    /// The steps asked, by their answers-file names, separated by commas (default: the
+    /// shape's quantities, t, point_world, normal_world).
+    #[arg(long, value_name = "LIST", value_delimiter = ',')]
+    pub steps: Option<Vec<String>>,
+    /// The image task instead of the steps: a scene's page where the student gives
+    /// the image their ray tracer wrote (PPM or PNG) and sees it compared offline as
+    /// `compare` compares it, the mistake that reproduces it named.
+    #[arg(long, conflicts_with_all = ["steps", "reveal"])]
+    pub image: bool,
+    /// When the page shows expected values and the correction: never (whatever is
+    /// typed, and no correction on the page), after:N (a step's expected value after N
+    /// tries of it; the correction when asked, once checked) or always.
+    #[arg(long, value_name = "POLICY", default_value = "after:3")]
+    pub reveal: Reveal,
+    #[command(flatten)]
+    pub judging: JudgingArgs,
+    /// Use the templates and catalogues of DIR where it has them.
+    #[arg(long, value_name = "DIR")]
+    pub templates: Option<PathBuf>,
+    /// Replace the page if it exists.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// The arguments of `variants`.
+#[derive(Debug, Args)]
+pub struct VariantsArgs {
+    /// The template problem file (TOML), with an optional [variants] table of constraints.
+    pub template: PathBuf,
+    /// How many variants.
+    #[arg(long, default_value_t = 30, value_parser = clap::value_parser!(u32).range(1..=500))]
+    pub count: u32,
+    /// The seed: the same seed gives the same variants.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// The folder to write into.
+    #[arg(short = 'o', long = "output", value_name = "DIR")]
+    pub output: PathBuf,
+    /// The sheet and key as Markdown, LaTeX or HTML, or a Moodle XML quiz.
+    #[arg(long, value_enum, default_value_t = VariantsFormat::Md)]
+    pub format: VariantsFormat,
+    /// Language of the sheet and key (default: French).
+    #[arg(long, value_enum)]
+    pub lang: Option<Lang>,
+    /// How the quiz and the pages judge decimals.
+    #[command(flatten)]
+    pub judging: JudgingArgs,
+    /// Use the templates and catalogues of DIR where it has them (see `templates export`).
+    #[arg(long, value_name = "DIR")]
+    pub templates: Option<PathBuf>,
+    /// Leave out the figures of the answer key's corrections (each written beside a
+    /// Markdown or LaTeX key as figure-NN.png, inside an HTML key).
+    #[arg(long)]
+    pub no_figure: bool,
+    /// Replace files that already exist.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// The arguments of `example`.
+#[derive(Debug, Args)]
+pub struct ExampleArgs {
+    /// The example's name; `raysteps example --list` lists them.
+    #[arg(default_value = "situation-a")]
+    pub name: String,
+    /// List the examples instead.
+    #[arg(long)]
+    pub list: bool,
 }
 
 /// How decimal answers are judged (`check`, `exercise`, the quiz and pages of `variants`).

@@ -44,6 +44,7 @@
 pub mod accuracy;
 pub mod class;
 pub mod cli;
+pub mod commands;
 pub mod document;
 pub mod exact;
 pub mod figure;

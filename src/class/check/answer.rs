@@ -4,7 +4,10 @@
 //! number is kept as written, to be reported unreadable while the others are judged.
 //!
 //! The exercise page reads its fields with the same rules (`exercise.js` mirrors
-//! [`read_value`]); the corpus test runs the same answers through both.
+//! [`read_value`]); the corpus test runs the same answers through both. And the one rule
+//! for "the value the student wrote" ([`agrees`]): within the margin, or correctly rounded
+//! to the figures written, with at least `--sig-figs` of them, which a mistake's
+//! reproduction and an error carried forward both use.
 
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -552,6 +555,35 @@ fn read_steps(
     }
     out.sort_by_key(|(s, _)| *s);
     Ok(out)
+}
+
+/// `v` correctly rounded to `figures` significant figures, as text with a point.
+pub(super) fn rounded(v: f64, figures: usize) -> String {
+    Exact::from_f64(v)
+        .unwrap_or_default()
+        .to_decimal(figures)
+        .format(true, '.')
+}
+
+/// Whether `given` is `value` by the rule that accepts a right answer: within `margin`, or
+/// a decimal that is `value` correctly rounded to the figures written, with at least
+/// `sig_figs` of them. A mistake is named by it, and an error carried forward.
+pub(super) fn agrees(given: &Given, value: f64, margin: f64, sig_figs: usize) -> bool {
+    let Some(x) = given.to_f64() else {
+        return false;
+    };
+    if (x - value).abs() <= margin {
+        return true;
+    }
+    match given {
+        Given::Decimal {
+            value: written,
+            figures,
+        } if *figures >= sig_figs && value.is_finite() => {
+            Exact::parse(&rounded(value, *figures)).is_ok_and(|r| r == *written)
+        }
+        _ => false,
+    }
 }
 
 #[cfg(test)]

@@ -19,10 +19,10 @@ pub struct Carry {
 }
 
 /// Whether a given value is `value` by the rule that accepts a right answer
-/// ([`super::key::agrees`]), its margin the relative `tolerance` of the value.
+/// ([`super::answer::agrees`]), its margin the relative `tolerance` of the value.
 fn agrees(given: &Given, value: f64, tolerance: f64, sig_figs: usize) -> bool {
     value.is_finite()
-        && super::key::agrees(
+        && super::answer::agrees(
             given,
             value,
             tolerance * value.abs().max(f64::MIN_POSITIVE),

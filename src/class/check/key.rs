@@ -13,7 +13,7 @@ use crate::exact::Exact;
 use crate::problem::{Lang, Problem};
 use crate::solve::{Formulas, Solution, SolveError, solve_with};
 
-use super::answer::Given;
+use super::answer::{Given, agrees, rounded};
 use super::mistake::{Mistake, Values, mistaken, step_values};
 use super::{Step, Verdict, steps};
 
@@ -141,35 +141,6 @@ fn mistake_roundings(v: f64) -> Vec<String> {
     (1..=MISTAKE_ROUNDED_FIGURES)
         .map(|k| rounded(v, k))
         .collect()
-}
-
-/// `v` correctly rounded to `figures` significant figures, as text with a point.
-fn rounded(v: f64, figures: usize) -> String {
-    Exact::from_f64(v)
-        .unwrap_or_default()
-        .to_decimal(figures)
-        .format(true, '.')
-}
-
-/// Whether `given` is `value` by the rule that accepts a right answer: within `margin`, or
-/// a decimal that is `value` correctly rounded to the figures written, with at least
-/// `sig_figs` of them. A mistake is named by it, and an error carried forward.
-pub fn agrees(given: &Given, value: f64, margin: f64, sig_figs: usize) -> bool {
-    let Some(x) = given.to_f64() else {
-        return false;
-    };
-    if (x - value).abs() <= margin {
-        return true;
-    }
-    match given {
-        Given::Decimal {
-            value: written,
-            figures,
-        } if *figures >= sig_figs && value.is_finite() => {
-            Exact::parse(&rounded(value, *figures)).is_ok_and(|r| r == *written)
-        }
-        _ => false,
-    }
 }
 
 impl KeyValue {

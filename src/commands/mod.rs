@@ -1,0 +1,306 @@
+//! The command line's runs, one file per command: each resolves its arguments once (the
+//! problem read, the language, the precision, the templates, the format's backend), calls
+//! the library, and prints or writes what it made, all or none. The binary (`main.rs`)
+//! only parses the command line, sets the limits from [`work_of`], and prints a failure.
+//!
+//! Failures carry their exit status: 2 for bad input or usage, 1 for anything else (and
+//! for a `check` or `compare` that found something wrong, with no message).
+
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use crate::cli::{
+    self, AccuracyArgs, Cli, Command, RenderArgs, ReportFormat, SolveArgs, TemplatesAction,
+    VariantsArgs,
+};
+use crate::document::escape::{terminal_lines, terminal_text};
+use crate::document::{self, Options, ReportError};
+use crate::input;
+use crate::output::{self, OutputFile, Publish};
+use crate::problem::{EXAMPLES, Input, Problem};
+
+macro_rules! say {
+    ($($arg:tt)*) => { emit(&format!("{}\n", format_args!($($arg)*))) };
+}
+
+macro_rules! say_raw {
+    ($($arg:tt)*) => { emit(&format!($($arg)*)) };
+}
+
+mod accuracy;
+mod check;
+mod compare;
+mod exercise;
+mod render;
+mod solve;
+mod templates;
+mod variants;
+
+/// The CPU time one command may use, unless it asks for more work or `--time-limit`.
+pub const TIME_BUDGET: Duration = Duration::from_secs(10);
+
+/// A failure and its exit status.
+pub struct Failure {
+    pub status: u8,
+    pub message: String,
+}
+
+impl From<ReportError> for Failure {
+    fn from(e: ReportError) -> Failure {
+        Failure {
+            status: e.exit_code(),
+            message: e.to_string(),
+        }
+    }
+}
+
+pub(crate) fn bad_input(message: String) -> Failure {
+    Failure { status: 2, message }
+}
+
+pub(crate) fn internal(message: String) -> Failure {
+    Failure { status: 1, message }
+}
+
+/// Writes to standard output; a reader that went away (`| head`) ends the command
+/// quietly, with status 0, instead of a panic.
+pub(crate) fn emit(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if out
+        .write_all(text.as_bytes())
+        .and_then(|()| out.flush())
+        .is_err()
+    {
+        std::process::exit(0);
+    }
+}
+
+/// The text of an input file (`-` for standard input), bounded in size and time.
+pub(crate) fn read_input(path: &Path, what: &str) -> Result<(String, String), Failure> {
+    let (text, shown) = if path == Path::new("-") {
+        (input::read_stdin(), "<stdin>".to_owned())
+    } else {
+        (input::read_text(path), path.display().to_string())
+    };
+    let text = text.map_err(|e| bad_input(e.message(&shown, what)))?;
+    Ok((text, shown))
+}
+
+/// Reads the problem named on the command line: a file, `-` for standard input, or none
+/// for the built-in Situation A. Returns the problem, its name for output files and its
+/// name in messages.
+pub(crate) fn load(file: Option<&Path>) -> Result<(Problem, String, String), Failure> {
+    let Some(path) = file else {
+        return Ok((
+            Problem::situation_a(),
+            "situation-a".into(),
+            "situation-a.toml".into(),
+        ));
+    };
+    let (text, shown) = read_input(path, "problem file")?;
+    let stem = match path.file_stem() {
+        Some(s) if path != Path::new("-") => output::portable_stem(&s.to_string_lossy(), false),
+        _ => "problem".to_owned(),
+    };
+    let problem = Problem::from_toml(&text, &shown).map_err(|e| bad_input(e.to_string()))?;
+    Ok((problem, stem, shown))
+}
+
+/// Writes every file into `dir`, or none (see `crate::output`); `inputs` are never
+/// replaced.
+pub(crate) fn write_all(
+    dir: &Path,
+    files: &[(String, &[u8])],
+    force: bool,
+    inputs: &[&Path],
+) -> Result<(), Failure> {
+    let files: Vec<OutputFile> = files
+        .iter()
+        .map(|(name, bytes)| OutputFile {
+            name: name.clone(),
+            bytes,
+        })
+        .collect();
+    let notify = |notice: &output::Notice| {
+        eprintln!("raysteps: {}", terminal_text(&notice.to_string()));
+    };
+    let how = Publish {
+        dir,
+        force,
+        inputs,
+        notify: &notify,
+    };
+    output::publish(&how, &files).map_err(|e| Failure {
+        status: e.exit_code(),
+        message: e.to_string(),
+    })
+}
+
+/// Reads what the problem file named on the command line holds, one object or a scene
+/// (none: the built-in Situation A), with its name for output files and in messages.
+pub(crate) fn load_input(file: Option<&Path>) -> Result<(Input, String, String), Failure> {
+    let Some(path) = file else {
+        let (problem, stem, shown) = load(None)?;
+        return Ok((Input::Problem(Box::new(problem)), stem, shown));
+    };
+    let (text, shown) = read_input(path, "problem file")?;
+    let stem = match path.file_stem() {
+        Some(s) if path != Path::new("-") => output::portable_stem(&s.to_string_lossy(), false),
+        _ => "problem".to_owned(),
+    };
+    let input = Input::from_toml(&text, &shown).map_err(|e| bad_input(e.to_string()))?;
+    Ok((input, stem, shown))
+}
+
+/// The problem file named on the command line, as the inputs a command must not overwrite.
+pub(crate) fn inputs(file: Option<&Path>) -> Vec<&Path> {
+    file.filter(|p| *p != Path::new("-")).into_iter().collect()
+}
+
+/// A path as the terminal shows it: a control or bidirectional character in a file name
+/// written visibly (`\u{1b}`), never sent raw.
+pub(crate) fn shown_path(path: &Path) -> String {
+    terminal_text(&path.display().to_string())
+}
+
+/// The folder and file name of an output path.
+pub(crate) fn split_path(path: &Path, default: &str) -> (PathBuf, String) {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."))
+        .to_path_buf();
+    let name = path
+        .file_name()
+        .map_or(default.into(), |n| n.to_string_lossy().into_owned());
+    (dir, name)
+}
+
+/// Runs the command the command line names.
+pub fn run(cli: Cli) -> Result<(), Failure> {
+    match cli.command {
+        Command::Solve(args) => solve::run(args),
+        Command::Render(args) => render::run(args),
+        Command::Accuracy(args) => accuracy::run(args),
+        Command::Compare(args) => compare::run(args),
+        Command::Check(args) => check::run(args),
+        Command::Exercise(args) => exercise::run(args),
+        Command::Variants(args) => variants::run(args),
+        Command::Templates {
+            action: TemplatesAction::Export { dir, force },
+        } => templates::export(dir, force),
+        Command::Example(args) => templates::example(args),
+    }
+}
+
+/// What a command is doing, for the sentence that stops it at a limit: the CPU time it
+/// may use, what it is, and what helps.
+pub struct Work {
+    /// The CPU time the command may use, all threads together.
+    pub budget: Duration,
+    /// "the correction", "the class of 300 variants": what did not finish.
+    pub what: String,
+    /// What helps for this command, besides `--time-limit`.
+    pub helps: &'static str,
+    /// The memory ceiling's sentence for this command.
+    pub memory: &'static &'static str,
+}
+
+pub static MEMORY_EXACT: &str = "raysteps: the computation needs more than 1 GiB of memory and was \
+    stopped (exact arithmetic on these numbers grows too large); use smaller numbers, or \
+    --precision f64\n";
+pub static MEMORY_RENDER: &str = "raysteps: the image needs more than 1 GiB of memory and was \
+    stopped; use a smaller --size, or a smaller camera\n";
+pub static MEMORY_CLASS: &str = "raysteps: the class needs more than 1 GiB of memory and was \
+    stopped; use a smaller --count, or --no-figure\n";
+pub static MEMORY_CHECK: &str = "raysteps: judging the answers needs more than 1 GiB of memory \
+    and was stopped; an answer is too large to judge: write it shorter\n";
+pub static MEMORY_OTHER: &str = "raysteps: the command needs more than 1 GiB of memory and was \
+    stopped; use smaller numbers, or fewer problems\n";
+
+/// The work `command` asks, before any input is read (the library grants more for what it
+/// finds, see `crate::limits::grant`). A command asked for many problems gets a budget
+/// in proportion: 20 ms a problem of a random accuracy run, 100 ms a variant of a class
+/// and 400 ms more for each figure of its key (a debug build on one core draws one in
+/// 0.3 s), 5 µs a pixel of a figure (a debug build draws 4096×4096 in some 30 s of CPU).
+pub fn work_of(command: &Command, time_limit: Option<u64>) -> Work {
+    let base = TIME_BUDGET;
+    let (budget, what, helps, memory) = match command {
+        Command::Solve(SolveArgs { precision, .. }) => (
+            base,
+            "the correction".to_owned(),
+            if *precision == document::Precision::F64 {
+                "use smaller numbers"
+            } else {
+                "exact arithmetic on these numbers may grow too large: use --precision f64"
+            },
+            &MEMORY_EXACT,
+        ),
+        Command::Render(RenderArgs { size, camera, .. }) => {
+            let pixels = u64::from(size.0) * u64::from(size.1);
+            (
+                base.max(Duration::from_micros(5 * pixels)),
+                if *camera {
+                    "the camera's image".to_owned()
+                } else {
+                    format!("the {}×{} figure", size.0, size.1)
+                },
+                "use a smaller --size, or a smaller camera",
+                &MEMORY_RENDER,
+            )
+        }
+        Command::Accuracy(AccuracyArgs {
+            random: Some(n), ..
+        }) => (
+            base.max(Duration::from_millis(20 * u64::from(*n))),
+            format!("the accuracy run of {n} problems"),
+            "use a smaller --random",
+            &MEMORY_OTHER,
+        ),
+        Command::Accuracy(_) => (
+            base,
+            "the accuracy tables".to_owned(),
+            "use smaller numbers",
+            &MEMORY_EXACT,
+        ),
+        Command::Variants(VariantsArgs {
+            count, no_figure, ..
+        }) => {
+            let each = if *no_figure { 100 } else { 500 };
+            (
+                base.max(Duration::from_millis(each * u64::from(*count))),
+                format!("the class of {count} variants"),
+                "use a smaller --count, or --no-figure",
+                &MEMORY_CLASS,
+            )
+        }
+        Command::Compare(_) => (
+            base,
+            "the comparison (eleven renders of the camera's image and its worked pixel)".to_owned(),
+            "use a smaller camera, or fewer lights, objects or bounces",
+            &MEMORY_RENDER,
+        ),
+        Command::Check(_) => (
+            base,
+            "judging the answers".to_owned(),
+            "an answer may be too large to judge: write it shorter",
+            &MEMORY_CHECK,
+        ),
+        Command::Exercise(_) => (
+            base,
+            "the exercise page".to_owned(),
+            "exact arithmetic on these numbers may grow too large: use smaller numbers",
+            &MEMORY_EXACT,
+        ),
+        Command::Templates { .. } | Command::Example(_) => {
+            (base, "the command".to_owned(), "", &MEMORY_OTHER)
+        }
+    };
+    Work {
+        budget: time_limit.map_or(budget, Duration::from_secs),
+        what,
+        helps,
+        memory,
+    }
+}

@@ -1,0 +1,54 @@
+//! `solve`: a problem file (or Situation A) read, its correction written in the format asked, to the terminal or into a folder.
+
+use super::*;
+
+pub(super) fn run(args: cli::SolveArgs) -> Result<(), Failure> {
+    let cli::SolveArgs {
+        file,
+        format,
+        lang,
+        precision,
+        output,
+        fragment,
+        digits,
+        max_exact,
+        templates,
+        no_figure,
+        force,
+    } = args;
+    let (input, stem, shown) = load_input(file.as_deref())?;
+    let options = Options {
+        lang,
+        precision,
+        file: shown,
+        digits: usize::from(digits),
+        max_exact_len: max_exact,
+        fragment,
+        templates,
+        figure: !no_figure,
+        figure_file: output
+            .is_some()
+            .then(|| format!("{}.png", output::portable_stem(&stem, true))),
+        ..Options::new(format)
+    };
+    let document = document::render_input(&input, &options)?;
+    if document.text && output.is_none() {
+        say_raw!("{}", String::from_utf8_lossy(&document.body));
+        return Ok(());
+    }
+    // A PDF is never printed to the terminal: without -o it goes to this folder.
+    let dir = output.unwrap_or_else(|| PathBuf::from("."));
+    let name = format!("{stem}.{}", format.extension());
+    let mut files: Vec<(String, &[u8])> = vec![(name.clone(), &document.body)];
+    files.extend(
+        document
+            .files
+            .iter()
+            .map(|(n, b)| (n.clone(), b.as_slice())),
+    );
+    write_all(&dir, &files, force, &inputs(file.as_deref()))?;
+    if !document.text {
+        eprintln!("raysteps: wrote {}", shown_path(&dir.join(&name)));
+    }
+    Ok(())
+}
