@@ -221,8 +221,15 @@
     result.dataset.done = "true";
   }
 
-  document.getElementById("image").addEventListener("change", async (event) => {
-    const file = event.target.files[0];
+  // The file given through the input, or dropped anywhere on the page.
+  document.getElementById("image").addEventListener("change", (event) => take(event.target.files[0]));
+  document.addEventListener("dragover", (event) => event.preventDefault());
+  document.addEventListener("drop", (event) => {
+    event.preventDefault();
+    take(event.dataTransfer && event.dataTransfer.files[0]);
+  });
+
+  async function take(file) {
     if (!file) return;
     result.textContent = "";
     delete result.dataset.done;
@@ -238,5 +245,5 @@
       result.dataset.error = e.message;
       result.dataset.done = "true";
     }
-  });
+  }
 })();

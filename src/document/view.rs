@@ -75,6 +75,9 @@ pub struct HitView {
     /// [u, v], for a triangle.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub barycentric: Option<[NumberView; 2]>,
+    /// The triangle hit (from 0), for a mesh.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub triangle: Option<u32>,
 }
 
 /// One entry of a shape's work in the JSON output: a quantity, or a group of numbers
@@ -98,11 +101,31 @@ pub struct SolutionJson {
     /// `"slabs": {"t_min": …, "t_max": …, "x": [t_enter, t_exit] | null, …}`).
     #[serde(flatten)]
     pub work: Named<Option<Named<WorkEntry>>>,
+    /// The shape's keys beside its work (a mesh's `triangles`, `bounding_box`, …).
+    #[serde(flatten)]
+    pub details: Named<serde_json::Value>,
     pub hits: Vec<HitView>,
     pub first_hit: Option<usize>,
 }
 
-fn hit_view<S: Scalar>(h: &Hit<S>) -> HitView {
+/// Numbers written as the JSON writes them ([`NumberView`]), for a shape's own keys.
+struct JsonNumbers;
+
+impl crate::geometry::shape::ShowNumbers for JsonNumbers {
+    fn number<S: Scalar>(&self, x: &S) -> serde_json::Value {
+        serde_json::to_value(NumberView::of(x)).unwrap_or_default()
+    }
+
+    fn vector<S: Scalar>(&self, v: &Vec3<S>) -> serde_json::Value {
+        serde_json::to_value(vec_view(v)).unwrap_or_default()
+    }
+
+    fn tex<S: Scalar>(&self, x: &S) -> String {
+        NumberView::of(x).latex
+    }
+}
+
+fn hit_view<S: Scalar>(h: &Hit<S>, triangle: Option<u32>) -> HitView {
     HitView {
         t: NumberView::of(&h.t),
         point_object: vec_view(&h.point_object),
@@ -115,6 +138,7 @@ fn hit_view<S: Scalar>(h: &Hit<S>) -> HitView {
             .barycentric
             .as_ref()
             .map(|[u, v]| [NumberView::of(u), NumberView::of(v)]),
+        triangle,
     }
 }
 
@@ -140,7 +164,12 @@ impl SolutionJson {
                 direction: vec_view(&s.ray_object.direction),
             },
             work: Named(vec![(s.shape.work_key(), work)]),
-            hits: s.hits.iter().map(hit_view).collect(),
+            details: Named(s.work.details(&JsonNumbers)),
+            hits: s
+                .hits
+                .iter()
+                .map(|h| hit_view(h, s.shape.element(h.face)))
+                .collect(),
             first_hit: s.first_hit,
         }
     }

@@ -353,18 +353,7 @@ impl Figure {
 
     /// The figure as a PNG file.
     pub fn png(&self) -> Vec<u8> {
-        let mut out = Vec::new();
-        let mut encoder = png::Encoder::new(&mut out, self.width, self.height);
-        encoder.set_color(png::ColorType::Rgb);
-        encoder.set_depth(png::BitDepth::Eight);
-        // Fast compression: a few milliseconds, and the same bytes on every run.
-        encoder.set_compression(png::Compression::Fast);
-        let mut writer = encoder.write_header().expect("a PNG header into memory");
-        writer
-            .write_image_data(&self.rgb)
-            .expect("PNG data into memory");
-        writer.finish().expect("a PNG into memory");
-        out
+        raster::png_bytes(self.width, self.height, &self.rgb)
     }
 }
 

@@ -122,17 +122,7 @@ impl Raster {
 
     /// The image as PNG (8-bit RGB, the same bytes on every run).
     pub fn to_png(&self) -> Vec<u8> {
-        let mut out = Vec::new();
-        let mut encoder = png::Encoder::new(&mut out, self.width, self.height);
-        encoder.set_color(png::ColorType::Rgb);
-        encoder.set_depth(png::BitDepth::Eight);
-        encoder.set_compression(png::Compression::Fast);
-        let mut writer = encoder.write_header().expect("a PNG header into memory");
-        writer
-            .write_image_data(&self.rgb)
-            .expect("PNG data into memory");
-        writer.finish().expect("a PNG into memory");
-        out
+        png_bytes(self.width, self.height, &self.rgb)
     }
 
     /// Reads a PPM (P3 or P6) or PNG image.
@@ -144,6 +134,20 @@ impl Raster {
             _ => Err(RasterError::NotAnImage),
         }
     }
+}
+
+/// 8-bit RGB pixels as PNG, compressed fast (a few milliseconds), the same bytes on every
+/// run: the one encoder of the figures, the camera images and `compare`'s pictures.
+pub fn png_bytes(width: u32, height: u32, rgb: &[u8]) -> Vec<u8> {
+    let mut out = Vec::new();
+    let mut encoder = png::Encoder::new(&mut out, width, height);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(png::Compression::Fast);
+    let mut writer = encoder.write_header().expect("a PNG header into memory");
+    writer.write_image_data(rgb).expect("PNG data into memory");
+    writer.finish().expect("a PNG into memory");
+    out
 }
 
 /// A cursor over a PPM's bytes that knows its line and column.

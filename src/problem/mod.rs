@@ -3,8 +3,8 @@
 //!
 //! The folder owns the problem file format: the model here, the file's types as written
 //! (`raw`, read with serde), the reader that validates them into a typed [`Problem`] or
-//! [`Scene`] (`reader`), the shapes' view of their keys (`params`), and the built-in
-//! examples (`examples`). Every error names the file, the line
+//! [`Scene`] (`reader`), the shapes' view of their keys (`params`), the obj models a mesh
+//! reads (`obj`), and the built-in examples (`examples`). Every error names the file, the line
 //! and the column, and says what to do.
 //!
 //! ```toml
@@ -27,6 +27,7 @@
 
 mod examples;
 mod model;
+pub mod obj;
 mod raw;
 mod reader;
 

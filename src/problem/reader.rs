@@ -16,6 +16,7 @@ use crate::geometry::transform::{self, Elementary};
 
 use super::examples::SITUATION_A_TOML;
 use super::model::*;
+use crate::geometry::shape::mesh::MeshData;
 use crate::geometry::shape::{ParamError, Point, ShapeParams};
 
 use super::raw::*;
@@ -31,6 +32,8 @@ pub(super) struct ReadObject {
 pub(super) struct Reader<'a> {
     pub(super) text: &'a str,
     pub(super) file: &'a str,
+    /// The obj models read so far, by path: a model named twice is read once.
+    pub(super) models: std::cell::RefCell<Vec<(std::path::PathBuf, MeshData)>>,
 }
 
 impl Reader<'_> {
@@ -756,7 +759,11 @@ impl Problem {
 impl Input {
     /// Reads a problem file, one object or a scene; `file` names it in errors.
     pub fn from_toml(text: &str, file: &str) -> Result<Input, ProblemError> {
-        let reader = Reader { text, file };
+        let reader = Reader {
+            text,
+            file,
+            models: Default::default(),
+        };
         let raw: RawProblem = toml::from_str(text).map_err(|e| {
             let message = e.message().trim_end().trim_end_matches('.').to_owned();
             // TOML's own floats stop at f64's range; raysteps reads any number exactly
@@ -906,6 +913,192 @@ impl Params<'_> {
     }
 }
 
+/// The most bytes an obj model may have: a model of a million triangles, with room.
+pub const MAX_MODEL_BYTES: u64 = 96 << 20;
+
+impl Params<'_> {
+    /// Every point under `key` (`[[x, y, z], …]`, at least one), with the list's span.
+    fn take_point_list(
+        &mut self,
+        key: &str,
+        what: &str,
+    ) -> Result<Option<Spanned<Vec<Vec3<Exact>>>>, ProblemError> {
+        let Some(value) = self.take(key) else {
+            return Ok(None);
+        };
+        let span = value.span();
+        let Value::List(items) = value.into_inner() else {
+            return Err(self
+                .reader
+                .at(&span, &format!("{what} is a list of points [[x, y, z], …]")));
+        };
+        if items.is_empty() {
+            return Err(self
+                .reader
+                .at(&span, &format!("{what} is empty; give at least one point")));
+        }
+        let each = format!("each point of {what}");
+        let points = items
+            .into_iter()
+            .map(|item| self.vector_of(item, &each).map(Spanned::into_inner))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Some(Spanned::new(span, points)))
+    }
+
+    /// The faces under `key`: lists of at least three 1-based vertex indices, each polygon
+    /// fan-triangulated; indices into `count` vertices, checked here at their place.
+    fn take_faces(
+        &mut self,
+        key: &str,
+        count: usize,
+    ) -> Result<Option<Spanned<Vec<[u32; 3]>>>, ProblemError> {
+        let Some(value) = self.take(key) else {
+            return Ok(None);
+        };
+        let span = value.span();
+        let Value::List(faces) = value.into_inner() else {
+            return Err(self.reader.at(
+                &span,
+                "the mesh's `faces` is a list of faces [[1, 2, 3], …]",
+            ));
+        };
+        let mut triangles = Vec::new();
+        for face in faces {
+            let face_span = face.span();
+            let Value::List(corners) = face.into_inner() else {
+                return Err(self.reader.at(
+                    &face_span,
+                    "each face is a list of vertex numbers [1, 2, 3]",
+                ));
+            };
+            if corners.len() < 3 {
+                return Err(self.reader.at(
+                    &face_span,
+                    &format!(
+                        "a face needs at least three vertices, found {}",
+                        corners.len()
+                    ),
+                ));
+            }
+            let mut indices = Vec::new();
+            for corner in corners {
+                let at = corner.span();
+                let index = match corner.into_inner() {
+                    Value::Number(super::raw::Number::Int(i)) => i,
+                    _ => {
+                        return Err(self
+                            .reader
+                            .at(&at, "a face's vertex is a whole number, from 1"));
+                    }
+                };
+                if index < 1 || index as usize > count {
+                    return Err(self.reader.at(
+                        &at,
+                        &format!("vertex {index} is out of range: the mesh has {count} vertices, numbered from 1"),
+                    ));
+                }
+                indices.push(index as u32 - 1);
+            }
+            for k in 1..indices.len() - 1 {
+                triangles.push([indices[0], indices[k], indices[k + 1]]);
+            }
+        }
+        if triangles.is_empty() {
+            return Err(self
+                .reader
+                .at(&span, "the mesh's `faces` is empty; give at least one face"));
+        }
+        Ok(Some(Spanned::new(span, triangles)))
+    }
+
+    /// A mesh from the table (`vertices`, `faces`, `normals`) or from its obj `file`.
+    fn take_mesh(&mut self, what: &str) -> Result<Option<Spanned<MeshData>>, ProblemError> {
+        if let Some(file) = self.take("file") {
+            let span = file.span();
+            let Value::Number(super::raw::Number::Text(name)) = file.into_inner() else {
+                return Err(self.reader.at(
+                    &span,
+                    "the mesh's `file` is a file name in quotes, such as \"model.obj\"",
+                ));
+            };
+            for key in ["vertices", "faces", "normals"] {
+                if let Some(v) = self.take(key) {
+                    return Err(self.reader.at(
+                        &v.span(),
+                        &format!(
+                            "{what} is read from its `file`; remove `{key}`, or remove `file`"
+                        ),
+                    ));
+                }
+            }
+            let base = std::path::Path::new(self.reader.file)
+                .parent()
+                .unwrap_or(std::path::Path::new(""));
+            let path = base.join(&name);
+            if let Some((_, data)) = self.reader.models.borrow().iter().find(|(p, _)| *p == path) {
+                return Ok(Some(Spanned::new(span, data.clone())));
+            }
+            let shown = path.display().to_string();
+            let bytes = crate::input::read_bytes(&path, MAX_MODEL_BYTES)
+                .map_err(|e| self.reader.at(&span, &e.message(&shown, "obj model")))?;
+            let text = String::from_utf8(bytes).map_err(|e| {
+                self.reader.at(
+                    &span,
+                    &format!(
+                        "{shown}: byte {} is not UTF-8; save the model as UTF-8 text",
+                        e.utf8_error().valid_up_to()
+                    ),
+                )
+            })?;
+            let data = super::obj::read_obj(&text, &name, &shown).map_err(|e| {
+                let place = e.place.map_or(String::new(), |p| {
+                    format!(", line {}, column {}", p.line, p.column)
+                });
+                self.reader
+                    .at(&span, &format!("in {}{place}: {}", e.file, e.message))
+            })?;
+            self.reader.models.borrow_mut().push((path, data.clone()));
+            return Ok(Some(Spanned::new(span, data)));
+        }
+        let Some(vertices) = self.take_point_list("vertices", &format!("{what}'s `vertices`"))?
+        else {
+            return Ok(None);
+        };
+        let count = vertices.get_ref().len();
+        let Some(faces) = self.take_faces("faces", count)? else {
+            return Err(self.reader.at(
+                &vertices.span(),
+                &format!("{what} needs `faces = [[1, 2, 3], …]` beside its vertices"),
+            ));
+        };
+        let span = faces.span();
+        let triangles = faces.into_inner();
+        let normals = match self.take_point_list("normals", &format!("{what}'s `normals`"))? {
+            None => None,
+            Some(n) if n.get_ref().len() != count => {
+                return Err(self.reader.at(
+                    &n.span(),
+                    &format!(
+                        "{what} has {count} vertices and {} normals; give one normal per vertex",
+                        n.get_ref().len()
+                    ),
+                ));
+            }
+            Some(n) => Some((n.into_inner(), triangles.clone())),
+        };
+        Ok(Some(Spanned::new(
+            span,
+            MeshData {
+                vertices: vertices.into_inner(),
+                triangles,
+                normals,
+                names: Vec::new(),
+                source: None,
+            },
+        )))
+    }
+}
+
 impl From<ProblemError> for ParamError {
     fn from(e: ProblemError) -> ParamError {
         ParamError {
@@ -935,6 +1128,10 @@ impl ShapeParams for Params<'_> {
 
     fn boolean(&mut self, key: &str, what: &str) -> Result<Option<Spanned<bool>>, ParamError> {
         Ok(self.take_boolean(key, what)?)
+    }
+
+    fn mesh(&mut self, what: &str) -> Result<Option<Spanned<MeshData>>, ParamError> {
+        Ok(self.take_mesh(what)?)
     }
 
     fn missing(&self, message: &str) -> ParamError {

@@ -797,21 +797,9 @@ fn compare_from_the_command_line() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("no light"));
 }
 
-/// Whether the page driver (playwright-core under tests/page, and Chromium) is here; in
-/// CI it must be.
+/// Whether the page driver is here (see `common::page_driver`).
 fn driver() -> bool {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let here = root
-        .join("tests/page/node_modules/playwright-core")
-        .exists();
-    if !here {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "tests/page needs `npm ci` in CI (.ci/run runs it)"
-        );
-        eprintln!("skipped: run `npm ci --prefix tests/page` to drive the page");
-    }
-    here && crate::common::tool("chromium") && crate::common::tool("node")
+    crate::common::page_driver()
 }
 
 #[test]

@@ -8,7 +8,6 @@
 //! tests/answers), `# lang: en` (optional), `# expect: STEP=VERDICT …` (every step it
 //! gives), `# mistakes: STEP=KEY,KEY …` (the mistakes named, in order; none elsewhere).
 
-use crate::common;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -216,20 +215,9 @@ fn typed(text: &str) -> BTreeMap<String, String> {
     out
 }
 
-/// Whether the page driver (playwright-core under tests/page, and Chromium) is here; in
-/// CI it must be.
+/// Whether the page driver is here (see `common::page_driver`).
 fn driver() -> bool {
-    let here = root()
-        .join("tests/page/node_modules/playwright-core")
-        .exists();
-    if !here {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "tests/page needs `npm ci` in CI (.ci/run runs it)"
-        );
-        eprintln!("skipped: run `npm ci --prefix tests/page` to drive the page");
-    }
-    here && common::tool("chromium") && common::tool("node")
+    crate::common::page_driver()
 }
 
 /// Runs tests/page/drive.mjs on a page with these cases' inputs.

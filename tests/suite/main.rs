@@ -20,6 +20,7 @@ mod hardening;
 mod hostile;
 mod interval;
 mod languages;
+mod meshes;
 mod moodle;
 mod output;
 mod pdf_fit;

@@ -14,6 +14,7 @@
 pub mod cone;
 pub mod cube;
 pub mod cylinder;
+pub mod mesh;
 pub mod params;
 pub mod plane;
 pub mod quadratic;
@@ -36,6 +37,7 @@ pub use params::{ParamError, Point, ShapeParams};
 pub use cone::Cone;
 pub use cube::{Cube, Slabs};
 pub use cylinder::Cylinder;
+pub use mesh::Mesh;
 pub use plane::{Plane, PlaneIntersection};
 pub use quadratic::quadratic_roots;
 pub use registry::{AnyShape, AnyWork, SHAPES};
@@ -288,6 +290,12 @@ pub trait Work<S: Scalar>: Clone + fmt::Debug {
     fn groups(&self) -> Vec<(&'static str, Option<Vec<&S>>)> {
         Vec::new()
     }
+
+    /// Keys of the JSON output beside the work's (a mesh's `triangles`, `bounding_box`,
+    /// `box_hit`, `tested`), every number through `show`.
+    fn details(&self, _show: &impl ShowNumbers) -> Vec<(&'static str, serde_json::Value)> {
+        Vec::new()
+    }
 }
 
 /// A shape's test redone with a slip: the quantities that change, by name, and the roots.
@@ -365,6 +373,11 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
     /// The name the documents give `face` (the cube's `"+x"`, a cylinder's `"side"`), or
     /// `None` for a shape of one surface.
     fn face_name(&self, _face: Face) -> Option<&'static str> {
+        None
+    }
+
+    /// The element `face` is, for a shape made of many (a mesh's triangle, from 0).
+    fn element(&self, _face: Face) -> Option<u32> {
         None
     }
 

@@ -44,6 +44,14 @@ pub trait ShapeParams {
     /// The boolean under `key`, with its span, when the file gives one.
     fn boolean(&mut self, key: &str, what: &str) -> Result<Option<Spanned<bool>>, ParamError>;
 
+    /// A mesh's geometry: `vertices`, `faces` and `normals` from the table, or the obj model
+    /// under `file`, read (relative to the problem file, within the input limits) by the
+    /// problem's reader; with the span of the faces or of the file's name.
+    fn mesh(
+        &mut self,
+        what: &str,
+    ) -> Result<Option<Spanned<crate::geometry::shape::mesh::MeshData>>, ParamError>;
+
     /// An error for a required key the shape does not find: at the file's `shape = …`.
     fn missing(&self, message: &str) -> ParamError;
 

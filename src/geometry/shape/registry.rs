@@ -12,7 +12,7 @@ use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::ShowNumbers;
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::{
-    Barycentric, Bounds, Cone, Cube, Cylinder, Face, Formulas, Full, Hits, Intersection,
+    Barycentric, Bounds, Cone, Cube, Cylinder, Face, Formulas, Full, Hits, Intersection, Mesh,
     NormalPart, Plane, PlaneIntersection, Quadratic, Ray, Record, Revolved, Shape, ShapeError,
     ShapeHit, ShapeSpec, Slabs, Slipped, Sphere, Triangle, Work,
 };
@@ -26,6 +26,7 @@ pub enum AnyShape<S = Exact> {
     Cylinder(Cylinder<S>),
     Cone(Cone<S>),
     Triangle(Triangle<S>),
+    Mesh(Mesh<S>),
 }
 
 /// What one of the shapes' intersection tests computed. The works of many quantities (the
@@ -41,6 +42,7 @@ pub enum AnyWork<S> {
     Cylinder(Box<Revolved<S>>),
     Cone(Box<Revolved<S>>),
     Triangle(Box<Barycentric<S>>),
+    Mesh(Box<crate::geometry::shape::mesh::MeshWork<S>>),
 }
 
 /// Each shape's name in problem files, its keys, and how to read it.
@@ -96,6 +98,12 @@ pub const SHAPES: &[ShapeEntry] = &[
         templates: Triangle::TEMPLATES,
         read: |p| Triangle::read(p).map(AnyShape::Triangle),
     },
+    ShapeEntry {
+        name: <Mesh as Shape<Exact>>::NAME,
+        keys: Mesh::KEYS,
+        templates: Mesh::TEMPLATES,
+        read: |p| Mesh::read(p).map(AnyShape::Mesh),
+    },
 ];
 
 /// `$body` with `$s` bound to the concrete shape of `$shape`, whichever it is.
@@ -108,6 +116,7 @@ macro_rules! dispatch {
             AnyShape::Cylinder($s) => $body,
             AnyShape::Cone($s) => $body,
             AnyShape::Triangle($s) => $body,
+            AnyShape::Mesh($s) => $body,
         }
     };
 }
@@ -122,6 +131,7 @@ macro_rules! dispatch_work {
             AnyWork::Cylinder($w) => $body,
             AnyWork::Cone($w) => $body,
             AnyWork::Triangle($w) => $body,
+            AnyWork::Mesh($w) => $body,
         }
     };
 }
@@ -181,6 +191,9 @@ impl<S: Scalar> AnyShape<S> {
             AnyShape::Triangle(s) => s
                 .intersect::<R>(ray, formulas, hits)?
                 .map(|w| AnyWork::Triangle(Box::new(w))),
+            AnyShape::Mesh(s) => s
+                .intersect::<R>(ray, formulas, hits)?
+                .map(|w| AnyWork::Mesh(Box::new(w))),
         })
     }
 
@@ -214,6 +227,11 @@ impl<S: Scalar> AnyShape<S> {
         dispatch!(self, s => Shape::<S>::face_name(s, face))
     }
 
+    /// The element a face is (see [`Shape::element`]).
+    pub fn element(&self, face: Face) -> Option<u32> {
+        dispatch!(self, s => Shape::<S>::element(s, face))
+    }
+
     pub fn bounds(&self) -> Bounds {
         dispatch!(self, s => Shape::<S>::bounds(s))
     }
@@ -226,6 +244,7 @@ impl<S: Scalar> AnyShape<S> {
             AnyShape::Cylinder(s) => AnyShape::Cylinder(s.map_scalars(f)),
             AnyShape::Cone(s) => AnyShape::Cone(s.map_scalars(f)),
             AnyShape::Triangle(s) => AnyShape::Triangle(s.map_scalars(f)),
+            AnyShape::Mesh(s) => AnyShape::Mesh(s.map_scalars(f)),
         }
     }
 
@@ -239,6 +258,7 @@ impl<S: Scalar> AnyShape<S> {
             (AnyShape::Cylinder(s), AnyWork::Cylinder(w)) => Some(s.view(w, policy)),
             (AnyShape::Cone(s), AnyWork::Cone(w)) => Some(s.view(w, policy)),
             (AnyShape::Triangle(s), AnyWork::Triangle(w)) => Some(s.view(w, policy)),
+            (AnyShape::Mesh(s), AnyWork::Mesh(w)) => Some(s.view(w, policy)),
             _ => None,
         }
     }
@@ -302,5 +322,9 @@ impl<S: Scalar> Work<S> for AnyWork<S> {
 
     fn quantities_apply(&self) -> bool {
         dispatch_work!(self, w => w.quantities_apply())
+    }
+
+    fn details(&self, show: &impl ShowNumbers) -> Vec<(&'static str, serde_json::Value)> {
+        dispatch_work!(self, w => w.details(show))
     }
 }

@@ -72,3 +72,20 @@ pub fn test_problems() -> Vec<(String, raysteps::problem::Input)> {
     }
     out
 }
+
+/// Whether the page driver (playwright-core under tests/page, Chromium and node) is here;
+/// in CI it must be.
+#[allow(dead_code)]
+pub fn page_driver() -> bool {
+    let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/page/node_modules/playwright-core")
+        .exists();
+    if !here {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "tests/page needs `npm ci` in CI (.ci/run runs it)"
+        );
+        eprintln!("skipped: run `npm ci --prefix tests/page` to drive the page");
+    }
+    here && tool("chromium") && tool("node")
+}

@@ -1,0 +1,262 @@
+//! The obj reader: a Wavefront obj model read exactly, its decimals as the rationals they
+//! write (0.1 is 1/10), so that a model is solved exactly like any other object.
+//!
+//! Read: `v x y z` (a fourth coordinate, w, is refused unless 1), `vn x y z`,
+//! `f` with `i`, `i/t`, `i//n` or `i/t/n` (1-based; negative indices count back from the
+//! vertices or normals read so far), polygons fan-triangulated (1-2-3, 1-3-4, …), and
+//! `g NAME` / `o NAME`, which name the triangles that follow. Every other line (`vt`, `s`,
+//! `usemtl`, `mtllib`, comments aside) is ignored and counted by its keyword. A face gives
+//! normals at all its corners or at none; a model whose faces all give them is smooth.
+//! A bad line is one sentence with the file, line and column; at most
+//! [`MAX_TRIANGLES`] triangles, refused when the file has more before they are stored.
+
+use num_bigint::BigInt;
+
+use crate::exact::{Exact, Rational};
+use crate::geometry::linalg::Vec3;
+use crate::geometry::shape::mesh::{MAX_TRIANGLES, MeshData, MeshSource};
+use crate::problem::{Place, ProblemError};
+
+/// A decimal number read exactly: `-12.5`, `3`, `1e-3`, `.5`, `2.5E+2`.
+fn decimal(text: &str) -> Option<Exact> {
+    let (mantissa, exponent) = match text.find(['e', 'E']) {
+        Some(at) => (&text[..at], text[at + 1..].parse::<i32>().ok()?),
+        None => (text, 0),
+    };
+    let (negative, digits) = match mantissa.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, mantissa.strip_prefix('+').unwrap_or(mantissa)),
+    };
+    let (whole, fraction) = digits.split_once('.').unwrap_or((digits, ""));
+    if whole.is_empty() && fraction.is_empty()
+        || !whole
+            .bytes()
+            .chain(fraction.bytes())
+            .all(|b| b.is_ascii_digit())
+        || exponent.abs() > 400
+    {
+        return None;
+    }
+    let scale = exponent - fraction.len() as i32;
+    // The common case, a few digits: reduced in machine integers.
+    let digits_count = whole.len() + fraction.len();
+    if digits_count <= 18 && (-18..=0).contains(&scale) {
+        let mut n: u64 = 0;
+        for b in whole.bytes().chain(fraction.bytes()) {
+            n = n * 10 + u64::from(b - b'0');
+        }
+        let mut d: u64 = 10u64.pow((-scale) as u32);
+        let g = num_integer::gcd(n, d).max(1);
+        (n, d) = (n / g, d / g);
+        let n = if negative {
+            -BigInt::from(n)
+        } else {
+            BigInt::from(n)
+        };
+        return Some(Exact::from(Rational::new_raw(n, BigInt::from(d))));
+    }
+    let all = format!("{whole}{fraction}");
+    let mut value: BigInt = all.parse().ok()?;
+    if negative {
+        value = -value;
+    }
+    let ten = BigInt::from(10);
+    let r = if scale >= 0 {
+        Rational::from_integer(value * num_traits::pow(ten, scale as usize))
+    } else {
+        Rational::new(value, num_traits::pow(ten, (-scale) as usize))
+    };
+    Some(Exact::from(r))
+}
+
+/// Reads the obj text of the file named `file` (as the problem file gives it) and shown
+/// as `shown` in messages.
+pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, ProblemError> {
+    let error = |line: usize, column: usize, message: String| ProblemError {
+        file: shown.to_owned(),
+        place: Some(Place { line, column }),
+        message,
+    };
+    let mut vertices: Vec<Vec3<Exact>> = Vec::new();
+    let mut normals: Vec<Vec3<Exact>> = Vec::new();
+    let mut triangles: Vec<[u32; 3]> = Vec::new();
+    let mut corners: Vec<Option<[u32; 3]>> = Vec::new();
+    let mut names: Vec<(u32, String)> = Vec::new();
+    let mut ignored: Vec<(String, usize)> = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let number = n + 1;
+        let content = line.split('#').next().unwrap_or("");
+        // Each word with its column (from 1).
+        let words: Vec<(usize, &str)> = content
+            .split_whitespace()
+            .map(|w| (w.as_ptr() as usize - line.as_ptr() as usize + 1, w))
+            .collect();
+        let Some(&(_, keyword)) = words.first() else {
+            continue;
+        };
+        let end = line.chars().count() + 1;
+        match keyword {
+            "v" | "vn" => {
+                let coordinates: Vec<Exact> = words[1..]
+                    .iter()
+                    .map(|&(column, w)| {
+                        decimal(w).ok_or_else(|| {
+                            error(
+                                number,
+                                column,
+                                format!("\"{w}\" is not a decimal number; write coordinates such as -0.5 or 1.25e-2"),
+                            )
+                        })
+                    })
+                    .collect::<Result<_, _>>()?;
+                let fine = match (keyword, coordinates.len()) {
+                    (_, 3) => true,
+                    ("v", 4) => coordinates[3] == Exact::from(1),
+                    _ => false,
+                };
+                if !fine {
+                    return Err(error(
+                        number,
+                        words[0].0,
+                        format!(
+                            "`{keyword}` needs three coordinates x y z, found {}",
+                            coordinates.len()
+                        ),
+                    ));
+                }
+                let point = Vec3::new(
+                    coordinates[0].clone(),
+                    coordinates[1].clone(),
+                    coordinates[2].clone(),
+                );
+                if keyword == "v" {
+                    vertices.push(point);
+                } else {
+                    normals.push(point);
+                }
+            }
+            "f" => {
+                if words.len() < 4 {
+                    return Err(error(
+                        number,
+                        words[0].0,
+                        format!(
+                            "a face needs at least three corners, found {}",
+                            words.len() - 1
+                        ),
+                    ));
+                }
+                let mut face: Vec<(u32, Option<u32>)> = Vec::new();
+                for &(column, w) in &words[1..] {
+                    let mut parts = w.split('/');
+                    let index = |part: Option<&str>, count: usize, what: &str, required: bool| {
+                        match part.filter(|p| !p.is_empty()) {
+                            None if required => Err(error(
+                                number,
+                                column,
+                                format!("\"{w}\" has no {what} index; write i, i/t, i//n or i/t/n"),
+                            )),
+                            None => Ok(None),
+                            Some(p) => {
+                                let i: i64 = p.parse().map_err(|_| {
+                                    error(
+                                        number,
+                                        column,
+                                        format!("\"{p}\" in \"{w}\" is not a whole number"),
+                                    )
+                                })?;
+                                let at = if i < 0 { count as i64 + i } else { i - 1 };
+                                if i == 0 || at < 0 || at >= count as i64 {
+                                    return Err(error(
+                                        number,
+                                        column,
+                                        format!(
+                                            "{what} index {i} is out of range: {count} {what}s are read so far"
+                                        ),
+                                    ));
+                                }
+                                Ok(Some(at as u32))
+                            }
+                        }
+                    };
+                    let v = index(parts.next(), vertices.len(), "vertex", true)?.expect("required");
+                    let _texture = parts.next();
+                    let normal = index(parts.next(), normals.len(), "normal", false)?;
+                    face.push((v, normal));
+                }
+                let with_normals = face.iter().filter(|c| c.1.is_some()).count();
+                if with_normals != 0 && with_normals != face.len() {
+                    return Err(error(
+                        number,
+                        words[0].0,
+                        "a face gives normals at some corners and not at others; give one at every corner or at none".into(),
+                    ));
+                }
+                if triangles.len() + face.len() - 2 > MAX_TRIANGLES {
+                    return Err(error(
+                        number,
+                        words[0].0,
+                        format!(
+                            "the model has more than {MAX_TRIANGLES} triangles, the most raysteps reads; give a simpler model"
+                        ),
+                    ));
+                }
+                for k in 1..face.len() - 1 {
+                    triangles.push([face[0].0, face[k].0, face[k + 1].0]);
+                    corners.push(
+                        face[0]
+                            .1
+                            .zip(face[k].1)
+                            .zip(face[k + 1].1)
+                            .map(|((a, b), c)| [a, b, c]),
+                    );
+                }
+            }
+            "g" | "o" => {
+                let name = words[1..]
+                    .iter()
+                    .map(|(_, w)| *w)
+                    .collect::<Vec<_>>()
+                    .join(" ");
+                if !name.is_empty() {
+                    names.push((triangles.len() as u32, name));
+                }
+            }
+            other => match ignored.iter_mut().find(|(k, _)| k == other) {
+                Some((_, count)) => *count += 1,
+                None => ignored.push((other.to_owned(), 1)),
+            },
+        }
+        let _ = end;
+    }
+    let smooth = !corners.is_empty() && corners.iter().all(Option::is_some);
+    Ok(MeshData {
+        vertices,
+        triangles,
+        normals: smooth.then(|| (normals, corners.into_iter().flatten().collect())),
+        names,
+        source: Some(MeshSource {
+            file: file.to_owned(),
+            ignored,
+        }),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimals_are_read_exactly() {
+        let q = |n: i64, d: i64| Exact::from(Rational::new(n.into(), d.into()));
+        assert_eq!(decimal("0.1"), Some(q(1, 10)));
+        assert_eq!(decimal("-12.5"), Some(q(-25, 2)));
+        assert_eq!(decimal(".5"), Some(q(1, 2)));
+        assert_eq!(decimal("2.5E+2"), Some(q(250, 1)));
+        assert_eq!(decimal("1e-3"), Some(q(1, 1000)));
+        assert_eq!(decimal("3"), Some(q(3, 1)));
+        for bad in ["", "-", ".", "1.2.3", "x", "1e", "nan", "inf", "1e9999"] {
+            assert_eq!(decimal(bad), None, "{bad}");
+        }
+    }
+}

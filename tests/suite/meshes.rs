@@ -1,0 +1,313 @@
+//! Triangle meshes (#32): The Ray Tracer Challenge's chapter 15 scenarios (the obj parser,
+//! smooth triangles), the hierarchy against brute force on random meshes, exactly and in
+//! f64, and bad models refused at their place.
+
+use raysteps::exact::Exact;
+use raysteps::geometry::linalg::Vec3;
+use raysteps::geometry::shape::mesh::{Mesh, MeshData, brute_force};
+use raysteps::geometry::shape::{Formulas, Hits, Ray, Shape, Silent};
+use raysteps::problem::Input;
+use raysteps::problem::obj::read_obj;
+use raysteps::rng::SplitMix64;
+
+fn exact(text: &str) -> Exact {
+    Exact::parse(text).unwrap()
+}
+
+fn point(x: &str, y: &str, z: &str) -> Vec3<Exact> {
+    Vec3::new(exact(x), exact(y), exact(z))
+}
+
+fn obj(text: &str) -> MeshData {
+    read_obj(text, "model.obj", "model.obj").unwrap()
+}
+
+#[test]
+fn ignoring_unrecognized_lines() {
+    let data = obj(
+        "There was a young lady named Bright\nwho traveled much faster than light.\nShe set out one day\nin a relative way,\nand came back the previous night.\n",
+    );
+    assert!(data.vertices.is_empty() && data.triangles.is_empty());
+    let ignored: usize = data.source.unwrap().ignored.iter().map(|(_, n)| n).sum();
+    assert_eq!(ignored, 5);
+}
+
+#[test]
+fn vertex_records() {
+    let data = obj("v -1 1 0\nv -1.0000 0.5000 0.0000\nv 1 0 0\nv 1 1 0\n");
+    assert_eq!(
+        data.vertices,
+        [
+            point("-1", "1", "0"),
+            point("-1", "1/2", "0"),
+            point("1", "0", "0"),
+            point("1", "1", "0")
+        ]
+    );
+}
+
+#[test]
+fn parsing_triangle_faces_and_triangulating_polygons() {
+    let data = obj("v -1 1 0\nv -1 0 0\nv 1 0 0\nv 1 1 0\n\nf 1 2 3\nf 1 3 4\n");
+    assert_eq!(data.triangles, [[0, 1, 2], [0, 2, 3]]);
+    let data = obj("v -1 1 0\nv -1 0 0\nv 1 0 0\nv 1 1 0\nv 0 2 0\n\nf 1 2 3 4 5\n");
+    assert_eq!(data.triangles, [[0, 1, 2], [0, 2, 3], [0, 3, 4]]);
+}
+
+#[test]
+fn triangles_in_groups() {
+    let data = obj(
+        "v -1 1 0\nv -1 0 0\nv 1 0 0\nv 1 1 0\ng FirstGroup\nf 1 2 3\ng SecondGroup\nf 1 3 4\n",
+    );
+    assert_eq!(
+        data.names,
+        [(0, "FirstGroup".to_owned()), (1, "SecondGroup".to_owned())]
+    );
+}
+
+#[test]
+fn vertex_normal_records_and_faces_with_normals() {
+    let data = obj("vn 0 0 1\nvn 0.707 0 -0.707\nvn 1 2 3\n");
+    assert!(data.normals.is_none(), "no face: nothing smooth");
+    let text = "v 0 1 0\nv -1 0 0\nv 1 0 0\nvn -1 0 0\nvn 1 0 0\nvn 0 1 0\nf 1//3 2//1 3//2\nf 1/0/3 2/102/1 3/14/2\n";
+    let data = obj(text);
+    let (normals, corners) = data.normals.unwrap();
+    assert_eq!(normals[1], point("1", "0", "0"));
+    assert_eq!(normals[2], point("0", "1", "0"));
+    // Both faces: n1 = normals[3], n2 = normals[1], n3 = normals[2] (1-based in the file).
+    assert_eq!(corners, [[2, 0, 1], [2, 0, 1]]);
+    assert_eq!(data.triangles, [[0, 1, 2], [0, 1, 2]]);
+    // Negative indices count back from what is read so far.
+    let data = obj("v 0 1 0\nv -1 0 0\nv 1 0 0\nf -3 -2 -1\n");
+    assert_eq!(data.triangles, [[0, 1, 2]]);
+}
+
+fn json(toml: &str) -> serde_json::Value {
+    let input = Input::from_toml(toml, "mesh.toml").unwrap();
+    let options = raysteps::document::Options::new(raysteps::document::Format::Json);
+    serde_json::from_str(&raysteps::document::render_input_text(&input, &options).unwrap()).unwrap()
+}
+
+#[test]
+fn a_smooth_triangle_interpolates_its_normal() {
+    // The book's smooth triangle p1 (0, 1, 0), p2 (−1, 0, 0), p3 (1, 0, 0) with normals
+    // n1 (0, 1, 0), n2 (−1, 0, 0), n3 (1, 0, 0); the ray from (−0.2, 0.3, −2) along z meets
+    // it at u = 0.45, v = 0.25, where the normal is (−0.5547, 0.83205, 0).
+    let v = json(
+        "[object]\nshape = \"mesh\"\nvertices = [[0, 1, 0], [-1, 0, 0], [1, 0, 0]]\nfaces = [[1, 2, 3]]\n\
+         normals = [[0, 1, 0], [-1, 0, 0], [1, 0, 0]]\n[ray]\norigin = [-0.2, 0.3, -2]\ndirection = [0, 0, 1]\n",
+    );
+    let hit = &v["hits"][0];
+    assert_eq!(hit["barycentric"][0]["exact"], "9/20");
+    assert_eq!(hit["barycentric"][1]["exact"], "1/4");
+    assert_eq!(hit["triangle"], 0);
+    // n = n2·u + n3·v + n1·(1 − u − v) = (−0.45 + 0.25, 0.3, 0) = (−0.2, 0.3, 0),
+    // normalised (−2, 3, 0)/√13.
+    assert_eq!(hit["normal_object"][0]["exact"], "-2*sqrt(13)/13");
+    assert_eq!(hit["normal_object"][1]["exact"], "3*sqrt(13)/13");
+    let n = hit["normal_object"][0]["value"].as_f64().unwrap();
+    assert!((n + 0.5547).abs() < 1e-4);
+    assert_eq!(v["triangles"], 1);
+    assert_eq!(v["box_hit"], true);
+}
+
+#[test]
+fn a_flat_mesh_gives_its_box_the_triangles_tested_and_the_hit() {
+    // A tetrahedron scaled by 2; the ray x = 0, y = 1/4 along z (object space) meets the
+    // face z = 0 at t = 5 (u = v = 3/8), the face x + y + z = 1 at t = 13/2, and is
+    // parallel to the face y = 0.
+    let v = json(
+        "[object]\nshape = \"mesh\"\nvertices = [[0, 1, 0], [-1, 0, 0], [1, 0, 0], [0, 0, 1]]\n\
+         faces = [[1, 2, 3], [1, 3, 4], [1, 4, 2], [2, 4, 3]]\nscale = 2\n\
+         [ray]\norigin = [0, 0.5, -5]\ndirection = [0, 0, 1]\n",
+    );
+    assert_eq!(v["triangles"], 4);
+    assert_eq!(v["bounding_box"]["min"][0]["exact"], "-1");
+    assert_eq!(v["bounding_box"]["max"][2]["exact"], "1");
+    let tested = v["tested"].as_array().unwrap();
+    assert_eq!(tested.len(), 4);
+    assert_eq!(tested[0]["t"]["exact"], "5");
+    assert_eq!(tested[0]["u"]["exact"], "3/8");
+    assert_eq!(tested[1]["t"]["exact"], "13/2");
+    assert_eq!(tested[3]["det"]["exact"], "0");
+    assert_eq!(v["first_hit"], 0);
+    assert_eq!(v["hits"][0]["t"]["exact"], "5");
+    // e2 × e1 of the face z = 0: (1, −1, 0) × (−1, −1, 0) = (0, 0, −2).
+    assert_eq!(v["hits"][0]["normal_object"][2]["exact"], "-1");
+}
+
+/// A random mesh of `n` triangles with small integer coordinates (none degenerate).
+fn random_mesh(rng: &mut SplitMix64, n: usize) -> MeshData {
+    let mut vertices = Vec::new();
+    let mut triangles = Vec::new();
+    let c = |rng: &mut SplitMix64| Exact::from(rng.below(21) as i64 - 10);
+    while triangles.len() < n {
+        let p: [Vec3<Exact>; 3] = std::array::from_fn(|_| Vec3::new(c(rng), c(rng), c(rng)));
+        if p[1].sub(&p[0]).cross(&p[2].sub(&p[0])).is_zero() {
+            continue;
+        }
+        let k = vertices.len() as u32;
+        vertices.extend(p);
+        triangles.push([k, k + 1, k + 2]);
+    }
+    MeshData {
+        vertices,
+        triangles,
+        normals: None,
+        names: Vec::new(),
+        source: None,
+    }
+}
+
+#[test]
+fn the_hierarchy_finds_what_brute_force_finds_exactly_and_in_f64() {
+    let mut rng = SplitMix64::new(20261224);
+    let (mut compared, mut met) = (0, 0);
+    for _ in 0..12 {
+        let n = 20 + rng.below(180) as usize;
+        let mesh = Mesh::new(random_mesh(&mut rng, n)).unwrap();
+        let f64_mesh: Mesh<f64> = mesh.map_scalars(&|x: &Exact| x.to_f64());
+        for _ in 0..10 {
+            let c = |rng: &mut SplitMix64| Exact::from(rng.below(41) as i64 - 20);
+            let origin = Vec3::new(c(&mut rng), c(&mut rng), c(&mut rng));
+            let target = Vec3::new(c(&mut rng), c(&mut rng), c(&mut rng));
+            let direction = target.sub(&origin);
+            if direction.is_zero() {
+                continue;
+            }
+            let ray = Ray { origin, direction };
+            let mut hits = Hits::new();
+            mesh.intersect::<Silent>(&ray, Formulas::Textbook, &mut hits)
+                .unwrap();
+            let first = hits
+                .iter()
+                .find(|h| h.t.sign() == std::cmp::Ordering::Greater);
+            let brute = brute_force(&mesh, &ray, Formulas::Textbook).unwrap();
+            assert_eq!(
+                first.map(|h| (&h.t, h.face)),
+                brute.as_ref().map(|h| (&h.t, h.face))
+            );
+            met += usize::from(first.is_some());
+            // f64: the same triangle and t within rounding (widened boxes cull nothing).
+            let ray64 = Ray {
+                origin: Vec3::new(
+                    ray.origin.x.to_f64(),
+                    ray.origin.y.to_f64(),
+                    ray.origin.z.to_f64(),
+                ),
+                direction: Vec3::new(
+                    ray.direction.x.to_f64(),
+                    ray.direction.y.to_f64(),
+                    ray.direction.z.to_f64(),
+                ),
+            };
+            let mut hits64 = Hits::new();
+            f64_mesh
+                .intersect::<Silent>(&ray64, Formulas::Stable, &mut hits64)
+                .unwrap();
+            let first64 = hits64.iter().find(|h| h.t > 0.0);
+            let brute64 = brute_force(&f64_mesh, &ray64, Formulas::Stable).unwrap();
+            assert_eq!(first64.map(|h| h.face), brute64.as_ref().map(|h| h.face));
+            if let (Some(a), Some(b)) = (first64, &brute) {
+                assert!((a.t - b.t.to_f64()).abs() < 1e-9 * (1.0 + a.t.abs()));
+            }
+            compared += 1;
+        }
+    }
+    assert!(compared >= 100 && met >= 20, "{compared} rays, {met} hits");
+}
+
+fn error_of(toml: &str) -> String {
+    match Input::from_toml(toml, "mesh.toml") {
+        Err(e) => e.to_string(),
+        Ok(_) => panic!("accepted: {toml}"),
+    }
+}
+
+#[test]
+fn bad_meshes_are_refused_at_their_place() {
+    let ray = "[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n";
+    let e = error_of(&format!(
+        "[object]\nshape = \"mesh\"\nvertices = [[0, 1, 0], [-1, 0, 0], [1, 0, 0]]\nfaces = [[1, 2, 4]]\n{ray}"
+    ));
+    assert!(
+        e.contains("mesh.toml:4:") && e.contains("vertex 4 is out of range"),
+        "{e}"
+    );
+    let e = error_of(&format!(
+        "[object]\nshape = \"mesh\"\nvertices = [[0, 0, 0], [1, 1, 1], [2, 2, 2]]\nfaces = [[1, 2, 3]]\n{ray}"
+    ));
+    assert!(e.contains("one line"), "{e}");
+    let dir = tempfile::tempdir().unwrap();
+    let model = dir.path().join("bad.obj");
+    std::fs::write(&model, "v 0 1 0\nv -1 0 0\nv 1 x 0\nf 1 2 3\n").unwrap();
+    let problem = dir.path().join("p.toml");
+    let toml = format!("[object]\nshape = \"mesh\"\nfile = \"bad.obj\"\n{ray}");
+    let e = Input::from_toml(&toml, problem.to_str().unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("bad.obj, line 3, column 5") && e.contains("\"x\""),
+        "{e}"
+    );
+    std::fs::write(&model, "v 0 1 0\nv -1 0 0\nv 1 0 0\nf 1 2 9\n").unwrap();
+    let e = Input::from_toml(&toml, problem.to_str().unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("line 4, column 7") && e.contains("vertex index 9 is out of range"),
+        "{e}"
+    );
+    let missing = format!("[object]\nshape = \"mesh\"\nfile = \"none.obj\"\n{ray}");
+    let e = Input::from_toml(&missing, problem.to_str().unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("none.obj") && e.contains("cannot read"), "{e}");
+    // Over a million triangles: refused at the face that passes the limit.
+    let mut big = String::from("v 0 1 0\nv -1 0 0\nv 1 0 0\n");
+    big.push_str(&"f 1 2 3\n".repeat(1_000_001));
+    std::fs::write(&model, big).unwrap();
+    let e = Input::from_toml(&toml, problem.to_str().unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("more than 1000000 triangles"), "{e}");
+}
+
+#[test]
+fn a_mesh_from_its_obj_file_is_solved_and_drawn() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("pyramid.obj"),
+        "# a pyramid\nmtllib p.mtl\nv -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nv 0 1.5 0\nvt 0 0\ng base\nf 1 2 3 4\ng sides\nf 1/1 5/1 2/1\nf 2 5 3\nf 3 5 4\nf 4 5 1\n",
+    )
+    .unwrap();
+    let problem = dir.path().join("p.toml");
+    let toml = "[[objects]]\nname = \"pyramide\"\nshape = \"mesh\"\nfile = \"pyramid.obj\"\n\
+                [[lights]]\nposition = [-5, 8, -6]\n\
+                [camera]\nfrom = [0, 2, -5]\nto = [0, 0.5, 0]\nup = [0, 1, 0]\nfov = 60\nsize = [40, 30]\npixel = [20, 15]\n";
+    std::fs::write(&problem, toml).unwrap();
+    let input = Input::from_toml(toml, problem.to_str().unwrap()).unwrap();
+    let options = raysteps::document::Options {
+        lang: Some(raysteps::problem::Lang::En),
+        figure: false,
+        ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+    };
+    let md = raysteps::document::render_input_text(&input, &options).unwrap();
+    assert!(md.contains("6 triangles on 5 vertices"), "{md}");
+    assert!(
+        md.contains("(2 lines of the model that are not geometry were ignored.)"),
+        "{md}"
+    );
+    assert!(md.contains("(sides)"), "{md}");
+    let image = raysteps::document::CameraImage::of(&input, &options)
+        .unwrap()
+        .raster(
+            raysteps::figure::image::Aim::BOOK,
+            raysteps::solve::world::Departures::NONE,
+            None,
+        );
+    // The pyramid fills the middle of the image, lit.
+    let centre = image.pixel(20, 16);
+    assert!(centre.iter().any(|&c| c > 30), "{centre:?}");
+    assert_eq!(image.pixel(0, 0), [0, 0, 0]);
+}
