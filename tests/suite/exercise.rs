@@ -8,7 +8,6 @@
 //! tests/answers), `# lang: en` (optional), `# expect: STEP=VERDICT …` (every step it
 //! gives), `# mistakes: STEP=KEY,KEY …` (the mistakes named, in order; none elsewhere).
 
-
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};

@@ -311,3 +311,27 @@ fn a_mesh_from_its_obj_file_is_solved_and_drawn() {
     assert!(centre.iter().any(|&c| c > 30), "{centre:?}");
     assert_eq!(image.pixel(0, 0), [0, 0, 0]);
 }
+
+#[test]
+fn from_inside_a_closed_mesh_the_hit_worked_is_the_one_ahead() {
+    // An octahedron |x| + |y| + |z| = 1 and a ray from (0.1, 0.1, 0.1) along z: the face
+    // x + y + z = 1 (triangle 1) at t = 7/10 ahead, the face x + y − z = 1 (triangle 4) at
+    // t = −9/10 behind.
+    let toml = "[object]\nshape = \"mesh\"\n\
+        vertices = [[0, 1, 0], [1, 0, 0], [0, 0, 1], [-1, 0, 0], [0, 0, -1], [0, -1, 0]]\n\
+        faces = [[1, 3, 2], [1, 4, 3], [1, 5, 4], [1, 2, 5], [6, 2, 3], [6, 3, 4], [6, 4, 5], [6, 5, 2]]\n\
+        [ray]\norigin = [0.1, 0.1, 0.1]\ndirection = [0, 0, 1]\n";
+    let v = json(toml);
+    let ts: Vec<&str> = v["hits"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|h| h["t"]["exact"].as_str().unwrap())
+        .collect();
+    assert_eq!(ts, ["-9/10", "7/10"]);
+    assert_eq!(v["first_hit"], 1);
+    assert_eq!(v["hits"][1]["triangle"], 0);
+    let md = crate::common::lit::document(toml);
+    let said = crate::common::lit::say("mesh_hit").replace("NUMBER", "1");
+    assert!(md.contains(&said), "{md}");
+}

@@ -687,20 +687,24 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
                 "triangles": self.count(b.node).to_string(),
             })
         };
-        let hit_triangle = work
-            .tested
-            .iter()
-            .filter(|t| t.work.t.is_some())
-            .min_by(|a, b| {
-                let (ta, tb) = (a.work.t.as_ref(), b.work.t.as_ref());
-                match (ta, tb) {
-                    (Some(x), Some(y)) => match (x.clone() - y).sign() {
-                        Ordering::Equal => a.triangle.cmp(&b.triangle),
-                        other => other,
-                    },
-                    _ => Ordering::Equal,
-                }
-            });
+        // The nearest hit ahead of the ray's origin (t > 0), as the visible hit is.
+        let ahead = |t: &TriangleTest<S>| {
+            t.work
+                .t
+                .as_ref()
+                .is_some_and(|x| x.sign() == Ordering::Greater)
+        };
+        let behind = work.tested.iter().any(|t| t.work.t.is_some() && !ahead(t));
+        let hit_triangle = work.tested.iter().filter(|t| ahead(t)).min_by(|a, b| {
+            let (ta, tb) = (a.work.t.as_ref(), b.work.t.as_ref());
+            match (ta, tb) {
+                (Some(x), Some(y)) => match (x.clone() - y).sign() {
+                    Ordering::Equal => a.triangle.cmp(&b.triangle),
+                    other => other,
+                },
+                _ => Ordering::Equal,
+            }
+        });
         let row = |t: &TriangleTest<S>| {
             json!({
                 "triangle": t.triangle,
@@ -743,6 +747,7 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
             "tested_count": work.tested.len().to_string(),
             "tested_more": work.tested.len().saturating_sub(SHOWN_ROWS).to_string(),
             "has_more_tested": work.tested.len() > SHOWN_ROWS,
+            "hit_behind": behind,
             "hit": hit_triangle.map(|t| {
                 let tri = self.triangle(t.triangle);
                 let w = &t.work;
