@@ -13,8 +13,8 @@
 use crate::document::backend::{Backend, Context, SceneJob};
 use crate::document::escape;
 use crate::document::scene_view::{
-    LightGiven, MaterialShown, Names, ObjectShown, OrderShown, SceneJson, SceneView, VisibleShown,
-    bounces, camera_shown, plain_name, shading_shown,
+    GroupShown, LightGiven, MaterialShown, Names, ObjectShown, OrderShown, SceneJson, SceneView,
+    VisibleShown, bounces, camera_shown, group_name, group_sections, plain_name, shading_shown,
 };
 use crate::document::templates::{Strings, Templates, strings};
 use crate::document::view::{DocumentView, HeadView};
@@ -182,6 +182,11 @@ pub fn scene_view<S: Scalar>(
     let escaper = backend.escaper();
     let policy = policy(lang, options);
     let ray = s.world_ray();
+    let world_ray = crate::geometry::shape::Ray {
+        origin: s.ray_origin.clone(),
+        direction: s.ray_direction.clone(),
+    };
+    let boxes = crate::solve::groups::group_boxes::<S>(scene, &world_ray).unwrap_or_default();
     let mut objects = Vec::with_capacity(s.objects.len());
     for (k, solution) in s.objects.iter().enumerate() {
         let name = plain_name(scene, k, &t);
@@ -193,6 +198,8 @@ pub fn scene_view<S: Scalar>(
             shape: solution.shape.name(),
             statement: String::new(),
             placement: Vec::new(),
+            groups: Vec::new(),
+            group_path: String::new(),
             section: String::new(),
             hit_count: solution.hits.len(),
             material: (!scene.lights.is_empty()).then(|| {
@@ -229,7 +236,44 @@ pub fn scene_view<S: Scalar>(
             )?;
             object.statement = view.shape_text.statement;
             object.placement = view.placement;
+            let enclosing = scene.groups_of(k);
+            if !enclosing.is_empty() {
+                // Its own factors, then each group's, innermost first.
+                let given = |range: std::ops::Range<usize>| -> Vec<String> {
+                    view.steps[range]
+                        .iter()
+                        .filter(|st| !st.identity)
+                        .map(|st| st.given.clone())
+                        .collect()
+                };
+                let own = scene.own_steps[k];
+                object.placement = given(0..own);
+                let mut at = own;
+                for &g in enclosing.iter().rev() {
+                    let n = scene.groups[g].transform.len();
+                    object.groups.push(GroupShown {
+                        name: (escaper.title)(&group_name(scene, g, &t)),
+                        placement: given(at..at + n),
+                    });
+                    at += n;
+                }
+                let within = t.get("group_within").cloned().unwrap_or_default();
+                object.group_path = object
+                    .groups
+                    .iter()
+                    .map(|g| g.name.clone())
+                    .collect::<Vec<_>>()
+                    .join(&within);
+            }
             object.section = section.trim_end().to_owned();
+            if let Some(g) = crate::solve::groups::culled(scene, &boxes, k) {
+                // Culled by a group's box: not tested, said in one line.
+                object.section = t
+                    .get("object_culled")
+                    .cloned()
+                    .unwrap_or_default()
+                    .replace("GROUP", &(escaper.title)(&group_name(scene, g, &t)));
+            }
         }
         objects.push(object);
     }
@@ -306,6 +350,7 @@ pub fn scene_view<S: Scalar>(
     let view = SceneView {
         head,
         part: "all",
+        groups: group_sections(scene, &boxes, &policy, &t, &|n: &str| (escaper.title)(n)),
         camera: s
             .camera
             .as_ref()

@@ -92,6 +92,141 @@ pub struct ObjectShown {
     pub hit_count: usize,
     /// Its material, stated in a lit scene.
     pub material: Option<MaterialShown>,
+    /// The groups it is in, innermost first, each with its own placement: applied after
+    /// the object's, in this order.
+    pub groups: Vec<GroupShown>,
+    /// Their names, innermost first, joined as the sentence says them ("côté, in hexagone").
+    pub group_path: String,
+}
+
+/// A group's box tested by the ray, as the correction shows it.
+#[derive(Clone, Debug, Serialize)]
+pub struct GroupSection {
+    /// Its name and path ("côté, itself in hexagone"), escaped for the format.
+    pub name: String,
+    pub path: String,
+    /// M(group→world), as an equation's right side.
+    pub object_to_world_eq: String,
+    /// The ray in the group's space.
+    pub ray_origin: VectorShown,
+    pub ray_direction: VectorShown,
+    /// The box in the group's space: `bounded`, `unbounded` or `empty`.
+    pub kind: &'static str,
+    pub box_min: Option<VectorShown>,
+    pub box_max: Option<VectorShown>,
+    /// Each axis: `[t_min, t_max]` in LaTeX, or none for an axis the ray is parallel to,
+    /// with whether the origin is within that slab.
+    pub axes: Vec<AxisShown>,
+    pub enter: Option<String>,
+    pub exit: Option<String>,
+    pub hit: bool,
+    /// Its objects, and whether an enclosing group's box culled them already.
+    pub objects: String,
+    pub culled_above: bool,
+}
+
+/// One axis of a slab test.
+#[derive(Clone, Debug, Serialize)]
+pub struct AxisShown {
+    pub name: &'static str,
+    pub t_min: Option<String>,
+    pub t_max: Option<String>,
+    pub inside: bool,
+}
+
+/// The sections of a scene's groups for the ray `ray` (in the solution's precision).
+pub(crate) fn group_sections<S: Scalar>(
+    scene: &Scene,
+    boxes: &[crate::solve::groups::GroupBox<S>],
+    policy: &DisplayPolicy,
+    t: &Strings,
+    title: &dyn Fn(&str) -> String,
+) -> Vec<GroupSection> {
+    let within = t.get("group_within").cloned().unwrap_or_default();
+    boxes
+        .iter()
+        .enumerate()
+        .map(|(g, b)| {
+            let group = &scene.groups[g];
+            let path: Vec<String> = group
+                .parents
+                .iter()
+                .rev()
+                .map(|&p| title(&group_name(scene, p, t)))
+                .collect();
+            let axes = match &b.test {
+                Some(test) => test
+                    .axes
+                    .iter()
+                    .zip(["x", "y", "z"])
+                    .map(|(a, name)| match a {
+                        Ok((lo, hi)) => AxisShown {
+                            name,
+                            t_min: Some(policy.shown(lo).tex),
+                            t_max: Some(policy.shown(hi).tex),
+                            inside: true,
+                        },
+                        Err(inside) => AxisShown {
+                            name,
+                            t_min: None,
+                            t_max: None,
+                            inside: *inside,
+                        },
+                    })
+                    .collect(),
+                None => Vec::new(),
+            };
+            GroupSection {
+                name: title(&group_name(scene, g, t)),
+                path: path.join(&within),
+                object_to_world_eq: policy.matrix_eq(&b.object_to_world),
+                ray_origin: policy.vector(&b.ray.origin),
+                ray_direction: policy.vector(&b.ray.direction),
+                kind: match (&b.bounds, b.empty) {
+                    (Some(_), _) => "bounded",
+                    (None, true) => "empty",
+                    (None, false) => "unbounded",
+                },
+                box_min: b.bounds.as_ref().map(|[lo, _]| policy.vector(lo)),
+                box_max: b.bounds.as_ref().map(|[_, hi]| policy.vector(hi)),
+                axes,
+                enter: b
+                    .test
+                    .as_ref()
+                    .and_then(|x| x.enter.as_ref())
+                    .map(|e| policy.shown(e).tex),
+                exit: b
+                    .test
+                    .as_ref()
+                    .and_then(|x| x.exit.as_ref())
+                    .map(|e| policy.shown(e).tex),
+                hit: b.hit,
+                objects: group.leaves.len().to_string(),
+                culled_above: group.parents.iter().any(|&p| boxes[p].culled),
+            }
+        })
+        .collect()
+}
+
+/// A group an object is in, as the statement gives it.
+#[derive(Clone, Debug, Serialize)]
+pub struct GroupShown {
+    /// Its name, escaped for the format.
+    pub name: String,
+    /// Its own factors (identity factors left out).
+    pub placement: Vec<String>,
+}
+
+/// A group's name as written, or the catalogue's "groupe N".
+pub(crate) fn group_name(scene: &Scene, g: usize, t: &Strings) -> String {
+    match &scene.groups[g].name {
+        Some(name) => name.clone(),
+        None => t
+            .get("group_default")
+            .cloned()
+            .unwrap_or_default()
+            .replace("NUMBER", &(g + 1).to_string()),
+    }
 }
 
 /// A material as the statement gives it (LaTeX).
@@ -325,6 +460,8 @@ pub struct SceneView {
     pub ray_direction: VectorShown,
     pub ray_origin_ijk: String,
     pub ray_direction_ijk: String,
+    /// Each group's box and its test, depth first (empty without groups).
+    pub groups: Vec<GroupSection>,
     pub objects: Vec<ObjectShown>,
     /// How many objects, for the sentences.
     pub count: String,
@@ -359,6 +496,9 @@ pub struct SceneJson {
     pub ray: RayView,
     pub camera: Option<CameraJson>,
     pub objects: Vec<ObjectJson>,
+    /// The groups, depth first (empty without groups).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub groups: Vec<GroupJson>,
     pub first_hit: Option<HitJson>,
     pub ties: Vec<HitJson>,
     /// The colour at the visible point, in a scene with lights (absent without; null
@@ -503,9 +643,35 @@ impl ShadingJson {
 #[derive(Clone, Debug, Serialize)]
 pub struct ObjectJson {
     pub name: String,
+    /// Names from the top down, its own last (its name alone outside groups).
+    pub path: Vec<String>,
     pub shape: &'static str,
     #[serde(flatten)]
     pub solution: SolutionJson,
+}
+
+/// A group in the JSON output: its name, its path, its composed M(group→world), and the
+/// objects under it.
+#[derive(Clone, Debug, Serialize)]
+pub struct GroupJson {
+    pub name: String,
+    pub path: Vec<String>,
+    pub object_to_world: Option<[[NumberView; 4]; 4]>,
+    /// The objects under it (indices into `objects`).
+    pub objects: Vec<usize>,
+    /// The model it places, for an instance.
+    pub model: Option<String>,
+    /// Its box in its own space, `{min, max}`; null when unbounded or empty.
+    pub bounding_box: Option<BoxJson>,
+    /// Whether the ray meets the box (an unbounded box is met, an empty group is not).
+    pub box_hit: bool,
+}
+
+/// A box's corners.
+#[derive(Clone, Debug, Serialize)]
+pub struct BoxJson {
+    pub min: [NumberView; 3],
+    pub max: [NumberView; 3],
 }
 
 #[derive(Clone, Copy, Debug, Serialize)]
@@ -549,6 +715,11 @@ pub(crate) fn plain_name(scene: &Scene, k: usize, t: &Strings) -> String {
 
 impl SceneJson {
     pub fn of<S: Scalar>(scene: &Scene, s: &SceneSolution<S>, t: &Strings) -> SceneJson {
+        let world_ray = crate::geometry::shape::Ray {
+            origin: s.ray_origin.clone(),
+            direction: s.ray_direction.clone(),
+        };
+        let boxes = crate::solve::groups::group_boxes::<S>(scene, &world_ray).ok();
         SceneJson {
             precision: S::NAME,
             ray: RayView {
@@ -572,8 +743,53 @@ impl SceneJson {
                 .enumerate()
                 .map(|(k, o)| ObjectJson {
                     name: plain_name(scene, k, t),
+                    path: scene
+                        .groups_of(k)
+                        .into_iter()
+                        .map(|g| group_name(scene, g, t))
+                        .chain([plain_name(scene, k, t)])
+                        .collect(),
                     shape: o.shape.name(),
                     solution: SolutionJson::of(o),
+                })
+                .collect(),
+            groups: (0..scene.groups.len())
+                .map(|g| {
+                    let group = &scene.groups[g];
+                    let b = boxes.as_ref().map(|b| &b[g]);
+                    // M(group→world): its placement, then its parents', innermost first.
+                    let steps: Vec<_> = group
+                        .transform
+                        .iter()
+                        .chain(
+                            group
+                                .parents
+                                .iter()
+                                .rev()
+                                .flat_map(|&p| &scene.groups[p].transform),
+                        )
+                        .cloned()
+                        .collect();
+                    let composed = crate::geometry::transform::compose::<S>(&steps)
+                        .ok()
+                        .flatten();
+                    GroupJson {
+                        name: group_name(scene, g, t),
+                        path: group
+                            .parents
+                            .iter()
+                            .chain([&g])
+                            .map(|&p| group_name(scene, p, t))
+                            .collect(),
+                        object_to_world: composed.map(|pair| mat_view(&pair.forward)),
+                        objects: group.leaves.clone().collect(),
+                        model: group.model.clone(),
+                        bounding_box: b.and_then(|b| b.bounds.as_ref()).map(|[lo, hi]| BoxJson {
+                            min: vec_view(lo),
+                            max: vec_view(hi),
+                        }),
+                        box_hit: b.is_none_or(|b| b.hit),
+                    }
                 })
                 .collect(),
             first_hit: s.first_hit.map(HitJson::from),

@@ -203,6 +203,41 @@ pub struct Scene {
     /// A material is given but no light: nothing is lit, the material is not used, and
     /// the correction says so.
     pub unlit_material: bool,
+    /// The groups the objects are in (`shape = "group"` and the instances of
+    /// `[[models]]`), depth first; `objects` are the leaves, each placed by its own
+    /// transformations then its groups', innermost first.
+    pub groups: Vec<Group>,
+    /// How many of each object's `transform` steps are its own; the rest are its groups'.
+    pub own_steps: Vec<usize>,
+}
+
+/// A group of a scene: objects moved together by one placement, or a model placed by an
+/// instance (whose own placement then applies after the model's).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Group {
+    /// The name the file gives it, as written (an instance's name).
+    pub name: Option<String>,
+    /// Its own placement, applied to its objects after theirs: M(group→parent).
+    pub transform: Vec<Elementary>,
+    /// Whether `transform` came from scale/rotate/translate (the slides' order).
+    pub slides_order: bool,
+    /// The groups it is in, from the top down (indices into `Scene::groups`).
+    pub parents: Vec<usize>,
+    /// The objects under it, at any depth (indices into `Scene::objects`).
+    pub leaves: std::ops::Range<usize>,
+    /// The model it places, for an instance.
+    pub model: Option<String>,
+    /// Where the file gives it.
+    pub place: Option<Place>,
+}
+
+impl Scene {
+    /// The groups object `k` is in, from the top down.
+    pub fn groups_of(&self, k: usize) -> Vec<usize> {
+        (0..self.groups.len())
+            .filter(|&g| self.groups[g].leaves.contains(&k))
+            .collect()
+    }
 }
 
 /// Where a scene's ray comes from.

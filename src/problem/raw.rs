@@ -18,6 +18,8 @@ pub(super) struct RawProblem {
     pub(super) lang: Option<Spanned<String>>,
     pub(super) object: Option<Spanned<RawObject>>,
     pub(super) objects: Option<Spanned<Vec<Spanned<RawObject>>>>,
+    /// Objects or groups defined once, placed by `model = "name"` (#32).
+    pub(super) models: Option<Spanned<Vec<Spanned<RawObject>>>>,
     pub(super) ray: Option<Spanned<RawRay>>,
     pub(super) camera: Option<Spanned<RawCamera>>,
     pub(super) lights: Option<Spanned<Vec<Spanned<RawLight>>>>,
@@ -103,6 +105,10 @@ pub(super) struct RawObject {
     pub(super) rotate: Option<Spanned<Vec<Spanned<Number>>>>,
     pub(super) translate: Option<Spanned<Vec<Spanned<Number>>>>,
     pub(super) transform: Option<Spanned<Vec<Spanned<RawStep>>>>,
+    /// A group's objects (`shape = "group"`).
+    pub(super) children: Option<Spanned<Vec<Spanned<RawObject>>>>,
+    /// The model an instance places (`model = "name"`).
+    pub(super) model: Option<Spanned<String>>,
     /// Every other key, with the place of its name, for the shape to read.
     pub(super) params: Vec<(Spanned<String>, Spanned<Value>)>,
 }
@@ -131,6 +137,8 @@ impl<'de> Visitor<'de> for RawObjectVisitor {
             rotate: None,
             translate: None,
             transform: None,
+            children: None,
+            model: None,
             params: Vec::new(),
         };
         while let Some(key) = map.next_key::<Spanned<String>>()? {
@@ -142,6 +150,8 @@ impl<'de> Visitor<'de> for RawObjectVisitor {
                 "rotate" => once(&mut object.rotate, "rotate", map.next_value()?)?,
                 "translate" => once(&mut object.translate, "translate", map.next_value()?)?,
                 "transform" => once(&mut object.transform, "transform", map.next_value()?)?,
+                "children" => once(&mut object.children, "children", map.next_value()?)?,
+                "model" => once(&mut object.model, "model", map.next_value()?)?,
                 _ => {
                     let value = map.next_value()?;
                     object.params.push((key, value));

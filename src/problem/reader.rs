@@ -24,6 +24,7 @@ use super::raw::*;
 // ------------------------------------------------------------------ validation
 
 /// An object as read, with where its material is (a material without a light is noted).
+#[derive(Clone)]
 pub(super) struct ReadObject {
     pub(super) object: Object,
     pub(super) material_place: Option<Place>,
@@ -243,6 +244,11 @@ impl Reader<'_> {
         let title = raw.title.map(|t| self.text(t)).transpose()?;
         let statement = raw.statement.map(|t| self.text(t)).transpose()?;
         let listed = raw.objects.is_some();
+        let (mut groups, mut own_steps) = (Vec::new(), Vec::new());
+        let raw_models = raw.models;
+        if let (Some(models), None) = (&raw_models, &raw.objects) {
+            return Err(self.at(&models.span(), "[[models]] are placed by [[objects]] with `model = \"…\"`; add them, or remove the models"));
+        }
         let objects = match (raw.object, raw.objects) {
             (Some(object), None) => vec![self.object(object, false)?],
             (None, Some(objects)) => {
@@ -262,10 +268,46 @@ impl Reader<'_> {
                         ),
                     ));
                 }
-                objects
-                    .into_iter()
-                    .map(|o| self.object(o, true))
-                    .collect::<Result<_, _>>()?
+                let models = match raw_models {
+                    Some(models) => models
+                        .into_inner()
+                        .into_iter()
+                        .map(|m| {
+                            let name = m.get_ref().name.clone();
+                            let Some(name) = name else {
+                                return Err(self.at(
+                                    &m.span(),
+                                    "a model needs a name (`name = \"…\"`), by which `model = \"…\"` places it",
+                                ));
+                            };
+                            Ok((name.into_inner(), self.node(m, 1)?))
+                        })
+                        .collect::<Result<Vec<_>, _>>()?,
+                    None => Vec::new(),
+                };
+                let mut tree = Tree::default();
+                for o in objects {
+                    let node = self.node(o, 1)?;
+                    self.expand(&node, &models, &mut tree, &mut Vec::new())?;
+                }
+                if tree.leaves.len() > MAX_OBJECTS {
+                    return Err(self.at(
+                        &span,
+                        &format!(
+                            "the scene's groups hold {} objects, and a scene holds at most {MAX_OBJECTS}, each worked in full; split it into several problems",
+                            tree.leaves.len()
+                        ),
+                    ));
+                }
+                if tree.leaves.is_empty() {
+                    return Err(self.at(
+                        &span,
+                        "the scene's groups hold no object; give a group at least one child",
+                    ));
+                }
+                groups = tree.groups;
+                own_steps = tree.own_steps;
+                tree.leaves
             }
             (Some(_), Some(objects)) => {
                 return Err(self.at(
@@ -325,6 +367,7 @@ impl Reader<'_> {
         let unlit_material =
             lights.is_empty() && objects.iter().any(|o| o.material_place.is_some());
         let objects: Vec<Object> = objects.into_iter().map(|o| o.object).collect();
+        let objects_steps: Vec<usize> = objects.iter().map(|o| o.transform.len()).collect();
         let bounces = objects
             .iter()
             .any(|o| !o.material.reflective.is_zero() || !o.material.transparency.is_zero());
@@ -361,6 +404,12 @@ impl Reader<'_> {
                 lights,
                 depth,
                 unlit_material,
+                own_steps: if own_steps.is_empty() {
+                    objects_steps
+                } else {
+                    own_steps
+                },
+                groups,
             })));
         }
         let (Some(object), Sight::Ray(ray, ray_place)) = (objects.into_iter().next(), sight) else {
@@ -409,7 +458,30 @@ impl Reader<'_> {
 
         let shape = self.shape(&mut object, &object_span)?;
 
-        let (transform, slides_order) = if let Some(steps) = &object.transform {
+        let (transform, slides_order) = self.placement(&object, &mut inexact)?;
+
+        Ok(ReadObject {
+            object: Object {
+                name,
+                shape,
+                transform,
+                slides_order,
+                inexact_angles: inexact,
+                place: Some(self.place(&object_span)),
+                material,
+            },
+            material_place,
+        })
+    }
+
+    /// An object's or a group's placement: `transform`, applied first to last, or
+    /// scale/rotate/translate in the slides' order (with whether it is that order).
+    pub(super) fn placement(
+        &self,
+        object: &RawObject,
+        inexact: &mut Vec<(Option<Place>, NoExactForm)>,
+    ) -> Result<(Vec<Elementary>, bool), ProblemError> {
+        Ok(if let Some(steps) = &object.transform {
             if let Some(span) = [
                 object.scale.as_ref().map(|s| s.span()),
                 object.rotate.as_ref().map(|s| s.span()),
@@ -432,15 +504,9 @@ impl Reader<'_> {
                     RawStep::Translate(t) => {
                         Elementary::Translate(self.vec3_at(t, &span, "translate")?)
                     }
-                    RawStep::RotateX(a) => {
-                        Elementary::RotateX(self.angle(a, "rotate_x", &mut inexact)?)
-                    }
-                    RawStep::RotateY(a) => {
-                        Elementary::RotateY(self.angle(a, "rotate_y", &mut inexact)?)
-                    }
-                    RawStep::RotateZ(a) => {
-                        Elementary::RotateZ(self.angle(a, "rotate_z", &mut inexact)?)
-                    }
+                    RawStep::RotateX(a) => Elementary::RotateX(self.angle(a, "rotate_x", inexact)?),
+                    RawStep::RotateY(a) => Elementary::RotateY(self.angle(a, "rotate_y", inexact)?),
+                    RawStep::RotateZ(a) => Elementary::RotateZ(self.angle(a, "rotate_z", inexact)?),
                     RawStep::Shear(h) => {
                         if h.len() != 6 {
                             return Err(self.at(
@@ -483,9 +549,9 @@ impl Reader<'_> {
                         ));
                     }
                     [
-                        self.angle(&items[0], "rotate", &mut inexact)?,
-                        self.angle(&items[1], "rotate", &mut inexact)?,
-                        self.angle(&items[2], "rotate", &mut inexact)?,
+                        self.angle(&items[0], "rotate", inexact)?,
+                        self.angle(&items[1], "rotate", inexact)?,
+                        self.angle(&items[2], "rotate", inexact)?,
                     ]
                 }
                 None => ints([0, 0, 0]),
@@ -495,19 +561,6 @@ impl Reader<'_> {
                 None => ints([0, 0, 0]),
             };
             (transform::slides_order(scale, rotate, translate), true)
-        };
-
-        Ok(ReadObject {
-            object: Object {
-                name,
-                shape,
-                transform,
-                slides_order,
-                inexact_angles: inexact,
-                place: Some(self.place(&object_span)),
-                material,
-            },
-            material_place,
         })
     }
 
@@ -910,6 +963,283 @@ impl Params<'_> {
             Value::Bool(b) => Ok(Some(Spanned::new(span, b))),
             _ => Err(self.reader.at(&span, &format!("{what} is true or false"))),
         }
+    }
+}
+
+/// `steps` without the factors that do not move (a zero translation, a zero angle, a
+/// scale of 1), as a product of several levels lists them.
+fn drop_identities(steps: &mut Vec<Elementary>) {
+    steps
+        .retain(|e| !matches!(e.matrices::<Exact>(), Ok(Some(pair)) if pair.forward.is_identity()));
+}
+
+/// The most levels of groups, one inside another.
+pub const MAX_NESTING: usize = 8;
+
+/// An entry of `[[objects]]` or `[[models]]` as read: an object, a group of entries, or an
+/// instance of a model.
+#[derive(Clone)]
+#[allow(
+    clippy::large_enum_variant,
+    reason = "a tree read once from its file, its entries few"
+)]
+pub(super) enum Node {
+    Leaf(Box<ReadObject>),
+    Group {
+        name: Option<String>,
+        transform: Vec<Elementary>,
+        slides_order: bool,
+        inexact: Vec<(Option<Place>, NoExactForm)>,
+        place: Place,
+        children: Vec<Node>,
+    },
+    Instance {
+        name: Option<String>,
+        transform: Vec<Elementary>,
+        slides_order: bool,
+        inexact: Vec<(Option<Place>, NoExactForm)>,
+        material: Option<(Material, Option<Place>)>,
+        model: Spanned<String>,
+        place: Place,
+    },
+}
+
+/// The leaves and groups of a scene's objects, as they are expanded.
+#[derive(Default)]
+pub(super) struct Tree {
+    pub(super) leaves: Vec<ReadObject>,
+    pub(super) groups: Vec<Group>,
+    pub(super) own_steps: Vec<usize>,
+}
+
+impl Reader<'_> {
+    /// An entry of `[[objects]]` (or `[[models]]`, or a group's children) at nesting
+    /// `depth` (1 at the top).
+    pub(super) fn node(&self, raw: Spanned<RawObject>, depth: usize) -> Result<Node, ProblemError> {
+        let span = raw.span();
+        if depth > MAX_NESTING {
+            return Err(self.at(
+                &span,
+                &format!(
+                    "groups are nested more than {MAX_NESTING} levels deep here; flatten the scene"
+                ),
+            ));
+        }
+        let is_group = raw
+            .get_ref()
+            .shape
+            .as_ref()
+            .is_some_and(|s| s.get_ref() == "group");
+        if let Some(model) = raw.get_ref().model.clone() {
+            let mut object = raw.into_inner();
+            if let Some(shape) = &object.shape {
+                return Err(self.at(&shape.span(), "an instance places a model (`model = \"…\"`) and has no shape of its own; remove `shape`, or `model`"));
+            }
+            if let Some(children) = &object.children {
+                return Err(self.at(&children.span(), "an instance places a model and has no children of its own; put them in the model"));
+            }
+            if let Some((key, _)) = object.params.first() {
+                return Err(self.at(&key.span(), &format!("unknown key `{}` for an instance (name, model, material and the placement)", key.get_ref())));
+            }
+            let mut inexact = Vec::new();
+            let (transform, slides_order) = self.placement(&object, &mut inexact)?;
+            let material = match object.material.take() {
+                Some(m) => Some((self.material(m.get_ref())?, Some(self.place(&m.span())))),
+                None => None,
+            };
+            return Ok(Node::Instance {
+                name: object.name.map(Spanned::into_inner),
+                transform,
+                slides_order,
+                inexact,
+                material,
+                model,
+                place: self.place(&span),
+            });
+        }
+        if !is_group {
+            if let Some(children) = &raw.get_ref().children {
+                return Err(self.at(&children.span(), "only a group (`shape = \"group\"`) has children; make this object a group, or remove `children`"));
+            }
+            return Ok(Node::Leaf(Box::new(self.object(raw, true)?)));
+        }
+        let object = raw.into_inner();
+        if let Some(m) = &object.material {
+            return Err(self.at(&m.span(), "a group has no material (materials are not inherited); give each of its objects its own"));
+        }
+        if let Some((key, _)) = object.params.first() {
+            return Err(self.at(
+                &key.span(),
+                &format!(
+                    "unknown key `{}` for a group (name, children and the placement)",
+                    key.get_ref()
+                ),
+            ));
+        }
+        let mut inexact = Vec::new();
+        let (transform, slides_order) = self.placement(&object, &mut inexact)?;
+        let children = match object.children {
+            Some(children) => children
+                .into_inner()
+                .into_iter()
+                .map(|c| self.node(c, depth + 1))
+                .collect::<Result<Vec<_>, _>>()?,
+            None => Vec::new(),
+        };
+        Ok(Node::Group {
+            name: object.name.map(Spanned::into_inner),
+            transform,
+            slides_order,
+            inexact,
+            place: self.place(&span),
+            children,
+        })
+    }
+
+    /// `node` expanded into `tree`: its leaves placed by their own transformations, then
+    /// each enclosing group's (`frames`, indices into `tree.groups`, from the top down),
+    /// an instance's model found by name (`visiting`: the models being placed, to refuse
+    /// one that contains itself).
+    pub(super) fn expand(
+        &self,
+        node: &Node,
+        models: &[(String, Node)],
+        tree: &mut Tree,
+        frames: &mut Vec<usize>,
+    ) -> Result<(), ProblemError> {
+        self.expand_in(node, models, tree, frames, &mut Vec::new())
+    }
+
+    fn expand_in(
+        &self,
+        node: &Node,
+        models: &[(String, Node)],
+        tree: &mut Tree,
+        frames: &mut Vec<usize>,
+        visiting: &mut Vec<String>,
+    ) -> Result<(), ProblemError> {
+        match node {
+            Node::Leaf(read) => {
+                let mut read = (**read).clone();
+                tree.own_steps.push(read.object.transform.len());
+                for &g in frames.iter().rev() {
+                    read.object
+                        .transform
+                        .extend(tree.groups[g].transform.iter().cloned());
+                }
+                if !frames.is_empty() {
+                    read.object.slides_order = false;
+                }
+                tree.leaves.push(read);
+            }
+            Node::Group {
+                name,
+                transform,
+                slides_order,
+                inexact,
+                place,
+                children,
+            } => {
+                let index = tree.groups.len();
+                let mut transform = transform.clone();
+                drop_identities(&mut transform);
+                tree.groups.push(Group {
+                    name: name.clone(),
+                    transform,
+                    slides_order: *slides_order,
+                    parents: frames.clone(),
+                    leaves: tree.leaves.len()..tree.leaves.len(),
+                    model: None,
+                    place: Some(*place),
+                });
+                frames.push(index);
+                let first = tree.leaves.len();
+                for child in children {
+                    self.expand_in(child, models, tree, frames, visiting)?;
+                }
+                frames.pop();
+                for leaf in &mut tree.leaves[first..] {
+                    leaf.object.inexact_angles.extend(inexact.iter().cloned());
+                }
+                tree.groups[index].leaves = first..tree.leaves.len();
+            }
+            Node::Instance {
+                name,
+                transform,
+                slides_order,
+                inexact,
+                material,
+                model,
+                place,
+            } => {
+                let Some((_, found)) = models.iter().find(|(n, _)| n == model.get_ref()) else {
+                    let names: Vec<&str> = models.iter().map(|(n, _)| n.as_str()).collect();
+                    return Err(self.at(
+                        &model.span(),
+                        &if names.is_empty() {
+                            format!(
+                                "no model named \"{}\"; define it in [[models]]",
+                                model.get_ref()
+                            )
+                        } else {
+                            format!(
+                                "no model named \"{}\"; the models are {}",
+                                model.get_ref(),
+                                names.join(", ")
+                            )
+                        },
+                    ));
+                };
+                if visiting.contains(model.get_ref()) {
+                    return Err(self.at(
+                        &model.span(),
+                        &format!("the model \"{}\" contains itself (through its instances); a model cannot place itself", model.get_ref()),
+                    ));
+                }
+                visiting.push(model.get_ref().clone());
+                match found {
+                    // A model of one object: the instance is that object, with its own name
+                    // and material, placed by the model's placement then the instance's.
+                    Node::Leaf(read) => {
+                        let mut read = (**read).clone();
+                        read.object.transform.extend(transform.iter().cloned());
+                        read.object.slides_order = false;
+                        read.object.inexact_angles.extend(inexact.iter().cloned());
+                        if name.is_some() {
+                            read.object.name = name.clone();
+                        }
+                        if let Some((m, at)) = material {
+                            read.object.material = m.clone();
+                            read.material_place = *at;
+                        }
+                        read.object.place = Some(*place);
+                        self.expand_in(
+                            &Node::Leaf(Box::new(read)),
+                            models,
+                            tree,
+                            frames,
+                            visiting,
+                        )?;
+                    }
+                    // A model of several: a group named after the instance, holding the model.
+                    other => {
+                        let wrapper = Node::Group {
+                            name: name.clone(),
+                            transform: transform.clone(),
+                            slides_order: *slides_order,
+                            inexact: inexact.clone(),
+                            place: *place,
+                            children: vec![other.clone()],
+                        };
+                        let index = tree.groups.len();
+                        self.expand_in(&wrapper, models, tree, frames, visiting)?;
+                        tree.groups[index].model = Some(model.get_ref().clone());
+                    }
+                }
+                visiting.pop();
+            }
+        }
+        Ok(())
     }
 }
 

@@ -17,6 +17,7 @@
 //! lights the colour seen there ([`shading`]: Phong, shadows, reflection).
 
 pub mod camera;
+pub mod groups;
 pub mod scene;
 pub mod shading;
 pub mod world;

@@ -16,6 +16,7 @@ mod exercise;
 mod figure;
 mod formats;
 mod fuzz_corpus;
+mod groups;
 mod hardening;
 mod hostile;
 mod interval;

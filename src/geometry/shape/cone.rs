@@ -94,6 +94,30 @@ impl<S: Scalar> Shape<S> for Cone<S> {
         revolved::face_name(face)
     }
 
+    /// x and z in [−r, r] with r = max(|minimum|, |maximum|), y between the bounds;
+    /// unbounded when a bound is missing.
+    fn extent(&self) -> Option<[Vec3<S>; 2]> {
+        let (min, max) = (self.extent.minimum.clone()?, self.extent.maximum.clone()?);
+        let abs = |x: &S| {
+            if x.sign() == std::cmp::Ordering::Less {
+                S::from_i64(0) - x
+            } else {
+                x.clone()
+            }
+        };
+        let (a, b) = (abs(&min), abs(&max));
+        let r = if (b.clone() - &a).sign() == std::cmp::Ordering::Greater {
+            b
+        } else {
+            a
+        };
+        let minus_r = S::from_i64(0) - &r;
+        Some([
+            Vec3::new(minus_r.clone(), min, minus_r),
+            Vec3::new(r.clone(), max, r),
+        ])
+    }
+
     fn bounds(&self) -> Bounds {
         revolved::bounds(&self.extent, f32::abs)
     }

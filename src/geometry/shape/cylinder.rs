@@ -92,6 +92,16 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
         revolved::face_name(face)
     }
 
+    /// x and z in [−1, 1], y between the bounds; unbounded when a bound is missing.
+    fn extent(&self) -> Option<[Vec3<S>; 2]> {
+        let (min, max) = (self.extent.minimum.clone()?, self.extent.maximum.clone()?);
+        let (lo, hi) = (S::from_i64(-1), S::from_i64(1));
+        Some([
+            Vec3::new(lo.clone(), min, lo),
+            Vec3::new(hi.clone(), max, hi),
+        ])
+    }
+
     fn bounds(&self) -> Bounds {
         revolved::bounds(&self.extent, |_| 1.0)
     }

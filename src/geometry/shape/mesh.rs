@@ -274,6 +274,30 @@ impl Mesh {
     }
 }
 
+/// The corner of the smallest coordinates of `a` and `b`, decided exactly.
+pub fn min_corner<S: Scalar>(a: &Vec3<S>, b: &Vec3<S>) -> Vec3<S> {
+    let pick = |x: &S, y: &S| {
+        if (y.clone() - x).sign() == Ordering::Less {
+            y.clone()
+        } else {
+            x.clone()
+        }
+    };
+    Vec3::new(pick(&a.x, &b.x), pick(&a.y, &b.y), pick(&a.z, &b.z))
+}
+
+/// The corner of the largest coordinates of `a` and `b`, decided exactly.
+pub fn max_corner<S: Scalar>(a: &Vec3<S>, b: &Vec3<S>) -> Vec3<S> {
+    let pick = |x: &S, y: &S| {
+        if (y.clone() - x).sign() == Ordering::Greater {
+            y.clone()
+        } else {
+            x.clone()
+        }
+    };
+    Vec3::new(pick(&a.x, &b.x), pick(&a.y, &b.y), pick(&a.z, &b.z))
+}
+
 /// A point's coordinate `k` (0: x, 1: y, 2: z), borrowed.
 fn axis<S>(v: &Vec3<S>, k: usize) -> &S {
     match k {
@@ -444,56 +468,7 @@ impl<S: Scalar> Mesh<S> {
         ray: &Ray<S>,
     ) -> Result<(bool, Option<BoxTest<S>>), ShapeError> {
         let n = &self.nodes[node as usize];
-        let (lo, hi) = (n.min.to_array(), n.max.to_array());
-        let (o, d) = (ray.origin.to_array(), ray.direction.to_array());
-        let mut enter: Option<S> = None;
-        let mut exit: Option<S> = None;
-        let mut inside = true;
-        let mut axes: [Result<(S, S), bool>; 3] = [Err(true), Err(true), Err(true)];
-        for k in 0..3 {
-            if d[k].is_zero() {
-                let within = (o[k].clone() - &lo[k]).sign() != Ordering::Less
-                    && (hi[k].clone() - &o[k]).sign() != Ordering::Less;
-                inside &= within;
-                axes[k] = Err(within);
-                continue;
-            }
-            let a = (lo[k].clone() - &o[k]).checked_div(&d[k])?;
-            let b = (hi[k].clone() - &o[k]).checked_div(&d[k])?;
-            let (a, b) = if (b.clone() - &a).sign() == Ordering::Less {
-                (b, a)
-            } else {
-                (a, b)
-            };
-            if enter
-                .as_ref()
-                .is_none_or(|e| (a.clone() - e).sign() == Ordering::Greater)
-            {
-                enter = Some(a.clone());
-            }
-            if exit
-                .as_ref()
-                .is_none_or(|e| (b.clone() - e).sign() == Ordering::Less)
-            {
-                exit = Some(b.clone());
-            }
-            if R::KEEPS {
-                axes[k] = Ok((a, b));
-            }
-        }
-        let hit = inside
-            && match (&enter, &exit) {
-                (Some(e), Some(x)) => (x.clone() - e).sign() != Ordering::Less,
-                _ => true,
-            };
-        let test = R::keep(|| BoxTest {
-            node,
-            axes,
-            enter,
-            exit,
-            hit,
-        });
-        Ok((hit, test))
+        slab_test::<S, R>(&n.min, &n.max, ray, node)
     }
 }
 
@@ -621,6 +596,10 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
 
     fn element(&self, face: Face) -> Option<u32> {
         Some(face.0)
+    }
+
+    fn extent(&self) -> Option<[Vec3<S>; 2]> {
+        Some([self.nodes[0].min.clone(), self.nodes[0].max.clone()])
     }
 
     fn bounds(&self) -> Bounds {
@@ -771,6 +750,68 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
             }),
         })
     }
+}
+
+/// The slab test of the box `min`..`max` (the cube's, with the box's bounds): per axis
+/// t = (lo − o)/d and (hi − o)/d, or, on an axis the ray is parallel to, inside when
+/// lo ≤ o ≤ hi; hit when max t_min ≤ min t_max (no t > 0 condition). `node` names the box
+/// in the work (a hierarchy's node, a scene's group).
+pub fn slab_test<S: Scalar, R: Record>(
+    min: &Vec3<S>,
+    max: &Vec3<S>,
+    ray: &Ray<S>,
+    node: u32,
+) -> Result<(bool, Option<BoxTest<S>>), ShapeError> {
+    let (lo, hi) = (min.to_array(), max.to_array());
+    let (o, d) = (ray.origin.to_array(), ray.direction.to_array());
+    let mut enter: Option<S> = None;
+    let mut exit: Option<S> = None;
+    let mut inside = true;
+    let mut axes: [Result<(S, S), bool>; 3] = [Err(true), Err(true), Err(true)];
+    for k in 0..3 {
+        if d[k].is_zero() {
+            let within = (o[k].clone() - &lo[k]).sign() != Ordering::Less
+                && (hi[k].clone() - &o[k]).sign() != Ordering::Less;
+            inside &= within;
+            axes[k] = Err(within);
+            continue;
+        }
+        let a = (lo[k].clone() - &o[k]).checked_div(&d[k])?;
+        let b = (hi[k].clone() - &o[k]).checked_div(&d[k])?;
+        let (a, b) = if (b.clone() - &a).sign() == Ordering::Less {
+            (b, a)
+        } else {
+            (a, b)
+        };
+        if enter
+            .as_ref()
+            .is_none_or(|e| (a.clone() - e).sign() == Ordering::Greater)
+        {
+            enter = Some(a.clone());
+        }
+        if exit
+            .as_ref()
+            .is_none_or(|e| (b.clone() - e).sign() == Ordering::Less)
+        {
+            exit = Some(b.clone());
+        }
+        if R::KEEPS {
+            axes[k] = Ok((a, b));
+        }
+    }
+    let hit = inside
+        && match (&enter, &exit) {
+            (Some(e), Some(x)) => (x.clone() - e).sign() != Ordering::Less,
+            _ => true,
+        };
+    let test = R::keep(|| BoxTest {
+        node,
+        axes,
+        enter,
+        exit,
+        hit,
+    });
+    Ok((hit, test))
 }
 
 /// A mesh's hit triangle and its barycentric coordinates, for the JSON.

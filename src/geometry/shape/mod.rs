@@ -381,6 +381,13 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
         None
     }
 
+    /// The shape's box in object space, exactly: its minimum and maximum corners, or
+    /// `None` for an unbounded shape (a plane, an open-ended cylinder or cone). A group's
+    /// box is the union of its children's, carried by their placements.
+    fn extent(&self) -> Option<[Vec3<S>; 2]> {
+        None
+    }
+
     /// Where the shape lies in object space.
     fn bounds(&self) -> Bounds;
 

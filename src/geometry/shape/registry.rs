@@ -232,6 +232,11 @@ impl<S: Scalar> AnyShape<S> {
         dispatch!(self, s => Shape::<S>::element(s, face))
     }
 
+    /// The shape's exact box in object space (see [`Shape::extent`]).
+    pub fn extent(&self) -> Option<[Vec3<S>; 2]> {
+        dispatch!(self, s => Shape::<S>::extent(s))
+    }
+
     pub fn bounds(&self) -> Bounds {
         dispatch!(self, s => Shape::<S>::bounds(s))
     }

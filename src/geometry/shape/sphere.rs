@@ -194,6 +194,14 @@ impl<S: Scalar> Shape<S> for Sphere {
         true
     }
 
+    fn extent(&self) -> Option<[Vec3<S>; 2]> {
+        let (lo, hi) = (S::from_i64(-1), S::from_i64(1));
+        Some([
+            Vec3::new(lo.clone(), lo.clone(), lo),
+            Vec3::new(hi.clone(), hi.clone(), hi),
+        ])
+    }
+
     fn bounds(&self) -> Bounds {
         Bounds::Bounded {
             min: [-1.0; 3],

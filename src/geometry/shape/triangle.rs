@@ -182,6 +182,14 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         vec![NormalPart::flat(vec![Face::SURFACE], e2.cross(&e1))]
     }
 
+    fn extent(&self) -> Option<[Vec3<S>; 2]> {
+        let [p1, p2, p3] = &self.vertices;
+        Some([
+            super::mesh::min_corner(&super::mesh::min_corner(p1, p2), p3),
+            super::mesh::max_corner(&super::mesh::max_corner(p1, p2), p3),
+        ])
+    }
+
     fn bounds(&self) -> Bounds {
         let v = self
             .vertices

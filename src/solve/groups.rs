@@ -1,0 +1,167 @@
+//! The groups of a scene met by its ray: each group's box in its own space, the world ray
+//! carried into that space, and the slab test that culls every object under a box the
+//! ray misses.
+//!
+//! A group's box is the union of its children's boxes carried by the children's own
+//! placements (each box's 8 corners carried, then their min and max): a leaf's box is its
+//! shape's exact extent ([`AnyShape::extent`]), a child group's the box found for it. An
+//! unbounded child (a plane, an open-ended cylinder or cone) makes the box unbounded and the
+//! box is then met; an empty group has no box and is not met. The ray in the group's space
+//! is M(group→world)⁻¹ applied to the world ray (the direction not normalised, so t is the
+//! world's). The test is the cube's slab method with the box's bounds (no t > 0 condition).
+
+use crate::geometry::linalg::{Mat4, Vec3};
+use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::mesh::{BoxTest, max_corner, min_corner, slab_test};
+use crate::geometry::shape::{Full, Ray};
+use crate::geometry::transform::{self, Elementary};
+use crate::problem::Scene;
+use crate::solve::SolveError;
+
+/// A group's box and its test.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GroupBox<S> {
+    /// M(group→world) and its inverse: its placement, then its parents', innermost first.
+    pub object_to_world: Mat4<S>,
+    pub world_to_object: Mat4<S>,
+    /// The box in the group's own space, `None` when unbounded or empty.
+    pub bounds: Option<[Vec3<S>; 2]>,
+    /// The group holds no object.
+    pub empty: bool,
+    /// The world ray in the group's space.
+    pub ray: Ray<S>,
+    /// The slab test, when the box is bounded.
+    pub test: Option<BoxTest<S>>,
+    /// Whether the ray meets the box (an unbounded box is met, an empty group is not).
+    pub hit: bool,
+    /// Whether this box or an enclosing one culls the group's objects.
+    pub culled: bool,
+}
+
+/// The matrices of `steps` applied first to last.
+fn matrices<S: Scalar>(steps: &[Elementary]) -> Result<(Mat4<S>, Mat4<S>), SolveError> {
+    match transform::compose::<S>(steps) {
+        Ok(Some(pair)) => Ok((pair.forward, pair.inverse)),
+        Ok(None) => Err(SolveError::Singular),
+        Err(_) => Err(SolveError::Degenerate(
+            "a group's rotation has no exact form in this precision",
+        )),
+    }
+}
+
+/// The box `bounds` carried by `m`: its 8 corners carried, then their min and max.
+fn carried<S: Scalar>(bounds: &[Vec3<S>; 2], m: &Mat4<S>) -> [Vec3<S>; 2] {
+    let [lo, hi] = bounds;
+    let mut corners = (0..8).map(|k| {
+        let pick = |bit: usize, a: &S, b: &S| if k & bit == 0 { a.clone() } else { b.clone() };
+        m.transform_point(&Vec3::new(
+            pick(1, &lo.x, &hi.x),
+            pick(2, &lo.y, &hi.y),
+            pick(4, &lo.z, &hi.z),
+        ))
+    });
+    let first = corners.next().expect("eight corners");
+    corners.fold([first.clone(), first], |[min, max], c| {
+        [min_corner(&min, &c), max_corner(&max, &c)]
+    })
+}
+
+/// Every group's box and test, in the scene's order of groups, for the world ray `ray`.
+pub fn group_boxes<S: Scalar>(scene: &Scene, ray: &Ray<S>) -> Result<Vec<GroupBox<S>>, SolveError> {
+    let groups = &scene.groups;
+    // Each group's box in its own space, children before parents (a child's index is
+    // above its parent's); `Err(())` for unbounded, `Ok(None)` for empty.
+    type Extent<S> = Result<Option<[Vec3<S>; 2]>, ()>;
+    let mut extents: Vec<Extent<S>> = vec![Ok(None); groups.len()];
+    let union = |a: Extent<S>, b: Extent<S>| -> Extent<S> {
+        match (a, b) {
+            (Err(()), _) | (_, Err(())) => Err(()),
+            (Ok(None), x) | (x, Ok(None)) => x,
+            (Ok(Some([a0, a1])), Ok(Some([b0, b1]))) => {
+                Ok(Some([min_corner(&a0, &b0), max_corner(&a1, &b1)]))
+            }
+        }
+    };
+    for g in (0..groups.len()).rev() {
+        let mut extent: Extent<S> = Ok(None);
+        for k in groups[g].leaves.clone() {
+            // A direct child: a leaf whose innermost group is g.
+            if scene.groups_of(k).last() != Some(&g) {
+                continue;
+            }
+            let object = &scene.objects[k];
+            let own = &object.transform[..scene.own_steps[k]];
+            let shape = object.shape.in_precision::<S>();
+            let child = match shape.extent() {
+                None => Err(()),
+                Some(b) => Ok(Some(carried(&b, &matrices::<S>(own)?.0))),
+            };
+            extent = union(extent, child);
+        }
+        for c in g + 1..groups.len() {
+            if groups[c].parents.last() != Some(&g) {
+                continue;
+            }
+            let child = match &extents[c] {
+                Err(()) => Err(()),
+                Ok(None) => Ok(None),
+                Ok(Some(b)) => Ok(Some(carried(b, &matrices::<S>(&groups[c].transform)?.0))),
+            };
+            extent = union(extent, child);
+        }
+        extents[g] = extent;
+    }
+    let mut out: Vec<GroupBox<S>> = Vec::with_capacity(groups.len());
+    for (g, group) in groups.iter().enumerate() {
+        let steps: Vec<Elementary> = group
+            .transform
+            .iter()
+            .chain(
+                group
+                    .parents
+                    .iter()
+                    .rev()
+                    .flat_map(|&p| &groups[p].transform),
+            )
+            .cloned()
+            .collect();
+        let (object_to_world, world_to_object) = matrices::<S>(&steps)?;
+        let ray_group = Ray {
+            origin: world_to_object.transform_point(&ray.origin),
+            direction: world_to_object.transform_vector(&ray.direction),
+        };
+        let (bounds, empty) = match &extents[g] {
+            Err(()) => (None, false),
+            Ok(None) => (None, true),
+            Ok(Some(b)) => (Some(b.clone()), false),
+        };
+        let (hit, test) = match &bounds {
+            Some([lo, hi]) => {
+                let (hit, test) = slab_test::<S, Full>(lo, hi, &ray_group, g as u32)
+                    .map_err(|_| SolveError::Degenerate("a group's box cannot be tested"))?;
+                (hit, test)
+            }
+            None => (!empty, None),
+        };
+        let culled = !hit || group.parents.iter().any(|&p| out[p].culled);
+        out.push(GroupBox {
+            object_to_world,
+            world_to_object,
+            bounds,
+            empty,
+            ray: ray_group,
+            test,
+            hit,
+            culled,
+        });
+    }
+    Ok(out)
+}
+
+/// Whether object `k` is culled by the box of a group it is in.
+pub fn culled<S>(scene: &Scene, boxes: &[GroupBox<S>], k: usize) -> Option<usize> {
+    scene
+        .groups_of(k)
+        .into_iter()
+        .find(|&g| boxes.get(g).is_some_and(|b| !b.hit))
+}
