@@ -757,22 +757,6 @@ impl SceneJson {
                 .map(|g| {
                     let group = &scene.groups[g];
                     let b = boxes.as_ref().map(|b| &b[g]);
-                    // M(group→world): its placement, then its parents', innermost first.
-                    let steps: Vec<_> = group
-                        .transform
-                        .iter()
-                        .chain(
-                            group
-                                .parents
-                                .iter()
-                                .rev()
-                                .flat_map(|&p| &scene.groups[p].transform),
-                        )
-                        .cloned()
-                        .collect();
-                    let composed = crate::geometry::transform::compose::<S>(&steps)
-                        .ok()
-                        .flatten();
                     GroupJson {
                         name: group_name(scene, g, t),
                         path: group
@@ -781,7 +765,8 @@ impl SceneJson {
                             .chain([&g])
                             .map(|&p| group_name(scene, p, t))
                             .collect(),
-                        object_to_world: composed.map(|pair| mat_view(&pair.forward)),
+                        // M(group→world): its placement, then its parents', innermost first.
+                        object_to_world: b.map(|b| mat_view(&b.object_to_world)),
                         objects: group.leaves.clone().collect(),
                         model: group.model.clone(),
                         bounding_box: b.and_then(|b| b.bounds.as_ref()).map(|[lo, hi]| BoxJson {

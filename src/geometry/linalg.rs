@@ -189,3 +189,27 @@ impl<S: Scalar> Mat4<S> {
         Some(Mat4 { rows: inv })
     }
 }
+
+/// The corner of the smallest coordinates of `a` and `b`, decided exactly.
+pub fn min_corner<S: Scalar>(a: &Vec3<S>, b: &Vec3<S>) -> Vec3<S> {
+    let pick = |x: &S, y: &S| {
+        if (y.clone() - x).sign() == std::cmp::Ordering::Less {
+            y.clone()
+        } else {
+            x.clone()
+        }
+    };
+    Vec3::new(pick(&a.x, &b.x), pick(&a.y, &b.y), pick(&a.z, &b.z))
+}
+
+/// The corner of the largest coordinates of `a` and `b`, decided exactly.
+pub fn max_corner<S: Scalar>(a: &Vec3<S>, b: &Vec3<S>) -> Vec3<S> {
+    let pick = |x: &S, y: &S| {
+        if (y.clone() - x).sign() == std::cmp::Ordering::Greater {
+            y.clone()
+        } else {
+            x.clone()
+        }
+    };
+    Vec3::new(pick(&a.x, &b.x), pick(&a.y, &b.y), pick(&a.z, &b.z))
+}

@@ -232,6 +232,24 @@ pub struct Group {
 }
 
 impl Scene {
+    /// The factors of M(group→world) for group `g`, applied first to last: its own
+    /// placement, then each enclosing group's, innermost first.
+    pub fn group_to_world_steps(&self, g: usize) -> Vec<Elementary> {
+        let group = &self.groups[g];
+        group
+            .transform
+            .iter()
+            .chain(
+                group
+                    .parents
+                    .iter()
+                    .rev()
+                    .flat_map(|&p| &self.groups[p].transform),
+            )
+            .cloned()
+            .collect()
+    }
+
     /// The groups object `k` is in, from the top down.
     pub fn groups_of(&self, k: usize) -> Vec<usize> {
         (0..self.groups.len())

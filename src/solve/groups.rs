@@ -10,9 +10,9 @@
 //! is M(group→world)⁻¹ applied to the world ray (the direction not normalised, so t is the
 //! world's). The test is the cube's slab method with the box's bounds (no t > 0 condition).
 
-use crate::geometry::linalg::{Mat4, Vec3};
+use crate::geometry::linalg::{Mat4, Vec3, max_corner, min_corner};
 use crate::geometry::scalar::Scalar;
-use crate::geometry::shape::mesh::{BoxTest, max_corner, min_corner, slab_test};
+use crate::geometry::shape::mesh::{BoxTest, slab_test};
 use crate::geometry::shape::{Full, Ray};
 use crate::geometry::transform::{self, Elementary};
 use crate::problem::Scene;
@@ -113,18 +113,7 @@ pub fn group_boxes<S: Scalar>(scene: &Scene, ray: &Ray<S>) -> Result<Vec<GroupBo
     }
     let mut out: Vec<GroupBox<S>> = Vec::with_capacity(groups.len());
     for (g, group) in groups.iter().enumerate() {
-        let steps: Vec<Elementary> = group
-            .transform
-            .iter()
-            .chain(
-                group
-                    .parents
-                    .iter()
-                    .rev()
-                    .flat_map(|&p| &groups[p].transform),
-            )
-            .cloned()
-            .collect();
+        let steps = scene.group_to_world_steps(g);
         let (object_to_world, world_to_object) = matrices::<S>(&steps)?;
         let ray_group = Ray {
             origin: world_to_object.transform_point(&ray.origin),

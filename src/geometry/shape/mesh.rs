@@ -29,6 +29,7 @@ use serde_json::json;
 use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+pub use crate::geometry::shape::params::{CornerNormals, MeshData, MeshSource};
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::triangle::{Barycentric, Triangle};
 use crate::geometry::shape::{
@@ -55,33 +56,6 @@ pub const MAX_TRIANGLES: usize = 1_000_000;
 
 /// The most rows of tested triangles and boxes a correction shows; the rest are counted.
 pub const SHOWN_ROWS: usize = 16;
-
-/// Smooth normals: the normals, and each triangle's corners' indices into them.
-pub type CornerNormals<S> = (Vec<Vec3<S>>, Vec<[u32; 3]>);
-
-/// A mesh's geometry as a problem file or an obj file gives it, before its hierarchy.
-#[derive(Clone, Debug, PartialEq)]
-pub struct MeshData {
-    pub vertices: Vec<Vec3<Exact>>,
-    /// 0-based vertex indices.
-    pub triangles: Vec<[u32; 3]>,
-    /// One normal per corner of each triangle, when smooth: the normals and each corner's
-    /// index into them.
-    pub normals: Option<CornerNormals<Exact>>,
-    /// The names of runs of triangles (obj `g` and `o`): the first triangle of each run.
-    pub names: Vec<(u32, String)>,
-    /// Where it was read from, and what of it was not geometry.
-    pub source: Option<MeshSource>,
-}
-
-/// The obj file a mesh was read from.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct MeshSource {
-    /// The file's name as the problem file gives it.
-    pub file: String,
-    /// Lines ignored, by their keyword, in the order first met: ("vt", 12), ("s", 1).
-    pub ignored: Vec<(String, usize)>,
-}
 
 /// A node of the hierarchy: its box, and its two children or its run of triangles (in the
 /// hierarchy's order, [`Mesh::order`]).
@@ -272,30 +246,6 @@ impl Mesh {
             order: Arc::new(order),
         })
     }
-}
-
-/// The corner of the smallest coordinates of `a` and `b`, decided exactly.
-pub fn min_corner<S: Scalar>(a: &Vec3<S>, b: &Vec3<S>) -> Vec3<S> {
-    let pick = |x: &S, y: &S| {
-        if (y.clone() - x).sign() == Ordering::Less {
-            y.clone()
-        } else {
-            x.clone()
-        }
-    };
-    Vec3::new(pick(&a.x, &b.x), pick(&a.y, &b.y), pick(&a.z, &b.z))
-}
-
-/// The corner of the largest coordinates of `a` and `b`, decided exactly.
-pub fn max_corner<S: Scalar>(a: &Vec3<S>, b: &Vec3<S>) -> Vec3<S> {
-    let pick = |x: &S, y: &S| {
-        if (y.clone() - x).sign() == Ordering::Greater {
-            y.clone()
-        } else {
-            x.clone()
-        }
-    };
-    Vec3::new(pick(&a.x, &b.x), pick(&a.y, &b.y), pick(&a.z, &b.z))
 }
 
 /// A point's coordinate `k` (0: x, 1: y, 2: z), borrowed.

@@ -2,7 +2,8 @@
 //! shape asks [`ShapeParams`] for its keys by name and gets exact values with the spans
 //! where the file gives them, and refuses a degenerate one at its span. The problem's
 //! reader implements it (and so the file format stays the problem's); a shape's error
-//! comes back as a [`ParamError`], to which the reader adds the file's name.
+//! comes back as a [`ParamError`], to which the reader adds the file's name. A mesh's
+//! geometry comes as [`MeshData`], from the table or an obj model the reader reads.
 
 use std::ops::Range;
 
@@ -47,14 +48,38 @@ pub trait ShapeParams {
     /// A mesh's geometry: `vertices`, `faces` and `normals` from the table, or the obj model
     /// under `file`, read (relative to the problem file, within the input limits) by the
     /// problem's reader; with the span of the faces or of the file's name.
-    fn mesh(
-        &mut self,
-        what: &str,
-    ) -> Result<Option<Spanned<crate::geometry::shape::mesh::MeshData>>, ParamError>;
+    fn mesh(&mut self, what: &str) -> Result<Option<Spanned<MeshData>>, ParamError>;
 
     /// An error for a required key the shape does not find: at the file's `shape = …`.
     fn missing(&self, message: &str) -> ParamError;
 
     /// An error at `span` of the problem file.
     fn error_at(&self, span: &Range<usize>, message: &str) -> ParamError;
+}
+
+/// Smooth normals: the normals, and each triangle's corners' indices into them.
+pub type CornerNormals<S> = (Vec<Vec3<S>>, Vec<[u32; 3]>);
+
+/// A mesh's geometry as a problem file or an obj file gives it, before its hierarchy.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeshData {
+    pub vertices: Vec<Vec3<Exact>>,
+    /// 0-based vertex indices.
+    pub triangles: Vec<[u32; 3]>,
+    /// One normal per corner of each triangle, when smooth: the normals and each corner's
+    /// index into them.
+    pub normals: Option<CornerNormals<Exact>>,
+    /// The names of runs of triangles (obj `g` and `o`): the first triangle of each run.
+    pub names: Vec<(u32, String)>,
+    /// Where it was read from, and what of it was not geometry.
+    pub source: Option<MeshSource>,
+}
+
+/// The obj file a mesh was read from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MeshSource {
+    /// The file's name as the problem file gives it.
+    pub file: String,
+    /// Lines ignored, by their keyword, in the order first met: ("vt", 12), ("s", 1).
+    pub ignored: Vec<(String, usize)>,
 }

@@ -185,8 +185,8 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
     fn extent(&self) -> Option<[Vec3<S>; 2]> {
         let [p1, p2, p3] = &self.vertices;
         Some([
-            super::mesh::min_corner(&super::mesh::min_corner(p1, p2), p3),
-            super::mesh::max_corner(&super::mesh::max_corner(p1, p2), p3),
+            crate::geometry::linalg::min_corner(&crate::geometry::linalg::min_corner(p1, p2), p3),
+            crate::geometry::linalg::max_corner(&crate::geometry::linalg::max_corner(p1, p2), p3),
         ])
     }
 
