@@ -444,7 +444,19 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
                         })
                     };
                     let input = Input::Scene(Box::new(moved.clone()));
-                    document::render_input_text(&input, &options)?
+                    if format == Format::Html {
+                        // The correction's body alone, its headings one level down, to
+                        // sit inside the report's page.
+                        let part = document::render_input_with(
+                            &input,
+                            &options,
+                            &crate::document::backend::CORRECTION_PART,
+                        )?;
+                        String::from_utf8(part.body)
+                            .map_err(|e| ReportError::Internal(e.to_string()))?
+                    } else {
+                        document::render_input_text(&input, &options)?
+                    }
                 }
             };
             Ok(WorkedPixel {

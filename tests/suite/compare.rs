@@ -746,6 +746,9 @@ fn compare_from_the_command_line() {
     assert_eq!(o.status.code(), Some(1));
     let html = std::fs::read_to_string(dir.path().join("out/scene-compare.html")).unwrap();
     assert!(html.contains("data:image/png;base64,") && html.contains("<details"));
+    // One page: the worked pixel's correction is a part of it, not a page of its own.
+    assert_eq!(html.matches("<!DOCTYPE").count(), 1);
+    assert_eq!(html.matches("<title>").count(), 1);
     let o = run(&[
         "compare",
         &path("scene.toml"),
