@@ -159,6 +159,7 @@
 
   function show(student) {
     result.textContent = "";
+    if (data.silhouettes) paragraph(say("compare_silhouettes"));
     const c = compare(student);
     const decimal = (x) => (data.decimal_comma ? x.toFixed(1).replace(".", ",") : x.toFixed(1));
     const percent = (n) => decimal(100 * n / N);
@@ -239,6 +240,13 @@
       const ppm = buf[0] === 80 && (buf[1] === 51 || buf[1] === 54);
       const img = ppm ? readPpm(buf) : await readPicture(file).catch(() => { throw new Error(say("image_task_unreadable")); });
       if (img.w !== W || img.h !== H) throw new Error(say("image_task_wrong_size", { SIZE: img.w + " × " + img.h, WIDTH: W, HEIGHT: H }));
+      if (data.silhouettes) {
+        // No light: an object wherever a pixel is not black.
+        for (let i = 0; i < N; i++) {
+          const lit = img.rgb[3 * i] > data.tolerance || img.rgb[3 * i + 1] > data.tolerance || img.rgb[3 * i + 2] > data.tolerance;
+          img.rgb.fill(lit ? 255 : 0, 3 * i, 3 * i + 3);
+        }
+      }
       show(img.rgb);
     } catch (e) {
       paragraph(e.message).className = "error";

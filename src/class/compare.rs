@@ -19,6 +19,10 @@
 //!
 //! The worked pixels (the largest difference, or those asked) are corrected as `solve`
 //! works a camera's pixel, the exact colour beside the student's.
+//!
+//! A scene without a light has no colour in the book's model: the images are then compared
+//! as silhouettes (an object wherever a pixel is not black, the first picture a student's
+//! ray tracer makes), and only the camera's mistakes can be named.
 
 use rayon::prelude::*;
 use serde::Serialize;
@@ -167,6 +171,9 @@ pub struct WorkedPixel {
 /// The comparison of a student's image with the scene's.
 #[derive(Clone, Debug, Serialize)]
 pub struct Comparison {
+    /// The scene has no light: the images are compared as silhouettes (an object wherever
+    /// a pixel is not black), the reference drawn white on black.
+    pub silhouettes: bool,
     pub width: u32,
     pub height: u32,
     pub pixels: u64,
@@ -316,18 +323,13 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
         ..Options::new(Format::Json)
     };
     let image = CameraImage::of(request.input, &options)?;
-    if !image.lit() {
-        return Err(bad(
-            "compare compares a lit scene's colours, and this scene has no light; add [[lights]]"
-                .into(),
-        ));
-    }
+    let lit = image.lit();
     let [width, height] = image.size;
-    let student = request.student;
-    if [student.width, student.height] != image.size {
+    let shown_student = request.student;
+    if [shown_student.width, shown_student.height] != image.size {
         return Err(bad(format!(
             "{}: the image is {} × {} pixels and the scene's camera {width} × {height}; render it at the camera's size",
-            request.image_file, student.width, student.height
+            request.image_file, shown_student.width, shown_student.height
         )));
     }
     for p in request.pixels {
@@ -347,6 +349,36 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
             request.pixels.len()
         )));
     }
+    // Without a light the book's model gives no colour: the images are compared as
+    // silhouettes, an object wherever a pixel is not black (the first exercise of a
+    // student's ray tracer, chapter 5's), and only the camera's mistakes can show.
+    let silhouette = |objects: &[Option<usize>]| Raster {
+        width,
+        height,
+        rgb: objects
+            .iter()
+            .flat_map(|o| if o.is_some() { [255; 3] } else { [0; 3] })
+            .collect(),
+    };
+    let student = if lit {
+        shown_student.clone()
+    } else {
+        Raster {
+            width,
+            height,
+            rgb: shown_student
+                .rgb
+                .chunks(3)
+                .flat_map(|p| {
+                    if p.iter().all(|&c| c <= TOLERANCE) {
+                        [0; 3]
+                    } else {
+                        [255; 3]
+                    }
+                })
+                .collect(),
+        }
+    };
     // Every render shares the prepared world: the correct image, then each mistake's, on
     // every core.
     let renders: Vec<Raster> = std::iter::once(None)
@@ -356,7 +388,11 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
         .map(|m| {
             let (aim, departures, depth) =
                 m.map_or((Aim::BOOK, Departures::NONE, None), |m| m.render());
-            image.raster(aim, departures, depth)
+            if lit {
+                image.raster(aim, departures, depth)
+            } else {
+                silhouette(&image.objects_seen(aim))
+            }
         })
         .collect();
     let (reference, mistake_images) = renders.split_first().expect("the correct image");
@@ -461,8 +497,12 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
             };
             Ok(WorkedPixel {
                 pixel: p,
-                expected_rgb8: exact_rgb8(&moved),
-                student_rgb8: student.pixel(p[0], p[1]),
+                expected_rgb8: if lit {
+                    exact_rgb8(&moved)
+                } else {
+                    reference.pixel(p[0], p[1])
+                },
+                student_rgb8: shown_student.pixel(p[0], p[1]),
                 correction,
             })
         })
@@ -475,6 +515,7 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
         }
     });
     Ok(Comparison {
+        silhouettes: !lit,
         width,
         height,
         pixels,
@@ -487,7 +528,7 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
         named,
         worked,
         reference: reference.clone(),
-        student,
+        student: shown_student,
         class_of,
     })
 }
@@ -606,6 +647,10 @@ impl Comparison {
                     &crate::document::escape::markdown_title(&names.scene)
                 )
         );
+        if self.silhouettes {
+            md += &say("compare_silhouettes");
+            md += "\n\n";
+        }
         let percent = |n: u64| decimal(100.0 * n as f64 / self.pixels as f64);
         if self.differing == 0 {
             md += &say("compare_same")
@@ -838,6 +883,8 @@ struct PageData<'a> {
     /// The object each pixel sees, 255 for the background.
     objects: String,
     mistakes: Vec<PageMistake>,
+    /// No light: the student's image is compared as a silhouette.
+    silhouettes: bool,
     tolerance: u8,
     explains: f64,
     neighbourhood: i64,
@@ -879,15 +926,23 @@ pub fn image_page(input: &Input, options: &Options) -> Result<String, ReportErro
     let dir = options.templates.as_deref();
     let t = document::strings(lang, dir)?;
     let image = CameraImage::of(input, options)?;
-    if !image.lit() {
-        return Err(ReportError::Problem(crate::problem::ProblemError {
-            file: options.file.clone(),
-            place: None,
-            message: "--image compares a lit scene's colours, and this scene has no light; add [[lights]]".into(),
-        }));
-    }
+    let lit = image.lit();
     let b64 = |bytes: &[u8]| base64::engine::general_purpose::STANDARD.encode(bytes);
-    let reference = image.raster(Aim::BOOK, Departures::NONE, None);
+    // Without a light, silhouettes: white where an object is seen, black elsewhere.
+    let silhouette = |objects: Vec<Option<usize>>| -> Vec<u8> {
+        objects
+            .iter()
+            .flat_map(|o| if o.is_some() { [255; 3] } else { [0; 3] })
+            .collect()
+    };
+    let render = |aim: Aim, departures: Departures, depth: Option<u32>| -> Vec<u8> {
+        if lit {
+            image.raster(aim, departures, depth).rgb
+        } else {
+            silhouette(image.objects_seen(aim))
+        }
+    };
+    let reference = render(Aim::BOOK, Departures::NONE, None);
     let objects: Vec<u8> = image
         .objects()
         .into_iter()
@@ -903,7 +958,7 @@ pub fn image_page(input: &Input, options: &Options) -> Result<String, ReportErro
                     .get(&format!("image_mistake_{}", m.name()))
                     .cloned()
                     .unwrap_or_default(),
-                rgb: b64(&image.raster(aim, departures, depth).rgb),
+                rgb: b64(&render(aim, departures, depth)),
                 or_reference: m == ImageMistake::ShadowAcne,
             }
         })
@@ -936,7 +991,8 @@ pub fn image_page(input: &Input, options: &Options) -> Result<String, ReportErro
     let data = PageData {
         width: image.size[0],
         height: image.size[1],
-        reference: b64(&reference.rgb),
+        reference: b64(&reference),
+        silhouettes: !lit,
         objects: b64(&objects),
         mistakes,
         tolerance: TOLERANCE,

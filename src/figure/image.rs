@@ -327,11 +327,19 @@ pub fn visible_objects(
     world: &FigureWorld,
     camera: &CameraRay<f32>,
     size: [u32; 2],
+    aim: Aim,
 ) -> Vec<Option<usize>> {
-    let tracer = Tracer::new(world, camera, size, None, Aim::BOOK);
+    let tracer = Tracer::new(world, camera, size, None, aim);
     let [width, height] = size;
     (0..height)
-        .flat_map(|py| (0..width).map(move |px| (px, py)))
+        .flat_map(|py| {
+            let traced = if aim.flipped_rows {
+                height - 1 - py
+            } else {
+                py
+            };
+            (0..width).map(move |px| (px, traced))
+        })
         .map(|(px, py)| tracer.object(px, py))
         .collect()
 }

@@ -90,6 +90,8 @@ impl Object {
 }
 
 struct World {
+    /// No light: each hit drawn in one colour on black (chapter 5's silhouette).
+    silhouette: bool,
     objects: Vec<Object>,
     light: DVec3,
     depth: u32,
@@ -116,10 +118,15 @@ impl World {
         for (k, o) in self.objects.iter().enumerate() {
             s += &o.toml(&format!("o{k}"));
         }
+        if !self.silhouette {
+            s += &format!(
+                "[[lights]]\nposition = {}\n[trace]\ndepth = {}\n",
+                v(self.light),
+                self.depth
+            );
+        }
         s += &format!(
-            "[[lights]]\nposition = {}\n[trace]\ndepth = {}\n[camera]\nfrom = {}\nto = {}\nup = {}\nfov = {}\nsize = [{}, {}]\npixel = [0, 0]\n",
-            v(self.light),
-            self.depth,
+            "[camera]\nfrom = {}\nto = {}\nup = {}\nfov = {}\nsize = [{}, {}]\npixel = [0, 0]\n",
             v(self.from),
             v(self.to),
             v(self.up),
@@ -226,6 +233,13 @@ impl World {
 
     fn colour_at(&self, o: DVec3, d: DVec3, remaining: u32, s: Student) -> DVec3 {
         let xs = self.intersect(o, d);
+        if self.silhouette {
+            return if xs.iter().any(|x| x.t > 0.0) {
+                DVec3::new(1.0, 0.0, 0.0)
+            } else {
+                DVec3::ZERO
+            };
+        }
         let Some(hit) = xs.iter().position(|x| x.t > 0.0) else {
             return DVec3::ZERO;
         };
@@ -372,6 +386,7 @@ fn material(colour: [f64; 3]) -> Material {
 /// sight) in a wide image: every camera mistake and every lighting one shows.
 fn matte() -> World {
     World {
+        silhouette: false,
         objects: vec![
             Object {
                 kind: Kind::Sphere,
@@ -787,17 +802,34 @@ fn compare_from_the_command_line() {
         assert!(err.contains(name) && err.contains(says), "{name}: {err}");
         assert_eq!(err.trim().lines().count(), 1, "{err}");
     }
-    // A scene without a light has no colours to compare.
-    std::fs::write(
-        path("unlit.toml"),
-        world
-            .toml()
-            .replace("[[lights]]\nposition = [-6, 8, -6]\n", ""),
-    )
-    .unwrap();
-    let o = run(&["compare", &path("unlit.toml"), &path("mine.ppm")]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("no light"));
+}
+
+#[test]
+fn without_a_light_the_silhouettes_are_compared_and_the_camera_mistakes_named() {
+    // Chapter 5's first picture: each hit in red on black. The book's is the correction's
+    // silhouette; upside down, or with the field of view across the shorter side, it is
+    // named so.
+    let world = World {
+        silhouette: true,
+        ..matte()
+    };
+    let c = compared(&world, world.render(Student::default()));
+    assert!(c.silhouettes);
+    assert!(c.differing * 200 <= c.pixels, "{} differ", c.differing);
+    assert_eq!(named(&c), None);
+    let flipped = Student {
+        flipped_rows: true,
+        ..Student::default()
+    };
+    let shorter = Student {
+        fov_shorter_side: true,
+        ..Student::default()
+    };
+    for (name, student) in [("flipped_rows", flipped), ("fov_shorter_side", shorter)] {
+        let c = compared(&world, world.render(student));
+        assert!(c.differing > 0, "{name}");
+        assert_eq!(named(&c), Some(name), "{:?}", c.mistakes);
+    }
 }
 
 /// Whether the page driver is here (see `common::page_driver`).
@@ -907,5 +939,68 @@ fn the_image_page_compares_offline_as_compare_does() {
         results[4]["error"].as_str().unwrap().contains("PPM"),
         "{}",
         results[4]
+    );
+}
+
+#[test]
+fn the_image_page_compares_silhouettes_without_a_light() {
+    if !driver() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let path = |name: &str| dir.path().join(name);
+    let world = World {
+        silhouette: true,
+        ..matte()
+    };
+    std::fs::write(path("scene.toml"), world.toml()).unwrap();
+    let o = run(&[
+        "exercise",
+        path("scene.toml").to_str().unwrap(),
+        "--image",
+        "--lang",
+        "en",
+        "-o",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let flipped = world.render(Student {
+        flipped_rows: true,
+        ..Student::default()
+    });
+    std::fs::write(path("flipped.png"), flipped.to_png()).unwrap();
+    let expected = compared(&world, flipped);
+    let request = serde_json::json!({
+        "page": path("scene.html").display().to_string(),
+        "images": [path("flipped.png").display().to_string()],
+    });
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut child = std::process::Command::new("node")
+        .arg(root.join("tests/page/image.mjs"))
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::inherit())
+        .spawn()
+        .unwrap();
+    use std::io::Write as _;
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(request.to_string().as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "image.mjs failed");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["errors"], serde_json::json!([]), "{v}");
+    let result = &v["results"][0];
+    assert_eq!(result["differing"], expected.differing, "{result}");
+    assert_eq!(result["named"], "flipped_rows", "{result}");
+    assert!(
+        result["text"]
+            .as_str()
+            .unwrap()
+            .contains(&crate::common::lit::say("compare_silhouettes")),
+        "{result}"
     );
 }

@@ -651,8 +651,12 @@ fn every_pixel_of_the_camera_image_sees_what_the_exact_solver_finds() {
     let [w, h] = camera.size;
     let s32 = solve_scene::<f32>(&base).unwrap();
     let world = raysteps::figure::World::from_scene(&s32);
-    let seen =
-        raysteps::figure::image::visible_objects(&world, s32.camera.as_ref().unwrap(), [w, h]);
+    let seen = raysteps::figure::image::visible_objects(
+        &world,
+        s32.camera.as_ref().unwrap(),
+        [w, h],
+        raysteps::figure::image::Aim::BOOK,
+    );
     let mut hits = 0;
     for py in 0..h {
         for px in 0..w {
