@@ -46,9 +46,9 @@ pub const NEIGHBOURHOOD: i64 = 3;
 /// The most pixels worked in full (`--pixel` given more often is refused).
 pub const MAX_WORKED: usize = 8;
 
-/// A mistake of a student's ray tracer that `compare` reproduces.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
+/// A mistake of a student's ray tracer that `compare` reproduces; its name in JSON is
+/// [`ImageMistake::name`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ImageMistake {
     /// The normal carried by M·n instead of the inverse transpose.
     NormalMN,
@@ -120,6 +120,27 @@ impl ImageMistake {
             ImageMistake::NoSchlick => departures.no_schlick = true,
         }
         (aim, departures, depth)
+    }
+}
+
+/// The scene's image as the correction renders it (`None`) or with a mistake, at the
+/// camera's size: its colours when the scene is lit, else its silhouette (white where an
+/// object is seen, black elsewhere), which only a camera's mistake changes.
+fn rendered(image: &CameraImage<'_>, mistake: Option<ImageMistake>) -> Raster {
+    let (aim, departures, depth) =
+        mistake.map_or((Aim::BOOK, Departures::NONE, None), |m| m.render());
+    if image.lit() {
+        return image.raster(aim, departures, depth);
+    }
+    let [width, height] = image.size;
+    Raster {
+        width,
+        height,
+        rgb: image
+            .objects_seen(aim)
+            .iter()
+            .flat_map(|o| if o.is_some() { [255; 3] } else { [0; 3] })
+            .collect(),
     }
 }
 
@@ -352,14 +373,6 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
     // Without a light the book's model gives no colour: the images are compared as
     // silhouettes, an object wherever a pixel is not black (the first exercise of a
     // student's ray tracer, chapter 5's), and only the camera's mistakes can show.
-    let silhouette = |objects: &[Option<usize>]| Raster {
-        width,
-        height,
-        rgb: objects
-            .iter()
-            .flat_map(|o| if o.is_some() { [255; 3] } else { [0; 3] })
-            .collect(),
-    };
     let student = if lit {
         shown_student.clone()
     } else {
@@ -385,15 +398,7 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
         .chain(CATALOGUE.iter().map(|m| Some(*m)))
         .collect::<Vec<_>>()
         .into_par_iter()
-        .map(|m| {
-            let (aim, departures, depth) =
-                m.map_or((Aim::BOOK, Departures::NONE, None), |m| m.render());
-            if lit {
-                image.raster(aim, departures, depth)
-            } else {
-                silhouette(&image.objects_seen(aim))
-            }
-        })
+        .map(|m| rendered(&image, m))
         .collect();
     let (reference, mistake_images) = renders.split_first().expect("the correct image");
     let objects = image.objects();
@@ -928,21 +933,7 @@ pub fn image_page(input: &Input, options: &Options) -> Result<String, ReportErro
     let image = CameraImage::of(input, options)?;
     let lit = image.lit();
     let b64 = |bytes: &[u8]| base64::engine::general_purpose::STANDARD.encode(bytes);
-    // Without a light, silhouettes: white where an object is seen, black elsewhere.
-    let silhouette = |objects: Vec<Option<usize>>| -> Vec<u8> {
-        objects
-            .iter()
-            .flat_map(|o| if o.is_some() { [255; 3] } else { [0; 3] })
-            .collect()
-    };
-    let render = |aim: Aim, departures: Departures, depth: Option<u32>| -> Vec<u8> {
-        if lit {
-            image.raster(aim, departures, depth).rgb
-        } else {
-            silhouette(image.objects_seen(aim))
-        }
-    };
-    let reference = render(Aim::BOOK, Departures::NONE, None);
+    let reference = rendered(&image, None).rgb;
     let objects: Vec<u8> = image
         .objects()
         .into_iter()
@@ -950,17 +941,14 @@ pub fn image_page(input: &Input, options: &Options) -> Result<String, ReportErro
         .collect();
     let mistakes = CATALOGUE
         .par_iter()
-        .map(|&m| {
-            let (aim, departures, depth) = m.render();
-            PageMistake {
-                name: m.name(),
-                text: t
-                    .get(&format!("image_mistake_{}", m.name()))
-                    .cloned()
-                    .unwrap_or_default(),
-                rgb: b64(&render(aim, departures, depth)),
-                or_reference: m == ImageMistake::ShadowAcne,
-            }
+        .map(|&m| PageMistake {
+            name: m.name(),
+            text: t
+                .get(&format!("image_mistake_{}", m.name()))
+                .cloned()
+                .unwrap_or_default(),
+            rgb: b64(&rendered(&image, Some(m)).rgb),
+            or_reference: m == ImageMistake::ShadowAcne,
         })
         .collect();
     let statement = {

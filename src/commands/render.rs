@@ -23,11 +23,7 @@ pub(super) fn run(args: cli::RenderArgs) -> Result<(), Failure> {
         .is_some_and(|e| e.eq_ignore_ascii_case("ppm"));
     let bytes = match (camera, ppm) {
         (true, true) => document::CameraImage::of(&input, &options)?
-            .raster(
-                crate::figure::image::Aim::BOOK,
-                crate::solve::world::Departures::NONE,
-                None,
-            )
+            .image()
             .to_ppm(),
         (true, false) => document::camera_image_png(&input, &options)?,
         (false, true) => {

@@ -29,7 +29,9 @@ pub fn mathml(tex: &str, display: bool) -> String {
     let mut raw = String::new();
     // Writing to a String cannot fail; an unknown command is rendered as an error in red.
     let _ = pulldown_latex::push_mathml(&mut raw, parser, config);
-    let clean = clean_mathml(&raw);
+    // pulldown-latex writes the control space `\ ` as an escaped entity, shown literally
+    // ("&nbsp;"): the space itself instead.
+    let clean = clean_mathml(&raw).replace("<mtext>&amp;nbsp;</mtext>", "<mtext>\u{a0}</mtext>");
     let empty = format!("{ANNOTATION_OPEN}{ANNOTATION_MARK}</annotation>");
     match clean.rfind(&empty) {
         Some(at) => format!(

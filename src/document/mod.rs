@@ -453,6 +453,16 @@ impl<'a> CameraImage<'a> {
         crate::figure::image::raster(&self.world, &self.steps, self.size, departed.as_ref(), aim)
     }
 
+    /// The image at the camera's size with the book's model: what a student's ray tracer
+    /// should write (`render --camera -o image.ppm`).
+    pub fn image(&self) -> crate::figure::raster::Raster {
+        self.raster(
+            crate::figure::image::Aim::BOOK,
+            crate::solve::world::Departures::NONE,
+            None,
+        )
+    }
+
     /// The object each pixel sees first (none for the background), row by row.
     pub fn objects(&self) -> Vec<Option<usize>> {
         self.objects_seen(crate::figure::image::Aim::BOOK)

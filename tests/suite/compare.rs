@@ -529,11 +529,7 @@ fn two_changed_pixels_name_no_mistake() {
     let options = raysteps::document::Options::new(Format::Json);
     let reference = raysteps::document::CameraImage::of(&input, &options)
         .unwrap()
-        .raster(
-            raysteps::figure::image::Aim::BOOK,
-            raysteps::solve::world::Departures::NONE,
-            None,
-        );
+        .image();
     // The identical image: nothing differs.
     let same = compared(&world, reference.clone());
     assert_eq!((same.differing, same.named), (0, None));
@@ -581,11 +577,7 @@ fn the_ppm_is_the_books_and_reads_back() {
     let options = raysteps::document::Options::new(Format::Json);
     let image = raysteps::document::CameraImage::of(&input, &options)
         .unwrap()
-        .raster(
-            raysteps::figure::image::Aim::BOOK,
-            raysteps::solve::world::Departures::NONE,
-            None,
-        );
+        .image();
     let ppm = image.to_ppm();
     // canvas_to_ppm: lines of at most 70 characters, a final newline.
     assert!(ppm.ends_with(b"\n"));
@@ -900,24 +892,7 @@ fn the_image_page_compares_offline_as_compare_does() {
         "images": files,
         "screenshot": path("shot.png").display().to_string(),
     });
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut child = std::process::Command::new("node")
-        .arg(root.join("tests/page/image.mjs"))
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::inherit())
-        .spawn()
-        .unwrap();
-    use std::io::Write as _;
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(request.to_string().as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(out.status.success(), "image.mjs failed");
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = crate::common::page_script("image.mjs", &request);
     assert_eq!(v["errors"], serde_json::json!([]), "{v}");
     // No request but the page itself.
     for r in v["requests"].as_array().unwrap() {
@@ -974,24 +949,7 @@ fn the_image_page_compares_silhouettes_without_a_light() {
         "page": path("scene.html").display().to_string(),
         "images": [path("flipped.png").display().to_string()],
     });
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut child = std::process::Command::new("node")
-        .arg(root.join("tests/page/image.mjs"))
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::inherit())
-        .spawn()
-        .unwrap();
-    use std::io::Write as _;
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(request.to_string().as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(out.status.success(), "image.mjs failed");
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = crate::common::page_script("image.mjs", &request);
     assert_eq!(v["errors"], serde_json::json!([]), "{v}");
     let result = &v["results"][0];
     assert_eq!(result["differing"], expected.differing, "{result}");

@@ -10,7 +10,7 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::Command;
 
 use serde_json::Value;
 
@@ -241,23 +241,7 @@ fn drive_repeated(
     if let Some(shot) = screenshot {
         request["screenshot"] = Value::from(shot.display().to_string());
     }
-    let mut child = Command::new("node")
-        .arg(root().join("tests/page/drive.mjs"))
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::inherit())
-        .spawn()
-        .unwrap();
-    use std::io::Write as _;
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(request.to_string().as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    assert!(out.status.success(), "drive.mjs failed");
-    serde_json::from_slice(&out.stdout).unwrap()
+    crate::common::page_script("drive.mjs", &request)
 }
 
 /// Nothing given away (#30): a page shows a step's expected value only as `--reveal`

@@ -218,6 +218,10 @@ fn html_is_well_formed_with_mathml_for_every_formula() {
             let md = render_input(&problem, Format::Markdown, lang);
             let html = render_input(&problem, Format::Html, lang);
             assert_well_formed(&html);
+            assert!(
+                !html.contains("&amp;nbsp;"),
+                "{name} {lang:?}: a space shown as text"
+            );
             assert_eq!(
                 html.matches("<math").count(),
                 formula_count(&md),
@@ -329,4 +333,12 @@ fn unusual_problems_compile_too() {
         })
         .collect();
     compile_all(&problems);
+}
+
+#[test]
+fn a_control_space_in_a_formula_is_a_space_in_mathml() {
+    // `\ ` is LaTeX's interword space: a space in the page, not the text "&nbsp;".
+    let m = raysteps::document::html::mathml("[3,\\ 4]", false);
+    assert!(!m.contains("nbsp"), "{m}");
+    assert!(m.contains("<mtext>\u{a0}</mtext>"), "{m}");
 }

@@ -301,11 +301,7 @@ fn a_mesh_from_its_obj_file_is_solved_and_drawn() {
     assert!(md.contains("(sides)"), "{md}");
     let image = raysteps::document::CameraImage::of(&input, &options)
         .unwrap()
-        .raster(
-            raysteps::figure::image::Aim::BOOK,
-            raysteps::solve::world::Departures::NONE,
-            None,
-        );
+        .image();
     // The pyramid fills the middle of the image, lit.
     let centre = image.pixel(20, 16);
     assert!(centre.iter().any(|&c| c > 30), "{centre:?}");

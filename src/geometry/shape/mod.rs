@@ -205,6 +205,15 @@ impl<S: Scalar> NormalPart<S> {
     }
 }
 
+/// The box [−1, 1]³, the exact extent of the unit sphere and cube.
+pub fn unit_box<S: Scalar>() -> Option<[Vec3<S>; 2]> {
+    let (lo, hi) = (S::from_i64(-1), S::from_i64(1));
+    Some([
+        Vec3::new(lo.clone(), lo.clone(), lo),
+        Vec3::new(hi.clone(), hi.clone(), hi),
+    ])
+}
+
 /// The real roots of a quadratic, ascending: none, one or two, held inline.
 pub type Roots<S> = ArrayVec<S, 2>;
 

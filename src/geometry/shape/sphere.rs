@@ -195,11 +195,7 @@ impl<S: Scalar> Shape<S> for Sphere {
     }
 
     fn extent(&self) -> Option<[Vec3<S>; 2]> {
-        let (lo, hi) = (S::from_i64(-1), S::from_i64(1));
-        Some([
-            Vec3::new(lo.clone(), lo.clone(), lo),
-            Vec3::new(hi.clone(), hi.clone(), hi),
-        ])
+        super::unit_box()
     }
 
     fn bounds(&self) -> Bounds {

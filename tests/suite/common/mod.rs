@@ -89,3 +89,27 @@ pub fn page_driver() -> bool {
     }
     here && tool("chromium") && tool("node")
 }
+
+/// Runs the page script `tests/page/<script>` with `request` on its standard input and
+/// returns the JSON it prints.
+#[allow(dead_code)]
+pub fn page_script(script: &str, request: &serde_json::Value) -> serde_json::Value {
+    use std::io::Write as _;
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut child = std::process::Command::new("node")
+        .arg(root.join("tests/page").join(script))
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::inherit())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(request.to_string().as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "{script} failed");
+    serde_json::from_slice(&out.stdout).unwrap()
+}
