@@ -22,7 +22,10 @@
   const NO_HIT_WORDS = [
     "none", "aucune", "aucun", "no", "non", "∅", "aucune intersection",
     "pas d'intersection", "pas d’intersection", "no intersection", "no hit", "rien", "nothing",
+    "false", "faux",
   ];
+  // answer.rs `YES_WORDS`.
+  const YES_WORDS = ["yes", "oui", "true", "vrai", "hit"];
 
   // answer.rs `bare`: a value without a leading ≈, ~ or =, a step's name before = or ≈, a space
   // after a leading minus, ÷ for a division.
@@ -199,6 +202,7 @@
   function readValue(written) {
     const lower = written.trim().replace(/\.$/, "").toLowerCase();
     if (NO_HIT_WORDS.includes(lower)) return { kind: "no_hit" };
+    if (YES_WORDS.includes(lower)) return { kind: "yes" };
     const text = bare(written);
     const decimal = asDecimal(text);
     if (decimal !== null && Number.isFinite(Number(decimal))) {
@@ -234,7 +238,20 @@
   // key.rs `KeyStep::judge`: each value's verdict, and the mistakes that reproduce them.
   function judgeStep(entry, given) {
     let verdicts;
-    if (entry.values.length === 0) {
+    if (entry.boolean) {
+      // A yes or no (`box_hit`): the value is 1 or 0, and so is a mistake's.
+      const yes = entry.values.length > 0 && entry.values[0].value === 1;
+      verdicts = given.map((g) =>
+        g.kind === "unreadable"
+          ? "unreadable"
+          : (g.kind === "yes" && yes) || (g.kind === "no_hit" && !yes)
+            ? "right"
+            : "wrong",
+      );
+      given = given.map((g) =>
+        g.kind === "yes" ? { kind: "exact", value: 1 } : g.kind === "no_hit" ? { kind: "exact", value: 0 } : g,
+      );
+    } else if (entry.values.length === 0) {
       verdicts = given.map((g) =>
         g.kind === "no_hit" ? "right" : g.kind === "unreadable" ? "unreadable" : "wrong",
       );
@@ -296,6 +313,12 @@
         );
       }
       default: {
+        if (entry.boolean) {
+          const yes = entry.values.length > 0 && entry.values[0].value === 1;
+          return value
+            ? say[yes ? "check_box_hit_true" : "check_box_hit_false"]
+            : say.check_wrong_plain.replace(/\.$/, "") + "." + pending();
+        }
         if (entry.values.length === 0) return say.check_no_hit_expected;
         // "faux ; valeur attendue …", or without the value "faux (…). (essai 1 …)".
         let text = value ? say.check_wrong + " " + shown : say.check_wrong_plain.replace(/\.$/, "");

@@ -15,8 +15,8 @@
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 
-use crate::class::check::scene::{SCENE_STEPS, SceneKey};
-use crate::class::check::{AnswerKey, Judging, KeyStep, Step, component_name, steps};
+use crate::class::check::scene::{GROUP_STEPS, SCENE_STEPS, SceneKey};
+use crate::class::check::{AnswerKey, Judging, KeyStep, Of, Step, component_name, steps};
 use crate::class::variants::Variant;
 use crate::document::backend::{CORRECTION_PART, STATEMENT_PART, html_page};
 use crate::document::templates::{Strings, Templates, strings};
@@ -124,26 +124,25 @@ struct Field {
     components: Vec<String>,
 }
 
-/// The fields of `step`; `object` (from 1) is the scene object the step is of.
-fn field(step: Step, object: Option<usize>, t: &Strings) -> Field {
+/// The fields of `step`, of `of` in a scene.
+fn field(step: Step, of: Of, t: &Strings) -> Field {
     let bare = step.name();
     let label = t
         .get(&format!("field_{bare}"))
         .cloned()
         .unwrap_or_else(|| bare.to_owned());
-    let (name, label) = match object {
-        Some(k) => (
-            format!("objects.{k}.{bare}"),
-            format!(
-                "{} — {label}",
-                t.get("object_heading")
-                    .cloned()
-                    .unwrap_or_default()
-                    .replace("NUMBER", &k.to_string())
-            ),
-        ),
-        None => (bare.to_owned(), label),
+    let heading = |key: &str, k: usize| {
+        t.get(key)
+            .cloned()
+            .unwrap_or_default()
+            .replace("NUMBER", &k.to_string())
     };
+    let label = match of {
+        Of::Problem => label,
+        Of::Object(k) => format!("{} — {label}", heading("object_heading", k)),
+        Of::Group(k) => format!("{} — {label}", heading("group_number_heading", k)),
+    };
+    let name = of.name(step);
     let name = name.as_str();
     let (layout, inputs): (&str, Vec<String>) = match step.size() {
         1 => ("scalar", vec![name.to_owned()]),
@@ -180,6 +179,8 @@ struct PageStep<'a> {
     /// The shape the step is about: a mistake's words are `strings[<key>_<shape>]` when
     /// it has them.
     shape: &'static str,
+    /// A yes or no (`box_hit`): its value is 1 or 0.
+    boolean: bool,
 }
 
 /// The key as the script reads it.
@@ -210,22 +211,16 @@ struct RevealData {
     tries: u32,
 }
 
-/// The steps of a key under their names, of `object` (from 1) in a scene.
-fn page_steps<'a>(
-    steps: &'a [KeyStep],
-    object: Option<usize>,
-    shape: &'static str,
-) -> Vec<PageStep<'a>> {
+/// The steps of a key under their names, of `of` in a scene.
+fn page_steps<'a>(steps: &'a [KeyStep], of: Of, shape: &'static str) -> Vec<PageStep<'a>> {
     steps
         .iter()
         .map(|s| PageStep {
-            step: match object {
-                Some(k) => format!("objects.{k}.{}", s.step),
-                None => s.step.name().to_owned(),
-            },
+            step: of.name(s.step),
             values: &s.values,
             mistakes: &s.mistakes,
             shape,
+            boolean: s.step.is_boolean(),
         })
         .collect()
 }
@@ -278,12 +273,15 @@ enum Keys {
 impl Keys {
     fn page_steps(&self) -> Vec<PageStep<'_>> {
         match self {
-            Keys::One(key, shape) => page_steps(&key.steps, None, shape),
+            Keys::One(key, shape) => page_steps(&key.steps, Of::Problem, shape),
             Keys::Scene(key) => {
                 let visible = key.visible.map_or("", |k| key.shapes[k]);
-                let mut out = page_steps(&key.steps, None, visible);
+                let mut out = page_steps(&key.steps, Of::Problem, visible);
+                for (k, group) in key.groups.iter().enumerate() {
+                    out.extend(page_steps(group, Of::Group(k + 1), "group"));
+                }
                 for (k, object) in key.objects.iter().enumerate() {
-                    out.extend(page_steps(&object.steps, Some(k + 1), key.shapes[k]));
+                    out.extend(page_steps(&object.steps, Of::Object(k + 1), key.shapes[k]));
                 }
                 out
             }
@@ -308,24 +306,30 @@ pub fn exercise_page_of(
     let templates = Templates::load(dir);
     let t = strings(lang, dir)?;
     // Every step a student may be asked, with its object (from 1) in a scene.
-    type Asked = Vec<(Step, Option<usize>)>;
+    type Asked = Vec<(Step, Of)>;
     let (known, default): (Asked, Asked) = match input {
         Input::Problem(p) => (
             steps(&p.object.shape)
                 .into_iter()
-                .map(|s| (s, None))
+                .map(|s| (s, Of::Problem))
                 .collect(),
-            default_steps(p).into_iter().map(|s| (s, None)).collect(),
+            default_steps(p)
+                .into_iter()
+                .map(|s| (s, Of::Problem))
+                .collect(),
         ),
         Input::Scene(s) => {
-            let mut known: Vec<(Step, Option<usize>)> =
-                SCENE_STEPS.iter().map(|s| (*s, None)).collect();
+            let mut known: Asked = SCENE_STEPS.iter().map(|s| (*s, Of::Problem)).collect();
             let mut default = Vec::new();
-            for (k, o) in s.objects.iter().enumerate() {
-                known.extend(steps(&o.shape).into_iter().map(|s| (s, Some(k + 1))));
-                default.push((Step::T, Some(k + 1)));
+            for g in 0..s.groups.len() {
+                known.extend(GROUP_STEPS.iter().map(|s| (*s, Of::Group(g + 1))));
+                default.push((Step::BoxHit, Of::Group(g + 1)));
             }
-            default.extend(SCENE_STEPS.iter().map(|s| (*s, None)));
+            for (k, o) in s.objects.iter().enumerate() {
+                known.extend(steps(&o.shape).into_iter().map(|s| (s, Of::Object(k + 1))));
+                default.push((Step::T, Of::Object(k + 1)));
+            }
+            default.extend(SCENE_STEPS.iter().map(|s| (*s, Of::Problem)));
             (known, default)
         }
     };

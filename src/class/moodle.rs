@@ -22,8 +22,7 @@ use crate::document::{Options, ReportError, precision};
 use crate::exact::Exact;
 use crate::geometry::transform::Elementary;
 use crate::problem::{Input, Lang, Object, Problem, Scene, Sight};
-use crate::solve::scene::{SceneSolution, solve_scene_with};
-use crate::solve::{Formulas, Solution, solve_with};
+use crate::solve::{Formulas, solve_with};
 
 fn say(t: &Strings, key: &str) -> String {
     t.get(key).cloned().unwrap_or_default()
@@ -176,23 +175,31 @@ fn triple(x: &[Exact; 3]) -> String {
 
 /// The variant's exercise in a few sentences of the catalogue: the object, the
 /// transformations that are not the identity in the order applied, the ray.
-pub fn statement_text(problem: &Problem, solution: &Solution<Exact>, t: &Strings) -> String {
+pub fn statement_text(problem: &Problem, t: &Strings) -> String {
     let ray = say(t, "moodle_ray")
         .replace("ORIGIN", &triple(&problem.ray.origin))
         .replace("DIRECTION", &triple(&problem.ray.direction));
-    format!("{} {ray}", object_text(&problem.object, solution, t))
+    format!(
+        "{} {ray}",
+        object_text(&problem.object, &problem.object.transform, false, t)
+    )
 }
 
 /// A scene's exercise: each object in a sentence, then the ray or the camera.
-pub fn scene_statement_text(scene: &Scene, solution: &SceneSolution<Exact>, t: &Strings) -> String {
+pub fn scene_statement_text(scene: &Scene, t: &Strings) -> String {
     let mut out = Vec::new();
-    for (k, (object, s)) in scene.objects.iter().zip(&solution.objects).enumerate() {
+    for (k, object) in scene.objects.iter().enumerate() {
         let label = object_label(scene, k, t);
+        // An object in groups is stated by its own placement; each group's follows.
+        let own = &object.transform[..scene.own_steps[k].min(object.transform.len())];
         out.push(format!(
             "{label}{} {}",
             say(t, "colon"),
-            object_text(object, s, t)
+            object_text(object, own, !scene.groups_of(k).is_empty(), t)
         ));
+    }
+    for g in 0..scene.groups.len() {
+        out.push(group_text(scene, g, t));
     }
     out.push(match &scene.sight {
         Sight::Ray(ray, _) => say(t, "moodle_ray")
@@ -220,24 +227,18 @@ fn object_label(scene: &Scene, k: usize, t: &Strings) -> String {
     }
 }
 
-/// One object in a sentence: its shape, and its placement.
-fn object_text(object: &Object, solution: &Solution<Exact>, t: &Strings) -> String {
+/// A placement as factors, the identity ones left out: `Sc(2, 1, 1), Tr(0, 0, 5)`.
+fn factors<'a>(steps: impl IntoIterator<Item = &'a Elementary>) -> Vec<String> {
     let v = triple;
-    // A shape with variants (an open or a closed cylinder) has a sentence for each.
-    let parameters = object.shape.parameters();
-    let key = match parameters.iter().find(|(name, _)| *name == "VARIANT") {
-        Some((_, variant)) => format!("shape_{}_{variant}", object.shape.name()),
-        None => format!("shape_{}", object.shape.name()),
-    };
-    let mut object = say(t, &key);
-    for (name, value) in parameters {
-        object = object.replace(name, &value);
-    }
-    let factors: Vec<String> = solution
-        .steps
-        .iter()
-        .filter(|(_, pair)| !pair.forward.is_identity())
-        .map(|(e, _)| match e {
+    steps
+        .into_iter()
+        .filter(|e| {
+            e.matrices::<Exact>()
+                .ok()
+                .flatten()
+                .is_none_or(|pair| !pair.forward.is_identity())
+        })
+        .map(|e| match e {
             Elementary::Scale(s) => format!("Sc{}", v(s)),
             Elementary::Translate(d) => format!("Tr{}", v(d)),
             Elementary::RotateX(a) => format!("Rx({}°)", a.to_unicode()),
@@ -248,11 +249,86 @@ fn object_text(object: &Object, solution: &Solution<Exact>, t: &Strings) -> Stri
                 format!("Sh({})", h.join(", "))
             }
         })
-        .collect();
+        .collect()
+}
+
+/// A group by its names from the top down (`chaise 2 › chaise`): an instance's model
+/// group is named as each instance places it.
+fn group_path(scene: &Scene, g: usize, t: &Strings) -> String {
+    let name = |g: usize| crate::document::scene_view::group_name(scene, g, t);
+    scene.groups[g]
+        .parents
+        .iter()
+        .map(|&p| name(p))
+        .chain([name(g)])
+        .collect::<Vec<_>>()
+        .join(" › ")
+}
+
+/// Whether group `g`'s box is its parent's: the same objects and no placement of its own
+/// (a model's group under its instance); its question would be its parent's again.
+fn same_box_as_parent(scene: &Scene, g: usize) -> bool {
+    let group = &scene.groups[g];
+    group.parents.last().is_some_and(|&p| {
+        scene.groups[p].leaves == group.leaves
+            && group.transform.iter().all(|e| {
+                e.matrices::<Exact>()
+                    .ok()
+                    .flatten()
+                    .is_some_and(|pair| pair.forward.is_identity())
+            })
+    })
+}
+
+/// A group in a sentence: its name, the objects it holds, the group it is in, and its
+/// own placement, applied after its objects'.
+fn group_text(scene: &Scene, g: usize, t: &Strings) -> String {
+    let group = &scene.groups[g];
+    let name = group_path(scene, g, t);
+    let (first, last) = (group.leaves.start + 1, group.leaves.end);
+    let key = match last - first {
+        0 => "moodle_group_object",
+        1 => "moodle_group_two_objects",
+        _ => "moodle_group_objects",
+    };
+    let objects = say(t, key)
+        .replace("FIRST", &first.to_string())
+        .replace("LAST", &last.to_string());
+    let parent = group.parents.last().map_or_else(String::new, |&p| {
+        say(t, "moodle_group_parent").replace("PARENT", &group_path(scene, p, t))
+    });
+    let factors = factors(&group.transform);
     let placement = if factors.is_empty() {
-        say(t, "moodle_unchanged")
+        say(t, "moodle_group_unchanged")
     } else {
-        say(t, "moodle_by").replace("TRANSFORMS", &factors.join(", "))
+        say(t, "moodle_group_by").replace("TRANSFORMS", &factors.join(", "))
+    };
+    say(t, "moodle_group")
+        .replace("GROUP", &name)
+        .replace("OBJECTS", &objects)
+        .replace("PARENT", &parent)
+        .replace("PLACEMENT", &placement)
+}
+
+/// One object in a sentence: its shape, and its placement by `steps` (an object in
+/// groups: its own, before its groups').
+fn object_text(object: &Object, steps: &[Elementary], grouped: bool, t: &Strings) -> String {
+    // A shape with variants (an open or a closed cylinder) has a sentence for each.
+    let parameters = object.shape.parameters();
+    let key = match parameters.iter().find(|(name, _)| *name == "VARIANT") {
+        Some((_, variant)) => format!("shape_{}_{variant}", object.shape.name()),
+        None => format!("shape_{}", object.shape.name()),
+    };
+    let mut object = say(t, &key);
+    for (name, value) in parameters {
+        object = object.replace(name, &value);
+    }
+    let factors = factors(steps);
+    let placement = match (factors.is_empty(), grouped) {
+        (true, false) => say(t, "moodle_unchanged"),
+        (true, true) => say(t, "moodle_own_unchanged"),
+        (false, false) => say(t, "moodle_by").replace("TRANSFORMS", &factors.join(", ")),
+        (false, true) => say(t, "moodle_by_grouped").replace("TRANSFORMS", &factors.join(", ")),
     };
     format!("{object} {placement}")
 }
@@ -271,7 +347,7 @@ fn object_question(
     let key = AnswerKey::of_solution(problem, &solution, judging, lang);
     let step = |s: Step| key.step(s).filter(|k| !k.values.is_empty());
     let shape = problem.object.shape.name();
-    let statement = question_text(&statement_text(problem, &solution, t));
+    let statement = question_text(&statement_text(problem, t));
     let body = match (
         step(Step::T),
         step(Step::PointWorld),
@@ -292,11 +368,56 @@ fn object_question(
             cloze_feedback(&say(t, "answer_none"))
         ),
     };
+    let body = match step(Step::Triangle) {
+        Some(triangle) => body + &triangle_field(triangle, &judging, t),
+        None => body,
+    };
     let general = match step(Step::T) {
         Some(time) => format!("t = {}", html_text(&time.values[0].shown)),
         None => html_text(&say(t, "answer_none")),
     };
     Ok((body, general))
+}
+
+/// A yes-or-no question on `step` (1 for yes): the right choice, and the other with the
+/// mistake that gives it.
+fn yes_or_no(question: &str, step: &KeyStep, shape: &str, t: &Strings) -> String {
+    let yes = step.values.first().is_some_and(|v| v.value == 1.0);
+    let wrong = step
+        .mistakes
+        .iter()
+        .find(|m| m.values.first() == Some(&if yes { 0.0 } else { 1.0 }))
+        .map_or_else(
+            || say(t, "check_wrong_plain"),
+            |m| mistake_feedback(&m.mistakes, shape, t),
+        );
+    let choice = |answer: bool| {
+        let (mark, feedback) = if answer == yes {
+            ("=", say(t, "check_correct"))
+        } else {
+            ("", wrong.clone())
+        };
+        format!(
+            "{mark}{}#{}",
+            cloze_feedback(&say(t, if answer { "moodle_yes" } else { "moodle_no" })),
+            cloze_feedback(&feedback)
+        )
+    };
+    format!(
+        "<p>{} {{1:MULTICHOICE:{}~{}}}</p>",
+        question_text(question),
+        choice(true),
+        choice(false)
+    )
+}
+
+/// The hit triangle's number, with the slip of counting from 0.
+fn triangle_field(step: &KeyStep, judging: &Judging, t: &Strings) -> String {
+    format!(
+        "<p>{} {}</p>",
+        question_text(&say(t, "moodle_triangle_question")),
+        numerical(step, 0, "mesh", judging, t)
+    )
 }
 
 /// The fields of a hit: t, the world point and the world normal.
@@ -331,11 +452,9 @@ fn scene_question(
     options: &Options,
     t: &Strings,
 ) -> Result<(String, String), ReportError> {
-    let solution = solve_scene_with::<Exact>(scene, Formulas::Textbook)
-        .map_err(|e| crate::document::scene::scene_error(scene, options, e))?;
     let key = SceneKey::new(scene, judging, lang)
         .map_err(|e| crate::document::scene::scene_error(scene, options, e))?;
-    let statement = question_text(&scene_statement_text(scene, &solution, t));
+    let statement = question_text(&scene_statement_text(scene, t));
     let first = key
         .steps
         .iter()
@@ -380,12 +499,36 @@ fn scene_question(
             .iter()
             .find(|k| k.step == s && !k.values.is_empty())
     };
+    // Each group's box, met or not, before the objects it may cull.
+    for (g, steps) in key.groups.iter().enumerate() {
+        if same_box_as_parent(scene, g) {
+            continue;
+        }
+        let name = group_path(scene, g, t);
+        let box_hit = steps
+            .iter()
+            .find(|s| s.step == Step::BoxHit)
+            .expect("a group's key asks box_hit");
+        body.push_str(&yes_or_no(
+            &say(t, "moodle_box_question").replace("GROUP", &name),
+            box_hit,
+            "group",
+            t,
+        ));
+    }
     if let (Some(time), Some(point), Some(normal)) = (
         step(Step::T),
         step(Step::PointWorld),
         step(Step::NormalWorld),
     ) {
         body.push_str(&hit_fields(time, point, normal, shape, &judging, t));
+    }
+    // The visible mesh's hit triangle.
+    if let Some(k) = visible
+        && let Some(triangle) = key.objects[k].step(Step::Triangle)
+        && !triangle.values.is_empty()
+    {
+        body.push_str(&triangle_field(triangle, &judging, t));
     }
     let general = match (visible, step(Step::T)) {
         (Some(k), Some(time)) => format!(

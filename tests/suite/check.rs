@@ -414,7 +414,13 @@ mod scenes {
         let s = r
             .steps
             .iter()
-            .find(|s| s.step == step && s.object == object)
+            .find(|s| {
+                s.step == step
+                    && s.of
+                        == object.map_or(raysteps::class::check::Of::Problem, |k| {
+                            raysteps::class::check::Of::Object(k)
+                        })
+            })
             .unwrap();
         (s.verdict, s.diagnosis.clone())
     }
@@ -524,13 +530,26 @@ fn every_mistake_text_fits_its_shape() {
         let t = raysteps::document::strings(lang, None).unwrap();
         for entry in raysteps::geometry::shape::SHAPES {
             for mistake in Mistake::ALL {
+                // The slips of a triangle's u, v and of a mesh's numbering are made only on
+                // those shapes (their steps are asked only there).
+                let made_on: &[&str] = match mistake {
+                    Mistake::TriangleFromZero => &["mesh"],
+                    Mistake::BarycentricSwapped => &["triangle", "mesh"],
+                    _ => &[],
+                };
+                if !made_on.is_empty() && !made_on.contains(&entry.name) {
+                    continue;
+                }
                 let text = mistake_text(&t, mistake, entry.name);
                 let words: Vec<String> = text
                     .split(|c: char| !c.is_alphanumeric())
                     .map(str::to_lowercase)
                     .collect();
                 for (shape, noun) in nouns(lang) {
-                    if shape != entry.name {
+                    // A mesh is made of triangles: its texts may name them.
+                    let its_own =
+                        shape == entry.name || (entry.name == "mesh" && shape == "triangle");
+                    if !its_own {
                         assert!(
                             !words.iter().any(|w| w == noun),
                             "{lang:?} {}: {:?} names the {shape}: {text}",

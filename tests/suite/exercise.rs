@@ -110,11 +110,13 @@ fn cli_verdicts(case: &Case, answers: &Path) -> BTreeMap<String, (String, Vec<St
                 .iter()
                 .map(|m| m.as_str().unwrap().to_owned())
                 .collect();
-            // A scene object's step is named as its page field: objects.N.step.
+            // A scene object's or group's step is named as its page field: objects.N.step,
+            // groups.N.step.
             let step = s["step"].as_str().unwrap();
-            let name = match s["object"].as_u64() {
-                Some(k) => format!("objects.{k}.{step}"),
-                None => step.to_owned(),
+            let name = match (s["object"].as_u64(), s["group"].as_u64()) {
+                (Some(k), _) => format!("objects.{k}.{step}"),
+                (_, Some(k)) => format!("groups.{k}.{step}"),
+                _ => step.to_owned(),
             };
             (name, (s["verdict"].as_str().unwrap().to_owned(), mistakes))
         })
@@ -372,7 +374,17 @@ fn the_page_judges_as_check_does_and_asks_nothing_of_the_network() {
             all
         };
         let scene_steps = scene_steps.join(",");
-        let steps = if problem.ends_with("scene.toml") || problem.ends_with("camera.toml") {
+        // A scene, a mesh or a triangle asks what its answers give (its groups' boxes,
+        // the hit triangle, u and v).
+        let asks_given = [
+            "scene.toml",
+            "camera.toml",
+            "instances.toml",
+            "box-behind.toml",
+            "mesh.toml",
+            "triangle-bary.toml",
+        ];
+        let steps = if asks_given.iter().any(|s| problem.ends_with(s)) {
             scene_steps.as_str()
         } else if problem.ends_with("plane.toml") {
             "numerator,denominator,t,point_world,normal_world"

@@ -331,3 +331,61 @@ fn from_inside_a_closed_mesh_the_hit_worked_is_the_one_ahead() {
     let said = crate::common::lit::say("mesh_hit").replace("NUMBER", "1");
     assert!(md.contains(&said), "{md}");
 }
+
+/// The statement of a mesh problem in Markdown, English.
+fn statement(toml: &str) -> String {
+    let input = Input::from_toml(toml, "mesh.toml").unwrap();
+    let options = raysteps::document::Options {
+        lang: Some(raysteps::problem::Lang::En),
+        figure: false,
+        ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+    };
+    let md = raysteps::document::render_input_text(&input, &options).unwrap();
+    md.split("## (a)").next().unwrap().to_owned()
+}
+
+#[test]
+fn a_teaching_mesh_is_listed_in_its_statement_and_a_large_one_is_not() {
+    // A handout must be solvable from the page: the tetrahedron's four vertices and four
+    // faces, numbered from 1 as the correction's table numbers them, in the file's order.
+    let md = statement(
+        "[object]\nshape = \"mesh\"\nvertices = [[0, 1, 0], [-1, 0, 0], [1, 0, 0], [0, 0, 1]]\n\
+         faces = [[1, 2, 3], [1, 3, 4], [1, 4, 2], [2, 4, 3]]\n\
+         [ray]\norigin = [0, 0.5, -5]\ndirection = [0, 0, 1]\n",
+    );
+    assert!(md.contains("4 vertices listed below"), "{md}");
+    for (k, v) in [
+        "0,\\; 1,\\; 0",
+        "-1,\\; 0,\\; 0",
+        "1,\\; 0,\\; 0",
+        "0,\\; 0,\\; 1",
+    ]
+    .iter()
+    .enumerate()
+    {
+        assert!(
+            md.contains(&format!("$V_{{{}}} = \\left({v}\\right)$", k + 1)),
+            "{md}"
+        );
+    }
+    assert!(
+        md.contains("triangle 1 (1, 2, 3); triangle 2 (1, 3, 4); triangle 3 (1, 4, 2); triangle 4 (2, 4, 3)."),
+        "{md}"
+    );
+    assert!(!md.contains("normals at its vertices"), "{md}");
+    // 17 triangles (a fan from the origin to points on the line y = 1): more than the correction's table shows, not
+    // listed; the statement says where the vertices are.
+    let ring: Vec<String> = (0..18).map(|k| format!("[{k}, 1, 0]")).collect();
+    let faces: Vec<String> = (2..19).map(|k| format!("[1, {k}, {}]", k + 1)).collect();
+    let md = statement(&format!(
+        "[object]\nshape = \"mesh\"\nvertices = [[0, 0, 0], {}]\nfaces = [{}]\n\
+         [ray]\norigin = [0, 5, 0]\ndirection = [0, -1, 0]\n",
+        ring.join(", "),
+        faces.join(", ")
+    ));
+    assert!(
+        md.contains("17 triangles on 19 vertices given in the problem file"),
+        "{md}"
+    );
+    assert!(!md.contains("$V_{1}"), "{md}");
+}

@@ -245,3 +245,116 @@ fn a_miss_asks_whether_the_ray_hits() {
         assert_eq!(answers[1]["answer"], "oui");
     }
 }
+
+/// The quiz of `problem` (one variant), as Moodle reads it.
+fn quiz_of(problem: &Path, lang: &str) -> Vec<Value> {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("quiz");
+    let status = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+        .args([
+            "variants", "--count", "1", "--format", "moodle", "--lang", lang,
+        ])
+        .arg(problem)
+        .arg("-o")
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    parse(&out.join("quiz.xml"))
+}
+
+#[test]
+fn a_scene_with_groups_asks_each_box_and_a_mesh_its_triangle() {
+    if !common::tool("node") {
+        return;
+    }
+    // The instances example, worked by hand in tests/answers/instances-boxes-en.toml:
+    // chair 1's box is missed, chair 2's met; the model's group under each instance has
+    // the instance's box and is not asked again. Object 3 (chair 2's seat) is seen.
+    let q = &quiz_of(&root().join("examples/instances.toml"), "en")[0];
+    let text = q["text"].as_str().unwrap();
+    assert!(text.contains("The group “chaise 2” (objects 3 and 4) is placed by the transformations Ry(90°), Tr(1, 0, 0)"), "{text}");
+    assert!(text.contains("by the transformations Sc(1/2, 1/20, 1/2), Tr(0, 1/2, 0), applied in this order, then by those of its groups"), "{text}");
+    let fields = q["fields"].as_array().unwrap();
+    let choices: Vec<&Value> = fields
+        .iter()
+        .filter(|f| f["type"] == "multichoice")
+        .collect();
+    assert_eq!(choices.len(), 3, "{fields:?}");
+    let right = |f: &Value| {
+        f["answers"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|a| a["fraction"] == 1)
+            .unwrap()["answer"]
+            .as_str()
+            .unwrap()
+            .to_owned()
+    };
+    assert_eq!(right(choices[0]), "Object 3 (assise)");
+    assert_eq!(right(choices[1]), "no");
+    assert_eq!(right(choices[2]), "yes");
+    // The ray from z = 3 (tests/answers/box-behind.toml): chair 2's box is behind its
+    // origin and met all the same; "no" is the slip of a t > 0 condition.
+    let q = &quiz_of(&root().join("tests/answers/problems/box-behind.toml"), "en")[0];
+    let fields = q["fields"].as_array().unwrap();
+    let chair_2 = &fields
+        .iter()
+        .filter(|f| f["type"] == "multichoice")
+        .nth(2)
+        .unwrap()["answers"];
+    let no = chair_2
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| a["answer"] == "no")
+        .unwrap();
+    assert_eq!(no["fraction"], 0);
+    assert!(
+        no["feedback"]
+            .as_str()
+            .unwrap()
+            .contains("no t &gt; 0 condition"),
+        "{no}"
+    );
+    // The mesh example (tests/answers/mesh-right.toml): triangle 4; 3 counts from 0. Its
+    // vertices and faces are in the question, to solve it from the page.
+    let q = &quiz_of(&root().join("examples/mesh.toml"), "en")[0];
+    let text = q["text"].as_str().unwrap();
+    assert!(
+        text.contains("with vertices (0, 1, 0), (1, 0, 0), (0, 0, 1), (−1, 0, 0), (0, 0, −1)"),
+        "{text}"
+    );
+    assert!(
+        text.contains("triangles (1, 3, 2), (1, 4, 3), (1, 5, 4), (1, 2, 5)"),
+        "{text}"
+    );
+    let triangle = fields_after(q, "Which triangle");
+    let answers = triangle["answers"].as_array().unwrap();
+    assert_eq!(f(&answers[0]["answer"]), 4.0);
+    assert_eq!(answers[0]["fraction"], 1);
+    assert_eq!(f(&answers[1]["answer"]), 3.0);
+    assert!(
+        answers[1]["feedback"]
+            .as_str()
+            .unwrap()
+            .contains("counted from 0")
+    );
+}
+
+/// The first field after `words` in the question's text.
+fn fields_after(q: &Value, words: &str) -> Value {
+    let text = q["text"].as_str().unwrap();
+    let at = text.find(words).unwrap();
+    let number: usize = text[at..]
+        .split("{#")
+        .nth(1)
+        .unwrap()
+        .split('}')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    q["fields"][number - 1].clone()
+}

@@ -53,7 +53,7 @@ impl Given {
 }
 
 /// The words that answer "no intersection", lower case.
-pub const NO_HIT_WORDS: [&str; 13] = [
+pub const NO_HIT_WORDS: [&str; 15] = [
     "none",
     "aucune",
     "aucun",
@@ -67,7 +67,12 @@ pub const NO_HIT_WORDS: [&str; 13] = [
     "no hit",
     "rien",
     "nothing",
+    "false",
+    "faux",
 ];
+
+/// The words that answer yes to a yes-or-no step (`hit`, `box_hit`), lower case.
+pub const YES_WORDS: [&str; 5] = ["yes", "oui", "true", "vrai", "hit"];
 
 /// A value as students decorate it, bare: a leading `≈`, `~` or `=`, a step's name before
 /// `=` or `≈` (`t = 1,735`), a space after a minus sign (`− 3,75`), `÷` for a division.
@@ -206,6 +211,9 @@ pub fn read_value(written: &str) -> Given {
     if NO_HIT_WORDS.contains(&lower.as_str()) {
         return Given::NoHit;
     }
+    if YES_WORDS.contains(&lower.as_str()) {
+        return Given::Hit;
+    }
     let bare = bare(written);
     let text = bare.as_str();
     if let Some(decimal) = as_decimal(text)
@@ -340,17 +348,32 @@ struct ShadingTable {
     refracted: BTreeMap<String, Spanned<toml::Value>>,
 }
 
+/// A scene's answers: its own steps, and each object's and each group's that were given,
+/// by their numbers from 1.
+pub struct SceneAnswers {
+    pub scene: Answers,
+    pub objects: Vec<(usize, Answers)>,
+    pub groups: Vec<(usize, Answers)>,
+}
+
+/// Reads a scene's answers: its own steps (`known`), each object's under `[objects.N]`
+/// and each group's under `[groups.N]`, `objects[k]` and `groups[k]` the steps each may
+/// give.
 pub fn read_scene_answers(
     text: &str,
     file: &str,
     known: &[Step],
     objects: &[Vec<Step>],
+    groups: &[Vec<Step>],
     t: &Strings,
-) -> Result<(Answers, Vec<(usize, Answers)>), ProblemError> {
+) -> Result<SceneAnswers, ProblemError> {
+    type Numbered = BTreeMap<Spanned<String>, BTreeMap<String, Spanned<toml::Value>>>;
     #[derive(serde::Deserialize)]
     struct Tables {
         #[serde(default)]
-        objects: BTreeMap<Spanned<String>, BTreeMap<String, Spanned<toml::Value>>>,
+        objects: Numbered,
+        #[serde(default)]
+        groups: Numbered,
     }
     let error = |span, message| answers_error(text, file, span, message);
     let mut table: BTreeMap<String, Spanned<toml::Value>> =
@@ -366,7 +389,10 @@ pub fn read_scene_answers(
         )
     })?;
     table.remove("objects");
-    if table.is_empty() && tables.objects.is_empty() {
+    if !groups.is_empty() {
+        table.remove("groups");
+    }
+    if table.is_empty() && tables.objects.is_empty() && tables.groups.is_empty() {
         return Err(error(None, say(t, "check_error_empty", &[])));
     }
     // The illumination's steps, `shading.…`: TOML reads them as nested tables, put back
@@ -410,26 +436,30 @@ pub fn read_scene_answers(
         }
     }
     let scene = read_steps(text, file, &table, known, t)?;
-    let mut out = Vec::new();
-    for (number, steps) in &tables.objects {
-        let k = number
-            .get_ref()
-            .parse::<usize>()
-            .ok()
-            .filter(|k| (1..=objects.len()).contains(k))
-            .ok_or_else(|| {
-                error(
-                    Some(number.span()),
-                    say(
-                        t,
-                        "check_error_objects",
-                        &[("COUNT", &objects.len().to_string())],
-                    ),
-                )
-            })?;
-        out.push((k, read_steps(text, file, steps, &objects[k - 1], t)?));
-    }
-    Ok((scene, out))
+    // Each numbered table, its number checked against how many there are.
+    let numbered = |tables: &Numbered, steps: &[Vec<Step>], message: &str| {
+        let mut out = Vec::new();
+        for (number, given) in tables {
+            let k = number
+                .get_ref()
+                .parse::<usize>()
+                .ok()
+                .filter(|k| (1..=steps.len()).contains(k))
+                .ok_or_else(|| {
+                    error(
+                        Some(number.span()),
+                        say(t, message, &[("COUNT", &steps.len().to_string())]),
+                    )
+                })?;
+            out.push((k, read_steps(text, file, given, &steps[k - 1], t)?));
+        }
+        Ok::<_, ProblemError>(out)
+    };
+    Ok(SceneAnswers {
+        scene,
+        objects: numbered(&tables.objects, objects, "check_error_objects")?,
+        groups: numbered(&tables.groups, groups, "check_error_groups")?,
+    })
 }
 
 fn answers_error(
@@ -542,7 +572,14 @@ fn read_steps(
                 }
                 g
             }
-            Step::Hit | Step::Work(..) | Step::FirstHit | Step::T => {
+            Step::Hit
+            | Step::BoxHit
+            | Step::Work(..)
+            | Step::Triangle
+            | Step::U
+            | Step::V
+            | Step::FirstHit
+            | Step::T => {
                 vec![given_of(v, Some(&text[span.clone()]))]
             }
             // A one-number illumination step may be written bare, as t is.

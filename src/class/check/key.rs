@@ -257,7 +257,7 @@ impl KeyStep {
     /// Each given number's verdict, and the mistakes that reproduce them when the step is
     /// wrong.
     pub fn judge(&self, given: &[Given], judging: &Judging) -> (Vec<Verdict>, Vec<Mistake>) {
-        let verdicts: Vec<Verdict> = if self.step == Step::Hit {
+        let verdicts: Vec<Verdict> = if self.step.is_boolean() {
             let hit = self.values.first().is_some_and(|v| v.value == 1.0);
             given
                 .iter()
@@ -289,6 +289,21 @@ impl KeyStep {
             vec![Verdict::Wrong; self.values.len()]
         };
         let wrong = verdicts.contains(&Verdict::Wrong) && !verdicts.contains(&Verdict::Unreadable);
+        // A yes or no is 1 or 0 to the mistakes (a box behind the ray taken as missed).
+        let as_number: Vec<Given>;
+        let given = if self.step.is_boolean() {
+            as_number = given
+                .iter()
+                .map(|g| match g {
+                    Given::Hit => Given::Exact(Exact::from(1)),
+                    Given::NoHit => Given::Exact(Exact::from(0)),
+                    other => other.clone(),
+                })
+                .collect();
+            &as_number
+        } else {
+            given
+        };
         let mistakes = self
             .mistakes
             .iter()

@@ -35,6 +35,14 @@ pub enum Mistake {
     SecondRoot,
     NegativeRoot,
     RootOutsideBounds,
+    /// A mesh's hit triangle numbered from 0 (its index in the file's order, as code
+    /// counts), where the correction numbers from 1.
+    TriangleFromZero,
+    /// The barycentric u and v swapped (u weighs the second vertex, v the third).
+    BarycentricSwapped,
+    /// A group's box taken as missed because it lies behind the ray's origin (a t > 0
+    /// condition the slab test does not have).
+    BoxBehind,
     /// In a scene: the t of another object than the visible one.
     OtherObject,
     /// In a scene: the object whose centre is nearest the ray's origin taken as the one
@@ -55,7 +63,7 @@ pub enum Mistake {
 }
 
 impl Mistake {
-    pub const ALL: [Mistake; 14] = [
+    pub const ALL: [Mistake; 16] = [
         Mistake::NormalNotInverseTranspose,
         Mistake::NormalNotNormalised,
         Mistake::NormalFlipped,
@@ -70,6 +78,8 @@ impl Mistake {
         Mistake::SecondRoot,
         Mistake::NegativeRoot,
         Mistake::RootOutsideBounds,
+        Mistake::TriangleFromZero,
+        Mistake::BarycentricSwapped,
     ];
 
     /// The key of the mistake's explanation in the language catalogue.
@@ -89,6 +99,9 @@ impl Mistake {
             Mistake::SecondRoot => "mistake_second_root",
             Mistake::NegativeRoot => "mistake_negative_root",
             Mistake::RootOutsideBounds => "mistake_root_outside_bounds",
+            Mistake::TriangleFromZero => "mistake_triangle_from_zero",
+            Mistake::BarycentricSwapped => "mistake_barycentric_swapped",
+            Mistake::BoxBehind => "mistake_box_behind",
             Mistake::OtherObject => "mistake_other_object",
             Mistake::NearestCentre => "mistake_nearest_centre",
             Mistake::SceneNegativeRoot => "mistake_negative_root_scene",
@@ -125,13 +138,17 @@ fn flat<S: Scalar>(v: &Vec3<S>) -> Vec<f64> {
 /// A hit's steps, each value converted by `f`: t, the points and the normals.
 fn hit_steps<S: Scalar, T>(h: &Hit<S>, f: &impl Fn(&S) -> T) -> Vec<(Step, Vec<T>)> {
     let v = |x: &Vec3<S>| x.to_array().iter().map(f).collect::<Vec<T>>();
-    vec![
+    let mut out = vec![
         (Step::T, vec![f(&h.t)]),
         (Step::PointObject, v(&h.point_object)),
         (Step::PointWorld, v(&h.point_world)),
         (Step::NormalObject, v(&h.normal_object)),
         (Step::NormalWorld, v(&h.normal_world)),
-    ]
+    ];
+    if let Some([u, w]) = &h.barycentric {
+        out.extend([(Step::U, vec![f(u)]), (Step::V, vec![f(w)])]);
+    }
+    out
 }
 
 /// Every step of a solution as the answers file names them, each value converted by `f`;
@@ -159,7 +176,12 @@ pub fn step_values<S: Scalar, T>(s: &Solution<S>, f: impl Fn(&S) -> T) -> Vec<(S
         out.push((Step::Work(k, name), vec![f(x)]));
     }
     if let Some(i) = s.first_hit {
-        out.extend(hit_steps(&s.hits[i], &f));
+        let h = &s.hits[i];
+        out.extend(hit_steps(h, &f));
+        // A mesh's triangle by its number from 1, as the correction numbers it.
+        if let Some(k) = s.shape.element(h.face) {
+            out.push((Step::Triangle, vec![f(&S::from_i64(i64::from(k) + 1))]));
+        }
     }
     out
 }
@@ -321,10 +343,22 @@ pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) ->
             let behind = exact.hits.iter().find(|h| h.t.sign() == Ordering::Less)?;
             Some(hit_values(behind))
         }
+        Mistake::TriangleFromZero => {
+            let k = exact.shape.element(first?.face)?;
+            one(Step::Triangle, vec![f64::from(k)])
+        }
+        Mistake::BarycentricSwapped => {
+            let [u, v] = first?.barycentric.as_ref()?;
+            Some(BTreeMap::from([
+                (Step::U, vec![v.to_f64()]),
+                (Step::V, vec![u.to_f64()]),
+            ]))
+        }
         // A scene's mistakes need the other objects: `check::scene` makes them.
         // A scene's slips are worked by the scene's key, and the illumination's by
         // `shading`'s.
         Mistake::OtherObject
+        | Mistake::BoxBehind
         | Mistake::NearestCentre
         | Mistake::SceneNegativeRoot
         | Mistake::LightvNotNormalised

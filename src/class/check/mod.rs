@@ -37,6 +37,13 @@ pub enum Step {
     RayObject,
     /// A quantity of the shape's intersection test: its rank and name (`a`, `discriminant`).
     Work(usize, &'static str),
+    /// A mesh's hit triangle, by its number from 1 as the correction numbers it.
+    Triangle,
+    /// The hit point's barycentric coordinates on its triangle (Möller–Trumbore's u, v).
+    U,
+    V,
+    /// Whether the ray meets a group's bounding box (`[groups.N]`).
+    BoxHit,
     /// Whether the ray meets the object at t > 0.
     Hit,
     /// A scene's visible object, by its number from 1 (none when the ray sees nothing).
@@ -58,6 +65,10 @@ impl Step {
             Step::WorldToObject => "world_to_object",
             Step::RayObject => "ray_object",
             Step::Work(_, name) => name,
+            Step::Triangle => "triangle",
+            Step::U => "u",
+            Step::V => "v",
+            Step::BoxHit => "box_hit",
             Step::Hit => "hit",
             Step::FirstHit => "first_hit",
             Step::T => "t",
@@ -74,10 +85,23 @@ impl Step {
         match self {
             Step::ObjectToWorld | Step::WorldToObject => 16,
             Step::RayObject => 6,
-            Step::Work(..) | Step::Hit | Step::FirstHit | Step::T => 1,
+            Step::Work(..)
+            | Step::Triangle
+            | Step::U
+            | Step::V
+            | Step::BoxHit
+            | Step::Hit
+            | Step::FirstHit
+            | Step::T => 1,
             Step::PointObject | Step::PointWorld | Step::NormalObject | Step::NormalWorld => 3,
             Step::Shade(s) => s.size(),
         }
+    }
+
+    /// Whether the step is a yes or no (`hit`, `box_hit`): answered `true` / `false`,
+    /// "oui" / "non".
+    pub fn is_boolean(self) -> bool {
+        matches!(self, Step::Hit | Step::BoxHit)
     }
 }
 
@@ -93,7 +117,8 @@ impl std::fmt::Display for Step {
     }
 }
 
-/// The steps of a problem with this shape, in the order of the correction.
+/// The steps of a problem with this shape, in the order of the correction: a triangle
+/// adds the hit's u and v, a mesh its hit triangle before them.
 pub fn steps(shape: &AnyShape) -> Vec<Step> {
     let mut out = vec![Step::ObjectToWorld, Step::WorldToObject, Step::RayObject];
     out.extend(
@@ -103,6 +128,12 @@ pub fn steps(shape: &AnyShape) -> Vec<Step> {
             .enumerate()
             .map(|(k, name)| Step::Work(k, name)),
     );
+    if shape.has_elements() {
+        out.push(Step::Triangle);
+    }
+    if shape.barycentric() {
+        out.extend([Step::U, Step::V]);
+    }
     out.extend([
         Step::Hit,
         Step::T,
@@ -112,6 +143,42 @@ pub fn steps(shape: &AnyShape) -> Vec<Step> {
         Step::NormalWorld,
     ]);
     out
+}
+
+/// What a step is of: the problem itself (or a scene's visible hit), a scene's object,
+/// or a scene's group, each by its number from 1 as the documents number them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Of {
+    #[default]
+    Problem,
+    Object(usize),
+    Group(usize),
+}
+
+impl Of {
+    /// The step's name under what it is of: `t`, `objects.2.t`, `groups.1.box_hit`.
+    pub fn name(self, step: Step) -> String {
+        match self {
+            Of::Problem => step.name().to_owned(),
+            Of::Object(k) => format!("objects.{k}.{step}"),
+            Of::Group(k) => format!("groups.{k}.{step}"),
+        }
+    }
+}
+
+/// In the JSON report, `"object": N` or `"group": N` beside the step; nothing for the
+/// problem's own.
+impl Serialize for Of {
+    fn serialize<Z: serde::Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
+        use serde::ser::SerializeMap as _;
+        let mut map = s.serialize_map(None)?;
+        match self {
+            Of::Problem => {}
+            Of::Object(k) => map.serialize_entry("object", k)?,
+            Of::Group(k) => map.serialize_entry("group", k)?,
+        }
+        map.end()
+    }
 }
 
 /// The judgement of one value, from best to worst.
@@ -131,9 +198,9 @@ pub enum Verdict {
 #[derive(Clone, Debug, Serialize)]
 pub struct StepResult {
     pub step: Step,
-    /// In a scene, the object the step is of (from 1); none for the scene's own steps.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub object: Option<usize>,
+    /// In a scene, the object or group the step is of.
+    #[serde(flatten)]
+    pub of: Of,
     /// The shape the step is about, whose words some mistakes take (in a scene, the
     /// visible object's for the scene's steps).
     #[serde(skip)]
@@ -252,7 +319,7 @@ pub(crate) fn checking(
 /// Each given step judged against the key.
 pub fn judge(key: &AnswerKey, answers: Vec<(Step, Vec<Given>)>, shape: &'static str) -> Report {
     let given = key.carry.as_ref().map(|_| answers.clone());
-    let mut steps = judge_steps(&key.steps, &key.judging, answers, None, shape);
+    let mut steps = judge_steps(&key.steps, &key.judging, answers, Of::Problem, shape);
     if let (Some(carry), Some(given)) = (&key.carry, given) {
         carried::carry_forward(
             &mut steps,
@@ -268,12 +335,12 @@ pub fn judge(key: &AnswerKey, answers: Vec<(Step, Vec<Given>)>, shape: &'static 
     }
 }
 
-/// Each given step judged against `steps`, of `object` (from 1) in a scene.
+/// Each given step judged against `steps`, of `of`.
 pub fn judge_steps(
     steps: &[KeyStep],
     judging: &Judging,
     answers: Vec<(Step, Vec<Given>)>,
-    object: Option<usize>,
+    of: Of,
     shape: &'static str,
 ) -> Vec<StepResult> {
     answers
@@ -305,7 +372,7 @@ pub fn judge_steps(
             let verdict = values.iter().copied().max().unwrap_or(Verdict::Wrong);
             Some(StepResult {
                 step,
-                object,
+                of,
                 shape,
                 correct: verdict == Verdict::Right,
                 verdict,
@@ -352,10 +419,7 @@ impl Report {
         let shown = crate::document::escape::terminal_text;
         let _ = writeln!(out, "{} — {}", say("check_title"), shown(answers_file));
         for step in &self.steps {
-            let name = match step.object {
-                Some(k) => format!("objects.{k}.{}", step.step),
-                None => step.step.to_string(),
-            };
+            let name = step.of.name(step.step);
             if step.correct {
                 let _ = writeln!(out, "  {name}{} {}", say("colon"), say("check_correct"));
                 continue;
@@ -386,11 +450,15 @@ impl Report {
                     say("check_rounded").replace("N", &self.judging.sig_figs.to_string()),
                     expected.join(" ; ")
                 ),
-                _ if step.step == Step::Hit => say(if step.expected == ["1"] {
-                    "check_hit_true"
-                } else {
-                    "check_hit_false"
-                }),
+                _ if step.step.is_boolean() => {
+                    let yes = step.expected == ["1"];
+                    say(match (step.step, yes) {
+                        (Step::BoxHit, true) => "check_box_hit_true",
+                        (Step::BoxHit, false) => "check_box_hit_false",
+                        (_, true) => "check_hit_true",
+                        (_, false) => "check_hit_false",
+                    })
+                }
                 _ if expected.is_empty() => say("check_no_hit_expected"),
                 _ => {
                     let mut text = format!("{} {}", say("check_wrong"), expected.join(" ; "));

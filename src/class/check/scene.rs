@@ -4,7 +4,9 @@
 //! `normal_world` of the visible hit — against the visible object's key, with the slips a
 //! scene adds: the t of another object, the object whose centre is nearest the ray's
 //! origin, and the smallest t kept although it is negative. A lit scene adds the
-//! illumination's steps, `shading.…` ([`super::shading`]'s).
+//! illumination's steps, `shading.…` ([`super::shading`]'s). A scene with groups adds each
+//! group's steps under `[groups.N]`: its composed `object_to_world` and `world_to_object`
+//! (M(group→world), as the groups' boxes section shows it) and `box_hit`.
 //!
 //! It owns the scene's steps and mistakes; one object's are [`super::key`]'s and
 //! [`super::mistake`]'s.
@@ -13,18 +15,23 @@ use std::cmp::Ordering;
 
 use crate::document::Strings;
 use crate::exact::Exact;
+use crate::geometry::linalg::Mat4;
 use crate::geometry::shape::Bounds;
 use crate::problem::{Lang, ProblemError, Scene};
+use crate::solve::groups::group_boxes;
 use crate::solve::scene::{HitRef, SceneError, SceneSolution, solve_scene_with};
 use crate::solve::{Formulas, Solution};
 
 use super::answer::{Given, read_scene_answers, say};
 use super::key::{AnswerKey, Judging, KeyStep};
 use super::mistake::{Mistake, hit_values};
-use super::{Report, Step, checking, judge_steps, steps};
+use super::{Of, Report, Step, checking, judge_steps, steps};
 
 /// The scene's own steps, in order.
 pub const SCENE_STEPS: [Step; 4] = [Step::FirstHit, Step::T, Step::PointWorld, Step::NormalWorld];
+
+/// A group's steps, in order: its composed matrices and whether the ray meets its box.
+pub const GROUP_STEPS: [Step; 3] = [Step::ObjectToWorld, Step::WorldToObject, Step::BoxHit];
 
 /// A scene's answer key: its own steps, and each object's key.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -32,6 +39,8 @@ pub struct SceneKey {
     pub judging: Judging,
     pub steps: Vec<KeyStep>,
     pub objects: Vec<AnswerKey>,
+    /// Each group's steps ([`GROUP_STEPS`]), in the scene's order of groups.
+    pub groups: Vec<Vec<KeyStep>>,
     /// Each object's shape, whose words some mistakes take.
     #[serde(skip)]
     pub shapes: Vec<&'static str>,
@@ -155,6 +164,7 @@ impl SceneKey {
         Ok(SceneKey {
             judging,
             steps,
+            groups: group_keys(scene, &s, tolerance, lang)?,
             objects,
             shapes: s.objects.iter().map(|o| o.shape.name()).collect(),
             visible,
@@ -162,7 +172,59 @@ impl SceneKey {
     }
 }
 
-/// Checks a scene's answers, the messages in `lang`.
+/// Each group's key: M(group→world) and its inverse as the groups' section shows them,
+/// and whether the ray meets its box, with the slip of a box behind the ray taken as
+/// missed.
+fn group_keys(
+    scene: &Scene,
+    s: &SceneSolution<Exact>,
+    tolerance: f64,
+    lang: Lang,
+) -> Result<Vec<Vec<KeyStep>>, SceneError> {
+    let ray = crate::geometry::shape::Ray {
+        origin: s.ray_origin.clone(),
+        direction: s.ray_direction.clone(),
+    };
+    let boxes = group_boxes::<Exact>(scene, &ray).map_err(|error| SceneError {
+        object: None,
+        error,
+    })?;
+    let rows = |m: &Mat4<Exact>| m.rows.iter().flatten().cloned().collect::<Vec<_>>();
+    Ok(boxes
+        .iter()
+        .map(|b| {
+            let mut box_hit = KeyStep::of_values(
+                Step::BoxHit,
+                vec![Exact::from(i64::from(b.hit))],
+                tolerance,
+                lang,
+            );
+            // The whole box behind the origin (min t_max < 0) is met all the same.
+            if b.hit
+                && let Some(exit) = b.test.as_ref().and_then(|t| t.exit.as_ref())
+                && exit.sign() == Ordering::Less
+            {
+                box_hit.add_mistake(Mistake::BoxBehind, &[0.0], tolerance);
+            }
+            vec![
+                KeyStep::of_values(
+                    Step::ObjectToWorld,
+                    rows(&b.object_to_world),
+                    tolerance,
+                    lang,
+                ),
+                KeyStep::of_values(
+                    Step::WorldToObject,
+                    rows(&b.world_to_object),
+                    tolerance,
+                    lang,
+                ),
+                box_hit,
+            ]
+        })
+        .collect())
+}
+
 /// The object a student names (case and spaces aside): its own name, the name the
 /// documents give it ("objet 2"), either after its number ("2. sol").
 fn object_named(scene: &Scene, text: &str, t: &Strings) -> Option<usize> {
@@ -193,8 +255,16 @@ pub fn check_scene(
         if !scene.lights.is_empty() {
             known.extend(super::shading::shading_steps(scene.lights.len()));
         }
-        let (mut mine, theirs) =
-            read_scene_answers(answers_text, answers_file, &known, &object_steps, t)?;
+        let group_steps = vec![GROUP_STEPS.to_vec(); scene.groups.len()];
+        let answers = read_scene_answers(
+            answers_text,
+            answers_file,
+            &known,
+            &object_steps,
+            &group_steps,
+            t,
+        )?;
+        let mut mine = answers.scene;
         // The visible object may be answered by its name, as the statement writes it
         // ("sphère B", "2. sol", "objet 3"): its number.
         for (step, given) in &mut mine {
@@ -217,14 +287,23 @@ pub fn check_scene(
             ))
         })?;
         let visible_shape = key.visible.map_or("", |k| key.shapes[k]);
-        let mut results = judge_steps(&key.steps, &judging, mine, None, visible_shape);
-        for (number, answers) in theirs {
+        let mut results = judge_steps(&key.steps, &judging, mine, Of::Problem, visible_shape);
+        for (number, given) in answers.groups {
+            results.extend(judge_steps(
+                &key.groups[number - 1],
+                &judging,
+                given,
+                Of::Group(number),
+                "group",
+            ));
+        }
+        for (number, given) in answers.objects {
             let object = &key.objects[number - 1];
             results.extend(judge_steps(
                 &object.steps,
                 &judging,
-                answers,
-                Some(number),
+                given,
+                Of::Object(number),
                 key.shapes[number - 1],
             ));
         }

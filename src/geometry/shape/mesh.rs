@@ -427,6 +427,7 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
     type In<T: Scalar> = Mesh<T>;
     const NAME: &'static str = "mesh";
     const WORK_KEY: &'static str = "mesh";
+    const BARYCENTRIC: bool = true;
 
     fn intersect<R: Record>(
         &self,
@@ -656,7 +657,40 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
             .source
             .as_ref()
             .map_or(0, |s| s.ignored.iter().map(|(_, n)| n).sum::<usize>());
+        // A teaching mesh is listed in the statement, so that a handout can be solved
+        // from the page: its vertices, faces and corner normals, numbered from 1.
+        let listed = self.triangles.len() <= SHOWN_ROWS && self.vertices.len() <= 3 * SHOWN_ROWS;
+        let corners = |t: &[u32; 3]| {
+            t.iter()
+                .map(|i| (i + 1).to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let numbered = |points: &[Vec3<S>]| {
+            points
+                .iter()
+                .enumerate()
+                .map(|(k, p)| json!({"number": (k + 1).to_string(), "point": policy.vector(p)}))
+                .collect::<Vec<_>>()
+        };
+        let by_vertex = self
+            .normals
+            .as_ref()
+            .is_none_or(|n| n.1.as_slice() == self.triangles.as_slice());
+        let listing = listed.then(|| {
+            json!({
+                "vertices": numbered(&self.vertices),
+                "faces": self.triangles.iter().enumerate().map(|(k, t)| json!({
+                    "number": (k + 1).to_string(),
+                    "corners": corners(t),
+                    "normals": self.normals.as_ref().filter(|_| !by_vertex).map(|n| corners(&n.1[k])),
+                })).collect::<Vec<_>>(),
+                "normals": self.normals.as_ref().map(|n| numbered(&n.0)),
+                "normals_by_vertex": by_vertex,
+            })
+        });
         json!({
+            "listing": listing,
             "triangles": self.triangles.len().to_string(),
             "vertices": self.vertices.len().to_string(),
             "smooth": self.normals.is_some(),
@@ -795,10 +829,45 @@ impl ShapeSpec for Mesh {
         Mesh::new(data.into_inner()).map_err(|e| params.error_at(&span, &e))
     }
 
+    /// The counts, and for a teaching mesh (as the statement lists it) its vertices, its
+    /// faces by their vertices' numbers from 1 and its vertex normals: the variant
+    /// `listed` or `listed_smooth`; `given` for a mesh the statement does not list.
     fn parameters(&self) -> Vec<(&'static str, String)> {
+        let listed = self.triangles.len() <= SHOWN_ROWS && self.vertices.len() <= 3 * SHOWN_ROWS;
+        let by_vertex = self
+            .normals
+            .as_ref()
+            .is_none_or(|n| n.1.as_slice() == self.triangles.as_slice());
+        let list = |points: &[Vec3<Exact>]| {
+            points
+                .iter()
+                .map(crate::geometry::shape::plain_vector)
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let faces = self
+            .triangles
+            .iter()
+            .map(|t| format!("({}, {}, {})", t[0] + 1, t[1] + 1, t[2] + 1))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let variant = match (&self.normals, listed && by_vertex) {
+            (_, false) => "given",
+            (None, true) => "listed",
+            (Some(_), true) => "listed_smooth",
+        };
         vec![
+            ("VARIANT", variant.to_owned()),
             ("TRIANGLES", self.triangles.len().to_string()),
             ("VERTICES", self.vertices.len().to_string()),
+            ("VERTEX_LIST", list(&self.vertices)),
+            ("FACE_LIST", faces),
+            (
+                "NORMAL_LIST",
+                self.normals
+                    .as_ref()
+                    .map_or_else(String::new, |n| list(&n.0)),
+            ),
         ]
     }
 }

@@ -332,6 +332,10 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
     /// The key of the work in the JSON output (`quadratic` for the sphere).
     const WORK_KEY: &'static str;
 
+    /// Whether a hit carries barycentric coordinates (u, v) on a triangle: the checker
+    /// then asks them.
+    const BARYCENTRIC: bool = false;
+
     /// The intersections of the ray with the shape (pbrt's `BasicIntersect`): its hits
     /// appended to `hits` by ascending t (an empty buffer on entry), and what the test
     /// computed when `R` keeps it (`None` with [`Silent`], which builds nothing the hits

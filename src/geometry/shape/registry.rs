@@ -142,6 +142,17 @@ impl<S: Scalar> AnyShape<S> {
         dispatch!(self, s => shape_name::<S, _>(s))
     }
 
+    /// Whether a hit carries barycentric coordinates (see [`Shape::BARYCENTRIC`]).
+    pub fn barycentric(&self) -> bool {
+        dispatch!(self, s => barycentric::<S, _>(s))
+    }
+
+    /// Whether the shape is made of elements a hit names (a mesh's triangles; see
+    /// [`Shape::element`]).
+    pub fn has_elements(&self) -> bool {
+        dispatch!(self, s => Shape::<S>::element(s, Face(0)).is_some())
+    }
+
     /// The key of the work in the JSON output.
     pub fn work_key(&self) -> &'static str {
         dispatch!(self, s => work_key::<S, _>(s))
@@ -283,6 +294,10 @@ impl AnyShape {
 
 fn shape_name<S: Scalar, T: Shape<S>>(_: &T) -> &'static str {
     T::NAME
+}
+
+fn barycentric<S: Scalar, T: Shape<S>>(_: &T) -> bool {
+    T::BARYCENTRIC
 }
 
 fn work_key<S: Scalar, T: Shape<S>>(_: &T) -> &'static str {

@@ -77,6 +77,7 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
     type In<T: Scalar> = Triangle<T>;
     const NAME: &'static str = "triangle";
     const WORK_KEY: &'static str = "moller_trumbore";
+    const BARYCENTRIC: bool = true;
 
     fn intersect<R: Record>(
         &self,
