@@ -518,6 +518,8 @@ fn figure_labels(t: &Strings, lang: Lang) -> crate::figure::Labels {
         normal: say("figure_normal"),
         kept: say("figure_kept"),
         rejected: say("figure_rejected"),
+        group_box: say("figure_group_box"),
+        hit_triangle: say("figure_hit_triangle"),
         decimal_comma: DisplayPolicy::for_lang(lang).decimal_comma,
     }
 }

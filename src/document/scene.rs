@@ -182,11 +182,7 @@ pub fn scene_view<S: Scalar>(
     let escaper = backend.escaper();
     let policy = policy(lang, options);
     let ray = s.world_ray();
-    let world_ray = crate::geometry::shape::Ray {
-        origin: s.ray_origin.clone(),
-        direction: s.ray_direction.clone(),
-    };
-    let boxes = crate::solve::groups::group_boxes::<S>(scene, &world_ray).unwrap_or_default();
+    let boxes = &s.groups;
     let mut objects = Vec::with_capacity(s.objects.len());
     for (k, solution) in s.objects.iter().enumerate() {
         let name = plain_name(scene, k, &t);
@@ -266,7 +262,7 @@ pub fn scene_view<S: Scalar>(
                     .join(&within);
             }
             object.section = section.trim_end().to_owned();
-            if let Some(g) = crate::solve::groups::culled(scene, &boxes, k) {
+            if let Some(g) = crate::solve::groups::culled(scene, boxes, k) {
                 // Culled by a group's box: not tested, said in one line.
                 object.section = t
                     .get("object_culled")
@@ -350,7 +346,7 @@ pub fn scene_view<S: Scalar>(
     let view = SceneView {
         head,
         part: "all",
-        groups: group_sections(scene, &boxes, &policy, &t, &|n: &str| (escaper.title)(n)),
+        groups: group_sections(scene, boxes, &policy, &t, &|n: &str| (escaper.title)(n)),
         camera: s
             .camera
             .as_ref()

@@ -715,11 +715,6 @@ pub(crate) fn plain_name(scene: &Scene, k: usize, t: &Strings) -> String {
 
 impl SceneJson {
     pub fn of<S: Scalar>(scene: &Scene, s: &SceneSolution<S>, t: &Strings) -> SceneJson {
-        let world_ray = crate::geometry::shape::Ray {
-            origin: s.ray_origin.clone(),
-            direction: s.ray_direction.clone(),
-        };
-        let boxes = crate::solve::groups::group_boxes::<S>(scene, &world_ray).ok();
         SceneJson {
             precision: S::NAME,
             ray: RayView {
@@ -756,7 +751,7 @@ impl SceneJson {
             groups: (0..scene.groups.len())
                 .map(|g| {
                     let group = &scene.groups[g];
-                    let b = boxes.as_ref().map(|b| &b[g]);
+                    let b = s.groups.get(g);
                     GroupJson {
                         name: group_name(scene, g, t),
                         path: group

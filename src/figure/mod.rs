@@ -55,6 +55,10 @@ pub const REFLECTED: Rgb = [0.95, 0.45, 0.35];
 /// Refracted rays.
 pub const REFRACTED: Rgb = [0.05, 0.6, 0.75];
 const LABEL: Rgb = [0.1, 0.1, 0.12];
+/// A group's bounding box, drawn faint.
+pub const BOX: Rgb = [0.2, 0.35, 0.75];
+/// The outline of the hit triangle.
+pub const OUTLINE: Rgb = [1.0, 0.85, 0.1];
 
 /// What the figure shows, in f32: the object, the ray in both spaces, the hits.
 #[derive(Clone, Debug, PartialEq)]
@@ -75,6 +79,9 @@ pub struct Scene {
     /// The unit normals at the first hit.
     pub normal_world: Option<Vec3>,
     pub normal_object: Option<Vec3>,
+    /// The corners of the triangle of the first hit, in object space, for a triangle or
+    /// a mesh: outlined in both panels.
+    pub hit_triangle: Option<[Vec3; 3]>,
 }
 
 fn v3<S: Scalar>(v: &crate::geometry::linalg::Vec3<S>) -> Vec3 {
@@ -112,6 +119,9 @@ impl Scene {
             first_hit: s.first_hit,
             normal_world: first.map(|h| v3(&h.normal_world)),
             normal_object: first.map(|h| v3(&h.normal_object)),
+            hit_triangle: first
+                .and_then(|h| s.shape.triangle_corners(h.face))
+                .map(|c| c.each_ref().map(v3)),
         }
     }
 
@@ -139,6 +149,28 @@ pub struct World {
     /// The reflected and refracted rays followed from the visible point, and from each
     /// point they see.
     pub bounces: Vec<BounceMark>,
+    /// The groups' bounded boxes, drawn faint in the world panel.
+    pub boxes: Vec<BoxMark>,
+}
+
+/// A group's box in the world: its 8 corners (corner k takes the maximum along x, y, z
+/// for bits 1, 2, 4 of k), carried by M(group→world), and whether the ray meets it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BoxMark {
+    pub corners: [Vec3; 8],
+    pub hit: bool,
+}
+
+impl BoxMark {
+    /// Its 12 edges, each between two corners that differ along one axis.
+    pub fn edges(&self) -> impl Iterator<Item = (Vec3, Vec3)> + '_ {
+        (0..8usize).flat_map(move |k| {
+            [1usize, 2, 4]
+                .into_iter()
+                .filter(move |bit| k & bit == 0)
+                .map(move |bit| (self.corners[k], self.corners[k | bit]))
+        })
+    }
 }
 
 /// A reflected or refracted ray drawn in the world panel: from the point it leaves to the
@@ -201,10 +233,32 @@ impl World {
                 o.first_hit = None;
                 o.normal_world = None;
                 o.normal_object = None;
+                o.hit_triangle = None;
             }
         }
+        let boxes = s
+            .groups
+            .iter()
+            .filter_map(|g| {
+                let [lo, hi] = g.bounds.as_ref()?;
+                let (lo, hi) = (v3(lo), v3(hi));
+                let to_world = glam_mat(&g.object_to_world);
+                let corners = std::array::from_fn(|k| {
+                    to_world.transform_point3(Vec3::new(
+                        if k & 1 == 0 { lo.x } else { hi.x },
+                        if k & 2 == 0 { lo.y } else { hi.y },
+                        if k & 4 == 0 { lo.z } else { hi.z },
+                    ))
+                });
+                Some(BoxMark {
+                    corners,
+                    hit: g.hit,
+                })
+            })
+            .collect();
         World {
             objects,
+            boxes,
             visible: s.first_hit.map(|f| f.object),
             lights: s.shading.as_ref().map_or_else(Vec::new, |sh| {
                 sh.lights
@@ -248,6 +302,7 @@ impl World {
             camera: None,
             lights: Vec::new(),
             bounces: Vec::new(),
+            boxes: Vec::new(),
         }
     }
 
@@ -281,6 +336,9 @@ pub struct Labels {
     /// After the kept hit's t, and after a root that is not a hit (t ≤ 0).
     pub kept: String,
     pub rejected: String,
+    /// A group's bounding box, and the outline of the hit triangle.
+    pub group_box: String,
+    pub hit_triangle: String,
     /// The decimal mark of the values: ',' in French.
     pub decimal_comma: bool,
 }
@@ -298,6 +356,8 @@ impl Default for Labels {
             normal: "normal (world)".into(),
             kept: "(kept)".into(),
             rejected: "(rejected)".into(),
+            group_box: "group box".into(),
+            hit_triangle: "hit triangle".into(),
             decimal_comma: false,
         }
     }
@@ -393,6 +453,10 @@ struct PanelScene {
     lights: Vec<LightMark>,
     /// The reflected and refracted rays, in the world panel.
     bounces: Vec<BounceMark>,
+    /// The groups' boxes, in the world panel.
+    boxes: Vec<BoxMark>,
+    /// The hit triangle, in the panel's space.
+    outline: Option<[Vec3; 3]>,
     /// Points the camera must frame.
     frame: Vec<Vec3>,
     label: String,
@@ -527,6 +591,12 @@ fn world_panel(world: &World, label: &str) -> PanelScene {
         camera: world.camera.clone(),
         lights: world.lights.clone(),
         bounces: world.bounces.clone(),
+        boxes: world.boxes.clone(),
+        outline: world.visible.and_then(|k| {
+            let o = &world.objects[k];
+            o.hit_triangle
+                .map(|c| c.map(|p| o.object_to_world.transform_point3(p)))
+        }),
         frame,
         label: label.to_owned(),
     }
@@ -548,6 +618,8 @@ fn object_panel(scene: &Scene, kept: bool, label: &str) -> PanelScene {
         camera: None,
         lights: Vec::new(),
         bounces: Vec::new(),
+        boxes: Vec::new(),
+        outline: if kept { scene.hit_triangle } else { None },
         frame,
         label: label.to_owned(),
     }
@@ -624,7 +696,12 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
     let mut legend = Vec::new();
     if band > 0 {
         let scene = &world.objects[world.visible.unwrap_or(shown[0])];
-        legend = draw_legend(&mut canvas, scene, labels, ray_hidden, (panel_height, band));
+        let drawn = Drawn {
+            ray_hidden,
+            boxes: !world.boxes.is_empty(),
+            outline: scene.hit_triangle.is_some(),
+        };
+        legend = draw_legend(&mut canvas, scene, labels, drawn, (panel_height, band));
     }
     let rgb = canvas
         .pixels
@@ -641,14 +718,24 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
     }
 }
 
+/// What the panels drew that the legend names only when it is there.
+#[derive(Clone, Copy)]
+struct Drawn {
+    /// A part of a ray drawn faint.
+    ray_hidden: bool,
+    /// A group's box.
+    boxes: bool,
+    /// The hit triangle's outline.
+    outline: bool,
+}
+
 /// The legend band: what each mark is, and the hits with their t, in two rows.
-/// `ray_hidden`: a panel drew a part of its ray faint, and the legend says what that is.
 /// Returns what it names, row by row: the marks, then the hits.
 fn draw_legend(
     canvas: &mut Canvas,
     scene: &Scene,
     labels: &Labels,
-    ray_hidden: bool,
+    drawn: Drawn,
     (top, band): (u32, u32),
 ) -> Vec<String> {
     let width = canvas.width as f32;
@@ -674,7 +761,7 @@ fn draw_legend(
             }),
         ),
     ];
-    if ray_hidden {
+    if drawn.ray_hidden {
         marks.push((
             labels.hidden.clone(),
             Box::new(|c: &mut Canvas, at: Vec2| {
@@ -688,6 +775,22 @@ fn draw_legend(
             labels.normal.clone(),
             Box::new(|c: &mut Canvas, at: Vec2| {
                 c.arrow(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, 8.0, NORMAL)
+            }),
+        ));
+    }
+    if drawn.outline {
+        marks.push((
+            labels.hit_triangle.clone(),
+            Box::new(|c: &mut Canvas, at: Vec2| {
+                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.0, OUTLINE, 1.0)
+            }),
+        ));
+    }
+    if drawn.boxes {
+        marks.push((
+            labels.group_box.clone(),
+            Box::new(|c: &mut Canvas, at: Vec2| {
+                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 1.0, BOX, 0.55)
             }),
         ));
     }
@@ -881,8 +984,9 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
             .hit_object(camera.eye, to / dist)
             .is_none_or(|(t, _)| t >= dist * 0.999)
     };
-    // A segment in 3D, faint where an object hides it; whether a drawn piece was hidden.
-    let segment3 = |canvas: &mut Canvas, a: Vec3, b: Vec3, width: f32, color: Rgb| {
+    // A segment in 3D at `alpha`, fainter where an object hides it; whether a drawn piece
+    // was hidden.
+    let faint3 = |canvas: &mut Canvas, a: Vec3, b: Vec3, width: f32, color: Rgb, alpha: f32| {
         const PIECES: usize = 32;
         let mut hidden = false;
         for k in 0..PIECES {
@@ -891,11 +995,40 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
             if let (Some(sa), Some(sb)) = (at(qa), at(qb)) {
                 let seen = visible(qa.lerp(qb, 0.5));
                 hidden |= !seen;
-                canvas.segment(sa, sb, width, color, if seen { 1.0 } else { 0.3 });
+                canvas.segment(sa, sb, width, color, if seen { alpha } else { alpha * 0.3 });
             }
         }
         hidden
     };
+    let segment3 = |canvas: &mut Canvas, a: Vec3, b: Vec3, width: f32, color: Rgb| {
+        faint3(canvas, a, b, width, color, 1.0)
+    };
+
+    // The groups' boxes, faint (fainter still when the ray misses one), under the rest.
+    for b in &p.boxes {
+        for (a, c) in b.edges() {
+            faint3(
+                canvas,
+                a,
+                c,
+                1.0 * size,
+                BOX,
+                if b.hit { 0.55 } else { 0.3 },
+            );
+        }
+    }
+    // The hit triangle, outlined.
+    if let Some(corners) = p.outline {
+        for k in 0..3 {
+            segment3(
+                canvas,
+                corners[k],
+                corners[(k + 1) % 3],
+                2.0 * size,
+                OUTLINE,
+            );
+        }
+    }
 
     // The axes of the panel's space, from its origin.
     let radius = p

@@ -13,6 +13,7 @@ use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::problem::{Ray, Scene, Sight};
 use crate::solve::camera::{CameraRay, camera_ray};
+use crate::solve::groups::{GroupBox, group_boxes};
 use crate::solve::shading::{Media, Shading, point_error, shade};
 use crate::solve::world::{Full, Offset, World};
 use crate::solve::{Formulas, Solution, SolveError, solve_object, vec3};
@@ -43,6 +44,8 @@ pub struct SceneSolution<S> {
     pub ties: Vec<HitRef>,
     /// The colour seen at the visible hit, in a scene with lights.
     pub shading: Option<Shading<S>>,
+    /// Each group's box and its test by the world ray, in the scene's order of groups.
+    pub groups: Vec<GroupBox<S>>,
     pub formulas: Formulas,
 }
 
@@ -113,6 +116,14 @@ fn solve_within_limits<S: Scalar>(
         (None, Sight::Ray(ray, _)) => (vec3(&ray.origin), vec3(&ray.direction)),
         (None, Sight::Camera(_)) => unreachable!("a camera's ray was worked above"),
     };
+    let groups = group_boxes::<S>(
+        scene,
+        &crate::geometry::shape::Ray {
+            origin: ray_origin.clone(),
+            direction: ray_direction.clone(),
+        },
+    )
+    .map_err(whole)?;
     let mut objects = Vec::with_capacity(scene.objects.len());
     for (k, object) in scene.objects.iter().enumerate() {
         let solution = super::checked::<S>(|| {
@@ -193,6 +204,7 @@ fn solve_within_limits<S: Scalar>(
         first_hit,
         ties,
         shading,
+        groups,
         formulas,
     })
 }

@@ -394,3 +394,84 @@ fn the_figure_counts_its_camera_rays() {
         "{extra} of {pixels}"
     );
 }
+
+/// The figure of a built-in example, a one-object problem or a scene, in f64.
+fn example_figure(name: &str) -> (figure::World, Figure) {
+    let text = EXAMPLES.iter().find(|(n, _)| *n == name).unwrap().1;
+    let world = match raysteps::problem::Input::from_toml(text, name).unwrap() {
+        raysteps::problem::Input::Problem(p) => {
+            figure::World::single(Scene::from_solution(&solve::<f64>(&p).unwrap()))
+        }
+        raysteps::problem::Input::Scene(s) => {
+            figure::World::from_scene(&raysteps::solve::scene::solve_scene::<f64>(&s).unwrap())
+        }
+    };
+    let f = figure::render_world(&world, W, H, &figure::Labels::default());
+    (world, f)
+}
+
+/// Whether some pixel within `r` of `at` passes `test`.
+fn near(f: &Figure, at: Vec2, r: i32, test: impl Fn([u8; 3]) -> bool) -> bool {
+    (-r..=r).any(|dy| {
+        (-r..=r).any(|dx| {
+            let (x, y) = (at.x as i32 + dx, at.y as i32 + dy);
+            x >= 0 && y >= 0 && test(f.pixel(x as u32, y as u32))
+        })
+    })
+}
+
+#[test]
+fn a_groups_box_is_drawn_faint_and_the_hit_triangle_outlined() {
+    // The instances example (worked in tests/answers/instances-boxes-en.toml): chair 2's
+    // box in the world is x in [1/2, 3/2], y in [9/20, 3/2], z in [−1/2, 1/2], met; chair
+    // 1's is x in [−3/2, −1/2], missed. Four groups, each bounded.
+    let (world, f) = example_figure("instances");
+    assert_eq!(world.boxes.len(), 4);
+    let hits: Vec<bool> = world.boxes.iter().map(|b| b.hit).collect();
+    assert_eq!(hits, [false, false, true, true]);
+    let (lo, hi) = world.boxes[2].corners.iter().fold(
+        (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
+        |(lo, hi), c| (lo.min(*c), hi.max(*c)),
+    );
+    assert!(lo.distance(Vec3::new(0.5, 0.45, -0.5)) < 1e-5, "{lo}");
+    assert!(hi.distance(Vec3::new(1.5, 1.5, 0.5)) < 1e-5, "{hi}");
+    assert_eq!(world.boxes[0].edges().count(), 12);
+    // The top front edge of each chair's box, drawn blue over the ground.
+    let camera = f.panels[0].camera;
+    let bluish = |c: [u8; 3]| u16::from(c[2]) > u16::from(c[0]) + 25;
+    for x in [-1.0, 1.0] {
+        let at = project(&camera, 0, Vec3::new(x, 1.5, -0.5));
+        assert!(near(&f, at, 2, bluish), "no box edge near {at}");
+    }
+    assert!(f.legend.iter().any(|l| l == "group box"), "{:?}", f.legend);
+    assert!(!f.legend.iter().any(|l| l == "hit triangle"));
+    // The mesh example (tests/answers/mesh-right.toml): the ray hits triangle 4, (0, 1, 0),
+    // (1, 0, 0), (0, 0, −1) in object space; its edge from (0, 1, 0) to (0, 0, −1) is
+    // outlined in yellow in the object panel.
+    let (world, f) = example_figure("mesh");
+    let corners = world.objects[0].hit_triangle.unwrap();
+    assert_eq!(
+        corners,
+        [
+            Vec3::new(0.0, 1.0, 0.0),
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::new(0.0, 0.0, -1.0)
+        ]
+    );
+    let panel = f.panels[1];
+    let yellow = |c: [u8; 3]| c[0] > 200 && c[1] > 185 && c[2] < 120;
+    let at = project(&panel.camera, panel.x, Vec3::new(0.0, 0.5, -0.5));
+    assert!(near(&f, at, 2, yellow), "no outline near {at}");
+    assert!(
+        f.legend.iter().any(|l| l == "hit triangle"),
+        "{:?}",
+        f.legend
+    );
+    // Situation A has neither.
+    let (_, f) = example_figure("situation-a");
+    assert!(
+        !f.legend
+            .iter()
+            .any(|l| l == "group box" || l == "hit triangle")
+    );
+}

@@ -18,7 +18,6 @@ use crate::exact::Exact;
 use crate::geometry::linalg::Mat4;
 use crate::geometry::shape::Bounds;
 use crate::problem::{Lang, ProblemError, Scene};
-use crate::solve::groups::group_boxes;
 use crate::solve::scene::{HitRef, SceneError, SceneSolution, solve_scene_with};
 use crate::solve::{Formulas, Solution};
 
@@ -164,7 +163,7 @@ impl SceneKey {
         Ok(SceneKey {
             judging,
             steps,
-            groups: group_keys(scene, &s, tolerance, lang)?,
+            groups: group_keys(&s, tolerance, lang),
             objects,
             shapes: s.objects.iter().map(|o| o.shape.name()).collect(),
             visible,
@@ -175,22 +174,9 @@ impl SceneKey {
 /// Each group's key: M(group→world) and its inverse as the groups' section shows them,
 /// and whether the ray meets its box, with the slip of a box behind the ray taken as
 /// missed.
-fn group_keys(
-    scene: &Scene,
-    s: &SceneSolution<Exact>,
-    tolerance: f64,
-    lang: Lang,
-) -> Result<Vec<Vec<KeyStep>>, SceneError> {
-    let ray = crate::geometry::shape::Ray {
-        origin: s.ray_origin.clone(),
-        direction: s.ray_direction.clone(),
-    };
-    let boxes = group_boxes::<Exact>(scene, &ray).map_err(|error| SceneError {
-        object: None,
-        error,
-    })?;
+fn group_keys(s: &SceneSolution<Exact>, tolerance: f64, lang: Lang) -> Vec<Vec<KeyStep>> {
     let rows = |m: &Mat4<Exact>| m.rows.iter().flatten().cloned().collect::<Vec<_>>();
-    Ok(boxes
+    s.groups
         .iter()
         .map(|b| {
             let mut box_hit = KeyStep::of_values(
@@ -222,7 +208,7 @@ fn group_keys(
                 box_hit,
             ]
         })
-        .collect())
+        .collect()
 }
 
 /// The object a student names (case and spaces aside): its own name, the name the

@@ -549,6 +549,10 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
         Some(face.0)
     }
 
+    fn triangle_corners(&self, face: Face) -> Option<[Vec3<S>; 3]> {
+        (face.0 < self.triangles.len() as u32).then(|| self.triangle(face.0).vertices)
+    }
+
     fn extent(&self) -> Option<[Vec3<S>; 2]> {
         Some([self.nodes[0].min.clone(), self.nodes[0].max.clone()])
     }

@@ -394,6 +394,12 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
         None
     }
 
+    /// The corners of the triangle `face` lies on, in object space, for a shape made of
+    /// triangles (a triangle, a mesh's): the figure outlines the hit one.
+    fn triangle_corners(&self, _face: Face) -> Option<[Vec3<S>; 3]> {
+        None
+    }
+
     /// The shape's box in object space, exactly: its minimum and maximum corners, or
     /// `None` for an unbounded shape (a plane, an open-ended cylinder or cone). A group's
     /// box is the union of its children's, carried by their placements.

@@ -243,6 +243,11 @@ impl<S: Scalar> AnyShape<S> {
         dispatch!(self, s => Shape::<S>::element(s, face))
     }
 
+    /// The hit triangle's corners (see [`Shape::triangle_corners`]).
+    pub fn triangle_corners(&self, face: Face) -> Option<[Vec3<S>; 3]> {
+        dispatch!(self, s => Shape::<S>::triangle_corners(s, face))
+    }
+
     /// The shape's exact box in object space (see [`Shape::extent`]).
     pub fn extent(&self) -> Option<[Vec3<S>; 2]> {
         dispatch!(self, s => Shape::<S>::extent(s))

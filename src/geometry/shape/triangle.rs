@@ -183,6 +183,10 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         vec![NormalPart::flat(vec![Face::SURFACE], e2.cross(&e1))]
     }
 
+    fn triangle_corners(&self, _face: Face) -> Option<[Vec3<S>; 3]> {
+        Some(self.vertices.clone())
+    }
+
     fn extent(&self) -> Option<[Vec3<S>; 2]> {
         let [p1, p2, p3] = &self.vertices;
         Some([
