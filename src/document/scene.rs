@@ -293,9 +293,23 @@ pub fn scene_view<S: Scalar>(
             .replace("NUMBER", &objects[k].number)
             .replace("NAME", &objects[k].name)
     };
+    let culled = |g: usize| {
+        let count = scene.groups[g].leaves.len();
+        let key = if count == 1 {
+            "shadow_box_culled_one"
+        } else {
+            "shadow_box_culled"
+        };
+        t.get(key)
+            .cloned()
+            .unwrap_or_default()
+            .replace("GROUP", &(escaper.title)(&group_name(scene, g, &t)))
+            .replace("COUNT", &count.to_string())
+    };
     let names = Names {
         label: &label,
         called: &called,
+        culled: &culled,
         space: t.get("empty_space").cloned().unwrap_or_default(),
     };
     let order: Vec<OrderShown> = s

@@ -315,6 +315,8 @@ pub struct LightShown {
     pub origin: VectorShown,
     pub to_light: VectorShown,
     pub shadow: Vec<ShadowShown>,
+    /// Each group whose box the shadow ray's line misses, in a sentence.
+    pub culled: Vec<String>,
     pub shadowed: bool,
     /// The first object standing between the point and the light, in a sentence.
     pub blocker: Option<String>,
@@ -522,6 +524,8 @@ pub struct ChannelJson {
 pub struct LightJson {
     pub lightv: [NumberView; 3],
     pub shadowed: bool,
+    /// The groups (indices into `groups`) whose box the shadow ray's line misses.
+    pub culled_groups: Vec<usize>,
     pub ambient: [NumberView; 3],
     pub diffuse: [NumberView; 3],
     pub specular: [ChannelJson; 3],
@@ -602,6 +606,7 @@ impl ShadingJson {
                 .map(|l| LightJson {
                     lightv: vec_view(&l.lightv),
                     shadowed: l.shadowed,
+                    culled_groups: l.culled.clone(),
                     ambient: triple(&l.ambient),
                     diffuse: triple(&l.diffuse),
                     specular: l.specular.each_ref().map(channel_json),
@@ -826,6 +831,8 @@ pub(crate) fn colour_shown<S: Scalar>(
 pub(crate) struct Names<'a> {
     pub(crate) label: &'a dyn Fn(usize) -> String,
     pub(crate) called: &'a dyn Fn(usize) -> String,
+    /// The sentence of a group whose box a shadow ray's line misses.
+    pub(crate) culled: &'a dyn Fn(usize) -> String,
     pub(crate) space: String,
 }
 
@@ -876,7 +883,7 @@ pub(crate) fn shading_shown<S: Scalar>(
     policy: &DisplayPolicy,
     names: &Names,
 ) -> ShadingShown {
-    let (label, called) = (names.label, names.called);
+    let (label, called, culled) = (names.label, names.called, names.culled);
     let triple = |v: &[S; 3]| policy.vector(&Vec3::new(v[0].clone(), v[1].clone(), v[2].clone()));
     ShadingShown {
         point: policy.vector(&s.point),
@@ -906,6 +913,7 @@ pub(crate) fn shading_shown<S: Scalar>(
                         blocking: h.kept.is_some(),
                     })
                     .collect(),
+                culled: l.culled.iter().map(|&g| culled(g)).collect(),
                 shadowed: l.shadowed,
                 blocker: l
                     .shadow

@@ -13,7 +13,7 @@
 use crate::geometry::linalg::{Mat4, Vec3, max_corner, min_corner};
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::mesh::{BoxTest, slab_test};
-use crate::geometry::shape::{Full, Ray};
+use crate::geometry::shape::{Full, Ray, Record, Silent};
 use crate::geometry::transform::{self, Elementary};
 use crate::problem::Scene;
 use crate::solve::SolveError;
@@ -66,8 +66,24 @@ fn carried<S: Scalar>(bounds: &[Vec3<S>; 2], m: &Mat4<S>) -> [Vec3<S>; 2] {
     })
 }
 
-/// Every group's box and test, in the scene's order of groups, for the world ray `ray`.
-pub fn group_boxes<S: Scalar>(scene: &Scene, ray: &Ray<S>) -> Result<Vec<GroupBox<S>>, SolveError> {
+/// A group's frame, which no ray changes: its matrices and its box in its own space.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GroupFrame<S> {
+    /// M(group→world) and its inverse: its placement, then its parents', innermost first.
+    pub object_to_world: Mat4<S>,
+    pub world_to_object: Mat4<S>,
+    /// The box in the group's own space, `None` when unbounded or empty.
+    pub bounds: Option<[Vec3<S>; 2]>,
+    /// The group holds no object.
+    pub empty: bool,
+    /// The groups it is in, from the top down.
+    pub parents: Vec<usize>,
+    /// The objects under it, at any depth.
+    pub leaves: std::ops::Range<usize>,
+}
+
+/// Every group's frame, in the scene's order of groups.
+pub fn group_frames<S: Scalar>(scene: &Scene) -> Result<Vec<GroupFrame<S>>, SolveError> {
     let groups = &scene.groups;
     // Each group's box in its own space, children before parents (a child's index is
     // above its parent's); `Err(())` for unbounded, `Ok(None)` for empty.
@@ -111,33 +127,83 @@ pub fn group_boxes<S: Scalar>(scene: &Scene, ray: &Ray<S>) -> Result<Vec<GroupBo
         }
         extents[g] = extent;
     }
-    let mut out: Vec<GroupBox<S>> = Vec::with_capacity(groups.len());
-    for (g, group) in groups.iter().enumerate() {
-        let steps = scene.group_to_world_steps(g);
-        let (object_to_world, world_to_object) = matrices::<S>(&steps)?;
-        let ray_group = Ray {
-            origin: world_to_object.transform_point(&ray.origin),
-            direction: world_to_object.transform_vector(&ray.direction),
-        };
-        let (bounds, empty) = match &extents[g] {
-            Err(()) => (None, false),
-            Ok(None) => (None, true),
-            Ok(Some(b)) => (Some(b.clone()), false),
-        };
-        let (hit, test) = match &bounds {
-            Some([lo, hi]) => {
-                let (hit, test) = slab_test::<S, Full>(lo, hi, &ray_group, g as u32)
-                    .map_err(|_| SolveError::Degenerate("a group's box cannot be tested"))?;
-                (hit, test)
-            }
-            None => (!empty, None),
-        };
-        let culled = !hit || group.parents.iter().any(|&p| out[p].culled);
+    groups
+        .iter()
+        .enumerate()
+        .map(|(g, group)| {
+            let (object_to_world, world_to_object) = matrices::<S>(&scene.group_to_world_steps(g))?;
+            let (bounds, empty) = match &extents[g] {
+                Err(()) => (None, false),
+                Ok(None) => (None, true),
+                Ok(Some(b)) => (Some(b.clone()), false),
+            };
+            Ok(GroupFrame {
+                object_to_world,
+                world_to_object,
+                bounds,
+                empty,
+                parents: group.parents.clone(),
+                leaves: group.leaves.clone(),
+            })
+        })
+        .collect()
+}
+
+/// A ray met with a group's box.
+pub struct BoxMet<S> {
+    /// Whether the ray meets the box (an unbounded box is met, an empty group is not).
+    pub hit: bool,
+    /// The ray in the group's space.
+    pub ray: Ray<S>,
+    /// The slab test, when recorded and the box is bounded.
+    pub test: Option<BoxTest<S>>,
+}
+
+/// The world ray `ray` carried into `frame`'s space and met with its box, the slab test
+/// kept when `R` records it.
+pub fn meet_box<S: Scalar, R: Record>(
+    frame: &GroupFrame<S>,
+    ray: &Ray<S>,
+    g: usize,
+) -> Result<BoxMet<S>, SolveError> {
+    let ray_group = Ray {
+        origin: frame.world_to_object.transform_point(&ray.origin),
+        direction: frame.world_to_object.transform_vector(&ray.direction),
+    };
+    match &frame.bounds {
+        Some([lo, hi]) => {
+            let (hit, test) = slab_test::<S, R>(lo, hi, &ray_group, g as u32)
+                .map_err(|_| SolveError::Degenerate("a group's box cannot be tested"))?;
+            Ok(BoxMet {
+                hit,
+                ray: ray_group,
+                test,
+            })
+        }
+        None => Ok(BoxMet {
+            hit: !frame.empty,
+            ray: ray_group,
+            test: None,
+        }),
+    }
+}
+
+/// Every group's box and test, in the scene's order of groups, for the world ray `ray`.
+pub fn group_boxes<S: Scalar>(scene: &Scene, ray: &Ray<S>) -> Result<Vec<GroupBox<S>>, SolveError> {
+    let frames = group_frames::<S>(scene)?;
+    let mut out: Vec<GroupBox<S>> = Vec::with_capacity(frames.len());
+    for (g, frame) in frames.into_iter().enumerate() {
+        let BoxMet {
+            hit,
+            ray: ray_group,
+            test,
+        } = meet_box::<S, Full>(&frame, ray, g)?;
+        let culled = !hit || frame.parents.iter().any(|&p| out[p].culled);
         out.push(GroupBox {
-            object_to_world,
-            world_to_object,
-            bounds,
-            empty,
+            object_to_world: frame.object_to_world,
+            world_to_object: frame.world_to_object,
+            bounds: frame.bounds,
+            empty: frame.empty,
             ray: ray_group,
             test,
             hit,
@@ -145,6 +211,27 @@ pub fn group_boxes<S: Scalar>(scene: &Scene, ray: &Ray<S>) -> Result<Vec<GroupBo
         });
     }
     Ok(out)
+}
+
+/// The groups whose box a line misses, by the silent slab test, each culling the objects
+/// under it: the topmost of them (one under a culled group is not tested), in order.
+pub fn culling<S: Scalar>(
+    frames: &[GroupFrame<S>],
+    ray: &Ray<S>,
+) -> Result<Vec<usize>, SolveError> {
+    let mut culled = vec![false; frames.len()];
+    let mut topmost = Vec::new();
+    for (g, frame) in frames.iter().enumerate() {
+        if frame.parents.iter().any(|&p| culled[p]) {
+            culled[g] = true;
+            continue;
+        }
+        if !meet_box::<S, Silent>(frame, ray, g)?.hit {
+            culled[g] = true;
+            topmost.push(g);
+        }
+    }
+    Ok(topmost)
 }
 
 /// Whether object `k` is culled by the box of a group it is in.

@@ -170,6 +170,7 @@ fn solve_within_limits<S: Scalar>(
             // The world the shading's rays are traced through, prepared once.
             let world =
                 World::<S>::new(&scene.objects, &scene.lights, formulas, Offset::ErrorBound)
+                    .and_then(|w| w.with_groups(scene))
                     .map_err(whole)?;
             let media = Media::at(&crossings, at, &world);
             let error = point_error(

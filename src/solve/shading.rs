@@ -27,8 +27,10 @@ use std::cmp::Ordering;
 
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::geometry::shape::Ray;
 use crate::interval::Interval;
 use crate::problem::Object;
+use crate::solve::groups::culling;
 use crate::solve::world::{Offset, Record, Silent, Surface, World, relative_error};
 use crate::solve::{Formulas, SolveError, meet, solve_object};
 
@@ -128,6 +130,9 @@ pub struct LightShading<S> {
     pub to_light: Vec3<S>,
     /// The objects the shadow ray's line meets (those with a root).
     pub shadow: Vec<LineHits<S>>,
+    /// The groups whose box the shadow ray's line misses (the topmost of them, in order):
+    /// their objects are not tested.
+    pub culled: Vec<usize>,
     /// Some object stands between the point and the light.
     pub shadowed: bool,
     /// colour × intensity, per channel.
@@ -392,7 +397,23 @@ pub fn shade<S: Scalar, R: Record>(
         let mut shadow = Vec::new();
         let mut shadowed = false;
         let one = S::from_i64(1);
+        // A group's box the shadow line misses culls its objects, as for the main ray.
+        let culled = if world.groups.is_empty() {
+            Vec::new()
+        } else {
+            culling(
+                &world.groups,
+                &Ray {
+                    origin: origin.clone(),
+                    direction: to_light.clone(),
+                },
+            )?
+        };
+        let is_culled = |k: usize| culled.iter().any(|&g| world.groups[g].leaves.contains(&k));
         for (k, object) in world.objects.iter().enumerate() {
+            if is_culled(k) {
+                continue;
+            }
             // The t's alone: where the shadow ray meets an object, not what is built there.
             // A shadow ray lying in a plane (a light at the floor's height) meets it nowhere:
             // seen edge-on, a plane is not hit, and the shading goes on.
@@ -481,6 +502,7 @@ pub fn shade<S: Scalar, R: Record>(
             origin,
             to_light,
             shadow,
+            culled,
             shadowed,
             effective,
             ambient,

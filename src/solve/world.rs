@@ -8,7 +8,8 @@ use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 /// What a trace records: the shapes' recorder, which the shading's steps follow too.
 pub use crate::geometry::shape::{Full, Record, Silent};
-use crate::problem::{Light, Material, Object};
+use crate::problem::{Light, Material, Object, Scene};
+use crate::solve::groups::{GroupFrame, group_frames};
 use crate::solve::{Formulas, Prepared, SolveError, vec3};
 
 /// A material's numbers in the precision of the trace.
@@ -106,6 +107,9 @@ pub struct World<'a, S> {
     pub offset: Offset,
     /// The book's model, or a student's mistakes (`compare` only).
     pub departures: Departures,
+    /// The scene's groups, whose boxes a shadow ray meets first (none: every object is
+    /// tested).
+    pub groups: Vec<GroupFrame<S>>,
 }
 
 impl<'a, S: Scalar> World<'a, S> {
@@ -137,7 +141,14 @@ impl<'a, S: Scalar> World<'a, S> {
             formulas,
             offset,
             departures: Departures::NONE,
+            groups: Vec::new(),
         })
+    }
+    /// The same world with `scene`'s groups: a shadow ray is met by each group's box
+    /// before the objects under it, as the main ray is.
+    pub fn with_groups(mut self, scene: &Scene) -> Result<World<'a, S>, SolveError> {
+        self.groups = group_frames::<S>(scene)?;
+        Ok(self)
     }
 
     /// The refractive index of object `k`'s medium, or the empty space's (1).

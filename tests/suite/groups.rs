@@ -318,3 +318,115 @@ fn a_culled_object_is_never_one_the_ray_meets() {
     }
     assert!(culled >= 10, "{culled} culled objects");
 }
+
+#[test]
+fn a_shadow_ray_is_met_by_the_boxes_and_shadowed_as_by_every_object() {
+    // Worked by hand: the ray (0, 1, −5) + (0, −1, 5)t meets the floor y = 0 at t = 1, at
+    // P = (0, 0, 0); the light is at (0, 10, 0), the shadow line x = z = 0. A group moved to
+    // (10, 5, 10) has the box x in [9, 11]: the line misses it, its sphere is not tested.
+    // Moved to (0, 5, 0) instead, its box holds the line and its sphere, met at u = 2/5
+    // and 3/5, stands between the point and the light.
+    let scene = |at: &str| {
+        format!(
+            "[[objects]]\nname = \"sol\"\nshape = \"plane\"\nmaterial = {{ colour = [1, 1, 1] }}\n\
+             [[objects]]\nname = \"loin\"\nshape = \"group\"\ntranslate = [{at}]\n\
+             [[objects.children]]\nshape = \"sphere\"\n\
+             [[lights]]\nposition = [0, 10, 0]\n\
+             [ray]\norigin = [0, 1, -5]\ndirection = [0, -1, 5]\n"
+        )
+    };
+    let v = json(&scene("10, 5, 10"));
+    let light = &v["shading"]["lights"][0];
+    assert_eq!(light["culled_groups"], serde_json::json!([0]));
+    assert_eq!(light["shadowed"], false);
+    let v = json(&scene("0, 5, 0"));
+    let light = &v["shading"]["lights"][0];
+    assert_eq!(light["culled_groups"], serde_json::json!([]));
+    assert_eq!(light["shadowed"], true);
+    let md = {
+        let input = Input::from_toml(&scene("10, 5, 10"), "g.toml").unwrap();
+        let options = raysteps::document::Options {
+            lang: Some(raysteps::problem::Lang::En),
+            figure: false,
+            ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+        };
+        raysteps::document::render_input_text(&input, &options).unwrap()
+    };
+    let said = crate::common::lit::say("shadow_box_culled_one").replace("GROUP", "loin");
+    assert!(md.contains(&said), "{md}");
+
+    // Random groups over a floor, lit: each light is hidden exactly when some object,
+    // met alone by the shadow ray P + u(L − P) as a one-object problem, has a root in
+    // (0, 1); the boxes cull only objects that have none.
+    use raysteps::exact::Exact;
+    use raysteps::problem::{Problem, Ray};
+    let mut rng = raysteps::rng::SplitMix64::new(20261225);
+    let n = |rng: &mut raysteps::rng::SplitMix64, span: u64| {
+        rng.below(2 * span + 1) as i64 - span as i64
+    };
+    let (mut lights, mut culls) = (0, 0);
+    for _ in 0..24 {
+        let mut toml = String::from(
+            "[[objects]]\nshape = \"plane\"\ntranslate = [0, -3, 0]\nmaterial = { colour = [1, 1, 1] }\n",
+        );
+        for g in 0..2 {
+            toml += &format!(
+                "[[objects]]\nname = \"g{g}\"\nshape = \"group\"\nrotate = [0, {}, 0]\ntranslate = [{}, {}, {}]\n",
+                90 * n(&mut rng, 2),
+                n(&mut rng, 5),
+                n(&mut rng, 2),
+                n(&mut rng, 5)
+            );
+            for _ in 0..2 {
+                let shape = if rng.below(2) == 0 { "sphere" } else { "cube" };
+                toml += &format!(
+                    "[[objects.children]]\nshape = \"{shape}\"\nscale = [{}, 1, {}]\ntranslate = [{}, {}, {}]\n",
+                    1 + rng.below(2),
+                    1 + rng.below(2),
+                    n(&mut rng, 2),
+                    n(&mut rng, 1),
+                    n(&mut rng, 2)
+                );
+            }
+        }
+        toml += &format!(
+            "[[lights]]\nposition = [{}, 8, {}]\n[[lights]]\nposition = [{}, 4, {}]\n\
+             [ray]\norigin = [{}, 6, -12]\ndirection = [{}, -3, 6]\n",
+            n(&mut rng, 8),
+            n(&mut rng, 8),
+            n(&mut rng, 8),
+            n(&mut rng, 8),
+            n(&mut rng, 3),
+            n(&mut rng, 2)
+        );
+        let Input::Scene(scene) = Input::from_toml(&toml, "g.toml").unwrap() else {
+            panic!("a scene");
+        };
+        let s = raysteps::solve::scene::solve_scene::<Exact>(&scene).unwrap();
+        let Some(sh) = &s.shading else { continue };
+        for (l, light) in sh.lights.iter().enumerate() {
+            lights += 1;
+            let p = sh.point.to_array();
+            let light_at = &scene.lights[l].position;
+            let direction = [0, 1, 2].map(|i| light_at[i].clone() - &p[i]);
+            let blocked = (0..scene.objects.len()).any(|k| {
+                let problem = Problem {
+                    object: scene.objects[k].clone(),
+                    ray: Ray {
+                        origin: p.clone(),
+                        direction: direction.clone(),
+                    },
+                    ..Problem::situation_a()
+                };
+                raysteps::solve::solve::<Exact>(&problem)
+                    .unwrap()
+                    .hits
+                    .iter()
+                    .any(|h| h.t > Exact::from(0) && h.t < Exact::from(1))
+            });
+            assert_eq!(light.shadowed, blocked, "light {l}:\n{toml}");
+            culls += light.culled.len();
+        }
+    }
+    assert!(lights >= 20 && culls >= 5, "{lights} lights, {culls} culls");
+}
