@@ -124,18 +124,23 @@ struct Field {
     components: Vec<String>,
 }
 
-/// The fields of `step`, of `of` in a scene.
-fn field(step: Step, of: Of, t: &Strings) -> Field {
+/// The fields of `step`, of `of` in a scene, whose name the file gives (`named`).
+fn field(step: Step, of: Of, named: Option<&str>, t: &Strings) -> Field {
     let bare = step.name();
     let label = t
         .get(&format!("field_{bare}"))
         .cloned()
         .unwrap_or_else(|| bare.to_owned());
     let heading = |key: &str, k: usize| {
-        t.get(key)
+        let heading = t
+            .get(key)
             .cloned()
             .unwrap_or_default()
-            .replace("NUMBER", &k.to_string())
+            .replace("NUMBER", &k.to_string());
+        match named {
+            Some(name) => format!("{heading} ({name})"),
+            None => heading,
+        }
     };
     let label = match of {
         Of::Problem => label,
@@ -333,33 +338,51 @@ pub fn exercise_page_of(
             (known, default)
         }
     };
+    // A scene's object or group by the name its file gives it, its controls made visible
+    // (the template escapes the rest).
+    let named = |of: Of| -> Option<String> {
+        let Input::Scene(scene) = input else {
+            return None;
+        };
+        let name = match of {
+            Of::Problem => None,
+            Of::Object(k) => scene.objects[k - 1].name.clone(),
+            Of::Group(g) => scene.groups[g - 1].name.clone(),
+        }?;
+        Some(crate::document::escape::terminal_text(&name))
+    };
     let askable: Vec<Field> = known
         .iter()
         .filter(|(s, _)| *s != Step::Hit)
-        .map(|(s, k)| field(*s, *k, &t))
+        .map(|(s, k)| field(*s, *k, named(*k).as_deref(), &t))
         .collect();
     let fields: Vec<Field> = match &exercise.steps {
-        None => default.iter().map(|(s, k)| field(*s, *k, &t)).collect(),
+        None => default
+            .iter()
+            .map(|(s, k)| field(*s, *k, named(*k).as_deref(), &t))
+            .collect(),
         Some(names) => names
             .iter()
             .map(|name| {
                 let found = known
                     .iter()
                     .filter(|(s, _)| *s != Step::Hit)
-                    .find(|(s, k)| field(*s, *k, &t).step == *name);
-                found.map(|(s, k)| field(*s, *k, &t)).ok_or_else(|| {
-                    let names: Vec<&str> = askable.iter().map(|f| f.step.as_str()).collect();
-                    ReportError::Problem(ProblemError {
-                        file: "--steps".to_owned(),
-                        place: None,
-                        message: t
-                            .get("check_error_step")
-                            .cloned()
-                            .unwrap_or_default()
-                            .replace("KEY", name)
-                            .replace("STEPS", &names.join(", ")),
+                    .find(|(s, k)| k.name(*s) == *name);
+                found
+                    .map(|(s, k)| field(*s, *k, named(*k).as_deref(), &t))
+                    .ok_or_else(|| {
+                        let names: Vec<&str> = askable.iter().map(|f| f.step.as_str()).collect();
+                        ReportError::Problem(ProblemError {
+                            file: "--steps".to_owned(),
+                            place: None,
+                            message: t
+                                .get("check_error_step")
+                                .cloned()
+                                .unwrap_or_default()
+                                .replace("KEY", name)
+                                .replace("STEPS", &names.join(", ")),
+                        })
                     })
-                })
             })
             .collect::<Result<Vec<Field>, ReportError>>()?,
     };

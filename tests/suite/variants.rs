@@ -475,3 +475,45 @@ fn the_class_is_the_same_bytes_on_one_thread_and_on_three() {
         assert!(a == b, "{name} differs between one thread and three");
     }
 }
+
+#[test]
+fn a_template_may_move_a_group_and_an_instance() {
+    // One unit sphere in a group moved along y by a range, and a model (a unit cube)
+    // placed by an instance moved along x by a pick; the ray along z at x = 0, y = 0 meets
+    // the sphere when the group's y is 0 (t = 4 from z = −5) and the cube, placed at
+    // x = 0, at its face z = −1 (t = 4 as well) — the sphere, first in the scene's order,
+    // wins the tie. With the group at y = 3 the sphere is missed.
+    let template = "[[models]]\nname = \"bloc\"\nshape = \"group\"\n\
+        [[models.children]]\nshape = \"cube\"\n\
+        [[objects]]\nname = \"g\"\nshape = \"group\"\ntranslate = [0, { pick = [0, 3] }, 0]\n\
+        [[objects.children]]\nshape = \"sphere\"\n\
+        [[objects]]\nname = \"i\"\nmodel = \"bloc\"\ntranslate = [{ pick = [0, 5] }, 0, 0]\n\
+        [ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n";
+    let variants = generate(template, "groups.toml", 4, 3).unwrap();
+    assert_eq!(variants.len(), 4);
+    let mut seen = std::collections::BTreeSet::new();
+    for v in &variants {
+        let raysteps::problem::Input::Scene(scene) = &v.input else {
+            panic!("a scene: {}", v.toml)
+        };
+        assert_eq!(scene.groups.len(), 3, "{}", v.toml);
+        let value: toml::Table = toml::from_str(&v.toml).unwrap();
+        let objects = value["objects"].as_array().unwrap();
+        let y = objects[0]["translate"][1].as_integer().unwrap();
+        let x = objects[1]["translate"][0].as_integer().unwrap();
+        seen.insert((x, y));
+        let expected = match (y, x) {
+            (0, _) => Some(1),
+            (_, 0) => Some(2),
+            _ => None,
+        };
+        match &v.answers {
+            Some(a) => {
+                assert_eq!(a.object, expected, "{}", v.toml);
+                assert_eq!(a.t.0, "4", "{}", v.toml);
+            }
+            None => assert_eq!(expected, None, "{}", v.toml),
+        }
+    }
+    assert_eq!(seen.len(), 4, "the four placements, each once");
+}
