@@ -100,23 +100,62 @@ fn error(file: &str, message: String) -> ProblemError {
     }
 }
 
-/// Replaces every placeholder below `value` by a drawn value.
+/// One step down a TOML document: a key of a table, or an item of an array.
+#[derive(Clone, Debug)]
+enum Key {
+    Name(String),
+    Item(usize),
+}
+
+/// Where the value at `path` starts in `text`, found again with the spans toml keeps.
+fn place_of(text: &str, path: &[Key]) -> Option<crate::problem::Place> {
+    use toml::de::{DeTable, DeValue};
+    let table = DeTable::parse(text).ok()?;
+    let mut span = table.span();
+    let mut value = DeValue::Table(table.into_inner());
+    for key in path {
+        let next = match (&value, key) {
+            (DeValue::Table(t), Key::Name(name)) => t
+                .iter()
+                .find(|(k, _)| k.get_ref().as_ref() == name.as_str())
+                .map(|(_, v)| v.clone()),
+            (DeValue::Array(a), Key::Item(k)) => a.get(*k).cloned(),
+            _ => None,
+        }?;
+        span = next.span();
+        value = next.into_inner();
+    }
+    Some(crate::problem::Place::of(text, span.start))
+}
+
+/// The error of the placeholder at `path`, placed in the template's text.
+fn error_at(template: &str, file: &str, path: &[Key], message: String) -> ProblemError {
+    ProblemError {
+        file: file.to_owned(),
+        place: place_of(template, path),
+        message,
+    }
+}
+
+/// Replaces every placeholder below `value` (at `path` in `template`) by a drawn value.
 fn instantiate(
     value: &toml::Value,
     rng: &mut SplitMix64,
-    file: &str,
+    (template, file): (&str, &str),
+    path: &mut Vec<Key>,
 ) -> Result<toml::Value, ProblemError> {
+    let error = |path: &[Key], message: String| error_at(template, file, path, message);
     match value {
         toml::Value::Table(t) if t.contains_key("pick") => {
             let Some(toml::Value::Array(choices)) = t.get("pick") else {
                 return Err(error(
-                    file,
+                    path,
                     "`pick` needs a list of values, such as { pick = [1, 2, 3] }".into(),
                 ));
             };
             if choices.is_empty() || t.len() != 1 {
                 return Err(error(
-                    file,
+                    path,
                     "`pick` needs a non-empty list and nothing beside it".into(),
                 ));
             }
@@ -135,14 +174,14 @@ fn instantiate(
             };
             let (Some(lo), Some(hi), Some(step)) = (bounds.0, bounds.1, step) else {
                 return Err(error(
-                    file,
+                    path,
                     "`range` needs two integers [lo, hi] and an optional positive integer `step`"
                         .into(),
                 ));
             };
             if hi < lo || t.keys().any(|k| k != "range" && k != "step") {
                 return Err(error(
-                    file,
+                    path,
                     format!("`range = [{lo}, {hi}]` is empty or has unknown keys beside it"),
                 ));
             }
@@ -154,15 +193,21 @@ fn instantiate(
         toml::Value::Table(t) => {
             let mut out = toml::Table::new();
             for (k, v) in t {
-                out.insert(k.clone(), instantiate(v, rng, file)?);
+                path.push(Key::Name(k.clone()));
+                out.insert(k.clone(), instantiate(v, rng, (template, file), path)?);
+                path.pop();
             }
             Ok(toml::Value::Table(out))
         }
-        toml::Value::Array(a) => Ok(toml::Value::Array(
-            a.iter()
-                .map(|v| instantiate(v, rng, file))
-                .collect::<Result<_, _>>()?,
-        )),
+        toml::Value::Array(a) => {
+            let mut out = Vec::with_capacity(a.len());
+            for (k, v) in a.iter().enumerate() {
+                path.push(Key::Item(k));
+                out.push(instantiate(v, rng, (template, file), path)?);
+                path.pop();
+            }
+            Ok(toml::Value::Array(out))
+        }
         other => Ok(other.clone()),
     }
 }
@@ -262,8 +307,12 @@ pub fn generate(
         if variants.len() == count {
             break;
         }
-        let toml::Value::Table(drawn) =
-            instantiate(&toml::Value::Table(table.clone()), &mut rng, file)?
+        let toml::Value::Table(drawn) = instantiate(
+            &toml::Value::Table(table.clone()),
+            &mut rng,
+            (template, file),
+            &mut Vec::new(),
+        )?
         else {
             unreachable!("a table stays a table")
         };

@@ -107,12 +107,23 @@ fn impossible_constraints_and_bad_placeholders_are_refused() {
             .to_string()
             .contains("only 2 distinct variants")
     );
+    // Each bad placeholder is named at its line and column, where its `{` is.
     let bad = "[object]\nshape = \"sphere\"\nscale = { range = [3, 1] }\n[ray]\norigin = [0, 0, 5]\ndirection = [0, 0, -1]\n";
+    let e = generate(bad, "b.toml", 1, 1).unwrap_err().to_string();
+    assert!(e.starts_with("b.toml:3:9: ") && e.contains("empty"), "{e}");
+    let bad = "[object]\nshape = \"sphere\"\n[[object.transform]]\nrotate_y = 30\n\
+        [[object.transform]]\ntranslate = [1, { pick = [] }, 0]\n\
+        [ray]\norigin = [0, 0, 5]\ndirection = [0, 0, -1]\n";
+    let e = generate(bad, "b.toml", 1, 1).unwrap_err().to_string();
     assert!(
-        generate(bad, "b.toml", 1, 1)
-            .unwrap_err()
-            .to_string()
-            .contains("empty")
+        e.starts_with("b.toml:6:17: ") && e.contains("`pick`"),
+        "{e}"
+    );
+    let bad = "[object]\nshape = \"sphere\"\nscale = { range = [1, 2], step = 0 }\n[ray]\norigin = [0, 0, 5]\ndirection = [0, 0, -1]\n";
+    let e = generate(bad, "b.toml", 1, 1).unwrap_err().to_string();
+    assert!(
+        e.starts_with("b.toml:3:9: ") && e.contains("positive"),
+        "{e}"
     );
 }
 
