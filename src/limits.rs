@@ -8,7 +8,7 @@
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::io::Write;
-use std::sync::atomic::{AtomicPtr, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicPtr, AtomicUsize, Ordering};
 
 /// The system allocator with a ceiling on the bytes in use.
 pub struct Ceiling {
@@ -19,6 +19,11 @@ pub struct Ceiling {
     message: &'static str,
     /// The message chosen for the work under way (what it is, what helps), or null.
     chosen: AtomicPtr<&'static str>,
+    /// Set once the ceiling is reached: from then on nothing is counted, so that the
+    /// clean-up run before the process ends may allocate.
+    stopping: AtomicBool,
+    /// What to run before the process ends at the ceiling ([`Ceiling::on_stop`]), or null.
+    clean_up: AtomicPtr<()>,
 }
 
 impl Ceiling {
@@ -28,7 +33,18 @@ impl Ceiling {
             limit,
             message,
             chosen: AtomicPtr::new(std::ptr::null_mut()),
+            stopping: AtomicBool::new(false),
+            clean_up: AtomicPtr::new(std::ptr::null_mut()),
         }
+    }
+
+    /// What to run when the ceiling is reached, before the process ends: ending the
+    /// children it started and removing their temporary folders (the binary gives
+    /// `pdflatex::end_all_if_free`). It runs once, on the thread that reached the ceiling,
+    /// with counting off; it must not wait for a lock that thread may hold.
+    pub fn on_stop(&self, clean_up: fn()) {
+        self.clean_up
+            .store(clean_up as *const () as *mut (), Ordering::Release);
     }
 
     /// The message to print from now on when the ceiling is reached: one naming the work
@@ -64,10 +80,22 @@ impl Ceiling {
         true
     }
 
-    /// Ends the process with the message: the ceiling is reached.
+    /// Ends the process with the message: the ceiling is reached. The first thread to
+    /// reach it cleans up and ends the process; another waits for that end.
     fn stop(&self) -> ! {
+        if self.stopping.swap(true, Ordering::AcqRel) {
+            loop {
+                std::thread::park();
+            }
+        }
         // Stderr is unbuffered and its lock is static: this allocates nothing.
         let _ = std::io::stderr().write_all(self.message().as_bytes());
+        let clean_up = self.clean_up.load(Ordering::Acquire);
+        if !clean_up.is_null() {
+            // SAFETY: only `on_stop` stores here, a `fn()` cast to a pointer.
+            let clean_up: fn() = unsafe { std::mem::transmute::<*mut (), fn()>(clean_up) };
+            clean_up();
+        }
         std::process::exit(2);
     }
 
@@ -76,6 +104,10 @@ impl Ceiling {
     /// of its own credit, so that the cores do not contend for one counter on every
     /// allocation; a request the limit cannot take in a chunk is tried for its own size.
     fn reserve(&self, size: usize) {
+        // Stopping: the clean-up allocates freely; the process ends right after it.
+        if self.stopping.load(Ordering::Relaxed) {
+            return;
+        }
         let counted = CREDIT.try_with(|credit| {
             let have = credit.get();
             if have >= size {

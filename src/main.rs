@@ -29,6 +29,8 @@ static ALLOCATOR: raysteps::limits::Ceiling =
 const WALL_FACTOR: u32 = 30;
 
 fn main() -> ExitCode {
+    // At the memory ceiling, as at the time budget, no pdflatex outlives raysteps.
+    ALLOCATOR.on_stop(raysteps::document::pdflatex::end_all_if_free);
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {

@@ -48,3 +48,63 @@ fn a_request_past_the_ceiling_ends_the_process_with_its_message() {
     assert!(!String::from_utf8_lossy(&past.stdout).contains("not stopped"));
     assert!(ALLOCATOR.used() < 64 << 20);
 }
+
+const PDF_CHILD: &str = "RAYSTEPS_CEILING_PDF_CHILD";
+
+#[test]
+fn at_the_ceiling_no_pdflatex_outlives_the_process_and_its_folder_is_removed() {
+    let has_pdflatex = Command::new("pdflatex")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if std::env::var(PDF_CHILD).is_ok() {
+        ALLOCATOR.on_stop(raysteps::document::pdflatex::end_all_if_free);
+        // A document that loops runs in pdflatex while this process reaches its ceiling.
+        std::thread::spawn(|| {
+            let _ = raysteps::document::pdflatex::pdf(
+                "\\documentclass{article}\\begin{document}\\loop\\iftrue\\repeat\\end{document}",
+                &[],
+            );
+        });
+        let tmp = std::env::temp_dir();
+        let started = std::time::Instant::now();
+        while started.elapsed() < std::time::Duration::from_secs(10) {
+            let folders = std::fs::read_dir(&tmp).unwrap().count();
+            if folders > 0 {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        std::thread::sleep(std::time::Duration::from_millis(300));
+        let v = vec![1u8; 80 << 20];
+        println!("not stopped {}", v[0]);
+        return;
+    }
+    if !has_pdflatex {
+        return;
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    let out = Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--exact",
+            "at_the_ceiling_no_pdflatex_outlives_the_process_and_its_folder_is_removed",
+            "--nocapture",
+        ])
+        .env(PDF_CHILD, "1")
+        .env("TMPDIR", tmp.path())
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("ceiling reached"));
+    // pdflatex's folder is gone, and with it every file pdflatex was writing.
+    let left: Vec<_> = std::fs::read_dir(tmp.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert!(left.is_empty(), "left behind: {left:?}");
+}

@@ -7,7 +7,8 @@
 //! document opens nothing outside pdflatex's working folder and TeX's own files. It runs
 //! in its own process group with a limit on its CPU time, and [`end_all`] ends every
 //! group still running and removes their folders: the binary calls it when it stops a
-//! command at its budget, so no pdflatex outlives raysteps and no `/tmp/raysteps-*` stays.
+//! command at its budget, and at the memory ceiling ([`end_all_if_free`]), so no pdflatex
+//! outlives raysteps and no `/tmp/raysteps-*` stays.
 
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -30,6 +31,19 @@ static RUNNING: Mutex<Vec<(u32, PathBuf)>> = Mutex::new(Vec::new());
 pub fn end_all() {
     let running = std::mem::take(&mut *RUNNING.lock().unwrap_or_else(|e| e.into_inner()));
     for (group, dir) in running {
+        end_group(group);
+        let _ = std::fs::remove_dir_all(dir);
+    }
+}
+
+/// [`end_all`], unless the list of runs is locked (by the thread that reached the memory
+/// ceiling, in the middle of adding a run): the clean-up [`crate::limits::Ceiling::on_stop`]
+/// runs, which must never wait for a lock.
+pub fn end_all_if_free() {
+    let Ok(mut running) = RUNNING.try_lock() else {
+        return;
+    };
+    for (group, dir) in std::mem::take(&mut *running) {
         end_group(group);
         let _ = std::fs::remove_dir_all(dir);
     }
