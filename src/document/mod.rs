@@ -520,6 +520,11 @@ fn figure_labels(t: &Strings, lang: Lang) -> crate::figure::Labels {
         rejected: say("figure_rejected"),
         group_box: say("figure_group_box"),
         hit_triangle: say("figure_hit_triangle"),
+        camera: say("figure_camera"),
+        light: say("figure_light"),
+        shadowed: say("figure_shadowed"),
+        reflected: say("figure_reflected"),
+        refracted: say("figure_refracted"),
         decimal_comma: DisplayPolicy::for_lang(lang).decimal_comma,
     }
 }

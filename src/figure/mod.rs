@@ -339,6 +339,13 @@ pub struct Labels {
     /// A group's bounding box, and the outline of the hit triangle.
     pub group_box: String,
     pub hit_triangle: String,
+    /// A scene's camera (its eye and image plane), a light with its shadow ray, a
+    /// shadow ray an object blocks, a reflected and a refracted ray.
+    pub camera: String,
+    pub light: String,
+    pub shadowed: String,
+    pub reflected: String,
+    pub refracted: String,
     /// The decimal mark of the values: ',' in French.
     pub decimal_comma: bool,
 }
@@ -358,6 +365,11 @@ impl Default for Labels {
             rejected: "(rejected)".into(),
             group_box: "group box".into(),
             hit_triangle: "hit triangle".into(),
+            camera: "camera".into(),
+            light: "light".into(),
+            shadowed: "shadow ray blocked".into(),
+            reflected: "reflected".into(),
+            refracted: "refracted".into(),
             decimal_comma: false,
         }
     }
@@ -700,6 +712,11 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
             ray_hidden,
             boxes: !world.boxes.is_empty(),
             outline: scene.hit_triangle.is_some(),
+            camera: world.camera.is_some(),
+            lights: !world.lights.is_empty(),
+            shadowed: world.lights.iter().any(|l| l.shadowed),
+            reflected: world.bounces.iter().any(|b| !b.refracted),
+            refracted: world.bounces.iter().any(|b| b.refracted),
         };
         legend = draw_legend(&mut canvas, scene, labels, drawn, (panel_height, band));
     }
@@ -727,6 +744,12 @@ struct Drawn {
     boxes: bool,
     /// The hit triangle's outline.
     outline: bool,
+    /// The camera, lights, a blocked shadow ray, reflected and refracted rays.
+    camera: bool,
+    lights: bool,
+    shadowed: bool,
+    reflected: bool,
+    refracted: bool,
 }
 
 /// The legend band: what each mark is, and the hits with their t, in two rows.
@@ -777,6 +800,45 @@ fn draw_legend(
                 c.arrow(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, 8.0, NORMAL)
             }),
         ));
+    }
+    if drawn.camera {
+        marks.push((
+            labels.camera.clone(),
+            Box::new(|c: &mut Canvas, at: Vec2| {
+                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 1.5, CAMERA, 1.0);
+                c.disc(at - Vec2::X * 10.0, 4.0, CAMERA);
+            }),
+        ));
+    }
+    if drawn.lights {
+        marks.push((
+            labels.light.clone(),
+            Box::new(|c: &mut Canvas, at: Vec2| {
+                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 6.0, 1.5, LIGHT, 1.0);
+                c.disc(at + Vec2::X * 6.0, 4.5, LIGHT);
+            }),
+        ));
+    }
+    if drawn.shadowed {
+        marks.push((
+            labels.shadowed.clone(),
+            Box::new(|c: &mut Canvas, at: Vec2| {
+                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 1.5, SHADOW, 1.0)
+            }),
+        ));
+    }
+    for (shown, label, colour) in [
+        (drawn.reflected, &labels.reflected, REFLECTED),
+        (drawn.refracted, &labels.refracted, REFRACTED),
+    ] {
+        if shown {
+            marks.push((
+                label.clone(),
+                Box::new(move |c: &mut Canvas, at: Vec2| {
+                    c.arrow(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.0, 8.0, colour)
+                }),
+            ));
+        }
     }
     if drawn.outline {
         marks.push((

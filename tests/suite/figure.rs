@@ -475,3 +475,52 @@ fn a_groups_box_is_drawn_faint_and_the_hit_triangle_outlined() {
             .any(|l| l == "group box" || l == "hit triangle")
     );
 }
+
+#[test]
+fn the_legend_names_every_mark_drawn_and_only_those() {
+    let names = |f: &Figure| -> Vec<String> { f.legend.clone() };
+    let has = |f: &Figure, label: &str| names(f).iter().any(|l| l == label);
+    // The camera example: its camera, no light.
+    let (world, f) = example_figure("camera");
+    assert!(world.camera.is_some());
+    assert!(has(&f, "camera") && !has(&f, "light"), "{:?}", f.legend);
+    // The glass example: a light, a reflected and a refracted ray, no camera.
+    let (world, f) = example_figure("glass");
+    assert!(
+        world.bounces.iter().any(|b| b.refracted) && world.bounces.iter().any(|b| !b.refracted)
+    );
+    for label in ["light", "reflected", "refracted"] {
+        assert!(has(&f, label), "{label}: {:?}", f.legend);
+    }
+    assert!(!has(&f, "camera") && !has(&f, "shadow ray blocked"));
+    // A floor lit by a light at its own height, hidden by a sphere standing on it between
+    // the point (3, 0, 0) and the light (−10, 0, 0): the blocked shadow ray is named.
+    let text = "[[objects]]\nshape = \"plane\"\n[[objects]]\nshape = \"sphere\"\ntranslate = [0, 1, 0]\n\
+        [[lights]]\nposition = [-10, 0, 0]\n[ray]\norigin = [3, 5, 0]\ndirection = [0, -1, 0]\n";
+    let raysteps::problem::Input::Scene(scene) =
+        raysteps::problem::Input::from_toml(text, "s.toml").unwrap()
+    else {
+        panic!("a scene")
+    };
+    let world =
+        figure::World::from_scene(&raysteps::solve::scene::solve_scene::<f64>(&scene).unwrap());
+    assert!(world.lights[0].shadowed);
+    let f = figure::render_world(&world, W, H, &figure::Labels::default());
+    assert!(
+        has(&f, "shadow ray blocked") && has(&f, "light"),
+        "{:?}",
+        f.legend
+    );
+    assert!(!has(&f, "reflected") && !has(&f, "refracted"));
+    // Situation A: none of them.
+    let (_, f) = example_figure("situation-a");
+    for label in [
+        "camera",
+        "light",
+        "shadow ray blocked",
+        "reflected",
+        "refracted",
+    ] {
+        assert!(!has(&f, label), "{label}: {:?}", f.legend);
+    }
+}
