@@ -321,7 +321,7 @@ pub fn scene_view<S: Scalar>(
                 object: r.object + 1,
                 name: name(r.object),
                 label: label(r.object),
-                face: hit.face_name,
+                face: hit.face_name.map(|f| face_shown(f, &t)),
                 t: policy.shown(&hit.t),
                 positive: hit.t.sign() == std::cmp::Ordering::Greater,
                 visible: Some(*r) == s.first_hit,
@@ -336,10 +336,11 @@ pub fn scene_view<S: Scalar>(
             name: name(r.object),
             label: label(r.object),
             called: called(r.object),
-            face: hit.face_name,
+            face: hit.face_name.map(|f| face_shown(f, &t)),
             t: policy.shown(&hit.t),
             point_world: policy.vector(&hit.point_world),
             normal_world: policy.vector(&hit.normal_world),
+            has_normal: hit.has_normal(),
         }
     });
     let head = HeadView {
@@ -401,4 +402,13 @@ pub fn scene_view<S: Scalar>(
         first_hit,
     };
     Ok(view)
+}
+
+/// A face as the documents name it: in words where the catalogue has them (a cylinder's
+/// or cone's `side`, `minimum` and `maximum` caps: "côté", "disque du bas"), else as math
+/// (a cube's `$+x$`).
+fn face_shown(face: &str, t: &Strings) -> String {
+    t.get(&format!("face_{face}"))
+        .cloned()
+        .unwrap_or_else(|| format!("${face}$"))
 }

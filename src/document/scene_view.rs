@@ -260,7 +260,7 @@ pub struct OrderShown {
     pub name: String,
     /// "2. sphère B" for a named object, "objet 2" for another: the object in a table.
     pub label: String,
-    pub face: Option<&'static str>,
+    pub face: Option<String>,
     pub t: Shown,
     pub positive: bool,
     pub visible: bool,
@@ -276,10 +276,12 @@ pub struct VisibleShown {
     pub label: String,
     /// "l'objet 2 (petite sphère)", "l'objet 2": the object in a sentence.
     pub called: String,
-    pub face: Option<&'static str>,
+    pub face: Option<String>,
     pub t: Shown,
     pub point_world: VectorShown,
     pub normal_world: VectorShown,
+    /// The surface has a normal there (not a cone's apex): the point can be shaded.
+    pub has_normal: bool,
 }
 
 /// One colour, per channel: exact where no highlight reaches it, else a decimal of its

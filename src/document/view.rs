@@ -78,6 +78,10 @@ pub struct HitView {
     /// The triangle hit (from 0), for a mesh.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub triangle: Option<u32>,
+    /// `true` at a point with no normal (a cone's apex): the normals are then the book's
+    /// zero vector, no direction. Left out where there is one.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub no_normal: bool,
 }
 
 /// One entry of a shape's work in the JSON output: a quantity, or a group of numbers
@@ -139,6 +143,7 @@ fn hit_view<S: Scalar>(h: &Hit<S>, triangle: Option<u32>) -> HitView {
             .as_ref()
             .map(|[u, v]| [NumberView::of(u), NumberView::of(v)]),
         triangle,
+        no_normal: !h.has_normal(),
     }
 }
 
@@ -644,6 +649,9 @@ pub struct HitShown {
     /// The ray meets the surface from the side opposite the shape's normal:
     /// n_o · v_o > 0 (the back of a plane, a sphere from the inside).
     pub back_face: bool,
+    /// The surface has a normal at the point (not at a cone's apex, where the book's
+    /// normal is the zero vector).
+    pub has_normal: bool,
 }
 
 /// The shape's part of the text, rendered from its partial `shape/<name>.<fmt>`.
@@ -932,6 +940,7 @@ impl DocumentView {
                     },
                     back_face: h.normal_object.dot(&s.ray_object.direction).sign()
                         == std::cmp::Ordering::Greater,
+                    has_normal: h.has_normal(),
                     slides_cos: policy.shown(&cos),
                     slides_angle: if policy.decimal_comma {
                         angle_text.replace('.', "{,}")

@@ -117,8 +117,12 @@ impl Scene {
                 .map(|h| h.t.sign() == std::cmp::Ordering::Greater)
                 .collect(),
             first_hit: s.first_hit,
-            normal_world: first.map(|h| v3(&h.normal_world)),
-            normal_object: first.map(|h| v3(&h.normal_object)),
+            normal_world: first
+                .filter(|h| h.has_normal())
+                .map(|h| v3(&h.normal_world)),
+            normal_object: first
+                .filter(|h| h.has_normal())
+                .map(|h| v3(&h.normal_object)),
             hit_triangle: first
                 .and_then(|h| s.shape.triangle_corners(h.face))
                 .map(|c| c.each_ref().map(v3)),
@@ -792,8 +796,9 @@ fn draw_legend(
             }),
         ));
     }
-    // The normal is drawn at the kept hit only: no hit, no normal in the legend.
-    if scene.first_hit.is_some() {
+    // The normal is drawn at the kept hit only: no hit (or no normal there), no normal in
+    // the legend.
+    if scene.first_hit.is_some() && scene.normal_world.is_some() {
         marks.push((
             labels.normal.clone(),
             Box::new(|c: &mut Canvas, at: Vec2| {

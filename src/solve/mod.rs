@@ -163,6 +163,14 @@ pub struct Hit<S> {
     pub normal_slides_raw: Vec3<S>,
 }
 
+impl<S: Scalar> Hit<S> {
+    /// Whether the surface has a normal at the point: not at a cone's apex, where the
+    /// book's normal is the zero vector.
+    pub fn has_normal(&self) -> bool {
+        !self.normal_object.is_zero()
+    }
+}
+
 /// The whole worked solution in one precision mode.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Solution<S> {
@@ -570,7 +578,12 @@ fn carry_back<S: Scalar>(
             Formulas::Textbook => ray_origin.add(&ray_direction.scale(t)),
             Formulas::Stable => p.object_to_world.transform_point(point_object),
         },
-        normal_world: normal_world_raw.normalized()?,
+        // No normal (the cone's apex, whose normal is the zero vector): none in the world.
+        normal_world: if normal_object.is_zero() {
+            Vec3::zero()
+        } else {
+            normal_world_raw.normalized()?
+        },
         normal_world_raw,
         normal_object,
     })
@@ -745,9 +758,13 @@ pub(crate) fn solve_object<S: Scalar>(
             Formulas::Stable => h.point_world.clone(),
         };
         hits.push(Hit {
-            normal_slides: object_to_world
-                .transform_vector(&h.normal_object)
-                .normalized()?,
+            normal_slides: if h.normal_object.is_zero() {
+                Vec3::zero()
+            } else {
+                object_to_world
+                    .transform_vector(&h.normal_object)
+                    .normalized()?
+            },
             normal_slides_image: object_to_world.transform_point(&h.normal_object),
             normal_slides_raw: object_to_world
                 .transform_point(&h.normal_object)

@@ -163,7 +163,8 @@ fn solve_within_limits<S: Scalar>(
         None => Vec::new(),
     };
     let shading = match first_hit {
-        Some(r) if !scene.lights.is_empty() => {
+        // A point with no normal (a cone's apex) cannot be shaded: the correction says so.
+        Some(r) if !scene.lights.is_empty() && objects[r.object].hits[r.hit].has_normal() => {
             let hit = &objects[r.object].hits[r.hit];
             let crossings: Vec<usize> = order.iter().map(|c| c.object).collect();
             let at = order.iter().position(|c| *c == r).unwrap_or_default();

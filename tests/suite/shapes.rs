@@ -549,8 +549,10 @@ fn the_books_cone_scenarios() {
     Shape::<Exact>::intersect::<Full>(&apex, &ray, Formulas::Textbook, &mut hits).unwrap();
     let found: Vec<Exact> = hits.into_iter().map(|h| h.t).collect();
     assert_eq!(found, [e("5")]);
-    let err = solve::<Exact>(&cone("", ["0", "0", "-5"], ["0", "0", "1"])).unwrap_err();
-    assert!(err.to_string().contains("apex"), "{err}");
+    // The hit at the apex is kept, with no normal there.
+    let s = solve::<Exact>(&cone("", ["0", "0", "-5"], ["0", "0", "1"])).unwrap();
+    assert_eq!(ts(&s), [e("5")]);
+    assert!(!s.hits[0].has_normal());
     let d = "1/sqrt(3)";
     let s = solve::<Exact>(&cone("", ["0", "0", "-5"], [d, d, d])).unwrap();
     let got: Vec<f64> = ts(&s).iter().map(Exact::to_f64).collect();
@@ -602,7 +604,8 @@ fn the_books_cone_scenarios() {
         normal(["-1", "-1", "0"]).unwrap().to_array(),
         [e("-sqrt(2)/2"), e("sqrt(2)/2"), e("0")]
     );
-    assert!(normal(["0", "0", "0"]).is_err());
+    // The book's third normal scenario: at the apex, vector(0, 0, 0), which is no normal.
+    assert!(normal(["0", "0", "0"]).unwrap().is_zero());
 }
 
 #[test]
@@ -610,8 +613,11 @@ fn cone_edge_cases() {
     // Through the apex along the axis of x: o = (−2, 0, 0), v = (1, 0, 0): A = 1, B = −4,
     // C = 4, Δ = 0: the double root t = 2 is the apex, where there is no normal.
     let p = cone("", ["-2", "0", "0"], ["1", "0", "0"]);
-    let err = solve::<Exact>(&p).unwrap_err().to_string();
-    assert!(err.contains("apex"), "{err}");
+    let s = solve::<Exact>(&p).unwrap();
+    assert_eq!(ts(&s), [e("2")]);
+    assert!(!s.hits[0].has_normal());
+    assert!(says(&correction(&p), "side_zero_apex"));
+    assert!(says(&correction(&p), "no_normal_apex"));
     // Along a line of the cone: o = (−1, −1, 0), v = (1, 1, 0): A = B = C = 0, no side hit.
     let p = cone("", ["-1", "-1", "0"], ["1", "1", "0"]);
     assert!(solve::<Exact>(&p).unwrap().hits.is_empty());
@@ -1058,4 +1064,98 @@ fn the_cones_quadratic_with_a_negative_or_zero_says_why() {
     assert_eq!(t, ["15/16"]);
     let md = render_text(&along, &options).unwrap();
     assert!(says(&md, "side_single_root_cone"), "{md}");
+}
+
+/// A document of `toml` in English, in `format`.
+fn document_of(toml: &str, format: Format) -> String {
+    let input = raysteps::problem::Input::from_toml(toml, "apex.toml").unwrap();
+    let options = Options {
+        lang: Some(raysteps::problem::Lang::En),
+        figure: false,
+        ..Options::new(format)
+    };
+    raysteps::document::render_input_text(&input, &options).unwrap()
+}
+
+#[test]
+fn a_ray_through_the_cones_apex_is_a_correction_with_no_normal() {
+    // Worked by hand: the cone moved up by 2; in object space the ray is (−3, 1, 0) +
+    // (3, −1, 0)t, A = 9 − 1 = 8, B = 2(−9 + 1) = −16, C = 9 − 1 = 8, Δ = 0: the double
+    // root t = 1 is the point (0, 0, 0), the apex, (0, 2, 0) in the world. The side's
+    // normal (x, ∓√(x² + z²), z) is the zero vector there: no normal.
+    let problem = "[object]\nshape = \"cone\"\nminimum = -1\nmaximum = 1\ntranslate = [0, 2, 0]\n\
+        [ray]\norigin = [-3, 3, 0]\ndirection = [3, -1, 0]\n";
+    let v: serde_json::Value = serde_json::from_str(&document_of(problem, Format::Json)).unwrap();
+    let hit = &v["hits"][0];
+    assert_eq!(hit["t"]["exact"], "1");
+    assert_eq!(hit["no_normal"], true);
+    let p: Vec<&str> = (0..3)
+        .map(|k| hit["point_world"][k]["exact"].as_str().unwrap())
+        .collect();
+    assert_eq!(p, ["0", "2", "0"]);
+    let say = crate::common::lit::say;
+    for format in [Format::Markdown, Format::Latex] {
+        let text = document_of(problem, format);
+        assert!(text.contains(&say("side_zero_apex")), "{text}");
+        assert!(!text.contains(&say("side_zero")), "{text}");
+        assert!(text.contains(&say("no_normal_apex")), "{text}");
+        assert!(text.contains(&say("answer_no_normal")), "{text}");
+        assert!(
+            !text.contains("\\frac{\\vec n_m}"),
+            "no normal is normalised: {text}"
+        );
+    }
+    // The checker: "none" is the normal's answer, and the zero vector is no normal.
+    let p = Problem::from_toml(problem, "apex.toml").unwrap();
+    let report =
+        |answers: &str| raysteps::class::check::check(&p, answers, "answers.toml", 1e-3).unwrap();
+    assert!(report("t = 1\nnormal_world = \"none\"\n").all_correct());
+    assert!(!report("normal_world = [0, 0, 0]\n").all_correct());
+    // Lit, in a scene: the apex is seen and cannot be shaded; no colour is asked.
+    let scene = "[[objects]]\nshape = \"cone\"\nminimum = -1\nmaximum = 1\ntranslate = [0, 2, 0]\n\
+        [[objects]]\nshape = \"plane\"\n[[lights]]\nposition = [-5, 10, -5]\n\
+        [ray]\norigin = [-3, 3, 0]\ndirection = [3, -1, 0]\n";
+    let v: serde_json::Value = serde_json::from_str(&document_of(scene, Format::Json)).unwrap();
+    assert_eq!(v["first_hit"]["object"], 0);
+    assert!(v["shading"].is_null(), "{}", v["shading"]);
+    let md = document_of(scene, Format::Markdown);
+    assert!(md.contains(&say("shading_no_normal")), "{md}");
+    assert!(!md.contains(&say("shading_black")), "{md}");
+    let raysteps::problem::Input::Scene(s) =
+        raysteps::problem::Input::from_toml(scene, "s.toml").unwrap()
+    else {
+        panic!("a scene")
+    };
+    let key = raysteps::class::check::scene::SceneKey::new(
+        &s,
+        Default::default(),
+        raysteps::problem::Lang::En,
+    )
+    .unwrap();
+    assert!(
+        key.steps
+            .iter()
+            .all(|k| !matches!(k.step, raysteps::class::check::Step::Shade(_)))
+    );
+    // Both compile to PDF, in both languages (their sentences are TeX-safe).
+    if crate::common::tool("pdflatex") {
+        let dir = tempfile::tempdir().unwrap();
+        for (name, text) in [("apex", problem), ("apex-scene", scene)] {
+            let file = dir.path().join(format!("{name}.toml"));
+            std::fs::write(&file, text).unwrap();
+            for lang in ["fr", "en"] {
+                let out = std::process::Command::new(env!("CARGO_BIN_EXE_raysteps"))
+                    .args(["solve", "--format", "pdf", "--lang", lang, "--force", "-o"])
+                    .arg(dir.path().join(lang))
+                    .arg(&file)
+                    .output()
+                    .unwrap();
+                assert!(
+                    out.status.success(),
+                    "{name} {lang}: {}",
+                    String::from_utf8_lossy(&out.stderr)
+                );
+            }
+        }
+    }
 }

@@ -487,6 +487,12 @@ fn read_steps(
         |span: Option<Range<usize>>, message: String| answers_error(text, file, span, message);
     // The numbers of an array (a matrix's rows one after the other), each with its literal.
     let list = |v: &toml::Value, span: &Range<usize>, n: usize, what: &str| {
+        // "none" for a vector (a point with no normal, a miss's point): no value.
+        if let toml::Value::String(one) = v
+            && read_value(one) == Given::NoHit
+        {
+            return Ok(vec![Given::NoHit]);
+        }
         // A vector typed in one string, "(−0,470 ; 2,265 ; 0)": its items, read as typed.
         if let toml::Value::String(one) = v
             && n > 1

@@ -142,9 +142,14 @@ fn hit_steps<S: Scalar, T>(h: &Hit<S>, f: &impl Fn(&S) -> T) -> Vec<(Step, Vec<T
         (Step::T, vec![f(&h.t)]),
         (Step::PointObject, v(&h.point_object)),
         (Step::PointWorld, v(&h.point_world)),
-        (Step::NormalObject, v(&h.normal_object)),
-        (Step::NormalWorld, v(&h.normal_world)),
     ];
+    // No normal at a cone's apex: "none" is the answer there.
+    if h.has_normal() {
+        out.extend([
+            (Step::NormalObject, v(&h.normal_object)),
+            (Step::NormalWorld, v(&h.normal_world)),
+        ]);
+    }
     if let Some([u, w]) = &h.barycentric {
         out.extend([(Step::U, vec![f(u)]), (Step::V, vec![f(w)])]);
     }
@@ -267,19 +272,21 @@ pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) ->
         )
     };
     let first = exact.first_hit.map(|i| &exact.hits[i]);
+    // The normal's slips need a normal (none at a cone's apex).
+    let normal = first.filter(|h| h.has_normal());
     let one = |step: Step, values: Vec<f64>| Some(BTreeMap::from([(step, values)]));
     match mistake {
-        Mistake::NormalNotInverseTranspose => one(Step::NormalWorld, flat(&first?.normal_slides)),
-        Mistake::NormalNotNormalised => one(Step::NormalWorld, flat(&first?.normal_world_raw)),
+        Mistake::NormalNotInverseTranspose => one(Step::NormalWorld, flat(&normal?.normal_slides)),
+        Mistake::NormalNotNormalised => one(Step::NormalWorld, flat(&normal?.normal_world_raw)),
         Mistake::NormalFlipped => {
-            let h = first?;
+            let h = normal?;
             let minus = |v: &Vec3<Exact>| flat(v).iter().map(|c| -c).collect();
             Some(BTreeMap::from([
                 (Step::NormalWorld, minus(&h.normal_world)),
                 (Step::NormalObject, minus(&h.normal_object)),
             ]))
         }
-        Mistake::ObjectNormalAsWorld => one(Step::NormalWorld, flat(&first?.normal_object)),
+        Mistake::ObjectNormalAsWorld => one(Step::NormalWorld, flat(&normal?.normal_object)),
         // With u = v/|v| in object space, the same point is reached at t·|v|.
         Mistake::DirectionNormalised => {
             ray_scaled(problem, exact, length(&exact.ray_object.direction))

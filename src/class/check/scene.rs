@@ -151,8 +151,9 @@ impl SceneKey {
                 tolerance,
                 lang,
             )),
-            // A lit scene whose ray sees nothing: its colour is black.
-            _ if !scene.lights.is_empty() => steps.push(KeyStep::of_values(
+            // A lit scene whose ray sees nothing: its colour is black. (A point seen with no
+            // normal, a cone's apex, has no colour to ask.)
+            (_, None) if !scene.lights.is_empty() => steps.push(KeyStep::of_values(
                 Step::Shade(super::shading::ShadeStep::Colour),
                 vec![Exact::from(0); 3],
                 tolerance,

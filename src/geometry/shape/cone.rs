@@ -65,7 +65,9 @@ impl<S: Scalar> Shape<S> for Cone<S> {
         }
         let r = (point.x.clone() * &point.x + &(point.z.clone() * &point.z)).sqrt()?;
         if r.is_zero() {
-            return Err(ArithError::DivisionByZero);
+            // The apex: the surface has no normal there. The book's is the zero vector
+            // (x, ∓√(x² + z²), z) = 0, which the correction says is no normal.
+            return Ok(Vec3::zero());
         }
         let y = if point.y.sign() == std::cmp::Ordering::Greater {
             -r
@@ -129,7 +131,14 @@ impl<S: Scalar> Shape<S> for Cone<S> {
     }
 
     fn view(&self, work: &Revolved<S>, policy: &impl ShowNumbers) -> serde_json::Value {
-        revolved::view(work, &self.extent, policy)
+        let mut view = revolved::view(work, &self.extent, policy);
+        // A double root at y = 0 is the apex (x² + z² = y² = 0): the ray's line passes
+        // through it, which it meets alone, not tangent to the side.
+        let through_apex = work.discriminant.is_zero()
+            && !work.a.is_zero()
+            && work.roots.first().is_some_and(|r| r.y.is_zero());
+        view["through_apex"] = serde_json::json!(through_apex);
+        view
     }
 }
 
