@@ -413,6 +413,11 @@
         if (parts) texts = parts;
       }
       const filled = texts.filter((t) => t.trim() !== "").length;
+      const boxes = field.inputs.map((name) => document.querySelector('input[name="' + name + '"]'));
+      // A step not right marks its boxes invalid; the verdict is read with them.
+      const invalid = (yes) =>
+        boxes.forEach((b) => (yes ? b.setAttribute("aria-invalid", "true") : b.removeAttribute("aria-invalid")));
+      invalid(false);
       out.replaceChildren();
       out.removeAttribute("data-mistake");
       out.removeAttribute("data-consistent");
@@ -425,6 +430,7 @@
       if (filled < texts.length) {
         out.setAttribute("data-verdict", "unreadable");
         out.textContent = say.exercise_incomplete;
+        invalid(true);
         continue;
       }
       const values = texts.map(readValue);
@@ -436,6 +442,7 @@
         tries[field.step] = (tries[field.step] || 0) + 1;
       }
       out.setAttribute("data-verdict", verdict);
+      invalid(verdict !== "right");
       const line = document.createElement("span");
       line.textContent = feedback(field, entry, values, judged.verdicts, verdict);
       out.appendChild(line);
@@ -471,8 +478,12 @@
   const reveal = document.getElementById("show-correction");
   if (reveal) {
     reveal.addEventListener("click", () => {
-      document.getElementById("correction").hidden = false;
+      const correction = document.getElementById("correction");
+      correction.hidden = false;
       reveal.hidden = true;
+      // The correction comes into view and takes the keyboard's focus.
+      correction.scrollIntoView();
+      correction.focus();
       // With the correction open, the feedback may say every expected value.
       correctionOpen = true;
     });

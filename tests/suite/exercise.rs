@@ -537,3 +537,50 @@ fn the_notation_examples_are_no_examples_answer() {
         }
     }
 }
+
+/// The page for screen readers and phones (#30): one live region (the summary), each box
+/// described by its step's feedback, the boxes of a step not right marked aria-invalid,
+/// the correction focused when opened, and at 390 px a vector's three boxes on one line
+/// with nothing scrolling sideways.
+#[test]
+fn the_page_reads_well_to_a_screen_reader_and_fits_a_phone() {
+    if !driver() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let problem = root().join("examples/situation-a.toml");
+    let out = raysteps(&[
+        "exercise",
+        problem.to_str().unwrap(),
+        "-o",
+        dir.path().to_str().unwrap(),
+        "--steps",
+        "t,point_world,normal_world",
+    ]);
+    assert!(out.status.success(), "{out:?}");
+    let page = dir.path().join("situation-a.html");
+    // t wrong (the second root), the point right ((3, 4, 0) + (3 − 2√10/5)·(−2, −1, 0),
+    // as worked in situation_a.rs), the normal left empty.
+    let state = crate::common::page_script(
+        "access.mjs",
+        &serde_json::json!({
+            "page": page.display().to_string(),
+            "inputs": { "t": "4,26", "point_world.0": "-0,470", "point_world.1": "2,265", "point_world.2": "0" },
+        }),
+    );
+    assert_eq!(state["live"], 1, "{state}");
+    assert_eq!(state["invalid"], serde_json::json!(["t"]), "{state}");
+    assert_eq!(state["described"], state["inputs"], "{state}");
+    assert_eq!(state["focused"], "correction", "{state}");
+    for tops in state["lines"].as_array().unwrap() {
+        let tops: Vec<f64> = tops
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|t| t.as_f64().unwrap())
+            .collect();
+        assert!(tops.iter().all(|t| (t - tops[0]).abs() < 1.0), "{state}");
+    }
+    assert_eq!(state["lines"].as_array().unwrap().len(), 2, "{state}");
+    assert!(state["scroll_width"].as_f64().unwrap() <= 390.0, "{state}");
+}
