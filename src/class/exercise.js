@@ -212,9 +212,16 @@
     return v === null ? { kind: "unreadable", text: written } : { kind: "exact", value: v };
   }
 
+  // answer.rs `rgb8_agrees`: an 8-bit channel is the value × 255 rounded, either way at a half.
+  function rgb8Agrees(byte, value) {
+    return Number.isFinite(value) && Math.abs(byte - Math.min(Math.max(value, 0), 1) * 255) <= 0.5 + 1e-9;
+  }
+
   // key.rs `KeyValue::judge`.
   function judgeValue(given, expected) {
     switch (given.kind) {
+      case "rgb8":
+        return rgb8Agrees(given.value, expected.value) ? "right" : "wrong";
       case "exact":
         return Math.abs(given.value - expected.value) <= 1e-9 * expected.margin ||
           Math.abs(given.value - expected.value) <= expected.negligible
@@ -266,6 +273,7 @@
       // key.rs `KeyMistake::reproduces`: within the margin, or the mistake's value
       // correctly rounded to the figures written, with at least sig_figs of them.
       const reproduces = (m, g, k) => {
+        if (g.kind === "rgb8") return rgb8Agrees(g.value, m.values[k]);
         if (g.kind !== "exact" && g.kind !== "decimal") return false;
         if (Math.abs(g.value - m.values[k]) <= m.margins[k]) return true;
         if (g.kind !== "decimal" || g.figures < key.judging.sig_figs) return false;
@@ -427,13 +435,26 @@
         out.textContent = say.exercise_empty;
         continue;
       }
-      if (filled < texts.length) {
+      const hexInFirst =
+        field.step === "shading.colour" && /^#?[0-9a-fA-F]{6}$/.test(texts[0].trim()) && filled === 1;
+      if (filled < texts.length && !hexInFirst) {
         out.setAttribute("data-verdict", "unreadable");
         out.textContent = say.exercise_incomplete;
         invalid(true);
         continue;
       }
-      const values = texts.map(readValue);
+      // The colour seen on 8 bits: "#c32727" in its first box, or three integers one of
+      // which is above 1 (answer.rs `rgb8_of`).
+      let values = texts.map(readValue);
+      if (field.step === "shading.colour") {
+        const hex = /^#?([0-9a-fA-F]{6})$/.exec(texts[0].trim());
+        const ints = texts.map((t) => t.trim()).filter((t) => /^[0-9]+$/.test(t)).map(Number);
+        if (hex && texts.slice(1).every((t) => t.trim() === "")) {
+          values = [0, 2, 4].map((k) => ({ kind: "rgb8", value: parseInt(hex[1].slice(k, k + 2), 16) }));
+        } else if (ints.length === 3 && ints.some((i) => i > 1) && ints.every((i) => i <= 255)) {
+          values = ints.map((i) => ({ kind: "rgb8", value: i }));
+        }
+      }
       const judged = judgeStep(entry, values);
       const verdict = worst(judged.verdicts);
       typed[field.step] = { values: values, verdict: verdict, out: out };

@@ -127,10 +127,27 @@ struct Field {
 /// The fields of `step`, of `of` in a scene, whose name the file gives (`named`).
 fn field(step: Step, of: Of, named: Option<&str>, t: &Strings) -> Field {
     let bare = step.name();
-    let label = t
-        .get(&format!("field_{bare}"))
-        .cloned()
-        .unwrap_or_else(|| bare.to_owned());
+    let label = match step {
+        // An illumination step: its label, after its light's for a light's part.
+        Step::Shade(shade) => {
+            let (key, light) = shade.label_key();
+            let label = t.get(&key).cloned().unwrap_or_else(|| bare.to_owned());
+            match light {
+                Some(k) => format!(
+                    "{} — {label}",
+                    t.get("light_heading")
+                        .cloned()
+                        .unwrap_or_default()
+                        .replace("NUMBER", &k.to_string())
+                ),
+                None => label,
+            }
+        }
+        _ => t
+            .get(&format!("field_{bare}"))
+            .cloned()
+            .unwrap_or_else(|| bare.to_owned()),
+    };
     let heading = |key: &str, k: usize| {
         let heading = t
             .get(key)
@@ -335,6 +352,18 @@ pub fn exercise_page_of(
                 default.push((Step::T, Of::Object(k + 1)));
             }
             default.extend(SCENE_STEPS.iter().map(|s| (*s, Of::Problem)));
+            // A lit scene asks its illumination too: by default the colour seen.
+            if !s.lights.is_empty() {
+                known.extend(
+                    crate::class::check::shading::shading_steps(s.lights.len())
+                        .into_iter()
+                        .map(|step| (step, Of::Problem)),
+                );
+                default.push((
+                    Step::Shade(crate::class::check::shading::ShadeStep::Colour),
+                    Of::Problem,
+                ));
+            }
             (known, default)
         }
     };

@@ -192,11 +192,26 @@ pub fn scene_statement_text(scene: &Scene, t: &Strings) -> String {
         let label = object_label(scene, k, t);
         // An object in groups is stated by its own placement; each group's follows.
         let own = &object.transform[..scene.own_steps[k].min(object.transform.len())];
-        out.push(format!(
+        let mut text = format!(
             "{label}{} {}",
             say(t, "colon"),
             object_text(object, own, !scene.groups_of(k).is_empty(), t)
-        ));
+        );
+        // A lit scene's materials, which its colour is worked from.
+        if !scene.lights.is_empty() {
+            text = format!("{text} {}", material_text(&object.material, t));
+        }
+        out.push(text);
+    }
+    for light in &scene.lights {
+        out.push(
+            say(t, "moodle_light")
+                .replace("POSITION", &triple(&light.position))
+                .replace("INTENSITY", &triple(&light.intensity)),
+        );
+    }
+    if !scene.lights.is_empty() && scene.depth > 0 {
+        out.push(say(t, "moodle_depth").replace("DEPTH", &scene.depth.to_string()));
     }
     for g in 0..scene.groups.len() {
         out.push(group_text(scene, g, t));
@@ -216,6 +231,32 @@ pub fn scene_statement_text(scene: &Scene, t: &Strings) -> String {
             .replace("ROW", &c.pixel[1].to_string()),
     });
     out.join(" ")
+}
+
+/// A material in a sentence: its colour and Phong's coefficients, and what it reflects
+/// and lets through when it does.
+fn material_text(m: &crate::problem::Material, t: &Strings) -> String {
+    let mut text = say(t, "moodle_material")
+        .replace("COLOUR", &triple(&m.colour))
+        .replace("AMBIENT", &m.ambient.to_unicode())
+        .replace("DIFFUSE", &m.diffuse.to_unicode())
+        .replace("SPECULAR", &m.specular.to_unicode())
+        .replace("SHININESS", &m.shininess.to_string());
+    if !m.reflective.is_zero() {
+        text = format!(
+            "{text} {}",
+            say(t, "moodle_reflective").replace("REFLECTIVE", &m.reflective.to_unicode())
+        );
+    }
+    if !m.transparency.is_zero() {
+        text = format!(
+            "{text} {}",
+            say(t, "moodle_transparent")
+                .replace("TRANSPARENCY", &m.transparency.to_unicode())
+                .replace("INDEX", &m.refractive_index.to_unicode())
+        );
+    }
+    text
 }
 
 /// "Objet 2 (sphère B)", or "Objet 2".
@@ -522,6 +563,18 @@ fn scene_question(
         step(Step::NormalWorld),
     ) {
         body.push_str(&hit_fields(time, point, normal, shape, &judging, t));
+    }
+    // The colour seen, in a lit scene.
+    if let Some(colour) = key.steps.iter().find(|s| {
+        s.step == Step::Shade(crate::class::check::shading::ShadeStep::Colour)
+            && !s.values.is_empty()
+    }) && visible.is_some()
+    {
+        body.push_str(&format!(
+            "<p>{} {}</p>",
+            question_text(&say(t, "moodle_colour_question")),
+            vector(colour, shape, &judging, t)
+        ));
     }
     // The visible mesh's hit triangle.
     if let Some(k) = visible

@@ -205,9 +205,10 @@ fn typed(text: &str) -> BTreeMap<String, String> {
         } else if let Some(vector) = value
             .strip_prefix('"')
             .and_then(|v| v.strip_suffix('"'))
-            .filter(|v| v.starts_with('(') || v.contains(';'))
+            .filter(|v| v.starts_with('(') || v.contains(';') || v.starts_with('#'))
         {
-            // A vector typed in one string is pasted into the step's first box.
+            // A vector typed in one string (a colour's #rrggbb too) is pasted into the
+            // step's first box.
             out.insert(format!("{key}.0"), vector.to_owned());
         } else {
             out.insert(key.to_owned(), items(value).join(""));
@@ -383,6 +384,7 @@ fn the_page_judges_as_check_does_and_asks_nothing_of_the_network() {
             "box-behind.toml",
             "mesh.toml",
             "triangle-bary.toml",
+            "book-world.toml",
         ];
         let steps = if asks_given.iter().any(|s| problem.ends_with(s)) {
             scene_steps.as_str()

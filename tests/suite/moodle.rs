@@ -358,3 +358,38 @@ fn fields_after(q: &Value, words: &str) -> Value {
         .unwrap();
     q["fields"][number - 1].clone()
 }
+
+#[test]
+fn a_lit_scene_states_its_materials_and_lights_and_asks_the_colour() {
+    if !common::tool("node") {
+        return;
+    }
+    // The book's default world (tests/answers/problems/book-world.toml): its "shading an
+    // intersection" colour is (0.38066, 0.47583, 0.2855).
+    let q = &quiz_of(&root().join("tests/answers/problems/book-world.toml"), "en")[0];
+    let text = q["text"].as_str().unwrap();
+    assert!(
+        text.contains("A point light is at (−10, 10, −10), with intensity (1, 1, 1)."),
+        "{text}"
+    );
+    assert!(
+        text.contains("Its material: colour (4/5, 1, 3/5), ambient 1/10, diffuse 7/10, specular 1/5, shininess 200."),
+        "{text}"
+    );
+    let at = text.find("The colour the ray sees").unwrap();
+    let first: usize = text[at..]
+        .split("{#")
+        .nth(1)
+        .unwrap()
+        .split('}')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    for (k, book) in [0.38066, 0.47583, 0.2855].into_iter().enumerate() {
+        let field = &q["fields"][first - 1 + k];
+        let right = &field["answers"][0];
+        assert_eq!(right["fraction"], 1);
+        assert!((f(&right["answer"]) - book).abs() < 1e-5, "{field}");
+    }
+}

@@ -782,6 +782,25 @@ fn check_names_the_phong_slips() {
     // The book's colour, to its five figures, is right.
     let r = checked(&world, "shading.colour = [0.38066, 0.47583, 0.2855]\n");
     assert!(r.all_correct());
+    // On 8 bits, as a student's image holds it: (0.38066, 0.47583, 0.2855) × 255 =
+    // (97.07, 121.34, 72.80), rounded (97, 121, 73), #617949; one step off is wrong, and
+    // 8-bit values of the self-shadowed ambient (0.08, 0.1, 0.06) × 255 → (20, 26, 15)
+    // are that slip's.
+    for right in [
+        "shading.colour = [97, 121, 73]\n",
+        "shading.colour = \"#617949\"\n",
+        "shading.colour = \"617949\"\n",
+    ] {
+        assert!(checked(&world, right).all_correct(), "{right}");
+    }
+    assert!(!checked(&world, "shading.colour = [97, 122, 73]\n").all_correct());
+    assert_eq!(
+        verdict(
+            &checked(&world, "shading.colour = \"#141a0f\"\n"),
+            "shading.colour"
+        ),
+        (false, vec![Mistake::ShadowSelfHit])
+    );
 }
 
 #[test]

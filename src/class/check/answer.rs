@@ -36,6 +36,42 @@ pub enum Given {
     /// An expression whose exact value takes more than [`ANSWER_CPU_TIME`] to work out or
     /// to judge (`(1 + √2 + … + √47)^64`); the text as written.
     TooLarge(String),
+    /// A colour channel given on 8 bits (`#c32727`, `[195, 39, 39]`): right when it is the
+    /// channel × 255, rounded and clamped, as the correction's 8-bit colour.
+    Rgb8(u8),
+}
+
+/// Whether an 8-bit channel is the channel `value` in [0, 1] on 8 bits: value × 255
+/// (clamped) rounded to it, either way at a half (25.5 is 25 or 26, as renderers round
+/// either way).
+pub fn rgb8_agrees(byte: u8, value: f64) -> bool {
+    value.is_finite() && (f64::from(byte) - value.clamp(0.0, 1.0) * 255.0).abs() <= 0.5 + 1e-9
+}
+
+/// A colour as students write it on 8 bits: `#rrggbb` (or `rrggbb`), or three integers
+/// of which one at least is above 1 (three of 0 and 1 are the [0, 1] scale).
+fn rgb8_of(value: &toml::Value) -> Option<Vec<Given>> {
+    match value {
+        toml::Value::String(text) => {
+            let hex = text.trim();
+            let hex = hex.strip_prefix('#').unwrap_or(hex);
+            (hex.len() == 6 && hex.chars().all(|c| c.is_ascii_hexdigit())).then(|| {
+                (0..3)
+                    .map(|k| {
+                        Given::Rgb8(u8::from_str_radix(&hex[2 * k..2 * k + 2], 16).unwrap_or(0))
+                    })
+                    .collect()
+            })
+        }
+        toml::Value::Array(items) if items.len() == 3 => {
+            let ints: Vec<i64> = items.iter().filter_map(toml::Value::as_integer).collect();
+            (ints.len() == 3
+                && ints.iter().any(|&i| i > 1)
+                && ints.iter().all(|&i| (0..=255).contains(&i)))
+            .then(|| ints.iter().map(|&i| Given::Rgb8(i as u8)).collect())
+        }
+        _ => None,
+    }
 }
 
 /// The CPU time one answer may take to be read and judged: a student's expression is
@@ -47,7 +83,11 @@ impl Given {
     pub fn to_f64(&self) -> Option<f64> {
         match self {
             Given::Exact(x) | Given::Decimal { value: x, .. } => Some(x.to_f64()),
-            Given::NoHit | Given::Hit | Given::Unreadable(_) | Given::TooLarge(_) => None,
+            Given::NoHit
+            | Given::Hit
+            | Given::Unreadable(_)
+            | Given::TooLarge(_)
+            | Given::Rgb8(_) => None,
         }
     }
 }
@@ -588,6 +628,12 @@ fn read_steps(
             | Step::T => {
                 vec![given_of(v, Some(&text[span.clone()]))]
             }
+            // The colour seen, on 8 bits.
+            Step::Shade(crate::class::check::shading::ShadeStep::Colour)
+                if rgb8_of(v).is_some() =>
+            {
+                rgb8_of(v).unwrap_or_default()
+            }
             // A one-number illumination step may be written bare, as t is.
             Step::Shade(s) if s.size() == 1 && !matches!(v, toml::Value::Array(_)) => {
                 vec![given_of(v, Some(&text[span.clone()]))]
@@ -612,6 +658,9 @@ pub(super) fn rounded(v: f64, figures: usize) -> String {
 /// a decimal that is `value` correctly rounded to the figures written, with at least
 /// `sig_figs` of them. A mistake is named by it, and an error carried forward.
 pub(super) fn agrees(given: &Given, value: f64, margin: f64, sig_figs: usize) -> bool {
+    if let Given::Rgb8(b) = given {
+        return rgb8_agrees(*b, value);
+    }
     let Some(x) = given.to_f64() else {
         return false;
     };

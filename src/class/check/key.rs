@@ -170,7 +170,8 @@ impl KeyValue {
         match given {
             Given::Exact(x) if *x == self.exact => Verdict::Right,
             Given::Exact(x) if (x.to_f64() - self.value).abs() <= self.negligible => Verdict::Right,
-            Given::Exact(_) | Given::NoHit | Given::Hit => Verdict::Wrong,
+            Given::Rgb8(b) if super::answer::rgb8_agrees(*b, self.value) => Verdict::Right,
+            Given::Exact(_) | Given::NoHit | Given::Hit | Given::Rgb8(_) => Verdict::Wrong,
             Given::Unreadable(_) | Given::TooLarge(_) => Verdict::Unreadable,
             Given::Decimal { value, figures } => {
                 if (value.to_f64() - self.value).abs() <= self.margin {

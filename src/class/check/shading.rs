@@ -39,7 +39,7 @@ impl LightPart {
         LightPart::Specular,
     ];
 
-    fn name(self) -> &'static str {
+    pub fn name(self) -> &'static str {
         match self {
             LightPart::Lightv => "lightv",
             LightPart::LightDotNormal => "light_dot_normal",
@@ -90,6 +90,19 @@ impl ShadeStep {
             ShadeStep::RefractedColour => "shading.refracted.colour",
             ShadeStep::Schlick => "shading.schlick",
             ShadeStep::Colour => "shading.colour",
+        }
+    }
+
+    /// The catalogue key of its field's label on the exercise page (`field_shading_colour`,
+    /// a light's part without its number: `field_shading_ambient`), and the light's number
+    /// from 1 for a light's step.
+    pub fn label_key(self) -> (String, Option<usize>) {
+        match self {
+            ShadeStep::Light(k, part) => (
+                format!("field_shading_{}", part.name()),
+                Some(usize::from(k) + 1),
+            ),
+            other => (format!("field_{}", other.name().replace('.', "_")), None),
         }
     }
 
