@@ -629,11 +629,7 @@ fn read_steps(
                 vec![given_of(v, Some(&text[span.clone()]))]
             }
             // The colour seen, on 8 bits.
-            Step::Shade(crate::class::check::shading::ShadeStep::Colour)
-                if rgb8_of(v).is_some() =>
-            {
-                rgb8_of(v).unwrap_or_default()
-            }
+            _ if step.takes_rgb8() && rgb8_of(v).is_some() => rgb8_of(v).unwrap_or_default(),
             // A one-number illumination step may be written bare, as t is.
             Step::Shade(s) if s.size() == 1 && !matches!(v, toml::Value::Array(_)) => {
                 vec![given_of(v, Some(&text[span.clone()]))]

@@ -98,6 +98,12 @@ impl Step {
         }
     }
 
+    /// Whether the step is a colour a student may give on 8 bits (`#c32727`): the colour
+    /// seen.
+    pub fn takes_rgb8(self) -> bool {
+        self == Step::Shade(shading::ShadeStep::Colour)
+    }
+
     /// Whether the step is a yes or no (`hit`, `box_hit`): answered `true` / `false`,
     /// "oui" / "non".
     pub fn is_boolean(self) -> bool {
