@@ -343,11 +343,11 @@ fn a_scene_with_groups_asks_each_box_and_a_mesh_its_triangle() {
     );
 }
 
-/// The first field after `words` in the question's text.
-fn fields_after(q: &Value, words: &str) -> Value {
+/// The number (from 1) of the first field after `words` in the question's text.
+fn field_after(q: &Value, words: &str) -> usize {
     let text = q["text"].as_str().unwrap();
     let at = text.find(words).unwrap();
-    let number: usize = text[at..]
+    text[at..]
         .split("{#")
         .nth(1)
         .unwrap()
@@ -355,8 +355,12 @@ fn fields_after(q: &Value, words: &str) -> Value {
         .next()
         .unwrap()
         .parse()
-        .unwrap();
-    q["fields"][number - 1].clone()
+        .unwrap()
+}
+
+/// The first field after `words`.
+fn fields_after(q: &Value, words: &str) -> Value {
+    q["fields"][field_after(q, words) - 1].clone()
 }
 
 #[test]
@@ -376,16 +380,7 @@ fn a_lit_scene_states_its_materials_and_lights_and_asks_the_colour() {
         text.contains("Its material: colour (4/5, 1, 3/5), ambient 1/10, diffuse 7/10, specular 1/5, shininess 200."),
         "{text}"
     );
-    let at = text.find("The colour the ray sees").unwrap();
-    let first: usize = text[at..]
-        .split("{#")
-        .nth(1)
-        .unwrap()
-        .split('}')
-        .next()
-        .unwrap()
-        .parse()
-        .unwrap();
+    let first = field_after(q, "The colour the ray sees");
     for (k, book) in [0.38066, 0.47583, 0.2855].into_iter().enumerate() {
         let field = &q["fields"][first - 1 + k];
         let right = &field["answers"][0];
