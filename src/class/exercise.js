@@ -437,6 +437,11 @@
       }
       const hexInFirst =
         field.step === "shading.colour" && /^#?[0-9a-fA-F]{6}$/.test(texts[0].trim()) && filled === 1;
+      // "none" in a vector's first box (a point with no normal): one answer, no value
+      // (answer.rs `read_steps`).
+      const noneInFirst =
+        texts.length > 1 && filled === 1 && readValue(texts[0]).kind === "no_hit";
+      if (noneInFirst) texts = [texts[0]];
       if (filled < texts.length && !hexInFirst) {
         out.setAttribute("data-verdict", "unreadable");
         out.textContent = say.exercise_incomplete;

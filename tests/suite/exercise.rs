@@ -205,7 +205,13 @@ fn typed(text: &str) -> BTreeMap<String, String> {
         } else if let Some(vector) = value
             .strip_prefix('"')
             .and_then(|v| v.strip_suffix('"'))
-            .filter(|v| v.starts_with('(') || v.contains(';') || v.starts_with('#'))
+            .filter(|v| {
+                v.starts_with('(')
+                    || v.contains(';')
+                    || v.starts_with('#')
+                    // "none" for a point or a normal, in its first box.
+                    || (*v == "none" && (key.contains("normal_") || key.contains("point_")))
+            })
         {
             // A vector typed in one string (a colour's #rrggbb too) is pasted into the
             // step's first box.
@@ -385,6 +391,7 @@ fn the_page_judges_as_check_does_and_asks_nothing_of_the_network() {
             "mesh.toml",
             "triangle-bary.toml",
             "book-world.toml",
+            "apex.toml",
         ];
         let steps = if asks_given.iter().any(|s| problem.ends_with(s)) {
             scene_steps.as_str()
