@@ -217,6 +217,32 @@
     return Number.isFinite(value) && Math.abs(byte - Math.min(Math.max(value, 0), 1) * 255) <= 0.5 + 1e-9;
   }
 
+  // A value as the page read it: a number to 4 significant figures with the page's
+  // decimal mark, "none", yes, or an 8-bit channel.
+  function shownAs(g) {
+    switch (g.kind) {
+      case "exact":
+      case "decimal": {
+        // A decimal with the figures typed; an expression's value, about, to 4 figures.
+        const about = g.kind === "exact" && !Number.isInteger(g.value);
+        const text = Number.isInteger(g.value)
+          ? String(g.value)
+          : g.kind === "decimal" && g.figures <= 15
+            ? g.value.toPrecision(g.figures)
+            : String(Number(g.value.toPrecision(4)));
+        return (about ? "≈ " : "") + text.replace("-", "−").replace(".", say.decimal_mark);
+      }
+      case "no_hit":
+        return say.exercise_read_none;
+      case "yes":
+        return say.moodle_yes;
+      case "rgb8":
+        return String(g.value) + "/255";
+      default:
+        return "?";
+    }
+  }
+
   // key.rs `KeyValue::judge`.
   function judgeValue(given, expected) {
     switch (given.kind) {
@@ -469,6 +495,11 @@
       }
       out.setAttribute("data-verdict", verdict);
       invalid(verdict !== "right");
+      // How the answer was read, as STACK shows it, before the verdict.
+      const read = document.createElement("span");
+      read.className = "read";
+      read.textContent = say.exercise_read_as + " " + values.map(shownAs).join(" ; ");
+      out.appendChild(read);
       const line = document.createElement("span");
       line.textContent = feedback(field, entry, values, judged.verdicts, verdict);
       out.appendChild(line);

@@ -593,3 +593,59 @@ fn the_page_reads_well_to_a_screen_reader_and_fits_a_phone() {
     assert_eq!(state["lines"].as_array().unwrap().len(), 2, "{state}");
     assert!(state["scroll_width"].as_f64().unwrap() <= 390.0, "{state}");
 }
+
+/// The page shows how it read each answer before its verdict (#30), as STACK does: a
+/// decimal with the figures typed and the page's decimal mark, an expression's value to
+/// 4 figures after "≈", "none" for no intersection — the student's own values only.
+#[test]
+fn the_page_says_how_it_read_each_answer() {
+    if !driver() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let problem = root().join("examples/situation-a.toml");
+    for (lang, t_typed, t_read, point_read) in [
+        ("fr", "4,26", "lu comme 4,26", "lu comme −0,470 ; 2,265 ; 0"),
+        (
+            "en",
+            "3 + 2√10/5",
+            "read as ≈ 4.265",
+            "read as −0.470 ; 2.265 ; 0",
+        ),
+    ] {
+        let out_dir = dir.path().join(lang);
+        let out = raysteps(&[
+            "exercise",
+            problem.to_str().unwrap(),
+            "-o",
+            out_dir.to_str().unwrap(),
+            "--steps",
+            "t,point_world",
+            "--lang",
+            lang,
+        ]);
+        assert!(out.status.success(), "{out:?}");
+        let page = out_dir.join("situation-a.html");
+        let inputs = BTreeMap::from([
+            ("t".to_owned(), t_typed.to_owned()),
+            (
+                "point_world.0".to_owned(),
+                if lang == "fr" { "-0,470" } else { "-0.470" }.to_owned(),
+            ),
+            (
+                "point_world.1".to_owned(),
+                if lang == "fr" { "2,265" } else { "2.265" }.to_owned(),
+            ),
+            ("point_world.2".to_owned(), "0".to_owned()),
+        ]);
+        let result = drive(&page, &[inputs], None);
+        let steps = &result["cases"][0]["steps"];
+        let text = |step: &str| steps[step]["text"].as_str().unwrap().to_owned();
+        assert!(text("t").starts_with(t_read), "{}", text("t"));
+        assert!(
+            text("point_world").starts_with(point_read),
+            "{}",
+            text("point_world")
+        );
+    }
+}
