@@ -422,6 +422,23 @@
       );
       if (ok) out.push(["point_world", ["t"]]);
     }
+    // The world normal from the student's object-space normal (carried.rs).
+    const n = typed.normal_object;
+    const w = typed.normal_world;
+    const readable = (e) =>
+      e && e.values.length === 3 && e.values.every((g) => g.kind === "exact" || g.kind === "decimal");
+    if (key.normal_to_world && wrong("normal_world") && readable(n) && readable(w)) {
+      const m = key.normal_to_world;
+      const raw = m.map((row) => row[0] * n.values[0].value + row[1] * n.values[1].value + row[2] * n.values[2].value);
+      const length = Math.hypot(...raw);
+      if (length > 0) {
+        const unit = raw.map((x) => x / length);
+        const ok = [0, 1, 2].every(
+          (k) => agrees(w.values[k], unit[k]) || Math.abs(w.values[k].value - unit[k]) <= key.judging.tolerance,
+        );
+        if (ok) out.push(["normal_world", ["normal_object"]]);
+      }
+    }
     for (const [step, from] of out) {
       const line = document.createElement("span");
       line.className = "consistent";

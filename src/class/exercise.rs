@@ -214,6 +214,9 @@ struct PageKey<'a> {
     /// (errors carried forward); none for a scene. The object-space ray is an answer and
     /// is not on the page.
     ray: Option<[[f64; 3]; 2]>,
+    /// (M(world→object))ᵀ's linear part, to judge the world normal from the student's own
+    /// object-space normal: only on a page that asks both (it holds both their keys).
+    normal_to_world: Option<[[f64; 3]; 3]>,
 }
 
 /// What the script reads: the key, the fields and the sentences.
@@ -476,6 +479,16 @@ pub fn exercise_page_of(
                         .as_ref()
                         .map(|c| [c.origin_world, c.direction_world]),
                     Keys::Scene(_) => None,
+                },
+                normal_to_world: match &keys {
+                    Keys::One(key, _)
+                        if [Step::NormalObject, Step::NormalWorld]
+                            .iter()
+                            .all(|s| fields.iter().any(|f| f.step == s.name())) =>
+                    {
+                        key.carry.as_ref().map(|c| c.normal_to_world)
+                    }
+                    _ => None,
                 },
                 judging: exercise.judging,
                 // Only the steps the page asks: the key of a step not asked would be an

@@ -652,6 +652,70 @@ fn a_later_step_is_judged_against_the_students_own_earlier_values() {
     assert!(t.get("consistent_with").is_none(), "{t}");
 }
 
+/// The normals carried forward (#30), on Situation A, worked by hand: the unit sphere's
+/// object-space normal at a point is the point normalised, so a wrong point (0,6 ; 0,8 ; 0)
+/// with the normal (0,6 ; 0,8 ; 0) is wrong but consistent with it; the world normal is
+/// normalise(Wᵀ·n) with W = M(world→object)'s linear part = Sc⁻¹·Rz(−45°), rows
+/// (√2/6, √2/6, 0), (−√2/4, √2/4, 0), (0, 0, 1): from a wrong n_o = (1, 0, 0), Wᵀ·n_o =
+/// (√2/6, √2/6, 0), normalised (0,7071 ; 0,7071 ; 0), consistent; (0, 1, 0) is not.
+#[test]
+fn the_normals_are_judged_against_the_students_own_point_and_normal() {
+    let input = raysteps::problem::Input::Problem(Box::new(Problem::situation_a()));
+    let judge = |text: &str| {
+        let report = raysteps::class::check::check_input(
+            &input,
+            text,
+            "answers.toml",
+            raysteps::class::check::Judging::default(),
+            raysteps::problem::Lang::Fr,
+        )
+        .unwrap();
+        serde_json::to_value(&report).unwrap()
+    };
+    let consistent = |json: &serde_json::Value, step: &str| -> (String, Vec<String>) {
+        let s = json["steps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| s["step"] == step)
+            .unwrap();
+        (
+            s["verdict"].as_str().unwrap().to_owned(),
+            s["consistent_with"]
+                .as_array()
+                .map(|a| a.iter().map(|x| x.as_str().unwrap().to_owned()).collect())
+                .unwrap_or_default(),
+        )
+    };
+    let json = judge(
+        "point_object = [0.6, 0.8, 0]
+normal_object = [0.6, 0.8, 0]
+",
+    );
+    assert_eq!(
+        consistent(&json, "normal_object"),
+        ("wrong".to_owned(), vec!["point_object".to_owned()])
+    );
+    let json = judge(
+        "normal_object = [1, 0, 0]
+normal_world = [0.7071, 0.7071, 0]
+",
+    );
+    assert_eq!(
+        consistent(&json, "normal_world"),
+        ("wrong".to_owned(), vec!["normal_object".to_owned()])
+    );
+    let json = judge(
+        "normal_object = [1, 0, 0]
+normal_world = [0, 1, 0]
+",
+    );
+    assert_eq!(
+        consistent(&json, "normal_world"),
+        ("wrong".to_owned(), Vec::new())
+    );
+}
+
 /// The visible object answered by its name, as the statement writes it (#30): the camera
 /// example's objects are "sphère", "petite sphère" and "sol", and the pixel's ray sees the
 /// sphère first (its t = 2√5 is the smallest, by the example's own file: the floor's is

@@ -343,6 +343,35 @@ fn the_page_carries_errors_forward_as_check_does() {
             }
         }
     }
+    // The world normal from the student's object-space normal, as check judges it (see
+    // check.rs: from n_o = (1, 0, 0), (0,7071 ; 0,7071 ; 0)); a page that does not ask the
+    // object-space normal holds no matrix to do it with.
+    let out = raysteps(&["exercise", "--steps", "normal_object,normal_world"]);
+    assert!(out.status.success());
+    std::fs::write(&page, &out.stdout).unwrap();
+    let typed = BTreeMap::from(
+        [
+            ("normal_object.0", "1"),
+            ("normal_object.1", "0"),
+            ("normal_object.2", "0"),
+            ("normal_world.0", "0,7071"),
+            ("normal_world.1", "0,7071"),
+            ("normal_world.2", "0"),
+        ]
+        .map(|(k, v)| (k.to_owned(), v.to_owned())),
+    );
+    let result = drive(&page, &[typed], None);
+    let text = result["cases"][0]["steps"]["normal_world"]["text"]
+        .as_str()
+        .unwrap()
+        .to_owned();
+    assert!(text.contains(&consistent("normal_object")), "{text}");
+    let out = raysteps(&["exercise", "--steps", "normal_world"]);
+    let html = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        html.contains("\"normal_to_world\":null"),
+        "a matrix the page does not need"
+    );
 }
 
 /// Every step an answers file can name on the page (the page has no `hit` field: a miss is

@@ -1,6 +1,8 @@
 //! Errors carried forward, as STACK and Numbas judge: when a student's earlier step is
 //! wrong, a later step worked correctly from it is wrong, but consistent — their Δ from
-//! their A, B, C; their t from their quadratic; their point from their t. The verdict stays
+//! their A, B, C; their t from their quadratic; their point from their t; their
+//! object-space normal from their point, their world normal from their object-space
+//! normal. The verdict stays
 //! "wrong" (the answer is not the problem's), and the report and the JSON say which of the
 //! student's own steps it is consistent with (`consistent_with`), so that a teacher's mark
 //! and the student's next try go to the step where the error was made.
@@ -9,13 +11,43 @@ use super::answer::Given;
 use super::{Step, StepResult, Verdict};
 
 /// What the key knows of the problem to redo a step from a student's values: the world ray
-/// and the object-space ray, in f64.
+/// and the object-space ray, the matrix that carries a normal to the world, and the shape,
+/// in f64.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct Carry {
     pub origin_world: [f64; 3],
     pub direction_world: [f64; 3],
     pub origin_object: [f64; 3],
     pub direction_object: [f64; 3],
+    /// (M(world→object))ᵀ's linear part, rows: n_world = normalise(N·n_object).
+    pub normal_to_world: [[f64; 3]; 3],
+    /// The shape, for the object-space normal at the student's own point.
+    #[serde(skip)]
+    pub shape: Option<crate::geometry::shape::AnyShape<f64>>,
+}
+
+/// `v` normalised, when it has a length.
+fn unit(v: [f64; 3]) -> Option<[f64; 3]> {
+    let length = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    (length > 0.0 && length.is_finite()).then(|| v.map(|x| x / length))
+}
+
+/// Whether a given vector is the unit vector `n`: each component by the rule that
+/// accepts a right answer, or within the tolerance of the vector's scale, 1.
+fn unit_agrees(given: &[Given], n: [f64; 3], tolerance: f64, sig_figs: usize) -> bool {
+    given.len() == 3
+        && (0..3).all(|k| {
+            agrees(&given[k], n[k], tolerance, sig_figs)
+                || given[k]
+                    .to_f64()
+                    .is_some_and(|x| (x - n[k]).abs() <= tolerance)
+        })
+}
+
+/// Three readable numbers.
+fn vector(given: &[Given]) -> Option<[f64; 3]> {
+    (given.len() == 3).then_some(())?;
+    Some([given[0].to_f64()?, given[1].to_f64()?, given[2].to_f64()?])
 }
 
 /// Whether a given value is `value` by the rule that accepts a right answer
@@ -121,6 +153,36 @@ pub fn carry_forward(
                 consistent.push((step, vec![Step::T]));
             }
         }
+    }
+    // The object-space normal at the student's own point (the shape's normal there).
+    if wrong(results, Step::NormalObject)
+        && let (Some(shape), Some(p)) = (
+            &carry.shape,
+            given_of(Step::PointObject).and_then(|g| vector(g)),
+        )
+        && let Some(given) = given_of(Step::NormalObject)
+        && let Ok(n) = shape.normal_at(
+            &crate::geometry::linalg::Vec3::new(p[0], p[1], p[2]),
+            None,
+            crate::geometry::shape::Formulas::Textbook,
+        )
+        && let Some(n) = unit(n.to_array())
+        && unit_agrees(given, n, tolerance, sig_figs)
+    {
+        consistent.push((Step::NormalObject, vec![Step::PointObject]));
+    }
+    // The world normal from the student's object-space normal, by the inverse transpose.
+    if wrong(results, Step::NormalWorld)
+        && let Some(n) = given_of(Step::NormalObject).and_then(|g| vector(g))
+        && let Some(given) = given_of(Step::NormalWorld)
+        && let Some(world) = unit(
+            carry
+                .normal_to_world
+                .map(|row| row[0] * n[0] + row[1] * n[1] + row[2] * n[2]),
+        )
+        && unit_agrees(given, world, tolerance, sig_figs)
+    {
+        consistent.push((Step::NormalWorld, vec![Step::NormalObject]));
     }
     for (step, from) in consistent {
         if let Some(r) = results.iter_mut().find(|r| r.step == step) {

@@ -355,6 +355,10 @@ impl AnswerKey {
             direction_world: g(&problem.ray.direction),
             origin_object: f(&exact.ray_object.origin),
             direction_object: f(&exact.ray_object.direction),
+            normal_to_world: std::array::from_fn(|r| {
+                std::array::from_fn(|c| exact.world_to_object.rows[c][r].to_f64())
+            }),
+            shape: Some(exact.shape.map_scalars(&|x: &Exact| x.to_f64())),
         };
         AnswerKey {
             judging,
