@@ -535,6 +535,7 @@ fn every_mistake_text_fits_its_shape() {
                 let made_on: &[&str] = match mistake {
                     Mistake::TriangleFromZero => &["mesh"],
                     Mistake::BarycentricSwapped => &["triangle", "mesh"],
+                    Mistake::CWithoutMinusOne => &["sphere"],
                     _ => &[],
                 };
                 if !made_on.is_empty() && !made_on.contains(&entry.name) {

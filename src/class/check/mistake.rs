@@ -43,6 +43,13 @@ pub enum Mistake {
     /// A group's box taken as missed because it lies behind the ray's origin (a t > 0
     /// condition the slab test does not have).
     BoxBehind,
+    /// M(world→object) without the translation's inverse: the ray's origin carried by the
+    /// linear part alone.
+    TranslationForgotten,
+    /// The sphere's C = r₀·r₀, the − 1 (the radius²) forgotten.
+    CWithoutMinusOne,
+    /// The normal carried by M(world→object) itself, not its transpose.
+    InverseNotTransposed,
     /// In a scene: the t of another object than the visible one.
     OtherObject,
     /// In a scene: the object whose centre is nearest the ray's origin taken as the one
@@ -63,7 +70,7 @@ pub enum Mistake {
 }
 
 impl Mistake {
-    pub const ALL: [Mistake; 16] = [
+    pub const ALL: [Mistake; 19] = [
         Mistake::NormalNotInverseTranspose,
         Mistake::NormalNotNormalised,
         Mistake::NormalFlipped,
@@ -80,6 +87,9 @@ impl Mistake {
         Mistake::RootOutsideBounds,
         Mistake::TriangleFromZero,
         Mistake::BarycentricSwapped,
+        Mistake::TranslationForgotten,
+        Mistake::CWithoutMinusOne,
+        Mistake::InverseNotTransposed,
     ];
 
     /// The key of the mistake's explanation in the language catalogue.
@@ -102,6 +112,9 @@ impl Mistake {
             Mistake::TriangleFromZero => "mistake_triangle_from_zero",
             Mistake::BarycentricSwapped => "mistake_barycentric_swapped",
             Mistake::BoxBehind => "mistake_box_behind",
+            Mistake::TranslationForgotten => "mistake_translation_forgotten",
+            Mistake::CWithoutMinusOne => "mistake_c_without_minus_one",
+            Mistake::InverseNotTransposed => "mistake_inverse_not_transposed",
             Mistake::OtherObject => "mistake_other_object",
             Mistake::NearestCentre => "mistake_nearest_centre",
             Mistake::SceneNegativeRoot => "mistake_negative_root_scene",
@@ -349,6 +362,67 @@ pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) ->
         Mistake::NegativeRoot => {
             let behind = exact.hits.iter().find(|h| h.t.sign() == Ordering::Less)?;
             Some(hit_values(behind))
+        }
+        Mistake::TranslationForgotten => {
+            // r₀ carried by M(world→object)'s linear part: the translation column dropped.
+            let w = &exact.world_to_object;
+            let r0 = &problem.ray.origin;
+            let origin: Vec<f64> = (0..3)
+                .map(|i| (0..3).map(|j| w.rows[i][j].to_f64() * r0[j].to_f64()).sum())
+                .collect();
+            if (0..3).all(|i| w.rows[i][3].is_zero()) {
+                return None;
+            }
+            let (mut out, roots) = retest(problem, origin, flat(&exact.ray_object.direction))?;
+            if let Some(t) = roots.into_iter().find(|t| *t > 0.0) {
+                out.insert(Step::T, vec![t]);
+            }
+            let mut matrix: Vec<f64> = w.rows.iter().flatten().map(Exact::to_f64).collect();
+            for i in 0..3 {
+                matrix[4 * i + 3] = 0.0;
+            }
+            out.insert(Step::WorldToObject, matrix);
+            Some(out)
+        }
+        Mistake::CWithoutMinusOne => {
+            // Only the sphere's C has the − 1 (|r₀|² − 1).
+            if problem.object.shape.name() != "sphere" {
+                return None;
+            }
+            let names = problem.object.shape.quantity_names();
+            let q: Vec<f64> = exact
+                .work
+                .quantities()
+                .iter()
+                .map(|(_, x)| x.to_f64())
+                .collect();
+            let (a, b, c) = (q[0], q[1], q[2] + 1.0);
+            let delta = b * b - 4.0 * a * c;
+            let mut out = BTreeMap::from([
+                (Step::Work(2, names[2]), vec![c]),
+                (Step::Work(3, names[3]), vec![delta]),
+            ]);
+            if delta >= 0.0 && a != 0.0 {
+                let roots = [
+                    (-b - delta.sqrt()) / (2.0 * a),
+                    (-b + delta.sqrt()) / (2.0 * a),
+                ];
+                if let Some(t) = roots.into_iter().filter(|t| *t > 0.0).reduce(f64::min) {
+                    out.insert(Step::T, vec![t]);
+                }
+            }
+            Some(out)
+        }
+        Mistake::InverseNotTransposed => {
+            // n carried by M(world→object)'s linear part itself, then normalised.
+            let n = flat(&normal?.normal_object);
+            let w = &exact.world_to_object;
+            let raw: Vec<f64> = (0..3)
+                .map(|i| (0..3).map(|j| w.rows[i][j].to_f64() * n[j]).sum())
+                .collect();
+            let length = raw.iter().map(|x| x * x).sum::<f64>().sqrt();
+            (length > 0.0).then_some(())?;
+            one(Step::NormalWorld, raw.iter().map(|x| x / length).collect())
         }
         Mistake::TriangleFromZero => {
             let k = exact.shape.element(first?.face)?;
