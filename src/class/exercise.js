@@ -478,26 +478,27 @@
         out.textContent = say.exercise_empty;
         continue;
       }
-      const hexInFirst =
-        field.step === "shading.colour" && /^#?[0-9a-fA-F]{6}$/.test(texts[0].trim()) && filled === 1;
+      // The colour seen as "#c32727" in its first box (answer.rs `rgb8_of`).
+      const hex =
+        field.step === "shading.colour" && filled === 1
+          ? /^#?([0-9a-fA-F]{6})$/.exec(texts[0].trim())
+          : null;
       // "none" in a vector's first box (a point with no normal): one answer, no value
       // (answer.rs `read_steps`).
       const noneInFirst =
         texts.length > 1 && filled === 1 && readValue(texts[0]).kind === "no_hit";
       if (noneInFirst) texts = [texts[0]];
-      if (filled < texts.length && !hexInFirst) {
+      if (filled < texts.length && !hex) {
         out.setAttribute("data-verdict", "unreadable");
         out.textContent = say.exercise_incomplete;
         invalid(true);
         continue;
       }
-      // The colour seen on 8 bits: "#c32727" in its first box, or three integers one of
-      // which is above 1 (answer.rs `rgb8_of`).
+      // The colour seen on 8 bits: "#c32727", or three integers one of which is above 1.
       let values = texts.map(readValue);
       if (field.step === "shading.colour") {
-        const hex = /^#?([0-9a-fA-F]{6})$/.exec(texts[0].trim());
         const ints = texts.map((t) => t.trim()).filter((t) => /^[0-9]+$/.test(t)).map(Number);
-        if (hex && texts.slice(1).every((t) => t.trim() === "")) {
+        if (hex) {
           values = [0, 2, 4].map((k) => ({ kind: "rgb8", value: parseInt(hex[1].slice(k, k + 2), 16) }));
         } else if (ints.length === 3 && ints.some((i) => i > 1) && ints.every((i) => i <= 255)) {
           values = ints.map((i) => ({ kind: "rgb8", value: i }));

@@ -273,12 +273,7 @@ fn factors<'a>(steps: impl IntoIterator<Item = &'a Elementary>) -> Vec<String> {
     let v = triple;
     steps
         .into_iter()
-        .filter(|e| {
-            e.matrices::<Exact>()
-                .ok()
-                .flatten()
-                .is_none_or(|pair| !pair.forward.is_identity())
-        })
+        .filter(|e| !e.is_identity())
         .map(|e| match e {
             Elementary::Scale(s) => format!("Sc{}", v(s)),
             Elementary::Translate(d) => format!("Tr{}", v(d)),
@@ -312,12 +307,7 @@ fn same_box_as_parent(scene: &Scene, g: usize) -> bool {
     let group = &scene.groups[g];
     group.parents.last().is_some_and(|&p| {
         scene.groups[p].leaves == group.leaves
-            && group.transform.iter().all(|e| {
-                e.matrices::<Exact>()
-                    .ok()
-                    .flatten()
-                    .is_some_and(|pair| pair.forward.is_identity())
-            })
+            && group.transform.iter().all(Elementary::is_identity)
     })
 }
 

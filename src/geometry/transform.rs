@@ -64,6 +64,12 @@ fn rotation<S: Scalar>(axis: usize, c: S, s: S) -> Mat4<S> {
 }
 
 impl Elementary {
+    /// Whether the factor changes nothing (a scale by 1, a rotation by 0°, …), exactly:
+    /// the documents and the quiz leave such a factor out.
+    pub fn is_identity(&self) -> bool {
+        matches!(self.matrices::<Exact>(), Ok(Some(pair)) if pair.forward.is_identity())
+    }
+
     /// The matrix and its inverse by the slides' closed forms: Tr(−t), Sc(1/s), R(−θ);
     /// a shear is inverted by elimination, as it has no such short form.
     pub fn matrices<S: Scalar>(&self) -> Result<Option<MatrixPair<S>>, NoExactForm> {

@@ -969,8 +969,7 @@ impl Params<'_> {
 /// `steps` without the factors that do not move (a zero translation, a zero angle, a
 /// scale of 1), as a product of several levels lists them.
 fn drop_identities(steps: &mut Vec<Elementary>) {
-    steps
-        .retain(|e| !matches!(e.matrices::<Exact>(), Ok(Some(pair)) if pair.forward.is_identity()));
+    steps.retain(|e| !e.is_identity());
 }
 
 /// The most levels of groups, one inside another.

@@ -32,15 +32,17 @@ fn unit(v: [f64; 3]) -> Option<[f64; 3]> {
     (length > 0.0 && length.is_finite()).then(|| v.map(|x| x / length))
 }
 
-/// Whether a given vector is the unit vector `n`: each component by the rule that
-/// accepts a right answer, or within the tolerance of the vector's scale, 1.
-fn unit_agrees(given: &[Given], n: [f64; 3], tolerance: f64, sig_figs: usize) -> bool {
+/// Whether a given vector is `expected`: each component by the rule that accepts a right
+/// answer, or within the tolerance of the vector's own scale (its largest component, at
+/// least 1), so that a coordinate near 0 is judged on the vector's size.
+fn vector_agrees(given: &[Given], expected: [f64; 3], tolerance: f64, sig_figs: usize) -> bool {
+    let scale = expected.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
     given.len() == 3
         && (0..3).all(|k| {
-            agrees(&given[k], n[k], tolerance, sig_figs)
+            agrees(&given[k], expected[k], tolerance, sig_figs)
                 || given[k]
                     .to_f64()
-                    .is_some_and(|x| (x - n[k]).abs() <= tolerance)
+                    .is_some_and(|x| (x - expected[k]).abs() <= tolerance * scale)
         })
 }
 
@@ -135,20 +137,10 @@ pub fn carry_forward(
             ),
             (Step::PointWorld, carry.origin_world, carry.direction_world),
         ] {
+            let point = std::array::from_fn(|k| origin[k] + direction[k] * t);
             if wrong(results, step)
-                && let Some(given) = given_of(step).filter(|g| g.len() == 3)
-                && (0..3).all(|k| {
-                    let value = origin[k] + direction[k] * t;
-                    // A coordinate near 0 is judged on the point's own scale.
-                    let scale = (0..3)
-                        .map(|j| (origin[j] + direction[j] * t).abs())
-                        .fold(0.0_f64, f64::max)
-                        .max(1.0);
-                    agrees(&given[k], value, tolerance, sig_figs)
-                        || given[k]
-                            .to_f64()
-                            .is_some_and(|x| (x - value).abs() <= tolerance * scale)
-                })
+                && let Some(given) = given_of(step)
+                && vector_agrees(given, point, tolerance, sig_figs)
             {
                 consistent.push((step, vec![Step::T]));
             }
@@ -167,7 +159,7 @@ pub fn carry_forward(
             crate::geometry::shape::Formulas::Textbook,
         )
         && let Some(n) = unit(n.to_array())
-        && unit_agrees(given, n, tolerance, sig_figs)
+        && vector_agrees(given, n, tolerance, sig_figs)
     {
         consistent.push((Step::NormalObject, vec![Step::PointObject]));
     }
@@ -180,7 +172,7 @@ pub fn carry_forward(
                 .normal_to_world
                 .map(|row| row[0] * n[0] + row[1] * n[1] + row[2] * n[2]),
         )
-        && unit_agrees(given, world, tolerance, sig_figs)
+        && vector_agrees(given, world, tolerance, sig_figs)
     {
         consistent.push((Step::NormalWorld, vec![Step::NormalObject]));
     }

@@ -237,6 +237,21 @@ fn retest(problem: &Problem, origin: Vec<f64>, direction: Vec<f64>) -> Option<(V
     Some((out, found.hits.iter().map(|h| h.t).collect()))
 }
 
+/// A slipped quadratic's values: the quantities it changes, under their steps, and its
+/// smallest positive root as t.
+fn slipped(problem: &Problem, slipped: crate::geometry::shape::Slipped<Exact>) -> Option<Values> {
+    let mut out = BTreeMap::new();
+    for (k, name) in problem.object.shape.quantity_names().iter().enumerate() {
+        if let Some((_, x)) = slipped.quantities.iter().find(|(n, _)| n == name) {
+            out.insert(Step::Work(k, name), vec![x.to_f64()]);
+        }
+    }
+    if let Some(t) = slipped.roots.iter().find(|t| t.sign() == Ordering::Greater) {
+        out.insert(Step::T, vec![t.to_f64()]);
+    }
+    Some(out)
+}
+
 /// The object-space ray with its direction divided by `length`, intersected again. The
 /// point is reached at t·length: the test's quantities and t change, the points do not.
 fn ray_scaled(problem: &Problem, exact: &Solution<Exact>, length: f64) -> Option<Values> {
@@ -330,20 +345,10 @@ pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) ->
             }
             Some(out)
         }
-        Mistake::SignOfB => {
-            // −B for B: the roots of At² − Bt + C are the true roots negated.
-            let slipped = exact.work.wrong_sign_of_b()?;
-            let mut out = BTreeMap::new();
-            for (k, name) in problem.object.shape.quantity_names().iter().enumerate() {
-                if let Some((_, x)) = slipped.quantities.iter().find(|(n, _)| n == name) {
-                    out.insert(Step::Work(k, name), vec![x.to_f64()]);
-                }
-            }
-            if let Some(t) = slipped.roots.iter().find(|t| t.sign() == Ordering::Greater) {
-                out.insert(Step::T, vec![t.to_f64()]);
-            }
-            Some(out)
-        }
+        // −B for B: the roots of At² − Bt + C = 0 are the true roots negated.
+        Mistake::SignOfB => slipped(problem, exact.work.wrong_sign_of_b()?),
+        // The sphere's C = r₀·r₀, the − 1 forgotten.
+        Mistake::CWithoutMinusOne => slipped(problem, exact.work.radius_forgotten()?),
         Mistake::SecondRoot => {
             let i = exact.first_hit?;
             let next = exact.hits.get(i + 1)?;
@@ -382,35 +387,6 @@ pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) ->
                 matrix[4 * i + 3] = 0.0;
             }
             out.insert(Step::WorldToObject, matrix);
-            Some(out)
-        }
-        Mistake::CWithoutMinusOne => {
-            // Only the sphere's C has the − 1 (|r₀|² − 1).
-            if problem.object.shape.name() != "sphere" {
-                return None;
-            }
-            let names = problem.object.shape.quantity_names();
-            let q: Vec<f64> = exact
-                .work
-                .quantities()
-                .iter()
-                .map(|(_, x)| x.to_f64())
-                .collect();
-            let (a, b, c) = (q[0], q[1], q[2] + 1.0);
-            let delta = b * b - 4.0 * a * c;
-            let mut out = BTreeMap::from([
-                (Step::Work(2, names[2]), vec![c]),
-                (Step::Work(3, names[3]), vec![delta]),
-            ]);
-            if delta >= 0.0 && a != 0.0 {
-                let roots = [
-                    (-b - delta.sqrt()) / (2.0 * a),
-                    (-b + delta.sqrt()) / (2.0 * a),
-                ];
-                if let Some(t) = roots.into_iter().filter(|t| *t > 0.0).reduce(f64::min) {
-                    out.insert(Step::T, vec![t]);
-                }
-            }
             Some(out)
         }
         Mistake::InverseNotTransposed => {

@@ -403,6 +403,20 @@ impl<S: Scalar> Mesh<S> {
         }
     }
 
+    /// Whether the statement lists the mesh, a teaching mesh: at most [`SHOWN_ROWS`]
+    /// triangles, on at most three times as many vertices.
+    fn listed(&self) -> bool {
+        self.triangles.len() <= SHOWN_ROWS && self.vertices.len() <= 3 * SHOWN_ROWS
+    }
+
+    /// Whether each corner's normal is its vertex's (normal k at vertex k), or there are
+    /// none: the statement then gives one normal a vertex.
+    fn normals_by_vertex(&self) -> bool {
+        self.normals
+            .as_ref()
+            .is_none_or(|n| n.1.as_slice() == self.triangles.as_slice())
+    }
+
     /// How many triangles the subtree of `node` holds.
     fn count(&self, node: u32) -> usize {
         match self.nodes[node as usize].kind {
@@ -663,7 +677,7 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
             .map_or(0, |s| s.ignored.iter().map(|(_, n)| n).sum::<usize>());
         // A teaching mesh is listed in the statement, so that a handout can be solved
         // from the page: its vertices, faces and corner normals, numbered from 1.
-        let listed = self.triangles.len() <= SHOWN_ROWS && self.vertices.len() <= 3 * SHOWN_ROWS;
+        let listed = self.listed();
         let corners = |t: &[u32; 3]| {
             t.iter()
                 .map(|i| (i + 1).to_string())
@@ -677,10 +691,7 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
                 .map(|(k, p)| json!({"number": (k + 1).to_string(), "point": policy.vector(p)}))
                 .collect::<Vec<_>>()
         };
-        let by_vertex = self
-            .normals
-            .as_ref()
-            .is_none_or(|n| n.1.as_slice() == self.triangles.as_slice());
+        let by_vertex = self.normals_by_vertex();
         let listing = listed.then(|| {
             json!({
                 "vertices": numbered(&self.vertices),
@@ -837,11 +848,7 @@ impl ShapeSpec for Mesh {
     /// faces by their vertices' numbers from 1 and its vertex normals: the variant
     /// `listed` or `listed_smooth`; `given` for a mesh the statement does not list.
     fn parameters(&self) -> Vec<(&'static str, String)> {
-        let listed = self.triangles.len() <= SHOWN_ROWS && self.vertices.len() <= 3 * SHOWN_ROWS;
-        let by_vertex = self
-            .normals
-            .as_ref()
-            .is_none_or(|n| n.1.as_slice() == self.triangles.as_slice());
+        let (listed, by_vertex) = (self.listed(), self.normals_by_vertex());
         let list = |points: &[Vec3<Exact>]| {
             points
                 .iter()

@@ -282,6 +282,12 @@ pub trait Work<S: Scalar>: Clone + fmt::Debug {
         None
     }
 
+    /// The test redone with the radius forgotten, where the test is the unit sphere's
+    /// quadratic: C = r₀·r₀ instead of r₀·r₀ − 1, so Δ − 4A for Δ, and the roots it gives.
+    fn radius_forgotten(&self) -> Option<Slipped<S>> {
+        None
+    }
+
     /// Whether the quantities mean what their names say here: a cylinder's or cone's
     /// quadratic is no quadratic when A = 0, and its JSON entry is then null.
     fn quantities_apply(&self) -> bool {

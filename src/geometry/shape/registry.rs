@@ -337,6 +337,10 @@ impl<S: Scalar> Work<S> for AnyWork<S> {
         dispatch_work!(self, w => w.wrong_sign_of_b())
     }
 
+    fn radius_forgotten(&self) -> Option<Slipped<S>> {
+        dispatch_work!(self, w => w.radius_forgotten())
+    }
+
     fn groups(&self) -> Vec<(&'static str, Option<Vec<&S>>)> {
         dispatch_work!(self, w => w.groups())
     }

@@ -77,6 +77,31 @@ impl<S: Scalar> Work<S> for Quadratic<S> {
             roots: self.roots.iter().rev().map(|t| -t.clone()).collect(),
         })
     }
+
+    /// C + 1 for C: Δ − 4A for Δ, and its roots (−B ∓ √(Δ − 4A))/(2A), A > 0.
+    fn radius_forgotten(&self) -> Option<Slipped<S>> {
+        let c = self.c.clone() + &S::from_i64(1);
+        let discriminant = self.discriminant.clone() - &(S::from_i64(4) * &self.a);
+        let roots = match discriminant.sign() {
+            std::cmp::Ordering::Less => Vec::new(),
+            _ => {
+                let root = discriminant.sqrt().ok()?;
+                let two_a = S::from_i64(2) * &self.a;
+                let minus_b = -self.b.clone();
+                let low = (minus_b.clone() - &root).checked_div(&two_a).ok()?;
+                let high = (minus_b + &root).checked_div(&two_a).ok()?;
+                if discriminant.is_zero() {
+                    vec![low]
+                } else {
+                    vec![low, high]
+                }
+            }
+        };
+        Some(Slipped {
+            quantities: vec![("c", c), ("discriminant", discriminant)],
+            roots,
+        })
+    }
 }
 
 impl<S: Scalar> Shape<S> for Sphere {
