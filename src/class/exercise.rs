@@ -15,8 +15,8 @@
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 
-use crate::class::check::scene::{GROUP_STEPS, SCENE_STEPS, SceneKey};
-use crate::class::check::{AnswerKey, Judging, KeyStep, Of, Step, component_name, steps};
+use crate::class::check::input::{Asked, InputKey, asked, named};
+use crate::class::check::{Judging, KeyStep, Of, Step, component_name};
 use crate::class::variants::Variant;
 use crate::document::backend::{CORRECTION_PART, STATEMENT_PART, html_page};
 use crate::document::templates::{Strings, Templates, strings};
@@ -94,20 +94,6 @@ pub struct Exercise {
     pub steps: Option<Vec<String>>,
     pub reveal: Reveal,
     pub judging: Judging,
-}
-
-/// The steps a page asks unless told: the quadratic's (or the shape's) quantities, t,
-/// the world hit point and the world normal.
-pub fn default_steps(problem: &Problem) -> Vec<Step> {
-    steps(&problem.object.shape)
-        .into_iter()
-        .filter(|s| {
-            matches!(
-                s,
-                Step::Work(..) | Step::T | Step::PointWorld | Step::NormalWorld
-            )
-        })
-        .collect()
 }
 
 /// One step's fields, as the template draws them.
@@ -289,31 +275,6 @@ pub fn exercise_page(
     exercise_page_of(&Input::from(problem.clone()), exercise, options, number)
 }
 
-/// A one-object problem's key, or a scene's.
-enum Keys {
-    One(AnswerKey, &'static str),
-    Scene(SceneKey),
-}
-
-impl Keys {
-    fn page_steps(&self) -> Vec<PageStep<'_>> {
-        match self {
-            Keys::One(key, shape) => page_steps(&key.steps, Of::Problem, shape),
-            Keys::Scene(key) => {
-                let visible = key.visible.map_or("", |k| key.shapes[k]);
-                let mut out = page_steps(&key.steps, Of::Problem, visible);
-                for (k, group) in key.groups.iter().enumerate() {
-                    out.extend(page_steps(group, Of::Group(k + 1), "group"));
-                }
-                for (k, object) in key.objects.iter().enumerate() {
-                    out.extend(page_steps(&object.steps, Of::Object(k + 1), key.shapes[k]));
-                }
-                out
-            }
-        }
-    }
-}
-
 /// The page of a problem file's contents, one object or a scene. A scene's page asks by
 /// default each object's t, then the visible object, its t, point and normal.
 pub fn exercise_page_of(
@@ -322,76 +283,24 @@ pub fn exercise_page_of(
     options: &Options,
     number: Option<usize>,
 ) -> Result<String, ReportError> {
-    let (file_lang, title) = match input {
-        Input::Problem(p) => (p.lang, p.title.as_ref()),
-        Input::Scene(s) => (s.lang, s.title.as_ref()),
-    };
-    let lang: Lang = options.lang.or(file_lang).unwrap_or_default();
+    let title = input.title();
+    let lang: Lang = options.lang.or(input.lang()).unwrap_or_default();
     let dir = options.templates.as_deref();
     let templates = Templates::load(dir);
     let t = strings(lang, dir)?;
-    // Every step a student may be asked, with its object (from 1) in a scene.
-    type Asked = Vec<(Step, Of)>;
-    let (known, default): (Asked, Asked) = match input {
-        Input::Problem(p) => (
-            steps(&p.object.shape)
-                .into_iter()
-                .map(|s| (s, Of::Problem))
-                .collect(),
-            default_steps(p)
-                .into_iter()
-                .map(|s| (s, Of::Problem))
-                .collect(),
-        ),
-        Input::Scene(s) => {
-            let mut known: Asked = SCENE_STEPS.iter().map(|s| (*s, Of::Problem)).collect();
-            let mut default = Vec::new();
-            for g in 0..s.groups.len() {
-                known.extend(GROUP_STEPS.iter().map(|s| (*s, Of::Group(g + 1))));
-                default.push((Step::BoxHit, Of::Group(g + 1)));
-            }
-            for (k, o) in s.objects.iter().enumerate() {
-                known.extend(steps(&o.shape).into_iter().map(|s| (s, Of::Object(k + 1))));
-                default.push((Step::T, Of::Object(k + 1)));
-            }
-            default.extend(SCENE_STEPS.iter().map(|s| (*s, Of::Problem)));
-            // A lit scene asks its illumination too: by default the colour seen.
-            if !s.lights.is_empty() {
-                known.extend(
-                    crate::class::check::shading::shading_steps(s.lights.len())
-                        .into_iter()
-                        .map(|step| (step, Of::Problem)),
-                );
-                default.push((
-                    Step::Shade(crate::class::check::shading::ShadeStep::Colour),
-                    Of::Problem,
-                ));
-            }
-            (known, default)
-        }
-    };
+    let Asked { known, default } = asked(input);
     // A scene's object or group by the name its file gives it, its controls made visible
     // (the template escapes the rest).
-    let named = |of: Of| -> Option<String> {
-        let Input::Scene(scene) = input else {
-            return None;
-        };
-        let name = match of {
-            Of::Problem => None,
-            Of::Object(k) => scene.objects[k - 1].name.clone(),
-            Of::Group(g) => scene.groups[g - 1].name.clone(),
-        }?;
-        Some(crate::document::escape::terminal_text(&name))
-    };
+    let name_of = |of: Of| named(input, of).map(crate::document::escape::terminal_text);
     let askable: Vec<Field> = known
         .iter()
         .filter(|(s, _)| *s != Step::Hit)
-        .map(|(s, k)| field(*s, *k, named(*k).as_deref(), &t))
+        .map(|(s, k)| field(*s, *k, name_of(*k).as_deref(), &t))
         .collect();
     let fields: Vec<Field> = match &exercise.steps {
         None => default
             .iter()
-            .map(|(s, k)| field(*s, *k, named(*k).as_deref(), &t))
+            .map(|(s, k)| field(*s, *k, name_of(*k).as_deref(), &t))
             .collect(),
         Some(names) => names
             .iter()
@@ -401,7 +310,7 @@ pub fn exercise_page_of(
                     .filter(|(s, _)| *s != Step::Hit)
                     .find(|(s, k)| k.name(*s) == *name);
                 found
-                    .map(|(s, k)| field(*s, *k, named(*k).as_deref(), &t))
+                    .map(|(s, k)| field(*s, *k, name_of(*k).as_deref(), &t))
                     .ok_or_else(|| {
                         let names: Vec<&str> = askable.iter().map(|f| f.step.as_str()).collect();
                         ReportError::Problem(ProblemError {
@@ -418,16 +327,12 @@ pub fn exercise_page_of(
             })
             .collect::<Result<Vec<Field>, ReportError>>()?,
     };
-    let keys = match input {
-        Input::Problem(problem) => Keys::One(
-            AnswerKey::new(problem, exercise.judging, lang)
-                .map_err(|e| crate::document::precision::solve_error(problem, options, e))?,
-            problem.object.shape.name(),
-        ),
-        Input::Scene(scene) => Keys::Scene(
-            SceneKey::new(scene, exercise.judging, lang)
-                .map_err(|e| crate::document::scene::scene_error(scene, options, e))?,
-        ),
+    let keys =
+        InputKey::new(input, exercise.judging, lang).map_err(|e| e.report(input, options))?;
+    // A one-object problem's rays, which carry a student's errors forward on the page.
+    let carry = match &keys {
+        InputKey::One(key) => key.carry.as_ref(),
+        InputKey::Scene(_) => None,
     };
     let html = |backend, figure: bool| -> Result<String, ReportError> {
         let options = Options {
@@ -473,29 +378,21 @@ pub fn exercise_page_of(
                 tries: exercise.reveal.tries(),
             },
             key: PageKey {
-                ray: match &keys {
-                    Keys::One(key, _) => key
-                        .carry
-                        .as_ref()
-                        .map(|c| [c.origin_world, c.direction_world]),
-                    Keys::Scene(_) => None,
-                },
-                normal_to_world: match &keys {
-                    Keys::One(key, _)
-                        if [Step::NormalObject, Step::NormalWorld]
+                ray: carry.map(|c| [c.origin_world, c.direction_world]),
+                normal_to_world: carry
+                    .filter(|_| {
+                        [Step::NormalObject, Step::NormalWorld]
                             .iter()
-                            .all(|s| fields.iter().any(|f| f.step == s.name())) =>
-                    {
-                        key.carry.as_ref().map(|c| c.normal_to_world)
-                    }
-                    _ => None,
-                },
+                            .all(|s| fields.iter().any(|f| f.step == s.name()))
+                    })
+                    .map(|c| c.normal_to_world),
                 judging: exercise.judging,
                 // Only the steps the page asks: the key of a step not asked would be an
                 // answer given away to whoever reads the page's source.
                 steps: keys
-                    .page_steps()
-                    .into_iter()
+                    .sections()
+                    .iter()
+                    .flat_map(|section| page_steps(section.steps, section.of, section.shape))
                     .filter(|s| fields.iter().any(|f| f.step == s.step))
                     .collect(),
             },

@@ -13,16 +13,14 @@
 use std::fmt::Write as _;
 
 use crate::class::check::mistake::mistake_text;
-use crate::class::check::scene::SceneKey;
-use crate::class::check::{AnswerKey, Judging, KeyStep, Mistake, Step};
+use crate::class::check::{InputKey, Judging, KeyStep, Mistake, Of, Step};
 use crate::class::variants::Variant;
 use crate::document::escape::html_text;
 use crate::document::templates::{Strings, strings};
-use crate::document::{Options, ReportError, precision};
+use crate::document::{Options, ReportError};
 use crate::exact::Exact;
 use crate::geometry::transform::Elementary;
-use crate::problem::{Input, Lang, Object, Problem, Scene, Sight};
-use crate::solve::{Formulas, solve_with};
+use crate::problem::{Input, Object, Problem, Scene, Sight};
 
 fn say(t: &Strings, key: &str) -> String {
     t.get(key).cloned().unwrap_or_default()
@@ -364,52 +362,6 @@ fn object_text(object: &Object, steps: &[Elementary], grouped: bool, t: &Strings
     format!("{object} {placement}")
 }
 
-/// The question of a one-object variant: t, the point and the normal, or whether the ray
-/// hits; and its general feedback.
-fn object_question(
-    problem: &Problem,
-    judging: Judging,
-    lang: Lang,
-    options: &Options,
-    t: &Strings,
-) -> Result<(String, String), ReportError> {
-    let solution = solve_with::<Exact>(problem, Formulas::Textbook)
-        .map_err(|e| precision::solve_error(problem, options, e))?;
-    let key = AnswerKey::of_solution(problem, &solution, judging, lang);
-    let step = |s: Step| key.step(s).filter(|k| !k.values.is_empty());
-    let shape = problem.object.shape.name();
-    let statement = question_text(&statement_text(problem, t));
-    let body = match (
-        step(Step::T),
-        step(Step::PointWorld),
-        step(Step::NormalWorld),
-    ) {
-        (Some(time), Some(point), Some(normal)) => {
-            format!(
-                "<p>{statement}</p>{}",
-                hit_fields(time, point, normal, shape, &judging, t)
-            )
-        }
-        _ => format!(
-            "<p>{statement}</p><p>{} {{1:MULTICHOICE:={}#{}~{}#{}}}</p>",
-            question_text(&say(t, "moodle_hit_question")),
-            cloze_feedback(&say(t, "moodle_no")),
-            cloze_feedback(&say(t, "check_correct")),
-            cloze_feedback(&say(t, "moodle_yes")),
-            cloze_feedback(&say(t, "answer_none"))
-        ),
-    };
-    let body = match step(Step::Triangle) {
-        Some(triangle) => body + &triangle_field(triangle, &judging, t),
-        None => body,
-    };
-    let general = match step(Step::T) {
-        Some(time) => format!("t = {}", html_text(&time.values[0].shown)),
-        None => html_text(&say(t, "answer_none")),
-    };
-    Ok((body, general))
-}
-
 /// A yes-or-no question on `step` (1 for yes): the right choice, and the other with the
 /// mistake that gives it.
 fn yes_or_no(question: &str, step: &KeyStep, shape: &str, t: &Strings) -> String {
@@ -473,32 +425,129 @@ fn hit_fields(
     )
 }
 
-/// The question of a scene variant: which object the ray sees (one of the objects, or
-/// none), each wrong choice with the mistake that gives it; then the visible hit's t,
-/// point and normal.
-fn scene_question(
+/// The question of a variant and its general feedback. A scene's asks first which object
+/// the ray sees (one of the objects, or none), each wrong choice with the mistake that
+/// gives it, then each group's box; every variant then the visible hit's t, point and
+/// normal (a one-object variant whose ray misses: whether it hits), a lit scene's colour,
+/// and a mesh's hit triangle.
+fn question(input: &Input, key: &InputKey, judging: Judging, t: &Strings) -> (String, String) {
+    let sections = key.sections();
+    // The problem's own steps: one object's, or a scene's visible hit's.
+    let own = &sections[0];
+    let shape = own.shape;
+    let step = |s: Step| {
+        own.steps
+            .iter()
+            .find(|k| k.step == s && !k.values.is_empty())
+    };
+    let scene = input.scene();
+    let visible = match key {
+        InputKey::Scene(key) => key.visible,
+        InputKey::One(_) => None,
+    };
+    let mut body = match input {
+        Input::Problem(p) => format!("<p>{}</p>", question_text(&statement_text(p, t))),
+        Input::Scene(s) => format!("<p>{}</p>", question_text(&scene_statement_text(s, t))),
+    };
+    if let Some(scene) = scene {
+        body.push_str(&seen_choice(scene, own.steps, visible, shape, t));
+        // Each group's box, met or not, before the objects it may cull.
+        for (g, section) in sections
+            .iter()
+            .filter(|s| matches!(s.of, Of::Group(_)))
+            .enumerate()
+        {
+            if same_box_as_parent(scene, g) {
+                continue;
+            }
+            let box_hit = section
+                .steps
+                .iter()
+                .find(|s| s.step == Step::BoxHit)
+                .expect("a group's key asks box_hit");
+            body.push_str(&yes_or_no(
+                &say(t, "moodle_box_question").replace("GROUP", &group_path(scene, g, t)),
+                box_hit,
+                "group",
+                t,
+            ));
+        }
+    }
+    match (
+        step(Step::T),
+        step(Step::PointWorld),
+        step(Step::NormalWorld),
+    ) {
+        (Some(time), Some(point), Some(normal)) => {
+            body.push_str(&hit_fields(time, point, normal, shape, &judging, t));
+        }
+        // A scene that sees nothing has said so by its first choice.
+        _ if scene.is_none() => body.push_str(&format!(
+            "<p>{} {{1:MULTICHOICE:={}#{}~{}#{}}}</p>",
+            question_text(&say(t, "moodle_hit_question")),
+            cloze_feedback(&say(t, "moodle_no")),
+            cloze_feedback(&say(t, "check_correct")),
+            cloze_feedback(&say(t, "moodle_yes")),
+            cloze_feedback(&say(t, "answer_none"))
+        )),
+        _ => {}
+    }
+    // The colour seen, in a lit scene.
+    if let Some(colour) = step(Step::Shade(crate::class::check::shading::ShadeStep::Colour))
+        && visible.is_some()
+    {
+        body.push_str(&format!(
+            "<p>{} {}</p>",
+            question_text(&say(t, "moodle_colour_question")),
+            vector(colour, shape, &judging, t)
+        ));
+    }
+    // The visible mesh's hit triangle: in its object's section.
+    let seen = match visible {
+        Some(k) => sections.iter().find(|s| s.of == Of::Object(k + 1)),
+        None if scene.is_none() => Some(own),
+        None => None,
+    };
+    if let Some(triangle) = seen.and_then(|s| {
+        s.steps
+            .iter()
+            .find(|k| k.step == Step::Triangle && !k.values.is_empty())
+    }) {
+        body.push_str(&triangle_field(triangle, &judging, t));
+    }
+    let general = match (scene.zip(visible), step(Step::T)) {
+        (Some((scene, k)), Some(time)) => format!(
+            "{} ; t = {}",
+            html_text(&object_label(scene, k, t)),
+            html_text(&time.values[0].shown)
+        ),
+        (None, Some(time)) if scene.is_none() => {
+            format!("t = {}", html_text(&time.values[0].shown))
+        }
+        _ if scene.is_some() => html_text(&say(t, "moodle_none_seen")),
+        _ => html_text(&say(t, "answer_none")),
+    };
+    (body, general)
+}
+
+/// Which object a scene's ray sees: one choice an object and one for none, each wrong
+/// choice with the mistake that gives it.
+fn seen_choice(
     scene: &Scene,
-    judging: Judging,
-    lang: Lang,
-    options: &Options,
+    own: &[KeyStep],
+    visible: Option<usize>,
+    shape: &str,
     t: &Strings,
-) -> Result<(String, String), ReportError> {
-    let key = SceneKey::new(scene, judging, lang)
-        .map_err(|e| crate::document::scene::scene_error(scene, options, e))?;
-    let statement = question_text(&scene_statement_text(scene, t));
-    let first = key
-        .steps
+) -> String {
+    let first = own
         .iter()
         .find(|s| s.step == Step::FirstHit)
         .expect("a scene key asks first_hit");
-    let shape = key.visible.map_or("", |k| key.shapes[k]);
-    let visible = key.visible;
     let mut choices = Vec::new();
-    let none = say(t, "moodle_none_seen");
     for k in (0..scene.objects.len()).map(Some).chain([None]) {
         let label = match k {
             Some(k) => object_label(scene, k, t),
-            None => none.clone(),
+            None => say(t, "moodle_none_seen"),
         };
         let feedback = if k == visible {
             say(t, "check_correct")
@@ -520,68 +569,11 @@ fn scene_question(
             cloze_feedback(&feedback)
         ));
     }
-    let mut body = format!(
-        "<p>{statement}</p><p>{} {{1:MULTICHOICE:{}}}</p>",
+    format!(
+        "<p>{} {{1:MULTICHOICE:{}}}</p>",
         question_text(&say(t, "moodle_seen_question")),
         choices.join("~")
-    );
-    let step = |s: Step| {
-        key.steps
-            .iter()
-            .find(|k| k.step == s && !k.values.is_empty())
-    };
-    // Each group's box, met or not, before the objects it may cull.
-    for (g, steps) in key.groups.iter().enumerate() {
-        if same_box_as_parent(scene, g) {
-            continue;
-        }
-        let name = group_path(scene, g, t);
-        let box_hit = steps
-            .iter()
-            .find(|s| s.step == Step::BoxHit)
-            .expect("a group's key asks box_hit");
-        body.push_str(&yes_or_no(
-            &say(t, "moodle_box_question").replace("GROUP", &name),
-            box_hit,
-            "group",
-            t,
-        ));
-    }
-    if let (Some(time), Some(point), Some(normal)) = (
-        step(Step::T),
-        step(Step::PointWorld),
-        step(Step::NormalWorld),
-    ) {
-        body.push_str(&hit_fields(time, point, normal, shape, &judging, t));
-    }
-    // The colour seen, in a lit scene.
-    if let Some(colour) = key.steps.iter().find(|s| {
-        s.step == Step::Shade(crate::class::check::shading::ShadeStep::Colour)
-            && !s.values.is_empty()
-    }) && visible.is_some()
-    {
-        body.push_str(&format!(
-            "<p>{} {}</p>",
-            question_text(&say(t, "moodle_colour_question")),
-            vector(colour, shape, &judging, t)
-        ));
-    }
-    // The visible mesh's hit triangle.
-    if let Some(k) = visible
-        && let Some(triangle) = key.objects[k].step(Step::Triangle)
-        && !triangle.values.is_empty()
-    {
-        body.push_str(&triangle_field(triangle, &judging, t));
-    }
-    let general = match (visible, step(Step::T)) {
-        (Some(k), Some(time)) => format!(
-            "{} ; t = {}",
-            html_text(&object_label(scene, k, t)),
-            html_text(&time.values[0].shown)
-        ),
-        _ => html_text(&none),
-    };
-    Ok((body, general))
+    )
 }
 
 /// The quiz, in the options' language (its catalogue from the options' templates).
@@ -600,10 +592,9 @@ pub fn moodle_xml(
         html_text(title)
     );
     for v in variants {
-        let (body, general) = match &v.input {
-            Input::Problem(problem) => object_question(problem, judging, lang, options, &t)?,
-            Input::Scene(scene) => scene_question(scene, judging, lang, options, &t)?,
-        };
+        let key =
+            InputKey::new(&v.input, judging, lang).map_err(|e| e.report(&v.input, options))?;
+        let (body, general) = question(&v.input, &key, judging, &t);
         let _ = writeln!(
             out,
             "  <question type=\"cloze\">\n    <name><text>{} {}</text></name>\n    <questiontext format=\"html\"><text><![CDATA[{}]]></text></questiontext>\n    <generalfeedback format=\"html\"><text><![CDATA[<p>{}</p>]]></text></generalfeedback>\n  </question>",

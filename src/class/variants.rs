@@ -54,19 +54,14 @@ pub struct Variant {
 impl Variant {
     /// The variant's problem when it has one object and a ray.
     pub fn problem(&self) -> Option<&Problem> {
-        match &self.input {
-            Input::Problem(p) => Some(p),
-            Input::Scene(_) => None,
-        }
+        self.input.problem()
     }
 
     /// The variant's title, in `lang`.
     pub fn title(&self, lang: crate::problem::Lang) -> Option<String> {
-        let title = match &self.input {
-            Input::Problem(p) => p.title.as_ref(),
-            Input::Scene(s) => s.title.as_ref(),
-        };
-        title.map(|t| t.in_lang_or_any(lang).to_owned())
+        self.input
+            .title()
+            .map(|t| t.in_lang_or_any(lang).to_owned())
     }
 }
 

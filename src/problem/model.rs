@@ -310,6 +310,30 @@ impl Input {
             Input::Scene(s) => s.lang,
         }
     }
+
+    /// The one-object problem, when the file holds one.
+    pub fn problem(&self) -> Option<&Problem> {
+        match self {
+            Input::Problem(p) => Some(p),
+            Input::Scene(_) => None,
+        }
+    }
+
+    /// The scene, when the file holds one.
+    pub fn scene(&self) -> Option<&Scene> {
+        match self {
+            Input::Scene(s) => Some(s),
+            Input::Problem(_) => None,
+        }
+    }
+
+    /// The title the file gives, if it gives one.
+    pub fn title(&self) -> Option<&Text> {
+        match self {
+            Input::Problem(p) => p.title.as_ref(),
+            Input::Scene(s) => s.title.as_ref(),
+        }
+    }
 }
 
 /// The most objects a scene may hold: every one is worked in full.

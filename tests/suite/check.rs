@@ -388,7 +388,16 @@ fn a_cube_says_exit_not_second_root() {
 // ------------------------------------------------------------------ scenes
 
 mod scenes {
-    use raysteps::class::check::scene::check_scene;
+    fn check_scene(
+        scene: &raysteps::problem::Scene,
+        answers: &str,
+        file: &str,
+        judging: raysteps::class::check::Judging,
+        lang: raysteps::problem::Lang,
+    ) -> Result<raysteps::class::check::Report, raysteps::problem::ProblemError> {
+        let input = raysteps::problem::Input::Scene(Box::new(scene.clone()));
+        raysteps::class::check::check_input(&input, answers, file, judging, lang)
+    }
     use raysteps::class::check::{Judging, Mistake, Report, Step, Verdict};
     use raysteps::problem::{Input, Lang, Scene};
 
@@ -594,6 +603,50 @@ fn a_colour_negligible_at_the_students_precision_is_right() {
         .unwrap();
         assert_eq!(report.all_correct(), right, "{answer}: {report:?}");
     }
+}
+
+/// Errors carried forward within each object of a scene (#30), as in a one-object problem:
+/// the example scene's sphere B (a unit sphere moved by (1, 2.5, 0)) meets the ray in
+/// object space from (2, 1.5, 0) along (−2, −1, 0): A = 5, B = −11, C = 21/4, Δ = 16,
+/// t = 7/10. A student who wrote C = 5,5 and went on correctly has, by hand,
+/// Δ = 121 − 110 = 11 and t = (11 − √11)/10 ≈ 0,7683: wrong, and consistent with their own
+/// steps; the scene's own t, the visible hit's, is judged on its own.
+#[test]
+fn a_scenes_object_carries_errors_forward_like_a_problem() {
+    let text = std::fs::read_to_string("examples/scene.toml").unwrap();
+    let input = raysteps::problem::Input::from_toml(&text, "scene.toml").unwrap();
+    let report = raysteps::class::check::check_input(
+        &input,
+        "t = 0.7683\n[objects.2]\na = 5\nb = -11\nc = 5.5\ndiscriminant = 11\nt = 0.7683\n",
+        "answers.toml",
+        raysteps::class::check::Judging::default(),
+        raysteps::problem::Lang::En,
+    )
+    .unwrap();
+    let json = serde_json::to_value(&report).unwrap();
+    let step = |name: &str, object: Option<u64>| {
+        json["steps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| s["step"] == name && s["object"].as_u64() == object)
+            .unwrap_or_else(|| panic!("{name} {object:?} in {json}"))
+            .clone()
+    };
+    let consistent = |s: &serde_json::Value| -> Vec<String> {
+        s["consistent_with"]
+            .as_array()
+            .map(|a| a.iter().map(|x| x.as_str().unwrap().to_owned()).collect())
+            .unwrap_or_default()
+    };
+    assert_eq!(step("a", Some(2))["verdict"], "right");
+    assert_eq!(step("c", Some(2))["verdict"], "wrong");
+    assert_eq!(consistent(&step("discriminant", Some(2))), ["a", "b", "c"]);
+    assert_eq!(consistent(&step("t", Some(2))), ["a", "b", "discriminant"]);
+    assert_eq!(step("t", Some(2))["verdict"], "wrong");
+    // The scene's t is the visible hit's (sphere B's 7/10): wrong, with nothing carried.
+    assert_eq!(step("t", None)["verdict"], "wrong");
+    assert!(consistent(&step("t", None)).is_empty());
 }
 
 /// Errors carried forward (#30), on Situation A (A = 5/8, B = −15/4, C = 37/8, Δ = 5/2):

@@ -102,6 +102,9 @@ pub struct AnswerKey {
     /// ([`super::carried`]).
     #[serde(skip)]
     pub carry: Option<super::carried::Carry>,
+    /// The shape, whose words some mistakes take.
+    #[serde(skip)]
+    pub shape: &'static str,
 }
 
 fn margins(values: &[f64], tolerance: f64) -> Vec<f64> {
@@ -364,6 +367,7 @@ impl AnswerKey {
             judging,
             steps,
             carry: Some(carry),
+            shape: problem.object.shape.name(),
         }
     }
 

@@ -9,11 +9,13 @@
 //! `normal_object`, `normal_world` (of the first hit); a scene adds `first_hit`, each
 //! object's steps under `[objects.N]` and, when lit, the illumination's `shading.…`. How
 //! values are read is [`answer`]'s; how they are judged and which mistakes are known,
-//! [`key`]'s and [`mistake`]'s ([`shading`]'s for the illumination); the exercise page
-//! judges from the same key.
+//! [`key`]'s and [`mistake`]'s ([`shading`]'s for the illumination); what a file asks and
+//! its key, one object or a scene alike, [`input`]'s, from which the exercise page and the
+//! Moodle quiz judge too.
 
 pub mod answer;
 pub mod carried;
+pub mod input;
 pub mod key;
 pub mod mistake;
 pub mod scene;
@@ -25,7 +27,8 @@ use crate::document::Strings;
 use crate::geometry::shape::AnyShape;
 use crate::problem::{Input, Lang, Problem, ProblemError};
 
-use answer::{Given, read_answers, say};
+use answer::{Given, say};
+pub use input::InputKey;
 pub use key::{AnswerKey, Judging, KeyStep};
 pub use mistake::Mistake;
 
@@ -260,11 +263,18 @@ pub fn check(
         tolerance,
         ..Judging::default()
     };
-    check_in(problem, answers_text, answers_file, judging, Lang::En)
+    check_input(
+        &Input::from(problem.clone()),
+        answers_text,
+        answers_file,
+        judging,
+        Lang::En,
+    )
 }
 
 /// Checks the answers to what a problem file holds, one object or a scene, the messages in
-/// `lang`.
+/// `lang`: the answers read ([`input::read`]), the key built ([`InputKey`]), each section
+/// judged.
 pub fn check_input(
     input: &Input,
     answers_text: &str,
@@ -272,30 +282,16 @@ pub fn check_input(
     judging: Judging,
     lang: Lang,
 ) -> Result<Report, ProblemError> {
-    match input {
-        Input::Problem(problem) => check_in(problem, answers_text, answers_file, judging, lang),
-        Input::Scene(scene) => scene::check_scene(scene, answers_text, answers_file, judging, lang),
-    }
-}
-
-/// Checks the answers, the messages in `lang`.
-pub fn check_in(
-    problem: &Problem,
-    answers_text: &str,
-    answers_file: &str,
-    judging: Judging,
-    lang: Lang,
-) -> Result<Report, ProblemError> {
     checking(answers_file, lang, |t, error| {
-        let answers = read_answers(answers_text, answers_file, &steps(&problem.object.shape), t)?;
-        let key = AnswerKey::new(problem, judging, lang).map_err(|e| {
+        let answers = input::read(input, answers_text, answers_file, t)?;
+        let key = InputKey::new(input, judging, lang).map_err(|e| {
             error(say(
                 t,
                 "check_error_no_exact",
                 &[("REASON", &e.to_string())],
             ))
         })?;
-        Ok(judge(&key, answers, problem.object.shape.name()))
+        Ok(key.judge(answers))
     })
 }
 
@@ -320,25 +316,6 @@ pub(crate) fn checking(
             &[("REASON", &e.to_string())],
         )))
     })
-}
-
-/// Each given step judged against the key.
-pub fn judge(key: &AnswerKey, answers: Vec<(Step, Vec<Given>)>, shape: &'static str) -> Report {
-    let given = key.carry.as_ref().map(|_| answers.clone());
-    let mut steps = judge_steps(&key.steps, &key.judging, answers, Of::Problem, shape);
-    if let (Some(carry), Some(given)) = (&key.carry, given) {
-        carried::carry_forward(
-            &mut steps,
-            &given,
-            carry,
-            key.judging.tolerance,
-            key.judging.sig_figs,
-        );
-    }
-    Report {
-        steps,
-        judging: key.judging,
-    }
 }
 
 /// Each given step judged against `steps`, of `of`.

@@ -1,4 +1,4 @@
-//! Checking a scene: each object's steps against its own key, exactly as a one-object
+//! A scene's answer key: each object's steps against its own key, exactly as a one-object
 //! problem's (under `[objects.N]` in the answers file, N from 1), and the scene's own steps
 //! — `first_hit` (the number of the object seen, or "none"), `t`, `point_world` and
 //! `normal_world` of the visible hit — against the visible object's key, with the slips a
@@ -9,7 +9,7 @@
 //! (M(group→world), as the groups' boxes section shows it) and `box_hit`.
 //!
 //! It owns the scene's steps and mistakes; one object's are [`super::key`]'s and
-//! [`super::mistake`]'s.
+//! [`super::mistake`]'s, and reading and judging what a file holds [`super::input`]'s.
 
 use std::cmp::Ordering;
 
@@ -17,14 +17,13 @@ use crate::document::Strings;
 use crate::exact::Exact;
 use crate::geometry::linalg::Mat4;
 use crate::geometry::shape::Bounds;
-use crate::problem::{Lang, ProblemError, Scene};
+use crate::problem::{Lang, Scene};
 use crate::solve::scene::{HitRef, SceneError, SceneSolution, solve_scene_with};
 use crate::solve::{Formulas, Solution};
 
-use super::answer::{Given, read_scene_answers, say};
+use super::Step;
 use super::key::{AnswerKey, Judging, KeyStep};
 use super::mistake::{Mistake, hit_values};
-use super::{Of, Report, Step, checking, judge_steps, steps};
 
 /// The scene's own steps, in order.
 pub const SCENE_STEPS: [Step; 4] = [Step::FirstHit, Step::T, Step::PointWorld, Step::NormalWorld];
@@ -214,7 +213,7 @@ fn group_keys(s: &SceneSolution<Exact>, tolerance: f64, lang: Lang) -> Vec<Vec<K
 
 /// The object a student names (case and spaces aside): its own name, the name the
 /// documents give it ("objet 2"), either after its number ("2. sol").
-fn object_named(scene: &Scene, text: &str, t: &Strings) -> Option<usize> {
+pub(super) fn object_named(scene: &Scene, text: &str, t: &Strings) -> Option<usize> {
     let norm = |s: &str| {
         s.split_whitespace()
             .collect::<Vec<_>>()
@@ -226,77 +225,5 @@ fn object_named(scene: &Scene, text: &str, t: &Strings) -> Option<usize> {
         let name = crate::document::scene_view::plain_name(scene, k, t);
         let names = [name.clone(), format!("{}. {name}", k + 1)];
         names.iter().any(|n| norm(n) == said)
-    })
-}
-
-pub fn check_scene(
-    scene: &Scene,
-    answers_text: &str,
-    answers_file: &str,
-    judging: Judging,
-    lang: Lang,
-) -> Result<Report, ProblemError> {
-    checking(answers_file, lang, |t, error| {
-        let object_steps: Vec<Vec<Step>> = scene.objects.iter().map(|o| steps(&o.shape)).collect();
-        let mut known = SCENE_STEPS.to_vec();
-        if !scene.lights.is_empty() {
-            known.extend(super::shading::shading_steps(scene.lights.len()));
-        }
-        let group_steps = vec![GROUP_STEPS.to_vec(); scene.groups.len()];
-        let answers = read_scene_answers(
-            answers_text,
-            answers_file,
-            &known,
-            &object_steps,
-            &group_steps,
-            t,
-        )?;
-        let mut mine = answers.scene;
-        // The visible object may be answered by its name, as the statement writes it
-        // ("sphère B", "2. sol", "objet 3"): its number.
-        for (step, given) in &mut mine {
-            if *step != Step::FirstHit {
-                continue;
-            }
-            for g in given.iter_mut() {
-                if let Given::Unreadable(text) = g
-                    && let Some(k) = object_named(scene, text, t)
-                {
-                    *g = Given::Exact(Exact::from(k as i64 + 1));
-                }
-            }
-        }
-        let key = SceneKey::new(scene, judging, lang).map_err(|e| {
-            error(say(
-                t,
-                "check_error_no_exact",
-                &[("REASON", &e.error.to_string())],
-            ))
-        })?;
-        let visible_shape = key.visible.map_or("", |k| key.shapes[k]);
-        let mut results = judge_steps(&key.steps, &judging, mine, Of::Problem, visible_shape);
-        for (number, given) in answers.groups {
-            results.extend(judge_steps(
-                &key.groups[number - 1],
-                &judging,
-                given,
-                Of::Group(number),
-                "group",
-            ));
-        }
-        for (number, given) in answers.objects {
-            let object = &key.objects[number - 1];
-            results.extend(judge_steps(
-                &object.steps,
-                &judging,
-                given,
-                Of::Object(number),
-                key.shapes[number - 1],
-            ));
-        }
-        Ok(Report {
-            steps: results,
-            judging,
-        })
     })
 }
