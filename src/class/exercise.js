@@ -384,8 +384,18 @@
 
   // carried.rs `carry_forward`: each wrong step worked correctly from the student's own
   // earlier values — Δ from A, B, C; t from A, B and Δ (else B² − 4AC); the world point
-  // from t along the statement's ray.
+  // from t along the statement's ray; the world normal from the object-space one. Each
+  // object apart: a one-object problem's steps, or each scene object's (`objects.N.…`).
   function carryForward(typed) {
+    for (const carried of key.carried) carryObject(typed, carried);
+  }
+
+  function carryObject(all, carried) {
+    // This object's steps under their own names (`t`, not `objects.2.t`).
+    const typed = {};
+    for (const name of Object.keys(all)) {
+      if (name.startsWith(carried.prefix)) typed[name.slice(carried.prefix.length)] = all[name];
+    }
     const num = (step) => {
       const e = typed[step];
       if (!e || e.values.length !== 1) return null;
@@ -410,8 +420,8 @@
     }
     const t = num("t");
     const p = typed.point_world;
-    if (t !== null && key.ray && wrong("point_world") && p.values.length === 3) {
-      const [o, v] = key.ray;
+    if (t !== null && wrong("point_world") && p.values.length === 3) {
+      const [o, v] = carried.ray;
       const point = [0, 1, 2].map((k) => o[k] + v[k] * t);
       const scale = Math.max(1, ...point.map(Math.abs));
       const ok = [0, 1, 2].every(
@@ -427,8 +437,8 @@
     const w = typed.normal_world;
     const readable = (e) =>
       e && e.values.length === 3 && e.values.every((g) => g.kind === "exact" || g.kind === "decimal");
-    if (key.normal_to_world && wrong("normal_world") && readable(n) && readable(w)) {
-      const m = key.normal_to_world;
+    if (carried.normal_to_world && wrong("normal_world") && readable(n) && readable(w)) {
+      const m = carried.normal_to_world;
       const raw = m.map((row) => row[0] * n.values[0].value + row[1] * n.values[1].value + row[2] * n.values[2].value);
       const length = Math.hypot(...raw);
       if (length > 0) {

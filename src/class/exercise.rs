@@ -196,10 +196,20 @@ struct PageStep<'a> {
 struct PageKey<'a> {
     judging: Judging,
     steps: Vec<PageStep<'a>>,
-    /// The world ray, as the statement gives it, to judge a point from the student's own t
-    /// (errors carried forward); none for a scene. The object-space ray is an answer and
-    /// is not on the page.
-    ray: Option<[[f64; 3]; 2]>,
+    /// What carries a student's errors forward, for each object the page asks a step of
+    /// (one for a one-object problem, each scene object's section otherwise).
+    carried: Vec<PageCarry>,
+}
+
+/// What the page needs to judge an object's later steps from the student's own earlier
+/// ones, as `check` does ([`crate::class::check::carried`]).
+#[derive(Serialize)]
+struct PageCarry {
+    /// What the object's steps' names start with: nothing, or `objects.N.`.
+    prefix: String,
+    /// The world ray, as the statement gives it, to judge a point from the student's own
+    /// t. The object-space ray is an answer and is not on the page.
+    ray: [[f64; 3]; 2],
     /// (M(world→object))ᵀ's linear part, to judge the world normal from the student's own
     /// object-space normal: only on a page that asks both (it holds both their keys).
     normal_to_world: Option<[[f64; 3]; 3]>,
@@ -329,11 +339,6 @@ pub fn exercise_page_of(
     };
     let keys =
         InputKey::new(input, exercise.judging, lang).map_err(|e| e.report(input, options))?;
-    // A one-object problem's rays, which carry a student's errors forward on the page.
-    let carry = match &keys {
-        InputKey::One(key) => key.carry.as_ref(),
-        InputKey::Scene(_) => None,
-    };
     let html = |backend, figure: bool| -> Result<String, ReportError> {
         let options = Options {
             format: Format::Html,
@@ -378,14 +383,27 @@ pub fn exercise_page_of(
                 tries: exercise.reveal.tries(),
             },
             key: PageKey {
-                ray: carry.map(|c| [c.origin_world, c.direction_world]),
-                normal_to_world: carry
-                    .filter(|_| {
-                        [Step::NormalObject, Step::NormalWorld]
+                carried: keys
+                    .sections()
+                    .iter()
+                    .filter_map(|section| {
+                        let carry = section.carried?.carry.as_ref()?;
+                        let prefix = section.of.prefix();
+                        let asks =
+                            |step: Step| fields.iter().any(|f| f.step == section.of.name(step));
+                        // Only for an object the page asks a step of.
+                        fields
                             .iter()
-                            .all(|s| fields.iter().any(|f| f.step == s.name()))
+                            .any(|f| f.step.starts_with(&prefix))
+                            .then(|| PageCarry {
+                                ray: [carry.origin_world, carry.direction_world],
+                                normal_to_world: (asks(Step::NormalObject)
+                                    && asks(Step::NormalWorld))
+                                .then_some(carry.normal_to_world),
+                                prefix,
+                            })
                     })
-                    .map(|c| c.normal_to_world),
+                    .collect(),
                 judging: exercise.judging,
                 // Only the steps the page asks: the key of a step not asked would be an
                 // answer given away to whoever reads the page's source.

@@ -372,6 +372,47 @@ fn the_page_carries_errors_forward_as_check_does() {
         html.contains("\"normal_to_world\":null"),
         "a matrix the page does not need"
     );
+    // A scene's object on the page as in check (see check.rs: the example scene's sphere B
+    // with C = 5,5, by hand Δ = 11 and t = (11 − √11)/10 ≈ 0,7683).
+    let out = raysteps(&[
+        "exercise",
+        "examples/scene.toml",
+        "--steps",
+        "objects.2.a,objects.2.b,objects.2.c,objects.2.discriminant,objects.2.t,t",
+    ]);
+    assert!(out.status.success());
+    std::fs::write(&page, &out.stdout).unwrap();
+    let typed = BTreeMap::from(
+        [
+            ("objects.2.a", "5"),
+            ("objects.2.b", "-11"),
+            ("objects.2.c", "5,5"),
+            ("objects.2.discriminant", "11"),
+            ("objects.2.t", "0,7683"),
+            ("t", "0,7683"),
+        ]
+        .map(|(k, v)| (k.to_owned(), v.to_owned())),
+    );
+    let result = drive(&page, &[typed], None);
+    assert_eq!(result["errors"], serde_json::json!([]));
+    let steps = &result["cases"][0]["steps"];
+    for (step, from) in [
+        ("objects.2.discriminant", Some("a, b, c")),
+        ("objects.2.t", Some("a, b, discriminant")),
+        ("objects.2.c", None),
+        // The scene's own t, the visible hit's, carries nothing.
+        ("t", None),
+    ] {
+        let text = steps[step]["text"].as_str().unwrap();
+        assert_eq!(steps[step]["verdict"], "wrong", "{step}: {text}");
+        match from {
+            Some(from) => assert!(text.contains(&consistent(from)), "{step}: {text}"),
+            None => {
+                let lead = t["check_consistent"].split("STEPS").next().unwrap();
+                assert!(!text.contains(lead), "{step}: {text}");
+            }
+        }
+    }
 }
 
 /// Every step an answers file can name on the page (the page has no `hit` field: a miss is

@@ -167,10 +167,15 @@ pub enum Of {
 impl Of {
     /// The step's name under what it is of: `t`, `objects.2.t`, `groups.1.box_hit`.
     pub fn name(self, step: Step) -> String {
+        format!("{}{step}", self.prefix())
+    }
+
+    /// What a step's name starts with: nothing, `objects.2.`, `groups.1.`.
+    pub fn prefix(self) -> String {
         match self {
-            Of::Problem => step.name().to_owned(),
-            Of::Object(k) => format!("objects.{k}.{step}"),
-            Of::Group(k) => format!("groups.{k}.{step}"),
+            Of::Problem => String::new(),
+            Of::Object(k) => format!("objects.{k}."),
+            Of::Group(k) => format!("groups.{k}."),
         }
     }
 }
