@@ -458,22 +458,80 @@
     }
   }
 
+  // The values typed in a field as answer.rs reads them: `empty`, `incomplete` (some
+  // boxes left empty) or `ok` with the values.
+  function readField(field) {
+    let texts = field.inputs.map(
+      (name) => document.querySelector('input[name="' + name + '"]').value,
+    );
+    // A vector pasted into its first box, the others empty: its items.
+    if (texts.length > 1 && texts.slice(1).every((t) => t.trim() === "")) {
+      const parts = splitVector(texts[0], texts.length);
+      if (parts) texts = parts;
+    }
+    const filled = texts.filter((t) => t.trim() !== "").length;
+    if (filled === 0) return { status: "empty", filled: 0 };
+    // The colour seen as "#c32727" in its first box (answer.rs `rgb8_of`).
+    const hex =
+      field.step === "shading.colour" && filled === 1
+        ? /^#?([0-9a-fA-F]{6})$/.exec(texts[0].trim())
+        : null;
+    // "none" in a vector's first box (a point with no normal): one answer, no value
+    // (answer.rs `read_steps`).
+    const noneInFirst =
+      texts.length > 1 && filled === 1 && readValue(texts[0]).kind === "no_hit";
+    if (noneInFirst) texts = [texts[0]];
+    if (filled < texts.length && !hex) return { status: "incomplete", filled: filled };
+    // The colour seen on 8 bits: "#c32727", or three integers one of which is above 1.
+    let values = texts.map(readValue);
+    if (field.step === "shading.colour") {
+      const ints = texts.map((t) => t.trim()).filter((t) => /^[0-9]+$/.test(t)).map(Number);
+      if (hex) {
+        values = [0, 2, 4].map((k) => ({ kind: "rgb8", value: parseInt(hex[1].slice(k, k + 2), 16) }));
+      } else if (ints.length === 3 && ints.some((i) => i > 1) && ints.every((i) => i <= 255)) {
+        values = ints.map((i) => ({ kind: "rgb8", value: i }));
+      }
+    }
+    return { status: "ok", filled: filled, values: values };
+  }
+
+  // What a step's name is under: a scene object's or group's `objects.N.`, else nothing.
+  function sectionOf(step) {
+    const m = /^(objects|groups)\.[0-9]+\./.exec(step);
+    return m ? m[0] : "";
+  }
+
+  // check/mod.rs `rule_out_contradicted`: a mistake that would have changed another step
+  // of the same section the student got right (or rounded right) did not happen.
+  function ruledOut(mistake, step, rightSteps) {
+    return rightSteps.some((other) => {
+      if (other === step || sectionOf(other) !== sectionOf(step)) return false;
+      const entry = key.steps.find((s) => s.step === other);
+      return entry !== undefined && entry.mistakes.some((m) => m.mistakes.includes(mistake));
+    });
+  }
+
+  // The steps typed right or rounded right, before any is shown.
+  function rightOnes() {
+    const out = [];
+    for (const field of data.fields) {
+      const entry = key.steps.find((s) => s.step === field.step);
+      const typedField = readField(field);
+      if (typedField.status !== "ok") continue;
+      const verdict = worst(judgeStep(entry, typedField.values).verdicts);
+      if (verdict === "right" || verdict === "rounded") out.push(field.step);
+    }
+    return out;
+  }
+
   function check() {
+    const rightSteps = rightOnes();
     let right = 0;
     let given = 0;
     const typed = {};
     for (const field of data.fields) {
       const entry = key.steps.find((s) => s.step === field.step);
       const out = document.querySelector('[data-feedback-for="' + field.step + '"]');
-      let texts = field.inputs.map(
-        (name) => document.querySelector('input[name="' + name + '"]').value,
-      );
-      // A vector pasted into its first box, the others empty: its items.
-      if (texts.length > 1 && texts.slice(1).every((t) => t.trim() === "")) {
-        const parts = splitVector(texts[0], texts.length);
-        if (parts) texts = parts;
-      }
-      const filled = texts.filter((t) => t.trim() !== "").length;
       const boxes = field.inputs.map((name) => document.querySelector('input[name="' + name + '"]'));
       // A step not right marks its boxes invalid; the verdict is read with them.
       const invalid = (yes) =>
@@ -482,39 +540,22 @@
       out.replaceChildren();
       out.removeAttribute("data-mistake");
       out.removeAttribute("data-consistent");
-      if (filled > 0) given++;
-      if (filled === 0) {
+      const typedField = readField(field);
+      if (typedField.filled > 0) given++;
+      if (typedField.status === "empty") {
         out.setAttribute("data-verdict", "empty");
         out.textContent = say.exercise_empty;
         continue;
       }
-      // The colour seen as "#c32727" in its first box (answer.rs `rgb8_of`).
-      const hex =
-        field.step === "shading.colour" && filled === 1
-          ? /^#?([0-9a-fA-F]{6})$/.exec(texts[0].trim())
-          : null;
-      // "none" in a vector's first box (a point with no normal): one answer, no value
-      // (answer.rs `read_steps`).
-      const noneInFirst =
-        texts.length > 1 && filled === 1 && readValue(texts[0]).kind === "no_hit";
-      if (noneInFirst) texts = [texts[0]];
-      if (filled < texts.length && !hex) {
+      if (typedField.status === "incomplete") {
         out.setAttribute("data-verdict", "unreadable");
         out.textContent = say.exercise_incomplete;
         invalid(true);
         continue;
       }
-      // The colour seen on 8 bits: "#c32727", or three integers one of which is above 1.
-      let values = texts.map(readValue);
-      if (field.step === "shading.colour") {
-        const ints = texts.map((t) => t.trim()).filter((t) => /^[0-9]+$/.test(t)).map(Number);
-        if (hex) {
-          values = [0, 2, 4].map((k) => ({ kind: "rgb8", value: parseInt(hex[1].slice(k, k + 2), 16) }));
-        } else if (ints.length === 3 && ints.some((i) => i > 1) && ints.every((i) => i <= 255)) {
-          values = ints.map((i) => ({ kind: "rgb8", value: i }));
-        }
-      }
+      const values = typedField.values;
       const judged = judgeStep(entry, values);
+      judged.mistakes = judged.mistakes.filter((m) => !ruledOut(m, field.step, rightSteps));
       const verdict = worst(judged.verdicts);
       typed[field.step] = { values: values, verdict: verdict, out: out };
       if (verdict === "right") right++;

@@ -470,7 +470,7 @@ fn the_page_judges_as_check_does_and_asks_nothing_of_the_network() {
         } else if problem.ends_with("cube.toml") {
             "t_min,t_max,t,point_world,normal_world"
         } else if problem.ends_with("cylinder.toml") {
-            "a,b,c,discriminant,t,point_world,normal_world"
+            "ray_object,a,b,c,discriminant,t,point_world,normal_world"
         } else {
             PAGE_STEPS
         };

@@ -2,7 +2,8 @@
 //! object and a ray, or a scene, alike. A one-object problem is one section of steps (its
 //! own, `Of::Problem`); a scene is its own steps, then each group's and each object's, every
 //! object's section judged exactly as a one-object problem's (errors carried forward
-//! within it, [`super::carried`]). `check`, the exercise page and the Moodle quiz take what
+//! within it, [`super::carried`], and a mistake its other right answers rule out not
+//! named, [`super::rule_out_contradicted`]). `check`, the exercise page and the Moodle quiz take what
 //! a file holds through this module, so none of them matches on it.
 
 use crate::document::Strings;
@@ -247,6 +248,7 @@ impl InputKey {
                 continue;
             };
             let mut judged = judge_steps(section.steps, &judging, given.clone(), of, section.shape);
+            super::rule_out_contradicted(&mut judged, section.steps);
             if let Some(carry) = section.carried.and_then(|k| k.carry.as_ref()) {
                 carried::carry_forward(
                     &mut judged,

@@ -78,6 +78,35 @@ pub struct KeyMistake {
     pub rounded: Vec<Vec<String>>,
 }
 
+/// Orders the mistakes that give a step the same value by likelihood: the one whose slip
+/// lies nearest the step first. A mistake's origin is the first step of the correction
+/// whose value it changes; of two mistakes reproducing a t, the one that changes nothing
+/// before t (the second root, a cap forgotten) is a slip in t's own working, while one that
+/// changes the object-space ray (the orientation carried as a point) reproduces t only by
+/// a coincidence of the numbers after several steps made wrong. Ties keep the order of
+/// [`Mistake::ALL`].
+fn rank_by_origin(steps: &mut [KeyStep]) {
+    let origin = |mistake: Mistake, steps: &[KeyStep]| {
+        steps
+            .iter()
+            .find(|s| s.mistakes.iter().any(|m| m.mistakes.contains(&mistake)))
+            .map(|s| s.step)
+    };
+    let origins: Vec<(Mistake, Option<Step>)> = steps
+        .iter()
+        .flat_map(|s| s.mistakes.iter().flat_map(|m| m.mistakes.iter().copied()))
+        .map(|m| (m, origin(m, steps)))
+        .collect();
+    let origin_of = |m: &Mistake| origins.iter().find(|(k, _)| k == m).and_then(|(_, o)| *o);
+    for step in steps.iter_mut() {
+        for entry in &mut step.mistakes {
+            entry
+                .mistakes
+                .sort_by_key(|m| std::cmp::Reverse(origin_of(m)));
+        }
+    }
+}
+
 /// The figures a mistake's roundings are kept to: from 4 on, a correct rounding is within
 /// the margin (10⁻³ of the value).
 pub const MISTAKE_ROUNDED_FIGURES: usize = 4;
@@ -338,7 +367,7 @@ impl AnswerKey {
             .into_iter()
             .filter_map(|m| mistaken(problem, exact, m).map(|v| (m, v)))
             .collect();
-        let steps = steps(&problem.object.shape)
+        let mut steps: Vec<KeyStep> = steps(&problem.object.shape)
             .into_iter()
             .map(|step| {
                 let exact_values = expected.remove(&step).unwrap_or_default();
@@ -351,6 +380,7 @@ impl AnswerKey {
                 entry
             })
             .collect();
+        rank_by_origin(&mut steps);
         let f = |v: &crate::geometry::linalg::Vec3<Exact>| v.to_array().map(|x| x.to_f64());
         let g = |v: &[Exact; 3]| v.each_ref().map(Exact::to_f64);
         let carry = super::carried::Carry {

@@ -18,7 +18,9 @@ use crate::solve::{Formulas, Hit, Solution, solve_with};
 
 use super::Step;
 
-/// The classic mistakes, in the order they are tried.
+/// The classic mistakes. [`Mistake::ALL`] is the order they are tried, and of two that give
+/// a step the same value and start at the same step, the first is named first (the key
+/// ranks them by where their slip starts, `key::rank_by_origin`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mistake {
     NormalNotInverseTranspose,
@@ -50,6 +52,12 @@ pub enum Mistake {
     CWithoutMinusOne,
     /// The normal carried by M(world→object) itself, not its transpose.
     InverseNotTransposed,
+    /// A closed cylinder's or cone's caps left out of the test: the first hit on a cap
+    /// missed, the side's next hit taken instead.
+    CapForgotten,
+    /// The normal by the slip the shape's own formula invites (the cone's y′ with its
+    /// sign taken the other way), carried to the world as the correction carries it.
+    NormalFormulaSlip,
     /// In a scene: the t of another object than the visible one.
     OtherObject,
     /// In a scene: the object whose centre is nearest the ray's origin taken as the one
@@ -70,7 +78,7 @@ pub enum Mistake {
 }
 
 impl Mistake {
-    pub const ALL: [Mistake; 19] = [
+    pub const ALL: [Mistake; 21] = [
         Mistake::NormalNotInverseTranspose,
         Mistake::NormalNotNormalised,
         Mistake::NormalFlipped,
@@ -82,6 +90,7 @@ impl Mistake {
         Mistake::DirectionAsPoint,
         Mistake::DegreesAsRadians,
         Mistake::SignOfB,
+        Mistake::CapForgotten,
         Mistake::SecondRoot,
         Mistake::NegativeRoot,
         Mistake::RootOutsideBounds,
@@ -90,6 +99,7 @@ impl Mistake {
         Mistake::TranslationForgotten,
         Mistake::CWithoutMinusOne,
         Mistake::InverseNotTransposed,
+        Mistake::NormalFormulaSlip,
     ];
 
     /// The key of the mistake's explanation in the language catalogue.
@@ -115,6 +125,8 @@ impl Mistake {
             Mistake::TranslationForgotten => "mistake_translation_forgotten",
             Mistake::CWithoutMinusOne => "mistake_c_without_minus_one",
             Mistake::InverseNotTransposed => "mistake_inverse_not_transposed",
+            Mistake::CapForgotten => "mistake_cap_forgotten",
+            Mistake::NormalFormulaSlip => "mistake_normal_formula",
             Mistake::OtherObject => "mistake_other_object",
             Mistake::NearestCentre => "mistake_nearest_centre",
             Mistake::SceneNegativeRoot => "mistake_negative_root_scene",
@@ -399,6 +411,32 @@ pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) ->
             let length = raw.iter().map(|x| x * x).sum::<f64>().sqrt();
             (length > 0.0).then_some(())?;
             one(Step::NormalWorld, raw.iter().map(|x| x / length).collect())
+        }
+        Mistake::CapForgotten => {
+            // Only the side's roots: the first of them in front of the ray.
+            if !exact.shape.is_cap(first?.face) {
+                return None;
+            }
+            let side = exact
+                .hits
+                .iter()
+                .find(|h| h.t.sign() == Ordering::Greater && !exact.shape.is_cap(h.face))?;
+            Some(hit_values(side))
+        }
+        Mistake::NormalFormulaSlip => {
+            let h = normal?;
+            let n = flat(&exact.shape.slipped_normal(&h.point_object, h.face)?);
+            // Carried as the correction carries a normal: by (M(world→object))ᵀ, normalised.
+            let w = &exact.world_to_object;
+            let raw: Vec<f64> = (0..3)
+                .map(|i| (0..3).map(|j| w.rows[j][i].to_f64() * n[j]).sum())
+                .collect();
+            let length = raw.iter().map(|x| x * x).sum::<f64>().sqrt();
+            (length > 0.0).then_some(())?;
+            Some(BTreeMap::from([
+                (Step::NormalObject, n),
+                (Step::NormalWorld, raw.iter().map(|x| x / length).collect()),
+            ]))
         }
         Mistake::TriangleFromZero => {
             let k = exact.shape.element(first?.face)?;

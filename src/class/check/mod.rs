@@ -382,6 +382,30 @@ pub fn judge_steps(
         .collect()
 }
 
+/// Drops from each diagnosis the mistakes the student's own right answers rule out: a
+/// mistake that would have changed a step they got right (or rounded right) did not
+/// happen. A t reproduced by the orientation carried as a point is not that slip when the
+/// object-space ray is given right. Only the steps of one section (`steps`, its key) count.
+pub fn rule_out_contradicted(results: &mut [StepResult], steps: &[KeyStep]) {
+    let right: Vec<Step> = results
+        .iter()
+        .filter(|r| matches!(r.verdict, Verdict::Right | Verdict::Rounded))
+        .map(|r| r.step)
+        .collect();
+    let changes = |mistake: Mistake, step: Step| {
+        steps
+            .iter()
+            .find(|s| s.step == step)
+            .is_some_and(|s| s.mistakes.iter().any(|m| m.mistakes.contains(&mistake)))
+    };
+    for result in results.iter_mut() {
+        let step = result.step;
+        result
+            .diagnosis
+            .retain(|m| !right.iter().any(|s| *s != step && changes(*m, *s)));
+    }
+}
+
 /// The name of a step's k-th value: x, y, z for a vector; origin x … direction z for the
 /// object-space ray; (row, column) for a matrix, from 1.
 pub fn component_name(step: Step, k: usize) -> String {

@@ -96,6 +96,32 @@ impl<S: Scalar> Shape<S> for Cone<S> {
         revolved::face_name(face)
     }
 
+    fn is_cap(&self, face: Face) -> bool {
+        face == revolved::MINIMUM || face == revolved::MAXIMUM
+    }
+
+    /// The side's normal with y′ = +√(x² + z²) where the book takes −√(x² + z²) (y > 0),
+    /// and the other way, normalised: the sign chosen by y taken backwards.
+    fn slipped_normal(&self, point: &Vec3<S>, face: Face) -> Option<Vec3<S>> {
+        if face != revolved::SIDE {
+            return None;
+        }
+        let r = (point.x.clone() * &point.x + &(point.z.clone() * &point.z))
+            .sqrt()
+            .ok()?;
+        if r.is_zero() {
+            return None;
+        }
+        let y = if point.y.sign() == std::cmp::Ordering::Greater {
+            r
+        } else {
+            -r
+        };
+        Vec3::new(point.x.clone(), y, point.z.clone())
+            .normalized()
+            .ok()
+    }
+
     /// x and z in [−r, r] with r = max(|minimum|, |maximum|), y between the bounds;
     /// unbounded when a bound is missing.
     fn extent(&self) -> Option<[Vec3<S>; 2]> {

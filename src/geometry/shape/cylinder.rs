@@ -92,6 +92,10 @@ impl<S: Scalar> Shape<S> for Cylinder<S> {
         revolved::face_name(face)
     }
 
+    fn is_cap(&self, face: Face) -> bool {
+        face == revolved::MINIMUM || face == revolved::MAXIMUM
+    }
+
     /// x and z in [−1, 1], y between the bounds; unbounded when a bound is missing.
     fn extent(&self) -> Option<[Vec3<S>; 2]> {
         let (min, max) = (self.extent.minimum.clone()?, self.extent.maximum.clone()?);

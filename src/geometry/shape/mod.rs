@@ -400,6 +400,20 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
         None
     }
 
+    /// Whether `face` is a cap: a flat disk closing a curved side (a closed cylinder's or
+    /// cone's ends), the part of the test students forget.
+    fn is_cap(&self, _face: Face) -> bool {
+        false
+    }
+
+    /// The object-space normal at `point` of `face` as a student finds it by the slip the
+    /// shape's own formula invites, where it has one (the cone's side with the sign of y′
+    /// taken the other way): `None` where it has none, or where the slip gives the true
+    /// normal or none.
+    fn slipped_normal(&self, _point: &Vec3<S>, _face: Face) -> Option<Vec3<S>> {
+        None
+    }
+
     /// The corners of the triangle `face` lies on, in object space, for a shape made of
     /// triangles (a triangle, a mesh's): the figure outlines the hit one.
     fn triangle_corners(&self, _face: Face) -> Option<[Vec3<S>; 3]> {

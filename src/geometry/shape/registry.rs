@@ -243,6 +243,16 @@ impl<S: Scalar> AnyShape<S> {
         dispatch!(self, s => Shape::<S>::element(s, face))
     }
 
+    /// Whether a face is a cap (see [`Shape::is_cap`]).
+    pub fn is_cap(&self, face: Face) -> bool {
+        dispatch!(self, s => Shape::<S>::is_cap(s, face))
+    }
+
+    /// The normal by the shape's own slip (see [`Shape::slipped_normal`]).
+    pub fn slipped_normal(&self, point: &Vec3<S>, face: Face) -> Option<Vec3<S>> {
+        dispatch!(self, s => Shape::<S>::slipped_normal(s, point, face))
+    }
+
     /// The hit triangle's corners (see [`Shape::triangle_corners`]).
     pub fn triangle_corners(&self, face: Face) -> Option<[Vec3<S>; 3]> {
         dispatch!(self, s => Shape::<S>::triangle_corners(s, face))
