@@ -501,11 +501,12 @@
     return m ? m[0] : "";
   }
 
-  // check/mod.rs `rule_out_contradicted`: a mistake that would have changed another step
-  // of the same section the student got right (or rounded right) did not happen.
+  // check/mod.rs `rule_out_contradicted`: a mistake that would have changed an earlier
+  // step of the same section the student got right (or rounded right) did not happen.
   function ruledOut(mistake, step, rightSteps) {
+    const position = (name) => key.steps.findIndex((s) => s.step === name);
     return rightSteps.some((other) => {
-      if (other === step || sectionOf(other) !== sectionOf(step)) return false;
+      if (sectionOf(other) !== sectionOf(step) || position(other) >= position(step)) return false;
       const entry = key.steps.find((s) => s.step === other);
       return entry !== undefined && entry.mistakes.some((m) => m.mistakes.includes(mistake));
     });

@@ -383,10 +383,14 @@ pub fn judge_steps(
 }
 
 /// Drops from each diagnosis the mistakes the student's own right answers rule out: a
-/// mistake that would have changed a step they got right (or rounded right) did not
-/// happen. A t reproduced by the orientation carried as a point is not that slip when the
-/// object-space ray is given right. Only the steps of one section (`steps`, its key) count.
+/// mistake that would have changed an earlier step they got right (or rounded right) did
+/// not happen there, and its value at the later step is a coincidence. A t reproduced by
+/// the orientation carried as a point is not that slip when the object-space ray is given
+/// right. A later right step rules nothing out: a student who wrote ℓ unnormalised may
+/// still normalise it for the diffuse term. Only the steps of one section (`steps`, its
+/// key, in the correction's order) count.
 pub fn rule_out_contradicted(results: &mut [StepResult], steps: &[KeyStep]) {
+    let position = |step: Step| steps.iter().position(|s| s.step == step);
     let right: Vec<Step> = results
         .iter()
         .filter(|r| matches!(r.verdict, Verdict::Right | Verdict::Rounded))
@@ -399,10 +403,11 @@ pub fn rule_out_contradicted(results: &mut [StepResult], steps: &[KeyStep]) {
             .is_some_and(|s| s.mistakes.iter().any(|m| m.mistakes.contains(&mistake)))
     };
     for result in results.iter_mut() {
-        let step = result.step;
+        let at = position(result.step);
+        let earlier = |s: &Step| position(*s) < at;
         result
             .diagnosis
-            .retain(|m| !right.iter().any(|s| *s != step && changes(*m, *s)));
+            .retain(|m| !right.iter().any(|s| earlier(s) && changes(*m, *s)));
     }
 }
 
