@@ -178,6 +178,10 @@ fn read_tag(s: &str) -> Option<RawTag<'_>> {
             }
             b' ' if !closing => {
                 i += 1;
+                // `<mspace width="…" />`: the space before the self-closing slash.
+                if bytes.get(i) == Some(&b'/') {
+                    continue;
+                }
                 let key_start = i;
                 while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'-') {
                     i += 1;

@@ -2,7 +2,8 @@
 //!
 //! Convention: the camera looks at the scene from the front-right and slightly above
 //! (+z toward the viewer, +y up), so a problem drawn in the xy-plane reads as the slides
-//! draw it.
+//! draw it; a scene whose ray bounces is seen from the side its ray comes from, so that
+//! what the bounce reaches shows.
 
 use glam::{Vec2, Vec3};
 
@@ -26,8 +27,24 @@ pub struct Camera {
 }
 
 impl Camera {
-    /// The camera that frames every point with a margin, for an image of this size.
+    /// The camera that frames every point with a margin, for an image of this size, from
+    /// the front-right.
     pub fn framing(points: &[Vec3], width: u32, height: u32) -> Camera {
+        Camera::framing_from(points, width, height, VIEW_FROM)
+    }
+
+    /// The same, from the back-left: the default view turned half a turn about y, for a
+    /// panel seen from the side its ray comes from.
+    pub fn framing_from_behind(points: &[Vec3], width: u32, height: u32) -> Camera {
+        Camera::framing_from(
+            points,
+            width,
+            height,
+            Vec3::new(-VIEW_FROM.x, VIEW_FROM.y, -VIEW_FROM.z),
+        )
+    }
+
+    fn framing_from(points: &[Vec3], width: u32, height: u32, view_from: Vec3) -> Camera {
         let (lo, hi) = points.iter().fold(
             (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
             |(lo, hi), p| (lo.min(*p), hi.max(*p)),
@@ -42,7 +59,7 @@ impl Camera {
         // The narrower of the two fields of view must hold the bounding sphere.
         let half_fov = tan_half_fov.min(tan_half_fov * aspect).atan();
         let distance = radius / half_fov.sin() * 1.08;
-        let toward_eye = VIEW_FROM.normalize();
+        let toward_eye = view_from.normalize();
         let forward = -toward_eye;
         let right = forward.cross(Vec3::Y).normalize();
         let up = right.cross(forward);

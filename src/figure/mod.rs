@@ -597,8 +597,16 @@ fn world_panel(world: &World, label: &str) -> PanelScene {
     for (k, o) in world.objects.iter().enumerate() {
         hits.extend(hit_marks(o, Some(k) == world.visible));
     }
+    let mut marks = vec![origin];
+    marks.extend(hits.iter().map(|h: &Mark| origin + direction * h.t));
+    marks.extend(world.lights.iter().map(|l| l.position));
+    marks.extend(world.camera.iter().map(|c| c.eye));
+    for b in &world.bounces {
+        marks.push(b.from);
+        marks.extend(b.to);
+    }
     PanelScene {
-        traced: ground_and_light(objects, &frame),
+        traced: ground_and_light(objects, &frame, &marks),
         ray_origin: origin,
         ray_direction: direction,
         end,
@@ -624,12 +632,15 @@ fn object_panel(scene: &Scene, kept: bool, label: &str) -> PanelScene {
     let end = scene.ray_end();
     let mut frame = vec![origin, origin + direction * end];
     let object = traced_object(scene, Mat4::IDENTITY, &mut frame);
+    let hits = hit_marks(scene, kept);
+    let mut marks = vec![origin];
+    marks.extend(hits.iter().map(|h| origin + direction * h.t));
     PanelScene {
-        traced: ground_and_light(vec![object], &frame),
+        traced: ground_and_light(vec![object], &frame, &marks),
         ray_origin: origin,
         ray_direction: direction,
         end,
-        hits: hit_marks(scene, kept),
+        hits,
         normal: if kept { scene.normal_object } else { None },
         camera: None,
         lights: Vec::new(),
@@ -641,16 +652,45 @@ fn object_panel(scene: &Scene, kept: bool, label: &str) -> PanelScene {
     }
 }
 
-/// The ground under what `frame` spans, its grid, and the light.
-fn ground_and_light(objects: Vec<TracedObject>, frame: &[Vec3]) -> TracedScene {
+/// The ground under what `frame` spans, its grid, and the light. A horizontal plane
+/// under the marks the panel shows (`marks`: the ray's origin, its hits, lights, the
+/// camera's eye, the bounces) and under every other object's centre is a floor: it is
+/// the ground itself, drawn at its height with the grid and the other objects' shadows,
+/// not a patch floating over a ground of its own with its own shadow under it. What lies
+/// under a floor (the ray past it, an object's part sunk in it) is hidden by it, as it is
+/// in the scene.
+fn ground_and_light(mut objects: Vec<TracedObject>, frame: &[Vec3], marks: &[Vec3]) -> TracedScene {
     let (lo, hi) = frame.iter().fold(
         (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
         |(lo, hi), p| (lo.min(*p), hi.max(*p)),
     );
     let radius = (hi - lo).length() * 0.5;
+    let lowest = marks
+        .iter()
+        .copied()
+        .chain(
+            objects
+                .iter()
+                .filter_map(|o| o.bound.map(|(centre, _)| centre)),
+        )
+        .map(|p| p.y)
+        .fold(f32::MAX, f32::min);
+    let floor = objects
+        .iter()
+        .enumerate()
+        .filter_map(|(k, o)| o.horizontal_plane().map(|y| (k, y)))
+        .filter(|(_, y)| *y <= lowest + 1e-4 * radius.max(1.0))
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    let ground_y = match floor {
+        Some((k, y)) => {
+            objects.remove(k);
+            y
+        }
+        None => lo.y - 0.12 * radius,
+    };
     TracedScene {
         objects,
-        ground_y: lo.y - 0.12 * radius,
+        ground_y,
         grid_step: nice_step(radius / 3.0),
         light: Vec3::new(-0.45, 1.0, 0.6).normalize(),
     }
@@ -680,7 +720,15 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
     let mut canvas = Canvas::new(width, height, BACKGROUND);
     let mut panels = Vec::new();
     let p = world_panel(world, &labels.world);
-    let camera = Camera::framing(&p.frame, panel_width, panel_height);
+    // A scene whose ray bounces (a mirror, glass) is seen from the side its ray comes
+    // from, so that what the bounce reaches shows: from behind when the ray starts on the
+    // far side (−z) of what the panel frames.
+    let centre = p.frame.iter().fold(Vec3::ZERO, |sum, q| sum + *q) / p.frame.len() as f32;
+    let camera = if !world.bounces.is_empty() && p.ray_origin.z < centre.z {
+        Camera::framing_from_behind(&p.frame, panel_width, panel_height)
+    } else {
+        Camera::framing(&p.frame, panel_width, panel_height)
+    };
     let (mut ray_hidden, mut camera_rays) = draw_panel(&mut canvas, &p, &camera, 0);
     panels.push(Panel { x: 0, camera });
     let shown = world.object_panels();
@@ -1044,12 +1092,16 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
     let at = |q: Vec3| camera.project(q).map(|s| s + offset);
     let size = camera.height as f32 / 360.0;
     // A segment of the panel's space, faint where the object hides it.
+    let ground = p.traced.ground_y;
     let visible = |q: Vec3| {
         let to = q - camera.eye;
         let dist = to.length();
-        p.traced
-            .hit_object(camera.eye, to / dist)
-            .is_none_or(|(t, _)| t >= dist * 0.999)
+        // Under the ground (a floor's far side), seen from above it: hidden by it.
+        let under = q.y < ground - 1e-4 * dist && camera.eye.y > ground;
+        !under
+            && p.traced
+                .hit_object(camera.eye, to / dist)
+                .is_none_or(|(t, _)| t >= dist * 0.999)
     };
     // A segment in 3D at `alpha`, fainter where an object hides it; whether a drawn piece
     // was hidden.

@@ -159,6 +159,27 @@ impl TracedObject {
         }
     }
 
+    /// The height of the panel's space at which this object is a horizontal plane (its
+    /// normal carried by the inverse transpose along ±y), if it is one: a floor.
+    pub fn horizontal_plane(&self) -> Option<f32> {
+        let crate::geometry::shape::Bounds::Planar { point, normal } = self.prepared.shape.bounds()
+        else {
+            return None;
+        };
+        let normal = glam_vec(&crate::geometry::transform::normal_to_world(
+            &self.prepared.world_to_object,
+            &ours(Vec3::from(normal)),
+        ));
+        let point = glam_vec(
+            &self
+                .prepared
+                .object_to_world
+                .transform_point(&ours(Vec3::from(point))),
+        );
+        let length = normal.length();
+        (length > 0.0 && normal.x.abs().max(normal.z.abs()) <= 1e-5 * length).then_some(point.y)
+    }
+
     /// The nearest intersection of the ray with the object: t and the world normal.
     pub fn hit_object(&self, origin: Vec3, direction: Vec3) -> Option<(f32, Vec3)> {
         if !self.may_hit(origin, direction) {

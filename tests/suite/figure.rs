@@ -524,3 +524,36 @@ fn the_legend_names_every_mark_drawn_and_only_those() {
         assert!(!has(&f, label), "{label}: {:?}", f.legend);
     }
 }
+
+/// A floor is the ground (#29): the example scene's floor, the plane y = −2 under every
+/// object's centre and every mark, is drawn as the ground at its height — grey, with its
+/// grid — not as a blue patch floating over a ground of its own (its patch was centred on
+/// the hit (−9, −2, 0), the ray (3, 4, 0) + t·(−2, −1, 0) at t = 6, half a side of at
+/// least 0.6 of the ray's length): around the hit the pixels are ground.
+/// A scene whose ray bounces is seen from the side its ray comes from: the mirror's ray
+/// starts at z = −3, so its world panel's eye is on the −z side; Situation A's, in the
+/// xy-plane, keeps the front view (+z).
+#[test]
+fn a_floor_is_the_ground_and_a_mirror_is_seen_from_the_rays_side() {
+    let (_, f) = example_figure("scene");
+    let camera = f.panels[0].camera;
+    for p in [
+        Vec3::new(-6.0, -2.0, 2.0),
+        Vec3::new(-11.0, -2.0, -2.0),
+        Vec3::new(-9.0, -2.0, 3.0),
+    ] {
+        let at = project(&camera, 0, p);
+        let c = pixel(&f, at);
+        assert!(!is_object(c), "the floor at {p} drawn as an object: {c:?}");
+        let spread = c.iter().max().unwrap() - c.iter().min().unwrap();
+        assert!(spread < 40, "not the ground's grey at {p}: {c:?}");
+    }
+    let (_, mirror) = example_figure("mirror");
+    assert!(
+        mirror.panels[0].camera.eye.z < 0.0,
+        "{:?}",
+        mirror.panels[0].camera
+    );
+    let (_, a) = example_figure("situation-a");
+    assert!(a.panels[0].camera.eye.z > 0.0);
+}

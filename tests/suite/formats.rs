@@ -231,6 +231,15 @@ fn html_is_well_formed_with_mathml_for_every_formula() {
                 !html.contains("<merror"),
                 "{name} {lang:?}: a formula MathML could not render"
             );
+            // Every element the converter wrote is kept, none shown as text: the spaces
+            // `\;` and `\quad` are `<mspace width="…" />`, whose slash follows a space.
+            for element in ["mspace", "mrow", "mi", "mo", "mn", "mfrac", "msub", "mtext"] {
+                assert!(
+                    !html.contains(&format!("&lt;{element} "))
+                        && !html.contains(&format!("&lt;{element}&gt;")),
+                    "{name} {lang:?}: <{element}> shown as text"
+                );
+            }
             assert!(
                 !html.contains("http://")
                     && !html.contains("https://")
@@ -240,6 +249,23 @@ fn html_is_well_formed_with_mathml_for_every_formula() {
             assert!(html.contains(&format!("<html lang=\"{}\">", lang.code())));
         }
     }
+}
+
+/// Situation A's statement writes Sc = (3 ;\; 2 ;\; 1): the thick space `\;` after each
+/// semicolon (5/18 em, TeX's \thickmuskip) is in the page, and the matrices' pairs are
+/// apart by `\quad` (1 em) or more, as in the PDF.
+#[test]
+fn latex_spaces_are_kept_in_mathml() {
+    let html = render_input(
+        &raysteps::problem::Input::from(raysteps::problem::Problem::situation_a()),
+        Format::Html,
+        Lang::Fr,
+    );
+    assert!(
+        html.contains("<mspace width=\"0.2777778em\""),
+        "no thick space"
+    );
+    assert!(html.matches("<mspace").count() >= 10);
 }
 
 #[test]
