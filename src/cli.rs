@@ -33,6 +33,21 @@ pub struct Cli {
     pub time_limit: Option<u64>,
 }
 
+impl Command {
+    /// The language the command line asks for (`--lang`), where the command has one.
+    pub fn lang(&self) -> Option<Lang> {
+        match self {
+            Command::Solve(a) => a.lang,
+            Command::Render(a) => a.lang,
+            Command::Compare(a) => a.lang,
+            Command::Check(a) => a.lang,
+            Command::Exercise(a) => a.lang,
+            Command::Variants(a) => a.lang,
+            Command::Accuracy(_) | Command::Templates { .. } | Command::Example(_) => None,
+        }
+    }
+}
+
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Solve a problem step by step (the slides' Situation A when no FILE is given).

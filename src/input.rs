@@ -38,36 +38,70 @@ impl InputError {
     /// The sentence for a user: `shown` names the file, `what` says what it is ("problem
     /// file", "template").
     pub fn message(&self, shown: &str, what: &str) -> String {
+        let kind = kind_text(what);
         match self {
-            InputError::TooLarge(cap) => format!(
-                "{shown}: the {what} is larger than {} KiB; {}",
-                cap / 1024,
-                match what {
-                    "problem file" | "variants template" => "a problem file holds one exercise",
-                    "answers file" => "an answers file holds one student's answers",
-                    "template" | "catalogue" => "a template or a catalogue is text of one document",
-                    "image" => "give the image at the camera's size, as PNG (smaller than PPM)",
-                    _ => "give a smaller file",
-                }
-            ),
-            InputError::NoEnd => format!(
-                "{shown}: the {what} gave no end of file within {} s; give a regular file",
-                NON_REGULAR_WAIT.as_secs()
+            InputError::TooLarge(cap) => {
+                let help = match what {
+                    "problem file" | "variants template" => {
+                        tr!("a problem file holds one exercise")
+                    }
+                    "answers file" => tr!("an answers file holds one student's answers"),
+                    "template" | "catalogue" => {
+                        tr!("a template or a catalogue is text of one document")
+                    }
+                    "image" => {
+                        tr!("give the image at the camera's size, as PNG (smaller than PPM)")
+                    }
+                    _ => tr!("give a smaller file"),
+                };
+                tr!(
+                    "{shown}: {kind} is larger than {size} KiB; {help}",
+                    shown,
+                    kind,
+                    size = cap / 1024,
+                    help
+                )
+            }
+            InputError::NoEnd => tr!(
+                "{shown}: {kind} gave no end of file within {seconds} s; give a regular file",
+                shown,
+                kind,
+                seconds = NON_REGULAR_WAIT.as_secs()
             ),
             InputError::NotUtf8(at) => {
-                format!("{shown}: byte {at} is not UTF-8; save the file as UTF-8 text")
+                tr!(
+                    "{shown}: byte {at} is not UTF-8; save the file as UTF-8 text",
+                    shown,
+                    at
+                )
             }
-            InputError::Io(e) => format!(
-                "{shown}: cannot read the {what} ({}); check the path",
-                io_reason(e)
+            InputError::Io(e) => tr!(
+                "{shown}: cannot read {kind} ({reason}); check the path",
+                shown,
+                kind,
+                reason = io_reason(e)
             ),
         }
     }
 }
 
+/// What a file is, as a message names it, with its article.
+fn kind_text(what: &str) -> String {
+    match what {
+        "problem file" => tr!("the problem file"),
+        "variants template" => tr!("the variants template"),
+        "answers file" => tr!("the answers file"),
+        "template" => tr!("the template"),
+        "catalogue" => tr!("the catalogue"),
+        "image" => tr!("the image"),
+        "obj model" => tr!("the obj model"),
+        _ => tr!("the file"),
+    }
+}
+
 impl fmt::Display for InputError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message("the input", "file"))
+        f.write_str(&self.message(&tr!("the input"), "file"))
     }
 }
 
@@ -119,7 +153,7 @@ pub fn read_bytes(path: &Path, cap: u64) -> Result<Vec<u8>, InputError> {
     if meta.is_dir() {
         return Err(InputError::Io(io::Error::new(
             io::ErrorKind::IsADirectory,
-            "it is a folder",
+            tr!("it is a folder"),
         )));
     }
     let bytes = if meta.is_file() {

@@ -36,10 +36,14 @@
 //! memory ceiling the binary installs and the CPU time it counts, and [`document::escape`]
 //! and [`document::html`] make a problem's text inert in every format and on the terminal.
 //! [`rng`] is the seeded generator of classes and random accuracy runs.
-//! [`cli`] is the command line's definition, for the thin binary.
+//! [`cli`] is the command line's definition, for the thin binary; [`lang`] the two
+//! languages and the command line's own messages in them.
 //!
 //! Conventions, stated once: column vectors (M·v), matrices displayed row by row,
 //! right-handed rotations, angles in degrees in problem files.
+
+#[macro_use]
+pub mod lang;
 
 pub mod accuracy;
 pub mod class;

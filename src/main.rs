@@ -46,17 +46,32 @@ fn main() -> ExitCode {
     if std::io::IsTerminal::is_terminal(&std::io::stderr()) {
         raysteps::progress::enable();
     }
+    // The messages' language: --lang, else the problem file's (once read), else the
+    // environment's locale, else English.
+    let (lang, chosen) = match cli.command.lang() {
+        Some(lang) => (lang, true),
+        None => (
+            raysteps::lang::of_environment(|name| std::env::var(name).ok())
+                .unwrap_or(raysteps::lang::Lang::En),
+            false,
+        ),
+    };
+    raysteps::lang::set(lang, chosen);
     let work = work_of(&cli.command, cli.time_limit);
     let fixed = cli.time_limit.is_some();
     ALLOCATOR.say(work.memory);
     raysteps::limits::set_budget(work.budget, fixed);
     let (done, finished) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
+        raysteps::lang::set(lang, chosen);
         // A field grown past the limit where no entry point caught it still ends cleanly.
         let outcome = raysteps::exact::within_limits(|| commands::run(cli)).unwrap_or_else(|e| {
             Err(Failure {
                 status: 2,
-                message: format!("{e}; use smaller numbers, or --precision f64"),
+                message: raysteps::tr!(
+                    "{reason}; use smaller numbers, or --precision f64",
+                    reason = e
+                ),
             })
         });
         let _ = done.send(outcome);
@@ -70,37 +85,40 @@ fn main() -> ExitCode {
             Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
                 break Err(Failure {
                     status: 1,
-                    message: "an internal error stopped the computation; please report it \
-                              with the problem file"
-                        .into(),
+                    message: raysteps::tr!(
+                        "an internal error stopped the computation; please report it with the problem file"
+                    ),
                 });
             }
             Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {}
         }
-        let helps = if work.helps.is_empty() {
-            String::new()
-        } else {
-            format!("{}, or ", work.helps)
-        };
         if raysteps::limits::process_cpu_time() > budget {
+            let seconds = budget.as_secs();
             break Err(Failure {
                 status: 2,
-                message: format!(
-                    "{} did not finish within its {} s of CPU time; {helps}give it more \
-                     with --time-limit SECONDS",
-                    work.what,
-                    budget.as_secs()
-                ),
+                message: if work.helps.is_empty() {
+                    raysteps::tr!(
+                        "{what} did not finish within its {seconds} s of CPU time; give it more with --time-limit SECONDS",
+                        what = work.what,
+                        seconds
+                    )
+                } else {
+                    raysteps::tr!(
+                        "{what} did not finish within its {seconds} s of CPU time; {helps}, or give it more with --time-limit SECONDS",
+                        what = work.what,
+                        seconds,
+                        helps = work.helps
+                    )
+                },
             });
         }
         if started.elapsed() > budget * WALL_FACTOR {
             break Err(Failure {
                 status: 2,
-                message: format!(
-                    "{} waited {} s without finishing (for its input, or on a machine too \
-                     busy to run it); give the input as a file, or try again later",
-                    work.what,
-                    started.elapsed().as_secs()
+                message: raysteps::tr!(
+                    "{what} waited {seconds} s without finishing (for its input, or on a machine too busy to run it); give the input as a file, or try again later",
+                    what = work.what,
+                    seconds = started.elapsed().as_secs()
                 ),
             });
         }

@@ -70,43 +70,39 @@ impl WriteError {
 impl std::fmt::Display for WriteError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let shown = |p: &Path| p.display().to_string();
-        match self {
-            WriteError::Exists(p) => write!(
-                f,
-                "{} already exists; use --force to replace it, or another -o",
-                shown(p)
+        let text = match self {
+            WriteError::Exists(p) => tr!(
+                "{path} already exists; use --force to replace it, or another -o",
+                path = shown(p)
             ),
-            WriteError::IsInput(p) => write!(
-                f,
-                "{} is an input of this command; choose another -o so it is not overwritten",
-                shown(p)
+            WriteError::IsInput(p) => tr!(
+                "{path} is an input of this command; choose another -o so it is not overwritten",
+                path = shown(p)
             ),
-            WriteError::NotAFolder(p) => write!(
-                f,
-                "{} is a file, not a folder; -o names the folder to write into",
-                shown(p)
+            WriteError::NotAFolder(p) => tr!(
+                "{path} is a file, not a folder; -o names the folder to write into",
+                path = shown(p)
             ),
-            WriteError::IsAFolder(p) => write!(
-                f,
-                "{} is a folder; remove it or choose another -o",
-                shown(p)
+            WriteError::IsAFolder(p) => tr!(
+                "{path} is a folder; remove it or choose another -o",
+                path = shown(p)
             ),
-            WriteError::NotRegular(p) => write!(
-                f,
-                "{} is a device, a FIFO or a socket, not a regular file; raysteps replaces \
-                 only regular files, even with --force: choose another -o",
-                shown(p)
+            WriteError::NotRegular(p) => tr!(
+                "{path} is a device, a FIFO or a socket, not a regular file; raysteps replaces only regular files, even with --force: choose another -o",
+                path = shown(p)
             ),
-            WriteError::Locked(p) => write!(
-                f,
-                "{} stayed locked by another process for {} s (another raysteps run writing \
-                 there, or someone holding its lock); try again once it has finished, or \
-                 choose another -o",
-                shown(p),
-                LOCK_WAIT.as_secs()
+            WriteError::Locked(p) => tr!(
+                "{path} stayed locked by another process for {seconds} s (another raysteps run writing there, or someone holding its lock); try again once it has finished, or choose another -o",
+                path = shown(p),
+                seconds = LOCK_WAIT.as_secs()
             ),
-            WriteError::Io(p, e) => write!(f, "{}: cannot write ({e})", shown(p)),
-        }
+            WriteError::Io(p, e) => tr!(
+                "{path}: cannot write ({reason})",
+                path = shown(p),
+                reason = e
+            ),
+        };
+        f.write_str(&text)
     }
 }
 
@@ -132,20 +128,33 @@ pub enum Notice {
 impl std::fmt::Display for Notice {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let shown = |p: &Path| p.display().to_string();
-        match self {
-            Notice::Waiting(p) => write!(
-                f,
-                "{} is locked by another process (another raysteps run writing there?); \
-                 waiting for it, at most {} s",
-                shown(p),
-                LOCK_WAIT.as_secs()
+        let text = match self {
+            Notice::Waiting(p) => tr!(
+                "{path} is locked by another process (another raysteps run writing there?); waiting for it, at most {seconds} s",
+                path = shown(p),
+                seconds = LOCK_WAIT.as_secs()
             ),
-            Notice::LeftAlone(p, why) => write!(
-                f,
-                "left alone {}: {why}; it was neither finished nor removed",
-                shown(p)
+            Notice::LeftAlone(p, why) => tr!(
+                "left alone {path}: {why}; it was neither finished nor removed",
+                path = shown(p),
+                why = why_text(why)
             ),
-        }
+        };
+        f.write_str(&text)
+    }
+}
+
+/// Why a folder was left alone, in the messages' language.
+fn why_text(why: &str) -> String {
+    match why {
+        "it is not a folder" => tr!("it is not a folder"),
+        "another user made it" => tr!("another user made it"),
+        "its marker is unreadable" => tr!("its marker is unreadable"),
+        "it holds files its marker does not name" => tr!("it holds files its marker does not name"),
+        "it cannot be read" => tr!("it cannot be read"),
+        "it holds another user's file" => tr!("it holds another user's file"),
+        "it holds a link or a special file" => tr!("it holds a link or a special file"),
+        other => other.to_owned(),
     }
 }
 

@@ -56,7 +56,10 @@ pub(super) fn run(args: cli::CompareArgs) -> Result<(), Failure> {
             files.extend(pictures.iter().map(|(n, b)| (n.clone(), b.as_slice())));
             let keep = [scene.as_path(), image.as_path()];
             write_all(dir, &files, force, &keep)?;
-            eprintln!("raysteps: wrote {}", shown_path(&dir.join(&name)));
+            eprintln!(
+                "raysteps: {}",
+                tr!("wrote {path}", path = shown_path(&dir.join(&name)))
+            );
         }
     }
     if comparison.differing == 0 {

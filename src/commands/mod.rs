@@ -84,6 +84,13 @@ pub(crate) fn read_input(path: &Path, what: &str) -> Result<(String, String), Fa
         (input::read_text(path), path.display().to_string())
     };
     let text = text.map_err(|e| bad_input(e.message(&shown, what)))?;
+    // A problem file's own `lang` writes the rest of the messages, unless the command
+    // line chose one.
+    if matches!(what, "problem file" | "variants template")
+        && let Some(lang) = Input::asked_lang(&text)
+    {
+        crate::lang::file_asks(lang);
+    }
     Ok((text, shown))
 }
 
@@ -202,7 +209,7 @@ pub struct Work {
     /// "the correction", "the class of 300 variants": what did not finish.
     pub what: String,
     /// What helps for this command, besides `--time-limit`.
-    pub helps: &'static str,
+    pub helps: String,
     /// The memory ceiling's sentence for this command.
     pub memory: &'static &'static str,
 }
@@ -219,6 +226,26 @@ pub static MEMORY_CHECK: &str = "raysteps: judging the answers needs more than 1
 pub static MEMORY_OTHER: &str = "raysteps: the command needs more than 1 GiB of memory and was \
     stopped; use smaller numbers, or fewer problems\n";
 
+pub static MEMORY_EXACT_FR: &str = "raysteps : le calcul demande plus de 1 Gio de mémoire et a \
+    été arrêté (l'arithmétique exacte sur ces nombres grandit trop) ; utiliser de plus petits \
+    nombres, ou --precision f64\n";
+pub static MEMORY_RENDER_FR: &str = "raysteps : l'image demande plus de 1 Gio de mémoire et a été \
+    arrêtée ; utiliser une --size plus petite, ou une caméra plus petite\n";
+pub static MEMORY_CLASS_FR: &str = "raysteps : la classe demande plus de 1 Gio de mémoire et a été \
+    arrêtée ; utiliser un --count plus petit, ou --no-figure\n";
+pub static MEMORY_CHECK_FR: &str = "raysteps : juger les réponses demande plus de 1 Gio de mémoire \
+    et a été arrêté ; une réponse est trop grande pour être jugée : l'écrire plus court\n";
+pub static MEMORY_OTHER_FR: &str = "raysteps : la commande demande plus de 1 Gio de mémoire et a \
+    été arrêtée ; utiliser de plus petits nombres, ou moins de problèmes\n";
+
+/// The memory ceiling's sentence in the messages' language.
+fn memory(en: &'static &'static str, fr: &'static &'static str) -> &'static &'static str {
+    match crate::lang::current() {
+        crate::lang::Lang::En => en,
+        crate::lang::Lang::Fr => fr,
+    }
+}
+
 /// The work `command` asks, before any input is read (the library grants more for what it
 /// finds, see `crate::limits::grant`). A command asked for many problems gets a budget
 /// in proportion: 20 ms a problem of a random accuracy run, 100 ms a variant of a class
@@ -229,40 +256,44 @@ pub fn work_of(command: &Command, time_limit: Option<u64>) -> Work {
     let (budget, what, helps, memory) = match command {
         Command::Solve(SolveArgs { precision, .. }) => (
             base,
-            "the correction".to_owned(),
+            tr!("the correction"),
             if *precision == document::Precision::F64 {
-                "use smaller numbers"
+                tr!("use smaller numbers")
             } else {
-                "exact arithmetic on these numbers may grow too large: use --precision f64"
+                tr!("exact arithmetic on these numbers may grow too large: use --precision f64")
             },
-            &MEMORY_EXACT,
+            memory(&MEMORY_EXACT, &MEMORY_EXACT_FR),
         ),
         Command::Render(RenderArgs { size, camera, .. }) => {
             let pixels = u64::from(size.0) * u64::from(size.1);
             (
                 base.max(Duration::from_micros(5 * pixels)),
                 if *camera {
-                    "the camera's image".to_owned()
+                    tr!("the camera's image")
                 } else {
-                    format!("the {}×{} figure", size.0, size.1)
+                    tr!(
+                        "the {width}×{height} figure",
+                        width = size.0,
+                        height = size.1
+                    )
                 },
-                "use a smaller --size, or a smaller camera",
-                &MEMORY_RENDER,
+                tr!("use a smaller --size, or a smaller camera"),
+                memory(&MEMORY_RENDER, &MEMORY_RENDER_FR),
             )
         }
         Command::Accuracy(AccuracyArgs {
             random: Some(n), ..
         }) => (
             base.max(Duration::from_millis(20 * u64::from(*n))),
-            format!("the accuracy run of {n} problems"),
-            "use a smaller --random",
-            &MEMORY_OTHER,
+            tr!("the accuracy run of {n} problems", n),
+            tr!("use a smaller --random"),
+            memory(&MEMORY_OTHER, &MEMORY_OTHER_FR),
         ),
         Command::Accuracy(_) => (
             base,
-            "the accuracy tables".to_owned(),
-            "use smaller numbers",
-            &MEMORY_EXACT,
+            tr!("the accuracy tables"),
+            tr!("use smaller numbers"),
+            memory(&MEMORY_EXACT, &MEMORY_EXACT_FR),
         ),
         Command::Variants(VariantsArgs {
             count, no_figure, ..
@@ -270,32 +301,35 @@ pub fn work_of(command: &Command, time_limit: Option<u64>) -> Work {
             let each = if *no_figure { 100 } else { 500 };
             (
                 base.max(Duration::from_millis(each * u64::from(*count))),
-                format!("the class of {count} variants"),
-                "use a smaller --count, or --no-figure",
-                &MEMORY_CLASS,
+                tr!("the class of {count} variants", count),
+                tr!("use a smaller --count, or --no-figure"),
+                memory(&MEMORY_CLASS, &MEMORY_CLASS_FR),
             )
         }
         Command::Compare(_) => (
             base,
-            "the comparison (eleven renders of the camera's image and its worked pixel)".to_owned(),
-            "use a smaller camera, or fewer lights, objects or bounces",
-            &MEMORY_RENDER,
+            tr!("the comparison (eleven renders of the camera's image and its worked pixel)"),
+            tr!("use a smaller camera, or fewer lights, objects or bounces"),
+            memory(&MEMORY_RENDER, &MEMORY_RENDER_FR),
         ),
         Command::Check(_) => (
             base,
-            "judging the answers".to_owned(),
-            "an answer may be too large to judge: write it shorter",
-            &MEMORY_CHECK,
+            tr!("judging the answers"),
+            tr!("an answer may be too large to judge: write it shorter"),
+            memory(&MEMORY_CHECK, &MEMORY_CHECK_FR),
         ),
         Command::Exercise(_) => (
             base,
-            "the exercise page".to_owned(),
-            "exact arithmetic on these numbers may grow too large: use smaller numbers",
-            &MEMORY_EXACT,
+            tr!("the exercise page"),
+            tr!("exact arithmetic on these numbers may grow too large: use smaller numbers"),
+            memory(&MEMORY_EXACT, &MEMORY_EXACT_FR),
         ),
-        Command::Templates { .. } | Command::Example(_) => {
-            (base, "the command".to_owned(), "", &MEMORY_OTHER)
-        }
+        Command::Templates { .. } | Command::Example(_) => (
+            base,
+            tr!("the command"),
+            String::new(),
+            memory(&MEMORY_OTHER, &MEMORY_OTHER_FR),
+        ),
     };
     Work {
         budget: time_limit.map_or(budget, Duration::from_secs),

@@ -27,9 +27,9 @@ pub(super) fn run(args: cli::RenderArgs) -> Result<(), Failure> {
             .to_ppm(),
         (true, false) => document::camera_image_png(&input, &options)?,
         (false, true) => {
-            return Err(bad_input(
-                "a .ppm file holds a camera's image: add --camera, or name the figure .png".into(),
-            ));
+            return Err(bad_input(tr!(
+                "a .ppm file holds a camera's image: add --camera, or name the figure .png"
+            )));
         }
         (false, false) => document::input_figure_png(&input, &options)?,
     };

@@ -48,7 +48,10 @@ pub(super) fn run(args: cli::SolveArgs) -> Result<(), Failure> {
     );
     write_all(&dir, &files, force, &inputs(file.as_deref()))?;
     if !document.text {
-        eprintln!("raysteps: wrote {}", shown_path(&dir.join(&name)));
+        eprintln!(
+            "raysteps: {}",
+            tr!("wrote {path}", path = shown_path(&dir.join(&name)))
+        );
     }
     Ok(())
 }

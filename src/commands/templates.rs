@@ -32,9 +32,10 @@ pub(super) fn example(args: cli::ExampleArgs) -> Result<(), Failure> {
         }
         None => {
             let names: Vec<&str> = EXAMPLES.iter().map(|(n, _)| *n).collect();
-            Err(bad_input(format!(
-                "no example named \"{name}\"; the examples are {}",
-                names.join(", ")
+            Err(bad_input(tr!(
+                "no example named \"{name}\"; the examples are {names}",
+                name,
+                names = names.join(", ")
             )))
         }
     }

@@ -37,6 +37,28 @@ pub(super) struct Reader<'a> {
     pub(super) models: std::cell::RefCell<Vec<(std::path::PathBuf, MeshData)>>,
 }
 
+impl Input {
+    /// The language a problem file asks for (`lang = "fr"` at its top), read before the
+    /// rest so that its errors are in that language; `None` when the file says nothing,
+    /// or is not TOML enough to say.
+    pub fn asked_lang(text: &str) -> Option<Lang> {
+        let table: toml::Table = toml::from_str(text).ok()?;
+        match table.get("lang")?.as_str()? {
+            "fr" => Some(Lang::Fr),
+            "en" => Some(Lang::En),
+            _ => None,
+        }
+    }
+}
+
+/// What a value is, as an error names it (the file's raw reader names a table).
+fn kind_text(kind: &str) -> String {
+    match kind {
+        "a table" => tr!("a table"),
+        other => other.to_owned(),
+    }
+}
+
 impl Reader<'_> {
     pub(super) fn place(&self, span: &Range<usize>) -> Place {
         Place::of(self.text, span.start)
@@ -69,16 +91,16 @@ impl Reader<'_> {
             Number::Float => {
                 let literal: String = self.text[span.clone()].chars().filter(|&c| c != '_').collect();
                 if literal.contains("inf") || literal.contains("nan") {
-                    return Err(self.at(span, &format!("{what} must be a finite number, not {literal}")));
+                    return Err(self.at(span, &tr!("{what} must be a finite number, not {literal}", what, literal)));
                 }
-                Exact::parse(&literal).map_err(|e| self.at(span, &format!("{what}: {}", e.message)))
+                Exact::parse(&literal).map_err(|e| self.at(span, &tr!("{what}: {reason}", what, reason = e.message)))
             }
             Number::Text(t) => Exact::parse(t).map_err(|e| {
                 // The expression starts after the opening quote.
                 let start = span.start + 1 + t.char_indices().nth(e.column - 1).map_or(t.len(), |(i, _)| i);
                 self.at(
                     &(start..start),
-                    &format!("{what}: {} in \"{t}\"; write a number or an expression such as \"sqrt(2)/2\"", e.message),
+                    &tr!("{what}: {reason} in \"{t}\"; write a number or an expression such as \"sqrt(2)/2\"", what, reason = e.message, t),
                 )
             }),
         }
@@ -101,7 +123,11 @@ impl Reader<'_> {
         if items.len() != 3 {
             return Err(self.at(
                 span,
-                &format!("{what} needs 3 numbers [x, y, z], found {}", items.len()),
+                &tr!(
+                    "{what} needs 3 numbers [x, y, z], found {count}",
+                    what,
+                    count = items.len()
+                ),
             ));
         }
         Ok([
@@ -124,7 +150,7 @@ impl Reader<'_> {
             ScaleSpec::Axes(items) => self.vec3_at(items, span, "scale")?,
         };
         if factors.iter().any(Exact::is_zero) {
-            return Err(self.at(span, "a zero scale flattens the object and makes the matrix singular; use non-zero factors"));
+            return Err(self.at(span, &tr!("a zero scale flattens the object and makes the matrix singular; use non-zero factors")));
         }
         Ok(factors)
     }
@@ -156,7 +182,7 @@ impl Reader<'_> {
                         _ => {
                             return Err(self.at(
                                 &span,
-                                &format!("unknown language \"{code}\" in this text; use fr = \"…\" and en = \"…\""),
+                                &tr!("unknown language \"{code}\" in this text; use fr = \"…\" and en = \"…\"", code),
                             ));
                         }
                     };
@@ -165,7 +191,7 @@ impl Reader<'_> {
                 if out.is_empty() {
                     return Err(self.at(
                         &span,
-                        "this text is empty; give fr = \"…\" and/or en = \"…\", or a string",
+                        &tr!("this text is empty; give fr = \"…\" and/or en = \"…\", or a string"),
                     ));
                 }
                 Ok(Text::Languages(out))
@@ -186,13 +212,20 @@ impl Reader<'_> {
         let Some(name) = &object.shape else {
             return Err(self.at(
                 table,
-                &format!("missing field `shape`; give shape = {}", names()),
+                &tr!(
+                    "missing field `shape`; give shape = {names}",
+                    names = names()
+                ),
             ));
         };
         let Some(entry) = SHAPES.iter().find(|e| e.name == name.get_ref()) else {
             return Err(self.at(
                 &name.span(),
-                &format!("unknown shape \"{}\"; use {}", name.get_ref(), names()),
+                &tr!(
+                    "unknown shape \"{name}\"; use {names}",
+                    name = name.get_ref(),
+                    names = names()
+                ),
             ));
         };
         let mut params = Params {
@@ -208,17 +241,20 @@ impl Reader<'_> {
         if let Some((key, _)) = params.keys.first() {
             let key_name = key.get_ref();
             let message = match SHAPES.iter().find(|e| e.keys.contains(&key_name.as_str())) {
-                Some(owner) => format!(
-                    "`{key_name}` is a key of the {}, not of the {}; remove it, or set shape = \"{}\"",
-                    owner.name, entry.name, owner.name
+                Some(owner) => tr!(
+                    "`{key_name}` is a key of the {owner}, not of the {shape}; remove it, or set shape = \"{owner}\"",
+                    key_name,
+                    owner = owner.name,
+                    shape = entry.name
                 ),
                 None => {
                     let mut keys = vec!["shape", "scale", "rotate", "translate", "transform"];
                     keys.extend(entry.keys);
-                    format!(
-                        "unknown field `{key_name}`; the keys of the {} are {}",
-                        entry.name,
-                        keys.join(", ")
+                    tr!(
+                        "unknown field `{key_name}`; the keys of the {shape} are {keys}",
+                        key_name,
+                        shape = entry.name,
+                        keys = keys.join(", ")
                     )
                 }
             };
@@ -236,7 +272,7 @@ impl Reader<'_> {
                 other => {
                     return Err(self.at(
                         &l.span(),
-                        &format!("unknown language \"{other}\"; use \"fr\" or \"en\""),
+                        &tr!("unknown language \"{other}\"; use \"fr\" or \"en\"", other),
                     ));
                 }
             }),
@@ -247,7 +283,7 @@ impl Reader<'_> {
         let (mut groups, mut own_steps) = (Vec::new(), Vec::new());
         let raw_models = raw.models;
         if let (Some(models), None) = (&raw_models, &raw.objects) {
-            return Err(self.at(&models.span(), "[[models]] are placed by [[objects]] with `model = \"…\"`; add them, or remove the models"));
+            return Err(self.at(&models.span(), &tr!("[[models]] are placed by [[objects]] with `model = \"…\"`; add them, or remove the models")));
         }
         let objects = match (raw.object, raw.objects) {
             (Some(object), None) => vec![self.object(object, false)?],
@@ -257,15 +293,13 @@ impl Reader<'_> {
                 if objects.is_empty() {
                     return Err(self.at(
                         &span,
-                        "a scene needs at least one object; add an [[objects]] table",
+                        &tr!("a scene needs at least one object; add an [[objects]] table"),
                     ));
                 }
                 if objects.len() > MAX_OBJECTS {
                     return Err(self.at(
                         &objects[MAX_OBJECTS].span(),
-                        &format!(
-                            "a scene holds at most {MAX_OBJECTS} objects, each worked in full; split it into several problems"
-                        ),
+                        &tr!("a scene holds at most {MAX_OBJECTS} objects, each worked in full; split it into several problems", MAX_OBJECTS),
                     ));
                 }
                 let models = match raw_models {
@@ -277,7 +311,7 @@ impl Reader<'_> {
                             let Some(name) = name else {
                                 return Err(self.at(
                                     &m.span(),
-                                    "a model needs a name (`name = \"…\"`), by which `model = \"…\"` places it",
+                                    &tr!("a model needs a name (`name = \"…\"`), by which `model = \"…\"` places it"),
                                 ));
                             };
                             Ok((name.into_inner(), self.node(m, 1)?))
@@ -293,16 +327,13 @@ impl Reader<'_> {
                 if tree.leaves.len() > MAX_OBJECTS {
                     return Err(self.at(
                         &span,
-                        &format!(
-                            "the scene's groups hold {} objects, and a scene holds at most {MAX_OBJECTS}, each worked in full; split it into several problems",
-                            tree.leaves.len()
-                        ),
+                        &tr!("the scene's groups hold {count} objects, and a scene holds at most {MAX_OBJECTS}, each worked in full; split it into several problems", count = tree.leaves.len(), MAX_OBJECTS),
                     ));
                 }
                 if tree.leaves.is_empty() {
                     return Err(self.at(
                         &span,
-                        "the scene's groups hold no object; give a group at least one child",
+                        &tr!("the scene's groups hold no object; give a group at least one child"),
                     ));
                 }
                 groups = tree.groups;
@@ -312,13 +343,13 @@ impl Reader<'_> {
             (Some(_), Some(objects)) => {
                 return Err(self.at(
                     &objects.span(),
-                    "give either one [object] or a list of [[objects]], not both",
+                    &tr!("give either one [object] or a list of [[objects]], not both"),
                 ));
             }
             (None, None) => {
                 return Err(self.at(
                     &(0..0),
-                    "missing [object]; give an [object] with its shape, or [[objects]] for a scene",
+                    &tr!("missing [object]; give an [object] with its shape, or [[objects]] for a scene"),
                 ));
             }
         };
@@ -330,13 +361,13 @@ impl Reader<'_> {
             (Some(_), Some(camera)) => {
                 return Err(self.at(
                     &camera.span(),
-                    "give either a [ray] or a [camera], not both",
+                    &tr!("give either a [ray] or a [camera], not both"),
                 ));
             }
             (None, None) => {
                 return Err(self.at(
                     &(0..0),
-                    "missing [ray]; give a [ray] with origin and direction, or a [camera]",
+                    &tr!("missing [ray]; give a [ray] with origin and direction, or a [camera]"),
                 ));
             }
         };
@@ -348,13 +379,16 @@ impl Reader<'_> {
                 if lights.is_empty() {
                     return Err(self.at(
                         &span,
-                        "[[lights]] holds no light; give each a position, or remove it",
+                        &tr!("[[lights]] holds no light; give each a position, or remove it"),
                     ));
                 }
                 if lights.len() > MAX_LIGHTS {
                     return Err(self.at(
                         &lights[MAX_LIGHTS].span(),
-                        &format!("a scene holds at most {MAX_LIGHTS} lights; remove some"),
+                        &tr!(
+                            "a scene holds at most {MAX_LIGHTS} lights; remove some",
+                            MAX_LIGHTS
+                        ),
                     ));
                 }
                 lights
@@ -375,10 +409,10 @@ impl Reader<'_> {
             None => u32::from(bounces),
             Some(trace) => {
                 if lights.is_empty() {
-                    return Err(self.at(&trace.span(), "[trace] follows reflections and refractions of lit scenes, and this scene has no light; add [[lights]] or remove [trace]"));
+                    return Err(self.at(&trace.span(), &tr!("[trace] follows reflections and refractions of lit scenes, and this scene has no light; add [[lights]] or remove [trace]")));
                 }
                 let d = &trace.get_ref().depth;
-                self.number(d, "the depth")?
+                self.number(d, &tr!("the depth"))?
                     .to_rational()
                     .filter(|q| q.is_integer())
                     .and_then(|q| q.to_integer().to_u32())
@@ -386,8 +420,9 @@ impl Reader<'_> {
                     .ok_or_else(|| {
                         self.at(
                             &d.span(),
-                            &format!(
-                                "the depth is a whole number of bounces from 0 to {MAX_DEPTH}"
+                            &tr!(
+                                "the depth is a whole number of bounces from 0 to {MAX_DEPTH}",
+                                MAX_DEPTH
                             ),
                         )
                     })?
@@ -444,13 +479,13 @@ impl Reader<'_> {
             Some(name) if !in_scene => {
                 return Err(self.at(
                     &name.span(),
-                    "`name` names an object of a scene; remove it, or write the object as [[objects]]",
+                    &tr!("`name` names an object of a scene; remove it, or write the object as [[objects]]"),
                 ));
             }
             Some(name) if name.get_ref().trim().is_empty() => {
                 return Err(self.at(
                     &name.span(),
-                    "this object's name is empty; give it a name or remove `name`",
+                    &tr!("this object's name is empty; give it a name or remove `name`"),
                 ));
             }
             other => other.map(Spanned::into_inner),
@@ -493,7 +528,7 @@ impl Reader<'_> {
             {
                 return Err(self.at(
                     &span,
-                    "give either `transform` or scale/rotate/translate, not both",
+                    &tr!("give either `transform` or scale/rotate/translate, not both"),
                 ));
             }
             let mut out = Vec::new();
@@ -511,9 +546,9 @@ impl Reader<'_> {
                         if h.len() != 6 {
                             return Err(self.at(
                                 &span,
-                                &format!(
-                                    "shear needs 6 numbers [xy, xz, yx, yz, zx, zy], found {}",
-                                    h.len()
+                                &tr!(
+                                    "shear needs 6 numbers [xy, xz, yx, yz, zx, zy], found {count}",
+                                    count = h.len()
                                 ),
                             ));
                         }
@@ -523,7 +558,7 @@ impl Reader<'_> {
                         }
                         let shear = Elementary::Shear(std::array::from_fn(|k| v[k].clone()));
                         if matches!(shear.matrices::<Exact>(), Ok(None)) {
-                            return Err(self.at(&span, "this shear is singular (its matrix has no inverse); change its factors"));
+                            return Err(self.at(&span, &tr!("this shear is singular (its matrix has no inverse); change its factors")));
                         }
                         shear
                     }
@@ -542,9 +577,9 @@ impl Reader<'_> {
                     if items.len() != 3 {
                         return Err(self.at(
                             &r.span(),
-                            &format!(
-                                "rotate needs 3 angles [x, y, z] in degrees, found {}",
-                                items.len()
+                            &tr!(
+                                "rotate needs 3 angles [x, y, z] in degrees, found {count}",
+                                count = items.len()
                             ),
                         ));
                     }
@@ -579,12 +614,12 @@ impl Reader<'_> {
             hi.is_some_and(|h| (&x - &Exact::from(h)).sign() == std::cmp::Ordering::Greater);
         if below_zero || above {
             let range = match hi {
-                Some(h) => format!("from 0 to {h}"),
-                None => "0 or more".to_owned(),
+                Some(h) => tr!("from 0 to {h}", h),
+                None => tr!("0 or more"),
             };
             return Err(self.at(
                 &n.span(),
-                &format!("the material's {what} is a number {range}"),
+                &tr!("the material's {what} is a number {range}", what, range),
             ));
         }
         Ok(x)
@@ -595,11 +630,11 @@ impl Reader<'_> {
         let colour = match &m.colour {
             None => d.colour,
             Some(c) => {
-                let colour = self.vec3(c, "the material's colour")?;
+                let colour = self.vec3(c, &tr!("the material's colour"))?;
                 if colour.iter().any(|x| x.sign() == std::cmp::Ordering::Less) {
                     return Err(self.at(
                         &c.span(),
-                        "a colour's red, green and blue are 0 or more (1 is full)",
+                        &tr!("a colour's red, green and blue are 0 or more (1 is full)"),
                     ));
                 }
                 colour
@@ -608,7 +643,7 @@ impl Reader<'_> {
         let shininess = match &m.shininess {
             None => d.shininess,
             Some(n) => self
-                .number(n, "the material's shininess")?
+                .number(n, &tr!("the material's shininess"))?
                 .to_rational()
                 .filter(|q| q.is_integer())
                 .and_then(|q| q.to_integer().to_u32())
@@ -616,18 +651,18 @@ impl Reader<'_> {
                 .ok_or_else(|| {
                     self.at(
                         &n.span(),
-                        "the material's shininess is a whole number from 1 to 10000",
+                        &tr!("the material's shininess is a whole number from 1 to 10000"),
                     )
                 })?,
         };
         let refractive_index = match &m.refractive_index {
             None => d.refractive_index,
             Some(n) => {
-                let x = self.number(n, "the material's refractive_index")?;
+                let x = self.number(n, &tr!("the material's refractive_index"))?;
                 if x.sign() != std::cmp::Ordering::Greater {
                     return Err(self.at(
                         &n.span(),
-                        "a refractive index is a positive number (1 for air, 1.5 for glass)",
+                        &tr!("a refractive index is a positive number (1 for air, 1.5 for glass)"),
                     ));
                 }
                 x
@@ -656,33 +691,33 @@ impl Reader<'_> {
         let intensity = match &l.intensity {
             None => ints([1, 1, 1]),
             Some(i) => {
-                let intensity = self.vec3(i, "the light's intensity")?;
+                let intensity = self.vec3(i, &tr!("the light's intensity"))?;
                 if intensity
                     .iter()
                     .any(|x| x.sign() == std::cmp::Ordering::Less)
                 {
                     return Err(self.at(
                         &i.span(),
-                        "a light's intensity is 0 or more in red, green and blue",
+                        &tr!("a light's intensity is 0 or more in red, green and blue"),
                     ));
                 }
                 intensity
             }
         };
         Ok(Light {
-            position: self.vec3(&l.position, "the light's position")?,
+            position: self.vec3(&l.position, &tr!("the light's position"))?,
             intensity,
             place: Some(self.place(&raw.span())),
         })
     }
 
     pub(super) fn ray(&self, ray: &RawRay) -> Result<Ray, ProblemError> {
-        let origin = self.vec3(&ray.origin, "the ray's origin")?;
-        let direction = self.vec3(&ray.direction, "the ray's direction")?;
+        let origin = self.vec3(&ray.origin, &tr!("the ray's origin"))?;
+        let direction = self.vec3(&ray.direction, &tr!("the ray's direction"))?;
         if direction.iter().all(Exact::is_zero) {
             return Err(self.at(
                 &ray.direction.span(),
-                "the ray's direction is the zero vector; give a non-zero direction",
+                &tr!("the ray's direction is the zero vector; give a non-zero direction"),
             ));
         }
         Ok(Ray { origin, direction })
@@ -704,7 +739,7 @@ impl Reader<'_> {
             .ok_or_else(|| {
                 self.at(
                     &n.span(),
-                    &format!("{what} must be a whole number from 0 to {max}"),
+                    &tr!("{what} must be a whole number from 0 to {max}", what, max),
                 )
             })
     }
@@ -719,57 +754,62 @@ impl Reader<'_> {
             [a, b] => Ok([a.clone(), b.clone()]),
             items => Err(self.at(
                 &v.span(),
-                &format!("{what} needs 2 numbers [{names}], found {}", items.len()),
+                &tr!(
+                    "{what} needs 2 numbers [{names}], found {count}",
+                    what,
+                    names,
+                    count = items.len()
+                ),
             )),
         }
     }
 
     pub(super) fn camera(&self, raw: &Spanned<RawCamera>) -> Result<Camera, ProblemError> {
         let c = raw.get_ref();
-        let from = self.vec3(&c.from, "the camera's from")?;
-        let to = self.vec3(&c.to, "the camera's to")?;
-        let up = self.vec3(&c.up, "the camera's up")?;
+        let from = self.vec3(&c.from, &tr!("the camera's from"))?;
+        let to = self.vec3(&c.to, &tr!("the camera's to"))?;
+        let up = self.vec3(&c.up, &tr!("the camera's up"))?;
         let forward: Vec3<Exact> = vec3(&to).sub(&vec3(&from));
         if forward.is_zero() {
             return Err(self.at(
                 &c.to.span(),
-                "the camera looks at its own position (to = from); give a point `to` away from `from`",
+                &tr!("the camera looks at its own position (to = from); give a point `to` away from `from`"),
             ));
         }
         if forward.cross(&vec3(&up)).is_zero() {
             return Err(self.at(
                 &c.up.span(),
-                "the camera's up is zero or along its line of sight, so the image has no vertical; give an up across it",
+                &tr!("the camera's up is zero or along its line of sight, so the image has no vertical; give an up across it"),
             ));
         }
-        let fov = self.number(&c.fov, "the camera's fov")?;
+        let fov = self.number(&c.fov, &tr!("the camera's fov"))?;
         if fov.sign() != std::cmp::Ordering::Greater
             || (&fov - &Exact::from(180)).sign() != std::cmp::Ordering::Less
         {
             return Err(self.at(
                 &c.fov.span(),
-                "the camera's fov is an angle in degrees strictly between 0 and 180",
+                &tr!("the camera's fov is an angle in degrees strictly between 0 and 180"),
             ));
         }
         let half = fov.clone() * &Exact::from(Rational::new(1.into(), 2.into()));
         let inexact_fov = Exact::cos_sin_deg(&half)
             .err()
             .map(|e| (Some(self.place(&c.fov.span())), e));
-        let [w, h] = self.pair(&c.size, "the camera's size", "width, height")?;
+        let [w, h] = self.pair(&c.size, &tr!("the camera's size"), &tr!("width, height"))?;
         let size = [
-            self.pixels(&w, "the image's width", MAX_IMAGE_SIDE)?,
-            self.pixels(&h, "the image's height", MAX_IMAGE_SIDE)?,
+            self.pixels(&w, &tr!("the image's width"), MAX_IMAGE_SIDE)?,
+            self.pixels(&h, &tr!("the image's height"), MAX_IMAGE_SIDE)?,
         ];
         if size.contains(&0) {
             return Err(self.at(
                 &c.size.span(),
-                "the image needs at least one pixel each way; give a size such as [11, 11]",
+                &tr!("the image needs at least one pixel each way; give a size such as [11, 11]"),
             ));
         }
-        let [px, py] = self.pair(&c.pixel, "the camera's pixel", "column, row")?;
+        let [px, py] = self.pair(&c.pixel, &tr!("the camera's pixel"), &tr!("column, row"))?;
         let pixel = [
-            self.pixels(&px, "the pixel's column", size[0] - 1)?,
-            self.pixels(&py, "the pixel's row", size[1] - 1)?,
+            self.pixels(&px, &tr!("the pixel's column"), size[0] - 1)?,
+            self.pixels(&py, &tr!("the pixel's row"), size[1] - 1)?,
         ];
         Ok(Camera {
             from,
@@ -801,9 +841,9 @@ impl Problem {
             Input::Scene(_) => Err(ProblemError {
                 file: file.to_owned(),
                 place: None,
-                message: "this file is a scene ([[objects]] or [camera]), and this command \
-                          takes one [object] and a [ray]; `raysteps solve` works scenes"
-                    .to_owned(),
+                message: tr!(
+                    "this file is a scene ([[objects]] or [camera]), and this command takes one [object] and a [ray]; `raysteps solve` works scenes"
+                ),
             }),
         }
     }
@@ -822,12 +862,11 @@ impl Input {
             // TOML's own floats stop at f64's range; raysteps reads any number exactly
             // from a string.
             let help = if message.contains("overflowed") {
-                "a number beyond 1.8e308 is written as a string, such as \"1e309\", which \
-                 raysteps reads exactly"
+                tr!("a number beyond 1.8e308 is written as a string, such as \"1e309\", which raysteps reads exactly")
             } else {
-                "see `raysteps example` for the format"
+                tr!("see `raysteps example` for the format")
             };
-            reader.error(e.span(), &format!("{message}; {help}"))
+            reader.error(e.span(), &tr!("{message}; {help}", message, help))
         })?;
         reader.input(raw)
     }
@@ -872,16 +911,17 @@ impl Params<'_> {
             return Ok(None);
         };
         let span = value.span();
-        let need = || format!("{what} needs {count} points [[x, y, z], …]");
+        let need = || tr!("{what} needs {count} points [[x, y, z], …]", what, count);
         let Value::List(items) = value.into_inner() else {
             return Err(self.reader.at(&span, &need()));
         };
         if items.len() != count {
-            return Err(self
-                .reader
-                .at(&span, &format!("{}, found {}", need(), items.len())));
+            return Err(self.reader.at(
+                &span,
+                &tr!("{need}, found {count}", need = need(), count = items.len()),
+            ));
         }
-        let each = format!("each point of {what}");
+        let each = tr!("each point of {what}", what);
         let points = items
             .into_iter()
             .map(|item| self.vector_of(item, &each))
@@ -899,7 +939,7 @@ impl Params<'_> {
         let not = |kind: &str| {
             self.reader.at(
                 &span,
-                &format!("{what} needs 3 numbers [x, y, z], not {kind}"),
+                &tr!("{what} needs 3 numbers [x, y, z], not {kind}", what, kind),
             )
         };
         let items = match value.into_inner() {
@@ -909,13 +949,13 @@ impl Params<'_> {
                     let span = item.span();
                     match item.into_inner() {
                         Value::Number(n) => Ok(Spanned::new(span, n)),
-                        _ => Err(self.reader.at(&span, &format!("{what} needs numbers"))),
+                        _ => Err(self.reader.at(&span, &tr!("{what} needs numbers", what))),
                     }
                 })
                 .collect::<Result<Vec<_>, _>>()?,
-            Value::Number(_) => return Err(not("one")),
-            Value::Other(kind) => return Err(not(kind)),
-            Value::Bool(_) => return Err(not("a boolean")),
+            Value::Number(_) => return Err(not(&tr!("one number"))),
+            Value::Other(kind) => return Err(not(&kind_text(kind))),
+            Value::Bool(_) => return Err(not(&tr!("a boolean"))),
         };
         let [x, y, z] = self.reader.vec3_at(&items, &span, what)?;
         Ok(Spanned::new(span, Vec3::new(x, y, z)))
@@ -939,13 +979,18 @@ impl Params<'_> {
             }
             Value::List(_) => Err(self
                 .reader
-                .at(&span, &format!("{what} needs one number, not a list"))),
+                .at(&span, &tr!("{what} needs one number, not a list", what))),
             Value::Bool(_) => Err(self
                 .reader
-                .at(&span, &format!("{what} needs a number, not a boolean"))),
-            Value::Other(kind) => Err(self
-                .reader
-                .at(&span, &format!("{what} needs a number, not {kind}"))),
+                .at(&span, &tr!("{what} needs a number, not a boolean", what))),
+            Value::Other(kind) => Err(self.reader.at(
+                &span,
+                &tr!(
+                    "{what} needs a number, not {kind}",
+                    what,
+                    kind = kind_text(kind)
+                ),
+            )),
         }
     }
 
@@ -961,7 +1006,7 @@ impl Params<'_> {
         let span = value.span();
         match value.into_inner() {
             Value::Bool(b) => Ok(Some(Spanned::new(span, b))),
-            _ => Err(self.reader.at(&span, &format!("{what} is true or false"))),
+            _ => Err(self.reader.at(&span, &tr!("{what} is true or false", what))),
         }
     }
 }
@@ -1019,8 +1064,9 @@ impl Reader<'_> {
         if depth > MAX_NESTING {
             return Err(self.at(
                 &span,
-                &format!(
-                    "groups are nested more than {MAX_NESTING} levels deep here; flatten the scene"
+                &tr!(
+                    "groups are nested more than {MAX_NESTING} levels deep here; flatten the scene",
+                    MAX_NESTING
                 ),
             ));
         }
@@ -1032,13 +1078,13 @@ impl Reader<'_> {
         if let Some(model) = raw.get_ref().model.clone() {
             let mut object = raw.into_inner();
             if let Some(shape) = &object.shape {
-                return Err(self.at(&shape.span(), "an instance places a model (`model = \"…\"`) and has no shape of its own; remove `shape`, or `model`"));
+                return Err(self.at(&shape.span(), &tr!("an instance places a model (`model = \"…\"`) and has no shape of its own; remove `shape`, or `model`")));
             }
             if let Some(children) = &object.children {
-                return Err(self.at(&children.span(), "an instance places a model and has no children of its own; put them in the model"));
+                return Err(self.at(&children.span(), &tr!("an instance places a model and has no children of its own; put them in the model")));
             }
             if let Some((key, _)) = object.params.first() {
-                return Err(self.at(&key.span(), &format!("unknown key `{}` for an instance (name, model, material and the placement)", key.get_ref())));
+                return Err(self.at(&key.span(), &tr!("unknown key `{key}` for an instance (name, model, material and the placement)", key = key.get_ref())));
             }
             let mut inexact = Vec::new();
             let (transform, slides_order) = self.placement(&object, &mut inexact)?;
@@ -1058,20 +1104,20 @@ impl Reader<'_> {
         }
         if !is_group {
             if let Some(children) = &raw.get_ref().children {
-                return Err(self.at(&children.span(), "only a group (`shape = \"group\"`) has children; make this object a group, or remove `children`"));
+                return Err(self.at(&children.span(), &tr!("only a group (`shape = \"group\"`) has children; make this object a group, or remove `children`")));
             }
             return Ok(Node::Leaf(Box::new(self.object(raw, true)?)));
         }
         let object = raw.into_inner();
         if let Some(m) = &object.material {
-            return Err(self.at(&m.span(), "a group has no material (materials are not inherited); give each of its objects its own"));
+            return Err(self.at(&m.span(), &tr!("a group has no material (materials are not inherited); give each of its objects its own")));
         }
         if let Some((key, _)) = object.params.first() {
             return Err(self.at(
                 &key.span(),
-                &format!(
-                    "unknown key `{}` for a group (name, children and the placement)",
-                    key.get_ref()
+                &tr!(
+                    "unknown key `{key}` for a group (name, children and the placement)",
+                    key = key.get_ref()
                 ),
             ));
         }
@@ -1176,15 +1222,15 @@ impl Reader<'_> {
                     return Err(self.at(
                         &model.span(),
                         &if names.is_empty() {
-                            format!(
-                                "no model named \"{}\"; define it in [[models]]",
-                                model.get_ref()
+                            tr!(
+                                "no model named \"{model}\"; define it in [[models]]",
+                                model = model.get_ref()
                             )
                         } else {
-                            format!(
-                                "no model named \"{}\"; the models are {}",
-                                model.get_ref(),
-                                names.join(", ")
+                            tr!(
+                                "no model named \"{model}\"; the models are {names}",
+                                model = model.get_ref(),
+                                names = names.join(", ")
                             )
                         },
                     ));
@@ -1192,7 +1238,7 @@ impl Reader<'_> {
                 if visiting.contains(model.get_ref()) {
                     return Err(self.at(
                         &model.span(),
-                        &format!("the model \"{}\" contains itself (through its instances); a model cannot place itself", model.get_ref()),
+                        &tr!("the model \"{model}\" contains itself (through its instances); a model cannot place itself", model = model.get_ref()),
                     ));
                 }
                 visiting.push(model.get_ref().clone());
@@ -1257,16 +1303,18 @@ impl Params<'_> {
         };
         let span = value.span();
         let Value::List(items) = value.into_inner() else {
-            return Err(self
-                .reader
-                .at(&span, &format!("{what} is a list of points [[x, y, z], …]")));
+            return Err(self.reader.at(
+                &span,
+                &tr!("{what} is a list of points [[x, y, z], …]", what),
+            ));
         };
         if items.is_empty() {
-            return Err(self
-                .reader
-                .at(&span, &format!("{what} is empty; give at least one point")));
+            return Err(self.reader.at(
+                &span,
+                &tr!("{what} is empty; give at least one point", what),
+            ));
         }
-        let each = format!("each point of {what}");
+        let each = tr!("each point of {what}", what);
         let points = items
             .into_iter()
             .map(|item| self.vector_of(item, &each).map(Spanned::into_inner))
@@ -1288,7 +1336,7 @@ impl Params<'_> {
         let Value::List(faces) = value.into_inner() else {
             return Err(self.reader.at(
                 &span,
-                "the mesh's `faces` is a list of faces [[1, 2, 3], …]",
+                &tr!("the mesh's `faces` is a list of faces [[1, 2, 3], …]"),
             ));
         };
         let mut triangles = Vec::new();
@@ -1297,15 +1345,15 @@ impl Params<'_> {
             let Value::List(corners) = face.into_inner() else {
                 return Err(self.reader.at(
                     &face_span,
-                    "each face is a list of vertex numbers [1, 2, 3]",
+                    &tr!("each face is a list of vertex numbers [1, 2, 3]"),
                 ));
             };
             if corners.len() < 3 {
                 return Err(self.reader.at(
                     &face_span,
-                    &format!(
-                        "a face needs at least three vertices, found {}",
-                        corners.len()
+                    &tr!(
+                        "a face needs at least three vertices, found {count}",
+                        count = corners.len()
                     ),
                 ));
             }
@@ -1317,13 +1365,13 @@ impl Params<'_> {
                     _ => {
                         return Err(self
                             .reader
-                            .at(&at, "a face's vertex is a whole number, from 1"));
+                            .at(&at, &tr!("a face's vertex is a whole number, from 1")));
                     }
                 };
                 if index < 1 || index as usize > count {
                     return Err(self.reader.at(
                         &at,
-                        &format!("vertex {index} is out of range: the mesh has {count} vertices, numbered from 1"),
+                        &tr!("vertex {index} is out of range: the mesh has {count} vertices, numbered from 1", index, count),
                     ));
                 }
                 indices.push(index as u32 - 1);
@@ -1333,9 +1381,10 @@ impl Params<'_> {
             }
         }
         if triangles.is_empty() {
-            return Err(self
-                .reader
-                .at(&span, "the mesh's `faces` is empty; give at least one face"));
+            return Err(self.reader.at(
+                &span,
+                &tr!("the mesh's `faces` is empty; give at least one face"),
+            ));
         }
         Ok(Some(Spanned::new(span, triangles)))
     }
@@ -1347,15 +1396,17 @@ impl Params<'_> {
             let Value::Number(super::raw::Number::Text(name)) = file.into_inner() else {
                 return Err(self.reader.at(
                     &span,
-                    "the mesh's `file` is a file name in quotes, such as \"model.obj\"",
+                    &tr!("the mesh's `file` is a file name in quotes, such as \"model.obj\""),
                 ));
             };
             for key in ["vertices", "faces", "normals"] {
                 if let Some(v) = self.take(key) {
                     return Err(self.reader.at(
                         &v.span(),
-                        &format!(
-                            "{what} is read from its `file`; remove `{key}`, or remove `file`"
+                        &tr!(
+                            "{what} is read from its `file`; remove `{key}`, or remove `file`",
+                            what,
+                            key
                         ),
                     ));
                 }
@@ -1373,23 +1424,35 @@ impl Params<'_> {
             let text = String::from_utf8(bytes).map_err(|e| {
                 self.reader.at(
                     &span,
-                    &format!(
-                        "{shown}: byte {} is not UTF-8; save the model as UTF-8 text",
-                        e.utf8_error().valid_up_to()
+                    &tr!(
+                        "{shown}: byte {at} is not UTF-8; save the model as UTF-8 text",
+                        shown,
+                        at = e.utf8_error().valid_up_to()
                     ),
                 )
             })?;
             let data = super::obj::read_obj(&text, &name, &shown).map_err(|e| {
                 let place = e.place.map_or(String::new(), |p| {
-                    format!(", line {}, column {}", p.line, p.column)
+                    tr!(
+                        ", line {line}, column {column}",
+                        line = p.line,
+                        column = p.column
+                    )
                 });
-                self.reader
-                    .at(&span, &format!("in {}{place}: {}", e.file, e.message))
+                self.reader.at(
+                    &span,
+                    &tr!(
+                        "in {file}{place}: {reason}",
+                        file = e.file,
+                        place,
+                        reason = e.message
+                    ),
+                )
             })?;
             self.reader.models.borrow_mut().push((path, data.clone()));
             return Ok(Some(Spanned::new(span, data)));
         }
-        let Some(vertices) = self.take_point_list("vertices", &format!("{what}'s `vertices`"))?
+        let Some(vertices) = self.take_point_list("vertices", &tr!("{what}'s `vertices`", what))?
         else {
             return Ok(None);
         };
@@ -1397,20 +1460,20 @@ impl Params<'_> {
         let Some(faces) = self.take_faces("faces", count)? else {
             return Err(self.reader.at(
                 &vertices.span(),
-                &format!("{what} needs `faces = [[1, 2, 3], …]` beside its vertices"),
+                &tr!(
+                    "{what} needs `faces = [[1, 2, 3], …]` beside its vertices",
+                    what
+                ),
             ));
         };
         let span = faces.span();
         let triangles = faces.into_inner();
-        let normals = match self.take_point_list("normals", &format!("{what}'s `normals`"))? {
+        let normals = match self.take_point_list("normals", &tr!("{what}'s `normals`", what))? {
             None => None,
             Some(n) if n.get_ref().len() != count => {
                 return Err(self.reader.at(
                     &n.span(),
-                    &format!(
-                        "{what} has {count} vertices and {} normals; give one normal per vertex",
-                        n.get_ref().len()
-                    ),
+                    &tr!("{what} has {count} vertices and {normals} normals; give one normal per vertex", what, count, normals = n.get_ref().len()),
                 ));
             }
             Some(n) => Some((n.into_inner(), triangles.clone())),

@@ -11,7 +11,7 @@ use std::process::{Command, Output};
 use crate::common;
 
 fn raysteps(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    crate::common::raysteps_command()
         .args(args)
         .output()
         .unwrap()
@@ -280,7 +280,7 @@ fn a_looping_template_ends_with_the_command_and_leaves_no_folder() {
     // A temporary folder of this test's own: other tests run pdflatex meanwhile.
     let tmp = dir.path().join("tmp");
     std::fs::create_dir(&tmp).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    let o = crate::common::raysteps_command()
         .args([
             "solve",
             "--format",

@@ -2,10 +2,10 @@
 //! input, output folders, exit statuses and error sentences.
 
 use std::io::Write;
-use std::process::{Command, Output, Stdio};
+use std::process::{Output, Stdio};
 
 fn raysteps(args: &[&str], stdin: Option<&str>) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    let mut child = crate::common::raysteps_command()
         .args(args)
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())

@@ -676,7 +676,7 @@ fn bad_images_are_refused_with_their_place() {
 }
 
 fn run(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    crate::common::raysteps_command()
         .args(args)
         .output()
         .unwrap()

@@ -10,7 +10,6 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use serde_json::Value;
 
@@ -76,7 +75,7 @@ fn corpus() -> Vec<Case> {
 }
 
 fn raysteps(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    crate::common::raysteps_command()
         .args(args)
         .output()
         .unwrap()

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn raysteps(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    crate::common::raysteps_command()
         .args(args)
         .env("RUST_BACKTRACE", "1")
         .output()

@@ -15,7 +15,7 @@ use std::sync::{Arc, Mutex};
 use raysteps::document::escape::math_is_safe;
 
 fn raysteps(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    crate::common::raysteps_command()
         .args(args)
         .output()
         .unwrap()

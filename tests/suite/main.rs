@@ -22,6 +22,7 @@ mod hostile;
 mod interval;
 mod languages;
 mod meshes;
+mod messages;
 mod moodle;
 mod output;
 mod pdf_fit;

@@ -122,7 +122,7 @@ fn every_field_is_read_by_moodle_as_meant() {
     assert!(catalogue.contains("juste } #"));
     std::fs::write(templates.join("strings/fr.toml"), catalogue).unwrap();
     let out = dir.path().join("quiz");
-    let status = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    let status = crate::common::raysteps_command()
         .args([
             "variants", "--count", "12", "--seed", "5", "--format", "moodle",
         ])
@@ -226,7 +226,7 @@ fn a_miss_asks_whether_the_ray_hits() {
     assert!(miss.contains("pick"));
     std::fs::write(&template, miss).unwrap();
     let out = dir.path().join("quiz");
-    let status = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    let status = crate::common::raysteps_command()
         .args(["variants", "--count", "2", "--format", "moodle"])
         .arg(&template)
         .arg("-o")
@@ -250,7 +250,7 @@ fn a_miss_asks_whether_the_ray_hits() {
 fn quiz_of(problem: &Path, lang: &str) -> Vec<Value> {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("quiz");
-    let status = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    let status = crate::common::raysteps_command()
         .args([
             "variants", "--count", "1", "--format", "moodle", "--lang", lang,
         ])

@@ -12,7 +12,7 @@ use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 fn raysteps(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    crate::common::raysteps_command()
         .args(args)
         .output()
         .unwrap()
@@ -161,6 +161,9 @@ fn an_input_is_never_overwritten_even_with_force() {
         "-o",
         dir.path().to_str().unwrap(),
         "--force",
+        // The example asks for French, messages included: English asked here.
+        "--lang",
+        "en",
     ]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(
@@ -192,7 +195,7 @@ fn parallel_runs_into_one_folder_all_succeed() {
     let out = dir.path().join("out");
     let children: Vec<_> = (0..8)
         .map(|_| {
-            Command::new(env!("CARGO_BIN_EXE_raysteps"))
+            crate::common::raysteps_command()
                 .args(["solve", "--format", "html", "--force", "-o"])
                 .arg(&out)
                 .stderr(Stdio::piped())
@@ -272,7 +275,7 @@ fn a_killed_run_leaves_the_old_set_or_the_new_one() {
         if from_old {
             run_class("1", c, false);
         }
-        let mut child = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+        let mut child = crate::common::raysteps_command()
             .args(class_args("2", c, true))
             .stdout(Stdio::null())
             .spawn()
@@ -330,7 +333,8 @@ fn a_full_disk_leaves_the_old_files() {
     );
     let o = Command::new("sh").arg("-c").arg(&script).output().unwrap();
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-    assert!(stderr(&o).contains("cannot write"), "{}", stderr(&o));
+    // In the language --lang asks for (#29).
+    assert!(stderr(&o).contains("écriture impossible"), "{}", stderr(&o));
     assert_eq!(contents(&out), before, "the old set was changed");
 }
 
@@ -571,7 +575,7 @@ fn a_lock_held_by_another_process_is_waited_for_and_said() {
     std::fs::create_dir(&out).unwrap();
     let lock = std::fs::File::open(&out).unwrap();
     lock.lock().unwrap();
-    let child = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    let child = crate::common::raysteps_command()
         .args(["solve", "--no-figure", "-o"])
         .arg(&out)
         .stderr(Stdio::piped())

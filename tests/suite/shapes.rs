@@ -1144,7 +1144,7 @@ fn a_ray_through_the_cones_apex_is_a_correction_with_no_normal() {
             let file = dir.path().join(format!("{name}.toml"));
             std::fs::write(&file, text).unwrap();
             for lang in ["fr", "en"] {
-                let out = std::process::Command::new(env!("CARGO_BIN_EXE_raysteps"))
+                let out = crate::common::raysteps_command()
                     .args(["solve", "--format", "pdf", "--lang", lang, "--force", "-o"])
                     .arg(dir.path().join(lang))
                     .arg(&file)

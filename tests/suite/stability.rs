@@ -358,7 +358,7 @@ fn no_certified_result_is_wrong_over_2000_random_problems() {
 fn the_random_run_from_the_command_line_writes_json_rows_and_a_plot() {
     let dir = tempfile::tempdir().unwrap();
     let plot = dir.path().join("cdf.svg");
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    let o = crate::common::raysteps_command()
         .args([
             "accuracy", "--random", "40", "--seed", "3", "--format", "json", "--plot",
         ])

@@ -3,10 +3,10 @@
 
 use crate::common;
 
-use std::process::{Command, Output};
+use std::process::Output;
 
 fn raysteps(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    crate::common::raysteps_command()
         .args(args)
         .output()
         .unwrap()

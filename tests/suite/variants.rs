@@ -154,7 +154,7 @@ fn the_command_writes_files_sheet_and_key() {
         env!("CARGO_MANIFEST_DIR")
     );
     let run = |args: &[&str]| {
-        Command::new(env!("CARGO_BIN_EXE_raysteps"))
+        crate::common::raysteps_command()
             .args(args)
             .output()
             .unwrap()
@@ -301,7 +301,7 @@ fn the_latex_sheet_and_key_compile() {
         env!("CARGO_MANIFEST_DIR")
     );
     let d = dir.path().to_str().unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+    let o = crate::common::raysteps_command()
         .args([
             "variants", &template, "--count", "3", "--seed", "5", "-o", d, "--format", "tex",
         ])
@@ -373,7 +373,7 @@ fn scene_variants_write_every_format() {
     std::fs::write(&template, SCENE_TEMPLATE).unwrap();
     for format in ["md", "tex", "html", "moodle", "exercise"] {
         let out = dir.path().join(format);
-        let status = std::process::Command::new(env!("CARGO_BIN_EXE_raysteps"))
+        let status = crate::common::raysteps_command()
             .args([
                 "variants",
                 template.to_str().unwrap(),
@@ -441,7 +441,7 @@ fn the_class_is_the_same_bytes_on_one_thread_and_on_three() {
     );
     let class = |threads: &str| {
         let dir = tempfile::tempdir().unwrap();
-        let o = Command::new(env!("CARGO_BIN_EXE_raysteps"))
+        let o = crate::common::raysteps_command()
             .args([
                 "variants",
                 &template,

@@ -172,12 +172,13 @@ impl Mesh {
     /// triangle whose corners are on one line, naming the triangle (from 1).
     pub fn new(data: MeshData) -> Result<Mesh, String> {
         if data.triangles.is_empty() {
-            return Err("the mesh has no face; give at least one triangle".into());
+            return Err(tr!("the mesh has no face; give at least one triangle"));
         }
         if data.triangles.len() > MAX_TRIANGLES {
-            return Err(format!(
-                "the mesh has {} triangles, more than the {MAX_TRIANGLES} raysteps reads",
-                data.triangles.len()
+            return Err(tr!(
+                "the mesh has {count} triangles, more than the {MAX_TRIANGLES} raysteps reads",
+                count = data.triangles.len(),
+                MAX_TRIANGLES
             ));
         }
         let approx: Vec<[f64; 3]> = data
@@ -187,11 +188,11 @@ impl Mesh {
             .collect();
         for (k, t) in data.triangles.iter().enumerate() {
             if let Some(i) = t.iter().find(|&&i| i as usize >= data.vertices.len()) {
-                return Err(format!(
-                    "face {} names vertex {}, and there are {} vertices",
-                    k + 1,
-                    i + 1,
-                    data.vertices.len()
+                return Err(tr!(
+                    "face {face} names vertex {vertex}, and there are {count} vertices",
+                    face = k + 1,
+                    vertex = i + 1,
+                    count = data.vertices.len()
                 ));
             }
             // Far from zero in f64 (whose rounding is some 10⁻¹⁶ of the sizes), the cross
@@ -208,29 +209,29 @@ impl Mesh {
             let clearly = cross.iter().any(|x| x.abs() > 1e-9 * scale);
             let [a, b, c] = t.map(|i| &data.vertices[i as usize]);
             if !clearly && b.sub(a).cross(&c.sub(a)).is_zero() {
-                return Err(format!(
-                    "face {} has its corners on one line (vertices {}, {}, {}); remove it or move a vertex",
-                    k + 1,
-                    t[0] + 1,
-                    t[1] + 1,
-                    t[2] + 1
+                return Err(tr!(
+                    "face {face} has its corners on one line (vertices {a}, {b}, {c}); remove it or move a vertex",
+                    face = k + 1,
+                    a = t[0] + 1,
+                    b = t[1] + 1,
+                    c = t[2] + 1
                 ));
             }
         }
         if let Some((normals, corners)) = &data.normals {
             for (k, c) in corners.iter().enumerate() {
                 if let Some(i) = c.iter().find(|&&i| i as usize >= normals.len()) {
-                    return Err(format!(
-                        "face {} names normal {}, and there are {} normals",
-                        k + 1,
-                        i + 1,
-                        normals.len()
+                    return Err(tr!(
+                        "face {face} names normal {normal}, and there are {count} normals",
+                        face = k + 1,
+                        normal = i + 1,
+                        count = normals.len()
                     ));
                 }
                 if c.iter().any(|&i| normals[i as usize].is_zero()) {
-                    return Err(format!(
-                        "face {} has a zero normal at a corner; give each vertex a normal of nonzero length",
-                        k + 1
+                    return Err(tr!(
+                        "face {face} has a zero normal at a corner; give each vertex a normal of nonzero length",
+                        face = k + 1
                     ));
                 }
             }
@@ -835,10 +836,10 @@ impl ShapeSpec for Mesh {
 
     /// `vertices` and `faces`, or `file`; `normals` optional.
     fn read(params: &mut dyn ShapeParams) -> Result<Mesh, ParamError> {
-        let Some(data) = params.mesh("the mesh")? else {
-            return Err(params.missing(
-                "a mesh needs `vertices = [[x, y, z], …]` and `faces = [[1, 2, 3], …]`, or `file = \"model.obj\"`",
-            ));
+        let Some(data) = params.mesh(&tr!("the mesh"))? else {
+            return Err(params.missing(&tr!(
+                "a mesh needs `vertices = [[x, y, z], …]` and `faces = [[1, 2, 3], …]`, or `file = \"model.obj\"`"
+            )));
         };
         let span = data.span();
         Mesh::new(data.into_inner()).map_err(|e| params.error_at(&span, &e))

@@ -174,21 +174,21 @@ impl ShapeSpec for Plane {
     /// sphere is the unit sphere. One without the other is refused, never completed by a
     /// silent default.
     fn read(params: &mut dyn ShapeParams) -> Result<Plane, ParamError> {
-        let point = params.vector("point", "the plane's point")?;
-        let normal = params.vector("normal", "the plane's normal")?;
+        let point = params.vector("point", &tr!("the plane's point"))?;
+        let normal = params.vector("normal", &tr!("the plane's normal"))?;
         match (point, normal) {
             (None, None) => Ok(Plane::unit()),
             (Some(p), None) => Err(params.error_at(
                 &p.span(),
-                "a plane with a `point` needs its `normal` too; give both, or neither for the plane y = 0",
+                &tr!("a plane with a `point` needs its `normal` too; give both, or neither for the plane y = 0"),
             )),
             (None, Some(n)) => Err(params.error_at(
                 &n.span(),
-                "a plane with a `normal` needs its `point` too (point = [0, 0, 0] for a plane through the origin); give both, or neither for the plane y = 0",
+                &tr!("a plane with a `normal` needs its `point` too (point = [0, 0, 0] for a plane through the origin); give both, or neither for the plane y = 0"),
             )),
             (Some(_), Some(n)) if n.get_ref().is_zero() => Err(params.error_at(
                 &n.span(),
-                "the plane's normal is the zero vector; give a non-zero normal",
+                &tr!("the plane's normal is the zero vector; give a non-zero normal"),
             )),
             (Some(p), Some(n)) => Ok(Plane {
                 point: p.into_inner(),

@@ -104,17 +104,35 @@ impl Extent {
     /// `minimum`, `maximum` (any number form, each optional) and `closed` (default false),
     /// refused when the bounds leave nothing (minimum ≥ maximum) or a cap has no bound.
     pub fn read(params: &mut dyn ShapeParams, shape: &str) -> Result<Extent, ParamError> {
-        let minimum = params.number("minimum", &format!("the {shape}'s minimum"))?;
-        let maximum = params.number("maximum", &format!("the {shape}'s maximum"))?;
-        let closed = params.boolean("closed", &format!("the {shape}'s `closed`"))?;
+        let cone = shape == "cone";
+        let (lowest, highest, ends) = if cone {
+            (
+                tr!("the cone's minimum"),
+                tr!("the cone's maximum"),
+                tr!("the cone's `closed`"),
+            )
+        } else {
+            (
+                tr!("the cylinder's minimum"),
+                tr!("the cylinder's maximum"),
+                tr!("the cylinder's `closed`"),
+            )
+        };
+        let minimum = params.number("minimum", &lowest)?;
+        let maximum = params.number("maximum", &highest)?;
+        let closed = params.boolean("closed", &ends)?;
         if let (Some(lo), Some(hi)) = (&minimum, &maximum)
             && (hi.get_ref().clone() - lo.get_ref().clone()).sign() != Ordering::Greater
         {
             return Err(params.error_at(
                 &hi.span(),
-                &format!(
-                    "the {shape}'s maximum must be greater than its minimum, or it has no side"
-                ),
+                &if cone {
+                    tr!("the cone's maximum must be greater than its minimum, or it has no side")
+                } else {
+                    tr!(
+                        "the cylinder's maximum must be greater than its minimum, or it has no side"
+                    )
+                },
             ));
         }
         Ok(Extent {

@@ -266,10 +266,10 @@ impl ShapeSpec for Triangle {
 
     /// `vertices`, required: three points not on one line.
     fn read(params: &mut dyn ShapeParams) -> Result<Triangle, ParamError> {
-        let Some(points) = params.points("vertices", 3, "the triangle's `vertices`")? else {
-            return Err(
-                params.missing("a triangle needs `vertices = [[x, y, z], [x, y, z], [x, y, z]]`")
-            );
+        let Some(points) = params.points("vertices", 3, &tr!("the triangle's `vertices`"))? else {
+            return Err(params.missing(&tr!(
+                "a triangle needs `vertices = [[x, y, z], [x, y, z], [x, y, z]]`"
+            )));
         };
         let span = points.span();
         let v: Vec<Vec3<Exact>> = points
@@ -284,7 +284,7 @@ impl ShapeSpec for Triangle {
         if e1.cross(&e2).is_zero() {
             return Err(params.error_at(
                 &span,
-                "the triangle's three vertices are on one line; give three points that make a triangle",
+                &tr!("the triangle's three vertices are on one line; give three points that make a triangle"),
             ));
         }
         Ok(triangle)

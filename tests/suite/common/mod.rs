@@ -8,6 +8,14 @@ pub mod threads;
 /// `.ci/run` installs them) a missing tool fails the test; elsewhere it is skipped with a
 /// note.
 #[allow(dead_code)]
+/// The binary, its messages in English whatever the machine's locale (the tests read
+/// them; `messages.rs`'s tests run it in French on purpose).
+pub fn raysteps_command() -> std::process::Command {
+    let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_raysteps"));
+    command.env("LC_ALL", "C.UTF-8");
+    command
+}
+
 pub fn tool(name: &str) -> bool {
     let found = std::process::Command::new(name)
         .arg("--version")

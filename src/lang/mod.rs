@@ -1,0 +1,163 @@
+//! The two languages raysteps writes, and its own messages in them, as gettext gives a
+//! command line its messages: each message is written in English in the code (`tr!`), and
+//! the French catalogue (`messages.fr.toml`) maps that English text to its French. The
+//! language of the messages is the thread's: the binary sets it once for a run, from
+//! `--lang`, else the problem file's `lang`, else the environment's locale (as gettext
+//! reads `LC_ALL`, `LC_MESSAGES`, `LANG` and `LANGUAGE`), else English. A library caller
+//! that sets nothing gets English.
+//!
+//! A message's `{name}` is replaced by the value given under that name; any other brace is
+//! text. A test checks that every message of the code has its French, with the same names.
+
+use std::cell::Cell;
+use std::collections::HashMap;
+use std::fmt::Display;
+use std::sync::OnceLock;
+
+/// The language of a document, and of the messages.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum Lang {
+    #[default]
+    Fr,
+    En,
+}
+
+impl Lang {
+    pub fn code(self) -> &'static str {
+        match self {
+            Lang::Fr => "fr",
+            Lang::En => "en",
+        }
+    }
+
+    /// The language of a locale name such as `fr_CA.UTF-8` or `en`, if raysteps writes it.
+    pub fn of_locale(locale: &str) -> Option<Lang> {
+        let code = locale.split(['_', '.', '@', '-']).next()?;
+        match code.to_ascii_lowercase().as_str() {
+            "fr" => Some(Lang::Fr),
+            "en" => Some(Lang::En),
+            _ => None,
+        }
+    }
+}
+
+/// The French catalogue's text.
+pub const FRENCH: &str = include_str!("messages.fr.toml");
+
+fn french() -> &'static HashMap<String, String> {
+    static TABLE: OnceLock<HashMap<String, String>> = OnceLock::new();
+    TABLE.get_or_init(|| toml::from_str(FRENCH).unwrap_or_default())
+}
+
+/// The messages' language, and whether the command line chose it (then a file's `lang`
+/// does not change it).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Messages {
+    lang: Lang,
+    chosen: bool,
+}
+
+thread_local! {
+    static MESSAGES: Cell<Messages> = const {
+        Cell::new(Messages {
+            lang: Lang::En,
+            chosen: false,
+        })
+    };
+}
+
+/// The language messages are written in on this thread.
+pub fn current() -> Lang {
+    MESSAGES.with(|m| m.get().lang)
+}
+
+/// Sets the messages' language on this thread (`chosen`: the command line asked for it).
+pub fn set(lang: Lang, chosen: bool) {
+    MESSAGES.with(|m| m.set(Messages { lang, chosen }));
+}
+
+/// The messages' language on this thread, and whether the command line chose it: for a
+/// thread the command starts to take the same.
+pub fn get() -> (Lang, bool) {
+    MESSAGES.with(|m| {
+        let m = m.get();
+        (m.lang, m.chosen)
+    })
+}
+
+/// Runs `f` with the messages in `lang` (`chosen`: the command line asked for it, so that
+/// a file's own `lang` does not change it), then restores the language before.
+pub fn in_lang<T>(lang: Lang, chosen: bool, f: impl FnOnce() -> T) -> T {
+    let before = MESSAGES.with(|m| m.replace(Messages { lang, chosen }));
+    let out = f();
+    MESSAGES.with(|m| m.set(before));
+    out
+}
+
+/// The language a problem file asks for, once read: it writes the rest of the run's
+/// messages, unless the command line chose one.
+pub fn file_asks(lang: Lang) {
+    MESSAGES.with(|m| {
+        if !m.get().chosen {
+            m.set(Messages {
+                lang,
+                chosen: false,
+            });
+        }
+    });
+}
+
+/// The language of the environment's locale, as gettext finds it: the locale is the first
+/// of `LC_ALL`, `LC_MESSAGES` and `LANG` that is set and not empty; in the C or POSIX
+/// locale (or none) messages are English, whatever `LANGUAGE` says; otherwise the first
+/// language of `LANGUAGE` ("fr:en") that raysteps writes, else the locale's own. `None`
+/// for English by default: the C locale, or a language raysteps does not write.
+pub fn of_environment(var: impl Fn(&str) -> Option<String>) -> Option<Lang> {
+    let set = |name: &str| var(name).filter(|v| !v.is_empty());
+    let locale = ["LC_ALL", "LC_MESSAGES", "LANG"]
+        .iter()
+        .find_map(|n| set(n))?;
+    if locale == "C" || locale == "POSIX" || locale.starts_with("C.") {
+        return None;
+    }
+    set("LANGUAGE")
+        .and_then(|list| list.split(':').find_map(Lang::of_locale))
+        .or_else(|| Lang::of_locale(&locale))
+}
+
+/// `message` in the thread's language, each `{name}` replaced by its value.
+pub fn translate(message: &'static str, args: &[(&str, &dyn Display)]) -> String {
+    let text = match current() {
+        Lang::En => message,
+        Lang::Fr => french().get(message).map_or(message, String::as_str),
+    };
+    let mut out = text.to_owned();
+    for (name, value) in args {
+        out = out.replace(&format!("{{{name}}}"), &value.to_string());
+    }
+    out
+}
+
+/// A message in the thread's language: `tr!("the {what} is empty", what)` or
+/// `tr!("found {count}", count = items.len())`.
+#[macro_export]
+macro_rules! tr {
+    (@value $name:ident $value:expr) => {
+        $value
+    };
+    (@value $name:ident) => {
+        $name
+    };
+    ($message:literal) => {
+        $crate::lang::translate($message, &[])
+    };
+    ($message:literal, $($name:ident $(= $value:expr)?),+ $(,)?) => {
+        $crate::lang::translate(
+            $message,
+            &[$((
+                stringify!($name),
+                &$crate::tr!(@value $name $($value)?) as &dyn ::std::fmt::Display,
+            )),+],
+        )
+    };
+}
