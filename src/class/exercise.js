@@ -199,7 +199,22 @@
   }
 
   // answer.rs `read_value`.
+  // answer.rs `unit_of`: a number with a unit after it ("1,735 s"), the number and the
+  // unit; null when the text does not end so.
+  function unitOf(written) {
+    const m = /^(.*?)\s*([\p{L}µ°][\p{L}µ°²³/.]*)$/u.exec(written.trim());
+    if (!m) return null;
+    const [number, unit] = [m[1].trimEnd(), m[2]];
+    const last = number.slice(-1);
+    if ([...unit].length > 12 || unit.toLowerCase().startsWith("sqrt")) return null;
+    if (!/[0-9)]/.test(last)) return null;
+    const g = readValue(number);
+    return ["unreadable", "no_hit", "yes"].includes(g.kind) ? null : { number: number, unit: unit };
+  }
+
   function readValue(written) {
+    const withUnit = unitOf(written);
+    if (withUnit) return Object.assign(readValue(withUnit.number), { unit: withUnit.unit });
     const lower = written.trim().replace(/\.$/, "").toLowerCase();
     if (NO_HIT_WORDS.includes(lower)) return { kind: "no_hit" };
     if (YES_WORDS.includes(lower)) return { kind: "yes" };
@@ -570,6 +585,15 @@
       read.className = "read";
       read.textContent = say.exercise_read_as + " " + values.map(shownAs).join(" ; ");
       out.appendChild(read);
+      // Units after the numbers, read past (check/mod.rs `to_text`).
+      const units = [...new Set(values.filter((g) => g.unit).map((g) => g.unit))];
+      if (units.length > 0) {
+        const note = document.createElement("span");
+        note.className = "unit";
+        note.textContent = say.check_unit_ignored.split("UNIT").join(units.join(", "));
+        out.setAttribute("data-units", units.join(" "));
+        out.appendChild(note);
+      }
       const line = document.createElement("span");
       line.textContent = feedback(field, entry, values, judged.verdicts, verdict);
       out.appendChild(line);

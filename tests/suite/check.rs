@@ -800,3 +800,38 @@ fn the_visible_object_may_be_answered_by_its_name() {
         assert_eq!(report.all_correct(), right, "{answer}: {report:?}");
     }
 }
+
+/// A unit after a number is read past and said (#30): Situation A's t ≈ 1,735 typed
+/// "1,735 s" is right, with a note; the point typed in one string with "cm" after each
+/// number is right; JSON names the units. A word of the syntax or an answer word is no
+/// unit ("sqrt(2)", "aucune intersection").
+#[test]
+fn a_unit_after_a_number_is_read_past_and_said() {
+    use raysteps::class::check::answer::unit_of;
+    let input = raysteps::problem::Input::from(Problem::situation_a());
+    let report = raysteps::class::check::check_input(
+        &input,
+        "t = \"1,735 s\"\npoint_world = \"(-0,470 cm ; 2,265 cm ; 0 cm)\"\n",
+        "answers.toml",
+        raysteps::class::check::Judging::default(),
+        raysteps::problem::Lang::En,
+    )
+    .unwrap();
+    assert!(report.all_correct(), "{report:?}");
+    let json = serde_json::to_value(&report).unwrap();
+    assert_eq!(json["steps"][0]["units"], serde_json::json!(["s"]));
+    assert_eq!(
+        json["steps"][1]["units"],
+        serde_json::json!(["cm", "cm", "cm"])
+    );
+    let t = raysteps::document::strings(raysteps::problem::Lang::En, None).unwrap();
+    let text = report.to_text(&t, "answers.toml");
+    assert!(text.contains("the unit “s” is not expected"), "{text}");
+    assert!(text.contains("the unit “cm” is not expected"), "{text}");
+    assert_eq!(unit_of("1,735 s"), Some(("1,735".into(), "s".into())));
+    assert_eq!(unit_of("4,26u"), Some(("4,26".into(), "u".into())));
+    assert_eq!(unit_of("sqrt(2)"), None);
+    assert_eq!(unit_of("aucune intersection"), None);
+    assert_eq!(unit_of("1.735"), None);
+    assert_eq!(unit_of("3 - 2√10/5"), None);
+}

@@ -295,6 +295,38 @@ fn the_page_shows_an_expected_value_only_as_the_teacher_says() {
     }
 }
 
+/// A unit after a number is read past on the page as in check (#30): "1,735 s" is right,
+/// and the page says the unit is not expected.
+#[test]
+fn the_page_reads_past_a_unit_and_says_so() {
+    if !driver() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let out = raysteps(&["exercise", "--steps", "t,point_world", "--lang", "en"]);
+    assert!(out.status.success());
+    let page = dir.path().join("page.html");
+    std::fs::write(&page, &out.stdout).unwrap();
+    let typed = BTreeMap::from(
+        [
+            ("t", "1,735 s"),
+            ("point_world.0", "(-0,470 cm ; 2,265 cm ; 0 cm)"),
+        ]
+        .map(|(k, v)| (k.to_owned(), v.to_owned())),
+    );
+    let result = drive(&page, &[typed], None);
+    assert_eq!(result["errors"], serde_json::json!([]));
+    let steps = &result["cases"][0]["steps"];
+    for (step, unit) in [("t", "s"), ("point_world", "cm")] {
+        let text = steps[step]["text"].as_str().unwrap();
+        assert_eq!(steps[step]["verdict"], "right", "{step}: {text}");
+        assert!(
+            text.contains(&format!("the unit “{unit}” is not expected")),
+            "{step}: {text}"
+        );
+    }
+}
+
 /// Errors carried forward on the page too (#30), as `check` judges them: Situation A with
 /// C = 4,5 and the steps worked on from it (by hand: Δ = 2,8125, t ≈ 1,658, the point
 /// (−0,3167 ; 2,342 ; 0); see check.rs's test of the same answers).

@@ -245,8 +245,62 @@ pub fn as_expression(text: &str) -> String {
     out
 }
 
-/// A value typed as text: a field of the exercise page, or a quoted TOML string.
+/// A number with a unit after it, as a student may write it ("1,735 s", "2,265 cm",
+/// "4 u"): the number's text and the unit, when the text ends with a word of letters
+/// (and ², ³, °, /) after a space or a digit and what comes before it reads as a number.
+/// Units are not expected: the value is read without it, and the report says so.
+pub fn unit_of(written: &str) -> Option<(String, String)> {
+    let text = written.trim();
+    let unit_char = |c: char| c.is_alphabetic() || matches!(c, '²' | '³' | '°' | '/' | 'µ' | '.');
+    let start = text
+        .char_indices()
+        .rev()
+        .take_while(|(_, c)| unit_char(*c))
+        .last()
+        .map(|(i, _)| i)?;
+    let (number, unit) = (text[..start].trim_end(), &text[start..]);
+    let before = number.chars().last()?;
+    // A word of the expression syntax (sqrt) or a bare answer word is not a unit, and the
+    // number must end as numbers do.
+    if unit.chars().count() > 12
+        || !unit.starts_with(|c: char| c.is_alphabetic() || c == 'µ' || c == '°')
+        || unit.to_lowercase().starts_with("sqrt")
+        || !(before.is_ascii_digit() || before == ')')
+    {
+        return None;
+    }
+    let reads = !matches!(
+        read_value(number),
+        Given::Unreadable(_) | Given::TooLarge(_) | Given::NoHit | Given::Hit
+    );
+    reads.then(|| (number.to_owned(), unit.to_owned()))
+}
+
+/// The units written after the numbers of an answer's strings (a vector typed in one
+/// string, or item by item), in order.
+pub fn units_in(value: &toml::Value) -> Vec<String> {
+    match value {
+        toml::Value::String(s) => {
+            let items = split_vector(s, 3)
+                .or_else(|| split_vector(s, 6))
+                .unwrap_or_else(|| vec![s.clone()]);
+            items
+                .iter()
+                .filter_map(|item| unit_of(item).map(|(_, unit)| unit))
+                .collect()
+        }
+        toml::Value::Array(items) => items.iter().flat_map(units_in).collect(),
+        toml::Value::Table(table) => table.values().flat_map(units_in).collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// A value typed as text: a field of the exercise page, or a quoted TOML string. A unit
+/// after the number is read past ([`unit_of`]).
 pub fn read_value(written: &str) -> Given {
+    if let Some((number, _)) = unit_of(written) {
+        return read_value(&number);
+    }
     let lower = written.trim().trim_end_matches('.').to_lowercase();
     if NO_HIT_WORDS.contains(&lower.as_str()) {
         return Given::NoHit;

@@ -11,7 +11,7 @@ use crate::problem::{Input, Lang, ProblemError};
 use crate::solve::SolveError;
 use crate::solve::scene::SceneError;
 
-use super::answer::{Answers, Given, read_answers, read_scene_answers};
+use super::answer::{Answers, Given, read_answers, read_scene_answers, units_in};
 use super::key::{AnswerKey, Judging, KeyStep};
 use super::scene::{GROUP_STEPS, SCENE_STEPS, SceneKey};
 use super::shading::{ShadeStep, shading_steps};
@@ -87,10 +87,63 @@ pub fn named(input: &Input, of: Of) -> Option<&str> {
     }
 }
 
+/// One section of an answers file as read: what it is of, its steps' values, and the
+/// units written after their numbers (read past, and said in the report).
+pub struct ReadSection {
+    pub of: Of,
+    pub answers: Answers,
+    pub units: Vec<(Step, Vec<String>)>,
+}
+
+/// The units written in the answers of `table` (one section's keys), by step.
+fn units(table: Option<&toml::Table>, answers: &Answers) -> Vec<(Step, Vec<String>)> {
+    let Some(table) = table else {
+        return Vec::new();
+    };
+    answers
+        .iter()
+        .filter_map(|(step, _)| {
+            let found = table.get(step.name()).map(units_in).unwrap_or_default();
+            (!found.is_empty()).then_some((*step, found))
+        })
+        .collect()
+}
+
 /// Reads an answers file for what `input` holds: each section's answers with what it is
 /// of (a scene's own steps first, then its groups', then its objects'). A scene's visible
 /// object may be answered by its name, as the statement writes it ("sphère B", "2. sol").
 pub fn read(
+    input: &Input,
+    text: &str,
+    file: &str,
+    t: &Strings,
+) -> Result<Vec<ReadSection>, ProblemError> {
+    let sections = read_sections(input, text, file, t)?;
+    // The same file as a table, for the units its strings carry.
+    let table: Option<toml::Table> = toml::from_str(text).ok();
+    let numbered = |kind: &str, n: usize| {
+        table
+            .as_ref()?
+            .get(kind)?
+            .as_table()?
+            .get(&n.to_string())?
+            .as_table()
+    };
+    Ok(sections
+        .into_iter()
+        .map(|(of, answers)| {
+            let section = match of {
+                Of::Problem => table.as_ref(),
+                Of::Object(k) => numbered("objects", k),
+                Of::Group(g) => numbered("groups", g),
+            };
+            let units = units(section, &answers);
+            ReadSection { of, answers, units }
+        })
+        .collect())
+}
+
+fn read_sections(
     input: &Input,
     text: &str,
     file: &str,
@@ -239,16 +292,26 @@ impl InputKey {
 
     /// Each given step judged against its section, a wrong one then worked again from
     /// the student's own earlier values of that section.
-    pub fn judge(&self, answers: Vec<(Of, Answers)>) -> Report {
+    pub fn judge(&self, answers: Vec<ReadSection>) -> Report {
         let judging = self.judging();
         let sections = self.sections();
         let mut out: Vec<StepResult> = Vec::new();
-        for (of, given) in answers {
+        for ReadSection {
+            of,
+            answers: given,
+            units,
+        } in answers
+        {
             let Some(section) = sections.iter().find(|s| s.of == of) else {
                 continue;
             };
             let mut judged = judge_steps(section.steps, &judging, given.clone(), of, section.shape);
             super::rule_out_contradicted(&mut judged, section.steps);
+            for result in &mut judged {
+                if let Some((_, found)) = units.iter().find(|(s, _)| *s == result.step) {
+                    result.units.clone_from(found);
+                }
+            }
             if let Some(carry) = section.carried.and_then(|k| k.carry.as_ref()) {
                 carried::carry_forward(
                     &mut judged,

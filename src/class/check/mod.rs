@@ -241,6 +241,9 @@ pub struct StepResult {
     /// Numbas judge them ([`carried`]).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub consistent_with: Vec<Step>,
+    /// The units written after the step's numbers ("s", "cm"): not expected, read past.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub units: Vec<String>,
 }
 
 /// Every given step, in order.
@@ -377,6 +380,7 @@ pub fn judge_steps(
                 shown: entry.values.iter().map(|v| v.shown.clone()).collect(),
                 diagnosis,
                 consistent_with: Vec::new(),
+                units: Vec::new(),
             })
         })
         .collect()
@@ -437,8 +441,21 @@ impl Report {
         let _ = writeln!(out, "{} — {}", say("check_title"), shown(answers_file));
         for step in &self.steps {
             let name = step.of.name(step.step);
+            // Units after the numbers are read past, and said once under the step.
+            let units_note = |out: &mut String| {
+                if !step.units.is_empty() {
+                    let mut units = step.units.clone();
+                    units.dedup();
+                    let _ = writeln!(
+                        out,
+                        "    {}",
+                        say("check_unit_ignored").replace("UNIT", &shown(&units.join(", ")))
+                    );
+                }
+            };
             if step.correct {
                 let _ = writeln!(out, "  {name}{} {}", say("colon"), say("check_correct"));
+                units_note(&mut out);
                 continue;
             }
             let expected = &step.shown;
@@ -497,6 +514,7 @@ impl Report {
                 }
             };
             let _ = writeln!(out, "  {name}{colon} {line}");
+            units_note(&mut out);
             if !step.consistent_with.is_empty() {
                 let names: Vec<&str> = step.consistent_with.iter().map(|s| s.name()).collect();
                 let _ = writeln!(
