@@ -333,9 +333,9 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
         })
     };
     let Input::Scene(scene) = request.input else {
-        return Err(bad(
-            "compare needs a scene with a [camera], and this file has none; add one".into(),
-        ));
+        return Err(bad(tr!(
+            "compare needs a scene with a [camera], and this file has none; add one"
+        )));
     };
     let options = Options {
         lang: Some(request.lang),
@@ -348,26 +348,33 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
     let [width, height] = image.size;
     let shown_student = request.student;
     if [shown_student.width, shown_student.height] != image.size {
-        return Err(bad(format!(
-            "{}: the image is {} × {} pixels and the scene's camera {width} × {height}; render it at the camera's size",
-            request.image_file, shown_student.width, shown_student.height
+        return Err(bad(tr!(
+            "{file}: the image is {w} × {h} pixels and the scene's camera {width} × {height}; render it at the camera's size",
+            file = request.image_file,
+            w = shown_student.width,
+            h = shown_student.height,
+            width,
+            height
         )));
     }
     for p in request.pixels {
         if p[0] >= width || p[1] >= height {
-            return Err(bad(format!(
-                "--pixel {},{} is outside the {width} × {height} image; columns go from 0 to {} and rows from 0 to {}",
-                p[0],
-                p[1],
-                width - 1,
-                height - 1
+            return Err(bad(tr!(
+                "--pixel {x},{y} is outside the {width} × {height} image; columns go from 0 to {last_x} and rows from 0 to {last_y}",
+                x = p[0],
+                y = p[1],
+                width,
+                height,
+                last_x = width - 1,
+                last_y = height - 1
             )));
         }
     }
     if request.pixels.len() > MAX_WORKED {
-        return Err(bad(format!(
-            "{} pixels asked; --pixel works at most {MAX_WORKED} pixels in full",
-            request.pixels.len()
+        return Err(bad(tr!(
+            "{count} pixels asked; --pixel works at most {MAX_WORKED} pixels in full",
+            count = request.pixels.len(),
+            MAX_WORKED
         )));
     }
     // Without a light the book's model gives no colour: the images are compared as
@@ -923,8 +930,9 @@ pub fn image_page(input: &Input, options: &Options) -> Result<String, ReportErro
         return Err(ReportError::Problem(crate::problem::ProblemError {
             file: options.file.clone(),
             place: None,
-            message: "--image asks for a camera's image, and this file has no [camera]; add one"
-                .into(),
+            message: tr!(
+                "--image asks for a camera's image, and this file has no [camera]; add one"
+            ),
         }));
     };
     let lang = options.lang.or(scene.lang).unwrap_or_default();

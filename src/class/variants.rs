@@ -145,13 +145,13 @@ fn instantiate(
             let Some(toml::Value::Array(choices)) = t.get("pick") else {
                 return Err(error(
                     path,
-                    "`pick` needs a list of values, such as { pick = [1, 2, 3] }".into(),
+                    tr!("`pick` needs a list of values, such as { pick = [1, 2, 3] }"),
                 ));
             };
             if choices.is_empty() || t.len() != 1 {
                 return Err(error(
                     path,
-                    "`pick` needs a non-empty list and nothing beside it".into(),
+                    tr!("`pick` needs a non-empty list and nothing beside it"),
                 ));
             }
             Ok(choices[rng.below(choices.len() as u64) as usize].clone())
@@ -170,14 +170,19 @@ fn instantiate(
             let (Some(lo), Some(hi), Some(step)) = (bounds.0, bounds.1, step) else {
                 return Err(error(
                     path,
-                    "`range` needs two integers [lo, hi] and an optional positive integer `step`"
-                        .into(),
+                    tr!(
+                        "`range` needs two integers [lo, hi] and an optional positive integer `step`"
+                    ),
                 ));
             };
             if hi < lo || t.keys().any(|k| k != "range" && k != "step") {
                 return Err(error(
                     path,
-                    format!("`range = [{lo}, {hi}]` is empty or has unknown keys beside it"),
+                    tr!(
+                        "`range = [{lo}, {hi}]` is empty or has unknown keys beside it",
+                        lo,
+                        hi
+                    ),
                 ));
             }
             let count = (hi - lo) / step + 1;
@@ -249,7 +254,10 @@ pub fn generate(
         ProblemError {
             file: file.to_owned(),
             place,
-            message: format!("{}; see `raysteps example`", e.message().trim_end()),
+            message: tr!(
+                "{reason}; see `raysteps example`",
+                reason = e.message().trim_end()
+            ),
         }
     })?;
     let constraints = match table.remove("variants") {
@@ -271,8 +279,9 @@ pub fn generate(
                 Some(other) => {
                     return Err(error(
                         file,
-                        format!(
-                            "[variants] t = \"{other}\": use \"any\", \"rational\" or \"short\""
+                        tr!(
+                            "[variants] t = \"{other}\": use \"any\", \"rational\" or \"short\"",
+                            other
                         ),
                     ));
                 }
@@ -283,7 +292,10 @@ pub fn generate(
             {
                 return Err(error(
                     file,
-                    format!("[variants] has an unknown key `{k}`; it takes hit, t and tangent"),
+                    tr!(
+                        "[variants] has an unknown key `{k}`; it takes hit, t and tangent",
+                        k
+                    ),
                 ));
             }
             Constraints { hit, t, tangent }
@@ -291,7 +303,7 @@ pub fn generate(
         Some(_) => {
             return Err(error(
                 file,
-                "[variants] must be a table: hit = true, t = \"rational\"".into(),
+                tr!("[variants] must be a table: hit = true, t = \"rational\""),
             ));
         }
     };
@@ -338,9 +350,9 @@ pub fn generate(
     if variants.len() < count {
         return Err(error(
             file,
-            format!(
-                "only {} distinct variants meet the constraints; widen the picks and ranges or ask for fewer",
-                variants.len()
+            tr!(
+                "only {count} distinct variants meet the constraints; widen the picks and ranges or ask for fewer",
+                count = variants.len()
             ),
         ));
     }

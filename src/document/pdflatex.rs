@@ -124,15 +124,14 @@ fn run(dir: &Path) -> Result<Vec<u8>, ReportError> {
     let child = match child {
         Ok(c) => c,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-            return Err(ReportError::Internal(
-                "pdflatex is not installed; install TeX Live (Debian/Ubuntu: apt-get install texlive-latex-base \
-                 texlive-latex-recommended texlive-lang-french), or write LaTeX with --format tex"
-                    .into(),
-            ));
+            return Err(ReportError::Internal(tr!(
+                "pdflatex is not installed; install TeX Live (Debian/Ubuntu: apt-get install texlive-latex-base texlive-latex-recommended texlive-lang-french), or write LaTeX with --format tex"
+            )));
         }
         Err(e) => {
-            return Err(ReportError::Internal(format!(
-                "pdflatex could not run: {e}"
+            return Err(ReportError::Internal(tr!(
+                "pdflatex could not run: {reason}",
+                reason = e
             )));
         }
     };
@@ -148,17 +147,17 @@ fn run(dir: &Path) -> Result<Vec<u8>, ReportError> {
         .retain(|(g, _)| *g != group);
     // Whatever pdflatex started ends with it.
     end_group(group);
-    let output =
-        output.map_err(|e| ReportError::Internal(format!("pdflatex could not run: {e}")))?;
+    let output = output
+        .map_err(|e| ReportError::Internal(tr!("pdflatex could not run: {reason}", reason = e)))?;
     if !output.status.success() {
         let log = String::from_utf8_lossy(&output.stdout);
-        return Err(ReportError::Internal(format!(
-            "pdflatex failed: {}",
-            failure_summary(&log, output.status)
+        return Err(ReportError::Internal(tr!(
+            "pdflatex failed: {reason}",
+            reason = failure_summary(&log, output.status)
         )));
     }
     std::fs::read(dir.join("correction.pdf"))
-        .map_err(|e| ReportError::Internal(format!("pdflatex wrote no PDF: {e}")))
+        .map_err(|e| ReportError::Internal(tr!("pdflatex wrote no PDF: {reason}", reason = e)))
 }
 
 /// What a failed run's log says, in one line: TeX's error (`! …`) and the line it stopped
@@ -195,7 +194,10 @@ fn failure_summary(log: &str, status: std::process::ExitStatus) -> String {
             .copied();
         let mut parts = vec![lines[at]];
         parts.extend(place);
-        return format!("{} (the LaTeX log's error and its line)", one_line(&parts));
+        return tr!(
+            "{error} (the LaTeX log's error and its line)",
+            error = one_line(&parts)
+        );
     }
     let tail: Vec<&str> = lines
         .iter()
@@ -207,5 +209,5 @@ fn failure_summary(log: &str, status: std::process::ExitStatus) -> String {
         .into_iter()
         .rev()
         .collect();
-    format!("the LaTeX log ends: {}", one_line(&tail))
+    tr!("the LaTeX log ends: {tail}", tail = one_line(&tail))
 }

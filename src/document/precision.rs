@@ -44,8 +44,9 @@ pub fn choose_for(
         (Precision::Exact, Some((place, e))) => Err(ProblemError {
             file: options.file.clone(),
             place: *place,
-            message: format!(
-                "{e}; use --precision f64 or auto, or an angle that is a multiple of 1.5°"
+            message: tr!(
+                "{reason}; use --precision f64 or auto, or an angle that is a multiple of 1.5°",
+                reason = e
             ),
         }
         .into()),
@@ -59,15 +60,18 @@ pub fn choose_for(
 /// of the part at fault (the object, or the ray).
 pub fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> ReportError {
     let message = match &e {
-        SolveError::OutOfRange(_) => format!("{e}; use --precision exact"),
+        SolveError::OutOfRange(_) => tr!("{reason}; use --precision exact", reason = e),
         SolveError::Arith(crate::exact::ArithError::TooLarge(_)) => {
-            format!("{e}; use --precision f64, which computes in floating point")
+            tr!(
+                "{reason}; use --precision f64, which computes in floating point",
+                reason = e
+            )
         }
         SolveError::Arith(_) => format!("{e}"),
         SolveError::Degenerate(_) | SolveError::Singular | SolveError::NoExactForm(_) => {
-            format!("{e}; check the object")
+            tr!("{reason}; check the object", reason = e)
         }
-        SolveError::ZeroDirection => format!("{e}; check the ray"),
+        SolveError::ZeroDirection => tr!("{reason}; check the ray", reason = e),
         // The message says what to do already.
         SolveError::NoNormal(_) => format!("{e}"),
     };

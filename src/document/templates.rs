@@ -234,8 +234,10 @@ pub fn strings(lang: Lang, dir: Option<&Path>) -> Result<Strings, ReportError> {
                     format!("{shown}:{}:{}", place.line, place.column)
                 },
             );
-            ReportError::Template(format!(
-                "{at}: {message}; a catalogue is `key = \"sentence\"` lines"
+            ReportError::Template(tr!(
+                "{at}: {message}; a catalogue is `key = \"sentence\"` lines",
+                at,
+                message
             ))
         })
     };
@@ -551,8 +553,10 @@ fn template_error(shown: &str, files: &BTreeMap<String, String>, e: &tera::Error
     let message = message.join(" ");
     let message = message.trim_end_matches('.');
     let at = place.map_or_else(|| file.to_owned(), |p| format!("{file}:{p}"));
-    format!(
-        "{at}: {message}; correct the template, or remove it from the templates folder to use the built-in one"
+    tr!(
+        "{at}: {message}; correct the template, or remove it from the templates folder to use the built-in one",
+        at,
+        message
     )
 }
 

@@ -726,7 +726,13 @@ impl HeadView {
         use crate::document::precision::Fallback;
         let (angle, limits) = match note {
             Some(Fallback::Angle(a)) => (Some(a), None),
-            Some(Fallback::ExactLimits(what)) => (None, Some((escape.title)(&what))),
+            // What ran out, in the document's language.
+            Some(Fallback::ExactLimits(what)) => (
+                None,
+                Some((escape.title)(&crate::lang::in_lang(lang, true, || {
+                    crate::exact::too_large_text(&what)
+                }))),
+            ),
             None => (None, None),
         };
         HeadView {

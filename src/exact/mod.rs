@@ -61,12 +61,33 @@ pub enum ArithError {
     TooLarge(&'static str),
 }
 
+/// What ran past the exact engine's limits ([`ArithError::TooLarge`]), in the messages'
+/// language.
+pub fn too_large_text(what: &str) -> String {
+    match what {
+        "the work this value asks" => tr!("the work this value asks"),
+        "a field of more than 16 square roots" => tr!("a field of more than 16 square roots"),
+        "a radicand" => tr!("a radicand"),
+        "a number with this many nested square roots" => {
+            tr!("a number with this many nested square roots")
+        }
+        "a radicand with this many distinct prime factors" => {
+            tr!("a radicand with this many distinct prime factors")
+        }
+        "a radicand with large composite factors" => tr!("a radicand with large composite factors"),
+        other => other.to_owned(),
+    }
+}
+
 impl fmt::Display for ArithError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ArithError::NegativeSqrt => f.write_str("square root of a negative number"),
-            ArithError::DivisionByZero => f.write_str("division by zero"),
-            ArithError::TooLarge(what) => write!(f, "{what} is too large for exact arithmetic"),
+            ArithError::NegativeSqrt => f.write_str(&tr!("square root of a negative number")),
+            ArithError::DivisionByZero => f.write_str(&tr!("division by zero")),
+            ArithError::TooLarge(what) => f.write_str(&tr!(
+                "{what} is too large for exact arithmetic",
+                what = too_large_text(what)
+            )),
         }
     }
 }

@@ -50,12 +50,12 @@ pub(super) fn parse(text: &str) -> Result<Exact, ParseError> {
     };
     p.skip_space();
     if p.at_end() {
-        return Err(p.error_here("expected a number, found nothing"));
+        return Err(p.error_here(&tr!("expected a number, found nothing")));
     }
     let value = p.expr()?;
     p.skip_space();
     if !p.at_end() {
-        return Err(p.error_here(&format!("unexpected '{}'", p.chars[p.pos])));
+        return Err(p.error_here(&tr!("unexpected '{c}'", c = p.chars[p.pos])));
     }
     Ok(value)
 }
@@ -112,9 +112,10 @@ impl Parser {
         f: impl FnOnce(&mut Parser) -> Result<T, ParseError>,
     ) -> Result<T, ParseError> {
         if self.depth >= MAX_DEPTH {
-            return Err(
-                self.error_here(&format!("expression nested deeper than {MAX_DEPTH} levels"))
-            );
+            return Err(self.error_here(&tr!(
+                "expression nested deeper than {MAX_DEPTH} levels",
+                MAX_DEPTH
+            )));
         }
         self.depth += 1;
         let result = f(self);
@@ -127,7 +128,10 @@ impl Parser {
         if value.max_bits() > MAX_BITS {
             Err(self.error_at(
                 at,
-                &format!("this makes a number longer than {MAX_DIGITS} digits"),
+                &tr!(
+                    "this makes a number longer than {MAX_DIGITS} digits",
+                    MAX_DIGITS
+                ),
             ))
         } else {
             Ok(value)
@@ -207,7 +211,10 @@ impl Parser {
             .ok_or_else(|| {
                 self.error_at(
                     start,
-                    &format!("expected an integer exponent up to {MAX_EXPONENT}"),
+                    &tr!(
+                        "expected an integer exponent up to {MAX_EXPONENT}",
+                        MAX_EXPONENT
+                    ),
                 )
             })?;
         let n = if negative { -(n as i32) } else { n as i32 };
@@ -215,7 +222,10 @@ impl Parser {
         if base.max_bits().saturating_mul(u64::from(n.unsigned_abs())) > 2 * MAX_BITS {
             return Err(self.error_at(
                 at,
-                &format!("this power makes a number longer than {MAX_DIGITS} digits"),
+                &tr!(
+                    "this power makes a number longer than {MAX_DIGITS} digits",
+                    MAX_DIGITS
+                ),
             ));
         }
         let value = base.pow(n).map_err(|e| self.arith_error(at, e))?;
@@ -230,7 +240,7 @@ impl Parser {
                 self.pos += 1;
                 let value = self.nested(|p| p.expr())?;
                 if !self.eat(')') {
-                    return Err(self.error_here("expected ')'"));
+                    return Err(self.error_here(&tr!("expected ')'")));
                 }
                 Ok(value)
             }
@@ -243,22 +253,22 @@ impl Parser {
                 if name != "sqrt" {
                     return Err(self.error_at(
                         start,
-                        &format!("unknown name '{name}' (only sqrt(…) is known)"),
+                        &tr!("unknown name '{name}' (only sqrt(…) is known)", name),
                     ));
                 }
                 if !self.eat('(') {
-                    return Err(self.error_here("expected '(' after sqrt"));
+                    return Err(self.error_here(&tr!("expected '(' after sqrt")));
                 }
                 self.skip_space();
                 let inner_at = self.pos;
                 let inner = self.nested(|p| p.expr())?;
                 if !self.eat(')') {
-                    return Err(self.error_here("expected ')'"));
+                    return Err(self.error_here(&tr!("expected ')'")));
                 }
                 inner.sqrt().map_err(|e| self.arith_error(inner_at, e))
             }
-            Some(c) => Err(self.error_here(&format!("expected a number, found '{c}'"))),
-            None => Err(self.error_here("expected a number, found the end")),
+            Some(c) => Err(self.error_here(&tr!("expected a number, found '{c}'", c))),
+            None => Err(self.error_here(&tr!("expected a number, found the end"))),
         }
     }
 
@@ -280,10 +290,13 @@ impl Parser {
             String::new()
         };
         if int.is_empty() && frac.is_empty() {
-            return Err(self.error_at(start, "expected digits"));
+            return Err(self.error_at(start, &tr!("expected digits")));
         }
         if int.len() + frac.len() > MAX_DIGITS {
-            return Err(self.error_at(start, &format!("a number longer than {MAX_DIGITS} digits")));
+            return Err(self.error_at(
+                start,
+                &tr!("a number longer than {MAX_DIGITS} digits", MAX_DIGITS),
+            ));
         }
         let mut exponent: i64 = 0;
         if matches!(self.peek(), Some('e' | 'E')) {
@@ -306,7 +319,10 @@ impl Parser {
                 .ok()
                 .filter(|&e| e <= i64::from(MAX_EXPONENT))
                 .ok_or_else(|| {
-                    self.error_at(at, &format!("expected an exponent up to {MAX_EXPONENT}"))
+                    self.error_at(
+                        at,
+                        &tr!("expected an exponent up to {MAX_EXPONENT}", MAX_EXPONENT),
+                    )
                 })?;
             exponent = if negative { -e } else { e };
         }

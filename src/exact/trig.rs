@@ -26,11 +26,10 @@ pub struct NoExactForm {
 
 impl fmt::Display for NoExactForm {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{}° has no exact cosine and sine in square roots (exact angles are the multiples of 1.5°)",
-            self.degrees
-        )
+        f.write_str(&tr!(
+            "{degrees}° has no exact cosine and sine in square roots (exact angles are the multiples of 1.5°)",
+            degrees = self.degrees
+        ))
     }
 }
 

@@ -48,27 +48,30 @@ pub enum RasterError {
 
 impl fmt::Display for RasterError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
+        let text = match self {
             RasterError::NotAnImage => {
-                f.write_str("not an image raysteps reads: give a PPM (P3 or P6) or a PNG file")
+                tr!("not an image raysteps reads: give a PPM (P3 or P6) or a PNG file")
             }
-            RasterError::TooLarge { width, height } => write!(
-                f,
-                "the image claims {width} × {height} pixels, more than the {} × {} a camera may have; give the image at the camera's size",
-                4096, 4096
+            RasterError::TooLarge { width, height } => tr!(
+                "the image claims {width} × {height} pixels, more than the {side} × {side} a camera may have; give the image at the camera's size",
+                width,
+                height,
+                side = 4096
             ),
-            RasterError::Truncated { read, expected } => write!(
-                f,
-                "the image ends after {read} of its {expected} channel values; write the whole image (and close the file before reading it)"
+            RasterError::Truncated { read, expected } => tr!(
+                "the image ends after {read} of its {expected} channel values; write the whole image (and close the file before reading it)",
+                read,
+                expected
             ),
             RasterError::Malformed { line, column, what } => {
-                write!(f, "line {line}, column {column}: {what}")
+                tr!("line {line}, column {column}: {what}", line, column, what)
             }
-            RasterError::Png(e) => write!(
-                f,
-                "the PNG cannot be decoded ({e}); save it again as an 8-bit RGB PNG"
+            RasterError::Png(e) => tr!(
+                "the PNG cannot be decoded ({reason}); save it again as an 8-bit RGB PNG",
+                reason = e
             ),
-        }
+        };
+        f.write_str(&text)
     }
 }
 
@@ -220,10 +223,24 @@ impl<'a> Cursor<'a> {
             return Err(RasterError::Malformed {
                 line: start.0,
                 column: start.1,
-                what: format!("{what} must be a whole number written in digits"),
+                what: tr!(
+                    "{what} must be a whole number written in digits",
+                    what = value_text(what)
+                ),
             });
         }
         Ok(Some(value))
+    }
+}
+
+/// A header field or sample of a PPM, as a message names it.
+fn value_text(what: &str) -> String {
+    match what {
+        "the width" => tr!("the width"),
+        "the height" => tr!("the height"),
+        "the maximum value" => tr!("the maximum value"),
+        "a channel value" => tr!("a channel value"),
+        other => other.to_owned(),
     }
 }
 
@@ -239,20 +256,21 @@ fn read_ppm(bytes: &[u8], binary: bool) -> Result<Raster, RasterError> {
         .into_iter()
         .enumerate()
     {
-        header[k] = c
-            .number(what)?
-            .ok_or_else(|| c.malformed(format!("the file ends before {what}")))?;
+        header[k] = c.number(what)?.ok_or_else(|| {
+            c.malformed(tr!("the file ends before {what}", what = value_text(what)))
+        })?;
     }
     let [width, height, maximum] = header;
     if width == 0 || height == 0 {
-        return Err(c.malformed("the image has no pixel (a width or height of 0)"));
+        return Err(c.malformed(tr!("the image has no pixel (a width or height of 0)")));
     }
     if width.saturating_mul(height) > MAX_PIXELS || width > u64::from(u32::MAX) {
         return Err(RasterError::TooLarge { width, height });
     }
     if !(1..=65535).contains(&maximum) {
-        return Err(c.malformed(format!(
-            "the maximum value is {maximum}; PPM allows 1 to 65535"
+        return Err(c.malformed(tr!(
+            "the maximum value is {maximum}; PPM allows 1 to 65535",
+            maximum
         )));
     }
     let expected = width * height * 3;
@@ -282,7 +300,7 @@ fn read_ppm(bytes: &[u8], binary: bool) -> Result<Raster, RasterError> {
                 return Err(RasterError::Malformed {
                     line: c.line,
                     column: c.at - c.line_start + 2 + k * size,
-                    what: format!("a value of {v}, above the maximum {maximum}"),
+                    what: tr!("a value of {v}, above the maximum {maximum}", v, maximum),
                 });
             }
             rgb.push(scale(v));
@@ -300,7 +318,7 @@ fn read_ppm(bytes: &[u8], binary: bool) -> Result<Raster, RasterError> {
                 return Err(RasterError::Malformed {
                     line,
                     column,
-                    what: format!("a value of {v}, above the maximum {maximum}"),
+                    what: tr!("a value of {v}, above the maximum {maximum}", v, maximum),
                 });
             }
             rgb.push(scale(v));

@@ -104,7 +104,7 @@ pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, Problem
                             error(
                                 number,
                                 column,
-                                format!("\"{w}\" is not a decimal number; write coordinates such as -0.5 or 1.25e-2"),
+                                tr!("\"{w}\" is not a decimal number; write coordinates such as -0.5 or 1.25e-2", w),
                             )
                         })
                     })
@@ -118,9 +118,10 @@ pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, Problem
                     return Err(error(
                         number,
                         words[0].0,
-                        format!(
-                            "`{keyword}` needs three coordinates x y z, found {}",
-                            coordinates.len()
+                        tr!(
+                            "`{keyword}` needs three coordinates x y z, found {count}",
+                            keyword,
+                            count = coordinates.len()
                         ),
                     ));
                 }
@@ -140,9 +141,9 @@ pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, Problem
                     return Err(error(
                         number,
                         words[0].0,
-                        format!(
-                            "a face needs at least three corners, found {}",
-                            words.len() - 1
+                        tr!(
+                            "a face needs at least three corners, found {count}",
+                            count = words.len() - 1
                         ),
                     ));
                 }
@@ -154,7 +155,17 @@ pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, Problem
                             None if required => Err(error(
                                 number,
                                 column,
-                                format!("\"{w}\" has no {what} index; write i, i/t, i//n or i/t/n"),
+                                if what == "vertex" {
+                                    tr!(
+                                        "\"{w}\" has no vertex index; write i, i/t, i//n or i/t/n",
+                                        w
+                                    )
+                                } else {
+                                    tr!(
+                                        "\"{w}\" has no normal index; write i, i/t, i//n or i/t/n",
+                                        w
+                                    )
+                                },
                             )),
                             None => Ok(None),
                             Some(p) => {
@@ -162,7 +173,7 @@ pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, Problem
                                     error(
                                         number,
                                         column,
-                                        format!("\"{p}\" in \"{w}\" is not a whole number"),
+                                        tr!("\"{p}\" in \"{w}\" is not a whole number", p, w),
                                     )
                                 })?;
                                 let at = if i < 0 { count as i64 + i } else { i - 1 };
@@ -170,9 +181,19 @@ pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, Problem
                                     return Err(error(
                                         number,
                                         column,
-                                        format!(
-                                            "{what} index {i} is out of range: {count} {what}s are read so far"
-                                        ),
+                                        if what == "vertex" {
+                                            tr!(
+                                                "vertex index {i} is out of range: {count} vertices are read so far",
+                                                i,
+                                                count
+                                            )
+                                        } else {
+                                            tr!(
+                                                "normal index {i} is out of range: {count} normals are read so far",
+                                                i,
+                                                count
+                                            )
+                                        },
                                     ));
                                 }
                                 Ok(Some(at as u32))
@@ -189,15 +210,18 @@ pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, Problem
                     return Err(error(
                         number,
                         words[0].0,
-                        "a face gives normals at some corners and not at others; give one at every corner or at none".into(),
+                        tr!(
+                            "a face gives normals at some corners and not at others; give one at every corner or at none"
+                        ),
                     ));
                 }
                 if triangles.len() + face.len() - 2 > MAX_TRIANGLES {
                     return Err(error(
                         number,
                         words[0].0,
-                        format!(
-                            "the model has more than {MAX_TRIANGLES} triangles, the most raysteps reads; give a simpler model"
+                        tr!(
+                            "the model has more than {MAX_TRIANGLES} triangles, the most raysteps reads; give a simpler model",
+                            MAX_TRIANGLES
                         ),
                     ));
                 }

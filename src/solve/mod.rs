@@ -55,23 +55,27 @@ pub enum SolveError {
 
 impl fmt::Display for SolveError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            SolveError::NoExactForm(e) => e.fmt(f),
+        let text = match self {
+            SolveError::NoExactForm(e) => e.to_string(),
             SolveError::Singular => {
-                f.write_str("the transformation is singular (a zero scale or a degenerate shear)")
+                tr!("the transformation is singular (a zero scale or a degenerate shear)")
             }
-            SolveError::ZeroDirection => f.write_str("the ray's direction is the zero vector"),
-            SolveError::Degenerate(what) => f.write_str(what),
-            SolveError::NoNormal(shape) => write!(
-                f,
-                "the ray meets the {shape} at its apex, where the surface has no normal; aim the ray off the apex"
+            SolveError::ZeroDirection => tr!("the ray's direction is the zero vector"),
+            SolveError::Degenerate(what) => match *what {
+                "the ray's direction is zero" => tr!("the ray's direction is zero"),
+                "a group's box cannot be tested" => tr!("a group's box cannot be tested"),
+                other => other.to_owned(),
+            },
+            SolveError::NoNormal(_) => tr!(
+                "the ray meets the cone at its apex, where the surface has no normal; aim the ray off the apex"
             ),
-            SolveError::OutOfRange(mode) => write!(
-                f,
-                "this problem is outside the range of {mode}: a value under- or overflows on the way"
+            SolveError::OutOfRange(mode) => tr!(
+                "this problem is outside the range of {mode}: a value under- or overflows on the way",
+                mode
             ),
-            SolveError::Arith(e) => e.fmt(f),
-        }
+            SolveError::Arith(e) => e.to_string(),
+        };
+        f.write_str(&text)
     }
 }
 

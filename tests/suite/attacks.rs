@@ -543,10 +543,11 @@ fn a_number_past_f64_in_a_file_says_how_to_write_it() {
     std::fs::write(&path, text.replace("[1e309,", "[\"1e309\",")).unwrap();
     let o = raysteps(&["solve", path.to_str().unwrap(), "--format", "json"]);
     assert!(o.status.success(), "{}", stderr(&o));
+    // The example asks for French: its messages are French.
     let o = raysteps(&["solve", path.to_str().unwrap(), "--precision", "f64"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        stderr(&o).contains("use --precision exact"),
+        stderr(&o).contains("utiliser --precision exact"),
         "{}",
         stderr(&o)
     );
