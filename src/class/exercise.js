@@ -403,6 +403,85 @@
   // object apart: a one-object problem's steps, or each scene object's (`objects.N.…`).
   function carryForward(typed) {
     for (const carried of key.carried) carryObject(typed, carried);
+    if (key.shade) carryShading(typed, key.shade);
+  }
+
+  // carried.rs `carry_shading`: a light's ℓ·n from the student's ℓ and n; its diffuse term
+  // from their ℓ·n; the surface's colour from their terms of every light; the colour seen
+  // from their surface colour (or their terms) when nothing is reflected or refracted.
+  function carryShading(typed, shade) {
+    const num = (step) => {
+      const e = typed[step];
+      if (!e || e.values.length !== 1) return null;
+      const g = e.values[0];
+      return g.kind === "exact" || g.kind === "decimal" ? g.value : null;
+    };
+    const vec = (step) => {
+      const e = typed[step];
+      if (!e || e.values.length !== 3) return null;
+      if (!e.values.every((g) => g.kind === "exact" || g.kind === "decimal")) return null;
+      return e.values.map((g) => g.value);
+    };
+    const wrong = (step) => typed[step] && typed[step].verdict === "wrong";
+    const agreesVector = (step, expected) => {
+      const e = typed[step];
+      const scale = Math.max(1, ...expected.map(Math.abs));
+      return (
+        e.values.length === 3 &&
+        [0, 1, 2].every(
+          (k) =>
+            agrees(e.values[k], expected[k]) ||
+            ((e.values[k].kind === "exact" || e.values[k].kind === "decimal") &&
+              Math.abs(e.values[k].value - expected[k]) <= key.judging.tolerance * scale),
+        )
+      );
+    };
+    const light = (k, part) => "shading.lights." + k + "." + part;
+    const out = [];
+    const n = vec("shading.normalv");
+    shade.lights.forEach((l, k) => {
+      const ldn = light(k, "light_dot_normal");
+      const lv = vec(light(k, "lightv"));
+      if (n && lv && wrong(ldn) && typed[ldn].values.length === 1 &&
+          agrees(typed[ldn].values[0], n[0] * lv[0] + n[1] * lv[1] + n[2] * lv[2])) {
+        out.push([ldn, ["shading.lights." + k + ".lightv", "shading.normalv"]]);
+      }
+      const x = num(ldn);
+      const diffuse = light(k, "diffuse");
+      if (x !== null && wrong(diffuse)) {
+        const lit = !l.shadowed && x > 0;
+        const expected = l.effective.map((e) => (lit ? e * shade.diffuse * x : 0));
+        if (agreesVector(diffuse, expected)) out.push([diffuse, [ldn]]);
+      }
+    });
+    // The sum of every light's ambient, diffuse and specular terms, when all are typed.
+    let terms = { steps: [], sum: [0, 0, 0] };
+    shade.lights.forEach((_, k) => {
+      for (const part of ["ambient", "diffuse", "specular"]) {
+        const v = terms && vec(light(k, part));
+        if (!v) {
+          terms = null;
+          return;
+        }
+        terms.steps.push(light(k, part));
+        terms.sum = terms.sum.map((s, c) => s + v[c]);
+      }
+    });
+    if (terms && wrong("shading.surface") && agreesVector("shading.surface", terms.sum)) {
+      out.push(["shading.surface", terms.steps]);
+    }
+    if (shade.colour_is_surface && wrong("shading.colour")) {
+      const surface = vec("shading.surface");
+      const from = surface ? [surface, ["shading.surface"]] : terms ? [terms.sum, terms.steps] : null;
+      if (from && agreesVector("shading.colour", from[0])) out.push(["shading.colour", from[1]]);
+    }
+    for (const [step, from] of out) {
+      const line = document.createElement("span");
+      line.className = "consistent";
+      line.textContent = say.check_consistent.split("STEPS").join(from.join(", "));
+      typed[step].out.setAttribute("data-consistent", from.join(" "));
+      typed[step].out.appendChild(line);
+    }
   }
 
   function carryObject(all, carried) {

@@ -199,6 +199,9 @@ struct PageKey<'a> {
     /// What carries a student's errors forward, for each object the page asks a step of
     /// (one for a one-object problem, each scene object's section otherwise).
     carried: Vec<PageCarry>,
+    /// A lit scene's illumination, to judge its later steps from the student's own
+    /// earlier ones (`carried::carry_shading`); none when the page asks no shading step.
+    shade: Option<&'a crate::class::check::carried::ShadeCarry>,
 }
 
 /// What the page needs to judge an object's later steps from the student's own earlier
@@ -404,6 +407,14 @@ pub fn exercise_page_of(
                             })
                     })
                     .collect(),
+                shade: match &keys {
+                    InputKey::Scene(key)
+                        if fields.iter().any(|f| f.step.starts_with("shading.")) =>
+                    {
+                        key.shade_carry.as_ref()
+                    }
+                    _ => None,
+                },
                 judging: exercise.judging,
                 // Only the steps the page asks: the key of a step not asked would be an
                 // answer given away to whoever reads the page's source.

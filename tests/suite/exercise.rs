@@ -295,6 +295,76 @@ fn the_page_shows_an_expected_value_only_as_the_teacher_says() {
     }
 }
 
+/// The illumination's errors carried forward on the page as in check (#30; see
+/// shading.rs's test of the same answers on the book's default world: with n = (0, 0, 1),
+/// ℓ·n ≈ −0,5369 follows from their ℓ and n, a black diffuse term from their ℓ·n, and the
+/// colour (0,08 ; 0,1 ; 0,06) from their three terms).
+#[test]
+fn the_page_carries_the_illuminations_errors_forward() {
+    if !driver() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let steps = "shading.normalv,shading.lights.0.lightv,shading.lights.0.light_dot_normal,\
+                 shading.lights.0.ambient,shading.lights.0.diffuse,shading.lights.0.specular,\
+                 shading.colour";
+    let out = raysteps(&[
+        "exercise",
+        "tests/answers/problems/book-world.toml",
+        "--steps",
+        steps,
+        "--lang",
+        "en",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let page = dir.path().join("page.html");
+    std::fs::write(&page, &out.stdout).unwrap();
+    let vector = |name: &str, v: [&str; 3]| -> Vec<(String, String)> {
+        (0..3)
+            .map(|k| (format!("{name}.{k}"), v[k].to_owned()))
+            .collect()
+    };
+    let mut typed: BTreeMap<String, String> = BTreeMap::new();
+    typed.extend(vector("shading.normalv", ["0", "0", "1"]));
+    typed.extend(vector(
+        "shading.lights.0.lightv",
+        ["-0.5966", "0.5966", "-0.5369"],
+    ));
+    typed.insert("shading.lights.0.light_dot_normal".into(), "-0.5369".into());
+    typed.extend(vector("shading.lights.0.ambient", ["0.08", "0.1", "0.06"]));
+    typed.extend(vector("shading.lights.0.diffuse", ["0", "0", "0"]));
+    typed.extend(vector("shading.lights.0.specular", ["0", "0", "0"]));
+    typed.extend(vector("shading.colour", ["0.08", "0.1", "0.06"]));
+    let result = drive(&page, &[typed], None);
+    assert_eq!(result["errors"], serde_json::json!([]));
+    let steps = &result["cases"][0]["steps"];
+    let t = raysteps::document::strings(raysteps::problem::Lang::En, None).unwrap();
+    let consistent = |from: &str| t["check_consistent"].replace("STEPS", from);
+    for (step, from) in [
+        (
+            "shading.lights.0.light_dot_normal",
+            "shading.lights.0.lightv, shading.normalv",
+        ),
+        (
+            "shading.lights.0.diffuse",
+            "shading.lights.0.light_dot_normal",
+        ),
+        (
+            "shading.colour",
+            "shading.lights.0.ambient, shading.lights.0.diffuse, shading.lights.0.specular",
+        ),
+    ] {
+        let text = steps[step]["text"].as_str().unwrap();
+        assert_eq!(steps[step]["verdict"], "wrong", "{step}: {text}");
+        assert!(text.contains(&consistent(from)), "{step}: {text}");
+    }
+    assert_eq!(steps["shading.lights.0.ambient"]["verdict"], "right");
+}
+
 /// A unit after a number is read past on the page as in check (#30): "1,735 s" is right,
 /// and the page says the unit is not expected.
 #[test]

@@ -988,3 +988,64 @@ fn a_back_face_of_a_surface_with_no_inside_is_not_the_inside_of_an_object() {
         assert_eq!(doc.contains(&say("shading_back_face")), !solid, "{doc}");
     }
 }
+
+/// Errors carried forward in the illumination (#30), on the book's default world seen
+/// from (0, 0, −5) along +z: P = (0, 0, −1), n = (0, 0, −1), ℓ = (−10, 10, −9)/√281 ≈
+/// (−0,5966 ; 0,5966 ; −0,5369), ambient (0,08 ; 0,1 ; 0,06), the colour (0,38066 ;
+/// 0,47583 ; 0,2855). A student who took n = (0, 0, 1) has, by hand, ℓ·n = −9/√281 ≈
+/// −0,5369 (wrong, consistent with their ℓ and n), a black diffuse term (the light behind
+/// their surface: consistent with their ℓ·n), and the colour ambient + 0 + 0 = (0,08 ;
+/// 0,1 ; 0,06) (consistent with their three terms). A diffuse term following from nothing
+/// they wrote is not consistent.
+#[test]
+fn the_illumination_carries_a_students_errors_forward() {
+    let world = default_world(
+        "[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+        "[-10, 10, -10]",
+    );
+    let r = checked(
+        &world,
+        "shading.normalv = [0, 0, 1]\n\
+         shading.lights.0.lightv = [-0.5966, 0.5966, -0.5369]\n\
+         shading.lights.0.light_dot_normal = -0.5369\n\
+         shading.lights.0.ambient = [0.08, 0.1, 0.06]\n\
+         shading.lights.0.diffuse = [0, 0, 0]\n\
+         shading.lights.0.specular = [0, 0, 0]\n\
+         shading.colour = [0.08, 0.1, 0.06]\n",
+    );
+    let consistent = |name: &str| -> Vec<&'static str> {
+        let s = r.steps.iter().find(|s| s.step.name() == name).unwrap();
+        s.consistent_with.iter().map(|c| c.name()).collect()
+    };
+    assert!(!verdict(&r, "shading.normalv").0);
+    assert_eq!(
+        consistent("shading.lights.0.light_dot_normal"),
+        ["shading.lights.0.lightv", "shading.normalv"]
+    );
+    assert_eq!(
+        consistent("shading.lights.0.diffuse"),
+        ["shading.lights.0.light_dot_normal"]
+    );
+    assert_eq!(
+        consistent("shading.colour"),
+        [
+            "shading.lights.0.ambient",
+            "shading.lights.0.diffuse",
+            "shading.lights.0.specular"
+        ]
+    );
+    for step in ["shading.lights.0.ambient", "shading.lights.0.specular"] {
+        assert!(verdict(&r, step).0, "{step}");
+    }
+    // A diffuse term of 0,1 in every channel follows from no ℓ·n they wrote.
+    let r = checked(
+        &world,
+        "shading.lights.0.light_dot_normal = -0.5369\nshading.lights.0.diffuse = [0.1, 0.1, 0.1]\n",
+    );
+    let s = r
+        .steps
+        .iter()
+        .find(|s| s.step.name() == "shading.lights.0.diffuse")
+        .unwrap();
+    assert!(!s.correct && s.consistent_with.is_empty(), "{s:?}");
+}

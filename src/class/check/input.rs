@@ -233,6 +233,8 @@ pub struct Section<'a> {
     pub of: Of,
     pub shape: &'static str,
     pub carried: Option<&'a AnswerKey>,
+    /// A lit scene's own section: what carries errors forward in its illumination.
+    pub shade: Option<&'a super::carried::ShadeCarry>,
 }
 
 impl InputKey {
@@ -264,6 +266,7 @@ impl InputKey {
                 of: Of::Problem,
                 shape: key.shape,
                 carried: Some(key),
+                shade: None,
             }],
             InputKey::Scene(key) => {
                 let visible = key.visible.map_or("", |k| key.shapes[k]);
@@ -272,18 +275,21 @@ impl InputKey {
                     of: Of::Problem,
                     shape: visible,
                     carried: None,
+                    shade: key.shade_carry.as_ref(),
                 }];
                 out.extend(key.groups.iter().enumerate().map(|(g, steps)| Section {
                     steps,
                     of: Of::Group(g + 1),
                     shape: "group",
                     carried: None,
+                    shade: None,
                 }));
                 out.extend(key.objects.iter().enumerate().map(|(k, object)| Section {
                     steps: &object.steps,
                     of: Of::Object(k + 1),
                     shape: key.shapes[k],
                     carried: Some(object),
+                    shade: None,
                 }));
                 out
             }
@@ -306,6 +312,15 @@ impl InputKey {
                 continue;
             };
             let mut judged = judge_steps(section.steps, &judging, given.clone(), of, section.shape);
+            if let Some(shade) = section.shade {
+                carried::carry_shading(
+                    &mut judged,
+                    &given,
+                    shade,
+                    judging.tolerance,
+                    judging.sig_figs,
+                );
+            }
             super::rule_out_contradicted(&mut judged, section.steps);
             for result in &mut judged {
                 if let Some((_, found)) = units.iter().find(|(s, _)| *s == result.step) {

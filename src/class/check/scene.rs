@@ -45,6 +45,10 @@ pub struct SceneKey {
     /// The visible object (from 0), whose shape words the scene's steps.
     #[serde(skip)]
     pub visible: Option<usize>,
+    /// In a lit scene that sees an object, what carries a student's errors forward in its
+    /// illumination ([`super::carried::carry_shading`]).
+    #[serde(skip)]
+    pub shade_carry: Option<super::carried::ShadeCarry>,
 }
 
 /// The object the slip "nearest centre" takes: the bounded object whose centre (the image
@@ -160,9 +164,25 @@ impl SceneKey {
             )),
             _ => {}
         }
+        let shade_carry = match (&s.shading, visible) {
+            (Some(sh), Some(k)) => Some(super::carried::ShadeCarry {
+                diffuse: scene.objects[k].material.diffuse.to_f64(),
+                lights: sh
+                    .lights
+                    .iter()
+                    .map(|l| super::carried::LightCarry {
+                        effective: l.effective.each_ref().map(Exact::to_f64),
+                        shadowed: l.shadowed,
+                    })
+                    .collect(),
+                colour_is_surface: sh.reflected.is_none() && sh.refracted.is_none(),
+            }),
+            _ => None,
+        };
         Ok(SceneKey {
             judging,
             steps,
+            shade_carry,
             groups: group_keys(&s, tolerance, lang),
             objects,
             shapes: s.objects.iter().map(|o| o.shape.name()).collect(),
