@@ -197,6 +197,18 @@ impl KeyValue {
         }
     }
 
+    /// Shown by its decimal alone, "≈ 0,380661": a value with no exact form, read back
+    /// from its float (whose exact fraction is no answer to show).
+    pub fn approximate(&mut self, lang: Lang) {
+        let mark = if lang == Lang::Fr { ',' } else { '.' };
+        let decimal = self
+            .exact
+            .to_decimal(6)
+            .format(false, mark)
+            .replace('-', "−");
+        self.shown = format!("≈ {decimal}");
+    }
+
     /// The verdict on one given number.
     pub fn judge(&self, given: &Given, judging: &Judging) -> Verdict {
         match given {

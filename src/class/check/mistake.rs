@@ -75,6 +75,8 @@ pub enum Mistake {
     ReflectedLightv,
     /// In a lit scene: n1 and n2 swapped.
     IndicesInverted,
+    /// In a lit scene: the ambient term left out of the surface's colour.
+    AmbientForgotten,
 }
 
 impl Mistake {
@@ -135,6 +137,7 @@ impl Mistake {
             Mistake::ShadowSelfHit => "mistake_shadow_self_hit",
             Mistake::ReflectedLightv => "mistake_reflected_lightv",
             Mistake::IndicesInverted => "mistake_indices_inverted",
+            Mistake::AmbientForgotten => "mistake_ambient_forgotten",
         }
     }
 }
@@ -460,6 +463,7 @@ pub fn mistaken(problem: &Problem, exact: &Solution<Exact>, mistake: Mistake) ->
         | Mistake::NormalNotFlippedInside
         | Mistake::ShadowSelfHit
         | Mistake::ReflectedLightv
-        | Mistake::IndicesInverted => None,
+        | Mistake::IndicesInverted
+        | Mistake::AmbientForgotten => None,
     }
 }

@@ -4,7 +4,7 @@
 //! the visible point, with the slips teachers see in Phong and Snell: the light's
 //! direction not normalised, the normal not turned round inside, the shadow ray counting
 //! the point's own surface at u = 0, the light reflected without its sign (reflect(ℓ, n)
-//! for reflect(−ℓ, n)), n1 and n2 swapped.
+//! for reflect(−ℓ, n)), n1 and n2 swapped, the ambient term left out.
 //!
 //! Each slip is worked again from the exact solution's own parts, so that a value is named
 //! only when the mistaken computation gives it.
@@ -204,6 +204,17 @@ pub fn shading_key(
     };
     let vector = |v: &Vec3<Exact>| v.to_array().to_vec();
     let channels = |c: &[Channel<Exact>; 3]| c.iter().map(channel_value).collect::<Vec<_>>();
+    // A colour step: a channel with no exact form (a specular power) is shown by its
+    // decimal alone, "≈ 0.380661", not by the long fraction it is read back as.
+    let colour_step = |st: ShadeStep, c: &[Channel<Exact>; 3]| {
+        let mut out = step(st, channels(c));
+        for (value, channel) in out.values.iter_mut().zip(c) {
+            if !channel.is_exact() {
+                value.approximate(lang);
+            }
+        }
+        out
+    };
     let mut normalv = step(ShadeStep::Normalv, vector(&s.normalv));
     if s.inside {
         normalv.add_mistake(Mistake::NormalNotFlippedInside, &f(&s.normal), tolerance);
@@ -232,7 +243,7 @@ pub fn shading_key(
         let mut lightv = light(LightPart::Lightv, vector(&l.lightv));
         let mut ldn = light(LightPart::LightDotNormal, vec![l.light_dot_normal.clone()]);
         let mut diffuse = light(LightPart::Diffuse, l.diffuse.to_vec());
-        let mut specular = light(LightPart::Specular, channels(&l.specular));
+        let mut specular = colour_step(ShadeStep::Light(k, LightPart::Specular), &l.specular);
         // ℓ = L − P, not normalised.
         let raw = f(&l.to_light);
         lightv.add_mistake(Mistake::LightvNotNormalised, &raw, tolerance);
@@ -292,16 +303,30 @@ pub fn shading_key(
     let less = |c: &[Channel<Exact>; 3]| -> Vec<f64> {
         (0..3).map(|k| c[k].value() - self_shadow_loss[k]).collect()
     };
-    let mut surface = step(ShadeStep::Surface, channels(&s.surface));
-    let mut colour = step(ShadeStep::Colour, channels(&s.colour));
+    let mut surface = colour_step(ShadeStep::Surface, &s.surface);
+    let mut colour = colour_step(ShadeStep::Colour, &s.colour);
     if self_shadow_loss.iter().any(|x| *x != 0.0) {
         surface.add_mistake(Mistake::ShadowSelfHit, &less(&s.surface), tolerance);
         colour.add_mistake(Mistake::ShadowSelfHit, &less(&s.colour), tolerance);
     }
+    // The ambient terms left out: the surface's colour without them, and the colour seen
+    // too when it is the surface's alone.
+    let ambient: Vec<f64> = (0..3)
+        .map(|c| s.lights.iter().map(|l| l.ambient[c].to_f64()).sum())
+        .collect();
+    if ambient.iter().any(|a| *a != 0.0) {
+        let without = |c: &[Channel<Exact>; 3]| -> Vec<f64> {
+            (0..3).map(|k| c[k].value() - ambient[k]).collect()
+        };
+        surface.add_mistake(Mistake::AmbientForgotten, &without(&s.surface), tolerance);
+        if s.reflected.is_none() && s.refracted.is_none() {
+            colour.add_mistake(Mistake::AmbientForgotten, &without(&s.colour), tolerance);
+        }
+    }
     out.push(surface);
     if let Some(r) = &s.reflected {
         out.push(step(ShadeStep::ReflectedDirection, vector(&r.direction)));
-        out.push(step(ShadeStep::ReflectedColour, channels(&r.colour)));
+        out.push(colour_step(ShadeStep::ReflectedColour, &r.colour));
     }
     if let Some(r) = &s.refracted {
         let (n1, n2) = (s.media.n1.to_f64(), s.media.n2.to_f64());
@@ -332,7 +357,7 @@ pub fn shading_key(
             }
             out.push(direction);
         }
-        out.push(step(ShadeStep::RefractedColour, channels(&r.colour)));
+        out.push(colour_step(ShadeStep::RefractedColour, &r.colour));
     }
     if let Some(sc) = &s.schlick {
         out.push(step(ShadeStep::Schlick, vec![sc.reflectance.clone()]));
