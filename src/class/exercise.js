@@ -691,11 +691,16 @@
       }
     }
     carryForward(typed);
+    // The wrong steps consistent with the student's own earlier ones, counted apart.
+    const consistent = Object.values(typed).filter(
+      (e) => e.verdict === "wrong" && e.out.hasAttribute("data-consistent"),
+    ).length;
     const summary = document.getElementById("summary");
-    summary.textContent = say.exercise_summary
+    summary.textContent = (consistent > 0 ? say.exercise_summary_consistent : say.exercise_summary)
       .split("RIGHT").join(String(right))
       .split("GIVEN").join(String(given))
-      .split("COUNT").join(String(data.fields.length));
+      .split("COUNT").join(String(data.fields.length))
+      .split("CONSISTENT").join(String(consistent));
     const reveal = document.getElementById("show-correction");
     if (reveal) reveal.hidden = false;
   }

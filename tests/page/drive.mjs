@@ -60,6 +60,7 @@ for (const [k, c] of input.cases.entries()) {
     rounds.push(await read());
   }
   const steps = rounds[rounds.length - 1];
+  const summary = await page.evaluate(() => document.getElementById("summary").textContent);
   const after = await visible("#show-correction");
   let correction = null;
   if (after) {
@@ -80,7 +81,7 @@ for (const [k, c] of input.cases.entries()) {
     await page.click("#check");
     opened = await read();
   }
-  out.cases.push({ steps, rounds, opened, reveal: { before, after, correction } });
+  out.cases.push({ steps, rounds, opened, summary, reveal: { before, after, correction } });
 }
 await browser.close();
 process.stdout.write(JSON.stringify(out));

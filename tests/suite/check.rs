@@ -689,6 +689,8 @@ fn a_later_step_is_judged_against_the_students_own_earlier_values() {
     assert_eq!(consistent("discriminant"), ["a", "b", "c"]);
     assert_eq!(consistent("t"), ["a", "b", "discriminant"]);
     assert_eq!(consistent("point_world"), ["t"]);
+    // The mark counts them: Δ, t and the point are wrong and consistent.
+    assert_eq!(json["consistent"], 3);
     for s in json["steps"].as_array().unwrap() {
         if s["step"] != "a" && s["step"] != "b" {
             assert_eq!(s["verdict"], "wrong", "{s}");

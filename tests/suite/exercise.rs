@@ -428,6 +428,16 @@ fn the_page_carries_errors_forward_as_check_does() {
     let steps = &result["cases"][0]["steps"];
     let t = raysteps::document::strings(raysteps::problem::Lang::Fr, None).unwrap();
     let consistent = |from: &str| t["check_consistent"].replace("STEPS", from);
+    // The mark counts them: Δ, t and the point wrong and consistent; a and b right.
+    let summary = result["cases"][0]["summary"].as_str().unwrap();
+    assert_eq!(
+        summary,
+        t["exercise_summary_consistent"]
+            .replace("RIGHT", "2")
+            .replace("GIVEN", "6")
+            .replace("COUNT", "6")
+            .replace("CONSISTENT", "3"),
+    );
     for (step, from) in [
         ("discriminant", Some("a, b, c")),
         ("t", Some("a, b, discriminant")),

@@ -338,9 +338,14 @@ impl InputKey {
             }
             out.extend(judged);
         }
+        let consistent = out
+            .iter()
+            .filter(|s| !s.correct && !s.consistent_with.is_empty())
+            .count();
         Report {
             steps: out,
             judging,
+            consistent,
         }
     }
 }

@@ -252,6 +252,9 @@ pub struct Report {
     pub steps: Vec<StepResult>,
     /// How decimals were judged.
     pub judging: Judging,
+    /// How many wrong steps are consistent with the student's own earlier values: the
+    /// mark's count of errors carried forward.
+    pub consistent: usize,
 }
 
 impl Report {
@@ -533,12 +536,15 @@ impl Report {
                 let _ = writeln!(out, "    {}{colon} {text}", say(lead));
             }
         }
+        let consistent = self.consistent;
         let verdict = if self.all_correct() {
-            "check_all_correct"
+            say("check_all_correct")
+        } else if consistent > 0 {
+            say("check_some_wrong_consistent").replace("CONSISTENT", &consistent.to_string())
         } else {
-            "check_some_wrong"
+            say("check_some_wrong")
         };
-        let _ = writeln!(out, "{}", say(verdict));
+        let _ = writeln!(out, "{verdict}");
         out
     }
 }
