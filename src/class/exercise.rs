@@ -79,8 +79,9 @@ impl std::str::FromStr for Reveal {
                 .filter(|n| (1..=99).contains(n))
                 .map(Reveal::After)
                 .ok_or_else(|| {
-                    format!(
-                        "\"{text}\" is not a reveal policy; use never, always, or after:N with N from 1 to 99 tries"
+                    tr!(
+                        "\"{text}\" is not a reveal policy; use never, always, or after:N with N from 1 to 99 tries",
+                        text
                     )
                 }),
         }

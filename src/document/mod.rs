@@ -484,7 +484,9 @@ fn no_camera(options: &Options) -> ReportError {
     ReportError::Problem(ProblemError {
         file: options.file.clone(),
         place: None,
-        message: "--camera draws a camera's image, and this file has no [camera]; add one, or leave out --camera for the figure".to_owned(),
+        message: tr!(
+            "--camera draws a camera's image, and this file has no [camera]; add one, or leave out --camera for the figure"
+        ),
     })
 }
 

@@ -154,12 +154,12 @@ pub fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportErr
             place: scene.sight_place(),
             message: match (&e.error, &scene.sight) {
                 (crate::solve::SolveError::Arith(crate::exact::ArithError::TooLarge(_)), _) => {
-                    format!(
-                        "{}; use --precision f64, which computes in floating point",
-                        e.error
+                    tr!(
+                        "{reason}; use --precision f64, which computes in floating point",
+                        reason = e.error
                     )
                 }
-                (_, Sight::Camera(_)) => format!("{}; check the camera", e.error),
+                (_, Sight::Camera(_)) => tr!("{reason}; check the camera", reason = e.error),
                 _ => e.error.to_string(),
             },
         }),
