@@ -406,6 +406,17 @@
     if (key.shade) carryShading(typed, key.shade);
   }
 
+  // Each step found consistent, said under its feedback with the steps it follows from.
+  function markConsistent(typed, out) {
+    for (const [step, from] of out) {
+      const line = document.createElement("span");
+      line.className = "consistent";
+      line.textContent = say.check_consistent.split("STEPS").join(from.join(", "));
+      typed[step].out.setAttribute("data-consistent", from.join(" "));
+      typed[step].out.appendChild(line);
+    }
+  }
+
   // carried.rs `carry_shading`: a light's ℓ·n from the student's ℓ and n; its diffuse term
   // from their ℓ·n; the surface's colour from their terms of every light; the colour seen
   // from their surface colour (or their terms) when nothing is reflected or refracted.
@@ -475,13 +486,7 @@
       const from = surface ? [surface, ["shading.surface"]] : terms ? [terms.sum, terms.steps] : null;
       if (from && agreesVector("shading.colour", from[0])) out.push(["shading.colour", from[1]]);
     }
-    for (const [step, from] of out) {
-      const line = document.createElement("span");
-      line.className = "consistent";
-      line.textContent = say.check_consistent.split("STEPS").join(from.join(", "));
-      typed[step].out.setAttribute("data-consistent", from.join(" "));
-      typed[step].out.appendChild(line);
-    }
+    markConsistent(typed, out);
   }
 
   function carryObject(all, carried) {
@@ -543,13 +548,7 @@
         if (ok) out.push(["normal_world", ["normal_object"]]);
       }
     }
-    for (const [step, from] of out) {
-      const line = document.createElement("span");
-      line.className = "consistent";
-      line.textContent = say.check_consistent.split("STEPS").join(from.join(", "));
-      typed[step].out.setAttribute("data-consistent", from.join(" "));
-      typed[step].out.appendChild(line);
-    }
+    markConsistent(typed, out);
   }
 
   // The values typed in a field as answer.rs reads them: `empty`, `incomplete` (some

@@ -388,16 +388,7 @@ fn a_cube_says_exit_not_second_root() {
 // ------------------------------------------------------------------ scenes
 
 mod scenes {
-    fn check_scene(
-        scene: &raysteps::problem::Scene,
-        answers: &str,
-        file: &str,
-        judging: raysteps::class::check::Judging,
-        lang: raysteps::problem::Lang,
-    ) -> Result<raysteps::class::check::Report, raysteps::problem::ProblemError> {
-        let input = raysteps::problem::Input::Scene(Box::new(scene.clone()));
-        raysteps::class::check::check_input(&input, answers, file, judging, lang)
-    }
+    use crate::common::check_scene;
     use raysteps::class::check::{Judging, Mistake, Report, Step, Verdict};
     use raysteps::problem::{Input, Lang, Scene};
 

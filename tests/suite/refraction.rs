@@ -755,16 +755,7 @@ fn every_pixel_of_a_lit_camera_image_is_the_exact_colour() {
 
 #[test]
 fn check_names_n1_and_n2_swapped() {
-    fn check_scene(
-        scene: &raysteps::problem::Scene,
-        answers: &str,
-        file: &str,
-        judging: raysteps::class::check::Judging,
-        lang: raysteps::problem::Lang,
-    ) -> Result<raysteps::class::check::Report, raysteps::problem::ProblemError> {
-        let input = raysteps::problem::Input::Scene(Box::new(scene.clone()));
-        raysteps::class::check::check_input(&input, answers, file, judging, lang)
-    }
+    use crate::common::check_scene;
     use raysteps::class::check::{Judging, Mistake};
     let glass = scene(&glass_floor(", reflective = 0.5"));
     // From the air into the floor: n1 = 1, n2 = 3/2; swapped, sin²θt = (3/2)²·(1/2) = 9/8.

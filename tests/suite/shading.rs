@@ -710,16 +710,7 @@ fn a_lit_scenes_statement_gives_its_lights_and_materials() {
 
 // ------------------------------------------------------------------ checking the shading
 
-fn check_scene(
-    scene: &raysteps::problem::Scene,
-    answers: &str,
-    file: &str,
-    judging: raysteps::class::check::Judging,
-    lang: raysteps::problem::Lang,
-) -> Result<raysteps::class::check::Report, raysteps::problem::ProblemError> {
-    let input = raysteps::problem::Input::Scene(Box::new(scene.clone()));
-    raysteps::class::check::check_input(&input, answers, file, judging, lang)
-}
+use crate::common::check_scene;
 use raysteps::class::check::{Judging, Mistake, Report};
 
 fn checked(toml: &str, answers: &str) -> Report {

@@ -176,6 +176,11 @@ pub fn carry_forward(
     {
         consistent.push((Step::NormalWorld, vec![Step::NormalObject]));
     }
+    mark(results, consistent);
+}
+
+/// Marks each step found consistent with the steps it follows from.
+fn mark(results: &mut [StepResult], consistent: Vec<(Step, Vec<Step>)>) {
     for (step, from) in consistent {
         if let Some(r) = results.iter_mut().find(|r| r.step == step) {
             r.consistent_with = from;
@@ -297,9 +302,5 @@ pub fn carry_shading(
             consistent.push((colour_step, steps));
         }
     }
-    for (step, from) in consistent {
-        if let Some(r) = results.iter_mut().find(|r| r.step == step) {
-            r.consistent_with = from;
-        }
-    }
+    mark(results, consistent);
 }

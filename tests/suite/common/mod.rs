@@ -16,6 +16,18 @@ pub fn raysteps_command() -> std::process::Command {
     command
 }
 
+/// A scene's answers checked, as `raysteps check` checks what a file holds.
+pub fn check_scene(
+    scene: &raysteps::problem::Scene,
+    answers: &str,
+    file: &str,
+    judging: raysteps::class::check::Judging,
+    lang: raysteps::problem::Lang,
+) -> Result<raysteps::class::check::Report, raysteps::problem::ProblemError> {
+    let input = raysteps::problem::Input::Scene(Box::new(scene.clone()));
+    raysteps::class::check::check_input(&input, answers, file, judging, lang)
+}
+
 pub fn tool(name: &str) -> bool {
     let found = std::process::Command::new(name)
         .arg("--version")
