@@ -417,7 +417,7 @@
     }
   }
 
-  // carried.rs `carry_shading`: a light's ℓ·n from the student's ℓ and n; its diffuse term
+  // shading.rs `carry_shading`: a light's ℓ·n from the student's ℓ and n; its diffuse term
   // from their ℓ·n; the surface's colour from their terms of every light; the colour seen
   // from their surface colour (or their terms) when nothing is reflected or refracted.
   function carryShading(typed, shade) {

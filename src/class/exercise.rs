@@ -201,8 +201,8 @@ struct PageKey<'a> {
     /// (one for a one-object problem, each scene object's section otherwise).
     carried: Vec<PageCarry>,
     /// A lit scene's illumination, to judge its later steps from the student's own
-    /// earlier ones (`carried::carry_shading`); none when the page asks no shading step.
-    shade: Option<&'a crate::class::check::carried::ShadeCarry>,
+    /// earlier ones (`shading::carry_shading`); none when the page asks no shading step.
+    shade: Option<&'a crate::class::check::shading::ShadeCarry>,
 }
 
 /// What the page needs to judge an object's later steps from the student's own earlier

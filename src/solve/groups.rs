@@ -4,7 +4,7 @@
 //!
 //! A group's box is the union of its children's boxes carried by the children's own
 //! placements (each box's 8 corners carried, then their min and max): a leaf's box is its
-//! shape's exact extent ([`AnyShape::extent`]), a child group's the box found for it. An
+//! shape's exact extent ([`crate::geometry::shape::AnyShape::extent`]), a child group's the box found for it. An
 //! unbounded child (a plane, an open-ended cylinder or cone) makes the box unbounded and the
 //! box is then met; an empty group has no box and is not met. The ray in the group's space
 //! is M(group→world)⁻¹ applied to the world ray (the direction not normalised, so t is the

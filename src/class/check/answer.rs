@@ -5,7 +5,7 @@
 //!
 //! The exercise page reads its fields with the same rules (`exercise.js` mirrors
 //! [`read_value`]); the corpus test runs the same answers through both. And the one rule
-//! for "the value the student wrote" ([`agrees`]): within the margin, or correctly rounded
+//! for "the value the student wrote" (`agrees`): within the margin, or correctly rounded
 //! to the figures written, with at least `--sig-figs` of them, which a mistake's
 //! reproduction and an error carried forward both use.
 

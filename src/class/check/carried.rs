@@ -5,7 +5,8 @@
 //! normal. The verdict stays
 //! "wrong" (the answer is not the problem's), and the report and the JSON say which of the
 //! student's own steps it is consistent with (`consistent_with`), so that a teacher's mark
-//! and the student's next try go to the step where the error was made.
+//! and the student's next try go to the step where the error was made. The
+//! illumination's steps are carried the same way by `shading::carry_shading`.
 
 use super::answer::Given;
 use super::{Step, StepResult, Verdict};
@@ -27,7 +28,7 @@ pub struct Carry {
 }
 
 /// `v` normalised, when it has a length.
-fn unit(v: [f64; 3]) -> Option<[f64; 3]> {
+pub(super) fn unit(v: [f64; 3]) -> Option<[f64; 3]> {
     let length = v.iter().map(|x| x * x).sum::<f64>().sqrt();
     (length > 0.0 && length.is_finite()).then(|| v.map(|x| x / length))
 }
@@ -35,7 +36,12 @@ fn unit(v: [f64; 3]) -> Option<[f64; 3]> {
 /// Whether a given vector is `expected`: each component by the rule that accepts a right
 /// answer, or within the tolerance of the vector's own scale (its largest component, at
 /// least 1), so that a coordinate near 0 is judged on the vector's size.
-fn vector_agrees(given: &[Given], expected: [f64; 3], tolerance: f64, sig_figs: usize) -> bool {
+pub(super) fn vector_agrees(
+    given: &[Given],
+    expected: [f64; 3],
+    tolerance: f64,
+    sig_figs: usize,
+) -> bool {
     let scale = expected.iter().fold(1.0_f64, |m, x| m.max(x.abs()));
     given.len() == 3
         && (0..3).all(|k| {
@@ -47,14 +53,14 @@ fn vector_agrees(given: &[Given], expected: [f64; 3], tolerance: f64, sig_figs: 
 }
 
 /// Three readable numbers.
-fn vector(given: &[Given]) -> Option<[f64; 3]> {
+pub(super) fn vector(given: &[Given]) -> Option<[f64; 3]> {
     (given.len() == 3).then_some(())?;
     Some([given[0].to_f64()?, given[1].to_f64()?, given[2].to_f64()?])
 }
 
 /// Whether a given value is `value` by the rule that accepts a right answer
 /// ([`super::answer::agrees`]), its margin the relative `tolerance` of the value.
-fn agrees(given: &Given, value: f64, tolerance: f64, sig_figs: usize) -> bool {
+pub(super) fn agrees(given: &Given, value: f64, tolerance: f64, sig_figs: usize) -> bool {
     value.is_finite()
         && super::answer::agrees(
             given,
@@ -65,7 +71,7 @@ fn agrees(given: &Given, value: f64, tolerance: f64, sig_figs: usize) -> bool {
 }
 
 /// The student's value of a one-number step, when given and readable.
-fn one(answers: &[(Step, Vec<Given>)], step: Step) -> Option<(&Given, f64)> {
+pub(super) fn one(answers: &[(Step, Vec<Given>)], step: Step) -> Option<(&Given, f64)> {
     let (_, given) = answers.iter().find(|(s, _)| *s == step)?;
     let g = given.first().filter(|_| given.len() == 1)?;
     Some((g, g.to_f64()?))
@@ -180,127 +186,10 @@ pub fn carry_forward(
 }
 
 /// Marks each step found consistent with the steps it follows from.
-fn mark(results: &mut [StepResult], consistent: Vec<(Step, Vec<Step>)>) {
+pub(super) fn mark(results: &mut [StepResult], consistent: Vec<(Step, Vec<Step>)>) {
     for (step, from) in consistent {
         if let Some(r) = results.iter_mut().find(|r| r.step == step) {
             r.consistent_with = from;
         }
     }
-}
-
-/// One light as the shading's errors carried forward need it: its effective colour (the
-/// intensity times the surface's colour) and whether the point is in its shadow.
-#[derive(Clone, Debug, serde::Serialize)]
-pub struct LightCarry {
-    pub effective: [f64; 3],
-    pub shadowed: bool,
-}
-
-/// What the key knows of a lit scene's shading to redo a step from a student's values, in
-/// f64: the material's diffuse coefficient, each light, and whether the colour seen is the
-/// surface's own (no reflected or refracted ray adds to it).
-#[derive(Clone, Debug, serde::Serialize)]
-pub struct ShadeCarry {
-    pub diffuse: f64,
-    pub lights: Vec<LightCarry>,
-    pub colour_is_surface: bool,
-}
-
-/// Marks each wrong illumination step that follows from the student's own earlier values,
-/// as Phong computes it: a light's ℓ·n from their ℓ and n; its diffuse term from their
-/// ℓ·n (black in shadow or behind the surface); the surface's colour from their terms of
-/// every light (ambient + diffuse + specular); the colour seen from their surface colour
-/// (or their terms) when nothing is reflected or refracted.
-pub fn carry_shading(
-    results: &mut [StepResult],
-    answers: &[(Step, Vec<Given>)],
-    carry: &ShadeCarry,
-    tolerance: f64,
-    sig_figs: usize,
-) {
-    use super::shading::{LightPart, ShadeStep};
-    let shade = |s: ShadeStep| Step::Shade(s);
-    let light = |k: usize, part: LightPart| {
-        shade(ShadeStep::Light(u8::try_from(k).unwrap_or(u8::MAX), part))
-    };
-    let wrong = |results: &[StepResult], step: Step| {
-        results
-            .iter()
-            .any(|r| r.step == step && r.verdict == Verdict::Wrong)
-    };
-    let given_of = |step: Step| answers.iter().find(|(s, _)| *s == step).map(|(_, g)| g);
-    let mut consistent: Vec<(Step, Vec<Step>)> = Vec::new();
-    let normalv = given_of(shade(ShadeStep::Normalv)).and_then(|g| vector(g));
-    for (k, l) in carry.lights.iter().enumerate() {
-        let ldn_step = light(k, LightPart::LightDotNormal);
-        // ℓ·n from the student's ℓ and n, as written.
-        if let (Some(n), Some(lv)) = (
-            normalv,
-            given_of(light(k, LightPart::Lightv)).and_then(|g| vector(g)),
-        ) && wrong(results, ldn_step)
-            && let Some((g, _)) = one(answers, ldn_step)
-            && agrees(
-                g,
-                n[0] * lv[0] + n[1] * lv[1] + n[2] * lv[2],
-                tolerance,
-                sig_figs,
-            )
-        {
-            consistent.push((
-                ldn_step,
-                vec![light(k, LightPart::Lightv), shade(ShadeStep::Normalv)],
-            ));
-        }
-        // The diffuse term from the student's ℓ·n.
-        let diffuse_step = light(k, LightPart::Diffuse);
-        if let Some((_, x)) = one(answers, ldn_step)
-            && wrong(results, diffuse_step)
-            && let Some(given) = given_of(diffuse_step)
-        {
-            let lit = !l.shadowed && x > 0.0;
-            let expected = l
-                .effective
-                .map(|e| if lit { e * carry.diffuse * x } else { 0.0 });
-            if vector_agrees(given, expected, tolerance, sig_figs) {
-                consistent.push((diffuse_step, vec![ldn_step]));
-            }
-        }
-    }
-    // The surface's colour from the student's terms of every light.
-    let terms: Option<(Vec<Step>, [f64; 3])> = (0..carry.lights.len())
-        .flat_map(|k| {
-            [LightPart::Ambient, LightPart::Diffuse, LightPart::Specular].map(|p| light(k, p))
-        })
-        .map(|step| given_of(step).and_then(|g| vector(g)).map(|v| (step, v)))
-        .try_fold((Vec::new(), [0.0; 3]), |(mut steps, sum), term| {
-            let (step, v) = term?;
-            steps.push(step);
-            Some((steps, std::array::from_fn(|c| sum[c] + v[c])))
-        });
-    let surface_step = shade(ShadeStep::Surface);
-    if let Some((steps, sum)) = &terms
-        && wrong(results, surface_step)
-        && let Some(given) = given_of(surface_step)
-        && vector_agrees(given, *sum, tolerance, sig_figs)
-    {
-        consistent.push((surface_step, steps.clone()));
-    }
-    // The colour seen: the surface's alone, when nothing is reflected or refracted.
-    let colour_step = shade(ShadeStep::Colour);
-    if carry.colour_is_surface
-        && wrong(results, colour_step)
-        && let Some(given) = given_of(colour_step)
-    {
-        let from = match (given_of(surface_step).and_then(|g| vector(g)), &terms) {
-            (Some(surface), _) => Some((surface, vec![surface_step])),
-            (None, Some((steps, sum))) => Some((*sum, steps.clone())),
-            (None, None) => None,
-        };
-        if let Some((expected, steps)) = from
-            && vector_agrees(given, expected, tolerance, sig_figs)
-        {
-            consistent.push((colour_step, steps));
-        }
-    }
-    mark(results, consistent);
 }

@@ -234,7 +234,7 @@ pub struct Section<'a> {
     pub shape: &'static str,
     pub carried: Option<&'a AnswerKey>,
     /// A lit scene's own section: what carries errors forward in its illumination.
-    pub shade: Option<&'a super::carried::ShadeCarry>,
+    pub shade: Option<&'a super::shading::ShadeCarry>,
 }
 
 impl InputKey {
@@ -313,7 +313,7 @@ impl InputKey {
             };
             let mut judged = judge_steps(section.steps, &judging, given.clone(), of, section.shape);
             if let Some(shade) = section.shade {
-                carried::carry_shading(
+                super::shading::carry_shading(
                     &mut judged,
                     &given,
                     shade,

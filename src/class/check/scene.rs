@@ -46,9 +46,9 @@ pub struct SceneKey {
     #[serde(skip)]
     pub visible: Option<usize>,
     /// In a lit scene that sees an object, what carries a student's errors forward in its
-    /// illumination ([`super::carried::carry_shading`]).
+    /// illumination ([`super::shading::carry_shading`]).
     #[serde(skip)]
-    pub shade_carry: Option<super::carried::ShadeCarry>,
+    pub shade_carry: Option<super::shading::ShadeCarry>,
 }
 
 /// The object the slip "nearest centre" takes: the bounded object whose centre (the image
@@ -165,12 +165,12 @@ impl SceneKey {
             _ => {}
         }
         let shade_carry = match (&s.shading, visible) {
-            (Some(sh), Some(k)) => Some(super::carried::ShadeCarry {
+            (Some(sh), Some(k)) => Some(super::shading::ShadeCarry {
                 diffuse: scene.objects[k].material.diffuse.to_f64(),
                 lights: sh
                     .lights
                     .iter()
-                    .map(|l| super::carried::LightCarry {
+                    .map(|l| super::shading::LightCarry {
                         effective: l.effective.each_ref().map(Exact::to_f64),
                         shadowed: l.shadowed,
                     })

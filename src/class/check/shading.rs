@@ -8,6 +8,10 @@
 //!
 //! Each slip is worked again from the exact solution's own parts, so that a value is named
 //! only when the mistaken computation gives it.
+//!
+//! A student's later illumination steps are also judged against their own earlier ones
+//! ([`carry_shading`]: ℓ·n from their ℓ and n, the diffuse term from their ℓ·n, the colour
+//! from their terms), with the helpers of [`super::carried`].
 
 use std::cmp::Ordering;
 use std::sync::OnceLock;
@@ -17,8 +21,10 @@ use crate::geometry::linalg::Vec3;
 use crate::problem::{Lang, MAX_LIGHTS, Material};
 use crate::solve::shading::{Channel, Shading};
 
+use super::answer::Given;
+use super::carried::{agrees, mark, one, vector, vector_agrees};
 use super::key::KeyStep;
-use super::{Mistake, Step};
+use super::{Mistake, Step, StepResult, Verdict};
 
 /// One light's steps.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -364,4 +370,120 @@ pub fn shading_key(
     }
     out.push(colour);
     out
+}
+
+/// One light as the shading's errors carried forward need it: its effective colour (the
+/// intensity times the surface's colour) and whether the point is in its shadow.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct LightCarry {
+    pub effective: [f64; 3],
+    pub shadowed: bool,
+}
+
+/// What the key knows of a lit scene's shading to redo a step from a student's values, in
+/// f64: the material's diffuse coefficient, each light, and whether the colour seen is the
+/// surface's own (no reflected or refracted ray adds to it).
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct ShadeCarry {
+    pub diffuse: f64,
+    pub lights: Vec<LightCarry>,
+    pub colour_is_surface: bool,
+}
+
+/// Marks each wrong illumination step that follows from the student's own earlier values,
+/// as Phong computes it: a light's ℓ·n from their ℓ and n; its diffuse term from their
+/// ℓ·n (black in shadow or behind the surface); the surface's colour from their terms of
+/// every light (ambient + diffuse + specular); the colour seen from their surface colour
+/// (or their terms) when nothing is reflected or refracted.
+pub fn carry_shading(
+    results: &mut [StepResult],
+    answers: &[(Step, Vec<Given>)],
+    carry: &ShadeCarry,
+    tolerance: f64,
+    sig_figs: usize,
+) {
+    let shade = |s: ShadeStep| Step::Shade(s);
+    let light = |k: usize, part: LightPart| {
+        shade(ShadeStep::Light(u8::try_from(k).unwrap_or(u8::MAX), part))
+    };
+    let wrong = |results: &[StepResult], step: Step| {
+        results
+            .iter()
+            .any(|r| r.step == step && r.verdict == Verdict::Wrong)
+    };
+    let given_of = |step: Step| answers.iter().find(|(s, _)| *s == step).map(|(_, g)| g);
+    let mut consistent: Vec<(Step, Vec<Step>)> = Vec::new();
+    let normalv = given_of(shade(ShadeStep::Normalv)).and_then(|g| vector(g));
+    for (k, l) in carry.lights.iter().enumerate() {
+        let ldn_step = light(k, LightPart::LightDotNormal);
+        // ℓ·n from the student's ℓ and n, as written.
+        if let (Some(n), Some(lv)) = (
+            normalv,
+            given_of(light(k, LightPart::Lightv)).and_then(|g| vector(g)),
+        ) && wrong(results, ldn_step)
+            && let Some((g, _)) = one(answers, ldn_step)
+            && agrees(
+                g,
+                n[0] * lv[0] + n[1] * lv[1] + n[2] * lv[2],
+                tolerance,
+                sig_figs,
+            )
+        {
+            consistent.push((
+                ldn_step,
+                vec![light(k, LightPart::Lightv), shade(ShadeStep::Normalv)],
+            ));
+        }
+        // The diffuse term from the student's ℓ·n.
+        let diffuse_step = light(k, LightPart::Diffuse);
+        if let Some((_, x)) = one(answers, ldn_step)
+            && wrong(results, diffuse_step)
+            && let Some(given) = given_of(diffuse_step)
+        {
+            let lit = !l.shadowed && x > 0.0;
+            let expected = l
+                .effective
+                .map(|e| if lit { e * carry.diffuse * x } else { 0.0 });
+            if vector_agrees(given, expected, tolerance, sig_figs) {
+                consistent.push((diffuse_step, vec![ldn_step]));
+            }
+        }
+    }
+    // The surface's colour from the student's terms of every light.
+    let terms: Option<(Vec<Step>, [f64; 3])> = (0..carry.lights.len())
+        .flat_map(|k| {
+            [LightPart::Ambient, LightPart::Diffuse, LightPart::Specular].map(|p| light(k, p))
+        })
+        .map(|step| given_of(step).and_then(|g| vector(g)).map(|v| (step, v)))
+        .try_fold((Vec::new(), [0.0; 3]), |(mut steps, sum), term| {
+            let (step, v) = term?;
+            steps.push(step);
+            Some((steps, std::array::from_fn(|c| sum[c] + v[c])))
+        });
+    let surface_step = shade(ShadeStep::Surface);
+    if let Some((steps, sum)) = &terms
+        && wrong(results, surface_step)
+        && let Some(given) = given_of(surface_step)
+        && vector_agrees(given, *sum, tolerance, sig_figs)
+    {
+        consistent.push((surface_step, steps.clone()));
+    }
+    // The colour seen: the surface's alone, when nothing is reflected or refracted.
+    let colour_step = shade(ShadeStep::Colour);
+    if carry.colour_is_surface
+        && wrong(results, colour_step)
+        && let Some(given) = given_of(colour_step)
+    {
+        let from = match (given_of(surface_step).and_then(|g| vector(g)), &terms) {
+            (Some(surface), _) => Some((surface, vec![surface_step])),
+            (None, Some((steps, sum))) => Some((*sum, steps.clone())),
+            (None, None) => None,
+        };
+        if let Some((expected, steps)) = from
+            && vector_agrees(given, expected, tolerance, sig_figs)
+        {
+            consistent.push((colour_step, steps));
+        }
+    }
+    mark(results, consistent);
 }
