@@ -1,7 +1,8 @@
 //! The two languages raysteps writes, and its own messages in them, as gettext gives a
 //! command line its messages: each message is written in English in the code (`tr!`), and
 //! the French catalogue (`messages.fr.toml`) maps that English text to its French. The
-//! language of the messages is the thread's: the binary sets it once for a run, from
+//! language of the messages is the thread's, started from the run's: the binary sets it
+//! once for a run (threads started later take it), from
 //! `--lang`, else the problem file's `lang`, else the environment's locale (as gettext
 //! reads `LC_ALL`, `LC_MESSAGES`, `LANG` and `LANGUAGE`), else English. A library caller
 //! that sets nothing gets English.
@@ -13,6 +14,7 @@ use std::cell::Cell;
 use std::collections::HashMap;
 use std::fmt::Display;
 use std::sync::OnceLock;
+use std::sync::atomic::{AtomicU8, Ordering};
 
 /// The language of a document, and of the messages.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
@@ -57,13 +59,34 @@ struct Messages {
     chosen: bool,
 }
 
-thread_local! {
-    static MESSAGES: Cell<Messages> = const {
-        Cell::new(Messages {
+/// The run's messages as the binary set them, for threads started later (a class's
+/// documents drawn in parallel) to start from: 0 unset (English), else 1 + the language's
+/// index, + 4 when the command line chose it.
+static RUN: AtomicU8 = AtomicU8::new(0);
+
+fn encode(m: Messages) -> u8 {
+    let lang = match m.lang {
+        Lang::Fr => 0,
+        Lang::En => 1,
+    };
+    1 + lang + if m.chosen { 4 } else { 0 }
+}
+
+fn decode(code: u8) -> Messages {
+    match code {
+        0 => Messages {
             lang: Lang::En,
             chosen: false,
-        })
-    };
+        },
+        c => Messages {
+            lang: if (c - 1) % 4 == 0 { Lang::Fr } else { Lang::En },
+            chosen: c > 4,
+        },
+    }
+}
+
+thread_local! {
+    static MESSAGES: Cell<Messages> = Cell::new(decode(RUN.load(Ordering::Relaxed)));
 }
 
 /// The language messages are written in on this thread.
@@ -71,9 +94,12 @@ pub fn current() -> Lang {
     MESSAGES.with(|m| m.get().lang)
 }
 
-/// Sets the messages' language on this thread (`chosen`: the command line asked for it).
+/// Sets the run's messages' language, on this thread and for the threads it starts from
+/// now on (`chosen`: the command line asked for it). For the binary, once.
 pub fn set(lang: Lang, chosen: bool) {
-    MESSAGES.with(|m| m.set(Messages { lang, chosen }));
+    let m = Messages { lang, chosen };
+    RUN.store(encode(m), Ordering::Relaxed);
+    MESSAGES.with(|c| c.set(m));
 }
 
 /// The messages' language on this thread, and whether the command line chose it: for a
@@ -99,10 +125,15 @@ pub fn in_lang<T>(lang: Lang, chosen: bool, f: impl FnOnce() -> T) -> T {
 pub fn file_asks(lang: Lang) {
     MESSAGES.with(|m| {
         if !m.get().chosen {
-            m.set(Messages {
+            let asked = Messages {
                 lang,
                 chosen: false,
-            });
+            };
+            m.set(asked);
+            // The threads the run starts later write in it too.
+            if RUN.load(Ordering::Relaxed) != 0 {
+                RUN.store(encode(asked), Ordering::Relaxed);
+            }
         }
     });
 }
@@ -160,4 +191,20 @@ macro_rules! tr {
             )),+],
         )
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_runs_language_survives_its_encoding() {
+        for lang in [Lang::Fr, Lang::En] {
+            for chosen in [false, true] {
+                let m = Messages { lang, chosen };
+                assert_eq!(decode(encode(m)), m);
+            }
+        }
+        assert_eq!(decode(0).lang, Lang::En);
+    }
 }
