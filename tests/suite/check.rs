@@ -638,6 +638,27 @@ fn a_scenes_object_carries_errors_forward_like_a_problem() {
     // The scene's t is the visible hit's (sphere B's 7/10): wrong, with nothing carried.
     assert_eq!(step("t", None)["verdict"], "wrong");
     assert!(consistent(&step("t", None)).is_empty());
+    // The scene's point from the student's own t along the world ray: with t = 1,735
+    // (the ellipsoid's, another object's), (3, 4, 0) + 1,735·(−2, −1, 0) = (−0,470 ;
+    // 2,265 ; 0), wrong (the visible point is (8/5, 33/10, 0)) and consistent with t.
+    let report = raysteps::class::check::check_input(
+        &input,
+        "t = 1.735\npoint_world = [-0.470, 2.265, 0]\n",
+        "answers.toml",
+        raysteps::class::check::Judging::default(),
+        raysteps::problem::Lang::En,
+    )
+    .unwrap();
+    let json = serde_json::to_value(&report).unwrap();
+    let point = json["steps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["step"] == "point_world")
+        .unwrap();
+    assert_eq!(point["verdict"], "wrong");
+    assert_eq!(point["consistent_with"], serde_json::json!(["t"]));
+    assert_eq!(json["consistent"], 1);
 }
 
 /// Errors carried forward (#30), on Situation A (A = 5/8, B = −15/4, C = 37/8, Δ = 5/2):

@@ -524,6 +524,31 @@ fn the_page_carries_errors_forward_as_check_does() {
             }
         }
     }
+    // The scene's point from the student's own t along the world ray (see check.rs: t =
+    // 1,735, the ellipsoid's, gives (−0,470 ; 2,265 ; 0)).
+    let out = raysteps(&[
+        "exercise",
+        "examples/scene.toml",
+        "--steps",
+        "t,point_world",
+    ]);
+    assert!(out.status.success());
+    std::fs::write(&page, &out.stdout).unwrap();
+    let typed = BTreeMap::from(
+        [
+            ("t", "1,735"),
+            ("point_world.0", "-0,470"),
+            ("point_world.1", "2,265"),
+            ("point_world.2", "0"),
+        ]
+        .map(|(k, v)| (k.to_owned(), v.to_owned())),
+    );
+    let result = drive(&page, &[typed], None);
+    let text = result["cases"][0]["steps"]["point_world"]["text"]
+        .as_str()
+        .unwrap()
+        .to_owned();
+    assert!(text.contains(&consistent("t")), "{text}");
 }
 
 /// Every step an answers file can name on the page (the page has no `hit` field: a miss is

@@ -270,11 +270,13 @@ impl InputKey {
             }],
             InputKey::Scene(key) => {
                 let visible = key.visible.map_or("", |k| key.shapes[k]);
+                // The scene's own steps are the visible hit's: its point is carried from
+                // the student's own t along the world ray, as the visible object's is.
                 let mut out = vec![Section {
                     steps: &key.steps,
                     of: Of::Problem,
                     shape: visible,
-                    carried: None,
+                    carried: key.visible.map(|k| &key.objects[k]),
                     shade: key.shade_carry.as_ref(),
                 }];
                 out.extend(key.groups.iter().enumerate().map(|(g, steps)| Section {

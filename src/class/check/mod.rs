@@ -539,7 +539,9 @@ impl Report {
         let consistent = self.consistent;
         let verdict = if self.all_correct() {
             say("check_all_correct")
-        } else if consistent > 0 {
+        } else if consistent == 1 {
+            say("check_some_wrong_consistent_one")
+        } else if consistent > 1 {
             say("check_some_wrong_consistent").replace("CONSISTENT", &consistent.to_string())
         } else {
             say("check_some_wrong")
