@@ -404,16 +404,67 @@
   function carryForward(typed) {
     for (const carried of key.carried) carryObject(typed, carried);
     if (key.shade) carryShading(typed, key.shade);
+    if (key.objects > 0) carryVisible(typed);
+  }
+
+  // carried.rs `carry_visible`: with every object's t typed (a number or "none"), the
+  // smallest positive is the student's scene t, and its object their first hit.
+  function carryVisible(typed) {
+    const names = [];
+    let seen = null;
+    for (let k = 1; k <= key.objects; k++) {
+      const e = typed["objects." + k + ".t"];
+      if (!e || e.values.length !== 1) return;
+      const g = e.values[0];
+      names.push("objects." + k + ".t");
+      if (g.kind === "no_hit") continue;
+      if (g.kind !== "exact" && g.kind !== "decimal") return;
+      if (g.value > 0 && (seen === null || g.value < seen.t)) seen = { k: k, t: g.value };
+    }
+    const out = [];
+    const wrong = (step) => typed[step] && typed[step].verdict === "wrong";
+    if (seen && wrong("t") && typed.t.values.length === 1 && agrees(typed.t.values[0], seen.t)) {
+      out.push(["t", names]);
+    }
+    const first = typed.first_hit;
+    if (wrong("first_hit") && first.values.length === 1 &&
+        (first.values[0].kind === "exact" || first.values[0].kind === "decimal") &&
+        first.values[0].value === (seen ? seen.k : 0)) {
+      out.push(["first_hit", names]);
+    }
+    markConsistent(typed, out);
   }
 
   // Each step found consistent, said under its feedback with the steps it follows from.
+  // A consistent step names only the mistakes that also reproduce one of the steps it
+  // follows from (carried.rs `upstream_mistakes_only`): the error is further up.
   function markConsistent(typed, out) {
     for (const [step, from] of out) {
+      const e = typed[step];
       const line = document.createElement("span");
       line.className = "consistent";
       line.textContent = say.check_consistent.split("STEPS").join(from.join(", "));
-      typed[step].out.setAttribute("data-consistent", from.join(" "));
-      typed[step].out.appendChild(line);
+      e.out.setAttribute("data-consistent", from.join(" "));
+      e.out.appendChild(line);
+      const upstream = new Set(from.flatMap((f) => (typed[f] ? typed[f].mistakes : [])));
+      const kept = e.mistakes.filter((m) => upstream.has(m));
+      if (kept.length === e.mistakes.length) continue;
+      for (const hint of e.out.querySelectorAll(".mistake")) hint.remove();
+      if (kept.length > 0) {
+        e.out.setAttribute("data-mistake", kept.join(" "));
+      } else {
+        e.out.removeAttribute("data-mistake");
+      }
+      kept.forEach((m, k) => {
+        const hint = document.createElement("span");
+        hint.className = "mistake";
+        hint.textContent =
+          (k === 0 ? say.check_likely : say.check_likely_or) +
+          say.colon +
+          " " +
+          (say[m + "_" + e.shape] || say[m]);
+        e.out.appendChild(hint);
+      });
     }
   }
 
@@ -651,7 +702,13 @@
       const judged = judgeStep(entry, values);
       judged.mistakes = judged.mistakes.filter((m) => !ruledOut(m, field.step, rightSteps));
       const verdict = worst(judged.verdicts);
-      typed[field.step] = { values: values, verdict: verdict, out: out };
+      typed[field.step] = {
+        values: values,
+        verdict: verdict,
+        out: out,
+        mistakes: judged.mistakes,
+        shape: entry.shape,
+      };
       if (verdict === "right") right++;
       if (verdict === "wrong" || verdict === "rounded") {
         tries[field.step] = (tries[field.step] || 0) + 1;

@@ -203,6 +203,9 @@ struct PageKey<'a> {
     /// A lit scene's illumination, to judge its later steps from the student's own
     /// earlier ones (`shading::carry_shading`); none when the page asks no shading step.
     shade: Option<&'a crate::class::check::shading::ShadeCarry>,
+    /// A scene's number of objects, whose t's the student's visible hit may follow from
+    /// (`carried::carry_visible`); 0 for one object.
+    objects: usize,
 }
 
 /// What the page needs to judge an object's later steps from the student's own earlier
@@ -415,6 +418,10 @@ pub fn exercise_page_of(
                         key.shade_carry.as_ref()
                     }
                     _ => None,
+                },
+                objects: match &keys {
+                    InputKey::Scene(key) => key.objects.len(),
+                    InputKey::One(_) => 0,
                 },
                 judging: exercise.judging,
                 // Only the steps the page asks: the key of a step not asked would be an

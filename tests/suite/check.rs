@@ -659,6 +659,31 @@ fn a_scenes_object_carries_errors_forward_like_a_problem() {
     assert_eq!(point["verdict"], "wrong");
     assert_eq!(point["consistent_with"], serde_json::json!(["t"]));
     assert_eq!(json["consistent"], 1);
+    // The visible hit from the student's own objects' t's: with 1,735, 1,9 (sphere B's
+    // wrong) and 6, their smallest is the ellipsoid's 1,735, so their scene t = 1,735 and
+    // first hit 1 are wrong but consistent with them — and name no slip of their own
+    // ("another object's t" would blame the scene's step, where the error is sphere B's).
+    let report = raysteps::class::check::check_input(
+        &input,
+        "t = 1.735\nfirst_hit = 1\n[objects.1]\nt = 1.735\n[objects.2]\nt = 1.9\n[objects.3]\nt = 6\n",
+        "answers.toml",
+        raysteps::class::check::Judging::default(),
+        raysteps::problem::Lang::En,
+    )
+    .unwrap();
+    let json = serde_json::to_value(&report).unwrap();
+    let all = serde_json::json!(["objects.1.t", "objects.2.t", "objects.3.t"]);
+    for name in ["t", "first_hit"] {
+        let s = json["steps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| s["step"] == name && s["object"].is_null())
+            .unwrap();
+        assert_eq!(s["verdict"], "wrong", "{s}");
+        assert_eq!(s["consistent_with"], all, "{s}");
+        assert_eq!(s["diagnosis"], serde_json::json!([]), "{s}");
+    }
 }
 
 /// Errors carried forward (#30), on Situation A (A = 5/8, B = −15/4, C = 37/8, Δ = 5/2):

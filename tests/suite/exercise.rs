@@ -549,6 +549,37 @@ fn the_page_carries_errors_forward_as_check_does() {
         .unwrap()
         .to_owned();
     assert!(text.contains(&consistent("t")), "{text}");
+    // The visible hit from the student's own objects' t's (see check.rs: 1,735, 1,9 and 6
+    // give t = 1,735 and the first hit 1, consistent, no slip of their own named).
+    let out = raysteps(&[
+        "exercise",
+        "examples/scene.toml",
+        "--steps",
+        "objects.1.t,objects.2.t,objects.3.t,first_hit,t",
+    ]);
+    assert!(out.status.success());
+    std::fs::write(&page, &out.stdout).unwrap();
+    let typed = BTreeMap::from(
+        [
+            ("objects.1.t", "1,735"),
+            ("objects.2.t", "1,9"),
+            ("objects.3.t", "6"),
+            ("first_hit", "1"),
+            ("t", "1,735"),
+        ]
+        .map(|(k, v)| (k.to_owned(), v.to_owned())),
+    );
+    let result = drive(&page, &[typed], None);
+    let steps = &result["cases"][0]["steps"];
+    for step in ["t", "first_hit"] {
+        let text = steps[step]["text"].as_str().unwrap();
+        assert_eq!(steps[step]["verdict"], "wrong", "{step}: {text}");
+        assert!(
+            text.contains(&consistent("objects.1.t, objects.2.t, objects.3.t")),
+            "{step}: {text}"
+        );
+        assert!(steps[step]["mistake"].is_null(), "{step}: {}", steps[step]);
+    }
 }
 
 /// Every step an answers file can name on the page (the page has no `hit` field: a miss is

@@ -1004,9 +1004,9 @@ fn the_illumination_carries_a_students_errors_forward() {
          shading.lights.0.specular = [0, 0, 0]\n\
          shading.colour = [0.08, 0.1, 0.06]\n",
     );
-    let consistent = |name: &str| -> Vec<&'static str> {
+    let consistent = |name: &str| -> Vec<String> {
         let s = r.steps.iter().find(|s| s.step.name() == name).unwrap();
-        s.consistent_with.iter().map(|c| c.name()).collect()
+        s.consistent_with.clone()
     };
     assert!(!verdict(&r, "shading.normalv").0);
     assert_eq!(

@@ -189,7 +189,84 @@ pub fn carry_forward(
 pub(super) fn mark(results: &mut [StepResult], consistent: Vec<(Step, Vec<Step>)>) {
     for (step, from) in consistent {
         if let Some(r) = results.iter_mut().find(|r| r.step == step) {
-            r.consistent_with = from;
+            r.consistent_with = from.iter().map(|s| s.name().to_owned()).collect();
         }
+    }
+}
+
+/// A scene's visible hit from the student's own objects' t, when they gave every object's
+/// (a number, or "none" for a miss): the smallest positive of them is their scene's t, and
+/// its object their first hit. A wrong `t` or `first_hit` of the scene's own steps that is
+/// so is consistent with their objects' t's.
+pub fn carry_visible(
+    results: &mut [StepResult],
+    own: &[(Step, Vec<Given>)],
+    objects: &[Option<Option<f64>>],
+    tolerance: f64,
+    sig_figs: usize,
+) {
+    let Some(given) = objects
+        .iter()
+        .copied()
+        .collect::<Option<Vec<Option<f64>>>>()
+    else {
+        return;
+    };
+    let seen = given
+        .iter()
+        .enumerate()
+        .filter_map(|(k, t)| t.filter(|t| *t > 0.0).map(|t| (k, t)))
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    let from: Vec<String> = (1..=objects.len())
+        .map(|k| format!("objects.{k}.t"))
+        .collect();
+    let own_result = |results: &mut [StepResult], step: Step| {
+        results.iter_mut().position(|r| {
+            r.step == step && r.of == super::Of::Problem && r.verdict == Verdict::Wrong
+        })
+    };
+    if let Some((_, t)) = seen
+        && let Some(i) = own_result(results, Step::T)
+        && let Some((g, _)) = one(own, Step::T)
+        && agrees(g, t, tolerance, sig_figs)
+    {
+        results[i].consistent_with.clone_from(&from);
+    }
+    if let Some(i) = own_result(results, Step::FirstHit)
+        && let Some((_, number)) = one(own, Step::FirstHit)
+        && number == seen.map_or(0.0, |(k, _)| k as f64 + 1.0)
+    {
+        results[i].consistent_with.clone_from(&from);
+    }
+}
+
+/// A step consistent with the student's earlier ones was worked right from them: the
+/// error is further up, so it names only the mistakes that also reproduce one of those
+/// earlier steps (the sphere's C without its − 1 at C and at Δ), not a slip of its own
+/// that its value happens to match (another object's t, when the student's own objects'
+/// t's give it).
+pub fn upstream_mistakes_only(results: &mut [StepResult]) {
+    // A name in `consistent_with` is its section's (`c`), or a scene object's in full.
+    let full = |r: &StepResult, name: &str| {
+        if name.starts_with("objects.") || name.starts_with("groups.") {
+            name.to_owned()
+        } else {
+            format!("{}{name}", r.of.prefix())
+        }
+    };
+    let diagnoses: Vec<(String, Vec<super::Mistake>)> = results
+        .iter()
+        .map(|r| (r.of.name(r.step), r.diagnosis.clone()))
+        .collect();
+    for r in results.iter_mut() {
+        if r.consistent_with.is_empty() || r.diagnosis.is_empty() {
+            continue;
+        }
+        let from: Vec<String> = r.consistent_with.iter().map(|n| full(r, n)).collect();
+        r.diagnosis.retain(|m| {
+            diagnoses
+                .iter()
+                .any(|(name, d)| from.contains(name) && d.contains(m))
+        });
     }
 }

@@ -304,6 +304,30 @@ impl InputKey {
         let judging = self.judging();
         let sections = self.sections();
         let mut out: Vec<StepResult> = Vec::new();
+        // Each object's t as the student gave it: a number, "none", or not given.
+        let objects = match self {
+            InputKey::Scene(key) => key.objects.len(),
+            InputKey::One(_) => 0,
+        };
+        let mut objects_t: Vec<Option<Option<f64>>> = vec![None; objects];
+        let mut own: Answers = Vec::new();
+        for section in &answers {
+            match section.of {
+                Of::Object(k) if k <= objects => {
+                    objects_t[k - 1] = section
+                        .answers
+                        .iter()
+                        .find(|(s, _)| *s == Step::T)
+                        .and_then(|(_, g)| match g.as_slice() {
+                            [Given::NoHit] => Some(None),
+                            [g] => g.to_f64().map(Some),
+                            _ => None,
+                        });
+                }
+                Of::Problem => own.clone_from(&section.answers),
+                _ => {}
+            }
+        }
         for ReadSection {
             of,
             answers: given,
@@ -340,6 +364,16 @@ impl InputKey {
             }
             out.extend(judged);
         }
+        if objects > 0 {
+            carried::carry_visible(
+                &mut out,
+                &own,
+                &objects_t,
+                judging.tolerance,
+                judging.sig_figs,
+            );
+        }
+        carried::upstream_mistakes_only(&mut out);
         let consistent = out
             .iter()
             .filter(|s| !s.correct && !s.consistent_with.is_empty())

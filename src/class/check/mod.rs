@@ -240,7 +240,7 @@ pub struct StepResult {
     /// (their A, B, C for Δ; their t for the point). Errors carried forward, as STACK and
     /// Numbas judge them ([`carried`]).
     #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub consistent_with: Vec<Step>,
+    pub consistent_with: Vec<String>,
     /// The units written after the step's numbers ("s", "cm"): not expected, read past.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub units: Vec<String>,
@@ -519,7 +519,7 @@ impl Report {
             let _ = writeln!(out, "  {name}{colon} {line}");
             units_note(&mut out);
             if !step.consistent_with.is_empty() {
-                let names: Vec<&str> = step.consistent_with.iter().map(|s| s.name()).collect();
+                let names: Vec<&str> = step.consistent_with.iter().map(String::as_str).collect();
                 let _ = writeln!(
                     out,
                     "    {}",
