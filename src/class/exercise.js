@@ -450,22 +450,25 @@
       const kept = e.mistakes.filter((m) => upstream.has(m));
       if (kept.length === e.mistakes.length) continue;
       for (const hint of e.out.querySelectorAll(".mistake")) hint.remove();
-      if (kept.length > 0) {
-        e.out.setAttribute("data-mistake", kept.join(" "));
-      } else {
-        e.out.removeAttribute("data-mistake");
-      }
-      kept.forEach((m, k) => {
-        const hint = document.createElement("span");
-        hint.className = "mistake";
-        hint.textContent =
-          (k === 0 ? say.check_likely : say.check_likely_or) +
-          say.colon +
-          " " +
-          (say[m + "_" + e.shape] || say[m]);
-        e.out.appendChild(hint);
-      });
+      e.out.removeAttribute("data-mistake");
+      showMistakes(e.out, kept, e.shape);
     }
+  }
+
+  // The mistakes named under a step's feedback, in order, in the words of its shape.
+  function showMistakes(out, mistakes, shape) {
+    if (mistakes.length === 0) return;
+    out.setAttribute("data-mistake", mistakes.join(" "));
+    mistakes.forEach((m, k) => {
+      const hint = document.createElement("span");
+      hint.className = "mistake";
+      hint.textContent =
+        (k === 0 ? say.check_likely : say.check_likely_or) +
+        say.colon +
+        " " +
+        (say[m + "_" + shape] || say[m]);
+      out.appendChild(hint);
+    });
   }
 
   // shading.rs `carry_shading`: a light's ℓ·n from the student's ℓ and n; its diffuse term
@@ -732,19 +735,7 @@
       const line = document.createElement("span");
       line.textContent = feedback(field, entry, values, judged.verdicts, verdict);
       out.appendChild(line);
-      if (judged.mistakes.length > 0) {
-        out.setAttribute("data-mistake", judged.mistakes.join(" "));
-        judged.mistakes.forEach((m, k) => {
-          const hint = document.createElement("span");
-          hint.className = "mistake";
-          hint.textContent =
-            (k === 0 ? say.check_likely : say.check_likely_or) +
-            say.colon +
-            " " +
-            (say[m + "_" + entry.shape] || say[m]);
-          out.appendChild(hint);
-        });
-      }
+      showMistakes(out, judged.mistakes, entry.shape);
     }
     carryForward(typed);
     // The wrong steps consistent with the student's own earlier ones, counted apart.

@@ -397,6 +397,23 @@ fn the_page_reads_past_a_unit_and_says_so() {
     }
 }
 
+/// Each step's feedback is wrong, and says it is consistent with the steps given (in the
+/// catalogue's words), or says nothing of the kind for `None`.
+fn assert_carried(steps: &Value, t: &raysteps::document::Strings, cases: &[(&str, Option<&str>)]) {
+    let lead = t["check_consistent"].split("STEPS").next().unwrap();
+    for (step, from) in cases {
+        let text = steps[step]["text"].as_str().unwrap();
+        assert_eq!(steps[step]["verdict"], "wrong", "{step}: {text}");
+        match from {
+            Some(from) => assert!(
+                text.contains(&t["check_consistent"].replace("STEPS", from)),
+                "{step}: {text}"
+            ),
+            None => assert!(!text.contains(lead), "{step}: {text}"),
+        }
+    }
+}
+
 /// Errors carried forward on the page too (#30), as `check` judges them: Situation A with
 /// C = 4,5 and the steps worked on from it (by hand: Δ = 2,8125, t ≈ 1,658, the point
 /// (−0,3167 ; 2,342 ; 0); see check.rs's test of the same answers).
@@ -438,22 +455,16 @@ fn the_page_carries_errors_forward_as_check_does() {
             .replace("COUNT", "6")
             .replace("CONSISTENT", "3"),
     );
-    for (step, from) in [
-        ("discriminant", Some("a, b, c")),
-        ("t", Some("a, b, discriminant")),
-        ("point_world", Some("t")),
-        ("c", None),
-    ] {
-        let text = steps[step]["text"].as_str().unwrap();
-        assert_eq!(steps[step]["verdict"], "wrong", "{step}: {text}");
-        match from {
-            Some(from) => assert!(text.contains(&consistent(from)), "{step}: {text}"),
-            None => {
-                let lead = t["check_consistent"].split("STEPS").next().unwrap();
-                assert!(!text.contains(lead), "{step}: {text}");
-            }
-        }
-    }
+    assert_carried(
+        steps,
+        &t,
+        &[
+            ("discriminant", Some("a, b, c")),
+            ("t", Some("a, b, discriminant")),
+            ("point_world", Some("t")),
+            ("c", None),
+        ],
+    );
     // The world normal from the student's object-space normal, as check judges it (see
     // check.rs: from n_o = (1, 0, 0), (0,7071 ; 0,7071 ; 0)); a page that does not ask the
     // object-space normal holds no matrix to do it with.
@@ -507,23 +518,17 @@ fn the_page_carries_errors_forward_as_check_does() {
     let result = drive(&page, &[typed], None);
     assert_eq!(result["errors"], serde_json::json!([]));
     let steps = &result["cases"][0]["steps"];
-    for (step, from) in [
-        ("objects.2.discriminant", Some("a, b, c")),
-        ("objects.2.t", Some("a, b, discriminant")),
-        ("objects.2.c", None),
-        // The scene's own t, the visible hit's, carries nothing.
-        ("t", None),
-    ] {
-        let text = steps[step]["text"].as_str().unwrap();
-        assert_eq!(steps[step]["verdict"], "wrong", "{step}: {text}");
-        match from {
-            Some(from) => assert!(text.contains(&consistent(from)), "{step}: {text}"),
-            None => {
-                let lead = t["check_consistent"].split("STEPS").next().unwrap();
-                assert!(!text.contains(lead), "{step}: {text}");
-            }
-        }
-    }
+    assert_carried(
+        steps,
+        &t,
+        &[
+            ("objects.2.discriminant", Some("a, b, c")),
+            ("objects.2.t", Some("a, b, discriminant")),
+            ("objects.2.c", None),
+            // The scene's own t, the visible hit's, carries nothing.
+            ("t", None),
+        ],
+    );
     // The scene's point from the student's own t along the world ray (see check.rs: t =
     // 1,735, the ellipsoid's, gives (−0,470 ; 2,265 ; 0)).
     let out = raysteps(&[

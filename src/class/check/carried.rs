@@ -93,12 +93,7 @@ pub fn carry_forward(
             .map(|(s, _)| *s)
             .find(|s| matches!(s, Step::Work(_, n) if *n == name))
     };
-    let wrong = |results: &[StepResult], step: Step| {
-        results
-            .iter()
-            .any(|r| r.step == step && r.verdict == Verdict::Wrong)
-    };
-    let given_of = |step: Step| answers.iter().find(|(s, _)| *s == step).map(|(_, g)| g);
+    let given_of = |step: Step| given(answers, step);
     let mut consistent: Vec<(Step, Vec<Step>)> = Vec::new();
     let (a, b, c, d) = (work("a"), work("b"), work("c"), work("discriminant"));
     let number = |step: Option<Step>| step.and_then(|s| one(answers, s).map(|(_, v)| (s, v)));
@@ -183,6 +178,18 @@ pub fn carry_forward(
         consistent.push((Step::NormalWorld, vec![Step::NormalObject]));
     }
     mark(results, consistent);
+}
+
+/// Whether `step` was judged wrong.
+pub(super) fn wrong(results: &[StepResult], step: Step) -> bool {
+    results
+        .iter()
+        .any(|r| r.step == step && r.verdict == Verdict::Wrong)
+}
+
+/// What the student gave for `step`.
+pub(super) fn given(answers: &[(Step, Vec<Given>)], step: Step) -> Option<&Vec<Given>> {
+    answers.iter().find(|(s, _)| *s == step).map(|(_, g)| g)
 }
 
 /// Marks each step found consistent with the steps it follows from.

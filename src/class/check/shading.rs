@@ -22,9 +22,9 @@ use crate::problem::{Lang, MAX_LIGHTS, Material};
 use crate::solve::shading::{Channel, Shading};
 
 use super::answer::Given;
-use super::carried::{agrees, mark, one, vector, vector_agrees};
+use super::carried::{agrees, given, mark, one, vector, vector_agrees, wrong};
 use super::key::KeyStep;
-use super::{Mistake, Step, StepResult, Verdict};
+use super::{Mistake, Step, StepResult};
 
 /// One light's steps.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -406,12 +406,7 @@ pub fn carry_shading(
     let light = |k: usize, part: LightPart| {
         shade(ShadeStep::Light(u8::try_from(k).unwrap_or(u8::MAX), part))
     };
-    let wrong = |results: &[StepResult], step: Step| {
-        results
-            .iter()
-            .any(|r| r.step == step && r.verdict == Verdict::Wrong)
-    };
-    let given_of = |step: Step| answers.iter().find(|(s, _)| *s == step).map(|(_, g)| g);
+    let given_of = |step: Step| given(answers, step);
     let mut consistent: Vec<(Step, Vec<Step>)> = Vec::new();
     let normalv = given_of(shade(ShadeStep::Normalv)).and_then(|g| vector(g));
     for (k, l) in carry.lights.iter().enumerate() {
