@@ -193,7 +193,8 @@ pub struct CompareArgs {
     pub scene: PathBuf,
     /// The student's image: PPM (P3 or P6) or PNG, at the camera's size.
     pub image: PathBuf,
-    /// Write the report and its pictures (diff.png, side-by-side.png) into DIR
+    /// Write the report SCENE-IMAGE-compare.md and its pictures (…-diff.png,
+    /// …-side-by-side.png) into DIR
     /// instead of printing the report.
     #[arg(short = 'o', long = "output", value_name = "DIR")]
     pub output: Option<PathBuf>,

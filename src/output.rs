@@ -21,12 +21,16 @@
 //! marker names exactly the files it holds; anything else named like a staging folder (a
 //! planted one, in a folder others can write) is left alone with a notice.
 //!
-//! **A set replaces the set it replaces, whole.** A manifest in the folder
-//! ([`MANIFEST`], this user's, never trusted otherwise) lists the sets earlier runs wrote;
-//! a new set that shares a file name with an earlier set replaces it, and that set's files
-//! the new one does not write are removed (a class of 30 variants written over a class of
-//! 300 leaves no variant 31). Sets sharing no name (two problems' corrections side by
-//! side) and every file raysteps did not write are left alone.
+//! **A set replaces its own earlier set, whole, and nothing else.** A set has a key, what
+//! wrote it (`solve situation-a.md`, `variants`, `compare scene-photo-compare.md`). A
+//! manifest in the folder ([`MANIFEST`], this user's, never trusted otherwise) lists the
+//! sets earlier runs wrote there with their keys; a new set removes the files of the
+//! earlier set of its own key that it does not write again (a class of 30 variants
+//! written over a class of 300 leaves no variant 31). A file of another set that the new
+//! one writes again (with `--force`) passes to the new set, and that set's other files
+//! are left alone: `render -o out/prob.png --force` replaces the figure of `solve -o out`
+//! and never its correction. A single file (`render`, `accuracy --plot`) is no set: it
+//! makes no manifest, and leaves every other file alone.
 //!
 //! Before anything is moved, an existing target is refused unless `force`, and even then
 //! only a regular file or a symbolic link is replaced (the link itself, never what it
@@ -169,6 +173,9 @@ pub struct OutputFile<'a> {
 pub struct Publish<'a> {
     /// The folder the files go into; created when missing.
     pub dir: &'a Path,
+    /// The set's key (what wrote it: the command and its main file), or none for a
+    /// single file that forms no set.
+    pub set: Option<&'a str>,
     /// Replace existing regular files (and symbolic links, never followed).
     pub force: bool,
     /// The command's input files, which are never replaced.
@@ -227,10 +234,39 @@ struct Marker {
     obsolete: Vec<String>,
 }
 
-/// The sets of files raysteps wrote into a folder, each a sorted list of names.
+/// The sets of files raysteps wrote into a folder, each with its key.
 #[derive(serde::Serialize, serde::Deserialize, Default)]
 struct Manifest {
-    sets: Vec<Vec<String>>,
+    sets: Vec<Set>,
+}
+
+/// One set of a manifest: its key and its files' names, sorted. A manifest written
+/// before sets had keys lists names alone: such a set has the empty key, which no run
+/// has, so that it is never removed as a whole, only left its files no run rewrote.
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(from = "StoredSet")]
+struct Set {
+    key: String,
+    files: Vec<String>,
+}
+
+#[derive(serde::Deserialize)]
+#[serde(untagged)]
+enum StoredSet {
+    Keyed { key: String, files: Vec<String> },
+    Names(Vec<String>),
+}
+
+impl From<StoredSet> for Set {
+    fn from(s: StoredSet) -> Set {
+        match s {
+            StoredSet::Keyed { key, files } => Set { key, files },
+            StoredSet::Names(files) => Set {
+                key: String::new(),
+                files,
+            },
+        }
+    }
 }
 
 fn io_at(path: &Path) -> impl FnOnce(io::Error) -> WriteError + '_ {
@@ -262,11 +298,15 @@ pub fn publish(how: &Publish<'_>, files: &[OutputFile<'_>]) -> Result<(), WriteE
         remove_abandoned(&parent, false, how.notify)?;
         Staging::new(&parent)?
     };
-    let manifest = Manifest {
-        sets: vec![set_names(files)],
-    };
     staging.write(files)?;
-    staging.write_manifest(&manifest)?;
+    if let Some(key) = how.set {
+        staging.write_manifest(&Manifest {
+            sets: vec![Set {
+                key: key.to_owned(),
+                files: set_names(files),
+            }],
+        })?;
+    }
     match fs::rename(staging.path(), dir) {
         Ok(()) => {
             staging.release();
@@ -322,24 +362,43 @@ fn publish_into_existing(how: &Publish<'_>, files: &[OutputFile<'_>]) -> Result<
             return Err(WriteError::Exists(target));
         }
     }
-    // The earlier sets this one replaces: those sharing a name with it.
+    // The earlier set of this key is replaced: its files this set does not write again
+    // are removed. Another set keeps its files, less those this one writes again.
     let names = set_names(files);
+    let had_manifest = fs::symlink_metadata(dir.join(MANIFEST)).is_ok();
     let earlier = read_manifest(dir);
-    let (replaced, kept): (Vec<_>, Vec<_>) = earlier
-        .sets
-        .into_iter()
-        .partition(|set| set.iter().any(|n| names.binary_search(n).is_ok()));
-    let obsolete: BTreeSet<String> = replaced
-        .into_iter()
-        .flatten()
-        .filter(|n| names.binary_search(n).is_err())
-        .filter(|n| FileId::of(&dir.join(n)).is_none_or(|id| !inputs.contains(&id)))
-        .collect();
-    let mut manifest = Manifest { sets: kept };
-    manifest.sets.push(names);
+    let mut obsolete: BTreeSet<String> = BTreeSet::new();
+    let mut sets: Vec<Set> = Vec::new();
+    for mut set in earlier.sets {
+        if how
+            .set
+            .is_some_and(|key| !set.key.is_empty() && set.key == key)
+        {
+            obsolete.extend(
+                set.files
+                    .into_iter()
+                    .filter(|n| names.binary_search(n).is_err())
+                    .filter(|n| FileId::of(&dir.join(n)).is_none_or(|id| !inputs.contains(&id))),
+            );
+        } else {
+            set.files.retain(|n| names.binary_search(n).is_err());
+            if !set.files.is_empty() {
+                sets.push(set);
+            }
+        }
+    }
+    if let Some(key) = how.set {
+        sets.push(Set {
+            key: key.to_owned(),
+            files: names,
+        });
+    }
+    let manifest = (how.set.is_some() || had_manifest).then_some(Manifest { sets });
     let staging = Staging::new(dir)?;
     staging.write(files)?;
-    staging.write_manifest(&manifest)?;
+    if let Some(manifest) = &manifest {
+        staging.write_manifest(manifest)?;
+    }
     staging.mark_complete(obsolete.into_iter().collect())?;
     finish_move(staging.path(), dir)?;
     staging.finish()?;
@@ -387,7 +446,10 @@ fn read_manifest(dir: &Path) -> Manifest {
             sets: m
                 .sets
                 .into_iter()
-                .map(|set| set.into_iter().filter(|n| safe_name(n)).collect())
+                .map(|set| Set {
+                    key: set.key,
+                    files: set.files.into_iter().filter(|n| safe_name(n)).collect(),
+                })
                 .collect(),
         })
         .unwrap_or_default()

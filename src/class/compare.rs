@@ -780,15 +780,17 @@ pub struct Names {
 }
 
 /// The whole report in `format`, and the picture files written beside it (names and
-/// bytes): for Markdown when `files` (a folder to write them in), linked from the report;
-/// none for HTML, which embeds them, and JSON.
+/// bytes): for Markdown when `files` names the report's stem in a folder to write them in
+/// (`scene-photo-compare`: the pictures `scene-photo-compare-diff.png` and
+/// `…-side-by-side.png`, one report's own, so that two reports in one folder keep each
+/// their pictures), linked from the report; none for HTML, which embeds them, and JSON.
 pub fn report(
     c: &Comparison,
     format: Format,
     lang: Lang,
     names: &Names,
     templates: Option<&std::path::Path>,
-    files: bool,
+    files: Option<&str>,
 ) -> Result<(String, Vec<Picture>), ReportError> {
     let t = document::strings(lang, templates)?;
     match format {
@@ -838,20 +840,25 @@ pub fn report(
             Ok((page, Vec::new()))
         }
         _ => {
+            let pictures = files.map(|stem| {
+                (
+                    format!("{stem}-diff.png"),
+                    format!("{stem}-side-by-side.png"),
+                )
+            });
             let md = c.markdown(
                 &t,
                 lang,
                 names,
-                files.then_some(("diff.png", "side-by-side.png")),
+                pictures.as_ref().map(|(d, s)| (d.as_str(), s.as_str())),
                 true,
             );
-            let pictures = if files {
-                vec![
-                    ("diff.png".to_owned(), c.diff_image().to_png()),
-                    ("side-by-side.png".to_owned(), c.side_by_side().to_png()),
-                ]
-            } else {
-                Vec::new()
+            let pictures = match pictures {
+                Some((diff, side)) => vec![
+                    (diff, c.diff_image().to_png()),
+                    (side, c.side_by_side().to_png()),
+                ],
+                None => Vec::new(),
             };
             Ok((md, pictures))
         }

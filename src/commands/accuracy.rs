@@ -24,7 +24,7 @@ pub(super) fn run(args: cli::AccuracyArgs) -> Result<(), Failure> {
         if let Some(path) = &plot {
             let svg = report.plot_svg();
             let (dir, name) = split_path(path, "plot.svg");
-            write_all(&dir, &[(name, svg.as_bytes())], force, &[])?;
+            write_all(&dir, "accuracy", &[(name, svg.as_bytes())], force, &[])?;
         }
         match format {
             cli::TableFormat::Md => say!("{}", report.markdown()),
@@ -49,7 +49,7 @@ pub(super) fn run(args: cli::AccuracyArgs) -> Result<(), Failure> {
     if let Some(path) = &plot {
         let svg = accuracy::distance_plot().map_err(bad_input)?;
         let (dir, name) = split_path(path, "plot.svg");
-        write_all(&dir, &[(name, svg.as_bytes())], force, &[])?;
+        write_all(&dir, "accuracy", &[(name, svg.as_bytes())], force, &[])?;
     }
     match format {
         cli::TableFormat::Md => {

@@ -39,23 +39,30 @@ pub(super) fn run(args: cli::CompareArgs) -> Result<(), Failure> {
         scene: shown.clone(),
         image: image_shown,
     };
+    // The report is the scene's and the image's: two students' images of one scene
+    // compared into one folder keep each their report and pictures.
+    let image_stem = match image.file_stem() {
+        Some(s) if image != Path::new("-") => output::portable_stem(&s.to_string_lossy(), true),
+        _ => "image".to_owned(),
+    };
+    let report_stem = format!("{stem}-{image_stem}-compare");
     let (report, pictures) = compare::report(
         &comparison,
         format.format(),
         lang,
         &names,
         templates.as_deref(),
-        output.is_some(),
+        output.is_some().then_some(report_stem.as_str()),
     )?;
     match &output {
         None if format == cli::CompareFormat::Md => say_raw!("{}", terminal_lines(&report)),
         None => say_raw!("{report}"),
         Some(dir) => {
-            let name = format!("{stem}-compare.{}", format.extension());
+            let name = format!("{report_stem}.{}", format.extension());
             let mut files: Vec<(String, &[u8])> = vec![(name.clone(), report.as_bytes())];
             files.extend(pictures.iter().map(|(n, b)| (n.clone(), b.as_slice())));
             let keep = [scene.as_path(), image.as_path()];
-            write_all(dir, &files, force, &keep)?;
+            write_all(dir, &format!("compare {name}"), &files, force, &keep)?;
             eprintln!(
                 "raysteps: {}",
                 tr!("wrote {path}", path = shown_path(&dir.join(&name)))

@@ -36,6 +36,7 @@ pub(super) fn run(args: cli::ExerciseArgs) -> Result<(), Failure> {
         None => say_raw!("{page}"),
         Some(dir) => write_all(
             &dir,
+            "exercise",
             &[(format!("{stem}.html"), page.as_bytes())],
             force,
             &inputs(file.as_deref()),

@@ -115,9 +115,11 @@ pub(crate) fn load(file: Option<&Path>) -> Result<(Problem, String, String), Fai
 }
 
 /// Writes every file into `dir`, or none (see `crate::output`); `inputs` are never
-/// replaced.
+/// replaced. `set` is the set's key (the command and its main file): several files form a
+/// set that a later run of the same key replaces whole; a single file forms none.
 pub(crate) fn write_all(
     dir: &Path,
+    set: &str,
     files: &[(String, &[u8])],
     force: bool,
     inputs: &[&Path],
@@ -134,6 +136,7 @@ pub(crate) fn write_all(
     };
     let how = Publish {
         dir,
+        set: (files.len() > 1).then_some(set),
         force,
         inputs,
         notify: &notify,

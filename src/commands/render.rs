@@ -34,5 +34,11 @@ pub(super) fn run(args: cli::RenderArgs) -> Result<(), Failure> {
         (false, false) => document::input_figure_png(&input, &options)?,
     };
     let (dir, name) = split_path(&output, "figure.png");
-    write_all(&dir, &[(name, &bytes)], force, &inputs(file.as_deref()))
+    write_all(
+        &dir,
+        "render",
+        &[(name, &bytes)],
+        force,
+        &inputs(file.as_deref()),
+    )
 }

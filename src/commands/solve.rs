@@ -46,7 +46,13 @@ pub(super) fn run(args: cli::SolveArgs) -> Result<(), Failure> {
             .iter()
             .map(|(n, b)| (n.clone(), b.as_slice())),
     );
-    write_all(&dir, &files, force, &inputs(file.as_deref()))?;
+    write_all(
+        &dir,
+        &format!("solve {name}"),
+        &files,
+        force,
+        &inputs(file.as_deref()),
+    )?;
     if !document.text {
         eprintln!(
             "raysteps: {}",

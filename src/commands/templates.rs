@@ -10,7 +10,7 @@ pub(super) fn export(dir: PathBuf, force: bool) -> Result<(), Failure> {
         .iter()
         .map(|(file, text)| (file.clone(), text.as_bytes()))
         .collect();
-    write_all(&dir, &files, force, &[])?;
+    write_all(&dir, "templates export", &files, force, &[])?;
     for (file, _) in &files {
         say!("{}", shown_path(&dir.join(file)));
     }

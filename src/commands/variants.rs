@@ -76,7 +76,7 @@ pub(super) fn run(args: cli::VariantsArgs) -> Result<(), Failure> {
         .iter()
         .map(|(n, b)| (n.clone(), b.as_slice()))
         .collect();
-    write_all(&output, &refs, force, &[&template])?;
+    write_all(&output, "variants", &refs, force, &[&template])?;
     for (name, _) in &files {
         say!("{}", shown_path(&output.join(name)));
     }

@@ -14,6 +14,7 @@ use crate::document::view::{
 use crate::exact::Exact;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
+use crate::interval::WideInterval;
 use crate::problem::{Scene, Sight};
 use crate::solve::camera::CameraRay;
 use crate::solve::scene::{HitRef, SceneSolution};
@@ -326,8 +327,10 @@ pub struct LightShown {
     pub ambient: VectorShown,
     pub lightv: VectorShown,
     pub light_dot_normal: Shown,
-    /// light·normal ≤ 0: the light is behind the surface.
+    /// light·normal < 0: the light is behind the surface.
     pub behind: bool,
+    /// light·normal = 0: the light lies in the surface's tangent plane and grazes it.
+    pub grazing: bool,
     pub diffuse: VectorShown,
     pub reflectv: Option<VectorShown>,
     pub reflect_dot_eye: Option<Shown>,
@@ -335,6 +338,8 @@ pub struct LightShown {
     pub highlight: bool,
     /// The power's enclosure's decimal.
     pub power: Option<String>,
+    /// The power's exact form, (exact r·e)^shininess, when r·e has a short exact form.
+    pub power_form: Option<String>,
     pub specular: ColourShown,
     pub total: ColourShown,
 }
@@ -518,8 +523,12 @@ pub struct ChannelJson {
     pub value: f64,
     pub exact: Option<String>,
     pub latex: String,
-    /// [lo, hi], a rigorous enclosure of the channel's exact value.
+    /// [lo, hi], a rigorous enclosure of the channel's exact value (in f64: a lower end
+    /// below f64's normal range is 0, an upper one f64's least normal value).
     pub bounds: [f64; 2],
+    /// The value is not zero and lies below f64's normal range (about 2.2·10⁻³⁰⁸): `value`
+    /// is 0 and `latex` its decimal (a highlight's power far below 1).
+    pub below_f64: bool,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -582,14 +591,26 @@ pub(crate) fn channel_json<S: Scalar>(c: &Channel<S>) -> ChannelJson {
             exact: n.exact,
             latex: n.latex,
             bounds: [lo, hi],
+            below_f64: false,
         };
     }
     let value = c.value();
+    let wide = c.wide_bounds();
+    let below_f64 = wide.below_f64();
     ChannelJson {
         value,
         exact: None,
-        latex: format!("{value}"),
+        latex: if below_f64 {
+            let policy = DisplayPolicy {
+                digits: 6,
+                ..DisplayPolicy::for_lang(crate::problem::Lang::En)
+            };
+            enclosure_tex(wide, &policy)
+        } else {
+            format!("{value}")
+        },
         bounds: [lo, hi],
+        below_f64,
     }
 }
 
@@ -786,21 +807,19 @@ impl SceneJson {
     }
 }
 
-/// A decimal of an enclosure [lo, hi], to the policy's digits (more when the two ends
-/// round apart, at most 15), as LaTeX.
-pub(crate) fn enclosure_tex(lo: f64, hi: f64, policy: &DisplayPolicy) -> String {
-    let mid = 0.5 * (lo + hi);
+/// A decimal of an enclosure [lo, hi] of any magnitude, to the policy's digits (more when
+/// the two ends round apart, at most 15), as LaTeX: `4{,}433 \cdot 10^{-601}`.
+pub(crate) fn enclosure_tex(w: WideInterval, policy: &DisplayPolicy) -> String {
+    if w.is_zero() {
+        return "0".to_owned();
+    }
+    let (lo, hi) = (w.lo.to_exact(), w.hi.to_exact());
+    let mid = (lo.clone() + &hi) * &Exact::ratio(1, 2);
     let mut digits = policy.digits;
-    let decimal = |x: f64, d: usize| {
-        Exact::parse(&format!("{x:e}"))
-            .unwrap_or_default()
-            .to_decimal(d)
-            .format(true, '.')
-    };
-    while digits < 15 && decimal(lo, digits) != decimal(hi, digits) {
+    while digits < 15 && lo.to_decimal(digits) != hi.to_decimal(digits) {
         digits += 1;
     }
-    DisplayPolicy { digits, ..*policy }.shown(&mid).tex
+    policy.decimal_of(&mid, digits)
 }
 
 pub(crate) fn colour_shown<S: Scalar>(
@@ -814,8 +833,7 @@ pub(crate) fn colour_shown<S: Scalar>(
             if c.is_exact() {
                 policy.shown(&c.exact).tex
             } else {
-                let (lo, hi) = c.bounds();
-                enclosure_tex(lo, hi, policy)
+                enclosure_tex(c.wide_bounds(), policy)
             }
         })
         .collect();
@@ -926,12 +944,19 @@ pub(crate) fn shading_shown<S: Scalar>(
                 ambient: triple(&l.ambient),
                 lightv: policy.vector(&l.lightv),
                 light_dot_normal: policy.shown(&l.light_dot_normal),
-                behind: l.light_dot_normal.sign() != std::cmp::Ordering::Greater,
+                behind: l.light_dot_normal.sign() == std::cmp::Ordering::Less,
+                grazing: l.light_dot_normal.sign() == std::cmp::Ordering::Equal,
                 diffuse: triple(&l.diffuse),
                 reflectv: l.reflectv.as_ref().map(|r| policy.vector(r)),
                 reflect_dot_eye: l.reflect_dot_eye.as_ref().map(|r| policy.shown(r)),
                 highlight: l.power.is_some(),
-                power: l.power.map(|(lo, hi)| enclosure_tex(lo, hi, policy)),
+                power: l.power.map(|p| enclosure_tex(p, policy)),
+                power_form: l
+                    .power
+                    .and(l.reflect_dot_eye.as_ref())
+                    .map(|r| policy.shown(r))
+                    .filter(|r| r.exact)
+                    .map(|r| format!("\\left({}\\right)^{{{}}}", r.tex, s.shininess)),
                 specular: colour_shown(&l.specular, policy),
                 total: colour_shown(&l.total, policy),
             })

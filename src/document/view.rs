@@ -127,6 +127,11 @@ impl crate::geometry::shape::ShowNumbers for JsonNumbers {
     fn tex<S: Scalar>(&self, x: &S) -> String {
         NumberView::of(x).latex
     }
+
+    /// JSON is escaped by its writer: the text as read.
+    fn text(&self, raw: &str) -> serde_json::Value {
+        serde_json::Value::String(raw.to_owned())
+    }
 }
 
 fn hit_view<S: Scalar>(h: &Hit<S>, triangle: Option<u32>) -> HitView {
@@ -193,18 +198,29 @@ pub struct DisplayPolicy {
     pub decimal_comma: bool,
 }
 
-/// A shape writes its steps' numbers through the display policy, knowing no document.
-impl crate::geometry::shape::ShowNumbers for DisplayPolicy {
+/// A shape writes its steps' numbers through the display policy and its file's text
+/// through the format's escaper, knowing no document.
+struct ShapeShow<'a> {
+    policy: &'a DisplayPolicy,
+    text: fn(&str) -> String,
+}
+
+impl crate::geometry::shape::ShowNumbers for ShapeShow<'_> {
     fn number<S: Scalar>(&self, x: &S) -> serde_json::Value {
-        serde_json::to_value(self.shown(x)).expect("a number's view serialises")
+        serde_json::to_value(self.policy.shown(x)).expect("a number's view serialises")
     }
 
     fn vector<S: Scalar>(&self, v: &Vec3<S>) -> serde_json::Value {
-        serde_json::to_value(DisplayPolicy::vector(self, v)).expect("a vector's view serialises")
+        serde_json::to_value(DisplayPolicy::vector(self.policy, v))
+            .expect("a vector's view serialises")
     }
 
     fn tex<S: Scalar>(&self, x: &S) -> String {
-        self.shown(x).tex
+        self.policy.shown(x).tex
+    }
+
+    fn text(&self, raw: &str) -> serde_json::Value {
+        serde_json::Value::String((self.text)(raw))
     }
 }
 
@@ -272,6 +288,11 @@ impl DisplayPolicy {
             (_, true, _) => format!("{sign}{first} \\cdot 10^{{{e}}}"),
             _ => format!("{sign}{first}{mark}{rest} \\cdot 10^{{{e}}}"),
         }
+    }
+
+    /// An approximation's decimal alone, to `digits` significant figures, as LaTeX.
+    pub(crate) fn decimal_of(&self, x: &Exact, digits: usize) -> String {
+        self.decimal_tex(&x.to_decimal(digits), false)
     }
 
     /// One number for the text: exact when short enough, with its decimal beside it.
@@ -1020,7 +1041,13 @@ impl DocumentView {
             ray_object_direction: policy.vector(&s.ray_object.direction),
             work: s
                 .shape
-                .view(&s.work, policy)
+                .view(
+                    &s.work,
+                    &ShapeShow {
+                        policy,
+                        text: escape.title,
+                    },
+                )
                 .expect("a solution's work comes from its shape"),
             shape_text: ShapeText::default(),
             first_hit: s.first_hit.map(|i| hits[i].clone()),

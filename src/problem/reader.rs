@@ -234,7 +234,7 @@ impl Reader<'_> {
             shape: name.span(),
         };
         let shape = entry.read(&mut params).map_err(|e| ProblemError {
-            file: self.file.to_owned(),
+            file: e.file.unwrap_or_else(|| self.file.to_owned()),
             place: e.at.map(|(line, column)| Place { line, column }),
             message: e.message,
         })?;
@@ -1288,6 +1288,51 @@ impl Reader<'_> {
     }
 }
 
+/// The model named `name` in the folder `base` (the problem file's): a relative path
+/// that stays inside that folder, through links too. Refused before the file is read, and
+/// with one sentence whether or not what it names exists, so that a problem file cannot
+/// read (or learn of) a file elsewhere.
+fn model_inside(base: &std::path::Path, name: &str) -> Result<std::path::PathBuf, String> {
+    use std::path::{Component, Path};
+    let outside = || {
+        tr!(
+            "the model \"{name}\" must be a file in the problem file's folder or below it (a relative path without \"..\", and no link leading out); copy the model there",
+            name
+        )
+    };
+    let relative = Path::new(name);
+    if name.is_empty()
+        || !relative
+            .components()
+            .all(|c| matches!(c, Component::Normal(_) | Component::CurDir))
+    {
+        return Err(outside());
+    }
+    let folder = if base.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        base
+    };
+    // Every link on the way must lead inside the folder (resolved, it is compared with
+    // the folder resolved).
+    let Ok(root) = std::fs::canonicalize(folder) else {
+        return Ok(base.join(name));
+    };
+    let mut at = root.clone();
+    for part in relative.components() {
+        at.push(part);
+        match std::fs::symlink_metadata(&at) {
+            Ok(meta) if meta.file_type().is_symlink() => match std::fs::canonicalize(&at) {
+                Ok(target) if target.starts_with(&root) => at = target,
+                _ => return Err(outside()),
+            },
+            // Missing: reported as such when it is read, inside the folder.
+            _ => {}
+        }
+    }
+    Ok(base.join(name))
+}
+
 /// The most bytes an obj model may have: a model of a million triangles, with room.
 pub const MAX_MODEL_BYTES: u64 = 96 << 20;
 
@@ -1414,7 +1459,8 @@ impl Params<'_> {
             let base = std::path::Path::new(self.reader.file)
                 .parent()
                 .unwrap_or(std::path::Path::new(""));
-            let path = base.join(&name);
+            let path =
+                model_inside(base, &name).map_err(|message| self.reader.at(&span, &message))?;
             if let Some((_, data)) = self.reader.models.borrow().iter().find(|(p, _)| *p == path) {
                 return Ok(Some(Spanned::new(span, data.clone())));
             }
@@ -1431,24 +1477,8 @@ impl Params<'_> {
                     ),
                 )
             })?;
-            let data = super::obj::read_obj(&text, &name, &shown).map_err(|e| {
-                let place = e.place.map_or(String::new(), |p| {
-                    tr!(
-                        ", line {line}, column {column}",
-                        line = p.line,
-                        column = p.column
-                    )
-                });
-                self.reader.at(
-                    &span,
-                    &tr!(
-                        "in {file}{place}: {reason}",
-                        file = e.file,
-                        place,
-                        reason = e.message
-                    ),
-                )
-            })?;
+            // The model's own errors are at its own lines: "pyramid.obj:7:3: …".
+            let data = super::obj::read_obj(&text, &name, &shown)?;
             self.reader.models.borrow_mut().push((path, data.clone()));
             return Ok(Some(Spanned::new(span, data)));
         }
@@ -1476,7 +1506,10 @@ impl Params<'_> {
                     &tr!("{what} has {count} vertices and {normals} normals; give one normal per vertex", what, count, normals = n.get_ref().len()),
                 ));
             }
-            Some(n) => Some((n.into_inner(), triangles.clone())),
+            Some(n) => Some((
+                n.into_inner(),
+                triangles.iter().copied().map(Some).collect(),
+            )),
         };
         Ok(Some(Spanned::new(
             span,
@@ -1494,6 +1527,7 @@ impl Params<'_> {
 impl From<ProblemError> for ParamError {
     fn from(e: ProblemError) -> ParamError {
         ParamError {
+            file: Some(e.file),
             at: e.place.map(|p| (p.line, p.column)),
             message: e.message,
         }

@@ -28,83 +28,74 @@ use std::cmp::Ordering;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
 use crate::geometry::shape::Ray;
-use crate::interval::Interval;
+use crate::interval::{Interval, WideInterval};
 use crate::problem::Object;
 use crate::solve::groups::culling;
 use crate::solve::world::{Offset, Record, Silent, Surface, World, relative_error};
 use crate::solve::{Formulas, SolveError, meet, solve_object};
 
 /// A colour channel: its exact part (ambient and diffuse), and the specular part as an
-/// enclosure [lo, hi] (both 0 when no highlight reaches it).
+/// enclosure of any magnitude (exactly zero when no highlight reaches it): a highlight's
+/// power may lie far below f64's range, and is carried there, never as a subnormal.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Channel<S> {
     pub exact: S,
-    pub specular: (f64, f64),
+    pub specular: WideInterval,
 }
 
 impl<S: Scalar> Channel<S> {
     fn exact(x: S) -> Channel<S> {
         Channel {
             exact: x,
-            specular: (0.0, 0.0),
+            specular: WideInterval::ZERO,
         }
     }
 
     /// Whether the channel is exact: no specular part.
     pub fn is_exact(&self) -> bool {
-        self.specular == (0.0, 0.0)
+        self.specular.is_zero()
     }
 
-    /// An enclosure of the channel's value.
+    /// An enclosure of the channel's value, of any magnitude. The exact part is never
+    /// negative (colours, intensities and coefficients are not).
+    pub fn wide_bounds(&self) -> WideInterval {
+        enclosure(&self.exact) + self.specular
+    }
+
+    /// An enclosure of the channel's value in f64 (see [`WideInterval::to_f64_bounds`]).
     pub fn bounds(&self) -> (f64, f64) {
-        let e = Interval::<f64>::from_exact_scalar(&self.exact);
-        (down(e.lo + self.specular.0), up(e.hi + self.specular.1))
+        self.wide_bounds().to_f64_bounds()
     }
 
-    /// The channel's value, the middle of its enclosure.
+    /// The channel's value: the exact part's, or the middle of its enclosure; 0 for a
+    /// value below f64's normal range (never a subnormal).
     pub fn value(&self) -> f64 {
         if self.is_exact() {
             return self.exact.to_f64();
         }
-        let (lo, hi) = self.bounds();
+        let w = self.wide_bounds();
+        if w.below_f64() {
+            return 0.0;
+        }
+        let (lo, hi) = w.to_f64_bounds();
         0.5 * (lo + hi)
     }
 
     /// The channel times k ≥ 0.
     fn scale(&self, k: &S) -> Channel<S> {
-        let factor = Interval::<f64>::from_exact_scalar(k);
-        let specular = factor
-            * Interval {
-                lo: self.specular.0,
-                hi: self.specular.1,
-            };
+        let factor = enclosure(k);
         Channel {
             exact: self.exact.clone() * k,
-            specular: if self.is_exact() {
-                (0.0, 0.0)
-            } else {
-                (specular.lo.max(0.0), specular.hi)
-            },
+            specular: factor * self.specular,
         }
     }
 
     fn add(&self, o: &Channel<S>) -> Channel<S> {
         Channel {
             exact: self.exact.clone() + &o.exact,
-            specular: (
-                down(self.specular.0 + o.specular.0),
-                up(self.specular.1 + o.specular.1),
-            ),
+            specular: self.specular + o.specular,
         }
     }
-}
-
-fn up(x: f64) -> f64 {
-    if x == 0.0 { 0.0 } else { x.next_up() }
-}
-
-fn down(x: f64) -> f64 {
-    if x == 0.0 { 0.0 } else { x.next_down() }
 }
 
 /// One object met by a secondary ray's line (a shadow ray, a reflected ray): its values
@@ -141,14 +132,15 @@ pub struct LightShading<S> {
     /// normalise(light − point).
     pub lightv: Vec3<S>,
     pub light_dot_normal: S,
-    /// Zero when the light is behind the surface or hidden.
+    /// Zero when the light is behind the surface (ℓ·n < 0), grazes it (ℓ·n = 0) or is
+    /// hidden.
     pub diffuse: [S; 3],
     /// reflect(−lightv, normalv) and its dot product with eyev, when the light reaches
     /// the surface.
     pub reflectv: Option<Vec3<S>>,
     pub reflect_dot_eye: Option<S>,
-    /// (reflect·eye)^shininess, as an enclosure, when reflect·eye > 0.
-    pub power: Option<(f64, f64)>,
+    /// (reflect·eye)^shininess, as an enclosure of any magnitude, when reflect·eye > 0.
+    pub power: Option<WideInterval>,
     pub specular: [Channel<S>; 3],
     /// ambient + diffuse + specular.
     pub total: [Channel<S>; 3],
@@ -335,21 +327,20 @@ impl<S> Shading<S> {
     }
 }
 
-/// x^n enclosed, by squaring in outward-rounded f64 intervals, for 0 < x ≤ 1 (the cosine
-/// of an angle).
-fn power_enclosure<S: Scalar>(x: &S, n: u32) -> (f64, f64) {
-    let base = Interval::<f64>::from_exact_scalar(x);
-    let mut result = Interval { lo: 1.0, hi: 1.0 };
-    let mut square = base;
-    let mut k = n;
-    while k > 0 {
-        if k & 1 == 1 {
-            result = result * square;
-        }
-        square = square * square;
-        k >>= 1;
+/// An enclosure of xⁿ for x > 0, of any magnitude: the base enclosed from its exact
+/// value (or its float), raised by squaring with every product rounded outward.
+fn power_enclosure<S: Scalar>(x: &S, n: u32) -> WideInterval {
+    enclosure(x).pow(n)
+}
+
+/// An enclosure of x ≥ 0 of any magnitude: exactly zero for a zero, else its exact value's
+/// (or its float's) enclosure.
+fn enclosure<S: Scalar>(x: &S) -> WideInterval {
+    if x.is_zero() {
+        WideInterval::ZERO
+    } else {
+        WideInterval::from_interval(Interval::<f64>::from_exact_scalar(x))
     }
-    (result.lo.max(0.0), result.hi)
 }
 
 /// The shading at `point` with world normal `normal`, seen along `direction`, of a
@@ -456,7 +447,9 @@ pub fn shade<S: Scalar, R: Record>(
         };
         let light_dot_normal = lightv.dot(&normalv);
         let zero = || S::from_i64(0);
-        let lit = !shadowed && light_dot_normal.sign() == Ordering::Greater;
+        // The book's rule: only ℓ·n < 0 puts the light behind the surface. At ℓ·n = 0 the
+        // light grazes it: the diffuse term is 0 and the specular term is computed.
+        let lit = !shadowed && light_dot_normal.sign() != Ordering::Less;
         let (diffuse, reflectv, reflect_dot_eye, power, specular) = if lit {
             let diffuse = channels(&effective, |e| e.clone() * diffuse_k * &light_dot_normal);
             // reflect(−lightv, normalv) = −lightv + 2(lightv·normalv)·normalv.
@@ -465,15 +458,10 @@ pub fn shade<S: Scalar, R: Record>(
             let rde = reflectv.dot(&eyev);
             let (power, specular) = if rde.sign() == Ordering::Greater {
                 let p = power_enclosure(&rde, surface_of.shininess);
-                let specular = std::array::from_fn(|k| {
-                    let factor =
-                        Interval::<f64>::from_exact_scalar(&(intensity[k].clone() * specular_k));
-                    let product = factor * Interval { lo: p.0, hi: p.1 };
-                    let (lo, hi) = (product.lo, product.hi);
-                    Channel {
-                        exact: zero(),
-                        specular: (lo.max(0.0), hi),
-                    }
+                // I·k_s·power; a zero factor (k_s = 0, a black light) gives an exact 0.
+                let specular = std::array::from_fn(|k| Channel {
+                    exact: zero(),
+                    specular: enclosure(&(intensity[k].clone() * specular_k)) * p,
                 });
                 (Some(p), specular)
             } else {

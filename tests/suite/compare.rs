@@ -751,7 +751,7 @@ fn compare_from_the_command_line() {
         "html",
     ]);
     assert_eq!(o.status.code(), Some(1));
-    let html = std::fs::read_to_string(dir.path().join("out/scene-compare.html")).unwrap();
+    let html = std::fs::read_to_string(dir.path().join("out/scene-student-compare.html")).unwrap();
     assert!(html.contains("data:image/png;base64,") && html.contains("<details"));
     // One page: the worked pixel's correction is a part of it, not a page of its own.
     assert_eq!(html.matches("<!DOCTYPE").count(), 1);
@@ -764,7 +764,29 @@ fn compare_from_the_command_line() {
         &path("md"),
     ]);
     assert_eq!(o.status.code(), Some(1));
-    for f in ["scene-compare.md", "diff.png", "side-by-side.png"] {
+    for f in [
+        "scene-student-compare.md",
+        "scene-student-compare-diff.png",
+        "scene-student-compare-side-by-side.png",
+    ] {
+        assert!(dir.path().join("md").join(f).is_file(), "{f}");
+    }
+    // A second student's report in the same folder keeps the first one's files.
+    std::fs::copy(path("student.png"), path("other.png")).unwrap();
+    let o = run(&[
+        "compare",
+        &path("scene.toml"),
+        &path("other.png"),
+        "-o",
+        &path("md"),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    for f in [
+        "scene-student-compare.md",
+        "scene-student-compare-diff.png",
+        "scene-other-compare.md",
+        "scene-other-compare-side-by-side.png",
+    ] {
         assert!(dir.path().join("md").join(f).is_file(), "{f}");
     }
     // Bad images: one sentence naming the file, exit 2.

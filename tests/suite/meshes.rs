@@ -75,7 +75,7 @@ fn vertex_normal_records_and_faces_with_normals() {
     assert_eq!(normals[1], point("1", "0", "0"));
     assert_eq!(normals[2], point("0", "1", "0"));
     // Both faces: n1 = normals[3], n2 = normals[1], n3 = normals[2] (1-based in the file).
-    assert_eq!(corners, [[2, 0, 1], [2, 0, 1]]);
+    assert_eq!(corners, [Some([2, 0, 1]), Some([2, 0, 1])]);
     assert_eq!(data.triangles, [[0, 1, 2], [0, 1, 2]]);
     // Negative indices count back from what is read so far.
     let data = obj("v 0 1 0\nv -1 0 0\nv 1 0 0\nf -3 -2 -1\n");
@@ -246,16 +246,13 @@ fn bad_meshes_are_refused_at_their_place() {
     let e = Input::from_toml(&toml, problem.to_str().unwrap())
         .unwrap_err()
         .to_string();
-    assert!(
-        e.contains("bad.obj, line 3, column 5") && e.contains("\"x\""),
-        "{e}"
-    );
+    assert!(e.contains("bad.obj:3:5: ") && e.contains("\"x\""), "{e}");
     std::fs::write(&model, "v 0 1 0\nv -1 0 0\nv 1 0 0\nf 1 2 9\n").unwrap();
     let e = Input::from_toml(&toml, problem.to_str().unwrap())
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("line 4, column 7") && e.contains("vertex index 9 is out of range"),
+        e.contains("bad.obj:4:7: ") && e.contains("vertex index 9 is out of range"),
         "{e}"
     );
     let missing = format!("[object]\nshape = \"mesh\"\nfile = \"none.obj\"\n{ray}");
@@ -388,4 +385,156 @@ fn a_teaching_mesh_is_listed_in_its_statement_and_a_large_one_is_not() {
         "{md}"
     );
     assert!(!md.contains("$V_{1}"), "{md}");
+}
+
+#[test]
+fn faces_with_and_without_normals_keep_each_their_own() {
+    // Two faces of one square: the first gives a normal at each corner, the second none,
+    // the third normals at two corners only (read flat, its line named).
+    let data = obj(
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvn 0 0 1\nvn 0.6 0 0.8\n\
+         f 1//1 2//2 3//1\nf 1 3 4\nf 1//1 3 4//2\n",
+    );
+    let (_, corners) = data.normals.clone().unwrap();
+    assert_eq!(corners, [Some([0, 1, 0]), None, None]);
+    assert_eq!(data.source.as_ref().unwrap().partial_normals, [9]);
+    assert_eq!(data.source.as_ref().unwrap().lines, [7, 8, 9]);
+    let mesh = Mesh::new(data).unwrap();
+    // The flat face's normal is its own, e2 × e1 of (1, 1, 0), (0, 1, 0): (0, 0, −1).
+    let flat = mesh
+        .normal_at(
+            &point("1/4", "3/4", "0"),
+            Some(raysteps::geometry::shape::Face(1)),
+            Formulas::Textbook,
+        )
+        .unwrap();
+    assert_eq!(flat, point("0", "0", "-1"));
+    // The smooth face at its corner 2 has that corner's normal (0.6, 0, 0.8).
+    let smooth = mesh
+        .normal_at(
+            &point("1", "0", "0"),
+            Some(raysteps::geometry::shape::Face(0)),
+            Formulas::Textbook,
+        )
+        .unwrap();
+    assert_eq!(smooth, point("3/5", "0", "4/5"));
+}
+
+#[test]
+fn a_byte_order_mark_is_skipped() {
+    let data = obj("\u{feff}v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    assert_eq!(data.vertices.len(), 3);
+    assert_eq!(data.vertices[0], point("0", "0", "0"));
+}
+
+#[test]
+fn an_obj_faces_error_names_the_obj_file_and_its_line() {
+    // The second face (line 5) has its corners on one line: named at its own line of the
+    // model, not at the problem file's `file =` and not by a fan-triangle number.
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("degen.obj"),
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 2\n",
+    )
+    .unwrap();
+    let problem = dir.path().join("p.toml");
+    let toml = "[object]\nshape = \"mesh\"\nfile = \"degen.obj\"\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n";
+    let e = Input::from_toml(toml, problem.to_str().unwrap())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("degen.obj:5:1: ") && e.contains("one line"),
+        "{e}"
+    );
+    assert!(!e.contains("p.toml"), "{e}");
+}
+
+#[test]
+fn a_model_outside_the_problems_folder_is_refused_unread() {
+    let dir = tempfile::tempdir().unwrap();
+    let inner = dir.path().join("class");
+    std::fs::create_dir(&inner).unwrap();
+    std::fs::write(dir.path().join("secret.obj"), "v 0 0 0\n").unwrap();
+    std::fs::write(
+        inner.join("fine.obj"),
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n",
+    )
+    .unwrap();
+    #[cfg(unix)]
+    {
+        std::os::unix::fs::symlink(dir.path().join("secret.obj"), inner.join("link.obj")).unwrap();
+        std::os::unix::fs::symlink("/nowhere/at/all.obj", inner.join("dangling.obj")).unwrap();
+        std::os::unix::fs::symlink(inner.join("fine.obj"), inner.join("inside.obj")).unwrap();
+    }
+    let problem = inner.join("p.toml");
+    let refusal = |file: &str| {
+        let toml = format!(
+            "[object]\nshape = \"mesh\"\nfile = \"{file}\"\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n"
+        );
+        Input::from_toml(&toml, problem.to_str().unwrap()).map(|_| ())
+    };
+    let mut refused = vec![
+        "../secret.obj",
+        "../nothing-here.obj",
+        "/etc/passwd",
+        "/no/such.obj",
+    ];
+    if cfg!(unix) {
+        refused.extend(["link.obj", "dangling.obj"]);
+    }
+    for file in refused {
+        let e = refusal(file).unwrap_err().to_string();
+        // One sentence whether or not the file exists: nothing read, nothing learnt.
+        assert!(
+            e.contains("must be a file in the problem file's folder or below it"),
+            "{file}: {e}"
+        );
+        assert!(
+            !e.contains("cannot read") && !e.contains("not a decimal"),
+            "{file}: {e}"
+        );
+    }
+    refusal("fine.obj").unwrap();
+    refusal("./fine.obj").unwrap();
+    if cfg!(unix) {
+        refusal("inside.obj").unwrap();
+    }
+}
+
+#[test]
+fn obj_names_are_text_in_every_format() {
+    // Blender's default name, TeX that would run, Markdown's HTML, and a terminal's escape
+    // sequence: each shown as the text it is.
+    let dir = tempfile::tempdir().unwrap();
+    let hostile = "Cube_Cube.001 x\\def\\a{\\a\\a}\\a <script>alert(1)</script> \u{1b}[2J #%&$";
+    std::fs::write(
+        dir.path().join("we_ird_#%&.obj"),
+        format!("o {hostile}\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n"),
+    )
+    .unwrap();
+    let problem = dir.path().join("p.toml");
+    let toml = "[object]\nshape = \"mesh\"\nfile = \"we_ird_#%&.obj\"\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n";
+    let input = Input::from_toml(toml, problem.to_str().unwrap()).unwrap();
+    let render = |format| {
+        let options = raysteps::document::Options {
+            lang: Some(raysteps::problem::Lang::En),
+            figure: false,
+            ..raysteps::document::Options::new(format)
+        };
+        raysteps::document::render_input_text(&input, &options).unwrap()
+    };
+    let tex = render(raysteps::document::Format::Latex);
+    assert!(tex.contains("Cube\\_Cube.001"), "{tex}");
+    assert!(tex.contains("we\\_ird\\_\\#\\%\\&.obj"), "{tex}");
+    assert!(
+        !tex.contains("\\def\\a") && !tex.contains('\u{1b}'),
+        "{tex}"
+    );
+    let md = render(raysteps::document::Format::Markdown);
+    assert!(
+        !md.contains("<script>") && md.contains("&lt;script&gt;"),
+        "{md}"
+    );
+    assert!(!md.contains('\u{1b}') && md.contains("\\u{1b}"), "{md}");
+    assert!(md.contains("Cube\\_Cube.001"), "{md}");
 }

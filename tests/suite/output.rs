@@ -208,10 +208,8 @@ fn parallel_runs_into_one_folder_all_succeed() {
         assert!(o.status.success(), "{}", stderr(&o));
     }
     let files = contents(&out);
-    assert_eq!(
-        files.keys().collect::<Vec<_>>(),
-        [".raysteps-manifest.json", "situation-a.html"]
-    );
+    // One file, which forms no set: no manifest beside it.
+    assert_eq!(files.keys().collect::<Vec<_>>(), ["situation-a.html"]);
     let expected = raysteps(&["solve", "--format", "html"]).stdout;
     assert_eq!(files["situation-a.html"], expected);
 }
@@ -592,4 +590,50 @@ fn a_lock_held_by_another_process_is_waited_for_and_said() {
     );
     assert!(!stderr(&o).contains("exact arithmetic"), "{}", stderr(&o));
     assert!(out.join("situation-a.md").exists());
+}
+
+#[test]
+fn sets_of_different_commands_keep_each_others_files() {
+    // The case: a correction with its figure, then the figure alone rendered over
+    // it, then the LaTeX correction into the same folder: the Markdown correction stays.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let outs = out.to_str().unwrap();
+    let o = raysteps(&["solve", "-o", outs]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(out.join("situation-a.md").is_file() && out.join("situation-a.png").is_file());
+    let png = out.join("situation-a.png");
+    let o = raysteps(&["render", "-o", png.to_str().unwrap(), "--force"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        out.join("situation-a.md").is_file(),
+        "render removed the correction"
+    );
+    let o = raysteps(&["solve", "--format", "tex", "-o", outs, "--force"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in ["situation-a.md", "situation-a.tex", "situation-a.png"] {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+    // The Markdown correction again, without its figure: its own earlier set is replaced
+    // (the figure, now the LaTeX set's, stays for the LaTeX correction that shows it).
+    let o = raysteps(&["solve", "--no-figure", "-o", outs, "--force"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in ["situation-a.md", "situation-a.tex", "situation-a.png"] {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+}
+
+#[test]
+fn a_single_file_leaves_no_manifest() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("figure.png");
+    let o = raysteps(&["render", "-o", png.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(png.is_file());
+    assert!(!dir.path().join(".raysteps-manifest.json").exists());
+    let names: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(names, ["figure.png"]);
 }

@@ -56,8 +56,8 @@ fn lighting_with_the_eye_offset_45_degrees() {
     let s = shading(&surface("[0, 1, -1]", "[0, -1, 1]", "[0, 0, -10]"));
     close(colour(&s), [1.0, 1.0, 1.0]);
     // reflect·eye = √2/2, and (√2/2)^200 = 2^-100: the specular term is 0.9·2^-100.
-    let p = s.lights[0].power.unwrap();
-    assert!(p.0 <= 2f64.powi(-100) && 2f64.powi(-100) <= p.1);
+    let (lo, hi) = s.lights[0].power.unwrap().to_f64_bounds();
+    assert!(lo <= 2f64.powi(-100) && 2f64.powi(-100) <= hi);
 }
 
 #[test]
@@ -71,7 +71,7 @@ fn lighting_with_the_eye_opposite_the_surface_and_the_light_offset_45_degrees() 
         s.colour[0].exact,
         Exact::parse("1/10 + 9*sqrt(2)/20").unwrap()
     );
-    let (lo, hi) = s.colour[0].specular;
+    let (lo, hi) = s.colour[0].specular.to_f64_bounds();
     assert!(lo <= 0.9 * 2f64.powi(-100) && 0.9 * 2f64.powi(-100) <= hi && hi < 1e-30);
 }
 
@@ -1039,4 +1039,101 @@ fn the_illumination_carries_a_students_errors_forward() {
         .find(|s| s.step.name() == "shading.lights.0.diffuse")
         .unwrap();
     assert!(!s.correct && s.consistent_with.is_empty(), "{s:?}");
+}
+
+/// The surface of [`surface`] with a material's shininess and specular coefficient.
+fn surface_with(eye: &str, direction: &str, light: &str, material: &str) -> String {
+    format!(
+        "[[objects]]\nshape = \"plane\"\nrotate = [-90, 0, 0]\nmaterial = {{ {material} }}\n\
+         [ray]\norigin = {eye}\ndirection = {direction}\n\
+         [[lights]]\nposition = {light}\n"
+    )
+}
+
+#[test]
+fn a_highlight_far_below_f64s_range_keeps_its_value() {
+    // reflect·eye = √2/2 as in the book's eye-offset scenario, and shininess 4000:
+    // (√2/2)^4000 = 2^-2000 ≈ 8.7098·10⁻⁶⁰³ (by hand: 2000·log10 2 = 602.0600, and
+    // 10^0.94 = 8.7098), far below f64's least value (4.9·10⁻³²⁴).
+    let toml = surface_with(
+        "[0, 0, -1]",
+        "[0, 0, 1]",
+        "[0, 10, -10]",
+        "shininess = 4000",
+    );
+    let s = shading(&toml);
+    let p = s.lights[0].power.unwrap();
+    let exact = Exact::from(2).pow(-2000).unwrap();
+    assert!(p.lo.to_exact().cmp_exact(&exact).is_le());
+    assert!(p.hi.to_exact().cmp_exact(&exact).is_ge());
+    // The specular term is 0.9 times it, enclosed to 10 digits at least (the base's one-ulp
+    // enclosure, raised to the 4000th power, widens by some 4000 ulps).
+    let spec = s.lights[0].specular[0].specular;
+    let (lo, hi) = (spec.lo.to_exact(), spec.hi.to_exact());
+    let nine_tenths = Exact::parse("9/10").unwrap() * &exact;
+    assert!(lo.cmp_exact(&nine_tenths).is_le() && hi.cmp_exact(&nine_tenths).is_ge());
+    let width = (hi - &lo) * &nine_tenths.recip().unwrap();
+    assert!(width.to_f64() < 1e-10, "{}", width.to_f64());
+    // Never a subnormal: its value is 0 (below f64), the document gives its decimal.
+    assert_eq!(s.lights[0].specular[0].value(), 0.0);
+    let md = document(&toml);
+    assert!(md.contains("8.710 \\cdot 10^{-603}"), "{md}");
+    assert!(
+        md.contains("7.839 \\cdot 10^{-603}"),
+        "the specular term 0.9·2^-2000: {md}"
+    );
+    let options = raysteps::document::Options::new(raysteps::document::Format::Json);
+    let text = raysteps::document::render_input_text(
+        &Input::from_toml(&toml, "lit.toml").unwrap(),
+        &options,
+    )
+    .unwrap();
+    let json: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let channel = &json["shading"]["lights"][0]["specular"][0];
+    assert_eq!(channel["value"], 0.0);
+    assert_eq!(channel["below_f64"], true);
+}
+
+#[test]
+fn a_light_in_the_surfaces_plane_grazes_it_and_keeps_its_highlight() {
+    // The light at (0, 10, 0) lies in the plane z = 0 of the point (0, 0, 0): ℓ = (0, 1, 0),
+    // ℓ·n = 0. The book's rule puts the light behind only for ℓ·n < 0: the diffuse term is
+    // 0, reflect(−ℓ, n) = −ℓ = (0, −1, 0), and the eye at (0, −1, −1) (eyev =
+    // (0, −√2/2, −√2/2)) has r·e = √2/2: the specular term is 0.9·(√2/2)^200 = 0.9·2^-100.
+    let toml = surface("[0, -1, -1]", "[0, 1, 1]", "[0, 10, 0]");
+    let s = shading(&toml);
+    let l = &s.lights[0];
+    assert!(l.light_dot_normal.is_zero());
+    assert!(l.diffuse.iter().all(|d| d.is_zero()));
+    assert_eq!(
+        l.reflect_dot_eye.clone().unwrap(),
+        Exact::parse("sqrt(2)/2").unwrap()
+    );
+    let (lo, hi) = l.specular[0].specular.to_f64_bounds();
+    let want = 0.9 * 2f64.powi(-100);
+    assert!(lo <= want && want <= hi && (hi - lo) < 1e-12 * want);
+    assert!(!l.shadowed);
+    let md = document(&toml);
+    assert!(md.contains("grazes it"), "{md}");
+    assert!(!md.contains("the light is behind the surface"), "{md}");
+}
+
+#[test]
+fn a_zero_specular_coefficient_gives_an_exact_zero() {
+    // k_s = 0: I·k_s·(r·e)^n is 0 whatever the power; the colour stays exact
+    // (0.1 + 0.9 = 1 in the eye-between scenario).
+    let s = shading(&surface_with(
+        "[0, 0, -1]",
+        "[0, 0, 1]",
+        "[0, 0, -10]",
+        "specular = 0, shininess = 1000",
+    ));
+    assert!(
+        s.lights[0]
+            .specular
+            .iter()
+            .all(|c| c.is_exact() && c.exact.is_zero())
+    );
+    assert!(s.colour[0].is_exact());
+    assert_eq!(s.colour[0].exact, Exact::from(1));
 }

@@ -274,7 +274,7 @@ pub fn shading_key(
             }
         }
         // The light's own surface counted by its shadow ray.
-        let lit = !l.shadowed && l.light_dot_normal.sign() == Ordering::Greater;
+        let lit = !l.shadowed && l.light_dot_normal.sign() != Ordering::Less;
         if lit {
             diffuse.add_mistake(Mistake::ShadowSelfHit, &[0.0; 3], tolerance);
             specular.add_mistake(Mistake::ShadowSelfHit, &[0.0; 3], tolerance);

@@ -169,18 +169,39 @@ impl<S: Scalar> Work<S> for MeshWork<S> {
 
 impl Mesh {
     /// The mesh of `data` with its hierarchy. Refuses an index past the vertices and a
-    /// triangle whose corners are on one line, naming the triangle (from 1).
-    pub fn new(data: MeshData) -> Result<Mesh, String> {
+    /// triangle whose corners are on one line, naming the triangle (from 1), or, for a
+    /// model read from an obj file, that file and the face's line.
+    pub fn new(data: MeshData) -> Result<Mesh, ParamError> {
+        let plain = |message: String| ParamError {
+            file: None,
+            at: None,
+            message,
+        };
         if data.triangles.is_empty() {
-            return Err(tr!("the mesh has no face; give at least one triangle"));
+            return Err(plain(tr!(
+                "the mesh has no face; give at least one triangle"
+            )));
         }
         if data.triangles.len() > MAX_TRIANGLES {
-            return Err(tr!(
+            return Err(plain(tr!(
                 "the mesh has {count} triangles, more than the {MAX_TRIANGLES} raysteps reads",
                 count = data.triangles.len(),
                 MAX_TRIANGLES
-            ));
+            )));
         }
+        // A triangle's error: at its face's line in the obj file, else by its number.
+        let at_face = |k: usize, in_file: String, numbered: String| match data
+            .source
+            .as_ref()
+            .and_then(|s| Some((s, *s.lines.get(k)?)))
+        {
+            Some((source, line)) => ParamError {
+                file: Some(source.shown.clone()),
+                at: Some((line as usize, 1)),
+                message: in_file,
+            },
+            None => plain(numbered),
+        };
         let approx: Vec<[f64; 3]> = data
             .vertices
             .iter()
@@ -188,12 +209,12 @@ impl Mesh {
             .collect();
         for (k, t) in data.triangles.iter().enumerate() {
             if let Some(i) = t.iter().find(|&&i| i as usize >= data.vertices.len()) {
-                return Err(tr!(
+                return Err(plain(tr!(
                     "face {face} names vertex {vertex}, and there are {count} vertices",
                     face = k + 1,
                     vertex = i + 1,
                     count = data.vertices.len()
-                ));
+                )));
             }
             // Far from zero in f64 (whose rounding is some 10⁻¹⁶ of the sizes), the cross
             // product is not zero exactly; near it, it is decided exactly.
@@ -209,29 +230,46 @@ impl Mesh {
             let clearly = cross.iter().any(|x| x.abs() > 1e-9 * scale);
             let [a, b, c] = t.map(|i| &data.vertices[i as usize]);
             if !clearly && b.sub(a).cross(&c.sub(a)).is_zero() {
-                return Err(tr!(
-                    "face {face} has its corners on one line (vertices {a}, {b}, {c}); remove it or move a vertex",
-                    face = k + 1,
-                    a = t[0] + 1,
-                    b = t[1] + 1,
-                    c = t[2] + 1
+                let [a, b, c] = t.map(|i| i + 1);
+                return Err(at_face(
+                    k,
+                    tr!(
+                        "this face has its corners on one line (vertices {a}, {b}, {c}); remove it or move a vertex",
+                        a,
+                        b,
+                        c
+                    ),
+                    tr!(
+                        "face {face} has its corners on one line (vertices {a}, {b}, {c}); remove it or move a vertex",
+                        face = k + 1,
+                        a,
+                        b,
+                        c
+                    ),
                 ));
             }
         }
         if let Some((normals, corners)) = &data.normals {
             for (k, c) in corners.iter().enumerate() {
+                let Some(c) = c else { continue };
                 if let Some(i) = c.iter().find(|&&i| i as usize >= normals.len()) {
-                    return Err(tr!(
+                    return Err(plain(tr!(
                         "face {face} names normal {normal}, and there are {count} normals",
                         face = k + 1,
                         normal = i + 1,
                         count = normals.len()
-                    ));
+                    )));
                 }
                 if c.iter().any(|&i| normals[i as usize].is_zero()) {
-                    return Err(tr!(
-                        "face {face} has a zero normal at a corner; give each vertex a normal of nonzero length",
-                        face = k + 1
+                    return Err(at_face(
+                        k,
+                        tr!(
+                            "this face has a zero normal at a corner; give each vertex a normal of nonzero length"
+                        ),
+                        tr!(
+                            "face {face} has a zero normal at a corner; give each vertex a normal of nonzero length",
+                            face = k + 1
+                        ),
                     ));
                 }
             }
@@ -410,12 +448,19 @@ impl<S: Scalar> Mesh<S> {
         self.triangles.len() <= SHOWN_ROWS && self.vertices.len() <= 3 * SHOWN_ROWS
     }
 
+    /// The indices of triangle `k`'s corner normals, when it is smooth.
+    fn corner_normals(&self, k: u32) -> Option<[u32; 3]> {
+        self.normals.as_ref().and_then(|n| n.1[k as usize])
+    }
+
     /// Whether each corner's normal is its vertex's (normal k at vertex k), or there are
     /// none: the statement then gives one normal a vertex.
     fn normals_by_vertex(&self) -> bool {
-        self.normals
-            .as_ref()
-            .is_none_or(|n| n.1.as_slice() == self.triangles.as_slice())
+        self.normals.as_ref().is_none_or(|n| {
+            n.1.iter()
+                .zip(self.triangles.iter())
+                .all(|(c, t)| c.as_ref() == Some(t))
+        })
     }
 
     /// How many triangles the subtree of `node` holds.
@@ -517,7 +562,8 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
     ) -> Result<Vec3<S>, ArithError> {
         let k = face.map_or(0, |f| f.0);
         let triangle = self.triangle(k);
-        let Some(smooth) = &self.normals else {
+        let Some((normals, Some(corners))) = self.normals.as_ref().map(|n| (&n.0, n.1[k as usize]))
+        else {
             return triangle.normal_at(point, None, formulas);
         };
         // The point's barycentric coordinates: point − p1 = u·e1 + v·e2.
@@ -528,8 +574,7 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
         let denominator = d00.clone() * &d11 - &(d01.clone() * &d01);
         let u = (d11 * &d20 - &(d01.clone() * &d21)).checked_div(&denominator)?;
         let v = (d00 * &d21 - &(d01 * &d20)).checked_div(&denominator)?;
-        let corners = smooth.1[k as usize];
-        let [n1, n2, n3] = corners.map(|i| &smooth.0[i as usize]);
+        let [n1, n2, n3] = corners.map(|i| &normals[i as usize]);
         let rest = S::from_i64(1) - &u - &v;
         n2.scale(&u)
             .add(&n3.scale(&v))
@@ -537,23 +582,31 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
             .normalized()
     }
 
-    fn flat(&self, _: Option<Face>) -> bool {
-        self.normals.is_none()
+    fn flat(&self, face: Option<Face>) -> bool {
+        match face {
+            Some(Face(k)) => self.corner_normals(k).is_none(),
+            None => self.normals.is_none(),
+        }
     }
 
     fn normal_parts(&self) -> Vec<NormalPart<S>> {
-        if self.normals.is_some() {
-            // Interpolated normals turn from point to point.
-            return vec![NormalPart::every_direction(
-                (0..self.triangles.len() as u32).map(Face).collect(),
-            )];
-        }
-        (0..self.triangles.len() as u32)
+        // The smooth triangles' interpolated normals turn from point to point; each flat
+        // triangle has its one normal.
+        let (smooth, flat): (Vec<u32>, Vec<u32>) =
+            (0..self.triangles.len() as u32).partition(|&k| self.corner_normals(k).is_some());
+        let mut parts: Vec<NormalPart<S>> = flat
+            .into_iter()
             .map(|k| {
                 let [p1, p2, p3] = self.triangle(k).vertices;
                 NormalPart::flat(vec![Face(k)], p3.sub(&p1).cross(&p2.sub(&p1)))
             })
-            .collect()
+            .collect();
+        if !smooth.is_empty() {
+            parts.push(NormalPart::every_direction(
+                smooth.into_iter().map(Face).collect(),
+            ));
+        }
+        parts
     }
 
     fn face_name(&self, _: Face) -> Option<&'static str> {
@@ -670,7 +723,7 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
                 .iter()
                 .rev()
                 .find(|(first, _)| *first <= k)
-                .map(|(_, n)| n.clone())
+                .map(|(_, n)| policy.text(n))
         };
         let ignored_lines = self
             .source
@@ -693,25 +746,35 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
                 .collect::<Vec<_>>()
         };
         let by_vertex = self.normals_by_vertex();
+        let smooth_count = (0..self.triangles.len() as u32)
+            .filter(|&k| self.corner_normals(k).is_some())
+            .count();
+        let mixed = smooth_count != 0 && smooth_count != self.triangles.len();
+        let partial: Vec<String> = self
+            .source
+            .as_ref()
+            .map(|s| s.partial_normals.iter().map(u32::to_string).collect())
+            .unwrap_or_default();
         let listing = listed.then(|| {
             json!({
                 "vertices": numbered(&self.vertices),
                 "faces": self.triangles.iter().enumerate().map(|(k, t)| json!({
                     "number": (k + 1).to_string(),
                     "corners": corners(t),
-                    "normals": self.normals.as_ref().filter(|_| !by_vertex).map(|n| corners(&n.1[k])),
+                    "normals": self.corner_normals(k as u32).filter(|_| !by_vertex).map(|c| corners(&c)),
+                    "flat": mixed && self.corner_normals(k as u32).is_none(),
                 })).collect::<Vec<_>>(),
                 "normals": self.normals.as_ref().map(|n| numbered(&n.0)),
                 "normals_by_vertex": by_vertex,
             })
         });
-        json!({
+        let mut view = json!({
             "listing": listing,
             "triangles": self.triangles.len().to_string(),
             "vertices": self.vertices.len().to_string(),
-            "smooth": self.normals.is_some(),
-            "file": self.source.as_ref().map(|s| s.file.clone()),
-            "ignored": self.source.as_ref().map(|s| s.ignored.iter().map(|(k, n)| json!({"keyword": k, "lines": n})).collect::<Vec<_>>()),
+            "smooth": smooth_count == self.triangles.len(),
+            "file": self.source.as_ref().map(|s| policy.text(&s.file)),
+            "ignored": self.source.as_ref().map(|s| s.ignored.iter().map(|(k, n)| json!({"keyword": policy.text(k), "lines": n})).collect::<Vec<_>>()),
             "ignored_lines": ignored_lines.to_string(),
             "has_ignored": ignored_lines > 0,
             "box_min": policy.vector(&root.min),
@@ -748,7 +811,14 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
                     "t": w.t.as_ref().map(|x| policy.number(x)),
                 })
             }),
-        })
+        });
+        // How the triangles' normals are given (smooth, flat, or both kinds).
+        view["mixed"] = json!(mixed);
+        view["smooth_count"] = json!(smooth_count.to_string());
+        view["flat_count"] = json!((self.triangles.len() - smooth_count).to_string());
+        view["partial_lines"] = json!(partial.join(", "));
+        view["partial_count"] = json!(partial.len());
+        view
     }
 }
 
@@ -842,7 +912,10 @@ impl ShapeSpec for Mesh {
             )));
         };
         let span = data.span();
-        Mesh::new(data.into_inner()).map_err(|e| params.error_at(&span, &e))
+        Mesh::new(data.into_inner()).map_err(|e| match e.file {
+            Some(_) => e,
+            None => params.error_at(&span, &e.message),
+        })
     }
 
     /// The counts, and for a teaching mesh (as the statement lists it) its vertices, its

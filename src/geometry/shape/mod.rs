@@ -472,6 +472,9 @@ pub trait ShowNumbers {
     fn vector<S: Scalar>(&self, v: &Vec3<S>) -> serde_json::Value;
     /// A number as LaTeX alone.
     fn tex<S: Scalar>(&self, x: &S) -> String;
+    /// Text a shape read from a file (an obj model's `o`/`g` name, its file name), made
+    /// safe for the document's format: a shape never puts such text into a view raw.
+    fn text(&self, raw: &str) -> serde_json::Value;
 }
 
 /// A vector as plain text with Unicode symbols: `(3, −√2/2, 0)`.

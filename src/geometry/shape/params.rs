@@ -19,6 +19,8 @@ pub type Point = Spanned<Vec3<Exact>>;
 /// when it has one.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ParamError {
+    /// The file the place is in, when it is not the problem file (a mesh's obj model).
+    pub file: Option<String>,
     /// (line, column), from 1.
     pub at: Option<(usize, usize)>,
     pub message: String,
@@ -57,8 +59,10 @@ pub trait ShapeParams {
     fn error_at(&self, span: &Range<usize>, message: &str) -> ParamError;
 }
 
-/// Smooth normals: the normals, and each triangle's corners' indices into them.
-pub type CornerNormals<S> = (Vec<Vec3<S>>, Vec<[u32; 3]>);
+/// Normals given at the corners: the normals, and for each triangle its three corners'
+/// indices into them, or none for a triangle read flat (an obj face without normals, or
+/// with normals at some corners only). A mesh may mix smooth and flat triangles.
+pub type CornerNormals<S> = (Vec<Vec3<S>>, Vec<Option<[u32; 3]>>);
 
 /// A mesh's geometry as a problem file or an obj file gives it, before its hierarchy.
 #[derive(Clone, Debug, PartialEq)]
@@ -66,8 +70,7 @@ pub struct MeshData {
     pub vertices: Vec<Vec3<Exact>>,
     /// 0-based vertex indices.
     pub triangles: Vec<[u32; 3]>,
-    /// One normal per corner of each triangle, when smooth: the normals and each corner's
-    /// index into them.
+    /// The normals at the triangles' corners, when any triangle gives them.
     pub normals: Option<CornerNormals<Exact>>,
     /// The names of runs of triangles (obj `g` and `o`): the first triangle of each run.
     pub names: Vec<(u32, String)>,
@@ -80,6 +83,13 @@ pub struct MeshData {
 pub struct MeshSource {
     /// The file's name as the problem file gives it.
     pub file: String,
+    /// The file as messages name it (its path from the working folder).
+    pub shown: String,
     /// Lines ignored, by their keyword, in the order first met: ("vt", 12), ("s", 1).
     pub ignored: Vec<(String, usize)>,
+    /// The line (from 1) of the face each triangle comes from, in the triangles' order.
+    pub lines: Vec<u32>,
+    /// The lines of the faces that give normals at some corners and not at others, read
+    /// flat.
+    pub partial_normals: Vec<u32>,
 }
