@@ -31,6 +31,27 @@ pub(super) fn run(args: cli::VariantsArgs) -> Result<(), Failure> {
             )
         })
         .collect();
+    // The obj models the variants read, copied beside them: each variant's `file` names
+    // its model relative to itself, as it did beside the template.
+    let base = template.parent().unwrap_or(Path::new(""));
+    let mut models: Vec<String> = Vec::new();
+    for v in &variants {
+        for file in v.model_files() {
+            if !models.contains(&file) {
+                models.push(file);
+            }
+        }
+    }
+    for file in models {
+        let normal = Path::new(&file)
+            .components()
+            .filter(|c| !matches!(c, std::path::Component::CurDir))
+            .collect::<PathBuf>();
+        let shown = base.join(&normal).display().to_string();
+        let bytes = input::read_bytes(&base.join(&normal), crate::problem::MAX_MODEL_BYTES)
+            .map_err(|e| bad_input(e.message(&shown, "obj model")))?;
+        files.push((normal.display().to_string(), bytes));
+    }
     let class_format = match format {
         cli::VariantsFormat::Moodle | cli::VariantsFormat::Exercise => None,
         cli::VariantsFormat::Md => Some(document::Format::Markdown),
@@ -76,7 +97,14 @@ pub(super) fn run(args: cli::VariantsArgs) -> Result<(), Failure> {
         .iter()
         .map(|(n, b)| (n.clone(), b.as_slice()))
         .collect();
-    write_all(&output, "variants", &refs, force, &[&template])?;
+    // One set per format: a class's Markdown key and its Moodle quiz side by side; the
+    // variants' problem files, which both write, go with the latest.
+    let set = format!(
+        "variants {}",
+        clap::ValueEnum::to_possible_value(&format)
+            .map_or_else(String::new, |v| v.get_name().to_owned())
+    );
+    write_all(&output, &set, &refs, force, &[&template])?;
     for (name, _) in &files {
         say!("{}", shown_path(&output.join(name)));
     }

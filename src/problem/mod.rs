@@ -34,4 +34,4 @@ mod reader;
 pub use crate::geometry::shape::Point;
 pub use examples::{EXAMPLES, SITUATION_A_TOML};
 pub use model::*;
-pub use reader::Params;
+pub use reader::{MAX_MODEL_BYTES, Params};

@@ -528,3 +528,158 @@ fn a_template_may_move_a_group_and_an_instance() {
     }
     assert_eq!(seen.len(), 4, "the four placements, each once");
 }
+
+/// A template whose statement names its picked numbers by fields.
+const NAMED: &str = "title = { fr = \"Sphère tournée de {{ rotate_z }}°\", en = \"A sphere turned by {{ rotate_z }}°\" }\n\
+statement = { fr = \"La sphère unité, tournée de θz = {{ rotate_z }}° puis centrée en ({{ translate_x }} ; {{ k }} ; 0), est visée depuis r₀ = ({{ origin_x }} ; 4 ; 0).\", en = \"The unit sphere, turned by θz = {{ rotate_z }}° and centred at ({{ translate_x }}, {{ k }}, 0), is aimed at from r₀ = ({{ origin_x }}, 4, 0).\" }\n\
+[object]\nshape = \"sphere\"\n\
+rotate = [0, 0, { pick = [0, 30, 60, 90] }]\n\
+translate = [{ range = [-3, 3] }, { pick = [\"1/2\", 1], name = \"k\" }, 0]\n\
+[ray]\norigin = [{ range = [5, 7] }, 4, 0]\ndirection = [-1, -1, 0]\n";
+
+#[test]
+fn every_variant_states_its_own_numbers() {
+    let variants = generate(NAMED, "named.toml", 30, 7).unwrap();
+    let mut angles = std::collections::BTreeSet::new();
+    for v in &variants {
+        // The variant's own numbers, read back from its problem file.
+        let file: toml::Table = toml::from_str(&v.toml).unwrap();
+        let object = file["object"].as_table().unwrap();
+        let angle = object["rotate"][2].as_integer().unwrap();
+        let x = object["translate"][0].as_integer().unwrap();
+        let k = match &object["translate"][1] {
+            toml::Value::String(s) if s == "1/2" => "1/2".to_owned(),
+            other => other.as_integer().unwrap().to_string(),
+        };
+        let origin = file["ray"]["origin"][0].as_integer().unwrap();
+        angles.insert(angle);
+        let statement = file["statement"]["fr"].as_str().unwrap();
+        assert_eq!(
+            statement,
+            format!(
+                "La sphère unité, tournée de θz = {angle}° puis centrée en ({x} ; {k} ; 0), est visée depuis r₀ = ({origin} ; 4 ; 0)."
+            )
+        );
+        assert_eq!(
+            file["title"]["en"].as_str().unwrap(),
+            format!("A sphere turned by {angle}°")
+        );
+        assert!(!v.toml.contains("{{"), "{}", v.toml);
+        // What the documents read is the problem's own text.
+        assert_eq!(
+            v.title(raysteps::problem::Lang::Fr).unwrap(),
+            format!("Sphère tournée de {angle}°")
+        );
+    }
+    assert!(angles.len() > 1, "the picks change the angle: {angles:?}");
+}
+
+#[test]
+fn the_key_and_pages_of_a_class_carry_each_variants_statement() {
+    let dir = tempfile::tempdir().unwrap();
+    let template = dir.path().join("named.toml");
+    std::fs::write(&template, NAMED).unwrap();
+    let out = dir.path().join("class");
+    for format in ["md", "exercise"] {
+        let o = common::raysteps_command()
+            .args([
+                "variants",
+                template.to_str().unwrap(),
+                "--count",
+                "6",
+                "--seed",
+                "3",
+            ])
+            .args(["--no-figure", "--force", "--format", format, "-o"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let key = std::fs::read_to_string(out.join("key.md")).unwrap();
+    for n in 1..=6 {
+        let toml: toml::Table = toml::from_str(
+            &std::fs::read_to_string(out.join(format!("variant-{n:02}.toml"))).unwrap(),
+        )
+        .unwrap();
+        let statement = toml["statement"]["fr"].as_str().unwrap();
+        let angle = toml["object"]["rotate"][2].as_integer().unwrap();
+        assert!(statement.contains(&format!("θz = {angle}°")), "{statement}");
+        assert!(
+            key.contains(statement),
+            "variant {n}'s statement is not in the key"
+        );
+        let page = std::fs::read_to_string(out.join(format!("exercise-{n:02}.html"))).unwrap();
+        assert!(
+            page.contains(&format!("θz = {angle}°")),
+            "variant {n}'s page"
+        );
+    }
+}
+
+#[test]
+fn a_statement_that_writes_a_picked_number_is_refused_at_its_place() {
+    let stale = "statement = \"La sphère tournée de θz = 45°.\"\n[object]\nshape = \"sphere\"\n\
+                 rotate = [0, 0, { pick = [0, 30, 45, 60] }]\n[ray]\norigin = [5, 0, 0]\ndirection = [-1, 0, 0]\n";
+    let e = generate(stale, "stale.toml", 3, 1).unwrap_err().to_string();
+    assert!(e.starts_with("stale.toml:1:40: "), "{e}");
+    assert!(e.contains("45") && e.contains("{{ rotate_z }}"), "{e}");
+    // A number no pick takes is the template's own, and stays.
+    let fine = stale.replace("θz = 45°", "un rayon de 5 cm");
+    generate(&fine, "fine.toml", 3, 1).unwrap();
+    // A field naming nothing picked.
+    let unknown = "statement = \"θz = {{ rotate_y }}°\"\n[object]\nshape = \"sphere\"\n\
+                   rotate = [0, 0, { pick = [0, 30] }]\n[ray]\norigin = [5, 0, 0]\ndirection = [-1, 0, 0]\n";
+    let e = generate(unknown, "unknown.toml", 2, 1)
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("unknown.toml:1:19: "), "{e}");
+    assert!(e.contains("rotate_z"), "the picked names are listed: {e}");
+}
+
+#[test]
+fn a_mesh_templates_class_holds_its_model_and_every_variant_solves() {
+    let dir = tempfile::tempdir().unwrap();
+    let examples = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    std::fs::copy(examples.join("pyramid.obj"), dir.path().join("pyramid.obj")).unwrap();
+    let template = dir.path().join("mesh-template.toml");
+    std::fs::write(
+        &template,
+        "[object]\nshape = \"mesh\"\nfile = \"pyramid.obj\"\n\
+         translate = [{ range = [-1, 1] }, 0, 0]\n\
+         [ray]\norigin = [0, 0.25, -5]\ndirection = [0, 0, 1]\n",
+    )
+    .unwrap();
+    let out = dir.path().join("class");
+    let o = common::raysteps_command()
+        .args([
+            "variants",
+            template.to_str().unwrap(),
+            "--count",
+            "3",
+            "--seed",
+            "1",
+        ])
+        .args(["--no-figure", "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        std::fs::read(out.join("pyramid.obj")).unwrap(),
+        std::fs::read(examples.join("pyramid.obj")).unwrap()
+    );
+    for n in 1..=3 {
+        let variant = out.join(format!("variant-{n:02}.toml"));
+        let o = common::raysteps_command()
+            .args(["solve", "--format", "json"])
+            .arg(&variant)
+            .output()
+            .unwrap();
+        assert!(
+            o.status.success(),
+            "variant {n}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+}
