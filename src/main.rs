@@ -1,5 +1,6 @@
 //! The `raysteps` binary: parse the command line, run the library, print errors once.
-//! Exit status: 0 on success, 2 for bad input or usage, 1 for anything else.
+//! Exit status: 0 on success, 2 for bad input or usage, 1 for anything else; 128 + the
+//! signal's number when SIGTERM, SIGINT or SIGHUP ends it (its staging folders removed).
 //!
 //! Limits, so that no input can exhaust the machine: every input is read through
 //! `raysteps::input` (at most 1 MiB, a device or FIFO at most 3 s); a command has
@@ -28,7 +29,37 @@ static ALLOCATOR: raysteps::limits::Ceiling =
 /// stopped only past this many times its budget.
 const WALL_FACTOR: u32 = 30;
 
+/// SIGTERM, SIGINT and SIGHUP are taken by one thread of their own (blocked in every
+/// other thread, which inherit the mask): on one, the staging folders still being filled
+/// are removed and pdflatex's process groups ended, and the process exits 128 + the
+/// signal's number, as a shell reports a process a signal ended.
+#[cfg(unix)]
+fn end_cleanly_on_signals() {
+    // SAFETY: sigset_t is plain data, filled by sigemptyset and sigaddset; the mask is
+    // set before any other thread exists.
+    unsafe {
+        let mut set: libc::sigset_t = std::mem::zeroed();
+        libc::sigemptyset(&mut set);
+        for signal in [libc::SIGTERM, libc::SIGINT, libc::SIGHUP] {
+            libc::sigaddset(&mut set, signal);
+        }
+        if libc::pthread_sigmask(libc::SIG_BLOCK, &set, std::ptr::null_mut()) != 0 {
+            return;
+        }
+        std::thread::spawn(move || {
+            let mut signal: libc::c_int = 0;
+            if libc::sigwait(&set, &mut signal) == 0 {
+                raysteps::output::abandon_staging();
+                raysteps::document::pdflatex::end_all_if_free();
+                std::process::exit(128 + signal);
+            }
+        });
+    }
+}
+
 fn main() -> ExitCode {
+    #[cfg(unix)]
+    end_cleanly_on_signals();
     // At the memory ceiling, as at the time budget, no pdflatex outlives raysteps.
     ALLOCATOR.on_stop(raysteps::document::pdflatex::end_all_if_free);
     let cli = match Cli::try_parse() {
@@ -124,8 +155,10 @@ fn main() -> ExitCode {
         }
     };
     // Nothing started for this command outlives it: pdflatex's process groups end and
-    // their folders go, whether the work finished or was stopped.
+    // their folders go, whether the work finished or was stopped, and a staging folder
+    // the stopped work was filling goes too.
     raysteps::document::pdflatex::end_all();
+    raysteps::output::abandon_staging();
     match outcome {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {

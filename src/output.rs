@@ -307,7 +307,13 @@ pub fn publish(how: &Publish<'_>, files: &[OutputFile<'_>]) -> Result<(), WriteE
             }],
         })?;
     }
-    match fs::rename(staging.path(), dir) {
+    // Renamed under the registry's lock, as a signal's clean-up removes staging folders
+    // under it: never a folder half removed and renamed into place.
+    let renamed = {
+        let _live = live();
+        fs::rename(staging.path(), dir)
+    };
+    match renamed {
         Ok(()) => {
             staging.release();
             sync_dir(&parent);
@@ -665,6 +671,7 @@ impl Staging {
         let dir = builder.tempdir_in(parent).map_err(io_at(parent))?;
         let lock = File::open(dir.path()).map_err(io_at(dir.path()))?;
         lock.lock().map_err(io_at(dir.path()))?;
+        live().push((dir.path().to_path_buf(), false));
         Ok(Staging {
             dir: Some(dir),
             _lock: lock,
@@ -716,10 +723,19 @@ impl Staging {
         let marker = Marker { files, obsolete };
         let path = self.path().join(COMPLETE_MARKER);
         let json = serde_json::to_vec(&marker).expect("a marker serialises");
+        // Marked complete under the registry's lock: a signal's clean-up either removes
+        // the folder before its marker (the old set stays) or leaves it marked.
+        let mut live = live();
         File::create_new(&path)
             .and_then(|mut f| f.write_all(&json).and_then(|()| f.sync_all()))
             .map_err(io_at(&path))?;
         sync_dir(self.path());
+        let here = self.path().to_path_buf();
+        for (p, complete) in live.iter_mut() {
+            if *p == here {
+                *complete = true;
+            }
+        }
         Ok(())
     }
 
@@ -727,13 +743,47 @@ impl Staging {
     fn finish(mut self) -> Result<(), WriteError> {
         let dir = self.dir.take().expect("staging folder present");
         let path = dir.path().to_path_buf();
+        live().retain(|(p, _)| *p != path);
         dir.close().map_err(io_at(&path))
     }
 
     /// The folder was renamed into place: nothing is left to remove.
     fn release(mut self) {
         if let Some(dir) = self.dir.take() {
+            let path = dir.path().to_path_buf();
+            live().retain(|(p, _)| *p != path);
             let _ = dir.keep();
+        }
+    }
+}
+
+/// The staging folders this process is writing, each with whether it is marked complete.
+static LIVE: std::sync::Mutex<Vec<(PathBuf, bool)>> = std::sync::Mutex::new(Vec::new());
+
+/// Removes the staging folders this process is still filling, before it ends on a signal
+/// (SIGTERM, SIGINT, SIGHUP): a folder marked complete is left for the next run to finish
+/// (its renames may be under way). No other staging folder is made or marked complete
+/// after this returns: the registry stays locked until the process ends.
+pub fn abandon_staging() {
+    let live = LIVE.lock().unwrap_or_else(|e| e.into_inner());
+    for (path, complete) in live.iter() {
+        if !complete {
+            let _ = fs::remove_dir_all(path);
+        }
+    }
+    // Held until the process ends: a run between its marker and its renames waits here.
+    std::mem::forget(live);
+}
+
+fn live() -> std::sync::MutexGuard<'static, Vec<(PathBuf, bool)>> {
+    LIVE.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+impl Drop for Staging {
+    fn drop(&mut self) {
+        if let Some(dir) = &self.dir {
+            let path = dir.path().to_path_buf();
+            live().retain(|(p, _)| *p != path);
         }
     }
 }

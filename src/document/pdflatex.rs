@@ -95,8 +95,8 @@ fn command(dir: &Path) -> std::process::Command {
     {
         use std::os::unix::process::CommandExt;
         command.process_group(0);
-        // SAFETY: between fork and exec only setrlimit runs, which is async-signal-safe
-        // and allocates nothing.
+        // SAFETY: between fork and exec only setrlimit and sigprocmask run, which are
+        // async-signal-safe and allocate nothing.
         unsafe {
             // What the command has left of its own budget, when less.
             let seconds = crate::limits::cpu_left()
@@ -109,6 +109,11 @@ fn command(dir: &Path) -> std::process::Command {
                 if libc::setrlimit(libc::RLIMIT_CPU, &limit) != 0 {
                     return Err(std::io::Error::last_os_error());
                 }
+                // raysteps takes its signals on one thread (the mask every thread
+                // inherits); pdflatex gets them as any program does.
+                let mut none: libc::sigset_t = std::mem::zeroed();
+                libc::sigemptyset(&mut none);
+                libc::sigprocmask(libc::SIG_SETMASK, &none, std::ptr::null_mut());
                 Ok(())
             });
         }

@@ -637,3 +637,71 @@ fn a_single_file_leaves_no_manifest() {
         .collect();
     assert_eq!(names, ["figure.png"]);
 }
+
+#[test]
+fn sigterm_while_a_class_is_written_removes_its_staging_folder() {
+    // A class of 300 variants is staged file by file, each flushed to disk, for some tens
+    // of milliseconds: the folder is watched for the staging folder, and SIGTERM sent as
+    // soon as it appears. The run ends at once, as a terminated process (143), and
+    // leaves neither the class nor a hidden partial staging folder.
+    let dir = tempfile::tempdir().unwrap();
+    let class = dir.path().join("class");
+    let staging = || {
+        std::fs::read_dir(dir.path()).unwrap().flatten().any(|e| {
+            e.file_name()
+                .to_string_lossy()
+                .starts_with(".raysteps-staging-")
+        })
+    };
+    let mut caught = 0;
+    for _ in 0..6 {
+        let _ = std::fs::remove_dir_all(&class);
+        let mut child = crate::common::raysteps_command()
+            .args(["variants", &template(), "--count", "300", "--seed", "5"])
+            .args(["--no-figure", "-o"])
+            .arg(&class)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        let start = Instant::now();
+        let mut seen = false;
+        while start.elapsed() < Duration::from_secs(120) {
+            if staging() {
+                seen = true;
+                // SAFETY: kill has no memory preconditions.
+                unsafe {
+                    libc::kill(child.id() as i32, libc::SIGTERM);
+                }
+                break;
+            }
+            if child.try_wait().unwrap().is_some() {
+                break;
+            }
+        }
+        let status = child.wait().unwrap();
+        if !seen {
+            continue;
+        }
+        eprintln!("SIGTERM sent while staging: {status:?}");
+        caught += 1;
+        use std::os::unix::process::ExitStatusExt;
+        // Terminated in the midst of writing: 143; or it had just finished its renames.
+        if status.code() == Some(143) {
+            assert!(!staging(), "a staging folder was left after SIGTERM");
+            assert!(
+                !class.exists(),
+                "a class folder appeared although the run was ended"
+            );
+        } else {
+            assert!(status.success() || status.signal().is_none(), "{status:?}");
+        }
+        if caught >= 2 {
+            break;
+        }
+    }
+    assert!(
+        caught >= 1,
+        "the staging folder was never seen while the class was written"
+    );
+}
