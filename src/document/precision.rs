@@ -10,8 +10,9 @@ use crate::solve::{SolveError, Subject};
 /// which it says in a note.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Fallback {
-    /// An angle without an exact cosine and sine, in degrees as written.
-    Angle(String),
+    /// An angle without an exact cosine and sine, in degrees as written, and whether it has
+    /// one in square roots that raysteps does not build (see `exact::NoExactForm`).
+    Angle(String, bool),
     /// The exact numbers grow past the exact engine's limits (what ran out: "a radicand",
     /// "more than 16 square roots").
     ExactLimits(String),
@@ -45,13 +46,13 @@ pub fn choose_for(
             file: options.file.clone(),
             place: *place,
             message: tr!(
-                "{reason}; use --precision f64 or auto, or an angle that is a multiple of 1.5°",
+                "{reason}; use --precision f64 or auto, or an angle that is a multiple of 1.5° or of one of its halves (0.75°, 0.375°, …)",
                 reason = e
             ),
         }
         .into()),
         (Precision::Auto, Some((_, e))) => {
-            Ok((Precision::F64, Some(Fallback::Angle(e.degrees.clone()))))
+            Ok((Precision::F64, Some(Fallback::Angle(e.degrees.clone(), e.constructible))))
         }
     }
 }

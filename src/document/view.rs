@@ -722,6 +722,9 @@ pub struct HeadView {
     /// the format) that has no exact cosine and sine; the catalogue's `precision_note`
     /// says why.
     pub precision_note: Option<String>,
+    /// That angle has a cosine in square roots, only not one raysteps builds
+    /// (`precision_note_constructible`); else it has none.
+    pub angle_constructible: bool,
     /// When exact mode ran past its limits under `--precision auto`: what ran out; the
     /// catalogue's `precision_note_limits` says the document is in f64 for it.
     pub exact_limits: Option<String>,
@@ -746,7 +749,7 @@ impl HeadView {
     ) -> HeadView {
         use crate::document::precision::Fallback;
         let (angle, limits) = match note {
-            Some(Fallback::Angle(a)) => (Some(a), None),
+            Some(Fallback::Angle(a, constructible)) => (Some((a, constructible)), None),
             // What ran out, in the document's language.
             Some(Fallback::ExactLimits(what)) => (
                 None,
@@ -766,8 +769,9 @@ impl HeadView {
             figure: None,
             precision,
             exact_limits: limits,
-            precision_note: angle.map(|degrees| match Exact::parse(&degrees) {
-                Ok(angle) => format!("${}^\\circ$", angle.to_latex()),
+            angle_constructible: angle.as_ref().is_some_and(|(_, c)| *c),
+            precision_note: angle.map(|(degrees, _)| match Exact::parse(&degrees) {
+                Ok(angle) => format!("${}$", angle_tex(&angle, lang == Lang::Fr)),
                 Err(_) => format!("{}°", (escape.title)(&degrees)),
             }),
             decision_uncertain: false,
@@ -863,8 +867,26 @@ impl FigureMarks {
     }
 }
 
-fn angle_tex(a: &Exact) -> String {
-    format!("{}^\\circ", a.to_latex())
+/// An angle in degrees as LaTeX: a decimal when it is one exactly (`22{,}5^\circ`, not
+/// `\frac{45}{2}^\circ`), else its exact form.
+fn angle_tex(a: &Exact, decimal_comma: bool) -> String {
+    format!("{}^\\circ", angle_number(a, decimal_comma))
+}
+
+/// A number of degrees as LaTeX: its decimal when the decimal is the value.
+fn angle_number(a: &Exact, decimal_comma: bool) -> String {
+    if a.is_rational() {
+        let d = a.to_decimal(24);
+        let text = d.format(false, '.');
+        if !text.contains('e') && Exact::parse(&text).is_ok_and(|x| x == *a) {
+            return if decimal_comma {
+                text.replace('.', "{,}")
+            } else {
+                text
+            };
+        }
+    }
+    a.to_latex()
 }
 
 fn triple_tex(v: &[Exact], policy: &DisplayPolicy) -> String {
@@ -892,7 +914,7 @@ impl DocumentView {
                     (kind, symbol, p.clone(), format!("{symbol} = {p}"))
                 };
                 let rotation = |kind, symbol, angle_name: &str, a: &Exact| {
-                    let a = angle_tex(a);
+                    let a = angle_tex(a, policy.decimal_comma);
                     (
                         kind,
                         symbol,

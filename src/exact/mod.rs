@@ -388,8 +388,9 @@ impl Exact {
     }
 
     /// Exact cosine and sine of an angle in degrees, for every multiple of 1.5° (which
-    /// includes every multiple of 3°, 7.5°, 15°, 22.5°); other angles have no form in
-    /// square roots here and answer [`NoExactForm`].
+    /// includes every multiple of 3°, 7.5°, 15°, 22.5°) and of its halves down to
+    /// 1.5°/2⁶; other angles answer [`NoExactForm`], which says whether they have a form
+    /// in square roots at all.
     pub fn cos_sin_deg(degrees: &Exact) -> Result<(Exact, Exact), NoExactForm> {
         trig::cos_sin_deg(degrees)
     }

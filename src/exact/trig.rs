@@ -8,7 +8,12 @@
 //! - the rest as 7.5° + a multiple of 3°;
 //!
 //! folded into 0°–45° by the symmetries of the circle, so the familiar angles come out in
-//! their familiar form. Other angles (37°, irrational ones) answer [`NoExactForm`].
+//! their familiar form. An angle k·1.5°/2ᵐ (0.75°, 11.25° = 45°/4, 0.1875°) is halved m
+//! times from a multiple of 1.5° by the half-angle formulas, cos(θ/2) = ±√((1 + cos θ)/2)
+//! (cos 11.25° = √(2 + √(2 + √2))/2), up to [`MAX_HALVINGS`] times. Other angles answer
+//! [`NoExactForm`], saying why: 37° and the irrational angles have no cosine in square
+//! roots at all; an angle such as 360°/17, which has one (Gauss), is not among those
+//! raysteps builds.
 
 use std::fmt;
 
@@ -17,20 +22,51 @@ use num_traits::ToPrimitive;
 
 use super::{Exact, Rational};
 
+/// The most times a multiple of 1.5° is halved for an exact angle: 1.5°/2⁶ = 0.0234375°.
+pub const MAX_HALVINGS: u32 = 6;
+
 /// The angle has no exact cosine and sine here; the caller falls back to floating point.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct NoExactForm {
     /// The angle as written, in degrees.
     pub degrees: String,
+    /// Whether its cosine has a form in square roots at all (a constructible angle:
+    /// a rational number of degrees whose fraction of a turn has a denominator of a power
+    /// of 2 times distinct Fermat primes), only not one raysteps builds.
+    pub constructible: bool,
 }
 
 impl fmt::Display for NoExactForm {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&tr!(
-            "{degrees}° has no exact cosine and sine in square roots (exact angles are the multiples of 1.5°)",
-            degrees = self.degrees
-        ))
+        f.write_str(&if self.constructible {
+            tr!(
+                "{degrees}° has a cosine in square roots, but not one raysteps builds (it builds the multiples of 1.5°, halved at most {MAX_HALVINGS} times)",
+                degrees = self.degrees,
+                MAX_HALVINGS
+            )
+        } else {
+            tr!(
+                "{degrees}° has no exact cosine and sine in square roots",
+                degrees = self.degrees
+            )
+        })
     }
+}
+
+/// Whether an angle of `q` degrees is constructible: q/360 = a/b in lowest terms with b a
+/// power of 2 times distinct Fermat primes (3, 5, 17, 257, 65537).
+fn constructible(q: &Rational) -> bool {
+    let turn = q / Rational::from_integer(360.into());
+    let mut b = turn.denom().clone();
+    while (&b % 2u32) == 0u32.into() {
+        b /= 2u32;
+    }
+    for p in [3u32, 5, 17, 257, 65537] {
+        if (&b % p) == 0u32.into() {
+            b /= p;
+        }
+    }
+    b == 1u32.into()
 }
 
 impl std::error::Error for NoExactForm {}
@@ -39,20 +75,55 @@ impl std::error::Error for NoExactForm {}
 const TURN: i64 = 240;
 
 pub(super) fn cos_sin_deg(degrees: &Exact) -> Result<(Exact, Exact), NoExactForm> {
-    let no_form = || NoExactForm {
+    let no_form = |constructible| NoExactForm {
         degrees: degrees.to_unicode(),
+        constructible,
     };
-    let q = degrees.to_rational().ok_or_else(no_form)?;
+    let q = degrees.to_rational().ok_or_else(|| no_form(false))?;
+    // q = k·1.5°/2ᵐ: the units of 1.5°, a fraction whose denominator is 2ᵐ.
     let units = q * Rational::new(2.into(), 3.into());
-    if !units.is_integer() {
-        return Err(no_form());
+    let mut halvings = 0;
+    let mut denominator = units.denom().clone();
+    while (&denominator % 2u32) == 0u32.into() && halvings <= MAX_HALVINGS {
+        denominator /= 2u32;
+        halvings += 1;
     }
-    let k = units
+    if denominator != 1u32.into() || halvings > MAX_HALVINGS {
+        return Err(no_form(constructible(q)));
+    }
+    // k·1.5° reduced to a turn of 240·2ᵐ units of 1.5°/2ᵐ, then halved m times.
+    let scale = 1i64 << halvings;
+    let k = (units * Rational::from_integer(scale.into()))
         .to_integer()
-        .mod_floor(&TURN.into())
+        .mod_floor(&(TURN * scale).into())
         .to_i64()
         .expect("reduced modulo a full turn");
-    Ok(cos_sin_units(k))
+    crate::exact::within_limits(|| halved(k, halvings))
+        .ok()
+        .flatten()
+        .ok_or_else(|| no_form(true))
+}
+
+/// cos and sin of k·1.5°/2ᵐ for 0 ≤ k < 240·2ᵐ: of 2k·1.5°/2ᵐ halved, the signs by the
+/// angle's quadrant; `None` when a root grows past the exact engine's limits.
+fn halved(k: i64, m: u32) -> Option<(Exact, Exact)> {
+    if m == 0 {
+        return Some(cos_sin_units(k));
+    }
+    // The double angle, in units of 1.5°/2^(m−1), and its cosine.
+    let (cos_double, _) = halved(k % (TURN << (m - 1)), m - 1)?;
+    let half = Exact::ratio(1, 2);
+    let c = ((Exact::one() + &cos_double) * &half).sqrt().ok()?;
+    let s = ((Exact::one() - &cos_double) * &half).sqrt().ok()?;
+    // The angle k·1.5°/2ᵐ in [0°, 360°): its quadrant, in quarters of 60·2ᵐ units.
+    let quarter = 60i64 << m;
+    let (c, s) = match k / quarter {
+        0 => (c, s),
+        1 => (-c, s),
+        2 => (-c, -s),
+        _ => (c, -s),
+    };
+    Some((c, s))
 }
 
 /// cos and sin of k·1.5°, any integer k.

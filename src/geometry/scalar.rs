@@ -78,7 +78,7 @@ pub trait Scalar:
     fn checked_div(&self, rhs: &Self) -> Result<Self, ArithError>;
 
     /// cos and sin of an angle in degrees; the floats are exact at multiples of 90°
-    /// (cos 90° is 0, not 6.1e-17), `Exact` at multiples of 1.5°.
+    /// (cos 90° is 0, not 6.1e-17), `Exact` at multiples of 1.5° and of its halves.
     fn cos_sin_deg(degrees: &Exact) -> Result<(Self, Self), NoExactForm>;
 
     /// The value as the nearest f64.

@@ -6,7 +6,7 @@
 //! perpendicular to the line of sight its orientation is not a rotation (the image plane
 //! grows by 1/|left| across and along); the book's matrices are kept beside (`book`), for
 //! the document to show and for the student's mistake `book_left` to be reproduced. Generic over the scalar like the rest of the solver, exact where the half
-//! field of view has an exact tangent (every multiple of 1.5°).
+//! field of view has an exact tangent (every multiple of 1.5° and of its halves).
 //!
 //! It owns the camera's steps only; the ray it finds is worked against each object by the
 //! object solver (`solve_object`, the one-object correction).

@@ -149,7 +149,29 @@ fn an_angle_without_exact_form_falls_back_to_f64_with_a_note() {
         &["solve", &fixture("angle-37.toml"), "--lang", "en"],
         None,
     ));
-    assert!(md.contains("Computed in floating point (f64): the angle $37^\\circ$ has no exact"));
+    assert!(md.contains("Computed in double precision: the angle $37^\\circ$ has no exact"));
+    assert!(!md.contains("(f64)"), "no code word in the document: {md}");
+    // 360°/17 has a cosine in square roots (Gauss), not one raysteps builds: the note says
+    // that, not that it has none.
+    let dir = tempfile::tempdir().unwrap();
+    let gauss = dir.path().join("gauss.toml");
+    std::fs::write(
+        &gauss,
+        std::fs::read_to_string(fixture("angle-37.toml"))
+            .unwrap()
+            .replace("37", "\"360/17\""),
+    )
+    .unwrap();
+    let md = stdout(&raysteps(
+        &["solve", gauss.to_str().unwrap(), "--lang", "en"],
+        None,
+    ));
+    assert!(
+        md.contains(
+            "has a cosine and a sine in square roots, but not among those raysteps writes exactly"
+        ),
+        "{md}"
+    );
     // In French, the note is French too.
     let md = stdout(&raysteps(&["solve", &fixture("angle-37.toml")], None));
     assert!(
