@@ -671,8 +671,13 @@ pub struct HitShown {
     /// n_o · v_o > 0 (the back of a plane, a sphere from the inside).
     pub back_face: bool,
     /// The surface has a normal at the point (not at a cone's apex, where the book's
-    /// normal is the zero vector).
+    /// normal is the zero vector, nor where a mesh's interpolated normal vanishes).
     pub has_normal: bool,
+    /// On a triangle of a mesh: its number from 1, and its barycentric coordinates as
+    /// LaTeX `\left(u ; v\right)` (empty otherwise), for the sentence saying where a
+    /// smooth mesh's interpolated normal is zero.
+    pub triangle_number: String,
+    pub barycentric: String,
 }
 
 /// The shape's part of the text, rendered from its partial `shape/<name>.<fmt>`.
@@ -990,6 +995,23 @@ impl DocumentView {
                     back_face: h.normal_object.dot(&s.ray_object.direction).sign()
                         == std::cmp::Ordering::Greater,
                     has_normal: h.has_normal(),
+                    triangle_number: if s.shape.name() == "mesh" {
+                        (h.face.0 + 1).to_string()
+                    } else {
+                        String::new()
+                    },
+                    barycentric: h
+                        .barycentric
+                        .as_ref()
+                        .map(|[u, v]| {
+                            format!(
+                                "\\left({}{}{}\\right)",
+                                policy.shown(u).tex,
+                                policy.separator(),
+                                policy.shown(v).tex
+                            )
+                        })
+                        .unwrap_or_default(),
                     slides_cos: policy.shown(&cos),
                     slides_angle: if policy.decimal_comma {
                         angle_text.replace('.', "{,}")

@@ -66,6 +66,9 @@ impl fmt::Display for SolveError {
                 "a group's box cannot be tested" => tr!("a group's box cannot be tested"),
                 other => other.to_owned(),
             },
+            SolveError::NoNormal("mesh") => tr!(
+                "the ray meets the mesh where its corner normals cancel, and the surface has no normal; aim the ray elsewhere or change the normals"
+            ),
             SolveError::NoNormal(_) => tr!(
                 "the ray meets the cone at its apex, where the surface has no normal; aim the ray off the apex"
             ),

@@ -538,3 +538,24 @@ fn obj_names_are_text_in_every_format() {
     assert!(!md.contains('\u{1b}') && md.contains("\\u{1b}"), "{md}");
     assert!(md.contains("Cube\\_Cube.001"), "{md}");
 }
+
+#[test]
+fn a_smooth_meshs_normal_that_vanishes_is_said_so_not_called_an_apex() {
+    // Corner normals n1 = (0, 0, 1), n2 = n3 = (0, 0, −1): at u = v = 1/4 the interpolated
+    // normal n2/4 + n3/4 + n1/2 is zero (by hand). The ray along z through (1, 1, 0) meets
+    // the triangle (0, 0, 0), (4, 0, 0), (0, 4, 0) there.
+    let toml = "[object]\nshape = \"mesh\"\nvertices = [[0, 0, 0], [4, 0, 0], [0, 4, 0]]\nfaces = [[1, 2, 3]]\n\
+                normals = [[0, 0, 1], [0, 0, -1], [0, 0, -1]]\n[ray]\norigin = [1, 1, -5]\ndirection = [0, 0, 1]\n";
+    let input = Input::from_toml(toml, "zero.toml").unwrap();
+    let options = raysteps::document::Options {
+        lang: Some(raysteps::problem::Lang::En),
+        figure: false,
+        ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+    };
+    let md = raysteps::document::render_input_text(&input, &options).unwrap();
+    assert!(
+        md.contains("The mesh's interpolated normal is zero at the point, on triangle 1 at $(u,\\; v) = \\left(\\frac{1}{4},\\; \\frac{1}{4}\\right)$"),
+        "{md}"
+    );
+    assert!(!md.contains("apex"), "{md}");
+}

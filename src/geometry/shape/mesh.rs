@@ -576,10 +576,13 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
         let v = (d00 * &d21 - &(d01 * &d20)).checked_div(&denominator)?;
         let [n1, n2, n3] = corners.map(|i| &normals[i as usize]);
         let rest = S::from_i64(1) - &u - &v;
-        n2.scale(&u)
-            .add(&n3.scale(&v))
-            .add(&n1.scale(&rest))
-            .normalized()
+        let n = n2.scale(&u).add(&n3.scale(&v)).add(&n1.scale(&rest));
+        // Corner normals that cancel at the point: no normal there, the zero vector as for
+        // the cone's apex, which the correction says in words.
+        if n.is_zero() {
+            return Ok(n);
+        }
+        n.normalized()
     }
 
     fn flat(&self, face: Option<Face>) -> bool {
