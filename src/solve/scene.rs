@@ -184,7 +184,7 @@ fn solve_within_limits<S: Scalar>(
             Some(
                 shade::<S, Full>(
                     &hit.point_world,
-                    &hit.normal_world,
+                    (&hit.normal_world, hit.face),
                     &ray_direction,
                     r.object,
                     &media,

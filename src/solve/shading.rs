@@ -27,7 +27,8 @@ use std::cmp::Ordering;
 
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
-use crate::geometry::shape::Ray;
+use crate::geometry::shape::{Face, Ray};
+use crate::geometry::transform::normal_to_world;
 use crate::interval::{Interval, WideInterval};
 use crate::problem::Object;
 use crate::solve::groups::culling;
@@ -355,7 +356,7 @@ fn enclosure<S: Scalar>(x: &S) -> WideInterval {
 )]
 pub fn shade<S: Scalar, R: Record>(
     point: &Vec3<S>,
-    normal: &Vec3<S>,
+    (normal, face): (&Vec3<S>, Face),
     direction: &Vec3<S>,
     object: usize,
     media: &Media<S>,
@@ -372,6 +373,19 @@ pub fn shade<S: Scalar, R: Record>(
     } else {
         normal.clone()
     };
+    // The normal secondary rays leave along in a float mode: the surface's own where it
+    // differs from the shading normal (a smooth triangle's plane), else normalv.
+    let leave_along = if S::EXACT {
+        None
+    } else {
+        let prepared = &world.objects[object].prepared;
+        prepared.shape.geometric_normal(Some(face)).and_then(|n| {
+            normal_to_world(&prepared.world_to_object, &n)
+                .normalized()
+                .ok()
+        })
+    };
+    let leave_along = leave_along.as_ref().unwrap_or(&normalv);
     let colour = &surface_of.colour;
     let (ambient_k, diffuse_k, specular_k) = (
         &surface_of.ambient,
@@ -383,7 +397,7 @@ pub fn shade<S: Scalar, R: Record>(
     for light in &world.lights {
         let position = light.position.clone();
         let intensity = light.intensity.clone();
-        let origin = offset_origin(point, &normalv, error, &position.sub(point));
+        let origin = offset_origin(point, leave_along, error, &position.sub(point));
         let to_light = position.sub(&origin);
         let mut shadow = Vec::new();
         let mut shadowed = false;
@@ -514,7 +528,7 @@ pub fn shade<S: Scalar, R: Record>(
         let d = Vec3::<S>::zero().sub(&eyev);
         let dn = d.dot(&normalv);
         let reflectv = d.sub(&normalv.scale(&(dn.clone() + &dn)));
-        let origin = offset_origin(point, &normalv, error, &reflectv);
+        let origin = offset_origin(point, leave_along, error, &reflectv);
         Some(Box::new(follow::<S, R>(
             &origin, reflectv, reflective, world, depth,
         )?))
@@ -535,7 +549,7 @@ pub fn shade<S: Scalar, R: Record>(
             let direction = normalv
                 .scale(&(n_ratio.clone() * &cos_i - &cos_t))
                 .sub(&eyev.scale(&n_ratio));
-            let origin = offset_origin(point, &normalv, error, &direction);
+            let origin = offset_origin(point, leave_along, error, &direction);
             let ray = follow::<S, R>(&origin, direction, transparency.clone(), world, depth)?;
             (Some(cos_t), Some(ray))
         };
@@ -584,7 +598,7 @@ pub fn shade<S: Scalar, R: Record>(
     });
     Ok(Shading {
         point: point.clone(),
-        offset: offset_distance(&normalv, error),
+        offset: offset_distance(leave_along, error),
         eyev,
         normal: normal.clone(),
         inside,
@@ -791,7 +805,7 @@ pub fn follow<S: Scalar, R: Record>(
             };
             let there = shade::<S, R>(
                 &hit.point_world,
-                &hit.normal_world,
+                (&hit.normal_world, solutions[k].hits[i].face),
                 &direction,
                 k,
                 &media,

@@ -1137,3 +1137,71 @@ fn a_zero_specular_coefficient_gives_an_exact_zero() {
     assert!(s.colour[0].is_exact());
     assert_eq!(s.colour[0].exact, Exact::from(1));
 }
+
+/// The scene of a smooth triangle in the plane z = 0 (its own normal −z), lit by `light`,
+/// its corner normals all `normal`, seen along +z through (x, y, 0).
+fn smooth_triangle(normal: &str, light: &str, (x, y): (&str, &str)) -> String {
+    format!(
+        "[[objects]]\nshape = \"mesh\"\nvertices = [[0, 0, 0], [4, 0, 0], [0, 4, 0]]\nfaces = [[1, 2, 3]]\n\
+         normals = [{normal}, {normal}, {normal}]\n\
+         [[lights]]\nposition = {light}\n[ray]\norigin = [{x}, {y}, -5]\ndirection = [0, 0, 1]\n"
+    )
+}
+
+#[test]
+fn a_smooth_triangle_does_not_shadow_itself_in_f64() {
+    // The shading normal (1, 0, −0.2) faces the light at (10, 1, 0.5) (ℓ·n > 0: lit), but
+    // the light is beyond the triangle's own plane z = 0, seen from the eye's side. Exactly,
+    // the shadow ray leaves the plane at s = 0 and meets nothing: lit. Moved off the surface
+    // along the shading normal, f64's shadow ray started behind the plane and met the
+    // triangle itself at s ≈ 10⁻¹³; along the triangle's own normal it cannot.
+    let toml = smooth_triangle("[1, 0, -0.2]", "[10, 1, 0.5]", ("1", "1"));
+    let exact = shading(&toml);
+    assert!(!exact.lights[0].shadowed);
+    let f64_shading = solve_scene::<f64>(&scene(&toml)).unwrap().shading.unwrap();
+    assert!(
+        !f64_shading.lights[0].shadowed,
+        "f64 shadows the triangle by itself"
+    );
+    let (e, f) = (exact.colour[0].value(), f64_shading.colour[0].value());
+    assert!((e - f).abs() < 1e-9 * e.abs().max(1.0), "{e} against {f}");
+}
+
+#[test]
+fn f64_agrees_with_exact_on_the_shadows_of_random_smooth_triangles() {
+    // Random corner normals tilted off the plane z = 0 and random lights on both sides of
+    // it: wherever exact arithmetic decides lit or shadowed with a margin (no blocker's s
+    // within 10⁻⁹ of 0 or 1), f64 decides alike.
+    let mut rng = raysteps::rng::SplitMix64::new(20261225);
+    let mut small = |lo: i64, hi: i64| lo + rng.below((hi - lo + 1) as u64) as i64;
+    let (mut compared, mut self_facing) = (0, 0);
+    for _ in 0..150 {
+        let normal = format!("[{}, {}, {}]", small(-3, 3), small(-3, 3), small(-3, 3));
+        if normal == "[0, 0, 0]" {
+            continue;
+        }
+        let light = format!("[{}, {}, {}]", small(-9, 9), small(-9, 9), small(-4, 4));
+        let (x, y) = (small(1, 2), small(1, 2));
+        let toml = smooth_triangle(&normal, &light, (&x.to_string(), &y.to_string()));
+        let Ok(exact) = solve_scene::<Exact>(&scene(&toml)) else {
+            continue;
+        };
+        let Some(exact) = exact.shading else { continue };
+        let l = &exact.lights[0];
+        let near_edge = l.shadow.iter().flat_map(|h| h.values.iter()).any(|s| {
+            let s = s.to_f64();
+            (s.abs() < 1e-9 || (s - 1.0).abs() < 1e-9) && s != 0.0
+        });
+        if near_edge {
+            continue;
+        }
+        let f = solve_scene::<f64>(&scene(&toml)).unwrap().shading.unwrap();
+        assert_eq!(f.lights[0].shadowed, l.shadowed, "{toml}");
+        compared += 1;
+        self_facing += usize::from(!l.shadowed && l.light_dot_normal.to_f64() > 0.0);
+    }
+    assert!(
+        compared >= 100 && self_facing >= 20,
+        "{compared} compared, {self_facing} lit"
+    );
+}

@@ -585,6 +585,13 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
         n.normalized()
     }
 
+    fn geometric_normal(&self, face: Option<Face>) -> Option<Vec3<S>> {
+        let k = face?.0;
+        self.corner_normals(k)?;
+        let [p1, p2, p3] = self.triangle(k).vertices;
+        Some(p3.sub(&p1).cross(&p2.sub(&p1)))
+    }
+
     fn flat(&self, face: Option<Face>) -> bool {
         match face {
             Some(Face(k)) => self.corner_normals(k).is_none(),

@@ -370,6 +370,15 @@ pub trait Shape<S: Scalar>: Clone + fmt::Debug {
         false
     }
 
+    /// The surface's own normal on `face` in object space, when it differs from the
+    /// shading normal `normal_at` gives (a smooth triangle's plane, under its interpolated
+    /// normal): a float mode's secondary rays leave the surface along it, as pbrt spawns
+    /// rays along the geometric normal, so that they cannot meet the surface they leave.
+    /// None where the two are one.
+    fn geometric_normal(&self, _face: Option<Face>) -> Option<Vec3<S>> {
+        None
+    }
+
     /// The parts of the surface by the directions of their normals: for each part (a flat
     /// face, a cap, a curved side), the faces it is made of and directions whose normals
     /// decide, for any symmetric map A, whether A·n ∥ n at every normal of the part. A flat

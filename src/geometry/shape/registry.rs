@@ -223,6 +223,11 @@ impl<S: Scalar> AnyShape<S> {
         dispatch!(self, s => Shape::<S>::flat(s, face))
     }
 
+    /// The surface's own normal where the shading normal differs ([`Shape::geometric_normal`]).
+    pub fn geometric_normal(&self, face: Option<Face>) -> Option<Vec3<S>> {
+        dispatch!(self, s => Shape::<S>::geometric_normal(s, face))
+    }
+
     /// The parts of the surface by their normals' directions (see [`Shape::normal_parts`]).
     pub fn normal_parts(&self) -> Vec<NormalPart<S>> {
         dispatch!(self, s => Shape::<S>::normal_parts(s))
