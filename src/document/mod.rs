@@ -19,6 +19,7 @@ pub mod scene;
 pub mod scene_view;
 pub mod templates;
 pub mod view;
+pub mod warnings;
 
 use std::fmt;
 use std::path::PathBuf;
@@ -292,14 +293,21 @@ impl Worked for Problem {
         note: Option<crate::document::precision::Fallback>,
         decision_uncertain: bool,
     ) -> Result<Document, ReportError> {
-        let json = SolutionJson::of(solution);
+        let lang = options.lang.or(self.lang).unwrap_or_default();
+        let dir = options.templates.as_deref();
+        let t = templates::strings_for(lang, dir, backend.escaper())?;
+        let mut json = SolutionJson::of(solution);
+        json.warnings = warnings::warnings(
+            &t,
+            S::NAME,
+            note.as_ref(),
+            decision_uncertain.then_some(("hits", "uncertain_decision")),
+            self.unlit_material,
+        );
         if let Some(numbers) = backend.render_numbers(&json) {
             return numbers;
         }
-        let lang = options.lang.or(self.lang).unwrap_or_default();
-        let dir = options.templates.as_deref();
         let templates = Templates::load(dir);
-        let t = templates::strings_for(lang, dir, backend.escaper())?;
         let mut view = DocumentView::of(
             self,
             solution,

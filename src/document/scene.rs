@@ -74,7 +74,15 @@ impl Worked for Scene {
         let dir = options.templates.as_deref();
         let t = crate::document::templates::strings_for(lang, dir, backend.escaper())?;
         let templates = Templates::load(dir);
-        let mut view = scene_view(self, solution, options, backend, note, &templates, &t)?;
+        let mut view = scene_view(
+            self,
+            solution,
+            options,
+            backend,
+            note.clone(),
+            &templates,
+            &t,
+        )?;
         view.head.decision_uncertain = decision_uncertain;
         let mut files = Vec::new();
         if options.figure
@@ -83,8 +91,24 @@ impl Worked for Scene {
             let png = crate::document::draw_scene_figure(solution, &t, lang, options.figure_size);
             view.head.figure = Some(crate::document::place_figure(png, file, &mut files));
         }
+        let mut json = SceneJson::of(self, solution, &t);
+        json.warnings = crate::document::warnings::warnings(
+            &t,
+            S::NAME,
+            note.as_ref(),
+            decision_uncertain.then_some(("first_hit", "uncertain_visible")),
+            self.unlit_material,
+        );
+        if let Some(Some(shading)) = &json.shading {
+            let below: Vec<String> = shading.below_f64_steps();
+            json.warnings.extend(
+                below
+                    .into_iter()
+                    .map(|step| crate::document::warnings::below_f64(&t, step)),
+            );
+        }
         backend.render(crate::document::backend::Render::Scene(SceneJob {
-            json: SceneJson::of(self, solution, &t),
+            json,
             view,
             t,
             templates: &templates,

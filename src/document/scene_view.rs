@@ -514,6 +514,8 @@ pub struct SceneJson {
     /// when the ray sees nothing, which is black).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub shading: Option<Option<ShadingJson>>,
+    /// What the document warns its reader of ([`crate::document::warnings`]).
+    pub warnings: Vec<crate::document::warnings::Warning>,
 }
 
 /// A colour channel in JSON: exact ones as every number, the others as their enclosure
@@ -615,6 +617,24 @@ pub(crate) fn channel_json<S: Scalar>(c: &Channel<S>) -> ChannelJson {
 }
 
 impl ShadingJson {
+    /// The steps whose channels lie below f64's range, as the JSON names them.
+    pub(crate) fn below_f64_steps(&self) -> Vec<String> {
+        let below = |c: &[ChannelJson; 3]| c.iter().any(|c| c.below_f64);
+        let mut out: Vec<String> = self
+            .lights
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| below(&l.specular))
+            .map(|(k, _)| format!("shading.lights[{k}].specular"))
+            .collect();
+        for (name, c) in [("surface", &self.surface), ("colour", &self.colour)] {
+            if below(c) {
+                out.push(format!("shading.{name}"));
+            }
+        }
+        out
+    }
+
     fn of<S: Scalar>(s: &Shading<S>) -> ShadingJson {
         let triple = |v: &[S; 3]| v.clone().map(|c| NumberView::of(&c));
         let colour: [ChannelJson; 3] = s.colour.each_ref().map(channel_json);
@@ -803,6 +823,7 @@ impl SceneJson {
             first_hit: s.first_hit.map(HitJson::from),
             ties: s.ties.iter().copied().map(HitJson::from).collect(),
             shading: (!scene.lights.is_empty()).then(|| s.shading.as_ref().map(ShadingJson::of)),
+            warnings: Vec::new(),
         }
     }
 }

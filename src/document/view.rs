@@ -110,6 +110,8 @@ pub struct SolutionJson {
     pub details: Named<serde_json::Value>,
     pub hits: Vec<HitView>,
     pub first_hit: Option<usize>,
+    /// What the document warns its reader of ([`crate::document::warnings`]).
+    pub warnings: Vec<crate::document::warnings::Warning>,
 }
 
 /// Numbers written as the JSON writes them ([`NumberView`]), for a shape's own keys.
@@ -181,6 +183,7 @@ impl SolutionJson {
                 .map(|h| hit_view(h, s.shape.element(h.face)))
                 .collect(),
             first_hit: s.first_hit,
+            warnings: Vec::new(),
         }
     }
 }

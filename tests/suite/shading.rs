@@ -1205,3 +1205,68 @@ fn f64_agrees_with_exact_on_the_shadows_of_random_smooth_triangles() {
         "{compared} compared, {self_facing} lit"
     );
 }
+
+#[test]
+fn the_json_warns_of_what_the_document_warns() {
+    let json = |toml: &str, precision| {
+        let options = raysteps::document::Options {
+            lang: Some(raysteps::problem::Lang::En),
+            precision,
+            ..raysteps::document::Options::new(raysteps::document::Format::Json)
+        };
+        let input = Input::from_toml(toml, "w.toml").unwrap();
+        let text = raysteps::document::render_input_text(&input, &options).unwrap();
+        serde_json::from_str::<serde_json::Value>(&text).unwrap()
+    };
+    let ids = |v: &serde_json::Value| -> Vec<String> {
+        v["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|w| w["id"].as_str().unwrap().to_owned())
+            .collect()
+    };
+    use raysteps::document::precision::Precision;
+    // A highlight far below f64's range (2^-2000): its channel is 0, and the JSON says so.
+    let far = surface_with(
+        "[0, 0, -1]",
+        "[0, 0, 1]",
+        "[0, 10, -10]",
+        "shininess = 4000",
+    );
+    let v = json(&far, Precision::Exact);
+    assert_eq!(ids(&v), ["below_f64"]);
+    assert_eq!(v["warnings"][0]["step"], "shading.lights[0].specular");
+    assert!(
+        v["warnings"][0]["message"]
+            .as_str()
+            .unwrap()
+            .contains("below double precision")
+    );
+    // An ordinary one: no warning.
+    let v = json(
+        &surface("[0, 0, -1]", "[0, 0, 1]", "[0, 0, -10]"),
+        Precision::Exact,
+    );
+    assert_eq!(ids(&v), Vec::<String>::new());
+    // An angle of 37°: computed in f64, which the JSON says with the document's sentence.
+    let angle = "[object]\nshape = \"sphere\"\nrotate = [0, 37, 0]\n[ray]\norigin = [0, 0, 5]\ndirection = [0, 0, -1]\n";
+    let v = json(angle, Precision::Auto);
+    assert_eq!(ids(&v), ["inexact_angle"]);
+    assert!(
+        v["warnings"][0]["message"]
+            .as_str()
+            .unwrap()
+            .contains("37°"),
+        "{v}"
+    );
+    // A tangent ray in f64: the interval twin does not decide hit or miss.
+    let tangent =
+        "[object]\nshape = \"sphere\"\n[ray]\norigin = [1, 0, -5]\ndirection = [0, 0, 1]\n";
+    let v = json(tangent, Precision::F64);
+    assert_eq!(ids(&v), ["uncertain_decision"]);
+    assert_eq!(v["warnings"][0]["step"], "hits");
+    // A material and no light.
+    let unlit = "[[objects]]\nshape = \"sphere\"\nmaterial = { colour = [1, 0, 0] }\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n";
+    assert_eq!(ids(&json(unlit, Precision::Exact)), ["unlit_material"]);
+}
