@@ -121,6 +121,9 @@ pub struct GroupSection {
     pub enter: Option<String>,
     pub exit: Option<String>,
     pub hit: bool,
+    /// The ray's line meets the box only behind its origin (min t_max < 0): nothing in it
+    /// can be hit at t > 0.
+    pub behind: bool,
     /// Its objects, and whether an enclosing group's box culled them already.
     pub objects: String,
     pub culled_above: bool,
@@ -202,6 +205,11 @@ pub(crate) fn group_sections<S: Scalar>(
                     .and_then(|x| x.exit.as_ref())
                     .map(|e| policy.shown(e).tex),
                 hit: b.hit,
+                behind: b.hit
+                    && b.test
+                        .as_ref()
+                        .and_then(|x| x.exit.as_ref())
+                        .is_some_and(|e| e.sign() == std::cmp::Ordering::Less),
                 objects: group.leaves.len().to_string(),
                 culled_above: group.parents.iter().any(|&p| boxes[p].culled),
             }

@@ -324,12 +324,6 @@ impl Reader<'_> {
                     let node = self.node(o, 1)?;
                     self.expand(&node, &models, &mut tree, &mut Vec::new())?;
                 }
-                if tree.leaves.len() > MAX_OBJECTS {
-                    return Err(self.at(
-                        &span,
-                        &tr!("the scene's groups hold {count} objects, and a scene holds at most {MAX_OBJECTS}, each worked in full; split it into several problems", count = tree.leaves.len(), MAX_OBJECTS),
-                    ));
-                }
                 if tree.leaves.is_empty() {
                     return Err(self.at(
                         &span,
@@ -1020,6 +1014,9 @@ fn drop_identities(steps: &mut Vec<Elementary>) {
 /// The most levels of groups, one inside another.
 pub const MAX_NESTING: usize = 8;
 
+/// The most groups a scene's groups and models may make once every instance is placed.
+pub const MAX_GROUPS: usize = 256;
+
 /// An entry of `[[objects]]` or `[[models]]` as read: an object, a group of entries, or an
 /// instance of a model.
 #[derive(Clone)]
@@ -1163,8 +1160,24 @@ impl Reader<'_> {
         frames: &mut Vec<usize>,
         visiting: &mut Vec<String>,
     ) -> Result<(), ProblemError> {
+        // The limits are checked as the tree grows, before the work they bound: a model
+        // placed ten times in each of eight levels stops at its 33rd object, not after 10⁸.
+        let refuse = |place: Option<Place>, message: String| ProblemError {
+            file: self.file.to_owned(),
+            place,
+            message,
+        };
         match node {
             Node::Leaf(read) => {
+                if tree.leaves.len() >= MAX_OBJECTS {
+                    return Err(refuse(
+                        read.object.place,
+                        tr!(
+                            "the scene's groups and models place more than {MAX_OBJECTS} objects, and a scene holds at most {MAX_OBJECTS}, each worked in full; place fewer instances, or split the scene into several problems",
+                            MAX_OBJECTS
+                        ),
+                    ));
+                }
                 let mut read = (**read).clone();
                 tree.own_steps.push(read.object.transform.len());
                 for &g in frames.iter().rev() {
@@ -1185,6 +1198,24 @@ impl Reader<'_> {
                 place,
                 children,
             } => {
+                if frames.len() >= MAX_NESTING {
+                    return Err(refuse(
+                        Some(*place),
+                        tr!(
+                            "groups are nested more than {MAX_NESTING} levels deep here, counting the levels of the models placed; flatten the scene",
+                            MAX_NESTING
+                        ),
+                    ));
+                }
+                if tree.groups.len() >= MAX_GROUPS {
+                    return Err(refuse(
+                        Some(*place),
+                        tr!(
+                            "the scene's groups and models make more than {MAX_GROUPS} groups, the most raysteps works; place fewer instances, or split the scene",
+                            MAX_GROUPS
+                        ),
+                    ));
+                }
                 let index = tree.groups.len();
                 let mut transform = transform.clone();
                 drop_identities(&mut transform);

@@ -195,7 +195,7 @@ fn bad_trees_are_refused_at_their_place() {
     many += ray;
     let e = error_of(&many);
     assert!(
-        e.contains("hold 33 objects") && e.contains("at most 32"),
+        e.contains("place more than 32 objects") && e.contains("at most 32"),
         "{e}"
     );
 }
@@ -429,4 +429,75 @@ fn a_shadow_ray_is_met_by_the_boxes_and_shadowed_as_by_every_object() {
         }
     }
     assert!(lights >= 20 && culls >= 5, "{lights} lights, {culls} culls");
+}
+
+#[test]
+fn models_placing_models_are_counted_before_they_are_expanded() {
+    // Models each placing the next ten times: 10⁸ objects for eight of them, refused by
+    // their nesting (two levels a model: its instance and its group); 10³ for three,
+    // refused at the 33rd object, at once, naming the limit and what to do.
+    let (levels, expected) = (8, "more than 8 levels deep");
+    let mut toml = String::from("[[models]]\nname = \"m0\"\nshape = \"sphere\"\n");
+    for k in 1..=levels {
+        toml.push_str(&format!("[[models]]\nname = \"m{k}\"\nshape = \"group\"\n"));
+        for j in 0..10 {
+            toml.push_str(&format!(
+                "  [[models.children]]\n  model = \"m{}\"\n  translate = [{j}, 0, 0]\n",
+                k - 1
+            ));
+        }
+    }
+    toml.push_str(&format!(
+        "[[objects]]\nmodel = \"m{levels}\"\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n"
+    ));
+    let e = raysteps::problem::Input::from_toml(&toml, "chain.toml")
+        .map(|_| ())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains(expected), "{e}");
+    let mut toml = String::from("[[models]]\nname = \"m0\"\nshape = \"sphere\"\n");
+    for k in 1..=3 {
+        toml.push_str(&format!("[[models]]\nname = \"m{k}\"\nshape = \"group\"\n"));
+        for j in 0..10 {
+            toml.push_str(&format!(
+                "  [[models.children]]\n  model = \"m{}\"\n  translate = [{j}, 0, 0]\n",
+                k - 1
+            ));
+        }
+    }
+    toml.push_str(
+        "[[objects]]\nmodel = \"m3\"\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+    );
+    let started = std::time::Instant::now();
+    let e = raysteps::problem::Input::from_toml(&toml, "many.toml")
+        .map(|_| ())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        started.elapsed() < std::time::Duration::from_secs(5),
+        "{:?}",
+        started.elapsed()
+    );
+    assert!(e.contains("place more than 32 objects"), "{e}");
+    assert!(e.contains("place fewer instances"), "{e}");
+    // A chain of twelve models, each one level: nested 12 deep across models, past 8.
+    let mut toml = String::from("[[models]]\nname = \"c0\"\nshape = \"sphere\"\n");
+    for k in 1..=12 {
+        toml.push_str(&format!(
+            "[[models]]\nname = \"c{k}\"\nshape = \"group\"\n  [[models.children]]\n  model = \"c{}\"\n",
+            k - 1
+        ));
+    }
+    toml.push_str(
+        "[[objects]]\nmodel = \"c12\"\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+    );
+    let e = raysteps::problem::Input::from_toml(&toml, "deep.toml")
+        .map(|_| ())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("more than 8 levels deep") && e.contains("counting the levels of the models"),
+        "{e}"
+    );
+    assert!(e.starts_with("deep.toml:"), "{e}");
 }

@@ -812,3 +812,64 @@ fn the_figure_caption_names_exactly_the_marks_drawn() {
         "each caption sentence met: {seen:?}"
     );
 }
+
+#[test]
+fn the_steps_letters_run_on_without_a_gap() {
+    // On every problem of the families above, hit or miss, in both languages: the bold
+    // letters of a step's parts are a), b), c), … in order, none skipped (a miss has no
+    // choice of t, so its normal's part is c), not d)).
+    let (mut documents, mut misses) = (0, 0);
+    for lang in [Lang::Fr, Lang::En] {
+        for case in cases() {
+            let problem = Problem::from_toml(&case.toml(), "case.toml").unwrap();
+            let options = document::Options {
+                lang: Some(lang),
+                figure: false,
+                ..document::Options::new(Format::Markdown)
+            };
+            let md = document::render_text(&problem, &options).unwrap();
+            documents += 1;
+            for section in md.split("\n### ").skip(1) {
+                let letters: Vec<char> = section
+                    .lines()
+                    .filter_map(|l| l.strip_prefix("**"))
+                    .filter_map(|l| {
+                        let mut c = l.chars();
+                        let letter = c.next()?;
+                        (c.next() == Some(')') && letter.is_ascii_lowercase()).then_some(letter)
+                    })
+                    .collect();
+                let expected: Vec<char> = ('a'..).take(letters.len()).collect();
+                assert_eq!(letters, expected, "{lang:?}:\n{}\n{section}", case.toml());
+            }
+            misses += usize::from(md.contains("**c)** ") && !md.contains("**d)** "));
+        }
+    }
+    assert!(
+        documents > 500 && misses > 20,
+        "{documents} documents, {misses} misses"
+    );
+}
+
+#[test]
+fn a_box_behind_the_origin_and_a_parallel_slab_say_what_they_mean() {
+    // The group's box, the unit sphere's moved to z = −10, lies behind the origin: its slab
+    // along z gives t in [−11, −9], so the line meets it and nothing in it is ahead. Along
+    // x and y the ray is parallel, its origin inside both slabs: they set no bound.
+    let toml = "[[objects]]\nname = \"g\"\nshape = \"group\"\ntranslate = [0, 0, -10]\n\
+                [[objects.children]]\nname = \"s\"\nshape = \"sphere\"\n\
+                [ray]\norigin = [0, 0, 0]\ndirection = [0, 0, 1]\n";
+    let input = raysteps::problem::Input::from_toml(toml, "behind.toml").unwrap();
+    for lang in [Lang::En, Lang::Fr] {
+        let t = strings(lang, None).unwrap();
+        let options = document::Options {
+            lang: Some(lang),
+            figure: false,
+            ..document::Options::new(Format::Markdown)
+        };
+        let md = document::render_input_text(&input, &options).unwrap();
+        assert!(md.contains(&t["box_behind"]), "{md}");
+        assert!(!md.contains(&t["mesh_box_hit"]), "{md}");
+        assert!(md.contains(&t["mesh_axis_inside"]), "{md}");
+    }
+}

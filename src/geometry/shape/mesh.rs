@@ -696,6 +696,8 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
                 "enter": b.enter.as_ref().map(|e| policy.number(e)),
                 "exit": b.exit.as_ref().map(|e| policy.number(e)),
                 "hit": b.hit,
+                // The line meets the box behind the origin only: nothing in it is ahead.
+                "behind": b.hit && b.exit.as_ref().is_some_and(|e| e.sign() == Ordering::Less),
                 "triangles": self.count(b.node).to_string(),
             })
         };
