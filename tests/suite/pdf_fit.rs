@@ -25,6 +25,27 @@ fn problems() -> Vec<(String, Input)> {
     out
 }
 
+/// `tex` written as `stem.tex` in `dir` and compiled by pdflatex: its log, or none when it
+/// does not compile.
+fn compile(dir: &std::path::Path, stem: &str, tex: &str) -> Option<String> {
+    std::fs::write(dir.join(format!("{stem}.tex")), tex).unwrap();
+    let status = std::process::Command::new("pdflatex")
+        .args([
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            "-no-shell-escape",
+        ])
+        .arg(format!("{stem}.tex"))
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    let log = std::fs::read(dir.join(format!("{stem}.log"))).unwrap();
+    status
+        .status
+        .success()
+        .then(|| String::from_utf8_lossy(&log).into_owned())
+}
+
 /// The widths, in pt, of the overfull lines pdflatex reports in `log`.
 fn overfull(log: &str) -> Vec<f64> {
     log.lines()
@@ -53,19 +74,8 @@ fn every_correction_fits_its_page() {
                 continue;
             };
             let stem = format!("p{k}-{}", lang.code());
-            std::fs::write(dir.path().join(format!("{stem}.tex")), tex).unwrap();
-            let status = std::process::Command::new("pdflatex")
-                .args([
-                    "-interaction=nonstopmode",
-                    "-halt-on-error",
-                    "-no-shell-escape",
-                ])
-                .arg(format!("{stem}.tex"))
-                .current_dir(dir.path())
-                .output()
-                .unwrap();
-            let log = std::fs::read_to_string(dir.path().join(format!("{stem}.log"))).unwrap();
-            assert!(status.status.success(), "{name} {lang:?} does not compile");
+            let log = compile(dir.path(), &stem, &tex)
+                .unwrap_or_else(|| panic!("{name} {lang:?} does not compile"));
             compiled += 1;
             for width in overfull(&log) {
                 if width > 1.0 {
@@ -174,26 +184,9 @@ fn random_problems_of_every_kind_fit_their_page() {
         let tex = document::render_input_text(&input, &options)
             .unwrap_or_else(|e| panic!("problem {k}: {e}\n{toml}"));
         let stem = format!("r{k}");
-        std::fs::write(dir.path().join(format!("{stem}.tex")), tex).unwrap();
-        let status = std::process::Command::new("pdflatex")
-            .args([
-                "-interaction=nonstopmode",
-                "-halt-on-error",
-                "-no-shell-escape",
-            ])
-            .arg(format!("{stem}.tex"))
-            .current_dir(dir.path())
-            .output()
-            .unwrap();
-        assert!(
-            status.status.success(),
-            "problem {k} does not compile:\n{toml}"
-        );
+        let log = compile(dir.path(), &stem, &tex)
+            .unwrap_or_else(|| panic!("problem {k} does not compile:\n{toml}"));
         compiled += 1;
-        let log = String::from_utf8_lossy(
-            &std::fs::read(dir.path().join(format!("{stem}.log"))).unwrap(),
-        )
-        .into_owned();
         wide.extend(
             overfull(&log)
                 .into_iter()
