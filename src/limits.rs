@@ -88,8 +88,21 @@ impl Ceiling {
                 std::thread::park();
             }
         }
-        // Stderr is unbuffered and its lock is static: this allocates nothing.
-        let _ = std::io::stderr().write_all(self.message().as_bytes());
+        // Counting is off from here: naming a teacher's template under way may allocate.
+        // Otherwise stderr is unbuffered and its lock is static: this allocates nothing.
+        match template_under_way() {
+            Some(template) => {
+                let message = crate::tr!(
+                    "raysteps: the template {template} needs more than {limit} MiB of memory and was stopped; look in it for a loop that does not end, or remove it from the templates folder to use raysteps's own",
+                    template,
+                    limit = self.limit >> 20
+                );
+                let _ = writeln!(std::io::stderr(), "{message}");
+            }
+            None => {
+                let _ = std::io::stderr().write_all(self.message().as_bytes());
+            }
+        }
         let clean_up = self.clean_up.load(Ordering::Acquire);
         if !clean_up.is_null() {
             // SAFETY: only `on_stop` stores here, a `fn()` cast to a pointer.
@@ -293,4 +306,44 @@ pub fn budget() -> Option<std::time::Duration> {
 /// The CPU time the command under way has left (see [`budget`]).
 pub fn cpu_left() -> Option<std::time::Duration> {
     budget().map(|b| b.saturating_sub(process_cpu_time()))
+}
+
+/// The teacher's templates being rendered now, each with the thread rendering it: a time
+/// or memory limit reached while one runs names it, for a template's endless loop is not
+/// exact arithmetic.
+static TEMPLATES_UNDER_WAY: std::sync::Mutex<Vec<(std::thread::ThreadId, String)>> =
+    std::sync::Mutex::new(Vec::new());
+
+/// Runs `f`, the rendering of the teacher's template `shown` (as errors name it), with the
+/// template under way for [`template_under_way`].
+pub fn in_template<T>(shown: &str, f: impl FnOnce() -> T) -> T {
+    fn under_way() -> std::sync::MutexGuard<'static, Vec<(std::thread::ThreadId, String)>> {
+        TEMPLATES_UNDER_WAY
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
+    /// Takes the thread's entry out, however `f` ends.
+    struct Done(std::thread::ThreadId);
+    impl Drop for Done {
+        fn drop(&mut self) {
+            let mut list = under_way();
+            if let Some(k) = list.iter().rposition(|(id, _)| *id == self.0) {
+                list.remove(k);
+            }
+        }
+    }
+    let id = std::thread::current().id();
+    under_way().push((id, shown.to_owned()));
+    let _done = Done(id);
+    f()
+}
+
+/// A teacher's template being rendered now, if one is (the first of those under way); never
+/// waits, so that a limit reached while the list is locked does not.
+pub fn template_under_way() -> Option<String> {
+    TEMPLATES_UNDER_WAY
+        .try_lock()
+        .ok()?
+        .first()
+        .map(|(_, shown)| shown.clone())
 }

@@ -125,9 +125,16 @@ fn main() -> ExitCode {
         }
         if raysteps::limits::process_cpu_time() > budget {
             let seconds = budget.as_secs();
+            raysteps::lang::follow_run();
             break Err(Failure {
                 status: 2,
-                message: if work.helps.is_empty() {
+                message: if let Some(template) = raysteps::limits::template_under_way() {
+                    raysteps::tr!(
+                        "the template {template} did not finish within {seconds} s of CPU time; look in it for a loop that does not end, or remove it from the templates folder to use raysteps's own",
+                        template,
+                        seconds
+                    )
+                } else if work.helps.is_empty() {
                     raysteps::tr!(
                         "{what} did not finish within its {seconds} s of CPU time; give it more with --time-limit SECONDS",
                         what = work.what,
@@ -144,6 +151,7 @@ fn main() -> ExitCode {
             });
         }
         if started.elapsed() > budget * WALL_FACTOR {
+            raysteps::lang::follow_run();
             break Err(Failure {
                 status: 2,
                 message: raysteps::tr!(

@@ -20,6 +20,7 @@ pub(super) fn run(args: cli::SolveArgs) -> Result<(), Failure> {
     let options = Options {
         lang,
         precision,
+        precision_option: true,
         file: shown,
         digits: usize::from(digits),
         max_exact_len: max_exact,

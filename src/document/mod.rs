@@ -73,6 +73,9 @@ pub struct Options {
     /// Overrides the problem file's `lang`.
     pub lang: Option<Lang>,
     pub precision: Precision,
+    /// Whether the command takes `--precision` (only `solve` does): an error's advice
+    /// names the option only then.
+    pub precision_option: bool,
     /// The problem's name in errors (its file name).
     pub file: String,
     /// Significant digits of the decimals in documents.
@@ -98,6 +101,7 @@ impl Options {
             format,
             lang: None,
             precision: Precision::Auto,
+            precision_option: false,
             file: "problem".to_owned(),
             digits: 4,
             max_exact_len: 48,
@@ -180,6 +184,9 @@ pub trait Worked {
     /// The first angle without an exact cosine and sine, which sends `auto` to f64.
     fn inexact(&self) -> Option<(Option<crate::problem::Place>, crate::exact::NoExactForm)>;
 
+    /// The file's first numbers beyond each float mode's range.
+    fn far(&self) -> &crate::problem::FarNumbers;
+
     /// Solved in `S`; a refusal is an error naming the file and the part at fault, and says
     /// whether exact arithmetic ran past its limits (which `auto` answers in f64).
     fn solve_in<S: Scalar>(&self, options: &Options) -> Result<Self::Solution<S>, Refusal>;
@@ -244,7 +251,8 @@ pub fn pipeline<W: Worked>(
         let uncertain = !worked.decided_in::<F>();
         worked.document(&s, options, backend, note, uncertain)
     }
-    let (precision, note) = precision::choose_for(worked.inexact().as_ref(), options)?;
+    let (precision, note) =
+        precision::choose_for(worked.inexact().as_ref(), worked.far(), options)?;
     match precision {
         Precision::F64 => float::<f64, W>(worked, options, backend, note),
         Precision::F32 => float::<f32, W>(worked, options, backend, note),
@@ -273,6 +281,10 @@ impl Worked for Problem {
 
     fn inexact(&self) -> Option<(Option<crate::problem::Place>, crate::exact::NoExactForm)> {
         self.object.inexact_angles.first().cloned()
+    }
+
+    fn far(&self) -> &crate::problem::FarNumbers {
+        &self.far
     }
 
     fn solve_in<S: Scalar>(&self, options: &Options) -> Result<Solution<S>, Refusal> {

@@ -36,6 +36,10 @@ impl Worked for Scene {
         self.inexact_angles().into_iter().next()
     }
 
+    fn far(&self) -> &crate::problem::FarNumbers {
+        &self.far
+    }
+
     fn solve_in<S: Scalar>(
         &self,
         options: &Options,
@@ -162,10 +166,21 @@ pub fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportErr
         origin: Default::default(),
         direction: Default::default(),
     };
+    let exact_possible = scene.inexact_angles().is_empty();
+    let range = precision::range_error(&e.error, &scene.far, exact_possible, options);
     match e.object {
         Some(k) => {
             let problem = scene.object_problem(k, placeholder);
-            match precision::solve_error(&problem, options, e.error) {
+            let error = match range {
+                Some((place, message)) => ProblemError {
+                    file: options.file.clone(),
+                    place: place.or(problem.object.place),
+                    message,
+                }
+                .into(),
+                None => precision::solve_error(&problem, options, e.error),
+            };
+            match error {
                 ReportError::Problem(p) => ReportError::Problem(ProblemError {
                     message: format!("{}: {}", plain_name(scene, k, &t), p.message),
                     ..p
@@ -173,20 +188,22 @@ pub fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportErr
                 other => other,
             }
         }
-        None => ReportError::Problem(ProblemError {
-            file: options.file.clone(),
-            place: scene.sight_place(),
-            message: match (&e.error, &scene.sight) {
-                (crate::solve::SolveError::Arith(crate::exact::ArithError::TooLarge(_)), _) => {
-                    tr!(
-                        "{reason}; use --precision f64, which computes in floating point",
-                        reason = e.error
-                    )
-                }
-                (_, Sight::Camera(_)) => tr!("{reason}; check the camera", reason = e.error),
-                _ => e.error.to_string(),
-            },
-        }),
+        None => {
+            let (place, message) = range.unwrap_or_else(|| {
+                (
+                    None,
+                    match &scene.sight {
+                        Sight::Camera(_) => tr!("{reason}; check the camera", reason = e.error),
+                        _ => e.error.to_string(),
+                    },
+                )
+            });
+            ReportError::Problem(ProblemError {
+                file: options.file.clone(),
+                place: place.or(scene.sight_place()),
+                message,
+            })
+        }
     }
 }
 

@@ -462,10 +462,13 @@ impl Templates {
             .map_err(|e| ReportError::Template(e.clone()))?;
         let context = tera::Context::from_serialize(context)
             .map_err(|e| ReportError::Internal(error_chain(&e)))?;
-        compiled.tera.render(name, &context).map_err(|e| {
-            let shown = compiled.shown.get(name).map_or(name, String::as_str);
-            ReportError::Template(template_error(shown, &compiled.shown, &e))
-        })
+        let shown = compiled.shown.get(name).map_or(name, String::as_str);
+        let rendered = match &self.dir {
+            // A teacher's folder: a limit reached while rendering names the template.
+            Some(_) => crate::limits::in_template(shown, || compiled.tera.render(name, &context)),
+            None => compiled.tera.render(name, &context),
+        };
+        rendered.map_err(|e| ReportError::Template(template_error(shown, &compiled.shown, &e)))
     }
 
     /// The shape's partial `shape/<name>.<ext>`, rendered for each of its parts (the

@@ -138,6 +138,13 @@ pub fn file_asks(lang: Lang) {
     });
 }
 
+/// Takes on this thread the run's language as it stands now: the thread that reports on
+/// the run's work (its time limit) writes in the language the problem file asked for on
+/// the thread that read it.
+pub fn follow_run() {
+    MESSAGES.with(|m| m.set(decode(RUN.load(Ordering::Relaxed))));
+}
+
 /// The language of the environment's locale, as gettext finds it: the locale is the first
 /// of `LC_ALL`, `LC_MESSAGES` and `LANG` that is set and not empty; in the C or POSIX
 /// locale (or none) messages are English, whatever `LANGUAGE` says; otherwise the first

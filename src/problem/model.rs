@@ -108,6 +108,27 @@ pub struct Problem {
     /// The file gives a material but no light: nothing is lit, the material is not used,
     /// and the correction says so.
     pub unlit_material: bool,
+    /// The file's first numbers beyond each float mode's range, for the error that names
+    /// them.
+    pub far: FarNumbers,
+}
+
+/// The first number of a problem file that lies beyond the range of f64, and of f32
+/// (a magnitude past the type's largest, or a non-zero one under its smallest normal):
+/// a float mode that under- or overflows names it rather than "a value on the way".
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FarNumbers {
+    pub f64: Option<FarNumber>,
+    pub f32: Option<FarNumber>,
+}
+
+/// A number of the file, where it is, what it is (`translate`, `radius`) and how it is
+/// written (shortened past 40 characters).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FarNumber {
+    pub place: Place,
+    pub what: String,
+    pub written: String,
 }
 
 /// One object: its unit shape and its placement in the world.
@@ -194,6 +215,8 @@ pub struct Scene {
     pub groups: Vec<Group>,
     /// How many of each object's `transform` steps are its own; the rest are its groups'.
     pub own_steps: Vec<usize>,
+    /// The file's first numbers beyond each float mode's range.
+    pub far: FarNumbers,
 }
 
 /// A group of a scene: objects moved together by one placement, or a model placed by an
@@ -357,6 +380,7 @@ impl Scene {
             ray,
             ray_place: self.sight_place(),
             unlit_material: false,
+            far: self.far.clone(),
         }
     }
 

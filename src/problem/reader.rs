@@ -35,6 +35,8 @@ pub(super) struct Reader<'a> {
     pub(super) file: &'a str,
     /// The obj models read so far, by path: a model named twice is read once.
     pub(super) models: std::cell::RefCell<Vec<(std::path::PathBuf, MeshData)>>,
+    /// The first numbers read beyond each float mode's range.
+    pub(super) far: std::cell::RefCell<FarNumbers>,
 }
 
 impl Input {
@@ -81,6 +83,45 @@ impl Reader<'_> {
     }
 
     pub(super) fn number_at(
+        &self,
+        n: &Number,
+        span: &Range<usize>,
+        what: &str,
+    ) -> Result<Exact, ProblemError> {
+        let x = self.read_number(n, span, what)?;
+        self.note_range(&x, span, what);
+        Ok(x)
+    }
+
+    /// Keeps `x` as the file's first number beyond f64's (or f32's) range, if it is.
+    fn note_range(&self, x: &Exact, span: &Range<usize>, what: &str) {
+        let f = x.to_f64().abs();
+        let beyond = |max: f64, min: f64| !x.is_zero() && !(min..=max).contains(&f);
+        let beyond_f64 = beyond(f64::MAX, f64::MIN_POSITIVE);
+        let beyond_f32 = beyond(f64::from(f32::MAX), f64::from(f32::MIN_POSITIVE));
+        if !beyond_f32 {
+            return;
+        }
+        let text = self.text[span.clone()].trim_matches('"');
+        let written = match text.char_indices().nth(40) {
+            Some((end, _)) => format!("{}…", &text[..end]),
+            None => text.to_owned(),
+        };
+        let number = FarNumber {
+            place: self.place(span),
+            what: what.to_owned(),
+            written,
+        };
+        let mut far = self.far.borrow_mut();
+        if beyond_f64 && far.f64.is_none() {
+            far.f64 = Some(number.clone());
+        }
+        if far.f32.is_none() {
+            far.f32 = Some(number);
+        }
+    }
+
+    fn read_number(
         &self,
         n: &Number,
         span: &Range<usize>,
@@ -439,6 +480,7 @@ impl Reader<'_> {
                     own_steps
                 },
                 groups,
+                far: self.far.take(),
             })));
         }
         let (Some(object), Sight::Ray(ray, ray_place)) = (objects.into_iter().next(), sight) else {
@@ -452,6 +494,7 @@ impl Reader<'_> {
             ray,
             ray_place,
             unlit_material,
+            far: self.far.take(),
         })))
     }
 
@@ -850,6 +893,7 @@ impl Input {
             text,
             file,
             models: Default::default(),
+            far: Default::default(),
         };
         let raw: RawProblem = toml::from_str(text).map_err(|e| {
             let message = e.message().trim_end().trim_end_matches('.').to_owned();

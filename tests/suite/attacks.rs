@@ -553,6 +553,77 @@ fn a_number_past_f64_in_a_file_says_how_to_write_it() {
     );
 }
 
+/// A number past a float mode's range is named where the file writes it, and the advice
+/// is one that works: never the mode that just failed, never an option the command does
+/// not take (#44 item 7; 37° and 10^400 sent exact to f64 and f64 back to exact).
+#[test]
+fn a_number_past_a_float_range_is_named_and_the_advice_works() {
+    let dir = tempfile::tempdir().unwrap();
+    let problem = |name: &str, angle: &str, scale: &str, translate: &str| {
+        let path = dir.path().join(name);
+        std::fs::write(
+            &path,
+            format!(
+                "[object]\nshape = \"sphere\"\nscale = {scale}\nrotate = [0, 0, {angle}]\ntranslate = [{translate}, 1, 0]\n[ray]\norigin = [3, 4, 0]\ndirection = [-2, -1, 0]\n"
+            ),
+        )
+        .unwrap();
+        path.to_str().unwrap().to_owned()
+    };
+    let solve = |path: &str, precision: &str| {
+        raysteps(&["solve", path, "--precision", precision, "--format", "json"])
+    };
+    // 37° has no exact form and 10^400 is past f64: neither mode is advised.
+    let both = problem("both.toml", "37", "[3, 2, 1]", "\"10^400\"");
+    for precision in ["auto", "f64"] {
+        let o = solve(&both, precision);
+        assert_eq!(o.status.code(), Some(2));
+        let e = stderr(&o);
+        assert!(
+            e.contains(":5:14: translate = 10^400 is beyond the range of f64"),
+            "{e}"
+        );
+        assert!(
+            e.contains("scale the problem") && !e.contains("use --precision exact"),
+            "{e}"
+        );
+    }
+    let e = stderr(&solve(&both, "exact"));
+    assert!(
+        e.contains("37°") && e.contains("beyond the range of f64") && !e.contains("f64 or auto"),
+        "{e}"
+    );
+    // With 45°, exact has no range limit: f64 and f32 advise it, and it works.
+    let exact = problem("exact.toml", "45", "[3, 2, 1]", "\"10^400\"");
+    for precision in ["f64", "f32"] {
+        let e = stderr(&solve(&exact, precision));
+        assert!(
+            e.contains("beyond the range of") && e.contains("use --precision exact"),
+            "{e}"
+        );
+    }
+    assert!(solve(&exact, "exact").status.success());
+    // render takes no --precision: it never advises one.
+    let png = dir.path().join("figure.png");
+    let o = raysteps(&["render", &exact, "-o", png.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("beyond the range of f64") && !e.contains("--precision"),
+        "{e}"
+    );
+    assert!(!png.exists());
+    // A scale of 10^-50 is past f32 only: f32 advises f64, which solves it.
+    let small = problem("small.toml", "45", "\"10^-50\"", "0");
+    let e = stderr(&solve(&small, "f32"));
+    assert!(
+        e.contains(":3:9: scale = 10^-50 is beyond the range of f32")
+            && e.contains("--precision f64"),
+        "{e}"
+    );
+    assert!(solve(&small, "f64").status.success());
+}
+
 #[test]
 fn long_work_shows_its_progress_on_a_terminal_and_nowhere_else() {
     let exe = env!("CARGO_BIN_EXE_raysteps");

@@ -48,6 +48,7 @@ prop_compose! {
             ray: Ray { origin: origin.map(Exact::from), direction: direction.map(Exact::from) },
             ray_place: None,
             unlit_material: false,
+            far: Default::default(),
         };
         let mut raw = [0.0; 12];
         for (k, v) in scale.iter().chain(&turns).chain(&translate).chain(&direction).enumerate() {

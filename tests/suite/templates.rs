@@ -102,6 +102,68 @@ fn a_template_error_names_the_template_and_line() {
     assert!(err.contains("statement.md.tera:2:4: "), "{err}");
 }
 
+/// A teacher's template that does not end is named when the time or the memory runs out,
+/// in the problem's language, never "exact arithmetic" (#44 item 6); nothing is written.
+#[test]
+fn a_templates_endless_loop_is_named_when_a_limit_stops_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let folder = dir.path().join("mine");
+    std::fs::create_dir(&folder).unwrap();
+    let template = folder.join("solution.md.tera");
+    let out = dir.path().join("out");
+    let run = |lang: &str, seconds: &str| {
+        raysteps(&[
+            "solve",
+            "--templates",
+            folder.to_str().unwrap(),
+            "--lang",
+            lang,
+            "--time-limit",
+            seconds,
+            "-o",
+            out.to_str().unwrap(),
+        ])
+    };
+    // 10^10 turns: the time limit.
+    std::fs::write(
+        &template,
+        "{% for i in range(end=100000) %}{% for j in range(end=100000) %}{% endfor %}{% endfor %}",
+    )
+    .unwrap();
+    let o = run("en", "1");
+    assert_eq!(o.status.code(), Some(2));
+    let e = text(&o.stderr);
+    assert!(
+        e.contains("the template ") && e.contains("solution.md.tera did not finish within 1 s"),
+        "{e}"
+    );
+    assert!(
+        e.contains("a loop that does not end") && !e.contains("exact"),
+        "{e}"
+    );
+    let o = run("fr", "1");
+    assert!(
+        text(&o.stderr).contains("le gabarit "),
+        "{}",
+        text(&o.stderr)
+    );
+    // 10^10 lines of text: the memory.
+    std::fs::write(
+        &template,
+        "{% for i in range(end=100000) %}{% for j in range(end=100000) %}a line of text that grows{% endfor %}{% endfor %}",
+    )
+    .unwrap();
+    let o = run("en", "120");
+    assert_eq!(o.status.code(), Some(2));
+    let e = text(&o.stderr);
+    assert!(
+        e.contains("solution.md.tera needs more than 1024 MiB of memory"),
+        "{e}"
+    );
+    assert!(!e.contains("exact"), "{e}");
+    assert!(!out.exists() || std::fs::read_dir(&out).unwrap().next().is_none());
+}
+
 #[test]
 fn digits_and_the_exact_length_threshold() {
     let six = text(&raysteps(&["solve", "--lang", "en", "--digits", "6"]).stdout);
