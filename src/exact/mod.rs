@@ -367,6 +367,7 @@ impl Exact {
             Err(ParseError {
                 column: 1,
                 message: e.to_string(),
+                too_large: true,
             })
         })
     }

@@ -24,6 +24,10 @@ use super::{ArithError, Exact, Rational};
 pub struct ParseError {
     pub column: usize,
     pub message: String,
+    /// The text is a number, too large to read within the limits (more than 10,000
+    /// digits, an exponent past its bound, a field of more than 16 square roots), rather
+    /// than one that is not written as a number.
+    pub too_large: bool,
 }
 
 impl fmt::Display for ParseError {
@@ -85,6 +89,15 @@ impl Parser {
         ParseError {
             column: pos + 1,
             message: message.to_owned(),
+            too_large: false,
+        }
+    }
+
+    /// An error for a number too large to read (see [`ParseError::too_large`]).
+    fn too_large_at(&self, pos: usize, message: &str) -> ParseError {
+        ParseError {
+            too_large: true,
+            ..self.error_at(pos, message)
         }
     }
 
@@ -93,7 +106,10 @@ impl Parser {
     }
 
     fn arith_error(&self, pos: usize, e: ArithError) -> ParseError {
-        self.error_at(pos, &e.to_string())
+        match e {
+            ArithError::TooLarge(_) => self.too_large_at(pos, &e.to_string()),
+            _ => self.error_at(pos, &e.to_string()),
+        }
     }
 
     /// Consumes `c` (after whitespace) if it is next.
@@ -126,7 +142,7 @@ impl Parser {
     /// The value, unless it is larger than any input may be.
     fn bounded(&self, at: usize, value: Exact) -> Result<Exact, ParseError> {
         if value.max_bits() > MAX_BITS {
-            Err(self.error_at(
+            Err(self.too_large_at(
                 at,
                 &tr!(
                     "this makes a number longer than {MAX_DIGITS} digits",
@@ -200,16 +216,13 @@ impl Parser {
         };
         self.skip_space();
         let start = self.pos;
-        while self.peek().is_some_and(|c| c.is_ascii_digit()) {
-            self.pos += 1;
-        }
-        let digits: String = self.chars[start..self.pos].iter().collect();
-        let n: u32 = digits
-            .parse()
+        let n = self.exponent()?;
+        let n = u32::try_from(n)
             .ok()
             .filter(|&n| n <= MAX_EXPONENT)
             .ok_or_else(|| {
-                self.error_at(
+                // Digits past the bound are a number too large, not a mistake of writing.
+                self.too_large_at(
                     start,
                     &tr!(
                         "expected an integer exponent up to {MAX_EXPONENT}",
@@ -220,7 +233,7 @@ impl Parser {
         let n = if negative { -(n as i32) } else { n as i32 };
         // Refuse before computing what could not be kept anyway.
         if base.max_bits().saturating_mul(u64::from(n.unsigned_abs())) > 2 * MAX_BITS {
-            return Err(self.error_at(
+            return Err(self.too_large_at(
                 at,
                 &tr!(
                     "this power makes a number longer than {MAX_DIGITS} digits",
@@ -230,6 +243,36 @@ impl Parser {
         }
         let value = base.pow(n).map_err(|e| self.arith_error(at, e))?;
         self.bounded(at, value)
+    }
+
+    /// An exponent: whole digits, or a tower of them read from the right as in
+    /// mathematics (`10^10^10` is 10^(10^10)), its value saturated at `u64::MAX`, for the
+    /// caller to refuse past its bound as a number too large.
+    fn exponent(&mut self) -> Result<u64, ParseError> {
+        self.skip_space();
+        let start = self.pos;
+        while self.peek().is_some_and(|c| c.is_ascii_digit()) {
+            self.pos += 1;
+        }
+        if start == self.pos {
+            return Err(self.error_at(
+                start,
+                &tr!(
+                    "expected an integer exponent up to {MAX_EXPONENT}",
+                    MAX_EXPONENT
+                ),
+            ));
+        }
+        let n = self.chars[start..self.pos].iter().fold(0u64, |n, c| {
+            n.saturating_mul(10)
+                .saturating_add(u64::from(*c as u8 - b'0'))
+        });
+        if !self.eat('^') {
+            return Ok(n);
+        }
+        let m = self.nested(|p| p.exponent())?;
+        Ok(n.checked_pow(u32::try_from(m).unwrap_or(u32::MAX))
+            .unwrap_or(u64::MAX))
     }
 
     fn atom(&mut self) -> Result<Exact, ParseError> {
@@ -293,7 +336,7 @@ impl Parser {
             return Err(self.error_at(start, &tr!("expected digits")));
         }
         if int.len() + frac.len() > MAX_DIGITS {
-            return Err(self.error_at(
+            return Err(self.too_large_at(
                 start,
                 &tr!("a number longer than {MAX_DIGITS} digits", MAX_DIGITS),
             ));
@@ -313,16 +356,18 @@ impl Parser {
                 _ => false,
             };
             let at = self.pos;
-            let e: i64 = self
-                .digits()
+            let written = self.digits();
+            let e: i64 = written
                 .parse()
                 .ok()
                 .filter(|&e| e <= i64::from(MAX_EXPONENT))
                 .ok_or_else(|| {
-                    self.error_at(
-                        at,
-                        &tr!("expected an exponent up to {MAX_EXPONENT}", MAX_EXPONENT),
-                    )
+                    let message = tr!("expected an exponent up to {MAX_EXPONENT}", MAX_EXPONENT);
+                    if written.is_empty() {
+                        self.error_at(at, &message)
+                    } else {
+                        self.too_large_at(at, &message)
+                    }
                 })?;
             exponent = if negative { -e } else { e };
         }

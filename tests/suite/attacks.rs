@@ -465,6 +465,54 @@ fn one_costly_answer_is_too_large_to_judge_and_the_others_are_judged() {
     );
 }
 
+/// Numbers past the reader's bounds are too large to judge, not unreadable: a tower of
+/// exponents, an exponent of nine digits, a field of 20 square roots (#44 item 11).
+#[test]
+fn numbers_past_the_bounds_are_too_large_to_judge_not_unreadable() {
+    let dir = tempfile::tempdir().unwrap();
+    let problem = example(dir.path(), "situation-a");
+    let primes = [
+        2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
+    ];
+    let roots = primes.map(|p| format!("sqrt({p})")).join("+");
+    let answers = dir.path().join("answers.toml");
+    std::fs::write(
+        &answers,
+        format!("t = \"10^10^10\"\na = \"1e999999999\"\nb = \"{roots}\"\nc = \"abc\"\n"),
+    )
+    .unwrap();
+    let o = raysteps(&[
+        "check",
+        &problem,
+        answers.to_str().unwrap(),
+        "--lang",
+        "en",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let too_large = |name: &str| {
+        report["steps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| s["step"] == name)
+            .unwrap()["too_large"]
+            .clone()
+    };
+    for name in ["t", "a", "b"] {
+        assert_eq!(too_large(name), true, "{name}: {report}");
+    }
+    assert_ne!(too_large("c"), true, "{report}");
+    let text = String::from_utf8(
+        raysteps(&["check", &problem, answers.to_str().unwrap(), "--lang", "en"]).stdout,
+    )
+    .unwrap();
+    assert_eq!(text.matches("too large to judge").count(), 3, "{text}");
+    assert!(text.contains("unreadable « abc »"), "{text}");
+}
+
 #[test]
 fn a_stop_for_time_names_what_ran_out_and_what_helps() {
     let dir = tempfile::tempdir().unwrap();

@@ -282,6 +282,35 @@ fn hostile_input_is_refused_quickly() {
     );
 }
 
+/// A tower of exponents reads from the right, as in mathematics; a number past the
+/// reader's bounds is "too large", a text that is not a number is not (#44 item 11).
+#[test]
+fn towers_read_from_the_right_and_too_large_is_told_from_unreadable() {
+    assert_eq!(x("2^3^2"), Exact::from(512));
+    assert_eq!(x("2^-1^5"), Exact::ratio(1, 2));
+    assert_eq!(x("(2^3)^2"), Exact::from(64));
+    let primes = [
+        2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59,
+    ];
+    let roots = primes.map(|p| format!("sqrt({p})")).join(" + ");
+    for text in [
+        "10^10^10",
+        "2^2^2^2^2^2",
+        "1e999999999",
+        "1e-999999999",
+        "10^100000",
+        roots.as_str(),
+        &"9".repeat(20_000),
+    ] {
+        let e = Exact::parse(text).expect_err(text);
+        assert!(e.too_large, "{text}: {e}");
+    }
+    for text in ["abc", "2^", "2^x", "1e", "3 -", "sqrt(-1)", "1/0"] {
+        let e = Exact::parse(text).expect_err(text);
+        assert!(!e.too_large, "{text}: {e}");
+    }
+}
+
 // ---------------------------------------------------------------- printing
 
 #[test]

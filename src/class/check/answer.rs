@@ -320,6 +320,7 @@ pub fn read_value(written: &str) -> Given {
     }
     match crate::exact::within_cpu_time(ANSWER_CPU_TIME, || Exact::parse(&as_expression(text))) {
         Ok(Ok(x)) => Given::Exact(x),
+        Ok(Err(e)) if e.too_large => Given::TooLarge(written.to_owned()),
         Ok(Err(_)) => Given::Unreadable(written.to_owned()),
         Err(_) => Given::TooLarge(written.to_owned()),
     }
