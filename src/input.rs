@@ -14,9 +14,10 @@ use std::time::Duration;
 /// The largest input read: far more than any exercise needs.
 pub const MAX_INPUT_BYTES: u64 = 1 << 20;
 
-/// The largest image read: a PPM P3 of a 1920 × 1080 image, at twelve characters a pixel,
-/// with room to spare.
-pub const MAX_IMAGE_BYTES: u64 = 64 << 20;
+/// The largest image read: the PPM P3 of the largest camera image (4096 × 4096) as
+/// raysteps and the book's canvas_to_ppm write it (8-bit values, at most four characters
+/// each with its separator), and a MiB for a header and comments.
+pub const MAX_IMAGE_BYTES: u64 = 4096 * 4096 * 3 * 4 + (1 << 20);
 
 /// How long a device, FIFO or pipe may take to give its whole content.
 pub const NON_REGULAR_WAIT: Duration = Duration::from_secs(3);
@@ -50,7 +51,9 @@ impl InputError {
                         tr!("a template or a catalogue is text of one document")
                     }
                     "image" => {
-                        tr!("give the image at the camera's size, as PNG (smaller than PPM)")
+                        tr!(
+                            "the PPM P3 of a 4096 × 4096 image with 8-bit values is smaller; give the image at the camera's size, as PNG (smaller than PPM)"
+                        )
                     }
                     _ => tr!("give a smaller file"),
                 };

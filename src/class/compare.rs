@@ -255,7 +255,7 @@ fn explained(student: &Raster, image: &Raster, or: Option<&Raster>) -> u64 {
 }
 
 /// The class of the differing pixel (x, y).
-fn class(reference: &Raster, objects: &[Option<usize>], student: [u8; 3], x: u32, y: u32) -> Class {
+fn class(reference: &Raster, objects: &[Option<u8>], student: [u8; 3], x: u32, y: u32) -> Class {
     let seen = objects[(y * reference.width + x) as usize];
     let dark = agrees(student, [0; 3]);
     match seen {
@@ -380,10 +380,11 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
     // Without a light the book's model gives no colour: the images are compared as
     // silhouettes, an object wherever a pixel is not black (the first exercise of a
     // student's ray tracer, chapter 5's), and only the camera's mistakes can show.
+    let silhouette;
     let student = if lit {
-        shown_student.clone()
+        &shown_student
     } else {
-        Raster {
+        silhouette = Raster {
             width,
             height,
             rgb: shown_student
@@ -397,17 +398,20 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
                     }
                 })
                 .collect(),
-        }
+        };
+        &silhouette
     };
-    // Every render shares the prepared world: the correct image, then each mistake's, on
-    // every core.
-    let renders: Vec<Raster> = std::iter::once(None)
-        .chain(CATALOGUE.iter().map(|m| Some(*m)))
-        .collect::<Vec<_>>()
-        .into_par_iter()
-        .map(|m| rendered(&image, m))
+    // Every render shares the prepared world: the correct image, then each mistake's on
+    // every core, each kept only while the pixels it explains are counted, so that a
+    // 4096 × 4096 comparison holds a few images, not twelve.
+    let reference = &rendered(&image, None);
+    let explains: Vec<u64> = CATALOGUE
+        .par_iter()
+        .map(|&m| {
+            let acne = (m == ImageMistake::ShadowAcne).then_some(reference);
+            explained(student, &rendered(&image, Some(m)), acne)
+        })
         .collect();
-    let (reference, mistake_images) = renders.split_first().expect("the correct image");
     let objects = image.objects();
     let pixels = u64::from(width) * u64::from(height);
     let mut class_of = vec![None; pixels as usize];
@@ -444,14 +448,10 @@ pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
     let correct = pixels - differing;
     let mut mistakes: Vec<MistakeFit> = CATALOGUE
         .iter()
-        .zip(mistake_images)
-        .map(|(&mistake, rendered)| MistakeFit {
+        .zip(explains)
+        .map(|(&mistake, explained)| MistakeFit {
             name: mistake.name(),
-            explained: explained(
-                &student,
-                rendered,
-                (mistake == ImageMistake::ShadowAcne).then_some(reference),
-            ),
+            explained,
             named: false,
             mistake,
         })
@@ -952,7 +952,7 @@ pub fn image_page(input: &Input, options: &Options) -> Result<String, ReportErro
     let objects: Vec<u8> = image
         .objects()
         .into_iter()
-        .map(|o| o.map_or(255, |k| k.min(254) as u8))
+        .map(|o| o.map_or(255, |k| k.min(254)))
         .collect();
     let mistakes = CATALOGUE
         .par_iter()

@@ -24,6 +24,8 @@ pub(super) fn run(args: cli::CompareArgs) -> Result<(), Failure> {
     .map_err(|e| bad_input(e.message(&image_shown, "image")))?;
     let student = crate::figure::raster::Raster::read(&bytes)
         .map_err(|e| bad_input(format!("{image_shown}: {e}")))?;
+    // The file's bytes go before the comparison's images are made.
+    drop(bytes);
     let lang = lang.or(input.lang()).unwrap_or_default();
     let comparison = compare::compare(compare::Request {
         input: &input,

@@ -220,8 +220,12 @@ pub struct Work {
 pub static MEMORY_EXACT: &str = "raysteps: the computation needs more than 1 GiB of memory and was \
     stopped (exact arithmetic on these numbers grows too large); use smaller numbers, or \
     --precision f64\n";
-pub static MEMORY_RENDER: &str = "raysteps: the image needs more than 1 GiB of memory and was \
-    stopped; use a smaller --size, or a smaller camera\n";
+pub static MEMORY_RENDER: &str = "raysteps: the figure needs more than 1 GiB of memory and was \
+    stopped; use a smaller --size\n";
+pub static MEMORY_CAMERA: &str = "raysteps: the camera's image needs more than 1 GiB of memory \
+    and was stopped; use a smaller camera, or fewer objects\n";
+pub static MEMORY_COMPARE: &str = "raysteps: the comparison needs more than 1 GiB of memory and \
+    was stopped; use a smaller camera, or fewer objects\n";
 pub static MEMORY_CLASS: &str = "raysteps: the class needs more than 1 GiB of memory and was \
     stopped; use a smaller --count, or --no-figure\n";
 pub static MEMORY_CHECK: &str = "raysteps: judging the answers needs more than 1 GiB of memory \
@@ -232,8 +236,12 @@ pub static MEMORY_OTHER: &str = "raysteps: the command needs more than 1 GiB of 
 pub static MEMORY_EXACT_FR: &str = "raysteps : le calcul demande plus de 1 Gio de mémoire et a \
     été arrêté (l'arithmétique exacte sur ces nombres grandit trop) ; utiliser de plus petits \
     nombres, ou --precision f64\n";
-pub static MEMORY_RENDER_FR: &str = "raysteps : l'image demande plus de 1 Gio de mémoire et a été \
-    arrêtée ; utiliser une --size plus petite, ou une caméra plus petite\n";
+pub static MEMORY_RENDER_FR: &str = "raysteps : la figure demande plus de 1 Gio de mémoire et a été \
+    arrêtée ; utiliser une --size plus petite\n";
+pub static MEMORY_CAMERA_FR: &str = "raysteps : l'image de la caméra demande plus de 1 Gio de \
+    mémoire et a été arrêtée ; utiliser une caméra plus petite, ou moins d'objets\n";
+pub static MEMORY_COMPARE_FR: &str = "raysteps : la comparaison demande plus de 1 Gio de mémoire et \
+    a été arrêtée ; utiliser une caméra plus petite, ou moins d'objets\n";
 pub static MEMORY_CLASS_FR: &str = "raysteps : la classe demande plus de 1 Gio de mémoire et a été \
     arrêtée ; utiliser un --count plus petit, ou --no-figure\n";
 pub static MEMORY_CHECK_FR: &str = "raysteps : juger les réponses demande plus de 1 Gio de mémoire \
@@ -280,8 +288,16 @@ pub fn work_of(command: &Command, time_limit: Option<u64>) -> Work {
                         height = size.1
                     )
                 },
-                tr!("use a smaller --size, or a smaller camera"),
-                memory(&MEMORY_RENDER, &MEMORY_RENDER_FR),
+                if *camera {
+                    tr!("use a smaller camera, or fewer objects")
+                } else {
+                    tr!("use a smaller --size")
+                },
+                if *camera {
+                    memory(&MEMORY_CAMERA, &MEMORY_CAMERA_FR)
+                } else {
+                    memory(&MEMORY_RENDER, &MEMORY_RENDER_FR)
+                },
             )
         }
         Command::Accuracy(AccuracyArgs {
@@ -313,7 +329,7 @@ pub fn work_of(command: &Command, time_limit: Option<u64>) -> Work {
             base,
             tr!("the comparison (eleven renders of the camera's image and its worked pixel)"),
             tr!("use a smaller camera, or fewer lights, objects or bounces"),
-            memory(&MEMORY_RENDER, &MEMORY_RENDER_FR),
+            memory(&MEMORY_COMPARE, &MEMORY_COMPARE_FR),
         ),
         Command::Check(_) => (
             base,

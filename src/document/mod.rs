@@ -484,12 +484,12 @@ impl<'a> CameraImage<'a> {
     }
 
     /// The object each pixel sees first (none for the background), row by row.
-    pub fn objects(&self) -> Vec<Option<usize>> {
+    pub fn objects(&self) -> Vec<Option<u8>> {
         self.objects_seen(crate::figure::image::Aim::BOOK)
     }
 
     /// The object each pixel sees, the camera aimed as `aim` (a student's mistake).
-    pub fn objects_seen(&self, aim: crate::figure::image::Aim) -> Vec<Option<usize>> {
+    pub fn objects_seen(&self, aim: crate::figure::image::Aim) -> Vec<Option<u8>> {
         crate::figure::image::visible_objects(&self.world, &self.steps, self.size, aim)
     }
 }

@@ -301,7 +301,8 @@ pub fn eight_bit(c: f32) -> u8 {
 }
 
 /// The camera's image at its own size, 8-bit, without the worked pixel's outline: what a
-/// student's ray tracer should write (`render --camera -o image.ppm`, `compare`).
+/// student's ray tracer should write (`render --camera -o image.ppm`, `compare`). Each row
+/// is traced straight into its bytes: a 4096 × 4096 image holds its 48 MiB and no more.
 pub fn raster(
     world: &FigureWorld,
     camera: &CameraRay<f32>,
@@ -309,26 +310,38 @@ pub fn raster(
     lighting: Option<&Lighting<'_>>,
     aim: Aim,
 ) -> super::raster::Raster {
-    let rows = colours(world, camera, size, lighting, aim);
-    super::raster::Raster {
-        width: size[0],
-        height: size[1],
-        rgb: rows
-            .iter()
-            .flatten()
-            .flat_map(|c| c.map(eight_bit))
-            .collect(),
-    }
+    let tracer = Tracer::new(world, camera, size, lighting, aim);
+    let [width, height] = size;
+    let mut rgb = vec![0u8; width as usize * height as usize * 3];
+    let progress = crate::progress::Progress::start(u64::from(height), "rows");
+    rgb.par_chunks_mut(width.max(1) as usize * 3)
+        .enumerate()
+        .for_each(|(py, row)| {
+            let py = py as u32;
+            let traced = if aim.flipped_rows {
+                height - 1 - py
+            } else {
+                py
+            };
+            for (px, out) in row.chunks_mut(3).enumerate() {
+                out.copy_from_slice(&tracer.colour(px as u32, traced).map(eight_bit));
+            }
+            progress.step();
+        });
+    drop(progress);
+    super::raster::Raster { width, height, rgb }
 }
 
 /// Which object each pixel's ray sees first (none for the background), row by row from
-/// the top left: the image's content without its colours.
+/// the top left: the image's content without its colours. An object's index fits in a
+/// byte (a scene has at most [`crate::problem::MAX_OBJECTS`]), so that a 4096 × 4096
+/// image's map holds 32 MiB.
 pub fn visible_objects(
     world: &FigureWorld,
     camera: &CameraRay<f32>,
     size: [u32; 2],
     aim: Aim,
-) -> Vec<Option<usize>> {
+) -> Vec<Option<u8>> {
     let tracer = Tracer::new(world, camera, size, None, aim);
     let [width, height] = size;
     (0..height)
@@ -340,6 +353,10 @@ pub fn visible_objects(
             };
             (0..width).map(move |px| (px, traced))
         })
-        .map(|(px, py)| tracer.object(px, py))
+        .map(|(px, py)| {
+            tracer
+                .object(px, py)
+                .map(|k| u8::try_from(k).expect("at most MAX_OBJECTS objects"))
+        })
         .collect()
 }

@@ -32,8 +32,8 @@ pub struct Raster {
 pub enum RasterError {
     /// Neither PPM (P3, P6) nor PNG.
     NotAnImage,
-    /// The header claims more pixels than [`MAX_PIXELS`].
-    TooLarge { width: u64, height: u64 },
+    /// The header claims more pixels than [`MAX_PIXELS`]: its width and height as written.
+    TooLarge { width: String, height: String },
     /// The file ends before its last pixel: how many values were read of how many.
     Truncated { read: u64, expected: u64 },
     /// A P3 or P6 header or value that is not what the format allows, at line and column.
@@ -42,8 +42,27 @@ pub enum RasterError {
         column: usize,
         what: String,
     },
+    /// A P6 sample that is not what the format allows: its byte offset in the file, its
+    /// pixel (column, row) and channel.
+    Sample {
+        offset: usize,
+        pixel: [u64; 2],
+        channel: usize,
+        what: String,
+    },
+    /// Bytes after a P6's last pixel: where they start, and what the message says.
+    After { offset: usize, what: String },
     /// A PNG the decoder refused.
     Png(String),
+}
+
+/// A channel's name, as a message names it.
+fn channel_text(channel: usize) -> String {
+    match channel {
+        0 => tr!("red"),
+        1 => tr!("green"),
+        _ => tr!("blue"),
+    }
 }
 
 impl fmt::Display for RasterError {
@@ -66,6 +85,20 @@ impl fmt::Display for RasterError {
             RasterError::Malformed { line, column, what } => {
                 tr!("line {line}, column {column}: {what}", line, column, what)
             }
+            RasterError::Sample {
+                offset,
+                pixel,
+                channel,
+                what,
+            } => tr!(
+                "byte {offset}, the {channel} of pixel ({x}, {y}): {what}",
+                offset,
+                channel = channel_text(*channel),
+                x = pixel[0],
+                y = pixel[1],
+                what
+            ),
+            RasterError::After { offset, what } => tr!("byte {offset}: {what}", offset, what),
             RasterError::Png(e) => tr!(
                 "the PNG cannot be decoded ({reason}); save it again as an 8-bit RGB PNG",
                 reason = e
@@ -198,20 +231,20 @@ impl<'a> Cursor<'a> {
         }
     }
 
-    /// The next unsigned decimal number, or None at the end of the file.
-    fn number(&mut self, what: &str) -> Result<Option<u64>, RasterError> {
+    /// The next unsigned decimal number, with its digits as written (for a message to
+    /// quote a number past u64 as it is), or None at the end of the file.
+    fn number(&mut self, what: &str) -> Result<Option<(u64, &'a [u8])>, RasterError> {
         self.skip_blank();
         if self.at >= self.bytes.len() {
             return Ok(None);
         }
         let start = self.place();
+        let from = self.at;
         let mut value: u64 = 0;
-        let mut digits = 0;
         while self.at < self.bytes.len() && self.bytes[self.at].is_ascii_digit() {
             value = value
                 .saturating_mul(10)
                 .saturating_add(u64::from(self.bytes[self.at] - b'0'));
-            digits += 1;
             self.advance();
         }
         let ends_well = self.at >= self.bytes.len()
@@ -219,7 +252,7 @@ impl<'a> Cursor<'a> {
                 self.bytes[self.at],
                 b' ' | b'\t' | b'\n' | b'\r' | 0x0b | 0x0c | b'#'
             );
-        if digits == 0 || !ends_well {
+        if self.at == from || !ends_well {
             return Err(RasterError::Malformed {
                 line: start.0,
                 column: start.1,
@@ -229,7 +262,17 @@ impl<'a> Cursor<'a> {
                 ),
             });
         }
-        Ok(Some(value))
+        Ok(Some((value, &self.bytes[from..self.at])))
+    }
+}
+
+/// Digits as a message quotes them: as written, shortened past 30.
+fn digits_text(digits: &[u8]) -> String {
+    let text = String::from_utf8_lossy(digits);
+    if text.len() > 30 {
+        format!("{}…", &text[..30])
+    } else {
+        text.into_owned()
     }
 }
 
@@ -251,7 +294,7 @@ fn read_ppm(bytes: &[u8], binary: bool) -> Result<Raster, RasterError> {
         line: 1,
         line_start: 0,
     };
-    let mut header = [0u64; 3];
+    let mut header = [(0u64, &b""[..]); 3];
     for (k, what) in ["the width", "the height", "the maximum value"]
         .into_iter()
         .enumerate()
@@ -260,28 +303,38 @@ fn read_ppm(bytes: &[u8], binary: bool) -> Result<Raster, RasterError> {
             c.malformed(tr!("the file ends before {what}", what = value_text(what)))
         })?;
     }
-    let [width, height, maximum] = header;
+    let [
+        (width, width_digits),
+        (height, height_digits),
+        (maximum, maximum_digits),
+    ] = header;
     if width == 0 || height == 0 {
         return Err(c.malformed(tr!("the image has no pixel (a width or height of 0)")));
     }
     if width.saturating_mul(height) > MAX_PIXELS || width > u64::from(u32::MAX) {
-        return Err(RasterError::TooLarge { width, height });
+        return Err(RasterError::TooLarge {
+            width: digits_text(width_digits),
+            height: digits_text(height_digits),
+        });
     }
     if !(1..=65535).contains(&maximum) {
         return Err(c.malformed(tr!(
             "the maximum value is {maximum}; PPM allows 1 to 65535",
-            maximum
+            maximum = digits_text(maximum_digits)
         )));
     }
     let expected = width * height * 3;
     let mut rgb = Vec::with_capacity(expected as usize);
     let scale = |v: u64| ((v * 255 + maximum / 2) / maximum) as u8;
+    // The pixel and channel of sample k, for a message.
+    let pixel_of = |k: u64| [k / 3 % width, k / 3 / width];
     if binary {
         // One whitespace byte after the maximum, then the samples.
         if c.at >= bytes.len() {
             return Err(RasterError::Truncated { read: 0, expected });
         }
-        let data = &bytes[c.at + 1..];
+        let start = c.at + 1;
+        let data = &bytes[start..];
         let size = if maximum < 256 { 1 } else { 2 };
         let available = (data.len() / size) as u64;
         if available < expected {
@@ -297,13 +350,27 @@ fn read_ppm(bytes: &[u8], binary: bool) -> Result<Raster, RasterError> {
                 u64::from(data[2 * k]) << 8 | u64::from(data[2 * k + 1])
             };
             if v > maximum {
-                return Err(RasterError::Malformed {
-                    line: c.line,
-                    column: c.at - c.line_start + 2 + k * size,
+                return Err(RasterError::Sample {
+                    offset: start + k * size,
+                    pixel: pixel_of(k as u64),
+                    channel: k % 3,
                     what: tr!("a value of {v}, above the maximum {maximum}", v, maximum),
                 });
             }
             rgb.push(scale(v));
+        }
+        // Nothing after the last pixel but a line's end.
+        let rest = &data[expected as usize * size..];
+        if !rest.iter().all(u8::is_ascii_whitespace) {
+            return Err(RasterError::After {
+                offset: start + expected as usize * size,
+                what: tr!(
+                    "{count} bytes follow the last pixel of the {width} × {height} image; write exactly the pixels its header gives",
+                    count = rest.len(),
+                    width,
+                    height
+                ),
+            });
         }
     } else {
         for read in 0..expected {
@@ -311,17 +378,37 @@ fn read_ppm(bytes: &[u8], binary: bool) -> Result<Raster, RasterError> {
                 c.skip_blank();
                 c.place()
             };
-            let v = c
+            let (v, digits) = c
                 .number("a channel value")?
                 .ok_or(RasterError::Truncated { read, expected })?;
             if v > maximum {
+                let [x, y] = pixel_of(read);
                 return Err(RasterError::Malformed {
                     line,
                     column,
-                    what: tr!("a value of {v}, above the maximum {maximum}", v, maximum),
+                    what: tr!(
+                        "the {channel} of pixel ({x}, {y}) is {v}, above the maximum {maximum}",
+                        channel = channel_text((read % 3) as usize),
+                        x,
+                        y,
+                        v = digits_text(digits),
+                        maximum
+                    ),
                 });
             }
             rgb.push(scale(v));
+        }
+        c.skip_blank();
+        if c.at < bytes.len() {
+            return Err(c.malformed(if bytes[c.at].is_ascii_digit() {
+                tr!(
+                    "more values than the {width} × {height} pixels the header gives; write exactly width × height × 3 values",
+                    width,
+                    height
+                )
+            } else {
+                tr!("text after the last pixel's values; end the file after them")
+            }));
         }
     }
     Ok(Raster {
@@ -342,7 +429,10 @@ fn read_png(bytes: &[u8]) -> Result<Raster, RasterError> {
         (u64::from(info.width), u64::from(info.height))
     };
     if width.saturating_mul(height) > MAX_PIXELS {
-        return Err(RasterError::TooLarge { width, height });
+        return Err(RasterError::TooLarge {
+            width: width.to_string(),
+            height: height.to_string(),
+        });
     }
     let size = reader
         .output_buffer_size()

@@ -649,13 +649,13 @@ fn bad_images_are_refused_with_their_place() {
         })
     );
     // A huge header is refused before any pixel is stored.
-    assert!(matches!(
+    assert_eq!(
         Raster::read(b"P3\n20000 20000\n255\n0 0 0\n"),
         Err(RasterError::TooLarge {
-            width: 20000,
-            height: 20000
+            width: "20000".into(),
+            height: "20000".into()
         })
-    ));
+    );
     assert!(matches!(
         Raster::read(b"P6 20000 20000 255\n"),
         Err(RasterError::TooLarge { .. })
@@ -673,6 +673,75 @@ fn bad_images_are_refused_with_their_place() {
         Err(RasterError::Malformed { line, column, .. }) => assert_eq!((line, column), (2, 3)),
         other => panic!("{other:?}"),
     }
+}
+
+/// A PPM holds exactly what its header says (#44 item 14): a value or text after the last
+/// pixel is refused where it is, a number past u64 is quoted as written, and a P6 sample
+/// is named by its byte, pixel and channel, not by a header position.
+#[test]
+fn a_ppm_holds_exactly_its_pixels_and_errors_name_the_sample() {
+    let malformed = |bytes: &[u8]| match Raster::read(bytes) {
+        Err(RasterError::Malformed { line, column, what }) => (line, column, what),
+        other => panic!("{other:?}"),
+    };
+    // A row more than the header says, at line 5.
+    let (line, column, what) = malformed(b"P3\n1 1\n255\n0 0 0\n1 2 3\n");
+    assert_eq!((line, column), (5, 1));
+    assert!(what.contains("more values than the 1 × 1 pixels"), "{what}");
+    let (line, column, what) = malformed(b"P3\n1 1\n255\n0 0 0 junk\n");
+    assert_eq!((line, column), (4, 7));
+    assert!(what.contains("text after the last pixel"), "{what}");
+    // Trailing blanks and comments are not values.
+    assert!(Raster::read(b"P3\n1 1\n255\n0 0 0\n\n# end\n  \n").is_ok());
+    // The value's pixel and channel: sample 4 is the green of pixel (1, 0).
+    let (line, column, what) = malformed(b"P3\n2 1\n255\n0 0 0 0 300 0\n");
+    assert_eq!((line, column), (4, 9));
+    assert!(what.contains("the green of pixel (1, 0) is 300"), "{what}");
+    // Numbers as written, past u64 too.
+    let huge = "99999999999999999999999";
+    match Raster::read(format!("P3\n{huge} 1\n255\n").as_bytes()) {
+        Err(e @ RasterError::TooLarge { .. }) => assert!(e.to_string().contains(huge), "{e}"),
+        other => panic!("{other:?}"),
+    }
+    let (_, _, what) = malformed(format!("P3\n1 1\n{huge}\n0 0 0\n").as_bytes());
+    assert!(what.contains(huge), "{what}");
+    // P6: the sample's byte (11 header bytes, then sample 4 at byte 15), pixel and channel.
+    assert_eq!(
+        Raster::read(b"P6 2 1 200\n\x00\x00\x00\x00\xff\x00"),
+        Err(RasterError::Sample {
+            offset: 15,
+            pixel: [1, 0],
+            channel: 1,
+            what: "a value of 255, above the maximum 200".into()
+        })
+    );
+    // P6: bytes after the last pixel, but a line's end is allowed.
+    match Raster::read(b"P6 1 1 255\n\x00\x00\x00garbage") {
+        Err(RasterError::After { offset, what }) => {
+            assert_eq!(offset, 14);
+            assert!(what.contains("7 bytes follow the last pixel"), "{what}");
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(Raster::read(b"P6 1 1 255\n\x00\x00\x00\n").is_ok());
+}
+
+/// `compare` reads the P3 that raysteps writes for the largest camera it allows (#44 item
+/// 10): 4096 × 4096 white pixels, the longest values, fit the image cap. Each row starts a
+/// line, so the file is the header and 4096 times one row's lines.
+#[test]
+fn the_largest_camera_images_p3_fits_the_image_cap() {
+    let side = raysteps::problem::MAX_IMAGE_SIDE;
+    let mut row = Raster::new(side, 1);
+    row.rgb.fill(255);
+    let header = format!("P3\n{side} 1\n255\n").len();
+    let row_bytes = row.to_ppm().len() - header;
+    let file = format!("P3\n{side} {side}\n255\n").len() + row_bytes * side as usize;
+    assert!(file as u64 <= raysteps::input::MAX_IMAGE_BYTES, "{file}");
+    // And the reader takes such rows: 64 of them, read back as written.
+    let mut tall = Raster::new(side, 64);
+    tall.rgb.fill(255);
+    assert_eq!(Raster::read(&tall.to_ppm()).unwrap(), tall);
 }
 
 fn run(args: &[&str]) -> std::process::Output {

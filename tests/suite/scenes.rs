@@ -668,7 +668,11 @@ fn every_pixel_of_the_camera_image_sees_what_the_exact_solver_finds() {
                 .unwrap()
                 .first_hit
                 .map(|r| r.object);
-            assert_eq!(seen[(py * w + px) as usize], exact, "pixel ({px}, {py})");
+            assert_eq!(
+                seen[(py * w + px) as usize].map(usize::from),
+                exact,
+                "pixel ({px}, {py})"
+            );
             hits += usize::from(exact.is_some());
         }
     }
