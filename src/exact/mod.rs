@@ -277,6 +277,17 @@ impl Exact {
         (self.tower.len() == 0).then(|| &self.coeffs[0])
     }
 
+    /// The value as n/d (d > 0, reduced) when it is rational and both are within 2^53 in
+    /// magnitude: each is then an f64 exactly, and one IEEE division of them is the value
+    /// correctly rounded (a decimal of an obj file, at once).
+    pub(crate) fn small_ratio(&self) -> Option<(i64, i64)> {
+        const EXACT_IN_F64: u64 = 1 << 53;
+        let q = self.to_rational()?;
+        use num_traits::ToPrimitive;
+        let (n, d) = (q.numer().to_i64()?, q.denom().to_i64()?);
+        (n.unsigned_abs() <= EXACT_IN_F64 && d.unsigned_abs() <= EXACT_IN_F64).then_some((n, d))
+    }
+
     /// |x|.
     pub fn abs(&self) -> Exact {
         if self.sign() == Ordering::Less {

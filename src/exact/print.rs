@@ -258,6 +258,9 @@ impl fmt::Display for Decimal {
 const MAX_BITS: u64 = 1 << 16;
 
 pub(super) fn to_f64(x: &Exact) -> f64 {
+    if let Some((n, d)) = x.small_ratio() {
+        return n as f64 / d as f64;
+    }
     if let Some(q) = x.to_rational() {
         return q.to_f64().unwrap_or(f64::NAN);
     }

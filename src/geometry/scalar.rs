@@ -19,6 +19,9 @@ use crate::interval::{Float, Interval};
 /// A number the solver can compute with.
 pub trait Scalar:
     Clone
+    + Send
+    + Sync
+    + 'static
     + fmt::Debug
     + Add<Output = Self>
     + Sub<Output = Self>
@@ -325,7 +328,16 @@ impl<F: FloatMode> Scalar for Interval<F> {
     fn from_exact(x: &Exact) -> Interval<F> {
         let v = F::from_exact(x);
         // A point only when the float is exactly the value (not merely its shortest decimal).
-        if x.is_rational() && Exact::from_f64(v.to_f64_value()).is_some_and(|f| f == *x) {
+        let exact = match x.small_ratio() {
+            // r = n/d rounded; its residual r·d − n is an f64 exactly (a correctly rounded
+            // quotient's remainder is), so the fused multiply-add gives it without rounding.
+            Some((n, d)) => {
+                let r = n as f64 / d as f64;
+                r.mul_add(d as f64, -(n as f64)) == 0.0 && v.to_f64_value() == r
+            }
+            None => x.is_rational() && Exact::from_f64(v.to_f64_value()).is_some_and(|f| f == *x),
+        };
+        if exact {
             Interval::point(v)
         } else {
             Interval::widened(v, v)

@@ -16,7 +16,7 @@ use num_bigint::BigInt;
 
 use crate::exact::{Exact, Rational};
 use crate::geometry::linalg::Vec3;
-use crate::geometry::shape::mesh::{MAX_TRIANGLES, MeshData, MeshSource};
+use crate::geometry::shape::mesh::{MAX_POINTS, MAX_TRIANGLES, MeshData, MeshSource};
 use crate::problem::{Place, ProblemError};
 
 /// The most digits an obj coordinate may have, as a problem file's numbers.
@@ -195,11 +195,29 @@ pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, Problem
                     coordinates[1].clone(),
                     coordinates[2].clone(),
                 );
-                if keyword == "v" {
-                    vertices.push(point);
+                let list = if keyword == "v" {
+                    &mut vertices
                 } else {
-                    normals.push(point);
+                    &mut normals
+                };
+                if list.len() == MAX_POINTS {
+                    return Err(error(
+                        number,
+                        words[0].0,
+                        if keyword == "v" {
+                            tr!(
+                                "the model has more than {MAX_POINTS} vertices, the most raysteps reads; give a simpler model",
+                                MAX_POINTS
+                            )
+                        } else {
+                            tr!(
+                                "the model has more than {MAX_POINTS} normals, the most raysteps reads; give a simpler model, or one without normals",
+                                MAX_POINTS
+                            )
+                        },
+                    ));
                 }
+                list.push(point);
             }
             "f" => {
                 if words.len() < 4 {

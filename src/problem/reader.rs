@@ -16,7 +16,7 @@ use crate::geometry::transform::{self, Elementary};
 
 use super::examples::SITUATION_A_TOML;
 use super::model::*;
-use crate::geometry::shape::mesh::MeshData;
+use crate::geometry::shape::mesh::{Mesh, MeshData, MeshInput};
 use crate::geometry::shape::{ParamError, Point, ShapeParams};
 
 use super::raw::*;
@@ -33,8 +33,9 @@ pub(super) struct ReadObject {
 pub(super) struct Reader<'a> {
     pub(super) text: &'a str,
     pub(super) file: &'a str,
-    /// The obj models read so far, by path: a model named twice is read once.
-    pub(super) models: std::cell::RefCell<Vec<(std::path::PathBuf, MeshData)>>,
+    /// The obj models read so far, by path, built: a model named by many objects is read
+    /// and built once, and its triangles and hierarchy are shared.
+    pub(super) models: std::cell::RefCell<Vec<(std::path::PathBuf, Mesh)>>,
     /// The first numbers read beyond each float mode's range.
     pub(super) far: std::cell::RefCell<FarNumbers>,
 }
@@ -1408,8 +1409,9 @@ fn model_inside(base: &std::path::Path, name: &str) -> Result<std::path::PathBuf
     Ok(base.join(name))
 }
 
-/// The most bytes an obj model may have: a model of a million triangles, with room.
-pub const MAX_MODEL_BYTES: u64 = 96 << 20;
+/// The most bytes an obj model may have: a model of a million triangles as an exporter
+/// writes it (texture coordinates and normals beside the vertices, some 100 MB), with room.
+pub const MAX_MODEL_BYTES: u64 = 160 << 20;
 
 impl Params<'_> {
     /// Every point under `key` (`[[x, y, z], …]`, at least one), with the list's span.
@@ -1510,7 +1512,7 @@ impl Params<'_> {
     }
 
     /// A mesh from the table (`vertices`, `faces`, `normals`) or from its obj `file`.
-    fn take_mesh(&mut self, what: &str) -> Result<Option<Spanned<MeshData>>, ProblemError> {
+    fn take_mesh(&mut self, what: &str) -> Result<Option<Spanned<MeshInput>>, ProblemError> {
         if let Some(file) = self.take("file") {
             let span = file.span();
             let Value::Number(super::raw::Number::Text(name)) = file.into_inner() else {
@@ -1536,8 +1538,8 @@ impl Params<'_> {
                 .unwrap_or(std::path::Path::new(""));
             let path =
                 model_inside(base, &name).map_err(|message| self.reader.at(&span, &message))?;
-            if let Some((_, data)) = self.reader.models.borrow().iter().find(|(p, _)| *p == path) {
-                return Ok(Some(Spanned::new(span, data.clone())));
+            if let Some((_, mesh)) = self.reader.models.borrow().iter().find(|(p, _)| *p == path) {
+                return Ok(Some(Spanned::new(span, MeshInput::Built(mesh.clone()))));
             }
             let shown = path.display().to_string();
             let bytes = crate::input::read_bytes(&path, MAX_MODEL_BYTES)
@@ -1554,8 +1556,19 @@ impl Params<'_> {
             })?;
             // The model's own errors are at its own lines: "pyramid.obj:7:3: …".
             let data = super::obj::read_obj(&text, &name, &shown)?;
-            self.reader.models.borrow_mut().push((path, data.clone()));
-            return Ok(Some(Spanned::new(span, data)));
+            // The file's text goes before the hierarchy is built.
+            drop(text);
+            // A triangle's error is at its face's line in the obj file.
+            let mesh = Mesh::new(data).map_err(|e| match (e.file, e.at) {
+                (Some(file), at) => ProblemError {
+                    file,
+                    place: at.map(|(line, column)| Place { line, column }),
+                    message: e.message,
+                },
+                (None, _) => self.reader.at(&span, &e.message),
+            })?;
+            self.reader.models.borrow_mut().push((path, mesh.clone()));
+            return Ok(Some(Spanned::new(span, MeshInput::Built(mesh))));
         }
         let Some(vertices) = self.take_point_list("vertices", &tr!("{what}'s `vertices`", what))?
         else {
@@ -1588,13 +1601,13 @@ impl Params<'_> {
         };
         Ok(Some(Spanned::new(
             span,
-            MeshData {
+            MeshInput::Data(MeshData {
                 vertices: vertices.into_inner(),
                 triangles,
                 normals,
                 names: Vec::new(),
                 source: None,
-            },
+            }),
         )))
     }
 }
@@ -1631,7 +1644,7 @@ impl ShapeParams for Params<'_> {
         Ok(self.take_boolean(key, what)?)
     }
 
-    fn mesh(&mut self, what: &str) -> Result<Option<Spanned<MeshData>>, ParamError> {
+    fn mesh(&mut self, what: &str) -> Result<Option<Spanned<MeshInput>>, ParamError> {
         Ok(self.take_mesh(what)?)
     }
 

@@ -311,6 +311,33 @@ fn towers_read_from_the_right_and_too_large_is_told_from_unreadable() {
     }
 }
 
+/// A rational's nearest f64 is correctly rounded, on the short path (numerator and
+/// denominator within 2^53, one division) and past it: no f64 neighbour of the result is
+/// nearer the exact value (checked in exact arithmetic).
+#[test]
+fn a_rationals_f64_is_its_nearest() {
+    let mut rng = raysteps::rng::SplitMix64::new(20261225);
+    let nearest = |q: &Exact| {
+        let r = q.to_f64();
+        let gap = |f: f64| (q.clone() - Exact::from_f64(f).unwrap()).abs();
+        let here = gap(r);
+        for f in [r.next_up(), r.next_down()] {
+            assert!(
+                gap(f).cmp_exact(&here) != std::cmp::Ordering::Less,
+                "{q:?}: {r} is not the nearest"
+            );
+        }
+    };
+    for k in 0..4000 {
+        // Within 2^53, near it, past it, and decimals as obj files write them.
+        let bound = [1i64 << 20, 1 << 53, i64::MAX][k % 3];
+        let n = (rng.next_u64() as i64) % bound;
+        let d = ((rng.next_u64() as i64) % bound).abs().max(1);
+        nearest(&Exact::ratio(n, d));
+        nearest(&Exact::parse(&format!("{}.{:06}", n % 1000, d % 1_000_000)).unwrap());
+    }
+}
+
 // ---------------------------------------------------------------- printing
 
 #[test]

@@ -559,3 +559,72 @@ fn a_smooth_meshs_normal_that_vanishes_is_said_so_not_called_an_apex() {
     );
     assert!(!md.contains("apex"), "{md}");
 }
+
+/// A model named by many objects is read, built and converted once: the 32 objects of a
+/// scene share one copy of its triangles and hierarchy, exactly and in f64 (#44 item 5:
+/// each held its own, 1.2 GB for 32 × 100,000 triangles).
+#[test]
+fn a_model_named_by_many_objects_is_built_and_converted_once() {
+    use raysteps::geometry::shape::AnyShape;
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("m.obj"),
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n",
+    )
+    .unwrap();
+    let mut toml = String::new();
+    for k in 0..32 {
+        toml +=
+            &format!("[[objects]]\nshape = \"mesh\"\nfile = \"m.obj\"\ntranslate = [{k}, 0, 0]\n");
+    }
+    toml += "[ray]\norigin = [0.2, 0.2, -5]\ndirection = [0, 0, 1]\n";
+    let problem = dir.path().join("p.toml");
+    let Input::Scene(scene) = Input::from_toml(&toml, problem.to_str().unwrap()).unwrap() else {
+        panic!("a scene")
+    };
+    let meshes: Vec<&Mesh> = scene
+        .objects
+        .iter()
+        .map(|o| match &o.shape {
+            AnyShape::Mesh(m) => m,
+            other => panic!("{other:?}"),
+        })
+        .collect();
+    assert_eq!(meshes.len(), 32);
+    let f64s: Vec<Mesh<f64>> = meshes.iter().map(|m| m.in_precision::<f64>()).collect();
+    for k in 1..32 {
+        assert!(std::sync::Arc::ptr_eq(
+            &meshes[0].vertices,
+            &meshes[k].vertices
+        ));
+        assert!(std::sync::Arc::ptr_eq(&meshes[0].nodes, &meshes[k].nodes));
+        assert!(std::sync::Arc::ptr_eq(&f64s[0].vertices, &f64s[k].vertices));
+        assert!(std::sync::Arc::ptr_eq(&f64s[0].nodes, &f64s[k].nodes));
+    }
+    // The shared f64 mesh is the mesh rounded: its vertices are the exact ones' nearest.
+    for (e, f) in meshes[0].vertices.iter().zip(f64s[0].vertices.iter()) {
+        assert_eq!([e.x.to_f64(), e.y.to_f64(), e.z.to_f64()], [f.x, f.y, f.z]);
+    }
+}
+
+/// An obj file with more vertices or normals than raysteps reads is refused at the line
+/// that passes the limit, before the rest is read (#44 item 5: an 11.7 M-vertex model ran
+/// to the memory limit and blamed exact arithmetic).
+#[test]
+fn a_model_past_its_points_is_refused_at_the_line_that_passes_them() {
+    use raysteps::geometry::shape::mesh::MAX_POINTS;
+    for keyword in ["v", "vn"] {
+        let mut text = String::with_capacity(12 * (MAX_POINTS + 2));
+        for k in 0..=MAX_POINTS {
+            text += &format!("{keyword} 0 0 {k}\n");
+        }
+        let e = read_obj(&text, "big.obj", "big.obj")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with(&format!("big.obj:{}:1: ", MAX_POINTS + 1)),
+            "{e}"
+        );
+        assert!(e.contains(&format!("more than {MAX_POINTS}")), "{e}");
+    }
+}

@@ -29,7 +29,7 @@ use serde_json::json;
 use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
-pub use crate::geometry::shape::params::{CornerNormals, MeshData, MeshSource};
+pub use crate::geometry::shape::params::{CornerNormals, MeshData, MeshInput, MeshSource};
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::triangle::{Barycentric, Triangle};
 use crate::geometry::shape::{
@@ -53,6 +53,11 @@ impl Map2 for [f64; 3] {
 
 /// The most triangles a mesh may have.
 pub const MAX_TRIANGLES: usize = 1_000_000;
+
+/// The most vertices, and the most normals, a mesh may have: a closed model of a million
+/// triangles has about half a million vertices, and each exact point costs some 600 bytes
+/// with its share of the hierarchy, so that a model at every limit fits the memory limit.
+pub const MAX_POINTS: usize = 520_000;
 
 /// The most rows of tested triangles and boxes a correction shows; the rest are counted.
 pub const SHOWN_ROWS: usize = 16;
@@ -84,6 +89,30 @@ pub struct Mesh<S = Exact> {
     pub nodes: Arc<Vec<Node<S>>>,
     /// The triangles' indices in the order the leaves hold them.
     pub order: Arc<Vec<u32>>,
+    /// The mesh in each precision it was asked in, shared by its clones: the objects that
+    /// name one obj file convert it once a mode.
+    pub(crate) converted: Converted,
+}
+
+/// A mesh's conversions to other precisions, by the precision's type (see
+/// [`Mesh::in_precision`]). Not part of the mesh's value: two meshes are equal whatever
+/// they have been converted to.
+#[derive(Clone, Default)]
+pub(crate) struct Converted(Arc<std::sync::Mutex<Vec<(std::any::TypeId, AnyMesh)>>>);
+
+/// A mesh in some precision, for [`Converted`] to hold meshes of several.
+type AnyMesh = Arc<dyn std::any::Any + Send + Sync>;
+
+impl PartialEq for Converted {
+    fn eq(&self, _: &Converted) -> bool {
+        true
+    }
+}
+
+impl std::fmt::Debug for Converted {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Converted")
+    }
 }
 
 /// A box met by the slab method: per axis (t_min, t_max), or None for an axis the ray is
@@ -283,7 +312,29 @@ impl Mesh {
             source: data.source.map(Arc::new),
             nodes: Arc::new(nodes),
             order: Arc::new(order),
+            converted: Converted::default(),
         })
+    }
+
+    /// The mesh in the precision `S`, converted once for all the mesh's clones (32 objects
+    /// naming one model of 100,000 triangles hold one copy of it in each mode); the exact
+    /// mesh is itself.
+    pub fn in_precision<S: Scalar>(&self) -> Mesh<S> {
+        if let Some(same) = (self as &dyn std::any::Any).downcast_ref::<Mesh<S>>() {
+            return same.clone();
+        }
+        let key = std::any::TypeId::of::<S>();
+        let mut converted = self.converted.0.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(mesh) = converted
+            .iter()
+            .find(|(k, _)| *k == key)
+            .and_then(|(_, m)| m.downcast_ref::<Mesh<S>>())
+        {
+            return mesh.clone();
+        }
+        let mesh = Shape::<Exact>::map_scalars(self, &S::from_exact);
+        converted.push((key, Arc::new(mesh.clone())));
+        mesh
     }
 }
 
@@ -681,6 +732,7 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
                     .collect(),
             ),
             order: self.order.clone(),
+            converted: Converted::default(),
         }
     }
 
@@ -924,10 +976,13 @@ impl ShapeSpec for Mesh {
             )));
         };
         let span = data.span();
-        Mesh::new(data.into_inner()).map_err(|e| match e.file {
-            Some(_) => e,
-            None => params.error_at(&span, &e.message),
-        })
+        match data.into_inner() {
+            MeshInput::Built(mesh) => Ok(mesh),
+            MeshInput::Data(data) => Mesh::new(data).map_err(|e| match e.file {
+                Some(_) => e,
+                None => params.error_at(&span, &e.message),
+            }),
+        }
     }
 
     /// The counts, and for a teaching mesh (as the statement lists it) its vertices, its

@@ -32,7 +32,7 @@ use smallvec::SmallVec;
 use crate::exact::ArithError;
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
-pub use params::{ParamError, Point, ShapeParams};
+pub use params::{MeshInput, ParamError, Point, ShapeParams};
 
 pub use cone::Cone;
 pub use cube::{Cube, Slabs};

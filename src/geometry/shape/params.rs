@@ -48,9 +48,10 @@ pub trait ShapeParams {
     fn boolean(&mut self, key: &str, what: &str) -> Result<Option<Spanned<bool>>, ParamError>;
 
     /// A mesh's geometry: `vertices`, `faces` and `normals` from the table, or the obj model
-    /// under `file`, read (relative to the problem file, within the input limits) by the
-    /// problem's reader; with the span of the faces or of the file's name.
-    fn mesh(&mut self, what: &str) -> Result<Option<Spanned<MeshData>>, ParamError>;
+    /// under `file`, read (relative to the problem file, within the input limits) and built
+    /// by the problem's reader once for all the objects that name it; with the span of the
+    /// faces or of the file's name.
+    fn mesh(&mut self, what: &str) -> Result<Option<Spanned<MeshInput>>, ParamError>;
 
     /// An error for a required key the shape does not find: at the file's `shape = …`.
     fn missing(&self, message: &str) -> ParamError;
@@ -63,6 +64,14 @@ pub trait ShapeParams {
 /// indices into them, or none for a triangle read flat (an obj face without normals, or
 /// with normals at some corners only). A mesh may mix smooth and flat triangles.
 pub type CornerNormals<S> = (Vec<Vec3<S>>, Vec<Option<[u32; 3]>>);
+
+/// A mesh as [`ShapeParams::mesh`] gives it: the geometry of a table, or the mesh an obj
+/// file was built into, whose triangles and hierarchy every object naming the file shares.
+#[derive(Clone, Debug)]
+pub enum MeshInput {
+    Data(MeshData),
+    Built(super::mesh::Mesh),
+}
 
 /// A mesh's geometry as a problem file or an obj file gives it, before its hierarchy.
 #[derive(Clone, Debug, PartialEq)]

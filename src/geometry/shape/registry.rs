@@ -308,7 +308,11 @@ impl AnyShape {
 
     /// The shape in the precision `S`.
     pub fn in_precision<S: Scalar>(&self) -> AnyShape<S> {
-        self.map_scalars(&S::from_exact)
+        match self {
+            // A mesh is converted once for all the objects that share it.
+            AnyShape::Mesh(mesh) => AnyShape::Mesh(mesh.in_precision()),
+            other => other.map_scalars(&S::from_exact),
+        }
     }
 }
 
