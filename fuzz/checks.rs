@@ -408,3 +408,86 @@ pub fn image_reader(data: &[u8]) {
         Err(e) => assert!(!e.to_string().is_empty()),
     }
 }
+
+/// Any text as an obj model: the reader answers a mesh whose indices stay within its
+/// points, or an error at the model's own line; a mesh is built or refused with a
+/// sentence naming the model; and a small one's correction, in every text format, holds
+/// its `g`/`o` names as text: no control character, no tag and no TeX command of the file.
+pub fn obj_reader(data: &[u8]) {
+    use raysteps::document::{Format, Options};
+    use raysteps::geometry::shape::AnyShape;
+    use raysteps::geometry::shape::mesh::Mesh;
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    let data = match raysteps::problem::obj::read_obj(text, "fuzz.obj", "fuzz.obj") {
+        Ok(data) => data,
+        Err(e) => {
+            assert_eq!(e.file, "fuzz.obj", "{e}");
+            assert!(e.place.is_some() && !e.message.is_empty(), "{e}");
+            return;
+        }
+    };
+    let count = data.vertices.len();
+    assert!(
+        data.triangles
+            .iter()
+            .flatten()
+            .all(|&i| (i as usize) < count)
+    );
+    if let Some((normals, corners)) = &data.normals {
+        assert_eq!(corners.len(), data.triangles.len());
+        assert!(
+            corners
+                .iter()
+                .flatten()
+                .flatten()
+                .all(|&i| (i as usize) < normals.len())
+        );
+    }
+    let names: Vec<String> = data.names.iter().map(|(_, n)| n.clone()).collect();
+    let mesh = match Mesh::new(data) {
+        Ok(mesh) => mesh,
+        Err(e) => {
+            assert!(!e.message.is_empty());
+            assert!(
+                e.file.is_none() || e.file.as_deref() == Some("fuzz.obj"),
+                "{e:?}"
+            );
+            return;
+        }
+    };
+    if mesh.triangles.len() > 16 {
+        return;
+    }
+    let mut problem = Problem::situation_a();
+    problem.statement = None;
+    problem.object.shape = AnyShape::Mesh(mesh);
+    problem.object.transform.clear();
+    problem.object.inexact_angles.clear();
+    for format in [Format::Markdown, Format::Latex, Format::Html] {
+        let options = Options {
+            figure: false,
+            ..Options::new(format)
+        };
+        let Ok(document) = raysteps::document::render(&problem, &options) else {
+            continue;
+        };
+        let out = String::from_utf8(document.body).expect("text formats are UTF-8");
+        assert!(
+            !out.chars()
+                .any(|c| c.is_control() && c != '\n' && c != '\t' && c != '\r'),
+            "a control character in the {format:?} document"
+        );
+        for name in &names {
+            let raw = |s: &str| name.contains(s) && out.contains(name.as_str());
+            match format {
+                Format::Html | Format::Markdown => assert!(!raw("<"), "{name:?} raw in {format:?}"),
+                Format::Latex => {
+                    assert!(!raw("\\") && !raw("#") && !raw("$"), "{name:?} raw in TeX")
+                }
+                _ => {}
+            }
+        }
+    }
+}
