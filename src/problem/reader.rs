@@ -38,6 +38,13 @@ pub(super) struct Reader<'a> {
     pub(super) models: std::cell::RefCell<Vec<(std::path::PathBuf, Mesh)>>,
     /// The first numbers read beyond each float mode's range.
     pub(super) far: std::cell::RefCell<FarNumbers>,
+    /// Where each line of `text` starts: a place is found in log n, so that a file of
+    /// 12,000 models is not read in quadratic time by its own error positions.
+    pub(super) line_starts: Vec<usize>,
+    /// The last place found (byte offset, column): the next on the same line, further on,
+    /// counts its column from there (a file's places are mostly asked in order, and one
+    /// line of 25,000 inline tables would count its characters 25,000 times).
+    pub(super) last_place: std::cell::Cell<(usize, usize)>,
 }
 
 impl Input {
@@ -62,9 +69,33 @@ fn kind_text(kind: &str) -> String {
     }
 }
 
-impl Reader<'_> {
+impl<'a> Reader<'a> {
+    /// The reader of `text`, which errors name `file`.
+    pub(super) fn new(text: &'a str, file: &'a str) -> Reader<'a> {
+        Reader {
+            text,
+            file,
+            models: Default::default(),
+            far: Default::default(),
+            line_starts: std::iter::once(0)
+                .chain(text.match_indices('\n').map(|(i, _)| i + 1))
+                .collect(),
+            last_place: std::cell::Cell::new((usize::MAX, 0)),
+        }
+    }
+
     pub(super) fn place(&self, span: &Range<usize>) -> Place {
-        Place::of(self.text, span.start)
+        let offset = span.start.min(self.text.len());
+        let line = self.line_starts.partition_point(|&start| start <= offset);
+        let start = self.line_starts[line - 1];
+        let (last, last_column) = self.last_place.get();
+        let column = if (start..=offset).contains(&last) {
+            last_column + self.text[last..offset].chars().count()
+        } else {
+            self.text[start..offset].chars().count() + 1
+        };
+        self.last_place.set((offset, column));
+        Place { line, column }
     }
 
     pub(super) fn error(&self, span: Option<Range<usize>>, message: &str) -> ProblemError {
@@ -890,12 +921,7 @@ impl Problem {
 impl Input {
     /// Reads a problem file, one object or a scene; `file` names it in errors.
     pub fn from_toml(text: &str, file: &str) -> Result<Input, ProblemError> {
-        let reader = Reader {
-            text,
-            file,
-            models: Default::default(),
-            far: Default::default(),
-        };
+        let reader = Reader::new(text, file);
         let raw: RawProblem = toml::from_str(text).map_err(|e| {
             let message = e.message().trim_end().trim_end_matches('.').to_owned();
             // TOML's own floats stop at f64's range; raysteps reads any number exactly
@@ -1654,5 +1680,35 @@ impl ShapeParams for Params<'_> {
 
     fn error_at(&self, span: &Range<usize>, message: &str) -> ParamError {
         self.reader.at(span, message).into()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The reader's places (a line index, and columns counted on from the last place) are
+    /// `Place::of`'s, counted from the start of the text, asked in any order.
+    #[test]
+    fn places_are_counted_as_from_the_start() {
+        let text =
+            "é = 1\n[object]\nshape = \"sphère\" # ∑ x\n\n[[a]]\nk = [{ é = 1 }, { è = 2 }]\n";
+        let reader = Reader::new(text, "p.toml");
+        let offsets: Vec<usize> = (0..=text.len())
+            .filter(|&i| text.is_char_boundary(i))
+            .collect();
+        let mut rng = crate::rng::SplitMix64::new(7);
+        let order = offsets
+            .iter()
+            .chain(offsets.iter().rev())
+            .copied()
+            .chain((0..400).map(|_| offsets[rng.below(offsets.len() as u64) as usize]));
+        for offset in order {
+            assert_eq!(
+                reader.place(&(offset..offset)),
+                Place::of(text, offset),
+                "{offset}"
+            );
+        }
     }
 }
