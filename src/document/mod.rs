@@ -187,6 +187,9 @@ pub trait Worked {
     /// The file's first numbers beyond each float mode's range.
     fn far(&self) -> &crate::problem::FarNumbers;
 
+    /// The file's first expression exact arithmetic refused, read in floating point.
+    fn read_in_f64(&self) -> Option<&crate::problem::ReadInF64>;
+
     /// Solved in `S`; a refusal is an error naming the file and the part at fault, and says
     /// whether exact arithmetic ran past its limits (which `auto` answers in f64).
     fn solve_in<S: Scalar>(&self, options: &Options) -> Result<Self::Solution<S>, Refusal>;
@@ -251,8 +254,12 @@ pub fn pipeline<W: Worked>(
         let uncertain = !worked.decided_in::<F>();
         worked.document(&s, options, backend, note, uncertain)
     }
-    let (precision, note) =
-        precision::choose_for(worked.inexact().as_ref(), worked.far(), options)?;
+    let (precision, note) = precision::choose_for(
+        worked.inexact().as_ref(),
+        worked.far(),
+        worked.read_in_f64(),
+        options,
+    )?;
     match precision {
         Precision::F64 => float::<f64, W>(worked, options, backend, note),
         Precision::F32 => float::<f32, W>(worked, options, backend, note),
@@ -285,6 +292,10 @@ impl Worked for Problem {
 
     fn far(&self) -> &crate::problem::FarNumbers {
         &self.far
+    }
+
+    fn read_in_f64(&self) -> Option<&crate::problem::ReadInF64> {
+        self.read_in_f64.as_ref()
     }
 
     fn solve_in<S: Scalar>(&self, options: &Options) -> Result<Solution<S>, Refusal> {

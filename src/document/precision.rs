@@ -3,7 +3,7 @@
 
 use crate::document::{Options, ReportError};
 use crate::exact::NoExactForm;
-use crate::problem::{FarNumbers, Place, Problem, ProblemError};
+use crate::problem::{FarNumbers, Place, Problem, ProblemError, ReadInF64};
 use crate::solve::{SolveError, Subject};
 
 /// Why a document asked for in exact arithmetic (`--precision auto`) is computed in f64,
@@ -37,12 +37,30 @@ pub enum Precision {
 pub fn choose_for(
     inexact: Option<&(Option<Place>, NoExactForm)>,
     far: &FarNumbers,
+    read_in_f64: Option<&ReadInF64>,
     options: &Options,
 ) -> Result<(Precision, Option<Fallback>), ReportError> {
     match (options.precision, inexact) {
         (Precision::F64, _) => Ok((Precision::F64, None)),
         (Precision::F32, _) => Ok((Precision::F32, None)),
-        (_, None) => Ok((Precision::Exact, None)),
+        (precision, None) => match read_in_f64 {
+            None => Ok((Precision::Exact, None)),
+            // An expression exact arithmetic refused, read in floating point.
+            Some(r) if precision == Precision::Exact => Err(ProblemError {
+                file: options.file.clone(),
+                place: Some(r.place),
+                message: tr!(
+                    "{what}: {reason}; use --precision f64 or auto, which read it in floating point",
+                    what = r.what,
+                    reason = r.reason
+                ),
+            }
+            .into()),
+            Some(r) => Ok((
+                Precision::F64,
+                Some(Fallback::ExactLimits(format!("{}: {}", r.what, r.reason))),
+            )),
+        },
         (Precision::Exact, Some((place, e))) => Err(ProblemError {
             file: options.file.clone(),
             place: *place,
@@ -152,12 +170,17 @@ pub fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> Repor
                 },
             )
         });
-    let place = at.or(match e.subject() {
-        Subject::Object => problem.object.place,
-        Subject::Ray => problem.ray_place,
-        // A value out of range anywhere: the ray, where the computation starts.
-        Subject::Problem => problem.ray_place,
-    });
+    let place = at
+        .or(match &e {
+            SolveError::ReadInF64(r) => Some(r.place),
+            _ => None,
+        })
+        .or(match e.subject() {
+            Subject::Object => problem.object.place,
+            Subject::Ray => problem.ray_place,
+            // A value out of range anywhere: the ray, where the computation starts.
+            Subject::Problem => problem.ray_place,
+        });
     ProblemError {
         file: options.file.clone(),
         place,

@@ -40,6 +40,10 @@ impl Worked for Scene {
         &self.far
     }
 
+    fn read_in_f64(&self) -> Option<&crate::problem::ReadInF64> {
+        self.read_in_f64.as_ref()
+    }
+
     fn solve_in<S: Scalar>(
         &self,
         options: &Options,
@@ -200,7 +204,12 @@ pub fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportErr
             });
             ReportError::Problem(ProblemError {
                 file: options.file.clone(),
-                place: place.or(scene.sight_place()),
+                place: place
+                    .or(match &e.error {
+                        crate::solve::SolveError::ReadInF64(r) => Some(r.place),
+                        _ => None,
+                    })
+                    .or(scene.sight_place()),
                 message,
             })
         }

@@ -51,10 +51,11 @@ pub(crate) fn warnings(
             })
             .replace("ANGLE", &format!("{degrees}°")),
         }),
-        Some(Fallback::ExactLimits(_)) => out.push(Warning {
+        Some(Fallback::ExactLimits(what)) => out.push(Warning {
             id: "exact_limits",
             step: None,
-            message: say("precision_note_limits"),
+            message: say("precision_note_limits")
+                .replace("WHAT", &crate::exact::too_large_text(what)),
         }),
         None => {}
     }

@@ -383,6 +383,13 @@ impl Exact {
         })
     }
 
+    /// The value of an expression [`Exact::parse`] reads, in floating point, each
+    /// operation rounded: for an input exact arithmetic refuses (a field of more than 16
+    /// square roots) in a problem computed in f64.
+    pub fn parse_f64(text: &str) -> Result<f64, ParseError> {
+        parse::parse_f64(text)
+    }
+
     /// The largest bit length of the numerators and denominators of its coordinates: the
     /// size of the number's text, roughly 0.3 digits per bit.
     pub fn max_bits(&self) -> u64 {

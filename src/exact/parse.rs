@@ -47,10 +47,22 @@ const MAX_DEPTH: usize = 64;
 const MAX_BITS: u64 = 33_220;
 
 pub(super) fn parse(text: &str) -> Result<Exact, ParseError> {
-    let mut p = Parser {
+    read::<Exact>(text)
+}
+
+/// The value of `text` in floating point, each operation rounded: the same grammar and
+/// the same errors as [`parse`], for an input that exact arithmetic refuses (a field of
+/// more than 16 square roots) in a problem asked in f64.
+pub(super) fn parse_f64(text: &str) -> Result<f64, ParseError> {
+    read::<f64>(text)
+}
+
+fn read<V: Value>(text: &str) -> Result<V, ParseError> {
+    let mut p = Parser::<V> {
         chars: text.chars().collect(),
         pos: 0,
         depth: 0,
+        value: std::marker::PhantomData,
     };
     p.skip_space();
     if p.at_end() {
@@ -64,13 +76,106 @@ pub(super) fn parse(text: &str) -> Result<Exact, ParseError> {
     Ok(value)
 }
 
-struct Parser {
+/// What an expression is evaluated in: exact numbers, or f64.
+trait Value:
+    Sized
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::Mul<Output = Self>
+    + std::ops::Neg<Output = Self>
+{
+    /// `digits` × 10^`exponent` (the digits of a decimal without its point).
+    fn decimal(digits: &str, exponent: i64) -> Self;
+    fn checked_div(&self, rhs: &Self) -> Result<Self, ArithError>;
+    fn pow(&self, n: i32) -> Result<Self, ArithError>;
+    fn sqrt(&self) -> Result<Self, ArithError>;
+    /// Larger than any input may be (an exact number of more than 10,000 digits, a float
+    /// past its range).
+    fn too_large(&self) -> bool;
+    /// `self^n` would be, before it is computed.
+    fn power_too_large(&self, n: u32) -> bool;
+}
+
+impl Value for Exact {
+    fn decimal(digits: &str, exponent: i64) -> Exact {
+        let mantissa: BigInt = digits.parse().unwrap_or_else(|_| BigInt::zero());
+        let ten = BigInt::from(10);
+        let scale = num_traits::pow(ten, exponent.unsigned_abs() as usize);
+        Exact::from(if exponent < 0 {
+            Rational::new(mantissa, scale)
+        } else {
+            Rational::new(mantissa * scale, BigInt::one())
+        })
+    }
+
+    fn checked_div(&self, rhs: &Exact) -> Result<Exact, ArithError> {
+        Exact::checked_div(self, rhs)
+    }
+
+    fn pow(&self, n: i32) -> Result<Exact, ArithError> {
+        Exact::pow(self, n)
+    }
+
+    fn sqrt(&self) -> Result<Exact, ArithError> {
+        Exact::sqrt(self)
+    }
+
+    fn too_large(&self) -> bool {
+        self.max_bits() > MAX_BITS
+    }
+
+    fn power_too_large(&self, n: u32) -> bool {
+        self.max_bits().saturating_mul(u64::from(n)) > 2 * MAX_BITS
+    }
+}
+
+impl Value for f64 {
+    fn decimal(digits: &str, exponent: i64) -> f64 {
+        // Rust reads a decimal correctly rounded.
+        format!("{digits}e{exponent}").parse().unwrap_or(f64::NAN)
+    }
+
+    fn checked_div(&self, rhs: &f64) -> Result<f64, ArithError> {
+        if *rhs == 0.0 {
+            Err(ArithError::DivisionByZero)
+        } else {
+            Ok(self / rhs)
+        }
+    }
+
+    fn pow(&self, n: i32) -> Result<f64, ArithError> {
+        if *self == 0.0 && n < 0 {
+            Err(ArithError::DivisionByZero)
+        } else {
+            Ok(self.powi(n))
+        }
+    }
+
+    fn sqrt(&self) -> Result<f64, ArithError> {
+        if *self < 0.0 {
+            Err(ArithError::NegativeSqrt)
+        } else {
+            Ok(f64::sqrt(*self))
+        }
+    }
+
+    fn too_large(&self) -> bool {
+        !self.is_finite()
+    }
+
+    fn power_too_large(&self, _: u32) -> bool {
+        false
+    }
+}
+
+struct Parser<V> {
     chars: Vec<char>,
     pos: usize,
     depth: usize,
+    value: std::marker::PhantomData<V>,
 }
 
-impl Parser {
+impl<V: Value> Parser<V> {
     fn at_end(&self) -> bool {
         self.pos >= self.chars.len()
     }
@@ -125,7 +230,7 @@ impl Parser {
 
     fn nested<T>(
         &mut self,
-        f: impl FnOnce(&mut Parser) -> Result<T, ParseError>,
+        f: impl FnOnce(&mut Parser<V>) -> Result<T, ParseError>,
     ) -> Result<T, ParseError> {
         if self.depth >= MAX_DEPTH {
             return Err(self.error_here(&tr!(
@@ -140,8 +245,8 @@ impl Parser {
     }
 
     /// The value, unless it is larger than any input may be.
-    fn bounded(&self, at: usize, value: Exact) -> Result<Exact, ParseError> {
-        if value.max_bits() > MAX_BITS {
+    fn bounded(&self, at: usize, value: V) -> Result<V, ParseError> {
+        if value.too_large() {
             Err(self.too_large_at(
                 at,
                 &tr!(
@@ -154,7 +259,7 @@ impl Parser {
         }
     }
 
-    fn expr(&mut self) -> Result<Exact, ParseError> {
+    fn expr(&mut self) -> Result<V, ParseError> {
         let mut value = self.term()?;
         loop {
             let at = self.pos;
@@ -170,7 +275,7 @@ impl Parser {
         }
     }
 
-    fn term(&mut self) -> Result<Exact, ParseError> {
+    fn term(&mut self) -> Result<V, ParseError> {
         let mut value = self.unary()?;
         loop {
             let at = self.pos;
@@ -191,7 +296,7 @@ impl Parser {
         }
     }
 
-    fn unary(&mut self) -> Result<Exact, ParseError> {
+    fn unary(&mut self) -> Result<V, ParseError> {
         if self.eat('-') {
             return self.nested(|p| p.unary()).map(|v| -v);
         }
@@ -201,7 +306,7 @@ impl Parser {
         self.power()
     }
 
-    fn power(&mut self) -> Result<Exact, ParseError> {
+    fn power(&mut self) -> Result<V, ParseError> {
         self.skip_space();
         let at = self.pos;
         let base = self.atom()?;
@@ -232,7 +337,7 @@ impl Parser {
             })?;
         let n = if negative { -(n as i32) } else { n as i32 };
         // Refuse before computing what could not be kept anyway.
-        if base.max_bits().saturating_mul(u64::from(n.unsigned_abs())) > 2 * MAX_BITS {
+        if base.power_too_large(n.unsigned_abs()) {
             return Err(self.too_large_at(
                 at,
                 &tr!(
@@ -275,7 +380,7 @@ impl Parser {
             .unwrap_or(u64::MAX))
     }
 
-    fn atom(&mut self) -> Result<Exact, ParseError> {
+    fn atom(&mut self) -> Result<V, ParseError> {
         self.skip_space();
         match self.peek() {
             Some(c) if c.is_ascii_digit() || c == '.' => self.number(),
@@ -323,7 +428,7 @@ impl Parser {
         self.chars[start..self.pos].iter().collect()
     }
 
-    fn number(&mut self) -> Result<Exact, ParseError> {
+    fn number(&mut self) -> Result<V, ParseError> {
         let start = self.pos;
         let int = self.digits();
         let frac = if self.peek() == Some('.') {
@@ -371,17 +476,9 @@ impl Parser {
                 })?;
             exponent = if negative { -e } else { e };
         }
-        let mantissa: BigInt = format!("{int}{frac}")
-            .parse()
-            .unwrap_or_else(|_| BigInt::zero());
-        let exponent = exponent - frac.len() as i64;
-        let ten = BigInt::from(10);
-        let scale = num_traits::pow(ten, exponent.unsigned_abs() as usize);
-        let value = if exponent < 0 {
-            Rational::new(mantissa, scale)
-        } else {
-            Rational::new(mantissa * scale, BigInt::one())
-        };
-        Ok(Exact::from(value))
+        Ok(V::decimal(
+            &format!("{int}{frac}"),
+            exponent - frac.len() as i64,
+        ))
     }
 }

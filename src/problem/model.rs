@@ -111,6 +111,20 @@ pub struct Problem {
     /// The file's first numbers beyond each float mode's range, for the error that names
     /// them.
     pub far: FarNumbers,
+    /// The file's first expression that exact arithmetic refused, read in floating point.
+    pub read_in_f64: Option<ReadInF64>,
+}
+
+/// An expression exact arithmetic refused (more than 16 square roots, more than 10,000
+/// digits), read in floating point instead: a problem that holds one is computed in f64
+/// (`--precision auto` says why; `exact` refuses it at its place).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReadInF64 {
+    pub place: Place,
+    /// What it is (`translate`, `radius`).
+    pub what: String,
+    /// Why exact arithmetic refused it, as its error says.
+    pub reason: String,
 }
 
 /// The first number of a problem file that lies beyond the range of f64, and of f32
@@ -217,6 +231,8 @@ pub struct Scene {
     pub own_steps: Vec<usize>,
     /// The file's first numbers beyond each float mode's range.
     pub far: FarNumbers,
+    /// The file's first expression exact arithmetic refused, read in floating point.
+    pub read_in_f64: Option<ReadInF64>,
 }
 
 /// A group of a scene: objects moved together by one placement, or a model placed by an
@@ -381,6 +397,7 @@ impl Scene {
             ray_place: self.sight_place(),
             unlit_material: false,
             far: self.far.clone(),
+            read_in_f64: self.read_in_f64.clone(),
         }
     }
 

@@ -38,6 +38,8 @@ pub(super) struct Reader<'a> {
     pub(super) models: std::cell::RefCell<Vec<(std::path::PathBuf, Mesh)>>,
     /// The first numbers read beyond each float mode's range.
     pub(super) far: std::cell::RefCell<FarNumbers>,
+    /// The first expression exact arithmetic refused, read in floating point.
+    pub(super) read_in_f64: std::cell::RefCell<Option<ReadInF64>>,
     /// Where each line of `text` starts: a place is found in log n, so that a file of
     /// 12,000 models is not read in quadratic time by its own error positions.
     pub(super) line_starts: Vec<usize>,
@@ -77,6 +79,7 @@ impl<'a> Reader<'a> {
             file,
             models: Default::default(),
             far: Default::default(),
+            read_in_f64: Default::default(),
             line_starts: std::iter::once(0)
                 .chain(text.match_indices('\n').map(|(i, _)| i + 1))
                 .collect(),
@@ -168,7 +171,21 @@ impl<'a> Reader<'a> {
                 }
                 Exact::parse(&literal).map_err(|e| self.at(span, &tr!("{what}: {reason}", what, reason = e.message)))
             }
-            Number::Text(t) => Exact::parse(t).map_err(|e| {
+            Number::Text(t) => Exact::parse(t).or_else(|e| {
+                // Too large for exact arithmetic, not miswritten: read in floating point,
+                // for f64 to compute the problem (exact refuses it, auto says why).
+                match Exact::parse_f64(t).ok().and_then(Exact::from_f64) {
+                    Some(x) if e.too_large => {
+                        self.read_in_f64.borrow_mut().get_or_insert(ReadInF64 {
+                            place: self.place(span),
+                            what: what.to_owned(),
+                            reason: e.message,
+                        });
+                        Ok(x)
+                    }
+                    _ => Err(e),
+                }
+            }).map_err(|e| {
                 // The expression starts after the opening quote.
                 let start = span.start + 1 + t.char_indices().nth(e.column - 1).map_or(t.len(), |(i, _)| i);
                 self.at(
@@ -513,6 +530,7 @@ impl<'a> Reader<'a> {
                 },
                 groups,
                 far: self.far.take(),
+                read_in_f64: self.read_in_f64.take(),
             })));
         }
         let (Some(object), Sight::Ray(ray, ray_place)) = (objects.into_iter().next(), sight) else {
@@ -527,6 +545,7 @@ impl<'a> Reader<'a> {
             ray_place,
             unlit_material,
             far: self.far.take(),
+            read_in_f64: self.read_in_f64.take(),
         })))
     }
 

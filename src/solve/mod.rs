@@ -51,6 +51,9 @@ pub enum SolveError {
     /// name). Exact mode never does.
     OutOfRange(&'static str),
     Arith(ArithError),
+    /// An expression of the file exact arithmetic refused and the reader read in floating
+    /// point: exact mode cannot take the problem.
+    ReadInF64(Box<crate::problem::ReadInF64>),
 }
 
 impl fmt::Display for SolveError {
@@ -77,6 +80,11 @@ impl fmt::Display for SolveError {
                 mode
             ),
             SolveError::Arith(e) => e.to_string(),
+            SolveError::ReadInF64(r) => tr!(
+                "{what}: {reason}, and this command works in exact arithmetic; write it more simply",
+                what = r.what,
+                reason = r.reason
+            ),
         };
         f.write_str(&text)
     }
@@ -118,7 +126,9 @@ impl SolveError {
                 Subject::Object
             }
             SolveError::ZeroDirection | SolveError::NoNormal(_) => Subject::Ray,
-            SolveError::OutOfRange(_) | SolveError::Arith(_) => Subject::Problem,
+            SolveError::OutOfRange(_) | SolveError::Arith(_) | SolveError::ReadInF64(_) => {
+                Subject::Problem
+            }
         }
     }
 
@@ -359,6 +369,9 @@ fn solve_within_limits<S: Scalar>(
     problem: &Problem,
     formulas: Formulas,
 ) -> Result<Solution<S>, SolveError> {
+    if let (true, Some(r)) = (S::EXACT, &problem.read_in_f64) {
+        return Err(SolveError::ReadInF64(Box::new(r.clone())));
+    }
     solve_object(
         &problem.object,
         vec3(&problem.ray.origin),

@@ -107,6 +107,9 @@ fn solve_within_limits<S: Scalar>(
         object: None,
         error,
     };
+    if let (true, Some(r)) = (S::EXACT, &scene.read_in_f64) {
+        return Err(whole(SolveError::ReadInF64(Box::new(r.clone()))));
+    }
     let camera = match &scene.sight {
         Sight::Camera(c) => Some(camera_ray::<S>(c).map_err(|e| whole(super::in_mode::<S>(e)))?),
         Sight::Ray(..) => None,

@@ -672,6 +672,74 @@ fn a_number_past_a_float_range_is_named_and_the_advice_works() {
     assert!(solve(&small, "f64").status.success());
 }
 
+/// An expression exact arithmetic refuses (20 square roots: a field past 16) is read in
+/// floating point: f64 and auto solve it, auto saying why and naming it, exact refuses it
+/// at its place, and a command that needs exact numbers says so (#39 item 4; the reader
+/// refused it whatever the precision).
+#[test]
+fn an_expression_past_exact_arithmetic_is_read_in_f64() {
+    let dir = tempfile::tempdir().unwrap();
+    let primes = [
+        2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
+    ];
+    let roots = primes.map(|p| format!("sqrt({p})")).join("+");
+    let path = dir.path().join("roots.toml");
+    std::fs::write(
+        &path,
+        format!("[object]\nshape = \"sphere\"\ntranslate = [\"{roots} - 73\", 0, 0]\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n"),
+    )
+    .unwrap();
+    let path = path.to_str().unwrap();
+    // The same sum in f64, left to right, independently.
+    let expected = primes.iter().map(|&p| f64::sqrt(p as f64)).sum::<f64>() - 73.0;
+    for precision in ["auto", "f64"] {
+        let o = raysteps(&[
+            "solve",
+            path,
+            "--precision",
+            precision,
+            "--format",
+            "json",
+            "--lang",
+            "en",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(json["precision"], "f64");
+        let x = json["object_to_world"][0][3]["value"].as_f64().unwrap();
+        assert!(
+            (x - expected).abs() <= 1e-13 * expected.abs(),
+            "{x} against {expected}"
+        );
+        let warned = json["warnings"].as_array().unwrap().iter().any(|w| {
+            w["id"] == "exact_limits"
+                && w["message"]
+                    .as_str()
+                    .unwrap()
+                    .contains("translate: a field of more than 16 square roots")
+        });
+        assert_eq!(warned, precision == "auto", "{}", json["warnings"]);
+    }
+    let o = raysteps(&["solve", path, "--precision", "exact"]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("roots.toml:3:14: translate: a field of more than 16 square roots")
+            && e.contains("--precision f64 or auto"),
+        "{e}"
+    );
+    // check judges against exact numbers: it says it cannot.
+    let answers = dir.path().join("answers.toml");
+    std::fs::write(&answers, "t = 1\n").unwrap();
+    let o = raysteps(&["check", path, answers.to_str().unwrap(), "--lang", "en"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("this command works in exact arithmetic"),
+        "{}",
+        stderr(&o)
+    );
+}
+
 #[test]
 fn long_work_shows_its_progress_on_a_terminal_and_nowhere_else() {
     let exe = env!("CARGO_BIN_EXE_raysteps");

@@ -49,6 +49,7 @@ prop_compose! {
             ray_place: None,
             unlit_material: false,
             far: Default::default(),
+            read_in_f64: None,
         };
         let mut raw = [0.0; 12];
         for (k, v) in scale.iter().chain(&turns).chain(&translate).chain(&direction).enumerate() {

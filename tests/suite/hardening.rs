@@ -127,10 +127,14 @@ fn huge_numbers_deep_nesting_huge_files_and_bad_bytes() {
     let long = "7".repeat(20_000);
     let p = write("digits.toml", format!("[object]\nshape = \"sphere\"\ntranslate = [\"{long}\", 0, 0]\n[ray]\norigin = [0, 0, 5]\ndirection = [0, 0, -1]\n").as_bytes());
     refused(&p, "digits.toml:3:");
-    // 10,000 digits are read, but their squares are past the exact budget.
+    // 10,000 digits are read, but their squares are past the exact budget, and the number
+    // past f64's range: f64 is not advised.
     let ten_k = "7".repeat(10_000);
     let p = write("ten-k.toml", format!("[object]\nshape = \"sphere\"\n[ray]\norigin = [\"{ten_k}\", 0, 0]\ndirection = [-1, \"1/{ten_k}\", 0]\n").as_bytes());
-    refused(&p, "use --precision f64");
+    refused(
+        &p,
+        "is beyond the range of f64; write the problem with smaller numbers",
+    );
     // 500 nested parentheses.
     let nested = format!("{}1{}", "(".repeat(500), ")".repeat(500));
     let p = write("nested.toml", format!("[object]\nshape = \"sphere\"\nscale = \"{nested}\"\n[ray]\norigin = [0, 0, 5]\ndirection = [0, 0, -1]\n").as_bytes());
