@@ -628,3 +628,96 @@ fn a_model_past_its_points_is_refused_at_the_line_that_passes_them() {
         assert!(e.contains(&format!("more than {MAX_POINTS}")), "{e}");
     }
 }
+
+/// Ties between triangles (#39 sentence 3): a ray down onto a 2 × 2 grid of unit squares,
+/// each cut along its diagonal, at every point of the half-unit lattice. Which triangles
+/// hold the point is counted by hand (integers in halves), and the correction names the
+/// others tied at the same t and keeps the lowest-numbered, in exact, f64 and f32; a
+/// point inside one triangle has no tie sentence.
+#[test]
+fn triangles_tied_at_one_t_are_named_and_the_lowest_is_kept() {
+    // Faces: for each square (i, j), its lower triangle (below the diagonal), then its upper.
+    let vertex = |i: i64, j: i64| 1 + (j * 3 + i) as usize;
+    let mut faces = Vec::new();
+    let mut holds: Vec<Box<dyn Fn(i64, i64) -> bool>> = Vec::new();
+    for j in 0..2 {
+        for i in 0..2 {
+            faces.push(format!(
+                "[{}, {}, {}]",
+                vertex(i, j),
+                vertex(i + 1, j),
+                vertex(i + 1, j + 1)
+            ));
+            // In halves: x, y in [2i, 2i + 2] × [2j, 2j + 2] and y − 2j ≤ x − 2i.
+            holds.push(Box::new(move |x, y| {
+                (2 * i..=2 * i + 2).contains(&x)
+                    && (2 * j..=2 * j + 2).contains(&y)
+                    && y - 2 * j <= x - 2 * i
+            }));
+            faces.push(format!(
+                "[{}, {}, {}]",
+                vertex(i, j),
+                vertex(i + 1, j + 1),
+                vertex(i, j + 1)
+            ));
+            holds.push(Box::new(move |x, y| {
+                (2 * i..=2 * i + 2).contains(&x)
+                    && (2 * j..=2 * j + 2).contains(&y)
+                    && y - 2 * j >= x - 2 * i
+            }));
+        }
+    }
+    let vertices: Vec<String> = (0..3)
+        .flat_map(|j| (0..3).map(move |i| format!("[{i}, {j}, 0]")))
+        .collect();
+    for x in 0..=4i64 {
+        for y in 0..=4i64 {
+            let holding: Vec<usize> = (0..8).filter(|&k| holds[k](x, y)).map(|k| k + 1).collect();
+            let toml = format!(
+                "[object]\nshape = \"mesh\"\nvertices = [{}]\nfaces = [{}]\n[ray]\norigin = [{}, {}, 5]\ndirection = [0, 0, -1]\n",
+                vertices.join(", "),
+                faces.join(", "),
+                x as f64 / 2.0,
+                y as f64 / 2.0
+            );
+            let input = Input::from_toml(&toml, "mesh.toml").unwrap();
+            for precision in [
+                raysteps::document::Precision::Exact,
+                raysteps::document::Precision::F64,
+                raysteps::document::Precision::F32,
+            ] {
+                let options = raysteps::document::Options {
+                    lang: Some(raysteps::problem::Lang::En),
+                    figure: false,
+                    precision,
+                    ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+                };
+                let md = raysteps::document::render_input_text(&input, &options).unwrap();
+                let kept = holding[0];
+                assert!(
+                    md.contains(&format!("is on triangle {kept},")),
+                    "({x}, {y}) {precision:?}: {holding:?}\n{md}"
+                );
+                let others: Vec<String> = holding[1..].iter().map(usize::to_string).collect();
+                let sentence = match others.len() {
+                    0 => None,
+                    1 => Some(format!("meets triangle {} at the same", others[0])),
+                    _ => Some(format!("meets triangles {} at the same", others.join(", "))),
+                };
+                match sentence {
+                    None => assert!(!md.contains("also meets"), "({x}, {y}) {precision:?}\n{md}"),
+                    Some(s) => {
+                        assert!(md.contains(&s), "({x}, {y}) {precision:?}: {s}\n{md}");
+                        assert!(
+                            md.contains(&format!("keeps the lower-numbered, triangle {kept}."))
+                                || md.contains(&format!(
+                                    "keeps the lowest-numbered, triangle {kept}."
+                                )),
+                            "{md}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

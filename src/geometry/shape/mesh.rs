@@ -771,6 +771,24 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
                 _ => Ordering::Equal,
             }
         });
+        // The other triangles met ahead at the hit's very t (its rounded value, in a float
+        // mode): the point is common to them, and the lowest number is kept.
+        let ties: Vec<String> = hit_triangle
+            .and_then(|h| h.work.t.as_ref().map(|th| (h.triangle, th)))
+            .map(|(kept, th)| {
+                work.tested
+                    .iter()
+                    .filter(|t| ahead(t) && t.triangle != kept)
+                    .filter(|t| {
+                        t.work
+                            .t
+                            .as_ref()
+                            .is_some_and(|x| (x.clone() - th).sign() == Ordering::Equal)
+                    })
+                    .map(|t| (t.triangle + 1).to_string())
+                    .collect()
+            })
+            .unwrap_or_default();
         let row = |t: &TriangleTest<S>| {
             json!({
                 "triangle": t.triangle,
@@ -854,6 +872,9 @@ impl<S: Scalar> Shape<S> for Mesh<S> {
             "tested_more": work.tested.len().saturating_sub(SHOWN_ROWS).to_string(),
             "has_more_tested": work.tested.len() > SHOWN_ROWS,
             "hit_behind": behind,
+            "ties": ties,
+            "tie_float": !S::EXACT,
+            "tie_precision": S::NAME,
             "hit": hit_triangle.map(|t| {
                 let tri = self.triangle(t.triangle);
                 let w = &t.work;
