@@ -1,7 +1,8 @@
 //! Drawing on top of a traced panel: antialiased segments, discs and arrows, and text in
-//! the 8×8 public-domain bitmap font of the `font8x8` crate.
+//! DejaVu Sans (a subset embedded from `assets/fonts`, see its LICENSE), its outlines
+//! rasterised with coverage by `ab_glyph`, kerned.
 
-use font8x8::{BASIC_FONTS, LATIN_FONTS, UnicodeFonts};
+use ab_glyph::{Font, FontRef, PxScale, ScaleFont};
 use glam::Vec2;
 
 use super::Rgb;
@@ -93,30 +94,64 @@ impl Canvas {
         self.segment(b, back - side * head * 0.5, width, color, 1.0);
     }
 
-    /// Text with its top-left corner at (x, y), each font pixel drawn `scale`×`scale`.
+    /// Text with its top-left corner at (x, y), `scale` sizing it as the old 8-pixel
+    /// grid did: capitals about 6.6 × `scale` pixels tall, the line 8 × `scale` from its
+    /// top to the baseline's descenders' start.
     pub fn text(&mut self, x: i64, y: i64, text: &str, scale: i64, color: Rgb) {
-        for (k, c) in text.chars().enumerate() {
-            let glyph = BASIC_FONTS
-                .get(c)
-                .or_else(|| LATIN_FONTS.get(c))
-                .unwrap_or([0; 8]);
-            let left = x + k as i64 * 8 * scale;
-            for (row, bits) in glyph.iter().enumerate() {
-                for col in 0..8 {
-                    if bits & (1 << col) != 0 {
-                        for dy in 0..scale {
-                            for dx in 0..scale {
-                                self.blend(
-                                    left + col * scale + dx,
-                                    y + row as i64 * scale + dy,
-                                    color,
-                                    1.0,
-                                );
-                            }
-                        }
-                    }
-                }
+        let font = font().as_scaled(px(scale));
+        let baseline = y as f32 + font.ascent();
+        let mut pen = x as f32;
+        let mut previous = None;
+        for c in text.chars() {
+            let id = font.glyph_id(c);
+            if let Some(before) = previous {
+                pen += font.kern(before, id);
             }
+            let glyph = id.with_scale_and_position(font.scale(), ab_glyph::point(pen, baseline));
+            pen += font.h_advance(id);
+            previous = Some(id);
+            let Some(outline) = font.outline_glyph(glyph) else {
+                continue;
+            };
+            let bounds = outline.px_bounds();
+            outline.draw(|gx, gy, coverage| {
+                self.blend(
+                    bounds.min.x as i64 + i64::from(gx),
+                    bounds.min.y as i64 + i64::from(gy),
+                    color,
+                    coverage,
+                );
+            });
         }
     }
+}
+
+/// The figures' typeface.
+fn font() -> &'static FontRef<'static> {
+    static FONT: std::sync::OnceLock<FontRef<'static>> = std::sync::OnceLock::new();
+    FONT.get_or_init(|| {
+        FontRef::try_from_slice(include_bytes!("../../assets/fonts/DejaVuSans-subset.ttf"))
+            .expect("the embedded font is a TrueType font")
+    })
+}
+
+/// The font size, in pixels, of text at `scale`.
+fn px(scale: i64) -> PxScale {
+    PxScale::from(9.0 * scale as f32)
+}
+
+/// The width, in pixels, of `text` drawn at `scale`: its glyphs' advances and kerning.
+pub fn text_width(text: &str, scale: i64) -> f32 {
+    let font = font().as_scaled(px(scale));
+    let mut width = 0.0;
+    let mut previous = None;
+    for c in text.chars() {
+        let id = font.glyph_id(c);
+        if let Some(before) = previous {
+            width += font.kern(before, id);
+        }
+        width += font.h_advance(id);
+        previous = Some(id);
+    }
+    width
 }

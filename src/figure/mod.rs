@@ -696,10 +696,26 @@ fn ground_and_light(mut objects: Vec<TracedObject>, frame: &[Vec3], marks: &[Vec
     }
 }
 
-/// The height of the legend band under the panels (two rows of 16-pixel text), for a
-/// figure `height` pixels high; none under 200 pixels, where it would crowd the panels.
+/// The height of the legend band under the panels, for a figure `height` pixels high:
+/// two rows of text at the figure's [`legend_scale`] (24 pixels a unit of scale, 30 at
+/// the smallest), so that the legend is kept at every size and grows with the figure.
 fn legend_height(height: u32) -> u32 {
-    if height >= 200 { 48 } else { 0 }
+    match legend_scale(height) {
+        1 => 30,
+        scale => 24 * scale as u32,
+    }
+}
+
+/// The text scale of a figure's legend: 2 at the default 360 pixels high, 1 under 270,
+/// 4 at 720, up to 8.
+fn legend_scale(height: u32) -> i64 {
+    text_scale(height as f32 / 360.0)
+}
+
+/// The text scale for a drawing `size` times the default (a 360-pixel panel): 9 pixels a
+/// unit, twice the size at the default.
+fn text_scale(size: f32) -> i64 {
+    (2.0 * size).round().clamp(1.0, 8.0) as i64
 }
 
 /// Renders the two panels side by side, `width`×`height` pixels in all, the legend in a
@@ -821,26 +837,39 @@ fn draw_legend(
         AXES,
         0.6,
     );
-    let row = |k: u32| top as f32 + 6.0 + k as f32 * (band as f32 - 8.0) / 2.0;
-    type Mark<'a> = Box<dyn Fn(&mut Canvas, Vec2) + 'a>;
+    // Two rows, each half the band, a quarter of a row above the first.
+    let row = |k: u32| top as f32 + band as f32 * (0.125 + 0.42 * k as f32);
+    type Mark<'a> = Box<dyn Fn(&mut Canvas, Vec2, f32) + 'a>;
     // Row 1: the marks.
     let mut marks: Vec<(String, Mark)> = vec![
         (
             labels.origin.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2| c.disc(at, 4.5, ORIGIN)),
+            Box::new(|c: &mut Canvas, at: Vec2, u: f32| c.disc(at, 4.5 * u, ORIGIN)),
         ),
         (
             labels.ray.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2| {
-                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, RAY, 1.0)
+            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
+                c.segment(
+                    at - Vec2::X * (10.0 * u),
+                    at + Vec2::X * (10.0 * u),
+                    2.5 * u,
+                    RAY,
+                    1.0,
+                )
             }),
         ),
     ];
     if drawn.ray_hidden {
         marks.push((
             labels.hidden.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2| {
-                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, RAY, 0.3)
+            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
+                c.segment(
+                    at - Vec2::X * (10.0 * u),
+                    at + Vec2::X * (10.0 * u),
+                    2.5 * u,
+                    RAY,
+                    0.3,
+                )
             }),
         ));
     }
@@ -849,34 +878,58 @@ fn draw_legend(
     if scene.first_hit.is_some() && scene.normal_world.is_some() {
         marks.push((
             labels.normal.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2| {
-                c.arrow(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.5, 8.0, NORMAL)
+            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
+                c.arrow(
+                    at - Vec2::X * (10.0 * u),
+                    at + Vec2::X * (10.0 * u),
+                    2.5 * u,
+                    8.0 * u,
+                    NORMAL,
+                )
             }),
         ));
     }
     if drawn.camera {
         marks.push((
             labels.camera.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2| {
-                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 1.5, CAMERA, 1.0);
-                c.disc(at - Vec2::X * 10.0, 4.0, CAMERA);
+            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
+                c.segment(
+                    at - Vec2::X * (10.0 * u),
+                    at + Vec2::X * (10.0 * u),
+                    1.5 * u,
+                    CAMERA,
+                    1.0,
+                );
+                c.disc(at - Vec2::X * (10.0 * u), 4.0 * u, CAMERA);
             }),
         ));
     }
     if drawn.lights {
         marks.push((
             labels.light.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2| {
-                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 6.0, 1.5, LIGHT, 1.0);
-                c.disc(at + Vec2::X * 6.0, 4.5, LIGHT);
+            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
+                c.segment(
+                    at - Vec2::X * (10.0 * u),
+                    at + Vec2::X * (6.0 * u),
+                    1.5 * u,
+                    LIGHT,
+                    1.0,
+                );
+                c.disc(at + Vec2::X * (6.0 * u), 4.5 * u, LIGHT);
             }),
         ));
     }
     if drawn.shadowed {
         marks.push((
             labels.shadowed.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2| {
-                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 1.5, SHADOW, 1.0)
+            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
+                c.segment(
+                    at - Vec2::X * (10.0 * u),
+                    at + Vec2::X * (10.0 * u),
+                    1.5 * u,
+                    SHADOW,
+                    1.0,
+                )
             }),
         ));
     }
@@ -887,8 +940,14 @@ fn draw_legend(
         if shown {
             marks.push((
                 label.clone(),
-                Box::new(move |c: &mut Canvas, at: Vec2| {
-                    c.arrow(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.0, 8.0, colour)
+                Box::new(move |c: &mut Canvas, at: Vec2, u: f32| {
+                    c.arrow(
+                        at - Vec2::X * (10.0 * u),
+                        at + Vec2::X * (10.0 * u),
+                        2.0 * u,
+                        8.0 * u,
+                        colour,
+                    )
                 }),
             ));
         }
@@ -896,16 +955,28 @@ fn draw_legend(
     if drawn.outline {
         marks.push((
             labels.hit_triangle.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2| {
-                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 2.0, OUTLINE, 1.0)
+            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
+                c.segment(
+                    at - Vec2::X * (10.0 * u),
+                    at + Vec2::X * (10.0 * u),
+                    2.0 * u,
+                    OUTLINE,
+                    1.0,
+                )
             }),
         ));
     }
     if drawn.boxes {
         marks.push((
             labels.group_box.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2| {
-                c.segment(at - Vec2::X * 10.0, at + Vec2::X * 10.0, 1.0, BOX, 0.55)
+            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
+                c.segment(
+                    at - Vec2::X * (10.0 * u),
+                    at + Vec2::X * (10.0 * u),
+                    1.0 * u,
+                    BOX,
+                    0.55,
+                )
             }),
         ));
     }
@@ -914,8 +985,8 @@ fn draw_legend(
         .into_iter()
         .map(|h| {
             let (kept, hollow) = (h.kept, h.hollow);
-            let mark: Mark = Box::new(move |c: &mut Canvas, at: Vec2| {
-                hit_mark(c, at, if kept { 6.0 } else { 4.5 }, hollow)
+            let mark: Mark = Box::new(move |c: &mut Canvas, at: Vec2, u: f32| {
+                hit_mark(c, at, if kept { 6.0 } else { 4.5 } * u, hollow)
             });
             (h.text, mark)
         })
@@ -925,17 +996,19 @@ fn draw_legend(
         .iter()
         .map(|r| r.iter().map(|(t, _)| t.clone()).collect())
         .collect();
-    let (scale, fitted) = fit_legend(&texts, width);
+    // The text as large as the figure's, where every row fits; its marks and gaps with it.
+    let (scale, fitted) = fit_legend(&texts, width, legend_scale(canvas.height));
+    let u = scale as f32 / 2.0;
     let glyph = 8.0 * scale as f32;
     let mut named = Vec::new();
     for (k, (entries, texts)) in rows.iter().zip(fitted).enumerate() {
         let y = row(k as u32);
-        let mut x = LEGEND_MARGIN;
+        let mut x = LEGEND_MARGIN * u;
         for ((_, mark), text) in entries.iter().zip(texts) {
-            mark(canvas, Vec2::new(x + 10.0, y + 8.0));
-            let text_y = y + 8.0 - glyph * 0.5;
-            canvas.text((x + 26.0) as i64, text_y as i64, &text, scale, LABEL);
-            x += entry_width(&text, glyph);
+            mark(canvas, Vec2::new(x + 10.0 * u, y + 8.0 * u), u);
+            let text_y = y + 8.0 * u - glyph * 0.5;
+            canvas.text((x + 26.0 * u) as i64, text_y as i64, &text, scale, LABEL);
+            x += entry_width(&text, scale);
             named.push(text);
         }
     }
@@ -946,27 +1019,32 @@ fn draw_legend(
 const LEGEND_MARGIN: f32 = 10.0;
 const LEGEND_GAP: f32 = 22.0;
 
-/// The width of one legend entry with its gap to the next: its mark, its text.
-fn entry_width(text: &str, glyph: f32) -> f32 {
-    26.0 + glyph * text.chars().count() as f32 + LEGEND_GAP
+/// The width of one legend entry with its gap to the next: its mark, its text at `scale`.
+fn entry_width(text: &str, scale: i64) -> f32 {
+    let u = scale as f32 / 2.0;
+    (26.0 + LEGEND_GAP) * u + draw::text_width(text, scale)
 }
 
-/// The legend's text scale and its rows' texts as drawn: the labels at 16 px a character
-/// where every row fits the figure's width, else at 8 px, and at 8 px the longest label
-/// shortened (ending in "..") until its row fits (a teacher's catalogue may name a mark at
-/// any length).
-fn fit_legend(rows: &[Vec<String>], width: f32) -> (i64, Vec<Vec<String>>) {
-    let row_width = |row: &[String], glyph: f32| {
-        LEGEND_MARGIN + row.iter().map(|t| entry_width(t, glyph)).sum::<f32>() - LEGEND_GAP
+/// The legend's text scale and its rows' texts as drawn: the labels at scale 2 where the
+/// band allows it (`largest`) and every row fits the figure's width, else at scale 1, and
+/// at scale 1 the longest label shortened (ending in "..") until its row fits (a teacher's
+/// catalogue may name a mark at any length).
+fn fit_legend(rows: &[Vec<String>], width: f32, largest: i64) -> (i64, Vec<Vec<String>>) {
+    let row_width = |row: &[String], scale: i64| {
+        let u = scale as f32 / 2.0;
+        (LEGEND_MARGIN - LEGEND_GAP) * u + row.iter().map(|t| entry_width(t, scale)).sum::<f32>()
     };
-    if rows.iter().all(|r| row_width(r, 16.0) <= width) {
-        return (2, rows.to_vec());
+    if let Some(scale) = (2..=largest)
+        .rev()
+        .find(|&s| rows.iter().all(|r| row_width(r, s) <= width))
+    {
+        return (scale, rows.to_vec());
     }
     let fitted = rows
         .iter()
         .map(|row| {
             let mut row = row.clone();
-            while row_width(&row, 8.0) > width {
+            while row_width(&row, 1) > width {
                 let Some(longest) = row
                     .iter_mut()
                     .filter(|t| t.chars().count() > 5)
@@ -1162,7 +1240,15 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
         segment3(canvas, Vec3::ZERO, tip * 0.9, 1.5 * size, AXES);
         if let (Some(a), Some(b)) = (at(tip * 0.85), at(tip)) {
             canvas.arrow(a, b, 1.5 * size, 6.0 * size, AXES);
-            canvas.text((b.x + 3.0) as i64, (b.y - 8.0) as i64, name, 2, AXES);
+            let scale = text_scale(size);
+            let s = scale as f32;
+            canvas.text(
+                (b.x + 1.5 * s) as i64,
+                (b.y - 4.0 * s) as i64,
+                name,
+                scale,
+                AXES,
+            );
         }
     }
 
@@ -1258,6 +1344,7 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
             hit_mark(canvas, h, r, hollow);
         }
     }
-    canvas.text(i64::from(x0) + 10, 10, &p.label, 2, LABEL);
+    let scale = text_scale(size);
+    canvas.text(i64::from(x0) + 5 * scale, 5 * scale, &p.label, scale, LABEL);
     (ray_hidden, camera_rays)
 }

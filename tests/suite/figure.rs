@@ -230,11 +230,12 @@ fn the_legend_names_the_marks_and_the_hits() {
     let f = figure_of(&problem);
     let band_top = f.panels[0].camera.height;
     assert!(band_top + 40 <= H, "a legend band of {} px", H - band_top);
-    // The legend's text is dark on the background; count its dark pixels per row band.
+    // The legend's text is dark on the background (antialiased: its strokes' cores are
+    // under 120 in every channel); count its dark pixels per row band.
     let dark = |y0: u32, y1: u32| {
         (y0..y1)
             .flat_map(|y| (0..W).map(move |x| (x, y)))
-            .filter(|&(x, y)| f.pixel(x, y).iter().all(|c| *c < 60))
+            .filter(|&(x, y)| f.pixel(x, y).iter().all(|c| *c < 120))
             .count()
     };
     assert!(dark(band_top, band_top + 24) > 500, "no first legend row");
@@ -339,9 +340,10 @@ fn long_labels_are_fitted_to_the_legend() {
             .count()
     };
     let usual = figure::render(&scene, W, H, &figure::Labels::default());
-    // Four marks of 30 characters: 4 × (26 + 16·30 + 22) = 2112 px at the usual size, 1152 at
-    // half size: still too wide for 960, so the labels are shortened.
-    let long = |word: &str| format!("{word} {}", "x".repeat(29 - word.len()));
+    // Four marks of 60 characters, mostly "m" (DejaVu Sans's "m" is 0.97 em: 8.8 px at
+    // half size, 17.5 at the usual): some 4 × 530 = 2100 px even at half size, too wide for
+    // 960, so the labels are shortened.
+    let long = |word: &str| format!("{word} {}", "m".repeat(59 - word.len()));
     let labels = figure::Labels {
         origin: long("origin"),
         ray: long("ray"),
