@@ -668,10 +668,15 @@ impl Staging {
         builder.prefix(STAGING_PREFIX);
         #[cfg(unix)]
         builder.permissions(permissions);
+        // Created and registered under the registry's lock: a signal handled meanwhile
+        // (abandon_staging) waits for the lock and finds the folder registered, never a
+        // folder that exists but is not yet listed.
+        let mut registry = live();
         let dir = builder.tempdir_in(parent).map_err(io_at(parent))?;
+        registry.push((dir.path().to_path_buf(), false));
+        drop(registry);
         let lock = File::open(dir.path()).map_err(io_at(dir.path()))?;
         lock.lock().map_err(io_at(dir.path()))?;
-        live().push((dir.path().to_path_buf(), false));
         Ok(Staging {
             dir: Some(dir),
             _lock: lock,

@@ -222,6 +222,8 @@ pub static MEMORY_EXACT: &str = "raysteps: the computation needs more than 1 GiB
     --precision f64\n";
 pub static MEMORY_RENDER: &str = "raysteps: the figure needs more than 1 GiB of memory and was \
     stopped; use a smaller --size\n";
+pub static MEMORY_FLOAT: &str = "raysteps: the computation needs more than 1 GiB of memory and \
+    was stopped; use a smaller model, or fewer objects\n";
 pub static MEMORY_CAMERA: &str = "raysteps: the camera's image needs more than 1 GiB of memory \
     and was stopped; use a smaller camera, or fewer objects\n";
 pub static MEMORY_COMPARE: &str = "raysteps: the comparison needs more than 1 GiB of memory and \
@@ -238,6 +240,8 @@ pub static MEMORY_EXACT_FR: &str = "raysteps : le calcul demande plus de 1 Gio d
     nombres, ou --precision f64\n";
 pub static MEMORY_RENDER_FR: &str = "raysteps : la figure demande plus de 1 Gio de mémoire et a été \
     arrêtée ; utiliser une --size plus petite\n";
+pub static MEMORY_FLOAT_FR: &str = "raysteps : le calcul demande plus de 1 Gio de mémoire et a été \
+    arrêté ; utiliser un modèle plus petit, ou moins d'objets\n";
 pub static MEMORY_CAMERA_FR: &str = "raysteps : l'image de la caméra demande plus de 1 Gio de \
     mémoire et a été arrêtée ; utiliser une caméra plus petite, ou moins d'objets\n";
 pub static MEMORY_COMPARE_FR: &str = "raysteps : la comparaison demande plus de 1 Gio de mémoire et \
@@ -268,12 +272,22 @@ pub fn work_of(command: &Command, time_limit: Option<u64>) -> Work {
         Command::Solve(SolveArgs { precision, .. }) => (
             base,
             tr!("the correction"),
-            if *precision == document::Precision::F64 {
-                tr!("use smaller numbers")
+            if matches!(
+                precision,
+                document::Precision::F64 | document::Precision::F32
+            ) {
+                tr!("use a smaller model, or fewer objects")
             } else {
                 tr!("exact arithmetic on these numbers may grow too large: use --precision f64")
             },
-            memory(&MEMORY_EXACT, &MEMORY_EXACT_FR),
+            if matches!(
+                precision,
+                document::Precision::F64 | document::Precision::F32
+            ) {
+                memory(&MEMORY_FLOAT, &MEMORY_FLOAT_FR)
+            } else {
+                memory(&MEMORY_EXACT, &MEMORY_EXACT_FR)
+            },
         ),
         Command::Render(RenderArgs { size, camera, .. }) => {
             let pixels = u64::from(size.0) * u64::from(size.1);

@@ -731,7 +731,10 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
     let panel_width = (width / 2).max(16);
     let height = height.max(16);
     let width = panel_width * 2;
-    let band = legend_height(height);
+    // The legend under panels at least twice its height; none under a figure too small.
+    let band = Some(legend_height(height))
+        .filter(|&b| 3 * b <= height)
+        .unwrap_or(0);
     let panel_height = height - band;
     let mut canvas = Canvas::new(width, height, BACKGROUND);
     let mut panels = Vec::new();

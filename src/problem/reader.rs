@@ -177,7 +177,8 @@ impl<'a> Reader<'a> {
                 match Exact::parse_f64(t).ok().and_then(Exact::from_f64) {
                     Some(x) if e.too_large => {
                         self.read_in_f64.borrow_mut().get_or_insert(ReadInF64 {
-                            place: self.place(span),
+                            // The expression, after its opening quote.
+                            place: self.place(&(span.start + 1..span.start + 1)),
                             what: what.to_owned(),
                             reason: e.message,
                         });

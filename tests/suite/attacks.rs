@@ -724,7 +724,7 @@ fn an_expression_past_exact_arithmetic_is_read_in_f64() {
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
     assert!(
-        e.contains("roots.toml:3:14: translate: a field of more than 16 square roots")
+        e.contains("roots.toml:3:15: translate: a field of more than 16 square roots")
             && e.contains("--precision f64 or auto"),
         "{e}"
     );

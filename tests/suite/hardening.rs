@@ -254,9 +254,13 @@ fn a_field_past_sixteen_roots_is_refused_at_once() {
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         let t = raysteps::document::strings(raysteps::problem::Lang::En, None).unwrap();
         let text = String::from_utf8_lossy(&o.stdout);
-        assert!(text.contains(&t["precision_note_limits"]), "{text}");
+        // The note, with what ran out in place of WHAT.
+        let note = &t["precision_note_limits"];
+        let (before, after) = note.split_once("WHAT").unwrap();
+        assert!(text.contains(before) && text.contains(after), "{text}");
     }
-    // One number with 20 roots cannot be read exactly at all: said where it is.
+    // One number with 20 roots cannot be read exactly at all: exact says where it is, and
+    // auto reads it in floating point (#39 item 4).
     let sum: Vec<String> = [
         2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71,
     ]
@@ -269,12 +273,18 @@ fn a_field_past_sixteen_roots_is_refused_at_once() {
         format!("[object]\nshape = \"sphere\"\n[ray]\norigin = [\"{}\", 0, 0]\ndirection = [-1, 0, 0]\n", sum.join("+")),
     )
     .unwrap();
-    let (o, took) = timed(&["solve", file.to_str().unwrap()]);
+    let (o, took) = timed(&["solve", file.to_str().unwrap(), "--precision", "exact"]);
     one_line_error(
         &o,
         "one.toml:4:12: the ray's origin: a field of more than 16 square roots",
     );
     assert!(took.as_secs() < 3, "{took:?}");
+    let o = raysteps(&["solve", file.to_str().unwrap(), "--lang", "en"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        String::from_utf8_lossy(&o.stdout)
+            .contains("the ray's origin: a field of more than 16 square roots")
+    );
 }
 
 #[test]
