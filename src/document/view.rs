@@ -463,6 +463,16 @@ impl DisplayPolicy {
         }
     }
 
+    /// The relation a matrix's entries are written after: `=` when each is exact, `\approx`
+    /// when one is rounded (`=` joins only equal values).
+    pub fn matrix_relation<S: Scalar>(&self, m: &Mat4<S>) -> &'static str {
+        if m.rows.iter().flatten().all(|c| self.shown(c).exact) {
+            "="
+        } else {
+            "\\approx"
+        }
+    }
+
     pub fn matrix<S: Scalar>(&self, m: &Mat4<S>) -> String {
         pmatrix(
             m.rows
@@ -643,6 +653,9 @@ pub struct StepShown {
     pub identity: bool,
     pub matrix: String,
     pub inverse: String,
+    /// `=`, or `\approx` when an entry of the matrix (of its inverse) is rounded.
+    pub relation: &'static str,
+    pub inverse_relation: &'static str,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -946,6 +959,8 @@ impl DocumentView {
                     identity: pair.forward.is_identity(),
                     matrix: policy.matrix(&pair.forward),
                     inverse: policy.matrix(&pair.inverse),
+                    relation: policy.matrix_relation(&pair.forward),
+                    inverse_relation: policy.matrix_relation(&pair.inverse),
                 }
             })
             .collect();

@@ -873,3 +873,54 @@ fn a_box_behind_the_origin_and_a_parallel_slab_say_what_they_mean() {
         assert!(md.contains(&t["mesh_axis_inside"]), "{md}");
     }
 }
+
+/// `=` joins only equal values (#39 sentence 6): an elementary matrix with a rounded entry
+/// is written with `\approx`, one whose entries are all exact with `=`, in every mode, for
+/// the matrix and its inverse each. The condition, checked here independently: an angle's
+/// cosine and sine are exact in a float mode only at multiples of 90°, and a scale's
+/// inverse only where 1/k is a binary fraction.
+#[test]
+fn a_rounded_elementary_matrix_is_written_approximately() {
+    let cases: [(&str, &str, &str, [bool; 2]); 6] = [
+        ("rotate = [0, 37, 0]", "auto", "R_y", [false, false]),
+        ("rotate = [0, 0, 45]", "f64", "R_z", [false, false]),
+        ("rotate = [0, 0, 45]", "exact", "R_z", [true, true]),
+        ("rotate = [0, 0, 90]", "f64", "R_z", [true, true]),
+        ("scale = [2, 4, 1]", "f32", "\\mathrm{Sc}", [true, true]),
+        ("scale = [3, 2, 1]", "f64", "\\mathrm{Sc}", [true, false]),
+    ];
+    for (placement, precision, symbol, exact) in cases {
+        let toml = format!(
+            "[object]\nshape = \"sphere\"\n{placement}\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0.1, 1]\n"
+        );
+        let problem = Problem::from_toml(&toml, "p.toml").unwrap();
+        let options = document::Options {
+            lang: Some(Lang::En),
+            figure: false,
+            precision: match precision {
+                "auto" => document::Precision::Auto,
+                "exact" => document::Precision::Exact,
+                "f64" => document::Precision::F64,
+                _ => document::Precision::F32,
+            },
+            ..document::Options::new(Format::Markdown)
+        };
+        let md = String::from_utf8(document::render(&problem, &options).unwrap().body).unwrap();
+        let line = md
+            .lines()
+            .find(|l| {
+                l.starts_with(&format!("$${symbol}("))
+                    || l.starts_with(&format!("$${symbol}\\left("))
+            })
+            .unwrap_or_else(|| panic!("{placement} {precision}: no {symbol} line\n{md}"));
+        let (forward, inverse) = line.split_once("\\qquad").unwrap();
+        for (part, exact) in [(forward, exact[0]), (inverse, exact[1])] {
+            let relation = if exact {
+                " = \\begin{pmatrix}"
+            } else {
+                " \\approx \\begin{pmatrix}"
+            };
+            assert!(part.contains(relation), "{placement} {precision}: {line}");
+        }
+    }
+}
