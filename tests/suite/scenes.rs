@@ -882,3 +882,30 @@ fn a_ray_along_the_floor_or_in_a_triangles_plane_is_a_miss_not_a_refusal() {
     let reason = say("triangle_in_plane", En).replace("BOOK", &say("book_md", En));
     assert!(md.contains(&reason), "{md}");
 }
+
+/// The scene's table of hits marks a rounded value with ≈, never "=" to a rounding (#39
+/// sentence 6): in the example scene, the decimal column of t = 3 ± 2√10/5 is "≈ 1.735"
+/// and "≈ 4.265", while 7/10, 3/2 and 6 are written as they are.
+#[test]
+fn the_scene_table_marks_rounded_values() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/scene.toml"))
+        .unwrap();
+    let input = raysteps::problem::Input::from_toml(&text, "scene.toml").unwrap();
+    let options = raysteps::document::Options {
+        lang: Some(raysteps::problem::Lang::En),
+        figure: false,
+        ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+    };
+    let md = raysteps::document::render_input_text(&input, &options).unwrap();
+    let rows: Vec<&str> = md
+        .lines()
+        .filter(|l| l.starts_with("| ") && l.contains(". "))
+        .collect();
+    assert_eq!(rows.len(), 5, "{md}");
+    for row in rows {
+        let cells: Vec<&str> = row.split(" | ").collect();
+        let (t, decimal) = (cells[1], cells[2]);
+        assert_eq!(decimal.contains("\\approx"), t.contains("\\sqrt"), "{row}");
+        assert!(!t.contains("\\approx"), "{row}");
+    }
+}
