@@ -24,6 +24,9 @@ pub struct Ceiling {
     stopping: AtomicBool,
     /// What to run before the process ends at the ceiling ([`Ceiling::on_stop`]), or null.
     clean_up: AtomicPtr<()>,
+    /// A sentence for the stop that the work under way may have ([`Ceiling::explain`]),
+    /// or null.
+    explain: AtomicPtr<()>,
 }
 
 impl Ceiling {
@@ -35,6 +38,7 @@ impl Ceiling {
             chosen: AtomicPtr::new(std::ptr::null_mut()),
             stopping: AtomicBool::new(false),
             clean_up: AtomicPtr::new(std::ptr::null_mut()),
+            explain: AtomicPtr::new(std::ptr::null_mut()),
         }
     }
 
@@ -45,6 +49,15 @@ impl Ceiling {
     pub fn on_stop(&self, clean_up: fn()) {
         self.clean_up
             .store(clean_up as *const () as *mut (), Ordering::Release);
+    }
+
+    /// What says, when the ceiling is reached, the sentence of the work under way if it has
+    /// one (a teacher's template running: the binary gives one naming it), in place of the
+    /// message [`Ceiling::say`] chose. It runs with counting off, on the thread that reached
+    /// the ceiling; it must not wait for a lock that thread may hold.
+    pub fn explain(&self, explain: fn() -> Option<String>) {
+        self.explain
+            .store(explain as *const () as *mut (), Ordering::Release);
     }
 
     /// The message to print from now on when the ceiling is reached: one naming the work
@@ -88,15 +101,20 @@ impl Ceiling {
                 std::thread::park();
             }
         }
-        // Counting is off from here: naming a teacher's template under way may allocate.
-        // Otherwise stderr is unbuffered and its lock is static: this allocates nothing.
-        match template_under_way() {
-            Some(template) => {
-                let message = crate::tr!(
-                    "raysteps: the template {template} needs more than {limit} MiB of memory and was stopped; look in it for a loop that does not end, or remove it from the templates folder to use raysteps's own",
-                    template,
-                    limit = self.limit >> 20
-                );
+        // Counting is off from here: the work's own sentence ([`Ceiling::explain`]) may
+        // allocate. Otherwise stderr is unbuffered and its lock is static: this allocates
+        // nothing.
+        let explain = self.explain.load(Ordering::Acquire);
+        let explained = if explain.is_null() {
+            None
+        } else {
+            // SAFETY: only `explain` stores here, a `fn() -> Option<String>` cast to a pointer.
+            let explain: fn() -> Option<String> =
+                unsafe { std::mem::transmute::<*mut (), fn() -> Option<String>>(explain) };
+            explain()
+        };
+        match explained {
+            Some(message) => {
                 let _ = writeln!(std::io::stderr(), "{message}");
             }
             None => {

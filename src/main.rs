@@ -62,6 +62,7 @@ fn main() -> ExitCode {
     end_cleanly_on_signals();
     // At the memory ceiling, as at the time budget, no pdflatex outlives raysteps.
     ALLOCATOR.on_stop(raysteps::document::pdflatex::end_all_if_free);
+    ALLOCATOR.explain(template_past_memory);
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
@@ -176,4 +177,16 @@ fn main() -> ExitCode {
             ExitCode::from(f.status)
         }
     }
+}
+
+/// The memory stop's sentence when a teacher's template is being rendered: it names the
+/// template (an endless loop there is not exact arithmetic).
+fn template_past_memory() -> Option<String> {
+    let template = raysteps::limits::template_under_way()?;
+    raysteps::lang::follow_run();
+    Some(raysteps::tr!(
+        "raysteps: the template {template} needs more than {limit} MiB of memory and was stopped; look in it for a loop that does not end, or remove it from the templates folder to use raysteps's own",
+        template,
+        limit = MEMORY_CEILING >> 20
+    ))
 }

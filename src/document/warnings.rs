@@ -14,7 +14,6 @@
 use serde::Serialize;
 
 use crate::document::precision::Fallback;
-use crate::document::templates::Strings;
 
 /// One warning of a document.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
@@ -28,10 +27,14 @@ pub struct Warning {
     pub message: String,
 }
 
+/// A document's catalogue of sentences, by key (`templates::Strings`, named here by its
+/// type so that the warnings stand below the templates that render the views).
+type Catalogue = std::collections::BTreeMap<String, String>;
+
 /// What a document warns of: the fallback to f64 (`note`), an undecided float answer
 /// (`uncertain`: the step it concerns and the catalogue's key), a material without light.
 pub(crate) fn warnings(
-    t: &Strings,
+    t: &Catalogue,
     precision: &str,
     note: Option<&Fallback>,
     uncertain: Option<(&str, &str)>,
@@ -77,7 +80,7 @@ pub(crate) fn warnings(
 }
 
 /// The warning of a colour channel below f64's range, at `step`.
-pub(crate) fn below_f64(t: &Strings, step: String) -> Warning {
+pub(crate) fn below_f64(t: &Catalogue, step: String) -> Warning {
     Warning {
         id: "below_f64",
         step: Some(step),

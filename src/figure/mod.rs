@@ -843,67 +843,42 @@ fn draw_legend(
     // Two rows, each half the band, a quarter of a row above the first.
     let row = |k: u32| top as f32 + band as f32 * (0.125 + 0.42 * k as f32);
     type Mark<'a> = Box<dyn Fn(&mut Canvas, Vec2, f32) + 'a>;
+    // A mark of the legend, 20 units long at scale u: a line, or an arrow.
+    let line = |width: f32, colour: Rgb, alpha: f32| -> Mark<'static> {
+        Box::new(move |c: &mut Canvas, at: Vec2, u: f32| {
+            let half = Vec2::X * (10.0 * u);
+            c.segment(at - half, at + half, width * u, colour, alpha)
+        })
+    };
+    let arrow = |width: f32, colour: Rgb| -> Mark<'static> {
+        Box::new(move |c: &mut Canvas, at: Vec2, u: f32| {
+            let half = Vec2::X * (10.0 * u);
+            c.arrow(at - half, at + half, width * u, 8.0 * u, colour)
+        })
+    };
     // Row 1: the marks.
     let mut marks: Vec<(String, Mark)> = vec![
         (
             labels.origin.clone(),
             Box::new(|c: &mut Canvas, at: Vec2, u: f32| c.disc(at, 4.5 * u, ORIGIN)),
         ),
-        (
-            labels.ray.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
-                c.segment(
-                    at - Vec2::X * (10.0 * u),
-                    at + Vec2::X * (10.0 * u),
-                    2.5 * u,
-                    RAY,
-                    1.0,
-                )
-            }),
-        ),
+        (labels.ray.clone(), line(2.5, RAY, 1.0)),
     ];
     if drawn.ray_hidden {
-        marks.push((
-            labels.hidden.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
-                c.segment(
-                    at - Vec2::X * (10.0 * u),
-                    at + Vec2::X * (10.0 * u),
-                    2.5 * u,
-                    RAY,
-                    0.3,
-                )
-            }),
-        ));
+        marks.push((labels.hidden.clone(), line(2.5, RAY, 0.3)));
     }
     // The normal is drawn at the kept hit only: no hit (or no normal there), no normal in
     // the legend.
     if scene.first_hit.is_some() && scene.normal_world.is_some() {
-        marks.push((
-            labels.normal.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
-                c.arrow(
-                    at - Vec2::X * (10.0 * u),
-                    at + Vec2::X * (10.0 * u),
-                    2.5 * u,
-                    8.0 * u,
-                    NORMAL,
-                )
-            }),
-        ));
+        marks.push((labels.normal.clone(), arrow(2.5, NORMAL)));
     }
     if drawn.camera {
         marks.push((
             labels.camera.clone(),
             Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
-                c.segment(
-                    at - Vec2::X * (10.0 * u),
-                    at + Vec2::X * (10.0 * u),
-                    1.5 * u,
-                    CAMERA,
-                    1.0,
-                );
-                c.disc(at - Vec2::X * (10.0 * u), 4.0 * u, CAMERA);
+                let half = Vec2::X * (10.0 * u);
+                c.segment(at - half, at + half, 1.5 * u, CAMERA, 1.0);
+                c.disc(at - half, 4.0 * u, CAMERA);
             }),
         ));
     }
@@ -911,77 +886,28 @@ fn draw_legend(
         marks.push((
             labels.light.clone(),
             Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
-                c.segment(
-                    at - Vec2::X * (10.0 * u),
-                    at + Vec2::X * (6.0 * u),
-                    1.5 * u,
-                    LIGHT,
-                    1.0,
-                );
-                c.disc(at + Vec2::X * (6.0 * u), 4.5 * u, LIGHT);
+                let bulb = at + Vec2::X * (6.0 * u);
+                c.segment(at - Vec2::X * (10.0 * u), bulb, 1.5 * u, LIGHT, 1.0);
+                c.disc(bulb, 4.5 * u, LIGHT);
             }),
         ));
     }
     if drawn.shadowed {
-        marks.push((
-            labels.shadowed.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
-                c.segment(
-                    at - Vec2::X * (10.0 * u),
-                    at + Vec2::X * (10.0 * u),
-                    1.5 * u,
-                    SHADOW,
-                    1.0,
-                )
-            }),
-        ));
+        marks.push((labels.shadowed.clone(), line(1.5, SHADOW, 1.0)));
     }
     for (shown, label, colour) in [
         (drawn.reflected, &labels.reflected, REFLECTED),
         (drawn.refracted, &labels.refracted, REFRACTED),
     ] {
         if shown {
-            marks.push((
-                label.clone(),
-                Box::new(move |c: &mut Canvas, at: Vec2, u: f32| {
-                    c.arrow(
-                        at - Vec2::X * (10.0 * u),
-                        at + Vec2::X * (10.0 * u),
-                        2.0 * u,
-                        8.0 * u,
-                        colour,
-                    )
-                }),
-            ));
+            marks.push((label.clone(), arrow(2.0, colour)));
         }
     }
     if drawn.outline {
-        marks.push((
-            labels.hit_triangle.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
-                c.segment(
-                    at - Vec2::X * (10.0 * u),
-                    at + Vec2::X * (10.0 * u),
-                    2.0 * u,
-                    OUTLINE,
-                    1.0,
-                )
-            }),
-        ));
+        marks.push((labels.hit_triangle.clone(), line(2.0, OUTLINE, 1.0)));
     }
     if drawn.boxes {
-        marks.push((
-            labels.group_box.clone(),
-            Box::new(|c: &mut Canvas, at: Vec2, u: f32| {
-                c.segment(
-                    at - Vec2::X * (10.0 * u),
-                    at + Vec2::X * (10.0 * u),
-                    1.0 * u,
-                    BOX,
-                    0.55,
-                )
-            }),
-        ));
+        marks.push((labels.group_box.clone(), line(1.0, BOX, 0.55)));
     }
     // Row 2: the hits, t₁ and t₂ (or t), the kept one large, a root t ≤ 0 hollow.
     let hits: Vec<(String, Mark)> = hit_legend(scene, labels)

@@ -16,7 +16,7 @@ use crate::geometry::transform::{self, Elementary};
 
 use super::examples::SITUATION_A_TOML;
 use super::model::*;
-use crate::geometry::shape::mesh::{Mesh, MeshData, MeshInput};
+use crate::geometry::shape::mesh::{BuiltMesh, Mesh, MeshData, MeshInput};
 use crate::geometry::shape::{ParamError, Point, ShapeParams};
 
 use super::raw::*;

@@ -29,7 +29,9 @@ use serde_json::json;
 use crate::exact::{ArithError, Exact};
 use crate::geometry::linalg::Vec3;
 use crate::geometry::scalar::Scalar;
-pub use crate::geometry::shape::params::{CornerNormals, MeshData, MeshInput, MeshSource};
+pub use crate::geometry::shape::params::{
+    BuiltMesh, CornerNormals, MeshData, MeshInput, MeshSource,
+};
 use crate::geometry::shape::params::{ParamError, ShapeParams};
 use crate::geometry::shape::triangle::{Barycentric, Triangle};
 use crate::geometry::shape::{
@@ -998,8 +1000,10 @@ impl ShapeSpec for Mesh {
         };
         let span = data.span();
         match data.into_inner() {
-            MeshInput::Built(mesh) => Ok(mesh),
-            MeshInput::Data(data) => Mesh::new(data).map_err(|e| match e.file {
+            MeshInput::Built(built) => built
+                .get::<Mesh>()
+                .ok_or_else(|| params.error_at(&span, "internal: a built mesh that is not a mesh")),
+            MeshInput::Data(data) => Mesh::new(*data).map_err(|e| match e.file {
                 Some(_) => e,
                 None => params.error_at(&span, &e.message),
             }),

@@ -69,8 +69,31 @@ pub type CornerNormals<S> = (Vec<Vec3<S>>, Vec<Option<[u32; 3]>>);
 /// file was built into, whose triangles and hierarchy every object naming the file shares.
 #[derive(Clone, Debug)]
 pub enum MeshInput {
-    Data(MeshData),
-    Built(super::mesh::Mesh),
+    Data(Box<MeshData>),
+    Built(BuiltMesh),
+}
+
+/// A mesh the reader built (a `mesh::Mesh`), handed to the mesh shape as it is: held
+/// opaquely, so that this module, which every shape reads its keys through, stands below
+/// the shapes and names none of them.
+#[derive(Clone)]
+pub struct BuiltMesh(std::sync::Arc<dyn std::any::Any + Send + Sync>);
+
+impl BuiltMesh {
+    pub fn new<M: std::any::Any + Send + Sync>(mesh: M) -> BuiltMesh {
+        BuiltMesh(std::sync::Arc::new(mesh))
+    }
+
+    /// The mesh, if it is an `M`.
+    pub fn get<M: Clone + 'static>(&self) -> Option<M> {
+        self.0.downcast_ref::<M>().cloned()
+    }
+}
+
+impl std::fmt::Debug for BuiltMesh {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("BuiltMesh")
+    }
 }
 
 /// A mesh's geometry as a problem file or an obj file gives it, before its hierarchy.

@@ -184,7 +184,10 @@ impl Params<'_> {
             let path =
                 model_inside(base, &name).map_err(|message| self.reader.at(&span, &message))?;
             if let Some((_, mesh)) = self.reader.models.borrow().iter().find(|(p, _)| *p == path) {
-                return Ok(Some(Spanned::new(span, MeshInput::Built(mesh.clone()))));
+                return Ok(Some(Spanned::new(
+                    span,
+                    MeshInput::Built(BuiltMesh::new(mesh.clone())),
+                )));
             }
             let shown = path.display().to_string();
             let bytes = crate::input::read_bytes(&path, MAX_MODEL_BYTES)
@@ -213,7 +216,10 @@ impl Params<'_> {
                 (None, _) => self.reader.at(&span, &e.message),
             })?;
             self.reader.models.borrow_mut().push((path, mesh.clone()));
-            return Ok(Some(Spanned::new(span, MeshInput::Built(mesh))));
+            return Ok(Some(Spanned::new(
+                span,
+                MeshInput::Built(BuiltMesh::new(mesh)),
+            )));
         }
         let Some(vertices) = self.take_point_list("vertices", &tr!("{what}'s `vertices`", what))?
         else {
@@ -246,13 +252,13 @@ impl Params<'_> {
         };
         Ok(Some(Spanned::new(
             span,
-            MeshInput::Data(MeshData {
+            MeshInput::Data(Box::new(MeshData {
                 vertices: vertices.into_inner(),
                 triangles,
                 normals,
                 names: Vec::new(),
                 source: None,
-            }),
+            })),
         )))
     }
 }
