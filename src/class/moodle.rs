@@ -286,10 +286,10 @@ fn factors<'a>(steps: impl IntoIterator<Item = &'a Elementary>) -> Vec<String> {
         .collect()
 }
 
-/// A group by its names from the top down (`chaise 2 › chaise`): an instance's model
-/// group is named as each instance places it.
+/// A group by its names from the top down (`bras › main`): an instance by the instance's
+/// name, which holds its model's objects.
 fn group_path(scene: &Scene, g: usize, t: &Strings) -> String {
-    let name = |g: usize| crate::document::scene_view::group_name(scene, g, t);
+    let name = |g: usize| crate::document::boxes::group_name(scene, g, t);
     scene.groups[g]
         .parents
         .iter()
@@ -300,7 +300,8 @@ fn group_path(scene: &Scene, g: usize, t: &Strings) -> String {
 }
 
 /// Whether group `g`'s box is its parent's: the same objects and no placement of its own
-/// (a model's group under its instance); its question would be its parent's again.
+/// (a group written around another and placing nothing); its question would be its
+/// parent's again.
 fn same_box_as_parent(scene: &Scene, g: usize) -> bool {
     let group = &scene.groups[g];
     group.parents.last().is_some_and(|&p| {

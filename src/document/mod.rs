@@ -11,8 +11,10 @@
 //! templates, catalogues and backends' pieces.
 
 pub mod backend;
+pub mod boxes;
 pub mod escape;
 pub mod html;
+pub mod levels;
 pub mod pdflatex;
 pub mod precision;
 pub mod scene;

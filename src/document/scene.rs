@@ -11,10 +11,11 @@
 //! [`crate::document::view::DisplayPolicy`]'s.
 
 use crate::document::backend::{Backend, Context, SceneJob};
+use crate::document::boxes::{GroupShown, boxes_summary, group_name, group_sections};
 use crate::document::escape;
 use crate::document::scene_view::{
-    GroupShown, LightGiven, MaterialShown, Names, ObjectShown, OrderShown, SceneJson, SceneView,
-    VisibleShown, bounces, camera_shown, group_name, group_sections, plain_name, shading_shown,
+    LightGiven, MaterialShown, Names, ObjectShown, OrderShown, SceneJson, SceneView, VisibleShown,
+    bounces, camera_shown, plain_name, shading_shown,
 };
 use crate::document::templates::{Strings, Templates, strings};
 use crate::document::view::{DocumentView, HeadView};
@@ -269,6 +270,16 @@ pub fn scene_view<S: Scalar>(
             let problem = scene.object_problem(k, ray.clone());
             let mut view = DocumentView::of(&problem, solution, lang, &policy, None, escaper);
             view.in_scene = true;
+            view.levels = crate::document::levels::levels_shown(
+                scene,
+                k,
+                solution,
+                &name,
+                &view.steps,
+                &policy,
+                &t,
+                &|n: &str| (escaper.title)(n),
+            );
             view.shape_text = templates.shape_text(&view, &t, ext, true)?;
             let section = templates.render(
                 &format!("solution.{ext}"),
@@ -408,10 +419,19 @@ pub fn scene_view<S: Scalar>(
         .shading
         .as_ref()
         .map_or((false, false), |sh| sh.followed_kinds());
+    let groups = group_sections(scene, boxes, &policy, &t, &|n: &str| (escaper.title)(n));
     let view = SceneView {
         head,
         part: "all",
-        groups: group_sections(scene, boxes, &policy, &t, &|n: &str| (escaper.title)(n)),
+        groups_summary: boxes_summary(
+            &groups,
+            (0..scene.objects.len())
+                .filter(|&k| crate::solve::groups::culled(scene, boxes, k).is_some())
+                .count(),
+            scene.objects.len(),
+            &t,
+        ),
+        groups,
         camera: s
             .camera
             .as_ref()

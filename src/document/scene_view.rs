@@ -6,6 +6,7 @@
 
 use serde::Serialize;
 
+use crate::document::boxes::{GroupSection, GroupShown, group_name};
 use crate::document::templates::Strings;
 use crate::document::view::{
     DisplayPolicy, HeadView, NumberView, RayView, Shown, SolutionJson, VectorShown, mat_view,
@@ -98,144 +99,6 @@ pub struct ObjectShown {
     pub groups: Vec<GroupShown>,
     /// Their names, innermost first, joined as the sentence says them ("côté, in hexagone").
     pub group_path: String,
-}
-
-/// A group's box tested by the ray, as the correction shows it.
-#[derive(Clone, Debug, Serialize)]
-pub struct GroupSection {
-    /// Its name and path ("côté, itself in hexagone"), escaped for the format.
-    pub name: String,
-    pub path: String,
-    /// M(group→world), as an equation's right side.
-    pub object_to_world_eq: String,
-    /// The ray in the group's space.
-    pub ray_origin: VectorShown,
-    pub ray_direction: VectorShown,
-    /// The box in the group's space: `bounded`, `unbounded` or `empty`.
-    pub kind: &'static str,
-    pub box_min: Option<VectorShown>,
-    pub box_max: Option<VectorShown>,
-    /// Each axis: `[t_min, t_max]` in LaTeX, or none for an axis the ray is parallel to,
-    /// with whether the origin is within that slab.
-    pub axes: Vec<AxisShown>,
-    pub enter: Option<String>,
-    pub exit: Option<String>,
-    pub hit: bool,
-    /// The ray's line meets the box only behind its origin (min t_max < 0): nothing in it
-    /// can be hit at t > 0.
-    pub behind: bool,
-    /// Its objects, and whether an enclosing group's box culled them already.
-    pub objects: String,
-    pub culled_above: bool,
-}
-
-/// One axis of a slab test.
-#[derive(Clone, Debug, Serialize)]
-pub struct AxisShown {
-    pub name: &'static str,
-    pub t_min: Option<String>,
-    pub t_max: Option<String>,
-    pub inside: bool,
-}
-
-/// The sections of a scene's groups for the ray `ray` (in the solution's precision).
-pub(crate) fn group_sections<S: Scalar>(
-    scene: &Scene,
-    boxes: &[crate::solve::groups::GroupBox<S>],
-    policy: &DisplayPolicy,
-    t: &Strings,
-    title: &dyn Fn(&str) -> String,
-) -> Vec<GroupSection> {
-    let within = t.get("group_within").cloned().unwrap_or_default();
-    boxes
-        .iter()
-        .enumerate()
-        .map(|(g, b)| {
-            let group = &scene.groups[g];
-            let path: Vec<String> = group
-                .parents
-                .iter()
-                .rev()
-                .map(|&p| title(&group_name(scene, p, t)))
-                .collect();
-            let axes = match &b.test {
-                Some(test) => test
-                    .axes
-                    .iter()
-                    .zip(["x", "y", "z"])
-                    .map(|(a, name)| match a {
-                        Ok((lo, hi)) => AxisShown {
-                            name,
-                            t_min: Some(policy.shown(lo).tex),
-                            t_max: Some(policy.shown(hi).tex),
-                            inside: true,
-                        },
-                        Err(inside) => AxisShown {
-                            name,
-                            t_min: None,
-                            t_max: None,
-                            inside: *inside,
-                        },
-                    })
-                    .collect(),
-                None => Vec::new(),
-            };
-            GroupSection {
-                name: title(&group_name(scene, g, t)),
-                path: path.join(&within),
-                object_to_world_eq: policy.matrix_eq(&b.object_to_world),
-                ray_origin: policy.vector(&b.ray.origin),
-                ray_direction: policy.vector(&b.ray.direction),
-                kind: match (&b.bounds, b.empty) {
-                    (Some(_), _) => "bounded",
-                    (None, true) => "empty",
-                    (None, false) => "unbounded",
-                },
-                box_min: b.bounds.as_ref().map(|[lo, _]| policy.vector(lo)),
-                box_max: b.bounds.as_ref().map(|[_, hi]| policy.vector(hi)),
-                axes,
-                enter: b
-                    .test
-                    .as_ref()
-                    .and_then(|x| x.enter.as_ref())
-                    .map(|e| policy.shown(e).tex),
-                exit: b
-                    .test
-                    .as_ref()
-                    .and_then(|x| x.exit.as_ref())
-                    .map(|e| policy.shown(e).tex),
-                hit: b.hit,
-                behind: b.hit
-                    && b.test
-                        .as_ref()
-                        .and_then(|x| x.exit.as_ref())
-                        .is_some_and(|e| e.sign() == std::cmp::Ordering::Less),
-                objects: group.leaves.len().to_string(),
-                culled_above: group.parents.iter().any(|&p| boxes[p].culled),
-            }
-        })
-        .collect()
-}
-
-/// A group an object is in, as the statement gives it.
-#[derive(Clone, Debug, Serialize)]
-pub struct GroupShown {
-    /// Its name, escaped for the format.
-    pub name: String,
-    /// Its own factors (identity factors left out).
-    pub placement: Vec<String>,
-}
-
-/// A group's name as written, or the catalogue's "groupe N".
-pub(crate) fn group_name(scene: &Scene, g: usize, t: &Strings) -> String {
-    match &scene.groups[g].name {
-        Some(name) => name.clone(),
-        None => t
-            .get("group_default")
-            .cloned()
-            .unwrap_or_default()
-            .replace("NUMBER", &(g + 1).to_string()),
-    }
 }
 
 /// A material as the statement gives it (LaTeX).
@@ -479,6 +342,8 @@ pub struct SceneView {
     pub ray_direction_ijk: String,
     /// Each group's box and its test, depth first (empty without groups).
     pub groups: Vec<GroupSection>,
+    /// The boxes' outcome in words, a sentence each.
+    pub groups_summary: Vec<String>,
     pub objects: Vec<ObjectShown>,
     /// How many objects, for the sentences.
     pub count: String,
@@ -702,8 +567,26 @@ pub struct ObjectJson {
     /// Names from the top down, its own last (its name alone outside groups).
     pub path: Vec<String>,
     pub shape: &'static str,
+    /// Its placement level by level, its own first, then each enclosing group's, innermost
+    /// first (empty outside groups): `object_to_world` is the product of their matrices,
+    /// the last on the left.
+    pub levels: Vec<LevelJson>,
     #[serde(flatten)]
     pub solution: SolutionJson,
+}
+
+/// One level of an object's placement in the JSON output.
+#[derive(Clone, Debug, Serialize)]
+pub struct LevelJson {
+    /// The object's name for its own placement, else the group's.
+    pub name: String,
+    /// `object`, `group`, or `instance` (a group placing a model).
+    pub kind: &'static str,
+    /// The group's number in `groups` (from 0), none for the object's own placement.
+    pub group: Option<usize>,
+    /// M(level): the product of the level's own factors.
+    pub matrix: [[NumberView; 4]; 4],
+    pub inverse: [[NumberView; 4]; 4],
 }
 
 /// A group in the JSON output: its name, its path, its composed M(group→world), and the
@@ -801,6 +684,19 @@ impl SceneJson {
                         .chain([plain_name(scene, k, t)])
                         .collect(),
                     shape: o.shape.name(),
+                    levels: crate::solve::groups::levels(scene, k, &o.steps)
+                        .iter()
+                        .map(|level| LevelJson {
+                            name: level.group.map_or_else(
+                                || plain_name(scene, k, t),
+                                |g| group_name(scene, g, t),
+                            ),
+                            kind: level.kind(scene),
+                            group: level.group,
+                            matrix: mat_view(&level.matrices.forward),
+                            inverse: mat_view(&level.matrices.inverse),
+                        })
+                        .collect(),
                     solution: SolutionJson::of(o),
                 })
                 .collect(),

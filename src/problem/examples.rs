@@ -15,6 +15,7 @@ pub const EXAMPLES: &[(&str, &str)] = &[
     ("mesh", include_str!("../../examples/mesh.toml")),
     ("group", include_str!("../../examples/group.toml")),
     ("instances", include_str!("../../examples/instances.toml")),
+    ("arm", include_str!("../../examples/arm.toml")),
     ("scene", include_str!("../../examples/scene.toml")),
     ("camera", include_str!("../../examples/camera.toml")),
     ("lit", include_str!("../../examples/lit.toml")),

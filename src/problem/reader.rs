@@ -1391,7 +1391,44 @@ impl Reader<'_> {
                             visiting,
                         )?;
                     }
-                    // A model of several: a group named after the instance, holding the model.
+                    // A model of several: one group, the instance (named after it, else
+                    // after the model), holding the model's objects and placed by the
+                    // model's own placement then the instance's, so that each instance
+                    // is one level of the correction, not a level and a model inside it.
+                    Node::Group {
+                        name: model_name,
+                        transform: model_transform,
+                        slides_order: model_slides_order,
+                        inexact: model_inexact,
+                        children,
+                        ..
+                    } => {
+                        let mut own = model_transform.clone();
+                        drop_identities(&mut own);
+                        let (steps, slides) = if own.is_empty() {
+                            (transform.clone(), *slides_order)
+                        } else if transform.iter().all(Elementary::is_identity) {
+                            (own, *model_slides_order)
+                        } else {
+                            (
+                                own.into_iter().chain(transform.iter().cloned()).collect(),
+                                false,
+                            )
+                        };
+                        let wrapper = Node::Group {
+                            name: name.clone().or_else(|| model_name.clone()),
+                            transform: steps,
+                            slides_order: slides,
+                            inexact: model_inexact.iter().chain(inexact).cloned().collect(),
+                            place: *place,
+                            children: children.clone(),
+                        };
+                        let index = tree.groups.len();
+                        self.expand_in(&wrapper, models, tree, frames, visiting)?;
+                        tree.groups[index].model = Some(model.get_ref().clone());
+                    }
+                    // A model placing another model: a group named after the instance,
+                    // holding it.
                     other => {
                         let wrapper = Node::Group {
                             name: name.clone(),

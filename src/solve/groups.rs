@@ -241,3 +241,85 @@ pub fn culled<S>(scene: &Scene, boxes: &[GroupBox<S>], k: usize) -> Option<usize
         .into_iter()
         .find(|&g| boxes.get(g).is_some_and(|b| !b.hit))
 }
+
+/// One level of a grouped object's placement, as the correction teaches it: the object's
+/// own factors, or one enclosing group's, innermost first. M(object→world) is the product
+/// of the levels' matrices, the outermost on the left.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Level<S> {
+    /// The group, or `None` for the object's own placement.
+    pub group: Option<usize>,
+    /// Its factors, as indices into the object's steps (applied first to last).
+    pub steps: std::ops::Range<usize>,
+    /// M(level), its factors' product, and its inverse (the identity for a level that
+    /// moves nothing).
+    pub matrices: transform::MatrixPair<S>,
+}
+
+impl<S: Scalar> Level<S> {
+    /// The level moves nothing: no factor, or only identity ones.
+    pub fn is_identity(&self) -> bool {
+        self.matrices.forward.is_identity()
+    }
+
+    /// What the level is: `object` (the object's own placement), `instance` (a group that
+    /// places a model) or `group`.
+    pub fn kind(&self, scene: &Scene) -> &'static str {
+        match self.group {
+            None => "object",
+            Some(g) if scene.groups[g].model.is_some() => "instance",
+            Some(_) => "group",
+        }
+    }
+}
+
+/// The levels of object `k`'s placement, from its own up to its outermost group, each with
+/// its matrices from `steps`, the object's elementary matrices (own factors first, then
+/// each group's, innermost first). Empty for an object in no group.
+pub fn levels<S: Scalar>(
+    scene: &Scene,
+    k: usize,
+    steps: &[(Elementary, transform::MatrixPair<S>)],
+) -> Vec<Level<S>> {
+    let enclosing = scene.groups_of(k);
+    if enclosing.is_empty() {
+        return Vec::new();
+    }
+    let own = scene.own_steps[k].min(steps.len());
+    let mut spans = vec![(None, 0..own)];
+    let mut at = own;
+    for &g in enclosing.iter().rev() {
+        let end = (at + scene.groups[g].transform.len()).min(steps.len());
+        spans.push((Some(g), at..end));
+        at = end;
+    }
+    spans
+        .into_iter()
+        .map(|(group, range)| Level {
+            group,
+            matrices: transform::compose_pairs(steps[range.clone()].iter().map(|(_, p)| p)),
+            steps: range,
+        })
+        .collect()
+}
+
+/// The product of the levels' matrices after level `upto` (inclusive), from the object's:
+/// M(upto)⋯M(first) and its inverse M(first)⁻¹⋯M(upto)⁻¹.
+pub fn levels_product<S: Scalar>(levels: &[Level<S>], upto: usize) -> transform::MatrixPair<S> {
+    transform::compose_pairs(levels[..=upto].iter().map(|l| &l.matrices))
+}
+
+/// A normal `n` of object space carried to world space level by level, as The Ray Tracer
+/// Challenge's `normal_to_world` does: through each level's inverse transpose
+/// (M(level)⁻¹)ᵀ, from the object's up to the outermost group's. The book normalises after
+/// each level, which changes only the length; these are not normalised, so the last is
+/// (M(world→object))ᵀ·n itself, the whole product's.
+pub fn normal_by_levels<S: Scalar>(levels: &[Level<S>], n: &Vec3<S>) -> Vec<Vec3<S>> {
+    let mut carried = Vec::with_capacity(levels.len());
+    let mut v = n.clone();
+    for level in levels {
+        v = level.matrices.inverse.transpose_transform_vector(&v);
+        carried.push(v.clone());
+    }
+    carried
+}

@@ -426,12 +426,13 @@ fn near(f: &Figure, at: Vec2, r: i32, test: impl Fn([u8; 3]) -> bool) -> bool {
 fn a_groups_box_is_drawn_faint_and_the_hit_triangle_outlined() {
     // The instances example (worked in tests/answers/instances-boxes-en.toml): chair 2's
     // box in the world is x in [1/2, 3/2], y in [9/20, 3/2], z in [−1/2, 1/2], met; chair
-    // 1's is x in [−3/2, −1/2], missed. Four groups, each bounded.
+    // 1's is x in [−3/2, −1/2], missed. Two groups (each instance holding the model's
+    // objects), each bounded.
     let (world, f) = example_figure("instances");
-    assert_eq!(world.boxes.len(), 4);
+    assert_eq!(world.boxes.len(), 2);
     let hits: Vec<bool> = world.boxes.iter().map(|b| b.hit).collect();
-    assert_eq!(hits, [false, false, true, true]);
-    let (lo, hi) = world.boxes[2].corners.iter().fold(
+    assert_eq!(hits, [false, true]);
+    let (lo, hi) = world.boxes[1].corners.iter().fold(
         (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
         |(lo, hi), c| (lo.min(*c), hi.max(*c)),
     );

@@ -98,14 +98,8 @@ fn a_model_placed_twice_is_two_objects_with_the_instances_names() {
         .map(|o| &o["path"])
         .collect();
     assert_eq!(paths.len(), 5);
-    assert_eq!(
-        *paths[0],
-        serde_json::json!(["chaise 1", "chaise", "assise"])
-    );
-    assert_eq!(
-        *paths[3],
-        serde_json::json!(["chaise 2", "chaise", "dossier"])
-    );
+    assert_eq!(*paths[0], serde_json::json!(["chaise 1", "assise"]));
+    assert_eq!(*paths[3], serde_json::json!(["chaise 2", "dossier"]));
     // A model of one object: the instance is that object, under the instance's name.
     assert_eq!(*paths[4], serde_json::json!(["ballon"]));
     // M(object→world) = M(instance)·M(model)·M(object): the seat of chair 1 is
@@ -123,7 +117,7 @@ fn a_model_placed_twice_is_two_objects_with_the_instances_names() {
 }
 
 #[test]
-fn the_hexagon_example_is_twelve_objects_in_three_levels() {
+fn the_hexagon_example_is_twelve_objects_in_two_levels_of_groups() {
     let text = raysteps::problem::EXAMPLES
         .iter()
         .find(|(n, _)| *n == "group")
@@ -134,13 +128,15 @@ fn the_hexagon_example_is_twelve_objects_in_three_levels() {
     assert_eq!(objects.len(), 12);
     assert_eq!(
         objects[0]["path"],
-        serde_json::json!(["hexagone", "côté 1", "côté", "coin"])
+        serde_json::json!(["hexagone", "côté 1", "coin"])
     );
     // The corner of side 1 is the sphere of radius 1/4 about (0, 1/2, −1): the ray from
     // (0, 1/2, −4) along z meets it at z = −5/4, t = 11/4.
     assert_eq!(v["first_hit"]["object"], 0);
     assert_eq!(objects[0]["hits"][0]["t"]["exact"], "11/4");
-    assert_eq!(v["groups"].as_array().unwrap().len(), 13);
+    // Each instance is one group, the model's objects under it: the hexagon and its six
+    // sides.
+    assert_eq!(v["groups"].as_array().unwrap().len(), 7);
 }
 
 fn error_of(toml: &str) -> String {
@@ -433,10 +429,10 @@ fn a_shadow_ray_is_met_by_the_boxes_and_shadowed_as_by_every_object() {
 
 #[test]
 fn models_placing_models_are_counted_before_they_are_expanded() {
-    // Models each placing the next ten times: 10⁸ objects for eight of them, refused by
-    // their nesting (two levels a model: its instance and its group); 10³ for three,
-    // refused at the 33rd object, at once, naming the limit and what to do.
-    let (levels, expected) = (8, "more than 8 levels deep");
+    // Models each placing the next ten times: 10⁹ objects for nine of them, refused by
+    // their nesting (one level a model: its instance, which holds the model's objects);
+    // 10³ for three, refused at the 33rd object, at once, naming the limit and what to do.
+    let (levels, expected) = (9, "more than 8 levels deep");
     let mut toml = String::from("[[models]]\nname = \"m0\"\nshape = \"sphere\"\n");
     for k in 1..=levels {
         toml.push_str(&format!("[[models]]\nname = \"m{k}\"\nshape = \"group\"\n"));

@@ -21,6 +21,7 @@ mod hardening;
 mod hostile;
 mod interval;
 mod languages;
+mod levels;
 mod meshes;
 mod messages;
 mod moodle;

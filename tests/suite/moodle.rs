@@ -269,8 +269,8 @@ fn a_scene_with_groups_asks_each_box_and_a_mesh_its_triangle() {
         return;
     }
     // The instances example, worked by hand in tests/answers/instances-boxes-en.toml:
-    // chair 1's box is missed, chair 2's met; the model's group under each instance has
-    // the instance's box and is not asked again. Object 3 (chair 2's seat) is seen.
+    // chair 1's box is missed, chair 2's met, each instance one group holding the model's
+    // objects. Object 3 (chair 2's seat) is seen.
     let q = &quiz_of(&root().join("examples/instances.toml"), "en")[0];
     let text = q["text"].as_str().unwrap();
     assert!(text.contains("The group “chaise 2” (objects 3 and 4) is placed by the transformations Ry(90°), Tr(1, 0, 0)"), "{text}");
