@@ -413,6 +413,7 @@ impl<'a> Reader<'a> {
                         .collect::<Result<Vec<_>, _>>()?,
                     None => Vec::new(),
                 };
+                self.distinct_group_names(&objects)?;
                 let mut tree = Tree::default();
                 for o in objects {
                     let node = self.node(o, 1)?;
@@ -1150,6 +1151,39 @@ pub(super) struct Tree {
 impl Reader<'_> {
     /// An entry of `[[objects]]` (or `[[models]]`, or a group's children) at nesting
     /// `depth` (1 at the top).
+    /// Refuses two groups (or instances, which are groups of the model's objects) of one
+    /// level with the same name: the correction names each level by its name, and two of
+    /// them would read as one. Objects of one level may share a name (each is numbered).
+    pub(super) fn distinct_group_names(
+        &self,
+        siblings: &[Spanned<RawObject>],
+    ) -> Result<(), ProblemError> {
+        let mut seen: Vec<(&str, Place)> = Vec::new();
+        for raw in siblings {
+            let object = raw.get_ref();
+            let grouping = object.model.is_some()
+                || object
+                    .shape
+                    .as_ref()
+                    .is_some_and(|s| s.get_ref() == "group");
+            let Some(name) = object.name.as_ref().filter(|_| grouping) else {
+                continue;
+            };
+            if let Some((_, first)) = seen.iter().find(|(n, _)| *n == name.get_ref().as_str()) {
+                return Err(self.at(
+                    &name.span(),
+                    &tr!(
+                        "the group name \"{name}\" is given twice at this level (first on line {line}); give each group of a level its own name",
+                        name = name.get_ref(),
+                        line = first.line
+                    ),
+                ));
+            }
+            seen.push((name.get_ref(), self.place(&name.span())));
+        }
+        Ok(())
+    }
+
     pub(super) fn node(&self, raw: Spanned<RawObject>, depth: usize) -> Result<Node, ProblemError> {
         let span = raw.span();
         if depth > MAX_NESTING {
@@ -1214,6 +1248,9 @@ impl Reader<'_> {
         }
         let mut inexact = Vec::new();
         let (transform, slides_order) = self.placement(&object, &mut inexact)?;
+        if let Some(children) = &object.children {
+            self.distinct_group_names(children.get_ref())?;
+        }
         let children = match object.children {
             Some(children) => children
                 .into_inner()

@@ -170,6 +170,36 @@ fn bad_trees_are_refused_at_their_place() {
         "[[objects]]\nshape = \"sphere\"\n[[objects.children]]\nshape = \"sphere\"\n{ray}"
     ));
     assert!(e.contains("only a group"), "{e}");
+    // Two groups of one level with one name, at the top and inside a group (an instance
+    // is a group too); two objects may share a name.
+    let group = |name: &str| {
+        format!(
+            "[[objects]]\nname = \"{name}\"\nshape = \"group\"\n[[objects.children]]\nshape = \"sphere\"\n"
+        )
+    };
+    let e = error_of(&format!("{}{}{ray}", group("g"), group("g")));
+    assert!(
+        e.contains("groups.toml:7:8:")
+            && e.contains("\"g\" is given twice")
+            && e.contains("line 2"),
+        "{e}"
+    );
+    let e = error_of(&format!(
+        "[[models]]\nname = \"m\"\nshape = \"sphere\"\n[[objects]]\nname = \"top\"\nshape = \"group\"\n\
+         [[objects.children]]\nname = \"a\"\nmodel = \"m\"\n[[objects.children]]\nname = \"a\"\nshape = \"group\"\n\
+         [[objects.children.children]]\nshape = \"cube\"\n{ray}"
+    ));
+    assert!(
+        e.contains("groups.toml:11:8:") && e.contains("\"a\" is given twice"),
+        "{e}"
+    );
+    assert!(
+        raysteps::problem::Input::from_toml(
+            &format!("[[objects]]\nname = \"o\"\nshape = \"sphere\"\n[[objects]]\nname = \"o\"\nshape = \"cube\"\n{ray}"),
+            "groups.toml"
+        )
+        .is_ok()
+    );
     // Nine levels.
     let mut deep = String::new();
     let mut table = String::from("objects");
