@@ -196,19 +196,20 @@ pub trait Worked {
     /// whether exact arithmetic ran past its limits (which `auto` answers in f64).
     fn solve_in<S: Scalar>(&self, options: &Options) -> Result<Self::Solution<S>, Refusal>;
 
-    /// Whether the interval twin of the float mode `F` decides what the document says
-    /// (hit or miss, and for a scene which hit is seen).
-    fn decided_in<F: FloatMode>(&self) -> bool;
+    /// What the interval twin of the float mode `F` says: whether it decides what the
+    /// document says (hit or miss, and for a scene which hit is seen), and its enclosure
+    /// of the kept t.
+    fn twin_in<F: FloatMode>(&self) -> crate::document::precision::Twin;
 
-    /// The document of a solution; `note` is the fallback to f64's angle, and
-    /// `decision_uncertain` says the twin does not decide.
+    /// The document of a solution; `note` is the fallback to f64's reason, and `twin`
+    /// the interval twin's verdict ([`precision::Twin::EXACT`] for an exact solution).
     fn document<S: Scalar>(
         &self,
         solution: &Self::Solution<S>,
         options: &Options,
         backend: &dyn Backend,
         note: Option<crate::document::precision::Fallback>,
-        decision_uncertain: bool,
+        twin: crate::document::precision::Twin,
     ) -> Result<Document, ReportError>;
 }
 
@@ -253,8 +254,7 @@ pub fn pipeline<W: Worked>(
         note: Option<crate::document::precision::Fallback>,
     ) -> Result<Document, ReportError> {
         let s = worked.solve_in::<F>(options).map_err(|r| r.error)?;
-        let uncertain = !worked.decided_in::<F>();
-        worked.document(&s, options, backend, note, uncertain)
+        worked.document(&s, options, backend, note, worked.twin_in::<F>())
     }
     let (precision, note) = precision::choose_for(
         worked.inexact().as_ref(),
@@ -266,7 +266,7 @@ pub fn pipeline<W: Worked>(
         Precision::F64 => float::<f64, W>(worked, options, backend, note),
         Precision::F32 => float::<f32, W>(worked, options, backend, note),
         Precision::Exact | Precision::Auto => match worked.solve_in::<Exact>(options) {
-            Ok(s) => worked.document(&s, options, backend, note, false),
+            Ok(s) => worked.document(&s, options, backend, note, precision::Twin::EXACT),
             // `auto` past the exact engine's limits: f64, with a note saying why — unless
             // f64 cannot do it either (a number past its range), when the exact refusal and
             // its advice stand.
@@ -304,10 +304,20 @@ impl Worked for Problem {
         solve::<S>(self).map_err(|e| Refusal::of(e, |e| precision::solve_error(self, options, e)))
     }
 
-    fn decided_in<F: FloatMode>(&self) -> bool {
-        solve::<Interval<F>>(self)
-            .as_ref()
-            .is_ok_and(crate::solve::decided)
+    fn twin_in<F: FloatMode>(&self) -> precision::Twin {
+        match solve::<Interval<F>>(self) {
+            Ok(s) => precision::Twin {
+                decided: crate::solve::decided(&s),
+                t: s.first_hit.map(|i| {
+                    let t = &s.hits[i].t;
+                    (t.lo.to_f64_value(), t.hi.to_f64_value())
+                }),
+            },
+            Err(_) => precision::Twin {
+                decided: false,
+                t: None,
+            },
+        }
     }
 
     fn document<S: Scalar>(
@@ -316,8 +326,9 @@ impl Worked for Problem {
         options: &Options,
         backend: &dyn Backend,
         note: Option<crate::document::precision::Fallback>,
-        decision_uncertain: bool,
+        twin: precision::Twin,
     ) -> Result<Document, ReportError> {
+        let decision_uncertain = !twin.decided;
         let lang = options.lang.or(self.lang).unwrap_or_default();
         let dir = options.templates.as_deref();
         let t = templates::strings_for(lang, dir, backend.escaper())?;
@@ -333,15 +344,14 @@ impl Worked for Problem {
             return numbers;
         }
         let templates = Templates::load(dir);
-        let mut view = DocumentView::of(
-            self,
-            solution,
-            lang,
-            &policy(lang, options),
-            note,
-            backend.escaper(),
-        );
+        let policy = policy(lang, options);
+        let bound = note
+            .as_ref()
+            .and(twin.t)
+            .map(|t| policy.enclosure_bounds(t));
+        let mut view = DocumentView::of(self, solution, lang, &policy, note, backend.escaper());
         view.head.decision_uncertain = decision_uncertain;
+        view.head.t_bound = bound;
         if let Some(ext) = backend.partials() {
             view.shape_text =
                 templates.shape_text(&view, &t, ext, view.head.statement.is_none())?;

@@ -18,6 +18,123 @@ pub enum Fallback {
     ExactLimits(String),
 }
 
+/// What a float mode's interval twin says of its document: whether it decides what the
+/// document says (hit or miss, and which hit is seen), and an enclosure of the kept
+/// intersection time, which bounds what the float values are worth.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Twin {
+    pub decided: bool,
+    /// [lo, hi] containing the true t of the kept hit, when there is one.
+    pub t: Option<(f64, f64)>,
+}
+
+impl Twin {
+    /// An exact solution's: decided, and its values are the true ones.
+    pub const EXACT: Twin = Twin {
+        decided: true,
+        t: None,
+    };
+}
+
+/// The enclosure [lo, hi] in LaTeX, its ends rounded outwards (lo down, hi up) to as many
+/// significant digits as show its width, at least `digits`: every printed interval holds
+/// the one computed. The French decimal comma with `decimal_comma`.
+pub fn enclosure_bounds_tex(
+    (lo, hi): (f64, f64),
+    digits: usize,
+    decimal_comma: bool,
+    separator: &str,
+) -> String {
+    let width = (hi - lo).abs();
+    let size = lo.abs().max(hi.abs());
+    let shown = if width > 0.0 && size > 0.0 {
+        ((size / width).log10().ceil() as usize + 2).clamp(digits, 17)
+    } else {
+        digits
+    };
+    let end = |x: f64, up: bool| directed_tex(x, shown, up, decimal_comma);
+    format!(
+        "\\left[{}{separator}{}\\right]",
+        end(lo, false),
+        end(hi, true)
+    )
+}
+
+/// `x` to `digits` significant digits, rounded down (or up) so that the decimal written
+/// is at most (at least) `x`, in LaTeX.
+fn directed_tex(x: f64, digits: usize, up: bool, decimal_comma: bool) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return "0".to_owned();
+    }
+    let text = format!("{:.*e}", digits - 1, x);
+    let (mantissa, exponent) = text.split_once('e').expect("an exponent");
+    let exponent: i32 = exponent.parse().expect("an exponent");
+    let negative = mantissa.starts_with('-');
+    let mut units: i128 = mantissa
+        .trim_start_matches('-')
+        .replace('.', "")
+        .parse()
+        .expect("digits");
+    let value = |units: i128| {
+        let m = units as f64 * if negative { -1.0 } else { 1.0 };
+        format!("{m}e{}", exponent - digits as i32 + 1)
+            .parse::<f64>()
+            .expect("a number")
+    };
+    // Step the last digit outwards until the decimal lies on the right side of x (its
+    // nearest double strictly beyond x, so that the decimal itself is too).
+    let outward = |units: i128| if up != negative { units + 1 } else { units - 1 };
+    while if up {
+        value(units) <= x
+    } else {
+        value(units) >= x
+    } {
+        units = outward(units);
+    }
+    let mut written = units.to_string();
+    // A carry (9.99 → 10.00) adds a digit: the exponent follows.
+    let exponent = exponent + (written.len() as i32 - digits as i32);
+    written.truncate(digits);
+    let mut m = written.clone();
+    if digits > 1 {
+        m.insert(1, '.');
+    }
+    let m = m.trim_end_matches('0').trim_end_matches('.').to_owned();
+    let m = if decimal_comma {
+        m.replace('.', "{,}")
+    } else {
+        m
+    };
+    let sign = if negative { "-" } else { "" };
+    if (-4..6).contains(&exponent) {
+        // Positional: the mantissa's point moved by the exponent.
+        let digits_only = m.replace("{,}", "").replace('.', "");
+        let point = 1 + exponent;
+        let body = if point <= 0 {
+            format!("0.{}{}", "0".repeat((-point) as usize), digits_only)
+        } else if (point as usize) >= digits_only.len() {
+            format!(
+                "{digits_only}{}",
+                "0".repeat(point as usize - digits_only.len())
+            )
+        } else {
+            format!(
+                "{}.{}",
+                &digits_only[..point as usize],
+                &digits_only[point as usize..]
+            )
+        };
+        let body = if decimal_comma {
+            body.replace('.', "{,}")
+        } else {
+            body
+        };
+        format!("{sign}{body}")
+    } else {
+        format!("{sign}{m} \\cdot 10^{{{exponent}}}")
+    }
+}
+
 /// The arithmetic a solution is computed in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Precision {

@@ -13,6 +13,7 @@
 use crate::document::backend::{Backend, Context, SceneJob};
 use crate::document::boxes::{GroupShown, boxes_summary, group_name, group_sections};
 use crate::document::escape;
+use crate::document::precision::Twin;
 use crate::document::scene_view::{
     LightGiven, MaterialShown, Names, ObjectShown, OrderShown, SceneJson, SceneView, VisibleShown,
     bounces, camera_shown, plain_name, shading_shown,
@@ -61,14 +62,24 @@ impl Worked for Scene {
     }
 
     /// The interval twin decides the visible hit, the geometry alone.
-    fn decided_in<F: FloatMode>(&self) -> bool {
+    fn twin_in<F: FloatMode>(&self) -> Twin {
         let unlit = Scene {
             lights: Vec::new(),
             ..self.clone()
         };
-        solve_scene::<Interval<F>>(&unlit)
-            .as_ref()
-            .is_ok_and(decided)
+        match solve_scene::<Interval<F>>(&unlit) {
+            Ok(s) => Twin {
+                decided: decided(&s),
+                t: s.first_hit.map(|r| {
+                    let t = &s.objects[r.object].hits[r.hit].t;
+                    (t.lo.to_f64_value(), t.hi.to_f64_value())
+                }),
+            },
+            Err(_) => Twin {
+                decided: false,
+                t: None,
+            },
+        }
     }
 
     fn document<S: Scalar>(
@@ -77,8 +88,9 @@ impl Worked for Scene {
         options: &Options,
         backend: &dyn Backend,
         note: Option<crate::document::precision::Fallback>,
-        decision_uncertain: bool,
+        twin: Twin,
     ) -> Result<Document, ReportError> {
+        let decision_uncertain = !twin.decided;
         let lang = options.lang.or(self.lang).unwrap_or_default();
         let dir = options.templates.as_deref();
         let t = crate::document::templates::strings_for(lang, dir, backend.escaper())?;
@@ -93,6 +105,10 @@ impl Worked for Scene {
             &t,
         )?;
         view.head.decision_uncertain = decision_uncertain;
+        view.head.t_bound = note
+            .as_ref()
+            .and(twin.t)
+            .map(|t| policy(lang, options).enclosure_bounds(t));
         let mut files = Vec::new();
         if options.figure
             && let Some(file) = figure_file(backend.figure_place(), options)

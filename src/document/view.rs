@@ -424,6 +424,16 @@ impl DisplayPolicy {
         }
     }
 
+    /// An enclosure [lo, hi] of a value, its ends rounded outwards, in LaTeX.
+    pub fn enclosure_bounds(&self, t: (f64, f64)) -> String {
+        crate::document::precision::enclosure_bounds_tex(
+            t,
+            self.digits,
+            self.decimal_comma,
+            self.separator(),
+        )
+    }
+
     /// A matrix after its name: `= (exact entries)`, or `\\approx (decimals)` when the
     /// exact entries are too wide for a line.
     pub fn matrix_eq<S: Scalar>(&self, m: &Mat4<S>) -> String {
@@ -755,6 +765,9 @@ pub struct HeadView {
     /// The file gives a material but no light: the catalogue's `unlit_material` says it
     /// is not used.
     pub unlit_material: bool,
+    /// With a fallback note: the interval twin's enclosure of the kept t, in LaTeX
+    /// (`\left[2.749 ;\; 2.751\right]`), which bounds what the f64 values are worth.
+    pub t_bound: Option<String>,
 }
 
 impl HeadView {
@@ -797,6 +810,7 @@ impl HeadView {
             }),
             decision_uncertain: false,
             unlit_material: false,
+            t_bound: None,
         }
     }
 }

@@ -281,10 +281,21 @@ fn a_field_past_sixteen_roots_is_refused_at_once() {
     assert!(took.as_secs() < 3, "{took:?}");
     let o = raysteps(&["solve", file.to_str().unwrap(), "--lang", "en"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert!(
-        String::from_utf8_lossy(&o.stdout)
-            .contains("the ray's origin: a field of more than 16 square roots")
-    );
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("the ray's origin: a field of more than 16 square roots"));
+    // What the f64 values are worth: the interval twin's enclosure of t, its ends rounded
+    // outwards. The ray from x = Σ√p along −x enters the unit sphere at x = 1:
+    // t = Σ√p − 1 = 103.46301273730002396… (the twenty roots summed to 40 digits by
+    // Python's decimal module).
+    let bound = text
+        .split("t_{\\text{int}} \\in \\left[")
+        .nth(1)
+        .and_then(|rest| rest.split("\\right]").next())
+        .unwrap_or_else(|| panic!("no bound in {text}"));
+    let (lo, hi) = bound.split_once(",\\; ").unwrap();
+    let (lo, hi): (f64, f64) = (lo.parse().unwrap(), hi.parse().unwrap());
+    let t = 103.463_012_737_300_02_f64;
+    assert!(lo <= t && t <= hi && hi - lo < 1e-9, "[{lo}, {hi}]");
 }
 
 #[test]
