@@ -420,3 +420,91 @@ fn the_table_times_the_solve_and_the_silent_trace_and_gives_their_ratio() {
         "{said} against {ratio}"
     );
 }
+
+/// A scene file's JSON in `precision`, in English.
+fn scene_json(toml: &str, precision: raysteps::document::Precision) -> serde_json::Value {
+    let input = raysteps::problem::Input::from_toml(toml, "float.toml").unwrap();
+    let options = raysteps::document::Options {
+        lang: Some(raysteps::problem::Lang::En),
+        precision,
+        figure: false,
+        ..raysteps::document::Options::new(raysteps::document::Format::Json)
+    };
+    serde_json::from_str(&raysteps::document::render_input_text(&input, &options).unwrap()).unwrap()
+}
+
+#[test]
+fn in_floating_point_a_sign_within_its_own_rounding_is_not_trusted() {
+    use raysteps::document::Precision::{Exact, F64};
+    // A pyramid whose base is y = 0 in its object space, turned by Rz(45°), and a floor
+    // turned the same way: the ray's direction (1, 1, −2) lies in both planes, exactly
+    // (Rz(45°)⁻¹ sends it to (√2, 0, −2), y = 0; the floor's normal (−√2/2, √2/2, 0)
+    // is orthogonal to it). f64 computes the base's det and the floor's n·v as about
+    // 10⁻¹⁶, not zero: taken as parallel, as exact arithmetic finds them, not as a hit at
+    // t ≈ 10¹⁶ or a u ≈ 10¹⁶.
+    let pyramid = "[[objects]]\nname = \"pyramid\"\nshape = \"mesh\"\n\
+        vertices = [[-1, 0, -1], [1, 0, -1], [1, 0, 1], [-1, 0, 1], [0, 1.5, 0]]\n\
+        faces = [[1, 2, 3], [1, 3, 4], [1, 5, 2], [2, 5, 3], [3, 5, 4], [4, 5, 1]]\n\
+        scale = [1, 2, 2]\nrotate = [0, 0, 45]\ntranslate = [1.5, -0.5, -1]\n\
+        [[objects]]\nname = \"sol\"\nshape = \"plane\"\nscale = 0.75\nrotate = [0, 0, 45]\ntranslate = [0, -3, 0]\n\
+        [ray]\norigin = [-2.0625, -1.1875, 2.375]\ndirection = [1, 1, -2]\n";
+    for precision in [Exact, F64] {
+        let v = scene_json(pyramid, precision);
+        let tested = v["objects"][0]["tested"].as_array().unwrap();
+        for base in &tested[..2] {
+            assert!(base["u"].is_null(), "{precision:?}: {base}");
+            assert!(
+                base["det"]["value"].as_f64().unwrap().abs() < 1e-15,
+                "{base}"
+            );
+        }
+        assert!(
+            v["objects"][1]["hits"].as_array().unwrap().is_empty(),
+            "{precision:?}"
+        );
+    }
+    let md = crate::common::lit::document(pyramid);
+    assert!(!md.contains(&crate::common::lit::say("parallel_rounding")[..20]));
+    let input = raysteps::problem::Input::from_toml(pyramid, "float.toml").unwrap();
+    let options = raysteps::document::Options {
+        lang: Some(raysteps::problem::Lang::En),
+        precision: F64,
+        figure: false,
+        ..raysteps::document::Options::new(raysteps::document::Format::Markdown)
+    };
+    let md = raysteps::document::render_input_text(&input, &options).unwrap();
+    let opening = |key: &str| {
+        crate::common::lit::say(key)
+            .split("BOUND")
+            .next()
+            .unwrap()
+            .to_owned()
+    };
+    assert!(md.contains(&opening("parallel_rounding")), "{md}");
+    assert!(
+        md.contains(&crate::common::lit::say("mesh_row_parallel_rounding")),
+        "{md}"
+    );
+
+    // An octahedron the ray leaves through an edge: exact arithmetic counts the edge for
+    // both triangles that share it (t = 25/8 twice, after the entry at 169/56); f64, whose
+    // u or v there is below zero by a rounding, counts it for both too.
+    let octahedron = "[[objects]]\nname = \"octahedron\"\nshape = \"mesh\"\n\
+        vertices = [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]]\n\
+        faces = [[1, 3, 5], [3, 2, 5], [2, 4, 5], [4, 1, 5], [3, 1, 6], [2, 3, 6], [4, 2, 6], [1, 4, 6]]\n\
+        scale = [2, 1.5, 2]\nrotate = [0, 180, 0]\ntranslate = [2, -1, -1]\n\
+        [ray]\norigin = [3.25, -4.125, 5.125]\ndirection = [-1, 1, -2]\n";
+    for precision in [Exact, F64] {
+        let v = scene_json(octahedron, precision);
+        let t: Vec<f64> = v["objects"][0]["hits"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|h| h["t"]["value"].as_f64().unwrap())
+            .collect();
+        assert_eq!(t.len(), 3, "{precision:?}: {t:?}");
+        for (got, want) in t.iter().zip([169.0 / 56.0, 3.125, 3.125]) {
+            assert!((got - want).abs() < 1e-12, "{precision:?}: {t:?}");
+        }
+    }
+}

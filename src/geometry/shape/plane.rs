@@ -32,6 +32,11 @@ pub struct PlaneIntersection<S> {
     pub denominator: S,
     /// `None` when parallel (then the ray lies in the plane iff the numerator is zero too).
     pub t: Option<S>,
+    /// In floating point, when |n·v| is within its own rounding error: that bound. The ray
+    /// is then taken as parallel, and the interval twin's decision marked uncertain.
+    pub rounding: Option<S>,
+    /// A zero margin when `rounding` is set: the interval twin cannot decide the branch.
+    undecided: Option<S>,
 }
 
 impl<S: Scalar> Plane<S> {
@@ -62,7 +67,9 @@ impl<S: Scalar> Work<S> for PlaneIntersection<S> {
     }
 
     fn deciding(&self) -> Vec<&S> {
-        vec![&self.denominator]
+        std::iter::once(&self.denominator)
+            .chain(self.undecided.as_ref())
+            .collect()
     }
 
     fn is_finite(&self, _: Formulas) -> bool {
@@ -95,7 +102,16 @@ impl<S: Scalar> Shape<S> for Plane<S> {
         let denominator = self.normal.dot(&ray.direction);
         // Parallel (n·v = 0): no t. The ray then lies in the plane when n·(r_P − r₀) = 0
         // too; seen edge-on, the plane is not hit, as The Ray Tracer Challenge has it.
-        let t = if denominator.is_zero() {
+        // In floating point, n·v within the rounding error of its computation (its inputs
+        // carry the transformation's rounding: 32u·|n|·|v|) has no sign to trust: the ray
+        // is taken as parallel, as a tangent is, and the decision is said to be uncertain.
+        let rounding = (S::ROUNDOFF > 0.0)
+            .then(|| {
+                let norm = |w: &Vec3<S>| w.dot(w).to_f64().sqrt();
+                32.0 * S::ROUNDOFF * norm(&self.normal) * norm(&ray.direction)
+            })
+            .filter(|floor| !denominator.is_zero() && denominator.to_f64().abs() <= *floor);
+        let t = if denominator.is_zero() || rounding.is_some() {
             None
         } else {
             Some(numerator.checked_div(&denominator)?)
@@ -109,6 +125,8 @@ impl<S: Scalar> Shape<S> for Plane<S> {
             numerator,
             denominator,
             t,
+            undecided: rounding.map(|_| S::from_i64(0)),
+            rounding: rounding.map(S::from_f64),
         }))
     }
 
@@ -154,7 +172,8 @@ impl<S: Scalar> Shape<S> for Plane<S> {
             "numerator": policy.number(&work.numerator),
             "denominator": policy.number(&work.denominator),
             "parallel": work.t.is_none(),
-            "in_plane": work.t.is_none() && work.numerator.is_zero(),
+            "in_plane": work.t.is_none() && work.rounding.is_none() && work.numerator.is_zero(),
+            "rounding": work.rounding.as_ref().map(|r| policy.number(r)),
             "unit": self.is_unit(),
         })
     }

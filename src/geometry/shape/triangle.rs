@@ -43,8 +43,13 @@ pub struct Barycentric<S> {
     pub q: Option<Vec3<S>>,
     pub v: Option<S>,
     pub t: Option<S>,
-    /// Where the test stopped: `parallel`, `u_outside`, `v_outside` or `inside`.
+    /// Where the test stopped: `parallel` (det = 0), `in_plane` (and the origin in the
+    /// plane), `parallel_rounding` (in floating point, |det| within its own rounding
+    /// error), `u_outside`, `v_outside`, `inside`, or `edge_rounding` (in floating point,
+    /// inside with a margin below zero by less than its rounding error: on the edge).
     pub case: &'static str,
+    /// For `parallel_rounding`: the bound on det's rounding error that |det| is within.
+    pub rounding: Option<S>,
     /// The signs the decision rests on: det, u, 1 − u, v, 1 − u − v.
     pub margins: Vec<S>,
 }
@@ -63,6 +68,19 @@ impl<S: Scalar> Work<S> for Barycentric<S> {
     fn is_finite(&self, _: Formulas) -> bool {
         self.det.is_finite()
     }
+}
+
+/// A bound on the rounding error of det = e1 · (v × e2) computed in floating point with
+/// unit roundoff `u`: 32u·|e1|·|v|·|e2|. Not only the triple product's own roundings: its
+/// inputs carry the rounding of the ray's transformation into object space, a relative
+/// error of a few u on each, which a zero coordinate does not protect (a ray parallel to
+/// an edge has v × e2 made of that rounding alone), hence the norms' product and its 32.
+pub fn det_rounding_floor<S: Scalar>(e1: &Vec3<S>, v: &Vec3<S>, e2: &Vec3<S>, u: f64) -> f64 {
+    let norm = |w: &Vec3<S>| {
+        let [x, y, z] = [w.x.to_f64(), w.y.to_f64(), w.z.to_f64()];
+        (x * x + y * y + z * z).sqrt()
+    };
+    32.0 * u * norm(e1) * norm(v) * norm(e2)
 }
 
 impl<S: Scalar> Triangle<S> {
@@ -105,6 +123,7 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
             v: None,
             t: None,
             case: "parallel",
+            rounding: None,
             margins: vec![det.clone()],
         });
         if det.is_zero() {
@@ -118,11 +137,41 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
             }
             return Ok(work);
         }
+        // In floating point, a det within the rounding error of its own computation has no
+        // sign to trust: the ray is taken as parallel, as the book does for a det under its
+        // EPSILON, and the decision is marked uncertain for the interval twin (a zero
+        // margin). Exact arithmetic has no rounding (ROUNDOFF = 0).
+        if S::ROUNDOFF > 0.0 {
+            let floor = det_rounding_floor(&e1, &ray.direction, &e2, S::ROUNDOFF);
+            if det.to_f64().abs() <= floor {
+                if let Some(w) = &mut work {
+                    w.case = "parallel_rounding";
+                    w.rounding = Some(S::from_f64(floor));
+                    w.margins.push(S::from_i64(0));
+                }
+                return Ok(work);
+            }
+        }
         let one = S::from_i64(1);
         let s = ray.origin.sub(&self.vertices[0]);
         let u = s.dot(&p).checked_div(&det)?;
         let u_rest = one.clone() - &u;
-        let u_outside = u.sign() == Ordering::Less || u_rest.sign() == Ordering::Less;
+        // In floating point a barycentric margin below zero by less than its rounding
+        // error counts as on the edge (as exact arithmetic counts a shared edge for both
+        // triangles); exact arithmetic has no tolerance (ROUNDOFF = 0).
+        let norm = |w: &Vec3<S>| w.dot(w).to_f64().sqrt();
+        let over_det = 1.0 / det.to_f64().abs();
+        let tol_u = 32.0 * S::ROUNDOFF * (norm(&s) * norm(&p) * over_det + 1.0);
+        let mut on_edge = false;
+        let mut below = |m: &S, tol: f64| {
+            if m.sign() != Ordering::Less {
+                return false;
+            }
+            let within = S::ROUNDOFF > 0.0 && m.to_f64() >= -tol;
+            on_edge |= within;
+            !within
+        };
+        let u_outside = below(&u, tol_u) | below(&u_rest, tol_u);
         if let Some(w) = &mut work {
             w.margins.extend([u.clone(), u_rest]);
             w.s = Some(s.clone());
@@ -137,7 +186,8 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         let q = s.cross(&e1);
         let v = ray.direction.dot(&q).checked_div(&det)?;
         let rest = one - &u - &v;
-        let v_outside = v.sign() == Ordering::Less || rest.sign() == Ordering::Less;
+        let tol_v = 32.0 * S::ROUNDOFF * (norm(&ray.direction) * norm(&q) * over_det + 1.0);
+        let v_outside = below(&v, tol_v) | below(&rest, tol_u + tol_v);
         if let Some(w) = &mut work {
             w.margins.extend([v.clone(), rest]);
             w.q = Some(q.clone());
@@ -152,7 +202,7 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         let t = e2.dot(&q).checked_div(&det)?;
         if let Some(w) = &mut work {
             w.t = Some(t.clone());
-            w.case = "inside";
+            w.case = if on_edge { "edge_rounding" } else { "inside" };
         }
         hits.push(ShapeHit {
             t,
@@ -247,6 +297,7 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
                 _ => None,
             },
             "case": work.case,
+            "rounding": work.rounding.as_ref().map(|r| policy.number(r)),
         })
     }
 }
