@@ -12,6 +12,9 @@ pub struct Canvas {
     pub width: u32,
     pub height: u32,
     pub pixels: Vec<Rgb>,
+    /// The labels placed among the drawing (the axes' names), each with its box
+    /// [x, y, width, height] in pixels, so that where they went can be checked.
+    pub labels: Vec<(String, [f32; 4])>,
 }
 
 impl Canvas {
@@ -20,6 +23,7 @@ impl Canvas {
             width,
             height,
             pixels: vec![fill; (width * height) as usize],
+            labels: Vec::new(),
         }
     }
 

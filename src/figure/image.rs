@@ -263,6 +263,7 @@ pub fn render(
         panels: Vec::new(),
         legend: Vec::new(),
         camera_rays: u64::from(width) * u64::from(height),
+        labels: Vec::new(),
     }
 }
 

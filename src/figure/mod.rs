@@ -419,6 +419,9 @@ pub struct Figure {
     /// How many camera rays were traced: one a pixel, and four more on each pixel at an
     /// edge between regions (the figure's cost, for its rays per second).
     pub camera_rays: u64,
+    /// The axes' names as placed, each with its box [x, y, width, height] in pixels:
+    /// beside its arrow, on a side where it covers no object when there is one.
+    pub labels: Vec<(String, [f32; 4])>,
 }
 
 impl Figure {
@@ -803,6 +806,7 @@ pub fn render_world(world: &World, width: u32, height: u32, labels: &Labels) -> 
         panels,
         legend,
         camera_rays,
+        labels: canvas.labels,
     }
 }
 
@@ -1164,6 +1168,23 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
         .fold(0.0, f32::max)
         .max(1e-3);
     let axis_len = nice_step(radius * 0.15);
+    // Whether a label's box, in the canvas, covers an object of the panel: 3 × 3 camera
+    // rays through it.
+    let covers = |[x, y, w, h]: [f32; 4]| {
+        (0..9).any(|k| {
+            let (i, j) = ((k % 3) as f32 / 2.0, (k / 3) as f32 / 2.0);
+            let (px, py) = (x + w * i - x0 as f32, y + h * j);
+            p.traced
+                .hit_object(camera.eye, camera.ray(px, py))
+                .is_some()
+        })
+    };
+    let inside = |[x, y, w, h]: [f32; 4]| {
+        x >= x0 as f32
+            && x + w <= (x0 + camera.width) as f32
+            && y >= 0.0
+            && y + h <= camera.height as f32
+    };
     for (k, name) in ["x", "y", "z"].iter().enumerate() {
         let tip = Vec3::AXES[k] * axis_len;
         segment3(canvas, Vec3::ZERO, tip * 0.9, 1.5 * size, AXES);
@@ -1171,13 +1192,32 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
             canvas.arrow(a, b, 1.5 * size, 6.0 * size, AXES);
             let scale = text_scale(size);
             let s = scale as f32;
-            canvas.text(
-                (b.x + 1.5 * s) as i64,
-                (b.y - 4.0 * s) as i64,
-                name,
-                scale,
-                AXES,
-            );
+            let (w, h) = (draw::text_width(name, scale), 8.0 * s);
+            // The label beside the tip, on the first side (from along the axis, past its
+            // tip, round to the far side, then further out) where it covers no object and
+            // stays in the panel; where every one covers one, the first in the panel.
+            let along = (b - a).normalize_or(Vec2::X);
+            let reach = 0.5 * (w * w + h * h).sqrt() + 2.5 * s;
+            // Rings further out when the tip itself is over an object.
+            let boxes: Vec<[f32; 4]> = [1.0f32, 2.0, 3.5]
+                .iter()
+                .flat_map(|ring| {
+                    [0.0f32, 45.0, -45.0, 90.0, -90.0, 135.0, -135.0, 180.0]
+                        .iter()
+                        .map(move |deg| {
+                            let centre =
+                                b + Vec2::from_angle(deg.to_radians()).rotate(along) * reach * ring;
+                            [centre.x - w / 2.0, centre.y - h / 2.0, w, h]
+                        })
+                })
+                .collect();
+            let placed = boxes
+                .iter()
+                .find(|r| inside(**r) && !covers(**r))
+                .or_else(|| boxes.iter().find(|r| inside(**r)))
+                .unwrap_or(&boxes[0]);
+            canvas.text(placed[0] as i64, placed[1] as i64, name, scale, AXES);
+            canvas.labels.push(((*name).to_owned(), *placed));
         }
     }
 

@@ -399,6 +399,11 @@ fn the_figure_counts_its_camera_rays() {
 
 /// The figure of a built-in example, a one-object problem or a scene, in f64.
 fn example_figure(name: &str) -> (figure::World, Figure) {
+    example_figure_at(name, W, H)
+}
+
+/// The figure of example `name` at `w` × `h` pixels, with its world.
+fn example_figure_at(name: &str, w: u32, h: u32) -> (figure::World, Figure) {
     let text = EXAMPLES.iter().find(|(n, _)| *n == name).unwrap().1;
     let world = match raysteps::problem::Input::from_toml(text, name).unwrap() {
         raysteps::problem::Input::Problem(p) => {
@@ -408,7 +413,7 @@ fn example_figure(name: &str) -> (figure::World, Figure) {
             figure::World::from_scene(&raysteps::solve::scene::solve_scene::<f64>(&s).unwrap())
         }
     };
-    let f = figure::render_world(&world, W, H, &figure::Labels::default());
+    let f = figure::render_world(&world, w, h, &figure::Labels::default());
     (world, f)
 }
 
@@ -559,4 +564,32 @@ fn a_floor_is_the_ground_and_a_mirror_is_seen_from_the_rays_side() {
     );
     let (_, a) = example_figure("situation-a");
     assert!(a.panels[0].camera.eye.z > 0.0);
+}
+
+#[test]
+fn the_axes_names_are_placed_where_they_cover_no_object() {
+    // The mesh example: the world's z axis ends inside the blue pyramid's outline, where
+    // its name, drawn at the arrow's tip, covered the pyramid. Each name is now beside its
+    // arrow where no pixel under it is the pyramid's blue (the ground and the sky are
+    // grey, the names grey).
+    for (w, h) in [(W, H), (480, 180), (1920, 720)] {
+        check_labels(&example_figure_at("mesh", w, h).1, w);
+    }
+}
+
+/// Six names (x, y, z in each panel), none over a blue pixel.
+fn check_labels(f: &Figure, w: u32) {
+    let names: Vec<&str> = f.labels.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, ["x", "y", "z", "x", "y", "z"], "at {w} px");
+    let blue = |c: [u8; 3]| i32::from(c[2]) > i32::from(c[0]) + 40;
+    for (name, [x, y, bw, bh]) in &f.labels {
+        for py in (*y as u32)..((y + bh) as u32).min(f.height) {
+            for px in (*x as u32)..((x + bw) as u32).min(f.width) {
+                assert!(
+                    !blue(f.pixel(px, py)),
+                    "at {w} px, {name} at ({x}, {y}) covers the object at ({px}, {py})"
+                );
+            }
+        }
+    }
 }
