@@ -1199,7 +1199,7 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
             let along = (b - a).normalize_or(Vec2::X);
             let reach = 0.5 * (w * w + h * h).sqrt() + 2.5 * s;
             // Rings further out when the tip itself is over an object.
-            let boxes: Vec<[f32; 4]> = [1.0f32, 2.0, 3.5]
+            let boxes: Vec<[f32; 4]> = [1.0f32, 2.0, 3.5, 5.0, 7.0, 10.0]
                 .iter()
                 .flat_map(|ring| {
                     [0.0f32, 45.0, -45.0, 90.0, -90.0, 135.0, -135.0, 180.0]

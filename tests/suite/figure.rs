@@ -572,8 +572,11 @@ fn the_axes_names_are_placed_where_they_cover_no_object() {
     // its name, drawn at the arrow's tip, covered the pyramid. Each name is now beside its
     // arrow where no pixel under it is the pyramid's blue (the ground and the sky are
     // grey, the names grey).
-    for (w, h) in [(W, H), (480, 180), (1920, 720)] {
-        check_labels(&example_figure_at("mesh", w, h).1, w);
+    // The arm: in the finger's own space the cube holds the whole of its axes.
+    for name in ["mesh", "arm"] {
+        for (w, h) in [(W, H), (480, 180), (1920, 720)] {
+            check_labels(&example_figure_at(name, w, h).1, w);
+        }
     }
 }
 
