@@ -1168,12 +1168,16 @@ fn draw_panel(canvas: &mut Canvas, p: &PanelScene, camera: &Camera, x0: u32) -> 
         .fold(0.0, f32::max)
         .max(1e-3);
     let axis_len = nice_step(radius * 0.15);
-    // Whether a label's box, in the canvas, covers an object of the panel: 3 × 3 camera
-    // rays through it.
+    // Whether a label's box, in the canvas, covers an object of the panel: camera rays
+    // through it every 2 pixels, its edges included, and a pixel around it.
     let covers = |[x, y, w, h]: [f32; 4]| {
-        (0..9).any(|k| {
-            let (i, j) = ((k % 3) as f32 / 2.0, (k / 3) as f32 / 2.0);
-            let (px, py) = (x + w * i - x0 as f32, y + h * j);
+        let (nx, ny) = ((w / 2.0).ceil() as usize + 2, (h / 2.0).ceil() as usize + 2);
+        (0..nx * ny).any(|k| {
+            let (i, j) = (
+                (k % nx) as f32 / (nx - 1) as f32,
+                (k / nx) as f32 / (ny - 1) as f32,
+            );
+            let (px, py) = (x - 1.0 + (w + 2.0) * i - x0 as f32, y - 1.0 + (h + 2.0) * j);
             p.traced
                 .hit_object(camera.eye, camera.ray(px, py))
                 .is_some()

@@ -584,7 +584,10 @@ fn the_axes_names_are_placed_where_they_cover_no_object() {
 fn check_labels(f: &Figure, w: u32) {
     let names: Vec<&str> = f.labels.iter().map(|(n, _)| n.as_str()).collect();
     assert_eq!(names, ["x", "y", "z", "x", "y", "z"], "at {w} px");
-    let blue = |c: [u8; 3]| i32::from(c[2]) > i32::from(c[0]) + 40;
+    // The objects' blue (not the normal's green, whose blue also exceeds its red).
+    let blue = |c: [u8; 3]| {
+        i32::from(c[2]) > i32::from(c[0]) + 40 && i32::from(c[2]) > i32::from(c[1]) + 20
+    };
     for (name, [x, y, bw, bh]) in &f.labels {
         for py in (*y as u32)..((y + bh) as u32).min(f.height) {
             for px in (*x as u32)..((x + bw) as u32).min(f.width) {
