@@ -21,7 +21,11 @@ pub use crate::problem::Lang;
 
 /// Step-by-step worked solutions for ray-tracing exercises with 4×4 matrices.
 #[derive(Debug, Parser)]
-#[command(name = "raysteps", version, about)]
+#[command(
+    name = "raysteps",
+    version = concat!(env!("CARGO_PKG_VERSION"), " (", env!("RAYSTEPS_COMMIT"), ")"),
+    about
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
@@ -43,7 +47,11 @@ impl Command {
             Command::Check(a) => a.lang,
             Command::Exercise(a) => a.lang,
             Command::Variants(a) => a.lang,
-            Command::Accuracy(_) | Command::Templates { .. } | Command::Example(_) => None,
+            Command::Accuracy(_)
+            | Command::Templates { .. }
+            | Command::Example(_)
+            | Command::Completions { .. }
+            | Command::Man => None,
         }
     }
 }
@@ -83,6 +91,16 @@ pub enum Command {
     },
     /// Print a built-in example problem file to start from.
     Example(ExampleArgs),
+    /// Print the shell completion script for bash, zsh, fish, elvish or PowerShell, from
+    /// the same definitions as the help (`source <(raysteps completions bash)`).
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff, for `man -l -`), from the same definitions as the
+    /// help, with the exit statuses.
+    Man,
 }
 
 /// The arguments of `solve`.

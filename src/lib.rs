@@ -35,7 +35,8 @@
 //! never through a planted link nor into another user's staging folder, [`limits`] is the
 //! memory ceiling the binary installs and the CPU time it counts, and [`document::escape`]
 //! and [`document::html`] make a problem's text inert in every format and on the terminal.
-//! [`rng`] is the seeded generator of classes and random accuracy runs.
+//! [`rng`] is the seeded generator of classes and random accuracy runs; [`status`] the
+//! exit statuses, one for each kind of ending.
 //! [`cli`] is the command line's definition, for the thin binary; [`lang`] the two
 //! languages and the command line's own messages in them.
 //!
@@ -61,6 +62,7 @@ pub mod problem;
 pub mod progress;
 pub mod rng;
 pub mod solve;
+pub mod status;
 
 pub use exact::{ArithError, Exact, Rational};
 pub use geometry::scalar::Scalar;

@@ -127,7 +127,7 @@ impl Ceiling {
             let clean_up: fn() = unsafe { std::mem::transmute::<*mut (), fn()>(clean_up) };
             clean_up();
         }
-        std::process::exit(2);
+        std::process::exit(i32::from(crate::status::LIMIT));
     }
 
     /// Counts `size` more bytes, or ends the process when they would pass the limit. A

@@ -57,9 +57,29 @@ fn end_cleanly_on_signals() {
     }
 }
 
+/// Where the worker panicked and what it said, for the one sentence that reports a bug.
+static PANIC: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
 fn main() -> ExitCode {
     #[cfg(unix)]
     end_cleanly_on_signals();
+    // A panic is a bug: its place and message go into the one sentence the run ends with
+    // (exit status 70), not a backtrace's lines.
+    std::panic::set_hook(Box::new(|info| {
+        let what = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| (*s).to_owned())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_default();
+        let at = info
+            .location()
+            .map(|l| format!("{}:{}", l.file(), l.line()))
+            .unwrap_or_default();
+        if let Ok(mut p) = PANIC.lock() {
+            *p = Some(format!("{at}: {what}"));
+        }
+    }));
     // At the memory ceiling, as at the time budget, no pdflatex outlives raysteps.
     ALLOCATOR.on_stop(raysteps::document::pdflatex::end_all_if_free);
     ALLOCATOR.explain(template_past_memory);
@@ -99,7 +119,7 @@ fn main() -> ExitCode {
         // A field grown past the limit where no entry point caught it still ends cleanly.
         let outcome = raysteps::exact::within_limits(|| commands::run(cli)).unwrap_or_else(|e| {
             Err(Failure {
-                status: 2,
+                status: raysteps::status::LIMIT,
                 message: raysteps::tr!(
                     "{reason}; use smaller numbers, or --precision f64",
                     reason = e
@@ -115,10 +135,16 @@ fn main() -> ExitCode {
             Ok(outcome) => break outcome,
             // The worker ended without an answer: it panicked, and its message is printed.
             Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                let at = PANIC
+                    .lock()
+                    .ok()
+                    .and_then(|p| p.clone())
+                    .unwrap_or_default();
                 break Err(Failure {
-                    status: 1,
+                    status: raysteps::status::BUG,
                     message: raysteps::tr!(
-                        "an internal error stopped the computation; please report it with the problem file"
+                        "an internal error stopped the computation ({at}); please report it with the problem file",
+                        at
                     ),
                 });
             }
@@ -128,7 +154,7 @@ fn main() -> ExitCode {
             let seconds = budget.as_secs();
             raysteps::lang::follow_run();
             break Err(Failure {
-                status: 2,
+                status: raysteps::status::LIMIT,
                 message: if let Some(template) = raysteps::limits::template_under_way() {
                     raysteps::tr!(
                         "the template {template} did not finish within {seconds} s of CPU time; look in it for a loop that does not end, or remove it from the templates folder to use raysteps's own",
@@ -154,7 +180,7 @@ fn main() -> ExitCode {
         if started.elapsed() > budget * WALL_FACTOR {
             raysteps::lang::follow_run();
             break Err(Failure {
-                status: 2,
+                status: raysteps::status::LIMIT,
                 message: raysteps::tr!(
                     "{what} waited {seconds} s without finishing (for its input, or on a machine too busy to run it); give the input as a file, or try again later",
                     what = work.what,

@@ -65,8 +65,8 @@ impl WriteError {
     /// 2 when the command line asks for something refused, 1 when the system failed.
     pub fn exit_code(&self) -> u8 {
         match self {
-            WriteError::Io(..) | WriteError::Locked(..) => 1,
-            _ => 2,
+            WriteError::Io(..) | WriteError::Locked(..) => crate::status::ENVIRONMENT,
+            _ => crate::status::BAD_INPUT,
         }
     }
 }
@@ -748,8 +748,13 @@ impl Staging {
     fn finish(mut self) -> Result<(), WriteError> {
         let dir = self.dir.take().expect("staging folder present");
         let path = dir.path().to_path_buf();
-        live().retain(|(p, _)| *p != path);
-        dir.close().map_err(io_at(&path))
+        // Removed under the registry's lock, then unlisted: a signal handled meanwhile
+        // waits, and never finds a listed folder gone nor an unlisted one still there.
+        let mut registry = live();
+        let closed = dir.close();
+        registry.retain(|(p, _)| *p != path);
+        drop(registry);
+        closed.map_err(io_at(&path))
     }
 
     /// The folder was renamed into place: nothing is left to remove.
@@ -767,13 +772,34 @@ static LIVE: std::sync::Mutex<Vec<(PathBuf, bool)>> = std::sync::Mutex::new(Vec:
 
 /// Removes the staging folders this process is still filling, before it ends on a signal
 /// (SIGTERM, SIGINT, SIGHUP): a folder marked complete is left for the next run to finish
-/// (its renames may be under way). No other staging folder is made or marked complete
+/// (its renames may be under way), unless they are done and it is empty. No other staging folder is made or marked complete
 /// after this returns: the registry stays locked until the process ends.
 pub fn abandon_staging() {
     let live = LIVE.lock().unwrap_or_else(|e| e.into_inner());
     for (path, complete) in live.iter() {
-        if !complete {
-            let _ = fs::remove_dir_all(path);
+        if *complete {
+            // Its renames done and its marker gone, it only waited to be removed: an empty
+            // folder goes (remove_dir removes nothing else).
+            let _ = fs::remove_dir(path);
+        } else {
+            // Renamed first, so that a file the work is still creating by its path cannot
+            // appear in it while it is removed (remove_dir_all would then leave the folder,
+            // not empty); a file already open lives on only until the process ends.
+            let gone = path.with_file_name(format!(
+                ".raysteps-abandoned-{}",
+                path.file_name()
+                    .map_or_else(String::new, |n| n.to_string_lossy().into_owned())
+            ));
+            let target = if fs::rename(path, &gone).is_ok() {
+                gone
+            } else {
+                path.clone()
+            };
+            for _ in 0..3 {
+                if fs::remove_dir_all(&target).is_ok() || !target.exists() {
+                    break;
+                }
+            }
         }
     }
     // Held until the process ends: a run between its marker and its renames waits here.
@@ -786,9 +812,12 @@ fn live() -> std::sync::MutexGuard<'static, Vec<(PathBuf, bool)>> {
 
 impl Drop for Staging {
     fn drop(&mut self) {
-        if let Some(dir) = &self.dir {
+        if let Some(dir) = self.dir.take() {
             let path = dir.path().to_path_buf();
-            live().retain(|(p, _)| *p != path);
+            // As in `finish`: removed, then unlisted, under the registry's lock.
+            let mut registry = live();
+            drop(dir);
+            registry.retain(|(p, _)| *p != path);
         }
     }
 }

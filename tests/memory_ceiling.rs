@@ -43,7 +43,8 @@ fn a_request_past_the_ceiling_ends_the_process_with_its_message() {
         String::from_utf8_lossy(&within.stderr)
     );
     let past = run("past");
-    assert_eq!(past.status.code(), Some(2));
+    // A limit reached: exit status 3.
+    assert_eq!(past.status.code(), Some(3));
     assert!(String::from_utf8_lossy(&past.stderr).contains("ceiling reached"));
     assert!(!String::from_utf8_lossy(&past.stdout).contains("not stopped"));
     assert!(ALLOCATOR.used() < 64 << 20);
@@ -96,7 +97,7 @@ fn at_the_ceiling_no_pdflatex_outlives_the_process_and_its_folder_is_removed() {
         .unwrap();
     assert_eq!(
         out.status.code(),
-        Some(2),
+        Some(3),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );

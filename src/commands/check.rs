@@ -31,7 +31,7 @@ pub(super) fn run(args: cli::CheckArgs) -> Result<(), Failure> {
         Ok(())
     } else {
         Err(Failure {
-            status: 1,
+            status: crate::status::WRONG,
             message: String::new(),
         })
     }

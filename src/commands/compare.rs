@@ -75,7 +75,7 @@ pub(super) fn run(args: cli::CompareArgs) -> Result<(), Failure> {
         Ok(())
     } else {
         Err(Failure {
-            status: 1,
+            status: crate::status::WRONG,
             message: String::new(),
         })
     }

@@ -3,8 +3,9 @@
 //! the library, and prints or writes what it made, all or none. The binary (`main.rs`)
 //! only parses the command line, sets the limits from [`work_of`], and prints a failure.
 //!
-//! Failures carry their exit status: 2 for bad input or usage, 1 for anything else (and
-//! for a `check` or `compare` that found something wrong, with no message).
+//! Failures carry their exit status ([`crate::status`]): bad input or usage, a limit, the
+//! environment, a bug, and for a `check` or `compare` that found something wrong, with no
+//! message, [`crate::status::WRONG`].
 
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -31,6 +32,7 @@ mod accuracy;
 mod check;
 mod compare;
 mod exercise;
+mod manual;
 mod render;
 mod solve;
 mod templates;
@@ -55,11 +57,17 @@ impl From<ReportError> for Failure {
 }
 
 pub(crate) fn bad_input(message: String) -> Failure {
-    Failure { status: 2, message }
+    Failure {
+        status: crate::status::BAD_INPUT,
+        message,
+    }
 }
 
 pub(crate) fn internal(message: String) -> Failure {
-    Failure { status: 1, message }
+    Failure {
+        status: crate::status::BUG,
+        message,
+    }
 }
 
 /// Writes to standard output; a reader that went away (`| head`) ends the command
@@ -201,6 +209,8 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
             action: TemplatesAction::Export { dir, force },
         } => templates::export(dir, force),
         Command::Example(args) => templates::example(args),
+        Command::Completions { shell } => manual::completions(shell),
+        Command::Man => manual::man(),
     }
 }
 
@@ -357,7 +367,10 @@ pub fn work_of(command: &Command, time_limit: Option<u64>) -> Work {
             tr!("exact arithmetic on these numbers may grow too large: use smaller numbers"),
             memory(&MEMORY_EXACT, &MEMORY_EXACT_FR),
         ),
-        Command::Templates { .. } | Command::Example(_) => (
+        Command::Templates { .. }
+        | Command::Example(_)
+        | Command::Completions { .. }
+        | Command::Man => (
             base,
             tr!("the command"),
             String::new(),

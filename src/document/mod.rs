@@ -123,16 +123,23 @@ pub enum ReportError {
     Problem(ProblemError),
     /// The teacher's templates or catalogues are at fault: exit status 2.
     Template(String),
-    /// Anything else (a tool missing, a file not written): exit status 1.
+    /// The problem is past a limit of the arithmetic asked (a number or a field too large
+    /// for exact arithmetic): where, and what to do; exit status 3.
+    Limit(ProblemError),
+    /// A tool raysteps runs (pdflatex) is missing or failed: exit status 4.
+    Environment(String),
+    /// A bug (its own output could not be made): exit status 70.
     Internal(String),
 }
 
 impl ReportError {
-    /// The exit status of the command that failed so: 2 for bad input, 1 otherwise.
+    /// The exit status of the command that failed so ([`crate::status`]).
     pub fn exit_code(&self) -> u8 {
         match self {
-            ReportError::Problem(_) | ReportError::Template(_) => 2,
-            ReportError::Internal(_) => 1,
+            ReportError::Problem(_) | ReportError::Template(_) => crate::status::BAD_INPUT,
+            ReportError::Limit(_) => crate::status::LIMIT,
+            ReportError::Environment(_) => crate::status::ENVIRONMENT,
+            ReportError::Internal(_) => crate::status::BUG,
         }
     }
 }
@@ -140,8 +147,10 @@ impl ReportError {
 impl fmt::Display for ReportError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ReportError::Problem(e) => e.fmt(f),
-            ReportError::Template(m) | ReportError::Internal(m) => f.write_str(m),
+            ReportError::Problem(e) | ReportError::Limit(e) => e.fmt(f),
+            ReportError::Template(m) | ReportError::Environment(m) | ReportError::Internal(m) => {
+                f.write_str(m)
+            }
         }
     }
 }
@@ -149,7 +158,7 @@ impl fmt::Display for ReportError {
 impl std::error::Error for ReportError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
-            ReportError::Problem(e) => Some(e),
+            ReportError::Problem(e) | ReportError::Limit(e) => Some(e),
             _ => None,
         }
     }

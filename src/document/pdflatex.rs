@@ -66,8 +66,8 @@ pub fn pdf(tex: &str, files: &[(String, Vec<u8>)]) -> Result<Vec<u8>, ReportErro
     let dir = tempfile::Builder::new()
         .prefix("raysteps-")
         .tempdir()
-        .map_err(|e| ReportError::Internal(format!("a folder for pdflatex: {e}")))?;
-    let io = |e: std::io::Error| ReportError::Internal(format!("{}: {e}", dir.path().display()));
+        .map_err(|e| ReportError::Environment(format!("a folder for pdflatex: {e}")))?;
+    let io = |e: std::io::Error| ReportError::Environment(format!("{}: {e}", dir.path().display()));
     for (name, bytes) in files {
         std::fs::write(dir.path().join(name), bytes).map_err(io)?;
     }
@@ -129,12 +129,12 @@ fn run(dir: &Path) -> Result<Vec<u8>, ReportError> {
     let child = match child {
         Ok(c) => c,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-            return Err(ReportError::Internal(tr!(
+            return Err(ReportError::Environment(tr!(
                 "pdflatex is not installed; install TeX Live (Debian/Ubuntu: apt-get install texlive-latex-base texlive-latex-recommended texlive-lang-french), or write LaTeX with --format tex"
             )));
         }
         Err(e) => {
-            return Err(ReportError::Internal(tr!(
+            return Err(ReportError::Environment(tr!(
                 "pdflatex could not run: {reason}",
                 reason = e
             )));
@@ -152,17 +152,18 @@ fn run(dir: &Path) -> Result<Vec<u8>, ReportError> {
         .retain(|(g, _)| *g != group);
     // Whatever pdflatex started ends with it.
     end_group(group);
-    let output = output
-        .map_err(|e| ReportError::Internal(tr!("pdflatex could not run: {reason}", reason = e)))?;
+    let output = output.map_err(|e| {
+        ReportError::Environment(tr!("pdflatex could not run: {reason}", reason = e))
+    })?;
     if !output.status.success() {
         let log = String::from_utf8_lossy(&output.stdout);
-        return Err(ReportError::Internal(tr!(
+        return Err(ReportError::Environment(tr!(
             "pdflatex failed: {reason}",
             reason = failure_summary(&log, output.status)
         )));
     }
     std::fs::read(dir.join("correction.pdf"))
-        .map_err(|e| ReportError::Internal(tr!("pdflatex wrote no PDF: {reason}", reason = e)))
+        .map_err(|e| ReportError::Environment(tr!("pdflatex wrote no PDF: {reason}", reason = e)))
 }
 
 /// What a failed run's log says, in one line: TeX's error (`! …`) and the line it stopped

@@ -163,7 +163,7 @@ pub fn choose_for(
         (precision, None) => match read_in_f64 {
             None => Ok((Precision::Exact, None)),
             // An expression exact arithmetic refused, read in floating point.
-            Some(r) if precision == Precision::Exact => Err(ProblemError {
+            Some(r) if precision == Precision::Exact => Err(ReportError::Limit(ProblemError {
                 file: options.file.clone(),
                 place: Some(r.place),
                 message: tr!(
@@ -171,8 +171,7 @@ pub fn choose_for(
                     what = r.what,
                     reason = r.reason
                 ),
-            }
-            .into()),
+            })),
             Some(r) => Ok((
                 Precision::F64,
                 Some(Fallback::ExactLimits(format!("{}: {}", r.what, r.reason))),
@@ -298,10 +297,18 @@ pub fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> Repor
             // A value out of range anywhere: the ray, where the computation starts.
             Subject::Problem => problem.ray_place,
         });
-    ProblemError {
+    let error = ProblemError {
         file: options.file.clone(),
         place,
         message,
+    };
+    // Past the exact engine's size: a limit, not a mistake in the file.
+    if matches!(
+        e,
+        SolveError::Arith(crate::exact::ArithError::TooLarge(_)) | SolveError::ReadInF64(_)
+    ) {
+        ReportError::Limit(error)
+    } else {
+        error.into()
     }
-    .into()
 }

@@ -206,6 +206,10 @@ pub fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportErr
                     message: format!("{}: {}", plain_name(scene, k, &t), p.message),
                     ..p
                 }),
+                ReportError::Limit(p) => ReportError::Limit(ProblemError {
+                    message: format!("{}: {}", plain_name(scene, k, &t), p.message),
+                    ..p
+                }),
                 other => other,
             }
         }

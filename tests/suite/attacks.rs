@@ -528,7 +528,8 @@ fn a_stop_for_time_names_what_ran_out_and_what_helps() {
         "-o",
         dir.path().join("class").to_str().unwrap(),
     ]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    // The CPU time reached: a limit, status 3.
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
     let e = stderr(&o);
     assert!(
         e.contains("the class of 300 variants") && e.contains("CPU time"),
@@ -721,7 +722,8 @@ fn an_expression_past_exact_arithmetic_is_read_in_f64() {
         assert_eq!(warned, precision == "auto", "{}", json["warnings"]);
     }
     let o = raysteps(&["solve", path, "--precision", "exact"]);
-    assert_eq!(o.status.code(), Some(2));
+    // Past exact arithmetic's limits: a limit, status 3.
+    assert_eq!(o.status.code(), Some(3));
     let e = stderr(&o);
     assert!(
         e.contains("roots.toml:3:15: translate: a field of more than 16 square roots")

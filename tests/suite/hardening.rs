@@ -21,8 +21,18 @@ fn fixture(dir: &str, name: &str) -> PathBuf {
         .join(name)
 }
 
-/// Solves `file` into a fresh folder and checks the refusal: status 2, one line naming the
-/// file and `expected`, nothing written.
+/// The exit status of a refusal that says `err`: 3 for a limit of exact arithmetic (the
+/// message says a number is too large for it), 2 for any other bad input.
+fn refusal_status(err: &str) -> Option<i32> {
+    Some(if err.contains("too large for exact arithmetic") {
+        3
+    } else {
+        2
+    })
+}
+
+/// Solves `file` into a fresh folder and checks the refusal: status 2 (3 past exact
+/// arithmetic's limits), one line naming the file and `expected`, nothing written.
 fn refused(file: &Path, expected: &str) {
     let out = tempfile::tempdir().unwrap();
     let o = raysteps(&[
@@ -33,7 +43,7 @@ fn refused(file: &Path, expected: &str) {
     ]);
     let err = String::from_utf8_lossy(&o.stderr);
     let name = file.file_name().unwrap().to_string_lossy();
-    assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+    assert_eq!(o.status.code(), refusal_status(&err), "{name}: {err}");
     assert_eq!(
         err.trim_end().lines().count(),
         1,
@@ -195,7 +205,7 @@ fn timed(args: &[&str]) -> (Output, std::time::Duration) {
 
 fn one_line_error(o: &Output, expected: &str) {
     let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(o.status.code(), refusal_status(&err), "{err}");
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
     assert!(err.contains(expected), "expected {expected:?} in {err}");
     assert!(!err.contains("panicked"), "{err}");

@@ -7,6 +7,7 @@ mod check;
 mod cli;
 mod common;
 mod compare;
+mod contract;
 mod cross_check;
 mod documents;
 mod exact;

@@ -330,7 +330,8 @@ fn a_full_disk_leaves_the_old_files() {
         out.display()
     );
     let o = Command::new("sh").arg("-c").arg(&script).output().unwrap();
-    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    // The environment failed (a file could not be written): status 4.
+    assert_eq!(o.status.code(), Some(4), "{}", stderr(&o));
     // In the language --lang asks for (#29).
     assert!(stderr(&o).contains("écriture impossible"), "{}", stderr(&o));
     assert_eq!(contents(&out), before, "the old set was changed");
@@ -653,6 +654,16 @@ fn sigterm_while_a_class_is_written_removes_its_staging_folder() {
                 .starts_with(".raysteps-staging-")
         })
     };
+    // A staging folder left unfinished: one not marked complete. A complete one, ended
+    // during its renames, is left on purpose for the next run to finish.
+    let unfinished = || {
+        std::fs::read_dir(dir.path()).unwrap().flatten().any(|e| {
+            e.file_name()
+                .to_string_lossy()
+                .starts_with(".raysteps-staging-")
+                && !e.path().join(".complete").exists()
+        })
+    };
     let mut caught = 0;
     for _ in 0..6 {
         let _ = std::fs::remove_dir_all(&class);
@@ -688,11 +699,23 @@ fn sigterm_while_a_class_is_written_removes_its_staging_folder() {
         use std::os::unix::process::ExitStatusExt;
         // Terminated in the midst of writing: 143; or it had just finished its renames.
         if status.code() == Some(143) {
-            assert!(!staging(), "a staging folder was left after SIGTERM");
+            let left: Vec<_> = std::fs::read_dir(dir.path())
+                .unwrap()
+                .flatten()
+                .map(|e| {
+                    let inside = std::fs::read_dir(e.path()).map_or(0, |d| d.count());
+                    (e.file_name(), inside)
+                })
+                .collect();
             assert!(
-                !class.exists(),
-                "a class folder appeared although the run was ended"
+                !unfinished(),
+                "an unfinished staging folder was left after SIGTERM: {left:?}"
             );
+            // Ended before its renames, no class; ended after them (the signal came as the
+            // emptied staging folder was being removed), the whole class.
+            if class.exists() {
+                assert!(class.join("key.md").exists() || class.join("key.tex").exists());
+            }
         } else {
             assert!(status.success() || status.signal().is_none(), "{status:?}");
         }

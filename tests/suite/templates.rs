@@ -131,7 +131,8 @@ fn a_templates_endless_loop_is_named_when_a_limit_stops_it() {
     )
     .unwrap();
     let o = run("en", "1");
-    assert_eq!(o.status.code(), Some(2));
+    // The CPU time reached: a limit, status 3.
+    assert_eq!(o.status.code(), Some(3));
     let e = text(&o.stderr);
     assert!(
         e.contains("the template ") && e.contains("solution.md.tera did not finish within 1 s"),
@@ -154,7 +155,8 @@ fn a_templates_endless_loop_is_named_when_a_limit_stops_it() {
     )
     .unwrap();
     let o = run("en", "120");
-    assert_eq!(o.status.code(), Some(2));
+    // The memory ceiling reached: a limit, status 3.
+    assert_eq!(o.status.code(), Some(3));
     let e = text(&o.stderr);
     assert!(
         e.contains("solution.md.tera needs more than 1024 MiB of memory"),

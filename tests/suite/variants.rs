@@ -507,7 +507,8 @@ fn a_template_may_move_a_group_and_an_instance() {
         let raysteps::problem::Input::Scene(scene) = &v.input else {
             panic!("a scene: {}", v.toml)
         };
-        assert_eq!(scene.groups.len(), 3, "{}", v.toml);
+        // The group g, and the instance i (one group holding the model's cube).
+        assert_eq!(scene.groups.len(), 2, "{}", v.toml);
         let value: toml::Table = toml::from_str(&v.toml).unwrap();
         let objects = value["objects"].as_array().unwrap();
         let y = objects[0]["translate"][1].as_integer().unwrap();
