@@ -156,6 +156,7 @@ fn variant_part(v: &Variant, c: &Shared<'_>) -> Result<VariantPart, ReportError>
     let correction = templates.render(
         &format!("solution.{}", c.backend.ext()),
         &crate::document::backend::Context {
+            levels: None,
             view: &view,
             t,
             fragment: true,

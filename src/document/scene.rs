@@ -290,7 +290,7 @@ pub fn scene_view<S: Scalar>(
             let problem = scene.object_problem(k, ray.clone());
             let mut view = DocumentView::of(&problem, solution, lang, &policy, None, escaper);
             view.in_scene = true;
-            view.levels = crate::document::levels::levels_shown(
+            let levels = crate::document::levels::levels_shown(
                 scene,
                 k,
                 solution,
@@ -305,6 +305,7 @@ pub fn scene_view<S: Scalar>(
                 &format!("solution.{ext}"),
                 &Context {
                     view: &view,
+                    levels: levels.as_ref(),
                     t: &t,
                     fragment: true,
                     // Its parts one level under the object's heading.

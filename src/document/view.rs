@@ -874,8 +874,6 @@ pub struct DocumentView {
     pub figure_marks: FigureMarks,
     /// One object's section of a scene: no title, statement, figure or answer of its own.
     pub in_scene: bool,
-    /// An object of a group: its placement level by level (set by the scene's view).
-    pub levels: Option<crate::document::levels::LevelsShown>,
 }
 
 /// The marks the figure draws on the ray of a one-object problem, from the signs of the
@@ -1132,7 +1130,6 @@ impl DocumentView {
             figure_marks: FigureMarks::of(&s.hits, s.first_hit),
             hits,
             in_scene: false,
-            levels: None,
         }
     }
 }

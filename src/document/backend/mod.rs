@@ -50,6 +50,8 @@ pub struct Job<'a> {
 pub struct Context<'a> {
     #[serde(flatten)]
     pub view: &'a DocumentView,
+    /// An object of a group, in a scene: its placement level by level.
+    pub levels: Option<&'a crate::document::levels::LevelsShown>,
     pub t: &'a Strings,
     pub fragment: bool,
     pub headings: &'static [&'static str],
@@ -114,6 +116,7 @@ impl Job<'_> {
     /// The context of the document template, with standalone `headings`.
     pub fn context(&self, headings: &'static [&'static str]) -> Context<'_> {
         Context {
+            levels: None,
             view: &self.view,
             t: &self.t,
             fragment: self.fragment,
