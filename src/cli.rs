@@ -38,6 +38,18 @@ pub struct Cli {
 }
 
 impl Command {
+    /// Whether the command was asked for JSON (`--format json`): its errors are then JSON
+    /// on standard output too.
+    pub fn json(&self) -> bool {
+        match self {
+            Command::Solve(a) => a.format == Format::Json,
+            Command::Accuracy(a) => a.format == TableFormat::Json,
+            Command::Compare(a) => a.format == CompareFormat::Json,
+            Command::Check(a) => a.format == ReportFormat::Json,
+            _ => false,
+        }
+    }
+
     /// The language the command line asks for (`--lang`), where the command has one.
     pub fn lang(&self) -> Option<Lang> {
         match self {

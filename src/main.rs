@@ -110,6 +110,7 @@ fn main() -> ExitCode {
     };
     raysteps::lang::set(lang, chosen);
     let work = work_of(&cli.command, cli.time_limit);
+    let json = cli.command.json();
     let fixed = cli.time_limit.is_some();
     ALLOCATOR.say(work.memory);
     raysteps::limits::set_budget(work.budget, fixed);
@@ -119,6 +120,7 @@ fn main() -> ExitCode {
         // A field grown past the limit where no entry point caught it still ends cleanly.
         let outcome = raysteps::exact::within_limits(|| commands::run(cli)).unwrap_or_else(|e| {
             Err(Failure {
+                place: None,
                 status: raysteps::status::LIMIT,
                 message: raysteps::tr!(
                     "{reason}; use smaller numbers, or --precision f64",
@@ -141,6 +143,7 @@ fn main() -> ExitCode {
                     .and_then(|p| p.clone())
                     .unwrap_or_default();
                 break Err(Failure {
+                    place: None,
                     status: raysteps::status::BUG,
                     message: raysteps::tr!(
                         "an internal error stopped the computation ({at}); please report it with the problem file",
@@ -154,6 +157,7 @@ fn main() -> ExitCode {
             let seconds = budget.as_secs();
             raysteps::lang::follow_run();
             break Err(Failure {
+                place: None,
                 status: raysteps::status::LIMIT,
                 message: if let Some(template) = raysteps::limits::template_under_way() {
                     raysteps::tr!(
@@ -180,6 +184,7 @@ fn main() -> ExitCode {
         if started.elapsed() > budget * WALL_FACTOR {
             raysteps::lang::follow_run();
             break Err(Failure {
+                place: None,
                 status: raysteps::status::LIMIT,
                 message: raysteps::tr!(
                     "{what} waited {seconds} s without finishing (for its input, or on a machine too busy to run it); give the input as a file, or try again later",
@@ -199,6 +204,10 @@ fn main() -> ExitCode {
         Err(f) => {
             if !f.message.is_empty() {
                 eprintln!("raysteps: {}", terminal_text(&f.message));
+                // Asked for JSON, a program reads the error as JSON on standard output too.
+                if json {
+                    println!("{}", f.json());
+                }
             }
             ExitCode::from(f.status)
         }

@@ -15,7 +15,7 @@ pub(super) fn run(args: cli::CheckArgs) -> Result<(), Failure> {
     let (text, shown) = read_input(&answers, "answers file")?;
     let lang = lang.or(input.lang()).unwrap_or_default();
     let report = check::check_input(&input, &text, &shown, judging.judging(), lang)
-        .map_err(|e| bad_input(e.to_string()))?;
+        .map_err(problem_failure)?;
     match format {
         ReportFormat::Text => {
             let t = document::strings(lang, None)?;
@@ -30,9 +30,6 @@ pub(super) fn run(args: cli::CheckArgs) -> Result<(), Failure> {
     if report.all_correct() {
         Ok(())
     } else {
-        Err(Failure {
-            status: crate::status::WRONG,
-            message: String::new(),
-        })
+        Err(Failure::new(crate::status::WRONG, String::new()))
     }
 }

@@ -74,9 +74,6 @@ pub(super) fn run(args: cli::CompareArgs) -> Result<(), Failure> {
     if comparison.differing == 0 {
         Ok(())
     } else {
-        Err(Failure {
-            status: crate::status::WRONG,
-            message: String::new(),
-        })
+        Err(Failure::new(crate::status::WRONG, String::new()))
     }
 }

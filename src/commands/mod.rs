@@ -45,29 +45,80 @@ pub const TIME_BUDGET: Duration = Duration::from_secs(10);
 pub struct Failure {
     pub status: u8,
     pub message: String,
+    /// The problem file's error itself, when the failure is the file's: its file, place
+    /// and message apart, for a JSON error.
+    pub place: Option<crate::problem::ProblemError>,
 }
 
 impl From<ReportError> for Failure {
     fn from(e: ReportError) -> Failure {
+        let place = match &e {
+            ReportError::Problem(p) | ReportError::Limit(p) => Some(p.clone()),
+            _ => None,
+        };
         Failure {
             status: e.exit_code(),
             message: e.to_string(),
+            place,
         }
     }
 }
 
-pub(crate) fn bad_input(message: String) -> Failure {
-    Failure {
-        status: crate::status::BAD_INPUT,
-        message,
+impl Failure {
+    /// A failure of `status` saying `message`, at no place of a file.
+    pub fn new(status: u8, message: String) -> Failure {
+        Failure {
+            status,
+            message,
+            place: None,
+        }
+    }
+
+    /// The failure as the JSON a program reads on standard output with `--format json`:
+    /// `{"schema_version": 1, "error": {"kind", "status", "file", "line", "column",
+    /// "message"}}` (file, line and column null when the failure has no place).
+    pub fn json(&self) -> serde_json::Value {
+        let kind = match self.status {
+            crate::status::WRONG => "wrong",
+            crate::status::BAD_INPUT => "bad_input",
+            crate::status::LIMIT => "limit",
+            crate::status::ENVIRONMENT => "environment",
+            crate::status::BUG => "bug",
+            _ => "other",
+        };
+        let (file, at, message) = match &self.place {
+            Some(p) => (
+                Some(p.file.as_str()),
+                p.place.map(|at| (at.line, at.column)),
+                p.message.as_str(),
+            ),
+            None => (None, None, self.message.as_str()),
+        };
+        serde_json::json!({
+            "schema_version": 1,
+            "error": {
+                "kind": kind,
+                "status": self.status,
+                "file": file,
+                "line": at.map(|(l, _)| l),
+                "column": at.map(|(_, c)| c),
+                "message": message,
+            }
+        })
     }
 }
 
+/// A problem file refused at its place: bad input, with the place kept for JSON.
+pub(crate) fn problem_failure(e: crate::problem::ProblemError) -> Failure {
+    Failure::from(ReportError::Problem(e))
+}
+
+pub(crate) fn bad_input(message: String) -> Failure {
+    Failure::new(crate::status::BAD_INPUT, message)
+}
+
 pub(crate) fn internal(message: String) -> Failure {
-    Failure {
-        status: crate::status::BUG,
-        message,
-    }
+    Failure::new(crate::status::BUG, message)
 }
 
 /// Writes to standard output; a reader that went away (`| head`) ends the command
@@ -118,7 +169,7 @@ pub(crate) fn load(file: Option<&Path>) -> Result<(Problem, String, String), Fai
         Some(s) if path != Path::new("-") => output::portable_stem(&s.to_string_lossy(), false),
         _ => "problem".to_owned(),
     };
-    let problem = Problem::from_toml(&text, &shown).map_err(|e| bad_input(e.to_string()))?;
+    let problem = Problem::from_toml(&text, &shown).map_err(problem_failure)?;
     Ok((problem, stem, shown))
 }
 
@@ -149,10 +200,7 @@ pub(crate) fn write_all(
         inputs,
         notify: &notify,
     };
-    output::publish(&how, &files).map_err(|e| Failure {
-        status: e.exit_code(),
-        message: e.to_string(),
-    })
+    output::publish(&how, &files).map_err(|e| Failure::new(e.exit_code(), e.to_string()))
 }
 
 /// Reads what the problem file named on the command line holds, one object or a scene
@@ -167,7 +215,7 @@ pub(crate) fn load_input(file: Option<&Path>) -> Result<(Input, String, String),
         Some(s) if path != Path::new("-") => output::portable_stem(&s.to_string_lossy(), false),
         _ => "problem".to_owned(),
     };
-    let input = Input::from_toml(&text, &shown).map_err(|e| bad_input(e.to_string()))?;
+    let input = Input::from_toml(&text, &shown).map_err(problem_failure)?;
     Ok((input, stem, shown))
 }
 

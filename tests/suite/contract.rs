@@ -176,3 +176,64 @@ fn the_version_names_its_commit() {
         assert_ne!(commit, "unknown", "{text}");
     }
 }
+
+#[test]
+fn asked_for_json_an_error_is_json_on_standard_output() {
+    let dir = tempfile::tempdir().unwrap();
+    // A zero direction at line 5, column 13 of the file (`[0, 0, 0]` starts there).
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(
+        &bad,
+        "[object]\nshape = \"sphere\"\n[ray]\norigin = [0, 0, 0]\ndirection = [0, 0, 0]\n",
+    )
+    .unwrap();
+    let o = run(&["solve", bad.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(o.status.code(), Some(2));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["schema_version"], 1);
+    let e = &v["error"];
+    assert_eq!(e["kind"], "bad_input");
+    assert_eq!(e["status"], 2);
+    assert!(e["file"].as_str().unwrap().ends_with("bad.toml"), "{v}");
+    assert_eq!(
+        (e["line"].as_u64(), e["column"].as_u64()),
+        (Some(5), Some(13)),
+        "{v}"
+    );
+    assert!(
+        e["message"].as_str().unwrap().contains("zero vector"),
+        "{v}"
+    );
+    // The one sentence is still on standard error, for a person.
+    assert!(String::from_utf8_lossy(&o.stderr).contains("bad.toml:5:13:"));
+    // A limit, in check's JSON: the answers of a problem past exact arithmetic.
+    let roots: Vec<String> = [
+        2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59,
+    ]
+    .iter()
+    .map(|p| format!("sqrt({p})"))
+    .collect();
+    let large = dir.path().join("large.toml");
+    std::fs::write(
+        &large,
+        format!("[object]\nshape = \"sphere\"\n[ray]\norigin = [\"{}\", 0, 0]\ndirection = [-1, 0, 0]\n", roots.join("+")),
+    )
+    .unwrap();
+    let o = run(&[
+        "solve",
+        large.to_str().unwrap(),
+        "--precision",
+        "exact",
+        "--format",
+        "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(
+        (v["error"]["kind"].as_str(), v["error"]["status"].as_u64()),
+        (Some("limit"), Some(3)),
+        "{v}"
+    );
+    // Not asked for JSON: nothing on standard output.
+    let o = run(&["solve", bad.to_str().unwrap()]);
+    assert!(o.stdout.is_empty());
+}
