@@ -119,7 +119,15 @@ fn the_manual_page_lists_the_commands_and_the_exit_statuses() {
             .env("MANWIDTH", "80")
             .output()
             .unwrap();
+        // A minimised system's man may be a stub that formats nothing: checked where it
+        // formats a page.
         let text = String::from_utf8_lossy(&shown.stdout);
+        if shown.status.success() && text.contains("raysteps") {
+            assert!(
+                text.contains("EXIT STATUS") && text.contains("A bug in raysteps"),
+                "{text}"
+            );
+        }
         assert!(
             text.contains("EXIT STATUS") && text.contains("A bug in raysteps"),
             "{text}"
