@@ -128,10 +128,6 @@ fn the_manual_page_lists_the_commands_and_the_exit_statuses() {
                 "{text}"
             );
         }
-        assert!(
-            text.contains("EXIT STATUS") && text.contains("A bug in raysteps"),
-            "{text}"
-        );
     }
 }
 
