@@ -72,6 +72,13 @@ impl<S: Scalar> Vec3<S> {
         self.dot(self).sqrt()
     }
 
+    /// |v| in f64, from the coordinates' nearest doubles: a magnitude for a rounding bound,
+    /// never an exact length.
+    pub fn norm_f64(&self) -> f64 {
+        let [x, y, z] = [self.x.to_f64(), self.y.to_f64(), self.z.to_f64()];
+        (x * x + y * y + z * z).sqrt()
+    }
+
     /// v/|v|, or an error for the zero vector.
     pub fn normalized(&self) -> Result<Vec3<S>, ArithError> {
         let inv = S::from_i64(1).checked_div(&self.length()?)?;

@@ -106,10 +106,7 @@ impl<S: Scalar> Shape<S> for Plane<S> {
         // carry the transformation's rounding: 32u·|n|·|v|) has no sign to trust: the ray
         // is taken as parallel, as a tangent is, and the decision is said to be uncertain.
         let rounding = (S::ROUNDOFF > 0.0)
-            .then(|| {
-                let norm = |w: &Vec3<S>| w.dot(w).to_f64().sqrt();
-                32.0 * S::ROUNDOFF * norm(&self.normal) * norm(&ray.direction)
-            })
+            .then(|| 32.0 * S::ROUNDOFF * self.normal.norm_f64() * ray.direction.norm_f64())
             .filter(|floor| !denominator.is_zero() && denominator.to_f64().abs() <= *floor);
         let t = if denominator.is_zero() || rounding.is_some() {
             None

@@ -76,11 +76,7 @@ impl<S: Scalar> Work<S> for Barycentric<S> {
 /// error of a few u on each, which a zero coordinate does not protect (a ray parallel to
 /// an edge has v × e2 made of that rounding alone), hence the norms' product and its 32.
 pub fn det_rounding_floor<S: Scalar>(e1: &Vec3<S>, v: &Vec3<S>, e2: &Vec3<S>, u: f64) -> f64 {
-    let norm = |w: &Vec3<S>| {
-        let [x, y, z] = [w.x.to_f64(), w.y.to_f64(), w.z.to_f64()];
-        (x * x + y * y + z * z).sqrt()
-    };
-    32.0 * u * norm(e1) * norm(v) * norm(e2)
+    32.0 * u * e1.norm_f64() * v.norm_f64() * e2.norm_f64()
 }
 
 impl<S: Scalar> Triangle<S> {
@@ -158,20 +154,20 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         let u_rest = one.clone() - &u;
         // In floating point a barycentric margin below zero by less than its rounding
         // error counts as on the edge (as exact arithmetic counts a shared edge for both
-        // triangles); exact arithmetic has no tolerance (ROUNDOFF = 0).
-        let norm = |w: &Vec3<S>| w.dot(w).to_f64().sqrt();
+        // triangles); exact arithmetic has no tolerance (ROUNDOFF = 0). The tolerance is
+        // worked out only for a margin below zero.
         let over_det = 1.0 / det.to_f64().abs();
-        let tol_u = 32.0 * S::ROUNDOFF * (norm(&s) * norm(&p) * over_det + 1.0);
+        let tol_u = || 32.0 * S::ROUNDOFF * (s.norm_f64() * p.norm_f64() * over_det + 1.0);
         let mut on_edge = false;
-        let mut below = |m: &S, tol: f64| {
+        let mut below = |m: &S, tol: &dyn Fn() -> f64| {
             if m.sign() != Ordering::Less {
                 return false;
             }
-            let within = S::ROUNDOFF > 0.0 && m.to_f64() >= -tol;
+            let within = S::ROUNDOFF > 0.0 && m.to_f64() >= -tol();
             on_edge |= within;
             !within
         };
-        let u_outside = below(&u, tol_u) | below(&u_rest, tol_u);
+        let u_outside = below(&u, &tol_u) | below(&u_rest, &tol_u);
         if let Some(w) = &mut work {
             w.margins.extend([u.clone(), u_rest]);
             w.s = Some(s.clone());
@@ -186,8 +182,9 @@ impl<S: Scalar> Shape<S> for Triangle<S> {
         let q = s.cross(&e1);
         let v = ray.direction.dot(&q).checked_div(&det)?;
         let rest = one - &u - &v;
-        let tol_v = 32.0 * S::ROUNDOFF * (norm(&ray.direction) * norm(&q) * over_det + 1.0);
-        let v_outside = below(&v, tol_v) | below(&rest, tol_u + tol_v);
+        let tol_v =
+            || 32.0 * S::ROUNDOFF * (ray.direction.norm_f64() * q.norm_f64() * over_det + 1.0);
+        let v_outside = below(&v, &tol_v) | below(&rest, &|| tol_u() + tol_v());
         if let Some(w) = &mut work {
             w.margins.extend([v.clone(), rest]);
             w.q = Some(q.clone());
