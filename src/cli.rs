@@ -44,6 +44,7 @@ impl Command {
         match self {
             Command::Solve(a) => a.format == Format::Json,
             Command::Accuracy(a) => a.format == TableFormat::Json,
+            Command::Mistakes { format, .. } => *format == TableFormat::Json,
             Command::Compare(a) => a.format == CompareFormat::Json,
             Command::Check(a) => a.format == ReportFormat::Json,
             _ => false,
@@ -63,7 +64,9 @@ impl Command {
             | Command::Templates { .. }
             | Command::Example(_)
             | Command::Completions { .. }
-            | Command::Man => None,
+            | Command::Man
+            | Command::Schema { .. } => None,
+            Command::Mistakes { lang, .. } => *lang,
         }
     }
 }
@@ -113,6 +116,73 @@ pub enum Command {
     /// Print the manual page (roff, for `man -l -`), from the same definitions as the
     /// help, with the exit statuses.
     Man,
+    /// Print the catalogue of the mistakes check, the exercise page, the quiz and compare
+    /// name: each one's stable id, its name, what the correction says and the steps it
+    /// can explain.
+    Mistakes {
+        /// Language of the catalogue (default: French).
+        #[arg(long, value_enum)]
+        lang: Option<Lang>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = TableFormat::Md)]
+        format: TableFormat,
+    },
+    /// Print the JSON Schema of one of the JSON outputs, generated from the types that
+    /// write it (the same files as docs/schema/).
+    Schema {
+        /// The output.
+        #[arg(value_enum)]
+        output: SchemaName,
+    },
+}
+
+/// The JSON outputs that have a schema.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SchemaName {
+    /// `solve --format json`: a problem's solution, or a scene's.
+    Solve,
+    /// `check --format json`: each step's verdict.
+    Check,
+    /// `compare --format json`: the images' comparison.
+    Compare,
+    /// `accuracy --format json` on a problem or a suite: one table per problem.
+    Accuracy,
+    /// `accuracy --random N --format json`: the random run's summary.
+    AccuracyRandom,
+    /// Any command's error with `--format json`.
+    Error,
+    /// The `.raysteps-manifest.json` of a folder raysteps writes sets into.
+    Manifest,
+    /// `mistakes --format json`: the catalogue of mistakes.
+    Mistakes,
+}
+
+impl SchemaName {
+    /// Every output, in the order of docs/schema/.
+    pub const ALL: [SchemaName; 8] = [
+        SchemaName::Solve,
+        SchemaName::Check,
+        SchemaName::Compare,
+        SchemaName::Accuracy,
+        SchemaName::AccuracyRandom,
+        SchemaName::Error,
+        SchemaName::Manifest,
+        SchemaName::Mistakes,
+    ];
+
+    /// The name on the command line and of its file in docs/schema/ (`NAME.schema.json`).
+    pub fn name(self) -> &'static str {
+        match self {
+            SchemaName::Solve => "solve",
+            SchemaName::Check => "check",
+            SchemaName::Compare => "compare",
+            SchemaName::Accuracy => "accuracy",
+            SchemaName::AccuracyRandom => "accuracy-random",
+            SchemaName::Error => "error",
+            SchemaName::Manifest => "manifest",
+            SchemaName::Mistakes => "mistakes",
+        }
+    }
 }
 
 /// The arguments of `solve`.

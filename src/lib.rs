@@ -36,7 +36,8 @@
 //! memory ceiling the binary installs and the CPU time it counts, and [`document::escape`]
 //! and [`document::html`] make a problem's text inert in every format and on the terminal.
 //! [`rng`] is the seeded generator of classes and random accuracy runs; [`status`] the
-//! exit statuses, one for each kind of ending.
+//! exit statuses, one for each kind of ending, and [`contract`] the JSON outputs' version and
+//! schemas.
 //! [`cli`] is the command line's definition, for the thin binary; [`lang`] the two
 //! languages and the command line's own messages in them.
 //!
@@ -50,6 +51,7 @@ pub mod accuracy;
 pub mod class;
 pub mod cli;
 pub mod commands;
+pub mod contract;
 pub mod document;
 pub mod exact;
 pub mod figure;

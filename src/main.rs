@@ -205,8 +205,8 @@ fn main() -> ExitCode {
             if !f.message.is_empty() {
                 eprintln!("raysteps: {}", terminal_text(&f.message));
                 // Asked for JSON, a program reads the error as JSON on standard output too.
-                if json {
-                    println!("{}", f.json());
+                if json && let Ok(text) = f.json().pretty() {
+                    print!("{text}");
                 }
             }
             ExitCode::from(f.status)

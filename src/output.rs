@@ -235,22 +235,39 @@ struct Marker {
 }
 
 /// The sets of files raysteps wrote into a folder, each with its key.
-#[derive(serde::Serialize, serde::Deserialize, Default)]
+#[derive(serde::Serialize, serde::Deserialize, Default, schemars::JsonSchema)]
 struct Manifest {
+    /// The version of the manifest's shape ([`crate::contract::SCHEMA_VERSION`]); a
+    /// manifest written before it had one reads as version 1.
+    #[serde(default = "current_version")]
+    schema_version: u32,
+    /// Every set in the folder.
     sets: Vec<Set>,
+}
+
+fn current_version() -> u32 {
+    crate::contract::SCHEMA_VERSION
+}
+
+/// The JSON Schema of `.raysteps-manifest.json`.
+pub fn manifest_schema() -> schemars::Schema {
+    crate::contract::schema_generator().into_root_schema_for::<Manifest>()
 }
 
 /// One set of a manifest: its key and its files' names, sorted. A manifest written
 /// before sets had keys lists names alone: such a set has the empty key, which no run
 /// has, so that it is never removed as a whole, only left its files no run rewrote.
-#[derive(serde::Serialize, serde::Deserialize)]
+#[derive(serde::Serialize, serde::Deserialize, schemars::JsonSchema)]
 #[serde(from = "StoredSet")]
 struct Set {
+    /// What identifies the set: the command and its input, so that a run replaces its own
+    /// set and no other.
     key: String,
+    /// The set's files, relative to the folder, sorted.
     files: Vec<String>,
 }
 
-#[derive(serde::Deserialize)]
+#[derive(serde::Deserialize, schemars::JsonSchema)]
 #[serde(untagged)]
 enum StoredSet {
     Keyed { key: String, files: Vec<String> },
@@ -301,6 +318,7 @@ pub fn publish(how: &Publish<'_>, files: &[OutputFile<'_>]) -> Result<(), WriteE
     staging.write(files)?;
     if let Some(key) = how.set {
         staging.write_manifest(&Manifest {
+            schema_version: crate::contract::SCHEMA_VERSION,
             sets: vec![Set {
                 key: key.to_owned(),
                 files: set_names(files),
@@ -399,7 +417,10 @@ fn publish_into_existing(how: &Publish<'_>, files: &[OutputFile<'_>]) -> Result<
             files: names,
         });
     }
-    let manifest = (how.set.is_some() || had_manifest).then_some(Manifest { sets });
+    let manifest = (how.set.is_some() || had_manifest).then_some(Manifest {
+        schema_version: crate::contract::SCHEMA_VERSION,
+        sets,
+    });
     let staging = Staging::new(dir)?;
     staging.write(files)?;
     if let Some(manifest) = &manifest {
@@ -449,6 +470,7 @@ fn read_manifest(dir: &Path) -> Manifest {
         .ok()
         .and_then(|bytes| serde_json::from_slice::<Manifest>(&bytes).ok())
         .map(|m| Manifest {
+            schema_version: crate::contract::SCHEMA_VERSION,
             sets: m
                 .sets
                 .into_iter()

@@ -30,7 +30,7 @@ pub mod suite;
 pub use plot::{FAMILY_RADIUS, plot_svg};
 pub use suite::{distance_family, stability_suite};
 /// One mode's line of the table.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct ModeRow {
     /// `f32 textbook`, `f64 stable`, `exact`, …
     pub mode: String,
@@ -64,12 +64,19 @@ pub struct ModeRow {
 }
 
 /// The table for one problem.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct Table {
     pub name: String,
     /// The exact first t, as plain text, or null for a miss.
     pub t_exact: Option<String>,
     pub rows: Vec<ModeRow>,
+}
+
+/// The JSON of `accuracy` on problems or a suite: one table per problem.
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
+pub struct Tables {
+    /// The tables, in the problems' order.
+    pub tables: Vec<Table>,
 }
 
 /// The median wall time of `f`, over batches filling about `budget`.

@@ -53,7 +53,7 @@ const MODES: [(&str, bool, Formulas); 4] = [
 ];
 
 /// Median, 99th percentile and maximum of a sample.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Spread {
     pub median: f64,
     pub p99: f64,
@@ -76,7 +76,7 @@ impl Spread {
 }
 
 /// One mode's line of the report.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct ModeSummary {
     pub mode: String,
     /// The median time of the correction's solve (every step it shows), in ns.
@@ -101,7 +101,7 @@ pub struct ModeSummary {
 }
 
 /// The report of a random run.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct Report {
     pub family: &'static str,
     pub count: usize,

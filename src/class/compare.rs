@@ -157,7 +157,7 @@ pub enum Class {
 }
 
 /// How many differing pixels fall in each class.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 pub struct Classes {
     pub background: u64,
     pub another_object: u64,
@@ -165,7 +165,7 @@ pub struct Classes {
 }
 
 /// How well one mistake's image explains the student's.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 pub struct MistakeFit {
     pub name: &'static str,
     /// The pixels where the mistake's image matches the student's within one step.
@@ -177,7 +177,7 @@ pub struct MistakeFit {
 }
 
 /// One pixel worked in full.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct WorkedPixel {
     /// Column, row from the top left.
     pub pixel: [u32; 2],
@@ -190,7 +190,7 @@ pub struct WorkedPixel {
 }
 
 /// The comparison of a student's image with the scene's.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct Comparison {
     /// The scene has no light: the images are compared as silhouettes (an object wherever
     /// a pixel is not black), the reference drawn white on black.
@@ -795,8 +795,9 @@ pub fn report(
     let t = document::strings(lang, templates)?;
     match format {
         Format::Json => Ok((
-            serde_json::to_string_pretty(c).map_err(|e| ReportError::Internal(e.to_string()))?
-                + "\n",
+            crate::contract::Versioned::new(c)
+                .pretty()
+                .map_err(|e| ReportError::Internal(e.to_string()))?,
             Vec::new(),
         )),
         Format::Html => {

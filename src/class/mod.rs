@@ -2,6 +2,7 @@
 //! their sheet, answer key and Moodle quiz ([`variants`], [`sheet`], [`moodle`]), the self-check page
 //! of an exercise ([`exercise`]), and the checker of a student's answers ([`check`]).
 
+pub mod catalogue;
 pub mod check;
 pub mod compare;
 pub mod exercise;

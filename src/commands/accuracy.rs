@@ -29,9 +29,10 @@ pub(super) fn run(args: cli::AccuracyArgs) -> Result<(), Failure> {
         match format {
             cli::TableFormat::Md => say!("{}", report.markdown()),
             cli::TableFormat::Json => {
-                let json =
-                    serde_json::to_string_pretty(&report).map_err(|e| internal(e.to_string()))?;
-                say!("{json}");
+                let json = crate::contract::Versioned::new(&report)
+                    .pretty()
+                    .map_err(|e| internal(e.to_string()))?;
+                say_raw!("{json}");
             }
         }
         return Ok(());
@@ -58,9 +59,10 @@ pub(super) fn run(args: cli::AccuracyArgs) -> Result<(), Failure> {
             }
         }
         cli::TableFormat::Json => {
-            let json =
-                serde_json::to_string_pretty(&tables).map_err(|e| internal(e.to_string()))?;
-            say!("{json}");
+            let json = crate::contract::Versioned::new(accuracy::Tables { tables })
+                .pretty()
+                .map_err(|e| internal(e.to_string()))?;
+            say_raw!("{json}");
         }
     }
     Ok(())

@@ -22,9 +22,10 @@ pub(super) fn run(args: cli::CheckArgs) -> Result<(), Failure> {
             say_raw!("{}", terminal_lines(&report.to_text(&t, &shown)));
         }
         ReportFormat::Json => {
-            let json =
-                serde_json::to_string_pretty(&report).map_err(|e| bad_input(e.to_string()))?;
-            say_raw!("{json}\n");
+            let json = crate::contract::Versioned::new(&report)
+                .pretty()
+                .map_err(|e| internal(e.to_string()))?;
+            say_raw!("{json}");
         }
     }
     if report.all_correct() {

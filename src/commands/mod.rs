@@ -34,6 +34,7 @@ mod compare;
 mod exercise;
 mod manual;
 mod render;
+mod schema;
 mod solve;
 mod templates;
 mod variants;
@@ -77,35 +78,73 @@ impl Failure {
     /// The failure as the JSON a program reads on standard output with `--format json`:
     /// `{"schema_version": 1, "error": {"kind", "status", "file", "line", "column",
     /// "message"}}` (file, line and column null when the failure has no place).
-    pub fn json(&self) -> serde_json::Value {
+    pub fn json(&self) -> crate::contract::Versioned<ErrorJson> {
         let kind = match self.status {
-            crate::status::WRONG => "wrong",
-            crate::status::BAD_INPUT => "bad_input",
-            crate::status::LIMIT => "limit",
-            crate::status::ENVIRONMENT => "environment",
-            crate::status::BUG => "bug",
-            _ => "other",
+            crate::status::WRONG => ErrorKind::Wrong,
+            crate::status::BAD_INPUT => ErrorKind::BadInput,
+            crate::status::LIMIT => ErrorKind::Limit,
+            crate::status::ENVIRONMENT => ErrorKind::Environment,
+            _ => ErrorKind::Bug,
         };
         let (file, at, message) = match &self.place {
             Some(p) => (
-                Some(p.file.as_str()),
+                Some(p.file.clone()),
                 p.place.map(|at| (at.line, at.column)),
-                p.message.as_str(),
+                p.message.clone(),
             ),
-            None => (None, None, self.message.as_str()),
+            None => (None, None, self.message.clone()),
         };
-        serde_json::json!({
-            "schema_version": 1,
-            "error": {
-                "kind": kind,
-                "status": self.status,
-                "file": file,
-                "line": at.map(|(l, _)| l),
-                "column": at.map(|(_, c)| c),
-                "message": message,
-            }
+        crate::contract::Versioned::new(ErrorJson {
+            error: ErrorBody {
+                kind,
+                status: self.status,
+                file,
+                line: at.map(|(l, _)| l),
+                column: at.map(|(_, c)| c),
+                message,
+            },
         })
     }
+}
+
+/// The JSON of a command that failed, asked with `--format json`.
+#[derive(serde::Serialize, schemars::JsonSchema)]
+pub struct ErrorJson {
+    /// What went wrong.
+    pub error: ErrorBody,
+}
+
+/// A failure, for a program: its kind, its exit status, its place and its sentence.
+#[derive(serde::Serialize, schemars::JsonSchema)]
+pub struct ErrorBody {
+    /// The kind of ending, named as the exit status's.
+    pub kind: ErrorKind,
+    /// The exit status the command ends with.
+    pub status: u8,
+    /// The file refused, when a file was.
+    pub file: Option<String>,
+    /// Its line, from 1, when the place is known.
+    pub line: Option<usize>,
+    /// Its column, from 1, when the place is known.
+    pub column: Option<usize>,
+    /// The one sentence also written to standard error, in the run's language.
+    pub message: String,
+}
+
+/// The kinds of ending a failure can have, one per exit status ([`crate::status`]).
+#[derive(serde::Serialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum ErrorKind {
+    /// A wrong answer or a differing image (exit 1).
+    Wrong,
+    /// Bad input or usage (exit 2).
+    BadInput,
+    /// A limit reached: time, memory or size (exit 3).
+    Limit,
+    /// The environment failed: a tool missing, a file that could not be written (exit 4).
+    Environment,
+    /// A bug in raysteps (exit 70).
+    Bug,
 }
 
 /// A problem file refused at its place: bad input, with the place kept for JSON.
@@ -259,6 +298,8 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Example(args) => templates::example(args),
         Command::Completions { shell } => manual::completions(shell),
         Command::Man => manual::man(),
+        Command::Schema { output } => schema::print(output),
+        Command::Mistakes { lang, format } => schema::mistakes(lang, format),
     }
 }
 
@@ -418,7 +459,9 @@ pub fn work_of(command: &Command, time_limit: Option<u64>) -> Work {
         Command::Templates { .. }
         | Command::Example(_)
         | Command::Completions { .. }
-        | Command::Man => (
+        | Command::Man
+        | Command::Mistakes { .. }
+        | Command::Schema { .. } => (
             base,
             tr!("the command"),
             String::new(),

@@ -372,7 +372,7 @@ pub struct SceneView {
 /// given ray), `objects` (each with `name`, `shape` and the one-object JSON's keys), and
 /// `first_hit` = `{"object": i, "hit": j}` (j indexes that object's `hits`) or null,
 /// `ties` the other objects' hits at the same t.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct SceneJson {
     pub precision: &'static str,
     pub ray: RayView,
@@ -393,7 +393,7 @@ pub struct SceneJson {
 
 /// A colour channel in JSON: exact ones as every number, the others as their enclosure
 /// with its middle as the value.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct ChannelJson {
     pub value: f64,
     pub exact: Option<String>,
@@ -406,7 +406,7 @@ pub struct ChannelJson {
     pub below_f64: bool,
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct LightJson {
     pub lightv: [NumberView; 3],
     pub shadowed: bool,
@@ -417,7 +417,7 @@ pub struct LightJson {
     pub specular: [ChannelJson; 3],
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct ShadingJson {
     pub point: [NumberView; 3],
     pub eyev: [NumberView; 3],
@@ -439,13 +439,13 @@ pub struct ShadingJson {
     pub rgb8: [u8; 3],
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct ReflectedJson {
     pub direction: [NumberView; 3],
     pub colour: [ChannelJson; 3],
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct RefractedJson {
     pub n1: NumberView,
     pub n2: NumberView,
@@ -561,7 +561,7 @@ impl ShadingJson {
     }
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct ObjectJson {
     pub name: String,
     /// Names from the top down, its own last (its name alone outside groups).
@@ -576,7 +576,7 @@ pub struct ObjectJson {
 }
 
 /// One level of an object's placement in the JSON output.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct LevelJson {
     /// The object's name for its own placement, else the group's.
     pub name: String,
@@ -591,7 +591,7 @@ pub struct LevelJson {
 
 /// A group in the JSON output: its name, its path, its composed M(group→world), and the
 /// objects under it.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct GroupJson {
     pub name: String,
     pub path: Vec<String>,
@@ -607,13 +607,13 @@ pub struct GroupJson {
 }
 
 /// A box's corners.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct BoxJson {
     pub min: [NumberView; 3],
     pub max: [NumberView; 3],
 }
 
-#[derive(Clone, Copy, Debug, Serialize)]
+#[derive(Clone, Copy, Debug, Serialize, schemars::JsonSchema)]
 pub struct HitJson {
     pub object: usize,
     pub hit: usize,
@@ -628,7 +628,7 @@ impl From<HitRef> for HitJson {
     }
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct CameraJson {
     /// M(world→camera), its left normalised.
     pub view: [[NumberView; 4]; 4],

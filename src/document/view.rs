@@ -20,7 +20,7 @@ use crate::solve::SlidesAgreement;
 use crate::solve::{Hit, Solution};
 
 /// One number in every form a reader needs.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct NumberView {
     pub value: f64,
     pub exact: Option<String>,
@@ -54,13 +54,13 @@ pub(crate) fn mat_view<S: Scalar>(m: &Mat4<S>) -> [[NumberView; 4]; 4] {
     std::array::from_fn(|i| std::array::from_fn(|j| NumberView::of(&m.rows[i][j])))
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct RayView {
     pub origin: [NumberView; 3],
     pub direction: [NumberView; 3],
 }
 
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct HitView {
     pub t: NumberView,
     pub point_object: [NumberView; 3],
@@ -86,15 +86,22 @@ pub struct HitView {
 
 /// One entry of a shape's work in the JSON output: a quantity, or a group of numbers
 /// (null where the shape has none, as for an axis the ray is parallel to).
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 #[serde(untagged)]
 pub enum WorkEntry {
     Number(NumberView),
     Group(Option<Vec<NumberView>>),
 }
 
+/// The schema of the keys a shape adds beside the common ones: which keys depends on the
+/// shape (its work under its own key, `quadratic`, `plane`, `slabs`, `mesh`, … and its
+/// details, a mesh's `triangles`, `bounding_box`, `tested`), so they are any further keys.
+#[derive(schemars::JsonSchema)]
+#[allow(dead_code)] // only its schema is used
+struct ShapeKeys(std::collections::BTreeMap<String, serde_json::Value>);
+
 /// The JSON output of `solve`.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct SolutionJson {
     pub precision: &'static str,
     pub object_to_world: [[NumberView; 4]; 4],
@@ -104,9 +111,11 @@ pub struct SolutionJson {
     /// "discriminant": …}` for the sphere; its groups beside the quantities (the cube's
     /// `"slabs": {"t_min": …, "t_max": …, "x": [t_enter, t_exit] | null, …}`).
     #[serde(flatten)]
+    #[schemars(with = "ShapeKeys")]
     pub work: Named<Option<Named<WorkEntry>>>,
     /// The shape's keys beside its work (a mesh's `triangles`, `bounding_box`, …).
     #[serde(flatten)]
+    #[schemars(with = "ShapeKeys")]
     pub details: Named<serde_json::Value>,
     pub hits: Vec<HitView>,
     pub first_hit: Option<usize>,

@@ -16,7 +16,7 @@ use serde::Serialize;
 use crate::document::precision::Fallback;
 
 /// One warning of a document.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 pub struct Warning {
     /// Its stable id (see the module's list).
     pub id: &'static str,

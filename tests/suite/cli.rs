@@ -311,7 +311,8 @@ fn f32_precision_and_the_accuracy_table() {
     }
     let json: serde_json::Value =
         serde_json::from_str(&stdout(&raysteps(&["accuracy", "--format", "json"], None))).unwrap();
-    assert_eq!(json[0]["rows"].as_array().unwrap().len(), 5);
+    assert_eq!(json["schema_version"], 1);
+    assert_eq!(json["tables"][0]["rows"].as_array().unwrap().len(), 5);
     assert_eq!(
         raysteps(&["accuracy", "--suite", "nope"], None)
             .status

@@ -22,7 +22,7 @@ use super::{Step, Verdict, steps};
 pub const ROUNDED_FIGURES: usize = 15;
 
 /// How given decimals are judged.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Judging {
     /// A decimal within this relative tolerance is right.
     pub tolerance: f64,

@@ -104,7 +104,132 @@ impl Mistake {
         Mistake::NormalFormulaSlip,
     ];
 
-    /// The key of the mistake's explanation in the language catalogue.
+    /// Every mistake, the problem's own first (as [`Mistake::ALL`]), then the group's, the
+    /// scene's and the lit scene's: the catalogue of docs/mistakes.md.
+    pub const EVERY: [Mistake; 31] = [
+        Mistake::NormalNotInverseTranspose,
+        Mistake::NormalNotNormalised,
+        Mistake::NormalFlipped,
+        Mistake::ObjectNormalAsWorld,
+        Mistake::DirectionNormalised,
+        Mistake::WorldDirectionNormalised,
+        Mistake::WrongOrder,
+        Mistake::RotationSign,
+        Mistake::DirectionAsPoint,
+        Mistake::DegreesAsRadians,
+        Mistake::SignOfB,
+        Mistake::CapForgotten,
+        Mistake::SecondRoot,
+        Mistake::NegativeRoot,
+        Mistake::RootOutsideBounds,
+        Mistake::TriangleFromZero,
+        Mistake::BarycentricSwapped,
+        Mistake::TranslationForgotten,
+        Mistake::CWithoutMinusOne,
+        Mistake::InverseNotTransposed,
+        Mistake::NormalFormulaSlip,
+        Mistake::BoxBehind,
+        Mistake::OtherObject,
+        Mistake::NearestCentre,
+        Mistake::SceneNegativeRoot,
+        Mistake::LightvNotNormalised,
+        Mistake::NormalNotFlippedInside,
+        Mistake::ShadowSelfHit,
+        Mistake::ReflectedLightv,
+        Mistake::IndicesInverted,
+        Mistake::AmbientForgotten,
+    ];
+
+    /// The steps the mistake can change, by their names in an answers file: `quantities`
+    /// stands for the shape's test's (a, b, c, discriminant; numerator, denominator; t_min,
+    /// t_max; det) and `*` for a light's number. A scene's step is named without its
+    /// `objects.N.` or `groups.N.`. Written from how each mistake is made on purpose
+    /// ([`mistaken`], `check::scene`, `check::shading`); a test checks that no step a
+    /// mistake is found to change is missing.
+    pub fn steps(self) -> &'static [&'static str] {
+        const HIT: &[&str] = &[
+            "t",
+            "point_object",
+            "point_world",
+            "normal_object",
+            "normal_world",
+            "u",
+            "v",
+        ];
+        const EVERY: &[&str] = &[
+            "object_to_world",
+            "world_to_object",
+            "ray_object",
+            "quantities",
+            "hit",
+            "triangle",
+            "t",
+            "point_object",
+            "point_world",
+            "normal_object",
+            "normal_world",
+            "u",
+            "v",
+        ];
+        const SCENE_HIT: &[&str] = &[
+            "first_hit",
+            "t",
+            "point_object",
+            "point_world",
+            "normal_object",
+            "normal_world",
+            "u",
+            "v",
+        ];
+        match self {
+            Mistake::NormalNotInverseTranspose
+            | Mistake::NormalNotNormalised
+            | Mistake::ObjectNormalAsWorld
+            | Mistake::InverseNotTransposed => &["normal_world"],
+            Mistake::NormalFlipped | Mistake::NormalFormulaSlip => {
+                &["normal_object", "normal_world"]
+            }
+            Mistake::DirectionNormalised
+            | Mistake::WorldDirectionNormalised
+            | Mistake::DirectionAsPoint => &["ray_object", "quantities", "t"],
+            Mistake::WrongOrder | Mistake::RotationSign | Mistake::DegreesAsRadians => EVERY,
+            Mistake::SignOfB | Mistake::CWithoutMinusOne => &["quantities", "t"],
+            Mistake::SecondRoot | Mistake::NegativeRoot | Mistake::CapForgotten => HIT,
+            Mistake::RootOutsideBounds => &["t"],
+            Mistake::TriangleFromZero => &["triangle"],
+            Mistake::BarycentricSwapped => &["u", "v"],
+            Mistake::TranslationForgotten => &["world_to_object", "ray_object", "quantities", "t"],
+            Mistake::BoxBehind => &["box_hit"],
+            Mistake::OtherObject | Mistake::NearestCentre | Mistake::SceneNegativeRoot => SCENE_HIT,
+            Mistake::LightvNotNormalised => &[
+                "shading.lights.*.lightv",
+                "shading.lights.*.light_dot_normal",
+                "shading.lights.*.diffuse",
+            ],
+            Mistake::NormalNotFlippedInside => &[
+                "shading.normalv",
+                "shading.lights.*.light_dot_normal",
+                "shading.lights.*.diffuse",
+            ],
+            Mistake::ShadowSelfHit => &[
+                "shading.lights.*.diffuse",
+                "shading.lights.*.specular",
+                "shading.surface",
+                "shading.colour",
+            ],
+            Mistake::ReflectedLightv => &["shading.lights.*.specular"],
+            Mistake::IndicesInverted => &[
+                "shading.refracted.n1",
+                "shading.refracted.n2",
+                "shading.refracted.sin2_t",
+                "shading.refracted.direction",
+            ],
+            Mistake::AmbientForgotten => &["shading.surface", "shading.colour"],
+        }
+    }
+
+    /// The key of the mistake's explanation in the language catalogue, and its stable id
+    /// in the JSON.
     pub fn key(self) -> &'static str {
         match self {
             Mistake::NormalNotInverseTranspose => "mistake_normal_not_inverse_transpose",
@@ -154,6 +279,22 @@ pub fn mistake_text(t: &crate::document::Strings, mistake: Mistake, shape: &str)
 impl Serialize for Mistake {
     fn serialize<Z: serde::Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
         s.serialize_str(self.key())
+    }
+}
+
+/// A mistake is written as its stable id, one of [`Mistake::EVERY`]'s keys.
+impl schemars::JsonSchema for Mistake {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Mistake".into()
+    }
+
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        let ids: Vec<&str> = Mistake::EVERY.iter().map(|m| m.key()).collect();
+        schemars::json_schema!({
+            "description": "A classic mistake's stable id (docs/mistakes.md lists each with what it reproduces).",
+            "type": "string",
+            "enum": ids,
+        })
     }
 }
 

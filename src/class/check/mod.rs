@@ -120,6 +120,21 @@ impl Serialize for Step {
     }
 }
 
+/// A step is written as its name, the same as in an answers file and in solve's `steps`.
+impl schemars::JsonSchema for Step {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Step".into()
+    }
+
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "description": "The step's name, as an answers file and solve's `steps` name it: object_to_world, world_to_object, ray_object, the shape's quantities (a, b, c, discriminant, …), triangle, u, v, box_hit, hit, first_hit, t, point_object, point_world, normal_object, normal_world, or a lit scene's shading.… step.",
+            "type": "string",
+            "pattern": "^[a-z_0-9]+(\\.[a-z_0-9]+)*$",
+        })
+    }
+}
+
 impl std::fmt::Display for Step {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.name())
@@ -195,8 +210,25 @@ impl Serialize for Of {
     }
 }
 
+/// Beside a step, `object` or `group` (from 1), or neither for the problem's own.
+impl schemars::JsonSchema for Of {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Of".into()
+    }
+
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "type": "object",
+            "properties": {
+                "object": {"description": "The scene's object the step is of, from 1.", "type": "integer", "minimum": 1},
+                "group": {"description": "The scene's group the step is of, from 1.", "type": "integer", "minimum": 1},
+            },
+        })
+    }
+}
+
 /// The judgement of one value, from best to worst.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Verdict {
     /// Exactly right, within the tolerance, or correctly rounded to enough figures.
@@ -209,7 +241,7 @@ pub enum Verdict {
 }
 
 /// The verdict on one step.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct StepResult {
     pub step: Step,
     /// In a scene, the object or group the step is of.
@@ -247,7 +279,7 @@ pub struct StepResult {
 }
 
 /// Every given step, in order.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct Report {
     pub steps: Vec<StepResult>,
     /// How decimals were judged.

@@ -39,11 +39,13 @@ impl Backend for Json {
     }
 }
 
+/// The output under its `schema_version` ([`crate::contract`]).
 fn json(value: &impl serde::Serialize) -> Result<Document, ReportError> {
-    let text =
-        serde_json::to_string_pretty(value).map_err(|e| ReportError::Internal(e.to_string()))?;
+    let text = crate::contract::Versioned::new(value)
+        .pretty()
+        .map_err(|e| ReportError::Internal(e.to_string()))?;
     Ok(Document {
-        body: (text + "\n").into_bytes(),
+        body: text.into_bytes(),
         text: true,
         files: Vec::new(),
     })

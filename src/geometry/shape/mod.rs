@@ -496,6 +496,22 @@ pub fn plain_vector(v: &Vec3<crate::exact::Exact>) -> String {
 #[derive(Clone, Debug)]
 pub struct Named<T>(pub Vec<(&'static str, T)>);
 
+/// A map from the shape's own names to `T`: which names depends on the shape, so the
+/// schema lists none and says what every value is.
+impl<T: schemars::JsonSchema> schemars::JsonSchema for Named<T> {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        format!("Named_{}", T::schema_name()).into()
+    }
+
+    fn json_schema(generator: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        let value = generator.subschema_for::<T>();
+        schemars::json_schema!({
+            "type": "object",
+            "additionalProperties": value,
+        })
+    }
+}
+
 impl<T: Serialize> Serialize for Named<T> {
     fn serialize<Z: serde::Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
         use serde::ser::SerializeMap;
