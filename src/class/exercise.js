@@ -20,10 +20,20 @@
   const say = data.strings;
   // answer.rs `NO_HIT_WORDS`.
   const NO_HIT_WORDS = [
-    "none", "aucune", "aucun", "no", "non", "∅", "aucune intersection",
+    "none", "aucune", "aucun", "no", "non", "∅", "ø", "{}", "pas de solution", "aucune solution",
+    "no solution", "pas de racine", "aucune racine", "aucune intersection",
     "pas d'intersection", "pas d’intersection", "no intersection", "no hit", "rien", "nothing",
     "false", "faux",
   ];
+  // answer.rs `no_hit_with_reason`: "aucune (Δ < 0)", "none: Δ < 0", "pas de solution car Δ < 0".
+  function noHitWithReason(lower) {
+    return NO_HIT_WORDS.some((w) => {
+      if ([...w].length < 2 || !lower.startsWith(w)) return false;
+      const rest = lower.slice(w.length).trimStart();
+      return /^[(:,;—–-]/.test(rest) ||
+        ["car ", "because ", "since ", "puisque ", "parce "].some((c) => rest.startsWith(c));
+    });
+  }
   // answer.rs `YES_WORDS`.
   const YES_WORDS = ["yes", "oui", "true", "vrai", "hit"];
 
@@ -83,7 +93,7 @@
     return digits(int) && digits(f) && exponentOk ? t : null;
   }
 
-  // answer.rs `as_expression`: √, −, ×, · in raysteps' syntax.
+  // answer.rs `as_expression`: √, −, ×, · in raysteps' syntax, ** for ^, a power ½ a root.
   function asExpression(text) {
     const chars = Array.from(text.trim());
     let out = "";
@@ -91,7 +101,10 @@
       const c = chars[i];
       if (c === "−") out += "-";
       else if (c === "×" || c === "·") out += "*";
-      else if (c === "√") {
+      else if (c === "*" && chars[i + 1] === "*") {
+        i++;
+        out += "^";
+      } else if (c === "√") {
         if (/[0-9)]$/.test(out)) out += "*";
         out += "sqrt";
         if (chars[i + 1] !== "(") {
@@ -103,7 +116,85 @@
         }
       } else out += c;
     }
-    return out;
+    return halfPowers(out);
+  }
+
+  // answer.rs `half_powers`: B^(1/2), B^0.5, B^(0.5), B^½ as sqrt(B).
+  function halfPowers(text) {
+    const HALVES = ["^(1/2)", "^(0.5)", "^0.5", "^½", "^(½)"];
+    for (;;) {
+      let at = -1;
+      let len = 0;
+      for (const h of HALVES) {
+        const i = text.indexOf(h);
+        if (i >= 0 && (at < 0 || i < at || (i === at && h.length < len))) {
+          at = i;
+          len = h.length;
+        }
+      }
+      if (at < 0 || /^[0-9]/.test(text.slice(at + len))) return text;
+      const head = text.slice(0, at);
+      let start;
+      if (head.endsWith(")")) {
+        let depth = 0;
+        let open = -1;
+        for (let i = head.length - 1; i >= 0; i--) {
+          if (head[i] === ")") depth++;
+          else if (head[i] === "(") {
+            depth--;
+            if (depth === 0) {
+              open = i;
+              break;
+            }
+          }
+        }
+        if (open < 0) return text;
+        const name = /[A-Za-z]+$/.exec(head.slice(0, open));
+        start = name ? open - name[0].length : open;
+      } else {
+        const digits = /[0-9.]+$/.exec(head);
+        if (!digits) return text;
+        start = at - digits[0].length;
+      }
+      text = text.slice(0, start) + "sqrt(" + text.slice(start, at) + ")" + text.slice(at + len);
+    }
+  }
+
+  // answer.rs `split_unit_vectors`: "7√2/10 i + √2/10 j" as its three components, or null.
+  function splitUnitVectors(text) {
+    const terms = [];
+    let current = "";
+    let depth = 0;
+    for (const c of Array.from(text.trim())) {
+      const operatorBefore = /[*/^(×·eE]$/.test(current.trimEnd());
+      if (c === "(") depth++;
+      else if (c === ")") {
+        if (depth === 0) return null;
+        depth--;
+      } else if ((c === "+" || c === "-" || c === "−") && depth === 0 && current.trim() !== "" && !operatorBefore) {
+        terms.push(current);
+        current = "";
+      }
+      current += c;
+    }
+    terms.push(current);
+    const out = [null, null, null];
+    const UNITS = [["i", 0], ["j", 1], ["k", 2], ["î", 0], ["ĵ", 1], ["k̂", 2]];
+    for (const raw of terms) {
+      const term = raw.trim();
+      const unit = UNITS.find(([u]) => term.endsWith(u));
+      if (!unit) return null;
+      let coefficient = term.slice(0, term.length - unit[0].length).trimEnd();
+      if (/\p{L}$/u.test(coefficient)) return null;
+      coefficient = coefficient.replace(/[*·×]+$/, "").trim();
+      const compact = coefficient.split("−").join("-").replace(/ /g, "");
+      if (compact === "" || compact === "+") coefficient = "1";
+      else if (compact === "-") coefficient = "-1";
+      else coefficient = coefficient.replace(/^\++/, "").trim();
+      if (out[unit[1]] !== null) return null;
+      out[unit[1]] = coefficient;
+    }
+    return out.map((c) => (c === null ? "0" : c));
   }
 
   // exact/parse.rs's grammar, evaluated in floating point; null when it does not read
@@ -216,9 +307,19 @@
     const withUnit = unitOf(written);
     if (withUnit) return Object.assign(readValue(withUnit.number), { unit: withUnit.unit });
     const lower = written.trim().replace(/\.$/, "").toLowerCase();
-    if (NO_HIT_WORDS.includes(lower)) return { kind: "no_hit" };
+    if (NO_HIT_WORDS.includes(lower) || noHitWithReason(lower)) return { kind: "no_hit" };
     if (YES_WORDS.includes(lower)) return { kind: "yes" };
     const text = bare(written);
+    // An exact value and its decimal together, "3 − 2√10/5 ≈ 1,735": both judged.
+    const approx = text.lastIndexOf("≈");
+    if (approx > 0 && text.slice(0, approx).trim() !== "") {
+      const left = readValue(text.slice(0, approx));
+      const right = readValue(text.slice(approx + 1));
+      if (left.kind === "exact" && right.kind === "decimal") {
+        // Read as the exact value everywhere (as answer.rs `Given::to_f64`), judged as both.
+        return { kind: "exact", value: left.value, both: right };
+      }
+    }
     const decimal = asDecimal(text);
     if (decimal !== null && Number.isFinite(Number(decimal))) {
       return { kind: "decimal", value: Number(decimal), figures: figures(decimal) };
@@ -260,6 +361,12 @@
 
   // key.rs `KeyValue::judge`.
   function judgeValue(given, expected) {
+    // An exact value and its decimal together: the worse verdict of the two.
+    if (given.both) {
+      const a = judgeValue({ kind: "exact", value: given.value }, expected);
+      const b = judgeValue(given.both, expected);
+      return RANK[a] >= RANK[b] ? a : b;
+    }
     switch (given.kind) {
       case "rgb8":
         return rgb8Agrees(given.value, expected.value) ? "right" : "wrong";
@@ -611,9 +718,18 @@
     let texts = field.inputs.map(
       (name) => document.querySelector('input[name="' + name + '"]').value,
     );
+    // The colour seen as CSS writes it, "rgb(67, 34, 13)" (answer.rs `rgb_function`).
+    const css =
+      field.step === "shading.colour" && texts.slice(1).every((t) => t.trim() === "")
+        ? /^rgb\s*\(\s*([0-9]+)[\s,]+([0-9]+)[\s,]+([0-9]+)\s*\)$/i.exec(texts[0].trim())
+        : null;
+    if (css && [1, 2, 3].every((k) => Number(css[k]) <= 255)) {
+      return { status: "ok", filled: 1, values: [1, 2, 3].map((k) => ({ kind: "rgb8", value: Number(css[k]) })) };
+    }
     // A vector pasted into its first box, the others empty: its items.
     if (texts.length > 1 && texts.slice(1).every((t) => t.trim() === "")) {
-      const parts = splitVector(texts[0], texts.length);
+      const parts =
+        splitVector(texts[0], texts.length) || (texts.length === 3 ? splitUnitVectors(texts[0]) : null);
       if (parts) texts = parts;
     }
     const filled = texts.filter((t) => t.trim() !== "").length;

@@ -192,16 +192,57 @@ fn bad_answers_files_name_the_place() {
                 .join(", ")
         )
     );
-    let e = check(
+    // A step written in a form it cannot have is that step's verdict, said with what to
+    // write; the other steps are judged (t = 3 − 2√10/5 ≈ 1.73509 to 3 figures).
+    let report = check(
         &Problem::situation_a(),
-        "point_world = [1, 2]\n",
+        "point_world = [1, 2]\nt = 1.74\nray_object = 3\n",
         "ans.toml",
         1e-3,
     )
-    .unwrap_err();
+    .unwrap();
+    use raysteps::class::check::Verdict;
+    let verdicts: Vec<_> = report
+        .steps
+        .iter()
+        .map(|s| (s.step.name(), s.verdict, s.malformed.clone()))
+        .collect();
+    assert_eq!(
+        verdicts,
+        [
+            (
+                "ray_object",
+                Verdict::Unreadable,
+                Some("ray_object is { origin = [x, y, z], direction = [x, y, z] }".to_owned())
+            ),
+            ("t", Verdict::Right, None),
+            (
+                "point_world",
+                Verdict::Unreadable,
+                Some("point_world needs 3 numbers, found 2".to_owned())
+            ),
+        ]
+    );
+    // A decimal comma inside brackets makes two numbers of one: the advice says so.
+    let report = check(
+        &Problem::situation_a(),
+        "point_world = [-0,470, 2,26, 0]\n",
+        "ans.toml",
+        1e-3,
+    )
+    .unwrap();
+    let said = report.steps[0].malformed.as_deref().unwrap();
     assert!(
-        e.to_string()
-            .starts_with("ans.toml:1:15: point_world needs 3 numbers, found 2"),
+        said.starts_with("point_world needs 3 numbers, found 5: inside brackets a comma")
+            && said.contains(r#"["-0,470", "2,26", 0]"#),
+        "{said}"
+    );
+    // An unquoted decimal comma is not TOML: the line as it should be written.
+    let e = check(&Problem::situation_a(), "b = -3,75\n", "ans.toml", 1e-3).unwrap_err();
+    assert!(
+        e.to_string().starts_with("ans.toml:1:")
+            && e.to_string()
+                .contains(r#"write the value in quotes, b = "-3,75""#),
         "{e}"
     );
     // An unreadable value is judged unreadable; the other steps are still judged.
@@ -217,7 +258,6 @@ fn bad_answers_files_name_the_place() {
         .iter()
         .map(|s| (s.step.name(), s.verdict))
         .collect();
-    use raysteps::class::check::Verdict;
     assert_eq!(
         verdicts,
         [("a", Verdict::Right), ("t", Verdict::Unreadable)]

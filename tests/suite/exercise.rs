@@ -208,6 +208,10 @@ fn typed(text: &str) -> BTreeMap<String, String> {
                 v.starts_with('(')
                     || v.contains(';')
                     || v.starts_with('#')
+                    || v.starts_with("rgb(")
+                    // A vector with the unit vectors, "7√2/10 i + √2/10 j".
+                    || ((key.contains("normal_") || key.contains("point_"))
+                        && v.ends_with(['i', 'j', 'k']))
                     // "none" for a point or a normal, in its first box.
                     || (*v == "none" && (key.contains("normal_") || key.contains("point_")))
             })

@@ -36,9 +36,20 @@ pub enum Given {
     /// An expression whose exact value takes more than [`ANSWER_CPU_TIME`] to work out or
     /// to judge (`(1 + √2 + … + √47)^64`); the text as written.
     TooLarge(String),
-    /// A colour channel given on 8 bits (`#c32727`, `[195, 39, 39]`): right when it is the
-    /// channel × 255, rounded and clamped, as the correction's 8-bit colour.
+    /// A colour channel given on 8 bits (`#c32727`, `[195, 39, 39]`, `rgb(195, 39, 39)`):
+    /// right when it is the channel × 255, rounded and clamped, as the correction's 8-bit
+    /// colour.
     Rgb8(u8),
+    /// An exact expression and its decimal written together (`3 − 2√10/5 ≈ 1,735`): both
+    /// are judged, and the step is right only when both are.
+    Both {
+        exact: Exact,
+        decimal: Exact,
+        figures: usize,
+    },
+    /// A step written in a form it cannot have (two numbers for a point): the sentence
+    /// saying what to write. The step is unreadable; the others are judged.
+    Malformed(String),
 }
 
 /// Whether an 8-bit channel is the channel `value` in [0, 1] on 8 bits: value × 255
@@ -52,6 +63,9 @@ pub fn rgb8_agrees(byte: u8, value: f64) -> bool {
 /// of which one at least is above 1 (three of 0 and 1 are the [0, 1] scale).
 fn rgb8_of(value: &toml::Value) -> Option<Vec<Given>> {
     match value {
+        toml::Value::String(text) if rgb_function(text).is_some() => {
+            rgb_function(text).map(|c| c.into_iter().map(Given::Rgb8).collect())
+        }
         toml::Value::String(text) => {
             let hex = text.trim();
             let hex = hex.strip_prefix('#').unwrap_or(hex);
@@ -74,6 +88,23 @@ fn rgb8_of(value: &toml::Value) -> Option<Vec<Given>> {
     }
 }
 
+/// A colour written as CSS writes it, `rgb(67, 34, 13)` (or `rgb(67 34 13)`): its three
+/// 8-bit channels. The function's name says the scale, so `rgb(1, 0, 0)` is 1/255.
+pub fn rgb_function(text: &str) -> Option<[u8; 3]> {
+    let lower = text.trim().to_lowercase();
+    let inner = lower
+        .strip_prefix("rgb")?
+        .trim()
+        .strip_prefix('(')?
+        .strip_suffix(')')?;
+    let parts: Vec<&str> = inner
+        .split(|c: char| c == ',' || c.is_whitespace())
+        .filter(|p| !p.is_empty())
+        .collect();
+    let bytes: Vec<u8> = parts.iter().filter_map(|p| p.parse::<u8>().ok()).collect();
+    (parts.len() == 3 && bytes.len() == 3).then(|| [bytes[0], bytes[1], bytes[2]])
+}
+
 /// The CPU time one answer may take to be read and judged: a student's expression is
 /// worked out in milliseconds; one far larger is "too large to judge", and the others
 /// are judged.
@@ -82,24 +113,43 @@ pub const ANSWER_CPU_TIME: std::time::Duration = std::time::Duration::from_secs(
 impl Given {
     pub fn to_f64(&self) -> Option<f64> {
         match self {
-            Given::Exact(x) | Given::Decimal { value: x, .. } => Some(x.to_f64()),
+            Given::Exact(x) | Given::Decimal { value: x, .. } | Given::Both { exact: x, .. } => {
+                Some(x.to_f64())
+            }
             Given::NoHit
             | Given::Hit
             | Given::Unreadable(_)
             | Given::TooLarge(_)
+            | Given::Malformed(_)
             | Given::Rgb8(_) => None,
         }
     }
+
+    /// Whether the value could not be read or judged: unreadable, too large, malformed.
+    pub fn is_unreadable(&self) -> bool {
+        matches!(
+            self,
+            Given::Unreadable(_) | Given::TooLarge(_) | Given::Malformed(_)
+        )
+    }
 }
 
-/// The words that answer "no intersection", lower case.
-pub const NO_HIT_WORDS: [&str; 15] = [
+/// The words that answer "no intersection", lower case (`ø` is the letter students type
+/// for the empty set ∅).
+pub const NO_HIT_WORDS: [&str; 22] = [
     "none",
     "aucune",
     "aucun",
     "no",
     "non",
     "∅",
+    "ø",
+    "{}",
+    "pas de solution",
+    "aucune solution",
+    "no solution",
+    "pas de racine",
+    "aucune racine",
     "aucune intersection",
     "pas d'intersection",
     "pas d’intersection",
@@ -110,6 +160,25 @@ pub const NO_HIT_WORDS: [&str; 15] = [
     "false",
     "faux",
 ];
+
+/// Whether `lower` says "no intersection" with its reason after it: a word of
+/// [`NO_HIT_WORDS`] of two letters or more, then a reason in parentheses or after a
+/// colon, a comma, a dash or "car" / "because" (`aucune (Δ < 0)`, `none: Δ < 0`, `pas de
+/// solution car Δ < 0`).
+pub fn no_hit_with_reason(lower: &str) -> bool {
+    NO_HIT_WORDS
+        .iter()
+        .filter(|w| w.chars().count() >= 2)
+        .any(|w| {
+            lower.strip_prefix(w).is_some_and(|rest| {
+                let rest = rest.trim_start();
+                rest.starts_with(['(', ':', ',', ';', '—', '–', '-'])
+                    || ["car ", "because ", "since ", "puisque ", "parce "]
+                        .iter()
+                        .any(|c| rest.starts_with(c))
+            })
+        })
+}
 
 /// The words that answer yes to a yes-or-no step (`hit`, `box_hit`), lower case.
 pub const YES_WORDS: [&str; 5] = ["yes", "oui", "true", "vrai", "hit"];
@@ -213,7 +282,8 @@ pub fn as_decimal(text: &str) -> Option<String> {
 }
 
 /// An expression as students type it, in raysteps' syntax: `√10` → `sqrt(10)`, `−` → `-`,
-/// `×` and `·` → `*`; `7√2` is 7·√2.
+/// `×` and `·` → `*`; `7√2` is 7·√2; a power ½ is a square root (`10^(1/2)`, `10^0.5`,
+/// `10**0.5`, `(x)^½` → `sqrt(10)`, as a calculator's syntax writes it).
 pub fn as_expression(text: &str) -> String {
     let mut out = String::new();
     let mut chars = text.trim().chars().peekable();
@@ -221,6 +291,10 @@ pub fn as_expression(text: &str) -> String {
         match c {
             '−' => out.push('-'),
             '×' | '·' => out.push('*'),
+            '*' if chars.peek() == Some(&'*') => {
+                chars.next();
+                out.push('^');
+            }
             '√' => {
                 if out.ends_with(|p: char| p.is_ascii_digit() || p == ')') {
                     out.push('*');
@@ -242,7 +316,120 @@ pub fn as_expression(text: &str) -> String {
             other => out.push(other),
         }
     }
-    out
+    half_powers(out)
+}
+
+/// The powers ½ of `text` written as square roots: `B^(1/2)`, `B^0.5`, `B^(0.5)`, `B^½`
+/// become `sqrt(B)`, B a number or a parenthesised group (with the function before it).
+fn half_powers(mut text: String) -> String {
+    const HALVES: [&str; 5] = ["^(1/2)", "^(0.5)", "^0.5", "^½", "^(½)"];
+    loop {
+        let found = HALVES
+            .iter()
+            .filter_map(|h| text.find(h).map(|at| (at, h.len())))
+            .min();
+        let Some((at, len)) = found else {
+            return text;
+        };
+        // `^0.5` must not be the start of `^0.55`.
+        if text[at + len..].starts_with(|c: char| c.is_ascii_digit()) {
+            return text;
+        }
+        let head = &text[..at];
+        let start = if head.ends_with(')') {
+            // The matching parenthesis, then the name of a function before it.
+            let mut depth = 0usize;
+            let mut open = None;
+            for (i, c) in head.char_indices().rev() {
+                match c {
+                    ')' => depth += 1,
+                    '(' => {
+                        depth -= 1;
+                        if depth == 0 {
+                            open = Some(i);
+                            break;
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            let Some(open) = open else {
+                return text;
+            };
+            head[..open]
+                .char_indices()
+                .rev()
+                .take_while(|(_, c)| c.is_ascii_alphabetic())
+                .last()
+                .map_or(open, |(i, _)| i)
+        } else {
+            let digits = head
+                .char_indices()
+                .rev()
+                .take_while(|(_, c)| c.is_ascii_digit() || *c == '.')
+                .last()
+                .map(|(i, _)| i);
+            let Some(start) = digits else {
+                return text;
+            };
+            start
+        };
+        text = format!(
+            "{}sqrt({}){}",
+            &text[..start],
+            &text[start..at],
+            &text[at + len..]
+        );
+    }
+}
+
+/// A vector written with the unit vectors, as the slides write r₀ = 3i + 4j:
+/// `7√2/10 i + √2/10 j`, `3i − 2k`, `-i + 2·j`: each term a coefficient and then i, j or
+/// k (î, ĵ, k̂), each axis at most once, a missing one 0. Its three components' texts;
+/// `None` when the text is not such a sum.
+pub fn split_unit_vectors(text: &str) -> Option<Vec<String>> {
+    let text = text.trim();
+    let mut terms: Vec<String> = Vec::new();
+    let mut current = String::new();
+    let mut depth = 0usize;
+    for c in text.chars() {
+        let operator_before = current
+            .trim_end()
+            .ends_with(['*', '/', '^', '(', '×', '·', 'e', 'E']);
+        match c {
+            '(' => depth += 1,
+            ')' => depth = depth.checked_sub(1)?,
+            '+' | '-' | '−' if depth == 0 && !current.trim().is_empty() && !operator_before => {
+                terms.push(std::mem::take(&mut current));
+            }
+            _ => {}
+        }
+        current.push(c);
+    }
+    terms.push(current);
+    let mut out: [Option<String>; 3] = [None, None, None];
+    for term in &terms {
+        let term = term.trim();
+        let (axis, unit_len) = [("i", 0), ("j", 1), ("k", 2), ("î", 0), ("ĵ", 1), ("k̂", 2)]
+            .iter()
+            .find(|(u, _)| term.ends_with(u))
+            .map(|(u, axis)| (*axis, u.len()))?;
+        let coefficient = term[..term.len() - unit_len].trim_end();
+        // The unit is a word of its own: not the end of a longer one ("pi").
+        if coefficient.ends_with(|c: char| c.is_alphabetic()) {
+            return None;
+        }
+        let coefficient = coefficient.trim_end_matches(['*', '·', '×']).trim();
+        let coefficient = match coefficient.replace('−', "-").replace(' ', "").as_str() {
+            "" | "+" => "1".to_owned(),
+            "-" => "-1".to_owned(),
+            _ => coefficient.trim_start_matches('+').trim().to_owned(),
+        };
+        if out[axis].replace(coefficient).is_some() {
+            return None;
+        }
+    }
+    Some(out.map(|c| c.unwrap_or_else(|| "0".to_owned())).to_vec())
 }
 
 /// A number with a unit after it, as a student may write it ("1,735 s", "2,265 cm",
@@ -282,6 +469,7 @@ pub fn units_in(value: &toml::Value) -> Vec<String> {
     match value {
         toml::Value::String(s) => {
             let items = split_vector(s, 3)
+                .or_else(|| split_unit_vectors(s))
                 .or_else(|| split_vector(s, 6))
                 .unwrap_or_else(|| vec![s.clone()]);
             items
@@ -302,7 +490,7 @@ pub fn read_value(written: &str) -> Given {
         return read_value(&number);
     }
     let lower = written.trim().trim_end_matches('.').to_lowercase();
-    if NO_HIT_WORDS.contains(&lower.as_str()) {
+    if NO_HIT_WORDS.contains(&lower.as_str()) || no_hit_with_reason(&lower) {
         return Given::NoHit;
     }
     if YES_WORDS.contains(&lower.as_str()) {
@@ -310,6 +498,18 @@ pub fn read_value(written: &str) -> Given {
     }
     let bare = bare(written);
     let text = bare.as_str();
+    // An exact value and its decimal together, "3 − 2√10/5 ≈ 1,735": both judged.
+    if let Some((left, right)) = text.rsplit_once('≈')
+        && !left.trim().is_empty()
+        && let (Given::Exact(exact), Given::Decimal { value, figures }) =
+            (read_value(left), read_value(right))
+    {
+        return Given::Both {
+            exact,
+            decimal: value,
+            figures,
+        };
+    }
     if let Some(decimal) = as_decimal(text)
         && let Ok(value) = Exact::parse(&decimal)
     {
@@ -404,8 +604,8 @@ pub fn read_answers(
     known: &[Step],
     t: &Strings,
 ) -> Result<Answers, ProblemError> {
-    let table: BTreeMap<String, Spanned<toml::Value>> = toml::from_str(text)
-        .map_err(|e| answers_error(text, file, e.span(), say(t, "check_error_syntax", &[])))?;
+    let table: BTreeMap<String, Spanned<toml::Value>> =
+        toml::from_str(text).map_err(|e| syntax_error(text, file, e.span(), t))?;
     if table.is_empty() {
         return Err(answers_error(
             text,
@@ -472,7 +672,7 @@ pub fn read_scene_answers(
     }
     let error = |span, message| answers_error(text, file, span, message);
     let mut table: BTreeMap<String, Spanned<toml::Value>> =
-        toml::from_str(text).map_err(|e| error(e.span(), say(t, "check_error_syntax", &[])))?;
+        toml::from_str(text).map_err(|e| syntax_error(text, file, e.span(), t))?;
     let tables: Tables = toml::from_str(text).map_err(|e| {
         error(
             e.span(),
@@ -557,6 +757,23 @@ pub fn read_scene_answers(
     })
 }
 
+/// A TOML syntax error at `span`: what to write, with the line as it should be when the
+/// error is an unquoted decimal comma (`b = -3,75` → `b = "-3,75"`).
+fn syntax_error(text: &str, file: &str, span: Option<Range<usize>>, t: &Strings) -> ProblemError {
+    let line = span.as_ref().and_then(|s| {
+        let start = text[..s.start.min(text.len())]
+            .rfind('\n')
+            .map_or(0, |i| i + 1);
+        let end = text[start..].find('\n').map_or(text.len(), |i| start + i);
+        quote_advice(&text[start..end])
+    });
+    let message = match line {
+        Some(quoted) => say(t, "check_error_decimal_comma", &[("LINE", &quoted)]),
+        None => say(t, "check_error_syntax", &[]),
+    };
+    answers_error(text, file, span, message)
+}
+
 fn answers_error(
     text: &str,
     file: &str,
@@ -568,6 +785,29 @@ fn answers_error(
         place: span.map(|s| Place::of(text, s.start)),
         message,
     }
+}
+
+/// Whether an array's text has a decimal comma TOML read as two numbers: a digit, a
+/// comma and a digit with no space between (`[-0,470, 2,26, 0]`).
+fn decimal_comma_in_array(literal: &str) -> bool {
+    let b = literal.as_bytes();
+    (1..b.len().saturating_sub(1))
+        .any(|i| b[i] == b',' && b[i - 1].is_ascii_digit() && b[i + 1].is_ascii_digit())
+}
+
+/// The advice for an unquoted decimal comma at the start of `line` (`b = -3,75`): the
+/// line as it should be written, `b = "-3,75"`; `None` when the line is not such a value.
+fn quote_advice(line: &str) -> Option<String> {
+    let (name, value) = line.split_once('=')?;
+    let (name, value) = (name.trim(), value.trim());
+    let digits = value.trim_start_matches(['-', '+', '−']);
+    let (int, frac) = digits.split_once(',')?;
+    let numeric = |s: &str| !s.is_empty() && s.chars().all(|c| c.is_ascii_digit());
+    let named = !name.is_empty()
+        && name
+            .chars()
+            .all(|c| c.is_alphanumeric() || c == '_' || c == '.');
+    (named && numeric(int) && numeric(frac)).then(|| format!("{name} = \"{value}\""))
 }
 
 /// The steps of one table of an answers file, each value with its literal from `text`.
@@ -591,7 +831,8 @@ fn read_steps(
         // A vector typed in one string, "(−0,470 ; 2,265 ; 0)": its items, read as typed.
         if let toml::Value::String(one) = v
             && n > 1
-            && let Some(parts) = split_vector(one, n)
+            && let Some(parts) =
+                split_vector(one, n).or_else(|| (n == 3).then(|| split_unit_vectors(one))?)
         {
             return Ok(parts.iter().map(|p| read_value(p)).collect::<Vec<Given>>());
         }
@@ -606,15 +847,15 @@ fn read_steps(
             _ => Vec::new(),
         };
         if items.len() != n {
+            // This step is unreadable, said with what to write; the others are judged.
             let (n, found) = (n.to_string(), items.len().to_string());
-            return Err(error(
-                Some(span.clone()),
-                say(
-                    t,
-                    "check_error_count",
-                    &[("WHAT", what), ("COUNT", &n), ("FOUND", &found)],
-                ),
-            ));
+            let key = if decimal_comma_in_array(&text[span.clone()]) {
+                "check_error_count_comma"
+            } else {
+                "check_error_count"
+            };
+            let sentence = say(t, key, &[("WHAT", what), ("COUNT", &n), ("FOUND", &found)]);
+            return Ok(vec![Given::Malformed(sentence)]);
         }
         let written = literals(&text[span.clone()]);
         let written = (written.len() == n).then_some(written);
@@ -640,13 +881,13 @@ fn read_steps(
         };
         let v = value.get_ref();
         let given = match step {
-            Step::RayObject => {
-                let ray_error = || error(Some(span.clone()), say(t, "check_error_ray_object", &[]));
+            Step::RayObject => 'ray: {
+                let malformed = || vec![Given::Malformed(say(t, "check_error_ray_object", &[]))];
                 let toml::Value::Table(table) = v else {
-                    return Err(ray_error());
+                    break 'ray malformed();
                 };
                 if table.len() != 2 {
-                    return Err(ray_error());
+                    break 'ray malformed();
                 }
                 // The inline table again, with the spans of its two arrays.
                 let spans: Option<BTreeMap<String, BTreeMap<String, Spanned<toml::Value>>>> =
@@ -654,10 +895,10 @@ fn read_steps(
                 let mut g = Vec::new();
                 for part in ["origin", "direction"] {
                     let Some(toml::Value::Array(items)) = table.get(part) else {
-                        return Err(ray_error());
+                        break 'ray malformed();
                     };
                     if items.len() != 3 {
-                        return Err(ray_error());
+                        break 'ray malformed();
                     }
                     let written = spans
                         .as_ref()
@@ -732,6 +973,49 @@ pub(super) fn agrees(given: &Given, value: f64, margin: f64, sig_figs: usize) ->
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_calculators_forms_and_the_slides_unit_vectors() {
+        let exact = |s: &str| Given::Exact(Exact::parse(s).unwrap());
+        assert_eq!(read_value("3-2*10^(1/2)/5"), exact("3 - 2*sqrt(10)/5"));
+        assert_eq!(read_value("10**0.5"), exact("sqrt(10)"));
+        assert_eq!(read_value("(2+3)^0.5"), exact("sqrt(5)"));
+        assert_eq!(read_value("sqrt(4)^½"), exact("sqrt(2)"));
+        // A power that only starts as ½ is not one.
+        assert!(matches!(read_value("2^0.55"), Given::Unreadable(_)));
+        let split = |s: &str| split_unit_vectors(s);
+        assert_eq!(
+            split("7√2/10 i + √2/10 j").unwrap(),
+            ["7√2/10", "√2/10", "0"]
+        );
+        assert_eq!(split("3i + 4j").unwrap(), ["3", "4", "0"]);
+        assert_eq!(split("-i + 2·j − k").unwrap(), ["-1", "2", "-1"]);
+        assert_eq!(
+            split("(1 - 2)k + 1e-3 i").unwrap(),
+            ["1e-3", "0", "(1 - 2)"]
+        );
+        assert_eq!(split("3i + 4i"), None, "an axis twice");
+        assert_eq!(split("pi"), None, "a word ending in i");
+        assert_eq!(split("3 + 4j"), None, "a term without its vector");
+        assert_eq!(
+            read_value("3 − 2√10/5 ≈ 1,735"),
+            Given::Both {
+                exact: Exact::parse("3 - 2*sqrt(10)/5").unwrap(),
+                decimal: Exact::parse("1.735").unwrap(),
+                figures: 4
+            }
+        );
+        for none in ["Ø", "ø", "pas de solution", "aucune (Δ < 0)", "none: Δ < 0"] {
+            assert_eq!(read_value(none), Given::NoHit, "{none}");
+        }
+        // "non" followed by a number is no reason: unreadable, not "none".
+        assert!(matches!(read_value("non 3"), Given::Unreadable(_)));
+        assert_eq!(rgb_function("rgb(67, 34, 13)"), Some([67, 34, 13]));
+        assert_eq!(rgb_function("RGB(1 0 0)"), Some([1, 0, 0]));
+        assert_eq!(rgb_function("rgb(256, 0, 0)"), None);
+        assert_eq!(quote_advice("b = -3,75").as_deref(), Some("b = \"-3,75\""));
+        assert_eq!(quote_advice("b = \"-3,75\""), None);
+    }
 
     #[test]
     fn the_forms_students_type() {

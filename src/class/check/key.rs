@@ -216,7 +216,21 @@ impl KeyValue {
             Given::Exact(x) if (x.to_f64() - self.value).abs() <= self.negligible => Verdict::Right,
             Given::Rgb8(b) if super::answer::rgb8_agrees(*b, self.value) => Verdict::Right,
             Given::Exact(_) | Given::NoHit | Given::Hit | Given::Rgb8(_) => Verdict::Wrong,
-            Given::Unreadable(_) | Given::TooLarge(_) => Verdict::Unreadable,
+            Given::Unreadable(_) | Given::TooLarge(_) | Given::Malformed(_) => Verdict::Unreadable,
+            // Both judged: the worse verdict of the two.
+            Given::Both {
+                exact,
+                decimal,
+                figures,
+            } => self
+                .judge(&Given::Exact(exact.clone()), judging)
+                .max(self.judge(
+                    &Given::Decimal {
+                        value: decimal.clone(),
+                        figures: *figures,
+                    },
+                    judging,
+                )),
             Given::Decimal { value, figures } => {
                 if (value.to_f64() - self.value).abs() <= self.margin {
                     return Verdict::Right;
@@ -302,7 +316,10 @@ impl KeyStep {
     /// Each given number's verdict, and the mistakes that reproduce them when the step is
     /// wrong.
     pub fn judge(&self, given: &[Given], judging: &Judging) -> (Vec<Verdict>, Vec<Mistake>) {
-        let verdicts: Vec<Verdict> = if self.step.is_boolean() {
+        let verdicts: Vec<Verdict> = if given.iter().any(|g| matches!(g, Given::Malformed(_))) {
+            // A step written in a form it cannot have: unreadable as a whole.
+            vec![Verdict::Unreadable; self.values.len().max(1)]
+        } else if self.step.is_boolean() {
             let hit = self.values.first().is_some_and(|v| v.value == 1.0);
             given
                 .iter()

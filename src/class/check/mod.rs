@@ -260,6 +260,10 @@ pub struct StepResult {
     pub unreadable: Vec<String>,
     /// Whether a value was too large to work out or judge within its CPU time.
     pub too_large: bool,
+    /// The step written in a form it cannot have (two numbers for a point): what to
+    /// write, in the run's language. The step is unreadable and the others are judged.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub malformed: Option<String>,
     /// The expected value, as plain exact text per component.
     pub expected: Vec<String>,
     /// The expected value as the report shows it, per component.
@@ -410,6 +414,10 @@ pub fn judge_steps(
                     })
                     .collect(),
                 too_large: given.iter().any(|g| matches!(g, Given::TooLarge(_))),
+                malformed: given.iter().find_map(|g| match g {
+                    Given::Malformed(sentence) => Some(sentence.clone()),
+                    _ => None,
+                }),
                 values,
                 expected: entry.values.iter().map(|v| v.exact_text.clone()).collect(),
                 shown: entry.values.iter().map(|v| v.shown.clone()).collect(),
@@ -496,6 +504,9 @@ impl Report {
             let expected = &step.shown;
             let colon = say("colon");
             let line = match step.verdict {
+                Verdict::Unreadable if step.malformed.is_some() => {
+                    step.malformed.clone().unwrap_or_default()
+                }
                 Verdict::Unreadable => format!(
                     "{} « {} »{colon} {}",
                     say(if step.too_large {
