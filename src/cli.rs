@@ -35,6 +35,9 @@ pub struct Cli {
     /// the processor counts nothing.
     #[arg(long, global = true, value_name = "SECONDS", value_parser = clap::value_parser!(u64).range(1..=86_400))]
     pub time_limit: Option<u64>,
+    /// Say nothing but errors: no "wrote FILE" lines, no notices, no progress bar.
+    #[arg(short, long, global = true)]
+    pub quiet: bool,
 }
 
 impl Command {
@@ -49,6 +52,20 @@ impl Command {
             Command::Check(a) => a.format == ReportFormat::Json,
             _ => false,
         }
+    }
+
+    /// Whether the command writes a document in a language (a correction, a report, a
+    /// page, a class): its messages are then in the document's language.
+    pub fn writes_document(&self) -> bool {
+        matches!(
+            self,
+            Command::Solve(_)
+                | Command::Render(_)
+                | Command::Compare(_)
+                | Command::Check(_)
+                | Command::Exercise(_)
+                | Command::Variants(_)
+        )
     }
 
     /// The language the command line asks for (`--lang`), where the command has one.
@@ -158,18 +175,6 @@ pub enum SchemaName {
 }
 
 impl SchemaName {
-    /// Every output, in the order of docs/schema/.
-    pub const ALL: [SchemaName; 8] = [
-        SchemaName::Solve,
-        SchemaName::Check,
-        SchemaName::Compare,
-        SchemaName::Accuracy,
-        SchemaName::AccuracyRandom,
-        SchemaName::Error,
-        SchemaName::Manifest,
-        SchemaName::Mistakes,
-    ];
-
     /// The name on the command line and of its file in docs/schema/ (`NAME.schema.json`).
     pub fn name(self) -> &'static str {
         match self {

@@ -7,7 +7,7 @@
 //! problem file → [`problem`] (typed, exact: one object and a ray, or a scene of objects,
 //! a ray or a camera, and lights) → [`solve`] (every step, as data: each object, the
 //! camera's ray, the visible hit, its shading, all traced through one prepared world by one
-//! trace) → [`document::view`] and [`document::scene_view`] → a [`document::backend`] and
+//! trace) → the document's view of it (the values each template reads) → a [`document::backend`] and
 //! its template → document, and beside it solution → [`figure`].
 //!
 //! - [`exact`]: exact real numbers (rationals and nested square roots) with exact sign
@@ -38,8 +38,9 @@
 //! [`rng`] is the seeded generator of classes and random accuracy runs; [`status`] the
 //! exit statuses, one for each kind of ending, and [`contract`] the JSON outputs' version and
 //! schemas.
-//! [`cli`] is the command line's definition, for the thin binary; [`lang`] the two
-//! languages and the command line's own messages in them.
+//! [`command_line`] is the command line itself, which the thin binary calls (its definition,
+//! its commands and its progress bar are the crate's own); [`lang`] the two languages and
+//! the command line's own messages in them.
 //!
 //! Conventions, stated once: column vectors (M·v), matrices displayed row by row,
 //! right-handed rotations, angles in degrees in problem files.
@@ -49,8 +50,8 @@ pub mod lang;
 
 pub mod accuracy;
 pub mod class;
-pub mod cli;
-pub mod commands;
+mod cli;
+mod commands;
 pub mod contract;
 pub mod document;
 pub mod exact;
@@ -61,10 +62,25 @@ pub mod interval;
 pub mod limits;
 pub mod output;
 pub mod problem;
-pub mod progress;
+mod progress;
 pub mod rng;
 pub mod solve;
 pub mod status;
 
 pub use exact::{ArithError, Exact, Rational};
+
+/// The `raysteps` command line, as the binary runs it: the arguments parsed, the command
+/// run within its CPU time and memory, and the exit status of its ending ([`status`]).
+/// `allocator` is the binary's global allocator, made by [`command_line_ceiling`]: the
+/// run tells it how much memory the command may use and what to say past it.
+pub fn command_line(allocator: &'static limits::Ceiling) -> std::process::ExitCode {
+    commands::supervise::run(allocator)
+}
+
+/// The memory ceiling the `raysteps` binary installs as its global allocator:
+/// [`limits::MEMORY_CEILING`] bytes, and the sentence it ends with past them until a
+/// command names its own.
+pub const fn command_line_ceiling() -> limits::Ceiling {
+    limits::Ceiling::new(limits::MEMORY_CEILING, commands::MEMORY_OTHER)
+}
 pub use geometry::scalar::Scalar;

@@ -1,5 +1,5 @@
 //! A memory ceiling the process enforces on itself: [`Ceiling`] is a global allocator
-//! that counts the bytes in use and ends the process with a clear message, exit status 2,
+//! that counts the bytes in use and ends the process with a clear message, exit status 3 (a limit),
 //! when a request would pass its limit, instead of letting exact arithmetic on a hostile
 //! problem grow to gigabytes (and the system's out-of-memory killer end it silently).
 //!
@@ -9,6 +9,9 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::io::Write;
 use std::sync::atomic::{AtomicBool, AtomicPtr, AtomicUsize, Ordering};
+
+/// The most memory one command of the `raysteps` binary may use: 1 GiB.
+pub const MEMORY_CEILING: usize = 1 << 30;
 
 /// The system allocator with a ceiling on the bytes in use.
 pub struct Ceiling {

@@ -16,6 +16,20 @@ pub fn enable() {
     ON.store(true, Ordering::Relaxed);
 }
 
+static QUIET: AtomicBool = AtomicBool::new(false);
+
+/// Says nothing but errors for this process (`--quiet`): no bar, and [`is_quiet`] tells
+/// the commands to leave out their "wrote FILE" lines and notices.
+pub fn quiet() {
+    QUIET.store(true, Ordering::Relaxed);
+    ON.store(false, Ordering::Relaxed);
+}
+
+/// Whether the run asked to say nothing but errors.
+pub fn is_quiet() -> bool {
+    QUIET.load(Ordering::Relaxed)
+}
+
 /// The progress of one piece of work of `len` steps; no bar when bars are off or the work
 /// is too short to watch.
 pub struct Progress(Option<ProgressBar>);

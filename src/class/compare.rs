@@ -327,6 +327,7 @@ pub struct Request<'a> {
 pub fn compare(request: Request<'_>) -> Result<Comparison, ReportError> {
     let bad = |message: String| {
         ReportError::Problem(crate::problem::ProblemError {
+            limit: false,
             file: request.file.to_owned(),
             place: None,
             message,
@@ -936,6 +937,7 @@ pub fn image_page(input: &Input, options: &Options) -> Result<String, ReportErro
     use sha2::Digest as _;
     let Input::Scene(scene) = input else {
         return Err(ReportError::Problem(crate::problem::ProblemError {
+            limit: false,
             file: options.file.clone(),
             place: None,
             message: tr!(

@@ -331,6 +331,7 @@ pub fn exercise_page_of(
                     .ok_or_else(|| {
                         let names: Vec<&str> = askable.iter().map(|f| f.step.as_str()).collect();
                         ReportError::Problem(ProblemError {
+                            limit: false,
                             file: "--steps".to_owned(),
                             place: None,
                             message: t

@@ -120,6 +120,7 @@ fn grazes(s: &crate::solve::Solution<Exact>, i: usize) -> bool {
 
 fn error(file: &str, message: String) -> ProblemError {
     ProblemError {
+        limit: false,
         file: file.to_owned(),
         place: None,
         message,
@@ -162,6 +163,7 @@ fn offset_of(text: &str, path: &[Key]) -> Option<usize> {
 /// The error of the placeholder at `path`, placed in the template's text.
 fn error_at(template: &str, file: &str, path: &[Key], message: String) -> ProblemError {
     ProblemError {
+        limit: false,
         file: file.to_owned(),
         place: place_of(template, path),
         message,
@@ -477,6 +479,7 @@ fn check_prose(
                 1 => {}
                 0 => {
                     return Err(ProblemError {
+                        limit: false,
                         file: file.to_owned(),
                         place: place(),
                         message: tr!(
@@ -488,6 +491,7 @@ fn check_prose(
                 }
                 _ => {
                     return Err(ProblemError {
+                        limit: false,
                         file: file.to_owned(),
                         place: place(),
                         message: tr!(
@@ -534,6 +538,7 @@ fn check_prose(
                     .nth(usize::from(p.name.is_some()))
                     .unwrap_or_default();
                 return Err(ProblemError {
+                    limit: false,
                     file: file.to_owned(),
                     place: place_in_text(template, &path, &text, start, written),
                     message: tr!(
@@ -616,6 +621,7 @@ pub fn generate(
             .span()
             .map(|s| crate::problem::Place::of(template, s.start));
         ProblemError {
+            limit: false,
             file: file.to_owned(),
             place,
             message: tr!(
@@ -728,7 +734,7 @@ pub fn generate(
         return Err(error(
             file,
             tr!(
-                "only {count} distinct variants meet the constraints; widen the picks and ranges or ask for fewer",
+                "only {count} distinct {count?variant meets|variants meet} the constraints; widen the picks and ranges or ask for fewer",
                 count = variants.len()
             ),
         ));

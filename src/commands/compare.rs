@@ -65,10 +65,6 @@ pub(super) fn run(args: cli::CompareArgs) -> Result<(), Failure> {
             files.extend(pictures.iter().map(|(n, b)| (n.clone(), b.as_slice())));
             let keep = [scene.as_path(), image.as_path()];
             write_all(dir, &format!("compare {name}"), &files, force, &keep)?;
-            eprintln!(
-                "raysteps: {}",
-                tr!("wrote {path}", path = shown_path(&dir.join(&name)))
-            );
         }
     }
     if comparison.differing == 0 {

@@ -1,7 +1,7 @@
 //! The command line's runs, one file per command: each resolves its arguments once (the
 //! problem read, the language, the precision, the templates, the format's backend), calls
-//! the library, and prints or writes what it made, all or none. The binary (`main.rs`)
-//! only parses the command line, sets the limits from [`work_of`], and prints a failure.
+//! the library, and prints or writes what it made, all or none. [`supervise`] runs one
+//! around it: the command line parsed, the limits set from [`work_of`], a failure printed.
 //!
 //! Failures carry their exit status ([`crate::status`]): bad input or usage, a limit, the
 //! environment, a bug, and for a `check` or `compare` that found something wrong, with no
@@ -36,6 +36,7 @@ mod manual;
 mod render;
 mod schema;
 mod solve;
+pub(crate) mod supervise;
 mod templates;
 mod variants;
 
@@ -181,7 +182,15 @@ pub(crate) fn read_input(path: &Path, what: &str) -> Result<(String, String), Fa
     } else {
         (input::read_text(path), path.display().to_string())
     };
-    let text = text.map_err(|e| bad_input(e.message(&shown, what)))?;
+    let text = text.map_err(|e| {
+        // A file past the size raysteps reads is a limit reached; any other, bad input.
+        let status = if matches!(e, input::InputError::TooLarge(_)) {
+            crate::status::LIMIT
+        } else {
+            crate::status::BAD_INPUT
+        };
+        Failure::new(status, e.message(&shown, what))
+    })?;
     // A problem file's own `lang` writes the rest of the messages, unless the command
     // line chose one.
     if matches!(what, "problem file" | "variants template")
@@ -230,7 +239,7 @@ pub(crate) fn write_all(
         })
         .collect();
     let notify = |notice: &output::Notice| {
-        eprintln!("raysteps: {}", terminal_text(&notice.to_string()));
+        note(&notice.to_string());
     };
     let how = Publish {
         dir,
@@ -239,7 +248,33 @@ pub(crate) fn write_all(
         inputs,
         notify: &notify,
     };
-    output::publish(&how, &files).map_err(|e| Failure::new(e.exit_code(), e.to_string()))
+    output::publish(&how, &files).map_err(|e| Failure::new(e.exit_code(), e.to_string()))?;
+    // What was written, each file named, or counted when there are many (a class).
+    if files.len() <= MAX_NAMED_WRITES {
+        for file in &files {
+            note(&tr!(
+                "wrote {path}",
+                path = shown_path(&dir.join(&file.name))
+            ));
+        }
+    } else {
+        note(&tr!(
+            "wrote {count} files in {dir}",
+            count = files.len(),
+            dir = shown_path(dir)
+        ));
+    }
+    Ok(())
+}
+
+/// The most files a command names one by one as it writes them; more are counted.
+const MAX_NAMED_WRITES: usize = 12;
+
+/// A line for the user on standard error, `raysteps: …`, unless the run is `--quiet`.
+pub(crate) fn note(text: &str) {
+    if !crate::progress::is_quiet() {
+        eprintln!("raysteps: {}", terminal_text(text));
+    }
 }
 
 /// Reads what the problem file named on the command line holds, one object or a scene
@@ -331,7 +366,7 @@ pub static MEMORY_CLASS: &str = "raysteps: the class needs more than 1 GiB of me
     stopped; use a smaller --count, or --no-figure\n";
 pub static MEMORY_CHECK: &str = "raysteps: judging the answers needs more than 1 GiB of memory \
     and was stopped; an answer is too large to judge: write it shorter\n";
-pub static MEMORY_OTHER: &str = "raysteps: the command needs more than 1 GiB of memory and was \
+pub const MEMORY_OTHER: &str = "raysteps: the command needs more than 1 GiB of memory and was \
     stopped; use smaller numbers, or fewer problems\n";
 
 pub static MEMORY_EXACT_FR: &str = "raysteps : le calcul demande plus de 1 Gio de mémoire et a \
@@ -433,7 +468,7 @@ pub fn work_of(command: &Command, time_limit: Option<u64>) -> Work {
             let each = if *no_figure { 100 } else { 500 };
             (
                 base.max(Duration::from_millis(each * u64::from(*count))),
-                tr!("the class of {count} variants", count),
+                tr!("the class of {count} {count?variant|variants}", count),
                 tr!("use a smaller --count, or --no-figure"),
                 memory(&MEMORY_CLASS, &MEMORY_CLASS_FR),
             )

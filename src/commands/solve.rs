@@ -54,11 +54,5 @@ pub(super) fn run(args: cli::SolveArgs) -> Result<(), Failure> {
         force,
         &inputs(file.as_deref()),
     )?;
-    if !document.text {
-        eprintln!(
-            "raysteps: {}",
-            tr!("wrote {path}", path = shown_path(&dir.join(&name)))
-        );
-    }
     Ok(())
 }

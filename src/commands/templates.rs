@@ -33,7 +33,8 @@ pub(super) fn example(args: cli::ExampleArgs) -> Result<(), Failure> {
         None => {
             let names: Vec<&str> = EXAMPLES.iter().map(|(n, _)| *n).collect();
             Err(bad_input(tr!(
-                "no example named \"{name}\"; the examples are {names}",
+                "no example named \"{name}\"{hint}; the examples are {names}",
+                hint = crate::lang::hint(&name, &names),
                 name,
                 names = names.join(", ")
             )))

@@ -1,6 +1,6 @@
 //! From a problem to a finished document, by one pipeline for a one-object problem and a
 //! scene alike ([`pipeline`] over what is [`Worked`]): the precision mode is chosen once
-//! ([`precision`]), the solver runs, a float mode's interval twin decides or not, the solution becomes a view ([`view`]), the figure is drawn and
+//! ([`precision`]), the solver runs, a float mode's interval twin decides or not, the solution becomes a view (`view`, the values the templates read), the figure is drawn and
 //! placed, and the format's backend ([`backend`], one per format) renders the view through
 //! its template ([`templates`]). HTML is the Markdown turned into a page with MathML
 //! ([`html`]), PDF the LaTeX run through pdflatex ([`pdflatex`]); [`escape`] makes the
@@ -11,16 +11,16 @@
 //! templates, catalogues and backends' pieces.
 
 pub mod backend;
-pub mod boxes;
+pub(crate) mod boxes;
 pub mod escape;
 pub mod html;
-pub mod levels;
+pub(crate) mod levels;
 pub mod pdflatex;
 pub mod precision;
 pub mod scene;
-pub mod scene_view;
+pub(crate) mod scene_view;
 pub mod templates;
-pub mod view;
+pub(crate) mod view;
 pub mod warnings;
 
 use std::fmt;
@@ -36,7 +36,8 @@ use crate::solve::{Solution, solve};
 use backend::{Backend, FigurePlace, Job};
 pub use precision::Precision;
 pub use templates::{Strings, Templates, strings, template_files};
-use view::{DisplayPolicy, DocumentView, FigureView, SolutionJson};
+pub use view::DisplayPolicy;
+use view::{DocumentView, FigureView, SolutionJson};
 
 /// The output formats.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -136,6 +137,7 @@ impl ReportError {
     /// The exit status of the command that failed so ([`crate::status`]).
     pub fn exit_code(&self) -> u8 {
         match self {
+            ReportError::Problem(p) if p.limit => crate::status::LIMIT,
             ReportError::Problem(_) | ReportError::Template(_) => crate::status::BAD_INPUT,
             ReportError::Limit(_) => crate::status::LIMIT,
             ReportError::Environment(_) => crate::status::ENVIRONMENT,
@@ -534,6 +536,7 @@ pub fn camera_image_png(input: &Input, options: &Options) -> Result<Vec<u8>, Rep
 
 fn no_camera(options: &Options) -> ReportError {
     ReportError::Problem(ProblemError {
+        limit: false,
         file: options.file.clone(),
         place: None,
         message: tr!(

@@ -163,7 +163,7 @@ pub fn choose_for(
         (precision, None) => match read_in_f64 {
             None => Ok((Precision::Exact, None)),
             // An expression exact arithmetic refused, read in floating point.
-            Some(r) if precision == Precision::Exact => Err(ReportError::Limit(ProblemError {
+            Some(r) if precision == Precision::Exact => Err(ReportError::Limit(ProblemError { limit: false,
                 file: options.file.clone(),
                 place: Some(r.place),
                 message: tr!(
@@ -177,7 +177,7 @@ pub fn choose_for(
                 Some(Fallback::ExactLimits(format!("{}: {}", r.what, r.reason))),
             )),
         },
-        (Precision::Exact, Some((place, e))) => Err(ProblemError {
+        (Precision::Exact, Some((place, e))) => Err(ProblemError { limit: false,
             file: options.file.clone(),
             place: *place,
             message: match &far.f64 {
@@ -298,6 +298,7 @@ pub fn solve_error(problem: &Problem, options: &Options, e: SolveError) -> Repor
             Subject::Problem => problem.ray_place,
         });
     let error = ProblemError {
+        limit: false,
         file: options.file.clone(),
         place,
         message,

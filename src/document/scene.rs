@@ -2,13 +2,13 @@
 //! object's whole correction as a one-object problem's (from `solution.<fmt>`, one section
 //! each), and the visible hit, every t of every object in one ascending table
 //! (`scene.<fmt>`). HTML puts each object's section in a collapsible block
-//! (`scene.html`); LaTeX in an appendix. JSON is [`SceneJson`].
+//! (`scene.html`); LaTeX in an appendix. JSON is `scene_view`'s `SceneJson`.
 //!
 //! It is the scene's side of the one pipeline ([`crate::document::pipeline`], which
 //! chooses the precision for a problem and a scene alike): the scene's solve, its interval
-//! twin's verdict, its view for a backend and its figure; the view's types are [`crate::document::scene_view`]'s,
-//! one object's view is [`DocumentView`]'s, its numbers
-//! [`crate::document::view::DisplayPolicy`]'s.
+//! twin's verdict, its view for a backend and its figure; the view's types are `scene_view`'s,
+//! one object's view is `view`'s `DocumentView`, its numbers
+//! [`crate::document::DisplayPolicy`]'s.
 
 use crate::document::backend::{Backend, Context, SceneJob};
 use crate::document::boxes::{GroupShown, boxes_summary, group_name, group_sections};
@@ -194,6 +194,7 @@ pub fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportErr
             let problem = scene.object_problem(k, placeholder);
             let error = match range {
                 Some((place, message)) => ProblemError {
+                    limit: false,
                     file: options.file.clone(),
                     place: place.or(problem.object.place),
                     message,
@@ -224,6 +225,7 @@ pub fn scene_error(scene: &Scene, options: &Options, e: SceneError) -> ReportErr
                 )
             });
             ReportError::Problem(ProblemError {
+                limit: false,
                 file: options.file.clone(),
                 place: place
                     .or(match &e.error {

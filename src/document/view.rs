@@ -118,6 +118,9 @@ pub struct SolutionJson {
     #[schemars(with = "ShapeKeys")]
     pub details: Named<serde_json::Value>,
     pub hits: Vec<HitView>,
+    /// Whether the ray meets the object at t > 0: the answers file's and check's `hit`.
+    pub hit: bool,
+    /// The index in `hits` of the smallest t > 0.
     pub first_hit: Option<usize>,
     /// What the document warns its reader of ([`crate::document::warnings`]).
     pub warnings: Vec<crate::document::warnings::Warning>,
@@ -191,6 +194,7 @@ impl SolutionJson {
                 .iter()
                 .map(|h| hit_view(h, s.shape.element(h.face)))
                 .collect(),
+            hit: s.first_hit.is_some(),
             first_hit: s.first_hit,
             warnings: Vec::new(),
         }

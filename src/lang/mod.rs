@@ -169,15 +169,88 @@ pub fn translate(message: &'static str, args: &[(&str, &dyn Display)]) -> String
         Lang::En => message,
         Lang::Fr => french().get(message).map_or(message, String::as_str),
     };
+    let lang = current();
     let mut out = text.to_owned();
     for (name, value) in args {
-        out = out.replace(&format!("{{{name}}}"), &value.to_string());
+        let value = value.to_string();
+        out = out.replace(&format!("{{{name}}}"), &value);
+        out = plurals(&out, name, &value, lang);
     }
     out
 }
 
+/// The plural forms of `text` for the value of `name`: `{name?one|many}` is `one` when the
+/// number takes the singular in `lang` (1 in English; 0 and 1 in French), else `many` (a
+/// value that is no integer takes `many`).
+fn plurals(text: &str, name: &str, value: &str, lang: Lang) -> String {
+    let open = format!("{{{name}?");
+    let singular = value.parse::<u64>().is_ok_and(|n| match lang {
+        Lang::En => n == 1,
+        Lang::Fr => n <= 1,
+    });
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = rest.find(&open) {
+        let after = &rest[at + open.len()..];
+        let Some(close) = after.find('}') else {
+            break;
+        };
+        let (one, many) = after[..close]
+            .split_once('|')
+            .unwrap_or((&after[..close], ""));
+        out.push_str(&rest[..at]);
+        out.push_str(if singular { one } else { many });
+        rest = &after[close + 1..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The candidate a misspelt `word` most likely meant, for a "did you mean" hint: the
+/// nearest by edits (an insertion, a deletion, a change or two neighbours swapped), when it
+/// is within a third of the word's length (at least one edit), case aside.
+pub fn did_you_mean<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
+    let word: Vec<char> = word.to_lowercase().chars().collect();
+    let limit = (word.len() / 3).max(1);
+    candidates
+        .iter()
+        .map(|c| {
+            (
+                edits(&word, &c.to_lowercase().chars().collect::<Vec<_>>()),
+                *c,
+            )
+        })
+        .filter(|(d, _)| *d <= limit)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, c)| c)
+}
+
+/// The optimal string alignment distance between `a` and `b`.
+fn edits(a: &[char], b: &[char]) -> usize {
+    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = i;
+    }
+    for (j, cell) in d[0].iter_mut().enumerate() {
+        *cell = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            d[i][j] = (d[i - 1][j] + 1)
+                .min(d[i][j - 1] + 1)
+                .min(d[i - 1][j - 1] + cost);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                d[i][j] = d[i][j].min(d[i - 2][j - 2] + 1);
+            }
+        }
+    }
+    d[a.len()][b.len()]
+}
+
 /// A message in the thread's language: `tr!("the {what} is empty", what)` or
-/// `tr!("found {count}", count = items.len())`.
+/// `tr!("found {count}", count = items.len())`; `{count?vertex|vertices}` is the word
+/// the number takes in the message's language.
 #[macro_export]
 macro_rules! tr {
     (@value $name:ident $value:expr) => {
@@ -200,6 +273,13 @@ macro_rules! tr {
     };
 }
 
+/// " (did you mean `name`?)" in the thread's language, when a candidate is near `word`;
+/// nothing otherwise.
+pub fn hint(word: &str, candidates: &[&str]) -> String {
+    did_you_mean(word, candidates)
+        .map_or_else(String::new, |name| tr!(" (did you mean `{name}`?)", name))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -213,5 +293,17 @@ mod tests {
             }
         }
         assert_eq!(decode(0).lang, Lang::En);
+    }
+
+    #[test]
+    fn a_misspelt_word_meets_the_word_it_meant() {
+        let keys = ["origin", "direction", "ray", "scale", "rotate", "translate"];
+        assert_eq!(did_you_mean("orign", &keys), Some("origin"));
+        assert_eq!(did_you_mean("rya", &keys), Some("ray"));
+        assert_eq!(did_you_mean("Scale", &keys), Some("scale"));
+        assert_eq!(did_you_mean("rotaet", &keys), Some("rotate"));
+        assert_eq!(did_you_mean("colour", &keys), None);
+        // A short word is one edit from many: only one edit is allowed.
+        assert_eq!(did_you_mean("xy", &keys), None);
     }
 }

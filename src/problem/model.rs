@@ -34,6 +34,20 @@ pub struct ProblemError {
     pub file: String,
     pub place: Option<Place>,
     pub message: String,
+    /// The file asks for more than raysteps works (objects, lights, triangles, nesting):
+    /// a limit reached (exit 3), not bad input.
+    pub limit: bool,
+}
+
+impl ProblemError {
+    /// The same refusal, as a limit reached (exit 3): the file asks for more than raysteps
+    /// works.
+    pub fn as_limit(self) -> ProblemError {
+        ProblemError {
+            limit: true,
+            ..self
+        }
+    }
 }
 
 impl fmt::Display for ProblemError {

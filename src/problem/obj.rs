@@ -119,6 +119,7 @@ fn quoted(word: &str) -> String {
 pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, ProblemError> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let error = |line: usize, column: usize, message: String| ProblemError {
+        limit: false,
         file: shown.to_owned(),
         place: Some(Place { line, column }),
         message,
@@ -215,7 +216,7 @@ pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, Problem
                                 MAX_POINTS
                             )
                         },
-                    ));
+                    ).as_limit());
                 }
                 list.push(point);
             }
@@ -268,13 +269,13 @@ pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, Problem
                                         column,
                                         if what == "vertex" {
                                             tr!(
-                                                "vertex index {i} is out of range: {count} vertices are read so far",
+                                                "vertex index {i} is out of range: {count} {count?vertex is|vertices are} read so far",
                                                 i,
                                                 count
                                             )
                                         } else {
                                             tr!(
-                                                "normal index {i} is out of range: {count} normals are read so far",
+                                                "normal index {i} is out of range: {count} {count?normal is|normals are} read so far",
                                                 i,
                                                 count
                                             )
@@ -298,7 +299,7 @@ pub fn read_obj(text: &str, file: &str, shown: &str) -> Result<MeshData, Problem
                             "the model has more than {MAX_TRIANGLES} triangles, the most raysteps reads; give a simpler model",
                             MAX_TRIANGLES
                         ),
-                    ));
+                    ).as_limit());
                 }
                 // A face is smooth when every corner gives a normal, flat otherwise; one
                 // giving normals at some corners only is read flat, and the document says so.

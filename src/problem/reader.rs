@@ -106,6 +106,7 @@ impl<'a> Reader<'a> {
 
     pub(super) fn error(&self, span: Option<Range<usize>>, message: &str) -> ProblemError {
         ProblemError {
+            limit: false,
             file: self.file.to_owned(),
             place: span.map(|s| self.place(&s)),
             message: message.to_owned(),
@@ -301,13 +302,13 @@ impl<'a> Reader<'a> {
     ) -> Result<AnyShape, ProblemError> {
         let names = || {
             let names: Vec<String> = SHAPES.iter().map(|e| format!("\"{}\"", e.name)).collect();
-            names.join(" or ")
+            names.join(", ")
         };
         let Some(name) = &object.shape else {
             return Err(self.at(
                 table,
                 &tr!(
-                    "missing field `shape`; give shape = {names}",
+                    "missing field `shape`; give the shape, one of {names} (shape = \"sphere\")",
                     names = names()
                 ),
             ));
@@ -316,8 +317,12 @@ impl<'a> Reader<'a> {
             return Err(self.at(
                 &name.span(),
                 &tr!(
-                    "unknown shape \"{name}\"; use {names}",
+                    "unknown shape \"{name}\"{hint}; use one of {names}",
                     name = name.get_ref(),
+                    hint = crate::lang::hint(
+                        name.get_ref(),
+                        &SHAPES.iter().map(|e| e.name).collect::<Vec<_>>()
+                    ),
                     names = names()
                 ),
             ));
@@ -328,6 +333,7 @@ impl<'a> Reader<'a> {
             shape: name.span(),
         };
         let shape = entry.read(&mut params).map_err(|e| ProblemError {
+            limit: false,
             file: e.file.unwrap_or_else(|| self.file.to_owned()),
             place: e.at.map(|(line, column)| Place { line, column }),
             message: e.message,
@@ -345,8 +351,9 @@ impl<'a> Reader<'a> {
                     let mut keys = vec!["shape", "scale", "rotate", "translate", "transform"];
                     keys.extend(entry.keys);
                     tr!(
-                        "unknown field `{key_name}`; the keys of the {shape} are {keys}",
+                        "unknown field `{key_name}`{hint}; the keys of the {shape} are {keys}",
                         key_name,
+                        hint = crate::lang::hint(key_name, &keys),
                         shape = entry.name,
                         keys = keys.join(", ")
                     )
@@ -394,7 +401,7 @@ impl<'a> Reader<'a> {
                     return Err(self.at(
                         &objects[MAX_OBJECTS].span(),
                         &tr!("a scene holds at most {MAX_OBJECTS} objects, each worked in full; split it into several problems", MAX_OBJECTS),
-                    ));
+                    ).as_limit());
                 }
                 let models = match raw_models {
                     Some(models) => models
@@ -472,13 +479,15 @@ impl<'a> Reader<'a> {
                     ));
                 }
                 if lights.len() > MAX_LIGHTS {
-                    return Err(self.at(
-                        &lights[MAX_LIGHTS].span(),
-                        &tr!(
-                            "a scene holds at most {MAX_LIGHTS} lights; remove some",
-                            MAX_LIGHTS
-                        ),
-                    ));
+                    return Err(self
+                        .at(
+                            &lights[MAX_LIGHTS].span(),
+                            &tr!(
+                                "a scene holds at most {MAX_LIGHTS} lights; remove some",
+                                MAX_LIGHTS
+                            ),
+                        )
+                        .as_limit());
                 }
                 lights
                     .iter()
@@ -932,6 +941,7 @@ impl Problem {
         match Input::from_toml(text, file)? {
             Input::Problem(p) => Ok(*p),
             Input::Scene(_) => Err(ProblemError {
+                limit: false,
                 file: file.to_owned(),
                 place: None,
                 message: tr!(
@@ -948,6 +958,11 @@ impl Input {
         let reader = Reader::new(text, file);
         let raw: RawProblem = toml::from_str(text).map_err(|e| {
             let message = e.message().trim_end().trim_end_matches('.').to_owned();
+            // serde's own "unknown field `x`, expected one of …" in the run's language,
+            // with the key it most likely meant.
+            if let Some(said) = unknown_named(&message) {
+                return reader.error(e.span(), &said);
+            }
             // TOML's own floats stop at f64's range; raysteps reads any number exactly
             // from a string.
             let help = if message.contains("overflowed") {
@@ -959,6 +974,41 @@ impl Input {
         })?;
         reader.input(raw)
     }
+}
+
+/// serde's "unknown field `x`, expected one of `a`, `b`" (or "expected `a` or `b`", or
+/// "unknown variant …") said in the run's language, with the name it most likely meant.
+fn unknown_named(message: &str) -> Option<String> {
+    let (field, rest) = message
+        .strip_prefix("unknown field `")
+        .map(|r| (true, r))
+        .or_else(|| {
+            message
+                .strip_prefix("unknown variant `")
+                .map(|r| (false, r))
+        })?;
+    let (word, expected) = rest.split_once('`')?;
+    let names: Vec<&str> = expected.split('`').skip(1).step_by(2).collect();
+    if names.is_empty() {
+        return None;
+    }
+    let hint = crate::lang::hint(word, &names);
+    let list = names.join(", ");
+    Some(if field {
+        tr!(
+            "unknown key `{key}`{hint}; the keys here are {keys}",
+            key = word,
+            hint,
+            keys = list
+        )
+    } else {
+        tr!(
+            "unknown value `{value}`{hint}; the values here are {values}",
+            value = word,
+            hint,
+            values = list
+        )
+    })
 }
 
 /// The keys of the `[object]` table left for the shape, which takes those it reads.
@@ -1193,7 +1243,7 @@ impl Reader<'_> {
                     "groups are nested more than {MAX_NESTING} levels deep here; flatten the scene",
                     MAX_NESTING
                 ),
-            ));
+            ).as_limit());
         }
         let is_group = raw
             .get_ref()
@@ -1294,6 +1344,7 @@ impl Reader<'_> {
         // The limits are checked as the tree grows, before the work they bound: a model
         // placed ten times in each of eight levels stops at its 33rd object, not after 10⁸.
         let refuse = |place: Option<Place>, message: String| ProblemError {
+            limit: false,
             file: self.file.to_owned(),
             place,
             message,
@@ -1307,7 +1358,7 @@ impl Reader<'_> {
                             "the scene's groups and models place more than {MAX_OBJECTS} objects, and a scene holds at most {MAX_OBJECTS}, each worked in full; place fewer instances, or split the scene into several problems",
                             MAX_OBJECTS
                         ),
-                    ));
+                    ).as_limit());
                 }
                 let mut read = (**read).clone();
                 tree.own_steps.push(read.object.transform.len());
@@ -1336,7 +1387,7 @@ impl Reader<'_> {
                             "groups are nested more than {MAX_NESTING} levels deep here, counting the levels of the models placed; flatten the scene",
                             MAX_NESTING
                         ),
-                    ));
+                    ).as_limit());
                 }
                 if tree.groups.len() >= MAX_GROUPS {
                     return Err(refuse(
@@ -1345,7 +1396,7 @@ impl Reader<'_> {
                             "the scene's groups and models make more than {MAX_GROUPS} groups, the most raysteps works; place fewer instances, or split the scene",
                             MAX_GROUPS
                         ),
-                    ));
+                    ).as_limit());
                 }
                 let index = tree.groups.len();
                 let mut transform = transform.clone();

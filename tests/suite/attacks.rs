@@ -17,6 +17,11 @@ fn raysteps(args: &[&str]) -> Output {
         .unwrap()
 }
 
+/// `raysteps` with its messages in English (`common::english`).
+fn raysteps_en(args: &[&str]) -> Output {
+    raysteps(&crate::common::english(args))
+}
+
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
@@ -68,14 +73,14 @@ fn an_answer_cannot_rewrite_the_verdicts_on_the_teachers_terminal() {
 fn a_file_name_with_escapes_is_shown_visibly_wherever_it_is_printed() {
     let dir = tempfile::tempdir().unwrap();
     let name = dir.path().join("out\u{1b}]0;owned\u{7}\u{202e}");
-    let o = raysteps(&["solve", "--format", "pdf", "-o", name.to_str().unwrap()]);
+    let o = raysteps_en(&["solve", "--format", "pdf", "-o", name.to_str().unwrap()]);
     if common::tool("pdflatex") {
         assert!(o.status.success(), "{}", stderr(&o));
         assert!(stderr(&o).contains("wrote"), "{}", stderr(&o));
     }
     assert_eq!(acts_on_a_terminal(&stderr(&o)), None, "{:?}", stderr(&o));
     let template = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/variants-template.toml");
-    let o = raysteps(&[
+    let o = raysteps_en(&[
         "variants",
         template.to_str().unwrap(),
         "--count",
@@ -234,7 +239,7 @@ fn a_catalogue_sentence_reaches_latex_as_text_and_a_template_reads_no_file() {
     );
     std::fs::write(&solution, text).unwrap();
     let out = dir.path().join("out");
-    let o = raysteps(&[
+    let o = raysteps_en(&[
         "solve",
         "--format",
         "pdf",
@@ -518,7 +523,7 @@ fn a_stop_for_time_names_what_ran_out_and_what_helps() {
     let dir = tempfile::tempdir().unwrap();
     let template = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/variants-template.toml");
     // A class given one second of CPU time: far less than 300 variants with figures take.
-    let o = raysteps(&[
+    let o = raysteps_en(&[
         "variants",
         template.to_str().unwrap(),
         "--count",
@@ -575,13 +580,13 @@ fn every_figure_size_the_command_line_accepts_is_drawn() {
 #[test]
 fn a_number_past_f64_in_a_file_says_how_to_write_it() {
     let dir = tempfile::tempdir().unwrap();
-    let text = String::from_utf8(raysteps(&["example"]).stdout)
+    let text = String::from_utf8(raysteps_en(&["example"]).stdout)
         .unwrap()
         .replace("origin = [3, 4, 0]", "origin = [1e309, 4, 0]");
     assert!(text.contains("1e309"));
     let path = dir.path().join("big.toml");
     std::fs::write(&path, &text).unwrap();
-    let o = raysteps(&["solve", path.to_str().unwrap()]);
+    let o = raysteps_en(&["solve", path.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr(&o).contains("written as a string, such as \"1e309\""),
@@ -590,7 +595,7 @@ fn a_number_past_f64_in_a_file_says_how_to_write_it() {
     );
     // Written so, it is solved exactly; in f64 it is outside the range, and said so.
     std::fs::write(&path, text.replace("[1e309,", "[\"1e309\",")).unwrap();
-    let o = raysteps(&["solve", path.to_str().unwrap(), "--format", "json"]);
+    let o = raysteps_en(&["solve", path.to_str().unwrap(), "--format", "json"]);
     assert!(o.status.success(), "{}", stderr(&o));
     // The example asks for French: its messages are French.
     let o = raysteps(&["solve", path.to_str().unwrap(), "--precision", "f64"]);
@@ -620,7 +625,7 @@ fn a_number_past_a_float_range_is_named_and_the_advice_works() {
         path.to_str().unwrap().to_owned()
     };
     let solve = |path: &str, precision: &str| {
-        raysteps(&["solve", path, "--precision", precision, "--format", "json"])
+        raysteps_en(&["solve", path, "--precision", precision, "--format", "json"])
     };
     // 37° has no exact form and 10^400 is past f64: neither mode is advised.
     let both = problem("both.toml", "37", "[3, 2, 1]", "\"10^400\"");
@@ -654,7 +659,7 @@ fn a_number_past_a_float_range_is_named_and_the_advice_works() {
     assert!(solve(&exact, "exact").status.success());
     // render takes no --precision: it never advises one.
     let png = dir.path().join("figure.png");
-    let o = raysteps(&["render", &exact, "-o", png.to_str().unwrap()]);
+    let o = raysteps_en(&["render", &exact, "-o", png.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
     assert!(
@@ -694,7 +699,7 @@ fn an_expression_past_exact_arithmetic_is_read_in_f64() {
     // The same sum in f64, left to right, independently.
     let expected = primes.iter().map(|&p| f64::sqrt(p as f64)).sum::<f64>() - 73.0;
     for precision in ["auto", "f64"] {
-        let o = raysteps(&[
+        let o = raysteps_en(&[
             "solve",
             path,
             "--precision",
@@ -721,7 +726,7 @@ fn an_expression_past_exact_arithmetic_is_read_in_f64() {
         });
         assert_eq!(warned, precision == "auto", "{}", json["warnings"]);
     }
-    let o = raysteps(&["solve", path, "--precision", "exact"]);
+    let o = raysteps_en(&["solve", path, "--precision", "exact"]);
     // Past exact arithmetic's limits: a limit, status 3.
     assert_eq!(o.status.code(), Some(3));
     let e = stderr(&o);
@@ -733,7 +738,7 @@ fn an_expression_past_exact_arithmetic_is_read_in_f64() {
     // check judges against exact numbers: it says it cannot.
     let answers = dir.path().join("answers.toml");
     std::fs::write(&answers, "t = 1\n").unwrap();
-    let o = raysteps(&["check", path, answers.to_str().unwrap(), "--lang", "en"]);
+    let o = raysteps_en(&["check", path, answers.to_str().unwrap(), "--lang", "en"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr(&o).contains("this command works in exact arithmetic"),

@@ -24,6 +24,11 @@ fn raysteps(args: &[&str], stdin: Option<&str>) -> Output {
     child.wait_with_output().unwrap()
 }
 
+/// `raysteps` with its messages in English (`common::english`).
+fn raysteps_en(args: &[&str], stdin: Option<&str>) -> Output {
+    raysteps(&crate::common::english(args), stdin)
+}
+
 fn stdout(o: &Output) -> String {
     String::from_utf8(o.stdout.clone()).unwrap()
 }
@@ -179,7 +184,7 @@ fn an_angle_without_exact_form_falls_back_to_f64_with_a_note() {
         "{md}"
     );
     assert!(!md.contains("has no exact"), "{md}");
-    let exact = raysteps(
+    let exact = raysteps_en(
         &["solve", &fixture("angle-37.toml"), "--precision", "exact"],
         None,
     );
@@ -269,7 +274,7 @@ fn bad_problem_files_name_the_place() {
         ),
     ];
     for (file, expected) in cases {
-        let o = raysteps(&["solve", &fixture(file)], None);
+        let o = raysteps_en(&["solve", &fixture(file)], None);
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{file}: {err}");
         assert!(err.contains(expected), "{file}: {err}");
@@ -281,15 +286,20 @@ fn bad_problem_files_name_the_place() {
 
 #[test]
 fn missing_files_and_usage_errors_exit_2() {
-    let o = raysteps(&["solve", "no/such/problem.toml"], None);
+    let o = raysteps_en(&["solve", "no/such/problem.toml"], None);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("no/such/problem.toml: cannot read the problem file"));
     assert_eq!(
-        raysteps(&["solve", "--format", "pdfx"], None).status.code(),
+        raysteps_en(&["solve", "--format", "pdfx"], None)
+            .status
+            .code(),
         Some(2)
     );
-    assert_eq!(raysteps(&["example", "nope"], None).status.code(), Some(2));
-    assert_eq!(raysteps(&["--help"], None).status.code(), Some(0));
+    assert_eq!(
+        raysteps_en(&["example", "nope"], None).status.code(),
+        Some(2)
+    );
+    assert_eq!(raysteps_en(&["--help"], None).status.code(), Some(0));
 }
 
 #[test]
@@ -390,7 +400,7 @@ fn check_exits_0_when_right_and_1_when_wrong() {
 
 #[test]
 fn a_scene_is_solved_and_its_camera_image_rendered_from_the_command_line() {
-    let camera = raysteps(&["example", "camera"], None);
+    let camera = raysteps_en(&["example", "camera"], None);
     let camera = stdout(&camera);
     let md = raysteps(
         &["solve", "-", "--no-figure", "--lang", "en"],
@@ -412,9 +422,9 @@ fn a_scene_is_solved_and_its_camera_image_rendered_from_the_command_line() {
     );
     assert!(std::fs::read(&png).unwrap().starts_with(b"\x89PNG"));
     // A file without a camera: exit 2, one sentence, nothing written.
-    let scene = stdout(&raysteps(&["example", "scene"], None));
+    let scene = stdout(&raysteps_en(&["example", "scene"], None));
     let none = dir.path().join("none.png");
-    let out = raysteps(
+    let out = raysteps_en(
         &["render", "-", "--camera", "-o", none.to_str().unwrap()],
         Some(&scene),
     );

@@ -751,6 +751,11 @@ fn run(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
+/// `run` with its messages in English (`common::english`).
+fn run_en(args: &[&str]) -> std::process::Output {
+    run(&crate::common::english(args))
+}
+
 #[test]
 fn compare_from_the_command_line() {
     let dir = tempfile::tempdir().unwrap();
@@ -758,7 +763,7 @@ fn compare_from_the_command_line() {
     let world = matte();
     std::fs::write(path("scene.toml"), world.toml()).unwrap();
     // raysteps' own image, as PPM: the same, exit 0.
-    let o = run(&[
+    let o = run_en(&[
         "render",
         "--camera",
         &path("scene.toml"),
@@ -766,7 +771,7 @@ fn compare_from_the_command_line() {
         &path("mine.ppm"),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let o = run(&[
+    let o = run_en(&[
         "compare",
         &path("scene.toml"),
         &path("mine.ppm"),
@@ -786,7 +791,7 @@ fn compare_from_the_command_line() {
         ..Student::default()
     };
     std::fs::write(path("student.png"), world.render(flipped).to_png()).unwrap();
-    let o = run(&[
+    let o = run_en(&[
         "compare",
         &path("scene.toml"),
         &path("student.png"),
@@ -810,7 +815,7 @@ fn compare_from_the_command_line() {
     for key in ["differing", "classes", "max_difference", "mean_difference"] {
         assert!(!v[key].is_null(), "{key}");
     }
-    let o = run(&[
+    let o = run_en(&[
         "compare",
         &path("scene.toml"),
         &path("student.png"),
@@ -825,7 +830,7 @@ fn compare_from_the_command_line() {
     // One page: the worked pixel's correction is a part of it, not a page of its own.
     assert_eq!(html.matches("<!DOCTYPE").count(), 1);
     assert_eq!(html.matches("<title>").count(), 1);
-    let o = run(&[
+    let o = run_en(&[
         "compare",
         &path("scene.toml"),
         &path("student.png"),
@@ -842,7 +847,7 @@ fn compare_from_the_command_line() {
     }
     // A second student's report in the same folder keeps the first one's files.
     std::fs::copy(path("student.png"), path("other.png")).unwrap();
-    let o = run(&[
+    let o = run_en(&[
         "compare",
         &path("scene.toml"),
         &path("other.png"),
@@ -879,7 +884,7 @@ fn compare_from_the_command_line() {
     ];
     for (name, bytes, says) in bad {
         std::fs::write(path(name), bytes).unwrap();
-        let o = run(&["compare", &path("scene.toml"), &path(name)]);
+        let o = run_en(&["compare", &path("scene.toml"), &path(name)]);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{name}: {err}");
         assert!(err.contains(name) && err.contains(says), "{name}: {err}");

@@ -191,7 +191,14 @@ fn asked_for_json_an_error_is_json_on_standard_output() {
         "[object]\nshape = \"sphere\"\n[ray]\norigin = [0, 0, 0]\ndirection = [0, 0, 0]\n",
     )
     .unwrap();
-    let o = run(&["solve", bad.to_str().unwrap(), "--format", "json"]);
+    let o = run(&[
+        "solve",
+        bad.to_str().unwrap(),
+        "--format",
+        "json",
+        "--lang",
+        "en",
+    ]);
     assert_eq!(o.status.code(), Some(2));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["schema_version"], 1);
@@ -240,4 +247,209 @@ fn asked_for_json_an_error_is_json_on_standard_output() {
     // Not asked for JSON: nothing on standard output.
     let o = run(&["solve", bad.to_str().unwrap()]);
     assert!(o.stdout.is_empty());
+}
+
+/// A scene of `n` spheres in a row, each met by nothing in particular.
+fn spheres(n: usize) -> String {
+    let mut text = String::from("[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n");
+    for k in 0..n {
+        text += &format!(
+            "[[objects]]\nshape = \"sphere\"\ntranslate = [{}, 0, 0]\n",
+            3 * k
+        );
+    }
+    text
+}
+
+#[test]
+fn a_file_past_what_raysteps_works_is_a_limit_not_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    // 33 objects, one past the 32 a scene holds: exit 3, at the 33rd object's line, and
+    // JSON says "limit".
+    let many = dir.path().join("many.toml");
+    std::fs::write(&many, spheres(33)).unwrap();
+    let o = run(&["solve", many.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(
+        o.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["error"]["kind"], "limit");
+    // The 33rd [[objects]] header is line 4 + 3·32 = 100.
+    assert_eq!(v["error"]["line"], 100, "{v}");
+    // 32 are worked.
+    let enough = dir.path().join("enough.toml");
+    std::fs::write(&enough, spheres(32)).unwrap();
+    let o = run(&["solve", enough.to_str().unwrap(), "--precision", "f64"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    // A file past 1 MiB: a limit too.
+    let big = dir.path().join("big.toml");
+    std::fs::write(&big, format!("# {}\n", "x".repeat(1 << 20))).unwrap();
+    let o = run(&["solve", big.to_str().unwrap()]);
+    assert_eq!(
+        o.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+#[test]
+fn every_file_written_is_said_unless_quiet() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let o = run(&["solve", "-o", out.to_str().unwrap(), "--lang", "en"]);
+    assert!(o.status.success());
+    let said = String::from_utf8_lossy(&o.stderr);
+    for name in ["situation-a.md", "situation-a.png"] {
+        assert!(
+            said.lines()
+                .any(|l| l.starts_with("raysteps: wrote ") && l.ends_with(name)),
+            "{said}"
+        );
+    }
+    let figure = dir.path().join("figure.png");
+    let o = run(&["render", "-o", figure.to_str().unwrap(), "--lang", "en"]);
+    assert!(o.status.success());
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("wrote "),
+        "{o:?}"
+    );
+    // A single file has no manifest beside it.
+    assert!(!dir.path().join(".raysteps-manifest.json").exists());
+    // --quiet: nothing on standard error, the same files.
+    let quiet = dir.path().join("quiet");
+    let o = run(&["-q", "solve", "-o", quiet.to_str().unwrap()]);
+    assert!(o.status.success());
+    assert!(
+        o.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(quiet.join("situation-a.md").exists());
+    // Errors are still said.
+    let o = run(&["--quiet", "solve", "/no/such/file.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!o.stderr.is_empty());
+}
+
+#[test]
+fn a_misspelt_key_shape_step_or_example_is_met_with_what_it_meant() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = |name: &str, text: &str| {
+        let path = dir.path().join(name);
+        std::fs::write(&path, text).unwrap();
+        path.display().to_string()
+    };
+    let cases = [
+        (
+            file(
+                "rya.toml",
+                "[object]\nshape = \"sphere\"\n[rya]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+            ),
+            "rya.toml:3:2: unknown key `rya` (did you mean `ray`?)",
+        ),
+        (
+            file(
+                "orign.toml",
+                "[object]\nshape = \"sphere\"\n[ray]\norign = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+            ),
+            "orign.toml:4:1: unknown key `orign` (did you mean `origin`?); the keys here are origin, direction",
+        ),
+        (
+            file(
+                "spher.toml",
+                "[object]\nshape = \"spher\"\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+            ),
+            "spher.toml:2:9: unknown shape \"spher\" (did you mean `sphere`?)",
+        ),
+        (
+            file(
+                "scal.toml",
+                "[object]\nshape = \"sphere\"\nscal = [1, 2, 3]\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+            ),
+            "scal.toml:3:1: unknown field `scal` (did you mean `scale`?)",
+        ),
+    ];
+    for (path, said) in &cases {
+        let o = run(&["solve", path, "--lang", "en"]);
+        assert_eq!(o.status.code(), Some(2));
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert!(stderr.contains(said), "{stderr}");
+    }
+    let answers = file("answers.toml", "tt = 1\n");
+    let situation_a = root().join("examples/situation-a.toml");
+    let o = run(&[
+        "check",
+        situation_a.to_str().unwrap(),
+        &answers,
+        "--lang",
+        "en",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("unknown step `tt` (did you mean `t`?)"),
+        "{o:?}"
+    );
+    let o = run(&["example", "situation"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("`situation-a`"),
+        "{o:?}"
+    );
+    // And nothing is suggested when nothing is near.
+    let far = file(
+        "far.toml",
+        "[object]\nshape = \"teapot\"\n[ray]\norigin = [0, 0, -5]\ndirection = [0, 0, 1]\n",
+    );
+    let o = run(&["solve", &far, "--lang", "en"]);
+    assert!(
+        !String::from_utf8_lossy(&o.stderr).contains("did you mean"),
+        "{o:?}"
+    );
+}
+
+#[test]
+fn a_run_speaks_its_documents_language_and_counts_in_it() {
+    // No --lang, no lang in the file, an English locale: the correction is French, and so
+    // is the error.
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(
+        &bad,
+        "[object]\nshape = \"sphere\"\n[ray]\norigin = [0, 0]\ndirection = [0, 0, 1]\n",
+    )
+    .unwrap();
+    let o = raysteps_command()
+        .args(["solve", bad.to_str().unwrap()])
+        .env("LC_ALL", "en_US.UTF-8")
+        .output()
+        .unwrap();
+    let said = String::from_utf8_lossy(&o.stderr);
+    // origin needs 3 numbers and has 2: French, and "2 trouvés" in the plural.
+    assert!(said.contains("2 trouvés"), "{said}");
+    // One number found: the singular in French ("1 trouvé"), and in English "found 1".
+    std::fs::write(
+        &bad,
+        "[object]\nshape = \"sphere\"\n[ray]\norigin = [0]\ndirection = [0, 0, 1]\n",
+    )
+    .unwrap();
+    let o = run(&["solve", bad.to_str().unwrap()]);
+    let said = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        said.contains("1 trouvé") && !said.contains("1 trouvés"),
+        "{said}"
+    );
+    let o = run(&["solve", bad.to_str().unwrap(), "--lang", "en"]);
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("found 1"),
+        "{o:?}"
+    );
 }

@@ -175,7 +175,7 @@ fn the_title_cannot_inject_html() {
 /// exact forms included. Expected strings written by hand.
 #[test]
 fn numbers_keep_their_significant_figures() {
-    use raysteps::document::view::DisplayPolicy;
+    use raysteps::document::DisplayPolicy;
     use raysteps::exact::Exact;
     let fr = DisplayPolicy::for_lang(Lang::Fr);
     let en = DisplayPolicy::for_lang(Lang::En);

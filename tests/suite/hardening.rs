@@ -14,6 +14,11 @@ fn raysteps(args: &[&str]) -> Output {
         .unwrap()
 }
 
+/// `raysteps` with its messages in English (`common::english`).
+fn raysteps_en(args: &[&str]) -> Output {
+    raysteps(&crate::common::english(args))
+}
+
 fn fixture(dir: &str, name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests")
@@ -24,18 +29,29 @@ fn fixture(dir: &str, name: &str) -> PathBuf {
 /// The exit status of a refusal that says `err`: 3 for a limit of exact arithmetic (the
 /// message says a number is too large for it), 2 for any other bad input.
 fn refusal_status(err: &str) -> Option<i32> {
-    Some(if err.contains("too large for exact arithmetic") {
+    // A limit (exact arithmetic's, a file's size, a scene's objects, lights or nesting, a
+    // model's size) is 3; any other refusal 2.
+    let limit = [
+        "too large for exact arithmetic",
+        "larger than 1024 KiB",
+        "a scene holds at most",
+        "nested more than",
+        "the most raysteps reads",
+        "the most raysteps works",
+        "place more than",
+    ];
+    Some(if limit.iter().any(|l| err.contains(l)) {
         3
     } else {
         2
     })
 }
 
-/// Solves `file` into a fresh folder and checks the refusal: status 2 (3 past exact
-/// arithmetic's limits), one line naming the file and `expected`, nothing written.
+/// Solves `file` into a fresh folder and checks the refusal: status 2 (3 for a limit),
+/// one line naming the file and `expected`, nothing written.
 fn refused(file: &Path, expected: &str) {
     let out = tempfile::tempdir().unwrap();
-    let o = raysteps(&[
+    let o = raysteps_en(&[
         "solve",
         file.to_str().unwrap(),
         "-o",
@@ -90,7 +106,7 @@ fn wrong_types_empty_arrays_and_unknown_names() {
             "no-ray.toml",
             "missing [ray]; give a [ray] with origin and direction, or a [camera]",
         ),
-        ("unknown-table.toml", "unknown field `extra`"),
+        ("unknown-table.toml", "unknown key `extra`"),
         (
             "empty.toml",
             "missing [object]; give an [object] with its shape, or [[objects]] for a scene",
@@ -99,7 +115,7 @@ fn wrong_types_empty_arrays_and_unknown_names() {
             "both-forms.toml",
             "give either `transform` or scale/rotate/translate, not both",
         ),
-        ("unknown-step.toml", "unknown variant `spin`"),
+        ("unknown-step.toml", "unknown value `spin`"),
         (
             "unknown-lang.toml",
             "unknown language \"de\"; use \"fr\" or \"en\"",
@@ -167,18 +183,18 @@ fn existing_files_are_kept_without_force() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path().to_str().unwrap();
     assert!(
-        raysteps(&["solve", "--no-figure", "-o", d])
+        raysteps_en(&["solve", "--no-figure", "-o", d])
             .status
             .success()
     );
     let doc = dir.path().join("situation-a.md");
     std::fs::write(&doc, "my edits").unwrap();
-    let o = raysteps(&["solve", "--no-figure", "-o", d]);
+    let o = raysteps_en(&["solve", "--no-figure", "-o", d]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("already exists; use --force"));
     assert_eq!(std::fs::read_to_string(&doc).unwrap(), "my edits");
     assert!(
-        raysteps(&["solve", "--no-figure", "-o", d, "--force"])
+        raysteps_en(&["solve", "--no-figure", "-o", d, "--force"])
             .status
             .success()
     );
@@ -186,20 +202,23 @@ fn existing_files_are_kept_without_force() {
     // A document and its figure: when one of them exists, neither is written.
     std::fs::write(dir.path().join("situation-a.png"), "old figure").unwrap();
     std::fs::remove_file(&doc).unwrap();
-    assert_eq!(raysteps(&["solve", "-o", d]).status.code(), Some(2));
+    assert_eq!(raysteps_en(&["solve", "-o", d]).status.code(), Some(2));
     assert!(
         !doc.exists(),
         "the document was written although its figure could not be"
     );
     // Exported templates a teacher edited are kept too.
-    assert!(raysteps(&["templates", "export", d]).status.success());
-    assert_eq!(raysteps(&["templates", "export", d]).status.code(), Some(2));
+    assert!(raysteps_en(&["templates", "export", d]).status.success());
+    assert_eq!(
+        raysteps_en(&["templates", "export", d]).status.code(),
+        Some(2)
+    );
 }
 
 /// Runs raysteps with `stdin` and returns its output and how long it took.
 fn timed(args: &[&str]) -> (Output, std::time::Duration) {
     let start = std::time::Instant::now();
-    let o = raysteps(args);
+    let o = raysteps_en(args);
     (o, start.elapsed())
 }
 
@@ -257,10 +276,10 @@ fn a_field_past_sixteen_roots_is_refused_at_once() {
         );
         assert!(took.as_secs() < 3, "{n} roots took {took:?}");
         // The advice holds: in f64 the same file is solved.
-        let o = raysteps(&["solve", file.to_str().unwrap(), "--precision", "f64"]);
+        let o = raysteps_en(&["solve", file.to_str().unwrap(), "--precision", "f64"]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         // And `auto`, the default, falls back to f64 itself, with a note (#29).
-        let o = raysteps(&["solve", file.to_str().unwrap(), "--lang", "en"]);
+        let o = raysteps_en(&["solve", file.to_str().unwrap(), "--lang", "en"]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         let t = raysteps::document::strings(raysteps::problem::Lang::En, None).unwrap();
         let text = String::from_utf8_lossy(&o.stdout);
@@ -289,7 +308,7 @@ fn a_field_past_sixteen_roots_is_refused_at_once() {
         "one.toml:4:12: the ray's origin: a field of more than 16 square roots",
     );
     assert!(took.as_secs() < 3, "{took:?}");
-    let o = raysteps(&["solve", file.to_str().unwrap(), "--lang", "en"]);
+    let o = raysteps_en(&["solve", file.to_str().unwrap(), "--lang", "en"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("the ray's origin: a field of more than 16 square roots"));
@@ -318,14 +337,14 @@ fn control_characters_are_shown_escaped_never_sent() {
          [ray]\norigin = [3, 4, 0]\ndirection = [-2, -1, 0]\n",
     )
     .unwrap();
-    let o = raysteps(&["solve", file.to_str().unwrap()]);
+    let o = raysteps_en(&["solve", file.to_str().unwrap()]);
     one_line_error(&o, "unknown shape \"sph\\u{1b}[2Jere\"");
     let text = std::fs::read_to_string(&file)
         .unwrap()
         .replace("sph\\u001b[2Jere", "sphere");
     std::fs::write(&file, text).unwrap();
     for format in ["md", "html", "tex", "json"] {
-        let o = raysteps(&["solve", file.to_str().unwrap(), "--format", format]);
+        let o = raysteps_en(&["solve", file.to_str().unwrap(), "--format", format]);
         assert!(o.status.success(), "{format}");
         let out = &o.stdout;
         for byte in [0x1bu8, 0x07, 0x00] {

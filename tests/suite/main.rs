@@ -3,6 +3,7 @@
 //! The memory ceiling's test stays its own crate: it installs a global allocator.
 
 mod attacks;
+mod book;
 mod check;
 mod cli;
 mod common;

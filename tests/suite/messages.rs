@@ -1,7 +1,8 @@
 //! The command line's own messages in the user's language (#29): every message the code
 //! writes in English (`tr!`) has its French in `src/lang/messages.fr.toml`, with the same
 //! `{names}`, and the catalogue holds nothing else; the language is `--lang`, else the
-//! problem file's `lang`, else the locale as gettext reads it, else English.
+//! problem file's `lang`, else, for a command that writes a document, the documents'
+//! French, and for any other the locale as gettext reads it, else English.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
@@ -158,18 +159,27 @@ fn a_problem_files_error_is_in_the_users_language() {
     let french_file = bad("lang = \"fr\"\n");
     let english = "the ray's direction is the zero vector; give a non-zero direction";
     let french = "la direction du rayon est le vecteur nul ; donner une direction non nulle";
-    // The C locale: English; a French locale: French.
+    // A command that writes a document speaks its language: no --lang and no lang in the
+    // file, the documents' French, whatever the locale (one language per run).
     let (code, text) = run(&["solve", &plain], "C.UTF-8");
     assert_eq!(code, 2);
-    assert!(text.contains(english) && text.contains(":5:"), "{text}");
-    let (code, text) = run(&["solve", &plain], "fr_FR.UTF-8");
+    assert!(text.contains(french) && text.contains(":5:"), "{text}");
+    let (code, text) = run(&["solve", &plain, "--lang", "en"], "fr_FR.UTF-8");
     assert_eq!(code, 2);
-    assert!(text.contains(french), "{text}");
-    // The file's own lang before the locale; --lang before both.
+    assert!(text.contains(english), "{text}");
+    // The file's own lang; --lang before it.
+    let english_file = bad("lang = \"en\"\n");
+    let (_, text) = run(&["solve", &english_file], "fr_FR.UTF-8");
+    assert!(text.contains(english), "{text}");
     let (_, text) = run(&["solve", &french_file], "C.UTF-8");
     assert!(text.contains(french), "{text}");
     let (_, text) = run(&["solve", &french_file, "--lang", "en"], "fr_FR.UTF-8");
     assert!(text.contains(english), "{text}");
+    // A command that writes no document speaks the locale's language.
+    let (_, text) = run(&["example", "nope"], "fr_FR.UTF-8");
+    assert!(text.contains("aucun exemple"), "{text}");
+    let (_, text) = run(&["example", "nope"], "C.UTF-8");
+    assert!(text.contains("no example"), "{text}");
     // A missing file, in French.
     let (code, text) = run(&["solve", "/no/such/file.toml"], "fr_FR.UTF-8");
     assert_eq!(code, 2);
@@ -191,7 +201,9 @@ fn wrote_is_said_in_the_users_language() {
     assert_eq!(code, 0, "{text}");
     assert!(text.contains("situation-a.pdf écrit"), "{text}");
     let (code, text) = run(
-        &["solve", "--format", "pdf", "-o", &out, "--force"],
+        &[
+            "solve", "--format", "pdf", "-o", &out, "--force", "--lang", "en",
+        ],
         "C.UTF-8",
     );
     assert_eq!(code, 0, "{text}");

@@ -18,6 +18,11 @@ fn raysteps(args: &[&str]) -> Output {
         .unwrap()
 }
 
+/// `raysteps` with its messages in English (`common::english`).
+fn raysteps_en(args: &[&str]) -> Output {
+    raysteps(&crate::common::english(args))
+}
+
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
@@ -109,7 +114,7 @@ fn a_planted_symlink_is_refused_and_never_followed() {
         "-o",
         s,
     ];
-    let o = raysteps(&args);
+    let o = raysteps_en(&args);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("sheet.md already exists; use --force"),
@@ -142,7 +147,7 @@ fn a_dangling_symlink_counts_as_an_existing_file() {
         dir.path().join("situation-a.md"),
     )
     .unwrap();
-    let o = raysteps(&["solve", "-o", dir.path().to_str().unwrap()]);
+    let o = raysteps_en(&["solve", "-o", dir.path().to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("already exists"));
     assert!(!dir.path().join("nowhere").exists());
@@ -179,7 +184,7 @@ fn output_naming_a_file_is_a_usage_error() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("notes.txt");
     std::fs::write(&file, "x").unwrap();
-    let o = raysteps(&["solve", "-o", file.to_str().unwrap()]);
+    let o = raysteps_en(&["solve", "-o", file.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("is a file, not a folder"),
@@ -438,7 +443,7 @@ fn a_staging_folder_another_user_planted_is_left_alone() {
     ] {
         std::os::unix::fs::lchown(&p, Some(65534), Some(65534)).unwrap();
     }
-    let o = raysteps(&["solve", "--no-figure", "-o", shared.to_str().unwrap()]);
+    let o = raysteps_en(&["solve", "--no-figure", "-o", shared.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("left alone") && stderr(&o).contains("another user made it"),
@@ -467,7 +472,7 @@ fn a_staging_folder_holding_a_link_is_neither_finished_nor_removed() {
     let victim = dir.path().join("precious.txt");
     std::fs::write(&victim, "precious").unwrap();
     let staging = plant_staging(&out, &victim);
-    let o = raysteps(&["solve", "--no-figure", "-o", out.to_str().unwrap()]);
+    let o = raysteps_en(&["solve", "--no-figure", "-o", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("left alone") && stderr(&o).contains("a link"),
@@ -485,7 +490,7 @@ fn a_staging_folder_holding_files_its_marker_does_not_name_is_left_alone() {
     let (_dir, out) = killed_during_renames(true);
     let staging = out.join(".raysteps-staging-killed");
     std::fs::write(staging.join("extra.md"), "slipped in\n").unwrap();
-    let o = raysteps(&["solve", "--format", "json", "-o", out.to_str().unwrap()]);
+    let o = raysteps_en(&["solve", "--format", "json", "-o", out.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(
         stderr(&o).contains("its marker does not name"),
@@ -502,7 +507,7 @@ fn force_replaces_only_regular_files_never_a_fifo() {
     let fifo = dir.path().join("figure.png");
     let made = Command::new("mkfifo").arg(&fifo).status().unwrap();
     assert!(made.success());
-    let o = raysteps(&["render", "-o", fifo.to_str().unwrap(), "--force"]);
+    let o = raysteps_en(&["render", "-o", fifo.to_str().unwrap(), "--force"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("not a regular file"), "{}", stderr(&o));
     assert!(std::os::unix::fs::FileTypeExt::is_fifo(
@@ -510,7 +515,7 @@ fn force_replaces_only_regular_files_never_a_fifo() {
     ));
     if root() {
         // As root, the device every program writes to.
-        let o = raysteps(&["render", "-o", "/dev/null", "--force"]);
+        let o = raysteps_en(&["render", "-o", "/dev/null", "--force"]);
         assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
         let null = std::fs::symlink_metadata("/dev/null").unwrap();
         assert!(std::os::unix::fs::FileTypeExt::is_char_device(
@@ -575,7 +580,7 @@ fn a_lock_held_by_another_process_is_waited_for_and_said() {
     let lock = std::fs::File::open(&out).unwrap();
     lock.lock().unwrap();
     let child = crate::common::raysteps_command()
-        .args(["solve", "--no-figure", "-o"])
+        .args(["solve", "--no-figure", "--lang", "en", "-o"])
         .arg(&out)
         .stderr(Stdio::piped())
         .spawn()

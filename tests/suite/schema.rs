@@ -285,3 +285,92 @@ fn the_schemas_refuse_what_is_not_the_contract() {
     .unwrap();
     assert!(!check.is_valid(&unknown));
 }
+
+/// Every value under a key named `name`, anywhere in `json`, in document order, as exact
+/// text: a number by its `exact` field, a yes/no as 1/0, a count as itself.
+fn values_named(json: &serde_json::Value, name: &str, out: &mut Vec<String>) {
+    fn flatten(v: &serde_json::Value, out: &mut Vec<String>) {
+        match v {
+            serde_json::Value::Object(m) if m.contains_key("exact") => {
+                out.push(m["exact"].as_str().unwrap().to_owned());
+            }
+            // serde_json's map is sorted by key: a ray's parts, a box's and a point's
+            // coordinates are put back in the order the steps give them.
+            serde_json::Value::Object(m) => {
+                let rank = |k: &str| {
+                    ["origin", "direction", "min", "max", "u", "v"]
+                        .iter()
+                        .position(|r| *r == k)
+                        .unwrap_or(usize::MAX)
+                };
+                let mut keys: Vec<&String> = m.keys().collect();
+                keys.sort_by_key(|k| (rank(k), k.to_string()));
+                keys.into_iter().for_each(|k| flatten(&m[k], out));
+            }
+            serde_json::Value::Array(a) => a.iter().for_each(|v| flatten(v, out)),
+            serde_json::Value::Bool(b) => out.push(if *b { "1" } else { "0" }.to_owned()),
+            serde_json::Value::Number(n) => out.push(n.to_string()),
+            _ => {}
+        }
+    }
+    match json {
+        serde_json::Value::Object(m) => {
+            for (key, v) in m {
+                if key == name {
+                    flatten(v, out);
+                } else {
+                    values_named(v, name, out);
+                }
+            }
+        }
+        serde_json::Value::Array(a) => a.iter().for_each(|v| values_named(v, name, out)),
+        _ => {}
+    }
+}
+
+/// One vocabulary (#41 item 1): each step an answers file names and check's JSON reports is
+/// found in solve's JSON under a key of the same name (at the top, in the shape's test, or
+/// in a hit), with the same exact values, on every single-object example.
+#[test]
+fn a_steps_name_is_the_same_in_solves_json_as_in_an_answers_file() {
+    use raysteps::class::check::{AnswerKey, Judging};
+    use raysteps::problem::{Lang, Problem};
+    let mut checked = 0;
+    for path in examples() {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let Ok(problem) = Problem::from_toml(&text, "example.toml") else {
+            continue; // a scene: its objects' steps are checked object by object
+        };
+        let key = AnswerKey::new(&problem, Judging::default(), Lang::En).unwrap();
+        let o = run(&["solve", path.to_str().unwrap(), "--format", "json"]);
+        let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        for step in &key.steps {
+            let name = step.step.name();
+            let want: Vec<String> = step.values.iter().map(|v| v.exact_text.clone()).collect();
+            if want.is_empty() {
+                continue;
+            }
+            let mut found = Vec::new();
+            values_named(&json, name, &mut found);
+            if name == "u" || name == "v" {
+                // A hit's [u, v] are its `barycentric` pair.
+                let mut pairs = Vec::new();
+                values_named(&json, "barycentric", &mut pairs);
+                let at = usize::from(name == "v");
+                found.extend(pairs.chunks(2).map(|p| p[at].clone()));
+            }
+            if name == "triangle" {
+                // JSON counts from 0 as its arrays do; the correction and answers from 1.
+                for n in &mut found {
+                    *n = (n.parse::<u64>().unwrap() + 1).to_string();
+                }
+            }
+            assert!(
+                found.windows(want.len()).any(|w| w == want.as_slice()),
+                "{path:?}: the step `{name}` is {want:?} for check, and solve's JSON has {found:?} under `{name}`"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 60, "{checked} steps compared");
+}

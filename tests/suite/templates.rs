@@ -12,6 +12,11 @@ fn raysteps(args: &[&str]) -> Output {
         .unwrap()
 }
 
+/// `raysteps` with its messages in English (`common::english`).
+fn raysteps_en(args: &[&str]) -> Output {
+    raysteps(&crate::common::english(args))
+}
+
 fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
 }
@@ -70,7 +75,7 @@ fn a_template_error_names_the_template_and_line() {
         "# Title\n\n{% if first_hit %}\nno end\n",
     )
     .unwrap();
-    let o = raysteps(&["solve", "--templates", dir.path().to_str().unwrap()]);
+    let o = raysteps_en(&["solve", "--templates", dir.path().to_str().unwrap()]);
     let err = text(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     // One line, as a compiler's: the file, where the unclosed `if` ran out (the end of its
@@ -85,7 +90,7 @@ fn a_template_error_names_the_template_and_line() {
         "{{ no_such_value.tex }}\n",
     )
     .unwrap();
-    let o = raysteps(&["solve", "--templates", dir.path().to_str().unwrap()]);
+    let o = raysteps_en(&["solve", "--templates", dir.path().to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     let err = text(&o.stderr);
     assert!(err.contains("solution.md.tera:1:4: "), "{err}");
@@ -97,7 +102,7 @@ fn a_template_error_names_the_template_and_line() {
     )
     .unwrap();
     std::fs::write(dir.path().join("statement.md.tera"), "ok\n{{ nope.x }}\n").unwrap();
-    let o = raysteps(&["solve", "--templates", dir.path().to_str().unwrap()]);
+    let o = raysteps_en(&["solve", "--templates", dir.path().to_str().unwrap()]);
     let err = text(&o.stderr);
     assert!(err.contains("statement.md.tera:2:4: "), "{err}");
 }

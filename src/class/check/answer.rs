@@ -584,10 +584,28 @@ fn literals(text: &str) -> Vec<String> {
     out
 }
 
-/// A catalogue sentence with its capital-letter placeholders filled.
+/// A catalogue sentence with its capital-letter placeholders filled, and its plural forms
+/// `{NAME?one|many}` chosen by the number NAME stands for, by the catalogue's
+/// `plural_rule` (`one`: only 1 takes the singular, as in English; `zero_one`: 0 and 1
+/// do, as in French).
 pub fn say(t: &Strings, key: &str, fill: &[(&str, &str)]) -> String {
     let mut sentence = t.get(key).cloned().unwrap_or_else(|| key.to_owned());
+    let zero_one = t.get("plural_rule").is_some_and(|r| r == "zero_one");
     for (name, value) in fill {
+        let open = format!("{{{name}?");
+        while let Some(at) = sentence.find(&open) {
+            let after = at + open.len();
+            let Some(close) = sentence[after..].find('}').map(|c| after + c) else {
+                break;
+            };
+            let singular = value
+                .parse::<u64>()
+                .is_ok_and(|n| n == 1 || (zero_one && n == 0));
+            let forms = sentence[after..close].to_owned();
+            let (one, many) = forms.split_once('|').unwrap_or((&forms, ""));
+            let chosen = if singular { one } else { many }.to_owned();
+            sentence.replace_range(at..=close, &chosen);
+        }
         sentence = sentence.replace(name, value);
     }
     sentence
@@ -700,7 +718,11 @@ pub fn read_scene_answers(
                 say(
                     t,
                     "check_error_step",
-                    &[("KEY", "shading"), ("STEPS", &names.join(", "))],
+                    &[
+                        ("KEY", "shading"),
+                        ("HINT", ""),
+                        ("STEPS", &names.join(", ")),
+                    ],
                 ),
             )
         };
@@ -781,6 +803,7 @@ fn answers_error(
     message: String,
 ) -> ProblemError {
     ProblemError {
+        limit: false,
         file: file.to_owned(),
         place: span.map(|s| Place::of(text, s.start)),
         message,
@@ -875,7 +898,11 @@ fn read_steps(
                 say(
                     t,
                     "check_error_step",
-                    &[("KEY", key), ("STEPS", &names.join(", "))],
+                    &[
+                        ("KEY", key),
+                        ("HINT", &crate::lang::hint(key, &names)),
+                        ("STEPS", &names.join(", ")),
+                    ],
                 ),
             ));
         };

@@ -351,6 +351,7 @@ pub(crate) fn checking(
     check: impl FnOnce(&Strings, &dyn Fn(String) -> ProblemError) -> Result<Report, ProblemError>,
 ) -> Result<Report, ProblemError> {
     let error = |message: String| ProblemError {
+        limit: false,
         file: answers_file.to_owned(),
         place: None,
         message,

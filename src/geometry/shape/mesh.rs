@@ -241,7 +241,7 @@ impl Mesh {
         for (k, t) in data.triangles.iter().enumerate() {
             if let Some(i) = t.iter().find(|&&i| i as usize >= data.vertices.len()) {
                 return Err(plain(tr!(
-                    "face {face} names vertex {vertex}, and there are {count} vertices",
+                    "face {face} names vertex {vertex}, and there {count?is|are} {count} {count?vertex|vertices}",
                     face = k + 1,
                     vertex = i + 1,
                     count = data.vertices.len()
@@ -285,7 +285,7 @@ impl Mesh {
                 let Some(c) = c else { continue };
                 if let Some(i) = c.iter().find(|&&i| i as usize >= normals.len()) {
                     return Err(plain(tr!(
-                        "face {face} names normal {normal}, and there are {count} normals",
+                        "face {face} names normal {normal}, and there {count?is|are} {count} {count?normal|normals}",
                         face = k + 1,
                         normal = i + 1,
                         count = normals.len()

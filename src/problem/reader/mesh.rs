@@ -135,7 +135,7 @@ impl Params<'_> {
                 if index < 1 || index as usize > count {
                     return Err(self.reader.at(
                         &at,
-                        &tr!("vertex {index} is out of range: the mesh has {count} vertices, numbered from 1", index, count),
+                        &tr!("vertex {index} is out of range: the mesh has {count} {count?vertex, numbered|vertices, numbered} from 1", index, count),
                     ));
                 }
                 indices.push(index as u32 - 1);
@@ -209,6 +209,7 @@ impl Params<'_> {
             // A triangle's error is at its face's line in the obj file.
             let mesh = Mesh::new(data).map_err(|e| match (e.file, e.at) {
                 (Some(file), at) => ProblemError {
+                    limit: false,
                     file,
                     place: at.map(|(line, column)| Place { line, column }),
                     message: e.message,
@@ -242,7 +243,7 @@ impl Params<'_> {
             Some(n) if n.get_ref().len() != count => {
                 return Err(self.reader.at(
                     &n.span(),
-                    &tr!("{what} has {count} vertices and {normals} normals; give one normal per vertex", what, count, normals = n.get_ref().len()),
+                    &tr!("{what} has {count} {count?vertex|vertices} and {normals} {normals?normal|normals}; give one normal per vertex", what, count, normals = n.get_ref().len()),
                 ));
             }
             Some(n) => Some((

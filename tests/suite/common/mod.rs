@@ -133,3 +133,27 @@ pub fn page_script(script: &str, request: &serde_json::Value) -> serde_json::Val
     assert!(out.status.success(), "{script} failed");
     serde_json::from_slice(&out.stdout).unwrap()
 }
+
+/// `args` asking for English messages: a command that writes a document speaks the
+/// document's language, French unless asked, so a test that reads the messages in English
+/// asks for it (`--lang en` after the command, unless the arguments choose a language).
+#[allow(dead_code)]
+pub fn english<'a>(args: &[&'a str]) -> Vec<&'a str> {
+    const DOCUMENTS: [&str; 6] = [
+        "solve", "render", "compare", "check", "exercise", "variants",
+    ];
+    let mut out = args.to_vec();
+    if args.contains(&"--lang") {
+        return out;
+    }
+    // The command is the first argument that is no global option (-q, --time-limit N).
+    let mut k = 0;
+    while k < args.len() && args[k].starts_with('-') {
+        k += if args[k] == "--time-limit" { 2 } else { 1 };
+    }
+    if k < args.len() && DOCUMENTS.contains(&args[k]) {
+        out.insert(k + 1, "en");
+        out.insert(k + 1, "--lang");
+    }
+    out
+}
