@@ -50,6 +50,7 @@ impl Command {
             Command::Mistakes { format, .. } => *format == TableFormat::Json,
             Command::Compare(a) => a.format == CompareFormat::Json,
             Command::Check(a) => a.format == ReportFormat::Json,
+            Command::Vectors(a) => a.format == VectorsFormat::Json,
             _ => false,
         }
     }
@@ -65,6 +66,7 @@ impl Command {
                 | Command::Check(_)
                 | Command::Exercise(_)
                 | Command::Variants(_)
+                | Command::Vectors(_)
         )
     }
 
@@ -77,6 +79,7 @@ impl Command {
             Command::Check(a) => a.lang,
             Command::Exercise(a) => a.lang,
             Command::Variants(a) => a.lang,
+            Command::Vectors(a) => a.lang,
             Command::Accuracy(_)
             | Command::Templates { .. }
             | Command::Example(_)
@@ -144,6 +147,11 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = TableFormat::Md)]
         format: TableFormat,
     },
+    /// Write test vectors for your own ray tracer: the problem's steps as the book's
+    /// functions compute them (transforms, inverse, the ray in object space, intersect,
+    /// hit, position, normal_at), each exact, as a decimal with an honest tolerance, and
+    /// with the catalogue's mistakes that change it. Situation A when no FILE is given.
+    Vectors(VectorsArgs),
     /// Print the JSON Schema of one of the JSON outputs, generated from the types that
     /// write it (the same files as docs/schema/).
     Schema {
@@ -172,6 +180,8 @@ pub enum SchemaName {
     Manifest,
     /// `mistakes --format json`: the catalogue of mistakes.
     Mistakes,
+    /// `vectors --format json`: test vectors.
+    Vectors,
 }
 
 impl SchemaName {
@@ -186,6 +196,7 @@ impl SchemaName {
             SchemaName::Error => "error",
             SchemaName::Manifest => "manifest",
             SchemaName::Mistakes => "mistakes",
+            SchemaName::Vectors => "vectors",
         }
     }
 }
@@ -339,6 +350,47 @@ pub struct CheckArgs {
     /// diagnosis).
     #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
     pub format: ReportFormat,
+}
+
+/// The arguments of `vectors`.
+#[derive(Debug, Args)]
+pub struct VectorsArgs {
+    /// The problem file (TOML), one object and a ray; `-` reads it from standard input;
+    /// none for Situation A.
+    #[arg(conflicts_with = "random")]
+    pub file: Option<PathBuf>,
+    /// The vectors as Gherkin scenarios in the book's style, as JSON, or as a pytest file
+    /// over an adapter module you write.
+    #[arg(long, value_enum, default_value_t = VectorsFormat::Gherkin)]
+    pub format: VectorsFormat,
+    /// A suite of N random problems instead of a file, degenerate cases among them.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    pub random: Option<u64>,
+    /// The seed of --random: the same seed gives the same suite.
+    #[arg(long, default_value_t = 1, requires = "random")]
+    pub seed: u64,
+    /// The kinds --random draws from, separated by commas (default: all of sphere, plane,
+    /// cube, cylinder, cone, triangle).
+    #[arg(long, value_name = "LIST", value_delimiter = ',', requires = "random")]
+    pub kinds: Option<Vec<String>>,
+    /// Language of the comments and descriptions (default: the file's `lang`, else
+    /// French); the code's names are the book's, in English.
+    #[arg(long, value_enum)]
+    pub lang: Option<Lang>,
+    /// Write the vectors to FILE instead of standard output.
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
+    pub output: Option<PathBuf>,
+    /// Replace FILE if it exists.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// The formats of `vectors`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum VectorsFormat {
+    Gherkin,
+    Json,
+    Pytest,
 }
 
 /// The arguments of `exercise`.

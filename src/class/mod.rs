@@ -9,3 +9,4 @@ pub mod exercise;
 pub mod moodle;
 pub mod sheet;
 pub mod variants;
+pub mod vectors;

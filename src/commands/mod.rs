@@ -39,6 +39,7 @@ mod solve;
 pub(crate) mod supervise;
 mod templates;
 mod variants;
+mod vectors;
 
 /// The CPU time one command may use, unless it asks for more work or `--time-limit`.
 pub const TIME_BUDGET: Duration = Duration::from_secs(10);
@@ -335,6 +336,7 @@ pub fn run(cli: Cli) -> Result<(), Failure> {
         Command::Man => manual::man(),
         Command::Schema { output } => schema::print(output),
         Command::Mistakes { lang, format } => schema::mistakes(lang, format),
+        Command::Vectors(args) => vectors::run(args),
     }
 }
 
@@ -489,6 +491,20 @@ pub fn work_of(command: &Command, time_limit: Option<u64>) -> Work {
             base,
             tr!("the exercise page"),
             tr!("exact arithmetic on these numbers may grow too large: use smaller numbers"),
+            memory(&MEMORY_EXACT, &MEMORY_EXACT_FR),
+        ),
+        Command::Vectors(crate::cli::VectorsArgs {
+            random: Some(n), ..
+        }) => (
+            base.max(Duration::from_millis(50 * *n)),
+            tr!("the suite of {n} problems' vectors", n),
+            tr!("use a smaller --random"),
+            memory(&MEMORY_OTHER, &MEMORY_OTHER_FR),
+        ),
+        Command::Vectors(_) => (
+            base,
+            tr!("the test vectors"),
+            tr!("use smaller numbers"),
             memory(&MEMORY_EXACT, &MEMORY_EXACT_FR),
         ),
         Command::Templates { .. }

@@ -42,6 +42,9 @@ pub fn text(output: SchemaName) -> String {
         SchemaName::Mistakes => {
             generator.into_root_schema_for::<Versioned<crate::class::catalogue::Catalogue>>()
         }
+        SchemaName::Vectors => {
+            generator.into_root_schema_for::<Versioned<crate::class::vectors::Suite>>()
+        }
     };
     let mut value = schema.to_value();
     if let Some(map) = value.as_object_mut() {

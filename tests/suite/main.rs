@@ -42,3 +42,4 @@ mod snapshots;
 mod stability;
 mod templates;
 mod variants;
+mod vectors;

@@ -13,7 +13,7 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-const NAMES: [&str; 8] = [
+const NAMES: [&str; 9] = [
     "solve",
     "check",
     "compare",
@@ -22,6 +22,7 @@ const NAMES: [&str; 8] = [
     "error",
     "manifest",
     "mistakes",
+    "vectors",
 ];
 
 fn published(name: &str) -> serde_json::Value {
@@ -203,6 +204,14 @@ fn a_comparison_the_accuracy_tables_an_error_and_a_manifest_validate() {
     ]);
     assert!(o.status.success());
     valid(&validator("accuracy-random"), "accuracy --random", &o);
+    for args in [
+        &["vectors", "--format", "json"][..],
+        &["vectors", "--random", "30", "--format", "json"],
+    ] {
+        let o = run(args);
+        assert!(o.status.success());
+        valid(&validator("vectors"), "vectors", &o);
+    }
 
     let bad = dir.path().join("bad.toml");
     std::fs::write(

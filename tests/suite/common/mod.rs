@@ -110,6 +110,24 @@ pub fn page_driver() -> bool {
     here && tool("chromium") && tool("node")
 }
 
+/// Whether node and Cucumber's Gherkin parser (under tests/page) are here; in CI they must
+/// be.
+#[allow(dead_code)]
+pub fn gherkin_parser() -> bool {
+    let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/page/node_modules/@cucumber/gherkin")
+        .exists()
+        && tool("node");
+    if !here {
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "tests/page needs `npm ci` in CI (.ci/run runs it)"
+        );
+        eprintln!("skipped: run `npm ci --prefix tests/page` to parse the Gherkin");
+    }
+    here
+}
+
 /// Runs the page script `tests/page/<script>` with `request` on its standard input and
 /// returns the JSON it prints.
 #[allow(dead_code)]

@@ -1,0 +1,352 @@
+//! Test vectors as the book's Gherkin scenarios: `Given m ← translation(-3, 1, 0) *
+//! rotation_z(π / 4) * scaling(3, 2, 1)` … `Then xs[0].t = 1.7350889359326484, within
+//! 2.3e-13`. English keywords and the book's names in the steps; the feature's description
+//! and the comments (each scenario's exact values and the mistakes it catches) in the run's
+//! language. A suite is one feature with a `Rule` per problem.
+
+use std::fmt::Write;
+
+use crate::document::Strings;
+
+use super::{Num, ProblemVectors, ShapeGiven, Suite, Value, Vector, args_text, book_number};
+
+fn get(t: &Strings, key: &str) -> String {
+    t.get(key).cloned().unwrap_or_else(|| key.to_owned())
+}
+
+/// A number as a Gherkin step writes it: its shortest f64 decimal.
+fn num(n: &Num) -> String {
+    format!("{}", n.value)
+}
+
+fn tuple(kind: &str, xyz: &[Num]) -> String {
+    format!(
+        "{kind}({})",
+        xyz.iter().map(num).collect::<Vec<_>>().join(", ")
+    )
+}
+
+fn exact_tuple(xyz: &[Num]) -> String {
+    xyz.iter()
+        .map(|n| book_number(&n.exact))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn ray_text(v: &Value) -> String {
+    match v {
+        Value::Ray { origin, direction } => {
+            format!(
+                "ray({}, {})",
+                tuple("point", origin),
+                tuple("vector", direction)
+            )
+        }
+        _ => String::new(),
+    }
+}
+
+fn table(out: &mut String, indent: &str, rows: &[Vec<Num>]) {
+    for r in rows {
+        let cells: Vec<String> = r.iter().map(num).collect();
+        let _ = writeln!(out, "{indent}| {} |", cells.join(" | "));
+    }
+}
+
+fn exact_rows(rows: &[Vec<Num>]) -> String {
+    rows.iter()
+        .map(|r| exact_tuple(r))
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+/// The shape's Given lines.
+pub(crate) fn shape_lines(shape: &ShapeGiven) -> Vec<String> {
+    let mut lines = vec![match &shape.corners {
+        Some(c) => format!(
+            "s ← triangle({}, {}, {})",
+            tuple("point", &c[0]),
+            tuple("point", &c[1]),
+            tuple("point", &c[2])
+        ),
+        None => format!("s ← {}()", shape.kind),
+    }];
+    if let Some(m) = &shape.minimum {
+        lines.push(format!("s.minimum ← {}", num(m)));
+    }
+    if let Some(m) = &shape.maximum {
+        lines.push(format!("s.maximum ← {}", num(m)));
+    }
+    if let Some(c) = shape.closed {
+        lines.push(format!("s.closed ← {c}"));
+    }
+    lines
+}
+
+/// Given, And, And…
+fn givens(out: &mut String, lines: &[String]) {
+    for (k, l) in lines.iter().enumerate() {
+        let word = if k == 0 { "Given" } else { "And" };
+        let _ = writeln!(out, "    {word} {l}");
+    }
+}
+
+fn matrix_input(v: &Vector, name: &str) -> Option<Vec<Vec<Num>>> {
+    v.inputs
+        .iter()
+        .find_map(|i| match (&i.value, i.name == name) {
+            (Value::Matrix { rows }, true) => Some(rows.clone()),
+            _ => None,
+        })
+}
+
+fn input<'a>(v: &'a Vector, name: &str) -> Option<&'a Value> {
+    v.inputs.iter().find(|i| i.name == name).map(|i| &i.value)
+}
+
+fn ts_then(out: &mut String, ts: &[Num], double_root: bool, tol: &str, t: &Strings) {
+    if double_root {
+        let _ = writeln!(out, "    # {}", get(t, "vectors_double_root"));
+    }
+    let _ = writeln!(out, "    Then xs.count = {}", ts.len());
+    for (k, x) in ts.iter().enumerate() {
+        let _ = writeln!(out, "    And xs[{k}].t = {}, within {tol}", num(x));
+    }
+}
+
+/// One scenario.
+fn scenario(out: &mut String, p: &ProblemVectors, v: &Vector, t: &Strings) {
+    let tol = format!("{:.2e}", v.tolerance);
+    if v.catches.is_empty() {
+        let _ = writeln!(out, "  # {}", get(t, "vectors_sanity"));
+    } else {
+        let names: Vec<&str> = v.catches.iter().map(|c| c.name.as_str()).collect();
+        let _ = writeln!(
+            out,
+            "  # {}",
+            get(t, "vectors_fails_with").replace("{names}", &names.join("; "))
+        );
+    }
+    if !v.undecided.is_empty() {
+        let names: Vec<&str> = v.undecided.iter().map(|c| c.name.as_str()).collect();
+        let _ = writeln!(
+            out,
+            "  # {}",
+            get(t, "vectors_undecided").replace("{names}", &names.join("; "))
+        );
+    }
+    let shown = match &v.expected {
+        Value::Matrix { rows } => Some(exact_rows(rows)),
+        Value::Point { xyz } | Value::Vector { xyz } => Some(format!("({})", exact_tuple(xyz))),
+        Value::Ray { origin, direction } => Some(format!(
+            "({}), ({})",
+            exact_tuple(origin),
+            exact_tuple(direction)
+        )),
+        Value::Ts { ts, .. } if !ts.is_empty() => Some(format!("t = {}", exact_tuple(ts))),
+        Value::Hit { t: Some(x) } | Value::Number { x } => Some(book_number(&x.exact)),
+        _ => None,
+    };
+    if let Some(shown) = shown {
+        let _ = writeln!(
+            out,
+            "  # {}",
+            get(t, "vectors_exact").replace("{value}", &shown)
+        );
+    }
+    let _ = writeln!(out, "  Scenario: {} — {}", v.id, v.call);
+    let ray = ray_text(&p.ray);
+    match v.id {
+        "transform" => {
+            let _ = writeln!(out, "    Given m ← {}", v.call);
+            if let Value::Matrix { rows } = &v.expected {
+                let _ = writeln!(out, "    Then m = the following 4x4 matrix, within {tol}:");
+                table(out, "      ", rows);
+            }
+        }
+        "inverse" => {
+            let _ = writeln!(out, "    Given m ← the following 4x4 matrix:");
+            table(out, "      ", &matrix_input(v, "m").unwrap_or_default());
+            if let Value::Matrix { rows } = &v.expected {
+                let _ = writeln!(
+                    out,
+                    "    Then inverse(m) = the following 4x4 matrix, within {tol}:"
+                );
+                table(out, "      ", rows);
+            }
+        }
+        "ray_object" => {
+            let _ = writeln!(out, "    Given r ← {ray}");
+            let _ = writeln!(out, "    And minv ← the following 4x4 matrix:");
+            table(out, "      ", &matrix_input(v, "minv").unwrap_or_default());
+            let _ = writeln!(out, "    When r2 ← transform(r, minv)");
+            if let Value::Ray { origin, direction } = &v.expected {
+                let _ = writeln!(
+                    out,
+                    "    Then r2.origin = {}, within {tol}",
+                    tuple("point", origin)
+                );
+                let _ = writeln!(
+                    out,
+                    "    And r2.direction = {}, within {tol}",
+                    tuple("vector", direction)
+                );
+            }
+        }
+        "local_intersect" | "intersect" => {
+            let mut lines = shape_lines(&p.shape);
+            if let Some(m) = matrix_input(v, "m") {
+                lines.push("set_transform(s, m), m the following 4x4 matrix:".to_owned());
+                givens(out, &lines);
+                table(out, "      ", &m);
+                lines.clear();
+            }
+            let r = match input(v, "r") {
+                Some(r) => ray_text(r),
+                None => ray.clone(),
+            };
+            if lines.is_empty() {
+                let _ = writeln!(out, "    And r ← {r}");
+            } else {
+                lines.push(format!("r ← {r}"));
+                givens(out, &lines);
+            }
+            let _ = writeln!(out, "    When xs ← {}", v.call);
+            if let Value::Ts { ts, double_root } = &v.expected {
+                ts_then(out, ts, *double_root, &tol, t);
+            }
+        }
+        "hit" => {
+            let mut lines = shape_lines(&p.shape);
+            if let Some(Value::Ts { ts, .. }) = input(v, "xs") {
+                let list: Vec<String> = ts
+                    .iter()
+                    .map(|x| format!("intersection({}, s)", num(x)))
+                    .collect();
+                lines.push(format!("xs ← intersections({})", list.join(", ")));
+            }
+            givens(out, &lines);
+            let _ = writeln!(out, "    When i ← hit(xs)");
+            match &v.expected {
+                Value::Hit { t: Some(x) } => {
+                    let _ = writeln!(out, "    Then i.t = {}, within {tol}", num(x));
+                }
+                _ => {
+                    let _ = writeln!(out, "    Then i is nothing");
+                }
+            }
+        }
+        "position" => {
+            let _ = writeln!(out, "    Given r ← {ray}");
+            if let (Some(Value::Number { x }), Value::Point { xyz }) = (input(v, "t"), &v.expected)
+            {
+                let _ = writeln!(
+                    out,
+                    "    Then position(r, {}) = {}, within {tol}",
+                    num(x),
+                    tuple("point", xyz)
+                );
+            }
+        }
+        "local_normal_at" | "normal_at" => {
+            let mut lines = shape_lines(&p.shape);
+            if let Some(m) = matrix_input(v, "m") {
+                lines.push("set_transform(s, m), m the following 4x4 matrix:".to_owned());
+                givens(out, &lines);
+                table(out, "      ", &m);
+                lines.clear();
+            } else {
+                givens(out, &lines);
+            }
+            if let Some(Value::Point { xyz }) = input(v, "p") {
+                let _ = writeln!(out, "    When n ← {}(s, {})", v.id, tuple("point", xyz));
+            }
+            if let Value::Vector { xyz } = &v.expected {
+                let _ = writeln!(out, "    Then n = {}, within {tol}", tuple("vector", xyz));
+            }
+        }
+        // A factor: translation, scaling, a rotation, a shear.
+        _ => {
+            let _ = writeln!(out, "    Given f ← {}", v.call);
+            if let Value::Matrix { rows } = &v.expected {
+                let _ = writeln!(out, "    Then f = the following 4x4 matrix, within {tol}:");
+                table(out, "      ", rows);
+            }
+        }
+    }
+    out.push('\n');
+}
+
+/// The description of one problem: its object and ray.
+pub(crate) fn description(p: &ProblemVectors, t: &Strings) -> String {
+    let shape = shape_lines(&p.shape).join(", ");
+    let ray = ray_text(&p.ray);
+    let mut text = if p.transform.is_empty() {
+        get(t, "vectors_object_unmoved")
+    } else {
+        get(t, "vectors_object").replace(
+            "{transform}",
+            &p.transform
+                .iter()
+                .map(|f| format!("{}({})", f.function, args_text(&f.args)))
+                .collect::<Vec<_>>()
+                .join(" * "),
+        )
+    }
+    .replace("{shape}", &shape)
+    .replace("{ray}", &ray);
+    if let Some(case) = &p.case {
+        text += &format!(" ({})", get(t, "vectors_case").replace("{case}", case));
+    }
+    if p.ts_left_out {
+        text += " ";
+        text += &get(t, "vectors_ts_left_out");
+    }
+    text
+}
+
+/// A problem's name in a title: its own title, else its name.
+pub(crate) fn problem_title(p: &ProblemVectors) -> String {
+    p.title.clone().unwrap_or_else(|| p.name.clone())
+}
+
+/// The suite as one Gherkin feature.
+pub fn feature(suite: &Suite, t: &Strings) -> String {
+    let mut out = String::new();
+    let single = suite.problems.len() == 1;
+    let title = match (single, suite.seed) {
+        (true, _) => {
+            get(t, "vectors_feature").replace("{name}", &problem_title(&suite.problems[0]))
+        }
+        (false, seed) => get(t, "vectors_suite")
+            .replace("{count}", &suite.problems.len().to_string())
+            .replace(
+                "{seed}",
+                &seed.map_or_else(|| "—".to_owned(), |s| s.to_string()),
+            ),
+    };
+    let _ = writeln!(out, "Feature: {title}");
+    if single {
+        let _ = writeln!(out, "  {}", description(&suite.problems[0], t));
+    }
+    let _ = writeln!(out, "  {}\n", get(t, "vectors_tolerance"));
+    for p in &suite.problems {
+        let mut body = String::new();
+        for v in &p.vectors {
+            scenario(&mut body, p, v, t);
+        }
+        if single {
+            out += &body;
+        } else {
+            let _ = writeln!(out, "Rule: {}\n  {}\n", p.name, description(p, t));
+            for line in body.lines() {
+                if line.is_empty() {
+                    out.push('\n');
+                } else {
+                    let _ = writeln!(out, "  {line}");
+                }
+            }
+        }
+    }
+    out
+}

@@ -1,0 +1,126 @@
+//! `vectors`: a problem's test vectors, or a random suite's, as Gherkin, JSON or pytest.
+
+use super::*;
+use crate::class::vectors::{self, Suite, VectorsError, random};
+use crate::cli::VectorsFormat;
+
+/// The sentence for a problem with no vectors.
+fn refused(e: VectorsError, problem: &crate::problem::Problem, shown: &str) -> Failure {
+    match e {
+        VectorsError::Solve(e) => Failure::from(document::precision::solve_error(
+            problem,
+            &Options {
+                file: shown.to_owned(),
+                ..Options::new(document::Format::Json)
+            },
+            e,
+        )),
+        VectorsError::Mesh => bad_input(tr!(
+            "{file}: an obj mesh has no test vectors (its triangles are a mesh's, not the book's functions'); give one shape and a ray",
+            file = shown
+        )),
+        VectorsError::Angle(angle) => bad_input(tr!(
+            "{file}: the angle {angle}° is not a rational number of degrees, and test vectors give every angle exactly in radians; give it as a fraction",
+            file = shown,
+            angle
+        )),
+    }
+}
+
+pub(super) fn run(args: cli::VectorsArgs) -> Result<(), Failure> {
+    let cli::VectorsArgs {
+        file,
+        format,
+        random: count,
+        seed,
+        kinds,
+        lang,
+        output,
+        force,
+    } = args;
+    let (suite, lang, stem) = match count {
+        Some(n) => {
+            let kinds: Vec<String> =
+                kinds.unwrap_or_else(|| random::KINDS.iter().map(|k| (*k).to_owned()).collect());
+            let mut chosen: Vec<&str> = Vec::new();
+            for k in &kinds {
+                let Some(kind) = random::KINDS.iter().find(|r| **r == k.as_str()) else {
+                    return Err(bad_input(tr!(
+                        "unknown kind `{kind}`{hint}; the kinds are {kinds}",
+                        kind = k,
+                        hint = crate::lang::hint(k, &random::KINDS),
+                        kinds = random::KINDS.join(", ")
+                    )));
+                };
+                chosen.push(kind);
+            }
+            let lang = lang.unwrap_or_default();
+            let progress = crate::progress::Progress::start(n, "problems");
+            let mut problems = Vec::with_capacity(n as usize);
+            for i in 0..n as usize {
+                if let Some((problem, case)) = random::problem(seed, i, &chosen)
+                    && let Ok(v) =
+                        vectors::problem_vectors(&problem, &format!("random-{}", i + 1), case, lang)
+                {
+                    problems.push(v);
+                }
+                progress.step();
+            }
+            (
+                Suite {
+                    seed: Some(seed),
+                    problems,
+                },
+                lang,
+                format!("vectors-{seed}"),
+            )
+        }
+        None => {
+            let (input, stem, shown) = load_input(file.as_deref())?;
+            let Some(problem) = input.problem() else {
+                return Err(bad_input(tr!(
+                    "{file}: a scene has no test vectors yet; give one object and a ray",
+                    file = shown
+                )));
+            };
+            let lang = lang.or(input.lang()).unwrap_or_default();
+            let v = vectors::problem_vectors(problem, &stem, None, lang)
+                .map_err(|e| refused(e, problem, &shown))?;
+            (
+                Suite {
+                    seed: None,
+                    problems: vec![v],
+                },
+                lang,
+                stem,
+            )
+        }
+    };
+    let t = document::strings(lang, None)?;
+    let (text, extension) = match format {
+        VectorsFormat::Gherkin => (vectors::gherkin::feature(&suite, &t), "feature"),
+        VectorsFormat::Pytest => (vectors::pytest::file(&suite, &t), "py"),
+        VectorsFormat::Json => (
+            crate::contract::Versioned::new(&suite)
+                .pretty()
+                .map_err(|e| internal(e.to_string()))?,
+            "json",
+        ),
+    };
+    match output {
+        None => {
+            say_raw!("{text}");
+            Ok(())
+        }
+        Some(path) => {
+            let (dir, name) = split_path(&path, &format!("{stem}.{extension}"));
+            write_all(
+                &dir,
+                &format!("vectors:{name}"),
+                &[(name.clone(), text.as_bytes())],
+                force,
+                &inputs(file.as_deref()),
+            )
+        }
+    }
+}
