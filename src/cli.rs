@@ -235,6 +235,11 @@ pub struct SolveArgs {
     /// Markdown and LaTeX with -o).
     #[arg(long)]
     pub no_figure: bool,
+    /// Work a scene's whole camera image, pixel by pixel (a camera of at most 16 × 12
+    /// pixels): each pixel's visible object and colour in a grid, the image beside it, and
+    /// each pixel's ray, t and colour in the JSON.
+    #[arg(long)]
+    pub pixels: bool,
     /// Replace output files that already exist.
     #[arg(long)]
     pub force: bool,

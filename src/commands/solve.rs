@@ -14,9 +14,19 @@ pub(super) fn run(args: cli::SolveArgs) -> Result<(), Failure> {
         max_exact,
         templates,
         no_figure,
+        pixels,
         force,
     } = args;
     let (input, stem, shown) = load_input(file.as_deref())?;
+    if pixels {
+        let scene = match &input {
+            Input::Scene(scene) => Some(scene.as_ref()),
+            Input::Problem(_) => None,
+        };
+        if let Some(refused) = document::pixels::refusal(scene, &shown) {
+            return Err(refused.into());
+        }
+    }
     let options = Options {
         lang,
         precision,
@@ -27,6 +37,7 @@ pub(super) fn run(args: cli::SolveArgs) -> Result<(), Failure> {
         fragment,
         templates,
         figure: !no_figure,
+        pixels,
         figure_file: output
             .is_some()
             .then(|| format!("{}.png", output::portable_stem(&stem, true))),

@@ -128,7 +128,7 @@ pub fn run(allocator: &'static Ceiling) -> ExitCode {
             Err(Failure {
                 place: None,
                 status: crate::status::LIMIT,
-                message: crate::tr!(
+                message: tr!(
                     "{reason}; use smaller numbers, or --precision f64",
                     reason = e
                 ),
@@ -151,7 +151,7 @@ pub fn run(allocator: &'static Ceiling) -> ExitCode {
                 break Err(Failure {
                     place: None,
                     status: crate::status::BUG,
-                    message: crate::tr!(
+                    message: tr!(
                         "an internal error stopped the computation ({at}); please report it with the problem file",
                         at
                     ),
@@ -166,19 +166,19 @@ pub fn run(allocator: &'static Ceiling) -> ExitCode {
                 place: None,
                 status: crate::status::LIMIT,
                 message: if let Some(template) = crate::limits::template_under_way() {
-                    crate::tr!(
+                    tr!(
                         "the template {template} did not finish within {seconds} s of CPU time; look in it for a loop that does not end, or remove it from the templates folder to use raysteps's own",
                         template,
                         seconds
                     )
                 } else if work.helps.is_empty() {
-                    crate::tr!(
+                    tr!(
                         "{what} did not finish within its {seconds} s of CPU time; give it more with --time-limit SECONDS",
                         what = work.what,
                         seconds
                     )
                 } else {
-                    crate::tr!(
+                    tr!(
                         "{what} did not finish within its {seconds} s of CPU time; {helps}, or give it more with --time-limit SECONDS",
                         what = work.what,
                         seconds,
@@ -192,7 +192,7 @@ pub fn run(allocator: &'static Ceiling) -> ExitCode {
             break Err(Failure {
                 place: None,
                 status: crate::status::LIMIT,
-                message: crate::tr!(
+                message: tr!(
                     "{what} waited {seconds} s without finishing (for its input, or on a machine too busy to run it); give the input as a file, or try again later",
                     what = work.what,
                     seconds = started.elapsed().as_secs()
@@ -225,7 +225,7 @@ pub fn run(allocator: &'static Ceiling) -> ExitCode {
 fn template_past_memory() -> Option<String> {
     let template = crate::limits::template_under_way()?;
     crate::lang::follow_run();
-    Some(crate::tr!(
+    Some(tr!(
         "raysteps: the template {template} needs more than {limit} MiB of memory and was stopped; look in it for a loop that does not end, or remove it from the templates folder to use raysteps's own",
         template,
         limit = crate::limits::MEMORY_CEILING >> 20

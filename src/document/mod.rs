@@ -16,6 +16,7 @@ pub mod escape;
 pub mod html;
 pub(crate) mod levels;
 pub mod pdflatex;
+pub mod pixels;
 pub mod precision;
 pub mod scene;
 pub(crate) mod scene_view;
@@ -95,6 +96,8 @@ pub struct Options {
     pub figure_file: Option<String>,
     /// The figure's size in pixels, both panels.
     pub figure_size: (u32, u32),
+    /// A scene's camera image worked pixel by pixel ([`pixels`]).
+    pub pixels: bool,
 }
 
 impl Options {
@@ -113,6 +116,7 @@ impl Options {
             figure: true,
             figure_file: None,
             figure_size: (960, 360),
+            pixels: false,
         }
     }
 }
@@ -412,7 +416,7 @@ pub fn input_figure_png(input: &Input, options: &Options) -> Result<Vec<u8>, Rep
             let lang = options.lang.or(s.lang).unwrap_or_default();
             let t = strings(lang, options.templates.as_deref())?;
             // Exactly when the scene allows it (its lights need exact mode), else in f64.
-            match crate::solve::scene::solve_scene::<crate::Exact>(s) {
+            match crate::solve::scene::solve_scene::<crate::exact::Exact>(s) {
                 Ok(solution) => Ok(draw_scene_figure(&solution, &t, lang, options.figure_size)),
                 Err(_) => {
                     let solution = scene::solve_for_figure(s, options)?;

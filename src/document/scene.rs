@@ -117,6 +117,27 @@ impl Worked for Scene {
             view.head.figure = Some(crate::document::place_figure(png, file, &mut files));
         }
         let mut json = SceneJson::of(self, solution, &t);
+        if options.pixels {
+            if let Some(refused) = crate::document::pixels::refusal(Some(self), &options.file) {
+                return Err(refused);
+            }
+            let worked = crate::document::pixels::work::<S>(self)
+                .map_err(|e| scene_error(self, options, e))?;
+            let mut shown = crate::document::pixels::shown(self, &worked);
+            if options.figure
+                && let Some(file) = figure_file(backend.figure_place(), options)
+            {
+                let input = crate::problem::Input::Scene(Box::new(self.clone()));
+                let png = crate::document::camera_image_png(&input, options)?;
+                let file = file.map(|f| {
+                    f.strip_suffix(".png")
+                        .map_or_else(|| format!("{f}-image"), |stem| format!("{stem}-image.png"))
+                });
+                shown.image = Some(crate::document::place_figure(png, file, &mut files));
+            }
+            view.pixels = Some(shown);
+            json.pixels = Some(worked);
+        }
         json.warnings = crate::document::warnings::warnings(
             &t,
             S::NAME,
@@ -489,6 +510,7 @@ pub fn scene_view<S: Scalar>(
             .map_or_else(Vec::new, |sh| bounces(sh, &policy, &names)),
         reflected_followed,
         refracted_followed,
+        pixels: None,
         faces: order.iter().any(|o| o.face.is_some()),
         objects,
         order,

@@ -366,6 +366,8 @@ pub struct SceneView {
     pub refracted_followed: bool,
     /// The lights, as the statement gives them.
     pub lights_given: Vec<LightGiven>,
+    /// The camera's image worked pixel by pixel (`solve --pixels`).
+    pub pixels: Option<PixelsShown>,
 }
 
 /// The scene JSON, a contract with test suites: `precision`, `ray`, `camera` (null for a
@@ -389,6 +391,9 @@ pub struct SceneJson {
     pub shading: Option<Option<ShadingJson>>,
     /// What the document warns its reader of ([`crate::document::warnings`]).
     pub warnings: Vec<crate::document::warnings::Warning>,
+    /// Every pixel of the camera's image, row by row from the top (`solve --pixels`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pixels: Option<Vec<PixelJson>>,
 }
 
 /// A colour channel in JSON: exact ones as every number, the others as their enclosure
@@ -728,6 +733,7 @@ impl SceneJson {
             ties: s.ties.iter().copied().map(HitJson::from).collect(),
             shading: (!scene.lights.is_empty()).then(|| s.shading.as_ref().map(ShadingJson::of)),
             warnings: Vec::new(),
+            pixels: None,
         }
     }
 }
@@ -1028,4 +1034,55 @@ pub(crate) fn camera_shown<S: Scalar>(
         direction: policy.vector(&c.direction),
         sep: policy.separator(),
     })
+}
+
+/// One pixel worked, for the JSON.
+#[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
+pub struct PixelJson {
+    /// The column, from 0 at the left.
+    pub x: u32,
+    /// The row, from 0 at the top.
+    pub y: u32,
+    /// The ray through the pixel's centre, in world space.
+    pub ray: RayView,
+    /// The visible object's index in `objects`, none for the background.
+    pub object: Option<usize>,
+    /// The visible hit's t.
+    pub t: Option<NumberView>,
+    /// The colour, in a scene with lights (black for the background).
+    pub colour: Option<[ChannelJson; 3]>,
+    /// The colour in 8 bits, as the camera's image has it.
+    pub rgb8: Option<[u8; 3]>,
+}
+
+/// One cell of the document's grid.
+#[derive(Clone, Debug, Serialize)]
+pub struct CellShown {
+    /// The visible object's number from 1, empty for the background.
+    pub object: String,
+    /// `#617949`, in a scene with lights (empty for the background, black).
+    pub hex: String,
+}
+
+/// One row of the grid.
+#[derive(Clone, Debug, Serialize)]
+pub struct RowShown {
+    pub y: u32,
+    pub cells: Vec<CellShown>,
+}
+
+/// The grid, for the templates.
+#[derive(Clone, Debug, Serialize)]
+pub struct PixelsShown {
+    pub width: String,
+    pub height: String,
+    pub columns: Vec<u32>,
+    pub rows: Vec<RowShown>,
+    /// The scene has lights: the cells give colours.
+    pub lit: bool,
+    /// How many pixels see each object, by its number.
+    pub seen: Vec<(String, usize)>,
+    pub background: usize,
+    /// The camera's image beside the table.
+    pub image: Option<crate::document::view::FigureView>,
 }

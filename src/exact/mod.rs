@@ -50,7 +50,7 @@ pub struct Exact {
     coeffs: Vec<Rational>,
 }
 
-/// Why an arithmetic operation could not produce a value (shared by every [`crate::Scalar`]).
+/// Why an arithmetic operation could not produce a value (shared by every [`crate::geometry::scalar::Scalar`]).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum ArithError {
     /// √x was asked of a negative x.
@@ -96,7 +96,7 @@ impl std::error::Error for ArithError {}
 
 /// What exact arithmetic unwinds with when two numbers would meet in a field of more than
 /// [`Exact::MAX_GENERATORS`] square roots. The operators (`+`, `−`, `×`) cannot return an
-/// error by the [`crate::Scalar`] contract, so the limit is raised where the field is
+/// error by the [`crate::geometry::scalar::Scalar`] contract, so the limit is raised where the field is
 /// merged, before its 2^n coordinates are allocated, and caught by [`within_limits`]
 /// at every entry point of the library that computes on a problem's numbers.
 struct FieldTooLarge;

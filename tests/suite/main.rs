@@ -30,6 +30,7 @@ mod mistakes;
 mod moodle;
 mod output;
 mod pdf_fit;
+mod pixels;
 mod properties;
 mod refraction;
 mod scenes;
