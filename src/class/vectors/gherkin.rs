@@ -107,8 +107,14 @@ fn input<'a>(v: &'a Vector, name: &str) -> Option<&'a Value> {
 fn ts_then(out: &mut String, ts: &[Num], double_root: bool, tol: &str, t: &Strings) {
     if double_root {
         let _ = writeln!(out, "    # {}", get(t, "vectors_double_root"));
+        let _ = writeln!(
+            out,
+            "    Then xs.count = {}, a double root counted once",
+            ts.len()
+        );
+    } else {
+        let _ = writeln!(out, "    Then xs.count = {}", ts.len());
     }
-    let _ = writeln!(out, "    Then xs.count = {}", ts.len());
     for (k, x) in ts.iter().enumerate() {
         let _ = writeln!(out, "    And xs[{k}].t = {}, within {tol}", num(x));
     }

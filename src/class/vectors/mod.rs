@@ -140,8 +140,8 @@ pub struct Vector {
     pub expected: Value,
     /// How far each number may be from the expected one (absolute).
     pub tolerance: f64,
-    /// The catalogue's mistakes that move this value past the tolerance; none: a sanity
-    /// check.
+    /// The catalogue's mistakes, among the 17 a tracer's own functions can make and these
+    /// vectors reproduce, that move this value past the tolerance; none: a sanity check.
     pub catches: Vec<Catch>,
     /// The mistakes whose effect here f64's rounding decides (their t's are a tangent or
     /// at a bound within rounding): a tracer making one may pass or fail.
