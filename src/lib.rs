@@ -7,7 +7,7 @@
 //! problem file → [`problem`] (typed, exact: one object and a ray, or a scene of objects,
 //! a ray or a camera, and lights) → [`solve`] (every step, as data: each object, the
 //! camera's ray, the visible hit, its shading, all traced through one prepared world by one
-//! trace) → the document's view of it (the values each template reads) → a [`document::backend`] and
+//! trace) → the document's view of it (the values each template reads) → a `backend` and
 //! its template → document, and beside it solution → [`figure`].
 //!
 //! - [`exact`]: exact real numbers (rationals and nested square roots) with exact sign

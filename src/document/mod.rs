@@ -1,7 +1,7 @@
 //! From a problem to a finished document, by one pipeline for a one-object problem and a
 //! scene alike ([`pipeline`] over what is [`Worked`]): the precision mode is chosen once
 //! ([`precision`]), the solver runs, a float mode's interval twin decides or not, the solution becomes a view (`view`, the values the templates read), the figure is drawn and
-//! placed, and the format's backend ([`backend`], one per format) renders the view through
+//! placed, and the format's backend (`backend`, one per format) renders the view through
 //! its template ([`templates`]). HTML is the Markdown turned into a page with MathML
 //! ([`html`]), PDF the LaTeX run through pdflatex ([`pdflatex`]); [`escape`] makes the
 //! problem's own text inert in every format. A scene's document is [`scene`]'s: its view,
@@ -10,7 +10,7 @@
 //! The class documents (sheet and answer key) are `class::sheet`'s; they use the same
 //! templates, catalogues and backends' pieces.
 
-pub mod backend;
+pub(crate) mod backend;
 pub(crate) mod boxes;
 pub mod escape;
 pub mod html;
@@ -395,7 +395,7 @@ pub fn render_input(input: &Input, options: &Options) -> Result<Document, Report
 }
 
 /// The document of what a problem file holds by `backend`, which may be one of a page's
-/// parts ([`backend::CORRECTION_PART`], [`backend::STATEMENT_PART`]) rather than a
+/// parts (`CORRECTION_PART`, `STATEMENT_PART`) rather than a
 /// format's.
 pub fn render_input_with(
     input: &Input,

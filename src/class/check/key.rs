@@ -128,7 +128,7 @@ pub struct AnswerKey {
     pub judging: Judging,
     pub steps: Vec<KeyStep>,
     /// The rays, to judge a later step from a student's own earlier values
-    /// ([`super::carried`]).
+    /// (`carried`).
     #[serde(skip)]
     pub carry: Option<super::carried::Carry>,
     /// The shape, whose words some mistakes take.

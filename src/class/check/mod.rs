@@ -9,17 +9,17 @@
 //! `normal_object`, `normal_world` (of the first hit); a scene adds `first_hit`, each
 //! object's steps under `[objects.N]` and, when lit, the illumination's `shading.…`. How
 //! values are read is [`answer`]'s; how they are judged and which mistakes are known,
-//! [`key`]'s and [`mistake`]'s ([`shading`]'s for the illumination); what a file asks and
-//! its key, one object or a scene alike, [`input`]'s, from which the exercise page and the
+//! `key`'s and [`mistake`]'s (`shading`'s for the illumination); what a file asks and
+//! its key, one object or a scene alike, `input`'s, from which the exercise page and the
 //! Moodle quiz judge too.
 
 pub mod answer;
-pub mod carried;
-pub mod input;
-pub mod key;
+pub(crate) mod carried;
+pub(crate) mod input;
+pub(crate) mod key;
 pub mod mistake;
 pub mod scene;
-pub mod shading;
+pub(crate) mod shading;
 
 use serde::Serialize;
 
@@ -274,7 +274,7 @@ pub struct StepResult {
     pub diagnosis: Vec<Mistake>,
     /// A wrong step worked correctly from the student's own earlier values: those steps
     /// (their A, B, C for Δ; their t for the point). Errors carried forward, as STACK and
-    /// Numbas judge them ([`carried`]).
+    /// Numbas judge them (`carried`).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub consistent_with: Vec<String>,
     /// The units written after the step's numbers ("s", "cm"): not expected, read past.
@@ -320,7 +320,7 @@ pub fn check(
 }
 
 /// Checks the answers to what a problem file holds, one object or a scene, the messages in
-/// `lang`: the answers read ([`input::read`]), the key built ([`InputKey`]), each section
+/// `lang`: the answers read (`read`), the key built ([`InputKey`]), each section
 /// judged.
 pub fn check_input(
     input: &Input,

@@ -4,12 +4,12 @@
 //! `normal_world` of the visible hit — against the visible object's key, with the slips a
 //! scene adds: the t of another object, the object whose centre is nearest the ray's
 //! origin, and the smallest t kept although it is negative. A lit scene adds the
-//! illumination's steps, `shading.…` ([`super::shading`]'s). A scene with groups adds each
+//! illumination's steps, `shading.…` (`shading`'s). A scene with groups adds each
 //! group's steps under `[groups.N]`: its composed `object_to_world` and `world_to_object`
 //! (M(group→world), as the groups' boxes section shows it) and `box_hit`.
 //!
-//! It owns the scene's steps and mistakes; one object's are [`super::key`]'s and
-//! [`super::mistake`]'s, and reading and judging what a file holds [`super::input`]'s.
+//! It owns the scene's steps and mistakes; one object's are `key`'s and
+//! [`super::mistake`]'s, and reading and judging what a file holds `input`'s.
 
 use std::cmp::Ordering;
 
@@ -46,7 +46,7 @@ pub struct SceneKey {
     #[serde(skip)]
     pub visible: Option<usize>,
     /// In a lit scene that sees an object, what carries a student's errors forward in its
-    /// illumination ([`super::shading::carry_shading`]).
+    /// illumination (`carry_shading`).
     #[serde(skip)]
     pub shade_carry: Option<super::shading::ShadeCarry>,
 }

@@ -9,7 +9,7 @@
 //! found, so that a vector fails for a mistake in the function it names and not for one
 //! upstream. The mistakes a vector names ([`Catch`]) are those of the catalogue a tracer's
 //! own code can make (a sign of B, the caps forgotten, the normal carried by M, …), each
-//! reproduced on the vector's inputs ([`slips`]) and kept when it moves a value past the
+//! reproduced on the vector's inputs (`slips`) and kept when it moves a value past the
 //! tolerance; the mistakes of setting up an exercise (degrees taken as radians, triangles
 //! counted from 0) cannot happen in a function given radians and are not named.
 //!

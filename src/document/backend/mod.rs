@@ -9,7 +9,7 @@ pub(crate) mod templated;
 
 use serde::Serialize;
 
-pub use html::{CORRECTION_PART, Html, STATEMENT_PART, page as html_page, page_of_html};
+pub use html::{CORRECTION_PART, STATEMENT_PART, page as html_page, page_of_html};
 
 use crate::document::escape::TextEscaper;
 use crate::document::scene_view::{SceneJson, SceneView};
