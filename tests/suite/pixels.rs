@@ -1,8 +1,8 @@
 //! The camera's image worked pixel by pixel (`solve --pixels`, #42 item 5): The Ray Tracer
 //! Challenge's default world seen by its published camera gives its published colour at
 //! pixel (5, 5); the sphere covers the five pixels worked out by hand from its angular
-//! size; every pixel's 8-bit colour is the camera image's (`render --camera`); the grid has
-//! a row per image row; an image past 16 × 12, or a file with no camera, is one sentence,
+//! size, and the grid has a row per image row; every pixel's 8-bit colour is the camera
+//! image's (`render --camera`); an image past 16 × 12, or a file with no camera, is one sentence,
 //! exit 2.
 
 use crate::common::raysteps_command;
@@ -72,10 +72,27 @@ fn the_books_default_world_gives_its_published_pixel_and_the_sphere_covers_five_
     assert_eq!(seen, [(5, 4), (4, 5), (5, 5), (6, 5), (5, 6)]);
     // A pixel that sees nothing is black.
     assert_eq!(at(0, 0)["rgb8"], serde_json::json!([0, 0, 0]));
+    // The document's grid: a header, its rule, and one line per row of the image, each
+    // with its row's label and eleven cells.
+    let scene = dir.path().join("scene.toml");
+    let o = run(&["solve", scene.to_str().unwrap(), "--pixels", "--lang", "en"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    let grid: Vec<&str> = text
+        .lines()
+        .skip_while(|l| !l.contains("The image, pixel by pixel"))
+        .filter(|l| l.starts_with('|'))
+        .collect();
+    assert_eq!(grid.len(), 2 + 11, "{grid:?}");
+    assert!(
+        grid[2..]
+            .iter()
+            .all(|row| row.matches('|').count() == 11 + 2)
+    );
+    assert_eq!(grid[2 + 5].matches("1 `#").count(), 3, "{}", grid[7]);
 }
 
 #[test]
-fn every_pixels_colour_is_the_camera_images_and_the_grid_has_every_row() {
+fn every_pixels_colour_is_the_camera_images() {
     let dir = tempfile::tempdir().unwrap();
     // The example scene at 8 × 6, its ellipsoid not turned and its camera upright: the
     // exact arithmetic of 30° in all 48 pixels' shading takes some 20 s in a debug build.
@@ -133,20 +150,6 @@ fn every_pixels_colour_is_the_camera_images_and_the_grid_has_every_row() {
         objects.insert(p["object"].to_string());
     }
     assert!(objects.len() >= 3, "{objects:?}");
-    // The document's grid: a header, its rule, and one line per row of the image.
-    let o = run(&["solve", scene.to_str().unwrap(), "--pixels", "--lang", "en"]);
-    let text = String::from_utf8_lossy(&o.stdout);
-    let grid: Vec<&str> = text
-        .lines()
-        .skip_while(|l| !l.contains("The image, pixel by pixel"))
-        .filter(|l| l.starts_with('|'))
-        .collect();
-    assert_eq!(grid.len(), 2 + 6, "{grid:?}");
-    assert!(
-        grid[2..]
-            .iter()
-            .all(|row| row.matches('|').count() == 8 + 2)
-    );
 }
 
 #[test]

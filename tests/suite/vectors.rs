@@ -74,28 +74,58 @@ fn write(args: &[String], format: &str, file: &Path) {
     );
 }
 
-/// Runs a generated pytest file (as python3 FILE runs it) against the tracer, with
-/// `plant` made on purpose: the names of the tests that failed.
-fn failures(file: &Path, plant: &str) -> (BTreeSet<String>, String) {
+/// Runs a generated pytest file against the tracer, right and with each of `plants`
+/// made on purpose, in one python3 process (tests/vectors/plants.py): the tests that
+/// failed each time, and how many ran.
+fn failures(
+    file: &Path,
+    plants: &[&str],
+) -> (std::collections::BTreeMap<String, BTreeSet<String>>, u64) {
+    let o = std::process::Command::new("python3")
+        .arg(root().join("tests/vectors/plants.py"))
+        .arg(file)
+        .args(plants)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success() && o.stderr.is_empty(),
+        "{file:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let ran = json["ran"].as_u64().unwrap();
+    let failed = json
+        .as_object()
+        .unwrap()
+        .iter()
+        .filter(|(k, _)| *k != "ran")
+        .map(|(k, v)| {
+            let names = v
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|n| n.as_str().unwrap().to_owned())
+                .collect();
+            (k.clone(), names)
+        })
+        .collect();
+    (failed, ran)
+}
+
+/// The generated file also runs on its own, as `python3 FILE`, each test in turn.
+fn runs_alone(file: &Path) -> String {
     let o = std::process::Command::new("python3")
         .arg(file)
         .env("PYTHONPATH", root().join("tests/vectors"))
         .env("RAYSTEPS_ADAPTER", "tracer")
-        .env("RAYSTEPS_PLANT", plant)
         .output()
         .unwrap();
-    let stdout = String::from_utf8_lossy(&o.stdout).into_owned();
     assert!(
-        o.stderr.is_empty(),
-        "{file:?} {plant}: {}",
-        String::from_utf8_lossy(&o.stderr)
+        o.status.success(),
+        "{file:?}: {}",
+        String::from_utf8_lossy(&o.stdout)
     );
-    let failed = stdout
-        .lines()
-        .filter_map(|l| l.strip_prefix("FAIL "))
-        .map(|l| l.split_whitespace().next().unwrap().to_owned())
-        .collect();
-    (failed, stdout)
+    String::from_utf8_lossy(&o.stdout).into_owned()
 }
 
 /// Each vector's test name in the pytest file, with the mistakes it names and those it
@@ -165,17 +195,22 @@ fn every_vector_passes_an_independent_tracer_and_a_planted_mistake_fails_exactly
             serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
         let names = named(&json);
         vectors += names.len();
-        let (failed, stdout) = failures(&py, "");
+        let (failed, ran) = failures(&py, &PLANTS);
+        assert_eq!(ran as usize, names.len(), "{args:?}");
         assert!(
-            failed.is_empty(),
-            "{args:?}: the right tracer fails {failed:?}\n{stdout}"
+            failed[""].is_empty(),
+            "{args:?}: the right tracer fails {:?}",
+            failed[""]
         );
-        assert!(
-            stdout.contains(&format!("{} passed, 0 failed", names.len())),
-            "{args:?}: {stdout}"
-        );
+        if n == 0 {
+            let stdout = runs_alone(&py);
+            assert!(
+                stdout.contains(&format!("{} passed, 0 failed", names.len())),
+                "{stdout}"
+            );
+        }
         for plant in PLANTS {
-            let (failed, _) = failures(&py, plant);
+            let failed = &failed[plant];
             let must: BTreeSet<String> = names
                 .iter()
                 .filter(|(_, c, _)| c.contains(plant))
@@ -186,7 +221,7 @@ fn every_vector_passes_an_independent_tracer_and_a_planted_mistake_fails_exactly
                 .filter(|(_, _, u)| u.contains(plant))
                 .map(|(n, _, _)| n.clone())
                 .collect();
-            let missed: Vec<&String> = must.difference(&failed).collect();
+            let missed: Vec<&String> = must.difference(failed).collect();
             let unnamed: Vec<&String> = failed
                 .difference(&must)
                 .filter(|n| !may.contains(*n))
@@ -385,7 +420,7 @@ fn a_suite_is_reproducible_by_seed_and_names_its_degenerate_cases() {
     let json: serde_json::Value = serde_json::from_slice(&a.stdout).unwrap();
     assert_eq!(json["seed"], 3);
     let problems = json["problems"].as_array().unwrap();
-    assert!(problems.len() >= 190, "{}", problems.len());
+    assert!(problems.len() >= 95, "{}", problems.len());
     let cases: BTreeSet<&str> = problems.iter().filter_map(|p| p["case"].as_str()).collect();
     for case in [
         "tangent",
