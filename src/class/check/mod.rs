@@ -120,7 +120,7 @@ impl Serialize for Step {
     }
 }
 
-/// A step is written as its name, the same as in an answers file and in solve's `steps`.
+/// A step is written as its name, the same as in an answers file and as the key of its values in solve's JSON (docs/contract.md).
 impl schemars::JsonSchema for Step {
     fn schema_name() -> std::borrow::Cow<'static, str> {
         "Step".into()
@@ -128,7 +128,7 @@ impl schemars::JsonSchema for Step {
 
     fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
         schemars::json_schema!({
-            "description": "The step's name, as an answers file and solve's `steps` name it: object_to_world, world_to_object, ray_object, the shape's quantities (a, b, c, discriminant, …), triangle, u, v, box_hit, hit, first_hit, t, point_object, point_world, normal_object, normal_world, or a lit scene's shading.… step.",
+            "description": "The step's name, as an answers file names it and solve's JSON keys its values (docs/contract.md): object_to_world, world_to_object, ray_object, the shape's quantities (a, b, c, discriminant, …), triangle, u, v, box_hit, hit, first_hit, t, point_object, point_world, normal_object, normal_world, or a lit scene's shading.… step.",
             "type": "string",
             "pattern": "^[a-z_0-9]+(\\.[a-z_0-9]+)*$",
         })
