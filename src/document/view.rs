@@ -22,12 +22,17 @@ use crate::solve::{Hit, Solution};
 /// One number in every form a reader needs.
 #[derive(Clone, Debug, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct NumberView {
+    /// The nearest f64 (in a float mode, the value computed).
     pub value: f64,
+    /// Plain exact text, as `Exact::parse` and SymPy read it (`3 - 2*sqrt(10)/5`); null
+    /// in a float mode.
     pub exact: Option<String>,
+    /// The number as LaTeX: the exact form, or the float's shortest decimal.
     pub latex: String,
 }
 
 impl NumberView {
+    /// The number `x` of any precision in its three forms.
     pub fn of<S: Scalar>(x: &S) -> NumberView {
         let value = x.to_f64();
         match x.as_exact() {
@@ -54,18 +59,27 @@ pub(crate) fn mat_view<S: Scalar>(m: &Mat4<S>) -> [[NumberView; 4]; 4] {
     std::array::from_fn(|i| std::array::from_fn(|j| NumberView::of(&m.rows[i][j])))
 }
 
+/// A ray: its origin (a point) and its direction (not normalised).
 #[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct RayView {
+    /// x, y, z of the origin.
     pub origin: [NumberView; 3],
+    /// x, y, z of the direction.
     pub direction: [NumberView; 3],
 }
 
+/// One intersection of the ray with the object.
 #[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct HitView {
+    /// The ray's parameter, the same in world and object space.
     pub t: NumberView,
+    /// r₀ + v·t in object space.
     pub point_object: [NumberView; 3],
+    /// r₀ + v·t in world space.
     pub point_world: [NumberView; 3],
+    /// The shape's own unit normal at the point (outward for a closed shape).
     pub normal_object: [NumberView; 3],
+    /// (M(world→object))ᵀ·n normalised: the world normal.
     pub normal_world: [NumberView; 3],
     /// The slides' M(object→world)·n, normalised.
     pub normal_slides: [NumberView; 3],
@@ -103,9 +117,13 @@ struct ShapeKeys(std::collections::BTreeMap<String, serde_json::Value>);
 /// The JSON output of `solve`.
 #[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct SolutionJson {
+    /// The precision the numbers were computed in: `exact`, `f64`, `f32` or `interval`.
     pub precision: &'static str,
+    /// M(object→world) = Tr·Rz·Ry·Rx·Sc, row by row.
     pub object_to_world: [[NumberView; 4]; 4],
+    /// Its inverse, M(world→object), row by row.
     pub world_to_object: [[NumberView; 4]; 4],
+    /// The ray carried into object space by M(world→object), its direction not normalised.
     pub ray_object: RayView,
     /// The shape's work under its key: `"quadratic": {"a": …, "b": …, "c": …,
     /// "discriminant": …}` for the sphere; its groups beside the quantities (the cube's
