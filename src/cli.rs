@@ -369,7 +369,7 @@ pub struct VectorsArgs {
     #[arg(long, value_enum, default_value_t = VectorsFormat::Gherkin)]
     pub format: VectorsFormat,
     /// A suite of N random problems instead of a file, degenerate cases among them.
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=100_000))]
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=crate::class::vectors::MAX_PROBLEMS))]
     pub random: Option<u64>,
     /// The seed of --random: the same seed gives the same suite.
     #[arg(long, default_value_t = 1, requires = "random")]

@@ -34,7 +34,8 @@ pub struct Catalogue {
     pub images: Vec<Entry>,
 }
 
-fn get(t: &Strings, key: &str) -> String {
+/// The catalogue string `key`, or the key itself where the catalogue has none.
+pub(crate) fn get(t: &Strings, key: &str) -> String {
     t.get(key).cloned().unwrap_or_else(|| key.to_owned())
 }
 
@@ -69,7 +70,8 @@ fn cell(text: &str) -> String {
     text.replace('|', "\\|")
 }
 
-fn capitalised(text: &str) -> String {
+/// `text` with its first letter in capitals.
+pub(crate) fn capitalised(text: &str) -> String {
     let mut chars = text.chars();
     chars.next().map_or_else(String::new, |c| {
         c.to_uppercase().collect::<String>() + chars.as_str()

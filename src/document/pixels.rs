@@ -6,7 +6,9 @@
 //! colour.
 
 use crate::document::ReportError;
-use crate::document::scene_view::{CellShown, PixelJson, PixelsShown, RowShown, channel_json};
+use crate::document::scene_view::{
+    CellShown, PixelJson, PixelsShown, RowShown, channel_json, rgb8,
+};
 use crate::document::view::{NumberView, RayView, vec_view};
 use crate::geometry::scalar::Scalar;
 use crate::problem::{ProblemError, Scene, Sight};
@@ -62,13 +64,8 @@ pub fn work<S: Scalar>(scene: &Scene) -> Result<Vec<PixelJson>, crate::solve::sc
                 .shading
                 .as_ref()
                 .map(|sh| sh.colour.each_ref().map(channel_json));
-            let rgb8 = (!scene.lights.is_empty()).then(|| {
-                s.shading.as_ref().map_or([0; 3], |sh| {
-                    sh.colour
-                        .each_ref()
-                        .map(|c| (c.value().clamp(0.0, 1.0) * 255.0).round() as u8)
-                })
-            });
+            let rgb8 = (!scene.lights.is_empty())
+                .then(|| s.shading.as_ref().map_or([0; 3], |sh| rgb8(&sh.colour)));
             out.push(PixelJson {
                 x,
                 y,

@@ -753,6 +753,11 @@ pub(crate) fn enclosure_tex(w: WideInterval, policy: &DisplayPolicy) -> String {
     policy.decimal_of(&mid, digits)
 }
 
+/// A colour in 8 bits, as an image has it: each channel × 255, rounded, capped at 255.
+pub(crate) fn rgb8<S: Scalar>(channels: &[Channel<S>; 3]) -> [u8; 3] {
+    std::array::from_fn(|k| (channels[k].value().clamp(0.0, 1.0) * 255.0).round() as u8)
+}
+
 pub(crate) fn colour_shown<S: Scalar>(
     channels: &[Channel<S>; 3],
     policy: &DisplayPolicy,
@@ -768,7 +773,7 @@ pub(crate) fn colour_shown<S: Scalar>(
             }
         })
         .collect();
-    let rgb8 = std::array::from_fn(|k| (channels[k].value().clamp(0.0, 1.0) * 255.0).round() as u8);
+    let rgb8 = rgb8(channels);
     ColourShown {
         tex: format!("\\left({}\\right)", items.join(policy.separator())),
         exact,

@@ -106,39 +106,31 @@ impl Mistake {
 
     /// Every mistake, the problem's own first (as [`Mistake::ALL`]), then the group's, the
     /// scene's and the lit scene's: the catalogue of docs/mistakes.md.
-    pub const EVERY: [Mistake; 31] = [
-        Mistake::NormalNotInverseTranspose,
-        Mistake::NormalNotNormalised,
-        Mistake::NormalFlipped,
-        Mistake::ObjectNormalAsWorld,
-        Mistake::DirectionNormalised,
-        Mistake::WorldDirectionNormalised,
-        Mistake::WrongOrder,
-        Mistake::RotationSign,
-        Mistake::DirectionAsPoint,
-        Mistake::DegreesAsRadians,
-        Mistake::SignOfB,
-        Mistake::CapForgotten,
-        Mistake::SecondRoot,
-        Mistake::NegativeRoot,
-        Mistake::RootOutsideBounds,
-        Mistake::TriangleFromZero,
-        Mistake::BarycentricSwapped,
-        Mistake::TranslationForgotten,
-        Mistake::CWithoutMinusOne,
-        Mistake::InverseNotTransposed,
-        Mistake::NormalFormulaSlip,
-        Mistake::BoxBehind,
-        Mistake::OtherObject,
-        Mistake::NearestCentre,
-        Mistake::SceneNegativeRoot,
-        Mistake::LightvNotNormalised,
-        Mistake::NormalNotFlippedInside,
-        Mistake::ShadowSelfHit,
-        Mistake::ReflectedLightv,
-        Mistake::IndicesInverted,
-        Mistake::AmbientForgotten,
-    ];
+    pub const EVERY: [Mistake; 31] = {
+        const SCENE: [Mistake; 10] = [
+            Mistake::BoxBehind,
+            Mistake::OtherObject,
+            Mistake::NearestCentre,
+            Mistake::SceneNegativeRoot,
+            Mistake::LightvNotNormalised,
+            Mistake::NormalNotFlippedInside,
+            Mistake::ShadowSelfHit,
+            Mistake::ReflectedLightv,
+            Mistake::IndicesInverted,
+            Mistake::AmbientForgotten,
+        ];
+        let mut every = [Mistake::NormalFlipped; 31];
+        let mut k = 0;
+        while k < 31 {
+            every[k] = if k < 21 {
+                Mistake::ALL[k]
+            } else {
+                SCENE[k - 21]
+            };
+            k += 1;
+        }
+        every
+    };
 
     /// The steps the mistake can change, by their names in an answers file: `quantities`
     /// stands for the shape's test's (a, b, c, discriminant; numerator, denominator; t_min,

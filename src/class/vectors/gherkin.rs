@@ -6,13 +6,10 @@
 
 use std::fmt::Write;
 
+use crate::class::catalogue::get;
 use crate::document::Strings;
 
 use super::{Num, ProblemVectors, ShapeGiven, Suite, Value, Vector, args_text, book_number};
-
-fn get(t: &Strings, key: &str) -> String {
-    t.get(key).cloned().unwrap_or_else(|| key.to_owned())
-}
 
 /// A number as a Gherkin step writes it: its shortest f64 decimal.
 fn num(n: &Num) -> String {
@@ -88,6 +85,25 @@ fn givens(out: &mut String, lines: &[String]) {
     for (k, l) in lines.iter().enumerate() {
         let word = if k == 0 { "Given" } else { "And" };
         let _ = writeln!(out, "    {word} {l}");
+    }
+}
+
+/// The object's Given lines, its matrix as a table when the vector gives one, then `more`.
+fn object_givens(out: &mut String, p: &ProblemVectors, v: &Vector, more: &[String]) {
+    let mut lines = shape_lines(&p.shape);
+    match matrix_input(v, "m") {
+        Some(m) => {
+            lines.push("set_transform(s, m), m the following 4x4 matrix:".to_owned());
+            givens(out, &lines);
+            table(out, "      ", &m);
+            for line in more {
+                let _ = writeln!(out, "    And {line}");
+            }
+        }
+        None => {
+            lines.extend(more.iter().cloned());
+            givens(out, &lines);
+        }
     }
 }
 
@@ -200,23 +216,11 @@ fn scenario(out: &mut String, p: &ProblemVectors, v: &Vector, t: &Strings) {
             }
         }
         "local_intersect" | "intersect" => {
-            let mut lines = shape_lines(&p.shape);
-            if let Some(m) = matrix_input(v, "m") {
-                lines.push("set_transform(s, m), m the following 4x4 matrix:".to_owned());
-                givens(out, &lines);
-                table(out, "      ", &m);
-                lines.clear();
-            }
             let r = match input(v, "r") {
                 Some(r) => ray_text(r),
                 None => ray.clone(),
             };
-            if lines.is_empty() {
-                let _ = writeln!(out, "    And r ← {r}");
-            } else {
-                lines.push(format!("r ← {r}"));
-                givens(out, &lines);
-            }
+            object_givens(out, p, v, &[format!("r ← {r}")]);
             let _ = writeln!(out, "    When xs ← {}", v.call);
             if let Value::Ts { ts, double_root } = &v.expected {
                 ts_then(out, ts, *double_root, &tol, t);
@@ -255,15 +259,7 @@ fn scenario(out: &mut String, p: &ProblemVectors, v: &Vector, t: &Strings) {
             }
         }
         "local_normal_at" | "normal_at" => {
-            let mut lines = shape_lines(&p.shape);
-            if let Some(m) = matrix_input(v, "m") {
-                lines.push("set_transform(s, m), m the following 4x4 matrix:".to_owned());
-                givens(out, &lines);
-                table(out, "      ", &m);
-                lines.clear();
-            } else {
-                givens(out, &lines);
-            }
+            object_givens(out, p, v, &[]);
             if let Some(Value::Point { xyz }) = input(v, "p") {
                 let _ = writeln!(out, "    When n ← {}(s, {})", v.id, tuple("point", xyz));
             }

@@ -43,7 +43,7 @@ pub mod random;
 mod slips;
 
 /// The most problems one suite may hold.
-pub const MAX_PROBLEMS: usize = 100_000;
+pub const MAX_PROBLEMS: u64 = 100_000;
 
 /// A number, exact and as the nearest f64.
 #[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]

@@ -5,14 +5,11 @@
 
 use std::fmt::Write;
 
+use crate::class::catalogue::{capitalised, get};
 use crate::document::Strings;
 
 use super::gherkin::description;
 use super::{Num, ProblemVectors, Suite, Value, Vector};
-
-fn get(t: &Strings, key: &str) -> String {
-    t.get(key).cloned().unwrap_or_else(|| key.to_owned())
-}
 
 /// A number as Python reads it back to the same f64.
 fn py(n: &Num) -> String {
@@ -257,13 +254,6 @@ fn body(out: &mut String, p: &ProblemVectors, v: &Vector) {
         }
         _ => {}
     }
-}
-
-fn capitalised(text: &str) -> String {
-    let mut chars = text.chars();
-    chars.next().map_or_else(String::new, |c| {
-        c.to_uppercase().collect::<String>() + chars.as_str()
-    })
 }
 
 /// The suite as one pytest file.

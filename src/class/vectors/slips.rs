@@ -27,7 +27,7 @@ use crate::interval::Interval;
 use crate::problem::Problem;
 use crate::solve::{Hit, Solution};
 
-use super::differ;
+use super::{differ, f3};
 
 /// A ray in f64.
 #[derive(Clone, Debug)]
@@ -40,10 +40,6 @@ impl FloatRay {
     pub fn flat(&self) -> Vec<f64> {
         self.origin.iter().chain(&self.direction).copied().collect()
     }
-}
-
-fn f3(v: &Vec3<Exact>) -> [f64; 3] {
-    v.to_array().map(|x| x.to_f64())
 }
 
 fn norm(v: &[f64; 3]) -> f64 {
