@@ -721,8 +721,21 @@ impl Staging {
 
     fn write_one(&self, name: &str, bytes: &[u8]) -> Result<(), WriteError> {
         let path = self.path().join(name);
-        if let Some(sub) = path.parent() {
-            fs::create_dir_all(sub).map_err(io_at(sub))?;
+        // The folders inside it, one by one, never the staging folder itself: a signal's
+        // clean-up may have removed it meanwhile, and `create_dir_all` would make it again,
+        // empty, for no run to remove.
+        let mut sub = self.path().to_path_buf();
+        for part in Path::new(name)
+            .parent()
+            .into_iter()
+            .flat_map(Path::components)
+        {
+            sub.push(part);
+            match fs::create_dir(&sub) {
+                Ok(()) => {}
+                Err(e) if e.kind() == io::ErrorKind::AlreadyExists && sub.is_dir() => {}
+                Err(e) => return Err(WriteError::Io(sub, e)),
+            }
         }
         let mut f = fs::OpenOptions::new()
             .write(true)
