@@ -355,6 +355,11 @@ pub struct CheckArgs {
     /// diagnosis).
     #[arg(long, value_enum, default_value_t = ReportFormat::Text)]
     pub format: ReportFormat,
+    /// Give each wrong step's expected value in the text report. Without it a wrong step
+    /// says which values are wrong, the likely mistake and the steps it agrees with, so
+    /// that the student can try again; the JSON report, read by programs, always has them.
+    #[arg(long)]
+    pub reveal: bool,
 }
 
 /// The arguments of `vectors`.

@@ -10,6 +10,7 @@ pub(super) fn run(args: cli::CheckArgs) -> Result<(), Failure> {
         judging,
         lang,
         format,
+        reveal,
     } = args;
     let (input, _, _) = load_input(Some(&problem))?;
     let (text, shown) = read_input(&answers, "answers file")?;
@@ -19,7 +20,7 @@ pub(super) fn run(args: cli::CheckArgs) -> Result<(), Failure> {
     match format {
         ReportFormat::Text => {
             let t = document::strings(lang, None)?;
-            say_raw!("{}", terminal_lines(&report.to_text(&t, &shown)));
+            say_raw!("{}", terminal_lines(&report.to_text(&t, &shown, reveal)));
         }
         ReportFormat::Json => {
             let json = crate::contract::Versioned::new(&report)

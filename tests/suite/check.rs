@@ -281,8 +281,12 @@ fn no_intersection_is_an_answer() {
     assert_eq!(report.steps[0].verdict, Verdict::Wrong);
     assert!(report.steps[0].expected.is_empty());
     let t = raysteps::document::strings(Lang::Fr, None).unwrap();
-    let text = report.to_text(&t, "a.toml");
+    let text = report.to_text(&t, "a.toml", true);
     assert!(text.contains("le rayon ne touche pas l'objet"), "{text}");
+    // Held back, the miss is not given away either: the step is only wrong.
+    let text = report.to_text(&t, "a.toml", false);
+    assert!(!text.contains("ne touche pas"), "{text}");
+    assert!(text.contains(&t["check_reveal_hint"]), "{text}");
     // And on a problem with a hit, "none" is wrong.
     let report = check(&Problem::situation_a(), "t = \"none\"\n", "a.toml", 1e-3).unwrap();
     assert_eq!(report.steps[0].verdict, Verdict::Wrong);
@@ -420,7 +424,7 @@ fn a_cube_says_exit_not_second_root() {
     let named: Vec<&str> = report.steps[0].diagnosis.iter().map(|m| m.key()).collect();
     assert_eq!(named, ["mistake_second_root"]);
     let t = raysteps::document::strings(Lang::Fr, None).unwrap();
-    let out = report.to_text(&t, "a.toml");
+    let out = report.to_text(&t, "a.toml", false);
     assert!(out.contains("c'est la sortie du cube"), "{out}");
     assert!(!out.contains("seconde racine"), "{out}");
 }
@@ -904,7 +908,7 @@ fn a_unit_after_a_number_is_read_past_and_said() {
         serde_json::json!(["cm", "cm", "cm"])
     );
     let t = raysteps::document::strings(raysteps::problem::Lang::En, None).unwrap();
-    let text = report.to_text(&t, "answers.toml");
+    let text = report.to_text(&t, "answers.toml", false);
     assert!(text.contains("the unit “s” is not expected"), "{text}");
     assert!(text.contains("the unit “cm” is not expected"), "{text}");
     assert_eq!(unit_of("1,735 s"), Some(("1,735".into(), "s".into())));

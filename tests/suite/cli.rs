@@ -388,6 +388,28 @@ fn check_exits_0_when_right_and_1_when_wrong() {
         "{}",
         stdout(&o)
     );
+    // The expected normal, (7√2/10, √2/10, 0) ≈ (0.98995, 0.141421, 0), is held back so
+    // that the student can try again; which values are wrong is said; --reveal gives it,
+    // and the JSON always does.
+    let text = stdout(&o);
+    assert!(
+        !text.contains("7√2/10") && !text.contains("0.98995"),
+        "{text}"
+    );
+    assert!(
+        text.contains("normal_world: wrong (wrong values: x, y)"),
+        "{text}"
+    );
+    assert!(text.contains("--reveal"), "{text}");
+    let args = ["check", &problem, wrong.to_str().unwrap(), "--lang", "en"];
+    let o = raysteps(&[&args[..], &["--reveal"]].concat(), None);
+    assert_eq!(o.status.code(), Some(1));
+    let text = stdout(&o);
+    assert!(text.contains("wrong; expected 7√2/10 ≈ 0.989949"), "{text}");
+    assert!(!text.contains("--reveal"), "{text}");
+    let o = raysteps(&[&args[..], &["--format", "json"]].concat(), None);
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(json["steps"][0]["expected"][0], "7*sqrt(2)/10");
     let bad = dir.path().join("bad.toml");
     std::fs::write(&bad, "tee = 1\n").unwrap();
     assert_eq!(

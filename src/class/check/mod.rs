@@ -473,8 +473,11 @@ pub fn component_name(step: Step, k: usize) -> String {
 
 impl Report {
     /// The report as the terminal shows it, in the language of `t` (the key chose the
-    /// decimal mark); `answers_file` names the answers.
-    pub fn to_text(&self, t: &Strings, answers_file: &str) -> String {
+    /// decimal mark); `answers_file` names the answers. A wrong step gives its expected
+    /// value only when `reveal` says so; otherwise it says what is wrong (the components,
+    /// the likely mistake, the steps it agrees with), so that the student can try again,
+    /// and the report ends by saying how to see the values.
+    pub fn to_text(&self, t: &Strings, answers_file: &str, reveal: bool) -> String {
         use std::fmt::Write as _;
         let say = |k: &str| say(t, k, &[]);
         let mut out = String::new();
@@ -526,6 +529,9 @@ impl Report {
                         "check_unreadable_help"
                     })
                 ),
+                Verdict::Rounded if !reveal => {
+                    say("check_rounded_hidden").replace("N", &self.judging.sig_figs.to_string())
+                }
                 Verdict::Rounded => format!(
                     "{} {}",
                     say("check_rounded").replace("N", &self.judging.sig_figs.to_string()),
@@ -540,9 +546,13 @@ impl Report {
                         (_, false) => "check_hit_false",
                     })
                 }
-                _ if expected.is_empty() => say("check_no_hit_expected"),
+                _ if expected.is_empty() && reveal => say("check_no_hit_expected"),
                 _ => {
-                    let mut text = format!("{} {}", say("check_wrong"), expected.join(" ; "));
+                    let mut text = if reveal && !expected.is_empty() {
+                        format!("{} {}", say("check_wrong"), expected.join(" ; "))
+                    } else {
+                        say("check_wrong_hidden")
+                    };
                     let wrong: Vec<String> = step
                         .values
                         .iter()
@@ -591,6 +601,15 @@ impl Report {
             say("check_some_wrong")
         };
         let _ = writeln!(out, "{verdict}");
+        // Said only when a value was held back: a wrong value, or one rounded too far.
+        let held_back = self.steps.iter().any(|s| {
+            !s.correct
+                && !s.step.is_boolean()
+                && matches!(s.verdict, Verdict::Wrong | Verdict::Rounded)
+        });
+        if !reveal && held_back {
+            let _ = writeln!(out, "{}", say("check_reveal_hint"));
+        }
         out
     }
 }
