@@ -10,6 +10,7 @@
 //                                     "rounds": [steps of each check], "opened": steps of a
 //                                     check once the correction is open, or null }],
 //                          "requests": [urls], "correction": { "before", "after" } }
+// Many pages at once, in one browser: { "pages": [input, …] } → { "pages": [output, …] }.
 import { chromium } from "playwright-core";
 import { readFileSync } from "node:fs";
 import { pathToFileURL } from "node:url";
@@ -28,8 +29,12 @@ page.on("pageerror", (e) => errors.push(String(e)));
 page.on("console", (m) => {
   if (m.type() === "error") errors.push(m.text());
 });
+// One page's cases, its requests and errors counted from an empty list.
+async function drivePage(input) {
+requests.length = 0;
+errors.length = 0;
 const url = pathToFileURL(input.page).href;
-const out = { cases: [], requests, errors };
+const out = { cases: [] };
 for (const [k, c] of input.cases.entries()) {
   await page.goto(url);
   const visible = async (sel) =>
@@ -83,5 +88,19 @@ for (const [k, c] of input.cases.entries()) {
   }
   out.cases.push({ steps, rounds, opened, summary, reveal: { before, after, correction } });
 }
+out.requests = [...requests];
+out.errors = [...errors];
+return out;
+}
+
+// Many pages in one browser ({ "pages": [request, …] } → { "pages": [result, …] }): a
+// browser's start costs more than a page's checks.
+let result;
+if (Array.isArray(input.pages)) {
+  result = { pages: [] };
+  for (const one of input.pages) result.pages.push(await drivePage(one));
+} else {
+  result = await drivePage(input);
+}
 await browser.close();
-process.stdout.write(JSON.stringify(out));
+process.stdout.write(JSON.stringify(result));

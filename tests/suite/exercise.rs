@@ -236,6 +236,25 @@ fn drive(page: &Path, inputs: &[BTreeMap<String, String>], screenshot: Option<&P
     drive_repeated(page, inputs, 1, screenshot)
 }
 
+/// [`drive`] on many pages in one browser (a browser's start costs more than a page's
+/// checks): each page's result, in order.
+fn drive_pages(pages: &[(PathBuf, Vec<BTreeMap<String, String>>)]) -> Vec<Value> {
+    let request = serde_json::json!({
+        "pages": pages
+            .iter()
+            .map(|(page, inputs)| serde_json::json!({
+                "page": page.display().to_string(),
+                "cases": inputs
+                    .iter()
+                    .map(|i| serde_json::json!({ "inputs": i, "repeat": 1 }))
+                    .collect::<Vec<_>>(),
+            }))
+            .collect::<Vec<_>>(),
+    });
+    let out = crate::common::page_script("drive.mjs", &request);
+    out["pages"].as_array().unwrap().clone()
+}
+
 /// The same, each case's answers checked `repeat` times on one page load (its tries).
 fn drive_repeated(
     page: &Path,
@@ -613,7 +632,8 @@ fn the_page_judges_as_check_does_and_asks_nothing_of_the_network() {
             .or_default()
             .push(case);
     }
-    let mut judged = 0;
+    // Every page is written first, then all are driven in one browser.
+    let mut pages = Vec::new();
     for (k, ((problem, lang), cases)) in groups.iter().enumerate() {
         let out = dir.path().join(format!("page-{k}"));
         // A scene's page asks what its answers files give.
@@ -669,7 +689,11 @@ fn the_page_judges_as_check_does_and_asks_nothing_of_the_network() {
             problem.file_stem().unwrap().to_string_lossy()
         ));
         let inputs: Vec<BTreeMap<String, String>> = cases.iter().map(|c| typed(&c.text)).collect();
-        let result = drive(&page, &inputs, None);
+        pages.push((page, inputs));
+    }
+    let results = drive_pages(&pages);
+    let mut judged = 0;
+    for ((page, _), (result, cases)) in pages.iter().zip(results.iter().zip(groups.values())) {
         let url = format!("file://{}", page.display());
         for request in result["requests"].as_array().unwrap() {
             assert_eq!(request.as_str().unwrap(), url, "the page asked for more");
