@@ -28,15 +28,23 @@ pub trait Float:
     + Mul<Output = Self>
     + Neg<Output = Self>
 {
+    /// The next value toward −∞.
     fn down(self) -> Self;
+    /// The next value toward +∞.
     fn up(self) -> Self;
+    /// The larger of the two.
     fn max_of(self, o: Self) -> Self;
+    /// Zero.
     fn zero() -> Self;
+    /// The square root, rounded to nearest.
     fn raw_sqrt(self) -> Self;
+    /// The quotient, rounded to nearest.
     fn raw_div(self, o: Self) -> Self;
+    /// The value as an f64.
     fn to_f64_value(self) -> f64;
     /// The largest finite value.
     fn max_finite() -> Self;
+    /// Whether it is NaN.
     fn is_nan_value(self) -> bool;
     /// Neither zero, subnormal, infinite nor NaN: a product by a power of two landing
     /// here was exact.
@@ -96,11 +104,14 @@ float_impl!(f32);
 /// A closed interval that contains the true value (and the plain float result).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Interval<F> {
+    /// The lower bound.
     pub lo: F,
+    /// The upper bound.
     pub hi: F,
 }
 
 impl<F: Float> Interval<F> {
+    /// The interval [x, x].
     pub fn point(x: F) -> Interval<F> {
         Interval { lo: x, hi: x }
     }
@@ -351,7 +362,9 @@ impl Wide {
 /// rounded outward by every operation as [`Interval`] is.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WideInterval {
+    /// The lower bound.
     pub lo: Wide,
+    /// The upper bound.
     pub hi: Wide,
 }
 

@@ -45,6 +45,9 @@
 //! Conventions, stated once: column vectors (M·v), matrices displayed row by row,
 //! right-handed rotations, angles in degrees in problem files.
 
+// Every public item says what it is: the library is read as well as run (#41).
+#![warn(missing_docs)]
+
 #[macro_use]
 pub mod lang;
 

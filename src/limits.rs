@@ -33,6 +33,7 @@ pub struct Ceiling {
 }
 
 impl Ceiling {
+    /// A ceiling of `limit`, stopping with `message`.
     pub const fn new(limit: usize, message: &'static str) -> Ceiling {
         Ceiling {
             used: AtomicUsize::new(0),

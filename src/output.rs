@@ -52,6 +52,7 @@ pub enum WriteError {
     IsInput(PathBuf),
     /// The output folder is a file, or a target is a folder.
     NotAFolder(PathBuf),
+    /// A target is a folder.
     IsAFolder(PathBuf),
     /// A target is a device, a FIFO or a socket: never replaced.
     NotRegular(PathBuf),
@@ -165,7 +166,9 @@ fn why_text(why: &str) -> String {
 /// One file of a set: its name relative to the output folder (at most one sub-folder
 /// level, `strings/fr.toml`) and its bytes.
 pub struct OutputFile<'a> {
+    /// Its name relative to the output folder.
     pub name: String,
+    /// Its bytes.
     pub bytes: &'a [u8],
 }
 

@@ -66,9 +66,11 @@ pub struct ModeRow {
 /// The table for one problem.
 #[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct Table {
+    /// The problem's name.
     pub name: String,
     /// The exact first t, as plain text, or null for a miss.
     pub t_exact: Option<String>,
+    /// One row per mode: exact, then the float modes.
     pub rows: Vec<ModeRow>,
 }
 

@@ -28,13 +28,16 @@ use crate::solve::{Formulas, Prepared, Solution, first_hit, solve_with, vec3};
 /// Which problems are drawn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Family {
+    /// Problems like a teacher's: small integers and common angles.
     Teacher,
+    /// Extreme problems: far origins, tiny and huge scales, near tangents.
     Extreme,
     /// Half of each, alternately.
     All,
 }
 
 impl Family {
+    /// Its name in reports: `teacher`, `extreme` or `all`.
     pub fn name(self) -> &'static str {
         match self {
             Family::Teacher => "teacher",
@@ -55,8 +58,11 @@ const MODES: [(&str, bool, Formulas); 4] = [
 /// Median, 99th percentile and maximum of a sample.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Spread {
+    /// The median.
     pub median: f64,
+    /// The 99th percentile.
     pub p99: f64,
+    /// The largest.
     pub max: f64,
 }
 
@@ -78,6 +84,7 @@ impl Spread {
 /// One mode's line of the report.
 #[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct ModeSummary {
+    /// The mode's name (`f64 stable`).
     pub mode: String,
     /// The median time of the correction's solve (every step it shows), in ns.
     pub time_ns: f64,
@@ -86,7 +93,9 @@ pub struct ModeSummary {
     pub trace_ns: f64,
     /// Over the problems both the mode and exact hit.
     pub t_error: Option<Spread>,
+    /// The world point's relative error.
     pub point_error: Option<Spread>,
+    /// The world normal's angle to exact's, in degrees.
     pub normal_angle_deg: Option<Spread>,
     /// Hit where exact misses, or miss where exact hits (a failed solve counts).
     pub disagreements: usize,
@@ -103,8 +112,11 @@ pub struct ModeSummary {
 /// The report of a random run.
 #[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct Report {
+    /// The family drawn (`teacher`, `extreme`, `all`).
     pub family: &'static str,
+    /// How many problems were drawn.
     pub count: usize,
+    /// The seed they were drawn from.
     pub seed: u64,
     /// Problems the exact solver could not work (within its limits); left out.
     pub skipped: usize,
@@ -112,6 +124,7 @@ pub struct Report {
     pub exact_time_ns: f64,
     /// The exact silent trace's median time, in ns.
     pub exact_trace_ns: f64,
+    /// Each float mode's line, in the report's order.
     pub modes: Vec<ModeSummary>,
 }
 

@@ -159,19 +159,24 @@ pub enum Class {
 /// How many differing pixels fall in each class.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 pub struct Classes {
+    /// Where the reference sees nothing.
     pub background: u64,
+    /// Where the student's image shows another object than the reference's.
     pub another_object: u64,
+    /// The same object, in another colour.
     pub other_colour: u64,
 }
 
 /// How well one mistake's image explains the student's.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 pub struct MistakeFit {
+    /// Its name in JSON (`raysteps mistakes`).
     pub name: &'static str,
     /// The pixels where the mistake's image matches the student's within one step.
     pub explained: u64,
     /// Whether it is the mistake named.
     pub named: bool,
+    /// The mistake.
     #[serde(skip)]
     pub mistake: ImageMistake,
 }
@@ -183,6 +188,7 @@ pub struct WorkedPixel {
     pub pixel: [u32; 2],
     /// The exact colour, in 8 bits.
     pub expected_rgb8: [u8; 3],
+    /// The student's colour, in 8 bits.
     pub student_rgb8: [u8; 3],
     /// The pixel's correction (Markdown or HTML, as the report), not in the JSON.
     #[serde(skip)]
@@ -195,11 +201,15 @@ pub struct Comparison {
     /// The scene has no light: the images are compared as silhouettes (an object wherever
     /// a pixel is not black), the reference drawn white on black.
     pub silhouettes: bool,
+    /// In pixels.
     pub width: u32,
+    /// In pixels.
     pub height: u32,
+    /// width × height.
     pub pixels: u64,
     /// Pixels with some channel more than one step from the reference.
     pub differing: u64,
+    /// The differing pixels by class.
     pub classes: Classes,
     /// The largest difference per channel, in 8-bit steps, over every pixel.
     pub max_difference: [u8; 3],
@@ -208,12 +218,16 @@ pub struct Comparison {
     pub mean_difference: [f64; 3],
     /// The pixels where the correct image matches the student's (pixels − differing).
     pub correct: u64,
+    /// Each catalogue mistake's fit, in the catalogue's order.
     pub mistakes: Vec<MistakeFit>,
     /// The mistake named, if one explains the image.
     pub named: Option<&'static str>,
+    /// The pixels worked in full.
     pub worked: Vec<WorkedPixel>,
+    /// The reference image.
     #[serde(skip)]
     pub reference: Raster,
+    /// The student's image.
     #[serde(skip)]
     pub student: Raster,
     /// Each pixel's class, None where it agrees.
@@ -311,15 +325,19 @@ fn exact_rgb8(scene: &Scene) -> [u8; 3] {
 pub struct Request<'a> {
     /// The scene (its problem file's contents) and its name in messages.
     pub input: &'a Input,
+    /// The scene's name in messages.
     pub file: &'a str,
     /// The student's image and its name in messages.
     pub student: Raster,
+    /// The image's name in messages.
     pub image_file: &'a str,
     /// The pixels to work (none: the one with the largest difference, when one differs).
     pub pixels: &'a [[u32; 2]],
     /// The report's format (Markdown, HTML or JSON) and language.
     pub format: Format,
+    /// The report's language.
     pub lang: Lang,
+    /// A folder whose templates and catalogues replace the built-in ones.
     pub templates: Option<std::path::PathBuf>,
 }
 
@@ -776,7 +794,9 @@ pub type Picture = (String, Vec<u8>);
 
 /// The files' names as the report shows them.
 pub struct Names {
+    /// The scene's file name.
     pub scene: String,
+    /// The image's file name.
     pub image: String,
 }
 

@@ -93,7 +93,9 @@ impl std::str::FromStr for Reveal {
 pub struct Exercise {
     /// The steps asked, in the answers file's names; `None` for the default ones.
     pub steps: Option<Vec<String>>,
+    /// When the page shows the expected values and the correction.
     pub reveal: Reveal,
+    /// How decimals are judged.
     pub judging: Judging,
 }
 

@@ -55,8 +55,11 @@ struct Set<'a, T: Serialize> {
 /// refers to (each variant's figure, `figure-NN.png`, beside a Markdown or LaTeX key).
 #[derive(Debug)]
 pub struct ClassDocuments {
+    /// The students' sheet.
     pub sheet: String,
+    /// The teacher's key.
     pub key: String,
+    /// The figures the key refers to: file name and PNG bytes.
     pub figures: Vec<(String, Vec<u8>)>,
 }
 

@@ -29,15 +29,20 @@ use crate::rng::SplitMix64;
 /// What a variant's first t must look like.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TForm {
+    /// Any form.
     Any,
+    /// A rational number.
     Rational,
+    /// A rational number with a short decimal expansion.
     Short,
 }
 
 /// The teacher's constraints.
 #[derive(Clone, Copy, Debug)]
 pub struct Constraints {
+    /// Whether the ray must meet the object.
     pub hit: bool,
+    /// What the first t must look like.
     pub t: TForm,
     /// `tangent = true`: a grazing first hit is allowed; by default a class's `hit = true`
     /// asks for proper crossings (a tangent variant is a different exercise).
@@ -47,8 +52,11 @@ pub struct Constraints {
 /// One variant: its problem file, what it holds (one object, or a scene), and its answers.
 #[derive(Clone, Debug, Serialize)]
 pub struct Variant {
+    /// Its number, from 1.
     pub number: usize,
+    /// Its problem file.
     pub toml: String,
+    /// What the problem file holds.
     #[serde(skip)]
     pub input: Input,
     /// The first t, the world hit point and the world normal (exact plain text and value);
@@ -96,13 +104,17 @@ impl Variant {
     }
 }
 
+/// A variant's answers, exact and in f64.
 #[derive(Clone, Debug, Serialize)]
 pub struct Answers {
     /// In a scene, the visible object's number (from 1).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub object: Option<usize>,
+    /// The first t (exact plain text, value).
     pub t: (String, f64),
+    /// The world hit point.
     pub point_world: [(String, f64); 3],
+    /// The world normal.
     pub normal_world: [(String, f64); 3],
     /// The first hit only grazes the surface: the ray is tangent there (its normal is
     /// perpendicular to the ray), or it touches a solid at one point (a double root, a

@@ -10,7 +10,9 @@ use pulldown_cmark::{Event, Options, Parser, Tag, TagEnd};
 
 /// How one output format writes a problem's title and statement.
 pub struct TextEscaper {
+    /// The title, escaped for the format.
     pub title: fn(&str) -> String,
+    /// The statement (Markdown), converted and escaped for the format.
     pub statement: fn(&str) -> String,
     /// A teacher's catalogue sentence (key, text) as this format takes it, when it is not
     /// taken as it is.

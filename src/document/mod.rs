@@ -73,9 +73,11 @@ impl Format {
 /// What the caller asks for.
 #[derive(Clone, Debug)]
 pub struct Options {
+    /// Markdown, LaTeX, PDF, HTML or JSON.
     pub format: Format,
     /// Overrides the problem file's `lang`.
     pub lang: Option<Lang>,
+    /// Exact, a float mode, or auto.
     pub precision: Precision,
     /// Whether the command takes `--precision` (only `solve` does): an error's advice
     /// names the option only then.
@@ -93,6 +95,7 @@ pub struct Options {
     /// Draw the figure: embedded in HTML and PDF, and in Markdown and LaTeX when
     /// `figure_file` names the file written beside the document.
     pub figure: bool,
+    /// The figure's file name beside a Markdown or LaTeX document.
     pub figure_file: Option<String>,
     /// The figure's size in pixels, both panels.
     pub figure_size: (u32, u32),
@@ -178,6 +181,7 @@ impl From<ProblemError> for ReportError {
 
 /// A finished document and the files it refers to, to be written beside it.
 pub struct Document {
+    /// The document's bytes.
     pub body: Vec<u8>,
     /// Whether `body` is UTF-8 text that may be printed (every format but PDF).
     pub text: bool,
@@ -232,7 +236,9 @@ pub trait Worked {
 /// went past its limits (`ArithError::TooLarge`), for `--precision auto` to fall back to
 /// f64 with a note rather than stop.
 pub struct Refusal {
+    /// The error to report.
     pub error: ReportError,
+    /// What ran out, when exact arithmetic went past its limits.
     pub past_exact_limits: Option<String>,
 }
 
@@ -427,14 +433,15 @@ pub fn input_figure_png(input: &Input, options: &Options) -> Result<Vec<u8>, Rep
     }
 }
 
-/// The camera's whole image of a scene as a PNG (see [`crate::figure::image`]); an error
 /// A scene's camera image, prepared once in f32 for every render of it: the correction's
 /// figure (`render --camera`), the image at the camera's own size (`.ppm`), and a
 /// student's mistakes rendered by `compare`.
 pub struct CameraImage<'a> {
     world: crate::figure::World,
     steps: crate::solve::camera::CameraRay<f32>,
+    /// The image's width and height, in pixels.
     pub size: [u32; 2],
+    /// The worked pixel: its column and row from the top left.
     pub pixel: [u32; 2],
     lighting: Option<crate::figure::image::Lighting<'a>>,
 }

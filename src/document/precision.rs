@@ -23,6 +23,7 @@ pub enum Fallback {
 /// intersection time, which bounds what the float values are worth.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Twin {
+    /// The twin decides what the document says.
     pub decided: bool,
     /// [lo, hi] containing the true t of the kept hit, when there is one.
     pub t: Option<(f64, f64)>,

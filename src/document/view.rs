@@ -259,6 +259,7 @@ impl crate::geometry::shape::ShowNumbers for ShapeShow<'_> {
 }
 
 impl DisplayPolicy {
+    /// The policy of a language's documents (its decimal mark).
     pub fn for_lang(lang: Lang) -> DisplayPolicy {
         DisplayPolicy {
             digits: 4,
@@ -514,6 +515,7 @@ impl DisplayPolicy {
         }
     }
 
+    /// A matrix in LaTeX, its numbers as the policy shows them.
     pub fn matrix<S: Scalar>(&self, m: &Mat4<S>) -> String {
         pmatrix(
             m.rows

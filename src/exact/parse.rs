@@ -22,7 +22,9 @@ use super::{ArithError, Exact, Rational};
 /// Why a text is not an exact number, and where (1-based column, in characters).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ParseError {
+    /// From 1, in characters.
     pub column: usize,
+    /// The sentence.
     pub message: String,
     /// The text is a number, too large to read within the limits (more than 10,000
     /// digits, an exponent past its bound, a field of more than 16 square roots), rather

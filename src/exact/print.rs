@@ -197,9 +197,11 @@ fn term(c: &Rational, flat: &BigInt, roots: &[String], style: Style) -> String {
 /// A decimal rounded to a number of significant digits: ±d₁.d₂d₃… × 10^exponent.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Decimal {
+    /// Whether it is below zero.
     pub negative: bool,
     /// The significant digits, as many as asked (a zero value has one digit, "0").
     pub digits: String,
+    /// The power of ten of the first digit.
     pub exponent: i64,
 }
 

@@ -15,14 +15,19 @@ const VERTICAL_FOV: f32 = 40.0;
 /// A pinhole camera and the size of the image it makes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {
+    /// Where the camera is.
     pub eye: Vec3,
     /// Unit vectors: where the camera looks, its right and its up.
     pub forward: Vec3,
+    /// Its right.
     pub right: Vec3,
+    /// Its up.
     pub up: Vec3,
     /// tan(vertical field of view / 2).
     pub tan_half_fov: f32,
+    /// In pixels.
     pub width: u32,
+    /// In pixels.
     pub height: u32,
 }
 

@@ -65,19 +65,26 @@ pub const OUTLINE: Rgb = [1.0, 0.85, 0.1];
 pub struct Scene {
     /// The object, in f32 for the tracer.
     pub shape: AnyShape<f32>,
+    /// M(object→world), in f32.
     pub object_to_world: Mat4,
+    /// The world ray's origin.
     pub ray_origin: Vec3,
+    /// The world ray's direction.
     pub ray_direction: Vec3,
+    /// The ray's origin carried into object space.
     pub ray_origin_object: Vec3,
+    /// The ray's direction carried into object space (not normalised).
     pub ray_direction_object: Vec3,
     /// Every intersection's t, ascending.
     pub hits: Vec<f32>,
     /// For each of `hits`, whether it is ahead of the origin (t > 0 by the solver's own
     /// sign, exact in exact mode): a hit, drawn filled, or a root drawn as a ring.
     pub ahead: Vec<bool>,
+    /// The index in `hits` of the first hit (the smallest t > 0), if any.
     pub first_hit: Option<usize>,
     /// The unit normals at the first hit.
     pub normal_world: Option<Vec3>,
+    /// The object-space unit normal at the first hit.
     pub normal_object: Option<Vec3>,
     /// The corners of the triangle of the first hit, in object space, for a triangle or
     /// a mesh: outlined in both panels.
@@ -100,6 +107,7 @@ fn glam_mat<S: Scalar>(m: &crate::geometry::linalg::Mat4<S>) -> Mat4 {
 }
 
 impl Scene {
+    /// The figure's view of one precision's solution: its numbers in f32.
     pub fn from_solution<S: Scalar>(s: &Solution<S>) -> Scene {
         let object_to_world = glam_mat(&s.object_to_world);
         let first = s.first_hit.map(|i| &s.hits[i]);
@@ -144,9 +152,11 @@ impl Scene {
 /// world ray), which one holds the visible hit, and the camera when the ray comes from one.
 #[derive(Clone, Debug, PartialEq)]
 pub struct World {
+    /// Each object's own view, in the scene's order.
     pub objects: Vec<Scene>,
     /// The object of the visible hit (its own `first_hit` is that hit).
     pub visible: Option<usize>,
+    /// The camera, when the ray comes from one: its eye, image plane and pixel.
     pub camera: Option<CameraMarks>,
     /// The lights, with the shadow ray from the visible point to each.
     pub lights: Vec<LightMark>,
@@ -161,7 +171,9 @@ pub struct World {
 /// for bits 1, 2, 4 of k), carried by M(group→world), and whether the ray meets it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BoxMark {
+    /// The box's 8 corners in the world.
     pub corners: [Vec3; 8],
+    /// Whether the world ray meets the box.
     pub hit: bool,
 }
 
@@ -181,9 +193,13 @@ impl BoxMark {
 /// point it sees, or along its direction when it sees nothing.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BounceMark {
+    /// The point the ray leaves.
     pub from: Vec3,
+    /// Its direction.
     pub direction: Vec3,
+    /// The point it sees, if it sees one.
     pub to: Option<Vec3>,
+    /// A refracted ray (else a reflected one).
     pub refracted: bool,
 }
 
@@ -213,8 +229,11 @@ fn bounce_marks<S: Scalar>(sh: &Shading<S>, out: &mut Vec<BounceMark>) {
 /// an object hides it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LightMark {
+    /// The light's position.
     pub position: Vec3,
+    /// The visible point the shadow ray leaves.
     pub from: Vec3,
+    /// Whether some object stands between the point and the light.
     pub shadowed: bool,
 }
 
@@ -222,8 +241,11 @@ pub struct LightMark {
 /// plane (at distance 1) and the worked pixel's centre, in the world.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CameraMarks {
+    /// The eye (the camera's `from`).
     pub eye: Vec3,
+    /// The image plane's corners at distance 1.
     pub corners: [Vec3; 4],
+    /// The worked pixel's centre on the image plane.
     pub pixel: Vec3,
 }
 
@@ -328,27 +350,38 @@ impl World {
 /// The words of a figure, in the document's language: the panels' names and the legend.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Labels {
+    /// The world panel's name.
     pub world: String,
+    /// The object panel's name.
     pub object: String,
     /// An object panel of a scene: "Objet NUMBER".
     pub object_number: String,
+    /// The ray's origin.
     pub origin: String,
+    /// The ray.
     pub ray: String,
     /// The faint part of a ray: where an object hides it (inside it, or behind it).
     pub hidden: String,
+    /// The normal at the kept hit.
     pub normal: String,
     /// After the kept hit's t, and after a root that is not a hit (t ≤ 0).
     pub kept: String,
+    /// After a root that is not a hit (t ≤ 0).
     pub rejected: String,
     /// A group's bounding box, and the outline of the hit triangle.
     pub group_box: String,
+    /// The outline of the hit triangle.
     pub hit_triangle: String,
     /// A scene's camera (its eye and image plane), a light with its shadow ray, a
     /// shadow ray an object blocks, a reflected and a refracted ray.
     pub camera: String,
+    /// A light with its shadow ray.
     pub light: String,
+    /// A shadow ray an object blocks.
     pub shadowed: String,
+    /// A reflected ray.
     pub reflected: String,
+    /// A refracted ray.
     pub refracted: String,
     /// The decimal mark of the values: ',' in French.
     pub decimal_comma: bool,
@@ -402,16 +435,22 @@ fn legend_value(t: f32, decimal_comma: bool) -> String {
 /// One panel of a figure: where it sits and the camera that made it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Panel {
+    /// Its left edge, in pixels.
     pub x: u32,
+    /// The camera that drew it.
     pub camera: Camera,
 }
 
 /// A rendered figure: RGB bytes row by row, and its panels (world, then one per object
 /// drawn in object space).
 pub struct Figure {
+    /// In pixels.
     pub width: u32,
+    /// In pixels.
     pub height: u32,
+    /// The pixels, 3 bytes (RGB) each, row by row from the top left.
     pub rgb: Vec<u8>,
+    /// The panels, left to right.
     pub panels: Vec<Panel>,
     /// What the legend names, in its words: the marks, then the hits (nothing without a
     /// legend band).
@@ -425,6 +464,7 @@ pub struct Figure {
 }
 
 impl Figure {
+    /// The colour of the pixel at column `x`, row `y` from the top left.
     pub fn pixel(&self, x: u32, y: u32) -> [u8; 3] {
         let i = ((y * self.width + x) * 3) as usize;
         [self.rgb[i], self.rgb[i + 1], self.rgb[i + 2]]
@@ -998,8 +1038,11 @@ fn fit_legend(rows: &[Vec<String>], width: f32, largest: i64) -> (i64, Vec<Vec<S
 /// that is not a hit (t ≤ 0, drawn hollow).
 #[derive(Clone, Debug, PartialEq)]
 pub struct HitLegend {
+    /// The hit's text in the legend.
     pub text: String,
+    /// It is the kept hit.
     pub kept: bool,
+    /// It is a root that is not a hit (t ≤ 0), drawn hollow.
     pub hollow: bool,
 }
 

@@ -21,7 +21,9 @@ const PPM_LINE: usize = 70;
 /// An image's pixels, 8-bit RGB, row by row from the top left.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Raster {
+    /// In pixels.
     pub width: u32,
+    /// In pixels.
     pub height: u32,
     /// width × height × 3 bytes.
     pub rgb: Vec<u8>,
@@ -33,25 +35,47 @@ pub enum RasterError {
     /// Neither PPM (P3, P6) nor PNG.
     NotAnImage,
     /// The header claims more pixels than [`MAX_PIXELS`]: its width and height as written.
-    TooLarge { width: String, height: String },
+    TooLarge {
+        /// The width as written.
+        width: String,
+        /// The height as written.
+        height: String,
+    },
     /// The file ends before its last pixel: how many values were read of how many.
-    Truncated { read: u64, expected: u64 },
+    Truncated {
+        /// The values read.
+        read: u64,
+        /// The values the header announces.
+        expected: u64,
+    },
     /// A P3 or P6 header or value that is not what the format allows, at line and column.
     Malformed {
+        /// From 1.
         line: usize,
+        /// From 1.
         column: usize,
+        /// What is wrong there.
         what: String,
     },
     /// A P6 sample that is not what the format allows: its byte offset in the file, its
     /// pixel (column, row) and channel.
     Sample {
+        /// The byte offset in the file, from 0.
         offset: usize,
+        /// The pixel's column and row, from 0.
         pixel: [u64; 2],
+        /// 0, 1 or 2: red, green or blue.
         channel: usize,
+        /// What is wrong with it.
         what: String,
     },
     /// Bytes after a P6's last pixel: where they start, and what the message says.
-    After { offset: usize, what: String },
+    After {
+        /// The byte offset where they start.
+        offset: usize,
+        /// The message.
+        what: String,
+    },
     /// A PNG the decoder refused.
     Png(String),
 }

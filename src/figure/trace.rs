@@ -127,7 +127,9 @@ pub struct CameraRay {
     pub down: Vec3,
 }
 
+/// The background's colour.
 pub const BACKGROUND: Rgb = [0.97, 0.975, 0.98];
+/// An object's colour, unlit.
 pub const OBJECT: Rgb = [0.25, 0.48, 0.85];
 const GROUND: Rgb = [0.88, 0.87, 0.84];
 const GRID: Rgb = [0.74, 0.73, 0.70];

@@ -12,24 +12,31 @@ use crate::geometry::scalar::Scalar;
 /// A point, a direction or a normal in 3D; the operation applied says which.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Vec3<S> {
+    /// The x coordinate.
     pub x: S,
+    /// The y coordinate.
     pub y: S,
+    /// The z coordinate.
     pub z: S,
 }
 
 impl<S: Scalar> Vec3<S> {
+    /// (x, y, z).
     pub fn new(x: S, y: S, z: S) -> Vec3<S> {
         Vec3 { x, y, z }
     }
 
+    /// (0, 0, 0).
     pub fn zero() -> Vec3<S> {
         Vec3::new(S::from_i64(0), S::from_i64(0), S::from_i64(0))
     }
 
+    /// [x, y, z].
     pub fn to_array(&self) -> [S; 3] {
         [self.x.clone(), self.y.clone(), self.z.clone()]
     }
 
+    /// The dot product.
     pub fn dot(&self, o: &Vec3<S>) -> S {
         self.x.clone() * &o.x + &(self.y.clone() * &o.y) + &(self.z.clone() * &o.z)
     }
@@ -43,6 +50,7 @@ impl<S: Scalar> Vec3<S> {
         )
     }
 
+    /// The sum.
     pub fn add(&self, o: &Vec3<S>) -> Vec3<S> {
         Vec3::new(
             self.x.clone() + &o.x,
@@ -51,6 +59,7 @@ impl<S: Scalar> Vec3<S> {
         )
     }
 
+    /// self − o.
     pub fn sub(&self, o: &Vec3<S>) -> Vec3<S> {
         Vec3::new(
             self.x.clone() - &o.x,
@@ -59,10 +68,12 @@ impl<S: Scalar> Vec3<S> {
         )
     }
 
+    /// self·k.
     pub fn scale(&self, k: &S) -> Vec3<S> {
         Vec3::new(self.x.clone() * k, self.y.clone() * k, self.z.clone() * k)
     }
 
+    /// Whether every coordinate is zero.
     pub fn is_zero(&self) -> bool {
         self.x.is_zero() && self.y.is_zero() && self.z.is_zero()
     }
@@ -89,10 +100,12 @@ impl<S: Scalar> Vec3<S> {
 /// A 4×4 matrix, `rows[i][j]` in row i, column j.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mat4<S> {
+    /// Row by row.
     pub rows: [[S; 4]; 4],
 }
 
 impl<S: Scalar> Mat4<S> {
+    /// The 4×4 identity.
     pub fn identity() -> Mat4<S> {
         Mat4 {
             rows: std::array::from_fn(|i| std::array::from_fn(|j| S::from_i64(i64::from(i == j)))),
@@ -112,6 +125,7 @@ impl<S: Scalar> Mat4<S> {
         }
     }
 
+    /// The transpose.
     pub fn transpose(&self) -> Mat4<S> {
         Mat4 {
             rows: std::array::from_fn(|i| std::array::from_fn(|j| self.rows[j][i].clone())),

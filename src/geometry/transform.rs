@@ -14,18 +14,26 @@ use crate::geometry::scalar::Scalar;
 /// One elementary transformation, with exact parameters as the problem gives them.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Elementary {
+    /// A translation by (x, y, z).
     Translate([Exact; 3]),
+    /// A scaling by (x, y, z).
     Scale([Exact; 3]),
+    /// A rotation about x, in degrees.
     RotateX(Exact),
+    /// A rotation about y, in degrees.
     RotateY(Exact),
+    /// A rotation about z, in degrees.
     RotateZ(Exact),
+    /// The book's shearing (xy, xz, yx, yz, zx, zy).
     Shear([Exact; 6]),
 }
 
 /// A matrix and its inverse.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MatrixPair<S> {
+    /// The matrix.
     pub forward: Mat4<S>,
+    /// Its inverse, in closed form.
     pub inverse: Mat4<S>,
 }
 

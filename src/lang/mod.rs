@@ -19,12 +19,15 @@ use std::sync::atomic::{AtomicU8, Ordering};
 /// The language of a document, and of the messages.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
 pub enum Lang {
+    /// French.
     #[default]
     Fr,
+    /// English.
     En,
 }
 
 impl Lang {
+    /// Its code: `fr` or `en`.
     pub fn code(self) -> &'static str {
         match self {
             Lang::Fr => "fr",

@@ -12,7 +12,9 @@ use crate::geometry::transform::Elementary;
 /// A line and column (1-based, in characters) of a problem file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Place {
+    /// From 1.
     pub line: usize,
+    /// From 1, in characters.
     pub column: usize,
 }
 
@@ -31,8 +33,11 @@ impl Place {
 /// Why a problem file cannot be used: where, and what to do about it.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ProblemError {
+    /// The file's name, as messages show it.
     pub file: String,
+    /// Where in the file, when the error has a place.
     pub place: Option<Place>,
+    /// The sentence: what is wrong and what to do.
     pub message: String,
     /// The file asks for more than raysteps works (objects, lights, triangles, nesting):
     /// a limit reached (exit 3), not bad input.
@@ -67,7 +72,9 @@ pub use crate::lang::Lang;
 /// (`statement = { fr = "…", en = "…" }`), so that a document is in one language.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Text {
+    /// One string, whatever the language.
     Plain(String),
+    /// One string per language.
     Languages(Vec<(Lang, String)>),
 }
 
@@ -110,12 +117,15 @@ impl Text {
 /// or as one object of a [`Scene`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Problem {
+    /// The exercise's title, if the file gives one.
     pub title: Option<Text>,
     /// Markdown text of the exercise.
     pub statement: Option<Text>,
     /// The language the file asks for, if it does.
     pub lang: Option<Lang>,
+    /// The object and its placement.
     pub object: Object,
+    /// The world ray.
     pub ray: Ray,
     /// Where the file gives the ray, for errors found while solving.
     pub ray_place: Option<Place>,
@@ -134,6 +144,7 @@ pub struct Problem {
 /// (`--precision auto` says why; `exact` refuses it at its place).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ReadInF64 {
+    /// Where the file writes it.
     pub place: Place,
     /// What it is (`translate`, `radius`).
     pub what: String,
@@ -146,7 +157,9 @@ pub struct ReadInF64 {
 /// a float mode that under- or overflows names it rather than "a value on the way".
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct FarNumbers {
+    /// The first number beyond f64's range, if any.
     pub f64: Option<FarNumber>,
+    /// The first number beyond f32's range, if any.
     pub f32: Option<FarNumber>,
 }
 
@@ -154,8 +167,11 @@ pub struct FarNumbers {
 /// written (shortened past 40 characters).
 #[derive(Clone, Debug, PartialEq)]
 pub struct FarNumber {
+    /// Where the file writes it.
     pub place: Place,
+    /// What it is (`translate`, `radius`).
     pub what: String,
+    /// How it is written (shortened past 40 characters).
     pub written: String,
 }
 
@@ -180,17 +196,24 @@ pub struct Object {
 }
 
 /// The Ray Tracer Challenge's material: a colour (RGB, 0 … 1 each) and the Phong
-/// coefficients. Reflection and refraction are read but worked only at depth 0 today.
+/// coefficients, how much it reflects and lets through, and its refractive index.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Material {
+    /// RGB, each from 0 to 1.
     pub colour: [Exact; 3],
+    /// The ambient coefficient.
     pub ambient: Exact,
+    /// The diffuse coefficient.
     pub diffuse: Exact,
+    /// The specular coefficient.
     pub specular: Exact,
     /// The specular exponent: a whole number from 1 to 10,000.
     pub shininess: u32,
+    /// How much the surface reflects, from 0 to 1.
     pub reflective: Exact,
+    /// How much light passes through it, from 0 to 1.
     pub transparency: Exact,
+    /// The refractive index (1 for air).
     pub refractive_index: Exact,
 }
 
@@ -215,8 +238,11 @@ impl Default for Material {
 /// A point light: its position and its intensity (RGB).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Light {
+    /// Its position in the world.
     pub position: [Exact; 3],
+    /// Its intensity, RGB.
     pub intensity: [Exact; 3],
+    /// Where the file gives it, for errors.
     pub place: Option<Place>,
 }
 
@@ -224,10 +250,15 @@ pub struct Light {
 /// with `[[objects]]` or `[camera]` is one, even with a single object.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
+    /// The exercise's title, if the file gives one.
     pub title: Option<Text>,
+    /// Markdown text of the exercise.
     pub statement: Option<Text>,
+    /// The language the file asks for, if it does.
     pub lang: Option<Lang>,
+    /// The objects, in the file's order (numbered from 1 in the documents).
     pub objects: Vec<Object>,
+    /// The ray: given, or a camera's pixel's.
     pub sight: Sight,
     /// The point lights (`[[lights]]`); none: the correction stops at the visible point.
     pub lights: Vec<Light>,
@@ -315,22 +346,30 @@ pub enum Sight {
 /// top left).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Camera {
+    /// The eye's position.
     pub from: [Exact; 3],
+    /// The point it looks at.
     pub to: [Exact; 3],
+    /// The image's vertical, before it is made perpendicular to the line of sight.
     pub up: [Exact; 3],
     /// The field of view, in degrees, strictly between 0 and 180.
     pub fov: Exact,
+    /// The image's width and height, in pixels.
     pub size: [u32; 2],
+    /// The worked pixel: its column and row from the top left.
     pub pixel: [u32; 2],
     /// Half the field of view has no exact tangent (then only a float mode solves it).
     pub inexact_fov: Option<(Option<Place>, NoExactForm)>,
+    /// Where the file gives the camera, for errors.
     pub place: Option<Place>,
 }
 
 /// What a problem file holds: one object and a ray, or a scene.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Input {
+    /// One object and a ray.
     Problem(Box<Problem>),
+    /// Several objects, or a camera.
     Scene(Box<Scene>),
 }
 
@@ -427,7 +466,9 @@ impl Scene {
 /// The world-space ray r(t) = origin + direction·t.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Ray {
+    /// r₀, a point.
     pub origin: [Exact; 3],
+    /// v, not necessarily a unit vector.
     pub direction: [Exact; 3],
 }
 

@@ -52,7 +52,9 @@ pub struct CameraRay<S> {
     pub half_view: S,
     /// width / height.
     pub aspect: S,
+    /// Half the image plane's width at distance 1.
     pub half_width: S,
+    /// Half its height.
     pub half_height: S,
     /// The side of one pixel on the image plane: 2·half_width / width.
     pub pixel_size: S,

@@ -23,6 +23,7 @@ use crate::solve::SolveError;
 pub struct GroupBox<S> {
     /// M(group→world) and its inverse: its placement, then its parents', innermost first.
     pub object_to_world: Mat4<S>,
+    /// M(world→group), its inverse.
     pub world_to_object: Mat4<S>,
     /// The box in the group's own space, `None` when unbounded or empty.
     pub bounds: Option<[Vec3<S>; 2]>,
@@ -71,6 +72,7 @@ fn carried<S: Scalar>(bounds: &[Vec3<S>; 2], m: &Mat4<S>) -> [Vec3<S>; 2] {
 pub struct GroupFrame<S> {
     /// M(group→world) and its inverse: its placement, then its parents', innermost first.
     pub object_to_world: Mat4<S>,
+    /// M(world→group), its inverse.
     pub world_to_object: Mat4<S>,
     /// The box in the group's own space, `None` when unbounded or empty.
     pub bounds: Option<[Vec3<S>; 2]>,

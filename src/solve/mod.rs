@@ -50,6 +50,7 @@ pub enum SolveError {
     /// A floating mode left its range: a value under- or overflowed on the way (the mode's
     /// name). Exact mode never does.
     OutOfRange(&'static str),
+    /// Exact arithmetic past its limits, or a division by zero.
     Arith(ArithError),
     /// An expression of the file exact arithmetic refused and the reader read in floating
     /// point: exact mode cannot take the problem.
@@ -143,14 +144,18 @@ impl SolveError {
 /// The part of a problem an error is about.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Subject {
+    /// The object (its shape or placement).
     Object,
+    /// The ray.
     Ray,
+    /// The problem as a whole.
     Problem,
 }
 
 /// One intersection of the ray with the object, in both spaces.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Hit<S> {
+    /// The ray's parameter at the hit (the world ray's t and the object-space ray's).
     pub t: S,
     /// r₀(object) + v(object)·t.
     pub point_object: Vec3<S>,
@@ -161,6 +166,7 @@ pub struct Hit<S> {
     /// The face the point lies on, and its name for a shape that has faces (`"+x"` for
     /// the cube).
     pub face: Face,
+    /// The face's name in the documents, for a shape that has faces.
     pub face_name: Option<&'static str>,
     /// The point's barycentric coordinates (u, v), for a triangle.
     pub barycentric: Option<[S; 2]>,
@@ -193,7 +199,9 @@ impl<S: Scalar> Hit<S> {
 pub struct Solution<S> {
     /// Each elementary transformation with its matrix and closed-form inverse.
     pub steps: Vec<(Elementary, MatrixPair<S>)>,
+    /// M(object→world) = Tr·Rz·Ry·Rx·Sc.
     pub object_to_world: Mat4<S>,
+    /// M(world→object), its inverse.
     pub world_to_object: Mat4<S>,
     /// M(object→world)·M(world→object) is the identity.
     pub inverse_checks: bool,
@@ -207,8 +215,11 @@ pub struct Solution<S> {
     /// a uniform scale). Then the slides' M·n is the right normal; otherwise only the
     /// inverse transpose is. Exact in exact mode; to 1e-9 relative in float modes.
     pub preserves_angles: bool,
+    /// The world ray's origin r₀.
     pub ray_origin: Vec3<S>,
+    /// The world ray's direction v.
     pub ray_direction: Vec3<S>,
+    /// The ray carried into object space by M(world→object).
     pub ray_object: RayObject<S>,
     /// The object, in this precision.
     pub shape: AnyShape<S>,
@@ -218,6 +229,7 @@ pub struct Solution<S> {
     pub hits: Vec<Hit<S>>,
     /// The index in `hits` of the smallest t > 0.
     pub first_hit: Option<usize>,
+    /// The formulas the shape used.
     pub formulas: Formulas,
 }
 
@@ -388,8 +400,11 @@ fn solve_within_limits<S: Scalar>(
 /// alone ([`Prepared::placed`]).
 #[derive(Clone, Debug)]
 pub struct Prepared<S> {
+    /// M(object→world) in this precision.
     pub object_to_world: Mat4<S>,
+    /// M(world→object) in this precision.
     pub world_to_object: Mat4<S>,
+    /// The unit shape in this precision.
     pub shape: AnyShape<S>,
 }
 
@@ -397,6 +412,7 @@ pub struct Prepared<S> {
 pub type Steps<S> = Vec<(Elementary, MatrixPair<S>)>;
 
 impl<S: Scalar> Prepared<S> {
+    /// The object prepared in this precision (its matrices and shape).
     pub fn new(object: &Object) -> Result<Prepared<S>, SolveError> {
         Prepared::with_steps(object).map(|(p, _)| p)
     }
@@ -438,16 +454,22 @@ impl<S: Scalar> Prepared<S> {
 /// `solve_object` computes it.)
 #[derive(Clone, Debug, PartialEq)]
 pub struct TracedHit<S> {
+    /// The ray's parameter at the hit.
     pub t: S,
+    /// The hit in object space.
     pub point_object: Vec3<S>,
     /// r₀ + v·t with the textbook formulas; M(object→world)·point_object with the stable
     /// ones, never a far origin plus a long t·v.
     pub point_world: Vec3<S>,
+    /// The face the hit lies on.
     pub face: Face,
+    /// The barycentric coordinates (u, v), for a triangle.
     pub barycentric: Option<[S; 2]>,
+    /// The shape's own unit normal.
     pub normal_object: Vec3<S>,
     /// (M(world→object))ᵀ·n, before normalisation.
     pub normal_world_raw: Vec3<S>,
+    /// The world normal, normalised.
     pub normal_world: Vec3<S>,
 }
 
@@ -455,9 +477,13 @@ pub struct TracedHit<S> {
 /// every hit by ascending t.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Traced<S> {
+    /// The ray's origin in object space.
     pub origin_object: Vec3<S>,
+    /// The ray's direction in object space.
     pub direction_object: Vec3<S>,
+    /// What the shape's intersection test computed.
     pub work: AnyWork<S>,
+    /// Every hit by ascending t.
     pub hits: Vec<TracedHit<S>>,
     /// The index in `hits` of the smallest t > 0.
     pub first_hit: Option<usize>,
@@ -467,9 +493,13 @@ pub struct Traced<S> {
 /// on it: t, the object-space point, the face, the barycentric coordinates.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MetHit<S> {
+    /// The ray's parameter at the hit.
     pub t: S,
+    /// The hit in object space.
     pub point_object: Vec3<S>,
+    /// The face the hit lies on.
     pub face: Face,
+    /// The barycentric coordinates (u, v), for a triangle.
     pub barycentric: Option<[S; 2]>,
 }
 
@@ -492,10 +522,13 @@ pub struct Met<S> {
 /// A hit carried back to the world: its point, and its normal in both spaces.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Surface<S> {
+    /// The hit in the world.
     pub point_world: Vec3<S>,
+    /// The shape's own unit normal.
     pub normal_object: Vec3<S>,
     /// (M(world→object))ᵀ·n, before normalisation.
     pub normal_world_raw: Vec3<S>,
+    /// The world normal, normalised.
     pub normal_world: Vec3<S>,
 }
 
@@ -503,10 +536,15 @@ pub struct Surface<S> {
 /// its surface coordinates, the object-space point, and the hit carried back.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FirstHit<S> {
+    /// The ray's parameter at the hit.
     pub t: S,
+    /// The face the hit lies on.
     pub face: Face,
+    /// The barycentric coordinates (u, v), for a triangle.
     pub barycentric: Option<[S; 2]>,
+    /// The hit in object space.
     pub point_object: Vec3<S>,
+    /// The hit carried back to the world.
     pub surface: Surface<S>,
 }
 

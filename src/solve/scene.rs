@@ -21,7 +21,9 @@ use crate::solve::{Formulas, Solution, SolveError, solve_object, vec3};
 /// One hit of one object: the object's index in the scene and the hit's in its `hits`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct HitRef {
+    /// The object's index in the scene.
     pub object: usize,
+    /// The hit's index in the object's `hits`.
     pub hit: usize,
 }
 
@@ -32,6 +34,7 @@ pub struct SceneSolution<S> {
     pub camera: Option<CameraRay<S>>,
     /// The world ray every object is met by.
     pub ray_origin: Vec3<S>,
+    /// The world ray's direction.
     pub ray_direction: Vec3<S>,
     /// Each object's whole correction, in the scene's order.
     pub objects: Vec<Solution<S>>,
@@ -46,6 +49,7 @@ pub struct SceneSolution<S> {
     pub shading: Option<Shading<S>>,
     /// Each group's box and its test by the world ray, in the scene's order of groups.
     pub groups: Vec<GroupBox<S>>,
+    /// The formulas the shapes used.
     pub formulas: Formulas,
 }
 
@@ -76,7 +80,9 @@ impl<S: Scalar> SceneSolution<S> {
 /// camera or the ray).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SceneError {
+    /// The object the error is about, by its index; none for the camera or the ray.
     pub object: Option<usize>,
+    /// The error.
     pub error: SolveError,
 }
 

@@ -40,7 +40,9 @@ use crate::solve::{Formulas, SolveError, meet, solve_object};
 /// power may lie far below f64's range, and is carried there, never as a subnormal.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Channel<S> {
+    /// The ambient and diffuse part, exact in exact mode.
     pub exact: S,
+    /// The specular part, an enclosure of any magnitude.
     pub specular: WideInterval,
 }
 
@@ -105,15 +107,20 @@ impl<S: Scalar> Channel<S> {
 /// reflected ray the first > 0.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LineHits<S> {
+    /// The object's index in the scene.
     pub object: usize,
+    /// Its values of the line's parameter, ascending.
     pub values: Vec<S>,
+    /// The index in `values` of the one that counts, if any.
     pub kept: Option<usize>,
 }
 
 /// One light's part of the colour.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LightShading<S> {
+    /// The light's position.
     pub position: Vec3<S>,
+    /// Its intensity, RGB.
     pub intensity: [S; 3],
     /// Where the shadow ray starts: the point itself in exact mode, moved off the surface
     /// by its rounding-error bound in a float mode.
@@ -129,9 +136,11 @@ pub struct LightShading<S> {
     pub shadowed: bool,
     /// colour × intensity, per channel.
     pub effective: [S; 3],
+    /// effective × ambient, per channel.
     pub ambient: [S; 3],
     /// normalise(light − point).
     pub lightv: Vec3<S>,
+    /// ℓ·n: the cosine of the light's angle to the normal.
     pub light_dot_normal: S,
     /// Zero when the light is behind the surface (ℓ·n < 0), grazes it (ℓ·n = 0) or is
     /// hidden.
@@ -139,9 +148,11 @@ pub struct LightShading<S> {
     /// reflect(−lightv, normalv) and its dot product with eyev, when the light reaches
     /// the surface.
     pub reflectv: Option<Vec3<S>>,
+    /// reflectv · eyev, when the light reaches the surface.
     pub reflect_dot_eye: Option<S>,
     /// (reflect·eye)^shininess, as an enclosure of any magnitude, when reflect·eye > 0.
     pub power: Option<WideInterval>,
+    /// specular × intensity × the power, per channel.
     pub specular: [Channel<S>; 3],
     /// ambient + diffuse + specular.
     pub total: [Channel<S>; 3],
@@ -150,6 +161,7 @@ pub struct LightShading<S> {
 /// The colour seen at the visible point.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Shading<S> {
+    /// The visible point, in the world.
     pub point: Vec3<S>,
     /// How far a float mode's secondary rays start off the surface, along the normal (0
     /// in exact mode).
@@ -166,8 +178,11 @@ pub struct Shading<S> {
     /// behind, the ray is inside the object; else (a plane, a triangle, an open tube) it
     /// meets the surface's back face from outside.
     pub solid: bool,
+    /// The normal used for shading: turned toward the eye when the ray meets the surface from behind.
     pub normalv: Vec3<S>,
+    /// The material's specular exponent.
     pub shininess: u32,
+    /// Each light's part, in the scene's order.
     pub lights: Vec<LightShading<S>>,
     /// The sum over the lights: the surface's own colour.
     pub surface: [Channel<S>; 3],
@@ -189,7 +204,9 @@ pub struct Shading<S> {
 /// ray before the hit, n2 after it, 1 outside every object.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Media<S> {
+    /// The index of the medium the ray leaves.
     pub n1: S,
+    /// The index of the medium it enters.
     pub n2: S,
     /// The object whose medium is left (n1); none: the empty space.
     pub left: Option<usize>,

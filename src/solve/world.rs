@@ -15,17 +15,26 @@ use crate::solve::{Formulas, Prepared, SolveError, vec3};
 /// A material's numbers in the precision of the trace.
 #[derive(Clone, Debug)]
 pub struct Surface<S> {
+    /// RGB, each from 0 to 1.
     pub colour: [S; 3],
+    /// The ambient coefficient.
     pub ambient: S,
+    /// The diffuse coefficient.
     pub diffuse: S,
+    /// The specular coefficient.
     pub specular: S,
+    /// The specular exponent.
     pub shininess: u32,
+    /// How much the surface reflects.
     pub reflective: S,
+    /// How much light passes through it.
     pub transparency: S,
+    /// The refractive index.
     pub refractive_index: S,
 }
 
 impl<S: Scalar> Surface<S> {
+    /// A material in this precision.
     pub fn of(m: &Material) -> Surface<S> {
         Surface {
             colour: vec3::<S>(&m.colour).to_array(),
@@ -43,14 +52,18 @@ impl<S: Scalar> Surface<S> {
 /// A point light in the precision of the trace.
 #[derive(Clone, Debug)]
 pub struct WorldLight<S> {
+    /// Its position in the world.
     pub position: Vec3<S>,
+    /// Its intensity, RGB.
     pub intensity: [S; 3],
 }
 
 /// One object of the world: prepared, with its material.
 #[derive(Clone, Debug)]
 pub struct WorldObject<S> {
+    /// The object's matrices and shape in this precision.
     pub prepared: Prepared<S>,
+    /// Its material in this precision.
     pub surface: Surface<S>,
 }
 
@@ -99,11 +112,15 @@ impl Departures {
 /// The world a ray is traced through.
 #[derive(Clone, Debug)]
 pub struct World<'a, S> {
+    /// The objects, in the scene's order.
     pub objects: Vec<WorldObject<S>>,
+    /// The lights, in the scene's order.
     pub lights: Vec<WorldLight<S>>,
     /// The problem's objects, for the correction's error bounds (a twin solve).
     pub source: &'a [Object],
+    /// The formulas the shapes use.
     pub formulas: Formulas,
+    /// How secondary rays leave a surface in a float mode.
     pub offset: Offset,
     /// The book's model, or a student's mistakes (`compare` only).
     pub departures: Departures,

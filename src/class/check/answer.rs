@@ -26,7 +26,12 @@ pub enum Given {
     /// An integer or an exact expression ("3 - 2√10/5").
     Exact(Exact),
     /// A decimal, its exact value and how many significant figures it was written with.
-    Decimal { value: Exact, figures: usize },
+    Decimal {
+        /// The decimal's exact value.
+        value: Exact,
+        /// Its significant figures.
+        figures: usize,
+    },
     /// "none", "aucune", `hit = false`: no intersection.
     NoHit,
     /// `hit = true`.
@@ -43,8 +48,11 @@ pub enum Given {
     /// An exact expression and its decimal written together (`3 − 2√10/5 ≈ 1,735`): both
     /// are judged, and the step is right only when both are.
     Both {
+        /// The exact expression's value.
         exact: Exact,
+        /// The decimal's exact value.
         decimal: Exact,
+        /// The decimal's significant figures.
         figures: usize,
     },
     /// A step written in a form it cannot have (two numbers for a point): the sentence
@@ -111,6 +119,7 @@ pub fn rgb_function(text: &str) -> Option<[u8; 3]> {
 pub const ANSWER_CPU_TIME: std::time::Duration = std::time::Duration::from_secs(1);
 
 impl Given {
+    /// The number's value in f64, when it is one.
     pub fn to_f64(&self) -> Option<f64> {
         match self {
             Given::Exact(x) | Given::Decimal { value: x, .. } | Given::Both { exact: x, .. } => {
@@ -664,8 +673,11 @@ struct ShadingTable {
 /// A scene's answers: its own steps, and each object's and each group's that were given,
 /// by their numbers from 1.
 pub struct SceneAnswers {
+    /// The scene's own steps.
     pub scene: Answers,
+    /// Each object's, by its number from 1.
     pub objects: Vec<(usize, Answers)>,
+    /// Each group's, by its number from 1.
     pub groups: Vec<(usize, Answers)>,
 }
 

@@ -187,7 +187,9 @@ fn read_sections(
 /// The key of what a problem file holds.
 #[derive(Clone, Debug)]
 pub enum InputKey {
+    /// One object and a ray.
     One(AnswerKey),
+    /// A scene.
     Scene(SceneKey),
 }
 
@@ -250,6 +252,7 @@ impl InputKey {
         }
     }
 
+    /// How decimals are judged.
     pub fn judging(&self) -> Judging {
         match self {
             InputKey::One(k) => k.judging,

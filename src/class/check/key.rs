@@ -114,6 +114,7 @@ pub const MISTAKE_ROUNDED_FIGURES: usize = 4;
 /// One step of the key.
 #[derive(Clone, Debug, Serialize)]
 pub struct KeyStep {
+    /// The step.
     pub step: Step,
     /// The expected numbers; none where the solution has no such value (a miss has no t).
     pub values: Vec<KeyValue>,
@@ -125,7 +126,9 @@ pub struct KeyStep {
 /// The whole key.
 #[derive(Clone, Debug, Serialize)]
 pub struct AnswerKey {
+    /// How decimals are judged.
     pub judging: Judging,
+    /// Every step, in the correction's order.
     pub steps: Vec<KeyStep>,
     /// The rays, to judge a later step from a student's own earlier values
     /// (`carried`).
@@ -430,6 +433,7 @@ impl AnswerKey {
         }
     }
 
+    /// The key's entry for `step`, if it has one.
     pub fn step(&self, step: Step) -> Option<&KeyStep> {
         self.steps.iter().find(|s| s.step == step)
     }

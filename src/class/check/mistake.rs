@@ -23,19 +23,33 @@ use super::Step;
 /// ranks them by where their slip starts, `key::rank_by_origin`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mistake {
+    /// The normal carried by M(object→world) instead of the inverse transpose.
     NormalNotInverseTranspose,
+    /// The world normal not normalised.
     NormalNotNormalised,
+    /// The normal's sign reversed.
     NormalFlipped,
+    /// The object-space normal taken as the world normal.
     ObjectNormalAsWorld,
+    /// The object-space direction normalised, which changes t.
     DirectionNormalised,
+    /// The world direction normalised before it is carried.
     WorldDirectionNormalised,
+    /// The factors of M multiplied in the reverse order.
     WrongOrder,
+    /// A rotation's angle taken with the other sign.
     RotationSign,
+    /// The ray's direction carried as a point (with the translation).
     DirectionAsPoint,
+    /// The angles in degrees taken as radians.
     DegreesAsRadians,
+    /// B with the other sign (B = −2·o·v).
     SignOfB,
+    /// The second root taken as the hit.
     SecondRoot,
+    /// A negative root taken as the hit.
     NegativeRoot,
+    /// A root outside a cylinder's or cone's bounds taken as the hit.
     RootOutsideBounds,
     /// A mesh's hit triangle numbered from 0 (its index in the file's order, as code
     /// counts), where the correction numbers from 1.
@@ -80,6 +94,7 @@ pub enum Mistake {
 }
 
 impl Mistake {
+    /// Every mistake of one object's steps, in the order they are tried.
     pub const ALL: [Mistake; 21] = [
         Mistake::NormalNotInverseTranspose,
         Mistake::NormalNotNormalised,
@@ -290,6 +305,7 @@ impl schemars::JsonSchema for Mistake {
     }
 }
 
+/// The f64 values of each step, as a mistake gives them.
 pub type Values = BTreeMap<Step, Vec<f64>>;
 
 fn flat<S: Scalar>(v: &Vec3<S>) -> Vec<f64> {

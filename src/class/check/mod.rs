@@ -35,8 +35,11 @@ pub use mistake::Mistake;
 /// A step of the correction a student may give, in the correction's order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Step {
+    /// M(object→world).
     ObjectToWorld,
+    /// M(world→object).
     WorldToObject,
+    /// The ray in object space (origin and direction).
     RayObject,
     /// A quantity of the shape's intersection test: its rank and name (`a`, `discriminant`).
     Work(usize, &'static str),
@@ -44,6 +47,7 @@ pub enum Step {
     Triangle,
     /// The hit point's barycentric coordinates on its triangle (Möller–Trumbore's u, v).
     U,
+    /// The barycentric v.
     V,
     /// Whether the ray meets a group's bounding box (`[groups.N]`).
     BoxHit,
@@ -51,10 +55,15 @@ pub enum Step {
     Hit,
     /// A scene's visible object, by its number from 1 (none when the ray sees nothing).
     FirstHit,
+    /// The first hit's t.
     T,
+    /// The hit point in object space.
     PointObject,
+    /// The hit point in the world.
     PointWorld,
+    /// The object-space normal.
     NormalObject,
+    /// The world normal.
     NormalWorld,
     /// A step of a lit scene's illumination, `shading.…`.
     Shade(shading::ShadeStep),
@@ -173,9 +182,12 @@ pub fn steps(shape: &AnyShape) -> Vec<Step> {
 /// or a scene's group, each by its number from 1 as the documents number them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Of {
+    /// The problem itself, or a scene's visible hit.
     #[default]
     Problem,
+    /// A scene's object, by its number from 1.
     Object(usize),
+    /// A scene's group, by its number from 1.
     Group(usize),
 }
 
@@ -235,6 +247,7 @@ pub enum Verdict {
     Right,
     /// Correctly rounded, but to fewer significant figures than asked.
     Rounded,
+    /// Neither right nor rounded right.
     Wrong,
     /// Not a number raysteps can read.
     Unreadable,
@@ -243,6 +256,7 @@ pub enum Verdict {
 /// The verdict on one step.
 #[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct StepResult {
+    /// The step judged.
     pub step: Step,
     /// In a scene, the object or group the step is of.
     #[serde(flatten)]
@@ -251,6 +265,7 @@ pub struct StepResult {
     /// visible object's for the scene's steps).
     #[serde(skip)]
     pub shape: &'static str,
+    /// Every value of the step is right.
     pub correct: bool,
     /// The step's verdict: its worst value's.
     pub verdict: Verdict,
@@ -285,6 +300,7 @@ pub struct StepResult {
 /// Every given step, in order.
 #[derive(Clone, Debug, Serialize, schemars::JsonSchema)]
 pub struct Report {
+    /// Each step the answers give, in the correction's order.
     pub steps: Vec<StepResult>,
     /// How decimals were judged.
     pub judging: Judging,
@@ -294,6 +310,7 @@ pub struct Report {
 }
 
 impl Report {
+    /// Whether every step given is right.
     pub fn all_correct(&self) -> bool {
         self.steps.iter().all(|s| s.correct)
     }

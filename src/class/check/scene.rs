@@ -34,8 +34,11 @@ pub const GROUP_STEPS: [Step; 3] = [Step::ObjectToWorld, Step::WorldToObject, St
 /// A scene's answer key: its own steps, and each object's key.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct SceneKey {
+    /// How decimals are judged.
     pub judging: Judging,
+    /// The scene's own steps (the visible hit, its colour).
     pub steps: Vec<KeyStep>,
+    /// Each object's key, in the scene's order.
     pub objects: Vec<AnswerKey>,
     /// Each group's steps ([`GROUP_STEPS`]), in the scene's order of groups.
     pub groups: Vec<Vec<KeyStep>>,

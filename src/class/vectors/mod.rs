@@ -88,25 +88,50 @@ pub struct Factor {
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Value {
     /// A 4×4 matrix, row by row.
-    Matrix { rows: Vec<Vec<Num>> },
+    Matrix {
+        /// Its four rows of four numbers.
+        rows: Vec<Vec<Num>>,
+    },
     /// A product of factors, leftmost first: M = F₁·F₂⋯Fₙ.
-    Product { factors: Vec<Factor> },
+    Product {
+        /// The factors, leftmost first.
+        factors: Vec<Factor>,
+    },
     /// A point (w = 1).
-    Point { xyz: Vec<Num> },
+    Point {
+        /// x, y, z.
+        xyz: Vec<Num>,
+    },
     /// A vector (w = 0).
-    Vector { xyz: Vec<Num> },
+    Vector {
+        /// x, y, z.
+        xyz: Vec<Num>,
+    },
     /// A ray: its origin (a point) and direction (a vector).
     Ray {
+        /// The origin's x, y, z.
         origin: Vec<Num>,
+        /// The direction's x, y, z.
         direction: Vec<Num>,
     },
     /// The t of a list of intersections, ascending; a double root once (`double_root`: a
     /// tangent's, which the book's intersect lists twice).
-    Ts { ts: Vec<Num>, double_root: bool },
+    Ts {
+        /// The t's, ascending.
+        ts: Vec<Num>,
+        /// The one t is a double root (a tangent).
+        double_root: bool,
+    },
     /// The hit's t, or none.
-    Hit { t: Option<Num> },
+    Hit {
+        /// The hit's t; none when the ray misses or every t is ≤ 0.
+        t: Option<Num>,
+    },
     /// One number.
-    Number { x: Num },
+    Number {
+        /// The number.
+        x: Num,
+    },
 }
 
 /// A named input of a vector.
@@ -114,6 +139,7 @@ pub enum Value {
 pub struct Input {
     /// Its name in the scenario: `m`, `r`, `xs`, `p`, `t`.
     pub name: &'static str,
+    /// Its value.
     pub value: Value,
 }
 
@@ -137,6 +163,7 @@ pub struct Vector {
     pub call: String,
     /// Its inputs; the shape is the problem's.
     pub inputs: Vec<Input>,
+    /// The value the function must return.
     pub expected: Value,
     /// How far each number may be from the expected one (absolute).
     pub tolerance: f64,
@@ -155,6 +182,7 @@ pub struct ShapeGiven {
     pub kind: &'static str,
     /// A cylinder's or cone's bounds, none when unbounded.
     pub minimum: Option<Num>,
+    /// A cylinder's or cone's upper bound, none when unbounded.
     pub maximum: Option<Num>,
     /// Whether a cylinder or cone has its caps.
     pub closed: Option<bool>,
@@ -172,6 +200,7 @@ pub struct ProblemVectors {
     /// The degenerate case a random problem was drawn as (`tangent`, `ray in the plane`,
     /// `start inside`, `through the apex`, `parallel to a face`), if any.
     pub case: Option<String>,
+    /// The object.
     pub shape: ShapeGiven,
     /// M(object→world) as its factors, leftmost first.
     pub transform: Vec<Factor>,
@@ -181,6 +210,7 @@ pub struct ProblemVectors {
     /// f64's rounding decides whether this ray meets the object there (a tangent, a root
     /// at a bound, a rim), so that two right tracers may differ.
     pub ts_left_out: bool,
+    /// The vectors, in the order a tracer's functions are written.
     pub vectors: Vec<Vector>,
 }
 
@@ -189,6 +219,7 @@ pub struct ProblemVectors {
 pub struct Suite {
     /// The seed a random suite was drawn from.
     pub seed: Option<u64>,
+    /// Each problem's vectors.
     pub problems: Vec<ProblemVectors>,
 }
 

@@ -23,6 +23,7 @@ use crate::geometry::shape::{
 /// The double cone about y between its bounds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Cone<S = crate::exact::Exact> {
+    /// Its bounds along y, and whether it has its caps.
     pub extent: Extent<S>,
 }
 

@@ -32,6 +32,7 @@ pub struct Cube;
 pub struct Axis<S> {
     /// o_a and v_a, the ray's coordinates along the axis.
     pub origin: S,
+    /// v_a.
     pub direction: S,
     /// (t_enter, t_exit), ordered; `None` when the ray is parallel to the axis's faces.
     pub slab: Option<(S, S)>,
@@ -42,9 +43,11 @@ pub struct Axis<S> {
 /// The three slabs and where the ray is inside all of them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Slabs<S> {
+    /// The x, y and z slabs.
     pub axes: [Axis<S>; 3],
     /// The largest entry and the smallest exit over the axes the ray crosses.
     pub t_min: S,
+    /// The smallest exit.
     pub t_max: S,
     /// t_max − t_min: the ray meets the cube when it is ≥ 0 and no parallel axis's margin
     /// is negative.

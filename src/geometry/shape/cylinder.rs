@@ -21,6 +21,7 @@ use crate::geometry::shape::{
 /// The unit cylinder about y between its bounds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Cylinder<S = crate::exact::Exact> {
+    /// Its bounds along y, and whether it has its caps.
     pub extent: Extent<S>,
 }
 

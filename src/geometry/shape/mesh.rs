@@ -68,26 +68,48 @@ pub const SHOWN_ROWS: usize = 16;
 /// hierarchy's order, [`Mesh::order`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Node<S> {
+    /// The box's lower corner.
     pub min: Vec3<S>,
+    /// The box's upper corner.
     pub max: Vec3<S>,
+    /// A leaf's triangles, or an inner node's children.
     pub kind: NodeKind,
 }
 
+/// What a node of the hierarchy holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum NodeKind {
-    Leaf { first: u32, count: u32 },
-    Inner { left: u32, right: u32 },
+    /// A run of triangles in the hierarchy's order.
+    Leaf {
+        /// The run's first position in [`Mesh::order`].
+        first: u32,
+        /// How many triangles it holds.
+        count: u32,
+    },
+    /// Two children.
+    Inner {
+        /// The left child's index in the nodes.
+        left: u32,
+        /// The right child's index in the nodes.
+        right: u32,
+    },
 }
 
 /// A triangle mesh with its hierarchy. The large parts are shared: cloning a mesh (a scene
 /// cloned for another pixel) copies no triangle.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Mesh<S = Exact> {
+    /// The vertices, indexed from 0.
     pub vertices: Arc<Vec<Vec3<S>>>,
+    /// Each triangle's three vertex indices.
     pub triangles: Arc<Vec<[u32; 3]>>,
+    /// The corners' normals, when the mesh is smooth somewhere.
     pub normals: Option<Arc<CornerNormals<S>>>,
+    /// The obj file's group and object names (`g`, `o`), each with the first triangle it names.
     pub names: Arc<Vec<(u32, String)>>,
+    /// The obj file the mesh was read from, if any.
     pub source: Option<Arc<MeshSource>>,
+    /// The bounding-volume hierarchy, its root first.
     pub nodes: Arc<Vec<Node<S>>>,
     /// The triangles' indices in the order the leaves hold them.
     pub order: Arc<Vec<u32>>,
@@ -121,18 +143,24 @@ impl std::fmt::Debug for Converted {
 /// parallel to with whether the origin lies within the slab there.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BoxTest<S> {
+    /// The node tested.
     pub node: u32,
+    /// Per axis: the slab's (t_min, t_max), or for an axis the ray is parallel to, whether the origin lies within the slab.
     pub axes: [Result<(S, S), bool>; 3],
     /// max t_min and min t_max over the axes the ray crosses (None when it crosses none).
     pub enter: Option<S>,
+    /// The smallest exit over the crossed axes.
     pub exit: Option<S>,
+    /// Whether the ray meets the box.
     pub hit: bool,
 }
 
 /// One triangle tested: its index and Möller–Trumbore's work.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TriangleTest<S> {
+    /// Its index, from 0.
     pub triangle: u32,
+    /// Möller–Trumbore's steps.
     pub work: Barycentric<S>,
 }
 
@@ -142,10 +170,15 @@ pub struct TriangleTest<S> {
 pub struct MeshWork<S> {
     /// The mesh's triangles and its box (its vertices' min and max).
     pub triangles: usize,
+    /// The mesh's box: its lower corner.
     pub box_min: Vec3<S>,
+    /// Its upper corner.
     pub box_max: Vec3<S>,
+    /// The boxes tested, the whole mesh's first.
     pub boxes: Vec<BoxTest<S>>,
+    /// The triangles tested, in order.
     pub tested: Vec<TriangleTest<S>>,
+    /// How many triangles the missed boxes culled.
     pub culled: usize,
     /// exit − enter of each box tested, det and the barycentric margins of each triangle:
     /// the signs the decision rests on.

@@ -49,7 +49,9 @@ pub use triangle::{Barycentric, Triangle};
 /// or the numerically stable ones (the default for floats). See `shape::sphere`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Formulas {
+    /// The slides' formulas: exact in exact arithmetic.
     Textbook,
+    /// Formulas that do not cancel in floating point (the default for floats).
     Stable,
 }
 
@@ -63,6 +65,7 @@ impl Formulas {
         }
     }
 
+    /// Its name in reports: `textbook` or `stable`.
     pub fn name(self) -> &'static str {
         match self {
             Formulas::Textbook => "textbook",
@@ -75,7 +78,9 @@ impl Formulas {
 /// t is the world ray's t.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Ray<S> {
+    /// The ray's origin in object space.
     pub origin: Vec3<S>,
+    /// Its direction in object space, not normalised.
     pub direction: Vec3<S>,
 }
 
@@ -105,8 +110,11 @@ impl Face {
 /// (a triangle's barycentric u, v).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ShapeHit<S> {
+    /// The ray's parameter at the hit.
     pub t: S,
+    /// The face the hit lies on.
     pub face: Face,
+    /// The object-space point, when the shape computed it.
     pub point: Option<Vec3<S>>,
     /// The barycentric coordinates (u, v) of the point, for a triangle.
     pub barycentric: Option<[S; 2]>,
@@ -221,7 +229,9 @@ pub type Roots<S> = ArrayVec<S, 2>;
 /// hits, by ascending t.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Intersection<S, W> {
+    /// The test's steps, as the correction shows them.
     pub work: W,
+    /// The hits, by ascending t.
     pub hits: Hits<ShapeHit<S>>,
 }
 
@@ -230,6 +240,7 @@ pub struct Intersection<S, W> {
 pub enum ShapeError {
     /// A parameter is degenerate in this precision (a normal that is zero once rounded).
     Degenerate(&'static str),
+    /// Exact arithmetic past its limits, or a division by zero.
     Arith(ArithError),
 }
 
@@ -244,13 +255,21 @@ impl From<ArithError> for ShapeError {
 pub enum Bounds {
     /// Inside the box `min`..`max`, and inside the ball of `radius` about the box's centre.
     Bounded {
+        /// The box's lower corner.
         min: [f32; 3],
+        /// The box's upper corner.
         max: [f32; 3],
+        /// The ball's radius.
         radius: f32,
     },
     /// Unbounded, lying in the plane through `point` with unit normal `normal`: the figure
     /// shows a patch of it around the hit.
-    Planar { point: [f32; 3], normal: [f32; 3] },
+    Planar {
+        /// A point of the plane.
+        point: [f32; 3],
+        /// Its unit normal.
+        normal: [f32; 3],
+    },
 }
 
 /// What the intersection test computed, as the shape's steps.
@@ -316,6 +335,7 @@ pub trait Work<S: Scalar>: Clone + fmt::Debug {
 /// A shape's test redone with a slip: the quantities that change, by name, and the roots.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Slipped<S> {
+    /// The quantities the slip changes, by name.
     pub quantities: Vec<(&'static str, S)>,
     /// Ascending.
     pub roots: Vec<S>,

@@ -23,6 +23,7 @@ pub struct ParamError {
     pub file: Option<String>,
     /// (line, column), from 1.
     pub at: Option<(usize, usize)>,
+    /// The sentence.
     pub message: String,
 }
 
@@ -69,7 +70,9 @@ pub type CornerNormals<S> = (Vec<Vec3<S>>, Vec<Option<[u32; 3]>>);
 /// file was built into, whose triangles and hierarchy every object naming the file shares.
 #[derive(Clone, Debug)]
 pub enum MeshInput {
+    /// The geometry of a problem file's table.
     Data(Box<MeshData>),
+    /// An obj file's mesh, built once.
     Built(BuiltMesh),
 }
 
@@ -80,6 +83,7 @@ pub enum MeshInput {
 pub struct BuiltMesh(std::sync::Arc<dyn std::any::Any + Send + Sync>);
 
 impl BuiltMesh {
+    /// A built mesh, held opaquely.
     pub fn new<M: std::any::Any + Send + Sync>(mesh: M) -> BuiltMesh {
         BuiltMesh(std::sync::Arc::new(mesh))
     }
@@ -99,6 +103,7 @@ impl std::fmt::Debug for BuiltMesh {
 /// A mesh's geometry as a problem file or an obj file gives it, before its hierarchy.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MeshData {
+    /// The vertices, indexed from 0.
     pub vertices: Vec<Vec3<Exact>>,
     /// 0-based vertex indices.
     pub triangles: Vec<[u32; 3]>,

@@ -19,7 +19,9 @@ use crate::geometry::shape::{
 /// The plane through `point` with normal `normal` (non-zero).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plane<S = Exact> {
+    /// A point of the plane.
     pub point: Vec3<S>,
+    /// Its normal (not necessarily a unit vector).
     pub normal: Vec3<S>,
 }
 

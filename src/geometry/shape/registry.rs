@@ -20,12 +20,19 @@ use crate::geometry::shape::{
 /// One of the shapes, in the precision `S` (exact as the problem gives it).
 #[derive(Clone, Debug, PartialEq)]
 pub enum AnyShape<S = Exact> {
+    /// The unit sphere.
     Sphere(Sphere),
+    /// A plane.
     Plane(Plane<S>),
+    /// The cube [−1, 1]³.
     Cube(Cube),
+    /// A cylinder about y.
     Cylinder(Cylinder<S>),
+    /// A double cone about y.
     Cone(Cone<S>),
+    /// A triangle.
     Triangle(Triangle<S>),
+    /// A triangle mesh.
     Mesh(Mesh<S>),
 }
 
@@ -36,12 +43,19 @@ pub enum AnyShape<S = Exact> {
 /// correction builds a work ([`Full`]).
 #[derive(Clone, Debug, PartialEq)]
 pub enum AnyWork<S> {
+    /// The sphere's quadratic.
     Sphere(Quadratic<S>),
+    /// The plane's numerator and denominator.
     Plane(PlaneIntersection<S>),
+    /// The cube's three slabs.
     Cube(Box<Slabs<S>>),
+    /// The cylinder's side and caps.
     Cylinder(Box<Revolved<S>>),
+    /// The cone's side and caps.
     Cone(Box<Revolved<S>>),
+    /// Möller–Trumbore's steps.
     Triangle(Box<Barycentric<S>>),
+    /// The mesh's boxes and triangles tested.
     Mesh(Box<crate::geometry::shape::mesh::MeshWork<S>>),
 }
 
@@ -208,6 +222,7 @@ impl<S: Scalar> AnyShape<S> {
         })
     }
 
+    /// The object-space unit normal at `point`, on `face` when the hit gives it.
     #[inline]
     pub fn normal_at(
         &self,
@@ -268,10 +283,12 @@ impl<S: Scalar> AnyShape<S> {
         dispatch!(self, s => Shape::<S>::extent(s))
     }
 
+    /// Where the shape lies in object space (see [`Shape::bounds`]).
     pub fn bounds(&self) -> Bounds {
         dispatch!(self, s => Shape::<S>::bounds(s))
     }
 
+    /// The same shape with each number mapped by `f` (to another precision).
     pub fn map_scalars<T: Scalar>(&self, f: &dyn Fn(&S) -> T) -> AnyShape<T> {
         match self {
             AnyShape::Sphere(s) => AnyShape::Sphere(Shape::<S>::map_scalars(s, f)),

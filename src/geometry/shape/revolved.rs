@@ -23,7 +23,9 @@ use crate::geometry::shape::{
 
 /// The side of a shape of revolution, and its caps at the minimum and the maximum.
 pub const SIDE: Face = Face(0);
+/// The cap at the minimum.
 pub const MINIMUM: Face = Face(1);
+/// The cap at the maximum.
 pub const MAXIMUM: Face = Face(2);
 
 /// The name the documents give a face of a shape of revolution.
@@ -73,6 +75,7 @@ pub struct Extent<S = Exact> {
 }
 
 impl<S: Scalar> Extent<S> {
+    /// The same bounds with each number mapped by `f` (to another precision).
     pub fn map<T: Scalar>(&self, f: &dyn Fn(&S) -> T) -> Extent<T> {
         Extent {
             minimum: self.minimum.as_ref().map(f),
@@ -146,6 +149,7 @@ impl Extent {
 /// A root of the side's quadratic, and whether it lies between the bounds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SideRoot<S> {
+    /// The root.
     pub t: S,
     /// o_y + v_y·t.
     pub y: S,
@@ -160,20 +164,26 @@ pub struct Cap<S> {
     pub end: &'static str,
     /// y_cap.
     pub y: S,
+    /// (y_cap − o_y) / v_y.
     pub t: S,
     /// The point in the cap's plane, y = y_cap exactly.
     pub point: Vec3<S>,
     /// x² + z² at the point, against `radius2`, the disk's r².
     pub distance2: S,
+    /// The disk's r² (the cylinder's 1, the cone's y_cap²).
     pub radius2: S,
+    /// x² + z² ≤ r²: the cap is hit.
     pub kept: bool,
 }
 
 /// The side's quadratic, its roots against the bounds, and the caps.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Revolved<S> {
+    /// The side's quadratic A.
     pub a: S,
+    /// B.
     pub b: S,
+    /// C.
     pub c: S,
     /// B² − 4AC (B² when A = 0).
     pub discriminant: S,
@@ -181,6 +191,7 @@ pub struct Revolved<S> {
     pub roots: ArrayVec<SideRoot<S>, 2>,
     /// The caps, when the shape is closed and the ray is not parallel to them.
     pub caps: ArrayVec<Cap<S>, 2>,
+    /// Whether the shape has its caps.
     pub closed: bool,
     /// v_y = 0: the ray is parallel to the caps.
     pub parallel_to_caps: bool,

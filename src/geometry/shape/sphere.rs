@@ -31,8 +31,11 @@ pub struct Sphere;
 /// The quadratic of a ray against the unit sphere, and its real roots in ascending order.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Quadratic<S> {
+    /// A = v·v.
     pub a: S,
+    /// B = 2·o·v.
     pub b: S,
+    /// C = o·o − 1.
     pub c: S,
     /// B² − 4AC.
     pub discriminant: S,

@@ -25,13 +25,16 @@ use crate::geometry::shape::{
 /// The triangle p1 p2 p3.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Triangle<S = Exact> {
+    /// The corners p1, p2, p3; the normal is e2 × e1 normalised, as the book's.
     pub vertices: [Vec3<S>; 3],
 }
 
 /// What Möller–Trumbore computed, as far as it went.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Barycentric<S> {
+    /// p2 − p1.
     pub e1: Vec3<S>,
+    /// p3 − p1.
     pub e2: Vec3<S>,
     /// v × e2.
     pub p: Vec3<S>,
@@ -39,9 +42,13 @@ pub struct Barycentric<S> {
     pub det: S,
     /// s, u, q, v and t, when det ≠ 0; q, v and t only when u is within [0, 1].
     pub s: Option<Vec3<S>>,
+    /// s·p / det.
     pub u: Option<S>,
+    /// s × e1.
     pub q: Option<Vec3<S>>,
+    /// v·q / det.
     pub v: Option<S>,
+    /// e2·q / det.
     pub t: Option<S>,
     /// Where the test stopped: `parallel` (det = 0), `in_plane` (and the origin in the
     /// plane), `parallel_rounding` (in floating point, |det| within its own rounding
