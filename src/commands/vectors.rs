@@ -70,6 +70,7 @@ pub(super) fn run(args: cli::VectorsArgs) -> Result<(), Failure> {
                 Suite {
                     seed: Some(seed),
                     problems,
+                    scenes: Vec::new(),
                 },
                 lang,
                 format!("vectors-{seed}"),
@@ -77,23 +78,33 @@ pub(super) fn run(args: cli::VectorsArgs) -> Result<(), Failure> {
         }
         None => {
             let (input, stem, shown) = load_input(file.as_deref())?;
-            let Some(problem) = input.problem() else {
-                return Err(bad_input(tr!(
-                    "{file}: a scene has no test vectors yet; give one object and a ray",
-                    file = shown
-                )));
-            };
             let lang = lang.or(input.lang()).unwrap_or_default();
-            let v = vectors::problem_vectors(problem, &stem, None, lang)
-                .map_err(|e| refused(e, problem, &shown))?;
-            (
-                Suite {
+            let suite = match &input {
+                crate::problem::Input::Problem(problem) => Suite {
                     seed: None,
-                    problems: vec![v],
+                    problems: vec![
+                        vectors::problem_vectors(problem, &stem, None, lang)
+                            .map_err(|e| refused(e, problem, &shown))?,
+                    ],
+                    scenes: Vec::new(),
                 },
-                lang,
-                stem,
-            )
+                crate::problem::Input::Scene(scene) => {
+                    let (problems, scene) = vectors::scene::scene_vectors(scene, &stem, lang)
+                        .map_err(|e| {
+                            let options = Options {
+                                file: shown.clone(),
+                                ..Options::new(document::Format::Json)
+                            };
+                            Failure::from(document::scene::scene_error(scene, &options, e))
+                        })?;
+                    Suite {
+                        seed: None,
+                        problems,
+                        scenes: vec![scene],
+                    }
+                }
+            };
+            (suite, lang, stem)
         }
     };
     let t = document::strings(lang, None)?;

@@ -46,6 +46,16 @@ fn corpus(dir: &Path) -> Vec<Vec<String>> {
         "miss",
         "tangent",
         "two-rotations",
+        // Scenes: each object on the world ray, the camera's functions, the shading.
+        "scene",
+        "camera",
+        "lit",
+        "image",
+        "mirror",
+        "glass",
+        "group",
+        "instances",
+        "arm",
     ] {
         let o = run(&["example", name]);
         assert!(o.status.success(), "{name}");
@@ -53,6 +63,20 @@ fn corpus(dir: &Path) -> Vec<Vec<String>> {
         std::fs::write(&path, &o.stdout).unwrap();
         out.push(vec![path.to_string_lossy().into_owned()]);
     }
+    // A camera whose up is not perpendicular to its line of sight (the book's left is then
+    // of length 1/√2: the image mistake book_left), inside a lit glass sphere seen at a
+    // slant (refraction leaving glass, Schlick past the critical angle) and off a mirror.
+    let slant = dir.join("slant.toml");
+    std::fs::write(
+        &slant,
+        "[[objects]]\nshape = \"sphere\"\nscale = 2\n\
+         material = { transparency = 0.9, refractive_index = 1.5, reflective = 0.5 }\n\
+         [[objects]]\nshape = \"plane\"\ntranslate = [0, -3, 0]\nmaterial = { reflective = 0.5 }\n\
+         [[lights]]\nposition = [-10, 10, -10]\nintensity = [1, 1, 1]\n\
+         [camera]\nfrom = [0, 0, -1]\nto = [0, 0, 0]\nup = [0, 1, 1]\nfov = 90\nsize = [8, 6]\npixel = [1, 1]\n",
+    )
+    .unwrap();
+    out.push(vec![slant.to_string_lossy().into_owned()]);
     out.push(
         ["--random", "150", "--seed", "20261225"]
             .map(str::to_owned)
@@ -139,6 +163,25 @@ fn named(json: &serde_json::Value) -> Vec<(String, BTreeSet<String>, BTreeSet<St
             .collect()
     };
     let mut out = Vec::new();
+    let none = Vec::new();
+    let scenes = json
+        .get("scenes")
+        .and_then(|s| s.as_array())
+        .unwrap_or(&none);
+    for (k, s) in scenes.iter().enumerate() {
+        for (j, v) in s["vectors"].as_array().unwrap().iter().enumerate() {
+            out.push((
+                format!(
+                    "test_scene_{:02}_{:02}_{}",
+                    k + 1,
+                    j + 1,
+                    v["id"].as_str().unwrap()
+                ),
+                ids(&v["catches"]),
+                ids(&v["undecided"]),
+            ));
+        }
+    }
     for (k, p) in json["problems"].as_array().unwrap().iter().enumerate() {
         for (j, v) in p["vectors"].as_array().unwrap().iter().enumerate() {
             out.push((
@@ -157,7 +200,14 @@ fn named(json: &serde_json::Value) -> Vec<(String, BTreeSet<String>, BTreeSet<St
 }
 
 /// The mistakes the tracer can make on purpose (tests/vectors/tracer.py).
-const PLANTS: [&str; 17] = [
+const PLANTS: [&str; 24] = [
+    "mistake_ambient_forgotten",
+    "mistake_lightv_not_normalised",
+    "mistake_reflected_lightv",
+    "mistake_indices_inverted",
+    "pixel_corner",
+    "fov_shorter_side",
+    "book_left",
     "mistake_rotation_sign",
     "mistake_wrong_order",
     "mistake_direction_as_point",
@@ -262,7 +312,7 @@ fn json_numbers(v: &serde_json::Value, out: &mut Vec<f64>) {
             out.push(m["value"].as_f64().unwrap());
         }
         serde_json::Value::Object(m) => {
-            for key in ["rows", "xyz", "origin", "direction", "ts", "t", "x"] {
+            for key in ["rows", "xyz", "origin", "direction", "ts", "t", "x", "rgb"] {
                 if let Some(x) = m.get(key) {
                     json_numbers(x, out);
                 }
@@ -279,10 +329,14 @@ fn the_gherkin_parses_with_cucumbers_parser_and_carries_the_jsons_values() {
         return;
     }
     let dir = tempfile::tempdir().unwrap();
-    for (n, args) in [vec![], vec!["--random".to_owned(), "40".to_owned()]]
-        .iter()
-        .enumerate()
-    {
+    let mut runs = vec![vec![], vec!["--random".to_owned(), "40".to_owned()]];
+    // Scenes: their objects' rules, then the camera's and the shading's.
+    for example in ["image", "glass", "mirror"] {
+        let path = dir.path().join(format!("{example}.toml"));
+        std::fs::write(&path, run(&["example", example]).stdout).unwrap();
+        runs.push(vec![path.to_string_lossy().into_owned()]);
+    }
+    for (n, args) in runs.iter().enumerate() {
         let feature = dir.path().join(format!("v{n}.feature"));
         let json = dir.path().join(format!("v{n}.json"));
         write(args, "gherkin", &feature);
@@ -297,10 +351,16 @@ fn the_gherkin_parses_with_cucumbers_parser_and_carries_the_jsons_values() {
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         let parsed: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
         let scenarios = parsed["scenarios"].as_array().unwrap();
+        let none = Vec::new();
+        let scenes = json
+            .get("scenes")
+            .and_then(|s| s.as_array())
+            .unwrap_or(&none);
         let vectors: Vec<&serde_json::Value> = json["problems"]
             .as_array()
             .unwrap()
             .iter()
+            .chain(scenes)
             .flat_map(|p| p["vectors"].as_array().unwrap())
             .collect();
         assert_eq!(scenarios.len(), vectors.len(), "{args:?}");
@@ -450,9 +510,17 @@ fn a_suite_is_reproducible_by_seed_and_names_its_degenerate_cases() {
 #[test]
 fn a_problem_with_nothing_to_vectorise_is_one_sentence_and_exit_2() {
     let dir = tempfile::tempdir().unwrap();
-    for (example, says) in [("scene", "scene"), ("mesh", "mesh")] {
+    // An obj mesh, and a camera whose half field of view has no exact tangent (every
+    // vector is exact).
+    let camera = String::from_utf8(run(&["example", "camera"]).stdout)
+        .unwrap()
+        .replace("fov = 90", "fov = 37");
+    for (example, says) in [("fov-37", "no exact cosine"), ("mesh", "mesh")] {
         let path = dir.path().join(format!("{example}.toml"));
-        std::fs::write(&path, run(&["example", example]).stdout).unwrap();
+        match example {
+            "fov-37" => std::fs::write(&path, &camera).unwrap(),
+            _ => std::fs::write(&path, run(&["example", example]).stdout).unwrap(),
+        }
         let o = run(&["vectors", path.to_str().unwrap(), "--lang", "en"]);
         assert_eq!(o.status.code(), Some(2), "{example}");
         let err = String::from_utf8_lossy(&o.stderr);
@@ -468,4 +536,93 @@ fn a_problem_with_nothing_to_vectorise_is_one_sentence_and_exit_2() {
     assert_eq!(o.status.code(), Some(2));
     let o = run(&["vectors", "--seed", "3"]);
     assert_eq!(o.status.code(), Some(2), "--seed asks for --random");
+}
+
+/// A scene's vectors, worked by hand. The camera example: an 11 × 11 image, 90° (half
+/// view tan 45° = 1), so the pixel's side is 2/11; from (0, 0, −5) toward the origin with
+/// up y the book's orientation has rows left (−1, 0, 0), up (0, 1, 0), −forward (0, 0, −1),
+/// translated by (0, 0, 5); pixel (5, 6)'s centre is (1 − 5.5·2/11, 1 − 6.5·2/11, −1) =
+/// (0, −2/11, −1) in camera space, (0, −2/11, −4) in the world, so the ray leaves (0, 0, −5)
+/// along (0, −2/11, 1)/(5√5/11) = (0, −2√5/25, 11√5/25). The lit example's second light
+/// is hidden: its lighting is the ambient term alone, 0.1 × (1, 0.2, 0.2) × 0.5 = (1/20,
+/// 1/100, 1/100), which only forgetting the ambient term changes.
+#[test]
+fn a_scenes_camera_and_lighting_vectors_are_the_values_worked_by_hand() {
+    let dir = tempfile::tempdir().unwrap();
+    let json = |example: &str| -> serde_json::Value {
+        let path = dir.path().join(format!("{example}.toml"));
+        std::fs::write(&path, run(&["example", example]).stdout).unwrap();
+        let o = run(&["vectors", path.to_str().unwrap(), "--format", "json"]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        serde_json::from_slice(&o.stdout).unwrap()
+    };
+    let exact = |v: &serde_json::Value| -> Vec<String> {
+        let mut out = Vec::new();
+        fn walk(v: &serde_json::Value, out: &mut Vec<String>) {
+            match v {
+                serde_json::Value::Object(m) if m.contains_key("exact") => {
+                    out.push(m["exact"].as_str().unwrap().to_owned());
+                }
+                serde_json::Value::Object(m) => m
+                    .iter()
+                    .filter(|(k, _)| *k != "kind")
+                    .for_each(|(_, x)| walk(x, out)),
+                serde_json::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
+                _ => {}
+            }
+        }
+        walk(v, &mut out);
+        out
+    };
+    let camera = json("camera");
+    let scene = &camera["scenes"][0]["vectors"];
+    let by_id = |id: &str| {
+        scene
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|v| v["id"] == id)
+            .unwrap()
+            .clone()
+    };
+    assert_eq!(exact(&by_id("pixel_size")["expected"]), ["2/11"]);
+    assert_eq!(
+        exact(&by_id("view_transform")["expected"]),
+        [
+            "-1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "-1", "-5", "0", "0", "0", "1"
+        ]
+        .map(str::to_owned)
+    );
+    assert_eq!(
+        exact(&by_id("ray_for_pixel")["expected"]["origin"]),
+        ["0", "0", "-5"].map(str::to_owned)
+    );
+    assert_eq!(
+        exact(&by_id("ray_for_pixel")["expected"]["direction"]),
+        ["0", "-2*sqrt(5)/25", "11*sqrt(5)/25"].map(str::to_owned)
+    );
+    // A square image: the field of view across either side is the same; the pixel's
+    // corner moves the ray.
+    let ids = |v: &serde_json::Value| -> Vec<String> {
+        v.as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["mistake"].as_str().unwrap().to_owned())
+            .collect()
+    };
+    assert_eq!(ids(&by_id("ray_for_pixel")["catches"]), ["pixel_corner"]);
+    assert!(ids(&by_id("pixel_size")["catches"]).is_empty());
+    let lit = json("lit");
+    let hidden = lit["scenes"][0]["vectors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|v| v["id"] == "lighting" && v["inputs"][10]["value"]["value"] == true)
+        .expect("the lit example's second light is hidden")
+        .clone();
+    assert_eq!(
+        exact(&hidden["expected"]),
+        ["1/20", "1/100", "1/100"].map(str::to_owned)
+    );
+    assert_eq!(ids(&hidden["catches"]), ["mistake_ambient_forgotten"]);
 }

@@ -1,5 +1,5 @@
 """An independent small ray tracer, written for the tests from The Ray Tracer Challenge's
-formulas (chapters 1-9, 12-14 and 15's triangles), not from raysteps' code. It is the
+formulas (chapters 1-9, 11-14 and 15's triangles), not from raysteps' code. It is the
 adapter module a student would write over their own tracer (see the header of a file
 `raysteps vectors --format pytest` writes), so that the generated tests run against it.
 
@@ -354,3 +354,129 @@ def normal_at(s, p):
         world = times(transpose(inv), local)
     world = (world[0], world[1], world[2], 0.0)
     return world if planted("normal_not_normalised") else normalize(world)
+
+
+# The camera (chapter 7). RAYSTEPS_PLANT may also name an image mistake of
+# `raysteps mistakes` (pixel_corner, fov_shorter_side, book_left).
+def planted_image(mistake):
+    return PLANT == mistake
+
+
+def view_transform(from_, to, up):
+    forward = normalize(sub(to, from_))
+    left = cross(forward, normalize(up))
+    if not planted_image("book_left"):
+        left = normalize(left)
+    true_up = cross(left, forward)
+    orientation = [
+        [left[0], left[1], left[2], 0.0],
+        [true_up[0], true_up[1], true_up[2], 0.0],
+        [-forward[0], -forward[1], -forward[2], 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+    return multiply(orientation, translation(-from_[0], -from_[1], -from_[2]))
+
+
+def camera(hsize, vsize, field_of_view, transform=None):
+    c = {"hsize": hsize, "vsize": vsize, "fov": field_of_view}
+    c["transform"] = identity() if transform is None else transform
+    half_view = math.tan(field_of_view / 2)
+    aspect = hsize / vsize
+    wide = aspect >= 1
+    if planted_image("fov_shorter_side"):
+        wide = not wide
+    if wide:
+        c["half_width"], c["half_height"] = half_view, half_view / aspect
+    else:
+        c["half_width"], c["half_height"] = half_view * aspect, half_view
+    c["pixel_size"] = c["half_width"] * 2 / hsize
+    return c
+
+
+def pixel_size(c):
+    return c["pixel_size"]
+
+
+def ray_for_pixel(c, px, py):
+    within = 0.0 if planted_image("pixel_corner") else 0.5
+    xoffset = (px + within) * c["pixel_size"]
+    yoffset = (py + within) * c["pixel_size"]
+    world_x = c["half_width"] - xoffset
+    world_y = c["half_height"] - yoffset
+    inv = inverse(c["transform"])
+    pixel = times(inv, point(world_x, world_y, -1))
+    origin_ = times(inv, point(0, 0, 0))
+    return ray(origin_, normalize(sub(pixel, origin_)))
+
+
+# Light and shading (chapters 6, 8 and 11).
+def material(colour, ambient, diffuse, specular, shininess):
+    return {
+        "colour": tuple(colour),
+        "ambient": ambient,
+        "diffuse": diffuse,
+        "specular": specular,
+        "shininess": shininess,
+    }
+
+
+def point_light(position, intensity):
+    return {"position": position, "intensity": tuple(intensity)}
+
+
+def reflect(v, n):
+    k = 2 * dot(v, n)
+    return tuple(v[i] - n[i] * k for i in range(4))
+
+
+def lighting(m, light, position, eyev, normalv, in_shadow):
+    effective = [m["colour"][k] * light["intensity"][k] for k in range(3)]
+    lightv = sub(light["position"], position)
+    if not planted("lightv_not_normalised"):
+        lightv = normalize(lightv)
+    ambient = [0.0 if planted("ambient_forgotten") else e * m["ambient"] for e in effective]
+    if in_shadow:
+        return ambient
+    light_dot_normal = dot(lightv, normalv)
+    if light_dot_normal < 0:
+        return ambient
+    diffuse = [e * m["diffuse"] * light_dot_normal for e in effective]
+    if planted("reflected_lightv"):
+        reflectv = reflect(lightv, normalv)
+    else:
+        reflectv = reflect(tuple(-c for c in lightv), normalv)
+    reflect_dot_eye = dot(reflectv, eyev)
+    if reflect_dot_eye <= 0:
+        specular = [0.0, 0.0, 0.0]
+    else:
+        factor = reflect_dot_eye ** m["shininess"]
+        specular = [light["intensity"][k] * m["specular"] * factor for k in range(3)]
+    return [ambient[k] + diffuse[k] + specular[k] for k in range(3)]
+
+
+def _indices(n1, n2):
+    return (n2, n1) if planted("indices_inverted") else (n1, n2)
+
+
+def refracted_direction(eyev, normalv, n1, n2):
+    n1, n2 = _indices(n1, n2)
+    n_ratio = n1 / n2
+    cos_i = dot(eyev, normalv)
+    sin2_t = n_ratio**2 * (1 - cos_i**2)
+    if sin2_t > 1:
+        return None
+    cos_t = math.sqrt(1.0 - sin2_t)
+    return tuple(normalv[i] * (n_ratio * cos_i - cos_t) - eyev[i] * n_ratio for i in range(4))
+
+
+def schlick(eyev, normalv, n1, n2):
+    n1, n2 = _indices(n1, n2)
+    cos = dot(eyev, normalv)
+    if n1 > n2:
+        n = n1 / n2
+        sin2_t = n**2 * (1.0 - cos**2)
+        if sin2_t > 1.0:
+            return 1.0
+        cos = math.sqrt(1.0 - sin2_t)
+    r0 = ((n1 - n2) / (n1 + n2)) ** 2
+    return r0 + (1 - r0) * (1 - cos) ** 5

@@ -9,7 +9,9 @@ use std::fmt::Write;
 use crate::class::catalogue::get;
 use crate::document::Strings;
 
-use super::{Num, ProblemVectors, ShapeGiven, Suite, Value, Vector, args_text, book_number};
+use super::{
+    Num, ProblemVectors, SceneVectors, ShapeGiven, Suite, Value, Vector, args_text, book_number,
+};
 
 /// A number as a Gherkin step writes it: its shortest f64 decimal.
 fn num(n: &Num) -> String {
@@ -136,9 +138,8 @@ fn ts_then(out: &mut String, ts: &[Num], double_root: bool, tol: &str, t: &Strin
     }
 }
 
-/// One scenario.
-fn scenario(out: &mut String, p: &ProblemVectors, v: &Vector, t: &Strings) {
-    let tol = format!("{:.2e}", v.tolerance);
+/// A scenario's comments: what it catches, what rounding decides, the exact value.
+fn head(out: &mut String, v: &Vector, t: &Strings) {
     if v.catches.is_empty() {
         let _ = writeln!(out, "  # {}", get(t, "vectors_sanity"));
     } else {
@@ -167,6 +168,7 @@ fn scenario(out: &mut String, p: &ProblemVectors, v: &Vector, t: &Strings) {
         )),
         Value::Ts { ts, .. } if !ts.is_empty() => Some(format!("t = {}", exact_tuple(ts))),
         Value::Hit { t: Some(x) } | Value::Number { x } => Some(book_number(&x.exact)),
+        Value::Colour { rgb } => Some(format!("({})", exact_tuple(rgb))),
         _ => None,
     };
     if let Some(shown) = shown {
@@ -177,6 +179,12 @@ fn scenario(out: &mut String, p: &ProblemVectors, v: &Vector, t: &Strings) {
         );
     }
     let _ = writeln!(out, "  Scenario: {} — {}", v.id, v.call);
+}
+
+/// One scenario.
+fn scenario(out: &mut String, p: &ProblemVectors, v: &Vector, t: &Strings) {
+    let tol = format!("{:.2e}", v.tolerance);
+    head(out, v, t);
     let ray = ray_text(&p.ray);
     match v.id {
         "transform" => {
@@ -279,6 +287,189 @@ fn scenario(out: &mut String, p: &ProblemVectors, v: &Vector, t: &Strings) {
     out.push('\n');
 }
 
+fn colour_text(rgb: &[Num]) -> String {
+    tuple("color", rgb)
+}
+
+fn number_input(v: &Vector, name: &str) -> String {
+    match input(v, name) {
+        Some(Value::Number { x }) => num(x),
+        _ => String::new(),
+    }
+}
+
+fn tuple_input(v: &Vector, name: &str) -> String {
+    match input(v, name) {
+        Some(Value::Point { xyz }) => tuple("point", xyz),
+        Some(Value::Vector { xyz }) => tuple("vector", xyz),
+        Some(Value::Colour { rgb }) => colour_text(rgb),
+        _ => String::new(),
+    }
+}
+
+/// The camera's Given lines: `c ← camera(hsize, vsize, field_of_view)`.
+fn camera_given(v: &Vector) -> String {
+    format!(
+        "c ← camera({}, {}, {})",
+        number_input(v, "hsize"),
+        number_input(v, "vsize"),
+        number_input(v, "field_of_view")
+    )
+}
+
+/// The Given lines of the refracted direction and of Schlick: eyev, normalv, n1, n2.
+fn indices_given(v: &Vector, prefix: &str) -> Vec<String> {
+    vec![
+        format!("{prefix}eyev ← {}", tuple_input(v, "eyev")),
+        format!("{prefix}normalv ← {}", tuple_input(v, "normalv")),
+        format!("{prefix}n1 ← {}", number_input(v, "n1")),
+        format!("{prefix}n2 ← {}", number_input(v, "n2")),
+    ]
+}
+
+/// One scenario of a scene's camera or shading.
+fn scene_scenario(out: &mut String, v: &Vector, t: &Strings) {
+    let tol = format!("{:.2e}", v.tolerance);
+    match v.id {
+        "refracted_direction" => {
+            let _ = writeln!(out, "  # {}", get(t, "vectors_refract_note"));
+        }
+        "lighting" => {
+            if let Value::Colour { rgb } = &v.expected
+                && rgb.iter().any(|c| c.exact.contains("**"))
+            {
+                let _ = writeln!(out, "  # {}", get(t, "vectors_specular_note"));
+            }
+        }
+        _ => {}
+    }
+    head(out, v, t);
+    match (v.id, &v.expected) {
+        ("pixel_size", Value::Number { x }) => {
+            let _ = writeln!(out, "    Given {}", camera_given(v));
+            let _ = writeln!(out, "    Then c.pixel_size = {}, within {tol}", num(x));
+        }
+        ("view_transform", Value::Matrix { rows }) => {
+            givens(
+                out,
+                &[
+                    format!("from ← {}", tuple_input(v, "from")),
+                    format!("to ← {}", tuple_input(v, "to")),
+                    format!("up ← {}", tuple_input(v, "up")),
+                ],
+            );
+            let _ = writeln!(out, "    When t ← view_transform(from, to, up)");
+            let _ = writeln!(out, "    Then t = the following 4x4 matrix, within {tol}:");
+            table(out, "      ", rows);
+        }
+        ("ray_for_pixel", Value::Ray { origin, direction }) => {
+            let _ = writeln!(out, "    Given {}", camera_given(v));
+            let _ = writeln!(out, "    And c.transform ← the following 4x4 matrix:");
+            table(
+                out,
+                "      ",
+                &matrix_input(v, "transform").unwrap_or_default(),
+            );
+            let _ = writeln!(
+                out,
+                "    When r ← ray_for_pixel(c, {}, {})",
+                number_input(v, "px"),
+                number_input(v, "py")
+            );
+            let _ = writeln!(
+                out,
+                "    Then r.origin = {}, within {tol}",
+                tuple("point", origin)
+            );
+            let _ = writeln!(
+                out,
+                "    And r.direction = {}, within {tol}",
+                tuple("vector", direction)
+            );
+        }
+        ("lighting", Value::Colour { rgb }) => {
+            let shadow = matches!(input(v, "in_shadow"), Some(Value::Flag { value: true }));
+            givens(
+                out,
+                &[
+                    "m ← material()".to_owned(),
+                    format!("m.color ← {}", tuple_input(v, "colour")),
+                    format!("m.ambient ← {}", number_input(v, "ambient")),
+                    format!("m.diffuse ← {}", number_input(v, "diffuse")),
+                    format!("m.specular ← {}", number_input(v, "specular")),
+                    format!("m.shininess ← {}", number_input(v, "shininess")),
+                    format!(
+                        "light ← point_light({}, {})",
+                        tuple_input(v, "light_position"),
+                        tuple_input(v, "intensity")
+                    ),
+                    format!("position ← {}", tuple_input(v, "position")),
+                    format!("eyev ← {}", tuple_input(v, "eyev")),
+                    format!("normalv ← {}", tuple_input(v, "normalv")),
+                    format!("in_shadow ← {shadow}"),
+                ],
+            );
+            let _ = writeln!(
+                out,
+                "    When result ← lighting(m, light, position, eyev, normalv, in_shadow)"
+            );
+            let _ = writeln!(out, "    Then result = {}, within {tol}", colour_text(rgb));
+        }
+        ("reflect", Value::Vector { xyz }) => {
+            givens(
+                out,
+                &[
+                    format!("v ← {}", tuple_input(v, "v")),
+                    format!("n ← {}", tuple_input(v, "n")),
+                ],
+            );
+            let _ = writeln!(out, "    When r ← reflect(v, n)");
+            let _ = writeln!(out, "    Then r = {}, within {tol}", tuple("vector", xyz));
+        }
+        ("refracted_direction", expected) => {
+            givens(out, &indices_given(v, ""));
+            let _ = writeln!(
+                out,
+                "    When direction ← refracted_direction(eyev, normalv, n1, n2)"
+            );
+            match expected {
+                Value::Vector { xyz } => {
+                    let _ = writeln!(
+                        out,
+                        "    Then direction = {}, within {tol}",
+                        tuple("vector", xyz)
+                    );
+                }
+                _ => {
+                    let _ = writeln!(out, "    Then direction is nothing");
+                }
+            }
+        }
+        ("schlick", Value::Number { x }) => {
+            givens(out, &indices_given(v, "comps."));
+            let _ = writeln!(out, "    When reflectance ← schlick(comps)");
+            let _ = writeln!(out, "    Then reflectance = {}, within {tol}", num(x));
+        }
+        _ => {}
+    }
+    out.push('\n');
+}
+
+/// A scene's own vectors as a feature's body: what is left out, then the scenarios.
+fn scene_body(s: &SceneVectors, t: &Strings) -> String {
+    let mut body = String::new();
+    for note in &s.left_out {
+        let _ = writeln!(body, "  # {note}");
+    }
+    if !s.left_out.is_empty() {
+        body.push('\n');
+    }
+    for v in &s.vectors {
+        scene_scenario(&mut body, v, t);
+    }
+    body
+}
+
 /// The description of one problem: its object and ray.
 pub(crate) fn description(p: &ProblemVectors, t: &Strings) -> String {
     let shape = shape_lines(&p.shape).join(", ");
@@ -315,6 +506,27 @@ pub(crate) fn problem_title(p: &ProblemVectors) -> String {
 /// The suite as one Gherkin feature.
 pub fn feature(suite: &Suite, t: &Strings) -> String {
     let mut out = String::new();
+    if let Some(scene) = suite.scenes.first() {
+        let name = scene.title.clone().unwrap_or_else(|| scene.name.clone());
+        let _ = writeln!(
+            out,
+            "Feature: {}",
+            get(t, "vectors_feature").replace("{name}", &name)
+        );
+        let _ = writeln!(out, "  {}\n", get(t, "vectors_tolerance"));
+        for p in &suite.problems {
+            rule(&mut out, &p.name, &description(p, t), &problem_body(p, t));
+        }
+        for s in &suite.scenes {
+            rule(
+                &mut out,
+                &get(t, "vectors_scene_rule").replace("{name}", &s.name),
+                &get(t, "vectors_scene_description"),
+                &scene_body(s, t),
+            );
+        }
+        return out;
+    }
     let single = suite.problems.len() == 1;
     let title = match (single, suite.seed) {
         (true, _) => {
@@ -333,22 +545,33 @@ pub fn feature(suite: &Suite, t: &Strings) -> String {
     }
     let _ = writeln!(out, "  {}\n", get(t, "vectors_tolerance"));
     for p in &suite.problems {
-        let mut body = String::new();
-        for v in &p.vectors {
-            scenario(&mut body, p, v, t);
-        }
+        let body = problem_body(p, t);
         if single {
             out += &body;
         } else {
-            let _ = writeln!(out, "Rule: {}\n  {}\n", p.name, description(p, t));
-            for line in body.lines() {
-                if line.is_empty() {
-                    out.push('\n');
-                } else {
-                    let _ = writeln!(out, "  {line}");
-                }
-            }
+            rule(&mut out, &p.name, &description(p, t), &body);
         }
     }
     out
+}
+
+/// One problem's scenarios.
+fn problem_body(p: &ProblemVectors, t: &Strings) -> String {
+    let mut body = String::new();
+    for v in &p.vectors {
+        scenario(&mut body, p, v, t);
+    }
+    body
+}
+
+/// A `Rule` of the feature: its name, its description, its scenarios indented under it.
+fn rule(out: &mut String, name: &str, description: &str, body: &str) {
+    let _ = writeln!(out, "Rule: {name}\n  {description}\n");
+    for line in body.lines() {
+        if line.is_empty() {
+            out.push('\n');
+        } else {
+            let _ = writeln!(out, "  {line}");
+        }
+    }
 }

@@ -40,7 +40,10 @@ use super::check::Mistake;
 pub mod gherkin;
 pub mod pytest;
 pub mod random;
+pub mod scene;
 mod slips;
+
+pub use scene::SceneVectors;
 
 /// The most problems one suite may hold.
 pub const MAX_PROBLEMS: u64 = 100_000;
@@ -132,6 +135,19 @@ pub enum Value {
         /// The number.
         x: Num,
     },
+    /// A colour (or an intensity): red, green, blue.
+    Colour {
+        /// Red, green, blue.
+        rgb: Vec<Num>,
+    },
+    /// A boolean (the book's in_shadow).
+    Flag {
+        /// true or false.
+        value: bool,
+    },
+    /// Nothing: the function returns none (no refracted ray under total internal
+    /// reflection).
+    Nothing {},
 }
 
 /// A named input of a vector.
@@ -143,11 +159,62 @@ pub struct Input {
     pub value: Value,
 }
 
+/// A mistake of either catalogue (`raysteps mistakes`): a step's, or an image's (a
+/// camera's slips, which `compare` names in a student's image).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Caught {
+    /// A step's mistake.
+    Step(Mistake),
+    /// An image's mistake.
+    Image(crate::class::compare::ImageMistake),
+}
+
+impl Caught {
+    /// Its id: `mistake_…` for a step's, the image mistake's name for an image's.
+    pub fn id(self) -> &'static str {
+        match self {
+            Caught::Step(m) => m.key(),
+            Caught::Image(m) => m.name(),
+        }
+    }
+
+    /// Its catalogue key for its name.
+    fn name_key(self) -> String {
+        match self {
+            Caught::Step(m) => format!("name_{}", m.key()),
+            Caught::Image(m) => format!("image_mistake_{}", m.name()),
+        }
+    }
+}
+
+impl Serialize for Caught {
+    fn serialize<Z: serde::Serializer>(&self, s: Z) -> Result<Z::Ok, Z::Error> {
+        s.serialize_str(self.id())
+    }
+}
+
+/// A caught mistake is written as its id in one of the two catalogues.
+impl JsonSchema for Caught {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "CaughtMistake".into()
+    }
+
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        let mut ids: Vec<&str> = Mistake::EVERY.iter().map(|m| m.key()).collect();
+        ids.extend(crate::class::compare::CATALOGUE.iter().map(|m| m.name()));
+        schemars::json_schema!({
+            "type": "string",
+            "description": "A mistake's id in `raysteps mistakes`: a step's (mistake_…) or an image's.",
+            "enum": ids,
+        })
+    }
+}
+
 /// One mistake a vector catches.
 #[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
 pub struct Catch {
     /// Its id in the catalogue (`raysteps mistakes`).
-    pub mistake: Mistake,
+    pub mistake: Caught,
     /// Its name, in the run's language.
     pub name: String,
 }
@@ -219,8 +286,11 @@ pub struct ProblemVectors {
 pub struct Suite {
     /// The seed a random suite was drawn from.
     pub seed: Option<u64>,
-    /// Each problem's vectors.
+    /// Each problem's vectors: one object and a ray (a scene's objects each on its ray).
     pub problems: Vec<ProblemVectors>,
+    /// A scene's camera and shading vectors.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub scenes: Vec<SceneVectors>,
 }
 
 /// Why a problem has no vectors.
@@ -401,7 +471,12 @@ impl Widths {
 
 /// The words a vector's catches are named with, in the run's language.
 fn catches(found: Vec<Mistake>, t: &crate::document::Strings) -> Vec<Catch> {
-    let mut seen: Vec<Mistake> = Vec::new();
+    catches_of(found.into_iter().map(Caught::Step).collect(), t)
+}
+
+/// The same, of either catalogue.
+fn catches_of(found: Vec<Caught>, t: &crate::document::Strings) -> Vec<Catch> {
+    let mut seen: Vec<Caught> = Vec::new();
     found
         .into_iter()
         .filter(|m| {
@@ -412,9 +487,9 @@ fn catches(found: Vec<Mistake>, t: &crate::document::Strings) -> Vec<Catch> {
         .map(|m| Catch {
             mistake: m,
             name: t
-                .get(&format!("name_{}", m.key()))
+                .get(&m.name_key())
                 .cloned()
-                .unwrap_or_else(|| m.key().to_owned()),
+                .unwrap_or_else(|| m.id().to_owned()),
         })
         .collect()
 }

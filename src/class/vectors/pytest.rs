@@ -45,7 +45,20 @@ pub const ADAPTER: &str = r"    point(x, y, z), vector(x, y, z)   your tuples
     local_intersect(s, r), intersect(s, r)   the t of every intersection, a list
     hit(s, ts)                        the t of the hit among intersections of s at ts, or None
     position(r, t)
-    local_normal_at(s, p), normal_at(s, p)";
+    local_normal_at(s, p), normal_at(s, p)
+  A scene's camera and shading:
+    camera(hsize, vsize, field_of_view, transform=None)   field_of_view in radians;
+                                      transform: your matrix (None: the identity)
+    pixel_size(c)
+    view_transform(from_, to, up)     two points and a vector
+    ray_for_pixel(c, px, py)          a ray
+    material(colour, ambient, diffuse, specular, shininess)   colour: 3 numbers
+    point_light(position, intensity)  a point and 3 numbers
+    lighting(m, light, position, eyev, normalv, in_shadow)   the colour, 3 numbers
+    reflect(v, n)
+    refracted_direction(eyev, normalv, n1, n2)   as refracted_color computes it: a
+                                      vector, or None under total internal reflection
+    schlick(eyev, normalv, n1, n2)    comps' eyev, normalv, n1 and n2";
 
 const HELPERS: &str = r#"
 import importlib
@@ -256,11 +269,199 @@ fn body(out: &mut String, p: &ProblemVectors, v: &Vector) {
     }
 }
 
+fn number_input(v: &Vector, name: &str) -> String {
+    match input(v, name) {
+        Some(Value::Number { x }) => py(x),
+        _ => "None".to_owned(),
+    }
+}
+
+fn tuple_input(v: &Vector, name: &str) -> String {
+    match input(v, name) {
+        Some(Value::Point { xyz }) => format!("rt.point(*{})", list(xyz)),
+        Some(Value::Vector { xyz }) => format!("rt.vector(*{})", list(xyz)),
+        Some(Value::Colour { rgb }) => list(rgb),
+        _ => "None".to_owned(),
+    }
+}
+
+fn indices_args(v: &Vector) -> String {
+    format!(
+        "{}, {}, {}, {}",
+        tuple_input(v, "eyev"),
+        tuple_input(v, "normalv"),
+        number_input(v, "n1"),
+        number_input(v, "n2")
+    )
+}
+
+/// The body of a scene's camera or shading test.
+fn scene_body(out: &mut String, v: &Vector) {
+    let tol = format!("{:e}", v.tolerance);
+    let camera = |transform: &str| {
+        format!(
+            "rt.camera(int({}), int({}), {}, {transform})",
+            number_input(v, "hsize"),
+            number_input(v, "vsize"),
+            number_input(v, "field_of_view")
+        )
+    };
+    match (v.id, &v.expected) {
+        ("pixel_size", Value::Number { x }) => {
+            let _ = writeln!(out, "    c = {}", camera("None"));
+            let _ = writeln!(
+                out,
+                "    _near([rt.pixel_size(c)], [{}], {tol}, \"pixel_size\")",
+                py(x)
+            );
+        }
+        ("view_transform", Value::Matrix { rows: want }) => {
+            let _ = writeln!(
+                out,
+                "    t = rt.view_transform({}, {}, {})",
+                tuple_input(v, "from"),
+                tuple_input(v, "to"),
+                tuple_input(v, "up")
+            );
+            let _ = writeln!(out, "    _matrix(t, {}, {tol})", rows(want));
+        }
+        ("ray_for_pixel", Value::Ray { origin, direction }) => {
+            if let Some(Value::Matrix { rows: m }) = input(v, "transform") {
+                let _ = writeln!(
+                    out,
+                    "    c = {}",
+                    camera(&format!("rt.matrix({})", rows(m)))
+                );
+            }
+            let _ = writeln!(
+                out,
+                "    r = rt.ray_for_pixel(c, int({}), int({}))",
+                number_input(v, "px"),
+                number_input(v, "py")
+            );
+            let _ = writeln!(
+                out,
+                "    _near(rt.xyz(rt.origin(r)), {}, {tol}, \"origin\")",
+                list(origin)
+            );
+            let _ = writeln!(
+                out,
+                "    _near(rt.xyz(rt.direction(r)), {}, {tol}, \"direction\")",
+                list(direction)
+            );
+        }
+        ("lighting", Value::Colour { rgb }) => {
+            let shadow = matches!(input(v, "in_shadow"), Some(Value::Flag { value: true }));
+            let _ = writeln!(
+                out,
+                "    m = rt.material({}, {}, {}, {}, int({}))",
+                tuple_input(v, "colour"),
+                number_input(v, "ambient"),
+                number_input(v, "diffuse"),
+                number_input(v, "specular"),
+                number_input(v, "shininess")
+            );
+            let _ = writeln!(
+                out,
+                "    light = rt.point_light({}, {})",
+                tuple_input(v, "light_position"),
+                tuple_input(v, "intensity")
+            );
+            let _ = writeln!(
+                out,
+                "    result = rt.lighting(m, light, {}, {}, {}, {})",
+                tuple_input(v, "position"),
+                tuple_input(v, "eyev"),
+                tuple_input(v, "normalv"),
+                if shadow { "True" } else { "False" }
+            );
+            let _ = writeln!(out, "    _near(result, {}, {tol}, \"colour\")", list(rgb));
+        }
+        ("reflect", Value::Vector { xyz }) => {
+            let _ = writeln!(
+                out,
+                "    _near(rt.xyz(rt.reflect({}, {})), {}, {tol}, \"reflect\")",
+                tuple_input(v, "v"),
+                tuple_input(v, "n"),
+                list(xyz)
+            );
+        }
+        ("refracted_direction", expected) => {
+            let _ = writeln!(out, "    d = rt.refracted_direction({})", indices_args(v));
+            match expected {
+                Value::Vector { xyz } => {
+                    let _ = writeln!(
+                        out,
+                        "    assert d is not None, \"a refracted ray expected\""
+                    );
+                    let _ = writeln!(
+                        out,
+                        "    _near(rt.xyz(d), {}, {tol}, \"direction\")",
+                        list(xyz)
+                    );
+                }
+                _ => {
+                    let _ = writeln!(
+                        out,
+                        "    assert d is None, f\"total internal reflection expected, got {{d!r}}\""
+                    );
+                }
+            }
+        }
+        ("schlick", Value::Number { x }) => {
+            let _ = writeln!(
+                out,
+                "    _near([rt.schlick({})], [{}], {tol}, \"reflectance\")",
+                indices_args(v),
+                py(x)
+            );
+        }
+        _ => {}
+    }
+}
+
+/// A test's docstring: the call, what it catches, what rounding decides.
+fn docstring(v: &Vector, t: &Strings) -> String {
+    let doc = if v.catches.is_empty() {
+        get(t, "vectors_sanity")
+    } else {
+        get(t, "vectors_fails_with").replace(
+            "{names}",
+            &v.catches
+                .iter()
+                .map(|c| format!("{} ({})", c.name, c.mistake.id()))
+                .collect::<Vec<_>>()
+                .join("; "),
+        )
+    };
+    let mut doc = format!("{}. {}.", v.call, capitalised(&doc));
+    if !v.undecided.is_empty() {
+        let names: Vec<String> = v
+            .undecided
+            .iter()
+            .map(|c| format!("{} ({})", c.name, c.mistake.id()))
+            .collect();
+        doc += &format!(
+            " {}.",
+            capitalised(&get(t, "vectors_undecided").replace("{names}", &names.join("; ")))
+        );
+    }
+    doc
+}
+
 /// The suite as one pytest file.
 pub fn file(suite: &Suite, t: &Strings) -> String {
     let mut out = String::from("\"\"\"");
-    match (suite.problems.len(), suite.seed) {
-        (1, _) => {
+    match (suite.scenes.first(), suite.problems.len(), suite.seed) {
+        (Some(scene), _, _) => {
+            let name = scene.title.clone().unwrap_or_else(|| scene.name.clone());
+            let _ = writeln!(
+                out,
+                "{}",
+                get(t, "vectors_feature").replace("{name}", &name)
+            );
+        }
+        (None, 1, _) => {
             let p = &suite.problems[0];
             let _ = writeln!(
                 out,
@@ -269,7 +470,7 @@ pub fn file(suite: &Suite, t: &Strings) -> String {
             );
             let _ = writeln!(out, "\n{}", description(p, t));
         }
-        (n, seed) => {
+        (None, n, seed) => {
             let _ = writeln!(
                 out,
                 "{}",
@@ -290,37 +491,36 @@ pub fn file(suite: &Suite, t: &Strings) -> String {
     );
     out += HELPERS;
     for (k, p) in suite.problems.iter().enumerate() {
-        if suite.problems.len() > 1 {
+        if suite.problems.len() > 1 || !suite.scenes.is_empty() {
             let _ = writeln!(out, "\n\n# {}: {}", p.name, description(p, t));
         }
         for (j, v) in p.vectors.iter().enumerate() {
             let _ = writeln!(out, "\n\ndef test_{:04}_{:02}_{}():", k + 1, j + 1, v.id);
-            let doc = if v.catches.is_empty() {
-                get(t, "vectors_sanity")
-            } else {
-                get(t, "vectors_fails_with").replace(
-                    "{names}",
-                    &v.catches
-                        .iter()
-                        .map(|c| format!("{} ({})", c.name, c.mistake.key()))
-                        .collect::<Vec<_>>()
-                        .join("; "),
-                )
-            };
-            let mut doc = format!("{}. {}.", v.call, capitalised(&doc));
-            if !v.undecided.is_empty() {
-                let names: Vec<String> = v
-                    .undecided
-                    .iter()
-                    .map(|c| format!("{} ({})", c.name, c.mistake.key()))
-                    .collect();
-                doc += &format!(
-                    " {}.",
-                    capitalised(&get(t, "vectors_undecided").replace("{names}", &names.join("; ")))
-                );
-            }
+            let doc = docstring(v, t);
             let _ = writeln!(out, "    {doc:?}");
             body(&mut out, p, v);
+        }
+    }
+    for (k, scene) in suite.scenes.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "\n\n# {}: {}",
+            get(t, "vectors_scene_rule").replace("{name}", &scene.name),
+            get(t, "vectors_scene_description")
+        );
+        for note in &scene.left_out {
+            let _ = writeln!(out, "# {note}");
+        }
+        for (j, v) in scene.vectors.iter().enumerate() {
+            let _ = writeln!(
+                out,
+                "\n\ndef test_scene_{:02}_{:02}_{}():",
+                k + 1,
+                j + 1,
+                v.id
+            );
+            let _ = writeln!(out, "    {:?}", docstring(v, t));
+            scene_body(&mut out, v);
         }
     }
     out += RUNNER;
