@@ -19,6 +19,10 @@ fn refused(e: VectorsError, problem: &crate::problem::Problem, shown: &str) -> F
             "{file}: an obj mesh has no test vectors (its triangles are a mesh's, not the book's functions'); give one shape and a ray",
             file = shown
         )),
+        VectorsError::MeshMissed => bad_input(tr!(
+            "{file}: the ray misses every triangle of the mesh, and a mesh's vectors are its hit triangle's; give a ray that meets it",
+            file = shown
+        )),
         VectorsError::Angle(angle) => bad_input(tr!(
             "{file}: the angle {angle}° is not a rational number of degrees, and test vectors give every angle exactly in radians; give it as a fraction",
             file = shown,
@@ -83,7 +87,7 @@ pub(super) fn run(args: cli::VectorsArgs) -> Result<(), Failure> {
                 crate::problem::Input::Problem(problem) => Suite {
                     seed: None,
                     problems: vec![
-                        vectors::problem_vectors(problem, &stem, None, lang)
+                        vectors::mesh_vectors(problem, &stem, lang)
                             .map_err(|e| refused(e, problem, &shown))?,
                     ],
                     scenes: Vec::new(),

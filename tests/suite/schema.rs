@@ -213,7 +213,7 @@ fn a_comparison_the_accuracy_tables_an_error_and_a_manifest_validate() {
         valid(&validator("vectors"), "vectors", &o);
     }
     // A scene's: its objects', its camera's and its shading's, colours and flags among them.
-    for example in ["glass", "image"] {
+    for example in ["glass", "image", "mesh"] {
         let path = dir.path().join(format!("{example}.toml"));
         std::fs::write(&path, run(&["example", example]).stdout).unwrap();
         let o = run(&["vectors", path.to_str().unwrap(), "--format", "json"]);

@@ -46,6 +46,8 @@ fn corpus(dir: &Path) -> Vec<Vec<String>> {
         "miss",
         "tangent",
         "two-rotations",
+        // A mesh: its hit triangle's (smooth: no normal vectors).
+        "mesh",
         // Scenes: each object on the world ray, the camera's functions, the shading.
         "scene",
         "camera",
@@ -515,11 +517,17 @@ fn a_problem_with_nothing_to_vectorise_is_one_sentence_and_exit_2() {
     let camera = String::from_utf8(run(&["example", "camera"]).stdout)
         .unwrap()
         .replace("fov = 90", "fov = 37");
-    for (example, says) in [("fov-37", "no exact cosine"), ("mesh", "mesh")] {
+    let missed = String::from_utf8(run(&["example", "mesh"]).stdout)
+        .unwrap()
+        .replace("direction = [0, -1, 1]", "direction = [0, 1, 0]");
+    for (example, says) in [
+        ("fov-37", "no exact cosine"),
+        ("mesh-missed", "misses every triangle"),
+    ] {
         let path = dir.path().join(format!("{example}.toml"));
         match example {
             "fov-37" => std::fs::write(&path, &camera).unwrap(),
-            _ => std::fs::write(&path, run(&["example", example]).stdout).unwrap(),
+            _ => std::fs::write(&path, &missed).unwrap(),
         }
         let o = run(&["vectors", path.to_str().unwrap(), "--lang", "en"]);
         assert_eq!(o.status.code(), Some(2), "{example}");

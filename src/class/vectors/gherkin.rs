@@ -495,6 +495,18 @@ pub(crate) fn description(p: &ProblemVectors, t: &Strings) -> String {
         text += " ";
         text += &get(t, "vectors_ts_left_out");
     }
+    if let Some(n) = p.mesh_triangle {
+        text = format!(
+            "{}: {text}",
+            super::super::catalogue::capitalised(
+                &get(t, "vectors_mesh_triangle").replace("{n}", &n.to_string())
+            )
+        );
+    }
+    if p.smooth_normals_left_out {
+        text += " ";
+        text += &get(t, "vectors_smooth_left_out");
+    }
     text
 }
 

@@ -277,6 +277,12 @@ pub struct ProblemVectors {
     /// f64's rounding decides whether this ray meets the object there (a tangent, a root
     /// at a bound, a rim), so that two right tracers may differ.
     pub ts_left_out: bool,
+    /// For a mesh, the hit triangle's number (from 1) whose vectors these are.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mesh_triangle: Option<u32>,
+    /// The hit triangle is smooth: its normals' vectors are left out.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub smooth_normals_left_out: bool,
     /// The vectors, in the order a tracer's functions are written.
     pub vectors: Vec<Vector>,
 }
@@ -300,6 +306,8 @@ pub enum VectorsError {
     Solve(SolveError),
     /// An obj mesh: its triangles are a mesh's, not the book's functions'.
     Mesh,
+    /// A mesh the ray misses: no hit triangle to give as the book's.
+    MeshMissed,
     /// An angle with no exact value in radians (not a rational number of degrees).
     Angle(String),
 }
@@ -504,6 +512,48 @@ pub(crate) fn differ(a: &[f64], b: &[f64], tolerance: f64) -> bool {
                 Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
             )
         })
+}
+
+/// A mesh's vectors: those of the triangle the ray hits, as the book's
+/// `triangle(p1, p2, p3)` with the mesh's placement (the book's obj meshes are groups of
+/// triangles, each met on its own). A smooth triangle's normal is interpolated with the
+/// hit's u and v, which the book's `normal_at(s, p)` is not given: its normals' vectors are
+/// left out, and its description says so.
+pub fn mesh_vectors(
+    problem: &Problem,
+    name: &str,
+    lang: Lang,
+) -> Result<ProblemVectors, VectorsError> {
+    let AnyShape::Mesh(mesh) = &problem.object.shape else {
+        return problem_vectors(problem, name, None, lang);
+    };
+    let exact = solve_with::<Exact>(problem, Formulas::Textbook).map_err(VectorsError::Solve)?;
+    let hit = exact
+        .first_hit
+        .map(|i| exact.hits[i].face)
+        .ok_or(VectorsError::MeshMissed)?;
+    let corners = problem
+        .object
+        .shape
+        .triangle_corners(hit)
+        .ok_or(VectorsError::MeshMissed)?;
+    let smooth = mesh
+        .normals
+        .as_ref()
+        .is_some_and(|n| n.1.get(hit.0 as usize).is_some_and(Option::is_some));
+    let mut triangle = problem.clone();
+    triangle.object.shape =
+        AnyShape::Triangle(crate::geometry::shape::Triangle { vertices: corners });
+    let t = crate::document::strings(lang, None).unwrap_or_default();
+    let label = crate::class::catalogue::get(&t, "vectors_mesh_triangle")
+        .replace("{n}", &(hit.0 + 1).to_string());
+    let mut v = problem_vectors(&triangle, &format!("{name}, {label}"), None, lang)?;
+    v.mesh_triangle = Some(hit.0 + 1);
+    if smooth {
+        v.vectors.retain(|v| !v.id.ends_with("normal_at"));
+        v.smooth_normals_left_out = true;
+    }
+    Ok(v)
 }
 
 /// The vectors of one problem.
@@ -772,6 +822,8 @@ pub fn problem_vectors(
         transform,
         ray,
         ts_left_out: !decided,
+        mesh_triangle: None,
+        smooth_normals_left_out: false,
         vectors,
     })
 }

@@ -24,8 +24,8 @@ use crate::solve::scene::{SceneError, solve_scene_with};
 use crate::solve::shading::{Channel, LightShading, Shading};
 
 use super::{
-    Caught, Input, Num, ProblemVectors, Value, Vector, VectorsError, catches_of, f3,
-    problem_vectors, radians, tolerance,
+    Caught, Input, Num, ProblemVectors, Value, Vector, VectorsError, catches_of, f3, mesh_vectors,
+    radians, tolerance,
 };
 
 /// The vectors of a scene's camera and of its visible hit's shading.
@@ -72,9 +72,9 @@ pub fn scene_vectors(
             read_in_f64: None,
         };
         let object_name = say("vectors_scene_object").replace("{n}", &(k + 1).to_string());
-        match problem_vectors(&problem, &format!("{name}, {object_name}"), None, lang) {
+        match mesh_vectors(&problem, &format!("{name}, {object_name}"), lang) {
             Ok(v) => problems.push(v),
-            Err(VectorsError::Mesh) => {
+            Err(VectorsError::Mesh | VectorsError::MeshMissed) => {
                 left_out.push(say("vectors_left_out_mesh").replace("{object}", &object_name))
             }
             Err(VectorsError::Angle(a)) => left_out.push(
