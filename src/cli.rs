@@ -380,7 +380,7 @@ pub struct VectorsArgs {
     #[arg(long, default_value_t = 1, requires = "random")]
     pub seed: u64,
     /// The kinds --random draws from, separated by commas (default: all of sphere, plane,
-    /// cube, cylinder, cone, triangle).
+    /// cube, cylinder, cone, triangle, and glass: a lit scene of a glass sphere).
     #[arg(long, value_name = "LIST", value_delimiter = ',', requires = "random")]
     pub kinds: Option<Vec<String>>,
     /// Language of the comments and descriptions (default: the file's `lang`, else

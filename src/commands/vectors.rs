@@ -61,12 +61,25 @@ pub(super) fn run(args: cli::VectorsArgs) -> Result<(), Failure> {
             let lang = lang.unwrap_or_default();
             let progress = crate::progress::Progress::start(n, "problems");
             let mut problems = Vec::with_capacity(n as usize);
+            let mut scenes = Vec::new();
             for i in 0..n as usize {
-                if let Some((problem, case)) = random::problem(seed, i, &chosen)
-                    && let Ok(v) =
-                        vectors::problem_vectors(&problem, &format!("random-{}", i + 1), case, lang)
-                {
-                    problems.push(v);
+                let name = format!("random-{}", i + 1);
+                match random::problem(seed, i, &chosen) {
+                    Some((crate::problem::Input::Problem(problem), case)) => {
+                        if let Ok(v) = vectors::problem_vectors(&problem, &name, case, lang) {
+                            problems.push(v);
+                        }
+                    }
+                    Some((crate::problem::Input::Scene(scene), case)) => {
+                        if let Ok((objects, mut v)) =
+                            vectors::scene::scene_vectors(&scene, &name, lang)
+                        {
+                            v.case = case.map(str::to_owned);
+                            problems.extend(objects);
+                            scenes.push(v);
+                        }
+                    }
+                    None => {}
                 }
                 progress.step();
             }
@@ -74,7 +87,7 @@ pub(super) fn run(args: cli::VectorsArgs) -> Result<(), Failure> {
                 Suite {
                     seed: Some(seed),
                     problems,
-                    scenes: Vec::new(),
+                    scenes,
                 },
                 lang,
                 format!("vectors-{seed}"),

@@ -493,6 +493,25 @@ fn a_suite_is_reproducible_by_seed_and_names_its_degenerate_cases() {
     ] {
         assert!(cases.contains(case), "{case} not drawn: {cases:?}");
     }
+    // The glass scenes: one in seven; drawn as total internal reflection, the ray from
+    // inside the unit sphere at height 9/10 meets its surface at cos θi = √0.19, and
+    // sin²θt = n²·0.81 > 1 for each index drawn: the refracted direction is nothing.
+    let scenes = json["scenes"].as_array().unwrap();
+    assert!(scenes.len() >= 20, "{} glass scenes", scenes.len());
+    let total: Vec<&serde_json::Value> = scenes
+        .iter()
+        .filter(|s| s["case"] == "total internal reflection")
+        .collect();
+    assert!(!total.is_empty(), "no total internal reflection drawn");
+    for s in total {
+        let refracted = s["vectors"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|v| v["id"] == "refracted_direction")
+            .expect("a refracted direction's vector");
+        assert_eq!(refracted["expected"]["kind"], "nothing", "{}", s["name"]);
+    }
     // --kinds draws only those.
     let o = run(&[
         "vectors",

@@ -518,7 +518,7 @@ pub(crate) fn problem_title(p: &ProblemVectors) -> String {
 /// The suite as one Gherkin feature.
 pub fn feature(suite: &Suite, t: &Strings) -> String {
     let mut out = String::new();
-    if let Some(scene) = suite.scenes.first() {
+    if let (Some(scene), None) = (suite.scenes.first(), suite.seed) {
         let name = scene.title.clone().unwrap_or_else(|| scene.name.clone());
         let _ = writeln!(
             out,
@@ -529,17 +529,10 @@ pub fn feature(suite: &Suite, t: &Strings) -> String {
         for p in &suite.problems {
             rule(&mut out, &p.name, &description(p, t), &problem_body(p, t));
         }
-        for s in &suite.scenes {
-            rule(
-                &mut out,
-                &get(t, "vectors_scene_rule").replace("{name}", &s.name),
-                &get(t, "vectors_scene_description"),
-                &scene_body(s, t),
-            );
-        }
+        scene_rules(&mut out, suite, t);
         return out;
     }
-    let single = suite.problems.len() == 1;
+    let single = suite.problems.len() == 1 && suite.scenes.is_empty();
     let title = match (single, suite.seed) {
         (true, _) => {
             get(t, "vectors_feature").replace("{name}", &problem_title(&suite.problems[0]))
@@ -564,7 +557,24 @@ pub fn feature(suite: &Suite, t: &Strings) -> String {
             rule(&mut out, &p.name, &description(p, t), &body);
         }
     }
+    scene_rules(&mut out, suite, t);
     out
+}
+
+/// Each scene's camera and shading vectors, a `Rule` each.
+fn scene_rules(out: &mut String, suite: &Suite, t: &Strings) {
+    for s in &suite.scenes {
+        let mut description = get(t, "vectors_scene_description");
+        if let Some(case) = &s.case {
+            description += &format!(" ({})", get(t, "vectors_case").replace("{case}", case));
+        }
+        rule(
+            out,
+            &get(t, "vectors_scene_rule").replace("{name}", &s.name),
+            &description,
+            &scene_body(s, t),
+        );
+    }
 }
 
 /// One problem's scenarios.

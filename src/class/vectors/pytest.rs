@@ -453,7 +453,7 @@ fn docstring(v: &Vector, t: &Strings) -> String {
 pub fn file(suite: &Suite, t: &Strings) -> String {
     let mut out = String::from("\"\"\"");
     match (suite.scenes.first(), suite.problems.len(), suite.seed) {
-        (Some(scene), _, _) => {
+        (Some(scene), _, None) => {
             let name = scene.title.clone().unwrap_or_else(|| scene.name.clone());
             let _ = writeln!(
                 out,
@@ -470,7 +470,7 @@ pub fn file(suite: &Suite, t: &Strings) -> String {
             );
             let _ = writeln!(out, "\n{}", description(p, t));
         }
-        (None, n, seed) => {
+        (_, n, seed) => {
             let _ = writeln!(
                 out,
                 "{}",
@@ -502,9 +502,12 @@ pub fn file(suite: &Suite, t: &Strings) -> String {
         }
     }
     for (k, scene) in suite.scenes.iter().enumerate() {
+        let case = scene.case.as_ref().map_or_else(String::new, |c| {
+            format!(" ({})", get(t, "vectors_case").replace("{case}", c))
+        });
         let _ = writeln!(
             out,
-            "\n\n# {}: {}",
+            "\n\n# {}: {}{case}",
             get(t, "vectors_scene_rule").replace("{name}", &scene.name),
             get(t, "vectors_scene_description")
         );

@@ -3,13 +3,17 @@
 //! small integers, and a ray from a point of small integers aimed near its centre. About
 //! one problem in four is drawn as a degenerate case and named: a sphere's tangent, a ray
 //! in a plane, a ray starting inside, a ray through a cone's apex, a ray parallel to a
-//! cube's faces.
+//! cube's faces. The `glass` kind is a lit scene: a sphere of glass that also reflects,
+//! under one light, met from outside or, as its degenerate case, from inside at a slant
+//! past the critical angle (total internal reflection).
 
-use crate::problem::Problem;
+use crate::problem::Input;
 use crate::rng::SplitMix64;
 
 /// The kinds a suite may draw.
-pub const KINDS: [&str; 6] = ["sphere", "plane", "cube", "cylinder", "cone", "triangle"];
+pub const KINDS: [&str; 7] = [
+    "sphere", "plane", "cube", "cylinder", "cone", "triangle", "glass",
+];
 
 fn pick(rng: &mut SplitMix64, lo: i64, hi: i64) -> i64 {
     lo + rng.below((hi - lo + 1) as u64) as i64
@@ -19,8 +23,31 @@ fn triple(rng: &mut SplitMix64, lo: i64, hi: i64) -> [i64; 3] {
     [pick(rng, lo, hi), pick(rng, lo, hi), pick(rng, lo, hi)]
 }
 
+/// A glass sphere that also reflects, its refractive index, and one light.
+fn glass_scene(rng: &mut SplitMix64, scale: i64, translate: [i64; 3]) -> String {
+    let index = ["1.5", "1.25", "2"][pick(rng, 0, 2) as usize];
+    let light = triple(rng, -9, 9);
+    format!(
+        "[[objects]]\nshape = \"sphere\"\nscale = {scale}\ntranslate = {translate:?}\n\
+         material = {{ transparency = 0.9, reflective = 0.5, refractive_index = {index} }}\n\
+         [[lights]]\nposition = {light:?}\nintensity = [1, 1, 1]\n"
+    )
+}
+
 /// The object's keys beyond its shape, and the ray aimed at its centre.
 fn ordinary(rng: &mut SplitMix64, kind: &str) -> String {
+    if kind == "glass" {
+        let translate = triple(rng, -3, 3);
+        let scale = pick(rng, 1, 2);
+        let scene = glass_scene(rng, scale, translate);
+        let origin: [i64; 3] = std::array::from_fn(|k| translate[k] + pick(rng, -6, 6));
+        let mut direction: [i64; 3] =
+            std::array::from_fn(|k| translate[k] - origin[k] + pick(rng, -1, 1));
+        if direction == [0, 0, 0] {
+            direction = [1, 0, 0];
+        }
+        return format!("{scene}[ray]\norigin = {origin:?}\ndirection = {direction:?}\n");
+    }
     let scale = triple(rng, 1, 3);
     let mut rotate = [0i64; 3];
     for _ in 0..pick(rng, 1, 2) {
@@ -135,6 +162,19 @@ fn degenerate(rng: &mut SplitMix64, kind: &str) -> Option<(String, &'static str)
                 "through the apex",
             )
         }
+        "glass" => {
+            // The unit sphere of glass at t, the ray from inside at height 9/10 above its
+            // centre along ±x: it meets the surface at cos θi = √0.19, past every
+            // index's critical angle here (n²·0.81 > 1 for n ≥ 1.25).
+            let scene = glass_scene(rng, 1, translate);
+            let sign = if rng.below(2) == 0 { 1 } else { -1 };
+            (
+                format!(
+                    "{scene}[ray]\norigin = [{x}, \"{y} + 9/10\", {z}]\ndirection = [{sign}, 0, 0]\n"
+                ),
+                "total internal reflection",
+            )
+        }
         _ => return None,
     })
 }
@@ -152,10 +192,10 @@ pub fn draw(seed: u64, index: usize, kinds: &[&str]) -> (String, Option<&'static
     (ordinary(&mut rng, kind), None)
 }
 
-/// Problem `index` of a suite, read.
-pub fn problem(seed: u64, index: usize, kinds: &[&str]) -> Option<(Problem, Option<&'static str>)> {
+/// Problem `index` of a suite, read: one object and a ray, or a glass scene.
+pub fn problem(seed: u64, index: usize, kinds: &[&str]) -> Option<(Input, Option<&'static str>)> {
     let (text, case) = draw(seed, index, kinds);
-    Problem::from_toml(&text, "random.toml")
+    Input::from_toml(&text, "random.toml")
         .ok()
         .map(|p| (p, case))
 }

@@ -35,6 +35,8 @@ pub struct SceneVectors {
     pub name: String,
     /// Its title in the run's language, when the file gives one.
     pub title: Option<String>,
+    /// The degenerate case a random scene was drawn as (`total internal reflection`).
+    pub case: Option<String>,
     /// The vectors: the camera's, then each light's lighting, the reflected and refracted
     /// directions and Schlick's reflectance at the visible hit.
     pub vectors: Vec<Vector>,
@@ -119,6 +121,7 @@ pub fn scene_vectors(
                 .title
                 .as_ref()
                 .map(|x| x.in_lang_or_any(lang).to_owned()),
+            case: None,
             vectors,
             left_out,
         },
