@@ -167,11 +167,33 @@ impl Scalar for Exact {
 /// cosine are taken of a small angle and multiples of 90° come out exact: exactly for a
 /// rational angle, in f64 for an irrational one (`"sqrt(2)"` degrees).
 fn quarter_turns(degrees: &Exact) -> (i64, f64) {
+    // n/d degrees with both within 2^53 (every angle a file writes): the same division in
+    // machine integers, no big number made. The rest, (n − 90·d·turns)/d, is one IEEE
+    // division of two integers that f64 holds exactly, so correctly rounded as the big
+    // rational's conversion below is.
+    if let Some((n, d)) = degrees.small_ratio() {
+        let (n, d) = (i128::from(n), i128::from(d));
+        let quarter = 90 * d;
+        let mut turns = n / quarter;
+        // Half-way cases away from zero, as Rational::round.
+        if 2 * (n - turns * quarter).abs() >= quarter {
+            turns += n.signum();
+        }
+        let rest = n - turns * quarter;
+        if rest.unsigned_abs() <= 1 << 53 {
+            return ((turns.rem_euclid(4)) as i64, rest as f64 / d as f64);
+        }
+    }
     let Some(q) = degrees.to_rational() else {
         let d = degrees.to_f64();
         let turns = (d / 90.0).round();
         return ((turns.rem_euclid(4.0)) as i64, d - turns * 90.0);
     };
+    quarter_turns_of(q)
+}
+
+/// [`quarter_turns`] of a rational number of degrees, in big numbers.
+fn quarter_turns_of(q: &Rational) -> (i64, f64) {
     let ninety = Rational::from_integer(90.into());
     let turns = (q / &ninety).round();
     let rest = q - &turns * &ninety;
@@ -441,6 +463,51 @@ impl Interval<f64> {
                 let v = x.to_f64();
                 Interval { lo: v, hi: v }
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The machine-integer path of quarter_turns gives what the big rationals give, on
+    /// angles of every sign, near every half-way case and with large denominators.
+    #[test]
+    fn quarter_turns_in_machine_integers_is_the_big_rationals() {
+        let mut rng = crate::rng::SplitMix64::new(20261225);
+        let dens = [
+            1i64,
+            2,
+            3,
+            4,
+            5,
+            7,
+            8,
+            10,
+            16,
+            90,
+            100,
+            180,
+            1000,
+            1 << 20,
+            (1 << 40) + 7,
+        ];
+        for k in 0..200_000 {
+            let d = dens[k % dens.len()];
+            let span = 4000i64.saturating_mul(d).min(1 << 52);
+            let n = (rng.next_u64() % (2 * span as u64 + 1)) as i64 - span;
+            // Every tenth near a half-way case, 45·(2m + 1)·d ± 1.
+            let n = if k % 10 == 0 {
+                45 * d * (2 * (n % 9) + 1) + (k as i64 % 3 - 1)
+            } else {
+                n
+            };
+            let q = Rational::new(n.into(), d.into());
+            let fast = quarter_turns(&Exact::from(q.clone()));
+            let big = quarter_turns_of(&q);
+            assert_eq!(fast.0, big.0, "{n}/{d}");
+            assert_eq!(fast.1.to_bits(), big.1.to_bits(), "{n}/{d}");
         }
     }
 }

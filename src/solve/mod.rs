@@ -414,7 +414,17 @@ pub type Steps<S> = Vec<(Elementary, MatrixPair<S>)>;
 impl<S: Scalar> Prepared<S> {
     /// The object prepared in this precision (its matrices and shape).
     pub fn new(object: &Object) -> Result<Prepared<S>, SolveError> {
-        Prepared::with_steps(object).map(|(p, _)| p)
+        // As with_steps composes them, without keeping (and cloning) each step.
+        let mut pairs = Vec::with_capacity(object.transform.len());
+        for step in &object.transform {
+            pairs.push(step.matrices::<S>()?.ok_or(SolveError::Singular)?);
+        }
+        let total = transform::compose_pairs(pairs.iter());
+        Ok(Prepared {
+            object_to_world: total.forward,
+            world_to_object: total.inverse,
+            shape: object.shape.in_precision::<S>(),
+        })
     }
 
     /// The object prepared, and the elementary matrices its composition was made of.
