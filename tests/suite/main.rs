@@ -42,5 +42,6 @@ mod situation_a;
 mod snapshots;
 mod stability;
 mod templates;
+mod tools;
 mod variants;
 mod vectors;
