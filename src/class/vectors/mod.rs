@@ -153,7 +153,10 @@ pub enum Value {
 /// A named input of a vector.
 #[derive(Clone, Debug, PartialEq, Serialize, JsonSchema)]
 pub struct Input {
-    /// Its name in the scenario: `m`, `r`, `xs`, `p`, `t`.
+    /// Its name in the scenario: `m`, `r`, `xs`, `p`, `t`; a scene's `hsize`, `vsize`,
+    /// `field_of_view`, `transform`, `px`, `py`, `from`, `to`, `up`, the material's `colour`,
+    /// `ambient`, `diffuse`, `specular`, `shininess`, the light's `light_position` and
+    /// `intensity`, `position`, `eyev`, `normalv`, `in_shadow`, `v`, `n`, `n1`, `n2`.
     pub name: &'static str,
     /// Its value.
     pub value: Value,
