@@ -181,6 +181,20 @@ fn head(out: &mut String, v: &Vector, t: &Strings) {
     let _ = writeln!(out, "  Scenario: {} — {}", v.id, v.call);
 }
 
+/// The Then lines of a ray: its origin, then its direction.
+fn ray_then(out: &mut String, name: &str, origin: &[Num], direction: &[Num], tol: &str) {
+    let _ = writeln!(
+        out,
+        "    Then {name}.origin = {}, within {tol}",
+        tuple("point", origin)
+    );
+    let _ = writeln!(
+        out,
+        "    And {name}.direction = {}, within {tol}",
+        tuple("vector", direction)
+    );
+}
+
 /// One scenario.
 fn scenario(out: &mut String, p: &ProblemVectors, v: &Vector, t: &Strings) {
     let tol = format!("{:.2e}", v.tolerance);
@@ -211,16 +225,7 @@ fn scenario(out: &mut String, p: &ProblemVectors, v: &Vector, t: &Strings) {
             table(out, "      ", &matrix_input(v, "minv").unwrap_or_default());
             let _ = writeln!(out, "    When r2 ← transform(r, minv)");
             if let Value::Ray { origin, direction } = &v.expected {
-                let _ = writeln!(
-                    out,
-                    "    Then r2.origin = {}, within {tol}",
-                    tuple("point", origin)
-                );
-                let _ = writeln!(
-                    out,
-                    "    And r2.direction = {}, within {tol}",
-                    tuple("vector", direction)
-                );
+                ray_then(out, "r2", origin, direction, &tol);
             }
         }
         "local_intersect" | "intersect" => {
@@ -376,16 +381,7 @@ fn scene_scenario(out: &mut String, v: &Vector, t: &Strings) {
                 number_input(v, "px"),
                 number_input(v, "py")
             );
-            let _ = writeln!(
-                out,
-                "    Then r.origin = {}, within {tol}",
-                tuple("point", origin)
-            );
-            let _ = writeln!(
-                out,
-                "    And r.direction = {}, within {tol}",
-                tuple("vector", direction)
-            );
+            ray_then(out, "r", origin, direction, &tol);
         }
         ("lighting", Value::Colour { rgb }) => {
             let shadow = matches!(input(v, "in_shadow"), Some(Value::Flag { value: true }));

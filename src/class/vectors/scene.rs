@@ -24,8 +24,8 @@ use crate::solve::scene::{SceneError, solve_scene_with};
 use crate::solve::shading::{Channel, LightShading, Shading};
 
 use super::{
-    Caught, Input, Num, ProblemVectors, Value, Vector, VectorsError, catches_of, f3, mesh_vectors,
-    radians, tolerance,
+    Caught, Input, Num, ProblemVectors, Value, Vector, VectorsError, Widths, catches_of, f3,
+    mesh_vectors, radians, tolerance, width,
 };
 
 /// The vectors of a scene's camera and of its visible hit's shading.
@@ -126,14 +126,6 @@ pub fn scene_vectors(
             left_out,
         },
     ))
-}
-
-fn width(x: &Interval<f64>) -> f64 {
-    x.hi - x.lo
-}
-
-fn widths3(v: &Vec3<Interval<f64>>) -> Vec<f64> {
-    v.to_array().iter().map(width).collect()
 }
 
 fn number(name: &'static str, x: &Exact) -> Input {
@@ -326,8 +318,8 @@ fn camera_vectors(
     let tol = tolerance(
         &ray,
         twin.map(|c| {
-            let mut w = widths3(&c.origin);
-            w.extend(widths3(&c.direction));
+            let mut w = Widths::of_vec(&c.origin);
+            w.extend(Widths::of_vec(&c.direction));
             w
         }),
     );
@@ -618,7 +610,7 @@ fn shading_vectors(
             tolerance: tolerance(
                 &values,
                 twin.and_then(|s| s.reflected.as_ref())
-                    .map(|r| widths3(&r.direction)),
+                    .map(|r| Widths::of_vec(&r.direction)),
             ),
             catches: Vec::new(),
             undecided: Vec::new(),
@@ -646,7 +638,7 @@ fn shading_vectors(
             let twin_dir = twin
                 .and_then(|s| s.refracted.as_ref())
                 .and_then(|r| r.ray.as_ref())
-                .map(|r| widths3(&r.direction));
+                .map(|r| Widths::of_vec(&r.direction));
             let (expected, values) = match &rf.ray {
                 Some(r) => (
                     Value::Vector {
