@@ -44,7 +44,7 @@ pub struct SceneVectors {
     pub left_out: Vec<String>,
 }
 
-/// The scene's vectors: each object's on the world ray (an obj mesh's left out), then the
+/// The scene's vectors: each object's on the world ray (a mesh's, its hit triangle's: left out when the ray misses it), then the
 /// camera's and the shading's.
 pub fn scene_vectors(
     scene: &Scene,
